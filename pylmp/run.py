@@ -1,0 +1,139 @@
+"""The Verlet loop in LAMMPS's order (src/verlet.cpp, src/run.cpp) and the plan of hooks.
+
+At setup each style checks itself against the scene (``init``); the plan keeps, per hook, only
+the fixes that implement it, in input order, so the loop does exactly the work the scene needs.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from . import domain
+from .errors import LammpsError
+from .styles.base import FIX_HOOKS
+
+
+@dataclass
+class RunState:
+    """What a run knows about itself; thermo, fixes and variables read it."""
+
+    nsteps: int
+    first: int          # first step of this run
+    last: int           # last step of this run
+    begin: int          # start keyword (for time-dependent fixes), default = first
+    end: int            # stop keyword, default = last
+    wall_start: float = 0.0
+    wall_loop: float = 0.0
+    timers: dict = field(default_factory=dict)
+
+
+class Plan:
+    """The per-hook fix lists for this run."""
+
+    def __init__(self, fixes):
+        self.by_hook = {h: [f for f in fixes if h in f.hooks()] for h in FIX_HOOKS}
+
+    def call(self, hook: str) -> None:
+        for fix in self.by_hook[hook]:
+            getattr(fix, hook)()
+
+
+def init(lmp) -> None:
+    """lmp->init(): every style checks itself against the current scene, in LAMMPS's order
+    (pair, fixes, computes, neighbor, output)."""
+    system = lmp.system
+    if system.pair is not None:
+        system.pair.init()
+    for fix in system.fixes:
+        fix.init()
+    for compute in system.computes.values():
+        compute.init()
+    lmp.neighbor.init()
+    lmp.output.init()
+
+
+def setup(lmp, run: RunState, plan: Plan) -> None:
+    """Verlet::setup: wrap, exchange, build neighbors, compute forces, fix setup, first output."""
+    system = lmp.system
+    lmp.output.setup_banner(run)
+    for fix in system.fixes:
+        fix.setup_pre_exchange()
+    domain.pbc(system)
+    domain.reset_box(system)
+    lmp.neighbor.setup_bins()
+    domain.exchange(system)
+    for fix in system.fixes:
+        fix.setup_pre_neighbor()
+    lmp.neighbor.build()
+    lmp.neighbor.ncalls = 0
+    force_clear(system)
+    if system.pair is not None:
+        system.pair.compute(lmp.neighbor.list, setup=True)
+    for fix in system.fixes:
+        fix.setup()
+    lmp.output.setup(run)
+
+
+def force_clear(system) -> None:
+    system.atoms.f[:] = 0.0
+    system.atoms.torque[:] = 0.0
+
+
+def integrate(lmp, run: RunState, plan: Plan) -> None:
+    """Verlet::run for run.nsteps steps."""
+    system = lmp.system
+    neighbor = lmp.neighbor
+    output = lmp.output
+    box_change = domain.shrink_wrapped(system)
+    pair = system.pair
+    for _ in range(run.nsteps):
+        system.ntimestep += 1
+        plan.call("initial_integrate")
+        plan.call("post_integrate")
+        if neighbor.decide():
+            plan.call("pre_exchange")
+            domain.pbc(system)
+            if box_change:
+                domain.reset_box(system)
+                neighbor.setup_bins()
+            domain.exchange(system)
+            plan.call("pre_neighbor")
+            neighbor.build()
+        force_clear(system)
+        plan.call("pre_force")
+        if pair is not None:
+            pair.compute(neighbor.list, setup=False)
+        plan.call("post_force")
+        plan.call("final_integrate")
+        plan.call("end_of_step")
+        if system.ntimestep == output.next:
+            output.write(system.ntimestep)
+        lmp.check_interrupt()
+
+
+def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
+        pre: bool = True, post: bool = True) -> None:
+    """One ``run`` command: init, setup, loop, summary."""
+    system = lmp.system
+    if not system.box.defined:
+        raise LammpsError("Run command before simulation box is defined")
+    first = system.ntimestep
+    last = first + nsteps
+    run_state = RunState(nsteps, first, last,
+                         first if begin is None else begin, last if end is None else end)
+    system.run_state = run_state
+    try:
+        init(lmp)
+        plan = Plan(system.fixes)
+        run_state.wall_start = time.perf_counter()
+        setup(lmp, run_state, plan)
+        t0 = time.perf_counter()
+        integrate(lmp, run_state, plan)
+        run_state.wall_loop = time.perf_counter() - t0
+        for fix in system.fixes:
+            fix.post_run()
+        lmp.output.finish(run_state)
+    finally:
+        system.run_state = None
+        system.first_run = False

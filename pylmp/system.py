@@ -1,0 +1,279 @@
+"""The simulated state: units, box, atoms (structure of arrays), groups.
+
+Configuration lives in Python objects; the per-atom data are plain numpy columns that the numba
+kernels in pylmp.engine read and write directly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import LammpsError
+
+
+@dataclass(frozen=True)
+class Units:
+    """The unit-style constants pylmp needs (LAMMPS's update.cpp / force.cpp values)."""
+
+    style: str
+    boltz: float
+    mvv2e: float
+    nktv2p: float
+    dt: float          # default timestep
+    skin: float        # default neighbor skin
+    lattice_scaled: bool  # lj: lattice constants are reduced densities
+
+    @staticmethod
+    def of(style: str) -> "Units":
+        try:
+            return _UNITS[style]
+        except KeyError:
+            if style in ("real", "metal", "electron", "micro", "nano"):
+                raise LammpsError(
+                    f"Units style {style} exists in LAMMPS but is not modelled by pylmp "
+                    "(granular decks use lj, si or cgs)") from None
+            raise LammpsError(f"Illegal units command: unknown units style {style}") from None
+
+
+_UNITS = {
+    "lj": Units("lj", 1.0, 1.0, 1.0, 0.005, 0.3, True),
+    "si": Units("si", 1.380649e-23, 1.0, 1.0, 1.0e-8, 0.001, False),
+    "cgs": Units("cgs", 1.380649e-16, 1.0, 1.0, 1.0e-8, 0.1, False),
+}
+
+
+class Box:
+    """An orthogonal simulation box with per-dimension, per-side boundary kinds
+    ('p' periodic, 'f' fixed, 's' shrink-wrapped, 'm' shrink-wrapped with a minimum)."""
+
+    def __init__(self):
+        self.defined = False
+        self.boundary = [["p", "p"], ["p", "p"], ["p", "p"]]
+        self.lo = np.zeros(3)
+        self.hi = np.ones(3)
+        # for 'm' boundaries: the box may not shrink inside the initial bounds
+        self.minlo = np.zeros(3)
+        self.minhi = np.ones(3)
+
+    @property
+    def periodic(self) -> np.ndarray:
+        return np.array([b[0] == "p" for b in self.boundary])
+
+    @property
+    def prd(self) -> np.ndarray:
+        return self.hi - self.lo
+
+    def set_bounds(self, lo, hi) -> None:
+        self.lo = np.asarray(lo, dtype=np.float64).copy()
+        self.hi = np.asarray(hi, dtype=np.float64).copy()
+        self.minlo = self.lo.copy()
+        self.minhi = self.hi.copy()
+        self.defined = True
+
+    def volume(self, dimension: int) -> float:
+        p = self.prd
+        return float(p[0] * p[1]) if dimension == 2 else float(p[0] * p[1] * p[2])
+
+
+# Per-atom columns: name -> (dtype, width). width 0 means a 1-d column.
+ATOM_COLUMNS = {
+    "id": (np.int64, 0),
+    "type": (np.int32, 0),
+    "mask": (np.int32, 0),
+    "x": (np.float64, 3),
+    "v": (np.float64, 3),
+    "f": (np.float64, 3),
+    "radius": (np.float64, 0),
+    "rmass": (np.float64, 0),
+    "omega": (np.float64, 3),
+    "torque": (np.float64, 3),
+    "image": (np.int32, 3),
+}
+
+
+class Atoms:
+    """atom_style sphere as structure-of-arrays numpy columns with room to grow.
+
+    ``atoms.x`` etc. are views of the first ``n`` rows; they are invalidated by ``grow``,
+    ``add`` and ``keep``, so kernels take them fresh each step."""
+
+    def __init__(self, capacity: int = 1024):
+        self.n = 0
+        self.ntypes = 0
+        self._cap = 0
+        self._data: dict[str, np.ndarray] = {}
+        self.extra: dict[str, np.ndarray] = {}  # fix-owned per-atom columns (grown in step)
+        self.reserve(capacity)
+        self.next_id_hint = 1
+
+    def reserve(self, capacity: int) -> None:
+        if capacity <= self._cap:
+            return
+        cap = max(capacity, 2 * self._cap)
+        for name, (dtype, width) in ATOM_COLUMNS.items():
+            shape = (cap, width) if width else (cap,)
+            new = np.zeros(shape, dtype=dtype)
+            if name in self._data:
+                new[: self.n] = self._data[name][: self.n]
+            self._data[name] = new
+        for name, arr in list(self.extra.items()):
+            new = np.zeros((cap,) + arr.shape[1:], dtype=arr.dtype)
+            new[: self.n] = arr[: self.n]
+            self.extra[name] = new
+        self._cap = cap
+
+    def add(self, count: int) -> slice:
+        """Append ``count`` zeroed atoms; return the slice of their rows."""
+        self.reserve(self.n + count)
+        start = self.n
+        self.n += count
+        for arr in list(self._data.values()) + list(self.extra.values()):
+            arr[start: self.n] = 0
+        return slice(start, self.n)
+
+    def keep(self, keep: np.ndarray) -> None:
+        """Delete the atoms where ``keep`` is False, preserving the order of the rest."""
+        idx = np.flatnonzero(keep)
+        for arr in list(self._data.values()) + list(self.extra.values()):
+            arr[: len(idx)] = arr[idx]
+        self.n = len(idx)
+
+    def permute(self, order: np.ndarray) -> None:
+        for arr in list(self._data.values()) + list(self.extra.values()):
+            arr[: self.n] = arr[order]
+
+    def add_extra(self, name: str, dtype, width: int = 0) -> np.ndarray:
+        if name not in self.extra:
+            shape = (self._cap, width) if width else (self._cap,)
+            self.extra[name] = np.zeros(shape, dtype=dtype)
+        return self.extra[name][: self.n]
+
+    def column(self, name: str) -> np.ndarray:
+        return self._data[name][: self.n]
+
+    def max_id(self) -> int:
+        return int(self._data["id"][: self.n].max()) if self.n else 0
+
+    def index_of_ids(self) -> dict:
+        return {int(t): i for i, t in enumerate(self._data["id"][: self.n])}
+
+
+for _name in ATOM_COLUMNS:
+    setattr(Atoms, _name, property(lambda self, _n=_name: self._data[_n][: self.n]))
+
+
+class Groups:
+    """Up to 32 named groups as bits of the per-atom mask; 'all' is bit 0."""
+
+    MAX = 32
+
+    def __init__(self):
+        self.names: list[str | None] = ["all"] + [None] * (self.MAX - 1)
+        self.dynamic: dict[str, object] = {}
+
+    def find(self, name: str) -> int:
+        try:
+            return self.names.index(name)
+        except ValueError:
+            return -1
+
+    def bit(self, name: str) -> int:
+        """The mask bit of an existing group, else LAMMPS's error."""
+        i = self.find(name)
+        if i < 0:
+            raise LammpsError(f"Could not find group ID {name}")
+        return 1 << i
+
+    def create(self, name: str) -> int:
+        """The bit of ``name``, creating the group if needed."""
+        i = self.find(name)
+        if i >= 0:
+            return 1 << i
+        try:
+            i = self.names.index(None)
+        except ValueError:
+            raise LammpsError("Too many groups") from None
+        self.names[i] = name
+        return 1 << i
+
+    def delete(self, name: str, atoms: Atoms) -> None:
+        i = self.find(name)
+        if i < 0:
+            raise LammpsError(f"Could not find group delete group ID {name}")
+        if i == 0:
+            raise LammpsError("Cannot delete group all")
+        atoms.mask[:] &= ~np.int32(1 << i)
+        self.names[i] = None
+
+
+@dataclass
+class NeighborSettings:
+    skin: float | None = None  # None: the unit style's default
+    style: str = "bin"
+    every: int = 1
+    delay: int = 0
+    check: bool = True
+    once: bool = False
+    exclude_types: list = field(default_factory=list)   # (itype, jtype) pairs
+    exclude_groups: list = field(default_factory=list)  # (bit_a, bit_b) pairs
+    one: int = 2000
+    page: int = 100000
+
+
+class System:
+    """Everything a deck sets up; the interpreter owns one and ``clear`` replaces it."""
+
+    def __init__(self):
+        self.units = Units.of("lj")
+        self.dimension = 3
+        self.atom_style: str | None = None
+        self.newton_pair = True
+        self.newton_bond = True
+        self.comm_vel = False
+        self.comm_cutoff: float | None = None
+        self.box = Box()
+        self.atoms = Atoms()
+        self.groups = Groups()
+        self.mass_by_type: np.ndarray | None = None
+        self.regions: dict[str, object] = {}
+        self.lattice = None
+        self.pair = None
+        self.fixes: list = []          # in input order: hooks run in this order
+        self.computes: dict[str, object] = {}
+        self.dumps: list = []
+        self.neighbor = NeighborSettings()
+        self.dt: float = self.units.dt
+        self.dt_set = False
+        self.ntimestep = 0
+        self.first_run = True
+        self.atime = 0.0        # elapsed simulation time at atimestep
+        self.atimestep = 0
+        self.run_state = None   # set while a run is in progress (begin/end/first/last)
+
+    @property
+    def skin(self) -> float:
+        s = self.neighbor.skin
+        return self.units.skin if s is None else s
+
+    def set_units(self, style: str) -> None:
+        if self.box.defined:
+            raise LammpsError("Units command after simulation box is defined")
+        self.units = Units.of(style)
+        if not self.dt_set:
+            self.dt = self.units.dt
+
+    def require_box(self, command: str) -> None:
+        if not self.box.defined:
+            raise LammpsError(f"{command} command before simulation box is defined")
+
+    def find_fix(self, fix_id: str):
+        for fix in self.fixes:
+            if fix.id == fix_id:
+                return fix
+        return None
+
+    @property
+    def time(self) -> float:
+        return self.atime + (self.ntimestep - self.atimestep) * self.dt
