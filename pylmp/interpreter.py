@@ -15,8 +15,8 @@ class Interpreter:
     def __init__(self, output: Output | None = None, allow_shell: bool = False):
         self.out = output if output is not None else Output(screen=sys.stdout)
         self.allow_shell = allow_shell
-        self.system = System()
         self.where: Where | None = None
+        self.clear()
 
     # -- the lammps-module-like entry points ------------------------------------------------
     def file(self, path: str) -> None:
@@ -56,4 +56,13 @@ class Interpreter:
             raise err.located(where)
 
     def clear(self) -> None:
+        """A fresh System with its neighbor engine and output schedule (the clear command)."""
+        from .neighbor import Neighbor
+        from .output.schedule import OutputSchedule
+
         self.system = System()
+        self.neighbor = Neighbor(self)
+        self.output = OutputSchedule(self)
+
+    def check_interrupt(self) -> None:
+        """Called between steps; a Ctrl-C handler sets a flag that this turns into a clean stop."""
