@@ -39,8 +39,10 @@ class Fix(Style):
     size_vector = 0
     extscalar = False
     extvector = False
-    # A fix that changes the number of atoms (pour) or reads them in setup opts in here.
     time_integrate = False
+    # A fix that inserts atoms (pour) forces a neighbor rebuild on the steps it inserts.
+    force_reneighbor = False
+    next_reneighbor = -1
 
     def __init__(self, lmp, fix_id: str, group: str, args: list[str]):
         super().__init__(lmp)
@@ -72,8 +74,9 @@ class Fix(Style):
 
     def post_run(self) -> None: ...
 
-    def extra_cutoff(self) -> float:
-        """A neighbor cutoff this fix needs beyond the pair's (fix pour: grains yet to come)."""
+    def max_insert_radius(self, itype: int) -> float:
+        """Largest radius of type-itype atoms this fix will add later (fix pour), so the pair
+        cutoff covers grains yet to come, as LAMMPS's granular pair init_style asks fixes."""
         return 0.0
 
     def compute_scalar(self) -> float:
