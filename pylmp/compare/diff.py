@@ -1,0 +1,166 @@
+"""Where and by how much two engines' outputs differ: thermo tables, dump files, printed lines.
+
+Pure functions over text; pylmp.compare.command runs the engines and reports."""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .engines import thermo_tables
+
+
+@dataclass
+class ThermoDiff:
+    rows_compared: int = 0
+    rows_missing: int = 0                 # rows one engine printed and the other did not
+    first_step: int | None = None         # first step whose printed values differ
+    first_columns: list = field(default_factory=list)
+    worst: dict = field(default_factory=dict)  # column -> worst relative difference
+    worst_step: dict = field(default_factory=dict)
+
+
+def relative_difference(a: float, b: float) -> float:
+    if a == b:
+        return 0.0
+    if not (math.isfinite(a) and math.isfinite(b)):
+        return math.inf
+    return abs(a - b) / max(abs(a), abs(b))
+
+
+def compare_thermo(reference: str, candidate: str) -> ThermoDiff:
+    """Rows matched in order (each run prints its own table); values compared as printed."""
+    ref_rows, cand_rows = thermo_tables(reference), thermo_tables(candidate)
+    out = ThermoDiff(rows_missing=abs(len(ref_rows) - len(cand_rows)))
+    for r, c in zip(ref_rows, cand_rows):
+        out.rows_compared += 1
+        step = int(r.get("Step", c.get("Step", "0")))
+        differing = []
+        for col, rv in r.items():
+            cv = c.get(col)
+            if cv is None:
+                differing.append(col)
+                out.worst[col] = math.inf
+                continue
+            if cv != rv:
+                differing.append(col)
+            try:
+                rel = relative_difference(float(rv), float(cv))
+            except ValueError:
+                rel = 0.0 if rv == cv else math.inf
+            if rel > out.worst.get(col, -1.0):
+                out.worst[col] = rel
+                out.worst_step[col] = step
+        if differing and out.first_step is None:
+            out.first_step = step
+            out.first_columns = differing
+    return out
+
+
+@dataclass
+class Frame:
+    step: int
+    columns: list
+    data: np.ndarray   # rows sorted by atom id
+
+
+def read_dump(path: Path) -> list[Frame]:
+    """Frames of a LAMMPS dump atom/custom text file."""
+    frames: list[Frame] = []
+    lines = Path(path).read_text().splitlines()
+    i = 0
+    while i < len(lines):
+        if not lines[i].startswith("ITEM: TIMESTEP"):
+            i += 1
+            continue
+        step = int(lines[i + 1])
+        natoms = int(lines[i + 3])
+        i += 4
+        while not lines[i].startswith("ITEM: ATOMS"):
+            i += 1
+        columns = lines[i].split()[2:]
+        rows = [ln.split() for ln in lines[i + 1: i + 1 + natoms]]
+        data = np.array(rows, dtype=float).reshape(natoms, len(columns))
+        if "id" in columns:
+            data = data[np.argsort(data[:, columns.index("id")], kind="stable")]
+        frames.append(Frame(step, columns, data))
+        i += 1 + natoms
+    return frames
+
+
+@dataclass
+class FrameDiff:
+    step: int
+    worst_scaled_error: float
+    column: str | None
+    atom_id: int | None
+    note: str = ""
+
+
+def scaled_errors(ref: np.ndarray, cand: np.ndarray) -> np.ndarray:
+    """|difference| over the column's largest magnitude in the reference (per column)."""
+    scale = np.abs(ref).max(axis=0)
+    scale[scale == 0.0] = 1.0
+    return np.abs(cand - ref) / scale
+
+
+def compare_dump(ref_path: Path, cand_path: Path) -> list[FrameDiff]:
+    ref_frames, cand_frames = read_dump(ref_path), read_dump(cand_path)
+    cand_by_step = {f.step: f for f in cand_frames}
+    out = []
+    for rf in ref_frames:
+        cf = cand_by_step.get(rf.step)
+        if cf is None:
+            out.append(FrameDiff(rf.step, math.inf, None, None, "frame missing"))
+            continue
+        if cf.columns != rf.columns:
+            out.append(FrameDiff(rf.step, math.inf, None, None, "columns differ"))
+            continue
+        if cf.data.shape != rf.data.shape:
+            out.append(FrameDiff(rf.step, math.inf, None, None,
+                                 f"{len(rf.data)} atoms vs {len(cf.data)}"))
+            continue
+        if "id" in rf.columns:
+            ic = rf.columns.index("id")
+            if not np.array_equal(rf.data[:, ic], cf.data[:, ic]):
+                out.append(FrameDiff(rf.step, math.inf, "id", None, "atom ids differ"))
+                continue
+        if rf.data.size == 0:
+            out.append(FrameDiff(rf.step, 0.0, None, None))
+            continue
+        err = scaled_errors(rf.data, cf.data)
+        row, col = np.unravel_index(int(np.argmax(err)), err.shape)
+        atom = int(rf.data[row, rf.columns.index("id")]) if "id" in rf.columns else None
+        out.append(FrameDiff(rf.step, float(err[row, col]), rf.columns[col], atom))
+    return out
+
+
+# Lines whose text legitimately differs between engines or between runs: banners, timings,
+# memory, performance, and the thermo rows (compared numerically above).
+_VOLATILE = re.compile(
+    r"^(LAMMPS \(|pylmp |OMP_NUM_THREADS|  using \d+ OpenMP|Loop time|Performance:|"
+    r"\d+\.\d+% CPU use|Per MPI rank memory|Total wall time|  \S+ CPU = |"
+    r"Section \||-{5,}|Pair  |Neigh |Comm  |Output|Modify|Other |Nlocal:|Nghost:|Neighs:|"
+    r"Histogram:|MPI task timing|  1 by 1 by 1 MPI|WARNING: Using|Total # of|Ave neighs|"
+    r"Neighbor list builds|Dangerous builds|\s*Step\s|\s*-?\d+\s+)")
+
+
+def compare_lines(reference: str, candidate: str) -> list[tuple[int, str, str]]:
+    """The printed lines that differ (after dropping volatile ones): (index, ref, cand)."""
+    ref = [ln for ln in reference.splitlines() if not _VOLATILE.match(ln)]
+    cand = [ln for ln in candidate.splitlines() if not _VOLATILE.match(ln)]
+    diffs = []
+    for k in range(max(len(ref), len(cand))):
+        a = ref[k] if k < len(ref) else "<missing>"
+        b = cand[k] if k < len(cand) else "<missing>"
+        if a != b:
+            diffs.append((k, a, b))
+    return diffs
+
+
+def as_dict(obj) -> dict:
+    return asdict(obj)
