@@ -1,8 +1,10 @@
-"""Box bookkeeping between steps, in Domain/Comm's order: periodic wrap with image flags,
-shrink-wrapping, and the removal of atoms that left a non-periodic boundary."""
+"""Box bookkeeping between steps, in Domain/Comm/Atom's order: periodic wrap with image flags,
+shrink-wrapping, the removal of atoms that left a non-periodic boundary, and the spatial sort
+of atoms (Atom::sort) that fixes the order pair forces are summed in."""
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 from .errors import LammpsError
@@ -11,12 +13,26 @@ from .system import System
 SMALL = 1.0e-4   # shrink-wrap margin as a fraction of the initial box length (domain.cpp)
 
 
-def set_initial_box(system: System) -> None:
-    """After the box is created or read: remember the 'm' minima and the shrink margin."""
+def set_initial_box(system: System, expand: bool = True) -> None:
+    """After the box is created or read (Domain::set_initial_box): the shrink margin, the 'm'
+    minima, and with ``expand`` the 's' sides pushed out by the margin."""
     box = system.box
-    box.minlo = box.lo.copy()
-    box.minhi = box.hi.copy()
     box.small = SMALL * (box.hi - box.lo)
+    if not expand:
+        return
+    for d in range(3):
+        for side in (0, 1):
+            kind = box.boundary[d][side]
+            if kind == "s":
+                if side == 0:
+                    box.lo[d] -= box.small[d]
+                else:
+                    box.hi[d] += box.small[d]
+            elif kind == "m":
+                if side == 0:
+                    box.minlo[d] = box.lo[d]
+                else:
+                    box.minhi[d] = box.hi[d]
 
 
 def pbc(system: System) -> None:
@@ -96,3 +112,62 @@ def exchange(system: System) -> None:
                 i += 1
         atoms.permute(np.concatenate([order[:n], np.flatnonzero(out)]))
         atoms.n = n
+
+
+class SortBins:
+    """Atom::setup_sort_bins: bins of half the neighbor cutoff (or atom_modify sort's size)
+    over the box, one bin deep in z for 2d."""
+
+    def __init__(self, system: System, binsize: float):
+        box = system.box
+        self.lo = box.lo.copy()
+        extent = box.hi - box.lo
+        bininv = 1.0 / binsize
+        counts = [int(extent[d] * bininv) for d in range(3)]
+        if system.dimension == 2:
+            counts[2] = 1
+        self.counts = np.array([max(c, 1) for c in counts], dtype=np.int64)
+        self.bininv = np.array([self.counts[d] / extent[d] for d in range(3)])
+        self.nbins = int(self.counts.prod())
+
+
+def sort_binsize(system: System, cutneighmax: float) -> float:
+    """The sort bin size; 0 disables sorting (LAMMPS warns at setup)."""
+    atoms = system.atoms
+    if atoms.sort_binsize > 0.0:
+        return atoms.sort_binsize
+    return 0.5 * cutneighmax if cutneighmax > 0.0 else 0.0
+
+
+def setup_sort(lmp, cutneighmax: float) -> None:
+    """Atom::setup at the start of a run: with no cutoff to size bins by, sorting stops."""
+    atoms = lmp.system.atoms
+    if atoms.sortfreq > 0 and sort_binsize(lmp.system, cutneighmax) == 0.0:
+        atoms.sortfreq = 0
+        lmp.out.warning("No pairwise cutoff or binsize set. Atom sorting therefore disabled.")
+
+
+def sort_atoms(system: System, cutneighmax: float) -> None:
+    """Atom::sort: reorder the atoms bin by bin (x fastest, then y, then z), keeping their
+    order within a bin; the next sort is at the next multiple of the sort frequency."""
+    atoms = system.atoms
+    freq = atoms.sortfreq
+    atoms.nextsort = (system.ntimestep // freq) * freq + freq
+    bins = SortBins(system, sort_binsize(system, cutneighmax))
+    if bins.nbins == 1 or atoms.n == 0:
+        return
+    order = _sort_order(atoms.x, bins.lo, bins.bininv, bins.counts)
+    atoms.permute(order)
+
+
+@numba.njit(cache=True)
+def _sort_order(x, lo, bininv, counts):
+    n = x.shape[0]
+    ibin = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        cell = np.empty(3, dtype=np.int64)
+        for d in range(3):
+            c = int((x[i, d] - lo[d]) * bininv[d])
+            cell[d] = min(max(c, 0), counts[d] - 1)
+        ibin[i] = (cell[2] * counts[1] + cell[1]) * counts[0] + cell[0]
+    return np.argsort(ibin, kind="mergesort")

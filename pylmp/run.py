@@ -57,12 +57,17 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     """Verlet::setup: wrap, exchange, build neighbors, compute forces, fix setup, first output."""
     system = lmp.system
     lmp.output.setup_banner(run)
+    # stand-in neighbor engines (tests without a pair style) have no cutoff: no sorting
+    cutneighmax = getattr(lmp.neighbor, "cutneighmax", 0.0)
+    domain.setup_sort(lmp, cutneighmax)
     for fix in system.fixes:
         fix.setup_pre_exchange()
     domain.pbc(system)
     domain.reset_box(system)
     lmp.neighbor.setup_bins()
     domain.exchange(system)
+    if system.atoms.sortfreq > 0:
+        domain.sort_atoms(system, cutneighmax)
     for fix in system.fixes:
         fix.setup_pre_neighbor()
     lmp.neighbor.build()
@@ -87,6 +92,7 @@ def integrate(lmp, run: RunState, plan: Plan) -> None:
     output = lmp.output
     box_change = domain.shrink_wrapped(system)
     pair = system.pair
+    atoms = system.atoms
     for _ in range(run.nsteps):
         system.ntimestep += 1
         plan.call("initial_integrate")
@@ -98,6 +104,8 @@ def integrate(lmp, run: RunState, plan: Plan) -> None:
                 domain.reset_box(system)
                 neighbor.setup_bins()
             domain.exchange(system)
+            if atoms.sortfreq > 0 and system.ntimestep >= atoms.nextsort:
+                domain.sort_atoms(system, neighbor.cutneighmax)
             plan.call("pre_neighbor")
             neighbor.build()
         force_clear(system)

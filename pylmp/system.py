@@ -107,6 +107,10 @@ class Atoms:
         self.extra: dict[str, np.ndarray] = {}  # fix-owned per-atom columns (grown in step)
         self.reserve(capacity)
         self.next_id_hint = 1
+        # Atom::sort settings (atom_modify sort Nfreq binsize) and the next step to sort on
+        self.sortfreq = 1000
+        self.sort_binsize = 0.0
+        self.nextsort = 0
 
     def reserve(self, capacity: int) -> None:
         if capacity <= self._cap:
@@ -220,6 +224,7 @@ class NeighborSettings:
     exclude_groups: list = field(default_factory=list)  # (bit_a, bit_b) pairs
     one: int = 2000
     page: int = 100000
+    binsize: float = 0.0   # neigh_modify binsize; 0: half the neighbor cutoff
 
 
 class System:

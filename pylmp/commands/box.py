@@ -1,0 +1,134 @@
+"""units, dimension, boundary, create_box: the box and its frame, before atoms exist."""
+
+from __future__ import annotations
+
+from .. import domain
+from ..errors import LammpsError
+from ..numeric import inumeric
+from ..registry import command
+from .formatting import fmt8
+from .region import find_region
+
+LAMMPS_UNITS = ("lj", "real", "metal", "si", "cgs", "electron", "micro", "nano")
+BOUNDARY_KINDS = ("p", "f", "s", "m")
+
+
+def box_message(prefix: str, system) -> str:
+    """Domain::print_box: ``<prefix>orthogonal box = (lo) to (hi)``."""
+    lo = " ".join(fmt8(v) for v in system.box.lo)
+    hi = " ".join(fmt8(v) for v in system.box.hi)
+    return f"{prefix}orthogonal box = ({lo}) to ({hi})"
+
+
+PROCESSOR_GRID = "  1 by 1 by 1 MPI processor grid"
+
+
+def require_sphere(system, command_name: str) -> None:
+    """Atoms come into being only for atom_style sphere (LAMMPS's default is atomic)."""
+    if system.atom_style != "sphere":
+        raise LammpsError(
+            f"{command_name} with atom style atomic: atom style atomic exists in LAMMPS but is "
+            "not modelled by pylmp (use atom_style sphere)")
+
+
+def check_2d_periodic_z(system) -> None:
+    if system.dimension == 2 and system.box.boundary[2] != ["p", "p"]:
+        raise LammpsError("Cannot run 2d simulation with nonperiodic Z dimension")
+
+
+def define_box(lmp, lo, hi, ntypes: int, prefix: str) -> None:
+    """Set the box bounds and the number of atom types, print the box, then
+    Domain::set_initial_box (which widens 's' sides by the shrink margin), as create_box and
+    read_data do."""
+    system = lmp.system
+    system.box.set_bounds(lo, hi)
+    system.atoms.ntypes = ntypes
+    lmp.out.message(box_message(prefix, system))
+    if any(lo[d] >= hi[d] for d in range(3)):
+        raise LammpsError("Box bounds are invalid or missing")
+    domain.set_initial_box(system)
+
+
+@command("units")
+def units(lmp, args: list[str]) -> None:
+    if len(args) != 1:
+        raise LammpsError(f"Illegal units command: expected 1 argument but found {len(args)}")
+    if lmp.system.box.defined:
+        raise LammpsError("Units command after simulation box is defined")
+    if args[0] not in LAMMPS_UNITS:
+        raise LammpsError(f"Unknown units style {args[0]}")
+    lmp.system.set_units(args[0])
+
+
+@command("dimension")
+def dimension(lmp, args: list[str]) -> None:
+    if len(args) != 1:
+        raise LammpsError("Dimension command expects exactly 1 argument")
+    if lmp.system.box.defined:
+        raise LammpsError("Dimension command after simulation box is defined")
+    if args[0] not in ("2", "3"):
+        raise LammpsError(f"Invalid dimension argument: {args[0]}")
+    lmp.system.dimension = int(args[0])
+
+
+@command("boundary")
+def boundary(lmp, args: list[str]) -> None:
+    if len(args) != 3:
+        raise LammpsError(
+            f"Illegal boundary command: expected 3 arguments but found {len(args)}")
+    box = lmp.system.box
+    if box.defined:
+        raise LammpsError("Boundary command after simulation box is defined")
+    kinds = []
+    for word in args:
+        pair = [word[0], word[0] if len(word) == 1 else word[1]]
+        for c in pair:
+            if c not in BOUNDARY_KINDS:
+                raise LammpsError(f"Unknown boundary keyword: {word}")
+        if (pair[0] == "p") != (pair[1] == "p"):
+            raise LammpsError("Both sides of boundary must be periodic")
+        kinds.append(pair)
+    box.boundary = kinds
+
+
+# create_box keywords that reserve topology: what LAMMPS says for atom style sphere
+TOPOLOGY_KEYWORDS = {
+    "bond/types": "bonds", "angle/types": "angles", "dihedral/types": "dihedrals",
+    "improper/types": "impropers", "extra/bond/per/atom": "bonds",
+    "extra/angle/per/atom": "angles", "extra/dihedral/per/atom": "dihedrals",
+    "extra/improper/per/atom": "impropers",
+}
+
+
+@command("create_box")
+def create_box(lmp, args: list[str]) -> None:
+    system = lmp.system
+    if system.box.defined:
+        raise LammpsError("Cannot create_box after simulation box is defined")
+    if len(args) < 2:
+        raise LammpsError("Illegal create_box command: missing argument(s)")
+    check_2d_periodic_z(system)
+    region = find_region(lmp, args[1], f"Create_box region {args[1]} does not exist")
+    if not getattr(region, "bboxflag", False):
+        raise LammpsError("Create_box region does not support a bounding box")
+    lo, hi = region.extent()
+    if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
+        raise LammpsError("Create_box region zlo/zhi for 2d simulation must straddle 0.0")
+    ntypes = inumeric(args[0])
+    i = 2
+    while i < len(args):
+        key = args[i]
+        if key in TOPOLOGY_KEYWORDS or key == "extra/special/per/atom":
+            if i + 2 > len(args):
+                name = "bond/type" if key == "bond/types" else key
+                raise LammpsError(f"Illegal create_box {name} command: missing argument(s)")
+            inumeric(args[i + 1])
+            if key in TOPOLOGY_KEYWORDS:
+                raise LammpsError(f"No {TOPOLOGY_KEYWORDS[key]} allowed with atom style sphere")
+            # extra/special/per/atom only reserves memory for special-bond lists
+            i += 2
+        else:
+            raise LammpsError(f"Unknown create_box keyword: {key}")
+    require_sphere(system, "Create_box")
+    define_box(lmp, lo, hi, ntypes, "Created ")
+    lmp.out.message(PROCESSOR_GRID)

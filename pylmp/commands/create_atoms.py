@@ -1,0 +1,331 @@
+"""create_atoms type style args keyword values ...: atoms on lattice sites (box, region), one
+atom (single) or N random atoms (random), placed and numbered as LAMMPS does."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from ..engine.random_park import RanPark
+from ..errors import LammpsError
+from ..lattice import current_lattice
+from ..numeric import inumeric, logical, numeric
+from ..registry import command
+from .box import box_message
+from .formatting import fmt
+from .region import find_region
+
+BIG = 1.0e30
+EPSILON = 1.0e-6
+DEFAULT_MAXTRY = 1000
+# AtomVecSphere::create_atom_post: diameter 1, density 1
+SPHERE_RADIUS = 0.5
+SPHERE_MASS = 4.0 * math.pi / 3.0 * 0.5 * 0.5 * 0.5
+UNMODELLED_KEYWORDS = ("mol", "var", "set", "rotate", "ratio", "subset", "meshmode", "radscale")
+
+
+def append_atoms(system, types, x) -> slice:
+    """Add atoms of the given types at x, in group all, with zero image flags and IDs that
+    continue after the largest existing ID (Atom::tag_extend), in insertion order."""
+    atoms = system.atoms
+    n = len(types)
+    first = atoms.max_id() + 1
+    rows = atoms.add(n)
+    atoms.id[rows] = np.arange(first, first + n)
+    atoms.type[rows] = types
+    atoms.mask[rows] = 1
+    atoms.x[rows] = x
+    return rows
+
+
+def add_sphere_atoms(system, types, x) -> slice:
+    rows = append_atoms(system, types, x)
+    system.atoms.radius[rows] = SPHERE_RADIUS
+    system.atoms.rmass[rows] = SPHERE_MASS
+    return rows
+
+
+def remap_point(box, x) -> list[float]:
+    """Domain::remap of one point: wrap periodic coordinates into [lo, hi)."""
+    x = list(x)
+    for d in range(3):
+        if box.boundary[d][0] != "p":
+            continue
+        lo, hi = float(box.lo[d]), float(box.hi[d])
+        prd = hi - lo
+        while x[d] < lo:
+            x[d] += prd
+        while x[d] >= hi:
+            x[d] -= prd
+        x[d] = max(x[d], lo)
+    return x
+
+
+def minimum_image(box, d: np.ndarray) -> np.ndarray:
+    """Domain::minimum_image for an (n, 3) array of separations."""
+    for k in range(3):
+        if box.boundary[k][0] != "p":
+            continue
+        prd = float(box.hi[k] - box.lo[k])
+        half = 0.5 * prd
+        col = d[:, k]
+        far = np.abs(col) > half
+        col[far & (col < 0.0)] += prd
+        col[far & (col >= 0.0)] -= prd
+    return d
+
+
+@command("create_atoms")
+def create_atoms(lmp, args: list[str]) -> None:
+    system = lmp.system
+    if not system.box.defined:
+        raise LammpsError("Create_atoms command before simulation box is defined")
+    lattice = current_lattice(system)
+    if system.dimension == 2 and lattice.style in ("sc", "bcc", "fcc", "hcp", "diamond") or \
+            system.dimension == 3 and lattice.style in ("sq", "sq2", "hex"):
+        raise LammpsError("Lattice style incompatible with simulation dimension")
+    if len(args) < 2:
+        raise LammpsError("Illegal create_atoms command: missing argument(s)")
+    ntype = inumeric(args[0])
+    style = args[1]
+    region = None
+    xone = None
+    if style == "box":
+        i = 2
+    elif style == "region":
+        if len(args) < 3:
+            raise LammpsError("Illegal create_atoms region command: missing argument(s)")
+        region = find_region(lmp, args[2], f"Create_atoms region {args[2]} does not exist")
+        i = 3
+    elif style == "single":
+        if len(args) < 5:
+            raise LammpsError("Illegal create_atoms single command: missing argument(s)")
+        xone = [numeric(w) for w in args[2:5]]
+        if system.dimension == 2 and xone[2] != 0.0:
+            raise LammpsError("Create_atoms single for 2d simulation requires z coord = 0.0")
+        i = 5
+    elif style == "random":
+        if len(args) < 5:
+            raise LammpsError("Illegal create_atoms random command: missing argument(s)")
+        nrandom = inumeric(args[2])
+        if nrandom < 0:
+            raise LammpsError(f"Illegal create_atoms number of random atoms {nrandom}")
+        seed = inumeric(args[3])
+        if seed <= 0:
+            raise LammpsError(f"Illegal create_atoms random seed {seed}")
+        if args[4] != "NULL":
+            region = find_region(lmp, args[4], f"Create_atoms region {args[4]} does not exist")
+        i = 5
+    elif style == "mesh":
+        raise LammpsError("Create_atoms style mesh exists in LAMMPS but is not modelled by pylmp")
+    else:
+        raise LammpsError(f"Unknown create_atoms command option {style}")
+
+    scaleflag = True
+    remapflag = False
+    overlap = None
+    maxtry = DEFAULT_MAXTRY
+    basistype = [ntype] * lattice.nbasis
+    while i < len(args):
+        key = args[i]
+        if key == "basis":
+            if i + 3 > len(args):
+                raise LammpsError("Illegal create_atoms basis command: missing argument(s)")
+            ibasis, itype = inumeric(args[i + 1]), inumeric(args[i + 2])
+            if ibasis <= 0 or ibasis > lattice.nbasis or itype <= 0 or itype > system.atoms.ntypes:
+                raise LammpsError(
+                    f"Out of range basis setting '{ibasis} {itype}' in create_atoms command")
+            basistype[ibasis - 1] = itype
+            i += 3
+        elif key == "remap":
+            if i + 2 > len(args):
+                raise LammpsError("Illegal create_atoms remap command: missing argument(s)")
+            remapflag = logical(args[i + 1])
+            i += 2
+        elif key == "units":
+            if i + 2 > len(args):
+                raise LammpsError("Illegal create_atoms units command: missing argument(s)")
+            if args[i + 1] not in ("box", "lattice"):
+                raise LammpsError(f"Unknown create_atoms units option {args[i + 1]}")
+            scaleflag = args[i + 1] == "lattice"
+            i += 2
+        elif key == "overlap":
+            if style != "random":
+                raise LammpsError("Create_atoms overlap can only be used with random style")
+            if i + 2 > len(args):
+                raise LammpsError("Illegal create_atoms command")
+            overlap = numeric(args[i + 1])
+            if overlap <= 0:
+                raise LammpsError(f"Illegal create_atoms overlap value: {fmt(overlap)}")
+            i += 2
+        elif key == "maxtry":
+            if style != "random":
+                raise LammpsError("Create_atoms maxtry can only be used with random style")
+            if i + 2 > len(args):
+                raise LammpsError("Illegal create_atoms command")
+            maxtry = inumeric(args[i + 1])
+            if maxtry <= 0:
+                raise LammpsError(f"Illegal create_atoms maxtry value {maxtry}")
+            i += 2
+        elif key in UNMODELLED_KEYWORDS:
+            raise LammpsError(
+                f"Create_atoms keyword {key} exists in LAMMPS but is not modelled by pylmp")
+        else:
+            raise LammpsError(f"Illegal create_atoms command option {key}")
+
+    if ntype <= 0 or ntype > system.atoms.ntypes:
+        raise LammpsError("Invalid atom type in create_atoms command")
+    if style in ("box", "region"):
+        if lattice.nbasis == 0:
+            raise LammpsError("Cannot create atoms with undefined lattice")
+    elif scaleflag:
+        if xone is not None:
+            xone = [xone[0] * lattice.xlattice, xone[1] * lattice.ylattice,
+                    xone[2] * lattice.zlattice]
+        if overlap is not None:
+            overlap *= lattice.xlattice
+
+    start = time.perf_counter()
+    natoms_before = system.atoms.n
+    if style == "single":
+        add_single(system, ntype, xone, remapflag)
+    elif style == "random":
+        add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry)
+    else:
+        add_lattice(system, lattice, basistype, region)
+    lmp.out.message(f"Created {system.atoms.n - natoms_before} atoms")
+    units = "lattice" if scaleflag else "box"
+    lmp.out.message(box_message(f"  using {units} units in ", system))
+    lmp.out.message(f"  create_atoms CPU = {time.perf_counter() - start:.3f} seconds")
+
+
+def add_single(system, ntype: int, xone, remapflag: bool) -> None:
+    box = system.box
+    if remapflag:
+        xone = remap_point(box, xone)
+    if all(box.lo[d] <= xone[d] < box.hi[d] for d in range(3)):
+        add_sphere_atoms(system, [ntype], np.array([xone]))
+
+
+def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry) -> None:
+    system = lmp.system
+    box = system.box
+    random = RanPark(seed)
+    for _ in range(30):   # LAMMPS warms the generator up against consecutive seeds
+        random.uniform()
+    lo = [float(v) for v in box.lo]
+    hi = [float(v) for v in box.hi]
+    zmid = lo[2] + 0.5 * (hi[2] - lo[2])
+    if region is not None and getattr(region, "bboxflag", False):
+        rlo, rhi = region.extent()
+        lo = [max(lo[d], float(rlo[d])) for d in range(3)]
+        hi = [min(hi[d], float(rhi[d])) for d in range(3)]
+    if any(lo[d] > hi[d] for d in range(3)):
+        raise LammpsError("No overlap of box and region for create_atoms")
+    odistsq = overlap * overlap if overlap is not None else None
+    # overlap is checked against the atoms that existed and those placed so far
+    others = np.concatenate([system.atoms.x, np.empty((nrandom, 3))])
+    nothers = system.atoms.n
+    first_new = nothers
+    ninsert = 0
+    for _ in range(nrandom):
+        for _attempt in range(maxtry):
+            x = lo[0] + random.uniform() * (hi[0] - lo[0])
+            y = lo[1] + random.uniform() * (hi[1] - lo[1])
+            z = lo[2] + random.uniform() * (hi[2] - lo[2])
+            if system.dimension == 2:
+                z = zmid
+            if region is not None and not region.match(x, y, z):
+                continue
+            if odistsq is not None and nothers and _overlaps(box, others[:nothers], (x, y, z),
+                                                               odistsq):
+                continue
+            break
+        else:
+            continue
+        ninsert += 1
+        if all(box.lo[d] <= v < box.hi[d] for d, v in enumerate((x, y, z))):
+            others[nothers] = (x, y, z)
+            nothers += 1
+    if ninsert < nrandom:
+        lmp.out.warning(f"Only inserted {ninsert} particles out of {nrandom}")
+    if nothers > first_new:
+        placed = others[first_new:nothers]
+        add_sphere_atoms(system, np.full(len(placed), ntype), placed)
+
+
+def _overlaps(box, others: np.ndarray, point, odistsq: float) -> bool:
+    """Is ``point`` closer than the overlap distance to any of ``others``?"""
+    d = minimum_image(box, np.asarray(point) - others)
+    distsq = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2]
+    return bool((distsq < odistsq).any())
+
+
+def add_lattice(system, lattice, basistype, region) -> None:
+    box = system.box
+    bboxlo = [float(v) for v in box.lo]
+    bboxhi = [float(v) for v in box.hi]
+    if region is not None and getattr(region, "bboxflag", False):
+        rlo, rhi = region.extent()
+        for d in range(3):
+            if rlo[d] > bboxlo[d]:
+                bboxlo[d] = bboxhi[d] if rlo[d] > bboxhi[d] else float(rlo[d])
+            if rhi[d] < bboxhi[d]:
+                bboxhi[d] = bboxlo[d] if rhi[d] < bboxlo[d] else float(rhi[d])
+    lmin, lmax = [BIG] * 3, [-BIG] * 3
+    for corner in ((bboxlo[0], bboxlo[1], bboxlo[2]), (bboxhi[0], bboxlo[1], bboxlo[2]),
+                   (bboxlo[0], bboxhi[1], bboxlo[2]), (bboxhi[0], bboxhi[1], bboxlo[2]),
+                   (bboxlo[0], bboxlo[1], bboxhi[2]), (bboxhi[0], bboxlo[1], bboxhi[2]),
+                   (bboxlo[0], bboxhi[1], bboxhi[2]), (bboxhi[0], bboxhi[1], bboxhi[2])):
+        lattice.bbox(True, corner, lmin, lmax)
+    # loop bounds pad by one cell against round-off; int() truncates toward zero as C does
+    ilo, jlo, klo = (int(v) - 1 - (1 if v < 0.0 else 0) for v in lmin)
+    ihi, jhi, khi = (int(v) + 1 for v in lmax)
+
+    # insertion box: in periodic dims shifted inward by EPSILON so that of two images "on"
+    # the boundary exactly one is created
+    sublo = [float(v) for v in box.lo]
+    subhi = [float(v) for v in box.hi]
+    for d in range(3):
+        if box.boundary[d][0] == "p":
+            eps = float(box.hi[d] - box.lo[d]) * EPSILON
+            sublo[d] -= eps
+            subhi[d] -= 2.0 * eps
+
+    basis = np.array(lattice.basis, dtype=np.float64)
+    nb = len(basis)
+    ii, mm = np.meshgrid(np.arange(ilo, ihi + 1), np.arange(nb), indexing="ij")
+    ii, mm = ii.ravel(), mm.ravel()
+    types = np.array(basistype, dtype=np.int32)
+    chunks_x, chunks_t = [], []
+    for k in range(klo, khi + 1):
+        for j in range(jlo, jhi + 1):
+            lx = ii + basis[mm, 0]
+            ly = j + basis[mm, 1]
+            lz = k + basis[mm, 2]
+            x = _lattice2box(lattice, lx, ly, lz)
+            keep = np.ones(len(x), dtype=bool)
+            if region is not None:
+                keep &= region.inside(x)
+            for d in range(3):
+                keep &= (x[:, d] >= sublo[d]) & (x[:, d] < subhi[d])
+            if keep.any():
+                chunks_x.append(x[keep])
+                chunks_t.append(types[mm[keep]])
+    if chunks_x:
+        add_sphere_atoms(system, np.concatenate(chunks_t), np.concatenate(chunks_x))
+
+
+def _lattice2box(lattice, x, y, z) -> np.ndarray:
+    """Lattice::lattice2box for arrays, in its order of operations."""
+    p, r, s, o = lattice.primitive, lattice.rotaterow, lattice.scale, lattice.origin
+    x1 = (p[0][0] * x + p[0][1] * y + p[0][2] * z) * s
+    y1 = (p[1][0] * x + p[1][1] * y + p[1][2] * z) * s
+    z1 = (p[2][0] * x + p[2][1] * y + p[2][2] * z) * s
+    out = np.empty((len(x), 3))
+    out[:, 0] = r[0][0] * x1 + r[0][1] * y1 + r[0][2] * z1 + lattice.xlattice * o[0]
+    out[:, 1] = r[1][0] * x1 + r[1][1] * y1 + r[1][2] * z1 + lattice.ylattice * o[1]
+    out[:, 2] = r[2][0] * x1 + r[2][1] * y1 + r[2][2] * z1 + lattice.zlattice * o[2]
+    return out

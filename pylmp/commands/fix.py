@@ -1,0 +1,110 @@
+"""fix, unfix, fix_modify (src/modify.cpp add_fix/delete_fix/modify_fix, src/fix.cpp
+modify_params), and the fixes' share of the thermo energy (Modify::energy_global)."""
+
+from __future__ import annotations
+
+import re
+
+from ..errors import LammpsError
+from ..numeric import inumeric, logical
+from ..registry import command, lookup_style, strip_suffix
+
+_FIX_ID = re.compile(r"^[A-Za-z0-9_]+$")
+
+
+@command("fix")
+def fix(lmp, args: list[str]) -> None:
+    """fix ID group style args: a new fix appended in input order, or, for an existing ID, a
+    fix of the same style built in its place (it keeps its position among the hooks)."""
+    if len(args) < 3:
+        raise LammpsError("Illegal fix command: missing argument(s)")
+    fix_id, group, style_name = args[0], args[1], args[2]
+    system = lmp.system
+    if not system.box.defined:
+        raise LammpsError(f"Fix {style_name} command before simulation box is defined")
+    if system.groups.find(group) < 0:
+        raise LammpsError(f"Could not find fix group ID {group}")
+    old = system.find_fix(fix_id)
+    if old is not None and strip_suffix(style_name) != old.style_name:
+        raise LammpsError("Replacing a fix, but new style != old style")
+    cls = lookup_style("fix", style_name)
+    if not _FIX_ID.match(fix_id):
+        raise LammpsError("Fix ID must be alphanumeric or underscore characters")
+    new = cls(lmp, fix_id, group, args[3:])
+    if old is None:
+        system.fixes.append(new)
+    else:
+        old.unfix()
+        system.fixes[system.fixes.index(old)] = new
+
+
+@command("unfix")
+def unfix(lmp, args: list[str]) -> None:
+    if len(args) != 1:
+        raise LammpsError("Illegal unfix command")
+    system = lmp.system
+    old = system.find_fix(args[0])
+    if old is None:
+        raise LammpsError(f"Could not find fix ID {args[0]} to delete")
+    old.unfix()
+    system.fixes.remove(old)
+
+
+@command("fix_modify")
+def fix_modify(lmp, args: list[str]) -> None:
+    if len(args) < 2:
+        raise LammpsError("Illegal fix_modify command: missing argument(s)")
+    target = lmp.system.find_fix(args[0])
+    if target is None:
+        raise LammpsError(f"Could not find fix_modify ID {args[0]}")
+    modify_params(target, args[1:])
+
+
+def modify_params(fix, words: list[str]) -> None:
+    """The keywords every fix takes (Fix::modify_params); any other keyword goes to the fix's
+    own ``modify_param(words) -> count`` (0: not one of its keywords)."""
+    i = 0
+    while i < len(words):
+        key = words[i]
+        if key in ("dynamic/dof", "energy", "virial", "respa"):
+            if i + 2 > len(words):
+                raise LammpsError(f"Illegal fix_modify {key} command: missing argument(s)")
+            value = words[i + 1]
+            if key == "dynamic/dof":
+                fix.dynamic = logical(value)
+            elif key == "energy":
+                fix.thermo_energy = logical(value)
+                if fix.thermo_energy and not getattr(fix, "energy_global_flag", False):
+                    raise _unsupported(fix, key)
+            elif key == "virial":
+                fix.thermo_virial = logical(value)
+                if fix.thermo_virial and not getattr(fix, "virial_global_flag", False):
+                    raise _unsupported(fix, key)
+            else:
+                if not getattr(fix, "respa_level_support", False):
+                    raise LammpsError("Illegal fix_modify respa command")
+                # only run_style respa reads the level; pylmp runs verlet, where it has no
+                # effect in LAMMPS either
+                fix.respa_level = inumeric(value) - 1
+            i += 2
+            continue
+        own = getattr(fix, "modify_param", None)
+        used = own(words[i:]) if own is not None else 0
+        if used == 0:
+            raise _unsupported(fix, key)
+        i += used
+
+
+def _unsupported(fix, key: str) -> LammpsError:
+    return LammpsError(f"Fix {fix.id} {fix.style_name} does not support fix_modify {key} "
+                       "command")
+
+
+def energy_global(system) -> float:
+    """Modify::energy_global: the summed scalar of the fixes whose energy is in thermo pe
+    (fix_modify energy yes), in input order."""
+    energy = 0.0
+    for f in system.fixes:
+        if getattr(f, "thermo_energy", False) and getattr(f, "energy_global_flag", False):
+            energy += f.compute_scalar()
+    return energy

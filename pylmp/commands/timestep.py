@@ -1,0 +1,67 @@
+"""timestep and reset_timestep: the step size and the step counter, keeping the elapsed
+simulation time continuous as LAMMPS's Update does."""
+
+from __future__ import annotations
+
+from ..errors import LammpsError
+from ..numeric import inumeric, numeric
+from ..registry import command
+
+
+def fold_time(system) -> None:
+    """Update::update_time: bank the time elapsed since atimestep."""
+    system.atime = system.time
+    system.atimestep = system.ntimestep
+
+
+@command("timestep")
+def timestep(lmp, args: list[str]) -> None:
+    if len(args) != 1:
+        raise LammpsError("Illegal timestep command")
+    dt = numeric(args[0])
+    system = lmp.system
+    fold_time(system)
+    system.dt = dt
+    system.dt_set = True
+    for fix in system.fixes:
+        reset_dt = getattr(fix, "reset_dt", None)
+        if reset_dt is not None:
+            reset_dt()
+
+
+@command("reset_timestep")
+def reset_timestep(lmp, args: list[str]) -> None:
+    if not args:
+        raise LammpsError("Illegal reset_timestep command: missing argument(s)")
+    system = lmp.system
+    newstep = inumeric(args[0])
+    newtime = None
+    i = 1
+    while i < len(args):
+        if args[i] == "time":
+            if i + 2 > len(args):
+                raise LammpsError("Illegal reset_timestep time command: missing argument(s)")
+            newtime = numeric(args[i + 1])
+            i += 2
+        else:
+            raise LammpsError(f"Unknown reset_timestep option {args[i]}")
+    if newstep < 0:
+        raise LammpsError("Timestep must be >= 0")
+    if system.dumps:
+        raise LammpsError("Cannot reset timestep with active dump - must undump first")
+    for fix in system.fixes:
+        if getattr(fix, "time_depend", False):
+            raise LammpsError(f"Cannot reset timestep with time-dependent fix {fix.style_name} defined")
+    oldstep = system.ntimestep
+    system.ntimestep = newstep
+    if newstep >= oldstep:
+        system.atime += (newstep - system.atimestep) * system.dt
+    else:
+        system.atime = 0.0
+    system.atimestep = newstep
+    if newtime is not None:
+        system.atime = newtime
+    for part in (lmp.output, lmp.neighbor):
+        reset = getattr(part, "reset_timestep", None)
+        if reset is not None:
+            reset(newstep)

@@ -1,0 +1,399 @@
+"""Ghost atoms and half neighbor lists with size-aware cutoffs (numba).
+
+Periodic images are explicit ghost atoms made exactly as LAMMPS's CommBrick::borders makes them
+on one rank: dimension by dimension, atoms within the ghost cutoff of a periodic side are copied
+with the box length added (x + prd or x - prd, the same floating-point operation LAMMPS does),
+and ghosts of earlier dimensions are copied again, so corner images exist and small boxes get
+several images. Each step ``forward`` refreshes ghost positions and velocities from their
+sources in creation order, as CommBrick::forward_comm does; ``reverse`` adds ghost forces back
+to their sources in reverse order (newton on).
+
+The half list holds pair (i, j) once per owned i: for newton off every owned-ghost pair is held
+by both owners (as LAMMPS's half/size/bin/newtoff), for newton on once, by the side whose ghost
+image offset is lexicographically positive in (z, y, x). A pair is listed when
+rsq <= (radi + radj + skin)^2 (npair_bin.cpp with SIZE); the list also records whether the
+pair touched (rsq < radsum^2) when built, LAMMPS's history bit.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+BIG = 1.0e20
+
+
+@njit(cache=True)
+def _grow2(a, n):
+    b = np.empty((n, a.shape[1]), a.dtype)
+    b[: a.shape[0]] = a
+    return b
+
+
+@njit(cache=True)
+def _grow1(a, n):
+    b = np.empty(n, a.dtype)
+    b[: a.shape[0]] = a
+    return b
+
+
+@njit(cache=True)
+def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
+    """Ghost atoms of the first nlocal rows of x.
+
+    maxneed[d] = swaps per direction in dimension d (0 for non-periodic dims and z in 2d).
+    Returns (xall, src, swapdim, shift, image): xall holds owned then ghost coordinates;
+    ghost g (row nlocal + g) is row src[g] (owned or an earlier ghost) shifted by shift[g]
+    along swapdim[g]; image[g] is its total image offset in box lengths."""
+    cap = max(16, nlocal // 2)
+    xall = np.empty((nlocal + cap, 3))
+    xall[:nlocal] = x[:nlocal]
+    src = np.empty(cap, np.int64)
+    swapdim = np.empty(cap, np.int8)
+    shift = np.empty(cap)
+    image = np.zeros((cap, 3), np.int32)
+    n = nlocal
+    for dim in range(3):
+        nfirst = 0
+        nlast = 0
+        for ineed in range(2 * maxneed[dim]):
+            if ineed % 2 == 0:
+                nfirst = nlast
+                nlast = n
+                slablo = -BIG if ineed < 2 else 0.5 * (lo[dim] + hi[dim])
+                slabhi = lo[dim] + cutghost
+                sign = 1
+            else:
+                slablo = hi[dim] - cutghost
+                slabhi = BIG if ineed < 2 else 0.5 * (lo[dim] + hi[dim])
+                sign = -1
+            dx = sign * prd[dim]
+            for i in range(nfirst, nlast):
+                xi = xall[i, dim]
+                if xi >= slablo and xi <= slabhi:
+                    g = n - nlocal
+                    if g == src.shape[0]:
+                        newcap = 2 * src.shape[0]
+                        xall = _grow2(xall, nlocal + newcap)
+                        src = _grow1(src, newcap)
+                        swapdim = _grow1(swapdim, newcap)
+                        shift = _grow1(shift, newcap)
+                        image = _grow2(image, newcap)
+                    for d in range(3):
+                        xall[n, d] = xall[i, d] + (dx if d == dim else 0.0)
+                    src[g] = i
+                    swapdim[g] = dim
+                    shift[g] = dx
+                    if i >= nlocal:
+                        for d in range(3):
+                            image[g, d] = image[i - nlocal, d]
+                    else:
+                        for d in range(3):
+                            image[g, d] = 0
+                    image[g, dim] += sign
+                    n += 1
+    ng = n - nlocal
+    return xall[:n].copy(), src[:ng].copy(), swapdim[:ng].copy(), shift[:ng].copy(), \
+        image[:ng].copy()
+
+
+@njit(cache=True)
+def owners(src, nlocal):
+    """The owned atom each ghost is an image of."""
+    own = np.empty(src.shape[0], np.int64)
+    for g in range(src.shape[0]):
+        s = src[g]
+        own[g] = s if s < nlocal else own[s - nlocal]
+    return own
+
+
+@njit(cache=True)
+def forward(xall, vall, wall, x, v, omega, nlocal, src, swapdim, shift):
+    """Owned rows from x, v, omega; ghost rows from their sources (CommBrick::forward_comm)."""
+    for i in range(nlocal):
+        for d in range(3):
+            xall[i, d] = x[i, d]
+            vall[i, d] = v[i, d]
+            wall[i, d] = omega[i, d]
+    for g in range(src.shape[0]):
+        k = nlocal + g
+        s = src[g]
+        dim = swapdim[g]
+        for d in range(3):
+            xall[k, d] = xall[s, d] + (shift[g] if d == dim else 0.0)
+            vall[k, d] = vall[s, d]
+            wall[k, d] = wall[s, d]
+
+
+@njit(cache=True)
+def reverse(fall, tall, nlocal, src):
+    """Add ghost forces and torques to their sources, last ghost first (reverse_comm)."""
+    for g in range(src.shape[0] - 1, -1, -1):
+        k = nlocal + g
+        s = src[g]
+        for d in range(3):
+            fall[s, d] += fall[k, d]
+            tall[s, d] += tall[k, d]
+
+
+@njit(cache=True)
+def _excluded(ti, tj, mi, mj, ex_type, ex1, ex2):
+    if ex_type.shape[0] > 0 and ex_type[ti, tj]:
+        return True
+    for m in range(ex1.shape[0]):
+        if (mi & ex1[m]) and (mj & ex2[m]):
+            return True
+        if (mi & ex2[m]) and (mj & ex1[m]):
+            return True
+    return False
+
+
+@njit(cache=True)
+def _image_positive(image, g):
+    """The ghost's image offset is lexicographically positive in (z, y, x)."""
+    for d in range(2, -1, -1):
+        if image[g, d] > 0:
+            return True
+        if image[g, d] < 0:
+            return False
+    return False
+
+
+@njit(cache=True)
+def build_half_size(xall, radius, types, mask, nlocal, image, skin, reach, newton, dimension,
+                    ex_type, ex1, ex2):
+    """Half list of all pairs within radi + radj + skin, i owned, j owned or ghost.
+
+    reach = the largest radi + radj + skin any pair can have (sets the cell size).
+    Returns (first, jlist, touching): the neighbors of i are jlist[first[i]:first[i+1]];
+    touching[k] is rsq < radsum^2 at build time."""
+    nall = xall.shape[0]
+    first = np.zeros(nlocal + 1, np.int64)
+    if nlocal == 0 or reach <= 0.0:
+        return first, np.empty(0, np.int64), np.empty(0, np.bool_)
+    lo = np.empty(3)
+    hi = np.empty(3)
+    for d in range(3):
+        lo[d] = xall[0, d]
+        hi[d] = xall[0, d]
+    for i in range(1, nall):
+        for d in range(3):
+            if xall[i, d] < lo[d]:
+                lo[d] = xall[i, d]
+            if xall[i, d] > hi[d]:
+                hi[d] = xall[i, d]
+    # cells of half the reach (stencil of +-2 cells), coarsened while there are too many
+    cell = 0.5 * reach
+    maxcells = max(64, 8 * nall)
+    nb = np.ones(3, np.int64)
+    while True:
+        total = 1
+        for d in range(dimension):
+            nb[d] = max(1, int((hi[d] - lo[d]) / cell) + 1)
+            total *= nb[d]
+        if total <= maxcells:
+            break
+        cell *= 2.0
+    span = np.zeros(3, np.int64)
+    for d in range(dimension):
+        span[d] = min(nb[d] - 1, int(np.ceil(reach / cell)))
+    cellinv = 1.0 / cell
+    ncell = nb[0] * nb[1] * nb[2]
+    cellof = np.empty(nall, np.int64)
+    count = np.zeros(ncell + 1, np.int64)
+    cx = np.zeros((nall, 3), np.int64)
+    for i in range(nall):
+        c = 0
+        for d in range(dimension - 1, -1, -1):
+            k = int((xall[i, d] - lo[d]) * cellinv)
+            if k >= nb[d]:
+                k = nb[d] - 1
+            cx[i, d] = k
+            c = c * nb[d] + k
+        cellof[i] = c
+        count[c + 1] += 1
+    for c in range(ncell):
+        count[c + 1] += count[c]
+    fill = count[:ncell].copy()
+    members = np.empty(nall, np.int64)
+    for i in range(nall):
+        c = cellof[i]
+        members[fill[c]] = i
+        fill[c] += 1
+
+    cap = max(64, 8 * nlocal)
+    jlist = np.empty(cap, np.int64)
+    touching = np.empty(cap, np.bool_)
+    n = 0
+    for i in range(nlocal):
+        first[i] = n
+        xi = xall[i, 0]
+        yi = xall[i, 1]
+        zi = xall[i, 2]
+        ri = radius[i]
+        ti = types[i]
+        mi = mask[i]
+        for kz in range(max(0, cx[i, 2] - span[2]), min(nb[2], cx[i, 2] + span[2] + 1)):
+            for ky in range(max(0, cx[i, 1] - span[1]), min(nb[1], cx[i, 1] + span[1] + 1)):
+                for kx in range(max(0, cx[i, 0] - span[0]),
+                                min(nb[0], cx[i, 0] + span[0] + 1)):
+                    c = (kz * nb[1] + ky) * nb[0] + kx
+                    for m in range(count[c], count[c + 1]):
+                        j = members[m]
+                        if j < nlocal or not newton:
+                            if j <= i:
+                                continue
+                        elif not _image_positive(image, j - nlocal):
+                            continue
+                        if _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
+                            continue
+                        delx = xi - xall[j, 0]
+                        dely = yi - xall[j, 1]
+                        delz = zi - xall[j, 2]
+                        rsq = delx * delx + dely * dely + delz * delz
+                        radsum = ri + radius[j]
+                        cut = radsum + skin
+                        if rsq <= cut * cut:
+                            if n == jlist.shape[0]:
+                                jlist = _grow1(jlist, 2 * n)
+                                touching = _grow1(touching, 2 * n)
+                            jlist[n] = j
+                            touching[n] = rsq < radsum * radsum
+                            n += 1
+    first[nlocal] = n
+    return first, jlist[:n].copy(), touching[:n].copy()
+
+
+@njit(cache=True)
+def max_displacement_exceeded(x, xhold, n, deltasq):
+    """Neighbor::check_distance: some atom moved more than sqrt(deltasq) since the build."""
+    for i in range(n):
+        delx = x[i, 0] - xhold[i, 0]
+        dely = x[i, 1] - xhold[i, 1]
+        delz = x[i, 2] - xhold[i, 2]
+        rsq = delx * delx + dely * dely + delz * delz
+        if rsq > deltasq:
+            return True
+    return False
+
+
+@njit(cache=True)
+def history_export(first, jlist, touch, shear, tag, nlocal, newton):
+    """FixNeighHistory::pre_exchange: the shear of every touching pair keyed by atom IDs
+    (tag_i << 32 | tag_j), and the opposite shear under the reversed key when j is owned
+    (newton off) or always (newton on), in list order; sorted stably by key so the first
+    entry of a key wins, as LAMMPS's partner search takes the first match."""
+    n = 0
+    for i in range(nlocal):
+        for k in range(first[i], first[i + 1]):
+            if touch[k]:
+                n += 2 if (newton or jlist[k] < nlocal) else 1
+    keys = np.empty(n, np.int64)
+    values = np.empty((n, shear.shape[1]))
+    m = 0
+    for i in range(nlocal):
+        for k in range(first[i], first[i + 1]):
+            if not touch[k]:
+                continue
+            j = jlist[k]
+            keys[m] = (tag[i] << 32) | tag[j]
+            for q in range(shear.shape[1]):
+                values[m, q] = shear[k, q]
+            m += 1
+            if newton or j < nlocal:
+                keys[m] = (tag[j] << 32) | tag[i]
+                for q in range(shear.shape[1]):
+                    values[m, q] = -shear[k, q]
+                m += 1
+    order = np.argsort(keys, kind="mergesort")
+    return keys[order], values[order]
+
+
+@njit(cache=True)
+def history_import(first, jlist, touching, tag, nlocal, keys, values, shear, touch):
+    """FixNeighHistory::post_neighbor: a pair touching at the build takes the shear stored
+    under its IDs; every other pair starts from zero."""
+    for i in range(nlocal):
+        for k in range(first[i], first[i + 1]):
+            for q in range(shear.shape[1]):
+                shear[k, q] = 0.0
+            touch[k] = False
+            if not touching[k] or keys.shape[0] == 0:
+                continue
+            key = (tag[i] << 32) | tag[jlist[k]]
+            m = np.searchsorted(keys, key)
+            if m < keys.shape[0] and keys[m] == key:
+                touch[k] = True
+                for q in range(shear.shape[1]):
+                    shear[k, q] = values[m, q]
+
+
+@njit(cache=True)
+def find_entries(first, jlist, pi, pj):
+    """For each pair (pi[m], pj[m]) its entry in the list, -1 if absent."""
+    found = np.full(pi.shape[0], -1, np.int64)
+    for m in range(pi.shape[0]):
+        for k in range(first[pi[m]], first[pi[m] + 1]):
+            if jlist[k] == pj[m]:
+                found[m] = k
+                break
+    return found
+
+
+@njit(cache=True)
+def select_pairs(first, jlist, xall, radius, types, mask, tag, nlocal, groupbit, newton,
+                 cutsq, by_radius):
+    """ComputePairLocal::compute_pairs: the listed pairs with both atoms in the group, each
+    owned-ghost pair once with newton off (LAMMPS's tag parity rule), within the type cutoff
+    (or touching, by_radius). Returns (i, j, rsq, delx, dely, delz) per pair."""
+    n = first[nlocal]
+    pi = np.empty(n, np.int64)
+    pj = np.empty(n, np.int64)
+    rsqs = np.empty(n)
+    dels = np.empty((n, 3))
+    m = 0
+    for i in range(nlocal):
+        if not (mask[i] & groupbit):
+            continue
+        xtmp = xall[i, 0]
+        ytmp = xall[i, 1]
+        ztmp = xall[i, 2]
+        itag = tag[i]
+        for k in range(first[i], first[i + 1]):
+            j = jlist[k]
+            if not (mask[j] & groupbit):
+                continue
+            if not newton and j >= nlocal:
+                jtag = tag[j]
+                if itag > jtag:
+                    if (itag + jtag) % 2 == 0:
+                        continue
+                elif itag < jtag:
+                    if (itag + jtag) % 2 == 1:
+                        continue
+                else:
+                    if xall[j, 2] < ztmp:
+                        continue
+                    if xall[j, 2] == ztmp:
+                        if xall[j, 1] < ytmp:
+                            continue
+                        if xall[j, 1] == ytmp and xall[j, 0] < xtmp:
+                            continue
+            delx = xtmp - xall[j, 0]
+            dely = ytmp - xall[j, 1]
+            delz = ztmp - xall[j, 2]
+            rsq = delx * delx + dely * dely + delz * delz
+            if by_radius:
+                radsum = radius[i] + radius[j]
+                if rsq >= radsum * radsum:
+                    continue
+            elif rsq >= cutsq[types[i], types[j]]:
+                continue
+            pi[m] = i
+            pj[m] = j
+            rsqs[m] = rsq
+            dels[m, 0] = delx
+            dels[m, 1] = dely
+            dels[m, 2] = delz
+            m += 1
+    return pi[:m].copy(), pj[:m].copy(), rsqs[:m].copy(), dels[:m].copy()

@@ -1,0 +1,114 @@
+"""Ordered reductions over atoms for computes and thermo, numba only.
+
+LAMMPS sums atom by atom in storage order; numpy's pairwise ``sum`` would round differently,
+so every reduction here is an explicit loop in that order with LAMMPS's operand order."""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+# reduction modes of compute reduce (and the thermo helpers that reuse them)
+SUM, SUMSQ, SUMABS, MINN, MAXX, AVE, AVESQ, AVEABS = range(8)
+BIG = 1.0e20
+
+
+@numba.njit(cache=True)
+def count_group(mask, groupbit):
+    n = 0
+    for i in range(mask.shape[0]):
+        if mask[i] & groupbit:
+            n += 1
+    return n
+
+
+@numba.njit(cache=True)
+def group_mass(mass, mask, groupbit):
+    one = 0.0
+    for i in range(mask.shape[0]):
+        if mask[i] & groupbit:
+            one += mass[i]
+    return one
+
+
+@numba.njit(cache=True)
+def mv2_sum(v, mass, mask, groupbit):
+    """sum (vx*vx + vy*vy + vz*vz) * m, as compute temp/ke add it."""
+    t = 0.0
+    for i in range(mask.shape[0]):
+        if mask[i] & groupbit:
+            t += (v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1] + v[i, 2] * v[i, 2]) * mass[i]
+    return t
+
+
+@numba.njit(cache=True)
+def mv2_tensor(v, mass, mask, groupbit):
+    """The six m*vi*vj sums of compute temp's vector (xx yy zz xy xz yz)."""
+    t = np.zeros(6)
+    for i in range(mask.shape[0]):
+        if mask[i] & groupbit:
+            m = mass[i]
+            t[0] += m * v[i, 0] * v[i, 0]
+            t[1] += m * v[i, 1] * v[i, 1]
+            t[2] += m * v[i, 2] * v[i, 2]
+            t[3] += m * v[i, 0] * v[i, 1]
+            t[4] += m * v[i, 0] * v[i, 2]
+            t[5] += m * v[i, 1] * v[i, 2]
+    return t
+
+
+@numba.njit(cache=True)
+def erotate_sum(omega, radius, rmass, mask, groupbit):
+    """sum |omega|^2 * r * r * m, as compute erotate/sphere adds it."""
+    e = 0.0
+    for i in range(mask.shape[0]):
+        if mask[i] & groupbit:
+            e += ((omega[i, 0] * omega[i, 0] + omega[i, 1] * omega[i, 1]
+                   + omega[i, 2] * omega[i, 2]) * radius[i] * radius[i] * rmass[i])
+    return e
+
+
+@numba.njit(cache=True)
+def combine(values, mask, groupbit, mode):
+    """compute reduce's scan over one per-atom column: (value, index of the min/max winner).
+    mask None-like (empty) means every entry counts (values that are not per-atom)."""
+    one = 0.0
+    if mode == MINN:
+        one = BIG
+    elif mode == MAXX:
+        one = -BIG
+    index = -1
+    use_mask = mask.shape[0] > 0
+    for i in range(values.shape[0]):
+        if use_mask and not (mask[i] & groupbit):
+            continue
+        two = values[i]
+        if mode == SUM or mode == AVE:
+            one += two
+        elif mode == SUMSQ or mode == AVESQ:
+            one += two * two
+        elif mode == SUMABS or mode == AVEABS:
+            one += abs(two)
+        elif mode == MINN:
+            if two < one:
+                one = two
+                index = i
+        elif mode == MAXX:
+            if two > one:
+                one = two
+                index = i
+    return one, index
+
+
+@numba.njit(cache=True)
+def force_max_norm(f, mask):
+    """fmax (largest |f component|) and the squared force norm sum, for thermo fmax/fnorm."""
+    fmax = 0.0
+    dot = 0.0
+    for i in range(mask.shape[0]):
+        for d in range(3):
+            a = abs(f[i, d])
+            if a > fmax:
+                fmax = a
+            dot += f[i, d] * f[i, d]
+    return fmax, dot

@@ -1,0 +1,374 @@
+"""The neighbor engine (LAMMPS's Neighbor with CommBrick's ghost atoms, on one rank).
+
+``lmp.neighbor`` decides when to rebuild (Neighbor::decide + check_distance), builds ghost
+atoms and the half neighbor list the pair style needs (pylmp.engine.neighbor), counts builds
+and dangerous builds, and prints LAMMPS's "Neighbor list info ..." block at run init.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import domain
+from .engine import neighbor as engine
+from .errors import LammpsError
+
+BIG = 1.0e20
+CUT2BIN_RATIO = 100
+MAXSMALLINT = 0x7FFFFFFF
+
+
+class NeighList:
+    """One build: owned + ghost atoms (ghosts as LAMMPS's borders makes them) and the half
+    list of pairs (i owned, j owned or ghost) within radi + radj + skin."""
+
+    def __init__(self, lmp, cutghost: float, skin: float, reach: float, newton: bool,
+                 exclusions, with_pairs: bool):
+        system = lmp.system
+        atoms = system.atoms
+        box = system.box
+        n = atoms.n
+        self.nlocal = n
+        self.newton = newton
+        self.skin = skin
+        self.reach = reach
+        self.exclusions = exclusions
+        maxneed = np.zeros(3, np.int64)
+        prd = box.prd
+        for d in range(system.dimension):
+            if box.boundary[d][0] == "p":
+                maxneed[d] = int(cutghost / prd[d]) + 1
+        (self.xall, self.src, self.swapdim, self.shift,
+         self.image) = engine.borders(atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
+        self.nghost = len(self.src)
+        owner = engine.owners(self.src, n)
+        rows = np.concatenate([np.arange(n), owner])
+        self.radius = atoms.radius[rows].copy()
+        self.rmass = atoms.rmass[rows].copy()
+        self.type = atoms.type[rows].copy()
+        self.mask = atoms.mask[rows].copy()
+        self.tag = atoms.id[rows].copy()
+        nall = n + self.nghost
+        self.vall = np.zeros((nall, 3))
+        self.wall = np.zeros((nall, 3))
+        self.dimension = system.dimension
+        if with_pairs:
+            self.first, self.jlist, self.touching = self.pairs(self.xall)
+        else:
+            self.first = np.zeros(n + 1, np.int64)
+            self.jlist = np.empty(0, np.int64)
+            self.touching = np.empty(0, np.bool_)
+
+    def pairs(self, xall):
+        """The half list for coordinates xall (rows as this list's atoms)."""
+        ex_type, ex1, ex2 = self.exclusions
+        return engine.build_half_size(xall, self.radius, self.type, self.mask, self.nlocal,
+                                      self.image, self.skin, self.reach, self.newton,
+                                      self.dimension, ex_type, ex1, ex2)
+
+    @property
+    def npairs(self) -> int:
+        return len(self.jlist)
+
+    def forward(self, atoms) -> None:
+        """Ghost positions and velocities from their owners, as forward_comm each step."""
+        if atoms.n != self.nlocal:
+            raise LammpsError(
+                f"Internal error: {atoms.n} atoms but the neighbor list was built for "
+                f"{self.nlocal}; atoms may only be added or removed before a rebuild")
+        engine.forward(self.xall, self.vall, self.wall, atoms.x, atoms.v, atoms.omega,
+                       self.nlocal, self.src, self.swapdim, self.shift)
+
+    def refresh_owned(self, atoms) -> None:
+        """Owned rows only; ghost rows keep what the last forward communicated (as a LAMMPS
+        compute between steps sees ghost atoms)."""
+        self.xall[: self.nlocal] = atoms.x
+        self.vall[: self.nlocal] = atoms.v
+        self.wall[: self.nlocal] = atoms.omega
+
+    def reverse(self, fall, tall) -> None:
+        engine.reverse(fall, tall, self.nlocal, self.src)
+
+
+class ListRequest:
+    """A neighbor list some style asks for (NeighRequest): what the info block reports."""
+
+    def __init__(self, requestor, kind: str, name: str, occasional: bool, history: bool,
+                 size: bool):
+        self.requestor = requestor
+        self.kind = kind
+        self.name = name
+        self.occasional = occasional
+        self.history = history
+        self.size = size
+
+    def same_as(self, other: "ListRequest") -> bool:
+        return (self.requestor is other.requestor and self.occasional == other.occasional
+                and self.history == other.history and self.size == other.size)
+
+
+class Neighbor:
+    """lmp.neighbor: settings come from lmp.system.neighbor (neighbor, neigh_modify)."""
+
+    def __init__(self, lmp):
+        self.lmp = lmp
+        self.ncalls = 0
+        self.ndanger = 0
+        self.ago = -1
+        self.lastcall = -1
+        self.list: NeighList | None = None
+        self.cutneighmax = 0.0
+        self.cutneighmin = 0.0
+        self.cutghost = 0.0
+        self.skin = 0.0
+        self.triggersq = 0.0
+        self.boxcheck = False
+        self.reneighbor_fixes: list = []
+        self.exclusions = (np.zeros((0, 0), np.bool_), np.zeros(0, np.int32),
+                           np.zeros(0, np.int32))
+        self.requests: list[ListRequest] = []
+        self._reported: tuple | None = None   # what the last printed info block described
+        self.xhold = np.zeros((0, 3))
+        self.boxlo_hold = np.zeros(3)
+        self.boxhi_hold = np.zeros(3)
+
+    @property
+    def settings(self):
+        return self.lmp.system.neighbor
+
+    # -- run init ---------------------------------------------------------------------------
+    def init(self) -> None:
+        """Neighbor::init: cutoffs, trigger distance, exclusions, list requests; prints the
+        info block when the lists differ from the last run's."""
+        system = self.lmp.system
+        s = self.settings
+        self.ncalls = self.ndanger = 0
+        if s.delay > 0 and s.delay % s.every != 0:
+            raise LammpsError("Neighbor delay must be 0 or multiple of every setting")
+        if s.page < 10 * s.one:
+            raise LammpsError("Neighbor page size must be >= 10x the one atom setting")
+        self.skin = system.skin
+        self.triggersq = 0.25 * self.skin * self.skin
+        periodic = system.box.periodic
+        self.boxcheck = domain.shrink_wrapped(system) and bool(
+            periodic[0] or periodic[1] or (system.dimension == 3 and periodic[2]))
+
+        ntypes = system.atoms.ntypes
+        pair = system.pair
+        self.cutneighmin = BIG
+        self.cutneighmax = 0.0
+        for i in range(1, ntypes + 1):
+            for j in range(1, ntypes + 1):
+                cutoff = math.sqrt(pair.cutsq[i, j]) if pair is not None else 0.0
+                cut = cutoff + (self.skin if cutoff > 0.0 else 0.0)
+                self.cutneighmin = min(self.cutneighmin, cut)
+                self.cutneighmax = max(self.cutneighmax, cut)
+        self.cutghost = max(self.cutneighmax, system.comm_cutoff or 0.0)
+
+        self.reneighbor_fixes = [f for f in system.fixes if f.force_reneighbor]
+        self.exclusions = self._exclusions(ntypes)
+        self.requests = self._requests()
+        report = (s.style, s.page, s.one, tuple(self.requests))
+        if self.requests and not self._same_report(report):
+            self.lmp.out.message(self.info_block())
+        self._reported = report
+
+    def _exclusions(self, ntypes: int):
+        s = self.settings
+        ex_type = np.zeros((ntypes + 1, ntypes + 1) if s.exclude_types else (0, 0), np.bool_)
+        for a, b in s.exclude_types:
+            if a <= 0 or a > ntypes or b <= 0 or b > ntypes:
+                raise LammpsError("Invalid atom type in neighbor exclusion list")
+            ex_type[a, b] = ex_type[b, a] = True
+        ex1 = np.array([a for a, _ in s.exclude_groups], np.int32)
+        ex2 = np.array([b for _, b in s.exclude_groups], np.int32)
+        return ex_type, ex1, ex2
+
+    def _requests(self) -> list[ListRequest]:
+        """The lists asked for, in LAMMPS's order: the pair's, then the computes'."""
+        system = self.lmp.system
+        pair = system.pair
+        requests = []
+        if pair is not None:
+            requests.append(ListRequest(pair, "pair", pair.name_given, False, pair.history,
+                                        True))
+        for compute in system.computes.values():
+            if getattr(compute, "neighbor_request", False):
+                requests.append(ListRequest(compute, "compute", compute.style_name, True,
+                                            False, pair is not None))
+        return requests
+
+    def _same_report(self, report) -> bool:
+        old = self._reported
+        if old is None or old[:3] != report[:3] or len(old[3]) != len(report[3]):
+            return False
+        return all(a.same_as(b) for a, b in zip(old[3], report[3]))
+
+    def info_block(self) -> str:
+        """Neighbor::print_pairwise_info."""
+        system = self.lmp.system
+        s = self.settings
+        newton = system.newton_pair
+        omp = system.pair is not None and system.pair.name_given.endswith("/omp")
+        bbox = system.box.hi - system.box.lo
+        if s.binsize > 0.0:
+            binsize = s.binsize
+        else:
+            binsize = 0.5 * self.cutneighmax
+        if binsize == 0.0:
+            binsize = float(bbox[0])
+        copies = self._copy_sources()
+        nperpetual = sum(1 for r in self.requests if not r.occasional)
+        lines = [
+            "Neighbor list info ...",
+            f"  update: every = {s.every} steps, delay = {s.delay} steps, "
+            f"check = {'yes' if s.check else 'no'}",
+            f"  max neighbors/atom: {s.one}, page size: {s.page}",
+            f"  master list distance cutoff = {self.cutneighmax:.8g}",
+            f"  ghost atom cutoff = {self.cutghost:.8g}",
+        ]
+        if s.style != "nsq":
+            counts = " ".join(f"{math.ceil(b / binsize):g}" for b in bbox)
+            lines.append(f"  binsize = {binsize:.8g}, bins = {counts}")
+        lines.append(f"  {len(self.requests)} neighbor lists, perpetual/occasional/extra = "
+                     f"{nperpetual} {len(self.requests) - nperpetual} 0")
+        newton_word = "newton" if newton else "newtoff"
+        for k, req in enumerate(self.requests):
+            head = f"  ({k + 1}) {req.kind} {req.name}, "
+            head += "occasional" if req.occasional else "perpetual"
+            if copies[k] is not None:
+                head += f", copy from ({copies[k] + 1})"
+            lines.append(head)
+            attrs = ["half", "newton on" if newton else "newton off"]
+            if req.size:
+                attrs.append("size")
+            if req.history:
+                attrs.append("history")
+            if omp:
+                attrs.append("omp")
+            lines.append("      attributes: " + ", ".join(attrs))
+            if copies[k] is not None:
+                build, stencil, binning = "copy", "none", "none"
+            elif s.style == "nsq":
+                build = f"half/{'size/' if req.size else ''}nsq/{newton_word}"
+                stencil, binning = "none", "none"
+            else:
+                build = f"half/{'size/' if req.size else ''}bin/atomonly/{newton_word}"
+                stencil = f"{'half' if newton else 'full'}/bin/{system.dimension}d"
+                binning = "standard"
+            if omp and build != "copy":
+                build += "/omp"
+            lines += [f"      pair build: {build}", f"      stencil: {stencil}",
+                      f"      bin: {binning}"]
+        return "\n".join(lines)
+
+    def _copy_sources(self) -> list:
+        """Neighbor::morph_copy_trim: a list identical to an earlier perpetual list without
+        history (or any perpetual one, for an occasional list) is a copy of it."""
+        sources = []
+        for k, req in enumerate(self.requests):
+            source = None
+            if not req.history:
+                for j, other in enumerate(self.requests):
+                    if j == k or other.occasional or other.history or other.size != req.size:
+                        continue
+                    if req.occasional or j < k:
+                        source = j
+                        break
+            sources.append(source)
+        return sources
+
+    # -- per run and per step -----------------------------------------------------------------
+    def setup_bins(self) -> None:
+        """Neighbor::setup_bins (NBinStandard): the bin checks LAMMPS makes when the box is
+        set up or changes size."""
+        s = self.settings
+        if s.style == "nsq":
+            return
+        system = self.lmp.system
+        bbox = system.box.hi - system.box.lo
+        if s.binsize > 0.0:
+            binsize = s.binsize
+        else:
+            binsize = 0.5 * self.cutneighmax
+        if binsize == 0.0:
+            binsize = float(bbox[0])
+        binsizeinv = 1.0 / binsize
+        if any(b * binsizeinv > MAXSMALLINT for b in bbox):
+            raise LammpsError("Domain too large for neighbor bins")
+        for d in range(3):
+            nbin = max(int(bbox[d] * binsizeinv), 1) if d < system.dimension else 1
+            if binsize * nbin / bbox[d] > CUT2BIN_RATIO:
+                raise LammpsError("Cannot use neighbor bins - box size << cutoff")
+
+    def decide(self) -> bool:
+        """Neighbor::decide: rebuild now?"""
+        system = self.lmp.system
+        step = system.ntimestep
+        for fix in self.reneighbor_fixes:
+            if fix.next_reneighbor == step:
+                return True
+        s = self.settings
+        self.ago += 1
+        if self.ago >= s.delay and self.ago % s.every == 0:
+            if s.once:
+                return False
+            if not s.check:
+                return True
+            return self.check_distance()
+        return False
+
+    def check_distance(self) -> bool:
+        """Neighbor::check_distance: some atom moved more than half the skin (less what the
+        box corners moved) since the last build; counts dangerous builds."""
+        s = self.settings
+        if self.boxcheck:
+            box = self.lmp.system.box
+            delta1 = float(np.sqrt(np.sum((box.lo - self.boxlo_hold) ** 2)))
+            delta2 = float(np.sqrt(np.sum((box.hi - self.boxhi_hold) ** 2)))
+            delta = 0.5 * (self.skin - (delta1 + delta2))
+            if delta < 0.0:
+                delta = 0.0
+            deltasq = delta * delta
+        else:
+            deltasq = self.triggersq
+        atoms = self.lmp.system.atoms
+        flag = engine.max_displacement_exceeded(atoms.x, self.xhold, atoms.n, deltasq)
+        if flag and self.ago == max(s.every, s.delay):
+            self.ndanger += 1
+        return bool(flag)
+
+    def build(self) -> None:
+        """Neighbor::build (with CommBrick::borders before it): ghosts and the half list."""
+        system = self.lmp.system
+        self.ago = 0
+        self.ncalls += 1
+        self.lastcall = system.ntimestep
+        atoms = system.atoms
+        if self.settings.check:
+            self.xhold = atoms.x.copy()
+            self.boxlo_hold = system.box.lo.copy()
+            self.boxhi_hold = system.box.hi.copy()
+        pair = system.pair
+        reach = self.cutneighmax
+        if atoms.n:
+            reach = max(reach, 2.0 * float(atoms.radius.max()) + self.skin)
+        self.list = NeighList(self.lmp, self.cutghost, self.skin, reach, system.newton_pair,
+                              self.exclusions, with_pairs=pair is not None)
+
+    def reset_timestep(self, step: int) -> None:
+        """Neighbor::reset_timestep: forget when the last build was."""
+        self.lastcall = -1
+
+    # -- end-of-run statistics ------------------------------------------------------------
+    def total_neighbors(self) -> int:
+        """Neighbor::get_nneigh_half: pairs in the pair style's list (0 without one)."""
+        if self.list is None or self.lmp.system.pair is None:
+            return 0
+        return self.list.npairs
+
+    @property
+    def nghost(self) -> int:
+        return 0 if self.list is None else self.list.nghost

@@ -1,0 +1,42 @@
+"""What the compute styles share: LAMMPS's Compute defaults (extra/dof, dynamic/dof, the
+step each result was last computed on) and the per-atom mass they weigh velocities by."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..base import Compute
+
+
+class LammpsCompute(Compute):
+    """Compute with the state LAMMPS's Compute constructor gives every compute."""
+
+    def __init__(self, lmp, compute_id, group, args):
+        super().__init__(lmp, compute_id, group, args)
+        self.extra_dof = float(self.system.dimension)   # compute_modify extra/dof
+        self.dynamic_user = False                        # compute_modify dynamic/dof
+        self.invoked_scalar = -1
+        self.invoked_vector = -1
+        self.invoked_peratom = -1
+
+    def setup(self) -> None:
+        """Modify::setup at each run's setup, before the fixes' setup."""
+
+    def modify_param(self, words: list[str]) -> int:
+        """A style's own compute_modify keyword: the number of words used, 0 if not one."""
+        return 0
+
+
+def per_atom_mass(system) -> np.ndarray:
+    """The mass of each atom: pylmp models atom_style sphere, whose mass is per atom (rmass)."""
+    return system.atoms.rmass
+
+
+def degrees_of_freedom_of_fixes(system, groupbit: int) -> float:
+    """Compute::adjust_dof_fix: the degrees of freedom fixes remove from a group."""
+    total = 0.0
+    for fix in system.fixes:
+        dof = getattr(fix, "dof", None)
+        if callable(dof):
+            total += dof(groupbit)
+    return total

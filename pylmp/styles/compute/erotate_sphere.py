@@ -1,0 +1,33 @@
+"""compute ID group erotate/sphere: rotational kinetic energy of finite-size spheres
+(src/compute_erotate_sphere.cpp): 1/2 I w^2 with I = 0.4 m r^2."""
+
+from __future__ import annotations
+
+from ...engine import sums
+from ...errors import LammpsError
+from ...registry import style
+from .common import LammpsCompute
+
+INERTIA = 0.4   # moment of inertia prefactor of a solid sphere
+
+
+@style("compute", "erotate/sphere")
+class ComputeERotateSphere(LammpsCompute):
+    scalar_flag = True
+    extscalar = True
+
+    def __init__(self, lmp, compute_id, group, args):
+        super().__init__(lmp, compute_id, group, args)
+        if args:
+            raise LammpsError("Illegal compute erotate/sphere command")
+        if self.system.atom_style != "sphere":
+            raise LammpsError("Compute erotate/sphere requires atom style sphere")
+        self.scalar = 0.0
+
+    def compute_scalar(self) -> float:
+        system = self.system
+        self.invoked_scalar = system.ntimestep
+        atoms = system.atoms
+        e = sums.erotate_sum(atoms.omega, atoms.radius, atoms.rmass, atoms.mask, self.groupbit)
+        self.scalar = e * (0.5 * system.units.mvv2e * INERTIA)
+        return self.scalar

@@ -1,0 +1,203 @@
+"""compute ID group reduce mode input ... [replace N M] [inputs peratom]: sum/min/max/ave
+(and sq/abs variants) of per-atom values over a group (src/compute_reduce.cpp).
+
+Inputs: x y z vx vy vz fx fy fz, c_ID / c_ID[i] (per-atom compute), f_ID / f_ID[i] (per-atom
+fix: ``peratom_flag`` and ``compute_peratom()``), v_name (atom-style variable). One input
+gives a scalar, several a vector. As LAMMPS 22 Jul 2025 does, aveabs with several inputs sums
+without averaging; sumabs with several inputs leaves LAMMPS's vector unset (it prints whatever
+memory held), where pylmp gives the sums."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from ...engine import sums
+from ...errors import LammpsError
+from ...numeric import inumeric
+from ...output import values
+from ...output.expand import expand_args
+from ...registry import style
+from .common import LammpsCompute
+
+MODES = {"sum": sums.SUM, "sumsq": sums.SUMSQ, "sumabs": sums.SUMABS, "min": sums.MINN,
+         "max": sums.MAXX, "ave": sums.AVE, "avesq": sums.AVESQ, "aveabs": sums.AVEABS}
+EXTENSIVE = (sums.SUM, sums.SUMSQ, sums.SUMABS)
+AVERAGES = (sums.AVE, sums.AVESQ, sums.AVEABS)
+ATOM_VALUES = {"x": ("x", 0), "y": ("x", 1), "z": ("x", 2), "vx": ("v", 0), "vy": ("v", 1),
+               "vz": ("v", 2), "fx": ("f", 0), "fy": ("f", 1), "fz": ("f", 2)}
+_REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[([^\]]*)\])?(.*)$")
+
+
+class Input:
+    """One reduced value: an atom column, a per-atom compute/fix column, or a variable."""
+
+    def __init__(self, kind: str, name: str, index: int):
+        self.kind = kind      # "atom", "c", "f", "v"
+        self.name = name      # atom array name or compute/fix/variable ID
+        self.index = index    # column (0-based for atom arrays; 1-based for c_/f_, 0 = vector)
+
+
+@style("compute", "reduce")
+class ComputeReduce(LammpsCompute):
+    def __init__(self, lmp, compute_id, group, args):
+        super().__init__(lmp, compute_id, group, args)
+        if len(args) < 2:
+            raise LammpsError("Illegal compute reduce command: missing argument(s)")
+        if args[0] not in MODES:
+            raise LammpsError(f"Unknown compute reduce mode: {args[0]}")
+        self.mode = MODES[args[0]]
+        words = expand_args(lmp, args[1:], peratom=True)
+        self.inputs: list[Input] = []
+        i = 0
+        while i < len(words) and words[i] not in ("replace", "inputs"):
+            self.inputs.append(self._parse_input(words[i]))
+            i += 1
+        self.replace: dict[int, int] = {}
+        while i < len(words):
+            key = words[i]
+            if key == "replace":
+                if i + 3 > len(words):
+                    raise LammpsError("Illegal compute reduce replace command: missing argument(s)")
+                if self.mode not in (sums.MINN, sums.MAXX):
+                    raise LammpsError("Compute reduce replace requires min or max mode")
+                col1 = inumeric(words[i + 1]) - 1
+                col2 = inumeric(words[i + 2]) - 1
+                if col1 < 0 or col1 >= len(self.inputs):
+                    raise LammpsError(
+                        f"Invalid compute reduce replace first column index {col1}")
+                if col2 < 0 or col2 >= len(self.inputs):
+                    raise LammpsError(
+                        f"Invalid compute reduce replace second column index {col2}")
+                if col1 == col2:
+                    # LAMMPS 22 Jul 2025 prints this message with its placeholder unfilled
+                    raise LammpsError("Compute {} replace columns must be different")
+                self.replace[col1] = col2
+                i += 3
+            elif key == "inputs":
+                if i + 2 > len(words):
+                    raise LammpsError("Illegal compute reduce inputs command: missing argument(s)")
+                if words[i + 1] == "local":
+                    raise LammpsError("Compute {} inputs must be all local")
+                if words[i + 1] != "peratom":
+                    raise LammpsError(f"Unknown compute reduce inputs argument: {words[i + 1]}")
+                i += 2
+            else:
+                raise LammpsError(f"Unknown compute reduce keyword: {key}")
+        if not self.inputs:
+            raise LammpsError("Illegal compute reduce command: missing argument(s)")
+        for inp in self.inputs:
+            self._check(inp)
+        if len(self.inputs) == 1:
+            self.scalar_flag = True
+            self.extscalar = self.mode in EXTENSIVE
+        else:
+            self.vector_flag = True
+            self.size_vector = len(self.inputs)
+            self.extvector = self.mode in EXTENSIVE
+        self.scalar = 0.0
+        self.vector = np.zeros(len(self.inputs))
+
+    def _parse_input(self, word: str) -> Input:
+        if word in ATOM_VALUES:
+            name, d = ATOM_VALUES[word]
+            return Input("atom", name, d)
+        m = _REFERENCE.match(word)
+        if m is None:
+            raise LammpsError(f"Unknown compute reduce keyword: {word}")
+        kind, name, index, rest = m.groups()
+        if rest or (index is not None and not re.fullmatch(r"[1-9][0-9]*", index)):
+            raise LammpsError(f"Illegal compute reduce argument: {word}")
+        return Input(kind, name, int(index) if index is not None else 0)
+
+    def _check(self, inp: Input) -> None:
+        system = self.system
+        if inp.kind == "c":
+            compute = system.computes.get(inp.name)
+            if compute is None:
+                raise LammpsError(f"Compute ID {inp.name} for compute reduce does not exist")
+            self._check_peratom("compute", inp, compute)
+        elif inp.kind == "f":
+            fix = system.find_fix(inp.name)
+            if fix is None:
+                raise LammpsError(f"Fix ID {inp.name} for compute reduce does not exist")
+            self._check_peratom("fix", inp, fix)
+        elif inp.kind == "v":
+            if not values.variable_exists(self.lmp, inp.name):
+                raise LammpsError(
+                    f"Variable name {inp.name} for compute reduce does not exist")
+            if not values.variable_is_atom_style(self.lmp, inp.name):
+                raise LammpsError(
+                    f"Compute reduce variable {inp.name} is not atom-style variable")
+
+    @staticmethod
+    def _check_peratom(kind: str, inp: Input, source) -> None:
+        if not getattr(source, "peratom_flag", False):
+            raise LammpsError(
+                f"Compute reduce {kind} {inp.name} does not calculate per-atom values")
+        cols = getattr(source, "size_peratom_cols", 0)
+        if inp.index == 0 and cols != 0:
+            raise LammpsError(
+                f"Compute reduce {kind} {inp.name} does not calculate a per-atom vector")
+        if inp.index and cols == 0:
+            raise LammpsError(
+                f"Compute reduce {kind} {inp.name} does not calculate a per-atom array")
+        if inp.index and inp.index > cols:
+            raise LammpsError(f"Compute reduce {kind} {inp.name} array is accessed out-of-range")
+
+    def init(self) -> None:
+        for inp in self.inputs:
+            self._check(inp)
+
+    # -- evaluation -------------------------------------------------------------------------
+    def _column(self, inp: Input) -> np.ndarray:
+        system = self.system
+        if inp.kind == "atom":
+            return np.ascontiguousarray(getattr(system.atoms, inp.name)[:, inp.index])
+        if inp.kind == "c":
+            data = system.computes[inp.name].compute_peratom()
+        elif inp.kind == "f":
+            data = system.find_fix(inp.name).compute_peratom()
+        else:
+            data = values.atom_variable(self.lmp, inp.name, self.groupbit)
+        if inp.index:
+            data = data[:, inp.index - 1]
+        return np.ascontiguousarray(data, dtype=np.float64)
+
+    def _one(self, m: int) -> tuple[float, int]:
+        return sums.combine(self._column(self.inputs[m]), self.system.atoms.mask,
+                            self.groupbit, self.mode)
+
+    def _count(self) -> int:
+        return sums.count_group(self.system.atoms.mask, self.groupbit)
+
+    def compute_scalar(self) -> float:
+        self.invoked_scalar = self.system.ntimestep
+        one, _ = self._one(0)
+        if self.mode in AVERAGES:
+            n = self._count()
+            if n:
+                one /= n
+        self.scalar = one
+        return one
+
+    def compute_vector(self) -> np.ndarray:
+        self.invoked_vector = self.system.ntimestep
+        nvalues = len(self.inputs)
+        out = np.zeros(nvalues)
+        winners = [-1] * nvalues
+        for m in range(nvalues):
+            if m not in self.replace:
+                out[m], winners[m] = self._one(m)
+        for m, source in self.replace.items():
+            winner = winners[source]
+            # no winner (no atoms in the group): LAMMPS scans the column itself
+            out[m] = self._column(self.inputs[m])[winner] if winner >= 0 else self._one(m)[0]
+        # LAMMPS 22 Jul 2025 sums aveabs inputs without dividing when there are several
+        if self.mode in (sums.AVE, sums.AVESQ):
+            n = self._count()
+            if n:
+                out /= n
+        self.vector = out
+        return out

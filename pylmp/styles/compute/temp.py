@@ -1,0 +1,65 @@
+"""compute ID group temp: translational temperature of a group (src/compute_temp.cpp)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...engine import sums
+from ...errors import LammpsError
+from ...registry import style
+from .common import LammpsCompute, degrees_of_freedom_of_fixes, per_atom_mass
+
+
+@style("compute", "temp")
+class ComputeTemp(LammpsCompute):
+    scalar_flag = True
+    vector_flag = True
+    size_vector = 6
+    extscalar = False
+    extvector = True
+    tempflag = True
+
+    def __init__(self, lmp, compute_id, group, args):
+        super().__init__(lmp, compute_id, group, args)
+        if args:
+            raise LammpsError("Illegal compute temp command")
+        self.dof = 0.0
+        self.tfactor = 0.0
+        self.natoms_temp = 0
+        self.dynamic = False
+        self.scalar = 0.0
+        self.vector = np.zeros(6)
+
+    def setup(self) -> None:
+        """At run setup (Modify::setup): decide dynamic, count the degrees of freedom."""
+        self.dynamic = bool(self.dynamic_user or self.group in self.system.groups.dynamic)
+        self.dof_compute()
+
+    def dof_compute(self) -> None:
+        system = self.system
+        fix_dof = degrees_of_freedom_of_fixes(system, self.groupbit)
+        self.natoms_temp = sums.count_group(system.atoms.mask, self.groupbit)
+        self.dof = float(system.dimension * self.natoms_temp)
+        self.dof -= self.extra_dof + fix_dof
+        units = system.units
+        self.tfactor = units.mvv2e / (self.dof * units.boltz) if self.dof > 0.0 else 0.0
+
+    def compute_scalar(self) -> float:
+        system = self.system
+        self.invoked_scalar = system.ntimestep
+        atoms = system.atoms
+        t = sums.mv2_sum(atoms.v, per_atom_mass(system), atoms.mask, self.groupbit)
+        if self.dynamic:
+            self.dof_compute()
+        if self.dof < 0.0 and self.natoms_temp > 0:
+            raise LammpsError("Temperature compute degrees of freedom < 0")
+        self.scalar = t * self.tfactor
+        return self.scalar
+
+    def compute_vector(self) -> np.ndarray:
+        system = self.system
+        self.invoked_vector = system.ntimestep
+        atoms = system.atoms
+        t = sums.mv2_tensor(atoms.v, per_atom_mass(system), atoms.mask, self.groupbit)
+        self.vector = t * system.units.mvv2e
+        return self.vector

@@ -1,0 +1,29 @@
+"""fix enforce2d: keep a 2d simulation in the xy plane (src/fix_enforce2d.cpp): zero the z
+components of velocity and force and the x, y components of spin and torque, at setup and
+after the forces of every step."""
+
+from __future__ import annotations
+
+from ...engine.body_forces import enforce2d
+from ...errors import LammpsError
+from ...registry import style
+from ..base import Fix
+
+
+@style("fix", "enforce2d")
+class FixEnforce2D(Fix):
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        if args:
+            raise LammpsError("Illegal fix enforce2d command")
+
+    def init(self) -> None:
+        if self.system.dimension == 3:
+            raise LammpsError("Cannot use fix enforce2d with 3d simulation")
+
+    def setup(self) -> None:
+        self.post_force()
+
+    def post_force(self) -> None:
+        a = self.system.atoms
+        enforce2d(a.v, a.f, a.omega, a.torque, a.mask, self.groupbit)

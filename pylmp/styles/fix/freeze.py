@@ -1,0 +1,42 @@
+"""fix freeze: zero force and torque on a group each step (src/GRANULAR/fix_freeze.cpp).
+
+Its vector is the total force on the group before zeroing. Granular pair styles treat the
+group as immovable (effective mass of a contact = the other grain's mass)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...engine.body_forces import freeze
+from ...errors import LammpsError
+from ...registry import style
+from ..base import Fix
+
+
+@style("fix", "freeze")
+class FixFreeze(Fix):
+    vector_flag = True
+    size_vector = 3
+    extvector = True
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        if args:
+            raise LammpsError("Illegal fix freeze command")
+        if self.system.atom_style != "sphere":
+            raise LammpsError("Fix freeze requires atom attribute torque")
+        self.foriginal = np.zeros(3)
+
+    def init(self) -> None:
+        if sum(1 for f in self.system.fixes if f.style_name == "freeze") > 1:
+            raise LammpsError("More than one fix freeze")
+
+    def setup(self) -> None:
+        self.post_force()
+
+    def post_force(self) -> None:
+        a = self.system.atoms
+        self.foriginal = freeze(a.f, a.torque, a.mask, self.groupbit)
+
+    def compute_vector(self, i: int) -> float:
+        return float(self.foriginal[i])

@@ -1,0 +1,129 @@
+"""fix gravity: a uniform acceleration on a group (src/fix_gravity.cpp).
+
+magnitude chute angle | spherical phi theta | vector x y z, each value a number or an
+equal-style variable (v_name) evaluated every step; optional ``disable``. The direction is
+computed as LAMMPS's set_acceleration does (degrees to radians by MY_PI/180, the 2d forms in
+the xy plane), so forces agree bit for bit. The scalar is the group's potential energy in the
+field, added to thermo pe by ``fix_modify energy yes``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...engine.body_forces import add_gravity
+from ...errors import LammpsError
+from ...numeric import numeric
+from ...registry import style
+from ..base import Fix
+
+MY_PI = 3.14159265358979323846
+_ARGS = {"chute": ("vert",), "spherical": ("phi", "theta"), "vector": ("xdir", "ydir", "zdir")}
+
+
+@style("fix", "gravity")
+class FixGravity(Fix):
+    scalar_flag = True
+    extscalar = True
+    energy_global_flag = True
+    respa_level_support = True
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        if len(args) < 2:
+            raise LammpsError("Illegal fix gravity command")
+        # parameter name -> variable name, for the values given as v_name
+        self.variables: dict[str, str] = {}
+        self._value("magnitude", args[0])
+        self.style = args[1]
+        names = _ARGS.get(self.style)
+        if names is None:
+            raise LammpsError("Illegal fix gravity command")
+        if len(args) < 2 + len(names):
+            raise LammpsError("Illegal fix gravity command")
+        for name, word in zip(names, args[2:]):
+            self._value(name, word)
+        self.disable = False
+        for word in args[2 + len(names):]:
+            if word != "disable":
+                raise LammpsError("Illegal fix gravity command")
+            self.disable = True
+        self.degree2rad = MY_PI / 180.0
+        self.time_origin = self.system.ntimestep
+        self.egrav = 0.0
+        self.xgrav = self.ygrav = self.zgrav = 0.0
+        self.gvec = np.zeros(3)
+        self.varflag = bool(self.variables)
+        if not self.varflag:
+            self.set_acceleration()
+
+    def _value(self, name: str, word: str) -> None:
+        if word.startswith("v_"):
+            self.variables[name] = word[2:]
+        else:
+            setattr(self, name, numeric(word))
+
+    def init(self) -> None:
+        variables = getattr(self.lmp, "variables", None)
+        for name in self.variables.values():
+            var = variables.find(name) if variables is not None else None
+            if var is None:
+                raise LammpsError("Variable name for fix gravity does not exist")
+            if not variables.is_equal_style(name):
+                raise LammpsError("Variable for fix gravity is invalid style")
+
+    def setup(self) -> None:
+        self.post_force()
+
+    def post_force(self) -> None:
+        if self.varflag:
+            for param, name in self.variables.items():
+                setattr(self, param, self.lmp.variables.evaluate(name))
+            self.set_acceleration()
+        if self.disable:
+            return
+        a = self.system.atoms
+        self.egrav = add_gravity(a.x, a.f, a.rmass, a.mask, self.groupbit,
+                                 self.xacc, self.yacc, self.zacc)
+
+    def set_acceleration(self) -> None:
+        two_d = self.system.dimension == 2
+        if self.style in ("chute", "spherical"):
+            if self.style == "chute":
+                self.phi = 0.0
+                self.theta = 180.0 - self.vert
+            if two_d:
+                self.xgrav = math.sin(self.degree2rad * self.theta)
+                self.ygrav = math.cos(self.degree2rad * self.theta)
+                self.zgrav = 0.0
+            else:
+                self.xgrav = (math.sin(self.degree2rad * self.theta)
+                              * math.cos(self.degree2rad * self.phi))
+                self.ygrav = (math.sin(self.degree2rad * self.theta)
+                              * math.sin(self.degree2rad * self.phi))
+                self.zgrav = math.cos(self.degree2rad * self.theta)
+        else:
+            if two_d:
+                length = math.sqrt(self.xdir * self.xdir + self.ydir * self.ydir)
+                self.zgrav = 0.0
+            else:
+                length = math.sqrt(self.xdir * self.xdir + self.ydir * self.ydir
+                                   + self.zdir * self.zdir)
+                self.zgrav = _divide(self.zdir, length)
+            self.xgrav = _divide(self.xdir, length)
+            self.ygrav = _divide(self.ydir, length)
+        self.xacc = self.magnitude * self.xgrav
+        self.yacc = self.magnitude * self.ygrav
+        self.zacc = self.magnitude * self.zgrav
+        self.gvec[:] = (self.xacc, self.yacc, self.zacc)
+
+    def compute_scalar(self) -> float:
+        return self.egrav
+
+
+def _divide(a: float, b: float) -> float:
+    """a / b with IEEE results for b = 0 (a zero vector gives NaN directions, as in LAMMPS)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return float(np.float64(a) / np.float64(b))

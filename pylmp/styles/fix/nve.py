@@ -1,0 +1,33 @@
+"""fix nve: velocity-Verlet for point masses (src/fix_nve.cpp), with per-atom masses."""
+
+from __future__ import annotations
+
+from ...engine.integrate import nve_final, nve_initial
+from ...errors import LammpsError
+from ...registry import style
+from ..base import Fix
+
+# force->ftm2v is 1 in every unit style pylmp models (lj, si, cgs)
+FTM2V = 1.0
+
+
+@style("fix", "nve")
+class FixNVE(Fix):
+    time_integrate = True
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        if args:
+            raise LammpsError("Unsupported additional arguments for fix nve")
+
+    def init(self) -> None:
+        self.dtv = self.system.dt
+        self.dtf = 0.5 * self.system.dt * FTM2V
+
+    def initial_integrate(self) -> None:
+        a = self.system.atoms
+        nve_initial(a.x, a.v, a.f, a.rmass, a.mask, self.groupbit, self.dtv, self.dtf)
+
+    def final_integrate(self) -> None:
+        a = self.system.atoms
+        nve_final(a.v, a.f, a.rmass, a.mask, self.groupbit, self.dtf)

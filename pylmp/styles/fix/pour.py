@@ -1,0 +1,577 @@
+"""fix pour: pour granular particles into a region under gravity (src/GRANULAR/fix_pour.cpp).
+
+The insertion schedule, the random draws and their order, the overlap tests and the atom IDs
+follow LAMMPS (22 Jul 2025, one MPI rank), so a seed inserts the same grains at the same
+places with the same velocities as LAMMPS does. The per-attempt overlap test is a numba kernel;
+the random numbers come from RanPark, drawn in LAMMPS's order.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from ...engine.random_park import RanPark
+from ...errors import LammpsError
+from ...numeric import inumeric, numeric
+from ...registry import style
+from ..base import Fix
+
+EPSILON = 0.001         # tolerance of the gravity direction check (fix_pour.cpp)
+POLY_SUM_SMALL = 1.0e-10  # tolerance of the diam poly fractions summing to 1
+MY_PI = math.pi
+WARMUP_DRAWS = 30         # LAMMPS discards this many draws of a new generator before using it
+INT_MIN = -(2 ** 31)
+
+DIAM_ONE, DIAM_RANGE, DIAM_POLY = "one", "range", "poly"
+
+
+def _fmt(value: float) -> str:
+    """A double as LAMMPS's fmt "{}" prints it: shortest round-trip, no trailing '.0'."""
+    text = repr(float(value))
+    return text[:-2] if text.endswith(".0") else text
+
+
+def _c_int(value: float) -> int:
+    """static_cast<int> of a double as x86 does it: truncation, INT_MIN when out of range."""
+    if not math.isfinite(value) or not (INT_MIN <= value < 2 ** 31):
+        return INT_MIN
+    return int(value)
+
+
+def _c_div(a: int, b: int) -> int:
+    """C integer division (truncates toward zero)."""
+    q = abs(a) // abs(b)
+    return q if (a >= 0) == (b >= 0) else -q
+
+
+@numba.njit(cache=True)
+def _minimum_image(d, prd, periodic):
+    """Domain::minimum_image for one orthogonal component."""
+    if periodic:
+        half = 0.5 * prd
+        while abs(d) > half:
+            if d < 0.0:
+                d += prd
+            else:
+                d -= prd
+    return d
+
+
+@numba.njit(cache=True)
+def _overlaps(cx, cy, cz, crad, xnear, nnear, prd, periodic):
+    """True if the candidate sphere touches any of the first nnear spheres of xnear (x, y, z,
+    radius rows), distances by minimum image, as FixPour::pre_exchange tests them."""
+    for i in range(nnear):
+        delx = _minimum_image(cx - xnear[i, 0], prd[0], periodic[0])
+        dely = _minimum_image(cy - xnear[i, 1], prd[1], periodic[1])
+        delz = _minimum_image(cz - xnear[i, 2], prd[2], periodic[2])
+        rsq = delx * delx + dely * dely + delz * delz
+        radsum = crad + xnear[i, 3]
+        if rsq <= radsum * radsum:
+            return True
+    return False
+
+
+@numba.njit(cache=True)
+def _outside(value, lo, hi, boxlo, boxhi, prd, periodic):
+    """FixPour::outside: value lies outside [lo, hi], the interval wrapping around a periodic
+    boundary when it crosses one."""
+    outside_regular = value < lo or value > hi
+    outside_pbc = True
+    if periodic:
+        if (lo < boxlo and hi > boxhi) or (hi - lo) > prd:
+            outside_pbc = False
+        elif lo < boxlo:
+            outside_pbc = value > hi and value < lo + prd
+        elif hi > boxhi:
+            outside_pbc = value < lo and value > hi - prd
+    return outside_pbc and outside_regular
+
+
+@numba.njit(cache=True)
+def _near_mask(x, radius, radius_max, dimension, cylinder, xlo, xhi, ylo, yhi, xc, yc, rc,
+               lo_current, hi_current, boxlo, boxhi, prd, periodic):
+    """FixPour::overlap for every atom: could atom i touch a grain inserted this step?"""
+    n = x.shape[0]
+    near = np.zeros(n, dtype=np.bool_)
+    for i in range(n):
+        delta = radius[i] + radius_max
+        if dimension == 3:
+            if not cylinder:
+                if _outside(x[i, 0], xlo - delta, xhi + delta, boxlo[0], boxhi[0], prd[0],
+                            periodic[0]):
+                    continue
+                if _outside(x[i, 1], ylo - delta, yhi + delta, boxlo[1], boxhi[1], prd[1],
+                            periodic[1]):
+                    continue
+                if _outside(x[i, 2], lo_current - delta, hi_current + delta, boxlo[2],
+                            boxhi[2], prd[2], periodic[2]):
+                    continue
+            else:
+                delx = _minimum_image(x[i, 0] - xc, prd[0], periodic[0])
+                dely = _minimum_image(x[i, 1] - yc, prd[1], periodic[1])
+                rsq = delx * delx + dely * dely
+                r = rc + delta
+                if rsq > r * r:
+                    continue
+                if _outside(x[i, 2], lo_current - delta, hi_current + delta, boxlo[2],
+                            boxhi[2], prd[2], periodic[2]):
+                    continue
+        else:
+            if _outside(x[i, 0], xlo - delta, xhi + delta, boxlo[0], boxhi[0], prd[0],
+                        periodic[0]):
+                continue
+            if _outside(x[i, 1], lo_current - delta, hi_current + delta, boxlo[1], boxhi[1],
+                        prd[1], periodic[1]):
+                continue
+        near[i] = True
+    return near
+
+
+@style("fix", "pour")
+class FixPour(Fix):
+    """fix ID group pour N type seed keyword values ..."""
+
+    scalar_flag = True
+    extscalar = False
+    force_reneighbor = True
+    time_depend = True
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        system = self.system
+        if len(args) < 3:
+            raise LammpsError("Illegal fix pour command")
+        if system.atom_style != "sphere":
+            raise LammpsError("Fix pour requires atom attributes radius, rmass")
+        self.ninsert = inumeric(args[0])
+        self.ntype = inumeric(args[1])
+        self.seed = inumeric(args[2])
+        if self.seed <= 0:
+            raise LammpsError("Illegal fix pour command")
+        self._options(args[3:])
+
+        if self.ntype <= 0 or self.ntype > system.atoms.ntypes:
+            raise LammpsError("Invalid atom type in fix pour command")
+        self._insertion_volume()
+        if self.rigid:
+            raise LammpsError("Cannot use fix pour rigid and not molecule")
+        if self.shake:
+            raise LammpsError("Cannot use fix pour shake and not molecule")
+
+        self.random = RanPark(self.seed)
+        for _ in range(WARMUP_DRAWS):
+            self.random.uniform()
+        self.next_reneighbor = system.ntimestep + 1
+        self.ninserted = 0
+        self.first_init = True
+        self.maxtag_all = 0
+
+    # -- the command line ---------------------------------------------------------------------
+    def _options(self, args: list[str]) -> None:
+        self.region = None
+        self.idnext = False
+        self.dstyle = DIAM_ONE
+        self.radius_one = self.radius_max = 0.5
+        self.radius_lo = self.radius_hi = 0.5
+        self.radius_poly: list[float] = []
+        self.frac_poly: list[float] = []
+        self.density_lo = self.density_hi = 1.0
+        self.volfrac = 0.25
+        self.maxattempt = 50
+        self.rate = 0.0
+        self.vxlo = self.vxhi = self.vylo = self.vyhi = self.vy = self.vz = 0.0
+        self.rigid = self.shake = False
+        dimension = self.system.dimension
+
+        def need(count: int, what: str) -> None:
+            if iarg + count > len(args):
+                raise LammpsError(f"Illegal pour {what} command: missing argument(s)")
+
+        iarg = 0
+        while iarg < len(args):
+            word = args[iarg]
+            if word == "region":
+                need(2, "region")
+                region = self.system.regions.get(args[iarg + 1])
+                if region is None:
+                    raise LammpsError(f"Fix pour region {args[iarg + 1]} does not exist")
+                self.region = region
+                iarg += 2
+            elif word in ("mol", "molfrac"):
+                raise LammpsError(
+                    f"Fix pour keyword {word} exists in LAMMPS but is not modelled by pylmp "
+                    "(molecule templates are not supported)")
+            elif word in ("rigid", "shake"):
+                need(2, word)
+                setattr(self, word, True)
+                iarg += 2
+            elif word == "id":
+                need(2, "id")
+                if args[iarg + 1] == "max":
+                    self.idnext = False
+                elif args[iarg + 1] == "next":
+                    self.idnext = True
+                else:
+                    raise LammpsError(f"Illegal fix pour command id argument: {args[iarg + 1]}")
+                iarg += 2
+            elif word == "ignore":
+                # only line and triangle particles are ignored; atom_style sphere has none
+                iarg += 1
+            elif word == "diam":
+                need(2, "diam")
+                iarg = self._diam(args, iarg)
+            elif word == "dens":
+                need(3, "dens")
+                self.density_lo = numeric(args[iarg + 1])
+                self.density_hi = numeric(args[iarg + 2])
+                if self.density_lo > self.density_hi:
+                    raise LammpsError(
+                        f"Illegal fix pour densities: {_fmt(self.density_lo)} exceeds "
+                        f"{_fmt(self.density_hi)}")
+                iarg += 3
+            elif word == "vol":
+                need(3, "vol")
+                self.volfrac = numeric(args[iarg + 1])
+                self.maxattempt = inumeric(args[iarg + 2])
+                iarg += 3
+            elif word == "rate":
+                need(2, "rate")
+                self.rate = numeric(args[iarg + 1])
+                iarg += 2
+            elif word == "vel":
+                if dimension == 3:
+                    need(6, "vel")
+                    self.vxlo, self.vxhi, self.vylo, self.vyhi, self.vz = (
+                        numeric(w) for w in args[iarg + 1: iarg + 6])
+                    iarg += 6
+                else:
+                    need(4, "vel")
+                    self.vxlo, self.vxhi, self.vy = (numeric(w) for w in args[iarg + 1: iarg + 4])
+                    self.vz = 0.0
+                    iarg += 4
+            else:
+                raise LammpsError(f"Illegal fix pour command argument: {word}")
+
+    def _diam(self, args: list[str], iarg: int) -> int:
+        kind = args[iarg + 1]
+        if kind == "one":
+            if iarg + 3 > len(args):
+                raise LammpsError("Illegal pour diam one command: missing argument(s)")
+            self.dstyle = DIAM_ONE
+            self.radius_one = 0.5 * numeric(args[iarg + 2])
+            self.radius_max = self.radius_one
+            return iarg + 3
+        if kind == "range":
+            if iarg + 4 > len(args):
+                raise LammpsError("Illegal pour diam range command: missing argument(s)")
+            self.dstyle = DIAM_RANGE
+            self.radius_lo = 0.5 * numeric(args[iarg + 2])
+            self.radius_hi = 0.5 * numeric(args[iarg + 3])
+            if self.radius_lo > self.radius_hi:
+                raise LammpsError(
+                    f"Illegal fix pour radii: {_fmt(self.radius_lo)} exceeds "
+                    f"{_fmt(self.radius_hi)}")
+            self.radius_max = self.radius_hi
+            return iarg + 4
+        if kind == "poly":
+            if iarg + 3 > len(args):
+                raise LammpsError("Illegal pour diam poly command: missing argument(s)")
+            npoly = inumeric(args[iarg + 2])
+            if npoly <= 0:
+                raise LammpsError(f"Illegal fix pour poly number: {npoly}")
+            if iarg + 3 + 2 * npoly > len(args):
+                raise LammpsError("Illegal pour diam poly command: missing argument(s)")
+            self.dstyle = DIAM_POLY
+            self.radius_poly, self.frac_poly = [], []
+            self.radius_max = 0.0
+            iarg += 3
+            for _ in range(npoly):
+                radius = 0.5 * numeric(args[iarg])
+                frac = numeric(args[iarg + 1])
+                iarg += 2
+                if radius <= 0.0:
+                    raise LammpsError(f"Illegal fix pour poly radius: {_fmt(radius)}")
+                if frac < 0.0:
+                    raise LammpsError(f"Illegal fix pour poly fraction: {_fmt(frac)}")
+                self.radius_poly.append(radius)
+                self.frac_poly.append(frac)
+                self.radius_max = max(self.radius_max, radius)
+            total = 0.0
+            for frac in self.frac_poly:
+                total += frac
+            if abs(total - 1.0) > POLY_SUM_SMALL:
+                raise LammpsError("Fix pour polydisperse fractions do not sum to 1.0")
+            return iarg
+        raise LammpsError("Illegal fix pour command")
+
+    def _insertion_volume(self) -> None:
+        """The block or z-cylinder to insert into; it must lie inside the box."""
+        region = self.region
+        if region is None:
+            raise LammpsError("Must specify a region in fix pour")
+        if not getattr(region, "bboxflag", region.interior):
+            raise LammpsError(f"Fix pour region {region.id} does not support a bounding box")
+        if getattr(region, "dynamic", False):
+            raise LammpsError(f"Fix pour region {region.id} cannot be dynamic")
+        box = self.system.box
+        boxlo, boxhi = box.lo, box.hi
+        if region.style_name == "block":
+            self.cylinder = False
+            self.xlo, self.xhi = region.xlo, region.xhi
+            self.ylo, self.yhi = region.ylo, region.yhi
+            self.zlo, self.zhi = region.zlo, region.zhi
+            self.xc = self.yc = self.rc = 0.0
+            if (self.xlo < boxlo[0] or self.xhi > boxhi[0] or self.ylo < boxlo[1]
+                    or self.yhi > boxhi[1] or self.zlo < boxlo[2] or self.zhi > boxhi[2]):
+                raise LammpsError("Insertion region extends outside simulation box")
+        elif region.style_name == "cylinder":
+            self.cylinder = True
+            if region.axis != "z":
+                raise LammpsError("Must use a z-axis cylinder region with fix pour")
+            self.xc, self.yc, self.rc = region.c1, region.c2, region.radius
+            self.zlo, self.zhi = region.lo, region.hi
+            self.xlo = self.xhi = self.ylo = self.yhi = 0.0
+            if (self.xc - self.rc < boxlo[0] or self.xc + self.rc > boxhi[0]
+                    or self.yc - self.rc < boxlo[1] or self.yc + self.rc > boxhi[1]
+                    or self.zlo < boxlo[2] or self.zhi > boxhi[2]):
+                raise LammpsError("Insertion region extends outside simulation box")
+        else:
+            raise LammpsError("Must use a block or cylinder region with fix pour")
+        if self.cylinder and self.system.dimension == 2:
+            raise LammpsError("Must use a block region with fix pour for 2d simulations")
+
+    # -- run setup ----------------------------------------------------------------------------
+    def _gravity(self):
+        found = [f for f in self.system.fixes if f.style_name.startswith("gravity")]
+        if len(found) != 1:
+            raise LammpsError("There must be exactly one fix gravity defined for fix pour")
+        return found[0]
+
+    def init(self) -> None:
+        system = self.system
+        if self.first_init:
+            self.first_init = False
+            self._schedule()
+        gravity = self._gravity()
+        if system.dimension == 3:
+            if (abs(gravity.xgrav) > EPSILON or abs(gravity.ygrav) > EPSILON
+                    or abs(gravity.zgrav + 1.0) > EPSILON):
+                raise LammpsError("Gravity must point in -z to use with fix pour in 3d")
+        elif (abs(gravity.xgrav) > EPSILON or abs(gravity.ygrav + 1.0) > EPSILON
+              or abs(gravity.zgrav) > EPSILON):
+            raise LammpsError("Gravity must point in -y to use with fix pour in 2d")
+        if -gravity.magnitude != self.grav:
+            raise LammpsError("Gravity changed since fix pour was created")
+
+    def _schedule(self) -> None:
+        """First init: the insertion period (the fall time through the region), the number per
+        insertion (volume fraction of the region), and LAMMPS's message about both."""
+        system = self.system
+        # ftm2v is 1 in the lj, si and cgs unit styles
+        self.grav = -self._gravity().magnitude
+        grav = self.grav
+        if self.idnext:
+            self.maxtag_all = system.atoms.max_id()
+        # the time to fall from the region top to its (moving) bottom
+        if system.dimension == 3:
+            v_relative = self.vz - self.rate
+            delta = self.zhi - self.zlo
+        else:
+            v_relative = self.vy - self.rate
+            delta = self.yhi - self.ylo
+        t = (-v_relative - math.sqrt(v_relative * v_relative - 2.0 * grav * delta)) / grav
+        self.nfreq = _c_int(t / system.dt + 0.5)
+        self.nfirst = system.ntimestep + 1
+
+        if system.dimension == 3:
+            if not self.cylinder:
+                dy = self.yhi - self.ylo
+                if dy < 1.0:
+                    dy = 1.0
+                volume = (self.xhi - self.xlo) * dy * (self.zhi - self.zlo)
+            else:
+                volume = MY_PI * self.rc * self.rc * (self.zhi - self.zlo)
+            if self.dstyle == DIAM_POLY:
+                volume_one = 0.0
+                for r, frac in zip(self.radius_poly, self.frac_poly):
+                    volume_one += (4.0 / 3.0 * MY_PI * r * r * r) * frac
+            else:
+                r = self.radius_max
+                volume_one = 4.0 / 3.0 * MY_PI * r * r * r
+        else:
+            volume = (self.xhi - self.xlo) * (self.yhi - self.ylo)
+            if self.dstyle == DIAM_POLY:
+                volume_one = 0.0
+                for r, frac in zip(self.radius_poly, self.frac_poly):
+                    volume_one += (MY_PI * r * r) * frac
+            else:
+                r = self.radius_max
+                volume_one = MY_PI * r * r
+        self.nper = _c_int(self.volfrac * volume / volume_one)
+        if self.nper == 0:
+            raise LammpsError("Fix pour insertion count per timestep is 0")
+        nfinal = system.ntimestep + 1 + _c_div(self.ninsert - 1, self.nper) * self.nfreq
+        self.lmp.out.message(f"Particle insertion: {self.nper} every {self.nfreq} steps, "
+                             f"{self.ninsert} by step {nfinal}")
+
+    def setup_pre_exchange(self) -> None:
+        """Each run inserts on its first step while grains remain to be poured."""
+        if self.ninserted < self.ninsert:
+            self.next_reneighbor = self.system.ntimestep + 1
+        else:
+            self.next_reneighbor = -1
+
+    def reset_dt(self) -> None:
+        # the schedule is in steps: once a run has fixed it, dt may not change
+        if not self.system.first_run:
+            raise LammpsError("Cannot change timestep with fix pour")
+
+    def max_insert_radius(self, itype: int) -> float:
+        return self.radius_max if itype == self.ntype else 0.0
+
+    def compute_scalar(self) -> float:
+        return float(self.ninserted)
+
+    # -- insertion ----------------------------------------------------------------------------
+    def pre_exchange(self) -> None:
+        system = self.system
+        if self.next_reneighbor != system.ntimestep:
+            return
+        self.insert()
+        if self.ninserted < self.ninsert:
+            self.next_reneighbor += self.nfreq
+        else:
+            self.next_reneighbor = -1
+
+    def _radius_sample(self) -> float:
+        if self.dstyle == DIAM_ONE:
+            return self.radius_one
+        if self.dstyle == DIAM_RANGE:
+            return self.radius_lo + self.random.uniform() * (self.radius_hi - self.radius_lo)
+        value = self.random.uniform()
+        i = 0
+        total = 0.0
+        while total < value:
+            total += self.frac_poly[i]
+            i += 1
+        return self.radius_poly[i - 1]
+
+    def _xyz_random(self, h: float) -> tuple[float, float, float]:
+        uniform = self.random.uniform
+        if self.system.dimension == 3:
+            if not self.cylinder:
+                x = self.xlo + uniform() * (self.xhi - self.xlo)
+                y = self.ylo + uniform() * (self.yhi - self.ylo)
+                return x, y, h
+            while True:
+                r1 = uniform() - 0.5
+                r2 = uniform() - 0.5
+                if r1 * r1 + r2 * r2 < 0.25:
+                    break
+            return self.xc + 2.0 * r1 * self.rc, self.yc + 2.0 * r2 * self.rc, h
+        x = self.xlo + uniform() * (self.xhi - self.xlo)
+        return x, h, 0.0
+
+    def insert(self) -> None:
+        """FixPour::pre_exchange on one rank: up to nper grains, each at a random height drawn
+        to spread insertion uniformly in time, retried at that height until it overlaps
+        neither an existing nearby atom nor a grain inserted before it."""
+        system = self.system
+        atoms = system.atoms
+        box = system.box
+        dimension = system.dimension
+        dt = system.dt
+        uniform = self.random.uniform
+        if not self.idnext:
+            self.maxtag_all = atoms.max_id()
+
+        nnew = self.nper
+        if self.ninserted + nnew > self.ninsert:
+            nnew = self.ninsert - self.ninserted
+        shift = float(system.ntimestep - self.nfirst) * dt * self.rate
+        if dimension == 3:
+            lo_current = self.zlo + shift
+            hi_current = self.zhi + shift
+        else:
+            lo_current = self.ylo + shift
+            hi_current = self.yhi + shift
+
+        boxlo = box.lo.copy()
+        boxhi = box.hi.copy()
+        prd = boxhi - boxlo
+        periodic = np.array(box.periodic, dtype=np.bool_)
+        near = _near_mask(atoms.x, atoms.radius, self.radius_max, dimension, self.cylinder,
+                          self.xlo, self.xhi, self.ylo, self.yhi, self.xc, self.yc, self.rc,
+                          lo_current, hi_current, boxlo, boxhi, prd, periodic)
+        nprevious = int(near.sum())
+        xnear = np.empty((nprevious + max(nnew, 0), 4))
+        xnear[:nprevious, :3] = atoms.x[near]
+        xnear[:nprevious, 3] = atoms.radius[near]
+        nnear = nprevious
+
+        created = []    # (x, y, z, radius, vx, vy, vz, density, tag) of atoms this rank owns
+        nsuccess = 0
+        attempt = 0
+        maxiter = nnew * self.maxattempt
+        maxtag = self.maxtag_all
+        while nsuccess < nnew:
+            rn = uniform()
+            h = hi_current - rn * rn * (hi_current - lo_current)
+            radtmp = self._radius_sample()
+            success = False
+            while attempt < maxiter:
+                attempt += 1
+                cx, cy, cz = self._xyz_random(h)
+                if not _overlaps(cx, cy, cz, radtmp, xnear, nnear, prd, periodic):
+                    success = True
+                    break
+            if not success:
+                break
+            nsuccess += 1
+            xnear[nnear] = (cx, cy, cz, radtmp)
+            nnear += 1
+            # the velocity a grain would have after falling from the region top to here
+            if dimension == 3:
+                vx = self.vxlo + uniform() * (self.vxhi - self.vxlo)
+                vy = self.vylo + uniform() * (self.vyhi - self.vylo)
+                vz = -math.sqrt(self.vz * self.vz + 2.0 * self.grav * (cz - hi_current))
+            else:
+                vx = self.vxlo + uniform() * (self.vxhi - self.vxlo)
+                vy = -math.sqrt(self.vy * self.vy + 2.0 * self.grav * (cy - hi_current))
+                vz = 0.0
+            denstmp = self.density_lo + uniform() * (self.density_hi - self.density_lo)
+            coord = (cx, cy, cz)
+            inside = all(boxlo[d] <= coord[d] < boxhi[d] for d in range(3))
+            # one rank owns the whole box, including the space above a non-periodic top
+            above = (dimension == 3 and cz >= boxhi[2] and boxlo[0] <= cx < boxhi[0]
+                     and boxlo[1] <= cy < boxhi[1]) or (
+                dimension == 2 and cy >= boxhi[1] and boxlo[0] <= cx < boxhi[0])
+            if inside or above:
+                created.append((cx, cy, cz, radtmp, vx, vy, vz, denstmp, maxtag + 1))
+            maxtag += 1
+
+        ninserted_atoms = nnear - nprevious
+        self.ninserted += ninserted_atoms
+        self.maxtag_all = maxtag
+        if ninserted_atoms < nnew:
+            self.lmp.out.warning("Fewer insertions than requested")
+        if created:
+            self._create(created)
+
+    def _create(self, created: list) -> None:
+        """Append the new atoms: type, groups all + fix group, zero image, LAMMPS's mass."""
+        atoms = self.system.atoms
+        rows = atoms.add(len(created))
+        data = np.array(created)
+        atoms.column("x")[rows] = data[:, 0:3]
+        atoms.column("radius")[rows] = data[:, 3]
+        atoms.column("v")[rows] = data[:, 4:7]
+        radius = data[:, 3]
+        atoms.column("rmass")[rows] = 4.0 * MY_PI / 3.0 * radius * radius * radius * data[:, 7]
+        atoms.column("id")[rows] = data[:, 8].astype(np.int64)
+        atoms.column("type")[rows] = self.ntype
+        atoms.column("mask")[rows] = 1 | self.groupbit

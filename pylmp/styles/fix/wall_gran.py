@@ -1,0 +1,217 @@
+"""fix wall/gran: a frictional wall for granular particles (src/GRANULAR/fix_wall_gran.cpp).
+
+    fix ID group wall/gran fstyle Kn Kt gamma_n gamma_t xmu dampflag [limit_damping] &
+        wallstyle args [wiggle dim amplitude period | shear dim vshear]
+
+fstyle hooke, hooke/history or hertz/history (LAMMPS's classic models, GranularModel::
+define_classic_model); wallstyle xplane/yplane/zplane lo hi (NULL = no wall on that side) or
+zcylinder radius (axis along z through x = y = 0). The history styles keep a per-atom shear
+displacement that grows and permutes with the atoms, is zeroed when the atom leaves the wall,
+and is not advanced during run setup. The wall's effective mass in a contact is the atom's.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...engine import walls
+from ...errors import LammpsError
+from ...numeric import inumeric, numeric
+from ...registry import style
+from ..base import Fix
+
+MY_PI = 3.14159265358979323846
+BIG = 1.0e20
+_WALLS = {"xplane": walls.XPLANE, "yplane": walls.YPLANE, "zplane": walls.ZPLANE,
+          "zcylinder": walls.ZCYLINDER}
+_AXES = {"x": 0, "y": 1, "z": 2}
+# fstyle -> (normal model, tangential model)
+_MODELS = {
+    "hooke": (walls.NORMAL_HOOKE, walls.TANGENTIAL_NOHISTORY),
+    "hooke/history": (walls.NORMAL_HOOKE, walls.TANGENTIAL_CLASSIC),
+    "hertz/history": (walls.NORMAL_HERTZ, walls.TANGENTIAL_CLASSIC),
+}
+
+
+def _illegal() -> LammpsError:
+    return LammpsError("Illegal fix wall/gran command")
+
+
+def _not_modelled(what: str) -> LammpsError:
+    return LammpsError(f"Fix wall/gran {what} exists in LAMMPS but is not modelled by pylmp")
+
+
+@style("fix", "wall/gran")
+class FixWallGran(Fix):
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        if not args:
+            raise LammpsError("Illegal fix wall/gran command: missing argument(s)")
+        if self.system.atom_style != "sphere":
+            raise LammpsError("Fix wall/gran requires atom attribute omega")
+        if args[0] == "granular":
+            raise _not_modelled("model style granular")
+        i = self._classic_model(args)
+        self.limit_damping = i < len(args) and args[i] == "limit_damping"
+        if self.limit_damping:
+            i += 1
+        i = self._wall(args, i)
+        self._options(args, i)
+        self._check_geometry()
+        self.omega_wiggle = 2.0 * MY_PI / self.period if self.wiggle else 0.0
+        self.time_origin = self.system.ntimestep
+        self.use_history = self.tangential_model == walls.TANGENTIAL_CLASSIC
+        if self.use_history:
+            self.history_name = f"wall/gran:{fix_id}:{id(self)}"
+            self.system.atoms.add_extra(self.history_name, np.float64, 3)
+        else:
+            self.no_history = np.zeros((0, 3))
+
+    def _classic_model(self, args) -> int:
+        """GranularModel::define_classic_model: the 7 words from fstyle to dampflag."""
+        if len(args) <= 6:
+            raise LammpsError("Insufficient arguments provided for classic gran model command")
+        kn = numeric(args[1])
+        kt = kn * 2.0 / 7.0 if args[2] == "NULL" else numeric(args[2])
+        gamman = numeric(args[3])
+        gammat = 0.5 * gamman if args[4] == "NULL" else numeric(args[4])
+        xmu = numeric(args[5])
+        dampflag = inumeric(args[6])
+        if dampflag == 0:
+            gammat = 0.0
+        if (kn < 0.0 or kt < 0.0 or gamman < 0.0 or gammat < 0.0 or xmu < 0.0
+                or xmu > 10000.0 or dampflag < 0 or dampflag > 1):
+            raise LammpsError("Illegal classic gran model command")
+        models = _MODELS.get(args[0])
+        if models is None:
+            raise LammpsError("Invalid classic gran model")
+        self.normal_model, self.tangential_model = models
+        if self.normal_model == walls.NORMAL_HERTZ:
+            # Kn, Kt are pressures for hertz: convert to force/distance^2
+            nktv2p = self.system.units.nktv2p
+            kn /= nktv2p
+            kt /= nktv2p
+        self.kn, self.damp, self.kt, self.mu = kn, gamman, kt, xmu
+        # the tangential damping is a fraction of the normal one
+        with np.errstate(divide="ignore", invalid="ignore"):
+            self.xt = float(np.float64(gammat) / np.float64(gamman))
+        return 7
+
+    def _wall(self, args, i) -> int:
+        if i >= len(args):
+            raise _illegal()
+        self.lo = self.hi = 0.0
+        self.cylradius = 0.0
+        word = args[i]
+        if word in ("xplane", "yplane", "zplane"):
+            if len(args) < i + 3:
+                raise _illegal()
+            self.wallstyle = _WALLS[word]
+            self.lo = -BIG if args[i + 1] == "NULL" else numeric(args[i + 1])
+            self.hi = BIG if args[i + 2] == "NULL" else numeric(args[i + 2])
+            return i + 3
+        if word == "zcylinder":
+            if len(args) < i + 2:
+                raise _illegal()
+            self.wallstyle = walls.ZCYLINDER
+            self.cylradius = numeric(args[i + 1])
+            return i + 2
+        if word == "region":
+            raise LammpsError("Region option only compatible with fix wall/gran/region")
+        self.wallstyle = None
+        return i
+
+    def _options(self, args, i) -> None:
+        self.wiggle = self.wshear = False
+        self.axis = 0
+        self.amplitude = self.period = self.vshear = 0.0
+        wall_temperature = False
+        while i < len(args):
+            word = args[i]
+            if word == "wiggle":
+                if i + 4 > len(args):
+                    raise _illegal()
+                self.axis = self._axis(args[i + 1])
+                self.amplitude = numeric(args[i + 2])
+                self.period = numeric(args[i + 3])
+                self.wiggle = True
+                i += 4
+            elif word == "shear":
+                if i + 3 > len(args):
+                    raise _illegal()
+                self.axis = self._axis(args[i + 1])
+                self.vshear = numeric(args[i + 2])
+                self.wshear = True
+                i += 3
+            elif word == "contacts":
+                raise _not_modelled("keyword contacts")
+            elif word == "temperature":
+                if i + 2 > len(args):
+                    raise _illegal()
+                if not args[i + 1].startswith("v_"):
+                    numeric(args[i + 1])
+                wall_temperature = True
+                i += 2
+            else:
+                raise _illegal()
+        # the classic models have no heat model, so a wall temperature is always an error
+        if wall_temperature:
+            raise LammpsError("Must define wall temperature with heat model")
+
+    @staticmethod
+    def _axis(word: str) -> int:
+        if word not in _AXES:
+            raise _illegal()
+        return _AXES[word]
+
+    def _check_geometry(self) -> None:
+        if self.wallstyle is None:
+            raise LammpsError("No wall style defined")
+        periodic = self.system.box.periodic
+        if ((self.wallstyle in (walls.XPLANE, walls.YPLANE, walls.ZPLANE)
+             and periodic[self.wallstyle])
+                or (self.wallstyle == walls.ZCYLINDER and (periodic[0] or periodic[1]))):
+            raise LammpsError("Cannot use wall in periodic dimension")
+        if self.wiggle and self.wshear:
+            raise LammpsError("Cannot wiggle and shear fix wall/gran")
+        if self.wiggle and self.wallstyle == walls.ZCYLINDER and self.axis != 2:
+            raise LammpsError("Invalid wiggle direction for fix wall/gran")
+        if self.wshear and self.wallstyle == self.axis:
+            raise LammpsError("Invalid shear direction for fix wall/gran")
+
+    def init(self) -> None:
+        self.dt = self.system.dt
+
+    def setup(self) -> None:
+        self._apply(history_update=False)
+
+    def post_force(self) -> None:
+        self._apply(history_update=True)
+
+    def _apply(self, history_update: bool) -> None:
+        wlo, whi = self.lo, self.hi
+        vwall = np.zeros(3)
+        if self.wiggle:
+            arg = self.omega_wiggle * (self.system.ntimestep - self.time_origin) * self.dt
+            if self.wallstyle == self.axis:
+                wlo = self.lo + self.amplitude - self.amplitude * math.cos(arg)
+                whi = self.hi + self.amplitude - self.amplitude * math.cos(arg)
+            vwall[self.axis] = self.amplitude * self.omega_wiggle * math.sin(arg)
+        elif self.wshear:
+            vwall[self.axis] = self.vshear
+        cylinder_shear = (self.wshear and self.wallstyle == walls.ZCYLINDER
+                          and self.axis != 2)
+        a = self.system.atoms
+        history = (a.extra[self.history_name][: a.n] if self.use_history
+                   else self.no_history)
+        walls.wall_gran(a.x, a.v, a.f, a.omega, a.torque, a.radius, a.rmass, a.mask,
+                        self.groupbit, history, self.wallstyle, wlo, whi, self.cylradius,
+                        vwall, cylinder_shear, self.vshear, self.normal_model,
+                        self.tangential_model, self.kn, self.damp, self.kt, self.xt, self.mu,
+                        self.dt, self.limit_damping, history_update)
+
+    def unfix(self) -> None:
+        if self.use_history:
+            self.system.atoms.extra.pop(self.history_name, None)
