@@ -111,6 +111,7 @@ def exchange(system: System) -> None:
             else:
                 i += 1
         atoms.permute(np.concatenate([order[:n], np.flatnonzero(out)]))
+        system.natoms_lost += atoms.n - n
         atoms.n = n
 
 

@@ -1,68 +1,174 @@
-"""The interpreter: reads deck lines, substitutes variables when a line executes, parses it
-into words and dispatches the command through the registry. It owns the System."""
+"""The interpreter (LAMMPS's Input class): reads commands from scripts, substitutes variables
+when a line executes, splits it into words and dispatches the command through the registry.
+It owns the System, the variables and the screen/log output.
+
+A command runs as LAMMPS runs it (src/input.cpp): the line is echoed (``echo``), its comment
+is stripped, variables are substituted (except while ``jump`` is skipping to a label) and its
+first word names the command; while skipping to a label only ``label`` commands execute."""
 
 from __future__ import annotations
 
 import sys
+import time
+from contextlib import contextmanager
 
-from .errors import LammpsError, Where
+from .errors import LammpsError, QuitSignal, Where
 from .output.log import Output
 from .registry import lookup_command
+from .script.parser import split_words
+from .script.reader import Source
+from .script.substitution import Substituter, strip_comment
+from .script.variables import Variables
 from .system import System
+
+MAX_NESTING = 16   # nested include files (LAMMPS grows its stack; this catches runaway recursion)
+
+
+@contextmanager
+def _located(where: Where | None, doing: str):
+    """Errors raised inside name the deck line; any other exception (a pylmp bug, or Python's
+    recursion limit) still ends as an ERROR naming the line, never as a traceback."""
+    try:
+        yield
+    except LammpsError as err:
+        raise err.located(where)
+    except QuitSignal:
+        raise
+    except RecursionError:
+        raise LammpsError("Too many nested levels of input scripts, variables or formula "
+                          "parentheses", where) from None
+    except Exception as exc:
+        raise LammpsError(f"Internal error in {doing}: {type(exc).__name__}: {exc}",
+                          where) from exc
 
 
 class Interpreter:
     def __init__(self, output: Output | None = None, allow_shell: bool = False):
         self.out = output if output is not None else Output(screen=sys.stdout)
         self.allow_shell = allow_shell
+        self.start_time = time.perf_counter()
+        self.variables = Variables(self)
+        self._substituter = Substituter(self.variables.retrieve, self.variables.compute_equal)
+        self.echo_screen = False
+        self.echo_log = True
+        self.sources: list[Source] = []
+        self.label_active = False
+        self.label: str | None = None
+        self.label_where: Where | None = None
+        self.jump_skip = False
         self.where: Where | None = None
+        self.interrupted = False
         self.clear()
 
     # -- the lammps-module-like entry points ------------------------------------------------
-    def file(self, path: str) -> None:
-        with open(path) as fh:
-            text = fh.read()
-        self._run_lines(text.splitlines(), path)
+    def file(self, path: str | None = None) -> None:
+        """Run a whole script (stdin if ``path`` is None)."""
+        self.read(Source.stdin() if path is None else Source.open(path))
 
     def command(self, line: str) -> None:
-        self._run_lines([line], "command")
+        """One command, as LAMMPS's one(): echoed, substituted, executed."""
+        self.one(line, Where("command", 1, line))
 
     def commands_string(self, text: str) -> None:
-        self._run_lines(text.splitlines(), "string")
+        """Several commands in one string, read like a script (continuations, triple quotes,
+        labels and jumps within the string)."""
+        self.read(Source.text("string", text))
 
     def commands_list(self, lines) -> None:
-        self._run_lines(list(lines), "list")
+        self.commands_string("\n".join(lines))
 
-    # -- reading and dispatch -------------------------------------------------------------------
-    def _run_lines(self, lines: list[str], name: str) -> None:
-        i = 0
-        while i < len(lines):
-            start = i
-            text = lines[i]
-            while text.rstrip().endswith("&") and i + 1 < len(lines):
-                i += 1
-                text = text.rstrip()[:-1] + " " + lines[i]
-            i += 1
-            words = text.split("#", 1)[0].split()
-            if words:
-                self.execute(words, Where(name, start + 1, text.strip()))
+    def evaluate(self, formula: str) -> float:
+        """The value of an equal-style formula, as $(formula) computes it."""
+        return self.variables.compute_equal(formula)
+
+    # -- reading ----------------------------------------------------------------------------
+    def read(self, source: Source) -> None:
+        """Execute every command of ``source`` (Input::file())."""
+        if len(self.sources) >= MAX_NESTING:
+            source.close()
+            raise LammpsError("Too many nested levels of input scripts")
+        self.sources.append(source)
+        try:
+            while True:
+                item = source.next_command()
+                if item is None:
+                    if self.label_active:
+                        raise LammpsError("Label wasn't found in input script",
+                                          self.label_where)
+                    return
+                lineno, line = item
+                self.one(line, Where(source.name, lineno, line.rstrip()))
+        finally:
+            self.sources.pop()
+            source.close()
+
+    def one(self, line: str, where: Where) -> None:
+        """Echo, parse and execute one command line."""
+        if not self.label_active:
+            self.echo(line)
+        with _located(where, "reading the command"):
+            words = self.parse(line)
+        if not words:
+            return
+        if self.label_active and words[0] != "label":
+            return
+        self.execute(words, where)
+
+    def parse(self, line: str) -> list[str]:
+        """Comment stripped, variables substituted (unless skipping to a label), words."""
+        text = strip_comment(line)
+        if not self.label_active and "$" in text:
+            text = self.substitute(text, echo=True)
+        return split_words(text)
+
+    def substitute(self, text: str, echo: bool = False) -> str:
+        """Replace $x, ${name}, $(formula) outside quotes; ``echo`` shows each step as
+        LAMMPS does for command lines and string-variable definitions."""
+        return self._substituter(text, self.echo if echo and not self.label_active else None)
+
+    def echo(self, text: str) -> None:
+        if self.echo_screen:
+            self.out.screen_only(text)
+        if self.echo_log:
+            self.out.log_only(text)
 
     def execute(self, words: list[str], where: Where) -> None:
         self.where = where
         self.out.where = where
         try:
-            lookup_command(words[0])(self, words[1:])
-        except LammpsError as err:
-            raise err.located(where)
+            with _located(where, f"command {words[0]}"):
+                lookup_command(words[0], words)(self, words[1:])
+        finally:
+            self.where = None
+            self.out.where = None
 
+    # -- state --------------------------------------------------------------------------------
     def clear(self) -> None:
-        """A fresh System with its neighbor engine and output schedule (the clear command)."""
-        from .neighbor import Neighbor
-        from .output.schedule import OutputSchedule
-
+        """A fresh System (the clear command); variables and the output survive it."""
         self.system = System()
-        self.neighbor = Neighbor(self)
-        self.output = OutputSchedule(self)
+        self._neighbor = None
+        self._output_schedule = None
+
+    @property
+    def neighbor(self):
+        """The neighbor-list engine, built on first use (it brings in the numba kernels)."""
+        if self._neighbor is None:
+            from .neighbor import Neighbor
+
+            self._neighbor = Neighbor(self)
+        return self._neighbor
+
+    @property
+    def output(self):
+        """The thermo/dump output schedule, built on first use."""
+        if self._output_schedule is None:
+            from .output.schedule import OutputSchedule
+
+            self._output_schedule = OutputSchedule(self)
+        return self._output_schedule
 
     def check_interrupt(self) -> None:
-        """Called between steps; a Ctrl-C handler sets a flag that this turns into a clean stop."""
+        """Called between steps: a Ctrl-C (which sets ``interrupted``) stops the deck cleanly."""
+        if self.interrupted:
+            self.interrupted = False
+            raise QuitSignal(1, "Received interrupt (Ctrl-C): stopping")

@@ -42,26 +42,41 @@ def logical(word: str) -> bool:
         return True
     if w in ("no", "off", "false", "0"):
         return False
-    raise LammpsError(f"Expected boolean parameter instead of '{word}' in input script")
+    raise LammpsError(
+        f"Expected boolean parameter instead of '{word}' in input script or data file")
 
 
 def bounds(word: str, nmin: int, nmax: int) -> tuple[int, int]:
     """A type range as LAMMPS reads it: ``N``, ``*``, ``*N``, ``N*`` or ``M*N`` within
-    [nmin, nmax]; returns (lo, hi) inclusive."""
+    [nmin, nmax]; returns (lo, hi) inclusive. Errors as utils::bounds words them."""
+    if not word or word.strip("*-0123456789"):
+        raise LammpsError(f"Invalid range string: {word}")
     star = word.find("*")
     try:
         if star < 0:
-            lo = hi = int(word)
+            lo = hi = _strtol(word)
         elif word == "*":
             lo, hi = nmin, nmax
         elif star == 0:
-            lo, hi = nmin, int(word[1:])
+            lo, hi = nmin, _strtol(word[1:])
         elif star == len(word) - 1:
-            lo, hi = int(word[:-1]), nmax
+            lo, hi = _strtol(word[:-1]), nmax
         else:
-            lo, hi = int(word[:star]), int(word[star + 1:])
+            lo, hi = _strtol(word[:star]), _strtol(word[star + 1:])
     except ValueError:
         raise LammpsError(f"Invalid range string: {word}") from None
-    if lo < nmin or hi > nmax or lo > hi:
-        raise LammpsError(f"Numeric index {word} is out of bounds ({nmin}-{nmax})")
+    if lo <= 0 or hi <= 0:
+        raise LammpsError(f"Invalid range string: {word}")
+    if lo < nmin:
+        raise LammpsError(f"Numeric index {lo} is out of bounds ({nmin}-{nmax})")
+    if hi > nmax:
+        raise LammpsError(f"Numeric index {hi} is out of bounds ({nmin}-{nmax})")
+    if lo > hi:
+        raise LammpsError(f"Numeric index {lo} is out of bounds ({nmin}-{hi})")
     return lo, hi
+
+
+def _strtol(text: str) -> int:
+    """C strtol: the leading integer of ``text`` (0 if none)."""
+    m = re.match(r"[+-]?\d+", text)
+    return int(m.group()) if m else 0

@@ -65,7 +65,9 @@ def _suggest(name: str, known) -> str:
     return f" (did you mean: {', '.join(close)}?)" if close else ""
 
 
-def lookup_command(name: str) -> Callable:
+def lookup_command(name: str, words: list[str] | None = None) -> Callable:
+    """The handler of command ``name``; ``words`` (the whole command) makes the "Unknown
+    command" message show the line, as LAMMPS's does."""
     load_all()
     handler = COMMANDS.get(name)
     if handler is not None:
@@ -74,7 +76,8 @@ def lookup_command(name: str) -> Callable:
 
     if name in LAMMPS_COMMANDS:
         raise LammpsError(f"Command {name} exists in LAMMPS but is not modelled by pylmp")
-    raise LammpsError(f"Unknown command: {name}{_suggest(name, COMMANDS)}")
+    shown = " ".join(words) if words else name
+    raise LammpsError(f"Unknown command: {shown}{_suggest(name, COMMANDS)}")
 
 
 def strip_suffix(name: str) -> str:

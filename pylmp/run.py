@@ -26,6 +26,7 @@ class RunState:
     wall_start: float = 0.0
     wall_loop: float = 0.0
     timers: dict = field(default_factory=dict)
+    post: bool = True   # the full loop summary (run ... post yes), else the loop time only
 
 
 class Plan:
@@ -75,6 +76,9 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     force_clear(system)
     if system.pair is not None:
         system.pair.compute(lmp.neighbor.list, setup=True)
+    # Modify::setup: computes before fixes (fixes may read a temperature's dof)
+    for compute in system.computes.values():
+        compute.setup()
     for fix in system.fixes:
         fix.setup()
     lmp.output.setup(run)
@@ -93,10 +97,13 @@ def integrate(lmp, run: RunState, plan: Plan) -> None:
     box_change = domain.shrink_wrapped(system)
     pair = system.pair
     atoms = system.atoms
+    stamp = output.timer.stamp   # charges the time since the last stamp to a loop section
     for _ in range(run.nsteps):
         system.ntimestep += 1
+        stamp()
         plan.call("initial_integrate")
         plan.call("post_integrate")
+        stamp("Modify")
         if neighbor.decide():
             plan.call("pre_exchange")
             domain.pbc(system)
@@ -106,39 +113,54 @@ def integrate(lmp, run: RunState, plan: Plan) -> None:
             domain.exchange(system)
             if atoms.sortfreq > 0 and system.ntimestep >= atoms.nextsort:
                 domain.sort_atoms(system, neighbor.cutneighmax)
+            stamp("Comm")
             plan.call("pre_neighbor")
             neighbor.build()
+            stamp("Neigh")
         force_clear(system)
+        stamp()
         plan.call("pre_force")
+        stamp("Modify")
         if pair is not None:
             pair.compute(neighbor.list, setup=False)
+            stamp("Pair")
         plan.call("post_force")
         plan.call("final_integrate")
         plan.call("end_of_step")
+        stamp("Modify")
         if system.ntimestep == output.next:
             output.write(system.ntimestep)
+            stamp("Output")
         lmp.check_interrupt()
 
 
 def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
         pre: bool = True, post: bool = True) -> None:
-    """One ``run`` command: init, setup, loop, summary."""
+    """One ``run`` command: init, setup, loop, summary. With ``pre`` false (and not the first
+    run) only the output is set up; with ``post`` false the summary is the loop time only."""
     system = lmp.system
     if not system.box.defined:
         raise LammpsError("Run command before simulation box is defined")
     first = system.ntimestep
     last = first + nsteps
     run_state = RunState(nsteps, first, last,
-                         first if begin is None else begin, last if end is None else end)
+                         first if begin is None else begin, last if end is None else end,
+                         post=post)
     system.run_state = run_state
     try:
-        init(lmp)
+        full_setup = pre or system.first_run
+        if full_setup:
+            init(lmp)
         plan = Plan(system.fixes)
         run_state.wall_start = time.perf_counter()
-        setup(lmp, run_state, plan)
-        t0 = time.perf_counter()
+        if full_setup:
+            setup(lmp, run_state, plan)
+        else:
+            lmp.output.setup(run_state, memflag=False)
+        lmp.output.timer.start()
         integrate(lmp, run_state, plan)
-        run_state.wall_loop = time.perf_counter() - t0
+        lmp.output.timer.stop()
+        run_state.wall_loop = lmp.output.timer.wall
         for fix in system.fixes:
             fix.post_run()
         lmp.output.finish(run_state)

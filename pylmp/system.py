@@ -39,8 +39,8 @@ class Units:
 
 _UNITS = {
     "lj": Units("lj", 1.0, 1.0, 1.0, 0.005, 0.3, True),
-    "si": Units("si", 1.380649e-23, 1.0, 1.0, 1.0e-8, 0.001, False),
-    "cgs": Units("cgs", 1.380649e-16, 1.0, 1.0, 1.0e-8, 0.1, False),
+    "si": Units("si", 1.3806504e-23, 1.0, 1.0, 1.0e-8, 0.001, False),
+    "cgs": Units("cgs", 1.3806504e-16, 1.0, 1.0, 1.0e-8, 0.1, False),
 }
 
 
@@ -256,6 +256,7 @@ class System:
         self.atime = 0.0        # elapsed simulation time at atimestep
         self.atimestep = 0
         self.run_state = None   # set while a run is in progress (begin/end/first/last)
+        self.natoms_lost = 0    # atoms removed through a boundary since thermo last checked
 
     @property
     def skin(self) -> float:

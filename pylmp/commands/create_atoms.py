@@ -47,9 +47,11 @@ def add_sphere_atoms(system, types, x) -> slice:
     return rows
 
 
-def remap_point(box, x) -> list[float]:
-    """Domain::remap of one point: wrap periodic coordinates into [lo, hi)."""
-    x = list(x)
+def remap(box, x, image=(0, 0, 0)) -> tuple[list[float], list[int]]:
+    """Domain::remap: wrap periodic coordinates into [lo, hi), counting the crossings in the
+    image flags."""
+    x = [float(v) for v in x]
+    image = [int(v) for v in image]
     for d in range(3):
         if box.boundary[d][0] != "p":
             continue
@@ -57,10 +59,12 @@ def remap_point(box, x) -> list[float]:
         prd = hi - lo
         while x[d] < lo:
             x[d] += prd
+            image[d] -= 1
         while x[d] >= hi:
             x[d] -= prd
+            image[d] += 1
         x[d] = max(x[d], lo)
-    return x
+    return x, image
 
 
 def minimum_image(box, d: np.ndarray) -> np.ndarray:
@@ -72,8 +76,10 @@ def minimum_image(box, d: np.ndarray) -> np.ndarray:
         half = 0.5 * prd
         col = d[:, k]
         far = np.abs(col) > half
-        col[far & (col < 0.0)] += prd
-        col[far & (col >= 0.0)] -= prd
+        below = far & (col < 0.0)
+        above = far & (col >= 0.0)
+        col[below] += prd
+        col[above] -= prd
     return d
 
 
@@ -204,7 +210,7 @@ def create_atoms(lmp, args: list[str]) -> None:
 def add_single(system, ntype: int, xone, remapflag: bool) -> None:
     box = system.box
     if remapflag:
-        xone = remap_point(box, xone)
+        xone = remap(box, xone)[0]
     if all(box.lo[d] <= xone[d] < box.hi[d] for d in range(3)):
         add_sphere_atoms(system, [ntype], np.array([xone]))
 

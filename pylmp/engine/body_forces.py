@@ -48,3 +48,18 @@ def enforce2d(v, f, omega, torque, mask, groupbit):
             omega[i, 1] = 0.0
             torque[i, 0] = 0.0
             torque[i, 1] = 0.0
+
+
+@njit(cache=True, error_model="numpy")
+def set_force(f, selected, values, set_component):
+    """Overwrite the chosen force components of the selected atoms; returns the summed force
+    of those atoms before overwriting."""
+    total = np.zeros(3)
+    for i in range(f.shape[0]):
+        if selected[i]:
+            for k in range(3):
+                total[k] += f[i, k]
+            for k in range(3):
+                if set_component[k]:
+                    f[i, k] = values[k]
+    return total

@@ -1,4 +1,5 @@
-"""Screen and log file, as LAMMPS writes them: most text goes to both; some to one only."""
+"""Screen and log file, as LAMMPS writes them: most text goes to both; echoed commands go to
+the log only by default; some text goes to one of them only."""
 
 from __future__ import annotations
 
@@ -13,10 +14,13 @@ class Output:
         self.where = None   # the deck location of the command being executed (for warnings)
 
     def open_log(self, path: str | None, append: bool = False) -> None:
-        """log FILE [append]: close the current log file, open another (None: no log)."""
+        """log FILE [append]: close the current log file, open another (None: no log).
+        Raises OSError if the file cannot be opened (the log command reports it)."""
         if self.log is not None:
             self.log.close()
-        self.log = open(path, "a" if append else "w") if path else None
+            self.log = None
+        if path:
+            self.log = open(path, "a" if append else "w")
 
     def message(self, text: str) -> None:
         """A line (or lines) for screen and log."""
@@ -39,10 +43,17 @@ class Output:
     def flush(self) -> None:
         for stream in (self.screen, self.log):
             if stream is not None:
-                stream.flush()
+                try:
+                    stream.flush()
+                except (OSError, ValueError):   # a closed pipe or file: nothing more to save
+                    pass
 
     def close(self) -> None:
+        """Flush both; close the log file and a screen file (not the terminal)."""
         self.flush()
         if self.log is not None:
             self.log.close()
             self.log = None
+        if self.screen is not None and self.screen not in (sys.stdout, sys.stderr):
+            self.screen.close()
+            self.screen = None

@@ -408,6 +408,9 @@ def _call(name: str, arg_trees: list) -> Node:
             raise FormulaError("Invalid is_defined() function in variable formula")
         kind, ident = words
         return lambda ev: ev.is_defined(kind, ident)
+    if not arg_trees and (name in PURE_FUNCTIONS or name in CONTEXT_FUNCTIONS
+                          or name == "ternary"):
+        raise _syntax()   # LAMMPS evaluates the empty argument text
     args = [_build(t) for t in arg_trees]
     if name in PURE_FUNCTIONS:
         nargs, fn = PURE_FUNCTIONS[name]

@@ -113,6 +113,9 @@ class Compute(Style):
     def modify_params(self, args: list[str]) -> None:
         raise LammpsError(f"Illegal compute_modify command for compute {self.style_name}")
 
+    def setup(self) -> None:
+        """At each run's setup, before the fixes' setup (Modify::setup)."""
+
     def compute_scalar(self) -> float:
         raise LammpsError(f"Compute {self.id} does not calculate a scalar")
 

@@ -16,6 +16,7 @@ from pylmp.compare.diff import read_dump
 from pylmp.compare.engines import run_lammps
 from pylmp.errors import LammpsError
 from pylmp.output.log import Output
+from pylmp.output.timer import Timer
 from pylmp.registry import load_all, lookup_command
 from pylmp.run import run
 from pylmp.system import System
@@ -113,11 +114,12 @@ class _Recorder:
         self.lmp = lmp
         self.frames: dict[int, dict[str, np.ndarray]] = {}
         self.next = 0
+        self.timer = Timer()
 
     def init(self): ...
     def setup_banner(self, run): ...
 
-    def setup(self, run):
+    def setup(self, run, **_):
         self.write(self.lmp.system.ntimestep)
 
     def write(self, step):
@@ -144,10 +146,8 @@ class EqualVariables:
         self.functions = functions
         self.other_styles = set(other_styles)   # names of variables of other styles
 
-    def find(self, name):
-        if name in self.other_styles:
-            return name
-        return self.functions.get(name)
+    def exists(self, name) -> bool:
+        return name in self.functions or name in self.other_styles
 
     def is_equal_style(self, name) -> bool:
         return name in self.functions
@@ -201,7 +201,7 @@ class InProcess:
         return self.output.frames
 
 
-PYLMP_COMMANDS = ("fix ", "unfix ", "fix_modify ")
+PYLMP_COMMANDS = ("fix", "unfix", "fix_modify", "region")
 
 
 def pylmp_frames(scene: Scene, frames0, commands: list[str], nsteps: int, variables=None):
@@ -213,7 +213,7 @@ def pylmp_frames(scene: Scene, frames0, commands: list[str], nsteps: int, variab
     lmp = InProcess(scene, first.data[:, cols.index("mass")], first.data[:, cols.index("radius")],
                     variables)
     for line in commands:
-        if line.startswith(PYLMP_COMMANDS):
+        if line.split()[0] in PYLMP_COMMANDS:
             lmp.command(line)
     return lmp.run(nsteps)
 
@@ -261,13 +261,16 @@ def lammps_error(tmp_path: Path, scene: Scene, commands: list[str]) -> str:
     raise AssertionError("LAMMPS accepted the deck:\n" + "\n".join(deck))
 
 
-def pylmp_error(scene: Scene, commands: list[str], variables=None, other_styles=()) -> str:
+def pylmp_error(scene: Scene, commands: list[str], variables=None, other_styles=(),
+                atom_style="sphere", box_defined=True) -> str:
     """The message pylmp raises for the same commands (including the run's init)."""
     lmp = InProcess(scene, np.ones(scene.n), scene.diameter / 2)
     lmp.variables = EqualVariables(lmp, variables or {}, other_styles)
+    lmp.system.atom_style = atom_style
+    lmp.system.box.defined = box_defined
     try:
         for line in commands:
-            if line.startswith(PYLMP_COMMANDS):
+            if line.split()[0] in PYLMP_COMMANDS:
                 lmp.command(line)
         lmp.run(0)
     except LammpsError as err:

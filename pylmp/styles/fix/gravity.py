@@ -36,6 +36,8 @@ class FixGravity(Fix):
             raise LammpsError("Illegal fix gravity command")
         # parameter name -> variable name, for the values given as v_name
         self.variables: dict[str, str] = {}
+        self.magnitude = self.vert = self.phi = self.theta = 0.0
+        self.xdir = self.ydir = self.zdir = 0.0
         self._value("magnitude", args[0])
         self.style = args[1]
         names = _ARGS.get(self.style)
@@ -66,12 +68,10 @@ class FixGravity(Fix):
             setattr(self, name, numeric(word))
 
     def init(self) -> None:
-        variables = getattr(self.lmp, "variables", None)
         for name in self.variables.values():
-            var = variables.find(name) if variables is not None else None
-            if var is None:
+            if not self.lmp.variables.exists(name):
                 raise LammpsError("Variable name for fix gravity does not exist")
-            if not variables.is_equal_style(name):
+            if not self.lmp.variables.is_equal_style(name):
                 raise LammpsError("Variable for fix gravity is invalid style")
 
     def setup(self) -> None:

@@ -1,0 +1,243 @@
+"""``pylmp``: the command line of LAMMPS's ``lmp`` (single-dash flags, same meanings), plus
+pylmp's own options with double dashes.
+
+    pylmp -in in.pour -var seed 123 -log none
+    pylmp < in.pour
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+import textwrap
+import time
+from dataclasses import dataclass, field
+
+from . import __version__
+from .errors import LammpsError, QuitSignal
+from .output.log import Output
+
+LAMMPS_SYNTAX = "22 Jul 2025"
+BANNER = f"pylmp {__version__} (LAMMPS {LAMMPS_SYNTAX} syntax)"
+
+USAGE = f"""\
+Usage: pylmp [options] [< input]
+
+Options, as lmp's:
+  -in/-i FILE            read commands from FILE (default: standard input)
+  -var/-v NAME V1 V2 ..  define index variable NAME with values V1 V2 ...
+  -log/-l FILE|none      log file (default: log.lammps)
+  -screen/-sc FILE|none  where screen output goes (default: the terminal)
+  -echo/-e none|screen|log|both
+                         echo commands (default: log)
+  -suffix/-sf STYLE      accepted; pylmp has one engine
+  -package/-pk ARGS      accepted; pylmp has one engine
+  -nocite/-nc            accepted (pylmp writes no citation file)
+  -nonbuf/-nb            flush screen and log after every line
+  -help/-h               this text and the commands and styles pylmp has
+
+pylmp's own options:
+  --allow-shell          let the deck's shell command run programs
+  --version              print the version and exit
+"""
+
+
+@dataclass
+class Options:
+    input: str | None = None
+    variables: list[tuple[str, list[str]]] = field(default_factory=list)
+    log: str | None = "log.lammps"
+    screen: str | None = "-"          # "-" is the terminal (stdout)
+    echo: str | None = None
+    allow_shell: bool = False
+    unbuffered: bool = False
+    help: bool = False
+    version: bool = False
+
+
+def _invalid(arg: str) -> LammpsError:
+    return LammpsError(f"Invalid command-line argument: {arg}")
+
+
+def parse_args(argv: list[str]) -> Options:
+    opts = Options()
+    i = 0
+
+    def value(k: int) -> str:
+        if i + k >= len(argv):
+            raise _invalid(argv[i])
+        return argv[i + k]
+
+    while i < len(argv):
+        arg = argv[i]
+        if arg in ("-in", "-i"):
+            opts.input = value(1)
+            i += 2
+        elif arg in ("-var", "-v"):
+            name = value(1)
+            value(2)   # at least one value
+            j = i + 3
+            while j < len(argv) and not argv[j].startswith("-"):
+                j += 1
+            opts.variables.append((name, argv[i + 2: j]))
+            i = j
+        elif arg in ("-log", "-l"):
+            opts.log = None if value(1) == "none" else value(1)
+            i += 2
+        elif arg in ("-screen", "-sc"):
+            opts.screen = None if value(1) == "none" else value(1)
+            i += 2
+        elif arg in ("-echo", "-e"):
+            if value(1) not in ("none", "screen", "log", "both"):
+                raise LammpsError(f"Unknown echo keyword: {value(1)}")
+            opts.echo = value(1)
+            i += 2
+        elif arg in ("-suffix", "-sf"):
+            value(1)
+            i += 2
+        elif arg in ("-package", "-pk"):
+            value(1)
+            j = i + 2
+            while j < len(argv) and not argv[j].startswith("-"):
+                j += 1
+            i = j
+        elif arg in ("-nocite", "-nc"):
+            i += 1
+        elif arg in ("-nonbuf", "-nb"):
+            opts.unbuffered = True
+            i += 1
+        elif arg in ("-help", "-h"):
+            opts.help = True
+            i += 1
+        elif arg == "--allow-shell":
+            opts.allow_shell = True
+            i += 1
+        elif arg == "--version":
+            opts.version = True
+            i += 1
+        elif arg in ("-partition", "-p", "-plog", "-pscreen", "-kokkos", "-k", "-reorder",
+                     "-restart2data", "-r2data", "-restart2dump", "-r2dump", "-mpicolor",
+                     "-cite", "-c", "-skiprun", "-sr", "-mdi"):
+            raise LammpsError(f"Command-line option {arg} exists in LAMMPS but is not "
+                              "modelled by pylmp")
+        else:
+            raise _invalid(arg)
+    return opts
+
+
+def open_output(opts: Options) -> Output:
+    """Screen and log as the options ask; the banner goes to both, as LAMMPS's does."""
+    if opts.screen == "-":
+        screen = sys.stdout
+    elif opts.screen is None:
+        screen = None
+    else:
+        screen = _open_file(opts.screen, "screen file")
+    log = _open_file(opts.log, "logfile") if opts.log else None
+    if opts.unbuffered:
+        for stream in (screen, log):
+            if stream is not None and hasattr(stream, "reconfigure"):
+                stream.reconfigure(line_buffering=True)
+    out = Output(screen=screen, log=log)
+    out.message(BANNER)
+    return out
+
+
+def _open_file(path: str, what: str):
+    try:
+        return open(path, "w")
+    except OSError as err:
+        raise LammpsError(f"Cannot open {what} {path}: {err.strerror}") from None
+
+
+def start(opts: Options):
+    """An interpreter with the outputs, -var variables and -echo setting of ``opts``."""
+    from .interpreter import Interpreter
+
+    out = open_output(opts)
+    lmp = Interpreter(output=out, allow_shell=opts.allow_shell)
+    try:
+        for name, values in opts.variables:
+            lmp.variables.set_index(name, values)
+        if opts.echo is not None:
+            lmp.execute(["echo", opts.echo], None)
+    except LammpsError:
+        out.close()
+        raise
+    return lmp
+
+
+def wall_time(seconds: float) -> str:
+    total = int(seconds)
+    return f"Total wall time: {total // 3600}:{total // 60 % 60:02d}:{total % 60:02d}"
+
+
+def run(lmp, path: str | None) -> int:
+    """Run the deck to its end, a quit, or an error; the exit status."""
+    previous = signal.getsignal(signal.SIGINT)
+
+    def interrupt(signum, frame):
+        if lmp.interrupted:       # a second Ctrl-C stops at once
+            raise KeyboardInterrupt
+        lmp.interrupted = True
+
+    if previous is signal.default_int_handler:
+        signal.signal(signal.SIGINT, interrupt)
+    out = lmp.out
+    try:
+        lmp.file(path)
+        out.message(wall_time(time.perf_counter() - lmp.start_time))
+        return 0
+    except QuitSignal as stop:
+        if stop.message:
+            out.message(stop.message)
+        return stop.status
+    except LammpsError as err:
+        out.message(err.format())
+        return 1
+    except KeyboardInterrupt:
+        out.message("ERROR: Interrupted (Ctrl-C)")
+        return 130
+    finally:
+        if previous is signal.default_int_handler:
+            signal.signal(signal.SIGINT, previous)
+        out.close()
+        sys.stdout.flush()
+
+
+def help_text() -> str:
+    from .registry import COMMANDS, KEYWORDS, STYLES, load_all
+
+    load_all()
+    parts = [BANNER, "", USAGE, "Commands and styles pylmp has (the rest of LAMMPS's are "
+             "reported as not modelled):", ""]
+
+    def listing(title: str, names) -> None:
+        parts.append(f"* {title}:")
+        body = " ".join(sorted(names)) or "(none)"
+        parts.append(textwrap.fill(body, width=78, initial_indent="  ",
+                                   subsequent_indent="  "))
+        parts.append("")
+
+    listing("Commands", COMMANDS)
+    for kind in sorted(STYLES):
+        listing(f"{kind.capitalize()} styles", STYLES[kind])
+    listing("Thermo keywords", KEYWORDS)
+    return "\n".join(parts)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    try:
+        opts = parse_args(argv)
+        if opts.version:
+            print(BANNER)
+            return 0
+        if opts.help:
+            print(help_text())
+            return 0
+        lmp = start(opts)
+    except LammpsError as err:
+        print(err.format())
+        return 1
+    return run(lmp, opts.input)

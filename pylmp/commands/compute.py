@@ -1,0 +1,84 @@
+"""compute, uncompute, compute_modify (src/modify.cpp add_compute/delete_compute/
+modify_compute and Compute::modify_params)."""
+
+from __future__ import annotations
+
+import re
+
+from ..errors import LammpsError
+from ..numeric import logical, numeric
+from ..registry import command, lookup_style
+
+_COMPUTE_ID = re.compile(r"^[A-Za-z0-9_]+$")
+
+
+def create_compute(lmp, args: list[str]):
+    """Modify::add_compute: a new compute, stored by ID in input order."""
+    if len(args) < 3:
+        raise LammpsError("Illegal compute command: missing argument(s)")
+    compute_id, group, style_name = args[0], args[1], args[2]
+    system = lmp.system
+    if compute_id in system.computes:
+        raise LammpsError(f"Reuse of compute ID '{compute_id}'")
+    cls = lookup_style("compute", style_name)
+    if not _COMPUTE_ID.match(compute_id):
+        raise LammpsError(
+            f"Compute ID {compute_id} must only have alphanumeric or underscore characters")
+    if system.groups.find(group) < 0:
+        raise LammpsError(f"Group ID {group} requested by compute {style_name} does not exist")
+    compute = cls(lmp, compute_id, group, args[3:])
+    system.computes[compute_id] = compute
+    return compute
+
+
+def _with_thermo_computes(lmp) -> None:
+    """The output schedule (built on first use) creates thermo_temp, thermo_press and
+    thermo_pe; LAMMPS has them from the start, before any compute of the deck."""
+    lmp.output
+
+
+@command("compute")
+def compute(lmp, args: list[str]) -> None:
+    _with_thermo_computes(lmp)
+    create_compute(lmp, args)
+
+
+@command("uncompute")
+def uncompute(lmp, args: list[str]) -> None:
+    _with_thermo_computes(lmp)
+    if len(args) != 1:
+        raise LammpsError("Illegal uncompute command")
+    if args[0] not in lmp.system.computes:
+        raise LammpsError(f"Could not find compute ID {args[0]} to delete")
+    del lmp.system.computes[args[0]]
+
+
+@command("compute_modify")
+def compute_modify(lmp, args: list[str]) -> None:
+    """The keywords every compute takes (extra/dof, dynamic/dof); any other keyword goes to
+    the compute's own ``modify_param(words) -> count`` (0: not one of its keywords)."""
+    _with_thermo_computes(lmp)
+    if len(args) < 2:
+        raise LammpsError("Illegal compute_modify command: missing argument(s)")
+    target = lmp.system.computes.get(args[0])
+    if target is None:
+        raise LammpsError(f"Could not find compute_modify ID {args[0]}")
+    words = args[1:]
+    i = 0
+    while i < len(words):
+        key = words[i]
+        if key in ("extra/dof", "extra", "dynamic/dof"):
+            if i + 2 > len(words):
+                raise LammpsError(f"Illegal compute_modify {key} command: missing argument(s)")
+            if key == "dynamic/dof":
+                target.dynamic_user = logical(words[i + 1])
+            else:
+                target.extra_dof = numeric(words[i + 1])
+            i += 2
+            continue
+        own = getattr(target, "modify_param", None)
+        used = own(words[i:]) if own is not None else 0
+        if used == 0:
+            raise LammpsError(f"Compute {target.id} {target.style_name} does not support "
+                              f"compute_modify {key} command")
+        i += used

@@ -1,0 +1,399 @@
+"""read_data and write_data for atom_style sphere, in LAMMPS's data file format: what LAMMPS's
+write_data writes pylmp reads, and what pylmp writes LAMMPS reads (numbers in shortest
+round-trip form, so a file written and read back reproduces every double)."""
+
+from __future__ import annotations
+
+import math
+import re
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .. import domain
+from ..errors import LammpsError
+from ..numeric import inumeric, numeric
+from ..registry import command
+from .box import PROCESSOR_GRID, check_2d_periodic_z, define_box, require_sphere
+from .comm import warn_zero_comm_cutoff
+from .create_atoms import remap
+from .formatting import fmt
+
+LAMMPS_VERSION = "22 Jul 2025"
+EPSILON = 1.0e-6
+FOUR_THIRDS_PI = 4.0 * math.pi / 3.0
+
+SECTIONS = {
+    "Atoms", "Velocities", "Ellipsoids", "Lines", "Triangles", "Bodies", "Bonds", "Angles",
+    "Dihedrals", "Impropers", "Masses", "Pair Coeffs", "PairIJ Coeffs", "Bond Coeffs",
+    "Angle Coeffs", "Dihedral Coeffs", "Improper Coeffs", "BondBond Coeffs",
+    "BondAngle Coeffs", "MiddleBondTorsion Coeffs", "EndBondTorsion Coeffs",
+    "AngleTorsion Coeffs", "AngleAngleTorsion Coeffs", "BondBond13 Coeffs",
+    "AngleAngle Coeffs", "Atom Type Labels", "Bond Type Labels", "Angle Type Labels",
+    "Dihedral Type Labels", "Improper Type Labels",
+}
+TOPOLOGY = ("bonds", "angles", "dihedrals", "impropers")
+BONUS = ("ellipsoids", "lines", "triangles", "bodies")
+FLOAT = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+ATOM_COLUMNS = 7        # id type diameter density x y z
+VELOCITY_COLUMNS = 7    # id vx vy vz omegax omegay omegaz
+
+
+class _Reader:
+    """Lines of a data file with LAMMPS's ReadData reading rules."""
+
+    def __init__(self, path: str):
+        try:
+            self.lines = Path(path).read_text().splitlines()
+        except OSError as err:
+            raise LammpsError(f"Cannot open file {path}: {err.strerror}") from None
+        self.i = 0
+
+    def next(self) -> str | None:
+        if self.i >= len(self.lines):
+            return None
+        self.i += 1
+        return self.lines[self.i - 1]
+
+    def take(self, n: int) -> list[str]:
+        if self.i + n > len(self.lines):
+            raise LammpsError("Unexpected end of data file")
+        chunk = self.lines[self.i: self.i + n]
+        self.i += n
+        return chunk
+
+    def keyword(self, line: str | None) -> tuple[str, str]:
+        """ReadData::parse_keyword: from ``line`` on, the first non-blank, non-comment line is
+        a section keyword with an optional ``# style``; the line after it is skipped."""
+        while line is not None and (not line.strip() or line.strip().startswith("#")):
+            line = self.next()
+        if line is None:
+            return "", ""
+        self.next()
+        text, _, hint = line.partition("#")
+        return text.strip(), hint.strip()
+
+
+@command("read_data")
+def read_data(lmp, args: list[str]) -> None:
+    if not args:
+        raise LammpsError("Illegal read_data command: missing argument(s)")
+    system = lmp.system
+    start = time.perf_counter()
+    coeffs = True
+    group_bit = 0
+    extra_types = 0
+    i = 1
+    while i < len(args):
+        key = args[i]
+        if key == "nocoeff":
+            coeffs = False
+            i += 1
+        elif key in ("group", "extra/atom/types"):
+            if i + 2 > len(args):
+                raise LammpsError(f"Illegal read_data {key} command: missing argument(s)")
+            if key == "group":
+                group_bit = system.groups.create(args[i + 1])
+            else:
+                extra_types = inumeric(args[i + 1])
+                if extra_types < 0:
+                    raise LammpsError(f"Illegal read_data extra/atom/types value {extra_types}")
+            i += 2
+        elif key == "shift":
+            raise LammpsError("Cannot use read_data shift without add keyword")
+        elif key in ("extra/bond/types", "extra/bond/per/atom"):
+            raise LammpsError("No bonds allowed with atom style sphere")
+        elif key in ("extra/angle/types", "extra/angle/per/atom"):
+            raise LammpsError("No angles allowed with atom style sphere")
+        elif key in ("extra/dihedral/types", "extra/dihedral/per/atom"):
+            raise LammpsError("No dihedrals allowed with atom style sphere")
+        elif key in ("extra/improper/types", "extra/improper/per/atom"):
+            raise LammpsError("No impropers allowed with atom style sphere")
+        elif key == "extra/special/per/atom":
+            raise LammpsError("No bonded interactions allowed with atom style sphere")
+        elif key in ("add", "offset", "fix"):
+            raise LammpsError(
+                f"Read_data keyword {key} exists in LAMMPS but is not modelled by pylmp")
+        else:
+            raise LammpsError(f"Unknown read_data keyword {key}")
+    check_2d_periodic_z(system)
+    if system.box.defined:
+        raise LammpsError(
+            "Cannot use read_data without add keyword after simulation box is defined")
+    reader = _Reader(args[0])
+    require_sphere(system, "Read_data")
+    system.ntimestep = 0
+    lmp.out.message("Reading data file ...")
+    header = _header(reader)
+    ntypes = header["ntypes"] + extra_types
+    lo, hi = header["lo"], header["hi"]
+    if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
+        raise LammpsError("Read_data zlo/zhi for 2d simulation must straddle 0.0")
+    define_box(lmp, lo, hi, ntypes, "  ")
+    lmp.out.message(PROCESSOR_GRID)
+
+    natoms = header["natoms"]
+    first = system.atoms.n
+    atoms_read = False
+    section, hint = header["keyword"]
+    while section:
+        if section == "Atoms":
+            atoms_read = True
+            _atoms(lmp, reader.take(natoms), natoms)
+        elif section == "Velocities":
+            if not atoms_read:
+                raise LammpsError("Must read Atoms before Velocities")
+            _velocities(lmp, reader.take(natoms), natoms)
+        elif section == "Masses":
+            raise LammpsError("Cannot set mass for atom style sphere")
+        elif section in ("Pair Coeffs", "PairIJ Coeffs"):
+            count = ntypes if section == "Pair Coeffs" else ntypes * (ntypes + 1) // 2
+            lines = reader.take(count)
+            if coeffs:
+                _pair_coeffs(lmp, section, lines)
+        elif section in ("Ellipsoids", "Lines", "Triangles", "Bodies"):
+            raise LammpsError(f"Invalid data file section: {section}")
+        elif section in ("Bonds", "Angles", "Dihedrals", "Impropers") or section.endswith(
+                "Coeffs"):
+            raise LammpsError(f"Invalid data file section: {section}")
+        elif section.endswith("Type Labels"):
+            raise LammpsError(
+                f"Data file section {section} exists in LAMMPS but is not modelled by pylmp")
+        else:
+            raise LammpsError(f"Unknown identifier in data file: {section}")
+        section, hint = reader.keyword(reader.next())
+    if natoms > 0 and not atoms_read:
+        raise LammpsError("No valid atoms found in data file")
+    if group_bit:
+        system.atoms.mask[first:] |= group_bit
+    if domain.shrink_wrapped(system):
+        domain.reset_box(system)
+    lmp.out.message(f"  read_data CPU = {time.perf_counter() - start:.3f} seconds")
+
+
+def _header(reader: _Reader) -> dict:
+    """ReadData::header: counts and box bounds up to the first section keyword."""
+    if reader.next() is None:
+        raise LammpsError("Unexpected end of data file")
+    info = {"natoms": 0, "ntypes": 0, "lo": [-0.5, -0.5, -0.5], "hi": [0.5, 0.5, 0.5]}
+    counts = {}
+    line = None
+    while True:
+        raw = reader.next()
+        if raw is None:
+            line = None
+            break
+        text = raw.split("#", 1)[0]
+        if not text.strip():
+            continue
+        words = text.split()
+        padded = text + " "
+        m_count = re.match(r"^\s*\d+\s+(atoms|atom\s+types|bonds|angles|dihedrals|impropers|"
+                           r"ellipsoids|lines|triangles|bodies|bond\s+types|angle\s+types|"
+                           r"dihedral\s+types|improper\s+types)\s", padded)
+        m_box = re.match(rf"^\s*{FLOAT}\s+{FLOAT}\s+([xyz])lo\s+\1hi\s", padded)
+        if m_count:
+            key = " ".join(m_count.group(1).split())
+            counts[key] = int(words[0])
+        elif m_box:
+            d = "xyz".index(m_box.group(1))
+            info["lo"][d] = numeric(words[0])
+            info["hi"][d] = numeric(words[1])
+        elif re.match(rf"^\s*{FLOAT}\s+{FLOAT}\s+{FLOAT}\s+xy\s+xz\s+yz\s", padded):
+            raise LammpsError("Triclinic boxes exist in LAMMPS but are not modelled by pylmp")
+        elif re.search(r"extra (bond|angle|dihedral|improper|special) per atom", text):
+            pass   # reserves room for topology, which atom style sphere never stores
+        else:
+            line = raw
+            break
+    for kind in BONUS:
+        if counts.get(kind):
+            raise LammpsError(f"No {kind} allowed with this atom style")
+    section = reader.keyword(line)
+    if section[0] not in SECTIONS:
+        raise LammpsError(f"Unknown identifier in data file: {section[0]}")
+    for kind in TOPOLOGY:
+        if counts.get(kind) or counts.get(kind[:-1] + " types"):
+            raise LammpsError(f"No {kind} allowed with this atom style")
+    info["natoms"] = counts.get("atoms", 0)
+    info["ntypes"] = counts.get("atom types", 0)
+    info["keyword"] = section
+    return info
+
+
+def _atoms(lmp, lines: list[str], natoms: int) -> None:
+    """Atom::data_atoms + AtomVecSphere::data_atom_post: id type diameter density x y z
+    [ix iy iz]; coordinates wrapped into periodic dimensions with their image flags."""
+    system = lmp.system
+    box = system.box
+    lmp.out.message("  reading atoms ...")
+    location = "Atoms section of data file"
+    if not lines:
+        raise LammpsError(f"Missing data in {location}")
+    first = lines[0].split()
+    nwords = next((k for k, w in enumerate(first) if w.startswith("#")), len(first))
+    if nwords not in (ATOM_COLUMNS, ATOM_COLUMNS + 3):
+        raise LammpsError(f"Incorrect format in {location}: {lines[0].strip()}")
+    imageflag = nwords == ATOM_COLUMNS + 3
+    periodic = [box.boundary[d][0] == "p" for d in range(3)]
+    sublo = [float(v) for v in box.lo]
+    subhi = [float(v) for v in box.hi]
+    for d in range(3):
+        if periodic[d]:
+            eps = float(box.hi[d] - box.lo[d]) * EPSILON
+            sublo[d] -= eps
+            subhi[d] += eps
+    reset_image = [False, False, False]
+    rows = []
+    for number, line in enumerate(lines, start=1):
+        values = line.split()
+        if not values or values[0].startswith("#"):
+            continue
+        if len(values) < nwords or (len(values) > nwords and not values[nwords].startswith("#")):
+            raise LammpsError(f"Incorrect format in {location}: {line.strip()}")
+        image = [0, 0, 0]
+        if imageflag:
+            image = [inumeric(w) for w in values[nwords - 3: nwords]]
+            if system.dimension == 2 and image[2] != 0:
+                raise LammpsError("Z-direction image flag must be 0 for 2d-systems")
+            for d in range(3):
+                if not periodic[d] and image[d] != 0:
+                    reset_image[d] = True
+                    image[d] = 0
+        x = [numeric(w) for w in values[4:7]]
+        x, image = remap(box, x, image)
+        if not all(sublo[d] <= x[d] < subhi[d] for d in range(3)):
+            continue
+        atom_id = inumeric(values[0])
+        if atom_id <= 0:
+            raise LammpsError(f"Invalid atom ID {atom_id} in line {number} of {location}")
+        itype = inumeric(values[1])
+        if itype < 1 or itype > system.atoms.ntypes:
+            raise LammpsError(f"Invalid atom type {itype} in {location}: {line.strip()}")
+        radius = 0.5 * numeric(values[2])
+        rmass = numeric(values[3])
+        if radius > 0.0:
+            rmass *= FOUR_THIRDS_PI * radius * radius * radius
+        if rmass <= 0.0:
+            raise LammpsError("Invalid density in Atoms section of data file")
+        rows.append((atom_id, itype, radius, rmass, x, image))
+    for d, axis in enumerate("xyz"):
+        if reset_image[d]:
+            lmp.out.warning(f"Non-zero imageflag(s) in {axis} direction for non-periodic "
+                            "boundary reset to zero")
+    atoms = system.atoms
+    n_before = atoms.n
+    if rows:
+        new = atoms.add(len(rows))
+        atoms.id[new] = [r[0] for r in rows]
+        atoms.type[new] = [r[1] for r in rows]
+        atoms.radius[new] = [r[2] for r in rows]
+        atoms.rmass[new] = [r[3] for r in rows]
+        atoms.x[new] = [r[4] for r in rows]
+        atoms.image[new] = [r[5] for r in rows]
+        atoms.mask[new] = 1
+    lmp.out.message(f"  {atoms.n - n_before} atoms")
+    if atoms.n - n_before != natoms:
+        raise LammpsError("Did not assign all atoms correctly")
+    if len(np.unique(atoms.id)) != atoms.n:
+        raise LammpsError("Duplicate atom IDs exist")
+
+
+def _velocities(lmp, lines: list[str], natoms: int) -> None:
+    atoms = lmp.system.atoms
+    lmp.out.message("  reading velocities ...")
+    where = atoms.index_of_ids()
+    max_id = atoms.max_id()
+    for line in lines:
+        values = line.split("#", 1)[0].split()
+        if not values:
+            continue
+        if len(values) != VELOCITY_COLUMNS:
+            raise LammpsError(
+                f"Incorrect format in Velocities section of data file: {line.strip()}")
+        atom_id = inumeric(values[0])
+        if atom_id <= 0 or atom_id > max_id:
+            raise LammpsError(
+                f"Invalid atom ID {atom_id} in Velocities section of data file: {line}")
+        row = where.get(atom_id)
+        if row is not None:
+            atoms.v[row] = [numeric(w) for w in values[1:4]]
+            atoms.omega[row] = [numeric(w) for w in values[4:7]]
+    lmp.out.message(f"  {natoms} velocities")
+
+
+def _pair_coeffs(lmp, section: str, lines: list[str]) -> None:
+    """Each line's coefficients go to the pair style's coeff, as a pair_coeff command."""
+    pair = lmp.system.pair
+    if pair is None:
+        raise LammpsError(f"Must define pair_style before {section}")
+    for line in lines:
+        words = line.split("#", 1)[0].split()
+        if not words:
+            continue
+        if section == "Pair Coeffs":
+            pair.coeff([words[0], words[0]] + words[1:])
+        else:
+            pair.coeff(words)
+
+
+@command("write_data")
+def write_data(lmp, args: list[str]) -> None:
+    system = lmp.system
+    if not system.box.defined:
+        raise LammpsError("Write_data command before simulation box is defined")
+    if not args:
+        raise LammpsError("Illegal write_data command: missing argument(s)")
+    for key in args[1:]:
+        if key in ("nocoeff", "nofix", "nolabelmap"):
+            continue   # sphere data files carry no coefficients, fix sections or labels
+        if key in ("pair", "types", "triclinic/general"):
+            raise LammpsError(
+                f"Write_data keyword {key} exists in LAMMPS but is not modelled by pylmp")
+        raise LammpsError(f"Unknown write_data keyword: {key}")
+    path = args[0].replace("*", str(system.ntimestep))
+    lmp.out.message("System init for write_data ...")
+    prepare_for_output(lmp)
+    Path(path).write_text(data_file_text(system))
+
+
+def prepare_for_output(lmp) -> None:
+    """What write_data does before writing: lmp->init(), then wrap atoms into periodic
+    dimensions, shrink-wrap, and drop atoms outside non-periodic bounds (Comm::exchange)."""
+    from ..run import init
+
+    system = lmp.system
+    init(lmp)
+    domain.pbc(system)
+    domain.reset_box(system)
+    warn_zero_comm_cutoff(lmp)
+    natoms = system.atoms.n
+    domain.exchange(system)
+    if system.atoms.n != natoms:
+        raise LammpsError("Atom count is inconsistent, cannot write data file")
+
+
+def data_file_text(system) -> str:
+    atoms = system.atoms
+    box = system.box
+    out = [f"LAMMPS data file via write_data, version {LAMMPS_VERSION}, "
+           f"timestep = {system.ntimestep}, units = {system.units.style}",
+           "", f"{atoms.n} atoms", f"{atoms.ntypes} atom types", ""]
+    for d, axis in enumerate("xyz"):
+        out.append(f"{fmt(box.lo[d])} {fmt(box.hi[d])} {axis}lo {axis}hi")
+    if atoms.n:
+        out += ["", "Atoms # sphere", ""]
+        radius, rmass = atoms.radius, atoms.rmass
+        for i in range(atoms.n):
+            r = float(radius[i])
+            density = float(rmass[i]) / (FOUR_THIRDS_PI * r * r * r) if r != 0.0 else rmass[i]
+            x, im = atoms.x[i], atoms.image[i]
+            out.append(f"{atoms.id[i]} {atoms.type[i]} {fmt(2.0 * r)} {fmt(density)} "
+                       f"{fmt(x[0])} {fmt(x[1])} {fmt(x[2])} {im[0]} {im[1]} {im[2]}")
+        out += ["", "Velocities", ""]
+        for i in range(atoms.n):
+            v, w = atoms.v[i], atoms.omega[i]
+            out.append(f"{atoms.id[i]} {fmt(v[0])} {fmt(v[1])} {fmt(v[2])} "
+                       f"{fmt(w[0])} {fmt(w[1])} {fmt(w[2])}")
+    return "\n".join(out) + "\n"

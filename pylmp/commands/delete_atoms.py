@@ -1,0 +1,80 @@
+"""delete_atoms group|region ID [compress yes|no]: remove atoms, filling each hole with the
+last atom as LAMMPS does, then (compress yes) renumber IDs 1..N in storage order."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import LammpsError
+from ..numeric import logical
+from ..registry import command
+from .region import find_region
+
+UNMODELLED = ("overlap", "random", "variable", "partial", "porosity")
+
+
+@command("delete_atoms")
+def delete_atoms(lmp, args: list[str]) -> None:
+    system = lmp.system
+    if not system.box.defined:
+        raise LammpsError("Delete_atoms command before simulation box is defined")
+    if not args:
+        raise LammpsError("Illegal delete_atoms command: missing argument(s)")
+    style = args[0]
+    atoms = system.atoms
+    if style in ("group", "region"):
+        if len(args) < 2:
+            raise LammpsError(f"Illegal delete_atoms {style} command: missing argument(s)")
+        if style == "group":
+            if system.groups.find(args[1]) < 0:
+                raise LammpsError(
+                    f"Group ID {args[1]} requested by delete_atoms does not exist")
+            bit = system.groups.bit(args[1])
+            doomed = lambda: (atoms.mask & bit) != 0   # noqa: E731
+        else:
+            region = find_region(lmp, args[1], f"Could not find delete_atoms region ID {args[1]}")
+            doomed = lambda: region.inside(atoms.x)    # noqa: E731
+        i = 2
+    elif style in UNMODELLED:
+        raise LammpsError(f"Delete_atoms style {style} exists in LAMMPS but is not modelled "
+                          "by pylmp")
+    else:
+        raise LammpsError(f"Unknown delete_atoms sub-command: {style}")
+    compress = True
+    while i < len(args):
+        key = args[i]
+        if key not in ("compress", "bond", "mol", "condense"):
+            raise LammpsError(f"Unknown delete_atoms option: {key}")
+        if i + 2 > len(args):
+            raise LammpsError(f"Illegal delete_atoms {key} command: missing argument(s)")
+        flag = logical(args[i + 1])
+        if key == "compress":
+            compress = flag
+        elif key in ("bond", "condense") and flag:
+            raise LammpsError(f"Cannot use delete_atoms {key} yes for non-molecular systems")
+        elif key == "mol" and flag:
+            raise LammpsError("Delete_atoms mol yes requires atom attribute molecule")
+        i += 2
+    natoms_before = atoms.n
+    remove_atoms(atoms, doomed())
+    if compress:
+        atoms.id[:] = np.arange(1, atoms.n + 1)
+    lmp.out.message(f"Deleted {natoms_before - atoms.n} atoms, new total = {atoms.n}")
+
+
+def remove_atoms(atoms, doomed: np.ndarray) -> None:
+    """DeleteAtoms: walk the atoms; a flagged one is overwritten by the current last atom."""
+    order = np.arange(atoms.n)
+    flags = doomed.copy()
+    n = atoms.n
+    i = 0
+    while i < n:
+        if flags[i]:
+            order[i] = order[n - 1]
+            flags[i] = flags[n - 1]
+            n -= 1
+        else:
+            i += 1
+    removed = np.setdiff1d(np.arange(atoms.n), order[:n], assume_unique=True)
+    atoms.permute(np.concatenate([order[:n], removed]))
+    atoms.n = n

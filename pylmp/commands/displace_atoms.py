@@ -1,0 +1,70 @@
+"""displace_atoms group move dx dy dz | random dx dy dz seed [units box|lattice]: shift atoms,
+then wrap them into periodic dimensions (Domain::remap)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..engine.random_park import RanPark
+from ..errors import LammpsError
+from ..lattice import current_lattice
+from ..numeric import inumeric, numeric
+from ..registry import command
+from .create_atoms import remap
+
+
+@command("displace_atoms")
+def displace_atoms(lmp, args: list[str]) -> None:
+    system = lmp.system
+    if not system.box.defined:
+        raise LammpsError("Displace_atoms command before simulation box is defined")
+    if len(args) < 2:
+        raise LammpsError("Illegal displace_atoms command")
+    group = args[0]
+    if system.groups.find(group) < 0:
+        raise LammpsError(f"Could not find display_atoms group {group}")
+    style = args[1]
+    nargs = {"move": 3, "random": 4}
+    if style in ("ramp", "rotate"):
+        raise LammpsError(
+            f"Displace_atoms style {style} exists in LAMMPS but is not modelled by pylmp")
+    if style not in nargs:
+        raise LammpsError(f"Unknown displace_atoms keyword {style}")
+    values = args[2: 2 + nargs[style]]
+    words = args[2 + nargs[style]:]
+    if len(values) < nargs[style]:
+        raise LammpsError("Illegal displace_atoms command: missing argument(s)")
+    scale = True
+    i = 0
+    while i < len(words):
+        if words[i] != "units":
+            raise LammpsError(f"Unknown displace_atoms keyword {words[i]}")
+        if i + 2 > len(words):
+            raise LammpsError("Illegal displace_atoms units command: missing argument(s)")
+        if words[i + 1] not in ("box", "lattice"):
+            raise LammpsError(f"Unknown displace_atoms units argument {words[i + 1]}")
+        scale = words[i + 1] == "lattice"
+        i += 2
+    spacing = current_lattice(system).spacings if scale else (1.0, 1.0, 1.0)
+    lmp.out.message("Displacing atoms ...")
+    atoms = system.atoms
+    rows = np.flatnonzero((atoms.mask & system.groups.bit(group)) != 0)
+    delta = [spacing[d] * numeric(values[d]) for d in range(3)]
+    if style == "move":
+        for d in range(3):
+            atoms.x[rows, d] += delta[d]
+    else:
+        seed = inumeric(values[3])
+        if seed <= 0:
+            raise LammpsError(f"Illegal displace_atoms random seed {seed}")
+        # each atom's displacement comes from a generator seeded by its coordinates
+        random = RanPark(seed)
+        for row in rows:
+            random.reset(seed, atoms.x[row])
+            for d in range(3):
+                atoms.x[row, d] += delta[d] * 2.0 * (random.uniform() - 0.5)
+    box = system.box
+    for row in range(atoms.n):
+        x, image = remap(box, atoms.x[row], atoms.image[row])
+        atoms.x[row] = x
+        atoms.image[row] = image

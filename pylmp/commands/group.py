@@ -1,0 +1,179 @@
+"""group ID style args: named sets of atoms as bits of the per-atom mask (LAMMPS's Group)."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from ..errors import LammpsError
+from ..numeric import inumeric
+from ..registry import command
+from .region import find_region
+
+MAX_GROUP = 32
+COMPARISONS = ("<", "<=", ">", ">=", "==", "!=", "<>")
+
+
+@command("group")
+def group(lmp, args: list[str]) -> None:
+    system = lmp.system
+    if not system.box.defined:
+        raise LammpsError("Group command before simulation box is defined")
+    if len(args) < 2:
+        raise LammpsError("Illegal group command: missing argument(s)")
+    groups = system.groups
+    atoms = system.atoms
+    name, style = args[0], args[1]
+    if style == "delete":
+        if len(args) != 2:
+            raise LammpsError("Illegal group delete command: too many arguments")
+        index = groups.find(name)
+        if index < 0:
+            raise LammpsError(f"Could not find group delete group ID {name}")
+        if index == 0:
+            raise LammpsError("Cannot delete group all")
+        for fix in system.fixes:
+            if fix.group == name:
+                raise LammpsError(
+                    f"Cannot delete group {name} currently used by fix ID {fix.id}")
+        for compute in system.computes.values():
+            if compute.group == name:
+                raise LammpsError(
+                    f"Cannot delete group {name} currently used by compute ID {compute.id}")
+        groups.delete(name, atoms)
+        return
+    if style == "clear":
+        index = groups.find(name)
+        if index < 0:
+            raise LammpsError(f"Could not find group clear group ID {name}")
+        if index == 0:
+            raise LammpsError("Cannot clear group all")
+        atoms.mask[:] &= ~mask_bit(1 << index)
+        return
+
+    created = groups.find(name) < 0
+    if created and sum(n is not None for n in groups.names) == MAX_GROUP:
+        raise LammpsError(f"Too many groups (max {MAX_GROUP})")
+    bit = groups.create(name)
+    try:
+        members = _members(lmp, args)
+    except LammpsError:
+        if created:
+            groups.names[groups.find(name)] = None
+        raise
+    if members is not None:
+        atoms.mask[members] |= mask_bit(bit)
+    count = int(np.count_nonzero(atoms.mask & mask_bit(bit)))
+    lmp.out.message(f"{count} atoms in group {name}")
+
+
+def mask_bit(bit: int) -> np.int32:
+    """A group bit as the int32 the mask holds (bit 31 is the sign bit)."""
+    return np.int32(bit - (1 << 32) if bit >= 1 << 31 else bit)
+
+
+def _members(lmp, args: list[str]):
+    """Which atoms join the group (boolean array), or None for styles that add none."""
+    system = lmp.system
+    atoms = system.atoms
+    groups = system.groups
+    style = args[1]
+    if style == "region":
+        if len(args) != 3:
+            raise LammpsError("Illegal group region command")
+        region = find_region(lmp, args[2], f"Region {args[2]} for group region does not exist")
+        return region.inside(atoms.x)
+    if style == "empty":
+        if len(args) != 2:
+            raise LammpsError("Illegal group empty command")
+        return None
+    if style in ("type", "id", "molecule"):
+        if len(args) < 3:
+            raise LammpsError(f"Illegal group {style} command: missing argument(s)")
+        if style == "molecule":
+            raise LammpsError("Group molecule command requires atom attribute molecule")
+        values = atoms.type if style == "type" else atoms.id
+        if len(args) > 3 and args[2] in COMPARISONS:
+            return _compare(values, args)
+        chosen = np.zeros(atoms.n, dtype=bool)
+        for word in args[2:]:
+            start, stop, delta = _range(word)
+            chosen |= (values >= start) & (values <= stop) & ((values - start) % delta == 0)
+        return chosen
+    if style == "variable":
+        variables = getattr(lmp, "variables", None)
+        if len(args) < 3 or variables is None or not variables.exists(args[2]):
+            word = args[2] if len(args) > 2 else ""
+            raise LammpsError(f"Variable name {word} for group does not exist")
+        # the group needs an atom-style variable; pylmp's variables are never atom-style
+        raise LammpsError(f"Variable {args[2]} for group is invalid style")
+    if style == "include":
+        if len(args) != 3:
+            raise LammpsError("Illegal group include command")
+        if args[2] == "molecule":
+            raise LammpsError("Group include molecule command requires atom attribute molecule")
+        raise LammpsError(f"Unknown group include keyword {args[2]}")
+    if style in ("subtract", "union", "intersect"):
+        minimum = 3 if style == "union" else 4
+        if len(args) < minimum:
+            raise LammpsError(f"Illegal group {style} command: missing argument(s)")
+        bits = []
+        for other in args[2:]:
+            if groups.find(other) < 0:
+                raise LammpsError(f"Group ID {other} does not exist")
+            bits.append(mask_bit(groups.bit(other)))
+        mask = atoms.mask
+        if style == "union":
+            return np.any([(mask & b) != 0 for b in bits], axis=0)
+        if style == "intersect":
+            return np.all([(mask & b) != 0 for b in bits], axis=0)
+        # subtract: in the first group and in none of the others (checked on the mask as
+        # it is while the group grows, as LAMMPS does when the group is one of them)
+        bit = mask_bit(groups.bit(args[0]))
+        mask[(mask & bits[0]) != 0] |= bit
+        for b in bits[1:]:
+            mask[(mask & b) != 0] &= ~bit
+        return None
+    if style == "dynamic":
+        raise LammpsError("Group style dynamic exists in LAMMPS but is not modelled by pylmp")
+    if style == "static":
+        if len(args) != 2:
+            raise LammpsError("Illegal group static command")
+        return None
+    raise LammpsError(f"Unknown group command keyword: {style}")
+
+
+def _compare(values: np.ndarray, args: list[str]) -> np.ndarray:
+    op = args[2]
+    bound1 = inumeric(args[3])
+    if op == "<>":
+        if len(args) != 5:
+            raise LammpsError("Illegal group command")
+        bound2 = inumeric(args[4])
+        return (values >= bound1) & (values <= bound2)
+    if len(args) != 4:
+        raise LammpsError("Illegal group command")
+    return {"<": values < bound1, "<=": values <= bound1, ">": values > bound1,
+            ">=": values >= bound1, "==": values == bound1, "!=": values != bound1}[op]
+
+
+def _range(word: str) -> tuple[int, int, int]:
+    """start[:stop[:delta]] as Group::assign reads a type or ID list entry."""
+    first = word.split(":")[0]
+    if not re.fullmatch(r"[+-]?\d+", first):
+        raise LammpsError(
+            f"Incorrect range string '{word}': Not a valid integer number: '{first}'")
+    if re.fullmatch(r"-?\d+", word):
+        start = stop = int(word)
+        delta = 1
+    elif re.fullmatch(r"-?\d+:-?\d+", word):
+        start, stop = (int(p) for p in word.split(":"))
+        delta = 1
+    elif re.fullmatch(r"-?\d+:-?\d+:\d+", word):
+        start, stop, delta = (int(p) for p in word.split(":"))
+    else:
+        raise LammpsError(f"Incorrect range string '{word}': Syntax error")
+    if delta < 1:
+        raise LammpsError("Illegal range increment value")
+    return start, stop, delta

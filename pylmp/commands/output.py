@@ -1,0 +1,92 @@
+"""thermo, thermo_style, thermo_modify, dump, dump_modify, undump, write_dump
+(src/output.cpp, src/write_dump.cpp)."""
+
+from __future__ import annotations
+
+import re
+
+from ..errors import LammpsError
+from ..numeric import inumeric
+from ..registry import command, lookup_style
+
+_DUMP_ID = re.compile(r"^[A-Za-z0-9_]+$")
+
+
+@command("thermo")
+def thermo(lmp, args: list[str]) -> None:
+    lmp.output.set_thermo(args)
+
+
+@command("thermo_style")
+def thermo_style(lmp, args: list[str]) -> None:
+    if not lmp.system.box.defined:
+        raise LammpsError("Thermo_style command before simulation box is defined")
+    lmp.output.create_thermo(args)
+
+
+@command("thermo_modify")
+def thermo_modify(lmp, args: list[str]) -> None:
+    lmp.output.thermo.modify_params(args)
+
+
+def _create_dump(lmp, args: list[str], every: int | None = None):
+    """Output::add_dump's checks and construction: dump ID group style N file args."""
+    dump_id, group, style_name = args[0], args[1], args[2]
+    if lmp.output.find_dump(dump_id) is not None:
+        raise LammpsError(f"Reuse of dump ID: {dump_id}")
+    if lmp.system.groups.find(group) < 0:
+        raise LammpsError(f"Could not find dump group ID: {group}")
+    if every is None:
+        every = inumeric(args[3])
+        if every <= 0:
+            raise LammpsError(f"Invalid dump frequency {every}")
+        filename, rest = args[4], args[5:]
+    else:
+        filename, rest = args[3], args[4:]
+    if not _DUMP_ID.match(dump_id):
+        raise LammpsError(
+            f"Dump ID {dump_id} must only have alphanumeric or underscore characters")
+    cls = lookup_style("dump", style_name)
+    return cls(lmp, dump_id, group, every, filename, rest)
+
+
+@command("dump")
+def dump(lmp, args: list[str]) -> None:
+    if len(args) < 5:
+        raise LammpsError("Illegal dump command: missing argument(s)")
+    lmp.output.add_dump(_create_dump(lmp, args))
+
+
+@command("dump_modify")
+def dump_modify(lmp, args: list[str]) -> None:
+    if len(args) < 2:
+        raise LammpsError("Illegal dump_modify command: missing argument(s)")
+    target = lmp.output.find_dump(args[0])
+    if target is None:
+        raise LammpsError(f"Could not find dump_modify ID: {args[0]}")
+    target.modify_params(args[1:])
+
+
+@command("undump")
+def undump(lmp, args: list[str]) -> None:
+    if len(args) != 1:
+        raise LammpsError("Illegal undump command")
+    lmp.output.delete_dump(args[0])
+
+
+@command("write_dump")
+def write_dump(lmp, args: list[str]) -> None:
+    """write_dump group style file [args] [modify keyword value ...]: one snapshot now."""
+    if len(args) < 3:
+        raise LammpsError("Illegal write_dump command: missing argument(s)")
+    modindex = args.index("modify") if "modify" in args else len(args)
+    snapshot = _create_dump(lmp, ["WRITE_DUMP"] + args[:modindex], every=1)
+    if modindex < len(args):
+        snapshot.modify_params(args[modindex + 1:])
+    if lmp.system.first_run:
+        lmp.out.warning("Calling write_dump before a full system init.")
+    try:
+        snapshot.init()
+        snapshot.write()
+    finally:
+        snapshot.close()

@@ -1,0 +1,65 @@
+"""Commands that only tune LAMMPS's parallel performance (processors, package, comm_style,
+balance, suffix, timer) and partition. pylmp runs one engine on one core, so they change
+nothing here; each is accepted with a one-line note so the deck runs unchanged."""
+
+from __future__ import annotations
+
+from ..errors import LammpsError
+from ..numeric import bounds
+from ..registry import command
+
+_MINIMUM_ARGS = {"processors": 3, "package": 1, "comm_style": 1, "balance": 2, "suffix": 1,
+                 "timer": 1}
+
+
+def _note(lmp, name: str, args: list[str]) -> None:
+    if len(args) < _MINIMUM_ARGS[name]:
+        raise LammpsError(f"Illegal {name} command: missing argument(s)")
+    lmp.out.message(f"pylmp: '{name}' tunes LAMMPS's parallel performance only; "
+                    "pylmp runs one engine on one core and goes on without it")
+
+
+@command("processors")
+def processors(lmp, args: list[str]) -> None:
+    _note(lmp, "processors", args)
+
+
+@command("package")
+def package(lmp, args: list[str]) -> None:
+    _note(lmp, "package", args)
+
+
+@command("comm_style")
+def comm_style(lmp, args: list[str]) -> None:
+    if args and args[0] not in ("brick", "tiled"):
+        raise LammpsError(f"Unknown comm_style argument: {args[0]}")
+    _note(lmp, "comm_style", args)
+
+
+@command("balance")
+def balance(lmp, args: list[str]) -> None:
+    _note(lmp, "balance", args)
+
+
+@command("suffix")
+def suffix(lmp, args: list[str]) -> None:
+    _note(lmp, "suffix", args)
+
+
+@command("timer")
+def timer(lmp, args: list[str]) -> None:
+    _note(lmp, "timer", args)
+
+
+@command("partition")
+def partition(lmp, args: list[str]) -> None:
+    """partition yes|no N command ...: pylmp is partition 1 of 1."""
+    if len(args) < 3:
+        raise LammpsError("Illegal partition command: missing argument(s)")
+    if args[0] not in ("yes", "no"):
+        raise LammpsError(f"Unknown partition keyword: {args[0]}")
+    lo, hi = bounds(args[1], 1, 1)
+    inside = lo <= 1 <= hi
+    if inside == (args[0] == "yes"):
+        where = lmp.where
+        lmp.execute(args[2:], where)

@@ -1,0 +1,223 @@
+"""set style ID keyword value ...: per-atom properties of atoms chosen by atom ID, type, group
+or region, for the attributes atom_style sphere has (LAMMPS's Set command)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from ..engine.random_park import RanPark
+from ..errors import LammpsError
+from ..numeric import bounds, inumeric, numeric
+from ..registry import command
+from .formatting import fmt
+from .region import find_region
+
+MAXTAGINT = 2**31 - 1
+FOUR_THIRDS_PI = 4.0 * math.pi / 3.0
+
+# keywords LAMMPS's set knows that need per-atom data atom_style sphere does not have
+NOT_IN_SPHERE = frozenset("""
+angmom bond angle dihedral improper cc charge dipole dipole/random dpd/theta edpd/cv edpd/temp
+epsilon length mol quat quat/random radius/electron shape smd/contact/radius smd/mass/density
+sph/cv sph/e sph/rho spin/atom spin spin/atom/random spin/random spin/electron theta
+theta/random tri volume
+""".split())
+
+
+@dataclass
+class Action:
+    keyword: str
+    apply: Callable[[np.ndarray], int | None]   # selected rows -> count if it tallies its own
+
+
+@command("set")
+def set_command(lmp, args: list[str]) -> None:
+    system = lmp.system
+    if not system.box.defined:
+        raise LammpsError("Set command before simulation box is defined")
+    if system.atoms.n == 0:
+        raise LammpsError("Set command on system without atoms")
+    if len(args) < 4:
+        raise LammpsError("Illegal set command: missing argument(s)")
+    select = _selector(lmp, args[0], args[1])
+    actions = []
+    i = 2
+    while i < len(args):
+        action, i = _action(lmp, args, i)
+        actions.append(action)
+    lmp.out.message("Setting atom values ...")
+    rows = np.flatnonzero(select())      # chosen once, before any action changes atoms
+    counts = [action.apply(rows) for action in actions]
+    for action, count in zip(actions, counts):
+        lmp.out.message(f"  {len(rows) if count is None else count} settings made for "
+                        f"{action.keyword}")
+
+
+def _selector(lmp, style: str, ident: str) -> Callable[[], np.ndarray]:
+    system = lmp.system
+    atoms = system.atoms
+    if style == "atom":
+        lo, hi = bounds(ident, 1, MAXTAGINT)
+        return lambda: (atoms.id >= lo) & (atoms.id <= hi)
+    if style == "mol":
+        raise LammpsError("Cannot use set mol with no molecule IDs defined")
+    if style == "type":
+        lo, hi = bounds(ident, 1, atoms.ntypes)
+        return lambda: (atoms.type >= lo) & (atoms.type <= hi)
+    if style == "group":
+        if system.groups.find(ident) < 0:
+            raise LammpsError(f"Could not find set group ID {ident}")
+        bit = system.groups.bit(ident)
+        return lambda: (atoms.mask & bit) != 0
+    if style == "region":
+        region = find_region(lmp, ident, f"Set region {ident} does not exist")
+        return lambda: region.inside(atoms.x)
+    raise LammpsError(f"Unknown set or fix set command style: {style}")
+
+
+def _value(lmp, word: str) -> float:
+    """A number; atom-style variables (v_name) are what LAMMPS accepts here, and pylmp's
+    variables are never atom-style."""
+    if word.startswith("v_"):
+        variables = getattr(lmp, "variables", None)
+        if variables is None or not variables.exists(word[2:]):
+            raise LammpsError(f"Variable name {word} for set command does not exist")
+        raise LammpsError(f"Variable {word} for set command is invalid style")
+    return numeric(word)
+
+
+def _need(args: list[str], i: int, n: int) -> None:
+    if i + n > len(args):
+        raise LammpsError(f"Illegal set {args[i]} command: missing argument(s)")
+
+
+def _action(lmp, args: list[str], i: int) -> tuple[Action, int]:
+    system = lmp.system
+    atoms = system.atoms
+    key = args[i]
+    if key == "type":
+        _need(args, i, 2)
+        if args[i + 1].startswith("v_"):
+            _value(lmp, args[i + 1])
+        itype = inumeric(args[i + 1])
+        if itype <= 0 or itype > atoms.ntypes:
+            raise LammpsError("Invalid atom type in set command")
+
+        def apply_type(rows):
+            atoms.type[rows] = itype
+        return Action(key, apply_type), i + 2
+    if key == "type/fraction":
+        _need(args, i, 4)
+        itype = inumeric(args[i + 1])
+        if itype <= 0 or itype > atoms.ntypes:
+            raise LammpsError("Invalid atom type in set command")
+        fraction = numeric(args[i + 2])
+        if fraction < 0.0 or fraction > 1.0:
+            raise LammpsError("Invalid fraction in set command")
+        seed = inumeric(args[i + 3])
+        if seed <= 0:
+            raise LammpsError("Invalid random number seed in set command")
+
+        def apply_fraction(rows):
+            # each atom's draw comes from a generator seeded by its coordinates
+            random = RanPark(1)
+            count = 0
+            for row in rows:
+                random.reset(seed, atoms.x[row])
+                if random.uniform() > fraction:
+                    continue
+                atoms.type[row] = itype
+                count += 1
+            return count
+        return Action(key, apply_fraction), i + 4
+    if key in ("type/ratio", "type/subset"):
+        raise LammpsError(f"Set keyword {key} exists in LAMMPS but is not modelled by pylmp")
+    if key == "mass":
+        _need(args, i, 2)
+        mass = _value(lmp, args[i + 1])
+        if mass <= 0.0:
+            raise LammpsError(f"Invalid mass {fmt(mass)} in set command")
+
+        def apply_mass(rows):
+            atoms.rmass[rows] = mass
+        return Action(key, apply_mass), i + 2
+    if key in ("density", "density/disc"):
+        _need(args, i, 2)
+        density = _value(lmp, args[i + 1])
+        if density <= 0.0:
+            raise LammpsError("Invalid density in set command")
+        disc = key == "density/disc"
+        if disc and system.dimension != 2:
+            raise LammpsError("Set density/disc requires 2d simulation")
+
+        def apply_density(rows):
+            # a sphere (or a disc) of the atom's radius; a point particle gets the value
+            r = atoms.radius[rows]
+            if disc:
+                solid = math.pi * r * r * density
+            else:
+                solid = FOUR_THIRDS_PI * r * r * r * density
+            atoms.rmass[rows] = np.where(r > 0.0, solid, density)
+        return Action(key, apply_density), i + 2
+    if key == "diameter":
+        _need(args, i, 2)
+        diameter = _value(lmp, args[i + 1])
+        if diameter < 0.0:
+            raise LammpsError("Invalid diameter value diameter in set command")
+
+        def apply_diameter(rows):
+            atoms.radius[rows] = 0.5 * diameter
+        return Action(key, apply_diameter), i + 2
+    if key == "omega":
+        _need(args, i, 4)
+        w = [_value(lmp, a) for a in args[i + 1: i + 4]]
+
+        def apply_omega(rows):
+            atoms.omega[rows] = w
+        return Action(key, apply_omega), i + 4
+    if key in ("vx", "vy", "vz", "x", "y", "z"):
+        _need(args, i, 2)
+        value = _value(lmp, args[i + 1])
+        column = atoms.v if key.startswith("v") else atoms.x
+        dim = "xyz".index(key[-1])
+
+        def apply_component(rows):
+            column[rows, dim] = value
+        return Action(key, apply_component), i + 2
+    if key == "image":
+        _need(args, i, 4)
+        flags = []
+        for d in range(3):
+            word = args[i + 1 + d]
+            if word == "NULL":
+                flags.append(None)
+                continue
+            periodic = system.box.boundary[d][0] == "p"
+            if word.startswith("v_"):
+                if not periodic:
+                    raise LammpsError(
+                        "Cannot set variable image flag for non-periodic dimension")
+                _value(lmp, word)
+            flag = inumeric(word)
+            if flag and not periodic:
+                raise LammpsError("Cannot set non-zero image flag for non-periodic dimension")
+            flags.append(flag)
+
+        def apply_image(rows):
+            for d, flag in enumerate(flags):
+                if flag is not None:
+                    atoms.image[rows, d] = flag
+        return Action(key, apply_image), i + 4
+    if key in NOT_IN_SPHERE:
+        raise LammpsError(f"Cannot set attribute {key} for atom style sphere")
+    if key == "temperature":
+        raise LammpsError("Cannot set this attribute for this atom style")
+    for prefix in ("i2_", "d2_", "i_", "d_"):
+        if key.startswith(prefix):
+            raise LammpsError(
+                f"Set keyword or custom property {key[len(prefix):]} does not exist")
+    raise LammpsError(f"Unrecognized set or fix set command keyword {key}")

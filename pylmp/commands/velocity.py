@@ -1,0 +1,394 @@
+"""velocity group style args keyword value ...: create, set, scale, ramp or zero velocities,
+with LAMMPS's random streams (loop all/local/geom) and sums in its order, so the same seed
+gives the same velocities."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..engine import sums
+from ..engine.random_park import RanPark
+from ..errors import LammpsError
+from ..lattice import current_lattice
+from ..numeric import inumeric, logical, numeric
+from ..registry import command, lookup_style
+
+WARMUP = 100
+EPSILON = 1.0e-6
+MAXSMALLINT = 0x7FFFFFFF
+
+
+class Options:
+    def __init__(self):
+        self.dist = "uniform"
+        self.sum = False
+        self.mom = True
+        self.rot = False
+        self.temp = None
+        self.bias = False
+        self.loop = "all"
+        self.scale = True
+
+
+@command("velocity")
+def velocity(lmp, args: list[str]) -> None:
+    system = lmp.system
+    if len(args) < 2:
+        raise LammpsError("Illegal velocity command: missing argument(s)")
+    if not system.box.defined:
+        raise LammpsError("Velocity command before simulation box is defined")
+    if system.atoms.n == 0:
+        raise LammpsError("Velocity command with no atoms existing")
+    group = args[0]
+    if system.groups.find(group) < 0:
+        raise LammpsError(f"Could not find velocity group ID {group}")
+    style = args[1]
+    nstyle = {"create": 2, "set": 3, "scale": 1, "ramp": 6, "zero": 1}
+    if style not in nstyle:
+        raise LammpsError(f"Unknown velocity keyword: {style}")
+    nargs = nstyle[style]
+    opts = _options(lmp, args[2 + nargs:] if len(args) >= 2 + nargs else None)
+    values = args[2: 2 + nargs]
+    task = Velocity(lmp, group, opts)
+    if style == "create":
+        task.create(numeric(values[0]), _seed(values[1]))
+    elif style == "set":
+        task.set(values)
+    elif style == "scale":
+        task.scale(numeric(values[0]))
+    elif style == "ramp":
+        task.ramp(values)
+    else:
+        task.zero(values[0])
+
+
+def _seed(word: str) -> int:
+    seed = inumeric(word)
+    if seed <= 0:
+        raise LammpsError(f"Illegal velocity create seed argument: {seed}")
+    return seed
+
+
+def _options(lmp, words: list[str] | None) -> Options:
+    if words is None:
+        raise LammpsError("Illegal velocity command: missing argument(s)")
+    opts = Options()
+    i = 0
+    while i < len(words):
+        key = words[i]
+        if key not in ("dist", "sum", "mom", "rot", "temp", "bias", "loop", "rigid", "units"):
+            raise LammpsError(f"Unknown velocity keyword: {key}")
+        if i + 2 > len(words):
+            raise LammpsError(f"Illegal velocity {key} command: missing argument(s)")
+        value = words[i + 1]
+        if key == "dist":
+            if value not in ("uniform", "gaussian"):
+                raise LammpsError(f"Unknown velocity dist argument: {value}")
+            opts.dist = value
+        elif key in ("sum", "mom", "rot", "bias"):
+            setattr(opts, key, logical(value))
+        elif key == "temp":
+            compute = lmp.system.computes.get(value)
+            if compute is None:
+                raise LammpsError(f"Could not find velocity temperature compute ID: {value}")
+            if not compute.tempflag:
+                raise LammpsError(
+                    f"Velocity temperature compute {value} does not compute temperature")
+            opts.temp = compute
+        elif key == "loop":
+            if value not in ("all", "local", "geom"):
+                raise LammpsError(f"Unknown velocity loop argument: {value}")
+            opts.loop = value
+        elif key == "rigid":
+            if lmp.system.find_fix(value) is None:
+                raise LammpsError(f"Fix ID {value} for velocity does not exist")
+            raise LammpsError("Velocity keyword rigid exists in LAMMPS but is not modelled by "
+                              "pylmp (no rigid-body fixes)")
+        elif key == "units":
+            if value not in ("box", "lattice"):
+                raise LammpsError(f"Unknown velocity units argument: {value}")
+            opts.scale = value == "lattice"
+        i += 2
+    if opts.bias and opts.temp is None:
+        raise LammpsError("Cannot use velocity bias command without temp keyword")
+    if opts.bias:
+        raise LammpsError("Velocity keyword bias exists in LAMMPS but is not modelled by pylmp "
+                          "(no temperature computes with a velocity bias)")
+    return opts
+
+
+class Velocity:
+    def __init__(self, lmp, group: str, opts: Options):
+        self.lmp = lmp
+        self.system = lmp.system
+        self.group = group
+        self.groupbit = self.system.groups.bit(group)
+        self.opts = opts
+
+    def _members(self) -> np.ndarray:
+        return (self.system.atoms.mask & self.groupbit) != 0
+
+    # -- create -------------------------------------------------------------------------------
+    def create(self, t_desired: float, seed: int) -> None:
+        system = self.system
+        atoms = system.atoms
+        opts = self.opts
+        vhold = atoms.v.copy() if opts.sum else None
+        temperature = self._temperature_compute()
+        members = self._members()
+        draws = self._draws(seed, members)
+        rows = np.flatnonzero(members)
+        factor = 1.0 / np.sqrt(atoms.rmass[rows])
+        atoms.v[rows, 0] = draws[:, 0] * factor
+        atoms.v[rows, 1] = draws[:, 1] * factor
+        atoms.v[rows, 2] = draws[:, 2] * factor if system.dimension == 3 else 0.0
+        if opts.mom:
+            self.zero_momentum()
+        if opts.rot:
+            self.zero_rotation()
+        self.rescale(temperature.compute_scalar(), t_desired)
+        if vhold is not None:
+            atoms.v[rows] += vhold[rows]
+
+    def _draws(self, seed: int, members: np.ndarray) -> np.ndarray:
+        """The three random numbers of each group atom, in group-atom storage order."""
+        atoms = self.system.atoms
+        opts = self.opts
+        if opts.dist == "uniform":
+            def triple(rng):
+                return rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5
+        else:
+            def triple(rng):
+                return rng.gaussian(), rng.gaussian(), rng.gaussian()
+        rows = np.flatnonzero(members)
+        out = np.empty((len(rows), 3))
+        if opts.loop == "all":
+            natoms = atoms.n
+            if natoms > MAXSMALLINT:
+                raise LammpsError("Too big a problem to use velocity create loop all")
+            if atoms.max_id() != natoms:
+                raise LammpsError("Atom IDs must be consecutive for velocity create loop all")
+            # one stream over atom IDs 1..N; each atom takes the triple drawn at its ID
+            slot = np.full(natoms + 1, -1, dtype=np.int64)
+            slot[atoms.id[rows]] = np.arange(len(rows))
+            rng = RanPark(seed)
+            for atom_id in range(1, natoms + 1):
+                values = triple(rng)
+                if slot[atom_id] >= 0:
+                    out[slot[atom_id]] = values
+        elif opts.loop == "local":
+            rng = RanPark(seed)   # seed + the rank, which is 0
+            for _ in range(WARMUP):
+                rng.uniform()
+            for k in range(len(rows)):
+                out[k] = triple(rng)
+        else:
+            # a generator per atom, seeded by its coordinates
+            rng = RanPark(1)
+            x = atoms.x
+            for k, row in enumerate(rows):
+                rng.reset(seed, x[row])
+                out[k] = triple(rng)
+        return out
+
+    def _temperature_compute(self):
+        """The temperature compute velocity scales by: the temp keyword's, else a new
+        compute temp on the velocity group (Velocity::create)."""
+        temperature = self.opts.temp
+        if temperature is None:
+            cls = lookup_style("compute", "temp")
+            temperature = cls(self.lmp, "velocity_temp", self.group, [])
+        elif temperature.group != self.group:
+            self.lmp.out.warning("Mismatch between velocity and compute groups")
+        temperature.init()
+        temperature.setup()
+        return temperature
+
+    # -- set, scale, ramp, zero -----------------------------------------------------------
+    def set(self, words: list[str]) -> None:
+        system = self.system
+        lattice = current_lattice(system)
+        spacing = lattice.spacings if self.opts.scale else (1.0, 1.0, 1.0)
+        values: list[float | None] = []
+        variable_dims = []
+        for d, word in enumerate(words):
+            if word == "NULL":
+                values.append(None)
+            elif word.startswith("v_"):
+                values.append(self._equal_variable(word[2:]))
+                variable_dims.append(d)
+            else:
+                values.append(numeric(word) * spacing[d])
+        if system.dimension == 2:
+            if 2 in variable_dims:
+                raise LammpsError("Cannot set variable z velocity for 2d simulation")
+            if values[2] is not None and values[2] != 0.0:
+                raise LammpsError("Cannot set non-zero z velocity for 2d simulation")
+        rows = np.flatnonzero(self._members())
+        v = system.atoms.v
+        for d, value in enumerate(values):
+            if value is None:
+                continue
+            if self.opts.sum:
+                v[rows, d] += value
+            else:
+                v[rows, d] = value
+
+    def _equal_variable(self, name: str) -> float:
+        variables = getattr(self.lmp, "variables", None)
+        if variables is None or not variables.exists(name):
+            raise LammpsError("Variable name for velocity set does not exist")
+        if not variables.is_equal_style(name):
+            raise LammpsError("Variable for velocity set is invalid style")
+        return variables.evaluate(name)
+
+    def scale(self, t_desired: float) -> None:
+        temperature = self._temperature_compute()
+        self.rescale(temperature.compute_scalar(), t_desired)
+
+    def ramp(self, words: list[str]) -> None:
+        system = self.system
+        if words[0] not in ("vx", "vy", "vz"):
+            raise LammpsError("Illegal velocity command")
+        v_dim = "xyz".index(words[0][1])
+        if v_dim == 2 and system.dimension == 2:
+            raise LammpsError("Velocity ramp in z for a 2d problem")
+        if words[3] not in ("x", "y", "z"):
+            raise LammpsError("Illegal velocity command")
+        c_dim = "xyz".index(words[3])
+        spacing = current_lattice(system).spacings if self.opts.scale else (1.0, 1.0, 1.0)
+        v_lo = spacing[v_dim] * numeric(words[1])
+        v_hi = spacing[v_dim] * numeric(words[2])
+        c_lo = spacing[c_dim] * numeric(words[4])
+        c_hi = spacing[c_dim] * numeric(words[5])
+        rows = np.flatnonzero(self._members())
+        atoms = system.atoms
+        fraction = (atoms.x[rows, c_dim] - c_lo) / (c_hi - c_lo)
+        fraction = np.minimum(np.maximum(fraction, 0.0), 1.0)
+        vramp = v_lo + fraction * (v_hi - v_lo)
+        if self.opts.sum:
+            atoms.v[rows, v_dim] += vramp
+        else:
+            atoms.v[rows, v_dim] = vramp
+
+    def zero(self, which: str) -> None:
+        if which == "linear":
+            self.zero_momentum()
+        elif which == "angular":
+            self.zero_rotation()
+        else:
+            raise LammpsError("Illegal velocity command")
+
+    def rescale(self, t_old: float, t_new: float) -> None:
+        if t_old == 0.0:
+            raise LammpsError("Attempting to rescale a 0.0 temperature")
+        factor = math.sqrt(t_new / t_old)
+        rows = np.flatnonzero(self._members())
+        self.system.atoms.v[rows] *= factor
+
+    # -- momentum -----------------------------------------------------------------------------
+    def zero_momentum(self) -> None:
+        atoms = self.system.atoms
+        rows = np.flatnonzero(self._members())
+        if len(rows) == 0:
+            raise LammpsError("Cannot zero momentum of no atoms")
+        masstotal = sums.group_mass(atoms.rmass, atoms.mask, self.groupbit)
+        vcm = group_vcm(atoms, rows, masstotal)
+        atoms.v[rows] -= vcm
+
+    def zero_rotation(self) -> None:
+        system = self.system
+        atoms = system.atoms
+        rows = np.flatnonzero(self._members())
+        if len(rows) == 0:
+            raise LammpsError("Cannot zero momentum of no atoms")
+        masstotal = sums.group_mass(atoms.rmass, atoms.mask, self.groupbit)
+        unwrap = unmap(system, rows)
+        mass = atoms.rmass[rows]
+        xcm = _ordered_sum(unwrap * mass[:, None])
+        if masstotal > 0.0:
+            xcm = xcm / masstotal
+        d = unwrap - xcm
+        v = atoms.v[rows]
+        angmom = _ordered_sum(np.stack([
+            mass * (d[:, 1] * v[:, 2] - d[:, 2] * v[:, 1]),
+            mass * (d[:, 2] * v[:, 0] - d[:, 0] * v[:, 2]),
+            mass * (d[:, 0] * v[:, 1] - d[:, 1] * v[:, 0])], axis=1))
+        inertia = group_inertia(mass, d)
+        w = group_omega(angmom, inertia)
+        dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
+        atoms.v[rows, 0] -= w[1] * dz - w[2] * dy
+        atoms.v[rows, 1] -= w[2] * dx - w[0] * dz
+        atoms.v[rows, 2] -= w[0] * dy - w[1] * dx
+
+
+def _ordered_sum(values: np.ndarray) -> np.ndarray:
+    """Column sums added row by row, as LAMMPS's loops over atoms add them."""
+    if len(values) == 0:
+        return np.zeros(values.shape[1:])
+    return np.cumsum(values, axis=0)[-1]
+
+
+def unmap(system, rows) -> np.ndarray:
+    """Domain::unmap: coordinates with the periodic images they crossed added back."""
+    box = system.box
+    prd = box.hi - box.lo
+    atoms = system.atoms
+    return atoms.x[rows] + atoms.image[rows] * prd
+
+
+def group_vcm(atoms, rows, masstotal: float) -> np.ndarray:
+    """Group::vcm: the mass-weighted mean velocity."""
+    p = _ordered_sum(atoms.v[rows] * atoms.rmass[rows][:, None])
+    return p / masstotal if masstotal > 0.0 else p
+
+
+def group_inertia(mass: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Group::inertia: the inertia tensor about the centre of mass."""
+    dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
+    diag = _ordered_sum(np.stack([mass * (dy * dy + dz * dz), mass * (dx * dx + dz * dz),
+                                  mass * (dx * dx + dy * dy)], axis=1))
+    off = _ordered_sum(np.stack([mass * dx * dy, mass * dy * dz, mass * dx * dz], axis=1))
+    # LAMMPS subtracts each product from zero in turn, the negative of the ordered sum
+    off = -off
+    i = np.empty((3, 3))
+    i[0, 0], i[1, 1], i[2, 2] = diag
+    i[0, 1] = i[1, 0] = off[0]
+    i[1, 2] = i[2, 1] = off[1]
+    i[0, 2] = i[2, 0] = off[2]
+    return i
+
+
+def group_omega(angmom: np.ndarray, inertia: np.ndarray) -> np.ndarray:
+    """Group::omega: angular velocity from angular momentum and inertia. A well-conditioned
+    tensor is inverted by cofactors as LAMMPS does (bitwise equal); a nearly singular one
+    (determinant <= 1e-6) goes through its principal axes, zeroing moments below 1e-6 of the
+    largest, as LAMMPS's Jacobi branch does (equal to round-off)."""
+    m = inertia
+    det = (m[0, 0] * m[1, 1] * m[2, 2] + m[0, 1] * m[1, 2] * m[2, 0]
+           + m[0, 2] * m[1, 0] * m[2, 1] - m[0, 0] * m[1, 2] * m[2, 1]
+           - m[0, 1] * m[1, 0] * m[2, 2] - m[2, 0] * m[1, 1] * m[0, 2])
+    if det > EPSILON:
+        inv = np.empty((3, 3))
+        inv[0, 0] = m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1]
+        inv[0, 1] = -(m[0, 1] * m[2, 2] - m[0, 2] * m[2, 1])
+        inv[0, 2] = m[0, 1] * m[1, 2] - m[0, 2] * m[1, 1]
+        inv[1, 0] = -(m[1, 0] * m[2, 2] - m[1, 2] * m[2, 0])
+        inv[1, 1] = m[0, 0] * m[2, 2] - m[0, 2] * m[2, 0]
+        inv[1, 2] = -(m[0, 0] * m[1, 2] - m[0, 2] * m[1, 0])
+        inv[2, 0] = m[1, 0] * m[2, 1] - m[1, 1] * m[2, 0]
+        inv[2, 1] = -(m[0, 0] * m[2, 1] - m[0, 1] * m[2, 0])
+        inv[2, 2] = m[0, 0] * m[1, 1] - m[0, 1] * m[1, 0]
+        inv /= det
+        return np.array([inv[k, 0] * angmom[0] + inv[k, 1] * angmom[1] + inv[k, 2] * angmom[2]
+                         for k in range(3)])
+    idiag, evectors = np.linalg.eigh(m)
+    big = idiag.max()
+    w = np.zeros(3)
+    for k in range(3):
+        if idiag[k] >= EPSILON * big and idiag[k] != 0.0:
+            axis = evectors[:, k]
+            w += (angmom @ axis) / idiag[k] * axis
+    return w

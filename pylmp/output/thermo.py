@@ -1,0 +1,847 @@
+"""Thermo output (src/thermo.cpp): thermo_style one/multi/yaml/custom, thermo_modify, the
+printed table with LAMMPS's column headers and C formats, and the thermo keywords that
+equal-style variables read (registered with pylmp.registry.keyword)."""
+
+from __future__ import annotations
+
+import math
+import re
+
+from ..engine import sums
+from ..errors import LammpsError
+from ..numeric import inumeric, logical
+from ..registry import keyword
+from . import values
+from .cformat import compile_format, cprintf
+from .expand import expand_args
+
+ONELINE, MULTILINE, YAMLLINE = "one", "multi", "yaml"
+INT, BIGINT, FLOAT = "int", "bigint", "float"
+SCALAR, VECTOR = "scalar", "vector"
+
+STYLE_LINES = {
+    "one": "step temp epair emol etotal press",
+    "multi": "etotal ke temp pe ebond eangle edihed eimp evdwl ecoul elong press",
+    "yaml": "step temp ke pe ebond eangle edihed eimp evdwl ecoul elong press",
+}
+DEFAULT_FORMATS = {  # (float, int) per line style
+    ONELINE: ("% -14.8g", "%10d "),
+    MULTILINE: ("%14.4f", "%14d"),
+    YAMLLINE: ("%.15g", "%d"),
+}
+MULTI_HEADER = "------------ Step {:14} ----- CPU = {:12.7g} (sec) -------------"
+ID_TEMP, ID_PRESS, ID_PE = "thermo_temp", "thermo_press", "thermo_pe"
+
+_ENERGY_ZERO = ("ebond", "eangle", "edihed", "eimp", "emol", "elong", "etail")
+_REFERENCE = re.compile(r"^([cfv])_([^\[\]]*)((?:\[[^\]]*\])*)$")
+
+
+def _div(a: float, b: float) -> float:
+    """C double division (inf/nan instead of Python's ZeroDivisionError)."""
+    if b == 0.0:
+        if a == 0.0 or math.isnan(a):
+            return math.nan
+        return math.copysign(math.inf, a) * math.copysign(1.0, b)
+    return a / b
+
+
+class Field:
+    """One column: its header, value kind and how its value is found."""
+
+    def __init__(self, header: str, kind: str, value, index1: int = 0, index2: int = 0,
+                 source: int = -1):
+        self.header = header
+        self.kind = kind
+        self.value = value      # bound method of Thermo returning the value
+        self.index1 = index1    # c_ID[i] / f_ID[i] / v_name[i] index, 0 if none
+        self.index2 = index2
+        self.source = source    # index into the compute/fix/variable list
+
+
+# keyword -> (header, kind, method name, computes it needs)
+KEYWORDS = {
+    "step": ("Step", BIGINT, "step", ()),
+    "elapsed": ("Elapsed", BIGINT, "elapsed", ()),
+    "elaplong": ("Elaplong", BIGINT, "elaplong", ()),
+    "dt": ("Dt", FLOAT, "dt", ()),
+    "time": ("Time", FLOAT, "time", ()),
+    "cpu": ("CPU", FLOAT, "cpu", ()),
+    "tpcpu": ("T/CPU", FLOAT, "tpcpu", ()),
+    "spcpu": ("S/CPU", FLOAT, "spcpu", ()),
+    "cpuremain": ("CPULeft", FLOAT, "cpuremain", ()),
+    "part": ("Part", INT, "part", ()),
+    "timeremain": ("TimeoutLeft", FLOAT, "timeremain", ()),
+    "atoms": ("Atoms", BIGINT, "atoms", ()),
+    "temp": ("Temp", FLOAT, "temp", ("temp",)),
+    "press": ("Press", FLOAT, "press", ("press",)),
+    "pe": ("PotEng", FLOAT, "pe", ("pe",)),
+    "ke": ("KinEng", FLOAT, "ke", ("temp",)),
+    "etotal": ("TotEng", FLOAT, "etotal", ("temp", "pe")),
+    "evdwl": ("E_vdwl", FLOAT, "evdwl", ("pe",)),
+    "ecoul": ("E_coul", FLOAT, "ecoul", ("pe",)),
+    "epair": ("E_pair", FLOAT, "epair", ("pe",)),
+    "ebond": ("E_bond", FLOAT, "zero", ("pe",)),
+    "eangle": ("E_angle", FLOAT, "zero", ("pe",)),
+    "edihed": ("E_dihed", FLOAT, "zero", ("pe",)),
+    "eimp": ("E_impro", FLOAT, "zero", ("pe",)),
+    "emol": ("E_mol", FLOAT, "zero", ("pe",)),
+    "elong": ("E_long", FLOAT, "zero", ("pe",)),
+    "etail": ("E_tail", FLOAT, "zero", ("pe",)),
+    "enthalpy": ("Enthalpy", FLOAT, "enthalpy", ("temp", "press", "pe")),
+    "ecouple": ("Ecouple", FLOAT, "ecouple", ("pe",)),
+    "econserve": ("Econserve", FLOAT, "econserve", ("temp", "pe")),
+    "vol": ("Volume", FLOAT, "vol", ()),
+    "density": ("Density", FLOAT, "density", ()),
+    "lx": ("Lx", FLOAT, "lx", ()),
+    "ly": ("Ly", FLOAT, "ly", ()),
+    "lz": ("Lz", FLOAT, "lz", ()),
+    "xlo": ("Xlo", FLOAT, "xlo", ()),
+    "xhi": ("Xhi", FLOAT, "xhi", ()),
+    "ylo": ("Ylo", FLOAT, "ylo", ()),
+    "yhi": ("Yhi", FLOAT, "yhi", ()),
+    "zlo": ("Zlo", FLOAT, "zlo", ()),
+    "zhi": ("Zhi", FLOAT, "zhi", ()),
+    "xy": ("Xy", FLOAT, "zero", ()),
+    "xz": ("Xz", FLOAT, "zero", ()),
+    "yz": ("Yz", FLOAT, "zero", ()),
+    "xlat": ("Xlat", FLOAT, "xlat", ()),
+    "ylat": ("Ylat", FLOAT, "ylat", ()),
+    "zlat": ("Zlat", FLOAT, "zlat", ()),
+    "bonds": ("Bonds", BIGINT, "zero_int", ()),
+    "angles": ("Angles", BIGINT, "zero_int", ()),
+    "dihedrals": ("Diheds", BIGINT, "zero_int", ()),
+    "impropers": ("Impros", BIGINT, "zero_int", ()),
+    "pxx": ("Pxx", FLOAT, "pxx", ("pvector",)),
+    "pyy": ("Pyy", FLOAT, "pyy", ("pvector",)),
+    "pzz": ("Pzz", FLOAT, "pzz", ("pvector",)),
+    "pxy": ("Pxy", FLOAT, "pxy", ("pvector",)),
+    "pxz": ("Pxz", FLOAT, "pxz", ("pvector",)),
+    "pyz": ("Pyz", FLOAT, "pyz", ("pvector",)),
+    "fmax": ("Fmax", FLOAT, "fmax", ()),
+    "fnorm": ("Fnorm", FLOAT, "fnorm", ()),
+    "nbuild": ("Nbuild", BIGINT, "nbuild", ()),
+    "ndanger": ("Ndanger", BIGINT, "ndanger", ()),
+    "cella": ("Cella", FLOAT, "lx", ()),
+    "cellb": ("Cellb", FLOAT, "ly", ()),
+    "cellc": ("Cellc", FLOAT, "lz", ()),
+    "cellalpha": ("CellAlpha", FLOAT, "right_angle", ()),
+    "cellbeta": ("CellBeta", FLOAT, "right_angle", ()),
+    "cellgamma": ("CellGamma", FLOAT, "right_angle", ()),
+}
+
+# keywords a variable may not read between runs (Thermo::evaluate_keyword)
+_RUN_ONLY = ("elapsed", "elaplong", "cpu", "tpcpu", "spcpu", "cpuremain")
+_PRESSURE_VECTOR = {"pxx": 0, "pyy": 1, "pzz": 2, "pxy": 3, "pxz": 4, "pyz": 5}
+
+
+class Thermo:
+    """One thermo_style: its fields, formats and thermo_modify settings."""
+
+    def __init__(self, lmp, args: list[str]):
+        self.lmp = lmp
+        self.style = args[0]
+        self.lineflag = ONELINE
+        self.modified = False
+        self.normuser: bool | None = None
+        self.normvalue = False
+        self.lostflag = "error"
+        self.lostbond = "error"
+        self.lostbefore = False
+        self.flushflag = False
+        self.format_line_user = ""
+        self.format_float_user = ""
+        self.format_int_user = ""
+        if self.style in STYLE_LINES:
+            line = STYLE_LINES[self.style]
+            self.lineflag = {"one": ONELINE, "multi": MULTILINE, "yaml": YAMLLINE}[self.style]
+        elif self.style == "custom":
+            if len(args) == 1:
+                raise LammpsError("Illegal thermo style custom command")
+            line = " ".join(expand_args(lmp, args[1:], peratom=False))
+        else:
+            raise LammpsError(f"Illegal thermo style {self.style}")
+        self.words = line.split()
+        self.key2col = {w: i for i, w in enumerate(self.words)}
+        self.compute_ids: list[str] = []
+        self.compute_which: list[str] = []
+        self.fix_ids: list[str] = []
+        self.variable_names: list[str] = []
+        self.index_temp = self.index_press_scalar = self.index_press_vector = -1
+        self.index_pe = -1
+        self.fields: list[Field] = []
+        for word in self.words:
+            self._parse_field(word)
+        self.nfield_initial = len(self.fields)
+        self.format_column_user = [""] * (self.nfield_initial + 1)
+        self.keyword_user = [""] * (self.nfield_initial + 1)
+        self.temperature = self.pressure = self.pe = None
+        self.computes: list = []
+        self.fixes: list = []
+        self.active: list[Field] = list(self.fields)
+        self.formats: list[str] = []
+        self.natoms = 0
+        self.normflag = False
+        self.firststep = False
+        self.results: dict[int, object] = {}
+        self.last_tpcpu = self.last_spcpu = self.last_time = 0.0
+        self.last_step = 0
+
+    # -- parsing ----------------------------------------------------------------------------
+    def _add_compute(self, compute_id: str, which: str) -> int:
+        for i, (cid, w) in enumerate(zip(self.compute_ids, self.compute_which)):
+            if cid == compute_id and w == which:
+                return i
+        self.compute_ids.append(compute_id)
+        self.compute_which.append(which)
+        return len(self.compute_ids) - 1
+
+    def _parse_field(self, word: str) -> None:
+        entry = KEYWORDS.get(word)
+        if entry is not None:
+            header, kind, method, needs = entry
+            for need in needs:
+                if need == "temp":
+                    self.index_temp = self._add_compute(ID_TEMP, SCALAR)
+                elif need == "press":
+                    self.index_press_scalar = self._add_compute(ID_PRESS, SCALAR)
+                elif need == "pvector":
+                    self.index_press_vector = self._add_compute(ID_PRESS, VECTOR)
+                elif need == "pe":
+                    self.index_pe = self._add_compute(ID_PE, SCALAR)
+            self.fields.append(Field(header, kind, getattr(self, "_" + method)))
+            return
+        m = _REFERENCE.match(word)
+        indices = re.findall(r"\[([^\]]*)\]", m.group(3)) if m else []
+        if m is None or len(indices) > 2 or not all(re.fullmatch(r"\d+", i) for i in indices):
+            raise LammpsError(f"Unknown keyword '{word}' in thermo_style custom command")
+        kind, name = m.group(1), m.group(2)
+        index1 = int(indices[0]) if indices else 0
+        index2 = int(indices[1]) if len(indices) > 1 else 0
+        system = self.lmp.system
+        if kind == "c":
+            compute = system.computes.get(name)
+            if compute is None:
+                raise LammpsError(f"Could not find thermo custom compute ID: {name}")
+            if index1 == 0 and not compute.scalar_flag:
+                raise LammpsError(f"Thermo custom compute {name} does not compute a scalar")
+            if index1 > 0 and index2 == 0:
+                if not compute.vector_flag:
+                    raise LammpsError(f"Thermo custom compute {name} does not compute a vector")
+                if index1 > compute.size_vector:
+                    raise LammpsError(
+                        f"Thermo custom compute {name} vector is accessed out-of-range")
+            if index2 > 0:
+                raise LammpsError(f"Thermo custom compute {name} does not compute an array")
+            source = self._add_compute(name, SCALAR if index1 == 0 else VECTOR)
+            self.fields.append(Field(word, FLOAT, self._compute_value, index1, 0, source))
+        elif kind == "f":
+            fix = system.find_fix(name)
+            if fix is None:
+                raise LammpsError(f"Could not find thermo custom fix ID: {name}")
+            if index1 == 0 and not fix.scalar_flag:
+                raise LammpsError(f"Thermo custom fix {name} does not compute a scalar")
+            if index1 > 0 and index2 == 0:
+                if not fix.vector_flag:
+                    raise LammpsError(f"Thermo custom fix {name} does not compute a vector")
+                if index1 > fix.size_vector:
+                    raise LammpsError(f"Thermo custom fix {name} vector is accessed out-of-range")
+            if index2 > 0:
+                raise LammpsError(f"Thermo custom fix {name} does not compute an array")
+            self.fix_ids.append(name)
+            self.fields.append(Field(word, FLOAT, self._fix_value, index1, 0,
+                                     len(self.fix_ids) - 1))
+        else:
+            if not values.variable_exists(self.lmp, name):
+                raise LammpsError(f"Could not find thermo custom variable name: {name}")
+            if index2:
+                raise LammpsError(f"Thermo custom variable {name} cannot have two indices")
+            if index1 == 0 and not values.variable_is_equal_style(self.lmp, name):
+                raise LammpsError(f"Thermo custom variable {name} is not an equal-style variable")
+            if index1 and not values.variable_is_vector_style(self.lmp, name):
+                raise LammpsError(f"Thermo custom variable {name} is not a vector-style variable")
+            self.variable_names.append(name)
+            self.fields.append(Field(word, FLOAT, self._variable_value, index1, 0,
+                                     len(self.variable_names) - 1))
+
+    # -- thermo_modify ----------------------------------------------------------------------
+    def _column(self, word: str, what: str) -> int:
+        if re.fullmatch(r"[+-]?\d+", word):
+            icol = inumeric(word)
+            if icol < 0:
+                icol = self.nfield_initial + icol + 1
+            icol -= 1
+        else:
+            icol = self.key2col.get(word, -1)
+        if icol < 0 or icol >= self.nfield_initial:
+            raise LammpsError(f"Invalid thermo_modify {what} argument: {word}")
+        return icol
+
+    def modify_params(self, args: list[str]) -> None:
+        if not args:
+            raise LammpsError("Illegal thermo_modify command: missing argument(s)")
+        self.modified = True
+        system = self.lmp.system
+        i = 0
+        while i < len(args):
+            key = args[i]
+
+            def need(n, key=key, i=i):
+                if i + n > len(args):
+                    raise LammpsError(f"Illegal thermo_modify {key} command: missing argument(s)")
+
+            if key == "temp":
+                need(2)
+                if self.index_temp < 0:
+                    raise LammpsError("Thermo style does not use temp")
+                new_id = args[i + 1]
+                temperature = system.computes.get(new_id)
+                if temperature is None:
+                    raise LammpsError(
+                        f"Could not find thermo_modify temperature compute {new_id}")
+                if not temperature.tempflag:
+                    raise LammpsError(f"Thermo_modify compute {new_id} does not compute temperature")
+                self.compute_ids[self.index_temp] = new_id
+                self.temperature = temperature
+                if temperature.groupbit != 1:
+                    self.lmp.out.warning("Temperature for thermo pressure is not for group all")
+                if self.index_press_scalar >= 0:
+                    pid = self.compute_ids[self.index_press_scalar]
+                elif self.index_press_vector >= 0:
+                    pid = self.compute_ids[self.index_press_vector]
+                else:
+                    pid = ID_PRESS
+                pcompute = system.computes.get(pid)
+                if pcompute is None:
+                    raise LammpsError(f"Pressure compute {pid} for thermo output does not exist")
+                pcompute.reset_extra_compute_fix(new_id)
+                i += 2
+            elif key == "press":
+                need(2)
+                if self.index_press_scalar < 0 and self.index_press_vector < 0:
+                    raise LammpsError("Thermo style does not use press")
+                new_id = args[i + 1]
+                if self.index_press_scalar >= 0:
+                    self.compute_ids[self.index_press_scalar] = new_id
+                if self.index_press_vector >= 0:
+                    self.compute_ids[self.index_press_vector] = new_id
+                pressure = system.computes.get(new_id)
+                if pressure is None:
+                    raise LammpsError(f"Could not find thermo_modify pressure compute {new_id}")
+                if not getattr(pressure, "pressflag", False):
+                    raise LammpsError(f"Thermo_modify compute {new_id} does not compute pressure")
+                self.pressure = pressure
+                i += 2
+            elif key in ("lost", "lost/bond"):
+                need(2)
+                value = args[i + 1]
+                if value not in ("ignore", "warn", "error"):
+                    raise LammpsError(f"Unknown thermo_modify {key} argument: {value}")
+                if key == "lost":
+                    self.lostflag = value
+                else:
+                    self.lostbond = value
+                i += 2
+            elif key == "warn":
+                need(2)
+                raise LammpsError("thermo_modify warn is not supported by pylmp (it prints "
+                                  "every warning)")
+            elif key == "norm":
+                need(2)
+                self.normuser = logical(args[i + 1])
+                i += 2
+            elif key == "flush":
+                need(2)
+                self.flushflag = logical(args[i + 1])
+                i += 2
+            elif key == "line":
+                need(2)
+                value = args[i + 1]
+                if value not in (ONELINE, MULTILINE, YAMLLINE):
+                    raise LammpsError(f"Unknown thermo_modify line argument: {value}")
+                self.lineflag = value
+                i += 2
+            elif key == "colname":
+                need(2)
+                if args[i + 1] == "default":
+                    self.keyword_user = [""] * len(self.keyword_user)
+                    i += 2
+                    continue
+                need(3)
+                self.keyword_user[self._column(args[i + 1], "colname")] = args[i + 2]
+                i += 3
+            elif key == "format":
+                need(2)
+                if args[i + 1] == "none":
+                    self.format_line_user = self.format_int_user = self.format_float_user = ""
+                    self.format_column_user = [""] * len(self.format_column_user)
+                    i += 2
+                    continue
+                need(3)
+                what, fmt = args[i + 1], args[i + 2]
+                if what == "line":
+                    self.format_line_user = fmt
+                elif what == "int":
+                    found = fmt.find("%")
+                    if found < 0 or fmt.find("d", found) < 0:
+                        raise LammpsError(
+                            "Thermo_modify int format does not contain a d conversion character")
+                    self.format_int_user = fmt
+                elif what == "float":
+                    self.format_float_user = fmt
+                else:
+                    self.format_column_user[self._column(what, "format")] = fmt
+                i += 3
+            else:
+                raise LammpsError(f"Unknown thermo_modify keyword: {key}")
+
+    # -- run setup --------------------------------------------------------------------------
+    def init(self) -> None:
+        system = self.lmp.system
+        if self.normuser is not None:
+            self.normvalue = self.normuser
+        else:
+            self.normvalue = system.units.style == "lj"
+        self.active = list(self.fields)
+        from .. import domain
+        if domain.shrink_wrapped(system) and self.style != "custom":
+            self.active.append(Field("Volume", FLOAT, self._vol))
+        self._build_formats()
+        self.computes = []
+        for cid in self.compute_ids:
+            compute = system.computes.get(cid)
+            if compute is None:
+                raise LammpsError(f"Could not find thermo compute with ID {cid}")
+            self.computes.append(compute)
+        self.fixes = []
+        every = self.lmp.output.thermo_every
+        for fid in self.fix_ids:
+            fix = system.find_fix(fid)
+            if fix is None:
+                raise LammpsError(f"Could not find thermo fix ID {fid}")
+            if every % getattr(fix, "global_freq", 1):
+                raise LammpsError(f"Thermo and fix {fid} not computed at compatible times")
+            self.fixes.append(fix)
+        for name in self.variable_names:
+            if not values.variable_exists(self.lmp, name):
+                raise LammpsError(f"Could not find thermo variable {name}")
+        if self.index_temp >= 0:
+            self.temperature = self.computes[self.index_temp]
+        if self.index_press_scalar >= 0:
+            self.pressure = self.computes[self.index_press_scalar]
+        if self.index_press_vector >= 0:
+            self.pressure = self.computes[self.index_press_vector]
+        if self.index_pe >= 0:
+            self.pe = self.computes[self.index_pe]
+
+    def _build_formats(self) -> None:
+        line_formats = self.format_line_user.split() if self.format_line_user else None
+        formats = []
+        for i, field in enumerate(self.active):
+            text = ""
+            if self.lineflag == MULTILINE and i % 3 == 0:
+                text += "\n"
+            if self.lineflag == YAMLLINE and i == 0:
+                text += "  - ["
+            line_def = ""
+            if line_formats is not None:
+                if i >= len(line_formats):
+                    raise LammpsError("No more tokens")
+                line_def = line_formats[i]
+            float_default, int_default = DEFAULT_FORMATS[self.lineflag]
+            user_col = self.format_column_user[i] if i < len(self.format_column_user) else ""
+            if user_col:
+                this = user_col
+            elif field.kind == FLOAT:
+                this = self.format_float_user or line_def or float_default
+            else:
+                this = self.format_int_user or line_def or int_default
+            compile_format(this)
+            if self.lineflag == ONELINE:
+                text += this + " "
+            elif self.lineflag == YAMLLINE:
+                text += this + ", "
+            else:
+                name = self._header(i, field)
+                text += f"{name:<8} = {this} "
+            formats.append(text)
+        if self.lineflag in (ONELINE, MULTILINE):
+            formats[-1] = formats[-1][:-1]
+        else:
+            formats[-1] += "]"
+        formats[-1] += "\n"
+        self.formats = formats
+
+    def _header(self, i: int, field: Field) -> str:
+        user = self.keyword_user[i] if i < len(self.keyword_user) else ""
+        return user or field.header
+
+    # -- printing ---------------------------------------------------------------------------
+    def header(self) -> None:
+        if self.lineflag == MULTILINE:
+            return
+        if self.lineflag == YAMLLINE:
+            text = "---\nkeywords: ["
+            for i, field in enumerate(self.active):
+                text += f"'{self._header(i, field)}', "
+            text += "]\ndata:"
+        else:
+            text = ""
+            for i, field in enumerate(self.active):
+                width = 14 if field.kind == FLOAT else 11
+                text += f"{self._header(i, field):^{width}} "
+            text = text[:-1]
+        self.lmp.out.message(text)
+
+    def footer(self) -> None:
+        if self.lineflag == YAMLLINE:
+            self.lmp.out.message("...")
+
+    def compute(self, flag: bool) -> None:
+        """One thermo line: check for lost atoms, invoke the computes, print the fields."""
+        self.firststep = flag
+        system = self.lmp.system
+        self.natoms = self.lost_check()
+        self.normflag = self.normvalue if self.natoms else False
+        self._invoke_computes()
+        line = ""
+        if self.lineflag == MULTILINE:
+            cpu = self.lmp.output.timer.elapsed() if flag else 0.0
+            line += MULTI_HEADER.format(system.ntimestep, cpu)
+        for field, fmt in zip(self.active, self.formats):
+            line += cprintf(fmt, field.value(field))
+        self.lmp.out.message(line[:-1])
+        if self.flushflag:
+            self.lmp.out.flush()
+        self.firststep = True
+
+    def _invoke_computes(self) -> None:
+        self.results = {}
+        for i, compute in enumerate(self.computes):
+            if self.compute_which[i] == SCALAR:
+                self.results[i] = compute.compute_scalar()
+            else:
+                self.results[i] = compute.compute_vector()
+
+    def lost_check(self) -> int:
+        """The current number of atoms; atoms lost through a boundary since the last check
+        are an error, a warning (once) or ignored, as thermo_modify lost says."""
+        system = self.lmp.system
+        ntotal = system.atoms.n
+        lost = system.natoms_lost
+        if lost == 0:
+            return ntotal
+        system.natoms_lost = 0
+        if self.lostflag == "ignore" or (self.lostflag == "warn" and self.lostbefore):
+            return ntotal
+        if self.lostflag == "error":
+            raise LammpsError(f"Lost atoms: original {ntotal + lost} current {ntotal}")
+        self.lmp.out.warning(f"Lost atoms: original {ntotal + lost} current {ntotal}")
+        self.lostbefore = True
+        return ntotal
+
+    # -- values of compute, fix and variable fields --------------------------------------------
+    def _compute_value(self, field: Field) -> float:
+        compute = self.computes[field.source]
+        result = self.results[field.source]
+        if field.index1 == 0:
+            value = float(result)
+            if self.normflag and compute.extscalar:
+                value /= self.natoms
+            return value
+        value = float(result[field.index1 - 1])
+        if self.normflag and compute.extvector:
+            value /= self.natoms
+        return value
+
+    def _fix_value(self, field: Field) -> float:
+        fix = self.fixes[field.source]
+        if field.index1 == 0:
+            value = float(fix.compute_scalar())
+            if self.normflag and fix.extscalar:
+                value /= self.natoms
+            return value
+        value = float(fix.compute_vector(field.index1 - 1))
+        if self.normflag and fix.extvector:
+            value /= self.natoms
+        return value
+
+    def _variable_value(self, field: Field) -> float:
+        name = self.variable_names[field.source]
+        if field.index1 == 0:
+            return values.equal_variable(self.lmp, name)
+        vector = values.vector_variable(self.lmp, name)
+        return float(vector[field.index1 - 1]) if field.index1 <= len(vector) else 0.0
+
+    # -- values of keywords (field argument unused: one signature for every column) ----------
+    def _step(self, _=None):
+        return self.lmp.system.ntimestep
+
+    def _run(self):
+        run = self.lmp.system.run_state
+        return run if run is not None else self.lmp.output.last_run
+
+    def _elapsed(self, _=None):
+        run = self._run()
+        return self.lmp.system.ntimestep - (run.first if run is not None else 0)
+
+    def _elaplong(self, _=None):
+        run = self._run()
+        return self.lmp.system.ntimestep - (run.begin if run is not None else 0)
+
+    def _dt(self, _=None):
+        return self.lmp.system.dt
+
+    def _time(self, _=None):
+        system = self.lmp.system
+        return system.atime + (system.ntimestep - system.atimestep) * system.dt
+
+    def _cpu(self, _=None):
+        return self.lmp.output.timer.elapsed() if self.firststep else 0.0
+
+    def _tpcpu(self, _=None):
+        system = self.lmp.system
+        new_time = system.ntimestep * system.dt
+        if not self.firststep:
+            new_cpu = 0.0
+            value = 0.0
+        else:
+            new_cpu = self.lmp.output.timer.elapsed()
+            cpu_diff = new_cpu - self.last_tpcpu
+            time_diff = new_time - self.last_time
+            value = time_diff / cpu_diff if time_diff > 0.0 and cpu_diff > 0.0 else 0.0
+        self.last_time = new_time
+        self.last_tpcpu = new_cpu
+        return value
+
+    def _spcpu(self, _=None):
+        new_step = self.lmp.system.ntimestep
+        if not self.firststep:
+            new_cpu = 0.0
+            value = 0.0
+        else:
+            new_cpu = self.lmp.output.timer.elapsed()
+            cpu_diff = new_cpu - self.last_spcpu
+            value = (new_step - self.last_step) / cpu_diff if cpu_diff > 0.0 else 0.0
+        self.last_step = new_step
+        self.last_spcpu = new_cpu
+        return value
+
+    def _cpuremain(self, _=None):
+        if not self.firststep:
+            return 0.0
+        run = self._run()
+        step = self.lmp.system.ntimestep
+        return _div(self.lmp.output.timer.elapsed() * (run.last - step), float(step - run.first))
+
+    def _part(self, _=None):
+        return 0
+
+    def _timeremain(self, _=None):
+        return 0.0
+
+    def _atoms(self, _=None):
+        return self.lmp.system.atoms.n
+
+    def _temp(self, _=None):
+        return float(self.temperature.scalar)
+
+    def _press(self, _=None):
+        return float(self.pressure.scalar)
+
+    def _pe(self, _=None):
+        value = float(self.pe.scalar)
+        if self.normflag:
+            value /= self.natoms
+        return value
+
+    def _ke(self, _=None):
+        value = float(self.temperature.scalar)
+        value *= 0.5 * self.temperature.dof * self.lmp.system.units.boltz
+        if self.normflag:
+            value /= self.natoms
+        return value
+
+    def _etotal(self, _=None):
+        pe = self._pe()
+        return self._ke() + pe
+
+    def _pair_energy(self, names) -> float:
+        pair = self.lmp.system.pair
+        value = 0.0
+        if pair is not None:
+            for name in names:
+                value += getattr(pair, name, 0.0)
+        if self.normflag:
+            value /= self.natoms
+        return value
+
+    def _evdwl(self, _=None):
+        return self._pair_energy(("eng_vdwl",))
+
+    def _ecoul(self, _=None):
+        return self._pair_energy(("eng_coul",))
+
+    def _epair(self, _=None):
+        pair = self.lmp.system.pair
+        value = 0.0
+        if pair is not None:
+            value = getattr(pair, "eng_vdwl", 0.0) + getattr(pair, "eng_coul", 0.0)
+        if self.normflag:
+            value /= self.natoms
+        return value
+
+    def _zero(self, _=None):
+        return 0.0
+
+    def _zero_int(self, _=None):
+        return 0
+
+    def _enthalpy(self, _=None):
+        etmp = self._etotal()
+        vtmp = self._vol()
+        if self.normflag:
+            vtmp /= self.natoms
+        return etmp + self._press() * vtmp / self.lmp.system.units.nktv2p
+
+    def _ecouple(self, _=None):
+        total = 0.0
+        for fix in self.lmp.system.fixes:
+            if getattr(fix, "ecouple_flag", False):
+                total += fix.compute_scalar()
+        return total
+
+    def _econserve(self, _=None):
+        etotal = self._etotal()
+        return self._ecouple() + etotal
+
+    def _vol(self, _=None):
+        system = self.lmp.system
+        p = system.box.prd
+        return float(p[0] * p[1] * p[2]) if system.dimension == 3 else float(p[0] * p[1])
+
+    def _density(self, _=None):
+        system = self.lmp.system
+        atoms = system.atoms
+        mass = sums.group_mass(atoms.rmass, atoms.mask, 1)
+        return getattr(system.units, "mv2d", 1.0) * mass / self._vol()
+
+    def _lx(self, _=None):
+        return float(self.lmp.system.box.prd[0])
+
+    def _ly(self, _=None):
+        return float(self.lmp.system.box.prd[1])
+
+    def _lz(self, _=None):
+        return float(self.lmp.system.box.prd[2])
+
+    def _xlo(self, _=None):
+        return float(self.lmp.system.box.lo[0])
+
+    def _xhi(self, _=None):
+        return float(self.lmp.system.box.hi[0])
+
+    def _ylo(self, _=None):
+        return float(self.lmp.system.box.lo[1])
+
+    def _yhi(self, _=None):
+        return float(self.lmp.system.box.hi[1])
+
+    def _zlo(self, _=None):
+        return float(self.lmp.system.box.lo[2])
+
+    def _zhi(self, _=None):
+        return float(self.lmp.system.box.hi[2])
+
+    def _lattice(self, d: int) -> float:
+        lattice = self.lmp.system.lattice
+        return float(getattr(lattice, "xyz"[d] + "lattice", 1.0)) if lattice is not None else 1.0
+
+    def _xlat(self, _=None):
+        return self._lattice(0)
+
+    def _ylat(self, _=None):
+        return self._lattice(1)
+
+    def _zlat(self, _=None):
+        return self._lattice(2)
+
+    def _pcomponent(self, i: int) -> float:
+        return float(self.pressure.vector[i])
+
+    def _pxx(self, _=None):
+        return self._pcomponent(0)
+
+    def _pyy(self, _=None):
+        return self._pcomponent(1)
+
+    def _pzz(self, _=None):
+        return self._pcomponent(2)
+
+    def _pxy(self, _=None):
+        return self._pcomponent(3)
+
+    def _pxz(self, _=None):
+        return self._pcomponent(4)
+
+    def _pyz(self, _=None):
+        return self._pcomponent(5)
+
+    def _fmax(self, _=None):
+        atoms = self.lmp.system.atoms
+        return sums.force_max_norm(atoms.f, atoms.mask)[0]
+
+    def _fnorm(self, _=None):
+        atoms = self.lmp.system.atoms
+        return math.sqrt(sums.force_max_norm(atoms.f, atoms.mask)[1])
+
+    def _nbuild(self, _=None):
+        return int(getattr(self.lmp.neighbor, "ncalls", 0))
+
+    def _ndanger(self, _=None):
+        return int(getattr(self.lmp.neighbor, "ndanger", 0))
+
+    def _right_angle(self, _=None):
+        return 90.0
+
+    # -- thermo keywords in variables (Thermo::evaluate_keyword) ------------------------------
+    def evaluate_keyword(self, word: str) -> float:
+        system = self.lmp.system
+        self.natoms = system.atoms.n
+        self.normflag = self.normvalue if self.natoms else False
+        in_run = system.run_state is not None
+        if word in _RUN_ONLY and not in_run:
+            raise LammpsError("This variable thermo keyword cannot be used between runs")
+        needs = KEYWORDS[word][3]
+        if "pe" in needs:
+            self._check_current(word, self.pe, "potential energy", SCALAR)
+        if "temp" in needs:
+            self._check_current(word, self.temperature, "temperature", SCALAR)
+        if "press" in needs:
+            self._check_current(word, self.pressure, "press", SCALAR)
+        if "pvector" in needs:
+            self._check_current(word, self.pressure, "press", VECTOR)
+        return float(getattr(self, "_" + KEYWORDS[word][2])())
+
+    def _check_current(self, word: str, compute, what: str, which: str) -> None:
+        if compute is None:
+            raise LammpsError(
+                f"Thermo keyword {word} in variable requires thermo to use/init {what}")
+        step = self.lmp.system.ntimestep
+        invoked = compute.invoked_scalar if which == SCALAR else compute.invoked_vector
+        if self.lmp.system.run_state is None:
+            if invoked != step:
+                raise LammpsError(f"Compute {compute.style_name} {compute.id} used in variable "
+                                  "thermo keyword between runs is not current")
+        elif invoked != step:
+            if which == SCALAR:
+                compute.compute_scalar()
+            else:
+                compute.compute_vector()
+
+
+def _register_keywords() -> None:
+    for name in KEYWORDS:
+        keyword(name)(lambda lmp, _name=name: lmp.output.thermo.evaluate_keyword(_name))
+
+
+_register_keywords()

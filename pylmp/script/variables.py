@@ -1,0 +1,458 @@
+"""Variables (src/variable.cpp): their styles, the text they give $name, the values they give
+formulas, ``next``, and the references a formula can make (the evaluation context).
+
+Two ways to read an equal-style variable, as in LAMMPS: ``$a`` and ``v_a`` inside a formula go
+through its text (%.15g, so v_a carries 15 significant digits); ``evaluate(name)`` (used by
+fixes with v_ arguments) returns the full double."""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import time
+from dataclasses import dataclass, field
+
+from ..errors import LammpsError
+from ..numeric import inumeric, numeric
+from . import cformat
+from .expression import FormulaError, compile_formula
+
+_NAME = re.compile(r"[A-Za-z0-9_]+")
+_DOUBLE = re.compile(r"^\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*$")
+_FORMAT = re.compile(r"%[0-9 ]*\.[0-9]+[efgEFG]")
+
+# styles whose values ``next`` steps through
+_STEPPED = ("index", "loop", "file")
+# styles a later definition replaces (the others keep their first definition)
+_REPLACEABLE = ("string", "getenv", "equal", "internal", "timer", "format")
+_NOT_MODELLED = ("atom", "atomfile", "vector", "python", "universe", "uloop")
+
+
+@dataclass
+class Variable:
+    name: str
+    style: str
+    values: list[str] = field(default_factory=list)   # index/world/string/getenv/file/format
+    which: int = 0
+    count: int = 0
+    pad: int = 0
+    formula: str = ""          # equal
+    value: float = 0.0         # internal, timer
+    reader: object = None      # file: the open file being read
+
+
+def _normalize(value: float) -> float:
+    """LAMMPS reports -0 as 0."""
+    return value + 0.0 if value == 0.0 else value
+
+
+def _named(err: LammpsError, name: str) -> LammpsError:
+    if isinstance(err, FormulaError) and not err.variable_named:
+        err.message = f"Variable {name}: {err.message}"
+        err.args = (err.message,)
+        err.variable_named = True
+    return err
+
+
+def _tagged(message: str, name: str) -> FormulaError:
+    err = FormulaError(f"Variable {name}: {message}")
+    err.variable_named = True
+    return err
+
+
+class Variables:
+    def __init__(self, lmp):
+        self.lmp = lmp
+        self.table: dict[str, Variable] = {}
+        self._in_progress: set[str] = set()
+        self._random = None
+
+    # -- what other code asks ----------------------------------------------------------------
+    def exists(self, name: str) -> bool:
+        return name in self.table
+
+    def evaluate(self, name: str) -> float:
+        """The value of equal-style (or internal) variable ``name`` at full precision."""
+        var = self.table.get(name)
+        if var is None:
+            raise LammpsError(f"Variable name {name} does not exist")
+        if var.style in ("internal", "timer"):
+            return var.value
+        if var.style != "equal":
+            raise LammpsError(f"Variable {name} is not equal-style")
+        return self._evaluate_equal(var)
+
+    def is_equal_style(self, name: str) -> bool:
+        var = self.table.get(name)
+        return var is not None and var.style in ("equal", "internal", "timer")
+
+    def compute_equal(self, formula: str) -> float:
+        """An immediate variable $(formula)."""
+        return _normalize(compile_formula(formula)(self))
+
+    # -- the variable command --------------------------------------------------------------
+    def command(self, args: list[str]) -> None:
+        if len(args) < 2:
+            raise LammpsError("Illegal variable command: missing argument(s)")
+        name, style = args[0], args[1]
+        if style == "delete":
+            if len(args) != 2:
+                raise LammpsError(
+                    f"Illegal variable delete command: expected 2 arguments but found {len(args)}")
+            self.table.pop(name, None)
+            return
+        existing = self.table.get(name)
+        if existing is not None and style in _REPLACEABLE and existing.style != style:
+            raise LammpsError(f"Cannot redefine variable {name} with a different style")
+        define = getattr(self, "_define_" + style, None)
+        if define is None:
+            if style in _NOT_MODELLED:
+                raise LammpsError(
+                    f"Variable style {style} exists in LAMMPS but is not modelled by pylmp")
+            raise LammpsError(f"Unknown variable style: {style}")
+        var = define(name, args[2:], existing)
+        if var is None:
+            return
+        if existing is None and not _NAME.fullmatch(name):
+            raise LammpsError(
+                f"Variable name '{name}' must have only letters, numbers, or underscores")
+        self.table[name] = var
+
+    def set_index(self, name: str, values: list[str]) -> None:
+        """-var NAME V1 V2 ... on the command line: an index variable, which a later
+        definition in the deck cannot replace."""
+        self.command([name, "index", *values])
+
+    @staticmethod
+    def _expect(style: str, rest: list[str], n: int) -> None:
+        if len(rest) != n:
+            raise LammpsError(
+                f"Illegal variable command: expected {n + 2} arguments but found {len(rest) + 2}")
+
+    def _define_index(self, name, rest, existing):
+        if not rest:
+            raise LammpsError("Illegal variable index command: missing argument(s)")
+        if existing is not None:
+            return None
+        return Variable(name, "index", values=list(rest), count=len(rest))
+
+    def _define_loop(self, name, rest, existing):
+        if not rest:
+            raise LammpsError("Illegal variable loop command: missing argument(s)")
+        if existing is not None:
+            return None
+        pad = rest[-1] == "pad"
+        numbers = rest[:-1] if pad else rest
+        if len(numbers) == 1:
+            first, last = 1, inumeric(numbers[0])
+            if last <= 0:
+                raise LammpsError(f"Invalid variable loop argument: {last}")
+        elif len(numbers) == 2:
+            first, last = inumeric(numbers[0]), inumeric(numbers[1])
+            if first > last:
+                raise LammpsError(f"Illegal variable loop command: {first} > {last}")
+            if last < 0:
+                raise LammpsError(f"Invalid variable loop argument: {last}")
+        else:
+            raise LammpsError("Illegal variable loop command: too many arguments")
+        return Variable(name, "loop", which=first - 1, count=last,
+                        pad=len(str(last)) if pad else 0)
+
+    def _define_world(self, name, rest, existing):
+        if not rest:
+            raise LammpsError("Illegal variable world command: missing argument(s)")
+        if existing is not None:
+            return None
+        if len(rest) != 1:
+            raise LammpsError(
+                f"World variable count {len(rest)} doesn't match # of partitions 1")
+        return Variable(name, "world", values=list(rest), count=1)
+
+    def _define_string(self, name, rest, existing):
+        self._expect("string", rest, 1)
+        text = self.lmp.substitute(rest[0], echo=True)
+        return Variable(name, "string", values=[text], count=1)
+
+    def _define_getenv(self, name, rest, existing):
+        self._expect("getenv", rest, 1)
+        return Variable(name, "getenv", values=[rest[0]], count=1)
+
+    def _define_file(self, name, rest, existing):
+        self._expect("file", rest, 1)
+        if existing is not None:
+            return None
+        try:
+            reader = open(rest[0])
+        except OSError as err:
+            raise LammpsError(
+                f"Cannot open file variable {name} file {rest[0]}: {err.strerror}") from None
+        value = _read_value(reader)
+        if value is None:
+            raise LammpsError(f"File variable {name} could not read value")
+        return Variable(name, "file", values=[value], count=1, reader=reader)
+
+    def _define_format(self, name, rest, existing):
+        self._expect("format", rest, 2)
+        target = self.table.get(rest[0])
+        if target is None:
+            raise LammpsError(f"Variable {name}: format variable {rest[0]} does not exist")
+        if target.style not in ("equal", "internal", "timer"):
+            raise LammpsError(
+                f"Variable {name}: format variable {rest[0]} has incompatible style")
+        if not _FORMAT.search(rest[1]):
+            raise LammpsError(f"Incorrect conversion in format string {rest[1]}")
+        return Variable(name, "format", values=[rest[0], rest[1]], count=1)
+
+    def _define_equal(self, name, rest, existing):
+        if not rest:
+            raise LammpsError("Illegal variable equal command: missing argument(s)")
+        return Variable(name, "equal", formula=" ".join(rest), count=1)
+
+    def _define_internal(self, name, rest, existing):
+        self._expect("internal", rest, 1)
+        return Variable(name, "internal", value=numeric(rest[0]), count=1)
+
+    def _define_timer(self, name, rest, existing):
+        self._expect("timer", rest, 0)
+        return Variable(name, "timer", value=time.perf_counter() - self.lmp.start_time,
+                        count=1)
+
+    def set_internal(self, name: str, value: float) -> None:
+        """Commands that set internal-style variables (e.g. fix print's hooks) use this."""
+        var = self.table.get(name)
+        if var is None or var.style != "internal":
+            raise LammpsError(f"Variable {name} is not internal-style")
+        var.value = value
+
+    # -- next ---------------------------------------------------------------------------------
+    def next(self, names: list[str]) -> bool:
+        """Step every listed variable; True if one ran out (it is deleted, as in LAMMPS)."""
+        if not names:
+            raise LammpsError("Illegal next command: missing argument(s)")
+        first = None
+        for name in names:
+            var = self.table.get(name)
+            if var is None:
+                raise LammpsError(f"Invalid variable '{name}' in next command")
+            if first is None:
+                first = var.style
+            elif var.style != first:
+                raise LammpsError("All variables in next command must have same style")
+        if first not in _STEPPED:
+            raise LammpsError(f"Invalid variable style {first} with next command")
+        exhausted = False
+        for name in names:
+            var = self.table[name]
+            if var.style == "file":
+                value = _read_value(var.reader)
+                if value is None:
+                    var.reader.close()
+                    exhausted = True
+                    del self.table[name]
+                else:
+                    var.values[0] = value
+                continue
+            var.which += 1
+            if var.which >= var.count:
+                exhausted = True
+                del self.table[name]
+        return exhausted
+
+    # -- text of a variable ($name) -----------------------------------------------------------
+    def retrieve(self, name: str) -> str | None:
+        var = self.table.get(name)
+        if var is None or var.which >= var.count:
+            return None
+        style = var.style
+        if style in ("index", "world", "string", "file"):
+            return var.values[var.which if style == "index" else 0]
+        if style == "loop":
+            return str(var.which + 1).rjust(var.pad, "0")
+        if style == "getenv":
+            return os.environ.get(var.values[0], "")
+        if style in ("internal", "timer"):
+            return cformat.g15(var.value)
+        if name in self._in_progress:
+            raise _tagged("has a circular dependency", name)
+        if style == "equal":
+            return cformat.g15(_normalize(self._evaluate_equal(var)))
+        if style == "format":
+            return self._format(var)
+        return None
+
+    def _evaluate_equal(self, var: Variable) -> float:
+        self._in_progress.add(var.name)
+        try:
+            return compile_formula(var.formula)(self)
+        except LammpsError as err:
+            raise _named(err, var.name) from None
+        finally:
+            self._in_progress.discard(var.name)
+
+    def _format(self, var: Variable) -> str:
+        ref, fmt = var.values
+        target = self.table.get(ref)
+        if target is None:
+            raise LammpsError(f"Variable {var.name}: format variable {ref} does not exist")
+        if target.style not in ("equal", "internal", "timer"):
+            raise LammpsError(f"Variable {var.name}: format variable {ref} has incompatible style")
+        self._in_progress.add(var.name)
+        try:
+            return cformat.cformat(fmt, _normalize(self.evaluate(ref)))
+        finally:
+            self._in_progress.discard(var.name)
+
+    # -- the evaluation context of formulas ---------------------------------------------------
+    def variable_text(self, name: str) -> str:
+        var = self.table.get(name)
+        if var is None:
+            raise FormulaError("Invalid variable name in variable formula")
+        text = self.retrieve(name)
+        if text is None:
+            raise FormulaError("Invalid variable evaluation in variable formula")
+        return text
+
+    def variable_scalar(self, name: str) -> float:
+        """v_name in a formula."""
+        var = self.table.get(name)
+        if var is None:
+            raise FormulaError(f"Invalid variable reference v_{name} in variable formula")
+        if name in self._in_progress:
+            raise _tagged("has a circular dependency", name)
+        if var.style in ("internal", "timer"):
+            return var.value
+        text = self.retrieve(name)
+        if text is None:
+            raise FormulaError("Invalid variable evaluation in variable formula")
+        if not _DOUBLE.match(text):
+            raise _tagged("Non-numeric variable value in variable formula", name)
+        return float(text)
+
+    def variable_element(self, name: str, index: int) -> float:
+        """v_name[i] in a formula: only vector- and atom-style variables have elements."""
+        if name not in self.table:
+            raise FormulaError(f"Invalid variable reference v_{name} in variable formula")
+        raise _tagged("Mismatched variable in variable formula", name)
+
+    def _require_box(self) -> None:
+        if not self.lmp.system.box.defined:
+            raise FormulaError("Variable evaluation before simulation box is defined")
+
+    def keyword(self, word: str) -> float:
+        self._require_box()
+        from ..registry import KEYWORDS
+
+        fn = KEYWORDS.get(word)
+        if fn is None:
+            raise FormulaError(f"Invalid thermo keyword '{word}' in variable formula")
+        return float(fn(self.lmp))
+
+    def _compute(self, cid: str):
+        self._require_box()
+        compute = self.lmp.system.computes.get(cid)
+        if compute is None:
+            raise FormulaError(f"Invalid compute ID '{cid}' in variable formula")
+        return compute
+
+    def _check_current(self, compute, invoked: str) -> None:
+        """Between runs LAMMPS uses only values a compute already has for this step."""
+        system = self.lmp.system
+        last = getattr(compute, invoked, None)
+        if system.run_state is None and last is not None and last != system.ntimestep:
+            raise FormulaError("Compute used in variable between runs is not current")
+
+    def compute_scalar(self, cid: str) -> float:
+        compute = self._compute(cid)
+        if not compute.scalar_flag:
+            raise FormulaError("Mismatched compute in variable formula")
+        self._check_current(compute, "invoked_scalar")
+        return float(compute.compute_scalar())
+
+    def compute_element(self, cid: str, index: int) -> float:
+        compute = self._compute(cid)
+        if not compute.vector_flag:
+            raise FormulaError("Mismatched compute in variable formula")
+        if index > compute.size_vector:
+            raise FormulaError("Variable formula compute vector is accessed out-of-range")
+        self._check_current(compute, "invoked_vector")
+        return float(compute.compute_vector()[index - 1])
+
+    def _fix(self, fid: str):
+        self._require_box()
+        fix = self.lmp.system.find_fix(fid)
+        if fix is None:
+            raise FormulaError(f"Invalid fix ID '{fid}' in variable formula")
+        return fix
+
+    def fix_scalar(self, fid: str) -> float:
+        fix = self._fix(fid)
+        if not fix.scalar_flag:
+            raise FormulaError("Mismatched fix in variable formula")
+        return float(fix.compute_scalar())
+
+    def fix_element(self, fid: str, index: int) -> float:
+        fix = self._fix(fid)
+        if not fix.vector_flag:
+            raise FormulaError("Mismatched fix in variable formula")
+        if index > fix.size_vector:
+            raise FormulaError("Variable formula fix vector is accessed out-of-range")
+        return float(fix.compute_vector(index - 1))
+
+    def atom_value(self, word: str, atom_id: int) -> float:
+        from . import group_functions
+
+        return group_functions.atom_value(self.lmp.system, word, atom_id)
+
+    def group_function(self, name: str, words: list[str]) -> float:
+        from . import group_functions
+
+        return group_functions.evaluate(self.lmp.system, name, words)
+
+    def is_defined(self, kind: str, ident: str) -> float:
+        system = self.lmp.system
+        found = {
+            "compute": lambda: ident in system.computes,
+            "fix": lambda: system.find_fix(ident) is not None,
+            "group": lambda: system.groups.find(ident) >= 0,
+            "region": lambda: ident in system.regions,
+            "variable": lambda: ident in self.table,
+            "dump": lambda: any(getattr(d, "id", None) == ident for d in system.dumps),
+        }.get(kind)
+        if found is None:
+            raise FormulaError("Invalid is_defined() function in variable formula")
+        return 1.0 if found() else 0.0
+
+    def random_equal(self, seed: int):
+        """The one Marsaglia generator of equal-style formulas, seeded by its first use."""
+        if self._random is None:
+            if seed <= 0:
+                raise FormulaError("Invalid math function in variable formula")
+            from ..engine.random_mars import RanMars
+
+            self._random = RanMars(seed)
+        return self._random
+
+    def ntimestep(self) -> int:
+        return self.lmp.system.ntimestep
+
+    def dt(self) -> float:
+        return self.lmp.system.dt
+
+    def run_window(self) -> tuple[int, int, int]:
+        """(step, start, stop) of the current run; between runs the ramp has not begun."""
+        system = self.lmp.system
+        run = system.run_state
+        if run is not None:
+            return system.ntimestep, run.begin, run.end
+        return system.ntimestep, system.ntimestep, system.ntimestep
+
+
+def _read_value(reader) -> str | None:
+    """The next value of a file-style variable: the next line that is not blank after its
+    # comment is removed, trimmed."""
+    for line in reader:
+        text = line.split("#", 1)[0].strip()
+        if text:
+            return text
+    return None

@@ -1,0 +1,58 @@
+"""dump ID group atom N file: id type and scaled (or unscaled, dump_modify scale no)
+coordinates, optionally image flags (src/dump_atom.cpp)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...errors import LammpsError
+from ...numeric import logical
+from ...output.cformat import _python_spec
+from ...output.dump import Dump
+from ...output.peratom import attribute
+from ...registry import style
+
+
+@style("dump", "atom")
+class DumpAtom(Dump):
+    def __init__(self, lmp, dump_id, group, every, filename, args):
+        super().__init__(lmp, dump_id, group, every, filename, args)
+        if args:
+            raise LammpsError("Illegal dump atom command")
+        self.scale_flag = True
+        self.image_flag = False
+
+    def modify_param(self, args: list[str]) -> int:
+        if args[0] in ("scale", "image"):
+            if len(args) < 2:
+                raise LammpsError(f"Illegal dump_modify {args[0]} command: missing argument(s)")
+            setattr(self, args[0] + "_flag", logical(args[1]))
+            return 2
+        return 0
+
+    def _names(self) -> list[str]:
+        names = ["id", "type"] + (["xs", "ys", "zs"] if self.scale_flag else ["x", "y", "z"])
+        return names + (["ix", "iy", "iz"] if self.image_flag else [])
+
+    def init_style(self) -> None:
+        self.size_one = len(self._names())
+
+    def columns_text(self) -> str:
+        return " ".join(self._names())
+
+    def pack(self, chosen: np.ndarray) -> list[np.ndarray]:
+        return [attribute(self.system, name)[chosen] for name in self._names()]
+
+    def format_lines(self, columns: list[np.ndarray]) -> str:
+        if not self.format_line_user:
+            return super().format_lines(columns)
+        # a user line format is one C format for the whole line; printf ignores extra values
+        spec, count = _python_spec(self.format_line_user)
+        if count > len(columns):
+            raise LammpsError(f"Dump_modify format line has more conversions than the "
+                              f"{len(columns)} values of dump atom: {self.format_line_user}")
+        rows = zip(*[c.tolist() for c in columns[:count]])
+        return "".join(spec % row + "\n" for row in rows)
+
+    def line_formats(self) -> list[str]:
+        return ["%d", "%d", "%g", "%g", "%g"] + (["%d", "%d", "%d"] if self.image_flag else [])

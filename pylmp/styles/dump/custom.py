@@ -1,0 +1,240 @@
+"""dump ID group custom N file attr ...: chosen per-atom attributes, per-atom computes
+(c_ID, c_ID[i]), per-atom fixes (f_ID, f_ID[i]) and atom-style variables (v_name), with
+dump_modify format int/float/N/line, thresh, region, element and colname
+(src/dump_custom.cpp)."""
+
+from __future__ import annotations
+
+import operator
+import re
+
+import numpy as np
+
+from ...errors import LammpsError
+from ...numeric import numeric
+from ...output import values
+from ...output.dump import Dump
+from ...output.expand import expand_args
+from ...output.peratom import ATTRIBUTES, FLOAT, INT, OTHER_STYLE_ATTRIBUTES, attribute
+from ...registry import style
+
+STRING = "string"
+_REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
+_THRESH_OPS = {"<": operator.lt, "<=": operator.le, ">": operator.gt, ">=": operator.ge,
+               "==": operator.eq, "!=": operator.ne, "|^": None}
+
+
+class Column:
+    def __init__(self, word: str, kind: str, source: str, name: str = "", index: int = 0):
+        self.word = word        # as written (the default column name)
+        self.kind = kind        # INT, FLOAT or STRING
+        self.source = source    # "atom", "element", "c", "f", "v"
+        self.name = name        # attribute name or compute/fix/variable ID
+        self.index = index      # c_ID[i] / f_ID[i] column, 0 for a per-atom vector
+
+
+@style("dump", "custom")
+class DumpCustom(Dump):
+    clearstep = True
+
+    def __init__(self, lmp, dump_id, group, every, filename, args):
+        super().__init__(lmp, dump_id, group, every, filename, args)
+        if not args:
+            raise LammpsError("No dump custom arguments specified")
+        self.fields = [self._parse(word) for word in expand_args(lmp, args, peratom=True)]
+        self.size_one = len(self.fields)
+        self.colnames = [""] * self.size_one
+        self.format_int_user = ""
+        self.format_float_user = ""
+        self.format_column_user = [""] * self.size_one
+        self.thresh: list[tuple[Column, str, float]] = []
+        self.region_id: str | None = None
+        self.typenames: list[str] | None = None
+
+    def _parse(self, word: str) -> Column:
+        if word in ATTRIBUTES:
+            return Column(word, ATTRIBUTES[word][0], "atom", word)
+        if word == "element":
+            return Column(word, STRING, "element")
+        if word in OTHER_STYLE_ATTRIBUTES:
+            raise LammpsError("Dumping an atom property that isn't allocated")
+        m = _REFERENCE.match(word)
+        if m is None:
+            raise LammpsError(f"Invalid attribute {word} in dump custom command")
+        kind, name, index = m.group(1), m.group(2), int(m.group(3) or 0)
+        system = self.system
+        if kind in "cf":
+            what = "compute" if kind == "c" else "fix"
+            source = system.computes.get(name) if kind == "c" else system.find_fix(name)
+            if source is None:
+                raise LammpsError(f"Could not find dump custom {what} ID: {name}")
+            if not getattr(source, "peratom_flag", False):
+                raise LammpsError(f"Dump custom {what} {name} does not compute per-atom info")
+            cols = getattr(source, "size_peratom_cols", 0)
+            if index == 0 and cols > 0:
+                raise LammpsError(
+                    f"Dump custom {what} {name} does not calculate per-atom vector")
+            if index > 0 and cols == 0:
+                raise LammpsError(f"Dump custom {what} {name} does not calculate per-atom array")
+            if index > cols:
+                raise LammpsError(f"Dump custom {what} {name} vector is accessed out-of-range")
+        else:
+            if not values.variable_exists(self.lmp, name):
+                raise LammpsError(f"Could not find dump custom variable name {name}")
+            if not values.variable_is_atom_style(self.lmp, name):
+                raise LammpsError(f"Dump custom variable {name} is not atom-style variable")
+        return Column(word, FLOAT, kind, name, index)
+
+    # -- dump_modify ------------------------------------------------------------------------
+    def format_none(self) -> None:
+        super().format_none()
+        self.format_int_user = self.format_float_user = ""
+        self.format_column_user = [""] * self.size_one
+
+    def modify_format(self, what: str, fmt: str) -> int:
+        if what == "int":
+            found = fmt.find("%")
+            if found < 0 or fmt.find("d", found) < 0:
+                raise LammpsError("Dump_modify int format does not contain d character")
+            self.format_int_user = fmt
+        elif what == "float":
+            self.format_float_user = fmt
+        else:
+            icol = int(what) - 1 if re.fullmatch(r"\d+", what) else -1
+            if icol < 0 or icol >= self.size_one:
+                raise LammpsError(f"Unknown dump_modify format ID keyword: {what}")
+            self.format_column_user[icol] = fmt
+        return 3
+
+    def modify_param(self, args: list[str]) -> int:
+        key = args[0]
+        if key == "thresh":
+            if len(args) < 2:
+                raise LammpsError("Illegal dump_modify thresh command: missing argument(s)")
+            if args[1] == "none":
+                self.thresh = []
+                return 2
+            if len(args) < 4:
+                raise LammpsError("Illegal dump_modify thresh command: missing argument(s)")
+            word, op, value = args[1], args[2], args[3]
+            try:
+                column = self._parse(word)
+            except LammpsError:
+                raise LammpsError(f"Invalid dump_modify thresh attribute: {word}") from None
+            if column.source == "element":
+                raise LammpsError(f"Invalid dump_modify thresh attribute: {word}")
+            if op not in _THRESH_OPS:
+                raise LammpsError("Invalid dump_modify thresh operator")
+            if op == "|^" or value == "LAST":
+                raise LammpsError("dump_modify thresh with |^ or LAST (changes since the last "
+                                  "snapshot) is not supported by pylmp")
+            self.thresh.append((column, op, numeric(value)))
+            return 4
+        if key == "region":
+            if len(args) < 2:
+                raise LammpsError("Illegal dump_modify command: missing argument(s)")
+            if args[1] == "none":
+                self.region_id = None
+            elif args[1] not in self.system.regions:
+                raise LammpsError(f"Dump_modify region {args[1]} does not exist")
+            else:
+                self.region_id = args[1]
+            return 2
+        if key == "element":
+            ntypes = self.system.atoms.ntypes
+            if len(args) < ntypes + 1 or ntypes == 0:
+                raise LammpsError(
+                    "Number of dump_modify element names does not match number of atom types")
+            self.typenames = list(args[1: ntypes + 1])
+            return ntypes + 1
+        if key == "colname":
+            if len(args) >= 2 and args[1] == "default":
+                self.colnames = [""] * self.size_one
+                return 2
+            if len(args) < 3:
+                raise LammpsError("Illegal dump_modify colname command: missing argument(s)")
+            icol = self._colname_index(args[1])
+            if icol < 0:
+                raise LammpsError(f"Incorrect dump_modify arguments: colname {args[1]} {args[2]}")
+            self.colnames[icol] = args[2]
+            return 3
+        return 0
+
+    def _colname_index(self, word: str) -> int:
+        if re.fullmatch(r"[+-]?\d+", word):
+            icol = int(word)
+            if icol < 0:
+                icol += self.size_one + 1
+            icol -= 1
+            return icol if 0 <= icol < self.size_one else -1
+        for i, field in enumerate(self.fields):
+            if field.word == word:
+                return i
+        return -1
+
+    # -- snapshots --------------------------------------------------------------------------
+    def init_style(self) -> None:
+        if self.format_line_user:
+            tokens = self.format_line_user.split()
+            if len(tokens) < self.size_one:
+                raise LammpsError(f"Dump_modify format line is too short: {self.format_line_user}")
+        for field in self.fields + [t[0] for t in self.thresh]:
+            self._check_source(field)
+        if self.region_id is not None and self.region_id not in self.system.regions:
+            raise LammpsError(f"Region ID {self.region_id} for dump custom does not exist")
+
+    def _check_source(self, field: Column) -> None:
+        system = self.system
+        if field.source == "c" and field.name not in system.computes:
+            raise LammpsError(f"Could not find dump custom compute ID {field.name}")
+        if field.source == "f" and system.find_fix(field.name) is None:
+            raise LammpsError(f"Could not find dump custom fix ID {field.name}")
+        if field.source == "v" and not values.variable_exists(self.lmp, field.name):
+            raise LammpsError(f"Could not find dump custom variable name {field.name}")
+
+    def columns_text(self) -> str:
+        return " ".join(c or f.word for c, f in zip(self.colnames, self.fields))
+
+    def _values(self, column: Column) -> np.ndarray:
+        system = self.system
+        if column.source == "atom":
+            return attribute(system, column.name)
+        if column.source == "element":
+            names = self.typenames or ["C"] * system.atoms.ntypes
+            return np.array([names[t - 1] for t in system.atoms.type.tolist()], dtype=object)
+        if column.source == "c":
+            data = system.computes[column.name].compute_peratom()
+        elif column.source == "f":
+            data = system.find_fix(column.name).compute_peratom()
+        else:
+            data = values.atom_variable(self.lmp, column.name, self.groupbit)
+        data = np.asarray(data, dtype=np.float64)
+        return data[:, column.index - 1] if column.index else data
+
+    def choose(self) -> np.ndarray:
+        chosen = super().choose()
+        if self.region_id is not None:
+            region = self.system.regions[self.region_id]
+            chosen &= region.inside(self.system.atoms.x)
+        for column, op, value in self.thresh:
+            chosen &= _THRESH_OPS[op](self._values(column), value)
+        return chosen
+
+    def pack(self, chosen: np.ndarray) -> list[np.ndarray]:
+        return [self._values(field)[chosen] for field in self.fields]
+
+    def line_formats(self) -> list[str]:
+        tokens = self.format_line_user.split() if self.format_line_user else None
+        formats = []
+        for i, field in enumerate(self.fields):
+            if self.format_column_user[i]:
+                formats.append(self.format_column_user[i])
+            elif field.kind == INT and self.format_int_user:
+                formats.append(self.format_int_user)
+            elif field.kind == FLOAT and self.format_float_user:
+                formats.append(self.format_float_user)
+            elif tokens is not None:
+                formats.append(tokens[i])
+            else:
+                formats.append({INT: "%d", FLOAT: "%g", STRING: "%s"}[field.kind])
+        return formats

@@ -1,0 +1,77 @@
+"""fix setforce: set force components of a group to constants or equal-style variables
+(src/fix_setforce.cpp); NULL leaves a component alone; ``region`` restricts the atoms each step.
+Its vector is the total force on the affected atoms before they were set."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...engine.body_forces import set_force
+from ...errors import LammpsError
+from ...numeric import numeric
+from ...registry import style
+from ..base import Fix
+
+
+@style("fix", "setforce")
+class FixSetForce(Fix):
+    vector_flag = True
+    size_vector = 3
+    extvector = True
+    respa_level_support = True
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        if len(args) < 3:
+            raise LammpsError("Illegal fix setforce command: missing argument(s)")
+        self.values = np.zeros(3)
+        self.set_component = np.zeros(3, dtype=np.bool_)
+        self.variables: dict[int, str] = {}   # component -> equal-style variable name
+        for k, word in enumerate(args[:3]):
+            if word.startswith("v_"):
+                self.variables[k] = word[2:]
+                self.set_component[k] = True
+            elif word != "NULL":
+                self.values[k] = numeric(word)
+                self.set_component[k] = True
+        self.region_id = None
+        i = 3
+        while i < len(args):
+            if args[i] != "region":
+                raise LammpsError(f"Unknown fix setforce keyword: {args[i]}")
+            if i + 2 > len(args):
+                raise LammpsError("Illegal fix setforce region command: missing argument(s)")
+            self.region_id = args[i + 1]
+            self._region()
+            i += 2
+        self.foriginal = np.zeros(3)
+
+    def _region(self):
+        region = self.system.regions.get(self.region_id)
+        if region is None:
+            raise LammpsError(f"Region {self.region_id} for fix setforce does not exist")
+        return region
+
+    def init(self) -> None:
+        for name in self.variables.values():
+            if not self.lmp.variables.exists(name):
+                raise LammpsError(f"Variable {name} for fix setforce does not exist")
+            if not self.lmp.variables.is_equal_style(name):
+                raise LammpsError(f"Variable {name} for fix setforce is invalid style")
+        if self.region_id is not None:
+            self._region()
+
+    def setup(self) -> None:
+        self.post_force()
+
+    def post_force(self) -> None:
+        for k, name in self.variables.items():
+            self.values[k] = self.lmp.variables.evaluate(name)
+        a = self.system.atoms
+        selected = (a.mask & self.groupbit) != 0
+        if self.region_id is not None:
+            selected &= self._region().inside(a.x)
+        self.foriginal = set_force(a.f, selected, self.values, self.set_component)
+
+    def compute_vector(self, i: int) -> float:
+        return float(self.foriginal[i])

@@ -1,0 +1,195 @@
+"""What the gran/* pair styles share (LAMMPS's PairGranHookeHistory base class): the pair_style
+arguments, pair_coeff, the run-init checks and size-aware cutoffs, the shear history keyed by
+atom IDs, and the step's force computation around the numba kernels of pylmp.engine.contact.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...engine import neighbor as neigh_engine
+from ...errors import LammpsError
+from ...numeric import bounds, inumeric, numeric
+from ..base import Pair
+
+
+class GranularPair(Pair):
+    """pair_style gran/... Kn Kt gamma_n gamma_t xmu dampflag [limit_damping]"""
+
+    history = False          # shear history kept per contact (fix NEIGH_HISTORY)
+    hertz = False            # Hertzian contacts: Kn, Kt in pressure units
+    single_extra = 10        # values single() offers compute pair/local (p1..p10)
+
+    def __init__(self, lmp, args: list[str]):
+        super().__init__(lmp, args)
+        self.name_given = self.style_name   # as typed, e.g. with a /omp suffix
+        self.setflag: np.ndarray | None = None
+        self.cutsq = np.zeros((1, 1))
+        self.freeze_bit = 0
+        self.dt = self.system.dt
+        self.settings(args)
+        # shear history: values per entry of the list it was computed on
+        self.history_list = None
+        self.shear = np.zeros((0, 3))
+        self.touch = np.zeros(0, np.bool_)
+
+    # -- pair_style ---------------------------------------------------------------------------
+    def settings(self, args: list[str]) -> None:
+        """PairGranHookeHistory::settings (NULL Kt = 2/7 Kn, NULL gamma_t = gamma_n/2,
+        dampflag 0 drops tangential damping). PairGranHertzHistory::settings validates before
+        reading limit_damping and converts Kn, Kt from pressure units (divides by nktv2p)."""
+        if len(args) not in (6, 7):
+            raise LammpsError("Illegal pair_style command")
+        kn = numeric(args[0])
+        kt = kn * 2.0 / 7.0 if args[1] == "NULL" else numeric(args[1])
+        gamman = numeric(args[2])
+        gammat = 0.5 * gamman if args[3] == "NULL" else numeric(args[3])
+        xmu = numeric(args[4])
+        dampflag = inumeric(args[5])
+        if dampflag == 0:
+            gammat = 0.0
+        self.kn, self.kt, self.gamman, self.gammat = kn, kt, gamman, gammat
+        self.xmu, self.dampflag = xmu, dampflag
+        if self.hertz:
+            self._validate()
+            self.limit_damping = self._limit_damping(args)
+            nktv2p = self.system.units.nktv2p
+            self.kn /= nktv2p
+            self.kt /= nktv2p
+        else:
+            self.limit_damping = self._limit_damping(args)
+            self._validate()
+
+    @staticmethod
+    def _limit_damping(args: list[str]) -> bool:
+        if len(args) == 7:
+            if args[6] != "limit_damping":
+                raise LammpsError("Illegal pair_style command")
+            return True
+        return False
+
+    def _validate(self) -> None:
+        if (self.kn < 0.0 or self.kt < 0.0 or self.gamman < 0.0 or self.gammat < 0.0
+                or self.xmu < 0.0 or self.xmu > 10000.0 or self.dampflag < 0
+                or self.dampflag > 1):
+            raise LammpsError("Illegal pair_style command")
+
+    # -- pair_coeff ---------------------------------------------------------------------------
+    def coeff(self, args: list[str]) -> None:
+        """No coefficients: pair_coeff I J only marks the type pairs as set."""
+        if len(args) > 2:
+            raise LammpsError("Incorrect args for pair coefficients")
+        ntypes = self.system.atoms.ntypes
+        if self.setflag is None:
+            self.setflag = np.zeros((ntypes + 1, ntypes + 1), np.bool_)
+        ilo, ihi = bounds(args[0], 1, ntypes)
+        jlo, jhi = bounds(args[1], 1, ntypes)
+        count = 0
+        for i in range(ilo, ihi + 1):
+            for j in range(max(jlo, i), jhi + 1):
+                self.setflag[i, j] = True
+                count += 1
+        if count == 0:
+            raise LammpsError("Incorrect args for pair coefficients")
+
+    # -- run init -----------------------------------------------------------------------------
+    def init(self) -> None:
+        """Pair::init + init_style + init_one: coefficients set, atoms carry what contacts
+        need, frozen group, and per type pair the cutoff = sum of the largest radii of
+        moving/frozen grains (including grains fix pour or deposit will insert)."""
+        system = self.system
+        ntypes = system.atoms.ntypes
+        if self.setflag is None or self.setflag.shape[0] != ntypes + 1:
+            raise LammpsError("All pair coeffs are not set")
+        if not all(self.setflag[i, i] for i in range(1, ntypes + 1)):
+            status = "".join(
+                f"{i:6d} {j:6d}: is {'' if self.setflag[i, j] else 'not '}set\n"
+                for i in range(1, ntypes + 1) for j in range(i, ntypes + 1))
+            raise LammpsError("All pair coeffs are not set. Status:\n" + status)
+        if system.atom_style != "sphere":
+            raise LammpsError("Pair gran/h* requires atom attributes radius, rmass, omega")
+        if not system.comm_vel:
+            raise LammpsError("Pair gran/h* requires ghost atoms store velocity")
+        self.dt = system.dt
+        freeze = next((f for f in system.fixes if f.style_name.startswith("freeze")), None)
+        self.freeze_bit = freeze.groupbit if freeze is not None else 0
+
+        pour = next((f for f in system.fixes if f.style_name.startswith("pour")), None)
+        deposit = next((f for f in system.fixes if f.style_name.startswith("deposit")), None)
+        dynamic = np.zeros(ntypes + 1)
+        frozen = np.zeros(ntypes + 1)
+        for itype in range(1, ntypes + 1):
+            if pour is not None:
+                dynamic[itype] = pour.max_insert_radius(itype)
+            if deposit is not None:
+                dynamic[itype] = deposit.max_insert_radius(itype)
+        atoms = system.atoms
+        is_frozen = (atoms.mask & self.freeze_bit) != 0
+        np.maximum.at(frozen, atoms.type[is_frozen], atoms.radius[is_frozen])
+        np.maximum.at(dynamic, atoms.type[~is_frozen], atoms.radius[~is_frozen])
+
+        self.cutsq = np.zeros((ntypes + 1, ntypes + 1))
+        for i in range(1, ntypes + 1):
+            for j in range(i, ntypes + 1):
+                cut = dynamic[i] + dynamic[j]
+                cut = max(cut, frozen[i] + dynamic[j])
+                cut = max(cut, dynamic[i] + frozen[j])
+                self.cutsq[i, j] = self.cutsq[j, i] = cut * cut
+
+    def cutoff(self) -> float:
+        return float(np.sqrt(self.cutsq.max()))
+
+    # -- forces -------------------------------------------------------------------------------
+    def compute(self, nlist, setup: bool = False) -> None:
+        """Forces and torques of all contacts in the list, added to the atoms' (ghost
+        contributions reach their owners with newton on, as reverse_comm)."""
+        atoms = self.system.atoms
+        nlist.forward(atoms)
+        n = nlist.nlocal
+        nall = n + nlist.nghost
+        fall = np.zeros((nall, 3))
+        tall = np.zeros((nall, 3))
+        fall[:n] = atoms.f
+        tall[:n] = atoms.torque
+        if self.history:
+            self.sync_history(nlist)
+        self.kernel(nlist, fall, tall, not setup)
+        if nlist.newton:
+            nlist.reverse(fall, tall)
+        atoms.f[:] = fall[:n]
+        atoms.torque[:] = tall[:n]
+
+    def kernel(self, nlist, fall, tall, shearupdate: bool) -> None:
+        raise NotImplementedError
+
+    def sync_history(self, nlist) -> None:
+        """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
+        post_neighbor): kept for pairs touching before and at the build, keyed by atom IDs."""
+        if self.history_list is nlist:
+            return
+        shear = np.zeros((nlist.npairs, 3))
+        touch = np.zeros(nlist.npairs, np.bool_)
+        old = self.history_list
+        if old is not None:
+            keys, values = neigh_engine.history_export(old.first, old.jlist, self.touch,
+                                                       self.shear, old.tag, old.nlocal,
+                                                       old.newton)
+            neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
+                                        nlist.nlocal, keys, values, shear, touch)
+        self.history_list = nlist
+        self.shear = shear
+        self.touch = touch
+
+    # -- compute pair/local ---------------------------------------------------------------------
+    def single(self, nlist, pi, pj, rsq):
+        """single() for each pair (pi[m], pj[m]) of nlist's rows: (fforce, svector)."""
+        raise NotImplementedError
+
+    def pair_shears(self, nlist, pi, pj) -> np.ndarray:
+        """The current shear of each pair, found in the pair's own list (zero if absent)."""
+        shears = np.zeros((len(pi), 3))
+        if self.history_list is nlist and len(pi):
+            entry = neigh_engine.find_entries(nlist.first, nlist.jlist, pi, pj)
+            found = entry >= 0
+            shears[found] = self.shear[entry[found]]
+        return shears

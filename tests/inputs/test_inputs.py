@@ -1,0 +1,52 @@
+"""Every deck in inputs/ runs in LAMMPS and in pylmp (shortened with -var steps/every) and the
+two print the same thermo table, digit for digit."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from pylmp.compare.engines import run_lammps, run_pylmp, thermo_tables
+
+INPUTS = Path(__file__).resolve().parents[2] / "inputs"
+
+SHORT = {
+    "in.pour": {"steps": 3000, "every": 100},
+    "in.pour.2d": {"steps": 3500, "every": 100},
+    "in.chute": {"steps": 1500, "every": 100},
+    "in.restitution": {},
+}
+
+
+def test_every_deck_is_covered():
+    assert sorted(p.name for p in INPUTS.glob("in.*")) == sorted(SHORT)
+
+
+@pytest.mark.parametrize("name", sorted(SHORT))
+def test_deck_thermo_matches_lammps(name, tmp_path):
+    deck = INPUTS / name
+    ref = run_lammps(deck, tmp_path / "lammps", SHORT[name])
+    ours = run_pylmp(deck, tmp_path / "pylmp", SHORT[name])
+    assert ref.returncode == 0, ref.stdout[-2000:]
+    assert ours.returncode == 0, ours.stdout[-2000:] + ours.stderr[-2000:]
+    ref_rows, our_rows = thermo_tables(ref.log), thermo_tables(ours.log)
+    assert ref_rows, "LAMMPS printed no thermo"
+    for r, o in zip(ref_rows, our_rows):
+        assert o == r, f"first difference at step {r['Step']}: {o} vs {r}"
+    assert len(our_rows) == len(ref_rows)
+
+
+def test_restitution_closed_form(tmp_path):
+    """The kinetic energy after the collision is e^2 times the energy before, e from the
+    damped linear spring (to the accuracy of the time step)."""
+    ours = run_pylmp(INPUTS / "in.restitution", tmp_path / "pylmp")
+    assert ours.returncode == 0, ours.stdout[-2000:]
+    rows = thermo_tables(ours.log)
+    before, after = float(rows[0]["KinEng"]), float(rows[-1]["KinEng"])
+    kn, gamman, mass = 2000.0, 50.0, math.pi / 6.0
+    meff = mass / 2.0
+    omega_d = math.sqrt(kn / meff - gamman * gamman / 4.0)
+    e = math.exp(-gamman / 2.0 * math.pi / omega_d)
+    assert after / before == pytest.approx(e * e, rel=0.01)

@@ -1,0 +1,111 @@
+"""Differential helpers for the output tests: the same deck run by LAMMPS (``lmp``) and by
+pylmp (``python -m pylmp``), the pieces of their output compared as text, and the error a
+deck ends with in each engine (pylmp's in-process, LAMMPS's from a real run)."""
+
+from __future__ import annotations
+
+import io
+import re
+from pathlib import Path
+
+from pylmp.compare.engines import run_lammps, run_pylmp
+from pylmp.errors import LammpsError
+from pylmp.interpreter import Interpreter
+from pylmp.output.log import Output
+
+# a small granular scene both engines build identically (random positions from the same seed)
+SCENE = """\
+units lj
+atom_style sphere
+boundary p p fm
+newton off
+comm_modify vel yes
+region reg block 0 6 0 6 0 6 units box
+create_box 2 reg
+create_atoms 1 random 60 12345 NULL overlap 0.9
+create_atoms 2 random 30 54321 NULL overlap 0.9
+set type 2 diameter 0.8
+group big type 1
+group small type 2
+velocity all create 1.5 4928 loop geom
+pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0
+pair_coeff * *
+timestep 0.001
+fix 1 all nve/sphere
+fix 2 all gravity 1.0 vector 0 0 -1
+fix 3 all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 6.0
+"""
+
+
+def both(tmp_path: Path, deck: str):
+    """(LAMMPS run, pylmp run) of one deck, each in its own directory; both must succeed."""
+    ref = run_lammps(deck, tmp_path / "lammps", extra=["-log", "none"])
+    ours = run_pylmp(deck, tmp_path / "pylmp", extra=["-log", "none"])
+    assert ref.returncode == 0, ref.stdout[-2000:] + ref.stderr[-2000:]
+    assert ours.returncode == 0, ours.stdout[-2000:] + ours.stderr[-2000:]
+    return ref, ours
+
+
+_TABLE_START = re.compile(r"^(\s*Step\s|---$|------------ Step)")
+
+
+def thermo_blocks(text: str) -> list[list[str]]:
+    """Every thermo table as printed: the lines from its header (or first multi/yaml line)
+    up to the run's 'Loop time' line."""
+    blocks: list[list[str]] = []
+    current: list[str] | None = None
+    for line in text.splitlines():
+        if current is None and _TABLE_START.match(line):
+            current = []
+        if current is not None:
+            if line.startswith("Loop time"):
+                blocks.append(current)
+                current = None
+            else:
+                current.append(line)
+    return blocks
+
+
+_NUMBER = re.compile(r"[-+]?\d+(\.\d*)?([eE][-+]?\d+)?")
+# the lines that report pylmp's own timings and memory: their numbers are masked
+_TIMED = re.compile(r"^(Loop time|Performance|\d+\.\d% CPU|Pair |Neigh |Comm |Output |"
+                    r"Modify |Other |Per MPI rank)")
+
+
+def summary_lines(text: str) -> list[str]:
+    """The run setup and summary lines (banner, memory, loop time, performance, CPU,
+    timing breakdown, statistics), numbers masked where they are timings."""
+    out = []
+    keep = False
+    for line in text.splitlines():
+        if line.startswith("Setting up Verlet run") or line.startswith("Loop time"):
+            keep = True
+        if _TABLE_START.match(line):
+            keep = False
+        if keep:
+            out.append(_NUMBER.sub("#", line) if _TIMED.match(line) else line)
+        if line.startswith("Dangerous builds"):
+            keep = False
+    return out
+
+
+def lammps_messages(tmp_path: Path, deck: str) -> list[str]:
+    """The ERROR and WARNING lines LAMMPS prints for a deck, without its source locations."""
+    result = run_lammps(deck, tmp_path / "lammps_error", extra=["-log", "none"])
+    lines = (result.stdout + result.stderr).splitlines()
+    return [re.sub(r" \(src/[^)]*\)$", "", line) for line in lines
+            if line.startswith(("ERROR", "WARNING"))]
+
+
+def pylmp_messages(deck: str) -> list[str]:
+    """The same lines from pylmp run in-process (without deck locations)."""
+    screen = io.StringIO()
+    lmp = Interpreter(output=Output(screen=screen))
+    error = []
+    try:
+        lmp.commands_string(deck)
+    except LammpsError as err:
+        error = ["ERROR: " + err.message]
+    warnings = [re.sub(r" \([^()]*:\d+\)$", "", line) for line in screen.getvalue().splitlines()
+                if line.startswith("WARNING")]
+    return warnings + error

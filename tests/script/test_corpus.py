@@ -1,0 +1,108 @@
+"""The syntax corpus: each deck of tests/decks/script runs in real LAMMPS and in pylmp, and the
+lines they print (print output, echoed commands where echo sends them to the screen, ERROR
+lines) must be the same, as must the echo in the log file and the files the deck writes."""
+
+from __future__ import annotations
+
+import re
+from concurrent.futures import ThreadPoolExecutor
+
+import pytest
+
+from harness import DECKS, error_lines, printed, run_pylmp, run_reference
+
+# deck -> (extra files it reads, -var variables)
+DECKS_OK = {
+    "in.loops": ((), None),
+    "in.jumps": (("jump_target.lmp",), None),
+    "in.include": (("include_sub.lmp",), None),
+    "in.quotes": ((), None),
+    "in.immediate": ((), None),
+    "in.late": ((), None),
+    "in.formulas": ((), None),
+    "in.ifs": ((), None),
+    "in.styles": (("values.txt",), {"cmd": 7, "extra": ["a", "b"]}),
+    "in.files": ((), None),
+    "in.echo": ((), None),
+    "in.quit": ((), None),
+    "in.clear": ((), None),
+}
+
+ERROR_DECKS = sorted(p.name for p in (DECKS / "errors").glob("in.*"))
+
+_BANNER_OR_TIME = re.compile(r"^(LAMMPS \(|pylmp \d|OMP_NUM_THREADS|  using \d+ OpenMP|"
+                             r"Total wall time)")
+
+
+def _log_lines(text: str) -> list[str]:
+    return [line for line in text.splitlines() if not _BANNER_OR_TIME.match(line)]
+
+
+@pytest.fixture
+def env(monkeypatch):
+    monkeypatch.setenv("PYLMP_TEST_VALUE", "from the environment")
+
+
+@pytest.mark.parametrize("deck", sorted(DECKS_OK))
+def test_deck_prints_what_lammps_prints(deck, tmp_path, env):
+    files, variables = DECKS_OK[deck]
+    ref = run_reference(deck, tmp_path / "lammps", variables, files)
+    got = run_pylmp(deck, tmp_path / "pylmp", variables, files)
+    assert ref.returncode == 0 and not error_lines(ref.stdout), ref.stdout
+    assert printed(got.stdout) == printed(ref.stdout)
+    assert len(printed(ref.stdout)) >= 3
+    assert got.returncode == ref.returncode
+    assert _log_lines(got.log) == _log_lines(ref.log)
+
+
+def test_written_files_match_lammps(tmp_path):
+    run_reference("in.files", tmp_path / "lammps")
+    run_pylmp("in.files", tmp_path / "pylmp")
+    for name in ("out.txt", "generated.in", "second.log"):
+        expected = (tmp_path / "lammps" / name).read_text()
+        assert (tmp_path / "pylmp" / name).read_text() == expected, name
+    assert (tmp_path / "pylmp" / "out.txt").read_text() == \
+        "first line\nsecond line\nthird line\n"
+
+
+def test_quit_inside_loop_stops_without_wall_time(tmp_path):
+    got = run_pylmp("in.quit", tmp_path)
+    assert printed(got.stdout) == ["before quit", "i=1", "i=2"]
+    assert "Total wall time" not in got.stdout
+
+
+def test_echo_to_screen_from_command_line(tmp_path):
+    ref = run_reference("in.late", tmp_path / "lammps", extra=["-echo", "screen"])
+    got = run_pylmp("in.late", tmp_path / "pylmp", extra=["-echo", "screen"])
+    assert printed(got.stdout) == printed(ref.stdout)
+    assert any(line.startswith("variable x equal") for line in printed(got.stdout))
+
+
+@pytest.fixture(scope="module")
+def lammps_errors(tmp_path_factory):
+    """Every error deck run by LAMMPS, two at a time (LAMMPS's start-up dominates)."""
+    root = tmp_path_factory.mktemp("lammps_errors")
+
+    def one(deck):
+        return deck, run_reference(f"errors/{deck}", root / deck)
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        return dict(pool.map(one, ERROR_DECKS))
+
+
+@pytest.mark.parametrize("deck", ERROR_DECKS)
+def test_error_deck_reports_what_lammps_reports(deck, tmp_path, lammps_errors):
+    name = f"errors/{deck}"
+    ref = lammps_errors[deck]
+    got = run_pylmp(name, tmp_path / "pylmp")
+    assert printed(got.stdout) == printed(ref.stdout)
+    assert got.returncode == ref.returncode
+    text = (DECKS / name).read_text().splitlines()
+    if ref.returncode == 1:
+        assert error_lines(ref.stdout), ref.stdout
+        # pylmp names the deck line of the failing command (the deck's last line)
+        report = [line for line in got.stdout.splitlines() if line.startswith("ERROR")][0]
+        assert report.endswith(f"({deck}:{len(text)})"), report
+        # and shows the command: the line, or the command of an if that failed
+        shown = got.stdout.split("Last command: ", 1)[1].splitlines()[0]
+        assert shown and shown in text[-1]

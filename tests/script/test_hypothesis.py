@@ -1,0 +1,49 @@
+"""Random deck text never escapes as anything but pylmp's own error (or a quit): no Python
+exception, whatever the input. The interpreter runs in-process, in a scratch directory."""
+
+from __future__ import annotations
+
+import io
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from pylmp.errors import LammpsError, QuitSignal
+from pylmp.interpreter import Interpreter
+from pylmp.output.log import Output
+
+WORDS = ["variable", "print", "if", "then", "elif", "else", "next", "jump", "SELF", "label",
+         "include", "log", "echo", "clear", "quit", "index", "loop", "equal", "string",
+         "format", "internal", "delete", "pad", "screen", "file", "append", "none", "both",
+         "a", "b", "x", "1", "0", "-2", "3.5", "1e3", "v_a", "v_b", "c_x", "f_y", "sqrt(",
+         "ternary(", "random(", "(", ")", ",", "+", "-", "*", "/", "^", "%", "==", "<", "&&",
+         "||", "!", "$a", "${b}", "$(", "$(1/3:%.3f)", '"', "'", '"""', "#", "&", "\n",
+         "units", "lj", "region", "box", "block", "create_box", "run", "processors",
+         "partition", "yes", "timestep", "step", "atoms"]
+
+fragments = st.lists(st.sampled_from(WORDS) | st.text(max_size=4), max_size=25)
+decks = fragments.map(" ".join) | st.text(max_size=80)
+
+
+def _run(text: str) -> None:
+    lmp = Interpreter(output=Output(screen=io.StringIO(), log=io.StringIO()))
+    try:
+        lmp.commands_string(text)
+    except (LammpsError, QuitSignal):
+        pass
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+          HealthCheck.function_scoped_fixture])
+@given(text=decks)
+def test_random_text_only_raises_pylmp_errors(text, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    _run(text)
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+          HealthCheck.function_scoped_fixture])
+@given(text=st.lists(fragments.map(" ".join), max_size=8).map("\n".join))
+def test_random_multiline_decks_only_raise_pylmp_errors(text, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    _run(text)
