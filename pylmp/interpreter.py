@@ -98,6 +98,8 @@ class Interpreter:
                     return
                 lineno, line = item
                 self.one(line, Where(source.name, lineno, line.rstrip()))
+                if self.interrupted:
+                    self.check_interrupt()
         finally:
             self.sources.pop()
             source.close()

@@ -57,7 +57,7 @@ class Lattice:
             if self.xlattice <= 0.0:
                 raise LammpsError(f"Invalid lattice none argument: {args[1]}")
             return
-        if dimension == 2 and self.style in STYLES_3D or dimension == 3 and self.style in STYLES_2D:
+        if self.style in (STYLES_3D if dimension == 2 else STYLES_2D):
             raise LammpsError("Lattice style incompatible with simulation dimension")
         if len(args) < 2:
             raise LammpsError("Illegal lattice command: missing argument(s)")

@@ -24,7 +24,7 @@ class NeighList:
     """One build: owned + ghost atoms (ghosts as LAMMPS's borders makes them) and the half
     list of pairs (i owned, j owned or ghost) within radi + radj + skin."""
 
-    def __init__(self, lmp, cutghost: float, skin: float, reach: float, newton: bool,
+    def __init__(self, lmp, cutghost: float, skin: float, cutneighmax: float, newton: bool,
                  exclusions, with_pairs: bool):
         system = lmp.system
         atoms = system.atoms
@@ -33,7 +33,12 @@ class NeighList:
         self.nlocal = n
         self.newton = newton
         self.skin = skin
-        self.reach = reach
+        self.cutneighmax = cutneighmax
+        self.cutghost = cutghost
+        # the bins are laid over the box as it is at this build (NBinStandard::setup_bins)
+        self.boxlo = box.lo.copy()
+        self.boxhi = box.hi.copy()
+        self.binsize = system.neighbor.binsize
         self.exclusions = exclusions
         maxneed = np.zeros(3, np.int64)
         prd = box.prd
@@ -65,8 +70,9 @@ class NeighList:
         """The half list for coordinates xall (rows as this list's atoms)."""
         ex_type, ex1, ex2 = self.exclusions
         return engine.build_half_size(xall, self.radius, self.type, self.mask, self.nlocal,
-                                      self.image, self.skin, self.reach, self.newton,
-                                      self.dimension, ex_type, ex1, ex2)
+                                      self.skin, self.newton, self.dimension, ex_type, ex1, ex2,
+                                      self.boxlo, self.boxhi, self.cutneighmax, self.cutghost,
+                                      self.binsize)
 
     @property
     def npairs(self) -> int:
@@ -352,10 +358,8 @@ class Neighbor:
             self.boxlo_hold = system.box.lo.copy()
             self.boxhi_hold = system.box.hi.copy()
         pair = system.pair
-        reach = self.cutneighmax
-        if atoms.n:
-            reach = max(reach, 2.0 * float(atoms.radius.max()) + self.skin)
-        self.list = NeighList(self.lmp, self.cutghost, self.skin, reach, system.newton_pair,
+        self.list = NeighList(self.lmp, self.cutghost, self.skin, self.cutneighmax,
+                              system.newton_pair,
                               self.exclusions, with_pairs=pair is not None)
 
     def reset_timestep(self, step: int) -> None:

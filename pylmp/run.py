@@ -163,6 +163,9 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
         run_state.wall_loop = lmp.output.timer.wall
         for fix in system.fixes:
             fix.post_run()
+        # Verlet::cleanup banks the elapsed time (Update::update_time): later times add to it
+        system.atime = system.time
+        system.atimestep = system.ntimestep
         lmp.output.finish(run_state)
     finally:
         system.run_state = None

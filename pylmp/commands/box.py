@@ -68,7 +68,13 @@ def dimension(lmp, args: list[str]) -> None:
         raise LammpsError("Dimension command after simulation box is defined")
     if args[0] not in ("2", "3"):
         raise LammpsError(f"Invalid dimension argument: {args[0]}")
-    lmp.system.dimension = int(args[0])
+    system = lmp.system
+    system.dimension = int(args[0])
+    # computes made earlier (the thermo ones) take the new dimension's extra degrees of
+    # freedom, as Compute::reset_extra_dof does
+    for compute in system.computes.values():
+        if hasattr(compute, "extra_dof"):
+            compute.extra_dof = float(system.dimension)
 
 
 @command("boundary")

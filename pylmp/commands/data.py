@@ -140,10 +140,12 @@ def read_data(lmp, args: list[str]) -> None:
     while section:
         if section == "Atoms":
             atoms_read = True
+            lmp.out.message("  reading atoms ...")
             _atoms(lmp, reader.take(natoms), natoms)
         elif section == "Velocities":
             if not atoms_read:
                 raise LammpsError("Must read Atoms before Velocities")
+            lmp.out.message("  reading velocities ...")
             _velocities(lmp, reader.take(natoms), natoms)
         elif section == "Masses":
             raise LammpsError("Cannot set mass for atom style sphere")
@@ -201,7 +203,8 @@ def _header(reader: _Reader) -> dict:
             info["lo"][d] = numeric(words[0])
             info["hi"][d] = numeric(words[1])
         elif re.match(rf"^\s*{FLOAT}\s+{FLOAT}\s+{FLOAT}\s+xy\s+xz\s+yz\s", padded):
-            raise LammpsError("Triclinic boxes exist in LAMMPS but are not modelled by pylmp")
+            raise LammpsError(
+                "Triclinic box (xy xz yz) exists in LAMMPS but is not modelled by pylmp")
         elif re.search(r"extra (bond|angle|dihedral|improper|special) per atom", text):
             pass   # reserves room for topology, which atom style sphere never stores
         else:
@@ -211,7 +214,7 @@ def _header(reader: _Reader) -> dict:
         if counts.get(kind):
             raise LammpsError(f"No {kind} allowed with this atom style")
     section = reader.keyword(line)
-    if section[0] not in SECTIONS:
+    if section[0] and section[0] not in SECTIONS:
         raise LammpsError(f"Unknown identifier in data file: {section[0]}")
     for kind in TOPOLOGY:
         if counts.get(kind) or counts.get(kind[:-1] + " types"):
@@ -227,7 +230,6 @@ def _atoms(lmp, lines: list[str], natoms: int) -> None:
     [ix iy iz]; coordinates wrapped into periodic dimensions with their image flags."""
     system = lmp.system
     box = system.box
-    lmp.out.message("  reading atoms ...")
     location = "Atoms section of data file"
     if not lines:
         raise LammpsError(f"Missing data in {location}")
@@ -302,7 +304,6 @@ def _atoms(lmp, lines: list[str], natoms: int) -> None:
 
 def _velocities(lmp, lines: list[str], natoms: int) -> None:
     atoms = lmp.system.atoms
-    lmp.out.message("  reading velocities ...")
     where = atoms.index_of_ids()
     max_id = atoms.max_id()
     for line in lines:
@@ -389,7 +390,8 @@ def data_file_text(system) -> str:
             r = float(radius[i])
             density = float(rmass[i]) / (FOUR_THIRDS_PI * r * r * r) if r != 0.0 else rmass[i]
             x, im = atoms.x[i], atoms.image[i]
-            out.append(f"{atoms.id[i]} {atoms.type[i]} {fmt(2.0 * r)} {fmt(density)} "
+            # AtomVec::write_data: per-atom scalars as {:.16}, vectors as {}
+            out.append(f"{atoms.id[i]} {atoms.type[i]} {2.0 * r:.16g} {float(density):.16g} "
                        f"{fmt(x[0])} {fmt(x[1])} {fmt(x[2])} {im[0]} {im[1]} {im[2]}")
         out += ["", "Velocities", ""]
         for i in range(atoms.n):

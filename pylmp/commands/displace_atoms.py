@@ -20,6 +20,7 @@ def displace_atoms(lmp, args: list[str]) -> None:
         raise LammpsError("Displace_atoms command before simulation box is defined")
     if len(args) < 2:
         raise LammpsError("Illegal displace_atoms command")
+    lmp.out.message("Displacing atoms ...")
     group = args[0]
     if system.groups.find(group) < 0:
         raise LammpsError(f"Could not find display_atoms group {group}")
@@ -46,7 +47,6 @@ def displace_atoms(lmp, args: list[str]) -> None:
         scale = words[i + 1] == "lattice"
         i += 2
     spacing = current_lattice(system).spacings if scale else (1.0, 1.0, 1.0)
-    lmp.out.message("Displacing atoms ...")
     atoms = system.atoms
     rows = np.flatnonzero((atoms.mask & system.groups.bit(group)) != 0)
     delta = [spacing[d] * numeric(values[d]) for d in range(3)]

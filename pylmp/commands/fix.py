@@ -77,9 +77,13 @@ def modify_params(fix, words: list[str]) -> None:
                 if fix.thermo_energy and not getattr(fix, "energy_global_flag", False):
                     raise _unsupported(fix, key)
             elif key == "virial":
-                fix.thermo_virial = logical(value)
-                if fix.thermo_virial and not getattr(fix, "virial_global_flag", False):
+                thermo_virial = logical(value)
+                if thermo_virial and not getattr(fix, "virial_global_flag", False):
                     raise _unsupported(fix, key)
+                if thermo_virial:
+                    # no fix adds to the pressure in pylmp
+                    raise LammpsError("fix_modify virial yes exists in LAMMPS but is not "
+                                      "modelled by pylmp")
             else:
                 if not getattr(fix, "respa_level_support", False):
                     raise LammpsError("Illegal fix_modify respa command")
@@ -88,8 +92,7 @@ def modify_params(fix, words: list[str]) -> None:
                 fix.respa_level = inumeric(value) - 1
             i += 2
             continue
-        own = getattr(fix, "modify_param", None)
-        used = own(words[i:]) if own is not None else 0
+        used = fix.modify_param(words[i:])
         if used == 0:
             raise _unsupported(fix, key)
         i += used

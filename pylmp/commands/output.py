@@ -84,7 +84,7 @@ def write_dump(lmp, args: list[str]) -> None:
     if modindex < len(args):
         snapshot.modify_params(args[modindex + 1:])
     if lmp.system.first_run:
-        lmp.out.warning("Calling write_dump before a full system init.")
+        lmp.out.warning("Calling write_dump before a full system init")
     try:
         snapshot.init()
         snapshot.write()

@@ -8,7 +8,7 @@ import subprocess
 import sys
 
 from ..errors import LammpsError, QuitSignal, Where
-from ..numeric import inumeric
+from ..numeric import inumeric, logical
 from ..registry import command
 from ..script.boolean import evaluate_boolean
 from ..script.reader import Source
@@ -23,16 +23,6 @@ def variable(lmp, args: list[str]) -> None:
 def next_(lmp, args: list[str]) -> None:
     if lmp.variables.next(args):
         lmp.jump_skip = True
-
-
-def _logical(word: str) -> bool:
-    w = word.lower()
-    if w in ("yes", "on", "true", "1"):
-        return True
-    if w in ("no", "off", "false", "0"):
-        return False
-    raise LammpsError(
-        f"Expected boolean parameter instead of '{word}' in input script or data file")
 
 
 def _open(path: str, mode: str, what: str):
@@ -63,9 +53,9 @@ def print_(lmp, args: list[str]) -> None:
                     fp.close()
                 fp = _open(args[i + 1], "w" if key == "file" else "a", "print file")
             elif key == "screen":
-                screen = _logical(args[i + 1])
+                screen = logical(args[i + 1])
             else:
-                universe = _logical(args[i + 1])
+                universe = logical(args[i + 1])
             i += 2
         if screen:
             lmp.out.message(text)
@@ -137,16 +127,14 @@ def if_(lmp, args: list[str]) -> None:
         if i + 2 > len(args):
             raise LammpsError("Illegal if then command: missing argument(s)")
         if args[i] == "elif":
-            kind = "elif"
             test = evaluate_boolean(lmp.substitute(args[i + 1]))
             first = i + 2
         else:
-            kind = "else"
             test = 1.0
             first = i + 1
         end = _block_end(args, first)
         if test != 0.0:
-            _run_block(lmp, args[first:end], kind, where)
+            _run_block(lmp, args[first:end], "elif/else", where)
             return
         i = end
 

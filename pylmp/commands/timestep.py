@@ -51,7 +51,8 @@ def reset_timestep(lmp, args: list[str]) -> None:
         raise LammpsError("Cannot reset timestep with active dump - must undump first")
     for fix in system.fixes:
         if getattr(fix, "time_depend", False):
-            raise LammpsError(f"Cannot reset timestep with time-dependent fix {fix.style_name} defined")
+            raise LammpsError(
+                f"Cannot reset timestep with time-dependent fix {fix.style_name} defined")
     oldstep = system.ntimestep
     system.ntimestep = newstep
     if newstep >= oldstep:

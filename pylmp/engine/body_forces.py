@@ -63,3 +63,27 @@ def set_force(f, selected, values, set_component):
                 if set_component[k]:
                     f[i, k] = values[k]
     return total
+
+
+@njit(cache=True, error_model="numpy")
+def add_force(x, f, image, prd, selected, values, separate_terms):
+    """f += values for the selected atoms; returns (potential energy -sum value.x_unwrapped,
+    summed force before adding). LAMMPS sums the energy in one expression for constant forces
+    and term by term for variable ones (``separate_terms``)."""
+    out = np.zeros(4)
+    for i in range(f.shape[0]):
+        if selected[i]:
+            u0 = x[i, 0] + image[i, 0] * prd[0]
+            u1 = x[i, 1] + image[i, 1] * prd[1]
+            u2 = x[i, 2] + image[i, 2] * prd[2]
+            if separate_terms:
+                out[0] -= values[0] * u0
+                out[0] -= values[1] * u1
+                out[0] -= values[2] * u2
+            else:
+                out[0] -= values[0] * u0 + values[1] * u1 + values[2] * u2
+            for k in range(3):
+                out[k + 1] += f[i, k]
+            for k in range(3):
+                f[i, k] += values[k]
+    return out

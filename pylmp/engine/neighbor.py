@@ -9,10 +9,10 @@ sources in creation order, as CommBrick::forward_comm does; ``reverse`` adds gho
 to their sources in reverse order (newton on).
 
 The half list holds pair (i, j) once per owned i: for newton off every owned-ghost pair is held
-by both owners (as LAMMPS's half/size/bin/newtoff), for newton on once, by the side whose ghost
-image offset is lexicographically positive in (z, y, x). A pair is listed when
-rsq <= (radi + radj + skin)^2 (npair_bin.cpp with SIZE); the list also records whether the
-pair touched (rsq < radsum^2) when built, LAMMPS's history bit.
+by both owners (as LAMMPS's half/size/bin/newtoff), for newton on once (half/size/bin/newton).
+A pair is listed when rsq <= (radi + radj + skin)^2 (npair_bin.cpp with SIZE), in LAMMPS's
+order (its bins and stencils), so forces are summed in LAMMPS's order; the list also records
+whether the pair touched (rsq < radsum^2) when built, LAMMPS's history bit.
 """
 
 from __future__ import annotations
@@ -148,78 +148,113 @@ def _excluded(ti, tj, mi, mj, ex_type, ex1, ex2):
     return False
 
 
-@njit(cache=True)
-def _image_positive(image, g):
-    """The ghost's image offset is lexicographically positive in (z, y, x)."""
-    for d in range(2, -1, -1):
-        if image[g, d] > 0:
-            return True
-        if image[g, d] < 0:
-            return False
-    return False
+BIN_SMALL = 1.0e-6   # round-off margin of the ghost bin range (nbin_standard.cpp)
 
 
 @njit(cache=True)
-def build_half_size(xall, radius, types, mask, nlocal, image, skin, reach, newton, dimension,
-                    ex_type, ex1, ex2):
-    """Half list of all pairs within radi + radj + skin, i owned, j owned or ghost.
+def _coord2bin(x, d, boxlo, boxhi, bininv, nbin):
+    """NBin::coord2bin along one dimension (global bin index, may lie outside [0, nbin))."""
+    if x >= boxhi[d]:
+        return int((x - boxhi[d]) * bininv[d]) + nbin[d]
+    if x >= boxlo[d]:
+        return min(int((x - boxlo[d]) * bininv[d]), nbin[d] - 1)
+    return int((x - boxlo[d]) * bininv[d]) - 1
 
-    reach = the largest radi + radj + skin any pair can have (sets the cell size).
+
+@njit(cache=True)
+def _bin_distance(i, binsize):
+    if i > 0:
+        return (i - 1) * binsize
+    if i == 0:
+        return 0.0
+    return (i + 1) * binsize
+
+
+@njit(cache=True)
+def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, ex_type, ex1,
+                    ex2, boxlo, boxhi, cutneighmax, cutghost, binsize_user):
+    """Half list of all pairs within radi + radj + skin, i owned, j owned or ghost, in the
+    order LAMMPS's half/size/bin/newtoff (or /newton) lists them: NBinStandard's bins of half
+    the neighbor cutoff over the box, atoms binned in reverse so each bin lists them in index
+    order, ghosts last; the full (newton off) or upper-half (newton on) stencil.
+
     Returns (first, jlist, touching): the neighbors of i are jlist[first[i]:first[i+1]];
     touching[k] is rsq < radsum^2 at build time."""
     nall = xall.shape[0]
     first = np.zeros(nlocal + 1, np.int64)
-    if nlocal == 0 or reach <= 0.0:
+    if nlocal == 0:
         return first, np.empty(0, np.int64), np.empty(0, np.bool_)
-    lo = np.empty(3)
-    hi = np.empty(3)
+    # NBinStandard::setup_bins
+    bbox = np.empty(3)
     for d in range(3):
-        lo[d] = xall[0, d]
-        hi[d] = xall[0, d]
-    for i in range(1, nall):
-        for d in range(3):
-            if xall[i, d] < lo[d]:
-                lo[d] = xall[i, d]
-            if xall[i, d] > hi[d]:
-                hi[d] = xall[i, d]
-    # cells of half the reach (stencil of +-2 cells), coarsened while there are too many
-    cell = 0.5 * reach
-    maxcells = max(64, 8 * nall)
-    nb = np.ones(3, np.int64)
-    while True:
-        total = 1
-        for d in range(dimension):
-            nb[d] = max(1, int((hi[d] - lo[d]) / cell) + 1)
-            total *= nb[d]
-        if total <= maxcells:
-            break
-        cell *= 2.0
-    span = np.zeros(3, np.int64)
-    for d in range(dimension):
-        span[d] = min(nb[d] - 1, int(np.ceil(reach / cell)))
-    cellinv = 1.0 / cell
-    ncell = nb[0] * nb[1] * nb[2]
-    cellof = np.empty(nall, np.int64)
-    count = np.zeros(ncell + 1, np.int64)
-    cx = np.zeros((nall, 3), np.int64)
-    for i in range(nall):
+        bbox[d] = boxhi[d] - boxlo[d]
+    if binsize_user > 0.0:
+        binsize_optimal = binsize_user
+    else:
+        binsize_optimal = 0.5 * cutneighmax
+    if binsize_optimal == 0.0:
+        binsize_optimal = bbox[0]
+    binsizeinv = 1.0 / binsize_optimal
+    nbin = np.ones(3, np.int64)
+    binsize = np.empty(3)
+    bininv = np.empty(3)
+    mbinlo = np.zeros(3, np.int64)
+    mbin = np.ones(3, np.int64)
+    for d in range(3):
+        if d < dimension:
+            nbin[d] = max(int(bbox[d] * binsizeinv), 1)
+        binsize[d] = bbox[d] / nbin[d]
+        bininv[d] = 1.0 / binsize[d]
+        if d < dimension:
+            coord = (boxlo[d] - cutghost) - BIN_SMALL * bbox[d]
+            lo = int((coord - boxlo[d]) * bininv[d])
+            if coord < boxlo[d]:
+                lo -= 1
+            coord = (boxhi[d] + cutghost) + BIN_SMALL * bbox[d]
+            hi = int((coord - boxlo[d]) * bininv[d])
+            mbinlo[d] = lo - 1
+            mbin[d] = (hi + 1) - mbinlo[d] + 1
+    mbins = mbin[0] * mbin[1] * mbin[2]
+    # NBinStandard::bin_atoms: reverse order, so each bin's list runs forward
+    binhead = np.full(mbins, -1, np.int64)
+    bins = np.empty(nall, np.int64)
+    atom2bin = np.empty(nall, np.int64)
+    for i in range(nall - 1, -1, -1):
         c = 0
-        for d in range(dimension - 1, -1, -1):
-            k = int((xall[i, d] - lo[d]) * cellinv)
-            if k >= nb[d]:
-                k = nb[d] - 1
-            cx[i, d] = k
-            c = c * nb[d] + k
-        cellof[i] = c
-        count[c + 1] += 1
-    for c in range(ncell):
-        count[c + 1] += count[c]
-    fill = count[:ncell].copy()
-    members = np.empty(nall, np.int64)
-    for i in range(nall):
-        c = cellof[i]
-        members[fill[c]] = i
-        fill[c] += 1
+        for d in range(2, -1, -1):
+            k = _coord2bin(xall[i, d], d, boxlo, boxhi, bininv, nbin) if d < dimension else 0
+            c = c * mbin[d] + (k - mbinlo[d])
+        atom2bin[i] = c
+        bins[i] = binhead[c]
+        binhead[c] = i
+    # NStencilBin: full for newton off, self bin then the upper half for newton on
+    sx = np.zeros(3, np.int64)
+    for d in range(dimension):
+        sx[d] = int(cutneighmax * bininv[d])
+        if sx[d] * binsize[d] < cutneighmax:
+            sx[d] += 1
+    cutneighmaxsq = cutneighmax * cutneighmax
+    stencil = np.empty((2 * sx[0] + 1) * (2 * sx[1] + 1) * (2 * sx[2] + 1) + 1, np.int64)
+    nstencil = 0
+    if newton:
+        stencil[0] = 0
+        nstencil = 1
+    zmin = 0 if (newton and dimension == 3) else -sx[2]
+    ymin = 0 if (newton and dimension == 2) else -sx[1]
+    for k in range(zmin, sx[2] + 1):
+        for j in range(ymin, sx[1] + 1):
+            for i in range(-sx[0], sx[0] + 1):
+                if newton:
+                    if dimension == 3 and not (k > 0 or j > 0 or (j == 0 and i > 0)):
+                        continue
+                    if dimension == 2 and not (j > 0 or (j == 0 and i > 0)):
+                        continue
+                dx = _bin_distance(i, binsize[0])
+                dy = _bin_distance(j, binsize[1])
+                dz = _bin_distance(k, binsize[2])
+                if dx * dx + dy * dy + dz * dz < cutneighmaxsq:
+                    stencil[nstencil] = (k * mbin[1] + j) * mbin[0] + i
+                    nstencil += 1
 
     cap = max(64, 8 * nlocal)
     jlist = np.empty(cap, np.int64)
@@ -233,33 +268,40 @@ def build_half_size(xall, radius, types, mask, nlocal, image, skin, reach, newto
         ri = radius[i]
         ti = types[i]
         mi = mask[i]
-        for kz in range(max(0, cx[i, 2] - span[2]), min(nb[2], cx[i, 2] + span[2] + 1)):
-            for ky in range(max(0, cx[i, 1] - span[1]), min(nb[1], cx[i, 1] + span[1] + 1)):
-                for kx in range(max(0, cx[i, 0] - span[0]),
-                                min(nb[0], cx[i, 0] + span[0] + 1)):
-                    c = (kz * nb[1] + ky) * nb[0] + kx
-                    for m in range(count[c], count[c + 1]):
-                        j = members[m]
-                        if j < nlocal or not newton:
-                            if j <= i:
-                                continue
-                        elif not _image_positive(image, j - nlocal):
-                            continue
-                        if _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
-                            continue
-                        delx = xi - xall[j, 0]
-                        dely = yi - xall[j, 1]
-                        delz = zi - xall[j, 2]
-                        rsq = delx * delx + dely * dely + delz * delz
-                        radsum = ri + radius[j]
-                        cut = radsum + skin
-                        if rsq <= cut * cut:
-                            if n == jlist.shape[0]:
-                                jlist = _grow1(jlist, 2 * n)
-                                touching = _grow1(touching, 2 * n)
-                            jlist[n] = j
-                            touching[n] = rsq < radsum * radsum
-                            n += 1
+        ibin = atom2bin[i]
+        for s in range(nstencil):
+            j = binhead[ibin + stencil[s]]
+            if newton and s == 0:
+                j = bins[i]
+            while j >= 0:
+                jnext = bins[j]
+                if not newton:
+                    if j <= i:
+                        j = jnext
+                        continue
+                elif s == 0 and j >= nlocal:
+                    # a ghost in i's own bin: only those above and to the right of i
+                    if xall[j, 2] < zi or (xall[j, 2] == zi and (
+                            xall[j, 1] < yi or (xall[j, 1] == yi and xall[j, 0] < xi))):
+                        j = jnext
+                        continue
+                if _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
+                    j = jnext
+                    continue
+                delx = xi - xall[j, 0]
+                dely = yi - xall[j, 1]
+                delz = zi - xall[j, 2]
+                rsq = delx * delx + dely * dely + delz * delz
+                radsum = ri + radius[j]
+                cut = radsum + skin
+                if rsq <= cut * cut:
+                    if n == jlist.shape[0]:
+                        jlist = _grow1(jlist, 2 * n)
+                        touching = _grow1(touching, 2 * n)
+                    jlist[n] = j
+                    touching[n] = rsq < radsum * radsum
+                    n += 1
+                j = jnext
     first[nlocal] = n
     return first, jlist[:n].copy(), touching[:n].copy()
 

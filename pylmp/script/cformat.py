@@ -8,7 +8,7 @@ import re
 
 from ..errors import LammpsError
 
-# what LAMMPS accepts after the colon of $(expr:format) (input.cpp: "%[0-9 ]*\.[0-9]+[efgEFG]")
+# what LAMMPS accepts at the start of the format of $(expr:format)
 _IMMEDIATE_FORMAT = re.compile(r"%[0-9 ]*\.[0-9]+[efgEFG]")
 _DIRECTIVE = re.compile(r"%[-+ #0]*[0-9]*(\.[0-9]*)?([a-zA-Z%])")
 
@@ -32,7 +32,7 @@ def g15(value: float) -> str:
 
 def check_immediate_format(fmt: str | None) -> None:
     """LAMMPS checks the format of $(expr:fmt) before it evaluates expr."""
-    if fmt is not None and not _IMMEDIATE_FORMAT.search(fmt):
+    if fmt is not None and not _IMMEDIATE_FORMAT.match(fmt):
         raise LammpsError("Incorrect conversion in format string")
 
 

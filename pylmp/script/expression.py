@@ -172,6 +172,8 @@ def _normal(ev, mu, sigma, seed):
 
 
 def _ramp(ev, x, y):
+    if not ev.in_run():
+        return x       # LAMMPS's ramp between runs has not begun
     step, begin, end = ev.run_window()
     delta = float(step - begin)
     if delta != 0.0:
@@ -209,15 +211,42 @@ def _logfreq2(ev, x, y, z):
     step = ev.ntimestep()
     if step < a:
         return float(a)
-    start = a
-    while step >= c * start:
-        start *= c
-    stop = start * c
-    delta = (stop - start) / b
-    value = start
-    while value <= step:
+    value = float(a)
+    delta = a * (c - 1.0) / b
+    count = 0
+    while step >= value:
         value += delta
-    return math.ceil(value) * 1.0
+        count += 1
+        if count % b == 0:
+            delta *= c
+    return c_ceil(value)
+
+
+def _logfreq3(ev, x, y, z):
+    a, b, c = _int(x), _int(y), _int(z)
+    if a <= 0 or b <= 1 or c <= 0 or c - a + 1 < b:
+        raise _math_error()
+    step = ev.ntimestep()
+    value = float(a)
+    if step >= a:
+        logsp = float(a)
+        factor = c_pow(float(c) / a, 1.0 / (b - 1))
+        linsp = a
+        while step >= value:
+            logsp *= factor
+            linsp += 1
+            if linsp > logsp:
+                value = float(linsp)
+            else:
+                up = c_ceil(logsp)
+                value = up - (int(up) - 1) // c
+    if step > c:
+        raise LammpsError("Calls to variable exceeded limit")
+    return value
+
+
+# what stride() returns once its steps are over: the largest double below 2^63
+MAXBIGINT_DOUBLE = 9223372036854774784.0
 
 
 def _stride(ev, x, y, z):
@@ -229,8 +258,31 @@ def _stride(ev, x, y, z):
         return float(a)
     if step < b:
         value = float(a + (step - a) // c * c + c)
-        return 9.0e18 if value > b else value
-    return 9.0e18
+        return MAXBIGINT_DOUBLE if value > b else value
+    return MAXBIGINT_DOUBLE
+
+
+def _stride2(ev, x1, x2, x3, x4, x5, x6):
+    a, b, c, d, e, f = (_int(v) for v in (x1, x2, x3, x4, x5, x6))
+    if a < 0 or b < 0 or c <= 0 or a > b or d < 0 or e < 0 or f <= 0 or d > e \
+            or d < a or e > b:
+        raise _math_error()
+    step = ev.ntimestep()
+    if step < a:
+        return float(a)
+    if step >= b:
+        return MAXBIGINT_DOUBLE
+    if step < d or step > e:
+        istep = a + (step - a) // c * c + c
+        if step < d and istep > d:
+            istep = d
+        return float(istep)
+    istep = d + (step - d) // f * f + f
+    if istep > e:
+        istep = a + (e - a) // c * c + c
+        if istep > b:
+            return MAXBIGINT_DOUBLE
+    return float(istep)
 
 
 def _vdisplace(ev, x, y):
@@ -257,9 +309,17 @@ def _cwiggle(ev, x, y, period):
 CONTEXT_FUNCTIONS: dict[str, tuple[int, Callable]] = {
     "random": (3, _random), "normal": (3, _normal), "ramp": (2, _ramp),
     "stagger": (2, _stagger), "logfreq": (3, _logfreq), "logfreq2": (3, _logfreq2),
-    "stride": (3, _stride), "vdisplace": (2, _vdisplace), "swiggle": (3, _swiggle),
+    "logfreq3": (3, _logfreq3), "stride": (3, _stride), "stride2": (6, _stride2),
+    "vdisplace": (2, _vdisplace), "swiggle": (3, _swiggle),
     "cwiggle": (3, _cwiggle),
 }
+
+# LAMMPS formula functions pylmp does not model (special, feature and other group functions)
+NOT_MODELLED_FUNCTIONS = frozenset("""
+sum min max ave trap slope sort rsort gmask rmask grmask next is_active is_available
+is_defined_label is_file is_os extract_setting label2type is_typelabel charge gyration angmom
+torque inertia omega
+""".split())
 
 # group functions: name -> allowed argument counts (group, [dim,] [region])
 GROUP_FUNCTIONS = {"count": (1, 2), "mass": (1, 2), "xcm": (2, 3), "vcm": (2, 3),
@@ -431,6 +491,9 @@ def _call(name: str, arg_trees: list) -> Node:
             raise _math_error()
         cond, yes, no = args
         return lambda ev: yes(ev) if cond(ev) != 0.0 else no(ev)
+    if name in NOT_MODELLED_FUNCTIONS:
+        raise FormulaError(f"Function {name}() exists in LAMMPS formulas but is not modelled "
+                           "by pylmp")
     raise FormulaError(
         f"Invalid math/group/special/feature function '{name}()' in variable formula")
 
@@ -453,8 +516,14 @@ def compile_formula(text: str) -> Node:
     return node
 
 
+_LITERAL = re.compile(r"[ \t\n\v\f\r]*[0-9.]+([eE][+-]?[0-9]*)?[ \t\n\v\f\r]*")
+
+
 def _compile(text: str) -> Node:
     global _PARSER
+    if _LITERAL.fullmatch(text):   # a lone number (often substituted in): no parse needed
+        value = _atof(text.strip())
+        return lambda ev: value
     if _PARSER is None:
         _PARSER = parser("expression.lark")
     try:

@@ -18,17 +18,17 @@ def _sequential_sum(values: np.ndarray) -> float:
 
 
 def _masses(system) -> np.ndarray:
-    atoms = system.atoms
-    if system.atom_style == "sphere" or system.mass_by_type is None:
-        return atoms.rmass
-    return system.mass_by_type[atoms.type]
+    """Per-atom masses: atom_style sphere's rmass (pylmp has no per-type masses)."""
+    if system.atom_style != "sphere":
+        raise FormulaError("Not all per-type masses are set. Type 1 is missing.")
+    return system.atoms.rmass
 
 
 def _selection(system, words: list[str], nfixed: int) -> np.ndarray:
     """Mask of the atoms in group words[0] (and in region words[nfixed], if given)."""
     bit = system.groups.find(words[0])
     if bit < 0:
-        raise FormulaError(f"Group ID {words[0]} in variable formula does not exist")
+        raise FormulaError(f"Group {words[0]} in variable formula does not exist")
     atoms = system.atoms
     mask = (atoms.mask & (1 << bit)) != 0
     if len(words) > nfixed:
@@ -85,7 +85,7 @@ def atom_value(system, word: str, atom_id: int) -> float:
     """x[ID], vx[ID], mass[ID], ... of the atom with that ID (0 if there is none)."""
     atoms = system.atoms
     if atom_id > atoms.max_id():
-        raise FormulaError("Variable atom ID is out of range")
+        raise FormulaError("Variable atom ID is too large")
     rows = np.flatnonzero(atoms.id == atom_id)
     if not len(rows):
         return 0.0

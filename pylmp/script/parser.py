@@ -3,6 +3,8 @@ quoted words lose their quotes, and a closing quote must be followed by white-sp
 
 from __future__ import annotations
 
+import re
+
 import lark
 
 from ..errors import LammpsError
@@ -26,10 +28,14 @@ class _Words(lark.Transformer):
 _PARSER = None
 _CACHE: dict[str, tuple[str, ...]] = {}
 _CACHE_LIMIT = 4096
+_BLANKS = re.compile(r"[ \t\n\v\f\r]+")
 
 
 def split_words(text: str) -> list[str]:
     """The words of ``text`` (comment already stripped, variables already substituted)."""
+    if '"' not in text and "'" not in text:
+        # without quotes the grammar's words are exactly the runs of non-blanks
+        return [word for word in _BLANKS.split(text) if word]
     cached = _CACHE.get(text)
     if cached is None:
         cached = tuple(_parse(text))

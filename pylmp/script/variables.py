@@ -20,7 +20,7 @@ from .expression import FormulaError, compile_formula
 
 _NAME = re.compile(r"[A-Za-z0-9_]+")
 _DOUBLE = re.compile(r"^\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*$")
-_FORMAT = re.compile(r"%[0-9 ]*\.[0-9]+[efgEFG]")
+_FORMAT = re.compile(r"%[0-9 ]*\.[0-9]+[efgEFG]")   # the whole format of a format variable
 
 # styles whose values ``next`` steps through
 _STEPPED = ("index", "loop", "file")
@@ -200,8 +200,8 @@ class Variables:
         if target.style not in ("equal", "internal", "timer"):
             raise LammpsError(
                 f"Variable {name}: format variable {rest[0]} has incompatible style")
-        if not _FORMAT.search(rest[1]):
-            raise LammpsError(f"Incorrect conversion in format string {rest[1]}")
+        if not _FORMAT.fullmatch(rest[1]):
+            raise LammpsError("Incorrect conversion in format string")
         return Variable(name, "format", values=[rest[0], rest[1]], count=1)
 
     def _define_equal(self, name, rest, existing):
@@ -240,7 +240,8 @@ class Variables:
             elif var.style != first:
                 raise LammpsError("All variables in next command must have same style")
         if first not in _STEPPED:
-            raise LammpsError(f"Invalid variable style {first} with next command")
+            raise LammpsError(
+                f"Variable {names[0]} has invalid style {first} for next command")
         exhausted = False
         for name in names:
             var = self.table[name]
@@ -345,6 +346,9 @@ class Variables:
 
         fn = KEYWORDS.get(word)
         if fn is None:
+            self.lmp.output   # building the output schedule registers the thermo keywords
+            fn = KEYWORDS.get(word)
+        if fn is None:
             raise FormulaError(f"Invalid thermo keyword '{word}' in variable formula")
         return float(fn(self.lmp))
 
@@ -355,19 +359,19 @@ class Variables:
             raise FormulaError(f"Invalid compute ID '{cid}' in variable formula")
         return compute
 
-    def _check_current(self, compute, invoked: str) -> None:
-        """Between runs LAMMPS uses only values a compute already has for this step."""
-        system = self.lmp.system
-        last = getattr(compute, invoked, None)
-        if system.run_state is None and last is not None and last != system.ntimestep:
-            raise FormulaError("Compute used in variable between runs is not current")
+    def _current(self, compute, invoked: str, stored: str, compute_now):
+        """LAMMPS's rule for a compute in a formula: a value already computed this step is
+        used as stored (even between runs); otherwise it is computed now."""
+        if getattr(compute, invoked, None) == self.lmp.system.ntimestep and \
+                hasattr(compute, stored):
+            return getattr(compute, stored)
+        return compute_now()
 
     def compute_scalar(self, cid: str) -> float:
         compute = self._compute(cid)
         if not compute.scalar_flag:
             raise FormulaError("Mismatched compute in variable formula")
-        self._check_current(compute, "invoked_scalar")
-        return float(compute.compute_scalar())
+        return float(self._current(compute, "invoked_scalar", "scalar", compute.compute_scalar))
 
     def compute_element(self, cid: str, index: int) -> float:
         compute = self._compute(cid)
@@ -375,8 +379,8 @@ class Variables:
             raise FormulaError("Mismatched compute in variable formula")
         if index > compute.size_vector:
             raise FormulaError("Variable formula compute vector is accessed out-of-range")
-        self._check_current(compute, "invoked_vector")
-        return float(compute.compute_vector()[index - 1])
+        vector = self._current(compute, "invoked_vector", "vector", compute.compute_vector)
+        return float(vector[index - 1])
 
     def _fix(self, fid: str):
         self._require_box()
@@ -420,7 +424,7 @@ class Variables:
             "dump": lambda: any(getattr(d, "id", None) == ident for d in system.dumps),
         }.get(kind)
         if found is None:
-            raise FormulaError("Invalid is_defined() function in variable formula")
+            raise FormulaError(f"Unknown category for info is_defined(): {kind}")
         return 1.0 if found() else 0.0
 
     def random_equal(self, seed: int):
@@ -439,13 +443,19 @@ class Variables:
     def dt(self) -> float:
         return self.lmp.system.dt
 
+    def in_run(self) -> bool:
+        return self.lmp.system.run_state is not None
+
     def run_window(self) -> tuple[int, int, int]:
-        """(step, start, stop) of the current run; between runs the ramp has not begun."""
+        """(step, start, stop) of the current run, else of the last one (0, 0 before any),
+        as LAMMPS's update->beginstep and endstep."""
         system = self.lmp.system
         run = system.run_state
-        if run is not None:
-            return system.ntimestep, run.begin, run.end
-        return system.ntimestep, system.ntimestep, system.ntimestep
+        if run is None:
+            run = self.lmp.output.last_run
+        if run is None:
+            return system.ntimestep, 0, 0
+        return system.ntimestep, run.begin, run.end
 
 
 def _read_value(reader) -> str | None:

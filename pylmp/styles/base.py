@@ -54,8 +54,11 @@ class Fix(Style):
     def hooks(self) -> set[str]:
         return {h for h in FIX_HOOKS if getattr(type(self), h) is not getattr(Fix, h)}
 
-    def modify_params(self, args: list[str]) -> None:
-        raise LammpsError(f"Illegal fix_modify command: fix {self.style_name} takes no keywords")
+    def modify_param(self, words: list[str]) -> int:
+        """A style's own fix_modify keyword at words[0]: the number of words it used, 0 if
+        the style has no such keyword (the keywords all fixes share are parsed by
+        pylmp.commands.fix.modify_params)."""
+        return 0
 
     # setup calls of Verlet::setup, in its order
     def setup_pre_exchange(self) -> None: ...

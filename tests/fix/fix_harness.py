@@ -2,8 +2,9 @@
 with numpy, per-atom dump every step at full precision) and by pylmp in-process (a System built
 from the same numbers, the real fix commands, pylmp.run's Verlet loop with no pair style).
 
-The in-process route tests the fixes before the rest of the pipeline (read_data, dump, the
-neighbor engine) exists; tests that need the whole pipeline use pylmp.compare.engines."""
+The in-process route isolates the fixes from the rest of the pipeline (data file reading, the
+neighbor engine, pair styles, dumps); test_full_decks.py runs whole decks through
+``python -m pylmp`` as well."""
 
 from __future__ import annotations
 
@@ -206,8 +207,8 @@ PYLMP_COMMANDS = ("fix", "unfix", "fix_modify", "region")
 
 def pylmp_frames(scene: Scene, frames0, commands: list[str], nsteps: int, variables=None):
     """Run the scene in-process with the radii and masses LAMMPS derived from the data file;
-    of ``commands`` only the fix commands are executed (the rest, e.g. ``variable``, are for
-    LAMMPS; ``variables`` gives their pylmp side)."""
+    of ``commands`` only fix, unfix, fix_modify and region are executed (the rest, e.g.
+    ``variable``, are for LAMMPS; ``variables`` gives their pylmp side)."""
     first = frames0[0]
     cols = first.columns
     lmp = InProcess(scene, first.data[:, cols.index("mass")], first.data[:, cols.index("radius")],

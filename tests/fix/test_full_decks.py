@@ -151,3 +151,89 @@ run 100
 """
     ref, ours = run_both(scene, body, tmp_path)
     assert_same(ref, ours, record_property)
+
+
+# wall style -> (arguments, normal axis; 3 = the cylinder); each gets still, wiggling and
+# shearing copies, each acting on its own group of grains placed against it
+WALLS = {"xplane": ("xplane -5.0 5.0", 0), "yplane": ("yplane -5.0 5.0", 1),
+         "zplane": ("zplane -5.0 NULL", 2), "zcylinder": ("zcylinder 4.0", 3)}
+MOTIONS = ("", "wiggle z 0.1 0.03", "shear {} 0.7")
+MODELS = {"hooke": "2000.0 NULL 50.0 NULL", "hooke/history": "2000.0 NULL 50.0 NULL",
+          "hertz/history": "200000.0 NULL 50.0 NULL"}
+
+
+def wall_matrix(model: str, seed: int) -> tuple[Scene, str]:
+    rng = np.random.default_rng(seed)
+    xs, commands, groups = [], [], {}
+    for wall, (wall_args, axis) in WALLS.items():
+        for motion in MOTIONS:
+            k = len(groups)
+            diameter = 1.0
+            overlap = rng.uniform(0.01, 0.05, 2)
+            if axis == 3:
+                angle = rng.uniform(0, 2 * np.pi, 2)
+                r = 4.0 - diameter / 2 + overlap
+                x = np.stack([r * np.cos(angle), r * np.sin(angle), rng.uniform(-3, 3, 2)], 1)
+                toward = "-1 -1 0"
+            else:
+                x = rng.uniform(-3.0, 3.0, (2, 3))
+                x[0, axis] = -5.0 + diameter / 2 - overlap[0]
+                x[1, axis] = 5.0 - diameter / 2 + overlap[1]
+                toward = " ".join("-1" if d == axis else "0" for d in range(3))
+            groups[f"g{k}"] = [2 * k + 1, 2 * k + 2]
+            xs.append(x)
+            shear_axis = "x" if axis == 1 else "y"
+            commands.append(f"fix g{k} g{k} gravity 5.0 vector {toward}")
+            commands.append(f"fix w{k} g{k} wall/gran {model} {MODELS[model]} 0.3 1 {wall_args} "
+                            + motion.format(shear_axis))
+    x = np.concatenate(xs)
+    n = len(x)
+    scene = Scene(x, rng.uniform(-1.5, 1.5, (n, 3)), rng.uniform(-4, 4, (n, 3)), 1.0,
+                  rng.uniform(1.0, 3.0, n), lo=(-5, -5, -5), hi=(5, 5, 5), dt=0.001)
+    scene.groups = groups
+    return scene, "\n".join(commands)
+
+
+@pytest.mark.parametrize("model", sorted(MODELS))
+def test_every_wall_style_and_motion(model, tmp_path, record_property):
+    scene, walls = wall_matrix(model, seed=len(model))
+    body = f"""
+fix 1 all nve/sphere
+{walls}
+thermo_style custom step ke
+thermo 10
+{DUMP}
+run 100
+"""
+    ref, ours = run_both(scene, body, tmp_path)
+    assert_same(ref, ours, record_property)
+
+
+GRAVITY = ("9.81 spherical 30.0 -160.0", "2.5 vector 1.0 -2.0 -3.0", "1.0 chute 26.0",
+           "v_g spherical 0.0 -180.0", "3.0 spherical v_phi v_theta", "2.0 vector v_gx 0.5 v_gz",
+           "1.5 chute v_angle")
+
+
+def test_every_gravity_style_in_thermo_pe(tmp_path, record_property):
+    """One group per form of fix gravity, all in pe through fix_modify energy yes."""
+    rng = np.random.default_rng(31)
+    n = 2 * len(GRAVITY)
+    scene = Scene(rng.uniform(-2.0, 2.0, (n, 3)) + [0, 0, 5], rng.uniform(-1, 1, (n, 3)),
+                  rng.uniform(-3, 3, (n, 3)), rng.uniform(0.5, 1.0, n), rng.uniform(1, 3, n),
+                  lo=(-5, -5, 0), hi=(5, 5, 10), dt=0.002)
+    lines = ["variable g equal 9.8*(1.0+0.5*sin(step*0.1))", "variable phi equal 2.0*step",
+             "variable theta equal 120.0+0.5*step", "variable gx equal 0.01*step",
+             "variable gz equal -1.0-0.02*step", "variable angle equal 10.0+0.2*step",
+             "fix 1 all nve/sphere"]
+    for k, args in enumerate(GRAVITY):
+        scene.groups[f"g{k}"] = [2 * k + 1, 2 * k + 2]
+        lines += [f"fix g{k} g{k} gravity {args}", f"fix_modify g{k} energy yes"]
+    body = "\n".join(lines) + f"""
+thermo_style custom step ke pe {' '.join(f'f_g{k}' for k in range(len(GRAVITY)))}
+thermo_modify norm no
+thermo 10
+{DUMP}
+run 100
+"""
+    ref, ours = run_both(scene, body, tmp_path)
+    assert_same(ref, ours, record_property)

@@ -1,6 +1,8 @@
-"""fix wall/gran against LAMMPS: each model style on each wall style, still, wiggling and
-shearing, with grains started overlapping the wall with tangential velocity and spin (100
-steps, every atom every step); the restitution of a hooke wall against the closed form."""
+"""fix wall/gran against LAMMPS, in-process (the wall isolated from the rest of pylmp): each
+model style on each wall style, with grains started overlapping the wall with tangential
+velocity and spin (100 steps, every atom every step); sliding, sticking and the options; the
+restitution of a hooke wall against the closed form. Wiggling and shearing copies of every
+wall run as whole decks in test_full_decks.py."""
 
 import math
 
@@ -15,7 +17,7 @@ MODELS = {"hooke": "2000.0 NULL 50.0 NULL", "hooke/history": "2000.0 NULL 50.0 N
 WALLS = {"xplane": ("xplane 0.0 10.0", 0), "yplane": ("yplane 0.0 10.0", 1),
          "zplane": ("zplane 0.0 NULL", 2), "zcylinder": ("zcylinder 4.0", 3)}
 # motion -> a wall option valid for every wall style above
-MOTIONS = {"still": "", "wiggle": "wiggle z 0.1 0.03", "shear": "shear y 0.7"}
+MOTIONS = {"still": "", "shear": "shear y 0.7"}
 
 
 def overlapping_scene(axis: int, seed: int, n: int = 6) -> Scene:

@@ -4,8 +4,11 @@ deck ends with in each engine (pylmp's in-process, LAMMPS's from a real run)."""
 
 from __future__ import annotations
 
+import ctypes
 import io
+import os
 import re
+from importlib import metadata
 from pathlib import Path
 
 from pylmp.compare.engines import run_lammps, run_pylmp
@@ -37,6 +40,10 @@ fix 3 all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 6.0
 """
 
 
+# pylmp's notice while its pair styles do not tally a virial (no LAMMPS counterpart)
+VIRIAL_NOTICE = "does not tally the virial in pylmp"
+
+
 def both(tmp_path: Path, deck: str):
     """(LAMMPS run, pylmp run) of one deck, each in its own directory; both must succeed."""
     ref = run_lammps(deck, tmp_path / "lammps", extra=["-log", "none"])
@@ -47,11 +54,12 @@ def both(tmp_path: Path, deck: str):
 
 
 _TABLE_START = re.compile(r"^(\s*Step\s|---$|------------ Step)")
+_MULTI_CPU = re.compile(r"CPU = +\S+ \(sec\)")
 
 
 def thermo_blocks(text: str) -> list[list[str]]:
     """Every thermo table as printed: the lines from its header (or first multi/yaml line)
-    up to the run's 'Loop time' line."""
+    up to the run's 'Loop time' line; the CPU seconds of thermo_style multi are masked."""
     blocks: list[list[str]] = []
     current: list[str] | None = None
     for line in text.splitlines():
@@ -62,7 +70,7 @@ def thermo_blocks(text: str) -> list[list[str]]:
                 blocks.append(current)
                 current = None
             else:
-                current.append(line)
+                current.append(_MULTI_CPU.sub("CPU = # (sec)", line))
     return blocks
 
 
@@ -74,7 +82,8 @@ _TIMED = re.compile(r"^(Loop time|Performance|\d+\.\d% CPU|Pair |Neigh |Comm |Ou
 
 def summary_lines(text: str) -> list[str]:
     """The run setup and summary lines (banner, memory, loop time, performance, CPU,
-    timing breakdown, statistics), numbers masked where they are timings."""
+    timing breakdown, statistics); in the lines reporting timings and memory the numbers
+    are masked and the spacing collapsed."""
     out = []
     keep = False
     for line in text.splitlines():
@@ -83,29 +92,82 @@ def summary_lines(text: str) -> list[str]:
         if _TABLE_START.match(line):
             keep = False
         if keep:
-            out.append(_NUMBER.sub("#", line) if _TIMED.match(line) else line)
+            if _TIMED.match(line):
+                # the unit prefix of the atom-step rate follows the speed
+                line = re.sub(r"[kMG]?atom-step/s", "atom-step/s", _NUMBER.sub("#", line))
+                line = " ".join(line.split())   # widths follow the masked numbers
+            out.append(line)
         if line.startswith("Dangerous builds"):
             keep = False
     return out
 
 
+def _strip_source(line: str) -> str:
+    return re.sub(r" \(src/[^)]*\)$", "", line)
+
+
+def _lammps_library():
+    """LAMMPS's own library (the liblammps.so behind ``lmp``), loaded once: a deck runs in it
+    in milliseconds instead of a process start. None if it cannot be loaded here."""
+    global _LIBRARY
+    if _LIBRARY is None:
+        try:
+            mpi = next(p.locate() for p in metadata.files("mpich")
+                       if re.search(r"libmpi\.so\.\d+$", str(p)))
+            ctypes.CDLL(str(mpi), mode=ctypes.RTLD_GLOBAL)
+            from lammps import lammps
+
+            _LIBRARY = lammps
+        except Exception:   # no mpich wheel or no library: run the lmp executable instead
+            _LIBRARY = False
+    return _LIBRARY or None
+
+
+_LIBRARY = None
+
+
 def lammps_messages(tmp_path: Path, deck: str) -> list[str]:
     """The ERROR and WARNING lines LAMMPS prints for a deck, without its source locations."""
-    result = run_lammps(deck, tmp_path / "lammps_error", extra=["-log", "none"])
-    lines = (result.stdout + result.stderr).splitlines()
-    return [re.sub(r" \(src/[^)]*\)$", "", line) for line in lines
-            if line.startswith(("ERROR", "WARNING"))]
-
-
-def pylmp_messages(deck: str) -> list[str]:
-    """The same lines from pylmp run in-process (without deck locations)."""
-    screen = io.StringIO()
-    lmp = Interpreter(output=Output(screen=screen))
+    workdir = tmp_path / "lammps_error"
+    workdir.mkdir(parents=True, exist_ok=True)
+    library = _lammps_library()
+    if library is None:
+        result = run_lammps(deck, workdir, extra=["-log", "none"])
+        lines = (result.stdout + result.stderr).splitlines()
+        return [_strip_source(line) for line in lines if line.startswith(("ERROR", "WARNING"))]
+    screen = workdir / "screen.txt"
+    here = os.getcwd()
+    os.chdir(workdir)
     error = []
     try:
-        lmp.commands_string(deck)
+        lmp = library(cmdargs=["-screen", str(screen), "-log", "none", "-nocite"])
+        try:
+            lmp.commands_string(deck)
+        except Exception as exc:
+            error = [_strip_source(str(exc).splitlines()[0])]
+        finally:
+            lmp.close()
+    finally:
+        os.chdir(here)
+    warnings = [_strip_source(line) for line in screen.read_text().splitlines()
+                if line.startswith("WARNING")]
+    return warnings + error
+
+
+def pylmp_messages(tmp_path: Path, deck: str) -> list[str]:
+    """The same lines from pylmp run in-process (without deck locations)."""
+    workdir = tmp_path / "pylmp_error"
+    workdir.mkdir(parents=True, exist_ok=True)
+    screen = io.StringIO()
+    here = os.getcwd()
+    os.chdir(workdir)
+    error = []
+    try:
+        Interpreter(output=Output(screen=screen)).commands_string(deck)
     except LammpsError as err:
         error = ["ERROR: " + err.message]
+    finally:
+        os.chdir(here)
     warnings = [re.sub(r" \([^()]*:\d+\)$", "", line) for line in screen.getvalue().splitlines()
                 if line.startswith("WARNING")]
     return warnings + error

@@ -41,7 +41,7 @@ def overlapping_pack(n, dimension=3, radius=(0.2, 0.6), overlap=(0.05, 0.4), see
     if lo is None:
         side = (n * (2 * rad.mean()) ** dimension) ** (1.0 / dimension)
         lo = np.zeros(3)
-        hi = np.array([side, side, side if dimension == 3 else 1.0])
+        hi = np.array([side + (0.0 if periodic[d] else 4 * radius[1]) for d in range(3)])
         if dimension == 2:
             lo[2], hi[2] = -0.5, 0.5
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)

@@ -26,6 +26,7 @@ DECKS_OK = {
     "in.echo": ((), None),
     "in.quit": ((), None),
     "in.clear": ((), None),
+    "in.time_functions": ((), None),
 }
 
 ERROR_DECKS = sorted(p.name for p in (DECKS / "errors").glob("in.*"))

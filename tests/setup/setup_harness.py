@@ -1,25 +1,27 @@
-"""Differential harness for the setup commands: the same deck run by real LAMMPS (``lmp`` in a
-scratch directory, many decks at once in threads since each run mostly waits on process
-start-up) and by pylmp in-process (pylmp.interpreter.Interpreter, which runs the very command
-handlers ``python -m pylmp`` runs). Decks write their state with ``write_data {data}``; the
+"""Differential harness for the setup commands: the same deck run by real LAMMPS (the library
+behind ``lmp``, a fresh instance per deck, many decks in one batch process: lammps_batch.py)
+and by pylmp in-process (pylmp.interpreter.Interpreter, which runs the very command handlers
+``python -m pylmp`` runs). Decks write their state with ``write_data {data}``; the
 harness points ``{data}`` at a file per engine and compares the files and the printed text."""
 
 from __future__ import annotations
 
 import io
+import json
 import os
 import re
-from concurrent.futures import ThreadPoolExecutor
+import subprocess
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from pylmp.compare.engines import run_lammps
 from pylmp.errors import LammpsError
 from pylmp.interpreter import Interpreter
 from pylmp.output.log import Output
 
+BATCH = Path(__file__).with_name("lammps_batch.py")
 BANNER = ("LAMMPS (", "OMP_NUM_THREADS environment", "  using 1 OpenMP thread")
 
 
@@ -32,9 +34,10 @@ class Result:
     lmp: object = None        # pylmp's interpreter after the deck (in-process runs)
 
 
-def normalise(lines) -> list[str]:
+def normalise(lines, errors: bool = True) -> list[str]:
     """Printed lines with what legitimately differs removed: timings, the source location
-    LAMMPS and pylmp append to warnings and errors, and the lines that follow an error."""
+    LAMMPS and pylmp append to warnings and errors, the lines that follow an error, and (with
+    ``errors`` False) the error itself, which is compared on its own."""
     out = []
     for line in lines:
         if line.startswith(("Total wall time", "Last input line", "Last command",
@@ -45,15 +48,12 @@ def normalise(lines) -> list[str]:
         if line.startswith(("WARNING", "ERROR")):
             line = line.replace("ERROR on proc 0:", "ERROR:")
             line = re.sub(r" \([^()]*:\d+\)$", "", line)
+            if line.startswith("ERROR"):
+                if errors:
+                    out.append(line)
+                continue
         out.append(line)
     return out
-
-
-def _error_of(lines: list[str]) -> str | None:
-    for line in lines:
-        if line.startswith("ERROR"):
-            return line[len("ERROR: "):]
-    return None
 
 
 def _substitute(deck: str, workdir: Path) -> str:
@@ -62,21 +62,41 @@ def _substitute(deck: str, workdir: Path) -> str:
 
 def lammps_runs(decks: dict[str, str], root: Path, files: dict[str, str] | None = None
                 ) -> dict[str, Result]:
-    """Run every deck in LAMMPS (in parallel); ``files`` are written into each workdir."""
-    def one(item):
-        name, deck = item
+    """Run every deck in real LAMMPS, each from its own workdir holding ``files``, all in one
+    batch process (lammps_batch.py); a deck that crashes LAMMPS is reported as such."""
+    entries = []
+    for name, deck in decks.items():
         workdir = root / "lammps" / name
         workdir.mkdir(parents=True, exist_ok=True)
         for fname, text in (files or {}).items():
             (workdir / fname).write_text(text)
-        run = run_lammps(_substitute(deck, workdir), workdir, extra=("-log", "none"))
-        lines = normalise((run.stdout + run.stderr).splitlines())
-        data = workdir / "out.data"
-        return name, Result(lines, _error_of(lines), data.read_text() if data.exists() else None,
-                            workdir)
+        entries.append([name, str(workdir), _substitute(deck, workdir)])
+    pending = entries
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    while pending:
+        manifest = root / "manifest.json"
+        manifest.write_text(json.dumps(pending))
+        subprocess.run([sys.executable, str(BATCH), str(manifest)], env=env,
+                       capture_output=True, check=False)
+        done = [e for e in pending if (Path(e[1]) / "done").exists()]
+        if len(done) < len(pending):
+            crashed = pending[len(done)]
+            (Path(crashed[1]) / "error.txt").write_text("ERROR: LAMMPS crashed")
+            (Path(crashed[1]) / "done").touch()
+        pending = [e for e in pending if not (Path(e[1]) / "done").exists()]
+    return {name: _lammps_result(Path(workdir)) for name, workdir, _ in entries}
 
-    with ThreadPoolExecutor(max_workers=8) as pool:
-        return dict(pool.map(one, decks.items()))
+
+def _lammps_result(workdir: Path) -> Result:
+    screen = workdir / "screen.txt"
+    lines = screen.read_text().splitlines() if screen.exists() else []
+    error_file = workdir / "error.txt"
+    error = None
+    if error_file.exists():
+        error = normalise([error_file.read_text().strip()])[0][len("ERROR: "):]
+    data = workdir / "out.data"
+    return Result(normalise(lines, errors=False), error,
+                  data.read_text() if data.exists() else None, workdir)
 
 
 def pylmp_run(deck: str, workdir: Path, files: dict[str, str] | None = None) -> Result:
@@ -93,11 +113,10 @@ def pylmp_run(deck: str, workdir: Path, files: dict[str, str] | None = None) -> 
         lmp.commands_string(_substitute(deck, workdir))
     except LammpsError as err:
         error = err.message
-        screen.write(f"ERROR: {err.message}\n")
     finally:
         os.chdir(cwd)
     data = workdir / "out.data"
-    return Result(normalise(screen.getvalue().splitlines()), error,
+    return Result(normalise(screen.getvalue().splitlines(), errors=False), error,
                   data.read_text() if data.exists() else None, workdir, lmp)
 
 

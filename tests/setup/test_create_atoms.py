@@ -74,6 +74,16 @@ DECKS = {
     "sphere_region_box": S + "region b sphere 1 2 3 4 units box\ncreate_box 1 b\n"
                              "lattice sc 2.0\ncreate_atoms 1 box\nwrite_data {data}\n",
     "empty_box": S + "region b block 0 1 0 1 0 1\ncreate_box 3 b\nwrite_data {data}\n",
+    "hcp_diamond": S + "units si\nlattice hcp 0.02\nregion b block 0 3 0 2 0 2\n"
+                       "create_box 2 b\ncreate_atoms 1 box\nlattice diamond 0.015\n"
+                       "create_atoms 2 box\nwrite_data {data}\n",
+    "custom_lattice": S + "lattice custom 1.5 a1 1 0 0 a2 0.5 1 0 a3 0 0.3 1.2 basis 0 0 0 "
+                          "basis 0.5 0.25 0.75\nregion b block 0 4 0 4 0 4\ncreate_box 2 b\n"
+                          "create_atoms 1 box basis 2 2\nwrite_data {data}\n",
+    "region_lattice_units_2d": S + "dimension 2\nlattice hex 1.1\n"
+                                   "region b block 0 8 0 5 -0.5 0.5\ncreate_box 1 b\n"
+                                   "region s sphere 4 2.5 0 2\ncreate_atoms 1 region s\n"
+                                   "write_data {data}\n",
 }
 
 

@@ -53,10 +53,8 @@ class FixGravity(Fix):
                 raise LammpsError("Illegal fix gravity command")
             self.disable = True
         self.degree2rad = MY_PI / 180.0
-        self.time_origin = self.system.ntimestep
         self.egrav = 0.0
         self.xgrav = self.ygrav = self.zgrav = 0.0
-        self.gvec = np.zeros(3)
         self.varflag = bool(self.variables)
         if not self.varflag:
             self.set_acceleration()
@@ -117,7 +115,6 @@ class FixGravity(Fix):
         self.xacc = self.magnitude * self.xgrav
         self.yacc = self.magnitude * self.ygrav
         self.zacc = self.magnitude * self.zgrav
-        self.gvec[:] = (self.xacc, self.yacc, self.zacc)
 
     def compute_scalar(self) -> float:
         return self.egrav

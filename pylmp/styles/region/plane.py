@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from ...commands.formatting import fmt
 from ...errors import LammpsError
 from ...numeric import numeric

@@ -1,0 +1,106 @@
+"""fix addforce: add a force to each atom of a group (src/fix_addforce.cpp): constants or
+equal-style variables, ``every N`` steps, optionally only inside a region. Its scalar is the
+potential energy -sum f.x (unwrapped coordinates; fix_modify energy yes adds it to pe), its
+vector the total force on those atoms before the addition."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...engine.body_forces import add_force
+from ...errors import LammpsError
+from ...numeric import inumeric, numeric
+from ...registry import style
+from ..base import Fix
+
+
+@style("fix", "addforce")
+class FixAddForce(Fix):
+    scalar_flag = True
+    vector_flag = True
+    size_vector = 3
+    extscalar = True
+    extvector = True
+    energy_global_flag = True
+    virial_global_flag = True
+    respa_level_support = True
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        if len(args) < 3:
+            raise LammpsError("Illegal fix addforce command: missing argument(s)")
+        self.values = np.zeros(3)
+        self.variables: dict[int, str] = {}   # component -> equal-style variable name
+        for k, word in enumerate(args[:3]):
+            if word.startswith("v_"):
+                self.variables[k] = word[2:]
+            else:
+                self.values[k] = numeric(word)
+        self.nevery = 1
+        self.region_id = None
+        self.energy_variable = None
+        i = 3
+        while i < len(args):
+            key = args[i]
+            if key not in ("every", "region", "energy"):
+                raise LammpsError(f"Unknown fix addforce keyword: {key}")
+            if i + 2 > len(args):
+                raise LammpsError(f"Illegal fix addforce {key} command: missing argument(s)")
+            value = args[i + 1]
+            if key == "every":
+                self.nevery = inumeric(value)
+                if self.nevery <= 0:
+                    raise LammpsError(f"Invalid fix addforce every argument: {self.nevery}")
+            elif key == "region":
+                self.region_id = value
+                self._region()
+            else:
+                if not value.startswith("v_"):
+                    raise LammpsError(f"Invalid fix addforce energy argument: {value}")
+                self.energy_variable = value[2:]
+            i += 2
+        self.foriginal = np.zeros(4)
+
+    def _region(self):
+        region = self.system.regions.get(self.region_id)
+        if region is None:
+            raise LammpsError(f"Region {self.region_id} for fix addforce does not exist")
+        return region
+
+    def init(self) -> None:
+        variables = self.lmp.variables
+        for name in self.variables.values():
+            if not variables.exists(name):
+                raise LammpsError(f"Variable {name} for fix addforce does not exist")
+            if not variables.is_equal_style(name):
+                raise LammpsError(f"Variable {name} for fix addforce is invalid style")
+        name = self.energy_variable
+        if name is not None:
+            if not variables.exists(name):
+                raise LammpsError(f"Variable {name} for fix addforce does not exist")
+            # the energy must be an atom-style variable, a style pylmp does not model
+            raise LammpsError(f"Variable {name} for fix addforce is invalid style")
+        if self.region_id is not None:
+            self._region()
+
+    def setup(self) -> None:
+        self.post_force()
+
+    def post_force(self) -> None:
+        system = self.system
+        if system.ntimestep % self.nevery:
+            return
+        for k, name in self.variables.items():
+            self.values[k] = self.lmp.variables.evaluate(name)
+        a = system.atoms
+        selected = (a.mask & self.groupbit) != 0
+        if self.region_id is not None:
+            selected &= self._region().inside(a.x)
+        self.foriginal = add_force(a.x, a.f, a.image, system.box.prd, selected, self.values,
+                                   bool(self.variables))
+
+    def compute_scalar(self) -> float:
+        return float(self.foriginal[0])
+
+    def compute_vector(self, i: int) -> float:
+        return float(self.foriginal[i + 1])

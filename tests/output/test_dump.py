@@ -1,0 +1,68 @@
+"""Dump files against LAMMPS, byte for byte: dump atom (scaled, unscaled, image flags, user
+line format, sort, pad and one file per step), dump custom with every attribute pylmp has,
+per-atom computes, formats, colname, thresh, region, element, units/time headers, every, first,
+undump between runs and write_dump. Snapshots come at multiples of N and at each run's setup."""
+
+from output_harness import SCENE, both
+
+ATTRIBUTES = ("id type proc procp1 mass radius diameter x y z xs ys zs xu yu zu xsu ysu zsu "
+              "ix iy iz vx vy vz fx fy fz omegax omegay omegaz tqx tqy tqz")
+
+
+def _same_files(tmp_path, deck, names):
+    both(tmp_path, deck)
+    for name in names:
+        expected = (tmp_path / "lammps" / name).read_bytes()
+        assert expected, f"LAMMPS wrote an empty {name}"
+        assert (tmp_path / "pylmp" / name).read_bytes() == expected, name
+
+
+def test_dump_atom_variants(tmp_path):
+    deck = SCENE + """
+dump a1 all atom 25 a1.txt
+dump a2 all atom 25 a2.txt
+dump_modify a2 scale no image yes sort id
+dump a3 small atom 20 a3.*.txt
+dump_modify a3 pad 4 sort -1 first yes
+dump a4 big atom 30 a4.txt
+dump_modify a4 format line "%d %d %10.4f %10.4f %10.4f" sort id
+run 60
+"""
+    names = ["a1.txt", "a2.txt", "a4.txt"] + [f"a3.{s:04d}.txt" for s in (0, 20, 40, 60)]
+    _same_files(tmp_path, deck, names)
+
+
+def test_dump_custom_attributes_and_modify(tmp_path):
+    deck = SCENE + f"""
+region upper block INF INF INF INF 3 INF units box
+compute ke all ke/atom
+compute rot all erotate/sphere/atom
+compute pa all property/atom radius vz
+dump c1 all custom 20 c1.txt {ATTRIBUTES} c_ke c_rot c_pa[1] c_pa[2]
+dump_modify c1 sort id format float %.17g
+dump c2 all custom 15 c2.txt id type element x vx ix c_ke
+dump_modify c2 element Fe Cu sort 4 format int %5d format 4 %8.3f colname 4 X colname vx VX \
+thresh vx > 0 units yes time yes
+dump c3 big custom 25 c3.txt id z fz
+dump_modify c3 region upper sort -2 format line "%d %12.6e %g" every 10 first yes
+run 50
+undump c3
+run 30
+"""
+    _same_files(tmp_path, deck, ["c1.txt", "c2.txt", "c3.txt"])
+
+
+def test_dump_between_runs_and_write_dump(tmp_path):
+    """A dump is not written twice at the step one run ends and the next begins; a dump
+    defined between runs writes at the next run's setup; write_dump writes now."""
+    deck = SCENE + """
+dump d1 all custom 10 d1.txt id x y z
+dump_modify d1 sort id
+run 20
+dump d2 all atom 7 d2.txt
+dump_modify d2 sort id append yes
+run 20
+write_dump small custom w.txt id type vx modify sort id format float %.10g
+run 5 pre no post no
+"""
+    _same_files(tmp_path, deck, ["d1.txt", "d2.txt", "w.txt"])
