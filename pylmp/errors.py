@@ -19,6 +19,11 @@ class Where:
         return f"{self.file}:{self.line}"
 
 
+def more_info(number: int) -> str:
+    """The line LAMMPS 22 Jul 2025 appends to some messages (utils::errorurl)."""
+    return f"\nFor more information see https://docs.lammps.org/err{number:04d}"
+
+
 class LammpsError(Exception):
     """An input or run-time error reported the LAMMPS way, never as a traceback."""
 

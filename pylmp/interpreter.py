@@ -134,15 +134,14 @@ class Interpreter:
         if self.echo_log:
             self.out.log_only(text)
 
-    def execute(self, words: list[str], where: Where) -> None:
-        self.where = where
-        self.out.where = where
+    def execute(self, words: list[str], where: Where | None) -> None:
+        outer = self.where   # a command run by another (if, partition) returns to it
+        self.where = self.out.where = where
         try:
             with _located(where, f"command {words[0]}"):
                 lookup_command(words[0], words)(self, words[1:])
         finally:
-            self.where = None
-            self.out.where = None
+            self.where = self.out.where = outer
 
     # -- state --------------------------------------------------------------------------------
     def clear(self) -> None:

@@ -39,14 +39,16 @@ class NeighList:
         self.boxlo = box.lo.copy()
         self.boxhi = box.hi.copy()
         self.binsize = system.neighbor.binsize
+        self.nsq = system.neighbor.style == "nsq"
+        self.one = system.neighbor.one
         self.exclusions = exclusions
         maxneed = np.zeros(3, np.int64)
         prd = box.prd
         for d in range(system.dimension):
             if box.boundary[d][0] == "p":
                 maxneed[d] = int(cutghost / prd[d]) + 1
-        (self.xall, self.src, self.swapdim, self.shift,
-         self.image) = engine.borders(atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
+        self.xall, self.src, self.swapdim, self.shift = engine.borders(
+            atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
         self.nghost = len(self.src)
         owner = engine.owners(self.src, n)
         rows = np.concatenate([np.arange(n), owner])
@@ -69,10 +71,18 @@ class NeighList:
     def pairs(self, xall):
         """The half list for coordinates xall (rows as this list's atoms)."""
         ex_type, ex1, ex2 = self.exclusions
-        return engine.build_half_size(xall, self.radius, self.type, self.mask, self.nlocal,
-                                      self.skin, self.newton, self.dimension, ex_type, ex1, ex2,
-                                      self.boxlo, self.boxhi, self.cutneighmax, self.cutghost,
-                                      self.binsize)
+        if self.nsq:
+            first, jlist, touching = engine.build_half_size_nsq(
+                xall, self.radius, self.type, self.tag, self.mask, self.nlocal, self.skin,
+                self.newton, ex_type, ex1, ex2)
+        else:
+            first, jlist, touching = engine.build_half_size(
+                xall, self.radius, self.type, self.mask, self.nlocal, self.skin, self.newton,
+                self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.cutneighmax,
+                self.cutghost, self.binsize)
+        if self.nlocal and int(np.diff(first).max()) > self.one:
+            raise LammpsError("Neighbor list overflow, boost neigh_modify one")
+        return first, jlist, touching
 
     @property
     def npairs(self) -> int:

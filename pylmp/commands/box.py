@@ -57,7 +57,17 @@ def units(lmp, args: list[str]) -> None:
         raise LammpsError("Units command after simulation box is defined")
     if args[0] not in LAMMPS_UNITS:
         raise LammpsError(f"Unknown units style {args[0]}")
-    lmp.system.set_units(args[0])
+    system = lmp.system
+    old_dt, user_dt = system.dt, system.dt_set
+    system.set_units(args[0])
+    # Update::set_units: the unit style's default timestep and neighbor skin replace any
+    # set before, with a warning for a timestep the deck chose
+    system.dt = system.units.dt
+    system.dt_set = False
+    system.neighbor.skin = None
+    if user_dt:
+        lmp.out.warning(f"Changing timestep from {old_dt:.6g} to {system.dt:.6g} due to "
+                        f"changing units to {args[0]}")
 
 
 @command("dimension")

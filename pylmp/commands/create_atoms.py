@@ -301,25 +301,24 @@ def add_lattice(system, lattice, basistype, region) -> None:
             subhi[d] -= 2.0 * eps
 
     basis = np.array(lattice.basis, dtype=np.float64)
-    nb = len(basis)
-    ii, mm = np.meshgrid(np.arange(ilo, ihi + 1), np.arange(nb), indexing="ij")
-    ii, mm = ii.ravel(), mm.ravel()
-    types = np.array(basistype, dtype=np.int32)
+    # one plane k at a time, its sites in LAMMPS's loop order: j, then i, then basis atom
+    jj, ii, mm = (a.ravel() for a in np.meshgrid(np.arange(jlo, jhi + 1),
+                                                  np.arange(ilo, ihi + 1),
+                                                  np.arange(len(basis)), indexing="ij"))
+    lx = ii + basis[mm, 0]
+    ly = jj + basis[mm, 1]
+    types = np.array(basistype, dtype=np.int32)[mm]
     chunks_x, chunks_t = [], []
     for k in range(klo, khi + 1):
-        for j in range(jlo, jhi + 1):
-            lx = ii + basis[mm, 0]
-            ly = j + basis[mm, 1]
-            lz = k + basis[mm, 2]
-            x = _lattice2box(lattice, lx, ly, lz)
-            keep = np.ones(len(x), dtype=bool)
-            if region is not None:
-                keep &= region.inside(x)
-            for d in range(3):
-                keep &= (x[:, d] >= sublo[d]) & (x[:, d] < subhi[d])
-            if keep.any():
-                chunks_x.append(x[keep])
-                chunks_t.append(types[mm[keep]])
+        x = _lattice2box(lattice, lx, ly, k + basis[mm, 2])
+        keep = np.ones(len(x), dtype=bool)
+        if region is not None:
+            keep &= region.inside(x)
+        for d in range(3):
+            keep &= (x[:, d] >= sublo[d]) & (x[:, d] < subhi[d])
+        if keep.any():
+            chunks_x.append(x[keep])
+            chunks_t.append(types[keep])
     if chunks_x:
         add_sphere_atoms(system, np.concatenate(chunks_t), np.concatenate(chunks_x))
 

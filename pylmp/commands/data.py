@@ -231,8 +231,9 @@ def _atoms(lmp, lines: list[str], natoms: int) -> None:
     system = lmp.system
     box = system.box
     location = "Atoms section of data file"
-    if not lines:
-        raise LammpsError(f"Missing data in {location}")
+    if natoms == 0:
+        lmp.out.message("  0 atoms")
+        return
     first = lines[0].split()
     nwords = next((k for k, w in enumerate(first) if w.startswith("#")), len(first))
     if nwords not in (ATOM_COLUMNS, ATOM_COLUMNS + 3):

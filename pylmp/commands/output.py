@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import re
 
-from ..errors import LammpsError
+from ..errors import LammpsError, more_info
 from ..numeric import inumeric
 from ..registry import command, lookup_style
 
@@ -20,7 +20,8 @@ def thermo(lmp, args: list[str]) -> None:
 @command("thermo_style")
 def thermo_style(lmp, args: list[str]) -> None:
     if not lmp.system.box.defined:
-        raise LammpsError("Thermo_style command before simulation box is defined")
+        raise LammpsError("Thermo_style command before simulation box is defined"
+                          + more_info(33))
     lmp.output.create_thermo(args)
 
 

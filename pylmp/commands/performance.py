@@ -4,10 +4,13 @@ nothing here; each is accepted with a one-line note so the deck runs unchanged."
 
 from __future__ import annotations
 
-from ..errors import LammpsError
+import re
+
+from ..errors import LammpsError, Where
 from ..numeric import bounds
 from ..registry import command
 
+_AFTER_THREE_WORDS = re.compile(r"\s*\S+\s+\S+\s+\S+\s+(.*)", re.DOTALL)
 _MINIMUM_ARGS = {"processors": 3, "package": 1, "comm_style": 1, "balance": 2, "suffix": 1,
                  "timer": 1}
 
@@ -61,5 +64,7 @@ def partition(lmp, args: list[str]) -> None:
     lo, hi = bounds(args[1], 1, 1)
     inside = lo <= 1 <= hi
     if inside == (args[0] == "yes"):
+        # LAMMPS runs the rest of the line as it was written, from its fourth word on
         where = lmp.where
-        lmp.execute(args[2:], where)
+        rest = _AFTER_THREE_WORDS.match(where.text).group(1)
+        lmp.one(rest, Where(where.file, where.line, rest))

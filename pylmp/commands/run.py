@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 from .. import run as verlet
-from ..errors import LammpsError
+from ..errors import LammpsError, more_info
 from ..numeric import inumeric, logical
 from ..registry import command
 
@@ -17,7 +17,7 @@ def run(lmp, args: list[str]) -> None:
         raise LammpsError("Illegal run command: missing argument(s)")
     system = lmp.system
     if not system.box.defined:
-        raise LammpsError("Run command before simulation box is defined")
+        raise LammpsError("Run command before simulation box is defined" + more_info(33))
     nsteps_input = inumeric(args[0])
     upto = False
     start = stop = None

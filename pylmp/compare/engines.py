@@ -46,8 +46,19 @@ def _prepare(deck: str | Path, workdir: Path, files=()) -> Path:
     return target
 
 
+def pylmp_env() -> dict:
+    """The environment for a pylmp subprocess: the same pylmp this process imported (a source
+    checkout or an installed copy), one OpenMP thread like the serial LAMMPS it is compared to."""
+    import pylmp
+
+    root = str(Path(pylmp.__file__).resolve().parent.parent)
+    path = os.environ.get("PYTHONPATH")
+    return dict(os.environ, OMP_NUM_THREADS="1",
+                PYTHONPATH=root + (os.pathsep + path if path else ""))
+
+
 def _run(engine: str, argv: list[str], workdir: Path, timeout: float) -> EngineRun:
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    env = pylmp_env()
     proc = subprocess.run(argv, cwd=workdir, capture_output=True, text=True, timeout=timeout,
                           env=env, stdin=subprocess.DEVNULL)
     log_path = workdir / "log.lammps"

@@ -33,22 +33,54 @@ def _meff(rmass, mask, i, j, freeze_bit):
 
 
 @njit(cache=True)
+def _tally(virial, newton, j_owned, fx, fy, fz, delx, dely, delz):
+    """Pair::ev_tally_xyz, global virial: all of it with newton on, else half per owned atom."""
+    v0 = delx * fx
+    v1 = dely * fy
+    v2 = delz * fz
+    v3 = delx * fy
+    v4 = delx * fz
+    v5 = dely * fz
+    if newton:
+        virial[0] += v0
+        virial[1] += v1
+        virial[2] += v2
+        virial[3] += v3
+        virial[4] += v4
+        virial[5] += v5
+    else:
+        for _ in range(2 if j_owned else 1):
+            virial[0] += 0.5 * v0
+            virial[1] += 0.5 * v1
+            virial[2] += 0.5 * v2
+            virial[3] += 0.5 * v3
+            virial[4] += 0.5 * v4
+            virial[5] += 0.5 * v5
+
+
+@njit(cache=True)
+def virial_fdotr(xall, fall, virial):
+    """Pair::virial_fdotr_compute: sum of f.x over owned and ghost atoms (before the ghost
+    forces go back to their owners)."""
+    for i in range(xall.shape[0]):
+        virial[0] += fall[i, 0] * xall[i, 0]
+        virial[1] += fall[i, 1] * xall[i, 1]
+        virial[2] += fall[i, 2] * xall[i, 2]
+        virial[3] += fall[i, 1] * xall[i, 0]
+        virial[4] += fall[i, 2] * xall[i, 0]
+        virial[5] += fall[i, 2] * xall[i, 1]
+
+
+@njit(cache=True)
 def hooke(xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, fall, tall,
-          kn, gamman, gammat, xmu, freeze_bit, newton, limit_damping):
+          kn, gamman, gammat, xmu, freeze_bit, newton, limit_damping, virial, tally):
     """PairGranHooke::compute: Hookean normal force, tangential damping capped by Coulomb.
-    The forces and torques on I are summed over its neighbors before being added, as in
-    LAMMPS's loop."""
+    With ``tally`` the pairs' virial is summed into ``virial`` (else LAMMPS uses f.r)."""
     for i in range(nlocal):
         xtmp = xall[i, 0]
         ytmp = xall[i, 1]
         ztmp = xall[i, 2]
         radi = radius[i]
-        fxtmp = 0.0
-        fytmp = 0.0
-        fztmp = 0.0
-        torxtmp = 0.0
-        torytmp = 0.0
-        torztmp = 0.0
         for k in range(first[i], first[i + 1]):
             j = jlist[k]
             delx = xtmp - xall[j, 0]
@@ -102,15 +134,15 @@ def hooke(xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, fall, tal
             fx = delx * ccel + fs1
             fy = dely * ccel + fs2
             fz = delz * ccel + fs3
-            fxtmp += fx
-            fytmp += fy
-            fztmp += fz
+            fall[i, 0] += fx
+            fall[i, 1] += fy
+            fall[i, 2] += fz
             tor1 = rinv * (dely * fs3 - delz * fs2)
             tor2 = rinv * (delz * fs1 - delx * fs3)
             tor3 = rinv * (delx * fs2 - dely * fs1)
-            torxtmp -= radi * tor1
-            torytmp -= radi * tor2
-            torztmp -= radi * tor3
+            tall[i, 0] -= radi * tor1
+            tall[i, 1] -= radi * tor2
+            tall[i, 2] -= radi * tor3
             if newton or j < nlocal:
                 fall[j, 0] -= fx
                 fall[j, 1] -= fy
@@ -118,22 +150,19 @@ def hooke(xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, fall, tal
                 tall[j, 0] -= radj * tor1
                 tall[j, 1] -= radj * tor2
                 tall[j, 2] -= radj * tor3
-        fall[i, 0] += fxtmp
-        fall[i, 1] += fytmp
-        fall[i, 2] += fztmp
-        tall[i, 0] += torxtmp
-        tall[i, 1] += torytmp
-        tall[i, 2] += torztmp
+            if tally:
+                _tally(virial, newton, j < nlocal, fx, fy, fz, delx, dely, delz)
 
 
 @njit(cache=True)
 def shear_history(xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear, touch,
                   fall, tall, kn, kt, gamman, gammat, xmu, dt, freeze_bit, newton,
-                  limit_damping, shearupdate, hertz):
+                  limit_damping, shearupdate, hertz, virial):
     """PairGranHookeHistory::compute (hertz=False) and PairGranHertzHistory::compute
     (hertz=True): normal force plus tangential spring (shear history) and damping, rescaled
     to the Coulomb limit. shear[k] and touch[k] belong to list entry k; shearupdate is off
-    during setup, as LAMMPS's update->setupflag turns it off."""
+    during setup, as LAMMPS's update->setupflag turns it off. The pairs' virial is summed
+    into ``virial``."""
     for i in range(nlocal):
         xtmp = xall[i, 0]
         ytmp = xall[i, 1]
@@ -245,6 +274,7 @@ def shear_history(xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, s
                 tall[j, 0] -= radj * tor1
                 tall[j, 1] -= radj * tor2
                 tall[j, 2] -= radj * tor3
+            _tally(virial, newton, j < nlocal, fx, fy, fz, delx, dely, delz)
 
 
 @njit(cache=True)

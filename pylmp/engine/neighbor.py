@@ -42,16 +42,15 @@ def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
     """Ghost atoms of the first nlocal rows of x.
 
     maxneed[d] = swaps per direction in dimension d (0 for non-periodic dims and z in 2d).
-    Returns (xall, src, swapdim, shift, image): xall holds owned then ghost coordinates;
-    ghost g (row nlocal + g) is row src[g] (owned or an earlier ghost) shifted by shift[g]
-    along swapdim[g]; image[g] is its total image offset in box lengths."""
+    Returns (xall, src, swapdim, shift): xall holds owned then ghost coordinates; ghost g
+    (row nlocal + g) is row src[g] (owned or an earlier ghost) shifted by shift[g] along
+    swapdim[g]."""
     cap = max(16, nlocal // 2)
     xall = np.empty((nlocal + cap, 3))
     xall[:nlocal] = x[:nlocal]
     src = np.empty(cap, np.int64)
     swapdim = np.empty(cap, np.int8)
     shift = np.empty(cap)
-    image = np.zeros((cap, 3), np.int32)
     n = nlocal
     for dim in range(3):
         nfirst = 0
@@ -78,23 +77,14 @@ def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
                         src = _grow1(src, newcap)
                         swapdim = _grow1(swapdim, newcap)
                         shift = _grow1(shift, newcap)
-                        image = _grow2(image, newcap)
                     for d in range(3):
                         xall[n, d] = xall[i, d] + (dx if d == dim else 0.0)
                     src[g] = i
                     swapdim[g] = dim
                     shift[g] = dx
-                    if i >= nlocal:
-                        for d in range(3):
-                            image[g, d] = image[i - nlocal, d]
-                    else:
-                        for d in range(3):
-                            image[g, d] = 0
-                    image[g, dim] += sign
                     n += 1
     ng = n - nlocal
-    return xall[:n].copy(), src[:ng].copy(), swapdim[:ng].copy(), shift[:ng].copy(), \
-        image[:ng].copy()
+    return xall[:n].copy(), src[:ng].copy(), swapdim[:ng].copy(), shift[:ng].copy()
 
 
 @njit(cache=True)
@@ -182,6 +172,7 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
     touching[k] is rsq < radsum^2 at build time."""
     nall = xall.shape[0]
     first = np.zeros(nlocal + 1, np.int64)
+    exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
     if nlocal == 0:
         return first, np.empty(0, np.int64), np.empty(0, np.bool_)
     # NBinStandard::setup_bins
@@ -285,7 +276,7 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
                             xall[j, 1] < yi or (xall[j, 1] == yi and xall[j, 0] < xi))):
                         j = jnext
                         continue
-                if _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
+                if exclude and _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
                     j = jnext
                     continue
                 delx = xi - xall[j, 0]
@@ -302,6 +293,59 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
                     touching[n] = rsq < radsum * radsum
                     n += 1
                 j = jnext
+    first[nlocal] = n
+    return first, jlist[:n].copy(), touching[:n].copy()
+
+
+@njit(cache=True)
+def build_half_size_nsq(xall, radius, types, tags, mask, nlocal, skin, newton, ex_type, ex1,
+                        ex2):
+    """The same half list in the order of LAMMPS's half/size/nsq/newtoff (or /newton): for
+    each owned i every later atom, owned then ghost; with newton on a ghost j is kept by the
+    tag parity rule (or, for an image of i itself, when it lies above and right of i)."""
+    nall = xall.shape[0]
+    first = np.zeros(nlocal + 1, np.int64)
+    exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
+    cap = max(64, 8 * nlocal)
+    jlist = np.empty(cap, np.int64)
+    touching = np.empty(cap, np.bool_)
+    n = 0
+    for i in range(nlocal):
+        first[i] = n
+        xi = xall[i, 0]
+        yi = xall[i, 1]
+        zi = xall[i, 2]
+        ri = radius[i]
+        ti = types[i]
+        mi = mask[i]
+        itag = tags[i]
+        for j in range(i + 1, nall):
+            if newton and j >= nlocal:
+                jtag = tags[j]
+                if itag > jtag:
+                    if (itag + jtag) % 2 == 0:
+                        continue
+                elif itag < jtag:
+                    if (itag + jtag) % 2 == 1:
+                        continue
+                elif xall[j, 2] < zi or (xall[j, 2] == zi and (
+                        xall[j, 1] < yi or (xall[j, 1] == yi and xall[j, 0] < xi))):
+                    continue
+            if exclude and _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
+                continue
+            delx = xi - xall[j, 0]
+            dely = yi - xall[j, 1]
+            delz = zi - xall[j, 2]
+            rsq = delx * delx + dely * dely + delz * delz
+            radsum = ri + radius[j]
+            cut = radsum + skin
+            if rsq <= cut * cut:
+                if n == jlist.shape[0]:
+                    jlist = _grow1(jlist, 2 * n)
+                    touching = _grow1(touching, 2 * n)
+                jlist[n] = j
+                touching[n] = rsq < radsum * radsum
+                n += 1
     first[nlocal] = n
     return first, jlist[:n].copy(), touching[:n].copy()
 

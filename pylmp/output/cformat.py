@@ -16,7 +16,7 @@ _CONVERSION = re.compile(r"%([-+ #0]*)(\*|\d+)?(?:\.(\*|\d+))?(hh|h|ll|l|L|q|j|z
 _ALLOWED = set("diouxXeEfFgGcs")
 
 
-def _python_spec(fmt: str) -> tuple[str, int]:
+def to_python(fmt: str) -> tuple[str, int]:
     """The Python %-format equivalent of a C format and its number of value conversions."""
     out = []
     pos = 0
@@ -44,7 +44,7 @@ def compile_format(fmt: str) -> str:
     """A C format with one value conversion (or none) as a Python %-format; raises on more."""
     hit = _CACHE.get(fmt)
     if hit is None:
-        hit = _CACHE[fmt] = _python_spec(fmt)
+        hit = _CACHE[fmt] = to_python(fmt)
     spec, count = hit
     if count > 1:
         raise LammpsError(f"Format '{fmt}' has more than one conversion for a single value")

@@ -22,7 +22,6 @@ class Dump:
         self.id = dump_id
         self.group = group
         self.groupbit = self.system.groups.bit(group)
-        self.args = args
         self.every = every
         self.var_every: str | None = None
         self.next_dump = 0
@@ -214,6 +213,8 @@ class Dump:
         raise NotImplementedError
 
     def write(self) -> None:
+        if self.system.ntimestep < self.delaystep:   # dump_modify delay
+            return
         if self.multifile:
             self.openfile()
         chosen = self.choose()

@@ -7,7 +7,9 @@ computes thermo_temp, thermo_press and thermo_pe and starts with thermo_style on
 from __future__ import annotations
 
 from ..errors import LammpsError
+from ..numeric import inumeric
 from . import finish, values
+from .cformat import fmt_default
 from .thermo import ID_PE, ID_PRESS, ID_TEMP, Thermo
 from .timer import Timer
 
@@ -44,8 +46,6 @@ class OutputSchedule:
             self.var_thermo = word[2:]
             self.thermo_every = 0
         else:
-            from ..numeric import inumeric
-
             every = inumeric(word)
             if every < 0:
                 raise LammpsError(f"Illegal thermo output frequency {every}")
@@ -102,7 +102,7 @@ class OutputSchedule:
             "Setting up Verlet run ...\n"
             f"  Unit style    : {system.units.style}\n"
             f"  Current step  : {system.ntimestep}\n"
-            f"  Time step     : {_fmt_double(system.dt)}")
+            f"  Time step     : {fmt_default(system.dt)}")
 
     def _variable_step(self, name: str, what: str) -> int:
         step = int(values.equal_variable(self.lmp, name))
@@ -187,9 +187,3 @@ class OutputSchedule:
         self.thermo.footer()
         finish.end(self.lmp, run, full=getattr(run, "post", True))
         self.lmp.system.natoms_lost = 0
-
-
-def _fmt_double(x: float) -> str:
-    from .cformat import fmt_default
-
-    return fmt_default(x)

@@ -7,8 +7,9 @@ from __future__ import annotations
 import math
 import re
 
+from .. import domain
 from ..engine import sums
-from ..errors import LammpsError
+from ..errors import LammpsError, more_info
 from ..numeric import inumeric, logical
 from ..registry import keyword
 from . import values
@@ -32,7 +33,6 @@ DEFAULT_FORMATS = {  # (float, int) per line style
 MULTI_HEADER = "------------ Step {:14} ----- CPU = {:12.7g} (sec) -------------"
 ID_TEMP, ID_PRESS, ID_PE = "thermo_temp", "thermo_press", "thermo_pe"
 
-_ENERGY_ZERO = ("ebond", "eangle", "edihed", "eimp", "emol", "elong", "etail")
 _REFERENCE = re.compile(r"^([cfv])_([^\[\]]*)((?:\[[^\]]*\])*)$")
 
 
@@ -228,8 +228,8 @@ class Thermo:
                 if not compute.vector_flag:
                     raise LammpsError(f"Thermo custom compute {name} does not compute a vector")
                 if index1 > compute.size_vector:
-                    raise LammpsError(
-                        f"Thermo custom compute {name} vector is accessed out-of-range")
+                    raise LammpsError(f"Thermo custom compute {name} vector is accessed "
+                                      "out-of-range" + more_info(20))
             if index2 > 0:
                 raise LammpsError(f"Thermo custom compute {name} does not compute an array")
             source = self._add_compute(name, SCALAR if index1 == 0 else VECTOR)
@@ -244,7 +244,8 @@ class Thermo:
                 if not fix.vector_flag:
                     raise LammpsError(f"Thermo custom fix {name} does not compute a vector")
                 if index1 > fix.size_vector:
-                    raise LammpsError(f"Thermo custom fix {name} vector is accessed out-of-range")
+                    raise LammpsError(f"Thermo custom fix {name} vector is accessed "
+                                      "out-of-range" + more_info(20))
             if index2 > 0:
                 raise LammpsError(f"Thermo custom fix {name} does not compute an array")
             self.fix_ids.append(name)
@@ -402,7 +403,6 @@ class Thermo:
         else:
             self.normvalue = system.units.style == "lj"
         self.active = list(self.fields)
-        from .. import domain
         if domain.shrink_wrapped(system) and self.style != "custom":
             self.active.append(Field("Volume", FLOAT, self._vol))
         self._build_formats()
@@ -533,9 +533,10 @@ class Thermo:
         system.natoms_lost = 0
         if self.lostflag == "ignore" or (self.lostflag == "warn" and self.lostbefore):
             return ntotal
+        message = f"Lost atoms: original {ntotal + lost} current {ntotal}" + more_info(8)
         if self.lostflag == "error":
-            raise LammpsError(f"Lost atoms: original {ntotal + lost} current {ntotal}")
-        self.lmp.out.warning(f"Lost atoms: original {ntotal + lost} current {ntotal}")
+            raise LammpsError(message)
+        self.lmp.out.warning(message)
         self.lostbefore = True
         return ntotal
 

@@ -155,8 +155,9 @@ PURE_FUNCTIONS: dict[str, tuple[int, Callable]] = {
 
 
 def _int(x: float) -> int:
-    """static_cast<int> of a double (truncation toward zero)."""
-    if not math.isfinite(x):
+    """static_cast<int> of a double: truncation toward zero; x86 gives INT_MIN for values an
+    int cannot hold (and NaN)."""
+    if not -2147483649.0 < x < 2147483648.0:
         return -2147483648
     return int(x)
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from typing import Callable
 
-from ..errors import LammpsError
+from ..errors import LammpsError, more_info
 from . import cformat
 
 _COMMENT_SPECIAL = re.compile(r"[\"'#]")
@@ -125,5 +125,5 @@ class Substituter:
             beyond = p + 2
         value = self.retrieve(name)
         if value is None:
-            raise LammpsError(f"Substitution for illegal variable {name}")
+            raise LammpsError(f"Substitution for illegal variable {name}{more_info(13)}")
         return value, beyond

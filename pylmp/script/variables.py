@@ -13,7 +13,7 @@ import re
 import time
 from dataclasses import dataclass, field
 
-from ..errors import LammpsError
+from ..errors import LammpsError, more_info
 from ..numeric import inumeric, numeric
 from . import cformat
 from .expression import FormulaError, compile_formula
@@ -98,8 +98,8 @@ class Variables:
         name, style = args[0], args[1]
         if style == "delete":
             if len(args) != 2:
-                raise LammpsError(
-                    f"Illegal variable delete command: expected 2 arguments but found {len(args)}")
+                raise LammpsError("Illegal variable delete command: expected 2 arguments but "
+                                  f"found {len(args)}{more_info(3)}")
             self.table.pop(name, None)
             return
         existing = self.table.get(name)
@@ -127,8 +127,8 @@ class Variables:
     @staticmethod
     def _expect(style: str, rest: list[str], n: int) -> None:
         if len(rest) != n:
-            raise LammpsError(
-                f"Illegal variable command: expected {n + 2} arguments but found {len(rest) + 2}")
+            raise LammpsError(f"Illegal variable command: expected {n + 2} arguments but "
+                              f"found {len(rest) + 2}{more_info(3)}")
 
     def _define_index(self, name, rest, existing):
         if not rest:
@@ -338,7 +338,8 @@ class Variables:
 
     def _require_box(self) -> None:
         if not self.lmp.system.box.defined:
-            raise FormulaError("Variable evaluation before simulation box is defined")
+            raise FormulaError(
+                f"Variable evaluation before simulation box is defined{more_info(30)}")
 
     def keyword(self, word: str) -> float:
         self._require_box()

@@ -20,15 +20,28 @@ SHORT = {
 }
 
 
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    """Each deck run once per engine: name -> (lammps run, pylmp run)."""
+    done = {}
+
+    def run(name):
+        if name not in done:
+            workdir = tmp_path_factory.mktemp(name.replace(".", "_"))
+            done[name] = (run_lammps(INPUTS / name, workdir / "lammps", SHORT[name]),
+                          run_pylmp(INPUTS / name, workdir / "pylmp", SHORT[name]))
+        return done[name]
+
+    return run
+
+
 def test_every_deck_is_covered():
     assert sorted(p.name for p in INPUTS.glob("in.*")) == sorted(SHORT)
 
 
 @pytest.mark.parametrize("name", sorted(SHORT))
-def test_deck_thermo_matches_lammps(name, tmp_path):
-    deck = INPUTS / name
-    ref = run_lammps(deck, tmp_path / "lammps", SHORT[name])
-    ours = run_pylmp(deck, tmp_path / "pylmp", SHORT[name])
+def test_deck_thermo_matches_lammps(name, runs):
+    ref, ours = runs(name)
     assert ref.returncode == 0, ref.stdout[-2000:]
     assert ours.returncode == 0, ours.stdout[-2000:] + ours.stderr[-2000:]
     ref_rows, our_rows = thermo_tables(ref.log), thermo_tables(ours.log)
@@ -38,10 +51,10 @@ def test_deck_thermo_matches_lammps(name, tmp_path):
     assert len(our_rows) == len(ref_rows)
 
 
-def test_restitution_closed_form(tmp_path):
+def test_restitution_closed_form(runs):
     """The kinetic energy after the collision is e^2 times the energy before, e from the
     damped linear spring (to the accuracy of the time step)."""
-    ours = run_pylmp(INPUTS / "in.restitution", tmp_path / "pylmp")
+    _, ours = runs("in.restitution")
     assert ours.returncode == 0, ours.stdout[-2000:]
     rows = thermo_tables(ours.log)
     before, after = float(rows[0]["KinEng"]), float(rows[-1]["KinEng"])
@@ -50,3 +63,14 @@ def test_restitution_closed_form(tmp_path):
     omega_d = math.sqrt(kn / meff - gamman * gamman / 4.0)
     e = math.exp(-gamman / 2.0 * math.pi / omega_d)
     assert after / before == pytest.approx(e * e, rel=0.01)
+
+
+def test_chute_restarts_from_the_written_pack(runs):
+    """Stage 2 starts from stage 1's last state: its first row repeats stage 1's last."""
+    ref, ours = runs("in.chute")
+    rows = thermo_tables(ours.log)
+    stage1_last = rows[SHORT["in.chute"]["steps"] // SHORT["in.chute"]["every"]]
+    stage2_first = rows[SHORT["in.chute"]["steps"] // SHORT["in.chute"]["every"] + 1]
+    assert stage2_first["Step"] == "0"
+    assert {k: v for k, v in stage2_first.items() if k != "Step"} == \
+        {k: v for k, v in stage1_last.items() if k != "Step"}

@@ -40,10 +40,6 @@ fix 3 all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 6.0
 """
 
 
-# pylmp's notice while its pair styles do not tally a virial (no LAMMPS counterpart)
-VIRIAL_NOTICE = "does not tally the virial in pylmp"
-
-
 def both(tmp_path: Path, deck: str):
     """(LAMMPS run, pylmp run) of one deck, each in its own directory; both must succeed."""
     ref = run_lammps(deck, tmp_path / "lammps", extra=["-log", "none"])
@@ -59,7 +55,8 @@ _MULTI_CPU = re.compile(r"CPU = +\S+ \(sec\)")
 
 def thermo_blocks(text: str) -> list[list[str]]:
     """Every thermo table as printed: the lines from its header (or first multi/yaml line)
-    up to the run's 'Loop time' line; the CPU seconds of thermo_style multi are masked."""
+    up to the run's 'Loop time' line; the CPU seconds of thermo_style multi are masked and
+    warnings lose their location (LAMMPS names its source file, pylmp the deck line)."""
     blocks: list[list[str]] = []
     current: list[str] | None = None
     for line in text.splitlines():
@@ -69,6 +66,8 @@ def thermo_blocks(text: str) -> list[list[str]]:
             if line.startswith("Loop time"):
                 blocks.append(current)
                 current = None
+            elif line.startswith(("WARNING", "For more information see")):
+                current.append(re.sub(r" \([^()]*\)$", "", line))
             else:
                 current.append(_MULTI_CPU.sub("CPU = # (sec)", line))
     return blocks
@@ -144,14 +143,26 @@ def lammps_messages(tmp_path: Path, deck: str) -> list[str]:
         try:
             lmp.commands_string(deck)
         except Exception as exc:
-            error = [_strip_source(str(exc).splitlines()[0])]
+            text = str(exc).split("\nLast input line:")[0]
+            error = [_strip_source(text)]
         finally:
             lmp.close()
     finally:
         os.chdir(here)
-    warnings = [_strip_source(line) for line in screen.read_text().splitlines()
-                if line.startswith("WARNING")]
-    return warnings + error
+    return _warnings(screen.read_text(), _strip_source) + error
+
+
+def _warnings(text: str, strip) -> list[str]:
+    """WARNING lines, each with the 'For more information' line LAMMPS may add to it."""
+    out: list[str] = []
+    lines = text.splitlines()
+    for i, line in enumerate(lines):
+        if not line.startswith("WARNING"):
+            continue
+        if i + 1 < len(lines) and lines[i + 1].startswith("For more information see"):
+            line = line + "\n" + lines[i + 1]
+        out.append(strip(line))
+    return out
 
 
 def pylmp_messages(tmp_path: Path, deck: str) -> list[str]:
@@ -168,6 +179,4 @@ def pylmp_messages(tmp_path: Path, deck: str) -> list[str]:
         error = ["ERROR: " + err.message]
     finally:
         os.chdir(here)
-    warnings = [re.sub(r" \([^()]*:\d+\)$", "", line) for line in screen.getvalue().splitlines()
-                if line.startswith("WARNING")]
-    return warnings + error
+    return _warnings(screen.getvalue(), lambda line: re.sub(r" \([^()]*:\d+\)$", "", line)) + error

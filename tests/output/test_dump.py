@@ -1,5 +1,5 @@
 """Dump files against LAMMPS, byte for byte: dump atom (scaled, unscaled, image flags, user
-line format, sort, pad and one file per step), dump custom with every attribute pylmp has,
+line format, sort, pad, delay and one file per step), dump custom with every attribute pylmp has,
 per-atom computes, formats, colname, thresh, region, element, units/time headers, every, first,
 undump between runs and write_dump. Snapshots come at multiples of N and at each run's setup."""
 
@@ -26,9 +26,11 @@ dump a3 small atom 20 a3.*.txt
 dump_modify a3 pad 4 sort -1 first yes
 dump a4 big atom 30 a4.txt
 dump_modify a4 format line "%d %d %10.4f %10.4f %10.4f" sort id
+dump a5 all atom 10 a5.txt
+dump_modify a5 delay 25 first yes every 7 sort id
 run 60
 """
-    names = ["a1.txt", "a2.txt", "a4.txt"] + [f"a3.{s:04d}.txt" for s in (0, 20, 40, 60)]
+    names = ["a1.txt", "a2.txt", "a4.txt", "a5.txt"] + [f"a3.{s:04d}.txt" for s in (0, 20, 40, 60)]
     _same_files(tmp_path, deck, names)
 
 

@@ -3,7 +3,7 @@ write_dump, compute, compute_modify, uncompute and the compute styles: pylmp pri
 (and WARNING) lines LAMMPS prints for the same deck (taken from a LAMMPS run each time)."""
 
 import pytest
-from output_harness import VIRIAL_NOTICE, lammps_messages, pylmp_messages
+from output_harness import lammps_messages, pylmp_messages
 
 PREFIX = """\
 atom_style sphere
@@ -120,8 +120,7 @@ def test_same_messages_as_lammps(tmp_path, case):
     deck = _deck(case)
     expected = lammps_messages(tmp_path, deck)
     assert expected, f"LAMMPS prints no error or warning for {case!r}"
-    ours = [m for m in pylmp_messages(tmp_path, deck) if VIRIAL_NOTICE not in m]
-    assert ours == expected
+    assert pylmp_messages(tmp_path, deck) == expected
 
 
 NO_BOX = """thermo_style custom step | run 0 | write_dump all atom w.txt"""

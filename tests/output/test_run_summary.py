@@ -2,11 +2,7 @@
 the loop summary (timings masked: they are each engine's own), per-rank statistics, neighbor
 counts, and which thermo rows each of run's options (pre/post/every/upto/start/stop) prints."""
 
-from output_harness import SCENE, VIRIAL_NOTICE, both, summary_lines, thermo_blocks
-
-
-def _visible(text: str) -> str:
-    return "\n".join(line for line in text.splitlines() if VIRIAL_NOTICE not in line)
+from output_harness import SCENE, both, summary_lines, thermo_blocks
 
 
 def test_run_options(tmp_path):
@@ -22,8 +18,8 @@ run 45 upto
 run 5 start 0 stop 100
 """
     ref, ours = both(tmp_path, deck)
-    assert summary_lines(_visible(ours.stdout)) == summary_lines(ref.stdout)
-    assert thermo_blocks(_visible(ours.stdout)) == thermo_blocks(ref.stdout)
+    assert summary_lines(ours.stdout) == summary_lines(ref.stdout)
+    assert thermo_blocks(ours.stdout) == thermo_blocks(ref.stdout)
     printed = [line for line in ours.stdout.splitlines() if line.startswith(("hello", "step"))]
     assert printed == [line for line in ref.stdout.splitlines()
                        if line.startswith(("hello", "step"))]

@@ -2,11 +2,9 @@
 thermo_style one/multi/yaml/custom with many keywords, user formats, column names, norm,
 thermo every N / v_name, and several runs; "-0" for KinEng with no atoms and dynamic dof."""
 
-import pytest
-from output_harness import SCENE, VIRIAL_NOTICE, both, thermo_blocks
+from output_harness import SCENE, both, thermo_blocks
 
-# grains far apart and slow, so no contacts in these short runs: the pressure thermo_style one
-# prints is kinetic in both engines while pylmp's pair styles do not tally a virial
+# grains far apart and slow: no contacts in these short runs, the pressure is kinetic only
 DILUTE = """\
 atom_style sphere
 boundary p p fm
@@ -33,9 +31,7 @@ KEYWORDS = ("step atoms temp ke etotal pe evdwl ecoul epair ebond eangle edihed 
 def _same_tables(ref, ours):
     expected = thermo_blocks(ref.stdout)
     assert expected, "LAMMPS printed no thermo table"
-    printed = [[line for line in block if VIRIAL_NOTICE not in line]
-               for block in thermo_blocks(ours.stdout)]
-    assert printed == expected
+    assert thermo_blocks(ours.stdout) == expected
 
 
 def test_custom_keywords_formats_and_norm(tmp_path):
@@ -59,7 +55,7 @@ run 30
 
 
 def test_one_multi_yaml_and_line_styles(tmp_path):
-    deck = DILUTE + """
+    deck = SCENE + """
 thermo 7
 run 14
 thermo_style multi
@@ -125,8 +121,6 @@ def test_pour_prints_minus_zero(tmp_path):
         in ours.stdout.splitlines()
 
 
-@pytest.mark.xfail(reason="pair styles do not tally the virial yet (system.pair.virial)",
-                   strict=True)
 def test_pressure_with_contacts(tmp_path):
     deck = SCENE + """
 compute p all pressure thermo_temp

@@ -16,6 +16,7 @@ from pylmp.compare.engines import run_lammps
 from pylmp.errors import LammpsError
 from pylmp.neighbor import Neighbor
 from pylmp.output.log import Output
+from pylmp.output.timer import Timer
 from pylmp.registry import load_all, lookup_command
 from pylmp.run import run
 from pylmp.system import System
@@ -168,6 +169,7 @@ class _Recorder:
         self.every = every
         self.frames: dict[int, dict[str, np.ndarray]] = {}
         self.next = 0
+        self.timer = Timer()
 
     def init(self): ...
     def setup_banner(self, run): ...

@@ -99,3 +99,28 @@ def test_free_fall_velocity_and_schedule():
     assert pour.nfreq == round(np.sqrt(2 * 5.0 / 1.0) / 0.001)
     assert pour.next_reneighbor == 1 + pour.nfreq
     assert pour.compute_scalar() == 402.0
+
+
+def test_first_insertion_through_both_engines(tmp_path):
+    """in.pour's first step end to end (the CLI, integration, walls, dump): the same dump file,
+    character for character, with the grains' state after step 1 at full precision."""
+    from pylmp.compare.engines import run_lammps, run_pylmp
+
+    deck = "\n".join(HEAD_3D + [
+        "pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0",
+        "pair_coeff * *",
+        "neighbor 0.2 bin",
+        "neigh_modify delay 0",
+        "fix 1 all nve/sphere",
+        "fix zlower all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 2000.0",
+        "fix ins all pour 3000 1 300719 vol 0.13 50 region slab",
+        "dump d all custom 1 first.dump id type x y z vx vy vz radius mass",
+        "dump_modify d format float %.17g sort id",
+        "run 2",
+    ]) + "\n"
+    ref = run_lammps(deck, tmp_path / "lammps")
+    ours = run_pylmp(deck, tmp_path / "pylmp")
+    assert ours.returncode == 0, ours.stdout[-2000:] + ours.stderr[-2000:]
+    expected = (tmp_path / "lammps" / "first.dump").read_text()
+    assert expected.count("ITEM: TIMESTEP") == 3
+    assert (tmp_path / "pylmp" / "first.dump").read_text() == expected

@@ -89,3 +89,22 @@ def test_molecules_are_not_modelled():
 
 def test_pour_is_time_dependent(tmp_path):
     _same_error(HEAD_3D + [f"{POUR} region slab", "reset_timestep 10"], tmp_path)
+
+
+def test_timestep_fixed_once_a_run_has_used_it(tmp_path):
+    """timestep may change before the first run (the schedule uses it), not after."""
+    from pylmp.compare.engines import run_lammps, run_pylmp
+
+    def first_error(run):
+        return next((ln.rsplit(" (", 1)[0] for ln in run.stdout.splitlines()
+                     if ln.startswith("ERROR")), None)
+
+    before = HEAD_3D + [f"{POUR} region slab", "timestep 0.002", "run 0"]
+    after = HEAD_3D + [f"{POUR} region slab", "run 0", "timestep 0.002", "run 0"]
+    for name, lines in (("before", before), ("after", after)):
+        deck = "\n".join(lines) + "\n"
+        ref = run_lammps(deck, tmp_path / name / "lammps")
+        ours = run_pylmp(deck, tmp_path / name / "pylmp")
+        assert first_error(ours) == first_error(ref)
+        notes = [ln for ln in ref.stdout.splitlines() if ln.startswith("Particle insertion")]
+        assert [ln for ln in ours.stdout.splitlines() if ln.startswith("Particle")] == notes

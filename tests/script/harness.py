@@ -27,6 +27,7 @@ class Run:
     stdout: str
     log: str
     returncode: int
+    workdir: Path
 
 
 def printed(text: str) -> list[str]:
@@ -88,7 +89,7 @@ def run_pylmp(deck: str, workdir: Path, variables=None, files=(), extra=()) -> R
     finally:
         os.chdir(cwd)
     log = workdir / "log.lammps"
-    return Run(buffer.getvalue(), log.read_text() if log.exists() else "", status)
+    return Run(buffer.getvalue(), log.read_text() if log.exists() else "", status, workdir)
 
 
 def run_reference(deck: str, workdir: Path, variables=None, files=(), extra=()) -> Run:
@@ -96,4 +97,4 @@ def run_reference(deck: str, workdir: Path, variables=None, files=(), extra=()) 
     source = DECKS / deck
     ran = run_lammps(source if source.exists() else deck, workdir, variables=variables,
                      files=[DECKS / f for f in files], extra=extra, timeout=120)
-    return Run(ran.stdout, ran.log, ran.returncode)
+    return Run(ran.stdout, ran.log, ran.returncode, Path(workdir))

@@ -39,15 +39,29 @@ def _log_lines(text: str) -> list[str]:
     return [line for line in text.splitlines() if not _BANNER_OR_TIME.match(line)]
 
 
-@pytest.fixture
-def env(monkeypatch):
-    monkeypatch.setenv("PYLMP_TEST_VALUE", "from the environment")
+ENV = ("PYLMP_TEST_VALUE", "from the environment")   # read by in.styles' getenv variable
+
+
+def _in_parallel(run, decks):
+    """LAMMPS runs two at a time: its start-up dominates these small decks."""
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        return dict(zip(decks, pool.map(run, decks)))
+
+
+@pytest.fixture(scope="module")
+def lammps_ok(tmp_path_factory):
+    root = tmp_path_factory.mktemp("lammps_ok")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv(*ENV)
+        return _in_parallel(lambda deck: run_reference(deck, root / deck, DECKS_OK[deck][1],
+                                                       DECKS_OK[deck][0]), sorted(DECKS_OK))
 
 
 @pytest.mark.parametrize("deck", sorted(DECKS_OK))
-def test_deck_prints_what_lammps_prints(deck, tmp_path, env):
+def test_deck_prints_what_lammps_prints(deck, tmp_path, lammps_ok, monkeypatch):
+    monkeypatch.setenv(*ENV)
     files, variables = DECKS_OK[deck]
-    ref = run_reference(deck, tmp_path / "lammps", variables, files)
+    ref = lammps_ok[deck]
     got = run_pylmp(deck, tmp_path / "pylmp", variables, files)
     assert ref.returncode == 0 and not error_lines(ref.stdout), ref.stdout
     assert printed(got.stdout) == printed(ref.stdout)
@@ -56,11 +70,10 @@ def test_deck_prints_what_lammps_prints(deck, tmp_path, env):
     assert _log_lines(got.log) == _log_lines(ref.log)
 
 
-def test_written_files_match_lammps(tmp_path):
-    run_reference("in.files", tmp_path / "lammps")
+def test_written_files_match_lammps(tmp_path, lammps_ok):
     run_pylmp("in.files", tmp_path / "pylmp")
     for name in ("out.txt", "generated.in", "second.log"):
-        expected = (tmp_path / "lammps" / name).read_text()
+        expected = (lammps_ok["in.files"].workdir / name).read_text()
         assert (tmp_path / "pylmp" / name).read_text() == expected, name
     assert (tmp_path / "pylmp" / "out.txt").read_text() == \
         "first line\nsecond line\nthird line\n"
@@ -81,14 +94,8 @@ def test_echo_to_screen_from_command_line(tmp_path):
 
 @pytest.fixture(scope="module")
 def lammps_errors(tmp_path_factory):
-    """Every error deck run by LAMMPS, two at a time (LAMMPS's start-up dominates)."""
     root = tmp_path_factory.mktemp("lammps_errors")
-
-    def one(deck):
-        return deck, run_reference(f"errors/{deck}", root / deck)
-
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        return dict(pool.map(one, ERROR_DECKS))
+    return _in_parallel(lambda deck: run_reference(f"errors/{deck}", root / deck), ERROR_DECKS)
 
 
 @pytest.mark.parametrize("deck", ERROR_DECKS)
@@ -101,8 +108,11 @@ def test_error_deck_reports_what_lammps_reports(deck, tmp_path, lammps_errors):
     text = (DECKS / name).read_text().splitlines()
     if ref.returncode == 1:
         assert error_lines(ref.stdout), ref.stdout
-        # pylmp names the deck line of the failing command (the deck's last line)
-        report = [line for line in got.stdout.splitlines() if line.startswith("ERROR")][0]
+        # pylmp names the deck line of the failing command (the deck's last line) at the end
+        # of its message (after LAMMPS's "For more information" line, if it has one)
+        lines = got.stdout.splitlines()
+        start = next(i for i, line in enumerate(lines) if line.startswith("ERROR"))
+        report = lines[start + 1] if lines[start + 1].startswith("For more") else lines[start]
         assert report.endswith(f"({deck}:{len(text)})"), report
         # and shows the command: the line, or the command of an if that failed
         shown = got.stdout.split("Last command: ", 1)[1].splitlines()[0]

@@ -2,8 +2,8 @@
 (src/compute_pressure.cpp): kinetic part from a temperature compute plus the virial.
 
 The virial comes from ``system.pair.virial`` (six components xx yy zz xy xz yz, as the pair
-style tallies them) and from fixes with ``fix_modify virial yes`` (``fix.virial``). A pair
-style that does not tally a virial leaves the contact part out, with a warning."""
+style tallies them at each force computation) and from fixes with ``fix_modify virial yes``
+(``fix.virial``)."""
 
 from __future__ import annotations
 
@@ -50,7 +50,6 @@ class ComputePressure(LammpsCompute):
                 "Compute pressure requires temperature ID to include kinetic energy")
         self.scalar = 0.0
         self.vector = np.zeros(6)
-        self._warned = False
 
     def _temperature(self):
         temperature = self.system.computes.get(self.id_temp)
@@ -75,16 +74,8 @@ class ComputePressure(LammpsCompute):
         v = np.zeros(6)
         pair = system.pair
         if self.pairflag and pair is not None:
-            pv = getattr(pair, "virial", None)
-            if pv is None:
-                if not self._warned:
-                    self.lmp.out.warning(
-                        f"Pair style {pair.style_name} does not tally the virial in pylmp: "
-                        "pressure leaves out the pair contribution")
-                    self._warned = True
-            else:
-                for i in range(n):
-                    v[i] += pv[i]
+            for i in range(n):
+                v[i] += pair.virial[i]
         if self.fixflag:
             for fix in system.fixes:
                 if (getattr(fix, "thermo_virial", False)

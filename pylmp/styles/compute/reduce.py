@@ -14,7 +14,7 @@ import re
 import numpy as np
 
 from ...engine import sums
-from ...errors import LammpsError
+from ...errors import LammpsError, more_info
 from ...numeric import inumeric
 from ...output import values
 from ...output.expand import expand_args
@@ -144,7 +144,8 @@ class ComputeReduce(LammpsCompute):
             raise LammpsError(
                 f"Compute reduce {kind} {inp.name} does not calculate a per-atom array")
         if inp.index and inp.index > cols:
-            raise LammpsError(f"Compute reduce {kind} {inp.name} array is accessed out-of-range")
+            raise LammpsError(f"Compute reduce {kind} {inp.name} array is accessed out-of-range"
+                              + more_info(20))
 
     def init(self) -> None:
         for inp in self.inputs:

@@ -7,7 +7,7 @@ import numpy as np
 
 from ...errors import LammpsError
 from ...numeric import logical
-from ...output.cformat import _python_spec
+from ...output.cformat import to_python
 from ...output.dump import Dump
 from ...output.peratom import attribute
 from ...registry import style
@@ -47,7 +47,7 @@ class DumpAtom(Dump):
         if not self.format_line_user:
             return super().format_lines(columns)
         # a user line format is one C format for the whole line; printf ignores extra values
-        spec, count = _python_spec(self.format_line_user)
+        spec, count = to_python(self.format_line_user)
         if count > len(columns):
             raise LammpsError(f"Dump_modify format line has more conversions than the "
                               f"{len(columns)} values of dump atom: {self.format_line_user}")

@@ -10,7 +10,7 @@ import re
 
 import numpy as np
 
-from ...errors import LammpsError
+from ...errors import LammpsError, more_info
 from ...numeric import numeric
 from ...output import values
 from ...output.dump import Dump
@@ -77,7 +77,8 @@ class DumpCustom(Dump):
             if index > 0 and cols == 0:
                 raise LammpsError(f"Dump custom {what} {name} does not calculate per-atom array")
             if index > cols:
-                raise LammpsError(f"Dump custom {what} {name} vector is accessed out-of-range")
+                raise LammpsError(f"Dump custom {what} {name} vector is accessed out-of-range"
+                                  + more_info(20))
         else:
             if not values.variable_exists(self.lmp, name):
                 raise LammpsError(f"Could not find dump custom variable name {name}")

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...engine import contact
 from ...engine import neighbor as neigh_engine
 from ...errors import LammpsError
 from ...numeric import bounds, inumeric, numeric
@@ -18,6 +19,7 @@ class GranularPair(Pair):
 
     history = False          # shear history kept per contact (fix NEIGH_HISTORY)
     hertz = False            # Hertzian contacts: Kn, Kt in pressure units
+    virial_fdotr = False     # with newton on the virial is sum f.r (no_virial_fdotr_compute=0)
     single_extra = 10        # values single() offers compute pair/local (p1..p10)
 
     def __init__(self, lmp, args: list[str]):
@@ -28,6 +30,7 @@ class GranularPair(Pair):
         self.freeze_bit = 0
         self.dt = self.system.dt
         self.settings(args)
+        self.virial = np.zeros(6)   # xx yy zz xy xz yz of the last compute
         # shear history: values per entry of the list it was computed on
         self.history_list = None
         self.shear = np.zeros((0, 3))
@@ -135,6 +138,9 @@ class GranularPair(Pair):
                 cut = max(cut, frozen[i] + dynamic[j])
                 cut = max(cut, dynamic[i] + frozen[j])
                 self.cutsq[i, j] = self.cutsq[j, i] = cut * cut
+        # Pair::init's report; granular styles have no coefficients to mix
+        self.lmp.out.message(f"Generated 0 of {ntypes * (ntypes - 1) // 2} mixed pair_coeff "
+                             "terms from geometric mixing rule")
 
     def cutoff(self) -> float:
         return float(np.sqrt(self.cutsq.max()))
@@ -153,13 +159,19 @@ class GranularPair(Pair):
         tall[:n] = atoms.torque
         if self.history:
             self.sync_history(nlist)
-        self.kernel(nlist, fall, tall, not setup)
+        self.virial[:] = 0.0
+        # Integrate::init: the virial is f.r with newton on, else summed pair by pair
+        fdotr = self.virial_fdotr and nlist.newton
+        self.kernel(nlist, fall, tall, not setup, not fdotr)
+        if fdotr:
+            contact.virial_fdotr(nlist.xall, fall, self.virial)
         if nlist.newton:
             nlist.reverse(fall, tall)
         atoms.f[:] = fall[:n]
         atoms.torque[:] = tall[:n]
 
-    def kernel(self, nlist, fall, tall, shearupdate: bool) -> None:
+    def kernel(self, nlist, fall, tall, shearupdate: bool, tally: bool) -> None:
+        """The style's force kernel; ``tally``: sum the pair virial into self.virial."""
         raise NotImplementedError
 
     def sync_history(self, nlist) -> None:

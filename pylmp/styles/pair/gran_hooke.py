@@ -12,11 +12,13 @@ from .gran_common import GranularPair
 
 @style("pair", "gran/hooke")
 class PairGranHooke(GranularPair):
-    def kernel(self, nlist, fall, tall, shearupdate: bool) -> None:
+    virial_fdotr = True
+
+    def kernel(self, nlist, fall, tall, shearupdate: bool, tally: bool) -> None:
         contact.hooke(nlist.xall, nlist.vall, nlist.wall, nlist.radius, nlist.rmass,
                       nlist.mask, nlist.nlocal, nlist.first, nlist.jlist, fall, tall,
                       self.kn, self.gamman, self.gammat, self.xmu, self.freeze_bit,
-                      nlist.newton, self.limit_damping)
+                      nlist.newton, self.limit_damping, self.virial, tally)
 
     def single(self, nlist, pi, pj, rsq):
         fforce = np.zeros(len(pi))

@@ -14,12 +14,12 @@ from .gran_common import GranularPair
 class PairGranHookeHistory(GranularPair):
     history = True
 
-    def kernel(self, nlist, fall, tall, shearupdate: bool) -> None:
+    def kernel(self, nlist, fall, tall, shearupdate: bool, tally: bool) -> None:
         contact.shear_history(nlist.xall, nlist.vall, nlist.wall, nlist.radius, nlist.rmass,
                               nlist.mask, nlist.nlocal, nlist.first, nlist.jlist, self.shear,
                               self.touch, fall, tall, self.kn, self.kt, self.gamman,
                               self.gammat, self.xmu, self.dt, self.freeze_bit, nlist.newton,
-                              self.limit_damping, shearupdate, self.hertz)
+                              self.limit_damping, shearupdate, self.hertz, self.virial)
 
     def single(self, nlist, pi, pj, rsq):
         fforce = np.zeros(len(pi))

@@ -1,0 +1,33 @@
+"""Commands that only tune LAMMPS's parallel performance are accepted with a one-line note,
+and the deck goes on."""
+
+from __future__ import annotations
+
+import pytest
+
+from harness import printed, run_pylmp
+
+
+@pytest.mark.parametrize("line", [
+    "processors * * 1", "package omp 4", "comm_style tiled", "balance 1.1 shift xyz 10 1.1",
+    "suffix omp", "timer off",
+])
+def test_accepted_with_a_note(line, tmp_path):
+    name = line.split()[0]
+    run = run_pylmp(f"{line}\nprint after", tmp_path)
+    assert run.returncode == 0, run.stdout
+    assert printed(run.stdout) == [
+        f"pylmp: '{name}' tunes LAMMPS's parallel performance only; pylmp runs one engine on "
+        "one core and goes on without it", "after"]
+
+
+@pytest.mark.parametrize("line, message", [
+    ("processors * *", "Illegal processors command: missing argument(s)"),
+    ("comm_style bogus", "Unknown comm_style argument: bogus"),
+    ("partition maybe 1 print x", "Unknown partition keyword: maybe"),
+    ("partition yes 1", "Illegal partition command: missing argument(s)"),
+])
+def test_bad_arguments(line, message, tmp_path):
+    run = run_pylmp(line, tmp_path)
+    assert run.returncode == 1
+    assert f"ERROR: {message} (in.deck:1)" in run.stdout
