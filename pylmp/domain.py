@@ -90,13 +90,14 @@ def reset_box(system: System) -> None:
 
 
 def exchange(system: System) -> None:
-    """Delete atoms outside a non-periodic dimension of the box. As LAMMPS does on one rank,
-    each removed atom's slot is filled by the last atom, dimension by dimension."""
+    """Delete atoms outside the box, as LAMMPS does on one rank: past a non-periodic side, or
+    still outside a periodic dimension after one wrap (moved more than a box length). Each
+    removed atom's slot is filled by the last atom, dimension by dimension."""
     atoms = system.atoms
     box = system.box
     for d in range(3):
-        if box.boundary[d][0] == "p" or atoms.n == 0:
-            continue
+        if atoms.n == 0:
+            break
         xd = atoms.x[:, d]
         out = (xd < box.lo[d]) | (xd >= box.hi[d])
         if not out.any():

@@ -17,7 +17,7 @@ from .output.log import Output
 from .registry import lookup_command
 from .script.parser import split_words
 from .script.reader import Source
-from .script.substitution import Substituter, strip_comment
+from .script.substitution import Substituter, ascii_equivalents, strip_comment
 from .script.variables import Variables
 from .system import System
 
@@ -58,6 +58,7 @@ class Interpreter:
         self.jump_skip = False
         self.where: Where | None = None
         self.interrupted = False
+        self.warned_non_ascii = False
         self.clear()
 
     # -- the lammps-module-like entry points ------------------------------------------------
@@ -109,15 +110,22 @@ class Interpreter:
         if not self.label_active:
             self.echo(line)
         with _located(where, "reading the command"):
-            words = self.parse(line)
+            words = self.parse(line, where)
         if not words:
             return
         if self.label_active and words[0] != "label":
             return
         self.execute(words, where)
 
-    def parse(self, line: str) -> list[str]:
+    def parse(self, line: str, where: Where | None = None) -> list[str]:
         """Comment stripped, variables substituted (unless skipping to a label), words."""
+        if not line.isascii():
+            line = ascii_equivalents(line)
+            if not self.warned_non_ascii:   # LAMMPS warns once
+                self.warned_non_ascii = True
+                at = f" ({where})" if where is not None else ""
+                self.out.message("WARNING: Detected non-ASCII characters in input. Will try to "
+                                 f"continue by replacing with ASCII equivalents where known.{at}")
         text = strip_comment(line)
         if not self.label_active and "$" in text:
             text = self.substitute(text, echo=True)

@@ -208,7 +208,7 @@ class Groups:
             raise LammpsError(f"Could not find group delete group ID {name}")
         if i == 0:
             raise LammpsError("Cannot delete group all")
-        atoms.mask[:] &= ~np.int32(1 << i)
+        atoms.mask[:] &= np.array(0xFFFFFFFF ^ (1 << i), dtype=np.uint32).view(np.int32)
         self.names[i] = None
 
 

@@ -161,6 +161,57 @@ def _bin_distance(i, binsize):
 
 
 @njit(cache=True)
+def _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1, ex2,
+               binhead, bins, atom2bin, stencil, first, jlist, touching):
+    """The pair search of build_half_size into fixed buffers: returns the number of pairs
+    (more than the buffers hold means: scan again with buffers that large)."""
+    cap = jlist.shape[0]
+    n = 0
+    for i in range(nlocal):
+        first[i] = n
+        xi = xall[i, 0]
+        yi = xall[i, 1]
+        zi = xall[i, 2]
+        ri = radius[i]
+        ti = types[i]
+        mi = mask[i]
+        ibin = atom2bin[i]
+        for s in range(stencil.shape[0]):
+            j = binhead[ibin + stencil[s]]
+            if newton and s == 0:
+                j = bins[i]
+            while j >= 0:
+                jnext = bins[j]
+                if not newton:
+                    if j <= i:
+                        j = jnext
+                        continue
+                elif s == 0 and j >= nlocal:
+                    # a ghost in i's own bin: only those above and to the right of i
+                    if xall[j, 2] < zi or (xall[j, 2] == zi and (
+                            xall[j, 1] < yi or (xall[j, 1] == yi and xall[j, 0] < xi))):
+                        j = jnext
+                        continue
+                if exclude and _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
+                    j = jnext
+                    continue
+                delx = xi - xall[j, 0]
+                dely = yi - xall[j, 1]
+                delz = zi - xall[j, 2]
+                rsq = delx * delx + dely * dely + delz * delz
+                radsum = ri + radius[j]
+                cut = radsum + skin
+                if rsq <= cut * cut:
+                    if n < cap:
+                        jlist[n] = j
+                        touching[n] = rsq < radsum * radsum
+                    n += 1
+                j = jnext
+    first[nlocal] = n
+    return n
+
+
+@njit(cache=True)
 def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, ex_type, ex1,
                     ex2, boxlo, boxhi, cutneighmax, cutghost, binsize_user):
     """Half list of all pairs within radi + radj + skin, i owned, j owned or ghost, in the
@@ -248,53 +299,14 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
                     nstencil += 1
 
     cap = max(64, 8 * nlocal)
-    jlist = np.empty(cap, np.int64)
-    touching = np.empty(cap, np.bool_)
-    n = 0
-    for i in range(nlocal):
-        first[i] = n
-        xi = xall[i, 0]
-        yi = xall[i, 1]
-        zi = xall[i, 2]
-        ri = radius[i]
-        ti = types[i]
-        mi = mask[i]
-        ibin = atom2bin[i]
-        for s in range(nstencil):
-            j = binhead[ibin + stencil[s]]
-            if newton and s == 0:
-                j = bins[i]
-            while j >= 0:
-                jnext = bins[j]
-                if not newton:
-                    if j <= i:
-                        j = jnext
-                        continue
-                elif s == 0 and j >= nlocal:
-                    # a ghost in i's own bin: only those above and to the right of i
-                    if xall[j, 2] < zi or (xall[j, 2] == zi and (
-                            xall[j, 1] < yi or (xall[j, 1] == yi and xall[j, 0] < xi))):
-                        j = jnext
-                        continue
-                if exclude and _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
-                    j = jnext
-                    continue
-                delx = xi - xall[j, 0]
-                dely = yi - xall[j, 1]
-                delz = zi - xall[j, 2]
-                rsq = delx * delx + dely * dely + delz * delz
-                radsum = ri + radius[j]
-                cut = radsum + skin
-                if rsq <= cut * cut:
-                    if n == jlist.shape[0]:
-                        jlist = _grow1(jlist, 2 * n)
-                        touching = _grow1(touching, 2 * n)
-                    jlist[n] = j
-                    touching[n] = rsq < radsum * radsum
-                    n += 1
-                j = jnext
-    first[nlocal] = n
-    return first, jlist[:n].copy(), touching[:n].copy()
+    while True:
+        jlist = np.empty(cap, np.int64)
+        touching = np.empty(cap, np.bool_)
+        n = _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1,
+                       ex2, binhead, bins, atom2bin, stencil[:nstencil], first, jlist, touching)
+        if n <= cap:
+            return first, jlist[:n].copy(), touching[:n].copy()
+        cap = n
 
 
 @njit(cache=True)
@@ -303,12 +315,25 @@ def build_half_size_nsq(xall, radius, types, tags, mask, nlocal, skin, newton, e
     """The same half list in the order of LAMMPS's half/size/nsq/newtoff (or /newton): for
     each owned i every later atom, owned then ghost; with newton on a ghost j is kept by the
     tag parity rule (or, for an image of i itself, when it lies above and right of i)."""
-    nall = xall.shape[0]
     first = np.zeros(nlocal + 1, np.int64)
     exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
     cap = max(64, 8 * nlocal)
-    jlist = np.empty(cap, np.int64)
-    touching = np.empty(cap, np.bool_)
+    while True:
+        jlist = np.empty(cap, np.int64)
+        touching = np.empty(cap, np.bool_)
+        n = _scan_all(xall, radius, types, tags, mask, nlocal, skin, newton, exclude, ex_type,
+                      ex1, ex2, first, jlist, touching)
+        if n <= cap:
+            return first, jlist[:n].copy(), touching[:n].copy()
+        cap = n
+
+
+@njit(cache=True)
+def _scan_all(xall, radius, types, tags, mask, nlocal, skin, newton, exclude, ex_type, ex1,
+              ex2, first, jlist, touching):
+    """The pair search of build_half_size_nsq into fixed buffers (as _scan_bins)."""
+    nall = xall.shape[0]
+    cap = jlist.shape[0]
     n = 0
     for i in range(nlocal):
         first[i] = n
@@ -340,14 +365,12 @@ def build_half_size_nsq(xall, radius, types, tags, mask, nlocal, skin, newton, e
             radsum = ri + radius[j]
             cut = radsum + skin
             if rsq <= cut * cut:
-                if n == jlist.shape[0]:
-                    jlist = _grow1(jlist, 2 * n)
-                    touching = _grow1(touching, 2 * n)
-                jlist[n] = j
-                touching[n] = rsq < radsum * radsum
+                if n < cap:
+                    jlist[n] = j
+                    touching[n] = rsq < radsum * radsum
                 n += 1
     first[nlocal] = n
-    return first, jlist[:n].copy(), touching[:n].copy()
+    return n
 
 
 @njit(cache=True)

@@ -175,12 +175,17 @@ class OutputSchedule:
         self.next = min(self.next_dump_any, self.next_thermo)
 
     def reset_timestep(self, step: int) -> None:
-        """reset_timestep: the next dump of each dump is the next multiple of its every."""
-        for dump in self.dumps:
-            if dump.every:
-                nxt = (step // dump.every) * dump.every
-                dump.next_dump = nxt if nxt >= step else nxt + dump.every
-        self.last_thermo = -1
+        """Output::reset_timestep (dumps must be undumped first): thermo resumes at the next
+        multiple of its interval."""
+        run = self.lmp.system.run_state
+        if self.var_thermo is not None:
+            self.next_thermo = self._variable_step(self.var_thermo, "Thermo")
+        elif self.thermo_every:
+            nxt = (step // self.thermo_every) * self.thermo_every
+            self.next_thermo = nxt if nxt >= step else nxt + self.thermo_every
+        elif run is not None:
+            self.next_thermo = run.last
+        self.next = min(self.next_dump_any, self.next_thermo)
 
     def finish(self, run) -> None:
         """The end of a run: the yaml footer and the loop summary (Finish::end)."""

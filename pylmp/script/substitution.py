@@ -36,6 +36,17 @@ def _quote_step(text: str, p: int, quote: int) -> tuple[int, int]:
     return quote, p + 1
 
 
+# the non-ASCII characters LAMMPS replaces by ASCII ones (utils::utf8_subst); it leaves others
+_ASCII_EQUIVALENTS = str.maketrans(
+    {**{chr(c): " " for c in (0x00A0, *range(0x2000, 0x200C), 0x202F, 0x2060, 0xFEFF)},
+     "\u2018": "'", "\u2019": "'", "\u201c": '"', "\u201d": '"', "\u2212": "-"})
+
+
+def ascii_equivalents(text: str) -> str:
+    """Look-alike Unicode spaces, quotes and minus signs (pasted from documents) as ASCII."""
+    return text.translate(_ASCII_EQUIVALENTS)
+
+
 def strip_comment(text: str) -> str:
     """``text`` up to its first # outside quotes; a quote left open is an error."""
     quote = 0

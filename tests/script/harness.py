@@ -38,7 +38,7 @@ def printed(text: str) -> list[str]:
             continue
         if line.startswith(("Last input line:", "Last command:", "For more information see")):
             continue
-        if line.startswith("ERROR"):
+        if line.startswith(("ERROR", "WARNING")):
             line = error_message(line)
         elif line.startswith(" ") and lines and lines[-1].startswith("ERROR"):
             continue   # LAMMPS's caret line under "Last input line"
@@ -47,6 +47,7 @@ def printed(text: str) -> list[str]:
 
 
 def error_message(line: str) -> str:
+    """An ERROR or WARNING line without the place it names (LAMMPS's source, pylmp's deck)."""
     line = line.replace("ERROR on proc 0:", "ERROR:")
     return _LOCATION.sub("", line)
 

@@ -9,7 +9,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
-from harness import DECKS, error_lines, printed, run_pylmp, run_reference
+from harness import DECKS, error_lines, error_message, printed, run_pylmp, run_reference
 
 # deck -> (extra files it reads, -var variables)
 DECKS_OK = {
@@ -27,6 +27,7 @@ DECKS_OK = {
     "in.quit": ((), None),
     "in.clear": ((), None),
     "in.time_functions": ((), None),
+    "in.unicode": ((), None),
 }
 
 ERROR_DECKS = sorted(p.name for p in (DECKS / "errors").glob("in.*"))
@@ -36,7 +37,8 @@ _BANNER_OR_TIME = re.compile(r"^(LAMMPS \(|pylmp \d|OMP_NUM_THREADS|  using \d+ 
 
 
 def _log_lines(text: str) -> list[str]:
-    return [line for line in text.splitlines() if not _BANNER_OR_TIME.match(line)]
+    return [error_message(line) if line.startswith("WARNING") else line
+            for line in text.splitlines() if not _BANNER_OR_TIME.match(line)]
 
 
 ENV = ("PYLMP_TEST_VALUE", "from the environment")   # read by in.styles' getenv variable
