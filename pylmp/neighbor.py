@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from . import domain
+from .commands.comm import warn_zero_comm_cutoff
 from .engine import neighbor as engine
 from .errors import LammpsError
 
@@ -298,8 +299,9 @@ class Neighbor:
 
     # -- per run and per step -----------------------------------------------------------------
     def setup_bins(self) -> None:
-        """Neighbor::setup_bins (NBinStandard): the bin checks LAMMPS makes when the box is
-        set up or changes size."""
+        """CommBrick::setup's zero-cutoff warning, then Neighbor::setup_bins (NBinStandard):
+        the checks LAMMPS makes when the box is set up or changes size."""
+        warn_zero_comm_cutoff(self.lmp)
         s = self.settings
         if s.style == "nsq":
             return

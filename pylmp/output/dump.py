@@ -4,11 +4,18 @@ schedule state Output keeps per dump (every N or a variable, next and last dumpe
 
 from __future__ import annotations
 
+import os
+import re
+
 import numpy as np
 
 from ..errors import LammpsError
 from ..numeric import inumeric, logical
+from . import values
 from .cformat import compile_format
+
+# dump_modify keywords of LAMMPS's Dump that pylmp does not model
+_NOT_MODELLED = ("every/time", "triclinic/general")
 
 
 class Dump:
@@ -29,6 +36,9 @@ class Dump:
         self.first_flag = False
         self.flush_flag = True
         self.append_flag = False
+        self.header_flag = True
+        self.pbc_flag = False
+        self.skip_var: str | None = None
         self.sort_flag = False
         self.sortcol = 0          # 0: by atom ID, else 1-based column
         self.sort_descend = False
@@ -37,11 +47,15 @@ class Dump:
         self.unit_count = 0
         self.time_flag = False
         self.delaystep = -1
+        self.maxfiles = -1
+        self.written: list[str] = []   # with maxfiles: the files kept, oldest first
         self.format_line_user = ""
-        if filename.endswith(".bin") or filename.endswith(".gz") or filename.endswith(".zst"):
-            raise LammpsError(f"Dump file {filename}: binary and compressed dump files are not "
-                              "supported by pylmp")
-        self.filename = filename.replace("%", "0", 1) if "%" in filename else filename
+        self.colnames: dict[int, str] = {}
+        if filename.endswith((".bin", ".gz", ".zst")) or ".mpiio" in filename:
+            raise LammpsError(f"Dump file {filename}: binary, compressed and MPI-IO dump files "
+                              "are not supported by pylmp")
+        self.multiproc = "%" in filename
+        self.filename = filename.replace("%", "0", 1)   # one rank: the file of rank 0
         self.multifile = "*" in self.filename
         self.fp = None
         self.size_one = 0
@@ -53,99 +67,128 @@ class Dump:
         i = 0
         while i < len(args):
             key = args[i]
-
-            def need(n, key=key, i=i):
-                if i + n > len(args):
-                    raise LammpsError(f"Illegal dump_modify {key} command: missing argument(s)")
-
+            if key in ("format", "colname") and i + 2 <= len(args) and args[i + 1] in (
+                    "none", "default"):
+                self._reset(key, args[i + 1])
+                i += 2
+                continue
+            nargs = 3 if key in ("format", "colname") else 2
+            if key in ("append", "balance", "buffer", "delay", "every", "fileper", "first",
+                       "flush", "format", "colname", "header", "maxfiles", "nfile", "pad",
+                       "pbc", "skip", "sort", "units", "time") and i + nargs > len(args):
+                raise LammpsError(f"Illegal dump_modify {key} command: missing argument(s)")
+            value = args[i + 1] if i + 1 < len(args) else ""
             if key == "append":
-                need(2)
-                self.append_flag = logical(args[i + 1])
-                i += 2
+                self.append_flag = logical(value)
+            elif key in ("balance", "buffer"):
+                logical(value)   # how ranks share or buffer the writing: no effect on one rank
             elif key == "delay":
-                need(2)
-                self.delaystep = inumeric(args[i + 1])
-                i += 2
+                self.delaystep = inumeric(value)
             elif key == "every":
-                need(2)
-                word = args[i + 1]
-                if word.startswith("v_"):
-                    self.var_every = word[2:]
-                    self.every = 0
-                else:
-                    every = inumeric(word)
-                    if every <= 0:
-                        raise LammpsError(f"Invalid dump_modify every argument: {every}")
-                    self.every = every
-                    self.var_every = None
-                i += 2
+                self._set_every(value)
+            elif key in ("fileper", "nfile"):
+                if not self.multiproc:
+                    raise LammpsError(f"Cannot use dump_modify {key} without % in dump file name")
+                inumeric(value)   # files per group of ranks: one rank writes one file
             elif key == "first":
-                need(2)
-                self.first_flag = logical(args[i + 1])
-                i += 2
+                self.first_flag = logical(value)
             elif key == "flush":
-                need(2)
-                self.flush_flag = logical(args[i + 1])
-                i += 2
+                self.flush_flag = logical(value)
             elif key == "format":
-                need(2)
-                if args[i + 1] == "none":
-                    self.format_none()
-                    i += 2
-                    continue
-                need(3)
-                if args[i + 1] == "line":
+                if value == "line":
                     self.format_line_user = args[i + 2]
-                    i += 3
-                else:
-                    used = self.modify_format(args[i + 1], args[i + 2])
-                    if not used:
-                        raise LammpsError(f"Unknown dump_modify format keyword: {args[i + 1]}")
-                    i += 3
+                elif not self.modify_format(value, args[i + 2]):
+                    raise LammpsError(f"Unknown dump_modify format keyword: {value}")
+            elif key == "colname":
+                icol = self.colname_index(value)
+                if icol < 0:
+                    raise LammpsError(
+                        f"Incorrect dump_modify arguments: colname {value} {args[i + 2]}")
+                self.colnames[icol] = args[i + 2]
+            elif key == "header":
+                self.header_flag = logical(value)
+            elif key == "maxfiles":
+                if not self.multifile:
+                    raise LammpsError("Cannot use dump_modify maxfiles without * in dump file "
+                                      "name")
+                self.maxfiles = inumeric(value)
             elif key == "pad":
-                need(2)
-                pad = inumeric(args[i + 1])
+                pad = inumeric(value)
                 if pad < 0:
                     raise LammpsError(f"Invalid dump_modify pad argument: {pad}")
                 self.padflag = pad
-                i += 2
+            elif key == "pbc":
+                self.pbc_flag = logical(value)
+            elif key == "skip":
+                if not value.startswith("v_"):
+                    raise LammpsError("Illegal dump_modify command")
+                self.skip_var = value[2:]
             elif key == "sort":
-                need(2)
-                word = args[i + 1]
-                if word == "off":
-                    self.sort_flag = False
-                elif word == "id":
-                    self.sort_flag = True
-                    self.sortcol = 0
-                    self.sort_descend = False
-                else:
-                    col = inumeric(word)
-                    if col == 0:
-                        raise LammpsError(f"Invalid dump_modify sort argument: {col}")
-                    self.sort_flag = True
-                    self.sort_descend = col < 0
-                    self.sortcol = abs(col)
-                i += 2
+                self._set_sort(value)
             elif key == "units":
-                need(2)
-                self.unit_flag = logical(args[i + 1])
-                i += 2
+                self.unit_flag = logical(value)
             elif key == "time":
-                need(2)
-                self.time_flag = logical(args[i + 1])
-                i += 2
+                self.time_flag = logical(value)
+            elif key in _NOT_MODELLED:
+                raise LammpsError(f"dump_modify {key} is not supported by pylmp")
             else:
                 used = self.modify_param(args[i:])
                 if not used:
                     raise LammpsError(f"Unknown dump_modify keyword: {key}")
                 i += used
+                continue
+            i += nargs
+
+    def _reset(self, key: str, value: str) -> None:
+        if key == "format" and value == "none":
+            self.format_none()
+        elif key == "colname" and value == "default":
+            self.colnames = {}
+        else:
+            raise LammpsError(f"Illegal dump_modify {key} command: missing argument(s)")
+
+    def _set_every(self, word: str) -> None:
+        if word.startswith("v_"):
+            self.var_every = word[2:]
+            self.every = 0
+            return
+        every = inumeric(word)
+        if every <= 0:
+            raise LammpsError(f"Invalid dump_modify every argument: {every}")
+        self.every = every
+        self.var_every = None
+
+    def _set_sort(self, word: str) -> None:
+        if word == "off":
+            self.sort_flag = False
+        elif word == "id":
+            self.sort_flag, self.sortcol, self.sort_descend = True, 0, False
+        else:
+            col = inumeric(word)
+            if col == 0:
+                raise LammpsError(f"Invalid dump_modify sort argument: {col}")
+            self.sort_flag, self.sortcol, self.sort_descend = True, abs(col), col < 0
+
+    def colname_index(self, word: str) -> int:
+        """The 0-based column a colname argument names (a 1-based or negative index), or -1."""
+        if not re.fullmatch(r"[+-]?\d+", word):
+            return -1
+        icol = int(word)
+        if icol < 0:
+            icol += self.colname_slots() + 1
+        icol -= 1
+        return icol if 0 <= icol < self.colname_slots() else -1
+
+    def colname_slots(self) -> int:
+        """How many columns colname may name (negative indices count back from here)."""
+        return len(self.column_words())
 
     def format_none(self) -> None:
         self.format_line_user = ""
 
-    def modify_format(self, what: str, fmt: str) -> int:
-        """A style's own dump_modify format keyword (int, float, column N): 3 if used."""
-        return 0
+    def modify_format(self, what: str, fmt: str) -> bool:
+        """A style's own dump_modify format keyword (int, float, column N)."""
+        return False
 
     def modify_param(self, args: list[str]) -> int:
         """A style's own dump_modify keyword: the number of words used, 0 if not one."""
@@ -156,6 +199,11 @@ class Dump:
         self.init_style()
         if self.sort_flag and self.sortcol > self.size_one:
             raise LammpsError(f"Dump sort column index {self.sortcol} is invalid")
+        if self.skip_var is not None:
+            if not values.variable_exists(self.lmp, self.skip_var):
+                raise LammpsError(f"Dump skip variable {self.skip_var} not found")
+            if not values.variable_is_equal_style(self.lmp, self.skip_var):
+                raise LammpsError(f"Variable {self.skip_var} for dump skip is invalid style")
         if not self.multifile and self.fp is None:
             self.openfile()
 
@@ -173,6 +221,10 @@ class Dump:
             self.fp = open(name, "a" if self.append_flag else "w")
         except OSError:
             raise LammpsError(f"Cannot open dump file {name}") from None
+        if self.multifile and self.maxfiles > 0:
+            self.written.append(name)
+            if len(self.written) > self.maxfiles:
+                os.remove(self.written.pop(0))
 
     def close(self) -> None:
         if self.fp is not None:
@@ -196,9 +248,11 @@ class Dump:
                  f"ITEM: BOX BOUNDS {self.boundary_string()}\n")
         for d in range(3):
             text += "%-1.16e %-1.16e\n" % (box.lo[d], box.hi[d])
-        return text + f"ITEM: ATOMS {self.columns_text()}\n"
+        names = [self.colnames.get(i, word) for i, word in enumerate(self.column_words())]
+        return text + f"ITEM: ATOMS {' '.join(names)}\n"
 
-    def columns_text(self) -> str:
+    def column_words(self) -> list[str]:
+        """The default names of the columns (the ITEM: ATOMS line)."""
         raise NotImplementedError
 
     def choose(self) -> np.ndarray:
@@ -213,22 +267,29 @@ class Dump:
         raise NotImplementedError
 
     def write(self) -> None:
-        if self.system.ntimestep < self.delaystep:   # dump_modify delay
+        system = self.system
+        if system.ntimestep < self.delaystep:   # dump_modify delay
+            return
+        if self.skip_var is not None and values.equal_variable(self.lmp, self.skip_var) != 0.0:
             return
         if self.multifile:
             self.openfile()
-        chosen = self.choose()
-        columns = self.pack(chosen)
+        if self.pbc_flag:
+            saved = (system.atoms.x.copy(), system.atoms.image.copy())
+            _remap(system)
+        try:
+            chosen = self.choose()
+            columns = self.pack(chosen)
+        finally:
+            if self.pbc_flag:
+                system.atoms.x[:], system.atoms.image[:] = saved
         nme = int(chosen.sum())
         if self.sort_flag and nme > 1:
-            if self.sortcol == 0:
-                key = self.system.atoms.id[chosen]
-            else:
-                key = columns[self.sortcol - 1]
+            key = system.atoms.id[chosen] if self.sortcol == 0 else columns[self.sortcol - 1]
             key = np.asarray(key, dtype=np.float64)
             order = np.argsort(-key if self.sort_descend else key, kind="stable")
             columns = [c[order] for c in columns]
-        text = self.header_text(nme)
+        text = self.header_text(nme) if self.header_flag else ""
         if nme:
             text += self.format_lines(columns)
         self.fp.write(text)
@@ -242,3 +303,29 @@ class Dump:
         fmt = " ".join(compile_format(f) for f in self.line_formats()) + "\n"
         rows = zip(*[c.tolist() for c in columns])
         return "".join(fmt % row for row in rows)
+
+
+def _remap(system) -> None:
+    """Domain::remap of every atom (dump_modify pbc): periodic coordinates back into the box
+    a period at a time, image flags counting the periods."""
+    atoms = system.atoms
+    box = system.box
+    x = atoms.x
+    for d in range(3):
+        if box.boundary[d][0] != "p":
+            continue
+        lo, hi = box.lo[d], box.hi[d]
+        prd = hi - lo
+        while True:
+            below = x[:, d] < lo
+            if not below.any():
+                break
+            x[below, d] += prd
+            atoms.image[below, d] -= 1
+        while True:
+            above = x[:, d] >= hi
+            if not above.any():
+                break
+            x[above, d] -= prd
+            atoms.image[above, d] += 1
+        np.maximum(x[:, d], lo, out=x[:, d])

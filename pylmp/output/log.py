@@ -12,6 +12,11 @@ class Output:
         self.screen = screen
         self.log = log
         self.where = None   # the deck location of the command being executed (for warnings)
+        # Error's warning count and limit (thermo_modify warn): past maxwarn warnings are
+        # suppressed; allwarn is the count thermo last saw
+        self.numwarn = 0
+        self.maxwarn = 100
+        self.allwarn = 0
 
     def open_log(self, path: str | None, append: bool = False) -> None:
         """log FILE [append]: close the current log file, open another (None: no log).
@@ -37,6 +42,10 @@ class Output:
             self.log.write(text + "\n")
 
     def warning(self, text: str) -> None:
+        self.numwarn += 1
+        if self.maxwarn != 0 and (self.numwarn > self.maxwarn or self.allwarn > self.maxwarn
+                                  or self.maxwarn < 0):
+            return
         loc = f" ({self.where})" if self.where is not None else ""
         self.message(f"WARNING: {text}{loc}")
 

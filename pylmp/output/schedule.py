@@ -175,15 +175,20 @@ class OutputSchedule:
         self.next = min(self.next_dump_any, self.next_thermo)
 
     def reset_timestep(self, step: int) -> None:
-        """Output::reset_timestep (dumps must be undumped first): thermo resumes at the next
-        multiple of its interval."""
+        """Output::reset_timestep during a run (dumps must be undumped first): thermo resumes
+        at the next multiple of its interval. Between runs the next setup decides."""
         run = self.lmp.system.run_state
+        if run is None:
+            return
         if self.var_thermo is not None:
-            self.next_thermo = self._variable_step(self.var_thermo, "Thermo")
+            nxt = int(values.equal_variable(self.lmp, self.var_thermo))
+            if nxt < step:
+                raise LammpsError("Thermo_modify every variable returned a bad timestep")
+            self.next_thermo = nxt
         elif self.thermo_every:
             nxt = (step // self.thermo_every) * self.thermo_every
             self.next_thermo = nxt if nxt >= step else nxt + self.thermo_every
-        elif run is not None:
+        else:
             self.next_thermo = run.last
         self.next = min(self.next_dump_any, self.next_thermo)
 

@@ -48,13 +48,11 @@ def _div(a: float, b: float) -> float:
 class Field:
     """One column: its header, value kind and how its value is found."""
 
-    def __init__(self, header: str, kind: str, value, index1: int = 0, index2: int = 0,
-                 source: int = -1):
+    def __init__(self, header: str, kind: str, value, index1: int = 0, source: int = -1):
         self.header = header
         self.kind = kind
-        self.value = value      # bound method of Thermo returning the value
+        self.value = value      # bound method of Thermo: value(field)
         self.index1 = index1    # c_ID[i] / f_ID[i] / v_name[i] index, 0 if none
-        self.index2 = index2
         self.source = source    # index into the compute/fix/variable list
 
 
@@ -130,6 +128,7 @@ KEYWORDS = {
 }
 
 # keywords a variable may not read between runs (Thermo::evaluate_keyword)
+MAXSMALLINT = 0x7FFFFFFF
 _RUN_ONLY = ("elapsed", "elaplong", "cpu", "tpcpu", "spcpu", "cpuremain")
 _PRESSURE_VECTOR = {"pxx": 0, "pyy": 1, "pzz": 2, "pxy": 3, "pxz": 4, "pyz": 5}
 
@@ -145,8 +144,9 @@ class Thermo:
         self.normuser: bool | None = None
         self.normvalue = False
         self.lostflag = "error"
-        self.lostbond = "error"
+        self.lostbond = "error"   # lost bond atoms: no bonds in atom_style sphere
         self.lostbefore = False
+        self.warnbefore = False
         self.flushflag = False
         self.format_line_user = ""
         self.format_float_user = ""
@@ -233,7 +233,7 @@ class Thermo:
             if index2 > 0:
                 raise LammpsError(f"Thermo custom compute {name} does not compute an array")
             source = self._add_compute(name, SCALAR if index1 == 0 else VECTOR)
-            self.fields.append(Field(word, FLOAT, self._compute_value, index1, 0, source))
+            self.fields.append(Field(word, FLOAT, self._compute_value, index1, source))
         elif kind == "f":
             fix = system.find_fix(name)
             if fix is None:
@@ -249,7 +249,7 @@ class Thermo:
             if index2 > 0:
                 raise LammpsError(f"Thermo custom fix {name} does not compute an array")
             self.fix_ids.append(name)
-            self.fields.append(Field(word, FLOAT, self._fix_value, index1, 0,
+            self.fields.append(Field(word, FLOAT, self._fix_value, index1,
                                      len(self.fix_ids) - 1))
         else:
             if not values.variable_exists(self.lmp, name):
@@ -261,7 +261,7 @@ class Thermo:
             if index1 and not values.variable_is_vector_style(self.lmp, name):
                 raise LammpsError(f"Thermo custom variable {name} is not a vector-style variable")
             self.variable_names.append(name)
-            self.fields.append(Field(word, FLOAT, self._variable_value, index1, 0,
+            self.fields.append(Field(word, FLOAT, self._variable_value, index1,
                                      len(self.variable_names) - 1))
 
     # -- thermo_modify ----------------------------------------------------------------------
@@ -344,8 +344,20 @@ class Thermo:
                 i += 2
             elif key == "warn":
                 need(2)
-                raise LammpsError("thermo_modify warn is not supported by pylmp (it prints "
-                                  "every warning)")
+                out = self.lmp.out
+                value = args[i + 1]
+                if value == "ignore":
+                    out.maxwarn = -1
+                elif value == "always":
+                    out.maxwarn = 0
+                elif value in ("reset", "default"):
+                    out.numwarn = 0
+                    self.warnbefore = False
+                    if value == "default":
+                        out.maxwarn = 100
+                else:
+                    out.maxwarn = inumeric(value)
+                i += 2
             elif key == "norm":
                 need(2)
                 self.normuser = logical(args[i + 1])
@@ -524,8 +536,15 @@ class Thermo:
 
     def lost_check(self) -> int:
         """The current number of atoms; atoms lost through a boundary since the last check
-        are an error, a warning (once) or ignored, as thermo_modify lost says."""
+        are an error, a warning (once) or ignored, as thermo_modify lost says. Also where
+        LAMMPS notes that further warnings are suppressed (thermo_modify warn)."""
         system = self.lmp.system
+        out = self.lmp.out
+        if out.maxwarn > 0 and not self.warnbefore and out.numwarn > out.maxwarn:
+            self.warnbefore = True
+            out.message(f"WARNING: Too many warnings: {out.numwarn} vs {out.maxwarn}. "
+                        "All future warnings will be suppressed")
+        out.allwarn = min(MAXSMALLINT, out.numwarn)
         ntotal = system.atoms.n
         lost = system.natoms_lost
         if lost == 0:

@@ -397,6 +397,18 @@ def _build(tree: lark.Tree) -> Node:
     raise _syntax()
 
 
+def _lazy(tree: lark.Tree) -> Node:
+    """A node built the first time it is evaluated."""
+    built: list[Node] = []
+
+    def node(ev):
+        if not built:
+            built.append(_build(tree))
+        return built[0](ev)
+
+    return node
+
+
 def _reference(word: str) -> Node:
     if word.startswith("v_"):
         name = word[2:]
@@ -472,6 +484,12 @@ def _call(name: str, arg_trees: list) -> Node:
     if not arg_trees and (name in PURE_FUNCTIONS or name in CONTEXT_FUNCTIONS
                           or name == "ternary"):
         raise _syntax()   # LAMMPS evaluates the empty argument text
+    if name == "ternary":
+        if len(arg_trees) != 3:
+            raise _math_error()
+        # LAMMPS reads only the branch it takes: an error in the other never shows
+        cond, yes, no = _build(arg_trees[0]), _lazy(arg_trees[1]), _lazy(arg_trees[2])
+        return lambda ev: yes(ev) if cond(ev) != 0.0 else no(ev)
     args = [_build(t) for t in arg_trees]
     if name in PURE_FUNCTIONS:
         nargs, fn = PURE_FUNCTIONS[name]
@@ -487,11 +505,6 @@ def _call(name: str, arg_trees: list) -> Node:
         if len(args) != nargs:
             raise _math_error()
         return lambda ev: fn(ev, *[a(ev) for a in args])
-    if name == "ternary":
-        if len(args) != 3:
-            raise _math_error()
-        cond, yes, no = args
-        return lambda ev: yes(ev) if cond(ev) != 0.0 else no(ev)
     if name in NOT_MODELLED_FUNCTIONS:
         raise FormulaError(f"Function {name}() exists in LAMMPS formulas but is not modelled "
                            "by pylmp")

@@ -7,7 +7,6 @@ fixes with v_ arguments) returns the full double."""
 
 from __future__ import annotations
 
-import math
 import os
 import re
 import time
@@ -125,7 +124,7 @@ class Variables:
         self.command([name, "index", *values])
 
     @staticmethod
-    def _expect(style: str, rest: list[str], n: int) -> None:
+    def _expect(rest: list[str], n: int) -> None:
         if len(rest) != n:
             raise LammpsError(f"Illegal variable command: expected {n + 2} arguments but "
                               f"found {len(rest) + 2}{more_info(3)}")
@@ -170,16 +169,16 @@ class Variables:
         return Variable(name, "world", values=list(rest), count=1)
 
     def _define_string(self, name, rest, existing):
-        self._expect("string", rest, 1)
+        self._expect(rest, 1)
         text = self.lmp.substitute(rest[0], echo=True)
         return Variable(name, "string", values=[text], count=1)
 
     def _define_getenv(self, name, rest, existing):
-        self._expect("getenv", rest, 1)
+        self._expect(rest, 1)
         return Variable(name, "getenv", values=[rest[0]], count=1)
 
     def _define_file(self, name, rest, existing):
-        self._expect("file", rest, 1)
+        self._expect(rest, 1)
         if existing is not None:
             return None
         try:
@@ -193,7 +192,7 @@ class Variables:
         return Variable(name, "file", values=[value], count=1, reader=reader)
 
     def _define_format(self, name, rest, existing):
-        self._expect("format", rest, 2)
+        self._expect(rest, 2)
         target = self.table.get(rest[0])
         if target is None:
             raise LammpsError(f"Variable {name}: format variable {rest[0]} does not exist")
@@ -210,20 +209,13 @@ class Variables:
         return Variable(name, "equal", formula=" ".join(rest), count=1)
 
     def _define_internal(self, name, rest, existing):
-        self._expect("internal", rest, 1)
+        self._expect(rest, 1)
         return Variable(name, "internal", value=numeric(rest[0]), count=1)
 
     def _define_timer(self, name, rest, existing):
-        self._expect("timer", rest, 0)
+        self._expect(rest, 0)
         return Variable(name, "timer", value=time.perf_counter() - self.lmp.start_time,
                         count=1)
-
-    def set_internal(self, name: str, value: float) -> None:
-        """Commands that set internal-style variables (e.g. fix print's hooks) use this."""
-        var = self.table.get(name)
-        if var is None or var.style != "internal":
-            raise LammpsError(f"Variable {name} is not internal-style")
-        var.value = value
 
     # -- next ---------------------------------------------------------------------------------
     def next(self, names: list[str]) -> bool:

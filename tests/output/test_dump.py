@@ -54,6 +54,28 @@ run 30
     _same_files(tmp_path, deck, ["c1.txt", "c2.txt", "c3.txt"])
 
 
+def test_dump_modify_file_and_header_keywords(tmp_path):
+    """header no, colname on dump atom, pbc yes (coordinates remapped into the periodic box
+    between neighbor builds), skip v_name, maxfiles, a per-rank file name, buffer."""
+    deck = SCENE.replace("velocity all create 1.5", "velocity all create 40.0") + """
+variable odd equal step%2
+dump h all custom 10 h.txt id x vx
+dump_modify h header no sort id buffer no colname -1 VX colname x X
+dump n all atom 10 n.txt
+dump_modify n colname 1 ID colname -5 Y colname -1 IZ sort id
+dump p all custom 1 p%.txt id x y xu ix iy
+dump_modify p pbc yes sort id format float %.12g nfile 1
+dump s all custom 1 s.txt id
+dump_modify s skip v_odd sort id
+dump m all custom 5 m.*.txt id
+dump_modify m maxfiles 2 sort id
+run 30
+"""
+    _same_files(tmp_path, deck, ["h.txt", "n.txt", "p0.txt", "s.txt", "m.25.txt", "m.30.txt"])
+    assert sorted(f.name for f in (tmp_path / "pylmp").glob("m.*.txt")) == \
+        sorted(f.name for f in (tmp_path / "lammps").glob("m.*.txt"))
+
+
 def test_dump_between_runs_and_write_dump(tmp_path):
     """A dump is not written twice at the step one run ends and the next begins; a dump
     defined between runs writes at the next run's setup; write_dump writes now."""

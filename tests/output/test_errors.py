@@ -72,7 +72,12 @@ C ;; dump_modify 1 colname 5 foo | C ;; dump_modify 1 colname foo bar |
 C ;; dump_modify 1 format 5 %g | C ;; dump_modify 1 format int %g | C ;; dump_modify 1 sort 3 ;; run 0 |
 C ;; dump_modify 1 region | C ;; dump_modify 1 units maybe |
 C ;; dump_modify 1 format line "%d" ;; run 0 | undump | undump nope | undump 1 2 |
-D ;; undump 1 ;; undump 1 | write_dump | write_dump all atom | write_dump all atom w.txt modify |
+D ;; undump 1 ;; undump 1 | D ;; dump_modify 1 skip e | D ;; dump_modify 1 skip v_nope ;; run 0 |
+D ;; dump_modify 1 skip v_a ;; run 0 | D ;; dump_modify 1 colname xs X |
+D ;; dump_modify 1 colname 9 X | D ;; dump_modify 1 colname -9 X | C ;; dump_modify 1 colname -3 X |
+C ;; dump_modify 1 colname 0 X | D ;; dump_modify 1 colname | D ;; dump_modify 1 maxfiles 2 |
+D ;; dump_modify 1 nfile 2 | D ;; dump_modify 1 fileper 2 | D ;; dump_modify 1 header maybe |
+D ;; dump_modify 1 pbc maybe | D ;; dump_modify 1 buffer maybe | write_dump | write_dump all atom | write_dump all atom w.txt modify |
 write_dump all atom w.txt foo | write_dump nope atom w.txt
 """
 COMPUTE = """compute | compute 2 all | compute 2 nope ke | compute 2 all foo | compute 2 all ke extra |

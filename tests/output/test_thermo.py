@@ -142,3 +142,21 @@ thermo_modify format float %.15g
 run 5
 """
     _same_tables(*both(tmp_path, deck))
+
+
+def test_warning_limit(tmp_path):
+    """thermo_modify warn: past 100 warnings LAMMPS suppresses them and says so at the next
+    thermo output; reset, N, always and ignore change the limit."""
+    warn = "thermo_modify temp t1\n"
+    deck = SCENE + "group g1 id 1\ncompute t1 g1 temp\nthermo_style custom step temp\n" + \
+        warn * 103 + "run 2\n" + warn + "thermo_modify warn reset\n" + warn + \
+        "thermo_modify warn 3\n" + warn * 2 + "run 2\n" + warn * 2 + \
+        "thermo_modify warn always\n" + warn + "run 1\nthermo_modify warn ignore\n" + warn + \
+        "run 1\nthermo_modify warn default\n" + warn + "run 1\n"
+    ref, ours = both(tmp_path, deck)
+    _same_tables(ref, ours)
+
+    def warnings(text):
+        return [line.split(" (")[0] for line in text.splitlines() if line.startswith("WARNING")]
+
+    assert warnings(ours.stdout) == warnings(ref.stdout)

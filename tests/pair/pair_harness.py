@@ -6,6 +6,7 @@ pair/neighbor/fix commands, pylmp.run's Verlet loop, the real neighbor engine)."
 from __future__ import annotations
 
 import io
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -27,7 +28,7 @@ STATE = ("x", "v", "omega", "f", "torque")
 STYLE_ARGS = {
     "gran/hooke": "2000.0 NULL 50.0 NULL 0.5",
     "gran/hooke/history": "2000.0 NULL 50.0 NULL 0.5",
-    "gran/hertz/history": "20000.0 NULL 500.0 NULL 0.5",
+    "gran/hertz/history": "8000.0 NULL 200.0 NULL 0.5",
 }
 
 
@@ -89,7 +90,8 @@ class Scene:
     seed: int = 2
     newton: bool = False
     dt: float = 1.0e-4
-    frozen: list = field(default_factory=list)      # atom IDs of a frozen group
+    frozen: list = field(default_factory=list)      # atom IDs of the group "frozen"
+    groups: dict = field(default_factory=dict)      # other groups: name -> atom IDs
 
     def __post_init__(self):
         rng = np.random.default_rng(self.seed)
@@ -105,6 +107,9 @@ class Scene:
     @property
     def n(self) -> int:
         return len(self.x)
+
+    def all_groups(self) -> dict:
+        return {**({"frozen": self.frozen} if self.frozen else {}), **self.groups}
 
     def data_file(self) -> str:
         def r(value) -> str:
@@ -128,8 +133,8 @@ class Scene:
         lines = [f"dimension {self.dimension}", "atom_style sphere",
                  f"boundary {self.boundary}", f"newton {'on' if self.newton else 'off'}",
                  "comm_modify vel yes", "read_data scene.data", f"timestep {self.dt!r}"]
-        if self.frozen:
-            lines.append("group frozen id " + " ".join(map(str, self.frozen)))
+        for name, ids in self.all_groups().items():
+            lines.append(f"group {name} id " + " ".join(map(str, ids)))
         return lines
 
 
@@ -146,15 +151,16 @@ def pair_commands(style: str, dampflag: int = 1, extra: str = "", frozen: bool =
     return lines
 
 
-def lammps_frames(scene: Scene, commands: list[str], nsteps: int, workdir: Path, every=1):
-    """Run the scene in LAMMPS; the dump frames (rows sorted by id) and the run."""
+def lammps_frames(scene: Scene, commands: list[str], nsteps, workdir: Path, every=1,
+                  script=None):
+    """Run the scene in LAMMPS: ``commands``, a per-atom dump every ``every`` steps, then
+    ``script`` (default ``run nsteps``). Returns the dump frames and the run."""
     workdir.mkdir(parents=True, exist_ok=True)
     (workdir / "scene.data").write_text(scene.data_file())
     deck = scene.head() + list(commands) + [
         f"dump d all custom {every} scene.dump " + " ".join(COLUMNS),
         "dump_modify d format float %.17g sort id",
-        f"run {nsteps}",
-    ]
+    ] + (list(script) if script is not None else [f"run {nsteps}"])
     result = run_lammps("\n".join(deck) + "\n", workdir)
     if result.returncode != 0:
         raise AssertionError("LAMMPS failed:\n" + result.stdout[-3000:] + result.stderr)
@@ -175,13 +181,17 @@ class _Recorder:
     def setup_banner(self, run): ...
 
     def setup(self, run):
-        self.write(self.lmp.system.ntimestep)
+        """Like a dump at run setup: the step is written unless the last run wrote it."""
+        step = self.lmp.system.ntimestep
+        if step not in self.frames:
+            self.write(step)
+        self.next = (step // self.every + 1) * self.every
 
     def write(self, step):
         a = self.lmp.system.atoms
         order = np.argsort(a.id)
         self.frames[step] = {name: getattr(a, name)[order].copy() for name in STATE}
-        self.next = step + self.every
+        self.next = (step // self.every + 1) * self.every
 
     def finish(self, run): ...
 
@@ -212,9 +222,9 @@ class InProcess:
         atoms.omega[rows] = scene.omega
         atoms.radius[rows] = radius
         atoms.rmass[rows] = mass
-        if scene.frozen:
-            bit = system.groups.create("frozen")
-            atoms.mask[np.asarray(scene.frozen) - 1] |= bit
+        for name, ids in scene.all_groups().items():
+            bit = system.groups.create(name)
+            atoms.mask[np.asarray(ids, dtype=np.int64) - 1] |= bit
         self.system = system
         self.neighbor = Neighbor(self)
         self.output = _Recorder(self, every)
@@ -273,16 +283,28 @@ def scaled_errors(ref_frames, ours: dict, steps=None) -> dict[str, float]:
     return errors
 
 
+def error_message(text: str) -> str:
+    """The message of the first ERROR a run printed (all its lines), without LAMMPS's
+    source location."""
+    lines = text.splitlines()
+    for k, line in enumerate(lines):
+        if line.startswith("ERROR"):
+            message = [line.split(": ", 1)[1]]
+            for more in lines[k + 1:]:
+                if re.match(r"^(Last (input line|command)|For more information)", more):
+                    break
+                message.append(more)
+            return re.sub(r"\s*\((src/|\S+\.cpp:)[^)]*\)$", "", "\n".join(message))
+    raise AssertionError("no ERROR in:\n" + text[-2000:])
+
+
 def lammps_error(tmp_path: Path, scene: Scene, commands: list[str]) -> str:
     """The ERROR message LAMMPS prints for the scene's deck ending in ``commands``."""
     workdir = tmp_path / "lammps_error"
     workdir.mkdir(parents=True, exist_ok=True)
     (workdir / "scene.data").write_text(scene.data_file())
     result = run_lammps("\n".join(scene.head() + list(commands)) + "\n", workdir)
-    for line in (result.stdout + result.stderr).splitlines():
-        if line.startswith("ERROR"):
-            return line.split(": ", 1)[1].rsplit(" (", 1)[0]
-    raise AssertionError("LAMMPS accepted:\n" + "\n".join(commands))
+    return error_message(result.stdout + result.stderr)
 
 
 def pylmp_error(scene: Scene, commands: list[str]) -> str:
@@ -294,5 +316,5 @@ def pylmp_error(scene: Scene, commands: list[str]) -> str:
             else:
                 lmp.command(line)
     except LammpsError as err:
-        return err.message
+        return err.message.rstrip("\n")
     raise AssertionError("pylmp accepted: " + "; ".join(commands))

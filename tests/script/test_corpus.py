@@ -9,7 +9,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
-from harness import DECKS, error_lines, error_message, printed, run_pylmp, run_reference
+from script_harness import (DECKS, error_lines, error_message, printed, run_pylmp,
+                            run_reference)
 
 # deck -> (extra files it reads, -var variables)
 DECKS_OK = {

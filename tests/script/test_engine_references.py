@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import re
 
-from harness import DECKS, run_pylmp, run_reference
+from script_harness import DECKS, run_pylmp, run_reference
 
 DECK = "in.references"
 

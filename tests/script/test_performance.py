@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from harness import printed, run_pylmp
+from script_harness import printed, run_pylmp
 
 
 @pytest.mark.parametrize("line", [

@@ -37,8 +37,12 @@ class DumpAtom(Dump):
     def init_style(self) -> None:
         self.size_one = len(self._names())
 
-    def columns_text(self) -> str:
-        return " ".join(self._names())
+    def column_words(self) -> list[str]:
+        return self._names()
+
+    def colname_slots(self) -> int:
+        # LAMMPS keeps names for all eight columns dump atom can have (with image flags)
+        return 8
 
     def pack(self, chosen: np.ndarray) -> list[np.ndarray]:
         return [attribute(self.system, name)[chosen] for name in self._names()]

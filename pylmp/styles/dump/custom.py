@@ -43,7 +43,6 @@ class DumpCustom(Dump):
             raise LammpsError("No dump custom arguments specified")
         self.fields = [self._parse(word) for word in expand_args(lmp, args, peratom=True)]
         self.size_one = len(self.fields)
-        self.colnames = [""] * self.size_one
         self.format_int_user = ""
         self.format_float_user = ""
         self.format_column_user = [""] * self.size_one
@@ -105,7 +104,7 @@ class DumpCustom(Dump):
             if icol < 0 or icol >= self.size_one:
                 raise LammpsError(f"Unknown dump_modify format ID keyword: {what}")
             self.format_column_user[icol] = fmt
-        return 3
+        return True
 
     def modify_param(self, args: list[str]) -> int:
         key = args[0]
@@ -148,26 +147,14 @@ class DumpCustom(Dump):
                     "Number of dump_modify element names does not match number of atom types")
             self.typenames = list(args[1: ntypes + 1])
             return ntypes + 1
-        if key == "colname":
-            if len(args) >= 2 and args[1] == "default":
-                self.colnames = [""] * self.size_one
-                return 2
-            if len(args) < 3:
-                raise LammpsError("Illegal dump_modify colname command: missing argument(s)")
-            icol = self._colname_index(args[1])
-            if icol < 0:
-                raise LammpsError(f"Incorrect dump_modify arguments: colname {args[1]} {args[2]}")
-            self.colnames[icol] = args[2]
-            return 3
+        if key == "refresh":
+            raise LammpsError("dump_modify refresh is not supported by pylmp")
         return 0
 
-    def _colname_index(self, word: str) -> int:
+    def colname_index(self, word: str) -> int:
+        """colname takes a column number or the attribute as written."""
         if re.fullmatch(r"[+-]?\d+", word):
-            icol = int(word)
-            if icol < 0:
-                icol += self.size_one + 1
-            icol -= 1
-            return icol if 0 <= icol < self.size_one else -1
+            return super().colname_index(word)
         for i, field in enumerate(self.fields):
             if field.word == word:
                 return i
@@ -193,8 +180,8 @@ class DumpCustom(Dump):
         if field.source == "v" and not values.variable_exists(self.lmp, field.name):
             raise LammpsError(f"Could not find dump custom variable name {field.name}")
 
-    def columns_text(self) -> str:
-        return " ".join(c or f.word for c, f in zip(self.colnames, self.fields))
+    def column_words(self) -> list[str]:
+        return [field.word for field in self.fields]
 
     def _values(self, column: Column) -> np.ndarray:
         system = self.system

@@ -103,7 +103,8 @@ class GranularPair(Pair):
         system = self.system
         ntypes = system.atoms.ntypes
         if self.setflag is None or self.setflag.shape[0] != ntypes + 1:
-            raise LammpsError("All pair coeffs are not set")
+            raise LammpsError("All pair coeffs are not set. Status:\n"
+                              "Pair style not yet initialized\n")
         if not all(self.setflag[i, i] for i in range(1, ntypes + 1)):
             status = "".join(
                 f"{i:6d} {j:6d}: is {'' if self.setflag[i, j] else 'not '}set\n"

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from harness import run_pylmp
+from script_harness import run_pylmp
 from pylmp import registry
 
 REPO = Path(__file__).resolve().parents[2]
