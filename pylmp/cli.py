@@ -3,6 +3,8 @@ pylmp's own options with double dashes.
 
     pylmp -in in.pour -var seed 123 -log none
     pylmp < in.pour
+    pylmp compare in.pour --report r.json --plot p.png
+    pylmp --engine lammps --np 4 -in in.pour
 """
 
 from __future__ import annotations
@@ -22,6 +24,8 @@ BANNER = f"pylmp {__version__} (LAMMPS {LAMMPS_SYNTAX} syntax)"
 
 USAGE = f"""\
 Usage: pylmp [options] [< input]
+       pylmp compare DECK [-var NAME VALUE ...] [--report R.json] [--plot P.png] [--rtol X]
+       pylmp --engine lammps [--np N] [lmp options]
 
 Options, as lmp's:
   -in/-i FILE            read commands from FILE (default: standard input)
@@ -38,6 +42,9 @@ Options, as lmp's:
 
 pylmp's own options:
   --allow-shell          let the deck's shell command run programs
+  --engine pylmp|lammps  lammps: hand the same command line to LAMMPS (the lmp of the
+                         lammps package), e.g. when a deck outgrows one core
+  --np N                 with --engine lammps: run it as mpirun -np N lmp ...
   --version              print the version and exit
 """
 
@@ -226,9 +233,43 @@ def help_text() -> str:
     return "\n".join(parts)
 
 
+def split_engine(argv: list[str]) -> tuple[str, int, list[str]]:
+    """Take --engine and --np out of the command line: (engine, nprocs, the rest)."""
+    engine, nprocs, rest = "pylmp", 1, []
+    i = 0
+    while i < len(argv):
+        if argv[i] in ("--engine", "--np"):
+            if i + 1 >= len(argv):
+                raise _invalid(argv[i])
+            if argv[i] == "--engine":
+                engine = argv[i + 1]
+                if engine not in ("pylmp", "lammps"):
+                    raise LammpsError(f"Unknown engine {engine}: expected pylmp or lammps")
+            else:
+                if not argv[i + 1].isdigit() or int(argv[i + 1]) < 1:
+                    raise LammpsError(f"Invalid --np value {argv[i + 1]}")
+                nprocs = int(argv[i + 1])
+            i += 2
+        else:
+            rest.append(argv[i])
+            i += 1
+    if nprocs > 1 and engine != "lammps":
+        raise LammpsError("--np needs --engine lammps: pylmp runs on one core")
+    return engine, nprocs, rest
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["compare"]:
+        from .compare.command import main as compare_main
+
+        return compare_main(argv[1:])
     try:
+        engine, nprocs, argv = split_engine(argv)
+        if engine == "lammps":
+            from .compare.handoff import run_in_lammps
+
+            return run_in_lammps(argv, nprocs)
         opts = parse_args(argv)
         if opts.version:
             print(BANNER)

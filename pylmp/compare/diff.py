@@ -134,6 +134,9 @@ def compare_dump(ref_path: Path, cand_path: Path) -> list[FrameDiff]:
             continue
         err = scaled_errors(rf.data, cf.data)
         row, col = np.unravel_index(int(np.argmax(err)), err.shape)
+        if err[row, col] == 0.0:
+            out.append(FrameDiff(rf.step, 0.0, None, None))
+            continue
         atom = int(rf.data[row, rf.columns.index("id")]) if "id" in rf.columns else None
         out.append(FrameDiff(rf.step, float(err[row, col]), rf.columns[col], atom))
     return out

@@ -66,6 +66,7 @@ KEYWORDS = {
     "cpu": ("CPU", FLOAT, "cpu", ()),
     "tpcpu": ("T/CPU", FLOAT, "tpcpu", ()),
     "spcpu": ("S/CPU", FLOAT, "spcpu", ()),
+    "cpuuse": ("%CPU", FLOAT, "cpuuse", ()),
     "cpuremain": ("CPULeft", FLOAT, "cpuremain", ()),
     "part": ("Part", INT, "part", ()),
     "timeremain": ("TimeoutLeft", FLOAT, "timeremain", ()),
@@ -102,6 +103,15 @@ KEYWORDS = {
     "xy": ("Xy", FLOAT, "zero", ()),
     "xz": ("Xz", FLOAT, "zero", ()),
     "yz": ("Yz", FLOAT, "zero", ()),
+    "avecx": ("Avecx", FLOAT, "lx", ()),
+    "avecy": ("Avecy", FLOAT, "zero", ()),
+    "avecz": ("Avecz", FLOAT, "zero", ()),
+    "bvecx": ("Bvecx", FLOAT, "zero", ()),
+    "bvecy": ("Bvecy", FLOAT, "ly", ()),
+    "bvecz": ("Bvecz", FLOAT, "zero", ()),
+    "cvecx": ("Cvecx", FLOAT, "zero", ()),
+    "cvecy": ("Cvecy", FLOAT, "zero", ()),
+    "cvecz": ("Cvecz", FLOAT, "lz", ()),
     "xlat": ("Xlat", FLOAT, "xlat", ()),
     "ylat": ("Ylat", FLOAT, "ylat", ()),
     "zlat": ("Zlat", FLOAT, "zlat", ()),
@@ -129,7 +139,7 @@ KEYWORDS = {
 
 # keywords a variable may not read between runs (Thermo::evaluate_keyword)
 MAXSMALLINT = 0x7FFFFFFF
-_RUN_ONLY = ("elapsed", "elaplong", "cpu", "tpcpu", "spcpu", "cpuremain")
+_RUN_ONLY = ("elapsed", "elaplong", "cpu", "tpcpu", "spcpu", "cpuuse", "cpuremain")
 _PRESSURE_VECTOR = {"pxx": 0, "pyy": 1, "pzz": 2, "pxy": 3, "pxz": 4, "pyz": 5}
 
 
@@ -646,6 +656,9 @@ class Thermo:
         self.last_spcpu = new_cpu
         return value
 
+    def _cpuuse(self, _=None):
+        return self.lmp.output.timer.cpu_use() if self.firststep else 0.0
+
     def _cpuremain(self, _=None):
         if not self.firststep:
             return 0.0
@@ -828,31 +841,29 @@ class Thermo:
         system = self.lmp.system
         self.natoms = system.atoms.n
         self.normflag = self.normvalue if self.natoms else False
-        in_run = system.run_state is not None
-        if word in _RUN_ONLY and not in_run:
-            raise LammpsError("This variable thermo keyword cannot be used between runs")
+        if word in _RUN_ONLY and system.run_state is None:
+            raise LammpsError(f"The variable thermo keyword {word} cannot be used between runs")
         needs = KEYWORDS[word][3]
         if "pe" in needs:
-            self._check_current(word, self.pe, "potential energy", SCALAR)
+            self._make_current(word, self.pe, "potential energy", SCALAR)
         if "temp" in needs:
-            self._check_current(word, self.temperature, "temperature", SCALAR)
+            self._make_current(word, self.temperature, "temperature", SCALAR)
         if "press" in needs:
-            self._check_current(word, self.pressure, "press", SCALAR)
+            self._make_current(word, self.pressure, "press", SCALAR)
         if "pvector" in needs:
-            self._check_current(word, self.pressure, "press", VECTOR)
+            self._make_current(word, self.pressure, "press", VECTOR)
         return float(getattr(self, "_" + KEYWORDS[word][2])())
 
-    def _check_current(self, word: str, compute, what: str, which: str) -> None:
+    def _make_current(self, word: str, compute, what: str, which: str) -> None:
+        """During a run the compute is brought up to this step; between runs LAMMPS uses the
+        value it has, computing it only if it has none since the run's setup."""
         if compute is None:
             raise LammpsError(
                 f"Thermo keyword {word} in variable requires thermo to use/init {what}")
-        step = self.lmp.system.ntimestep
         invoked = compute.invoked_scalar if which == SCALAR else compute.invoked_vector
-        if self.lmp.system.run_state is None:
-            if invoked != step:
-                raise LammpsError(f"Compute {compute.style_name} {compute.id} used in variable "
-                                  "thermo keyword between runs is not current")
-        elif invoked != step:
+        current = (invoked == self.lmp.system.ntimestep if self.lmp.system.run_state is not None
+                   else invoked >= 0)
+        if not current:
             if which == SCALAR:
                 compute.compute_scalar()
             else:

@@ -37,3 +37,8 @@ class Timer:
     def elapsed(self) -> float:
         """Wall seconds since the loop began (thermo keyword cpu)."""
         return time.perf_counter() - self.t_start
+
+    def cpu_use(self) -> float:
+        """Percent of the wall time since the loop began spent on the CPU (keyword cpuuse)."""
+        wall = self.elapsed()
+        return (time.process_time() - self.cpu_start) / wall * 100.0 if wall > 0.0 else 0.0

@@ -23,7 +23,7 @@ fix 3 all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 10.0
 
 KEYWORDS = ("step atoms temp ke etotal pe evdwl ecoul epair ebond eangle edihed eimp emol "
             "elong etail ecouple econserve vol density lx ly lz xlo xhi ylo yhi zlo "
-            "zhi xy xz yz xlat ylat zlat bonds angles dihedrals impropers dt time elapsed "
+            "zhi xy xz yz avecx avecy avecz bvecx bvecy bvecz cvecx cvecy cvecz xlat ylat zlat bonds angles dihedrals impropers dt time elapsed "
             "elaplong part fmax fnorm nbuild ndanger cella cellb cellc cellalpha cellbeta "
             "cellgamma")
 
@@ -142,6 +142,28 @@ thermo_modify format float %.15g
 run 5
 """
     _same_tables(*both(tmp_path, deck))
+
+
+def test_keywords_in_variables_between_runs(tmp_path):
+    """Between runs a thermo keyword in a variable uses the value its compute has (stale
+    after velocities change), computing it only if it has none since the run's setup."""
+    deck = SCENE + """
+run 0
+velocity all set 1 1 1
+variable t equal temp
+variable p equal pxx
+variable e equal etotal
+variable s equal step
+print "VALUES $t $p $e $s $(vol) $(atoms) $(lx) $(dt) $(time)"
+run 3
+print "VALUES $t $p $e $s"
+"""
+    ref, ours = both(tmp_path, deck)
+
+    def printed(text):
+        return [line for line in text.splitlines() if line.startswith("VALUES")]
+
+    assert printed(ours.stdout) == printed(ref.stdout)
 
 
 def test_warning_limit(tmp_path):

@@ -19,6 +19,10 @@ class LammpsCompute(Compute):
         self.invoked_vector = -1
         self.invoked_peratom = -1
 
+    def init(self) -> None:
+        """Modify::init: a new run computes everything afresh."""
+        self.invoked_scalar = self.invoked_vector = self.invoked_peratom = -1
+
     def setup(self) -> None:
         """Modify::setup at each run's setup, before the fixes' setup."""
 

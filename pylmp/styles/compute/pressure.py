@@ -61,6 +61,7 @@ class ComputePressure(LammpsCompute):
         return temperature
 
     def init(self) -> None:
+        super().init()
         if self.keflag:
             self._temperature()
 

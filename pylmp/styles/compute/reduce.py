@@ -148,6 +148,7 @@ class ComputeReduce(LammpsCompute):
                               + more_info(20))
 
     def init(self) -> None:
+        super().init()
         for inp in self.inputs:
             self._check(inp)
 

@@ -1,0 +1,404 @@
+"""Run-time guards: stop a run with an ERROR naming the atoms, the step and the likely cause
+where LAMMPS would go on silently with NaN, or end later with a cryptic ``Lost atoms``.
+
+Per step, in the Verlet loop (pylmp.run calls the hooks of ``step_hooks``):
+
+* after the drift (initial_integrate, post_integrate; before atoms can be lost through a
+  boundary): positions finite, and no atom moved farther in this step than both its radius
+  and half the neighbor skin (the distance the skin guarantees between two checks). An atom
+  that does is out of control: the contact it came from was integrated with too large a
+  timestep, or it was pushed out of a deep overlap.
+* after the forces and the last half kick (before thermo and dump output): positions,
+  velocities, forces, angular velocities and torques finite; so no output ever shows NaN.
+  When the neighbor list may have gone stale (neigh_modify every > 1, delay > 0 or check no)
+  and an atom moved more than half the skin since the build, the contacts are searched
+  exactly and a contact missing from the list is an error.
+* after the setup force computation, before the first output: the same finite check.
+
+A non-finite value is traced to its cause: coincident centres (a contact with no normal), a
+centre on a wall plane, or a timestep too large for the contact (pylmp.contact_time). Before
+the error is raised, dump files and the log are flushed. Each check is one numba pass over the
+atom arrays; benchmarks/tradeoff measures what they cost.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from . import contact_time
+from .errors import LammpsError
+
+MAX_NAMED = 5   # atom IDs an error message lists
+
+# switched off only to measure what the guards cost (benchmarks/tradeoff)
+ENABLED = True
+
+
+# -- kernels ------------------------------------------------------------------------------------
+@njit(cache=True)
+def _drift_check(x, x0, radius, n, half_skin_sq):
+    """The first atom with a non-finite position or a step longer than its radius and half the
+    skin, and the length of that step (-1, 0 if none)."""
+    for i in range(n):
+        dx = x[i, 0] - x0[i, 0]
+        dy = x[i, 1] - x0[i, 1]
+        dz = x[i, 2] - x0[i, 2]
+        rsq = dx * dx + dy * dy + dz * dz
+        if not math.isfinite(rsq):
+            return i, rsq
+        if rsq > half_skin_sq and rsq > radius[i] * radius[i]:
+            return i, math.sqrt(rsq)
+    return -1, 0.0
+
+
+@njit(cache=True)
+def _first_nonfinite(x, v, f, omega, torque, n):
+    """The first atom with a non-finite x, v, f, omega or torque component, else -1."""
+    for i in range(n):
+        s = 0.0   # stays 0 unless some component is inf or NaN (inf * 0 is NaN)
+        for d in range(3):
+            s += (x[i, d] * 0.0 + v[i, d] * 0.0 + f[i, d] * 0.0 + omega[i, d] * 0.0
+                  + torque[i, d] * 0.0)
+        if s != s:
+            return i
+    return -1
+
+
+@njit(cache=True)
+def _moved_beyond(x, xhold, n, limit_sq):
+    """Whether some atom moved more than sqrt(limit_sq) since xhold."""
+    for i in range(n):
+        dx = x[i, 0] - xhold[i, 0]
+        dy = x[i, 1] - xhold[i, 1]
+        dz = x[i, 2] - xhold[i, 2]
+        if dx * dx + dy * dy + dz * dz > limit_sq:
+            return True
+    return False
+
+
+@njit(cache=True)
+def _contacts_of(c, x, radius, n, prd, periodic):
+    """Atoms touching atom c (minimum image in periodic dimensions)."""
+    out = np.empty(n, np.int64)
+    m = 0
+    for a in range(n):
+        if a == c:
+            continue
+        rsq = 0.0
+        for d in range(3):
+            delta = x[c, d] - x[a, d]
+            if periodic[d]:
+                if delta > 0.5 * prd[d]:
+                    delta -= prd[d]
+                elif delta < -0.5 * prd[d]:
+                    delta += prd[d]
+            rsq += delta * delta
+        radsum = radius[c] + radius[a]
+        if rsq < radsum * radsum:
+            out[m] = a
+            m += 1
+    return out[:m]
+
+
+# -- the guard ----------------------------------------------------------------------------------
+class RunGuard:
+    """The checks of one run (settings are read at run setup)."""
+
+    def __init__(self, lmp):
+        self.lmp = lmp
+        system = lmp.system
+        settings = system.neighbor
+        skin = system.skin
+        self.half_skin = 0.5 * skin
+        self.half_skin_sq = self.half_skin * self.half_skin
+        # with a check at every step the list is rebuilt before it can miss a contact
+        self.list_may_go_stale = (settings.every > 1 or settings.delay > 0
+                                  or not settings.check or settings.once)
+        self.x0 = np.zeros((0, 3))
+        self.xhold = np.zeros((0, 3))
+        self.built_step = system.ntimestep
+        self.last_list = None
+
+    # the hooks pylmp.run calls
+    def step_start(self) -> None:
+        atoms = self.lmp.system.atoms
+        if self.x0.shape[0] < atoms.n:
+            self.x0 = np.empty((max(atoms.n, 2 * self.x0.shape[0]), 3))
+        self.x0[: atoms.n] = atoms.x
+
+    def after_drift(self) -> None:
+        atoms = self.lmp.system.atoms
+        i, step_length = _drift_check(atoms.x, self.x0, atoms.radius, atoms.n,
+                                      self.half_skin_sq)
+        if i >= 0:
+            if not math.isfinite(step_length):
+                self.fail(self.nonfinite_message(i, "position"))
+            self.fail(self.runaway_message(i, step_length))
+
+    def before_force(self) -> None: ...
+
+    def after_final(self, plan) -> None: ...
+
+    def after_step(self) -> None:
+        atoms = self.lmp.system.atoms
+        i = _first_nonfinite(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.torque, atoms.n)
+        if i >= 0:
+            self.fail(self.nonfinite_message(i))
+        if self.list_may_go_stale:
+            self.check_list()
+
+    def setup_done(self) -> None:
+        """After the setup forces, before the first thermo row and dump."""
+        self.after_step()
+
+    # -- stale neighbor lists ---------------------------------------------------------------
+    def check_list(self) -> None:
+        system = self.lmp.system
+        nlist = getattr(self.lmp.neighbor, "list", None)
+        if nlist is None or system.pair is None:
+            return
+        atoms = system.atoms
+        if nlist is not self.last_list:
+            self.last_list = nlist
+            self.xhold = atoms.x.copy()
+            self.built_step = system.ntimestep
+            return
+        if _moved_beyond(atoms.x, self.xhold, atoms.n, self.half_skin_sq):
+            missing = self.missing_contact(nlist)
+            if missing is not None:
+                self.fail(self.stale_message(*missing))
+
+    def missing_contact(self, nlist):
+        """(row a, row b): a touching pair the list lacks, among atoms that moved more than
+        half the skin since the build; None if the list still has every contact."""
+        system = self.lmp.system
+        atoms = system.atoms
+        moved = np.flatnonzero(np.sum((atoms.x - self.xhold) ** 2, axis=1) > self.half_skin_sq)
+        tag = nlist.tag
+        rows = np.repeat(np.arange(nlist.nlocal), np.diff(nlist.first))
+        listed = set(zip(tag[rows].tolist(), tag[nlist.jlist].tolist()))
+        settings = system.neighbor
+        prd = system.box.prd
+        periodic = system.box.periodic
+        for c in moved:
+            for a in _contacts_of(c, atoms.x, atoms.radius, atoms.n, prd, periodic):
+                ti, tj = int(atoms.id[c]), int(atoms.id[a])
+                if (ti, tj) in listed or (tj, ti) in listed:
+                    continue
+                if (atoms.type[c], atoms.type[a]) in settings.exclude_types or \
+                        (atoms.type[a], atoms.type[c]) in settings.exclude_types:
+                    continue
+                if any((atoms.mask[c] & g1 and atoms.mask[a] & g2)
+                       or (atoms.mask[c] & g2 and atoms.mask[a] & g1)
+                       for g1, g2 in settings.exclude_groups):
+                    continue
+                return c, a
+        return None
+
+    # -- messages ---------------------------------------------------------------------------
+    def ids(self, rows) -> str:
+        ids = [str(int(self.lmp.system.atoms.id[r])) for r in rows[:MAX_NAMED]]
+        more = f" (and {len(rows) - MAX_NAMED} more)" if len(rows) > MAX_NAMED else ""
+        return " ".join(ids) + more
+
+    def nonfinite_message(self, first: int, what: str | None = None) -> str:
+        system = self.lmp.system
+        a = system.atoms
+        bad = ~(np.isfinite(a.x).all(axis=1) & np.isfinite(a.v).all(axis=1)
+                & np.isfinite(a.f).all(axis=1) & np.isfinite(a.omega).all(axis=1)
+                & np.isfinite(a.torque).all(axis=1))
+        rows = np.flatnonzero(bad)
+        if len(rows) == 0:
+            rows = np.array([first])
+        if what is None:
+            kinds = [name for name in ("position", "velocity", "force", "angular velocity",
+                                       "torque")
+                     if not np.isfinite(getattr(a, _COLUMN[name])[rows]).all()]
+            what = "/".join(kinds) or "value"
+        plural = "s" if len(rows) > 1 else ""
+        return (f"Non-finite {what} on atom{plural} {self.ids(rows)} at step "
+                f"{system.ntimestep}: {cause_of_nonfinite(self.lmp)}")
+
+    def runaway_message(self, i: int, length: float) -> str:
+        system = self.lmp.system
+        a = system.atoms
+        step = np.sqrt(np.sum((a.x - self.x0[: a.n]) ** 2, axis=1))
+        rows = np.flatnonzero((step > self.half_skin) & (step > a.radius))
+        return (f"Atom{'s' if len(rows) > 1 else ''} {self.ids(rows)} moved {length:.4g} in "
+                f"one step at step {system.ntimestep}, more than the radius "
+                f"({a.radius[i]:.4g}) and half the neighbor skin ({self.half_skin:.4g}): "
+                f"{cause_of_runaway(self.lmp)}")
+
+    def stale_message(self, c: int, a: int) -> str:
+        system = self.lmp.system
+        atoms = system.atoms
+        moved = float(np.sqrt(np.sum((atoms.x[c] - self.xhold[c]) ** 2)))
+        return (f"Atom {int(atoms.id[c])} moved {moved:.4g} since the neighbor list was built "
+                f"at step {self.built_step}, more than half the skin ({self.half_skin:.4g}), "
+                f"and its contact with atom {int(atoms.id[a])} is missing from the list at "
+                f"step {system.ntimestep}: use neigh_modify every 1 delay 0 check yes or a "
+                "larger neighbor skin")
+
+    def fail(self, message: str):
+        flush_outputs(self.lmp)
+        raise LammpsError(message)
+
+
+_COLUMN = {"position": "x", "velocity": "v", "force": "f", "angular velocity": "omega",
+           "torque": "torque"}
+
+
+class _Chain:
+    """The guard's hooks, then the run style's (pylmp/accurate adds work to the step)."""
+
+    def __init__(self, *parts):
+        self.parts = [p for p in parts if p is not None]
+
+    def step_start(self):
+        for p in self.parts:
+            p.step_start()
+
+    def after_drift(self):
+        for p in self.parts:
+            p.after_drift()
+
+    def before_force(self):
+        for p in self.parts:
+            p.before_force()
+
+    def after_final(self, plan):
+        for p in self.parts:
+            p.after_final(plan)
+
+    def after_step(self):
+        for p in self.parts:
+            p.after_step()
+
+    def setup_done(self):
+        for p in self.parts:
+            p.setup_done()
+
+
+class _NoGuard:
+    def step_start(self): ...
+    def after_drift(self): ...
+    def before_force(self): ...
+    def after_final(self, plan): ...
+    def after_step(self): ...
+    def setup_done(self): ...
+
+
+def step_hooks(lmp, plan):
+    """What pylmp.run's loop calls each step: the guards and the run style's extra work."""
+    guard = RunGuard(lmp) if ENABLED else None
+    style = getattr(lmp.system, "run_style", None)
+    stepper = style.stepper(lmp, plan) if style is not None else None
+    if stepper is None:
+        return guard if guard is not None else _NoGuard()
+    return _Chain(stepper, guard)
+
+
+# -- causes -------------------------------------------------------------------------------------
+def coincident_pairs(lmp) -> list[tuple[int, int]]:
+    """Row pairs of atoms whose centres coincide exactly (a contact with no normal)."""
+    atoms = lmp.system.atoms
+    if atoms.n < 2:
+        return []
+    x = atoms.x
+    finite = np.flatnonzero(np.isfinite(x).all(axis=1))
+    _, inverse, counts = np.unique(x[finite], axis=0, return_inverse=True,
+                                   return_counts=True)
+    pairs = []
+    for group in np.flatnonzero(counts > 1):
+        rows = finite[np.flatnonzero(inverse.ravel() == group)]
+        pairs.append((int(rows[0]), int(rows[1])))
+    return pairs
+
+
+def centres_on_walls(lmp) -> list[tuple[int, object]]:
+    """(row, fix) of grains whose centre lies on a granular wall (a contact with no normal)."""
+    from .engine import walls
+
+    system = lmp.system
+    atoms = system.atoms
+    found = []
+    for fix in system.fixes:
+        if fix.style_name != "wall/gran" or not atoms.n:
+            continue
+        in_group = (atoms.mask & fix.groupbit) != 0
+        if fix.wallstyle == walls.ZCYLINDER:
+            rxy = np.hypot(atoms.x[:, 0], atoms.x[:, 1])
+            on = in_group & ((rxy == fix.cylradius) | ((rxy == 0.0)
+                                                      & (fix.cylradius <= atoms.radius)))
+        else:
+            xd = atoms.x[:, fix.wallstyle]
+            on = in_group & ((xd == fix.lo) | (xd == fix.hi))
+        found += [(int(r), fix) for r in np.flatnonzero(on)]
+    return found
+
+
+def _timestep_cause(lmp, fallback: str) -> str:
+    found = contact_time.estimate(lmp)
+    dt = lmp.system.dt
+    if found is not None and found.steps(dt) < contact_time.MIN_STEPS_PER_CONTACT:
+        return (f"the timestep is too large for the contact (dt = {dt:g}, shortest contact "
+                f"time t_c = {found.t_c:.4g} from {found.source}: {found.steps(dt):.3g} steps "
+                "per contact)")
+    return fallback
+
+
+def cause_of_nonfinite(lmp) -> str:
+    atoms = lmp.system.atoms
+    pairs = coincident_pairs(lmp)
+    if pairs:
+        a, b = pairs[0]
+        return (f"atoms {int(atoms.id[a])} and {int(atoms.id[b])} have coincident centres "
+                "(a contact with no normal direction)")
+    on_wall = centres_on_walls(lmp)
+    if on_wall:
+        row, fix = on_wall[0]
+        return (f"atom {int(atoms.id[row])} has its centre on the wall of fix {fix.id} "
+                "(a contact with no normal direction)")
+    return _timestep_cause(lmp, "a force diverged (an overlap too deep for the timestep, or "
+                                "a fix or variable producing inf/NaN)")
+
+
+def cause_of_runaway(lmp) -> str:
+    return _timestep_cause(lmp, "the timestep is too large for its contacts, or it was pushed "
+                                "out of a deep overlap")
+
+
+def arithmetic_error(lmp, exc: ArithmeticError) -> LammpsError:
+    """A kernel divided by zero (numba raises where C++ yields inf): the same diagnosis."""
+    flush_outputs(lmp)
+    system = lmp.system
+    pairs = coincident_pairs(lmp)
+    if pairs:
+        rows = np.array(sorted({r for p in pairs for r in p}))
+        ids = " ".join(str(int(system.atoms.id[r])) for r in rows[:MAX_NAMED])
+        return LammpsError(f"Non-finite force on atoms {ids} at step {system.ntimestep}: "
+                           f"{cause_of_nonfinite(lmp)}")
+    on_wall = centres_on_walls(lmp)
+    if on_wall:
+        ids = " ".join(str(int(system.atoms.id[r])) for r, _ in on_wall[:MAX_NAMED])
+        return LammpsError(f"Non-finite force on atom {ids} at step {system.ntimestep}: "
+                           f"{cause_of_nonfinite(lmp)}")
+    return LammpsError(f"Division by zero in the forces at step {system.ntimestep} ({exc}): "
+                       f"{cause_of_nonfinite(lmp)}")
+
+
+def flush_outputs(lmp) -> None:
+    """Dump files and screen/log to disk: what was written so far survives the stop."""
+    for dump in getattr(lmp.system, "dumps", []):
+        fp = getattr(dump, "fp", None)
+        if fp is not None:
+            try:
+                fp.flush()
+            except (OSError, ValueError):
+                pass
+    out = getattr(lmp, "out", None)
+    if out is not None:
+        out.flush()
