@@ -16,7 +16,6 @@ from .commands.comm import warn_zero_comm_cutoff
 from .engine import neighbor as engine
 from .errors import LammpsError
 
-BIG = 1.0e20
 CUT2BIN_RATIO = 100
 MAXSMALLINT = 0x7FFFFFFF
 
@@ -26,7 +25,7 @@ class NeighList:
     list of pairs (i owned, j owned or ghost) within radi + radj + skin."""
 
     def __init__(self, lmp, cutghost: float, skin: float, cutneighmax: float, newton: bool,
-                 exclusions, with_pairs: bool):
+                 exclusions, with_pairs: bool, size_hint: int = 0):
         system = lmp.system
         atoms = system.atoms
         box = system.box
@@ -43,6 +42,7 @@ class NeighList:
         self.nsq = system.neighbor.style == "nsq"
         self.one = system.neighbor.one
         self.exclusions = exclusions
+        self.size_hint = size_hint
         maxneed = np.zeros(3, np.int64)
         prd = box.prd
         for d in range(system.dimension):
@@ -75,12 +75,12 @@ class NeighList:
         if self.nsq:
             first, jlist, touching = engine.build_half_size_nsq(
                 xall, self.radius, self.type, self.tag, self.mask, self.nlocal, self.skin,
-                self.newton, ex_type, ex1, ex2)
+                self.newton, ex_type, ex1, ex2, self.size_hint)
         else:
             first, jlist, touching = engine.build_half_size(
                 xall, self.radius, self.type, self.mask, self.nlocal, self.skin, self.newton,
                 self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.cutneighmax,
-                self.cutghost, self.binsize)
+                self.cutghost, self.binsize, self.size_hint)
         if self.nlocal and int(np.diff(first).max()) > self.one:
             raise LammpsError("Neighbor list overflow, boost neigh_modify one")
         return first, jlist, touching
@@ -137,7 +137,6 @@ class Neighbor:
         self.lastcall = -1
         self.list: NeighList | None = None
         self.cutneighmax = 0.0
-        self.cutneighmin = 0.0
         self.cutghost = 0.0
         self.skin = 0.0
         self.triggersq = 0.0
@@ -174,13 +173,11 @@ class Neighbor:
 
         ntypes = system.atoms.ntypes
         pair = system.pair
-        self.cutneighmin = BIG
         self.cutneighmax = 0.0
         for i in range(1, ntypes + 1):
             for j in range(1, ntypes + 1):
                 cutoff = math.sqrt(pair.cutsq[i, j]) if pair is not None else 0.0
                 cut = cutoff + (self.skin if cutoff > 0.0 else 0.0)
-                self.cutneighmin = min(self.cutneighmin, cut)
                 self.cutneighmax = max(self.cutneighmax, cut)
         self.cutghost = max(self.cutneighmax, system.comm_cutoff or 0.0)
 
@@ -230,12 +227,7 @@ class Neighbor:
         newton = system.newton_pair
         omp = system.pair is not None and system.pair.name_given.endswith("/omp")
         bbox = system.box.hi - system.box.lo
-        if s.binsize > 0.0:
-            binsize = s.binsize
-        else:
-            binsize = 0.5 * self.cutneighmax
-        if binsize == 0.0:
-            binsize = float(bbox[0])
+        binsize = self.binsize()
         copies = self._copy_sources()
         nperpetual = sum(1 for r in self.requests if not r.occasional)
         lines = [
@@ -297,6 +289,17 @@ class Neighbor:
             sources.append(source)
         return sources
 
+    def binsize(self) -> float:
+        """NBinStandard's target bin size: neigh_modify binsize, else half the cutoff (the box
+        length without a cutoff)."""
+        if self.settings.binsize > 0.0:
+            return self.settings.binsize
+        binsize = 0.5 * self.cutneighmax
+        if binsize == 0.0:
+            box = self.lmp.system.box
+            binsize = float(box.hi[0] - box.lo[0])
+        return binsize
+
     # -- per run and per step -----------------------------------------------------------------
     def setup_bins(self) -> None:
         """CommBrick::setup's zero-cutoff warning, then Neighbor::setup_bins (NBinStandard):
@@ -307,12 +310,7 @@ class Neighbor:
             return
         system = self.lmp.system
         bbox = system.box.hi - system.box.lo
-        if s.binsize > 0.0:
-            binsize = s.binsize
-        else:
-            binsize = 0.5 * self.cutneighmax
-        if binsize == 0.0:
-            binsize = float(bbox[0])
+        binsize = self.binsize()
         binsizeinv = 1.0 / binsize
         if any(b * binsizeinv > MAXSMALLINT for b in bbox):
             raise LammpsError("Domain too large for neighbor bins")
@@ -370,9 +368,11 @@ class Neighbor:
             self.boxlo_hold = system.box.lo.copy()
             self.boxhi_hold = system.box.hi.copy()
         pair = system.pair
+        # buffers sized a little above the last list's pair count: one pass of the search
+        hint = int(1.25 * self.list.npairs) if self.list is not None else 0
         self.list = NeighList(self.lmp, self.cutghost, self.skin, self.cutneighmax,
-                              system.newton_pair,
-                              self.exclusions, with_pairs=pair is not None)
+                              system.newton_pair, self.exclusions, with_pairs=pair is not None,
+                              size_hint=hint)
 
     def reset_timestep(self, step: int) -> None:
         """Neighbor::reset_timestep: forget when the last build was."""

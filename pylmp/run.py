@@ -9,7 +9,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from . import domain
+from . import contact_time, domain, guards
 from .errors import LammpsError
 from .styles.base import FIX_HOOKS
 
@@ -27,6 +27,7 @@ class RunState:
     wall_loop: float = 0.0
     timers: dict = field(default_factory=dict)
     post: bool = True   # the full loop summary (run ... post yes), else the loop time only
+    hooks: object = None  # pylmp.guards.step_hooks: run-time guards, the run style's extras
 
 
 class Plan:
@@ -81,6 +82,8 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
         compute.setup()
     for fix in system.fixes:
         fix.setup()
+    if run.hooks is not None:
+        run.hooks.setup_done()
     lmp.output.setup(run)
 
 
@@ -98,11 +101,14 @@ def integrate(lmp, run: RunState, plan: Plan) -> None:
     pair = system.pair
     atoms = system.atoms
     stamp = output.timer.stamp   # charges the time since the last stamp to a loop section
+    hooks = run.hooks
     for _ in range(run.nsteps):
         system.ntimestep += 1
         stamp()
+        hooks.step_start()
         plan.call("initial_integrate")
         plan.call("post_integrate")
+        hooks.after_drift()
         stamp("Modify")
         if neighbor.decide():
             plan.call("pre_exchange")
@@ -117,6 +123,7 @@ def integrate(lmp, run: RunState, plan: Plan) -> None:
             plan.call("pre_neighbor")
             neighbor.build()
             stamp("Neigh")
+        hooks.before_force()
         force_clear(system)
         stamp()
         plan.call("pre_force")
@@ -126,7 +133,9 @@ def integrate(lmp, run: RunState, plan: Plan) -> None:
             stamp("Pair")
         plan.call("post_force")
         plan.call("final_integrate")
+        hooks.after_final(plan)
         plan.call("end_of_step")
+        hooks.after_step()
         stamp("Modify")
         if system.ntimestep == output.next:
             output.write(system.ntimestep)
@@ -151,7 +160,9 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
         full_setup = pre or system.first_run
         if full_setup:
             init(lmp)
+            contact_time.report(lmp)
         plan = Plan(system.fixes)
+        run_state.hooks = guards.step_hooks(lmp, plan)
         run_state.wall_start = time.perf_counter()
         if full_setup:
             setup(lmp, run_state, plan)
@@ -167,6 +178,9 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
         system.atime = system.time
         system.atimestep = system.ntimestep
         lmp.output.finish(run_state)
+    except ArithmeticError as exc:   # a numba kernel divided by zero
+        raise guards.arithmetic_error(lmp, exc) from None
     finally:
+        guards.flush_outputs(lmp)
         system.run_state = None
         system.first_run = False

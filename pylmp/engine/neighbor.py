@@ -10,9 +10,11 @@ to their sources in reverse order (newton on).
 
 The half list holds pair (i, j) once per owned i: for newton off every owned-ghost pair is held
 by both owners (as LAMMPS's half/size/bin/newtoff), for newton on once (half/size/bin/newton).
-A pair is listed when rsq <= (radi + radj + skin)^2 (npair_bin.cpp with SIZE), in LAMMPS's
-order (its bins and stencils), so forces are summed in LAMMPS's order; the list also records
-whether the pair touched (rsq < radsum^2) when built, LAMMPS's history bit.
+A pair is listed when rsq <= (radi + radj + skin)^2 (npair_bin.cpp and npair_nsq.cpp with
+SIZE), in LAMMPS's order (its bins and stencils, or index order for nsq), so forces are summed
+in LAMMPS's order; the list also records whether the pair touched (rsq < radsum^2) when built,
+LAMMPS's history bit. The shear history of a pair moves from list to list by atom IDs
+(FixNeighHistory), and compute pair/local selects its pairs here too.
 """
 
 from __future__ import annotations
@@ -213,12 +215,13 @@ def _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type
 
 @njit(cache=True)
 def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, ex_type, ex1,
-                    ex2, boxlo, boxhi, cutneighmax, cutghost, binsize_user):
+                    ex2, boxlo, boxhi, cutneighmax, cutghost, binsize_user, size_hint):
     """Half list of all pairs within radi + radj + skin, i owned, j owned or ghost, in the
     order LAMMPS's half/size/bin/newtoff (or /newton) lists them: NBinStandard's bins of half
     the neighbor cutoff over the box, atoms binned in reverse so each bin lists them in index
     order, ghosts last; the full (newton off) or upper-half (newton on) stencil.
 
+    size_hint: the expected number of pairs (the buffers are sized for it).
     Returns (first, jlist, touching): the neighbors of i are jlist[first[i]:first[i+1]];
     touching[k] is rsq < radsum^2 at build time."""
     nall = xall.shape[0]
@@ -298,7 +301,7 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
                     stencil[nstencil] = (k * mbin[1] + j) * mbin[0] + i
                     nstencil += 1
 
-    cap = max(64, 8 * nlocal)
+    cap = max(64, 8 * nlocal, size_hint)
     while True:
         jlist = np.empty(cap, np.int64)
         touching = np.empty(cap, np.bool_)
@@ -311,13 +314,13 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
 
 @njit(cache=True)
 def build_half_size_nsq(xall, radius, types, tags, mask, nlocal, skin, newton, ex_type, ex1,
-                        ex2):
+                        ex2, size_hint):
     """The same half list in the order of LAMMPS's half/size/nsq/newtoff (or /newton): for
     each owned i every later atom, owned then ghost; with newton on a ghost j is kept by the
     tag parity rule (or, for an image of i itself, when it lies above and right of i)."""
     first = np.zeros(nlocal + 1, np.int64)
     exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
-    cap = max(64, 8 * nlocal)
+    cap = max(64, 8 * nlocal, size_hint)
     while True:
         jlist = np.empty(cap, np.int64)
         touching = np.empty(cap, np.bool_)
@@ -387,54 +390,69 @@ def max_displacement_exceeded(x, xhold, n, deltasq):
 
 
 @njit(cache=True)
-def history_export(first, jlist, touch, shear, tag, nlocal, newton):
-    """FixNeighHistory::pre_exchange: the shear of every touching pair keyed by atom IDs
-    (tag_i << 32 | tag_j), and the opposite shear under the reversed key when j is owned
-    (newton off) or always (newton on), in list order; sorted stably by key so the first
-    entry of a key wins, as LAMMPS's partner search takes the first match."""
-    n = 0
+def history_partners(first, jlist, touch, shear, tag, nlocal, newton, row_of_tag, nrows):
+    """FixNeighHistory::pre_exchange: each atom's touching partners (atom IDs) and shears, in
+    list order, filed under the atom's row in the new list (row_of_tag[ID], -1: gone): the
+    shear under i, its opposite under j when j is owned (newton off) or always (newton on).
+    Returns (pfirst, ptag, pvalue): atom a's partners are ptag[pfirst[a]:pfirst[a+1]]."""
+    pfirst = np.zeros(nrows + 1, np.int64)
     for i in range(nlocal):
         for k in range(first[i], first[i + 1]):
             if touch[k]:
-                n += 2 if (newton or jlist[k] < nlocal) else 1
-    keys = np.empty(n, np.int64)
-    values = np.empty((n, shear.shape[1]))
-    m = 0
+                j = jlist[k]
+                a = row_of_tag[tag[i]]
+                if a >= 0:
+                    pfirst[a + 1] += 1
+                if newton or j < nlocal:
+                    b = row_of_tag[tag[j]]
+                    if b >= 0:
+                        pfirst[b + 1] += 1
+    for a in range(nrows):
+        pfirst[a + 1] += pfirst[a]
+    fill = pfirst[:nrows].copy()
+    ptag = np.empty(pfirst[nrows], np.int64)
+    pvalue = np.empty((pfirst[nrows], shear.shape[1]))
     for i in range(nlocal):
         for k in range(first[i], first[i + 1]):
             if not touch[k]:
                 continue
             j = jlist[k]
-            keys[m] = (tag[i] << 32) | tag[j]
-            for q in range(shear.shape[1]):
-                values[m, q] = shear[k, q]
-            m += 1
-            if newton or j < nlocal:
-                keys[m] = (tag[j] << 32) | tag[i]
+            a = row_of_tag[tag[i]]
+            if a >= 0:
+                m = fill[a]
+                fill[a] += 1
+                ptag[m] = tag[j]
                 for q in range(shear.shape[1]):
-                    values[m, q] = -shear[k, q]
-                m += 1
-    order = np.argsort(keys, kind="mergesort")
-    return keys[order], values[order]
+                    pvalue[m, q] = shear[k, q]
+            if newton or j < nlocal:
+                b = row_of_tag[tag[j]]
+                if b >= 0:
+                    m = fill[b]
+                    fill[b] += 1
+                    ptag[m] = tag[i]
+                    for q in range(shear.shape[1]):
+                        pvalue[m, q] = -shear[k, q]
+    return pfirst, ptag, pvalue
 
 
 @njit(cache=True)
-def history_import(first, jlist, touching, tag, nlocal, keys, values, shear, touch):
-    """FixNeighHistory::post_neighbor: a pair touching at the build takes the shear stored
-    under its IDs; every other pair starts from zero."""
+def history_import(first, jlist, touching, tag, nlocal, pfirst, ptag, pvalue, shear, touch):
+    """FixNeighHistory::post_neighbor: a pair touching at the build takes the shear of the
+    first partner of i with j's ID; every other pair starts from zero."""
     for i in range(nlocal):
         for k in range(first[i], first[i + 1]):
             for q in range(shear.shape[1]):
                 shear[k, q] = 0.0
             touch[k] = False
-            if not touching[k] or keys.shape[0] == 0:
+            if not touching[k]:
                 continue
-            key = (tag[i] << 32) | tag[jlist[k]]
-            m = np.searchsorted(keys, key)
-            if m < keys.shape[0] and keys[m] == key:
-                touch[k] = True
-                for q in range(shear.shape[1]):
-                    shear[k, q] = values[m, q]
+            jtag = tag[jlist[k]]
+            for m in range(pfirst[i], pfirst[i + 1]):
+                if ptag[m] == jtag:
+                    touch[k] = True
+                    for q in range(shear.shape[1]):
+                        shear[k, q] = pvalue[m, q]
+                    break
 
 
 @njit(cache=True)

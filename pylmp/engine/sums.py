@@ -110,5 +110,5 @@ def force_max_norm(f, mask):
             a = abs(f[i, d])
             if a > fmax:
                 fmax = a
-            dot += f[i, d] * f[i, d]
+        dot += f[i, 0] * f[i, 0] + f[i, 1] * f[i, 1] + f[i, 2] * f[i, 2]
     return fmax, dot

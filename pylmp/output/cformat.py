@@ -7,6 +7,7 @@ no conversion) and the {fmt} spellings (``{}`` and ``{:.8}`` of a double)."""
 
 from __future__ import annotations
 
+import math
 import re
 
 from ..errors import LammpsError
@@ -56,18 +57,18 @@ def cprintf(fmt: str, value) -> str:
     spec = compile_format(fmt)
     if _CACHE[fmt][1] == 0:
         return spec % ()
+    if isinstance(value, float) and math.isnan(value) and math.copysign(1.0, value) < 0:
+        # glibc writes the sign of a NaN; Python does not
+        return _CONVERSION.sub(_as_string, spec) % ("-nan",)
     return spec % (value,)
 
 
-def line_format(formats: list[str]) -> str:
-    """Several one-value C formats joined into one Python format for a whole line."""
-    parts = []
-    for f in formats:
-        spec = compile_format(f)
-        if _CACHE[f][1] == 0:
-            raise LammpsError(f"Format '{f}' has no conversion for its value")
-        parts.append(spec)
-    return "".join(parts)
+def _as_string(m: re.Match) -> str:
+    """A numeric conversion as %s of the same width and side (for "-nan")."""
+    flags, width, _prec, _length, conv = m.groups()
+    if conv == "%":
+        return "%%"
+    return "%" + ("-" if "-" in flags else "") + (width or "") + "s"
 
 
 def fmt_default(x: float) -> str:
@@ -76,8 +77,3 @@ def fmt_default(x: float) -> str:
     if text.endswith(".0"):
         text = text[:-2]
     return text
-
-
-def fmt_general(x: float, precision: int) -> str:
-    """{fmt}'s ``{:.N}`` of a double (general format with N significant digits)."""
-    return format(float(x), f".{precision}g")

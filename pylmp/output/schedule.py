@@ -6,6 +6,7 @@ computes thermo_temp, thermo_press and thermo_pe and starts with thermo_style on
 
 from __future__ import annotations
 
+from ..commands.compute import create_compute
 from ..errors import LammpsError
 from ..numeric import inumeric
 from . import finish, values
@@ -16,8 +17,6 @@ from .timer import Timer
 
 class OutputSchedule:
     def __init__(self, lmp):
-        from ..commands.compute import create_compute
-
         self.lmp = lmp
         create_compute(lmp, [ID_TEMP, "all", "temp"])
         create_compute(lmp, [ID_PRESS, "all", "pressure", ID_TEMP])
@@ -134,6 +133,8 @@ class OutputSchedule:
             self.next_dump_any = run.last + 1
         if memflag:
             finish.memory_usage(self.lmp)
+        if not self.thermo.formats:   # a thermo_style given before a run with pre no
+            self.thermo.init()
         self.thermo.header()
         self.thermo.compute(False)
         self.last_thermo = step

@@ -131,15 +131,17 @@ compute s7 all reduce aveabs fz vx
 compute s8 all reduce sumabs fx
 compute s9 big reduce max c_ea
 compute s10 all reduce sum c_ka c_ea
+compute s1 all reduce sum vx vy vz fx fy fz
 thermo_style custom step temp ke c_rot c_rots c_k c_kb c_tb c_tb[1] c_tb[4] \
-c_thermo_temp[3] c_s2[*] c_s3[*] c_s4[1] c_s4[2] c_s5[*] c_s6 c_s7[*] c_s8 c_s9 c_s10[*]
+c_thermo_temp[3] c_s2[*] c_s3[*] c_s4[1] c_s4[2] c_s5[*] c_s6 c_s7[*] c_s8 c_s9 c_s10[*] \
+c_s1[*] fmax fnorm
 thermo_modify format float %.15g
-thermo 10
-dump d all custom 20 peratom.txt id c_ka c_ea c_pa[*] c_pv
+thermo 25
+dump d all custom 50 peratom.txt id c_ka c_ea c_pa[*] c_pv
 dump_modify d sort id format float %.17g
-run 40
+run 200
 thermo_modify norm no
-run 10
+run 50
 """
     ref, ours = both(tmp_path, deck)
     assert thermo_blocks(ours.stdout) == thermo_blocks(ref.stdout)

@@ -56,7 +56,8 @@ run 30
 
 def test_dump_modify_file_and_header_keywords(tmp_path):
     """header no, colname on dump atom, pbc yes (coordinates remapped into the periodic box
-    between neighbor builds), skip v_name, maxfiles, a per-rank file name, buffer."""
+    between neighbor builds), skip v_name, maxfiles, a per-rank file name, buffer, every
+    v_name."""
     deck = SCENE.replace("velocity all create 1.5", "velocity all create 40.0") + """
 variable odd equal step%2
 dump h all custom 10 h.txt id x vx
@@ -69,9 +70,13 @@ dump s all custom 1 s.txt id
 dump_modify s skip v_odd sort id
 dump m all custom 5 m.*.txt id
 dump_modify m maxfiles 2 sort id
+variable next equal 4*(1+floor(step/4))+3
+dump v all custom 100 v.txt id vz
+dump_modify v every v_next sort id
 run 30
 """
-    _same_files(tmp_path, deck, ["h.txt", "n.txt", "p0.txt", "s.txt", "m.25.txt", "m.30.txt"])
+    _same_files(tmp_path, deck, ["h.txt", "n.txt", "p0.txt", "s.txt", "m.25.txt", "m.30.txt",
+                                 "v.txt"])
     assert sorted(f.name for f in (tmp_path / "pylmp").glob("m.*.txt")) == \
         sorted(f.name for f in (tmp_path / "lammps").glob("m.*.txt"))
 

@@ -14,6 +14,7 @@ region reg block 0 10 0 10 0 10 units box
 create_box 1 reg
 create_atoms 1 random 40 4 NULL overlap 1.5
 velocity all create 0.3 17 loop geom
+timestep 0.001
 pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0
 pair_coeff * *
 fix 1 all nve/sphere

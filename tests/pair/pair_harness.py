@@ -92,6 +92,7 @@ class Scene:
     dt: float = 1.0e-4
     frozen: list = field(default_factory=list)      # atom IDs of the group "frozen"
     groups: dict = field(default_factory=dict)      # other groups: name -> atom IDs
+    prelude: list = field(default_factory=list)     # LAMMPS-only lines before read_data
 
     def __post_init__(self):
         rng = np.random.default_rng(self.seed)
@@ -132,7 +133,8 @@ class Scene:
     def head(self) -> list[str]:
         lines = [f"dimension {self.dimension}", "atom_style sphere",
                  f"boundary {self.boundary}", f"newton {'on' if self.newton else 'off'}",
-                 "comm_modify vel yes", "read_data scene.data", f"timestep {self.dt!r}"]
+                 "comm_modify vel yes", *self.prelude, "read_data scene.data",
+                 f"timestep {self.dt!r}"]
         for name, ids in self.all_groups().items():
             lines.append(f"group {name} id " + " ".join(map(str, ids)))
         return lines

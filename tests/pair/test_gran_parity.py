@@ -125,3 +125,17 @@ def test_two_types_and_exclusions_match_lammps(tmp_path):
     tj = nlist.type[nlist.jlist]
     assert not np.any(((ti == 1) & (tj == 2)) | ((ti == 2) & (tj == 1)))
     assert not np.any((ti == 3) & (tj == 3))
+
+
+@pytest.mark.parametrize("style", STYLES)
+def test_omp_suffix_is_the_same_style(style, tmp_path):
+    """gran/.../omp (LAMMPS needs package omp for it) computes the same contacts; LAMMPS's
+    threaded loop sums in another order, so agreement is to round-off, not to the bit."""
+    scene = pack_scene("3d periodic, newton off", prelude=["package omp 1"])
+    commands = ["neighbor 0.004 bin"] + [line.replace(style, style + "/omp")
+                                         for line in pair_commands(style, 1)]
+    ref, result, lmp = run_both(scene, commands, tmp_path)
+    errors = scaled_errors(ref, lmp.output.frames)
+    assert max(errors.values()) <= 1e-10, errors
+    block = lmp.neighbor.info_block()
+    assert block in result.stdout and f"pair {style}/omp" in block

@@ -183,12 +183,15 @@ class GranularPair(Pair):
         shear = np.zeros((nlist.npairs, 3))
         touch = np.zeros(nlist.npairs, np.bool_)
         old = self.history_list
-        if old is not None:
-            keys, values = neigh_engine.history_export(old.first, old.jlist, self.touch,
-                                                       self.shear, old.tag, old.nlocal,
-                                                       old.newton)
+        if old is not None and len(old.tag) and nlist.nlocal:
+            row_of_tag = np.full(max(int(old.tag.max()), int(nlist.tag.max())) + 1, -1,
+                                 np.int64)
+            row_of_tag[nlist.tag[: nlist.nlocal]] = np.arange(nlist.nlocal)
+            partners = neigh_engine.history_partners(old.first, old.jlist, self.touch,
+                                                     self.shear, old.tag, old.nlocal,
+                                                     old.newton, row_of_tag, nlist.nlocal)
             neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
-                                        nlist.nlocal, keys, values, shear, touch)
+                                        nlist.nlocal, *partners, shear, touch)
         self.history_list = nlist
         self.shear = shear
         self.touch = touch

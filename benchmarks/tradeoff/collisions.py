@@ -1,0 +1,203 @@
+"""Head-on collisions of equal grains with known answers, many at once.
+
+One deck holds ``npairs`` pairs of grains (diameter 1, density 1), each pair alone on its own
+line along x, approaching at relative speed ``speed``. The pairs differ only in their initial
+gap, which spreads the moment their contact starts over one timestep: the worst and the
+typical error over all collision phases come out of one run (and the run has enough atoms
+to time an atom-step).
+
+From the final state (all pairs separated and flying freely) each pair gives:
+  restitution e    = separation speed / approach speed
+  contact duration = exit time - entry time; entry = gap / speed (free flight), exit from
+                     the final gap and speed traced back (free flight again)
+  energy kept      = e^2 (the kinetic energy of the relative motion; no rotation head-on)
+
+Closed forms: Hookean t_c = pi / sqrt(kn/m_eff - gamma_n^2/4), e = exp(-gamma_n t_c / 2);
+Hertzian with gamma_n = 0: t_c = 2.94324 d_max / v, e = 1. Hertzian damping has no closed
+form: its reference is the same contact ODE solved to 1e-12 (scipy, DOP853).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from pylmp.contact_time import HERTZ_DURATION, hertz_time, hooke_time
+
+DIAMETER = 1.0
+DENSITY = 1.0
+MASS = math.pi / 6.0 * DIAMETER ** 3 * DENSITY
+MEFF = 0.5 * MASS
+REFF = 0.25 * DIAMETER
+SPACING = 2.0          # between the pairs' lines, in y and z
+
+
+@dataclass
+class Collision:
+    model: str = "hooke"            # "hooke" (gran/hooke) or "hertz" (gran/hertz/history)
+    kn: float = 2000.0
+    gamman: float = 50.0
+    speed: float = 1.0
+    steps_per_contact: float = 20.0
+    npairs: int = 64
+    skin: float = 0.3
+    every: int = 1
+    check: bool = True
+    extra: list = field(default_factory=list)   # more commands before the run
+
+    @property
+    def t_c(self) -> float:
+        return reference(self)[1]
+
+    @property
+    def dt(self) -> float:
+        return self.t_c / self.steps_per_contact
+
+    def gaps(self) -> np.ndarray:
+        """Gaps that put the contact onsets uniformly over the second step."""
+        step = self.speed * self.dt
+        return step * (1.0 + (np.arange(self.npairs) + 0.5) / self.npairs)
+
+    def nsteps(self) -> int:
+        """Onsets within 2 steps, the contact, a margin of 0.6 t_c to separate."""
+        return int(math.ceil(2.0 + 1.6 * self.steps_per_contact)) + 2
+
+    def data_file(self) -> str:
+        side = int(math.ceil(math.sqrt(self.npairs)))
+        lines = ["pylmp tradeoff: head-on collisions", "", f"{2 * self.npairs} atoms",
+                 "1 atom types", "", "-5 5 xlo xhi", f"-2 {side * SPACING + 2} ylo yhi",
+                 f"-2 {side * SPACING + 2} zlo zhi", "", "Atoms # sphere", ""]
+        velocities = ["", "Velocities", ""]
+        for k, gap in enumerate(self.gaps()):
+            y = SPACING * (k % side)
+            z = SPACING * (k // side)
+            half = 0.5 * (DIAMETER + gap)
+            for m, (x, vx) in enumerate(((-half, 0.5 * self.speed),
+                                         (half, -0.5 * self.speed))):
+                atom_id = 2 * k + m + 1
+                lines.append(f"{atom_id} 1 {DIAMETER} {DENSITY} {x:.17g} {y} {z}")
+                velocities.append(f"{atom_id} {vx:.17g} 0 0 0 0 0")
+        return "\n".join(lines + velocities) + "\n"
+
+    def deck(self) -> str:
+        style = "gran/hooke" if self.model == "hooke" else "gran/hertz/history"
+        return "\n".join([
+            "atom_style sphere",
+            "boundary f f f",
+            "comm_modify vel yes",
+            "newton off",
+            "read_data collisions.data",
+            f"pair_style {style} {self.kn} NULL {self.gamman} NULL 0.0 0",
+            "pair_coeff * *",
+            f"neighbor {self.skin} bin",
+            f"neigh_modify every {self.every} delay 0 check {'yes' if self.check else 'no'}",
+            f"timestep {self.dt:.17g}",
+            "fix 1 all nve/sphere",
+            *self.extra,
+            "thermo 0",
+            f"dump final all custom {self.nsteps()} final.dump id x vx",
+            "dump_modify final format float %.17g sort id",
+            f"run {self.nsteps()}",
+            "",
+        ])
+
+    def write(self, workdir: Path) -> tuple[str, Path]:
+        workdir.mkdir(parents=True, exist_ok=True)
+        data = workdir / "collisions.data"
+        data.write_text(self.data_file())
+        return self.deck(), data
+
+
+def last_frame(path: Path) -> np.ndarray:
+    """The last snapshot of a dump custom file (id x vx), rows by id."""
+    lines = path.read_text().splitlines()
+    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    rows = [line.split() for line in lines[start + 1:] if line.strip()]
+    data = np.array(rows, dtype=float)
+    return data[np.argsort(data[:, 0])]
+
+
+@dataclass
+class Outcome:
+    restitution: np.ndarray   # per pair
+    duration: np.ndarray
+    t_end: float
+
+
+def measure(scene: Collision, frame: np.ndarray) -> Outcome:
+    """Per pair: restitution and contact duration from the final state (see the module)."""
+    a = frame[0::2]
+    b = frame[1::2]
+    v_sep = b[:, 2] - a[:, 2]
+    gap_end = b[:, 1] - a[:, 1] - DIAMETER
+    t_end = scene.nsteps() * scene.dt
+    t_in = scene.gaps() / scene.speed
+    t_out = t_end - gap_end / v_sep
+    return Outcome(v_sep / scene.speed, t_out - t_in, t_end)
+
+
+def _hertz_ode(scene: Collision) -> tuple[float, float]:
+    """(e, t_c) of the Hertzian contact ODE of gran/hertz/history, solved to 1e-12."""
+    from scipy.integrate import solve_ivp
+
+    kn, gamma = scene.kn, scene.gamman
+    sqrt_r = math.sqrt(REFF)
+
+    def rhs(_, y):
+        delta, rate = y
+        d = max(delta, 0.0)
+        force = (kn * d + MEFF * gamma * rate) * math.sqrt(d) * sqrt_r
+        return [rate, -force / MEFF]
+
+    def leaves(_, y):
+        return y[0]
+
+    leaves.terminal = True
+    leaves.direction = -1
+    guess, _ = hertz_time(kn, REFF, MEFF, scene.speed)
+    sol = solve_ivp(rhs, (0.0, 10.0 * guess), [0.0, scene.speed], method="DOP853",
+                    rtol=1e-12, atol=1e-15, events=leaves, dense_output=False)
+    t_c = float(sol.t_events[0][0])
+    rate_out = float(sol.y_events[0][0][1])
+    return -rate_out / scene.speed, t_c
+
+
+_REFERENCE: dict = {}
+
+
+def reference(scene: Collision) -> tuple[float, float, str]:
+    """(e, t_c, where they come from) for the scene's contact."""
+    key = (scene.model, scene.kn, scene.gamman, scene.speed)
+    if key not in _REFERENCE:
+        if scene.model == "hooke":
+            t_c, _, overdamped = hooke_time(scene.kn, scene.gamman, MEFF)
+            assert not overdamped
+            _REFERENCE[key] = (math.exp(-0.5 * scene.gamman * t_c), t_c, "closed form")
+        elif scene.gamman == 0.0:
+            stiffness = scene.kn * math.sqrt(REFF)
+            dmax = (1.25 * MEFF * scene.speed ** 2 / stiffness) ** 0.4
+            _REFERENCE[key] = (1.0, HERTZ_DURATION * dmax / scene.speed, "closed form")
+        else:
+            e, t_c = _hertz_ode(scene)
+            _REFERENCE[key] = (e, t_c, "ODE to 1e-12")
+    return _REFERENCE[key]
+
+
+@dataclass
+class Errors:
+    restitution_max: float    # worst relative error over the collision phases
+    restitution_rms: float
+    duration_max: float
+    energy_max: float         # |e^2 / e_ref^2 - 1|, the kinetic energy kept
+
+
+def errors(scene: Collision, outcome: Outcome) -> Errors:
+    e_ref, t_ref, _ = reference(scene)
+    rel_e = outcome.restitution / e_ref - 1.0
+    rel_t = outcome.duration / t_ref - 1.0
+    rel_energy = (outcome.restitution / e_ref) ** 2 - 1.0
+    return Errors(float(np.max(np.abs(rel_e))), float(np.sqrt(np.mean(rel_e ** 2))),
+                  float(np.max(np.abs(rel_t))), float(np.max(np.abs(rel_energy))))

@@ -1,0 +1,527 @@
+"""``run_style pylmp/accurate``: a higher-accuracy integration mode for granular contacts
+(a pylmp extension; the default ``run_style verlet`` stays LAMMPS's velocity Verlet).
+
+Where velocity Verlet's first-order error comes from (benchmarks/tradeoff measures it: the
+restitution coefficient misses by ~7% at dt = t_c/20):
+
+1. The damping force is evaluated with the half-step velocity v(n+1/2) instead of v(n+1):
+   the force lags by dt/2, an O(dt) error in the dissipated energy.
+2. A contact starts and ends between steps. The damping force jumps from zero at onset (and
+   back at the end) inside a step, so the step's trapezoidal impulse misses by up to
+   gamma m v dt / 2 per event, again O(dt), with a sign that depends on the phase.
+
+The remedies, both generic (any number of grains and contacts, pair styles and fixes):
+
+1. Predictor-corrector on the velocity-dependent forces. The forces at x(n+1) are first
+   evaluated with the Euler-extrapolated velocity 2 v(n+1/2) - v(n) = v(n) + dt a(n) (no extra
+   cost), then ``corrections`` times again with the velocity the last evaluation predicts,
+   v(n+1/2) + dt/2 a(n+1). History (shear springs of the pair and of fix wall/gran) is put
+   back before each evaluation, so it advances once per step, with the corrected velocity.
+2. Event re-integration. For each pair (and granular wall plane) whose contact starts or ends
+   during the step, or touches only inside it, the pair's relative motion over the step is
+   integrated again, accurately: RK4 sub-steps of dt/8 with the contact law of the pair, the
+   onset and end times located by bisection, and the rest of the forces on the two grains
+   interpolated linearly between the step's ends. The difference to what the step did is
+   given back to the two grains (by their inverse masses, so momentum is kept): positions,
+   velocities and the normal force at the step's end.
+
+Only steps and pairs with an event pay for (2); (1) costs ``corrections`` extra force
+evaluations per step. Tangential forces get (1) but not (2): their jump at onset (tangential
+damping) is left first order. Cylinder walls and wiggling walls get (1) only.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .engine import neighbor as neigh_engine
+from .engine import walls
+
+SUBSTEPS = 8          # RK4 sub-steps per step in an event re-integration
+SMOOTH_SUBSTEPS = 2   # RK4 sub-steps per step of a contact that lasts the whole step
+BISECTIONS = 40       # halvings that locate a contact's onset or end within a sub-step
+MAX_CROSSINGS = 8     # onsets and ends one pair may have within one step
+SHALLOW_STEPS = 2.0   # contacts this many steps of motion from onset or end are re-integrated
+
+# layout of the parameter vector of one event integration
+(P_RADSUM, P_KN, P_GAMMA, P_MEFF, P_REFF, P_HERTZ, P_LIMIT, P_INVM, P_DT,
+ P_A0, P_A1) = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 12
+P_SIZE = 15
+
+
+# -- contact law and the re-integration of one contact (numba) --------------------------------
+@njit(cache=True)
+def normal_force(delta, vn, kn, gamma, meff, reff, hertz, limit):
+    """The normal force (repulsive > 0) of the classic gran/* and wall/gran models for an
+    overlap delta and a normal relative velocity vn (> 0 separating)."""
+    force = kn * delta - meff * gamma * vn
+    if hertz:
+        force *= math.sqrt(max(delta, 0.0) * reff)
+    if limit and force < 0.0:
+        force = 0.0
+    return force
+
+
+@njit(cache=True)
+def _derivative(s, t, p, contact, out):
+    """d/dt of the relative state s = (d, u): u, and the rest of the forces interpolated in
+    time plus the contact force if the phase is ``contact``."""
+    frac = t / p[P_DT]
+    for k in range(3):
+        out[k] = s[3 + k]
+        out[3 + k] = p[P_A0 + k] + (p[P_A1 + k] - p[P_A0 + k]) * frac
+    if contact:
+        r = math.sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2])
+        if r > 0.0:
+            vn = (s[3] * s[0] + s[4] * s[1] + s[5] * s[2]) / r
+            force = normal_force(p[P_RADSUM] - r, vn, p[P_KN], p[P_GAMMA], p[P_MEFF],
+                                 p[P_REFF], p[P_HERTZ] != 0.0, p[P_LIMIT] != 0.0)
+            scale = force * p[P_INVM] / r
+            for k in range(3):
+                out[3 + k] += s[k] * scale
+
+
+@njit(cache=True)
+def _rk4(s, t, h, p, contact, out, k1, k2, k3, k4, tmp):
+    _derivative(s, t, p, contact, k1)
+    for m in range(6):
+        tmp[m] = s[m] + 0.5 * h * k1[m]
+    _derivative(tmp, t + 0.5 * h, p, contact, k2)
+    for m in range(6):
+        tmp[m] = s[m] + 0.5 * h * k2[m]
+    _derivative(tmp, t + 0.5 * h, p, contact, k3)
+    for m in range(6):
+        tmp[m] = s[m] + h * k3[m]
+    _derivative(tmp, t + h, p, contact, k4)
+    for m in range(6):
+        out[m] = s[m] + h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m])
+
+
+@njit(cache=True)
+def _touching(s, radsum):
+    return s[0] * s[0] + s[1] * s[1] + s[2] * s[2] < radsum * radsum
+
+
+@njit(cache=True)
+def reintegrate(s, p, substeps):
+    """Integrate the relative state s = (d, u) of one contact over the step [0, dt] in place:
+    RK4 sub-steps in the current phase (free or in contact); where the phase changes inside a
+    sub-step, the crossing is located by bisection and the new phase continues from it."""
+    dt = p[P_DT]
+    h_max = dt / substeps
+    trial = np.empty(6)
+    k1 = np.empty(6)
+    k2 = np.empty(6)
+    k3 = np.empty(6)
+    k4 = np.empty(6)
+    tmp = np.empty(6)
+    t = 0.0
+    contact = _touching(s, p[P_RADSUM])
+    crossings = 0
+    while t < dt:
+        h = min(h_max, dt - t)
+        _rk4(s, t, h, p, contact, trial, k1, k2, k3, k4, tmp)
+        if _touching(trial, p[P_RADSUM]) == contact or crossings >= MAX_CROSSINGS:
+            s[:] = trial
+            t += h
+            continue
+        lo = 0.0
+        hi = h
+        for _ in range(BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            _rk4(s, t, mid, p, contact, trial, k1, k2, k3, k4, tmp)
+            if _touching(trial, p[P_RADSUM]) == contact:
+                lo = mid
+            else:
+                hi = mid
+        _rk4(s, t, hi, p, contact, trial, k1, k2, k3, k4, tmp)
+        s[:] = trial
+        t += hi
+        contact = not contact
+        crossings += 1
+
+
+@njit(cache=True)
+def _segment_touches(d0, d1, radsum):
+    """Whether the straight path from d0 to d1 (how the drift moved the pair) comes closer
+    than radsum to the origin."""
+    ex = d1[0] - d0[0]
+    ey = d1[1] - d0[1]
+    ez = d1[2] - d0[2]
+    len_sq = ex * ex + ey * ey + ez * ez
+    t = 0.0
+    if len_sq > 0.0:
+        t = -(d0[0] * ex + d0[1] * ey + d0[2] * ez) / len_sq
+        t = min(max(t, 0.0), 1.0)
+    cx = d0[0] + t * ex
+    cy = d0[1] + t * ey
+    cz = d0[2] + t * ez
+    return cx * cx + cy * cy + cz * cz < radsum * radsum
+
+
+@njit(cache=True)
+def _eventful(d0, d1, radsum):
+    """Whether the step needs re-integrating: the contact starts or ends in it, happens only
+    inside it, or is shallow at one end (its overlap less than SHALLOW_STEPS steps of the
+    pair's motion: the force still has the singular onset profile of Hertz, or the end is
+    near)."""
+    r0 = math.sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2])
+    r1 = math.sqrt(d1[0] * d1[0] + d1[1] * d1[1] + d1[2] * d1[2])
+    touch0 = r0 < radsum
+    touch1 = r1 < radsum
+    if touch0 != touch1:
+        return True
+    if not touch0:
+        return _segment_touches(d0, d1, radsum)
+    reach = SHALLOW_STEPS * math.sqrt((d1[0] - d0[0]) ** 2 + (d1[1] - d0[1]) ** 2
+                                      + (d1[2] - d0[2]) ** 2)
+    return radsum - r0 < reach or radsum - r1 < reach
+
+
+@njit(cache=True)
+def _pair_force(d, u, p):
+    """Normal contact force vector on the first grain at relative state (d, u), or zero."""
+    out = np.zeros(3)
+    r = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+    if r < p[P_RADSUM] and r > 0.0:
+        vn = (u[0] * d[0] + u[1] * d[1] + u[2] * d[2]) / r
+        force = normal_force(p[P_RADSUM] - r, vn, p[P_KN], p[P_GAMMA], p[P_MEFF], p[P_REFF],
+                             p[P_HERTZ] != 0.0, p[P_LIMIT] != 0.0)
+        for k in range(3):
+            out[k] = d[k] * force / r
+    return out
+
+
+@njit(cache=True)
+def _meff(rmass, mask, i, j, freeze_bit):
+    """The effective mass the pair kernels use (a frozen grain: the other's mass)."""
+    meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j])
+    if mask[i] & freeze_bit:
+        meff = rmass[j]
+    if mask[j] & freeze_bit:
+        meff = rmass[i]
+    return meff
+
+
+@njit(cache=True)
+def inverse_masses(rmass, mask, n, integrate_bits, freeze_bit):
+    """1/m of the atoms a time integrator moves and no fix freeze holds, else 0."""
+    invm = np.zeros(n)
+    for i in range(n):
+        if (mask[i] & integrate_bits) and not (mask[i] & freeze_bit):
+            invm[i] = 1.0 / rmass[i]
+    return invm
+
+
+@njit(cache=True)
+def pair_events(xall, radius, nlocal, first, jlist, owner, newton, x, v, f, rmass, mask,
+                v0, f0, disp, valid, invm, dx, dv, df, kn, gamman, hertz, limit, freeze_bit,
+                dt, whole):
+    """Re-integrate every listed pair whose contact starts, ends or happens inside this step;
+    add the corrections of positions, velocities and forces to dx, dv, df. Returns the number
+    of events."""
+    p = np.zeros(P_SIZE)
+    p[P_KN] = kn
+    p[P_GAMMA] = gamman
+    p[P_HERTZ] = 1.0 if hertz else 0.0
+    p[P_LIMIT] = 1.0 if limit else 0.0
+    p[P_DT] = dt
+    d0 = np.empty(3)
+    d1 = np.empty(3)
+    u0 = np.empty(3)
+    u1 = np.empty(3)
+    s = np.empty(6)
+    nevents = 0
+    for i in range(nlocal):
+        if not valid[i]:
+            continue
+        for k in range(first[i], first[i + 1]):
+            j = jlist[k]
+            oj = j if j < nlocal else owner[j - nlocal]
+            if not valid[oj]:
+                continue
+            invm_sum = invm[i] + invm[oj]
+            if invm_sum == 0.0:
+                continue
+            radsum = radius[i] + radius[j]
+            for c in range(3):
+                d1[c] = xall[i, c] - xall[j, c]
+                d0[c] = d1[c] - (disp[i, c] - disp[oj, c])
+            eventful = _eventful(d0, d1, radsum)
+            if not eventful and not (whole and _touching(d1, radsum)):
+                continue
+            nevents += 1
+            meff = _meff(rmass, mask, i, oj, freeze_bit)
+            p[P_RADSUM] = radsum
+            p[P_MEFF] = meff
+            p[P_REFF] = radius[i] * radius[j] / radsum
+            p[P_INVM] = invm_sum
+            for c in range(3):
+                u0[c] = v0[i, c] - v0[oj, c]
+                u1[c] = v[i, c] - v[oj, c]
+            # the rest of the forces on the pair's relative motion, at the step's two ends
+            fp0 = _pair_force(d0, u0, p)
+            fp1 = _pair_force(d1, u1, p)
+            for c in range(3):
+                p[P_A0 + c] = f0[i, c] * invm[i] - f0[oj, c] * invm[oj] - fp0[c] * invm_sum
+                p[P_A1 + c] = f[i, c] * invm[i] - f[oj, c] * invm[oj] - fp1[c] * invm_sum
+            for c in range(3):
+                s[c] = d0[c]
+                s[3 + c] = u0[c]
+            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS)
+            fnew = _pair_force(s[:3], s[3:], p)
+            wi = invm[i] / invm_sum
+            wj = invm[oj] / invm_sum
+            both = newton or j < nlocal
+            for c in range(3):
+                ddx = s[c] - d1[c]
+                ddv = s[3 + c] - u1[c]
+                ddf = fnew[c] - fp1[c]
+                dx[i, c] += wi * ddx
+                dv[i, c] += wi * ddv
+                df[i, c] += ddf
+                if both:
+                    dx[oj, c] -= wj * ddx
+                    dv[oj, c] -= wj * ddv
+                    df[oj, c] -= ddf
+    return nevents
+
+
+@njit(cache=True)
+def wall_events(x, v, f, radius, rmass, mask, groupbit, v0, f0, disp, valid, invm, dx, dv, df,
+                dim, wlo, whi, kn, gamma, hertz, limit, dt, whole):
+    """The same re-integration for grains meeting or leaving a plane of fix wall/gran (an
+    immovable partner: m_eff is the grain's mass, R_eff its radius)."""
+    p = np.zeros(P_SIZE)
+    p[P_KN] = kn
+    p[P_GAMMA] = gamma
+    p[P_HERTZ] = 1.0 if hertz else 0.0
+    p[P_LIMIT] = 1.0 if limit else 0.0
+    p[P_DT] = dt
+    s = np.empty(6)
+    d0 = np.zeros(3)
+    d1 = np.zeros(3)
+    u0 = np.zeros(3)
+    u1 = np.zeros(3)
+    nevents = 0
+    for i in range(x.shape[0]):
+        if not (mask[i] & groupbit) or not valid[i] or invm[i] == 0.0:
+            continue
+        radi = radius[i]
+        for side in range(2):
+            sign = 1.0 if side == 0 else -1.0
+            gap1 = x[i, dim] - wlo if side == 0 else whi - x[i, dim]
+            gap0 = gap1 - sign * disp[i, dim]
+            d0[0] = gap0
+            d1[0] = gap1
+            eventful = _eventful(d0, d1, radi)
+            if not eventful and not (whole and _touching(d1, radi)):
+                continue
+            nevents += 1
+            p[P_RADSUM] = radi
+            p[P_MEFF] = rmass[i]
+            p[P_REFF] = radi
+            p[P_INVM] = invm[i]
+            u0[0] = sign * v0[i, dim]
+            u1[0] = sign * v[i, dim]
+            fw0 = _pair_force(d0, u0, p)
+            fw1 = _pair_force(d1, u1, p)
+            p[P_A0] = sign * f0[i, dim] * invm[i] - fw0[0] * invm[i]
+            p[P_A1] = sign * f[i, dim] * invm[i] - fw1[0] * invm[i]
+            s[:] = 0.0
+            s[0] = gap0
+            s[3] = u0[0]
+            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS)
+            fnew = _pair_force(s[:3], s[3:], p)
+            dx[i, dim] += sign * (s[0] - gap1)
+            dv[i, dim] += sign * (s[3] - u1[0])
+            df[i, dim] += sign * (fnew[0] - fw1[0])
+    return nevents
+
+
+# -- the run style ------------------------------------------------------------------------------
+class AccurateStyle:
+    """``run_style pylmp/accurate [corrections N] [events yes|no]``."""
+
+    name = "pylmp/accurate"
+
+    def __init__(self, corrections: int = 1, events: bool = True):
+        self.corrections = corrections
+        self.events = events
+
+    def stepper(self, lmp, plan):
+        return AccurateStepper(lmp, plan, self.corrections, self.events)
+
+
+class VerletStyle:
+    """``run_style verlet``: LAMMPS's loop, nothing added."""
+
+    name = "verlet"
+
+    def stepper(self, lmp, plan):
+        return None
+
+
+_PREFIX = "pylmp/accurate:"
+WHOLE = True
+
+
+class AccurateStepper:
+    """The extra work of one run's steps (pylmp.run calls these hooks, see pylmp.guards)."""
+
+    def __init__(self, lmp, plan, corrections: int, events: bool):
+        self.lmp = lmp
+        self.plan = plan
+        self.corrections = corrections
+        self.events = events
+        system = lmp.system
+        self.integrate_bits = 0
+        self.freeze_bit = 0
+        for fix in system.fixes:
+            if fix.time_integrate:
+                self.integrate_bits |= fix.groupbit
+            if fix.style_name == "freeze":
+                self.freeze_bit |= fix.groupbit
+        self.walls = [fix for fix in system.fixes
+                      if fix.style_name == "wall/gran" and fix.wallstyle != walls.ZCYLINDER
+                      and not fix.wiggle]
+        atoms = system.atoms
+        for name in ("v0", "w0", "f0", "disp", "vh", "wh"):
+            atoms.add_extra(_PREFIX + name, np.float64, 3)
+        atoms.add_extra(_PREFIX + "valid", np.bool_, 0)
+        self.x0 = np.zeros((0, 3))
+        self.saved_history = None
+        self.owner_of = (None, None)
+        self.nevents = 0
+        self.whole = WHOLE
+
+    def _extra(self, name):
+        atoms = self.lmp.system.atoms
+        return atoms.extra[_PREFIX + name][: atoms.n]
+
+    # -- hooks ------------------------------------------------------------------------------
+    def step_start(self) -> None:
+        atoms = self.lmp.system.atoms
+        self._extra("v0")[:] = atoms.v
+        self._extra("w0")[:] = atoms.omega
+        self._extra("f0")[:] = atoms.f
+        self._extra("valid")[:] = True
+        if self.x0.shape[0] < atoms.n:
+            self.x0 = np.empty((max(atoms.n, 2 * self.x0.shape[0]), 3))
+        self.x0[: atoms.n] = atoms.x
+
+    def after_drift(self) -> None:
+        atoms = self.lmp.system.atoms
+        self._extra("disp")[:] = atoms.x - self.x0[: atoms.n]
+        self._extra("vh")[:] = atoms.v
+        self._extra("wh")[:] = atoms.omega
+
+    def before_force(self) -> None:
+        """The predictor's velocities, and the history the force stage will advance."""
+        atoms = self.lmp.system.atoms
+        vh, wh, v0, w0 = (self._extra("vh"), self._extra("wh"), self._extra("v0"),
+                          self._extra("w0"))
+        fresh = ~self._extra("valid")   # inserted during this step (fix pour): no history
+        if fresh.any():
+            for name, column in (("vh", atoms.v), ("v0", atoms.v), ("wh", atoms.omega),
+                                 ("w0", atoms.omega)):
+                self._extra(name)[fresh] = column[fresh]
+        atoms.v[:] = 2.0 * vh - v0
+        atoms.omega[:] = 2.0 * wh - w0
+        self.saved_history = self._save_history()
+
+    def after_final(self, plan) -> None:
+        system = self.lmp.system
+        atoms = system.atoms
+        vh, wh = self._extra("vh"), self._extra("wh")
+        # final_integrate kicked the extrapolated velocities: rebase the kick on v(n+1/2)
+        atoms.v[:] -= vh - self._extra("v0")
+        atoms.omega[:] -= wh - self._extra("w0")
+        timer = self.lmp.output.timer
+        from .run import force_clear
+
+        for _ in range(self.corrections):
+            self._restore_history(self.saved_history)
+            timer.stamp("Modify")
+            force_clear(system)
+            plan.call("pre_force")
+            if system.pair is not None:
+                system.pair.compute(self.lmp.neighbor.list, setup=False)
+                timer.stamp("Pair")
+            plan.call("post_force")
+            atoms.v[:] = vh
+            atoms.omega[:] = wh
+            plan.call("final_integrate")
+        if self.events:
+            self.correct_events()
+
+    def after_step(self) -> None: ...
+
+    def setup_done(self) -> None: ...
+
+    # -- history ------------------------------------------------------------------------------
+    def _save_history(self):
+        system = self.lmp.system
+        pair = system.pair
+        saved = {}
+        if pair is not None and getattr(pair, "history", False):
+            nlist = self.lmp.neighbor.list
+            pair.sync_history(nlist)
+            saved["shear"] = pair.shear.copy()
+            saved["touch"] = pair.touch.copy()
+        atoms = system.atoms
+        saved["extra"] = {name: arr[: atoms.n].copy() for name, arr in atoms.extra.items()
+                          if not name.startswith(_PREFIX)}
+        return saved
+
+    def _restore_history(self, saved) -> None:
+        system = self.lmp.system
+        if "shear" in saved:
+            system.pair.shear[:] = saved["shear"]
+            system.pair.touch[:] = saved["touch"]
+        atoms = system.atoms
+        for name, values in saved["extra"].items():
+            atoms.extra[name][: atoms.n] = values
+
+    # -- events -------------------------------------------------------------------------------
+    def _owners(self, nlist):
+        if self.owner_of[0] is not nlist:
+            self.owner_of = (nlist, neigh_engine.owners(nlist.src, nlist.nlocal))
+        return self.owner_of[1]
+
+    def correct_events(self) -> None:
+        system = self.lmp.system
+        atoms = system.atoms
+        n = atoms.n
+        if n == 0:
+            return
+        invm = inverse_masses(atoms.rmass, atoms.mask, n, self.integrate_bits, self.freeze_bit)
+        dx = np.zeros((n, 3))
+        dv = np.zeros((n, 3))
+        df = np.zeros((n, 3))
+        v0, f0, disp, valid = (self._extra("v0"), self._extra("f0"), self._extra("disp"),
+                               self._extra("valid"))
+        nevents = 0
+        pair = system.pair
+        nlist = self.lmp.neighbor.list
+        if pair is not None and nlist is not None and nlist.npairs:
+            nevents += pair_events(
+                nlist.xall, nlist.radius, nlist.nlocal, nlist.first, nlist.jlist,
+                self._owners(nlist), nlist.newton, atoms.x, atoms.v, atoms.f, atoms.rmass,
+                atoms.mask, v0, f0, disp, valid, invm, dx, dv, df, pair.kn, pair.gamman,
+                pair.hertz, pair.limit_damping, pair.freeze_bit, system.dt, self.whole)
+        for wall in self.walls:
+            nevents += wall_events(
+                atoms.x, atoms.v, atoms.f, atoms.radius, atoms.rmass, atoms.mask,
+                wall.groupbit, v0, f0, disp, valid, invm, dx, dv, df, wall.wallstyle,
+                wall.lo, wall.hi, wall.kn, wall.damp,
+                wall.normal_model == walls.NORMAL_HERTZ, wall.limit_damping, system.dt,
+                self.whole)
+        if nevents:
+            atoms.x[:] += dx
+            atoms.v[:] += dv
+            atoms.f[:] += df
+        self.nevents += nevents
