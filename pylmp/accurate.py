@@ -106,18 +106,19 @@ def _touching(s, radsum):
 
 
 @njit(cache=True)
-def reintegrate(s, p, substeps):
+def reintegrate(s, p, substeps, work):
     """Integrate the relative state s = (d, u) of one contact over the step [0, dt] in place:
     RK4 sub-steps in the current phase (free or in contact); where the phase changes inside a
-    sub-step, the crossing is located by bisection and the new phase continues from it."""
+    sub-step, the crossing is located by bisection and the new phase continues from it.
+    ``work`` is scratch space, (6, 6)."""
     dt = p[P_DT]
     h_max = dt / substeps
-    trial = np.empty(6)
-    k1 = np.empty(6)
-    k2 = np.empty(6)
-    k3 = np.empty(6)
-    k4 = np.empty(6)
-    tmp = np.empty(6)
+    trial = work[0]
+    k1 = work[1]
+    k2 = work[2]
+    k3 = work[3]
+    k4 = work[4]
+    tmp = work[5]
     t = 0.0
     contact = _touching(s, p[P_RADSUM])
     crossings = 0
@@ -176,15 +177,17 @@ def _eventful(d0, d1, radsum):
         return True
     if not touch0:
         return _segment_touches(d0, d1, radsum)
-    reach = SHALLOW_STEPS * math.sqrt((d1[0] - d0[0]) ** 2 + (d1[1] - d0[1]) ** 2
-                                      + (d1[2] - d0[2]) ** 2)
+    reach = SHALLOW_STEPS * abs(r1 - r0)
     return radsum - r0 < reach or radsum - r1 < reach
 
 
 @njit(cache=True)
-def _pair_force(d, u, p):
-    """Normal contact force vector on the first grain at relative state (d, u), or zero."""
-    out = np.zeros(3)
+def _pair_force(d, u, p, out):
+    """Normal contact force vector on the first grain at relative state (d, u), or zero, into
+    out."""
+    out[0] = 0.0
+    out[1] = 0.0
+    out[2] = 0.0
     r = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
     if r < p[P_RADSUM] and r > 0.0:
         vn = (u[0] * d[0] + u[1] * d[1] + u[2] * d[2]) / r
@@ -192,7 +195,6 @@ def _pair_force(d, u, p):
                              p[P_HERTZ] != 0.0, p[P_LIMIT] != 0.0)
         for k in range(3):
             out[k] = d[k] * force / r
-    return out
 
 
 @njit(cache=True)
@@ -217,7 +219,7 @@ def inverse_masses(rmass, mask, n, integrate_bits, freeze_bit):
 
 
 @njit(cache=True)
-def pair_events(xall, radius, nlocal, first, jlist, owner, newton, x, v, f, rmass, mask,
+def pair_events(xall, radius, nlocal, first, jlist, owner, newton, x, v, vf, f, rmass, mask,
                 v0, f0, disp, valid, invm, dx, dv, df, kn, gamman, hertz, limit, freeze_bit,
                 dt, whole):
     """Re-integrate every listed pair whose contact starts, ends or happens inside this step;
@@ -233,7 +235,12 @@ def pair_events(xall, radius, nlocal, first, jlist, owner, newton, x, v, f, rmas
     d1 = np.empty(3)
     u0 = np.empty(3)
     u1 = np.empty(3)
+    uf = np.empty(3)
     s = np.empty(6)
+    work = np.empty((6, 6))
+    fp0 = np.empty(3)
+    fp1 = np.empty(3)
+    fnew = np.empty(3)
     nevents = 0
     for i in range(nlocal):
         if not valid[i]:
@@ -262,17 +269,19 @@ def pair_events(xall, radius, nlocal, first, jlist, owner, newton, x, v, f, rmas
             for c in range(3):
                 u0[c] = v0[i, c] - v0[oj, c]
                 u1[c] = v[i, c] - v[oj, c]
-            # the rest of the forces on the pair's relative motion, at the step's two ends
-            fp0 = _pair_force(d0, u0, p)
-            fp1 = _pair_force(d1, u1, p)
+                uf[c] = vf[i, c] - vf[oj, c]
+            # the rest of the forces on the pair's relative motion, at the step's two ends:
+            # the pair's own force is taken out as the kernel computed it (velocities vf)
+            _pair_force(d0, u0, p, fp0)
+            _pair_force(d1, uf, p, fp1)
             for c in range(3):
                 p[P_A0 + c] = f0[i, c] * invm[i] - f0[oj, c] * invm[oj] - fp0[c] * invm_sum
                 p[P_A1 + c] = f[i, c] * invm[i] - f[oj, c] * invm[oj] - fp1[c] * invm_sum
             for c in range(3):
                 s[c] = d0[c]
                 s[3 + c] = u0[c]
-            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS)
-            fnew = _pair_force(s[:3], s[3:], p)
+            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS, work)
+            _pair_force(s[:3], s[3:], p, fnew)
             wi = invm[i] / invm_sum
             wj = invm[oj] / invm_sum
             both = newton or j < nlocal
@@ -291,7 +300,7 @@ def pair_events(xall, radius, nlocal, first, jlist, owner, newton, x, v, f, rmas
 
 
 @njit(cache=True)
-def wall_events(x, v, f, radius, rmass, mask, groupbit, v0, f0, disp, valid, invm, dx, dv, df,
+def wall_events(x, v, vf, f, radius, rmass, mask, groupbit, v0, f0, disp, valid, invm, dx, dv, df,
                 dim, wlo, whi, kn, gamma, hertz, limit, dt, whole):
     """The same re-integration for grains meeting or leaving a plane of fix wall/gran (an
     immovable partner: m_eff is the grain's mass, R_eff its radius)."""
@@ -306,6 +315,11 @@ def wall_events(x, v, f, radius, rmass, mask, groupbit, v0, f0, disp, valid, inv
     d1 = np.zeros(3)
     u0 = np.zeros(3)
     u1 = np.zeros(3)
+    uf = np.zeros(3)
+    work = np.empty((6, 6))
+    fw0 = np.empty(3)
+    fw1 = np.empty(3)
+    fnew = np.empty(3)
     nevents = 0
     for i in range(x.shape[0]):
         if not (mask[i] & groupbit) or not valid[i] or invm[i] == 0.0:
@@ -327,15 +341,16 @@ def wall_events(x, v, f, radius, rmass, mask, groupbit, v0, f0, disp, valid, inv
             p[P_INVM] = invm[i]
             u0[0] = sign * v0[i, dim]
             u1[0] = sign * v[i, dim]
-            fw0 = _pair_force(d0, u0, p)
-            fw1 = _pair_force(d1, u1, p)
+            uf[0] = sign * vf[i, dim]
+            _pair_force(d0, u0, p, fw0)
+            _pair_force(d1, uf, p, fw1)
             p[P_A0] = sign * f0[i, dim] * invm[i] - fw0[0] * invm[i]
             p[P_A1] = sign * f[i, dim] * invm[i] - fw1[0] * invm[i]
             s[:] = 0.0
             s[0] = gap0
             s[3] = u0[0]
-            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS)
-            fnew = _pair_force(s[:3], s[3:], p)
+            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS, work)
+            _pair_force(s[:3], s[3:], p, fnew)
             dx[i, dim] += sign * (s[0] - gap1)
             dv[i, dim] += sign * (s[3] - u1[0])
             df[i, dim] += sign * (fnew[0] - fw1[0])
@@ -343,17 +358,20 @@ def wall_events(x, v, f, radius, rmass, mask, groupbit, v0, f0, disp, valid, inv
 
 
 # -- the run style ------------------------------------------------------------------------------
+REINTEGRATE = ("contacts", "events", "no")
+
+
 class AccurateStyle:
-    """``run_style pylmp/accurate [corrections N] [events yes|no]``."""
+    """``run_style pylmp/accurate [corrections N] [reintegrate contacts|events|no]``."""
 
     name = "pylmp/accurate"
 
-    def __init__(self, corrections: int = 1, events: bool = True):
+    def __init__(self, corrections: int = 1, reintegrate: str = "contacts"):
         self.corrections = corrections
-        self.events = events
+        self.reintegrate = reintegrate
 
     def stepper(self, lmp, plan):
-        return AccurateStepper(lmp, plan, self.corrections, self.events)
+        return AccurateStepper(lmp, plan, self.corrections, self.reintegrate)
 
 
 class VerletStyle:
@@ -366,17 +384,17 @@ class VerletStyle:
 
 
 _PREFIX = "pylmp/accurate:"
-WHOLE = True
 
 
 class AccurateStepper:
     """The extra work of one run's steps (pylmp.run calls these hooks, see pylmp.guards)."""
 
-    def __init__(self, lmp, plan, corrections: int, events: bool):
+    def __init__(self, lmp, plan, corrections: int, reintegrate: str):
         self.lmp = lmp
         self.plan = plan
         self.corrections = corrections
-        self.events = events
+        self.reintegrate = reintegrate != "no"
+        self.whole = reintegrate == "contacts"   # every contact, not only its events
         system = lmp.system
         self.integrate_bits = 0
         self.freeze_bit = 0
@@ -396,7 +414,6 @@ class AccurateStepper:
         self.saved_history = None
         self.owner_of = (None, None)
         self.nevents = 0
-        self.whole = WHOLE
 
     def _extra(self, name):
         atoms = self.lmp.system.atoms
@@ -431,6 +448,7 @@ class AccurateStepper:
                 self._extra(name)[fresh] = column[fresh]
         atoms.v[:] = 2.0 * vh - v0
         atoms.omega[:] = 2.0 * wh - w0
+        self.v_force = atoms.v.copy()
         self.saved_history = self._save_history()
 
     def after_final(self, plan) -> None:
@@ -448,6 +466,7 @@ class AccurateStepper:
             timer.stamp("Modify")
             force_clear(system)
             plan.call("pre_force")
+            self.v_force[:] = atoms.v
             if system.pair is not None:
                 system.pair.compute(self.lmp.neighbor.list, setup=False)
                 timer.stamp("Pair")
@@ -455,7 +474,7 @@ class AccurateStepper:
             atoms.v[:] = vh
             atoms.omega[:] = wh
             plan.call("final_integrate")
-        if self.events:
+        if self.reintegrate:
             self.correct_events()
 
     def after_step(self) -> None: ...
@@ -510,12 +529,13 @@ class AccurateStepper:
         if pair is not None and nlist is not None and nlist.npairs:
             nevents += pair_events(
                 nlist.xall, nlist.radius, nlist.nlocal, nlist.first, nlist.jlist,
-                self._owners(nlist), nlist.newton, atoms.x, atoms.v, atoms.f, atoms.rmass,
+                self._owners(nlist), nlist.newton, atoms.x, atoms.v, self.v_force, atoms.f,
+                atoms.rmass,
                 atoms.mask, v0, f0, disp, valid, invm, dx, dv, df, pair.kn, pair.gamman,
                 pair.hertz, pair.limit_damping, pair.freeze_bit, system.dt, self.whole)
         for wall in self.walls:
             nevents += wall_events(
-                atoms.x, atoms.v, atoms.f, atoms.radius, atoms.rmass, atoms.mask,
+                atoms.x, atoms.v, self.v_force, atoms.f, atoms.radius, atoms.rmass, atoms.mask,
                 wall.groupbit, v0, f0, disp, valid, invm, dx, dv, df, wall.wallstyle,
                 wall.lo, wall.hi, wall.kn, wall.damp,
                 wall.normal_model == walls.NORMAL_HERTZ, wall.limit_damping, system.dt,

@@ -1,4 +1,5 @@
-"""run_style verlet | pylmp/accurate [corrections N] [events yes|no]  (src/update.cpp).
+"""run_style verlet | pylmp/accurate [corrections N] [reintegrate contacts|events|no]
+(src/update.cpp).
 
 ``verlet`` is LAMMPS's velocity-Verlet loop, the default. ``pylmp/accurate`` is a pylmp
 extension (pylmp.accurate): a predictor-corrector on the velocity-dependent forces and the
@@ -9,15 +10,18 @@ for other problems (multiple time scales, partitions), so none of their names fi
 
     corrections N   extra force evaluations per step with the corrected velocities
                     (default 1; 0 keeps only the extrapolated-velocity predictor)
-    events yes|no   re-integrate contacts that start or end within a step (default yes)
+    reintegrate contacts|events|no
+                    re-integrate the normal motion of every contact each step (contacts,
+                    the default), only of contacts that start, end or are shallow in the
+                    step (events), or none
 """
 
 from __future__ import annotations
 
-from ..accurate import AccurateStyle, VerletStyle
+from ..accurate import REINTEGRATE, AccurateStyle, VerletStyle
 from ..errors import LammpsError
 from ..lammps_names import LAMMPS_STYLES
-from ..numeric import inumeric, logical
+from ..numeric import inumeric
 from ..registry import command
 
 MAX_CORRECTIONS = 10
@@ -46,11 +50,11 @@ def run_style(lmp, args: list[str]) -> None:
 
 def accurate_style(args: list[str]) -> AccurateStyle:
     corrections = 1
-    events = True
+    reintegrate = "contacts"
     i = 0
     while i < len(args):
         key = args[i]
-        if key not in ("corrections", "events"):
+        if key not in ("corrections", "reintegrate"):
             raise LammpsError(f"Unknown run_style {AccurateStyle.name} keyword: {key}")
         if i + 2 > len(args):
             raise LammpsError(
@@ -61,6 +65,9 @@ def accurate_style(args: list[str]) -> AccurateStyle:
                 raise LammpsError(f"Illegal run_style {AccurateStyle.name} corrections value: "
                                   f"{corrections} (0 to {MAX_CORRECTIONS})")
         else:
-            events = logical(args[i + 1])
+            reintegrate = args[i + 1]
+            if reintegrate not in REINTEGRATE:
+                raise LammpsError(f"Illegal run_style {AccurateStyle.name} reintegrate value: "
+                                  f"{reintegrate} (contacts, events or no)")
         i += 2
-    return AccurateStyle(corrections, events)
+    return AccurateStyle(corrections, reintegrate)
