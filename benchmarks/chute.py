@@ -17,11 +17,14 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))   # this checkout's pylmp, installed or not
+
+from pylmp.compare.engines import pylmp_env  # noqa: E402
 
 
 def timed(argv, cwd) -> float:
     t0 = time.perf_counter()
-    proc = subprocess.run(argv, cwd=cwd, capture_output=True, text=True)
+    proc = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, env=pylmp_env())
     elapsed = time.perf_counter() - t0
     if proc.returncode != 0:
         sys.exit(f"{argv[0]} failed:\n{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")

@@ -41,7 +41,7 @@ from .engine import neighbor as neigh_engine
 from .engine import walls
 
 SUBSTEPS = 8          # RK4 sub-steps per step in an event re-integration
-SMOOTH_SUBSTEPS = 2   # RK4 sub-steps per step of a contact that lasts the whole step
+SMOOTH_SUBSTEPS = 1   # RK4 sub-steps per step of a contact that lasts the whole step
 BISECTIONS = 40       # halvings that locate a contact's onset or end within a sub-step
 MAX_CROSSINGS = 8     # onsets and ends one pair may have within one step
 SHALLOW_STEPS = 2.0   # contacts this many steps of motion from onset or end are re-integrated
@@ -66,83 +66,94 @@ def normal_force(delta, vn, kn, gamma, meff, reff, hertz, limit):
 
 
 @njit(cache=True)
-def _derivative(s, t, p, contact, out):
-    """d/dt of the relative state s = (d, u): u, and the rest of the forces interpolated in
-    time plus the contact force if the phase is ``contact``."""
-    frac = t / p[P_DT]
-    for k in range(3):
-        out[k] = s[3 + k]
-        out[3 + k] = p[P_A0 + k] + (p[P_A1 + k] - p[P_A0 + k]) * frac
+def _accel(dx, dy, dz, ux, uy, uz, t, q, contact):
+    """The relative acceleration at relative state (d, u) and time t of the step: the rest of
+    the forces interpolated in time, plus the contact force if the phase is ``contact``.
+    q = (radsum, kn, gamma, meff, reff, hertz, limit, invm, 1/dt, a0 (3), a1 - a0 (3))."""
+    frac = t * q[8]
+    ax = q[9] + q[12] * frac
+    ay = q[10] + q[13] * frac
+    az = q[11] + q[14] * frac
     if contact:
-        r = math.sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2])
+        r = math.sqrt(dx * dx + dy * dy + dz * dz)
         if r > 0.0:
-            vn = (s[3] * s[0] + s[4] * s[1] + s[5] * s[2]) / r
-            force = normal_force(p[P_RADSUM] - r, vn, p[P_KN], p[P_GAMMA], p[P_MEFF],
-                                 p[P_REFF], p[P_HERTZ] != 0.0, p[P_LIMIT] != 0.0)
-            scale = force * p[P_INVM] / r
-            for k in range(3):
-                out[3 + k] += s[k] * scale
+            rinv = 1.0 / r
+            vn = (ux * dx + uy * dy + uz * dz) * rinv
+            force = normal_force(q[0] - r, vn, q[1], q[2], q[3], q[4], q[5] != 0.0,
+                                 q[6] != 0.0)
+            scale = force * q[7] * rinv
+            ax += dx * scale
+            ay += dy * scale
+            az += dz * scale
+    return ax, ay, az
 
 
 @njit(cache=True)
-def _rk4(s, t, h, p, contact, out, k1, k2, k3, k4, tmp):
-    _derivative(s, t, p, contact, k1)
-    for m in range(6):
-        tmp[m] = s[m] + 0.5 * h * k1[m]
-    _derivative(tmp, t + 0.5 * h, p, contact, k2)
-    for m in range(6):
-        tmp[m] = s[m] + 0.5 * h * k2[m]
-    _derivative(tmp, t + 0.5 * h, p, contact, k3)
-    for m in range(6):
-        tmp[m] = s[m] + h * k3[m]
-    _derivative(tmp, t + h, p, contact, k4)
-    for m in range(6):
-        out[m] = s[m] + h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m])
+def _rk4(st, t, h, q, contact):
+    """One classical Runge-Kutta step of length h from state st = (d, u) at time t."""
+    dx, dy, dz, ux, uy, uz = st
+    half = 0.5 * h
+    a1x, a1y, a1z = _accel(dx, dy, dz, ux, uy, uz, t, q, contact)
+    b1x, b1y, b1z = ux, uy, uz
+    b2x, b2y, b2z = ux + half * a1x, uy + half * a1y, uz + half * a1z
+    a2x, a2y, a2z = _accel(dx + half * b1x, dy + half * b1y, dz + half * b1z,
+                           b2x, b2y, b2z, t + half, q, contact)
+    b3x, b3y, b3z = ux + half * a2x, uy + half * a2y, uz + half * a2z
+    a3x, a3y, a3z = _accel(dx + half * b2x, dy + half * b2y, dz + half * b2z,
+                           b3x, b3y, b3z, t + half, q, contact)
+    b4x, b4y, b4z = ux + h * a3x, uy + h * a3y, uz + h * a3z
+    a4x, a4y, a4z = _accel(dx + h * b3x, dy + h * b3y, dz + h * b3z,
+                           b4x, b4y, b4z, t + h, q, contact)
+    sixth = h / 6.0
+    return (dx + sixth * (b1x + 2.0 * b2x + 2.0 * b3x + b4x),
+            dy + sixth * (b1y + 2.0 * b2y + 2.0 * b3y + b4y),
+            dz + sixth * (b1z + 2.0 * b2z + 2.0 * b3z + b4z),
+            ux + sixth * (a1x + 2.0 * a2x + 2.0 * a3x + a4x),
+            uy + sixth * (a1y + 2.0 * a2y + 2.0 * a3y + a4y),
+            uz + sixth * (a1z + 2.0 * a2z + 2.0 * a3z + a4z))
 
 
 @njit(cache=True)
-def _touching(s, radsum):
-    return s[0] * s[0] + s[1] * s[1] + s[2] * s[2] < radsum * radsum
+def _touching(st, radsum):
+    return st[0] * st[0] + st[1] * st[1] + st[2] * st[2] < radsum * radsum
 
 
 @njit(cache=True)
-def reintegrate(s, p, substeps, work):
+def reintegrate(s, p, substeps):
     """Integrate the relative state s = (d, u) of one contact over the step [0, dt] in place:
     RK4 sub-steps in the current phase (free or in contact); where the phase changes inside a
-    sub-step, the crossing is located by bisection and the new phase continues from it.
-    ``work`` is scratch space, (6, 6)."""
+    sub-step, the crossing is located by bisection and the new phase continues from it."""
     dt = p[P_DT]
+    q = (p[P_RADSUM], p[P_KN], p[P_GAMMA], p[P_MEFF], p[P_REFF], p[P_HERTZ], p[P_LIMIT],
+         p[P_INVM], 1.0 / dt, p[P_A0], p[P_A0 + 1], p[P_A0 + 2], p[P_A1] - p[P_A0],
+         p[P_A1 + 1] - p[P_A0 + 1], p[P_A1 + 2] - p[P_A0 + 2])
+    radsum = q[0]
     h_max = dt / substeps
-    trial = work[0]
-    k1 = work[1]
-    k2 = work[2]
-    k3 = work[3]
-    k4 = work[4]
-    tmp = work[5]
+    st = (s[0], s[1], s[2], s[3], s[4], s[5])
     t = 0.0
-    contact = _touching(s, p[P_RADSUM])
+    contact = _touching(st, radsum)
     crossings = 0
     while t < dt:
         h = min(h_max, dt - t)
-        _rk4(s, t, h, p, contact, trial, k1, k2, k3, k4, tmp)
-        if _touching(trial, p[P_RADSUM]) == contact or crossings >= MAX_CROSSINGS:
-            s[:] = trial
+        trial = _rk4(st, t, h, q, contact)
+        if _touching(trial, radsum) == contact or crossings >= MAX_CROSSINGS:
+            st = trial
             t += h
             continue
         lo = 0.0
         hi = h
         for _ in range(BISECTIONS):
             mid = 0.5 * (lo + hi)
-            _rk4(s, t, mid, p, contact, trial, k1, k2, k3, k4, tmp)
-            if _touching(trial, p[P_RADSUM]) == contact:
+            if _touching(_rk4(st, t, mid, q, contact), radsum) == contact:
                 lo = mid
             else:
                 hi = mid
-        _rk4(s, t, hi, p, contact, trial, k1, k2, k3, k4, tmp)
-        s[:] = trial
+        st = _rk4(st, t, hi, q, contact)
         t += hi
         contact = not contact
         crossings += 1
+    for m in range(6):
+        s[m] = st[m]
 
 
 @njit(cache=True)
@@ -237,7 +248,6 @@ def pair_events(xall, radius, nlocal, first, jlist, owner, newton, x, v, vf, f, 
     u1 = np.empty(3)
     uf = np.empty(3)
     s = np.empty(6)
-    work = np.empty((6, 6))
     fp0 = np.empty(3)
     fp1 = np.empty(3)
     fnew = np.empty(3)
@@ -280,7 +290,7 @@ def pair_events(xall, radius, nlocal, first, jlist, owner, newton, x, v, vf, f, 
             for c in range(3):
                 s[c] = d0[c]
                 s[3 + c] = u0[c]
-            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS, work)
+            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS)
             _pair_force(s[:3], s[3:], p, fnew)
             wi = invm[i] / invm_sum
             wj = invm[oj] / invm_sum
@@ -316,7 +326,6 @@ def wall_events(x, v, vf, f, radius, rmass, mask, groupbit, v0, f0, disp, valid,
     u0 = np.zeros(3)
     u1 = np.zeros(3)
     uf = np.zeros(3)
-    work = np.empty((6, 6))
     fw0 = np.empty(3)
     fw1 = np.empty(3)
     fnew = np.empty(3)
@@ -349,7 +358,7 @@ def wall_events(x, v, vf, f, radius, rmass, mask, groupbit, v0, f0, disp, valid,
             s[:] = 0.0
             s[0] = gap0
             s[3] = u0[0]
-            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS, work)
+            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS)
             _pair_force(s[:3], s[3:], p, fnew)
             dx[i, dim] += sign * (s[0] - gap1)
             dv[i, dim] += sign * (s[3] - u1[0])

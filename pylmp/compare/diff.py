@@ -102,10 +102,17 @@ class FrameDiff:
 
 
 def scaled_errors(ref: np.ndarray, cand: np.ndarray) -> np.ndarray:
-    """|difference| over the column's largest magnitude in the reference (per column)."""
-    scale = np.abs(ref).max(axis=0)
+    """|difference| over the column's largest finite magnitude in the reference (per column);
+    a value that is non-finite in one engine only is an infinite error, in both none."""
+    finite = np.isfinite(ref)
+    scale = np.where(finite, np.abs(ref), 0.0).max(axis=0)
     scale[scale == 0.0] = 1.0
-    return np.abs(cand - ref) / scale
+    with np.errstate(invalid="ignore"):
+        err = np.abs(cand - ref) / scale
+    same = (ref == cand) | (np.isnan(ref) & np.isnan(cand))
+    err[same] = 0.0
+    err[~same & ~np.isfinite(err)] = np.inf
+    return err
 
 
 def compare_dump(ref_path: Path, cand_path: Path) -> list[FrameDiff]:

@@ -71,3 +71,14 @@ def test_printed_lines_ignore_timings():
     ref = "hello 1\nLoop time of 1.2 on 1 procs\nTotal wall time: 0:00:03\nbye"
     cand = "hello 1\nLoop time of 9.9 on 1 procs\nTotal wall time: 0:01:03\nbye!"
     assert compare_lines(ref, cand) == [(1, "bye", "bye!")]
+
+
+def test_nan_in_one_engine_only_is_infinite_error(tmp_path):
+    ref, cand = tmp_path / "ref", tmp_path / "cand"
+    _dump(ref, 0, [[1, "nan", 1.0], [2, 0.5, 2.0]])
+    _dump(cand, 0, [[1, "nan", 1.0], [2, 0.5, "nan"]])
+    frame = compare_dump(ref, cand)[0]
+    assert frame.worst_scaled_error == math.inf
+    assert (frame.column, frame.atom_id) == ("fx", 2)
+    _dump(tmp_path / "same", 0, [[1, "nan", 1.0], [2, 0.5, 2.0]])
+    assert compare_dump(ref, tmp_path / "same")[0].worst_scaled_error == 0.0
