@@ -201,3 +201,45 @@ def errors(scene: Collision, outcome: Outcome) -> Errors:
     rel_energy = (outcome.restitution / e_ref) ** 2 - 1.0
     return Errors(float(np.max(np.abs(rel_e))), float(np.sqrt(np.mean(rel_e ** 2))),
                   float(np.max(np.abs(rel_t))), float(np.max(np.abs(rel_energy))))
+
+
+@dataclass
+class Cradle(Collision):
+    """Rows of ``length`` grains on a line (Newton's cradle): the first strikes the others,
+    which rest ``rest_gap`` apart, so contacts overlap in time and grains feel several at once.
+    No closed form: the reference is the same scene at a much smaller timestep. The collision
+    phases are set by ``phase_steps`` steps per contact whatever the run's timestep, so runs at
+    different timesteps start from the same state."""
+
+    length: int = 4
+    rest_gap: float = 0.002
+    phase_steps: float = 20.0
+    duration: float = 8.0       # run time in units of t_c
+
+    def gaps(self) -> np.ndarray:
+        step = self.speed * self.t_c / self.phase_steps
+        return step * (1.0 + (np.arange(self.npairs) + 0.5) / self.npairs)
+
+    def nsteps(self) -> int:
+        return int(round(self.duration * self.steps_per_contact))
+
+    def data_file(self) -> str:
+        side = int(math.ceil(math.sqrt(self.npairs)))
+        natoms = self.length * self.npairs
+        lines = ["pylmp tradeoff: cradles", "", f"{natoms} atoms", "1 atom types", "",
+                 f"-3 {self.length * (DIAMETER + self.rest_gap) + 3} xlo xhi",
+                 f"-2 {side * SPACING + 2} ylo yhi", f"-2 {side * SPACING + 2} zlo zhi", "",
+                 "Atoms # sphere", ""]
+        velocities = ["", "Velocities", ""]
+        atom_id = 0
+        for k, gap in enumerate(self.gaps()):
+            y = SPACING * (k % side)
+            z = SPACING * (k // side)
+            for m in range(self.length):
+                atom_id += 1
+                x = -gap if m == 0 else (m - 1) * (DIAMETER + self.rest_gap) + DIAMETER
+                x -= 0.5 * DIAMETER
+                lines.append(f"{atom_id} 1 {DIAMETER} {DENSITY} {x:.17g} {y} {z}")
+                vx = self.speed if m == 0 else 0.0
+                velocities.append(f"{atom_id} {vx:.17g} 0 0 0 0 0")
+        return "\n".join(lines + velocities) + "\n"
