@@ -7,7 +7,7 @@ mass), or a grain and a wall (fix wall/gran: the wall is immovable, m_eff = the 
   m_eff d'' = -kn d - m_eff gamma_n d', so t_c = pi / sqrt(kn/m_eff - gamma_n^2/4) whatever the
   impact speed. Overdamped contacts do not rebound; their time scale is pi sqrt(m_eff/kn).
 * Hertzian (gran/hertz/history, wall hertz/history): F = kn sqrt(R_eff) d^(3/2), so the
-  contact time falls with the impact speed v as v^(-1/5): t_c = 2.94324 d_max / v with
+  contact time falls with the impact speed v as v^(-1/5): t_c = 2.94328 d_max / v with
   d_max = (5 m_eff v^2 / (4 kn sqrt(R_eff)))^(2/5) (elastic Hertz; damping lengthens it a
   little). v is an upper estimate, so t_c a lower one: the largest of twice the fastest
   grain's speed (a head-on collision), the speed of a fall through the box's largest extent

@@ -80,27 +80,75 @@ def _moved_beyond(x, xhold, n, limit_sq):
 
 
 @njit(cache=True)
-def _contacts_of(c, x, radius, n, prd, periodic):
-    """Atoms touching atom c (minimum image in periodic dimensions)."""
-    out = np.empty(n, np.int64)
-    m = 0
+def _missing_contacts(x, radius, tag, candidates, first, jlist, ltag, lo, prd, periodic,
+                      binsize, most):
+    """Touching pairs (c, a), c a candidate, that neither c's nor a's row of the half list
+    holds (minimum image in periodic dimensions); at most ``most`` of them. The search bins
+    the atoms by ``binsize`` (at least the largest contact distance)."""
+    n = x.shape[0]
+    nbin = np.empty(3, np.int64)
+    for d in range(3):
+        nbin[d] = max(1, min(int(prd[d] / binsize), 64))
+    head = -np.ones(nbin[0] * nbin[1] * nbin[2], np.int64)
+    nxt = np.empty(n, np.int64)
+    cell = np.empty((n, 3), np.int64)
     for a in range(n):
-        if a == c:
-            continue
-        rsq = 0.0
         for d in range(3):
-            delta = x[c, d] - x[a, d]
-            if periodic[d]:
-                if delta > 0.5 * prd[d]:
-                    delta -= prd[d]
-                elif delta < -0.5 * prd[d]:
-                    delta += prd[d]
-            rsq += delta * delta
-        radsum = radius[c] + radius[a]
-        if rsq < radsum * radsum:
-            out[m] = a
-            m += 1
-    return out[:m]
+            cell[a, d] = min(max(int((x[a, d] - lo[d]) / prd[d] * nbin[d]), 0), nbin[d] - 1)
+        b = (cell[a, 2] * nbin[1] + cell[a, 1]) * nbin[0] + cell[a, 0]
+        nxt[a] = head[b]
+        head[b] = a
+    found = np.empty((most, 2), np.int64)
+    m = 0
+    for c in candidates:
+        for oz in range(-1, 2):
+            for oy in range(-1, 2):
+                for ox in range(-1, 2):
+                    b3 = (cell[c, 0] + ox, cell[c, 1] + oy, cell[c, 2] + oz)
+                    index = 0
+                    inside = True
+                    for d in range(2, -1, -1):
+                        k = b3[d]
+                        if k < 0 or k >= nbin[d]:
+                            if not periodic[d] or nbin[d] < 3:
+                                inside = inside and (0 <= k < nbin[d])
+                            k %= nbin[d]
+                        index = index * nbin[d] + k
+                    if not inside:
+                        continue
+                    a = head[index]
+                    while a >= 0:
+                        if a != c:
+                            rsq = 0.0
+                            for d in range(3):
+                                delta = x[c, d] - x[a, d]
+                                if periodic[d]:
+                                    if delta > 0.5 * prd[d]:
+                                        delta -= prd[d]
+                                    elif delta < -0.5 * prd[d]:
+                                        delta += prd[d]
+                                rsq += delta * delta
+                            radsum = radius[c] + radius[a]
+                            if rsq < radsum * radsum and not _listed(c, a, tag, first,
+                                                                     jlist, ltag):
+                                found[m, 0] = c
+                                found[m, 1] = a
+                                m += 1
+                                if m == most:
+                                    return found
+                        a = nxt[a]
+    return found[:m]
+
+
+@njit(cache=True)
+def _listed(c, a, tag, first, jlist, ltag):
+    for k in range(first[c], first[c + 1]):
+        if ltag[jlist[k]] == tag[a]:
+            return True
+    for k in range(first[a], first[a + 1]):
+        if ltag[jlist[k]] == tag[c]:
+            return True
+    return False
 
 
 # -- the guard ----------------------------------------------------------------------------------
@@ -177,25 +225,24 @@ class RunGuard:
         system = self.lmp.system
         atoms = system.atoms
         moved = np.flatnonzero(np.sum((atoms.x - self.xhold) ** 2, axis=1) > self.half_skin_sq)
-        tag = nlist.tag
-        rows = np.repeat(np.arange(nlist.nlocal), np.diff(nlist.first))
-        listed = set(zip(tag[rows].tolist(), tag[nlist.jlist].tolist()))
+        if len(moved) == 0 or atoms.n != nlist.nlocal:
+            return None
+        box = system.box
+        periodic = box.periodic
+        binsize = 2.0 * float(atoms.radius.max())
+        pairs = _missing_contacts(atoms.x, atoms.radius, atoms.id, moved, nlist.first,
+                                  nlist.jlist, nlist.tag, box.lo, box.prd, periodic,
+                                  binsize if binsize > 0.0 else 1.0, 16)
         settings = system.neighbor
-        prd = system.box.prd
-        periodic = system.box.periodic
-        for c in moved:
-            for a in _contacts_of(c, atoms.x, atoms.radius, atoms.n, prd, periodic):
-                ti, tj = int(atoms.id[c]), int(atoms.id[a])
-                if (ti, tj) in listed or (tj, ti) in listed:
-                    continue
-                if (atoms.type[c], atoms.type[a]) in settings.exclude_types or \
-                        (atoms.type[a], atoms.type[c]) in settings.exclude_types:
-                    continue
-                if any((atoms.mask[c] & g1 and atoms.mask[a] & g2)
-                       or (atoms.mask[c] & g2 and atoms.mask[a] & g1)
-                       for g1, g2 in settings.exclude_groups):
-                    continue
-                return c, a
+        for c, a in pairs:
+            types = (int(atoms.type[c]), int(atoms.type[a]))
+            if types in settings.exclude_types or types[::-1] in settings.exclude_types:
+                continue
+            mc, ma = int(atoms.mask[c]), int(atoms.mask[a])
+            if any((mc & g1 and ma & g2) or (mc & g2 and ma & g1)
+                   for g1, g2 in settings.exclude_groups):
+                continue
+            return int(c), int(a)
         return None
 
     # -- messages ---------------------------------------------------------------------------
@@ -362,6 +409,11 @@ def cause_of_nonfinite(lmp) -> str:
         row, fix = on_wall[0]
         return (f"atom {int(atoms.id[row])} has its centre on the wall of fix {fix.id} "
                 "(a contact with no normal direction)")
+    for fix in lmp.system.fixes:
+        if fix.style_name == "wall/gran" and not math.isfinite(getattr(fix, "xt", 0.0)):
+            return (f"fix {fix.id} wall/gran has gamma_n = 0, and its tangential damping is "
+                    "gamma_t/gamma_n = 0/0 (LAMMPS's classic wall models divide): use a "
+                    "small gamma_n")
     return _timestep_cause(lmp, "a force diverged (an overlap too deep for the timestep, or "
                                 "a fix or variable producing inf/NaN)")
 

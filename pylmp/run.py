@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 
 from . import contact_time, domain, guards
 from .errors import LammpsError
+from .output.progress import Progress
 from .styles.base import FIX_HOOKS
 
 
@@ -94,53 +95,64 @@ def force_clear(system) -> None:
 
 def integrate(lmp, run: RunState, plan: Plan) -> None:
     """Verlet::run for run.nsteps steps."""
+    box_change = domain.shrink_wrapped(lmp.system)
+    stamp = lmp.output.timer.stamp   # charges the time since the last stamp to a loop section
+    hooks = run.hooks
+    progress = Progress(lmp, run.nsteps)
+    try:
+        for _ in range(run.nsteps):
+            step(lmp, plan, hooks, stamp, box_change)
+            if progress.active:
+                progress.step()
+    finally:
+        progress.close()
+
+
+def step(lmp, plan: Plan, hooks, stamp, box_change: bool) -> None:
+    """One Verlet step."""
     system = lmp.system
     neighbor = lmp.neighbor
     output = lmp.output
-    box_change = domain.shrink_wrapped(system)
-    pair = system.pair
     atoms = system.atoms
-    stamp = output.timer.stamp   # charges the time since the last stamp to a loop section
-    hooks = run.hooks
-    for _ in range(run.nsteps):
-        system.ntimestep += 1
-        stamp()
-        hooks.step_start()
-        plan.call("initial_integrate")
-        plan.call("post_integrate")
-        hooks.after_drift()
-        stamp("Modify")
-        if neighbor.decide():
-            plan.call("pre_exchange")
-            domain.pbc(system)
-            if box_change:
-                domain.reset_box(system)
-                neighbor.setup_bins()
-            domain.exchange(system)
-            if atoms.sortfreq > 0 and system.ntimestep >= atoms.nextsort:
-                domain.sort_atoms(system, neighbor.cutneighmax)
-            stamp("Comm")
-            plan.call("pre_neighbor")
-            neighbor.build()
-            stamp("Neigh")
-        hooks.before_force()
-        force_clear(system)
-        stamp()
-        plan.call("pre_force")
-        stamp("Modify")
-        if pair is not None:
-            pair.compute(neighbor.list, setup=False)
-            stamp("Pair")
-        plan.call("post_force")
-        plan.call("final_integrate")
-        hooks.after_final(plan)
-        plan.call("end_of_step")
-        hooks.after_step()
-        stamp("Modify")
-        if system.ntimestep == output.next:
-            output.write(system.ntimestep)
-            stamp("Output")
-        lmp.check_interrupt()
+    pair = system.pair
+    system.ntimestep += 1
+    stamp()
+    hooks.step_start()
+    plan.call("initial_integrate")
+    plan.call("post_integrate")
+    hooks.after_drift()
+    stamp("Modify")
+    if neighbor.decide():
+        plan.call("pre_exchange")
+        domain.pbc(system)
+        if box_change:
+            domain.reset_box(system)
+            neighbor.setup_bins()
+        domain.exchange(system)
+        if atoms.sortfreq > 0 and system.ntimestep >= atoms.nextsort:
+            domain.sort_atoms(system, neighbor.cutneighmax)
+        stamp("Comm")
+        plan.call("pre_neighbor")
+        neighbor.build()
+        stamp("Neigh")
+    hooks.before_force()
+    force_clear(system)
+    stamp()
+    plan.call("pre_force")
+    stamp("Modify")
+    if pair is not None:
+        pair.compute(neighbor.list, setup=False)
+        stamp("Pair")
+    plan.call("post_force")
+    plan.call("final_integrate")
+    hooks.after_final(plan)
+    plan.call("end_of_step")
+    hooks.after_step()
+    stamp("Modify")
+    if system.ntimestep == output.next:
+        output.write(system.ntimestep)
+        stamp("Output")
+    lmp.check_interrupt()
 
 
 def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,

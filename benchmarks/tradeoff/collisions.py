@@ -13,7 +13,7 @@ From the final state (all pairs separated and flying freely) each pair gives:
   energy kept      = e^2 (the kinetic energy of the relative motion; no rotation head-on)
 
 Closed forms: Hookean t_c = pi / sqrt(kn/m_eff - gamma_n^2/4), e = exp(-gamma_n t_c / 2);
-Hertzian with gamma_n = 0: t_c = 2.94324 d_max / v, e = 1. Hertzian damping has no closed
+Hertzian with gamma_n = 0: t_c = 2.94328 d_max / v, e = 1. Hertzian damping has no closed
 form: its reference is the same contact ODE solved to 1e-12 (scipy, DOP853).
 """
 
@@ -46,6 +46,7 @@ class Collision:
     skin: float = 0.3
     every: int = 1
     check: bool = True
+    lead: int = 1                   # steps of free flight before the first onset
     extra: list = field(default_factory=list)   # more commands before the run
 
     @property
@@ -57,13 +58,13 @@ class Collision:
         return self.t_c / self.steps_per_contact
 
     def gaps(self) -> np.ndarray:
-        """Gaps that put the contact onsets uniformly over the second step."""
+        """Gaps that put the contact onsets uniformly over the step after ``lead`` steps."""
         step = self.speed * self.dt
-        return step * (1.0 + (np.arange(self.npairs) + 0.5) / self.npairs)
+        return step * (self.lead + (np.arange(self.npairs) + 0.5) / self.npairs)
 
     def nsteps(self) -> int:
-        """Onsets within 2 steps, the contact, a margin of 0.6 t_c to separate."""
-        return int(math.ceil(2.0 + 1.6 * self.steps_per_contact)) + 2
+        """The lead, the contact, a margin of 0.6 t_c to separate."""
+        return int(math.ceil(self.lead + 1.0 + 1.6 * self.steps_per_contact)) + 2
 
     def data_file(self) -> str:
         side = int(math.ceil(math.sqrt(self.npairs)))

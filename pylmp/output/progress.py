@@ -7,6 +7,7 @@ reads as LAMMPS's would and the log file and a redirected screen never see it.""
 from __future__ import annotations
 
 import os
+import shutil
 import sys
 
 # Only runs that last longer than this show a line (tqdm's delay), so short runs stay quiet.
@@ -47,8 +48,12 @@ class Progress:
             return
         from tqdm import tqdm
 
+        # a terminal that reports no size (some pseudo-terminals) counts as 80 x 24; tqdm
+        # would otherwise hide the line as if the window had no room for it
+        size = shutil.get_terminal_size((80, 24))
         self.bar = tqdm(total=nsteps, unit="step", file=sys.stderr, leave=False,
-                        delay=DELAY_SECONDS, mininterval=0.5, dynamic_ncols=True)
+                        delay=DELAY_SECONDS, mininterval=0.5, ncols=size.columns,
+                        nrows=size.lines)
         self._screen = self.out.screen
         self.out.screen = _ClearingScreen(self._screen, self.bar)
 

@@ -51,10 +51,10 @@ def on_terminal(argv, cwd) -> str:
 def test_progress_on_terminal_not_in_log(tmp_path):
     (tmp_path / "in.free").write_text(DECK)
     shown = on_terminal([sys.executable, "-m", "pylmp", "-in", "in.free"], tmp_path)
-    assert "step/s" in shown and "atoms" in shown
+    assert "step/s, 3 atoms]" in shown          # tqdm's line: rate and atom count
     assert "Loop time of" in shown
     log = (tmp_path / "log.lammps").read_text()
-    assert "step/s" not in log and "\r" not in log
+    assert "atoms]" not in log and "\r" not in log
     assert "Loop time of" in log
 
 
@@ -63,4 +63,4 @@ def test_no_progress_on_redirected_screen(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "pylmp", "-in", "in.free", "-log", "none"],
                           cwd=tmp_path, env=pylmp_env(), capture_output=True, text=True)
     assert proc.returncode == 0
-    assert "step/s" not in proc.stdout + proc.stderr and "\r" not in proc.stdout
+    assert "atoms]" not in proc.stdout + proc.stderr and "\r" not in proc.stdout
