@@ -4,6 +4,7 @@ Pure functions over text; pylmp.compare.command runs the engines and reports."""
 
 from __future__ import annotations
 
+import difflib
 import math
 import re
 from dataclasses import asdict, dataclass, field
@@ -160,15 +161,20 @@ _VOLATILE = re.compile(
 
 
 def compare_lines(reference: str, candidate: str) -> list[tuple[int, str, str]]:
-    """The printed lines that differ (after dropping volatile ones): (index, ref, cand)."""
+    """The printed lines that differ (after dropping volatile ones), aligned as a diff does so
+    one extra line counts once: (index in the reference, reference line, candidate line),
+    with "<missing>" for a line only one engine printed."""
     ref = [ln for ln in reference.splitlines() if not _VOLATILE.match(ln)]
     cand = [ln for ln in candidate.splitlines() if not _VOLATILE.match(ln)]
     diffs = []
-    for k in range(max(len(ref), len(cand))):
-        a = ref[k] if k < len(ref) else "<missing>"
-        b = cand[k] if k < len(cand) else "<missing>"
-        if a != b:
-            diffs.append((k, a, b))
+    matcher = difflib.SequenceMatcher(a=ref, b=cand, autojunk=False)
+    for op, i1, i2, j1, j2 in matcher.get_opcodes():
+        if op == "equal":
+            continue
+        for k in range(max(i2 - i1, j2 - j1)):
+            a = ref[i1 + k] if i1 + k < i2 else "<missing>"
+            b = cand[j1 + k] if j1 + k < j2 else "<missing>"
+            diffs.append((i1 + k, a, b))
     return diffs
 
 

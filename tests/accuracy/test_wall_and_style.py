@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 from collisions import MASS, last_frame
 
+from pylmp.api import lammps
 from pylmp.compare.engines import run_lammps, run_pylmp
+from pylmp.errors import LammpsError
 from pylmp.contact_time import hooke_time
 
 KN, GAMMA, SPEED, NGRAINS = 2000.0, 50.0, 1.0, 16
@@ -103,10 +105,12 @@ BOX = "atom_style sphere\nregion b block 0 1 0 1 0 1\ncreate_box 1 b\n"
     ("run_style pylmp/accurate reintegrate some",
      "ERROR: Illegal run_style pylmp/accurate reintegrate value: some"),
 ])
-def test_run_style_errors(tmp_path, line, message):
-    run = run_pylmp(BOX + line + "\n", tmp_path)
-    assert run.returncode == 1
-    assert message in run.stdout
+def test_run_style_errors(line, message):
+    instance = lammps(cmdargs=["-log", "none", "-screen", "none"])
+    with pytest.raises(LammpsError) as caught:
+        instance.commands_string(BOX + line + "\n")
+    instance.close()
+    assert message in caught.value.format()
 
 
 def test_run_style_before_box_and_verlet(tmp_path):

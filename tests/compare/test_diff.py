@@ -82,3 +82,9 @@ def test_nan_in_one_engine_only_is_infinite_error(tmp_path):
     assert (frame.column, frame.atom_id) == ("fx", 2)
     _dump(tmp_path / "same", 0, [[1, "nan", 1.0], [2, 0.5, 2.0]])
     assert compare_dump(ref, tmp_path / "same")[0].worst_scaled_error == 0.0
+
+
+def test_an_extra_printed_line_counts_once():
+    ref = "a\nb\nc\nd"
+    cand = "a\nnote only pylmp prints\nb\nc\nd"
+    assert compare_lines(ref, cand) == [(1, "<missing>", "note only pylmp prints")]

@@ -4,6 +4,7 @@ everything written before the stop."""
 
 from __future__ import annotations
 
+import os
 import re
 import signal
 import subprocess
@@ -33,6 +34,7 @@ thermo 10
 dump d all custom 10 out.dump id x y z vx vy vz fx fy fz
 run 20
 """
+REPO = Path(__file__).resolve().parents[2]
 NONFINITE = re.compile(r"\b-?(nan|inf)\b", re.I)
 
 
@@ -139,16 +141,18 @@ def test_ctrl_c_ends_the_step_and_keeps_the_outputs(tmp_path):
     deck = HEAD.replace("thermo 10", "thermo 100").replace("custom 10", "custom 100").replace(
         "run 20\n", "run 100000000\n")
     (tmp_path / "in.deck").write_text(deck)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(REPO)] + ([os.environ["PYTHONPATH"]] if "PYTHONPATH" in os.environ else [])))
     proc = subprocess.Popen([sys.executable, "-m", "pylmp", "-in", "in.deck"], cwd=tmp_path,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     dump = tmp_path / "out.dump"
     deadline = time.time() + 60
-    while time.time() < deadline and (not dump.exists() or
-                                      dump.read_text().count("ITEM: TIMESTEP") < 3):
+    while time.time() < deadline and proc.poll() is None and (
+            not dump.exists() or dump.read_text().count("ITEM: TIMESTEP") < 3):
         time.sleep(0.05)
     proc.send_signal(signal.SIGINT)
-    out, _ = proc.communicate(timeout=60)
-    assert proc.returncode == 1
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 1, err
     assert "Received interrupt (Ctrl-C): stopping" in out
     log = (tmp_path / "log.lammps").read_text()
     assert "Received interrupt (Ctrl-C): stopping" in log
