@@ -213,6 +213,7 @@ def run(lmp, path: str | None) -> int:
 
 
 def help_text() -> str:
+    from .output import thermo  # noqa: F401  (registers the thermo keywords)
     from .registry import COMMANDS, KEYWORDS, STYLES, load_all
 
     load_all()
