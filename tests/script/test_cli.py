@@ -72,7 +72,7 @@ def test_help_lists_registered_commands_and_styles(capsys):
         assert f" {name} " in out or f" {name}\n" in out
     assert "* Pair styles:" in out and "gran/hooke/history" in out
     keywords = out.split("* Thermo keywords:")[1]
-    assert " ke " in keywords and " step " in keywords and "(none)" not in keywords
+    assert {"ke", "step", "vol", "atoms"} <= set(keywords.split())
 
 
 def test_importing_the_cli_does_not_load_numba():
