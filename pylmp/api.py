@@ -99,6 +99,8 @@ class lammps:  # noqa: N801 - the lammps module's class name
         atoms = self.lmp.system.atoms
         if name == "mass":
             return self.lmp.system.mass_by_type
+        if name == "image":
+            return packed_image(atoms.image)
         if name in atoms.extra:
             return atoms.extra[name][: atoms.n]
         try:
@@ -155,3 +157,12 @@ class lammps:  # noqa: N801 - the lammps module's class name
 
     def evaluate(self, formula: str) -> float:
         return self._call(self.lmp.evaluate, formula)
+
+
+def packed_image(image):
+    """Image flags packed as LAMMPS's imageint (10 bits per dimension, offset 512), the form
+    its extract_atom("image") returns; a copy, not a view."""
+    import numpy as np
+
+    flags = image.astype(np.int32) + 512
+    return ((flags[:, 2] << 20) | (flags[:, 1] << 10) | flags[:, 0]).astype(np.int32)

@@ -4,14 +4,13 @@ deck ends with in each engine (pylmp's in-process, LAMMPS's from a real run)."""
 
 from __future__ import annotations
 
-import ctypes
 import io
 import os
 import re
-from importlib import metadata
 from pathlib import Path
 
 from pylmp.compare.engines import run_lammps, run_pylmp
+from pylmp.compare.library import lammps_class
 from pylmp.errors import LammpsError
 from pylmp.interpreter import Interpreter
 from pylmp.output.log import Output
@@ -106,23 +105,12 @@ def _strip_source(line: str) -> str:
 
 
 def _lammps_library():
-    """LAMMPS's own library (the liblammps.so behind ``lmp``), loaded once: a deck runs in it
-    in milliseconds instead of a process start. None if it cannot be loaded here."""
-    global _LIBRARY
-    if _LIBRARY is None:
-        try:
-            mpi = next(p.locate() for p in metadata.files("mpich")
-                       if re.search(r"libmpi\.so\.\d+$", str(p)))
-            ctypes.CDLL(str(mpi), mode=ctypes.RTLD_GLOBAL)
-            from lammps import lammps
-
-            _LIBRARY = lammps
-        except Exception:   # no mpich wheel or no library: run the lmp executable instead
-            _LIBRARY = False
-    return _LIBRARY or None
-
-
-_LIBRARY = None
+    """LAMMPS's own library (the liblammps.so behind ``lmp``): a deck runs in it in
+    milliseconds instead of a process start. None if it cannot be loaded here."""
+    try:
+        return lammps_class()
+    except Exception:   # no mpich wheel or no library: run the lmp executable instead
+        return None
 
 
 def lammps_messages(tmp_path: Path, deck: str) -> list[str]:
