@@ -9,6 +9,7 @@ restitution coefficient misses by ~7% at dt = t_c/20):
 2. A contact starts and ends between steps. The damping force jumps from zero at onset (and
    back at the end) inside a step, so the step's trapezoidal impulse misses by up to
    gamma m v dt / 2 per event, again O(dt), with a sign that depends on the phase.
+   (Hertzian damping grows from zero, but its sqrt(overlap) profile is singular at onset.)
 
 The remedies, both generic (any number of grains and contacts, pair styles and fixes):
 
@@ -17,17 +18,22 @@ The remedies, both generic (any number of grains and contacts, pair styles and f
    cost), then ``corrections`` times again with the velocity the last evaluation predicts,
    v(n+1/2) + dt/2 a(n+1). History (shear springs of the pair and of fix wall/gran) is put
    back before each evaluation, so it advances once per step, with the corrected velocity.
-2. Event re-integration. For each pair (and granular wall plane) whose contact starts or ends
-   during the step, or touches only inside it, the pair's relative motion over the step is
-   integrated again, accurately: RK4 sub-steps of dt/8 with the contact law of the pair, the
-   onset and end times located by bisection, and the rest of the forces on the two grains
-   interpolated linearly between the step's ends. The difference to what the step did is
-   given back to the two grains (by their inverse masses, so momentum is kept): positions,
-   velocities and the normal force at the step's end.
+2. Contact re-integration (operator splitting). After the step, the normal relative motion
+   of each contact is integrated again over the step: RK4 with the pair's own contact law
+   (the same kn, gamma_n, Hertz factor, limit_damping, effective mass as the kernel), the
+   rest of the forces on the two grains interpolated linearly between the step's two ends.
+   Where a contact starts, ends, happens only inside the step, or is shallow (its overlap
+   less than SHALLOW_STEPS steps of normal motion), the step is cut into SUBSTEPS RK4
+   sub-steps and the onset and end times are located by bisection; a contact that lasts the
+   whole step gets one RK4 step. The difference to what the Verlet step did is given back to
+   the two grains by their inverse masses (momentum is kept): positions, velocities, and the
+   normal force the next half kick uses. ``reintegrate events`` does only the event steps.
 
-Only steps and pairs with an event pay for (2); (1) costs ``corrections`` extra force
-evaluations per step. Tangential forces get (1) but not (2): their jump at onset (tangential
-damping) is left first order. Cylinder walls and wiggling walls get (1) only.
+(1) costs ``corrections`` extra force evaluations per step; (2) a pass over the neighbor list
+and an RK4 step per contact (benchmarks/tradeoff: about 5x a Verlet step in a 3000-grain
+chute, for errors 100-1000x smaller at the same dt). Tangential forces get (1), not (2):
+their jump at onset (tangential damping) stays first order. Cylinder walls and wiggling walls
+get (1) only.
 """
 
 from __future__ import annotations
@@ -45,11 +51,6 @@ SMOOTH_SUBSTEPS = 1   # RK4 sub-steps per step of a contact that lasts the whole
 BISECTIONS = 40       # halvings that locate a contact's onset or end within a sub-step
 MAX_CROSSINGS = 8     # onsets and ends one pair may have within one step
 SHALLOW_STEPS = 2.0   # contacts this many steps of motion from onset or end are re-integrated
-
-# layout of the parameter vector of one event integration
-(P_RADSUM, P_KN, P_GAMMA, P_MEFF, P_REFF, P_HERTZ, P_LIMIT, P_INVM, P_DT,
- P_A0, P_A1) = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 12
-P_SIZE = 15
 
 
 # -- contact law and the re-integration of one contact (numba) --------------------------------
@@ -119,17 +120,12 @@ def _touching(st, radsum):
 
 
 @njit(cache=True)
-def reintegrate(s, p, substeps):
-    """Integrate the relative state s = (d, u) of one contact over the step [0, dt] in place:
-    RK4 sub-steps in the current phase (free or in contact); where the phase changes inside a
+def reintegrate(st, q, dt, substeps):
+    """The relative state st = (d, u) of one contact integrated over the step [0, dt]: RK4
+    sub-steps in the current phase (free or in contact); where the phase changes inside a
     sub-step, the crossing is located by bisection and the new phase continues from it."""
-    dt = p[P_DT]
-    q = (p[P_RADSUM], p[P_KN], p[P_GAMMA], p[P_MEFF], p[P_REFF], p[P_HERTZ], p[P_LIMIT],
-         p[P_INVM], 1.0 / dt, p[P_A0], p[P_A0 + 1], p[P_A0 + 2], p[P_A1] - p[P_A0],
-         p[P_A1 + 1] - p[P_A0 + 1], p[P_A1 + 2] - p[P_A0 + 2])
     radsum = q[0]
     h_max = dt / substeps
-    st = (s[0], s[1], s[2], s[3], s[4], s[5])
     t = 0.0
     contact = _touching(st, radsum)
     crossings = 0
@@ -152,8 +148,7 @@ def reintegrate(s, p, substeps):
         t += hi
         contact = not contact
         crossings += 1
-    for m in range(6):
-        s[m] = st[m]
+    return st
 
 
 @njit(cache=True)
@@ -193,19 +188,35 @@ def _eventful(d0, d1, radsum):
 
 
 @njit(cache=True)
-def _pair_force(d, u, p, out):
-    """Normal contact force vector on the first grain at relative state (d, u), or zero, into
-    out."""
-    out[0] = 0.0
-    out[1] = 0.0
-    out[2] = 0.0
+def _normal_vector(d, u, c):
+    """The normal contact force on the first grain at relative state (d, u) (3-tuples), or
+    zero; c = (radsum, kn, gamma, meff, reff, hertz, limit)."""
     r = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
-    if r < p[P_RADSUM] and r > 0.0:
+    if r < c[0] and r > 0.0:
         vn = (u[0] * d[0] + u[1] * d[1] + u[2] * d[2]) / r
-        force = normal_force(p[P_RADSUM] - r, vn, p[P_KN], p[P_GAMMA], p[P_MEFF], p[P_REFF],
-                             p[P_HERTZ] != 0.0, p[P_LIMIT] != 0.0)
-        for k in range(3):
-            out[k] = d[k] * force / r
+        scale = normal_force(c[0] - r, vn, c[1], c[2], c[3], c[4], c[5] != 0.0,
+                             c[6] != 0.0) / r
+        return d[0] * scale, d[1] * scale, d[2] * scale
+    return 0.0, 0.0, 0.0
+
+
+@njit(cache=True)
+def _correct(d0, u0, g0, d1, uf, g1, c, invm_sum, dt, substeps):
+    """One contact's re-integration over the step: from its relative state at the start
+    (d0, u0), the total relative accelerations g0, g1 at the step's ends (all forces on the
+    two grains), the end position d1 and the velocities uf the end forces were computed with.
+    Returns the re-integrated end state, the contact force the step used at its end, and the
+    contact force at the re-integrated end."""
+    f0 = _normal_vector(d0, u0, c)
+    f1 = _normal_vector(d1, uf, c)
+    # the rest of the forces: the contact's own force taken out as the kernel computed it
+    a0 = (g0[0] - f0[0] * invm_sum, g0[1] - f0[1] * invm_sum, g0[2] - f0[2] * invm_sum)
+    a1 = (g1[0] - f1[0] * invm_sum, g1[1] - f1[1] * invm_sum, g1[2] - f1[2] * invm_sum)
+    q = (c[0], c[1], c[2], c[3], c[4], c[5], c[6], invm_sum, 1.0 / dt, a0[0], a0[1], a0[2],
+         a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2])
+    st = reintegrate((d0[0], d0[1], d0[2], u0[0], u0[1], u0[2]), q, dt, substeps)
+    fnew = _normal_vector((st[0], st[1], st[2]), (st[3], st[4], st[5]), c)
+    return st, f1, fnew
 
 
 @njit(cache=True)
@@ -230,27 +241,14 @@ def inverse_masses(rmass, mask, n, integrate_bits, freeze_bit):
 
 
 @njit(cache=True)
-def pair_events(xall, radius, nlocal, first, jlist, owner, newton, x, v, vf, f, rmass, mask,
+def pair_events(xall, radius, nlocal, first, jlist, owner, newton, v, vf, f, rmass, mask,
                 v0, f0, disp, valid, invm, dx, dv, df, kn, gamman, hertz, limit, freeze_bit,
                 dt, whole):
-    """Re-integrate every listed pair whose contact starts, ends or happens inside this step;
-    add the corrections of positions, velocities and forces to dx, dv, df. Returns the number
-    of events."""
-    p = np.zeros(P_SIZE)
-    p[P_KN] = kn
-    p[P_GAMMA] = gamman
-    p[P_HERTZ] = 1.0 if hertz else 0.0
-    p[P_LIMIT] = 1.0 if limit else 0.0
-    p[P_DT] = dt
+    """Re-integrate every listed pair whose contact starts, ends or happens inside this step
+    (with ``whole``: every pair in contact); add the corrections of positions, velocities and
+    forces to dx, dv, df. Returns the number of contacts re-integrated."""
     d0 = np.empty(3)
     d1 = np.empty(3)
-    u0 = np.empty(3)
-    u1 = np.empty(3)
-    uf = np.empty(3)
-    s = np.empty(6)
-    fp0 = np.empty(3)
-    fp1 = np.empty(3)
-    fnew = np.empty(3)
     nevents = 0
     for i in range(nlocal):
         if not valid[i]:
@@ -264,71 +262,61 @@ def pair_events(xall, radius, nlocal, first, jlist, owner, newton, x, v, vf, f, 
             if invm_sum == 0.0:
                 continue
             radsum = radius[i] + radius[j]
-            for c in range(3):
-                d1[c] = xall[i, c] - xall[j, c]
-                d0[c] = d1[c] - (disp[i, c] - disp[oj, c])
+            moved_sq = 0.0
+            r1_sq = 0.0
+            for a in range(3):
+                d1[a] = xall[i, a] - xall[j, a]
+                step = disp[i, a] - disp[oj, a]
+                d0[a] = d1[a] - step
+                moved_sq += step * step
+                r1_sq += d1[a] * d1[a]
+            reach = radsum + math.sqrt(moved_sq)
+            if r1_sq >= reach * reach:   # apart all step long
+                continue
             eventful = _eventful(d0, d1, radsum)
-            if not eventful and not (whole and _touching(d1, radsum)):
+            if not eventful and not (whole and r1_sq < radsum * radsum):
                 continue
             nevents += 1
-            meff = _meff(rmass, mask, i, oj, freeze_bit)
-            p[P_RADSUM] = radsum
-            p[P_MEFF] = meff
-            p[P_REFF] = radius[i] * radius[j] / radsum
-            p[P_INVM] = invm_sum
-            for c in range(3):
-                u0[c] = v0[i, c] - v0[oj, c]
-                u1[c] = v[i, c] - v[oj, c]
-                uf[c] = vf[i, c] - vf[oj, c]
-            # the rest of the forces on the pair's relative motion, at the step's two ends:
-            # the pair's own force is taken out as the kernel computed it (velocities vf)
-            _pair_force(d0, u0, p, fp0)
-            _pair_force(d1, uf, p, fp1)
-            for c in range(3):
-                p[P_A0 + c] = f0[i, c] * invm[i] - f0[oj, c] * invm[oj] - fp0[c] * invm_sum
-                p[P_A1 + c] = f[i, c] * invm[i] - f[oj, c] * invm[oj] - fp1[c] * invm_sum
-            for c in range(3):
-                s[c] = d0[c]
-                s[3 + c] = u0[c]
-            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS)
-            _pair_force(s[:3], s[3:], p, fnew)
-            wi = invm[i] / invm_sum
-            wj = invm[oj] / invm_sum
+            c = (radsum, kn, gamman, _meff(rmass, mask, i, oj, freeze_bit),
+                 radius[i] * radius[j] / radsum, 1.0 if hertz else 0.0,
+                 1.0 if limit else 0.0)
+            wi = invm[i]
+            wj = invm[oj]
+            st, fold, fnew = _correct(
+                (d0[0], d0[1], d0[2]),
+                (v0[i, 0] - v0[oj, 0], v0[i, 1] - v0[oj, 1], v0[i, 2] - v0[oj, 2]),
+                (f0[i, 0] * wi - f0[oj, 0] * wj, f0[i, 1] * wi - f0[oj, 1] * wj,
+                 f0[i, 2] * wi - f0[oj, 2] * wj),
+                (d1[0], d1[1], d1[2]),
+                (vf[i, 0] - vf[oj, 0], vf[i, 1] - vf[oj, 1], vf[i, 2] - vf[oj, 2]),
+                (f[i, 0] * wi - f[oj, 0] * wj, f[i, 1] * wi - f[oj, 1] * wj,
+                 f[i, 2] * wi - f[oj, 2] * wj),
+                c, invm_sum, dt, SUBSTEPS if eventful else SMOOTH_SUBSTEPS)
+            share_i = wi / invm_sum
+            share_j = wj / invm_sum
             both = newton or j < nlocal
-            for c in range(3):
-                ddx = s[c] - d1[c]
-                ddv = s[3 + c] - u1[c]
-                ddf = fnew[c] - fp1[c]
-                dx[i, c] += wi * ddx
-                dv[i, c] += wi * ddv
-                df[i, c] += ddf
+            for a in range(3):
+                ddx = st[a] - d1[a]
+                ddv = st[3 + a] - (v[i, a] - v[oj, a])
+                ddf = fnew[a] - fold[a]
+                dx[i, a] += share_i * ddx
+                dv[i, a] += share_i * ddv
+                df[i, a] += ddf
                 if both:
-                    dx[oj, c] -= wj * ddx
-                    dv[oj, c] -= wj * ddv
-                    df[oj, c] -= ddf
+                    dx[oj, a] -= share_j * ddx
+                    dv[oj, a] -= share_j * ddv
+                    df[oj, a] -= ddf
     return nevents
 
 
 @njit(cache=True)
-def wall_events(x, v, vf, f, radius, rmass, mask, groupbit, v0, f0, disp, valid, invm, dx, dv, df,
-                dim, wlo, whi, kn, gamma, hertz, limit, dt, whole):
-    """The same re-integration for grains meeting or leaving a plane of fix wall/gran (an
-    immovable partner: m_eff is the grain's mass, R_eff its radius)."""
-    p = np.zeros(P_SIZE)
-    p[P_KN] = kn
-    p[P_GAMMA] = gamma
-    p[P_HERTZ] = 1.0 if hertz else 0.0
-    p[P_LIMIT] = 1.0 if limit else 0.0
-    p[P_DT] = dt
-    s = np.empty(6)
+def wall_events(x, v, vf, f, radius, rmass, mask, groupbit, v0, f0, disp, valid, invm, dx, dv,
+                df, dim, wlo, whi, kn, gamma, hertz, limit, dt, whole):
+    """The same re-integration for grains meeting, leaving or touching a plane of fix
+    wall/gran (an immovable partner: m_eff is the grain's mass, R_eff its radius); the
+    relative coordinate is the signed distance to the plane."""
     d0 = np.zeros(3)
     d1 = np.zeros(3)
-    u0 = np.zeros(3)
-    u1 = np.zeros(3)
-    uf = np.zeros(3)
-    fw0 = np.empty(3)
-    fw1 = np.empty(3)
-    fnew = np.empty(3)
     nevents = 0
     for i in range(x.shape[0]):
         if not (mask[i] & groupbit) or not valid[i] or invm[i] == 0.0:
@@ -338,31 +326,24 @@ def wall_events(x, v, vf, f, radius, rmass, mask, groupbit, v0, f0, disp, valid,
             sign = 1.0 if side == 0 else -1.0
             gap1 = x[i, dim] - wlo if side == 0 else whi - x[i, dim]
             gap0 = gap1 - sign * disp[i, dim]
+            if min(abs(gap0), abs(gap1)) >= radi and (gap0 > 0.0) == (gap1 > 0.0):
+                continue
             d0[0] = gap0
             d1[0] = gap1
             eventful = _eventful(d0, d1, radi)
-            if not eventful and not (whole and _touching(d1, radi)):
+            if not eventful and not (whole and abs(gap1) < radi):
                 continue
             nevents += 1
-            p[P_RADSUM] = radi
-            p[P_MEFF] = rmass[i]
-            p[P_REFF] = radi
-            p[P_INVM] = invm[i]
-            u0[0] = sign * v0[i, dim]
-            u1[0] = sign * v[i, dim]
-            uf[0] = sign * vf[i, dim]
-            _pair_force(d0, u0, p, fw0)
-            _pair_force(d1, uf, p, fw1)
-            p[P_A0] = sign * f0[i, dim] * invm[i] - fw0[0] * invm[i]
-            p[P_A1] = sign * f[i, dim] * invm[i] - fw1[0] * invm[i]
-            s[:] = 0.0
-            s[0] = gap0
-            s[3] = u0[0]
-            reintegrate(s, p, SUBSTEPS if eventful else SMOOTH_SUBSTEPS)
-            _pair_force(s[:3], s[3:], p, fnew)
-            dx[i, dim] += sign * (s[0] - gap1)
-            dv[i, dim] += sign * (s[3] - u1[0])
-            df[i, dim] += sign * (fnew[0] - fw1[0])
+            c = (radi, kn, gamma, rmass[i], radi, 1.0 if hertz else 0.0, 1.0 if limit else 0.0)
+            w = invm[i]
+            st, fold, fnew = _correct(
+                (gap0, 0.0, 0.0), (sign * v0[i, dim], 0.0, 0.0),
+                (sign * f0[i, dim] * w, 0.0, 0.0), (gap1, 0.0, 0.0),
+                (sign * vf[i, dim], 0.0, 0.0), (sign * f[i, dim] * w, 0.0, 0.0),
+                c, w, dt, SUBSTEPS if eventful else SMOOTH_SUBSTEPS)
+            dx[i, dim] += sign * (st[0] - gap1)
+            dv[i, dim] += sign * (st[3] - sign * v[i, dim])
+            df[i, dim] += sign * (fnew[0] - fold[0])
     return nevents
 
 
@@ -538,8 +519,7 @@ class AccurateStepper:
         if pair is not None and nlist is not None and nlist.npairs:
             nevents += pair_events(
                 nlist.xall, nlist.radius, nlist.nlocal, nlist.first, nlist.jlist,
-                self._owners(nlist), nlist.newton, atoms.x, atoms.v, self.v_force, atoms.f,
-                atoms.rmass,
+                self._owners(nlist), nlist.newton, atoms.v, self.v_force, atoms.f, atoms.rmass,
                 atoms.mask, v0, f0, disp, valid, invm, dx, dv, df, pair.kn, pair.gamman,
                 pair.hertz, pair.limit_damping, pair.freeze_bit, system.dt, self.whole)
         for wall in self.walls:

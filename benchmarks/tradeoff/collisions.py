@@ -14,7 +14,7 @@ From the final state (all pairs separated and flying freely) each pair gives:
 
 Closed forms: Hookean t_c = pi / sqrt(kn/m_eff - gamma_n^2/4), e = exp(-gamma_n t_c / 2);
 Hertzian with gamma_n = 0: t_c = 2.94328 d_max / v, e = 1. Hertzian damping has no closed
-form: its reference is the same contact ODE solved to 1e-12 (scipy, DOP853).
+form: its reference is the same contact ODE solved with small RK4 steps (_hertz_ode).
 """
 
 from __future__ import annotations
@@ -140,30 +140,44 @@ def measure(scene: Collision, frame: np.ndarray) -> Outcome:
     return Outcome(v_sep / scene.speed, t_out - t_in, t_end)
 
 
-def _hertz_ode(scene: Collision) -> tuple[float, float]:
-    """(e, t_c) of the Hertzian contact ODE of gran/hertz/history, solved to 1e-12."""
-    from scipy.integrate import solve_ivp
-
+def _hertz_ode(scene: Collision, tol: float = 1e-13) -> tuple[float, float]:
+    """(e, t_c) of the Hertzian contact ODE of gran/hertz/history, m_eff d'' = -(kn d +
+    m_eff gamma_n d') sqrt(d R_eff), by RK4 with step doubling (local error below ``tol``
+    relative to the impact's scales; the steps shrink where sqrt(d) makes the force singular,
+    at onset and end) and the end located by halving the last step."""
     kn, gamma = scene.kn, scene.gamman
     sqrt_r = math.sqrt(REFF)
+    v = scene.speed
+    guess, _ = hertz_time(kn, REFF, MEFF, v)
+    dmax = v * guess / HERTZ_DURATION
 
-    def rhs(_, y):
-        delta, rate = y
-        d = max(delta, 0.0)
-        force = (kn * d + MEFF * gamma * rate) * math.sqrt(d) * sqrt_r
-        return [rate, -force / MEFF]
+    def rhs(d, rate):
+        return rate, -(kn * d + MEFF * gamma * rate) * math.sqrt(max(d, 0.0)) * sqrt_r / MEFF
 
-    def leaves(_, y):
-        return y[0]
+    def rk4(d, rate, h):
+        a1 = rhs(d, rate)
+        a2 = rhs(d + 0.5 * h * a1[0], rate + 0.5 * h * a1[1])
+        a3 = rhs(d + 0.5 * h * a2[0], rate + 0.5 * h * a2[1])
+        a4 = rhs(d + h * a3[0], rate + h * a3[1])
+        return (d + h / 6.0 * (a1[0] + 2.0 * a2[0] + 2.0 * a3[0] + a4[0]),
+                rate + h / 6.0 * (a1[1] + 2.0 * a2[1] + 2.0 * a3[1] + a4[1]))
 
-    leaves.terminal = True
-    leaves.direction = -1
-    guess, _ = hertz_time(kn, REFF, MEFF, scene.speed)
-    sol = solve_ivp(rhs, (0.0, 10.0 * guess), [0.0, scene.speed], method="DOP853",
-                    rtol=1e-12, atol=1e-15, events=leaves, dense_output=False)
-    t_c = float(sol.t_events[0][0])
-    rate_out = float(sol.y_events[0][0][1])
-    return -rate_out / scene.speed, t_c
+    t, d, rate = 0.0, 0.0, v
+    h = 1e-6 * guess
+    while True:
+        whole = rk4(d, rate, h)
+        half = rk4(*rk4(d, rate, 0.5 * h), 0.5 * h)
+        error = max(abs(whole[0] - half[0]) / dmax, abs(whole[1] - half[1]) / v) / 15.0
+        if error > tol:
+            h *= max(0.2, 0.9 * (tol / error) ** 0.2)
+            continue
+        if t > 0.5 * guess and half[0] <= 0.0:
+            if h < 1e-15 * guess:
+                return -half[1] / v, t + h
+            h *= 0.5   # the end lies in this step: close in on it
+            continue
+        t, (d, rate) = t + h, half
+        h *= min(2.0, 0.9 * (tol / max(error, 1e-300)) ** 0.2)
 
 
 _REFERENCE: dict = {}
@@ -183,7 +197,7 @@ def reference(scene: Collision) -> tuple[float, float, str]:
             _REFERENCE[key] = (1.0, HERTZ_DURATION * dmax / scene.speed, "closed form")
         else:
             e, t_c = _hertz_ode(scene)
-            _REFERENCE[key] = (e, t_c, "ODE to 1e-12")
+            _REFERENCE[key] = (e, t_c, "contact ODE, fine RK4")
     return _REFERENCE[key]
 
 

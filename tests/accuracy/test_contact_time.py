@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 import re
 
+import numpy as np
 import pytest
 
 from pylmp.compare.engines import run_lammps, run_pylmp
@@ -130,10 +131,11 @@ def test_hertz_uses_the_impact_speed(runs):
     assert "impact speed <= 6" in what
     expected, _ = hertz_time(2000.0, 0.25, M / 2.0, math.sqrt(2 * 2.0 * 10.0))
     assert float(found[5][0][0]) == pytest.approx(expected, rel=1e-3)
-    from scipy.integrate import quad
-
-    integral, _ = quad(lambda u: 1.0 / math.sqrt(1.0 - u ** 2.5), 0.0, 1.0)
-    assert HERTZ_DURATION == pytest.approx(2.0 * integral, rel=1e-8)
+    # 2 * integral_0^1 du / sqrt(1 - u^(5/2)); u = 1 - w^2 takes out the end singularity
+    nodes, weights = np.polynomial.legendre.leggauss(40)
+    w = 0.5 * (nodes + 1.0)
+    integral = np.sum(0.5 * weights * 2.0 * w / np.sqrt(1.0 - (1.0 - w * w) ** 2.5))
+    assert HERTZ_DURATION == pytest.approx(2.0 * integral, rel=1e-10)
 
 
 def test_wall_contact(runs):

@@ -21,7 +21,7 @@ def test_installed_package_grammar_is_preferred(tmp_path, monkeypatch):
     package.mkdir()
     (package / "__init__.py").write_text("")
     (package / "script.lark").write_text("// installed copy\n")
-    monkeypatch.setattr(pylmp, "__path__", list(pylmp.__path__) + [str(tmp_path)])
+    monkeypatch.setattr(pylmp, "__path__", [str(tmp_path)] + list(pylmp.__path__))
     import sys
 
     monkeypatch.delitem(sys.modules, "pylmp.grammar", raising=False)
