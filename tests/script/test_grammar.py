@@ -25,7 +25,10 @@ def test_installed_package_grammar_is_preferred(tmp_path, monkeypatch):
     import sys
 
     monkeypatch.delitem(sys.modules, "pylmp.grammar", raising=False)
-    assert grammars.grammar_text("script.lark") == "// installed copy\n"
+    try:
+        assert grammars.grammar_text("script.lark") == "// installed copy\n"
+    finally:   # later tests must not see the stand-in package
+        sys.modules.pop("pylmp.grammar", None)
 
 
 def test_parsers_are_built_once():
