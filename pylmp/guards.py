@@ -4,8 +4,9 @@ where LAMMPS would go on silently with NaN, or end later with a cryptic ``Lost a
 Per step, in the Verlet loop (pylmp.run calls the hooks of ``step_hooks``):
 
 * after the drift (initial_integrate, post_integrate; before atoms can be lost through a
-  boundary): positions finite, and no atom moved farther in this step than both its radius
-  and half the neighbor skin (the distance the skin guarantees between two checks). An atom
+  boundary): no atom's drift this step (dt v(n+1/2), the drift of fix nve and nve/sphere) is
+  non-finite or longer than both its radius and half the neighbor skin (the distance the
+  skin guarantees between two checks). An atom
   that does is out of control: the contact it came from was integrated with too large a
   timestep, or it was pushed out of a deep overlap.
 * after the forces and the last half kick (before thermo and dump output): positions,
@@ -39,32 +40,30 @@ ENABLED = True
 
 # -- kernels ------------------------------------------------------------------------------------
 @njit(cache=True)
-def _drift_check(x, x0, radius, n, half_skin_sq):
-    """The first atom with a non-finite position or a step longer than its radius and half the
-    skin, and the length of that step (-1, 0 if none)."""
-    for i in range(n):
-        dx = x[i, 0] - x0[i, 0]
-        dy = x[i, 1] - x0[i, 1]
-        dz = x[i, 2] - x0[i, 2]
-        rsq = dx * dx + dy * dy + dz * dz
-        if not math.isfinite(rsq):
-            return i, rsq
-        if rsq > half_skin_sq and rsq > radius[i] * radius[i]:
-            return i, math.sqrt(rsq)
+def _drift_check(v, radius, mask, integrate_bits, dt, half_skin_sq):
+    """The first time-integrated atom whose drift this step (dt v: the integrators move x by
+    dt v(n+1/2)) is non-finite, or longer than its radius and half the skin, and the length
+    of that step (-1, 0 if none). Positions stay finite while velocities do (after_step
+    checks them all before any output)."""
+    dt_sq = dt * dt
+    for i in range(radius.shape[0]):
+        if mask[i] & integrate_bits:
+            rsq = (v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1] + v[i, 2] * v[i, 2]) * dt_sq
+            if rsq != rsq or (rsq > half_skin_sq and rsq > radius[i] * radius[i]):
+                return i, math.sqrt(rsq)
     return -1, 0.0
 
 
-@njit(cache=True)
-def _first_nonfinite(x, v, f, omega, torque, n):
-    """The first atom with a non-finite x, v, f, omega or torque component, else -1."""
-    for i in range(n):
-        s = 0.0   # stays 0 unless some component is inf or NaN (inf * 0 is NaN)
+@njit(cache=True, fastmath={"reassoc"})   # several accumulators; NaN/inf semantics kept
+def _any_nonfinite(x, v, f, omega, torque):
+    """Whether some value of the (n, 3) columns is inf or NaN: inf * 0 and NaN * 0 are NaN,
+    so one sum tells."""
+    total = 0.0
+    for i in range(x.shape[0]):
         for d in range(3):
-            s += (x[i, d] * 0.0 + v[i, d] * 0.0 + f[i, d] * 0.0 + omega[i, d] * 0.0
-                  + torque[i, d] * 0.0)
-        if s != s:
-            return i
-    return -1
+            total += (x[i, d] * 0.0 + v[i, d] * 0.0 + f[i, d] * 0.0 + omega[i, d] * 0.0
+                      + torque[i, d] * 0.0)
+    return total != total
 
 
 @njit(cache=True)
@@ -165,25 +164,25 @@ class RunGuard:
         # with a check at every step the list is rebuilt before it can miss a contact
         self.list_may_go_stale = (settings.every > 1 or settings.delay > 0
                                   or not settings.check or settings.once)
-        self.x0 = np.zeros((0, 3))
+        self.dt = system.dt
+        self.integrate_bits = 0
+        for fix in system.fixes:
+            if fix.time_integrate:
+                self.integrate_bits |= fix.groupbit
         self.xhold = np.zeros((0, 3))
         self.built_step = system.ntimestep
         self.last_list = None
 
     # the hooks pylmp.run calls
-    def step_start(self) -> None:
-        atoms = self.lmp.system.atoms
-        if self.x0.shape[0] < atoms.n:
-            self.x0 = np.empty((max(atoms.n, 2 * self.x0.shape[0]), 3))
-        self.x0[: atoms.n] = atoms.x
+    def step_start(self) -> None: ...
 
     def after_drift(self) -> None:
         atoms = self.lmp.system.atoms
-        i, step_length = _drift_check(atoms.x, self.x0, atoms.radius, atoms.n,
-                                      self.half_skin_sq)
+        i, step_length = _drift_check(atoms.v, atoms.radius, atoms.mask, self.integrate_bits,
+                                      self.dt, self.half_skin_sq)
         if i >= 0:
             if not math.isfinite(step_length):
-                self.fail(self.nonfinite_message(i, "position"))
+                self.fail(self.nonfinite_message(i, "velocity"))
             self.fail(self.runaway_message(i, step_length))
 
     def before_force(self) -> None: ...
@@ -192,9 +191,8 @@ class RunGuard:
 
     def after_step(self) -> None:
         atoms = self.lmp.system.atoms
-        i = _first_nonfinite(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.torque, atoms.n)
-        if i >= 0:
-            self.fail(self.nonfinite_message(i))
+        if _any_nonfinite(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.torque):
+            self.fail(self.nonfinite_message())
         if self.list_may_go_stale:
             self.check_list()
 
@@ -251,7 +249,7 @@ class RunGuard:
         more = f" (and {len(rows) - MAX_NAMED} more)" if len(rows) > MAX_NAMED else ""
         return " ".join(ids) + more
 
-    def nonfinite_message(self, first: int, what: str | None = None) -> str:
+    def nonfinite_message(self, first: int = 0, what: str | None = None) -> str:
         system = self.lmp.system
         a = system.atoms
         bad = ~(np.isfinite(a.x).all(axis=1) & np.isfinite(a.v).all(axis=1)
@@ -272,8 +270,9 @@ class RunGuard:
     def runaway_message(self, i: int, length: float) -> str:
         system = self.lmp.system
         a = system.atoms
-        step = np.sqrt(np.sum((a.x - self.x0[: a.n]) ** 2, axis=1))
-        rows = np.flatnonzero((step > self.half_skin) & (step > a.radius))
+        step = self.dt * np.sqrt(np.sum(a.v ** 2, axis=1))
+        rows = np.flatnonzero((step > self.half_skin) & (step > a.radius)
+                              & ((a.mask & self.integrate_bits) != 0))
         return (f"Atom{'s' if len(rows) > 1 else ''} {self.ids(rows)} moved {length:.4g} in "
                 f"one step at step {system.ntimestep}, more than the radius "
                 f"({a.radius[i]:.4g}) and half the neighbor skin ({self.half_skin:.4g}): "
