@@ -3,12 +3,11 @@ normal() functions of variable formulas draw from it as LAMMPS's Variable class 
 
 from __future__ import annotations
 
-import math
-
 from ..errors import LammpsError
+from .random_park import PolarGaussian
 
 
-class RanMars:
+class RanMars(PolarGaussian):
     def __init__(self, seed: int):
         if seed <= 0 or seed > 900000000:
             raise LammpsError("Invalid seed for Marsaglia random # generator")
@@ -58,18 +57,3 @@ class RanMars:
         if uni < 0.0:
             uni += 1.0
         return uni
-
-    def gaussian(self) -> float:
-        if self.save:
-            self.save = False
-            return self.second
-        while True:
-            v1 = 2.0 * self.uniform() - 1.0
-            v2 = 2.0 * self.uniform() - 1.0
-            rsq = v1 * v1 + v2 * v2
-            if rsq < 1.0 and rsq != 0.0:
-                break
-        fac = math.sqrt(-2.0 * math.log(rsq) / rsq)
-        self.second = v1 * fac
-        self.save = True
-        return v2 * fac

@@ -21,20 +21,12 @@ def _int32(value: int) -> int:
     return value - (1 << 32) if value & 0x80000000 else value
 
 
-class RanPark:
-    def __init__(self, seed: int):
-        if seed <= 0:
-            raise LammpsError("Invalid seed for Park random # generator")
-        self.seed = seed
-        self.save = False
-        self.second = 0.0
+class PolarGaussian:
+    """Gaussian deviates by Marsaglia's polar method from a subclass's uniform(), the second of
+    each pair saved for the next call, as LAMMPS's RanPark and RanMars both do."""
 
-    def uniform(self) -> float:
-        k = int(self.seed / IQ)  # C integer division truncates toward zero
-        self.seed = IA * (self.seed - k * IQ) - IR * k
-        if self.seed < 0:
-            self.seed += IM
-        return AM * self.seed
+    save = False
+    second = 0.0
 
     def gaussian(self) -> float:
         if self.save:
@@ -50,6 +42,22 @@ class RanPark:
         self.second = v1 * fac
         self.save = True
         return v2 * fac
+
+
+class RanPark(PolarGaussian):
+    def __init__(self, seed: int):
+        if seed <= 0:
+            raise LammpsError("Invalid seed for Park random # generator")
+        self.seed = seed
+        self.save = False
+        self.second = 0.0
+
+    def uniform(self) -> float:
+        k = int(self.seed / IQ)  # C integer division truncates toward zero
+        self.seed = IA * (self.seed - k * IQ) - IR * k
+        if self.seed < 0:
+            self.seed += IM
+        return AM * self.seed
 
     def reset(self, seed: int, coord=None) -> None:
         """reset(seed): a new seed. reset(seed, coord): seed from a Jenkins one-at-a-time hash
