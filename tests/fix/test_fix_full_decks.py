@@ -2,7 +2,6 @@
 fix of this area together, fix_modify energy, fix replacement and unfix between runs; thermo
 must print the same digits and the per-atom dumps agree within 1e-10 (scaled)."""
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -11,17 +10,9 @@ from fix_harness import Scene
 from pylmp.compare.diff import compare_thermo, read_dump
 from pylmp.compare.engines import run_lammps, run_pylmp
 
-REPO = Path(__file__).resolve().parents[2]
 DUMP = ("dump d all custom 10 grains.dump id type radius mass x y z vx vy vz "
         "omegax omegay omegaz fx fy fz tqx tqy tqz\n"
         "dump_modify d format float %.17g sort id\n")
-
-
-@pytest.fixture(autouse=True)
-def pylmp_importable(monkeypatch):
-    """``python -m pylmp`` in the scratch directory finds this checkout when not installed."""
-    path = os.environ.get("PYTHONPATH")
-    monkeypatch.setenv("PYTHONPATH", str(REPO) + (os.pathsep + path if path else ""))
 
 
 def packed(n_side: int, dimension: int, seed: int) -> Scene:

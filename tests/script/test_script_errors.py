@@ -6,14 +6,13 @@ from __future__ import annotations
 
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
-
 from script_harness import run_pylmp
-from pylmp import registry
 
-REPO = Path(__file__).resolve().parents[2]
+from pylmp import registry
+from pylmp.compare.engines import pylmp_env
+
 
 
 def _error(deck: str, tmp_path, extra=()) -> tuple[str, str]:
@@ -108,8 +107,7 @@ def test_command_line_errors(args, message, tmp_path, capsys, monkeypatch):
 
 
 def _pylmp(args, cwd, stdin=None):
-    env = {"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}
-    return subprocess.run([sys.executable, "-m", "pylmp", *args], cwd=cwd, env=env,
+    return subprocess.run([sys.executable, "-m", "pylmp", *args], cwd=cwd, env=pylmp_env(),
                           input=stdin, capture_output=True, text=True, timeout=120)
 
 

@@ -1,13 +1,10 @@
 """The setup commands through the command line: the same deck through ``lmp`` and
 ``python -m pylmp`` (pylmp.compare.engines), data files and printed lines compared."""
 
-import os
-from pathlib import Path
 
 import pytest
 from setup_harness import normalise
 
-REPO = Path(__file__).resolve().parents[2]
 DECK = """# a granular scene built every way the setup commands allow
 units           lj
 atom_style      sphere
@@ -32,13 +29,7 @@ write_data      out.data
 """
 
 
-@pytest.fixture
-def pylmp_path(monkeypatch):
-    path = os.environ.get("PYTHONPATH")
-    monkeypatch.setenv("PYTHONPATH", str(REPO) + (os.pathsep + path if path else ""))
-
-
-def test_command_line_matches_lammps(lammps, pylmp, pylmp_path):
+def test_command_line_matches_lammps(lammps, pylmp):
     ref = lammps(DECK)
     got = pylmp(DECK)
     assert ref.returncode == 0 and got.returncode == 0, got.stdout + got.stderr
