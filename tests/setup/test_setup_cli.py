@@ -2,7 +2,6 @@
 ``python -m pylmp`` (pylmp.compare.engines), data files and printed lines compared."""
 
 
-import pytest
 from setup_harness import normalise
 
 DECK = """# a granular scene built every way the setup commands allow
