@@ -1,7 +1,6 @@
 """The setup commands through the command line: the same deck through ``lmp`` and
 ``python -m pylmp`` (pylmp.compare.engines), data files and printed lines compared."""
 
-
 from setup_harness import normalise
 
 DECK = """# a granular scene built every way the setup commands allow
