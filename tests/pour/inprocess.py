@@ -13,6 +13,7 @@ import numpy as np
 from pylmp.compare.diff import read_dump
 from pylmp.compare.engines import run_lammps
 from pylmp.errors import LammpsError
+from pylmp.interpreter import Interpreter
 from pylmp.output.log import Output
 from pylmp.registry import load_all, lookup_command
 from pylmp.system import System
@@ -87,11 +88,10 @@ def lammps_error(setup_lines: list[str], workdir: Path) -> str:
 
 
 def pylmp_error(setup_lines: list[str]) -> str:
-    """pylmp's error message for the same deck and the run's init."""
+    """pylmp's error message for the same deck (the whole interpreter) and the run's init."""
     try:
-        lmp = Setup()
-        for line in setup_lines:
-            lmp.execute(line)
+        lmp = Interpreter(output=Output(screen=io.StringIO()))
+        lmp.commands_list(setup_lines)
         for fix in lmp.system.fixes:
             fix.init()
     except LammpsError as err:

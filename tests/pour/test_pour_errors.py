@@ -70,6 +70,7 @@ def test_bad_insertion_region(region, region_id, tmp_path):
     [],                                                           # no gravity at all
     [GRAVITY, GRAVITY.replace("fix 2", "fix 3")],                 # two gravity fixes
     ["fix 2 all gravity 1.0 chute 26.0"],                         # not pointing down
+    ["variable g equal 1.0", "fix 2 all gravity v_g spherical 0.0 -180.0"],  # not constant
 ])
 def test_gravity_requirements(extra, tmp_path):
     _same_error(NO_GRAVITY + [f"{POUR} region slab"] + extra, tmp_path)

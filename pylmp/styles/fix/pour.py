@@ -349,6 +349,8 @@ class FixPour(Fix):
         found = [f for f in self.system.fixes if f.style_name.startswith("gravity")]
         if len(found) != 1:
             raise LammpsError("There must be exactly one fix gravity defined for fix pour")
+        if found[0].varflag:
+            raise LammpsError("Fix gravity for fix pour must be constant")
         return found[0]
 
     def init(self) -> None:
