@@ -160,12 +160,20 @@ _VOLATILE = re.compile(
     r"Neighbor list builds|Dangerous builds|\s*Step\s|\s*-?\d+\s+)")
 
 
+# LAMMPS ends a WARNING/ERROR line with its source location, pylmp with the deck's
+_LOCATION = re.compile(r" \((?:src/[^)]*|[^()\s]+:\d+)\)$")
+
+
+def _unlocated(line: str) -> str:
+    return _LOCATION.sub("", line) if line.startswith(("WARNING", "ERROR")) else line
+
+
 def compare_lines(reference: str, candidate: str) -> list[tuple[int, str, str]]:
     """The printed lines that differ (after dropping volatile ones), aligned as a diff does so
     one extra line counts once: (index in the reference, reference line, candidate line),
     with "<missing>" for a line only one engine printed."""
-    ref = [ln for ln in reference.splitlines() if not _VOLATILE.match(ln)]
-    cand = [ln for ln in candidate.splitlines() if not _VOLATILE.match(ln)]
+    ref = [_unlocated(ln) for ln in reference.splitlines() if not _VOLATILE.match(ln)]
+    cand = [_unlocated(ln) for ln in candidate.splitlines() if not _VOLATILE.match(ln)]
     diffs = []
     matcher = difflib.SequenceMatcher(a=ref, b=cand, autojunk=False)
     for op, i1, i2, j1, j2 in matcher.get_opcodes():

@@ -88,3 +88,10 @@ def test_an_extra_printed_line_counts_once():
     ref = "a\nb\nc\nd"
     cand = "a\nnote only pylmp prints\nb\nc\nd"
     assert compare_lines(ref, cand) == [(1, "<missing>", "note only pylmp prints")]
+
+
+def test_warning_locations_are_not_differences():
+    ref = "WARNING: Fewer insertions than requested (src/src/GRANULAR/fix_pour.cpp:691)"
+    cand = "WARNING: Fewer insertions than requested (in.pour.2d:44)"
+    assert compare_lines(ref, cand) == []
+    assert compare_lines(ref, "WARNING: Other (in.pour.2d:44)") != []
