@@ -6,8 +6,7 @@ the fixes that implement it, in input order, so the loop does exactly the work t
 
 from __future__ import annotations
 
-import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from . import contact_time, domain, guards
 from .errors import LammpsError
@@ -24,9 +23,6 @@ class RunState:
     last: int           # last step of this run
     begin: int          # start keyword (for time-dependent fixes), default = first
     end: int            # stop keyword, default = last
-    wall_start: float = 0.0
-    wall_loop: float = 0.0
-    timers: dict = field(default_factory=dict)
     post: bool = True   # the full loop summary (run ... post yes), else the loop time only
     hooks: object = None  # pylmp.guards.step_hooks: run-time guards, the run style's extras
 
@@ -175,7 +171,6 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
             contact_time.report(lmp)
         plan = Plan(system.fixes)
         run_state.hooks = guards.step_hooks(lmp, plan)
-        run_state.wall_start = time.perf_counter()
         if full_setup:
             setup(lmp, run_state, plan)
         else:
@@ -183,7 +178,6 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
         lmp.output.timer.start()
         integrate(lmp, run_state, plan)
         lmp.output.timer.stop()
-        run_state.wall_loop = lmp.output.timer.wall
         for fix in system.fixes:
             fix.post_run()
         # Verlet::cleanup banks the elapsed time (Update::update_time): later times add to it

@@ -7,7 +7,7 @@ from __future__ import annotations
 import difflib
 import math
 import re
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -184,7 +184,3 @@ def compare_lines(reference: str, candidate: str) -> list[tuple[int, str, str]]:
             b = cand[j1 + k] if j1 + k < j2 else "<missing>"
             diffs.append((i1 + k, a, b))
     return diffs
-
-
-def as_dict(obj) -> dict:
-    return asdict(obj)

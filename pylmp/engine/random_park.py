@@ -85,6 +85,3 @@ class RanPark(PolarGaussian):
         for _ in range(5):
             self.uniform()
         self.save = False
-
-    def state(self) -> int:
-        return self.seed
