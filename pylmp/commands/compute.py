@@ -76,8 +76,7 @@ def compute_modify(lmp, args: list[str]) -> None:
                 target.extra_dof = numeric(words[i + 1])
             i += 2
             continue
-        own = getattr(target, "modify_param", None)
-        used = own(words[i:]) if own is not None else 0
+        used = target.modify_param(words[i:])
         if used == 0:
             raise LammpsError(f"Compute {target.id} {target.style_name} does not support "
                               f"compute_modify {key} command")

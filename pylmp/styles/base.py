@@ -113,8 +113,10 @@ class Compute(Style):
         self.groupbit = self.system.groups.bit(group)
         self.args = args
 
-    def modify_params(self, args: list[str]) -> None:
-        raise LammpsError(f"Illegal compute_modify command for compute {self.style_name}")
+    def modify_param(self, words: list[str]) -> int:
+        """A compute_modify keyword of this style's own at words[0]: the number of words it
+        used, 0 if it is not one (the caller reports that)."""
+        return 0
 
     def setup(self) -> None:
         """At each run's setup, before the fixes' setup (Modify::setup)."""
