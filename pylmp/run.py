@@ -42,14 +42,16 @@ def init(lmp) -> None:
     """lmp->init(): every style checks itself against the current scene, in LAMMPS's order
     (pair, fixes, computes, neighbor, output)."""
     system = lmp.system
+    output = lmp.output   # built now if need be: it owns the thermo computes initialized below
     if system.pair is not None:
         system.pair.init()
     for fix in system.fixes:
         fix.init()
     for compute in system.computes.values():
         compute.init()
+        compute.initialized = True
     lmp.neighbor.init()
-    lmp.output.init()
+    output.init()
 
 
 def setup(lmp, run: RunState, plan: Plan) -> None:
@@ -167,6 +169,9 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
     try:
         full_setup = pre or system.first_run
         if full_setup:
+            # Verlet::init, first in a run's init (write_data's init has no integrator)
+            if not any(fix.time_integrate for fix in system.fixes):
+                lmp.out.warning("No fixes with time integration, atoms won't move")
             init(lmp)
             contact_time.report(lmp)
         plan = Plan(system.fixes)

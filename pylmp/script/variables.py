@@ -347,9 +347,13 @@ class Variables:
 
     def _compute(self, cid: str):
         self._require_box()
+        self.lmp.output   # the output schedule owns thermo_temp, thermo_press, thermo_pe
         compute = self.lmp.system.computes.get(cid)
         if compute is None:
             raise FormulaError(f"Invalid compute ID '{cid}' in variable formula")
+        if not compute.initialized:
+            raise FormulaError(
+                "Variable formula compute cannot be invoked before initialization by a run")
         return compute
 
     def _current(self, compute, invoked: str, stored: str, compute_now):

@@ -105,6 +105,7 @@ class Compute(Style):
     extscalar = False
     extvector = False
     tempflag = False        # a temperature compute (thermo_temp and friends)
+    initialized = False     # set by a run's init; formulas may not invoke it before
 
     def __init__(self, lmp, compute_id: str, group: str, args: list[str]):
         super().__init__(lmp)

@@ -34,7 +34,7 @@ DECKS_OK = {
 ERROR_DECKS = sorted(p.name for p in (DECKS / "errors").glob("in.*"))
 
 _BANNER_OR_TIME = re.compile(r"^(LAMMPS \(|pylmp \d|OMP_NUM_THREADS|  using \d+ OpenMP|"
-                             r"Total wall time)")
+                             r"Total wall time|  \S+ CPU = )")
 
 
 def _log_lines(text: str) -> list[str]:
