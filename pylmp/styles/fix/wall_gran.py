@@ -18,9 +18,10 @@ import numpy as np
 
 from ...engine import walls
 from ...errors import LammpsError
-from ...numeric import inumeric, numeric
+from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
+from ..pair.gran_common import classic_coefficients
 
 MY_PI = 3.14159265358979323846
 BIG = 1.0e20
@@ -73,14 +74,7 @@ class FixWallGran(Fix):
         """GranularModel::define_classic_model: the 7 words from fstyle to dampflag."""
         if len(args) <= 6:
             raise LammpsError("Insufficient arguments provided for classic gran model command")
-        kn = numeric(args[1])
-        kt = kn * 2.0 / 7.0 if args[2] == "NULL" else numeric(args[2])
-        gamman = numeric(args[3])
-        gammat = 0.5 * gamman if args[4] == "NULL" else numeric(args[4])
-        xmu = numeric(args[5])
-        dampflag = inumeric(args[6])
-        if dampflag == 0:
-            gammat = 0.0
+        kn, kt, gamman, gammat, xmu, dampflag = classic_coefficients(args[1:7])
         if (kn < 0.0 or kt < 0.0 or gamman < 0.0 or gammat < 0.0 or xmu < 0.0
                 or xmu > 10000.0 or dampflag < 0 or dampflag > 1):
             raise LammpsError("Illegal classic gran model command")

@@ -14,6 +14,20 @@ from ...numeric import bounds, inumeric, numeric
 from ..base import Pair
 
 
+
+def classic_coefficients(words: list[str]) -> tuple[float, float, float, float, float, int]:
+    """Kn Kt gamma_n gamma_t xmu dampflag as the gran pair styles and wall/gran read them:
+    NULL Kt = 2/7 Kn, NULL gamma_t = gamma_n/2, dampflag 0 drops tangential damping."""
+    kn = numeric(words[0])
+    kt = kn * 2.0 / 7.0 if words[1] == "NULL" else numeric(words[1])
+    gamman = numeric(words[2])
+    gammat = 0.5 * gamman if words[3] == "NULL" else numeric(words[3])
+    xmu = numeric(words[4])
+    dampflag = inumeric(words[5])
+    if dampflag == 0:
+        gammat = 0.0
+    return kn, kt, gamman, gammat, xmu, dampflag
+
 class GranularPair(Pair):
     """pair_style gran/... Kn Kt gamma_n gamma_t xmu dampflag [limit_damping]"""
 
@@ -43,14 +57,7 @@ class GranularPair(Pair):
         reading limit_damping and converts Kn, Kt from pressure units (divides by nktv2p)."""
         if len(args) not in (6, 7):
             raise LammpsError("Illegal pair_style command")
-        kn = numeric(args[0])
-        kt = kn * 2.0 / 7.0 if args[1] == "NULL" else numeric(args[1])
-        gamman = numeric(args[2])
-        gammat = 0.5 * gamman if args[3] == "NULL" else numeric(args[3])
-        xmu = numeric(args[4])
-        dampflag = inumeric(args[5])
-        if dampflag == 0:
-            gammat = 0.0
+        kn, kt, gamman, gammat, xmu, dampflag = classic_coefficients(args)
         self.kn, self.kt, self.gamman, self.gammat = kn, kt, gamman, gammat
         self.xmu, self.dampflag = xmu, dampflag
         if self.hertz:
