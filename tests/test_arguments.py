@@ -1,0 +1,50 @@
+"""The argument reader: LAMMPS's conversions and messages, keyword tables."""
+
+import pytest
+
+from pylmp.arguments import Words, options
+from pylmp.errors import LammpsError
+
+
+def test_reads_in_order_with_lammps_conversions():
+    words = Words(["1.5", "7", "yes", "2*3", "a", "b"], "fix demo")
+    assert words.float() == 1.5
+    assert words.int() == 7
+    assert words.logical() is True
+    assert words.bounds(1, 4) == (2, 3)
+    assert len(words) == 2 and words.peek() == "a"
+    assert words.rest() == ["a", "b"] and not words
+
+
+def test_missing_argument_names_the_command_or_keyword():
+    words = Words(["1.0"], "fix demo")
+    with pytest.raises(LammpsError, match=r"^Illegal fix demo command: missing argument\(s\)$"):
+        words.floats(2)
+    with pytest.raises(LammpsError, match=r"^Illegal fix demo vel command: missing"):
+        Words([], "fix demo").word("fix demo vel")
+
+
+def test_conversion_errors_are_lammps_texts():
+    with pytest.raises(LammpsError, match="Expected floating point parameter instead of 'x'"):
+        Words(["x"], "fix demo").float()
+    with pytest.raises(LammpsError, match="Expected integer parameter instead of '1.5'"):
+        Words(["1.5"], "fix demo").int()
+
+
+def test_options_dispatch_and_unknown_keyword():
+    seen = {}
+    table = {"rate": lambda w: seen.__setitem__("rate", w.float("fix demo rate")),
+             "vel": lambda w: seen.__setitem__("vel", w.floats(2, "fix demo vel"))}
+    options(Words(["vel", "1", "2", "rate", "3"], "fix demo"), table,
+            "Illegal fix demo command argument: {word}")
+    assert seen == {"rate": 3.0, "vel": [1.0, 2.0]}
+    with pytest.raises(LammpsError, match="^Illegal fix demo command argument: bogus$"):
+        options(Words(["bogus"], "fix demo"), table, "Illegal fix demo command argument: {word}")
+    with pytest.raises(LammpsError, match=r"^Illegal fix demo vel command: missing"):
+        options(Words(["vel", "1"], "fix demo"), table, "x {word}")
+
+
+def test_choice():
+    assert Words(["in"], "region").choice(("in", "out"), "Illegal side: {word}") == "in"
+    with pytest.raises(LammpsError, match="^Illegal side: up$"):
+        Words(["up"], "region").choice(("in", "out"), "Illegal side: {word}")
