@@ -31,7 +31,7 @@ def pytest_collection_modifyitems(config, items):
         return
     skip = pytest.mark.skip(reason=NO_LAMMPS)
     for item in items:
-        if "lammps" in item.keywords:
+        if item.get_closest_marker("lammps") is not None:
             item.add_marker(skip)
 
 
