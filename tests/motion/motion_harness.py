@@ -1,13 +1,36 @@
 """The fix tests' in-process harness (tests/fix/fix_harness.py), with the setup commands the
-motion styles read executed on the pylmp side too (lattice: units lattice scales by it)."""
+motion styles read executed on the pylmp side too (lattice for units lattice, compute and
+velocity), and computes' scalars and vectors recorded each step beside the fixes'."""
 
 import fix_harness
-from fix_harness import (Scene, lammps_error, lammps_frames, pylmp_error,  # noqa: F401
-                         worst_scaled_error)
+from fix_harness import (InProcess, Scene, lammps_error, lammps_frames,  # noqa: F401
+                         pylmp_error, worst_scaled_error)
 
 fix_harness.PYLMP_COMMANDS = tuple(sorted(set(fix_harness.PYLMP_COMMANDS) | {
-    "lattice", "compute", "compute_modify", "velocity"}))
+    "lattice", "compute", "compute_modify", "velocity", "group"}))
 
 
 def pylmp_frames(scene, frames0, commands, nsteps, variables=None):
-    return fix_harness.pylmp_frames(scene, frames0, commands, nsteps, variables)
+    """As fix_harness.pylmp_frames; each frame also holds c_ID and c_ID[k] of every compute
+    with a scalar or vector."""
+    first = frames0[0]
+    cols = first.columns
+    lmp = InProcess(scene, first.data[:, cols.index("mass")],
+                    first.data[:, cols.index("radius")], variables)
+    record = lmp.output.write
+
+    def write(step):
+        record(step)
+        frame = lmp.output.frames[step]
+        for cid, compute in lmp.system.computes.items():
+            if compute.scalar_flag:
+                frame[f"c_{cid}"] = compute.compute_scalar()
+            if compute.vector_flag:
+                for k, value in enumerate(compute.compute_vector()):
+                    frame[f"c_{cid}[{k + 1}]"] = float(value)
+
+    lmp.output.write = write
+    for line in commands:
+        if line.split()[0] in fix_harness.PYLMP_COMMANDS:
+            lmp.command(line)
+    return lmp.run(nsteps)

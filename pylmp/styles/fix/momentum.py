@@ -1,0 +1,107 @@
+"""fix momentum: every N steps, zero the group's linear momentum (per chosen component) and/or
+angular momentum, optionally rescaling velocities to keep the kinetic energy
+(src/fix_momentum.cpp). The angular part uses the group's unwrapped positions (Group::xcm,
+angmom, inertia, omega), in LAMMPS's order: kinetic energy before, linear, angular, rescale."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...commands.velocity import group_inertia, group_omega, group_vcm, unmap
+from ...engine import sums
+from ...errors import LammpsError
+from ...numeric import inumeric
+from ...registry import style
+from ..base import Fix
+
+
+def _ordered_sum(values: np.ndarray) -> np.ndarray:
+    """Column sums added atom by atom, as LAMMPS's Group loops add them."""
+    if len(values) == 0:
+        return np.zeros(values.shape[1:])
+    return np.cumsum(values, axis=0)[-1]
+
+
+@style("fix", "momentum")
+class FixMomentum(Fix):
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        if not args:
+            raise LammpsError("Illegal fix momentum command")
+        self.nevery = inumeric(args[0])
+        if self.nevery <= 0:
+            raise LammpsError("Illegal fix momentum command")
+        self.linear = self.angular = self.rescale = False
+        self.flags = [1, 1, 1]
+        i = 1
+        while i < len(args):
+            key = args[i]
+            if key == "linear":
+                if i + 4 > len(args):
+                    raise LammpsError("Illegal fix momentum command")
+                self.linear = True
+                self.flags = [inumeric(w) for w in args[i + 1:i + 4]]
+                i += 4
+            elif key == "angular":
+                self.angular = True
+                i += 1
+            elif key == "rescale":
+                self.rescale = True
+                i += 1
+            else:
+                raise LammpsError("Illegal fix momentum command")
+        if not (self.linear or self.angular):
+            raise LammpsError("Illegal fix momentum command")
+        if self.linear and any(flag not in (0, 1) for flag in self.flags):
+            raise LammpsError("Illegal fix momentum command")
+        self.dynamic = False
+        self.masstotal = 0.0
+
+    def init(self) -> None:
+        system = self.system
+        a = system.atoms
+        self.dynamic = self.group in system.groups.dynamic
+        if not self.dynamic and sums.count_group(a.mask, self.groupbit) == 0:
+            raise LammpsError("Fix momentum group has no atoms")
+        self.masstotal = sums.group_mass(a.rmass, a.mask, self.groupbit)
+
+    def end_of_step(self) -> None:
+        system = self.system
+        if system.ntimestep % self.nevery:
+            return
+        a = system.atoms
+        if self.dynamic:
+            self.masstotal = sums.group_mass(a.rmass, a.mask, self.groupbit)
+        masstotal = self.masstotal
+        if masstotal == 0.0:
+            return
+        ekin_old = sums.mv2_sum(a.v, a.rmass, a.mask, self.groupbit) if self.rescale else 0.0
+        rows = np.flatnonzero((a.mask & self.groupbit) != 0)
+        if self.linear:
+            vcm = group_vcm(a, rows, masstotal)
+            for k in range(3):
+                if self.flags[k]:
+                    a.v[rows, k] -= vcm[k]
+        if self.angular:
+            unwrap = unmap(system, rows)
+            mass = a.rmass[rows]
+            xcm = _ordered_sum(unwrap * mass[:, None])
+            xcm = xcm / masstotal
+            d = unwrap - xcm
+            v = a.v[rows]
+            angmom = _ordered_sum(np.stack([
+                mass * (d[:, 1] * v[:, 2] - d[:, 2] * v[:, 1]),
+                mass * (d[:, 2] * v[:, 0] - d[:, 0] * v[:, 2]),
+                mass * (d[:, 0] * v[:, 1] - d[:, 1] * v[:, 0])], axis=1))
+            w = group_omega(angmom, group_inertia(mass, d))
+            dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
+            a.v[rows, 0] -= w[1] * dz - w[2] * dy
+            a.v[rows, 1] -= w[2] * dx - w[0] * dz
+            a.v[rows, 2] -= w[0] * dy - w[1] * dx
+        if self.rescale:
+            ekin_new = sums.mv2_sum(a.v, a.rmass, a.mask, self.groupbit)
+            factor = math.sqrt(ekin_old / ekin_new) if ekin_new != 0.0 else 1.0
+            a.v[rows] *= factor
