@@ -1,6 +1,8 @@
-"""The motion tests reuse the fix tests' differential harness (tests/fix/fix_harness.py)."""
+"""The motion tests reuse the fix tests' in-process harness (tests/fix/fix_harness.py) and the
+setup tests' batch runner of LAMMPS decks (tests/setup/setup_harness.py)."""
 
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "fix"))
+for area in ("fix", "setup"):
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / area))
