@@ -1,0 +1,90 @@
+"""Whole decks through ``lmp`` and ``python -m pylmp``: granular grains in a periodic box with
+fix move wiggling, rotating and sliding groups through the periodic boundaries (remap_near,
+image flags, the per-atom original positions f_ID[1..3]), a fix move defined after a first run
+(its time origin), fix viscous and fix momentum beside them, compute temp/sphere as the thermo
+temperature. Thermo digits and dumps must agree (scaled error <= 1e-10)."""
+
+import pytest
+from pylmp.compare.testing import assert_agrees
+from setup_harness import lammps_runs, pylmp_run
+
+pytestmark = pytest.mark.lammps
+
+HEAD = """units lj
+atom_style sphere
+boundary p p f
+comm_modify vel yes
+lattice sc 1.0
+region box block 0 6 0 6 0 6
+create_box 2 box
+region lower block INF INF INF INF 0.5 2.5
+create_atoms 1 region lower
+region upper block INF INF INF INF 3 5.5
+create_atoms 2 region upper
+set type 1 diameter 0.9
+set type 2 diameter 0.8
+velocity all create 0.5 4928 loop geom
+pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 1
+pair_coeff * *
+timestep 0.002
+group bottom type 1
+group top type 2
+region slab block 0 3 INF INF INF INF
+group slab region slab
+"""
+
+
+def test_moving_groups_through_periodic_box(tmp_path):
+    deck = HEAD + """
+fix walls all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 1 zplane 0 6
+fix integrate top nve/sphere
+fix shake bottom move wiggle 0.3 0.2 NULL 0.05 units box
+fix drag top viscous 0.2 scale 2 1.5
+fix zero top momentum 5 linear 1 1 0 angular rescale
+compute ts all temp/sphere
+thermo_modify temp ts
+thermo_style custom step temp c_ts[1] c_ts[4] ke pe
+thermo 20
+dump d all custom 20 grains.dump id x y z vx vy vz omegax omegay omegaz ix iy iz
+dump_modify d format float %.17g sort id
+dump o bottom custom 20 origins.dump id f_shake[1] f_shake[2] f_shake[3]
+dump_modify o format float %.17g sort id
+run 60
+undump o
+unfix shake
+fix spin bottom move rotate 3 3 1 0 0 1 0.4
+run 60
+unfix spin
+fix slide bottom move linear 20.0 -15.0 0.0
+run 60
+"""
+    assert_agrees(deck, tmp_path)
+
+
+def test_variable_and_transrot_moves(tmp_path):
+    deck = HEAD + """
+variable dx equal 0.2*sin(0.5*step*dt)
+variable vy equal 3.0
+fix walls all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 1 zplane 0 6
+fix integrate top nve/sphere
+fix carry bottom move variable v_dx NULL NULL NULL v_vy NULL
+compute ts top temp/sphere dof rotate
+thermo_style custom step c_ts ke
+thermo 20
+dump d all custom 20 grains.dump id x y z vx vy vz omegax omegay omegaz ix iy iz
+dump_modify d format float %.17g sort id
+run 60
+unfix carry
+fix turn bottom move transrot 20.0 10.0 0.0 3 3 1 0 0 1 0.5 units lattice
+run 60
+"""
+    assert_agrees(deck, tmp_path)
+
+
+def test_timestep_reset_after_a_run_is_refused(tmp_path):
+    deck = HEAD + "fix m all move linear 1 0 0\nrun 0\ntimestep 0.01\n"
+    before = HEAD + "fix m all move linear 1 0 0\ntimestep 0.01\nrun 0\n"
+    ref = lammps_runs({"after": deck, "before": before}, tmp_path)
+    assert ref["after"].error == "Resetting timestep size is not allowed with fix move"
+    assert pylmp_run(deck, tmp_path / "after").error == ref["after"].error
+    assert ref["before"].error is None and pylmp_run(before, tmp_path / "before").error is None
