@@ -1,6 +1,7 @@
-"""Commands that only tune LAMMPS's parallel performance (processors, package, comm_style,
-balance, suffix, timer) and partition. pylmp runs one engine on one core, so they change
-nothing here; each is accepted with a one-line note so the deck runs unchanged."""
+"""Commands that only tune LAMMPS's parallel performance (package, comm_style, suffix, timer)
+and partition. pylmp runs one engine on one core, so they change nothing here; each is
+accepted with a one-line note so the deck runs unchanged. (processors and balance, which
+LAMMPS runs on one rank with their own messages, have their own modules.)"""
 
 from __future__ import annotations
 
@@ -11,8 +12,7 @@ from ..numeric import bounds
 from ..registry import command
 
 _AFTER_THREE_WORDS = re.compile(r"\s*\S+\s+\S+\s+\S+\s+(.*)", re.DOTALL)
-_MINIMUM_ARGS = {"processors": 3, "package": 1, "comm_style": 1, "balance": 2, "suffix": 1,
-                 "timer": 1}
+_MINIMUM_ARGS = {"package": 1, "comm_style": 1, "suffix": 1, "timer": 1}
 
 
 def _note(lmp, name: str, args: list[str]) -> None:
@@ -20,11 +20,6 @@ def _note(lmp, name: str, args: list[str]) -> None:
         raise LammpsError(f"Illegal {name} command: missing argument(s)")
     lmp.out.message(f"pylmp: '{name}' tunes LAMMPS's parallel performance only; "
                     "pylmp runs one engine on one core and goes on without it")
-
-
-@command("processors")
-def processors(lmp, args: list[str]) -> None:
-    _note(lmp, "processors", args)
 
 
 @command("package")
@@ -37,11 +32,7 @@ def comm_style(lmp, args: list[str]) -> None:
     if args and args[0] not in ("brick", "tiled"):
         raise LammpsError(f"Unknown comm_style argument: {args[0]}")
     _note(lmp, "comm_style", args)
-
-
-@command("balance")
-def balance(lmp, args: list[str]) -> None:
-    _note(lmp, "balance", args)
+    lmp.system.comm_style = args[0]   # balance and fix balance rcb need the tiled style
 
 
 @command("suffix")

@@ -9,8 +9,7 @@ from script_harness import printed, run_pylmp
 
 
 @pytest.mark.parametrize("line", [
-    "processors * * 1", "package omp 4", "comm_style tiled", "balance 1.1 shift xyz 10 1.1",
-    "suffix omp", "timer off",
+    "package omp 4", "comm_style tiled", "suffix omp", "timer off",
 ])
 def test_accepted_with_a_note(line, tmp_path):
     name = line.split()[0]
@@ -22,7 +21,6 @@ def test_accepted_with_a_note(line, tmp_path):
 
 
 @pytest.mark.parametrize("line, message", [
-    ("processors * *", "Illegal processors command: missing argument(s)"),
     ("comm_style bogus", "Unknown comm_style argument: bogus"),
     ("partition maybe 1 print x", "Unknown partition keyword: maybe"),
     ("partition yes 1", "Illegal partition command: missing argument(s)"),

@@ -1,0 +1,318 @@
+"""balance: static load balancing across MPI ranks (src/balance.cpp, src/imbalance_*.cpp).
+
+pylmp is one rank, where LAMMPS's balance validates its arguments, re-initializes the system
+(lmp->init()), wraps and exchanges atoms, and measures the imbalance factor: always 1 on one
+rank. Below the threshold it stops there; otherwise it "rebalances" the single subdomain (the
+cuts stay 0 1) and prints its statistics. pylmp does the same, with the same lines. Weights
+(``weight time|neigh|group|var|store``) change the reported load per rank only. The ``Balance``
+class here also serves fix balance, which shares these keywords (Balance::options).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from .. import domain
+from ..errors import LammpsError
+from ..numeric import inumeric, logical, numeric
+from ..registry import command
+from .comm import warn_zero_comm_cutoff
+from .formatting import fmt, fmt8
+
+
+class Weight:
+    """One ``weight`` rule (LAMMPS's Imbalance classes): multiplies per-atom weights."""
+
+    def __init__(self, balance):
+        self.balance = balance
+
+    def init(self) -> None: ...
+
+    def apply(self, weights: np.ndarray) -> None: ...
+
+    def info(self) -> str:
+        return ""
+
+
+class TimeWeight(Weight):
+    """weight time factor: the compute time since the last balance, spread over the atoms
+    (ImbalanceTime). On one rank every atom gets the same weight."""
+
+    def __init__(self, balance, words):
+        super().__init__(balance)
+        self.factor = numeric(_next(words))
+        if self.factor <= 0.0:
+            raise LammpsError("Illegal balance weight command")
+        self.last = 0.0
+
+    def init(self) -> None:
+        self.last = 0.0
+
+    def apply(self, weights: np.ndarray) -> None:
+        sections = self.balance.lmp.output.timer.sections
+        cost = -self.last + sections.get("Pair", 0.0) + sections.get("Neigh", 0.0)
+        if cost <= 0.0 or len(weights) == 0:
+            return
+        weights *= cost / len(weights)
+        self.last += cost
+
+    def info(self) -> str:
+        return f"  time weight factor: {fmt(self.factor)}\n"
+
+
+class NeighWeight(Weight):
+    """weight neigh factor (ImbalanceNeigh): the neighbor count per atom; skipped with
+    LAMMPS's warning while no neighbor list has been built."""
+
+    def __init__(self, balance, words):
+        super().__init__(balance)
+        self.factor = numeric(_next(words))
+        if self.factor <= 0.0:
+            raise LammpsError("Illegal balance weight command")
+        self.warned = False
+
+    def apply(self, weights: np.ndarray) -> None:
+        lmp = self.balance.lmp
+        neighbor = lmp.neighbor
+        if lmp.system.pair is None or getattr(neighbor, "list", None) is None:
+            if not self.warned:
+                lmp.out.warning("Balance weight neigh skipped b/c no suitable list found")
+            self.warned = True
+            return
+        raise LammpsError("Balance weight neigh with a neighbor list exists in LAMMPS but is "
+                          "not modelled by pylmp")
+
+    def info(self) -> str:
+        return f"  neighbor weight factor: {fmt(self.factor)}\n"
+
+
+class GroupWeight(Weight):
+    """weight group N group1 weight1 ... (ImbalanceGroup)."""
+
+    def __init__(self, balance, words):
+        super().__init__(balance)
+        count = inumeric(_next(words))
+        if count < 1:
+            raise LammpsError("Illegal balance weight command")
+        groups = balance.lmp.system.groups
+        self.rules = []
+        for _ in range(count):
+            name = _next(words)
+            if groups.find(name) < 0:
+                raise LammpsError(f"Unknown group in balance weight command: {name}")
+            factor = numeric(_next(words))
+            if factor <= 0.0:
+                raise LammpsError("Illegal balance weight command")
+            self.rules.append((name, factor))
+
+    def apply(self, weights: np.ndarray) -> None:
+        system = self.balance.lmp.system
+        mask = system.atoms.mask
+        for name, factor in self.rules:
+            weights[(mask & system.groups.bit(name)) != 0] *= factor
+
+    def info(self) -> str:
+        return "  group weights:" + "".join(f" {n}={fmt(w)}" for n, w in self.rules) + "\n"
+
+
+class VarWeight(Weight):
+    """weight var name (ImbalanceVar): an atom-style variable, which pylmp's variable command
+    does not define, so any variable pylmp knows has the wrong style."""
+
+    def __init__(self, balance, words):
+        super().__init__(balance)
+        self.name = _next(words)
+        if not balance.lmp.variables.exists(self.name):
+            raise LammpsError("Variable name for balance weight does not exist")
+
+    def init(self) -> None:
+        if not self.balance.lmp.variables.exists(self.name):
+            raise LammpsError("Variable name for balance weight does not exist")
+        raise LammpsError("Variable for balance weight has invalid style")
+
+
+class StoreWeight(Weight):
+    """weight store name (ImbalanceStore): a per-atom custom vector (fix property/atom),
+    which pylmp does not model, so it never exists."""
+
+    def __init__(self, balance, words):
+        super().__init__(balance)
+        self.name = _next(words)
+
+    def apply(self, weights: np.ndarray) -> None:
+        raise LammpsError("Balance weight store vector does not exist")
+
+
+WEIGHTS = {"time": TimeWeight, "neigh": NeighWeight, "group": GroupWeight, "var": VarWeight,
+           "store": StoreWeight}
+
+
+class _Cursor:
+    def __init__(self, words: list[str], pos: int):
+        self.words = words
+        self.pos = pos
+
+
+def _next(cursor: _Cursor) -> str | None:
+    """The next word (None past the end, which numeric() reports as LAMMPS does)."""
+    word = cursor.words[cursor.pos] if cursor.pos < len(cursor.words) else None
+    cursor.pos += 1
+    return word
+
+
+class Balance:
+    """What balance and fix balance share: the keywords of Balance::options, the weights
+    and the imbalance factor."""
+
+    def __init__(self, lmp):
+        self.lmp = lmp
+        self.weights: list[Weight] = []
+        self.atom_weights: np.ndarray | None = None
+
+    def options(self, words: list[str], pos: int, sortflag_allowed: bool) -> None:
+        while pos < len(words):
+            key = words[pos]
+            if key == "weight":
+                if pos + 2 > len(words):
+                    raise LammpsError("Illegal balance weight command: missing argument(s)")
+                method = words[pos + 1]
+                if method not in WEIGHTS:
+                    raise LammpsError(f"Unknown (fix) balance weight method: {method}")
+                cursor = _Cursor(words, pos + 2)
+                self.weights.append(WEIGHTS[method](self, cursor))
+                pos = cursor.pos
+            elif key == "sort":
+                if pos + 2 > len(words):
+                    raise LammpsError("Illegal (fix) balance sort command: missing argument(s)")
+                logical(words[pos + 1])
+                pos += 2
+            elif key == "out":
+                if pos + 2 > len(words):
+                    raise LammpsError("Illegal (fix) balance out command: missing argument(s)")
+                raise LammpsError("Balance keyword out exists in LAMMPS but is not modelled by "
+                                  "pylmp")
+            else:
+                raise LammpsError(f"Unknown (fix) balance keyword {key}")
+
+    def init_imbalance(self) -> None:
+        for weight in self.weights:
+            weight.init()
+
+    def set_weights(self) -> None:
+        """Balance::set_weights: every rule multiplies the per-atom weights, once."""
+        if not self.weights:
+            return
+        weights = np.ones(self.lmp.system.atoms.n)
+        for weight in self.weights:
+            weight.apply(weights)
+        self.atom_weights = weights
+
+    def imbalance_factor(self) -> tuple[float, float]:
+        """(imbalance, maximal load per rank): the load is the summed atom weights (the atom
+        count without weights); one rank carries the whole load."""
+        if self.weights and self.atom_weights is not None:
+            weights = self.atom_weights
+            load = float(np.add.accumulate(weights)[-1]) if len(weights) else 0.0
+        else:
+            load = float(self.lmp.system.atoms.n)
+        return (load / load if load > 0.0 else 1.0), load
+
+    def info(self) -> str:
+        return "".join(weight.info() for weight in self.weights)
+
+
+def shift_iterations(dims: str, stopthresh: float) -> int:
+    """Balance::shift on one rank: nothing moves, so each dimension takes one iteration, and
+    the loop stops after the first whose imbalance (1) is within the stopping threshold."""
+    return 1 if 1.0 <= stopthresh else len(dims)
+
+
+def check_shift_string(dims: str, dimension: int, message: str) -> None:
+    for i, c in enumerate(dims):
+        if c not in "xyz" or (c == "z" and dimension == 2) or c in dims[i + 1:]:
+            raise LammpsError(message)
+
+
+@command("balance")
+def balance(lmp, args: list[str]) -> None:
+    system = lmp.system
+    if not system.box.defined:
+        raise LammpsError("Balance command before simulation box is defined")
+    lmp.out.message("Balancing ...")
+    start = time.perf_counter()
+    if len(args) < 2:
+        raise LammpsError("Illegal balance command: missing argument(s)")
+    thresh = numeric(args[0])
+    style = None
+    dims_set = set()
+    shift_dims = ""
+    stopthresh = 1.0
+    i = 1
+    while i < len(args):
+        key = args[i]
+        if key in ("x", "y", "z"):
+            if style not in (None, "xyz"):
+                raise LammpsError("Must not combine multiple balancing styles")
+            style = "xyz"
+            if i + 2 > len(args):
+                raise LammpsError(f"Illegal balance {key} command: missing argument(s)")
+            dims_set.add(key)
+            # with one rank there are no user cut positions to read after the dimension
+            i += 2 if args[i + 1] == "uniform" else 1
+        elif key == "shift":
+            if style is not None:
+                raise LammpsError("Must not combine multiple balancing styles")
+            if i + 4 > len(args):
+                raise LammpsError("Illegal balance shift command: missing argument(s)")
+            style = "shift"
+            shift_dims = args[i + 1]
+            if len(shift_dims) > 3:
+                raise LammpsError("Illegal balance shift command")
+            nitermax = inumeric(args[i + 2])
+            if nitermax <= 0:
+                raise LammpsError(f"Illegal balance shift value {nitermax}")
+            stopthresh = numeric(args[i + 3])
+            if stopthresh < 1.0:
+                raise LammpsError(f"Illegal balance stop threshold value {fmt(stopthresh)}")
+            i += 4
+        elif key == "rcb":
+            if style is not None:
+                raise LammpsError("Must not combine multiple balancing styles")
+            style = "rcb"
+            i += 1
+        else:
+            break
+    worker = Balance(lmp)
+    worker.options(args, i, True)
+    if style == "xyz" and "z" in dims_set and system.dimension == 2:
+        raise LammpsError("Cannot balance in z dimension for 2d simulation")
+    if style == "shift":
+        check_shift_string(shift_dims, system.dimension,
+                           f"Balance shift string {shift_dims} is invalid")
+    tiled = getattr(system, "comm_style", "brick") == "tiled"
+    if style == "rcb" and not tiled:
+        raise LammpsError("Balance rcb cannot be used with comm_style brick")
+
+    worker.init_imbalance()
+    from ..run import init
+    init(lmp)
+    domain.pbc(system)
+    domain.reset_box(system)
+    warn_zero_comm_cutoff(lmp)
+    domain.exchange(system)
+    worker.set_weights()
+    imbinit, maxinit = worker.imbalance_factor()
+    if imbinit < thresh:
+        return
+    niter = shift_iterations(shift_dims, stopthresh) if style == "shift" else 0
+    imbfinal, maxfinal = worker.imbalance_factor()
+    lines = [f" rebalancing time: {time.perf_counter() - start:.3f} seconds",
+             f"  iteration count = {niter}"]
+    text = "\n".join(lines) + "\n" + worker.info()
+    text += (f"  initial/final maximal load/proc = {fmt8(maxinit)} {fmt8(maxfinal)}\n"
+             f"  initial/final imbalance factor  = {fmt8(imbinit)} {fmt8(imbfinal)}\n")
+    if style != "rcb":
+        text += "  x cuts: 0 1\n  y cuts: 0 1\n  z cuts: 0 1\n"
+    lmp.out.message(text.rstrip("\n"))
