@@ -3,8 +3,14 @@ motion styles read executed on the pylmp side too (lattice for units lattice, co
 velocity), and computes' scalars and vectors recorded each step beside the fixes'."""
 
 import fix_harness
-from fix_harness import (InProcess, Scene, lammps_error, lammps_frames,  # noqa: F401
-                         pylmp_error, worst_scaled_error)
+from fix_harness import (  # noqa: F401
+    InProcess,
+    Scene,
+    lammps_error,
+    lammps_frames,
+    pylmp_error,
+    worst_scaled_error,
+)
 
 fix_harness.PYLMP_COMMANDS = tuple(sorted(set(fix_harness.PYLMP_COMMANDS) | {
     "lattice", "compute", "compute_modify", "velocity", "group"}))

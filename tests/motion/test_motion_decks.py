@@ -5,8 +5,9 @@ image flags, the per-atom original positions f_ID[1..3]), a fix move defined aft
 temperature. Thermo digits and dumps must agree (scaled error <= 1e-10)."""
 
 import pytest
-from pylmp.compare.testing import assert_agrees
 from setup_harness import lammps_runs, pylmp_run
+
+from pylmp.compare.testing import assert_agrees
 
 pytestmark = pytest.mark.lammps
 
@@ -88,3 +89,33 @@ def test_timestep_reset_after_a_run_is_refused(tmp_path):
     assert ref["after"].error == "Resetting timestep size is not allowed with fix move"
     assert pylmp_run(deck, tmp_path / "after").error == ref["after"].error
     assert ref["before"].error is None and pylmp_run(before, tmp_path / "before").error is None
+
+
+def test_temp_sphere_drives_velocity_and_thermo(tmp_path):
+    """velocity create/scale through temp/sphere (translation and spin counted), the thermo
+    temperature from it, 2d discs."""
+    deck = """units lj
+dimension 2
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+lattice sq 0.8
+region box block 0 8 0 8 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+set type 1 diameter 1.0
+set type 1 mass 1.0
+pair_style gran/hertz/history 2000.0 NULL 50.0 NULL 0.5 1
+pair_coeff * *
+compute ts all temp/sphere
+compute tr all temp/sphere dof rotate
+velocity all create 1.5 3487 loop geom temp ts
+velocity all scale 1.2 temp ts
+thermo_modify temp ts
+thermo_style custom step temp c_tr c_ts[3] ke
+thermo 25
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+run 100
+"""
+    assert_agrees(deck, tmp_path)

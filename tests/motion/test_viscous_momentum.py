@@ -65,7 +65,7 @@ def test_viscous_decay_approaches_exponential(dt):
     lmp = fix_harness.InProcess(s, mass, np.array([0.5]))
     lmp.command("fix 1 all nve")
     lmp.command(f"fix 2 all viscous {gamma}")
-    frames = lmp.run(int(round(t_end / dt)))
+    frames = lmp.run(round(t_end / dt))
     v = frames[max(frames)]["v"][0]
     exact = np.array([1.0, -2.0, 0.5]) * math.exp(-gamma * t_end / mass[0])
     err = np.abs(v - exact).max() / np.abs(exact).max()

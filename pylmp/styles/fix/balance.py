@@ -12,8 +12,8 @@ Nfreq steps, as LAMMPS's does."""
 from __future__ import annotations
 
 from ... import domain
-from ...commands.comm import warn_zero_comm_cutoff
 from ...commands.balance import Balance, check_shift_string, shift_iterations
+from ...commands.comm import warn_zero_comm_cutoff
 from ...commands.formatting import fmt
 from ...errors import LammpsError
 from ...numeric import inumeric, numeric
