@@ -119,3 +119,34 @@ fix 2 all enforce2d
 run 100
 """
     assert_agrees(deck, tmp_path)
+
+
+@pytest.mark.parametrize("move", ["linear 2.0 1.0 0.0", "wiggle 0.2 0.1 NULL 0.03",
+                                  "rotate 3 3 3 0 1 1 2.0",
+                                  "transrot 1.0 0.5 0.0 3 3 3 0 0 1 2.0"])
+def test_atoms_created_after_the_fix_move_back_to_its_time_origin(move, tmp_path):
+    """FixMove::set_arrays: an atom created after the fix gets the origin it would have had
+    (atoms created between runs belong to group all only when it is made)."""
+    deck = HEAD + f"""
+fix walls all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 1 zplane 0 6
+fix m all move {move}
+run 20
+create_atoms 1 single 2.5 2.5 1.5 units box
+create_atoms 2 single 2.5 2.5 4.5 units box
+dump o all custom 10 origins.dump id x y z vx vy vz f_m[1] f_m[2] f_m[3]
+dump_modify o format float %.17g sort id
+run 20
+"""
+    assert_agrees(deck, tmp_path)
+
+
+def test_atoms_added_to_a_variable_move_are_refused(tmp_path):
+    deck = HEAD + """variable dx equal 0.1*step
+fix carry all move variable v_dx NULL NULL NULL NULL NULL
+run 5
+create_atoms 1 single 2.5 2.5 1.5 units box
+run 5
+"""
+    ref = lammps_runs({"added": deck}, tmp_path)["added"]
+    assert ref.error is not None
+    assert pylmp_run(deck, tmp_path / "pylmp").error == ref.error

@@ -190,7 +190,9 @@ class FixMove(Fix):
             raise LammpsError("Resetting timestep size is not allowed with fix move")
 
     def setup(self) -> None:
-        self._originate_new_atoms()
+        # atoms made between runs (create_atoms, read_data add) were in group all alone when
+        # LAMMPS gave them their origin: groups assigned since then do not count
+        self._originate_new_atoms(between_runs=True)
 
     def initial_integrate(self) -> None:
         system = self.system
@@ -246,9 +248,10 @@ class FixMove(Fix):
         # atoms inserted this step (fix pour's pre_exchange) still stand where they were made
         self._originate_new_atoms()
 
-    def _originate_new_atoms(self) -> None:
-        """FixMove::set_arrays for atoms created since the last look: their origin is their
-        position now, backed up to the time origin along the prescribed motion."""
+    def _originate_new_atoms(self, between_runs: bool = False) -> None:
+        """FixMove::set_arrays for atoms created since the last look (each step, so fix pour's
+        grains are seen on the step they are made): the origin is the position now, backed up
+        to the time origin along the prescribed motion; atoms outside the group get 0."""
         system = self.system
         a = system.atoms
         known = a.extra[self.known_name][: a.n]
@@ -256,6 +259,8 @@ class FixMove(Fix):
             return
         new = ~known
         in_group = new & ((a.mask & self.groupbit) != 0)
+        if between_runs and self.groupbit != 1:
+            in_group[:] = False
         xorig = a.extra[self.xorig_name][: a.n]
         xorig[new] = 0.0
         known[new] = True
@@ -264,7 +269,7 @@ class FixMove(Fix):
                 xorig[in_group] = a.x[in_group] + a.image[in_group] * system.box.prd
             return
         if self.mstyle == "variable":
-            raise LammpsError("Cannot add atoms to fix move variable")
+            raise LammpsError("Cannot add atoms with fix move style variable")
         x = a.x[in_group]
         unwrapped = x + a.image[in_group] * system.box.prd
         delta = (system.ntimestep - self.time_origin) * system.dt
@@ -283,9 +288,8 @@ class FixMove(Fix):
             b = np.stack([runit[1] * av[:, 2] - runit[2] * av[:, 1],
                           runit[2] * av[:, 0] - runit[0] * av[:, 2],
                           runit[0] * av[:, 1] - runit[1] * av[:, 0]], axis=1)
+            # LAMMPS backs transrot up by its rotation alone, not its translation
             unwrapped = self.point + c + (av * math.cos(arg) + b * math.sin(arg))
-            if self.mstyle == "transrot":
-                unwrapped -= np.array(self.components) * delta
         xorig[in_group] = unwrapped
 
     def compute_peratom(self) -> np.ndarray:
