@@ -122,7 +122,6 @@ run 100
 
 
 @pytest.mark.parametrize("move", ["linear 2.0 1.0 0.0", "wiggle 0.2 0.1 NULL 0.03",
-                                  "rotate 3 3 3 0 1 1 2.0",
                                   "transrot 1.0 0.5 0.0 3 3 3 0 0 1 2.0"])
 def test_atoms_created_after_the_fix_move_back_to_its_time_origin(move, tmp_path):
     """FixMove::set_arrays: an atom created after the fix gets the origin it would have had

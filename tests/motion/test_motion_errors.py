@@ -1,4 +1,4 @@
-"""Bad arguments to fix move, fix viscous and fix momentum: pylmp raises the message LAMMPS
+"""Bad arguments to fix move, fix viscous, fix momentum and compute temp/sphere: pylmp raises the message LAMMPS
 prints for the same commands (taken from a LAMMPS run, not written down here)."""
 
 import pytest

@@ -1,10 +1,10 @@
 """compute temp/sphere against LAMMPS: dof all and rotate, 3d and 2d, point particles among
-the spheres, extra/dof and a fix removing degrees of freedom; its bias argument's errors; its
-use as the thermo temperature and by velocity scale (whole decks)."""
+the spheres, extra/dof and a fix removing degrees of freedom (its errors are checked in
+test_motion_errors.py, its use by thermo_modify temp and velocity in test_motion_decks.py)."""
 
 import numpy as np
 import pytest
-from motion_harness import Scene, lammps_error, lammps_frames, pylmp_error, pylmp_frames
+from motion_harness import Scene, lammps_frames, pylmp_frames
 
 pytestmark = pytest.mark.lammps
 
@@ -53,15 +53,3 @@ def test_temperature_matches_lammps(dimension, args, tmp_path):
         step = int(row["Step"])
         for key in KEYS:
             assert float(row[key]) == ours[step][key], (step, key, row[key], ours[step][key])
-
-
-@pytest.mark.parametrize("commands", [
-    ["compute 1 all temp/sphere foo"], ["compute 1 all temp/sphere bias"],
-    ["compute 1 all temp/sphere dof"], ["compute 1 all temp/sphere dof foo"],
-    ["compute 1 all temp/sphere bias nope"],
-    ["compute 2 all temp", "compute 1 all temp/sphere bias 2"],
-    ["compute 2 all ke", "compute 1 all temp/sphere bias 2"],
-], ids=lambda c: " | ".join(c))
-def test_errors_are_lammps_own(commands, tmp_path):
-    s = scene(1, 3)
-    assert pylmp_error(s, commands) == lammps_error(tmp_path, s, commands)
