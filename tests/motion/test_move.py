@@ -41,6 +41,7 @@ CASES = {
     "wiggle lattice": ["lattice fcc 0.9", "fix 1 moved move wiggle 1.0 3.0 0.5 2.1"],
     "rotate": ["fix 1 moved move rotate 5.0 4.0 3.0 0.3 -0.2 1.0 0.8 units box"],
     "rotate lattice": ["lattice sc 0.5", "fix 1 moved move rotate 2.0 2.0 2.0 1 1 1 5.5"],
+    "rotate points": ["fix 1 moved move rotate 5.0 4.0 3.0 0.3 -0.2 1.0 8.0 units box"],
     "transrot": ["fix 1 moved move transrot 4.0 -3.0 0.2 5.0 5.0 5.0 0 1 1 0.6 units box"],
     "variable": ["variable dx equal 2.0*sin(0.3*step)", "variable vy equal -1.5+0.01*step",
                  "variable dz equal 0.001*step*step", "variable vz equal 0.002*step",
@@ -57,6 +58,8 @@ FUNCTIONS = {
 @pytest.mark.parametrize("name", CASES)
 def test_move_matches_lammps(name, tmp_path, record_property):
     s = scene(sum(map(ord, name)))
+    if "points" in name:
+        s.diameter[[0, 3]] = 0.0   # point particles keep their spin under rotation
     commands = ["fix 0 others nve/sphere"] + CASES[name]
     ref, _ = lammps_frames(s, commands, STEPS, tmp_path)
     ours = pylmp_frames(s, ref, commands, STEPS, FUNCTIONS)
