@@ -50,6 +50,10 @@ def processors(lmp, args: list[str]) -> None:
                 cores = [_count(w) for w in args[i + 3:i + 6]]
                 if ncores <= 0 or min(cores) < 0:
                     raise LammpsError("Illegal processors command")
+                if ncores > 1:
+                    # LAMMPS finds out when the box is made; one rank is no multiple of more
+                    raise LammpsError(
+                        "Processors twogrid requires proc count be a multiple of core count")
                 deferred.append("grid twolevel")
                 i += 4
             elif gridflag == "custom":

@@ -2,23 +2,22 @@
 motion styles read executed on the pylmp side too (lattice for units lattice, compute and
 velocity), and computes' scalars and vectors recorded each step beside the fixes'."""
 
-import fix_harness
-from fix_harness import (  # noqa: F401
+from fix_harness import (
+    PYLMP_COMMANDS,
     InProcess,
     Scene,
-    lammps_error,
     lammps_frames,
-    pylmp_error,
     worst_scaled_error,
 )
 
-fix_harness.PYLMP_COMMANDS = tuple(sorted(set(fix_harness.PYLMP_COMMANDS) | {
-    "lattice", "compute", "compute_modify", "velocity", "group"}))
+__all__ = ["Scene", "lammps_frames", "pylmp_frames", "worst_scaled_error"]
+
+MOTION_COMMANDS = (*PYLMP_COMMANDS, "lattice", "compute", "compute_modify", "velocity", "group")
 
 
 def pylmp_frames(scene, frames0, commands, nsteps, variables=None):
-    """As fix_harness.pylmp_frames; each frame also holds c_ID and c_ID[k] of every compute
-    with a scalar or vector."""
+    """As fix_harness.pylmp_frames, executing MOTION_COMMANDS; each frame also holds c_ID and
+    c_ID[k] of every compute with a scalar or vector."""
     first = frames0[0]
     cols = first.columns
     lmp = InProcess(scene, first.data[:, cols.index("mass")],
@@ -37,6 +36,6 @@ def pylmp_frames(scene, frames0, commands, nsteps, variables=None):
 
     lmp.output.write = write
     for line in commands:
-        if line.split()[0] in fix_harness.PYLMP_COMMANDS:
+        if line.split()[0] in MOTION_COMMANDS:
             lmp.command(line)
     return lmp.run(nsteps)

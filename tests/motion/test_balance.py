@@ -105,6 +105,7 @@ BAD_PROCESSORS = [
     "processors * *", "processors 2 1 1", "processors -1 * *", "processors x * *",
     "processors * * * foo", "processors * * * map", "processors * * * map foo",
     "processors * * * grid", "processors * * * grid foo", "processors * * * grid twolevel 1 * *",
+    "processors * * * grid twolevel 4 * * *",
     "processors * * * grid custom", "processors * * * grid numa map xyz",
     "processors * * * file", "processors * * * part 1 2",
     "processors * * * part 1 2 multiple", "processors * * 2",

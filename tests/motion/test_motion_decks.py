@@ -58,6 +58,8 @@ run 60
 unfix spin
 fix slide bottom move linear 20.0 -15.0 0.0
 run 60
+fix slide bottom move wiggle 0.1 0.2 0.0 0.07
+run 30
 """
     assert_agrees(deck, tmp_path)
 

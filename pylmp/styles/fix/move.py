@@ -42,7 +42,6 @@ class FixMove(Fix):
     peratom_flag = True
     size_peratom_cols = 3
     peratom_freq = 1
-    respa_level_support = False
 
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
@@ -135,10 +134,9 @@ class FixMove(Fix):
         # xoriginal follows the atoms through sorts and deletions; known marks the atoms whose
         # origin is set (atoms created later are zero-filled, so unknown until seen)
         atoms = system.atoms
-        self.xorig_name = f"fix_move_{fix_id}_xoriginal"
-        self.known_name = f"fix_move_{fix_id}_known"
-        atoms.extra.pop(self.xorig_name, None)
-        atoms.extra.pop(self.known_name, None)
+        # named per instance: a fix replacing this one (same ID) is built before it is deleted
+        self.xorig_name = f"fix_move_{fix_id}_{id(self)}_xoriginal"
+        self.known_name = f"fix_move_{fix_id}_{id(self)}_known"
         xorig = atoms.add_extra(self.xorig_name, np.float64, 3)
         known = atoms.add_extra(self.known_name, np.bool_)
         motion.unmap(atoms.x, atoms.image, system.box.prd, xorig, atoms.mask, self.groupbit)
@@ -227,7 +225,6 @@ class FixMove(Fix):
                     vel[k] = c * self.omega_rotate * cosine
                     disp[k] = c * sine
         else:
-            self._originate_new_atoms()
             values = [None if name is None else self.lmp.variables.evaluate(name)
                       for name in self.variables]
             for k in range(3):
@@ -239,14 +236,14 @@ class FixMove(Fix):
                                self.modes, disp, vel, self.dtv, self.dtf, box.prd, periodic)
 
     def final_integrate(self) -> None:
+        # atoms inserted this step (fix pour's pre_exchange) still stand where they were made
+        self._originate_new_atoms()
         if self.mstyle in ("rotate", "transrot"):
             return
         a = self.system.atoms
         free = np.where(self.modes == motion.NVE, self.dtf, 0.0)
         if free.any():
             motion.move_final(a.v, a.f, a.rmass, a.mask, self.groupbit, free)
-        # atoms inserted this step (fix pour's pre_exchange) still stand where they were made
-        self._originate_new_atoms()
 
     def _originate_new_atoms(self, between_runs: bool = False) -> None:
         """FixMove::set_arrays for atoms created since the last look (each step, so fix pour's
