@@ -15,7 +15,7 @@ import time
 import numpy as np
 
 from .. import domain
-from ..errors import LammpsError
+from ..errors import LammpsError, more_info
 from ..numeric import inumeric, logical, numeric
 from ..registry import command
 from .comm import warn_zero_comm_cutoff
@@ -239,7 +239,7 @@ def check_shift_string(dims: str, dimension: int, message: str) -> None:
 def balance(lmp, args: list[str]) -> None:
     system = lmp.system
     if not system.box.defined:
-        raise LammpsError("Balance command before simulation box is defined")
+        raise LammpsError("Balance command before simulation box is defined" + more_info(33))
     lmp.out.message("Balancing ...")
     start = time.perf_counter()
     if len(args) < 2:

@@ -8,7 +8,7 @@ layouts, and ``file``, which writes one) are not modelled."""
 
 from __future__ import annotations
 
-from ..errors import LammpsError
+from ..errors import LammpsError, more_info
 from ..numeric import inumeric
 from ..registry import command
 
@@ -26,7 +26,7 @@ def _not_modelled(what: str) -> LammpsError:
 @command("processors")
 def processors(lmp, args: list[str]) -> None:
     if lmp.system.box.defined:
-        raise LammpsError("Processors command after simulation box is defined")
+        raise LammpsError("Processors command after simulation box is defined" + more_info(34))
     if len(args) < 3:
         raise LammpsError("Illegal processors command")
     grid = [_count(w) for w in args[:3]]

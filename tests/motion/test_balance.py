@@ -119,6 +119,7 @@ def _decks():
     decks.update({f"bad2d {c}": HEAD_2D + c + "\nrun 0\n" for c in BAD_2D})
     decks.update({f"badp {c}": c + "\n" + BOX for c in BAD_PROCESSORS})
     decks["bad processors after box"] = BOX + "processors * * *\n"
+    decks["bad balance before box"] = "units lj\nbalance 1.0 x uniform\n"
     return decks
 
 
@@ -168,9 +169,10 @@ def test_fix_balance_outputs_are_lammps_own(name, lammps, tmp_path):
 @pytest.mark.parametrize("name", [f"bad {c}" for c in BAD_BALANCE]
                          + [f"bad2d {c}" for c in BAD_2D]
                          + [f"badp {c}" for c in BAD_PROCESSORS]
-                         + ["bad processors after box"])
+                         + ["bad processors after box", "bad balance before box"])
 def test_bad_arguments_give_lammps_message(name, lammps, tmp_path):
     ref = lammps[name]
     got = pylmp_run(_decks()[name], tmp_path)
     assert ref.error is not None
-    assert got.error == ref.error
+    # LAMMPS's first line (some messages go on with a "For more information" line)
+    assert got.error.splitlines()[0] == ref.error
