@@ -63,8 +63,10 @@ class TimeWeight(Weight):
 
 
 class NeighWeight(Weight):
-    """weight neigh factor (ImbalanceNeigh): the neighbor count per atom; skipped with
-    LAMMPS's warning while no neighbor list has been built."""
+    """weight neigh factor (ImbalanceNeigh): each atom weighs the rank's neighbor count per
+    atom; skipped with LAMMPS's warning while no pair neighbor list has been built. A factor
+    other than 1 spreads the ranks' weights between the lightest and heaviest, which on one
+    rank coincide, so the weights stay as they are."""
 
     def __init__(self, balance, words):
         super().__init__(balance)
@@ -76,13 +78,15 @@ class NeighWeight(Weight):
     def apply(self, weights: np.ndarray) -> None:
         lmp = self.balance.lmp
         neighbor = lmp.neighbor
-        if lmp.system.pair is None or getattr(neighbor, "list", None) is None:
+        if (lmp.system.pair is None or getattr(neighbor, "list", None) is None
+                or getattr(neighbor, "ago", -1) < 0):
             if not self.warned:
                 lmp.out.warning("Balance weight neigh skipped b/c no suitable list found")
             self.warned = True
             return
-        raise LammpsError("Balance weight neigh with a neighbor list exists in LAMMPS but is "
-                          "not modelled by pylmp")
+        if self.factor != 1.0 or len(weights) == 0:
+            return
+        weights *= 1.0 * neighbor.total_neighbors() / len(weights)
 
     def info(self) -> str:
         return f"  neighbor weight factor: {fmt(self.factor)}\n"

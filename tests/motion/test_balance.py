@@ -48,6 +48,10 @@ PRINTED = {
     "2d": HEAD_2D + "balance 1.0 shift xy 5 1.1\nbalance 0.5 x uniform y uniform\n",
     "pair before run": HEAD + PAIR + "balance 1.0 x uniform\nbalance 1.2 x uniform\n"
                        "run 0 post no\nbalance 1.0 shift x 5 1.0\n",
+    "neighbor weights": HEAD + PAIR + "set type 1 diameter 1.05\n"
+                        "balance 1.0 x uniform weight neigh 1.0\nrun 0 post no\n"
+                        "balance 1.0 x uniform weight neigh 1.0\n"
+                        "balance 1.0 x uniform weight neigh 0.5 weight group 1 all 2.0\n",
     "processors": "processors * * *\nprocessors 1 1 1 map xyz\nprocessors 0 * 1 grid onelevel "
                   "map cart\n" + BOX,
 }
@@ -71,7 +75,7 @@ run 10
 """,
     "fix balance with grains": HEAD + PAIR + """velocity all create 1.0 87287 loop geom
 fix 1 all nve/sphere
-fix b all balance 3 0.95 shift xy 5 1.05
+fix b all balance 3 0.95 shift xy 5 1.05 weight neigh 1.0
 thermo_style custom step ke f_b f_b[1] f_b[2] f_b[3]
 thermo 3
 run 12
