@@ -124,8 +124,7 @@ class ComputeTempSphere(LammpsCompute):
                 raise LammpsError("Bias compute does not calculate a velocity bias")
             if bias.group != self.group:
                 raise LammpsError("Bias compute group does not match compute group")
-            # a per-atom bias (temp/region-like) recounts the degrees of freedom each time
-            self.tempbias = 2 if getattr(bias, "style_name", "") == "temp/region" else 1
+            # (LAMMPS counts a temp/region bias atom by atom; pylmp has no temp/region)
             self.tbias = bias
             bias.init()
             bias.setup()
@@ -141,16 +140,8 @@ class ComputeTempSphere(LammpsCompute):
         self.natoms_temp = int(np.count_nonzero(a.mask & self.groupbit))
         self.dof = float(_dof_count(a.radius, a.mask, self.groupbit, system.dimension,
                                     self.rotate_only))
-        if self.tempbias == 1:
-            if not self.rotate_only:
-                self.dof -= self.tbias.dof_remove(-1) * self.natoms_temp
-        elif self.tempbias == 2:
-            self.tbias.dof_remove_pre()
-            removed = np.array([bool(self.tbias.dof_remove(i)) for i in range(a.n)],
-                               dtype=bool)
-            selected = removed & ((a.mask & self.groupbit) != 0)
-            self.dof -= float(_dof_count(a.radius[selected], a.mask[selected], self.groupbit,
-                                         system.dimension, self.rotate_only))
+        if self.tempbias and not self.rotate_only:
+            self.dof -= self.tbias.dof_remove(-1) * self.natoms_temp
         self.dof -= self.extra_dof + fix_dof
         units = system.units
         self.tfactor = units.mvv2e / (self.dof * units.boltz) if self.dof > 0 else 0.0
@@ -167,7 +158,7 @@ class ComputeTempSphere(LammpsCompute):
                         self.rotate_only)
         if self.tempbias:
             self.tbias.restore_bias_all()
-        if self.dynamic or self.tempbias == 2:
+        if self.dynamic:
             self.dof_compute()
         if self.dof < 0.0 and self.natoms_temp > 0:
             raise LammpsError("Temperature compute degrees of freedom < 0")
