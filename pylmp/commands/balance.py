@@ -3,8 +3,9 @@
 pylmp is one rank, where LAMMPS's balance validates its arguments, re-initializes the system
 (lmp->init()), wraps and exchanges atoms, and measures the imbalance factor: always 1 on one
 rank. Below the threshold it stops there; otherwise it "rebalances" the single subdomain (the
-cuts stay 0 1) and prints its statistics. pylmp does the same, with the same lines. Weights
-(``weight time|neigh|group|var|store``) change the reported load per rank only. The ``Balance``
+cuts stay 0 1), writes it to the ``out`` file and prints its statistics. pylmp does the same,
+with the same lines. Weights (``weight time|neigh|group|var|store``) change the reported load
+per rank only. The ``Balance``
 class here also serves fix balance, which shares these keywords (Balance::options).
 """
 
@@ -174,6 +175,7 @@ class Balance:
         self.lmp = lmp
         self.weights: list[Weight] = []
         self.atom_weights: np.ndarray | None = None
+        self.out = None   # the ``out`` file, opened (emptied) when the keyword is read
 
     def options(self, words: list[str], pos: int, sortflag_allowed: bool) -> None:
         while pos < len(words):
@@ -195,8 +197,14 @@ class Balance:
             elif key == "out":
                 if pos + 2 > len(words):
                     raise LammpsError("Illegal (fix) balance out command: missing argument(s)")
-                raise LammpsError("Balance keyword out exists in LAMMPS but is not modelled by "
-                                  "pylmp")
+                if self.out is not None:
+                    self.out.close()
+                try:
+                    self.out = open(words[pos + 1], "w")
+                except OSError as err:
+                    raise LammpsError(f"Cannot open (fix) balance output file {words[pos + 1]}: "
+                                      f"{err.strerror}") from None
+                pos += 2
             else:
                 raise LammpsError(f"Unknown (fix) balance keyword {key}")
 
@@ -225,6 +233,33 @@ class Balance:
 
     def info(self) -> str:
         return "".join(weight.info() for weight in self.weights)
+
+    def dumpout(self, step: int) -> None:
+        """Balance::dumpout: the subdomains as a mesh of nodes and cubes (squares in 2d); on
+        one rank the one subdomain is the box."""
+        if self.out is None:
+            return
+        system = self.lmp.system
+        lo, hi = system.box.lo, system.box.hi
+        two_d = system.dimension == 2
+        corners = [(lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]), (lo[0], hi[1])]
+        layers = [0.0] if two_d else [lo[2], hi[2]]
+        nodes = [(x, y, z) for z in layers for x, y in corners]
+        shape = "SQUARES" if two_d else "CUBES"
+        lines = ["ITEM: TIMESTEP", str(step), "ITEM: NUMBER OF NODES", str(len(nodes)),
+                 "ITEM: BOX BOUNDS"]
+        lines += [f"{fmt(lo[d])} {fmt(hi[d])}" for d in range(3)]
+        lines.append("ITEM: NODES")
+        lines += [f"{i + 1} 1 {fmt(x)} {fmt(y)} {fmt(z)}" for i, (x, y, z) in enumerate(nodes)]
+        lines += ["ITEM: TIMESTEP", str(step), f"ITEM: NUMBER OF {shape}", "1",
+                  f"ITEM: {shape}", "1 1 " + " ".join(str(i + 1) for i in range(len(nodes)))]
+        self.out.write("\n".join(lines) + "\n")
+        self.out.flush()
+
+    def close(self) -> None:
+        if self.out is not None:
+            self.out.close()
+            self.out = None
 
 
 def shift_iterations(dims: str, stopthresh: float) -> int:
@@ -309,8 +344,11 @@ def balance(lmp, args: list[str]) -> None:
     worker.set_weights()
     imbinit, maxinit = worker.imbalance_factor()
     if imbinit < thresh:
+        worker.close()
         return
     niter = shift_iterations(shift_dims, stopthresh) if style == "shift" else 0
+    worker.dumpout(system.ntimestep)
+    worker.close()
     imbfinal, maxfinal = worker.imbalance_factor()
     lines = [f" rebalancing time: {time.perf_counter() - start:.3f} seconds",
              f"  iteration count = {niter}"]

@@ -82,6 +82,14 @@ run 12
 """,
 }
 
+OUT_FILES = {
+    "balance": HEAD + "balance 1.0 x uniform out bal.txt\nbalance 1.5 x uniform out below.txt\n"
+               "balance 1.0 shift x 5 1.0 out shift.txt\n",
+    "balance 2d": HEAD_2D.replace("0 4 0 4", "0.5 4.25 0 4") + "balance 1.0 y uniform out bal.txt\n",
+    "fix balance": HEAD + "fix b all balance 5 0.9 shift x 5 1.1 out bal.txt\n"
+                   "fix c all balance 5 1.1 shift x 5 1.1 out below.txt\nrun 12\n",
+}
+
 BAD_BALANCE = [
     "balance", "balance 1.0", "balance x x uniform", "balance 1.0 x 0.5", "balance 1.0 x", "balance 1.0 foo",
     "balance 1.0 shift xyz 10", "balance 1.0 shift xyq 10 1.1", "balance 1.0 shift xx 10 1.1",
@@ -95,6 +103,7 @@ BAD_BALANCE = [
     "balance 1.0 x uniform weight group 1 nogroup 2.0", "balance 1.0 x uniform weight var v",
     "variable v equal 1\nbalance 1.0 x uniform weight var v",
     "balance 1.0 x uniform weight store foo", "balance 1.0 x uniform out",
+    "balance 1.0 x uniform out /nonexistent/dir/bal.txt",
     "balance 1.0 x uniform sort", "balance 1.0 rcb",
     "fix b all balance 0 0.9", "fix b all balance -1 0.9 shift x 5 1.05",
     "fix b all balance 0 x shift x 5 1.1", "fix b all balance 0 0.9 foo",
@@ -119,6 +128,7 @@ BAD_PROCESSORS = [
 def _decks():
     decks = {f"printed {k}": v for k, v in PRINTED.items()}
     decks.update({f"thermo {k}": v for k, v in THERMO.items()})
+    decks.update({f"out {k}": v for k, v in OUT_FILES.items()})
     decks.update({f"bad {c}": HEAD + c + "\nrun 0\n" for c in BAD_BALANCE})
     decks.update({f"bad2d {c}": HEAD_2D + c + "\nrun 0\n" for c in BAD_2D})
     decks.update({f"badp {c}": c + "\n" + BOX for c in BAD_PROCESSORS})
@@ -168,6 +178,17 @@ def test_fix_balance_outputs_are_lammps_own(name, lammps, tmp_path):
     got = pylmp_run(_decks()[f"thermo {name}"], tmp_path)
     assert ref.error is None and got.error is None, (ref.error, got.error)
     assert _thermo(ref.lines) and _thermo(got.lines) == _thermo(ref.lines)
+
+
+@pytest.mark.parametrize("name", OUT_FILES)
+def test_out_files_are_lammps_own(name, lammps, tmp_path):
+    ref = lammps[f"out {name}"]
+    got = pylmp_run(_decks()[f"out {name}"], tmp_path)
+    assert ref.error is None and got.error is None, (ref.error, got.error)
+    files = sorted(p.name for p in ref.workdir.glob("*.txt") if p.name != "screen.txt")
+    assert files and files == sorted(p.name for p in tmp_path.glob("*.txt"))
+    for fname in files:
+        assert (tmp_path / fname).read_text() == (ref.workdir / fname).read_text(), fname
 
 
 @pytest.mark.parametrize("name", [f"bad {c}" for c in BAD_BALANCE]

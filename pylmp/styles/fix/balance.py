@@ -6,8 +6,8 @@ at setup and then every Nfreq steps (Nfreq 0: setup only); it moves nothing. Its
 LAMMPS's on one rank: the scalar is the imbalance after the last rebalance (0 before any), the
 vector the maximal load per rank (the summed atom weights), the iterations of the last
 rebalance (shift: one per dimension, as the fix passes its own threshold as the stopping
-one), and the imbalance before it. With Nfreq > 0 it forces a neighbor list rebuild every
-Nfreq steps, as LAMMPS's does."""
+one), and the imbalance before it. Each rebalance writes the subdomain to the ``out`` file.
+With Nfreq > 0 it forces a neighbor list rebuild every Nfreq steps, as LAMMPS's does."""
 
 from __future__ import annotations
 
@@ -95,6 +95,7 @@ class FixBalance(Fix):
             self.itercount = shift_iterations(self.dims, self.thresh) \
                 if self.lbstyle == "shift" else 0
             self.pending = True
+            self.balance.dumpout(system.ntimestep)
         if self.nevery:
             self.next_reneighbor = (system.ntimestep // self.nevery) * self.nevery + self.nevery
 
@@ -114,6 +115,9 @@ class FixBalance(Fix):
         if first is self and self.system.run_state is not None:
             warn_zero_comm_cutoff(self.lmp)
         self._final_imbalance()
+
+    def unfix(self) -> None:
+        self.balance.close()
 
     def compute_scalar(self) -> float:
         return self.imbfinal
