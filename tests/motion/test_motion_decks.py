@@ -151,3 +151,28 @@ run 5
     ref = lammps_runs({"added": deck}, tmp_path)["added"]
     assert ref.error is not None
     assert pylmp_run(deck, tmp_path / "pylmp").error == ref.error
+
+
+def test_poured_grains_get_origins_on_their_insertion_step(tmp_path):
+    """fix pour inserts grains in pre_exchange; a fix move on their group gives them the origin
+    LAMMPS's set_arrays gives at insertion (backed up along the motion)."""
+    deck = """units lj
+atom_style sphere
+boundary p p f
+comm_modify vel yes
+region box block 0 10 0 10 0 10
+create_box 1 box
+pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 1
+pair_coeff * *
+timestep 0.001
+region slab block 1 9 1 9 6 9
+fix g all gravity 1.0 vector 0 0 -1
+fix ins all pour 20 1 4767548 vol 0.2 10 diam one 0.8 region slab
+fix m all move wiggle 0.05 0.1 NULL 0.3 units box
+fix walls all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 1 zplane 0 10
+dump o all custom 50 origins.dump id x y z vx vy vz f_m[1] f_m[2] f_m[3]
+dump_modify o format float %.17g sort id
+thermo 50
+run 150
+"""
+    assert_agrees(deck, tmp_path)
