@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 
 from .errors import LammpsError
-from .commands.formatting import fmt, fmt8
+from .formatting import fmt, fmt8
 from .numeric import inumeric, numeric
 
 BIG = 1.0e30

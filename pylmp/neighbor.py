@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from . import domain
-from .commands.comm import warn_zero_comm_cutoff
+from .comm import warn_zero_comm_cutoff
 from .engine import neighbor as engine
 from .errors import LammpsError
 

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from ..errors import LammpsError
+from ..formatting import fmt
 from ..lammps_names import LAMMPS_STYLES
 from ..numeric import inumeric, logical, numeric
-from .formatting import fmt
 from ..registry import command
 
 

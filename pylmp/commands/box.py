@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from .. import domain
 from ..errors import LammpsError
+from ..formatting import fmt8
 from ..numeric import inumeric
 from ..registry import command
-from .formatting import fmt8
 from .region import find_region
 
 LAMMPS_UNITS = ("lj", "real", "metal", "si", "cgs", "electron", "micro", "nano")

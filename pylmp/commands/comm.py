@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from .formatting import fmt
 from ..errors import LammpsError
+from ..formatting import fmt
 from ..numeric import logical, numeric
 from ..registry import command
 
@@ -54,16 +54,3 @@ def comm_modify(lmp, args: list[str]) -> None:
                 f"Comm_modify keyword {key} exists in LAMMPS but is not modelled by pylmp")
         else:
             raise LammpsError(f"Unknown comm_modify keyword: {key}")
-
-
-def comm_cutoff(lmp) -> float:
-    """Comm::get_comm_cutoff: the larger of the neighbor cutoff and comm_modify cutoff."""
-    return max(float(getattr(lmp.neighbor, "cutneighmax", 0.0) or 0.0),
-               lmp.system.comm_cutoff or 0.0)
-
-
-def warn_zero_comm_cutoff(lmp) -> None:
-    """CommBrick::setup's warning when ghost atoms would not exist at all."""
-    if comm_cutoff(lmp) == 0.0:
-        lmp.out.warning("Communication cutoff is 0.0. No ghost atoms will be generated. "
-                        "Energies and forces may be wrong and atoms may get lost.")

@@ -10,11 +10,11 @@ import numpy as np
 
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
+from ..formatting import fmt
 from ..lattice import current_lattice
 from ..numeric import inumeric, logical, numeric
 from ..registry import command
 from .box import box_message
-from .formatting import fmt
 from .region import find_region
 
 BIG = 1.0e30

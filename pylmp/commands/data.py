@@ -12,13 +12,13 @@ from pathlib import Path
 import numpy as np
 
 from .. import domain
+from ..comm import warn_zero_comm_cutoff
 from ..errors import LammpsError
+from ..formatting import fmt
 from ..numeric import inumeric, numeric
 from ..registry import command
 from .box import PROCESSOR_GRID, check_2d_periodic_z, define_box, require_sphere
-from .comm import warn_zero_comm_cutoff
 from .create_atoms import remap
-from .formatting import fmt
 
 LAMMPS_VERSION = "22 Jul 2025"
 EPSILON = 1.0e-6

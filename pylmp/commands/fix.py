@@ -1,5 +1,5 @@
 """fix, unfix, fix_modify (src/modify.cpp add_fix/delete_fix/modify_fix, src/fix.cpp
-modify_params), and the fixes' share of the thermo energy (Modify::energy_global)."""
+modify_params); the fixes' share of the thermo energy is in pylmp.fix_energy."""
 
 from __future__ import annotations
 
@@ -101,13 +101,3 @@ def modify_params(fix, words: list[str]) -> None:
 def _unsupported(fix, key: str) -> LammpsError:
     return LammpsError(f"Fix {fix.id} {fix.style_name} does not support fix_modify {key} "
                        "command")
-
-
-def energy_global(system) -> float:
-    """Modify::energy_global: the summed scalar of the fixes whose energy is in thermo pe
-    (fix_modify energy yes), in input order."""
-    energy = 0.0
-    for f in system.fixes:
-        if getattr(f, "thermo_energy", False) and getattr(f, "energy_global_flag", False):
-            energy += f.compute_scalar()
-    return energy

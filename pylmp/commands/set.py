@@ -11,9 +11,9 @@ import numpy as np
 
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
+from ..formatting import fmt
 from ..numeric import bounds, inumeric, numeric
 from ..registry import command
-from .formatting import fmt
 from .region import find_region
 
 MAXTAGINT = 2**31 - 1

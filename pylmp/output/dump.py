@@ -10,9 +10,9 @@ import re
 import numpy as np
 
 from ..errors import LammpsError
+from ..formatting import line_format
 from ..numeric import inumeric, logical
 from . import values
-from .cformat import compile_format
 
 # dump_modify keywords of LAMMPS's Dump that pylmp does not model
 _NOT_MODELLED = ("every/time", "triclinic/general")
@@ -300,9 +300,7 @@ class Dump:
 
     def format_lines(self, columns: list[np.ndarray]) -> str:
         """Each atom's line: one C format per column, joined by spaces."""
-        fmt = " ".join(compile_format(f) for f in self.line_formats()) + "\n"
-        rows = zip(*[c.tolist() for c in columns])
-        return "".join(fmt % row for row in rows)
+        return line_format(self.line_formats()).rows(columns)
 
 
 def _remap(system) -> None:

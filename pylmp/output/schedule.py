@@ -8,9 +8,9 @@ from __future__ import annotations
 
 from ..commands.compute import create_compute
 from ..errors import LammpsError
+from ..formatting import fmt
 from ..numeric import inumeric
 from . import finish, values
-from .cformat import fmt_default
 from .thermo import ID_PE, ID_PRESS, ID_TEMP, Thermo
 from .timer import Timer
 
@@ -101,7 +101,7 @@ class OutputSchedule:
             "Setting up Verlet run ...\n"
             f"  Unit style    : {system.units.style}\n"
             f"  Current step  : {system.ntimestep}\n"
-            f"  Time step     : {fmt_default(system.dt)}")
+            f"  Time step     : {fmt(system.dt)}")
 
     def _variable_step(self, name: str, what: str) -> int:
         step = int(values.equal_variable(self.lmp, name))

@@ -10,10 +10,10 @@ import re
 from .. import domain
 from ..engine import sums
 from ..errors import LammpsError, more_info
+from ..formatting import printf_one, single_value_format
 from ..numeric import inumeric, logical
 from ..registry import keyword
 from . import values
-from .cformat import compile_format, cprintf
 from .expand import expand_args
 
 ONELINE, MULTILINE, YAMLLINE = "one", "multi", "yaml"
@@ -477,7 +477,7 @@ class Thermo:
                 this = self.format_float_user or line_def or float_default
             else:
                 this = self.format_int_user or line_def or int_default
-            compile_format(this)
+            single_value_format(this)
             if self.lineflag == ONELINE:
                 text += this + " "
             elif self.lineflag == YAMLLINE:
@@ -530,7 +530,7 @@ class Thermo:
             cpu = self.lmp.output.timer.elapsed() if flag else 0.0
             line += MULTI_HEADER.format(system.ntimestep, cpu)
         for field, fmt in zip(self.active, self.formats):
-            line += cprintf(fmt, field.value(field))
+            line += printf_one(fmt, field.value(field))
         self.lmp.out.message(line[:-1])
         if self.flushflag:
             self.lmp.out.flush()

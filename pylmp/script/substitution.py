@@ -12,7 +12,7 @@ import re
 from typing import Callable
 
 from ..errors import LammpsError, more_info
-from . import cformat
+from ..formatting import check_immediate_format, immediate_text
 
 _COMMENT_SPECIAL = re.compile(r"[\"'#]")
 _SUBST_SPECIAL = re.compile(r"[\"'$]")
@@ -129,8 +129,8 @@ class Substituter:
             colon = formula.rfind(":")
             if colon >= 0 and formula[colon + 1: colon + 2] == "%":
                 formula, fmt = formula[:colon], formula[colon + 1:]
-            cformat.check_immediate_format(fmt)
-            return cformat.immediate(self.evaluate(formula), fmt), k + 1
+            check_immediate_format(fmt)
+            return immediate_text(self.evaluate(formula), fmt), k + 1
         else:
             name = nxt
             beyond = p + 2

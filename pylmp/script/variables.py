@@ -13,8 +13,8 @@ import time
 from dataclasses import dataclass, field
 
 from ..errors import LammpsError, more_info
+from ..formatting import equal_text, variable_format_text
 from ..numeric import inumeric, numeric
-from . import cformat
 from .expression import FormulaError, compile_formula
 
 _NAME = re.compile(r"[A-Za-z0-9_]+")
@@ -265,11 +265,11 @@ class Variables:
         if style == "getenv":
             return os.environ.get(var.values[0], "")
         if style in ("internal", "timer"):
-            return cformat.g15(var.value)
+            return equal_text(var.value)
         if name in self._in_progress:
             raise _tagged("has a circular dependency", name)
         if style == "equal":
-            return cformat.g15(_normalize(self._evaluate_equal(var)))
+            return equal_text(_normalize(self._evaluate_equal(var)))
         if style == "format":
             return self._format(var)
         return None
@@ -292,7 +292,7 @@ class Variables:
             raise LammpsError(f"Variable {var.name}: format variable {ref} has incompatible style")
         self._in_progress.add(var.name)
         try:
-            return cformat.cformat(fmt, _normalize(self.evaluate(ref)))
+            return variable_format_text(fmt, _normalize(self.evaluate(ref)))
         finally:
             self._in_progress.discard(var.name)
 

@@ -3,8 +3,8 @@ styles have no energy; pair styles that have one expose ``eng_vdwl`` and ``eng_c
 
 from __future__ import annotations
 
-from ...commands.fix import energy_global
 from ...errors import LammpsError
+from ...fix_energy import energy_global
 from ...registry import style
 from .common import LammpsCompute
 

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from ...errors import LammpsError
+from ...formatting import c_format
 from ...numeric import logical
-from ...output.cformat import to_python
 from ...output.dump import Dump
 from ...output.peratom import attribute
 from ...registry import style
@@ -51,12 +51,11 @@ class DumpAtom(Dump):
         if not self.format_line_user:
             return super().format_lines(columns)
         # a user line format is one C format for the whole line; printf ignores extra values
-        spec, count = to_python(self.format_line_user)
-        if count > len(columns):
+        line = c_format(self.format_line_user + "\n")
+        if line.count > len(columns):
             raise LammpsError(f"Dump_modify format line has more conversions than the "
                               f"{len(columns)} values of dump atom: {self.format_line_user}")
-        rows = zip(*[c.tolist() for c in columns[:count]])
-        return "".join(spec % row + "\n" for row in rows)
+        return line.rows(columns)
 
     def line_formats(self) -> list[str]:
         return ["%d", "%d", "%g", "%g", "%g"] + (["%d", "%d", "%d"] if self.image_flag else [])

@@ -15,6 +15,7 @@ import numpy as np
 
 from ...engine.random_park import RanPark
 from ...errors import LammpsError
+from ...formatting import fmt as _fmt
 from ...numeric import inumeric, numeric
 from ...registry import style
 from ..base import Fix
@@ -26,12 +27,6 @@ WARMUP_DRAWS = 30         # LAMMPS discards this many draws of a new generator b
 INT_MIN = -(2 ** 31)
 
 DIAM_ONE, DIAM_RANGE, DIAM_POLY = "one", "range", "poly"
-
-
-def _fmt(value: float) -> str:
-    """A double as LAMMPS's fmt "{}" prints it: shortest round-trip, no trailing '.0'."""
-    text = repr(float(value))
-    return text[:-2] if text.endswith(".0") else text
 
 
 def _c_int(value: float) -> int:

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...commands.formatting import fmt
 from ...errors import LammpsError
+from ...formatting import fmt
 from ...registry import style
 from .geometry import GeometricRegion
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import math
 
-from ...commands.formatting import fmt
 from ...errors import LammpsError
+from ...formatting import fmt
 from ...numeric import numeric
 from ...registry import style
 from .geometry import GeometricRegion

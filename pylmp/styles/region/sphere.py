@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 
-from ...commands.formatting import fmt
 from ...errors import LammpsError
+from ...formatting import fmt
 from ...numeric import numeric
 from ...registry import style
 from .geometry import GeometricRegion
