@@ -42,23 +42,32 @@ class Conversion:
     width: int
     conversion: str
     spec: str
+    no_zero_digit: bool = False   # an integer conversion with precision 0: C prints 0 as ""
 
-    def nonfinite(self, value: float) -> str:
-        """glibc's text for an infinite or NaN double: the sign (a NaN's sign bit, or the
-        + / space flag), then nan or inf, space-padded to the width (the 0 flag does not pad)."""
-        if math.copysign(1.0, value) < 0:
-            sign = "-"
-        else:
-            sign = "+" if "+" in self.flags else " " if " " in self.flags else ""
-        text = sign + ("nan" if math.isnan(value) else "inf")
-        if self.conversion in "EFG":
-            text = text.upper()
-        return text.ljust(self.width) if "-" in self.flags else text.rjust(self.width)
+    def special(self, value) -> bool:
+        """Whether C prints this value otherwise than Python's % does."""
+        return ((self.conversion in _FLOATING and _nonfinite(value))
+                or (self.no_zero_digit and value == 0))
 
     def one(self, value) -> str:
         if self.conversion in _FLOATING and _nonfinite(value):
-            return self.nonfinite(value)
+            return self._pad(self._sign(math.copysign(1.0, value) < 0)
+                             + self._case("nan" if math.isnan(value) else "inf"))
+        if self.no_zero_digit and value == 0:
+            return self._pad(self._sign(False) if self.conversion in "di" else "")
         return self.spec % (value,)
+
+    def _sign(self, negative: bool) -> str:
+        if negative:
+            return "-"
+        return "+" if "+" in self.flags else " " if " " in self.flags else ""
+
+    def _case(self, text: str) -> str:
+        return text.upper() if self.conversion in "EFG" else text
+
+    def _pad(self, text: str) -> str:
+        """glibc pads with spaces what has no digits to pad (nan, inf, an empty 0)."""
+        return text.ljust(self.width) if "-" in self.flags else text.rjust(self.width)
 
 
 def _nonfinite(value) -> bool:
@@ -85,7 +94,7 @@ class CFormat:
             raise LammpsError(f"Format '{self.text}' has {self.count} conversions for "
                               f"{len(values)} values")
         values = values[:self.count]
-        if not any(_nonfinite(v) for v in values):
+        if not any(c.special(v) for c, v in zip(self.conversions, values)):
             return self.spec % values
         return self._piecewise(values)
 
@@ -104,7 +113,8 @@ class CFormat:
                               f"{len(columns)} values")
         columns = columns[:self.count]
         rows = zip(*[c.tolist() for c in columns])
-        if all(c.dtype.kind != "f" or np.isfinite(c).all() for c in columns):
+        if not any(c.no_zero_digit for c in self.conversions) and all(
+                c.dtype.kind != "f" or np.isfinite(c).all() for c in columns):
             spec = self.spec
             return "".join([spec % row for row in rows])
         return "".join([self._piecewise(row) for row in rows])
@@ -142,7 +152,8 @@ def c_format(fmt: str) -> CFormat:
         spec.append(literal.replace("%", "%%"))
         literal = ""
         python = _python_spec(flags, width, precision, conversion)
-        conversions.append(Conversion(flags, int(width or 0), conversion, python))
+        conversions.append(Conversion(flags, int(width or 0), conversion, python,
+                                      conversion in _INTEGER and precision in ("", "0")))
         spec.append(python)
     literal += fmt[pos:]
     literals.append(literal)
