@@ -14,7 +14,7 @@ import numpy as np
 from .. import domain
 from ..comm import warn_zero_comm_cutoff
 from ..errors import LammpsError
-from ..formatting import fmt
+from ..formatting import fmt, fmt_general
 from ..numeric import inumeric, numeric
 from ..registry import command
 from .box import PROCESSOR_GRID, check_2d_periodic_z, define_box, require_sphere
@@ -392,7 +392,8 @@ def data_file_text(system) -> str:
             density = float(rmass[i]) / (FOUR_THIRDS_PI * r * r * r) if r != 0.0 else rmass[i]
             x, im = atoms.x[i], atoms.image[i]
             # AtomVec::write_data: per-atom scalars as {:.16}, vectors as {}
-            out.append(f"{atoms.id[i]} {atoms.type[i]} {2.0 * r:.16g} {float(density):.16g} "
+            out.append(f"{atoms.id[i]} {atoms.type[i]} {fmt_general(2.0 * r, 16)} "
+                       f"{fmt_general(density, 16)} "
                        f"{fmt(x[0])} {fmt(x[1])} {fmt(x[2])} {im[0]} {im[1]} {im[2]}")
         out += ["", "Velocities", ""]
         for i in range(atoms.n):

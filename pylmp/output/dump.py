@@ -10,7 +10,7 @@ import re
 import numpy as np
 
 from ..errors import LammpsError
-from ..formatting import line_format
+from ..formatting import fmt_general, line_format, printf
 from ..numeric import inumeric, logical
 from . import values
 
@@ -243,11 +243,11 @@ class Dump:
             self.unit_count += 1
             text += f"ITEM: UNITS\n{system.units.style}\n"
         if self.time_flag:
-            text += f"ITEM: TIME\n{format(system.time, '.16g')}\n"
+            text += f"ITEM: TIME\n{fmt_general(system.time, 16)}\n"
         text += (f"ITEM: TIMESTEP\n{system.ntimestep}\nITEM: NUMBER OF ATOMS\n{ndump}\n"
                  f"ITEM: BOX BOUNDS {self.boundary_string()}\n")
         for d in range(3):
-            text += "%-1.16e %-1.16e\n" % (box.lo[d], box.hi[d])
+            text += printf("%-1.16e %-1.16e\n", box.lo[d], box.hi[d])
         names = [self.colnames.get(i, word) for i, word in enumerate(self.column_words())]
         return text + f"ITEM: ATOMS {' '.join(names)}\n"
 
