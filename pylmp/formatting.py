@@ -162,11 +162,17 @@ def c_format(fmt: str) -> CFormat:
     return hit
 
 
+_SINGLE_CACHE: dict[str, CFormat] = {}
+
+
 def single_value_format(fmt: str) -> CFormat:
     """A C format that prints one value (thermo, dump columns): at most one conversion."""
-    compiled = c_format(fmt)
-    if compiled.count > 1:
-        raise LammpsError(f"Format '{fmt}' has more than one conversion for a single value")
+    compiled = _SINGLE_CACHE.get(fmt)
+    if compiled is None:
+        compiled = c_format(fmt)
+        if compiled.count > 1:
+            raise LammpsError(f"Format '{fmt}' has more than one conversion for a single value")
+        _SINGLE_CACHE[fmt] = compiled
     return compiled
 
 
@@ -202,7 +208,12 @@ def printf(fmt: str, *values) -> str:
 
 def printf_one(fmt: str, value) -> str:
     """A format holding at most one value conversion applied to one value (a thermo field)."""
-    return single_value_format(fmt)(value)
+    compiled = _SINGLE_CACHE.get(fmt) or single_value_format(fmt)
+    if not compiled.conversions:
+        return compiled.spec % ()
+    if compiled.conversions[0].special(value):
+        return compiled._piecewise((value,))
+    return compiled.spec % (value,)
 
 
 # -- the text of variables (src/variable.cpp, src/input.cpp) ----------------------------------
