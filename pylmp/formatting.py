@@ -8,8 +8,12 @@ LAMMPS prints through two libraries:
   src/input.cpp). Python's ``%`` operator prints finite doubles digit for digit as glibc does;
   this module adds glibc's non-finite forms (``nan`` ``-nan`` ``inf`` ``-inf``, upper case for
   ``%E %F %G``; a sign-bit NaN prints ``-nan``; the ``0`` flag pads them with spaces), drops C's
-  length modifiers, lets the ``0`` flag yield to an integer precision, and refuses conversions it
-  cannot print as C does (``*`` widths, ``%a``, ``%n``, ``%p``).
+  length modifiers, lets the ``0`` flag yield to an integer precision, prints nothing for 0 at
+  integer precision 0, and refuses conversions it cannot print as C does (``*`` widths, ``%a``,
+  ``%n``, ``%p``, ``#`` with ``%o %x %X``). Not reproduced: glibc's ``%#g`` of a value that
+  rounds up to a new power of ten (999999.5 prints ``1.e+06``) and the unsigned conversions of
+  negative values (C prints the two's complement of its integer type); no LAMMPS writer needs
+  either.
 - the {fmt} library for messages and write_data: ``{}`` of a double is the shortest text that
   reads back to the same double, ``{:.N}`` is ``%.Ng``; both print non-finite values as ``nan``
   ``-nan`` ``inf`` ``-inf``.
