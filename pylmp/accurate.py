@@ -45,6 +45,9 @@ from numba import njit
 
 from .engine import neighbor as neigh_engine
 from .engine import walls
+from .hooks import (FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, POST_INTEGRATE, PRE_FORCE,
+                    Plan, RunExtra)
+from .verlet import force_clear
 
 SUBSTEPS = 8          # RK4 sub-steps per step in an event re-integration
 SMOOTH_SUBSTEPS = 1   # RK4 sub-steps per step of a contact that lasts the whole step
@@ -347,45 +350,24 @@ def wall_events(x, v, vf, f, radius, rmass, mask, groupbit, v0, f0, disp, valid,
     return nevents
 
 
-# -- the run style ------------------------------------------------------------------------------
+# -- the stepper --------------------------------------------------------------------------------
 REINTEGRATE = ("contacts", "events", "no")
-
-
-class AccurateStyle:
-    """``run_style pylmp/accurate [corrections N] [reintegrate contacts|events|no]``."""
-
-    name = "pylmp/accurate"
-
-    def __init__(self, corrections: int = 1, reintegrate: str = "contacts"):
-        self.corrections = corrections
-        self.reintegrate = reintegrate
-
-    def stepper(self, lmp, plan):
-        return AccurateStepper(lmp, plan, self.corrections, self.reintegrate)
-
-
-class VerletStyle:
-    """``run_style verlet``: LAMMPS's loop, nothing added."""
-
-    name = "verlet"
-
-    def stepper(self, lmp, plan):
-        return None
-
-
 _PREFIX = "pylmp/accurate:"
 
 
-class AccurateStepper:
-    """The extra work of one run's steps (pylmp.run calls these hooks, see pylmp.guards)."""
+class AccurateStepper(RunExtra):
+    """The work ``run_style pylmp/accurate`` adds to one run's Verlet steps."""
 
-    def __init__(self, lmp, plan, corrections: int, reintegrate: str):
+    before = (INITIAL_INTEGRATE, PRE_FORCE)
+    after = (POST_INTEGRATE, FINAL_INTEGRATE)
+
+    def __init__(self, lmp, corrections: int, reintegrate: str):
         self.lmp = lmp
-        self.plan = plan
         self.corrections = corrections
         self.reintegrate = reintegrate != "no"
         self.whole = reintegrate == "contacts"   # every contact, not only its events
         system = lmp.system
+        self.fixes = Plan(system.fixes)   # a correction calls the fixes' force hooks again
         self.integrate_bits = 0
         self.freeze_bit = 0
         for fix in system.fixes:
@@ -410,7 +392,7 @@ class AccurateStepper:
         return atoms.extra[_PREFIX + name][: atoms.n]
 
     # -- hooks ------------------------------------------------------------------------------
-    def step_start(self) -> None:
+    def before_initial_integrate(self) -> None:
         atoms = self.lmp.system.atoms
         self._extra("v0")[:] = atoms.v
         self._extra("w0")[:] = atoms.omega
@@ -420,13 +402,13 @@ class AccurateStepper:
             self.x0 = np.empty((max(atoms.n, 2 * self.x0.shape[0]), 3))
         self.x0[: atoms.n] = atoms.x
 
-    def after_drift(self) -> None:
+    def after_post_integrate(self) -> None:
         atoms = self.lmp.system.atoms
         self._extra("disp")[:] = atoms.x - self.x0[: atoms.n]
         self._extra("vh")[:] = atoms.v
         self._extra("wh")[:] = atoms.omega
 
-    def before_force(self) -> None:
+    def before_pre_force(self) -> None:
         """The predictor's velocities, and the history the force stage will advance."""
         atoms = self.lmp.system.atoms
         vh, wh, v0, w0 = (self._extra("vh"), self._extra("wh"), self._extra("v0"),
@@ -441,7 +423,7 @@ class AccurateStepper:
         self.v_force = atoms.v.copy()
         self.saved_history = self._save_history()
 
-    def after_final(self, plan) -> None:
+    def after_final_integrate(self) -> None:
         system = self.lmp.system
         atoms = system.atoms
         vh, wh = self._extra("vh"), self._extra("wh")
@@ -449,27 +431,21 @@ class AccurateStepper:
         atoms.v[:] -= vh - self._extra("v0")
         atoms.omega[:] -= wh - self._extra("w0")
         timer = self.lmp.output.timer
-        from .run import force_clear
-
         for _ in range(self.corrections):
             self._restore_history(self.saved_history)
             timer.stamp("Modify")
             force_clear(system)
-            plan.call("pre_force")
+            self.fixes.call(PRE_FORCE)
             self.v_force[:] = atoms.v
             if system.pair is not None:
                 system.pair.compute(self.lmp.neighbor.list, setup=False)
                 timer.stamp("Pair")
-            plan.call("post_force")
+            self.fixes.call(POST_FORCE)
             atoms.v[:] = vh
             atoms.omega[:] = wh
-            plan.call("final_integrate")
+            self.fixes.call(FINAL_INTEGRATE)
         if self.reintegrate:
             self.correct_events()
-
-    def after_step(self) -> None: ...
-
-    def setup_done(self) -> None: ...
 
     # -- history ------------------------------------------------------------------------------
     def _save_history(self):

@@ -1,7 +1,7 @@
 """Run-time guards: stop a run with an ERROR naming the atoms, the step and the likely cause
 where LAMMPS would go on silently with NaN, or end later with a cryptic ``Lost atoms``.
 
-Per step, in the Verlet loop (pylmp.run calls the hooks of ``step_hooks``):
+Per step, in the Verlet loop (``RunGuard`` joins the run's hooks, pylmp.hooks):
 
 * after the drift (initial_integrate, post_integrate; before atoms can be lost through a
   boundary): no atom's drift this step (dt v(n+1/2), the drift of fix nve and nve/sphere) is
@@ -9,12 +9,13 @@ Per step, in the Verlet loop (pylmp.run calls the hooks of ``step_hooks``):
   skin guarantees between two checks). An atom
   that does is out of control: the contact it came from was integrated with too large a
   timestep, or it was pushed out of a deep overlap.
-* after the forces and the last half kick (before thermo and dump output): positions,
-  velocities, forces, angular velocities and torques finite; so no output ever shows NaN.
-  When the neighbor list may have gone stale (neigh_modify every > 1, delay > 0 or check no)
-  and an atom moved more than half the skin since the build, the contacts are searched
-  exactly and a contact missing from the list is an error.
-* after the setup force computation, before the first output: the same finite check.
+* after the forces, the last half kick and end_of_step (before thermo and dump output):
+  positions, velocities, forces, angular velocities and torques finite; so no output ever
+  shows NaN. When the neighbor list may have gone stale (neigh_modify every > 1, delay > 0 or
+  check no) and an atom moved more than half the skin since the build, the contacts are
+  searched exactly and a contact missing from the list is an error.
+* after the setup force computation and the fixes' setup, before the first output: the same
+  finite check.
 
 A non-finite value is traced to its cause: coincident centres (a contact with no normal), a
 centre on a wall plane, or a timestep too large for the contact (pylmp.contact_time). Before
@@ -31,6 +32,7 @@ from numba import njit
 
 from . import contact_time
 from .errors import LammpsError
+from .hooks import END_OF_STEP, POST_INTEGRATE, SETUP, RunExtra
 
 MAX_NAMED = 5   # atom IDs an error message lists
 
@@ -43,7 +45,7 @@ ENABLED = True
 def _drift_check(v, radius, mask, integrate_bits, dt, half_skin_sq):
     """The first time-integrated atom whose drift this step (dt v: the integrators move x by
     dt v(n+1/2)) is non-finite, or longer than its radius and half the skin, and the length
-    of that step (-1, 0 if none). Positions stay finite while velocities do (after_step
+    of that step (-1, 0 if none). Positions stay finite while velocities do (after_end_of_step
     checks them all before any output)."""
     dt_sq = dt * dt
     for i in range(radius.shape[0]):
@@ -151,8 +153,10 @@ def _listed(c, a, tag, first, jlist, ltag):
 
 
 # -- the guard ----------------------------------------------------------------------------------
-class RunGuard:
+class RunGuard(RunExtra):
     """The checks of one run (settings are read at run setup)."""
+
+    after = (POST_INTEGRATE, END_OF_STEP, SETUP)
 
     def __init__(self, lmp):
         self.lmp = lmp
@@ -173,10 +177,9 @@ class RunGuard:
         self.built_step = system.ntimestep
         self.last_list = None
 
-    # the hooks pylmp.run calls
-    def step_start(self) -> None: ...
-
-    def after_drift(self) -> None:
+    # -- hooks ------------------------------------------------------------------------------
+    def after_post_integrate(self) -> None:
+        """The drift of this step."""
         atoms = self.lmp.system.atoms
         i, step_length = _drift_check(atoms.v, atoms.radius, atoms.mask, self.integrate_bits,
                                       self.dt, self.half_skin_sq)
@@ -185,20 +188,17 @@ class RunGuard:
                 self.fail(self.nonfinite_message(i, "velocity"))
             self.fail(self.runaway_message(i, step_length))
 
-    def before_force(self) -> None: ...
-
-    def after_final(self, plan) -> None: ...
-
-    def after_step(self) -> None:
+    def after_end_of_step(self) -> None:
+        """The state the step's output will show."""
         atoms = self.lmp.system.atoms
         if _any_nonfinite(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.torque):
             self.fail(self.nonfinite_message())
         if self.list_may_go_stale:
             self.check_list()
 
-    def setup_done(self) -> None:
+    def after_setup(self) -> None:
         """After the setup forces, before the first thermo row and dump."""
-        self.after_step()
+        self.after_end_of_step()
 
     # -- stale neighbor lists ---------------------------------------------------------------
     def check_list(self) -> None:
@@ -297,54 +297,9 @@ _COLUMN = {"position": "x", "velocity": "v", "force": "f", "angular velocity": "
            "torque": "torque"}
 
 
-class _Chain:
-    """The guard's hooks, then the run style's (pylmp/accurate adds work to the step)."""
-
-    def __init__(self, *parts):
-        self.parts = [p for p in parts if p is not None]
-
-    def step_start(self):
-        for p in self.parts:
-            p.step_start()
-
-    def after_drift(self):
-        for p in self.parts:
-            p.after_drift()
-
-    def before_force(self):
-        for p in self.parts:
-            p.before_force()
-
-    def after_final(self, plan):
-        for p in self.parts:
-            p.after_final(plan)
-
-    def after_step(self):
-        for p in self.parts:
-            p.after_step()
-
-    def setup_done(self):
-        for p in self.parts:
-            p.setup_done()
-
-
-class _NoGuard:
-    def step_start(self): ...
-    def after_drift(self): ...
-    def before_force(self): ...
-    def after_final(self, plan): ...
-    def after_step(self): ...
-    def setup_done(self): ...
-
-
-def step_hooks(lmp, plan):
-    """What pylmp.run's loop calls each step: the guards and the run style's extra work."""
-    guard = RunGuard(lmp) if ENABLED else None
-    style = getattr(lmp.system, "run_style", None)
-    stepper = style.stepper(lmp, plan) if style is not None else None
-    if stepper is None:
-        return guard if guard is not None else _NoGuard()
-    return _Chain(stepper, guard)
+def extras(lmp) -> list[RunGuard]:
+    """The guards a run adds to its hooks (none while benchmarks/tradeoff measures them)."""
+    return [RunGuard(lmp)] if ENABLED else []
 
 
 # -- causes -------------------------------------------------------------------------------------

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import LammpsError
+from .styles.run_style.verlet import Verlet
 
 
 @dataclass(frozen=True)
@@ -253,6 +254,7 @@ class System:
         self.dt_set = False
         self.ntimestep = 0
         self.first_run = True
+        self.run_style = Verlet()   # run_style replaces it
         self.atime = 0.0        # elapsed simulation time at atimestep
         self.atimestep = 0
         self.run_state = None   # set while a run is in progress (begin/end/first/last)

@@ -240,9 +240,8 @@ def guard_hook_cost(pack: Path, deck: str, calls: int = 500) -> float:
         guard = guards.RunGuard(lmp)
         t0 = time.perf_counter()
         for _ in range(calls):
-            guard.step_start()
-            guard.after_drift()
-            guard.after_step()
+            guard.after_post_integrate()
+            guard.after_end_of_step()
         elapsed = time.perf_counter() - t0
         natoms = lmp.system.atoms.n
         instance.close()

@@ -363,7 +363,7 @@ def write_data(lmp, args: list[str]) -> None:
 def prepare_for_output(lmp) -> None:
     """What write_data does before writing: lmp->init(), then wrap atoms into periodic
     dimensions, shrink-wrap, and drop atoms outside non-periodic bounds (Comm::exchange)."""
-    from ..run import init
+    from ..verlet import init
 
     system = lmp.system
     init(lmp)

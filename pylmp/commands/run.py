@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from .. import run as verlet
+from .. import verlet
 from ..errors import LammpsError, more_info
 from ..numeric import inumeric, logical
 from ..registry import command

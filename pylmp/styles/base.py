@@ -1,8 +1,9 @@
 """Base classes fixing each style family's lifecycle, after LAMMPS's style classes.
 
 A style is built when its command is read (settings), checked against the scene by ``init`` at
-each run's setup, gets its ``setup*`` calls during Verlet setup, then its per-step hooks. The run
-plan calls only the hooks a class overrides, so an unused hook costs nothing.
+each run's setup, gets its ``setup*`` calls during Verlet setup, then its per-step hooks. A fix
+declares the hooks it joins (``hooks``, pylmp.hooks); the run plan calls only those, so an unused
+hook costs nothing.
 """
 
 from __future__ import annotations
@@ -10,12 +11,6 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import LammpsError
-
-FIX_HOOKS = (
-    "initial_integrate", "post_integrate", "pre_exchange", "pre_neighbor", "pre_force",
-    "post_force", "final_integrate", "end_of_step",
-)
-
 
 class Style:
     """What every style shares: the interpreter and the system it acts on."""
@@ -32,6 +27,10 @@ class Style:
 
 class Fix(Style):
     """fix ID group style args ... ; hooks run in input order within each hook."""
+
+    # The step hooks the fix joins (pylmp.hooks names, as LAMMPS's setmask): the plan calls
+    # only these, and the setup hooks that go with them.
+    hooks: tuple[str, ...] = ()
 
     # Global outputs a fix offers to thermo and variables (f_ID, f_ID[i]).
     scalar_flag = False
@@ -51,21 +50,20 @@ class Fix(Style):
         self.groupbit = self.system.groups.bit(group)
         self.args = args
 
-    def hooks(self) -> set[str]:
-        return {h for h in FIX_HOOKS if getattr(type(self), h) is not getattr(Fix, h)}
-
     def modify_param(self, words: list[str]) -> int:
         """A style's own fix_modify keyword at words[0]: the number of words it used, 0 if
         the style has no such keyword (the keywords all fixes share are parsed by
         pylmp.commands.fix.modify_params)."""
         return 0
 
-    # setup calls of Verlet::setup, in its order
+    # setup calls of Verlet::setup, in its order (the first three only for a fix declaring
+    # pre_exchange, pre_neighbor, pre_force; setup for every fix)
     def setup_pre_exchange(self) -> None: ...
     def setup_pre_neighbor(self) -> None: ...
+    def setup_pre_force(self) -> None: ...
     def setup(self) -> None: ...
 
-    # per-step hooks (a subclass overrides the ones it needs)
+    # per-step hooks (a subclass implements and declares the ones it joins)
     def initial_integrate(self) -> None: ...
     def post_integrate(self) -> None: ...
     def pre_exchange(self) -> None: ...
@@ -149,7 +147,9 @@ class Pair(Style):
         """The largest interaction distance (for granular styles: from the radii)."""
         raise NotImplementedError
 
-    def compute(self, neighbor_list) -> None:
+    def compute(self, neighbor_list, setup: bool = False) -> None:
+        """Add the forces and torques of the listed pairs to the atoms' (``setup``: the call
+        of Verlet::setup rather than of a step)."""
         raise NotImplementedError
 
 
@@ -169,3 +169,23 @@ class Region(Style):
     def extent(self) -> tuple[np.ndarray, np.ndarray]:
         """Bounding box (lo, hi) of the interior, for regions that have one."""
         raise LammpsError(f"Region {self.id} does not have a bounding box")
+
+
+class RunStyle:
+    """run_style NAME args (src/update.cpp, Update::create_integrate): the integrator's
+    settings. The loop is always LAMMPS's Verlet (pylmp.verlet); a run style may add work to
+    its steps, the pylmp.hooks.RunExtra objects ``extras`` makes at each run's setup. The
+    settings have defaults (a System starts with ``run_style verlet``), so ``from_words``
+    reads the command and ``__init__`` takes the settings."""
+
+    style_name = "?"
+
+    @classmethod
+    def from_words(cls, lmp, words) -> RunStyle:
+        """The style as ``run_style NAME ...`` sets it; ``words`` (pylmp.arguments.Words)
+        holds the words after NAME."""
+        raise NotImplementedError
+
+    def extras(self, lmp) -> list:
+        """What this style adds to the steps of the run being set up."""
+        return []

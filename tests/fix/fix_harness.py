@@ -19,7 +19,7 @@ from pylmp.errors import LammpsError
 from pylmp.output.log import Output
 from pylmp.output.timer import Timer
 from pylmp.registry import load_all, lookup_command
-from pylmp.run import run
+from pylmp.verlet import run
 from pylmp.system import System
 
 COLUMNS = ("id type radius mass x y z vx vy vz omegax omegay omegaz "

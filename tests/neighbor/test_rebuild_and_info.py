@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 from pair_harness import (Scene, in_process, lammps_frames, overlapping_pack, pair_commands,
                           scaled_errors)
+from pylmp.hooks import END_OF_STEP
 from pylmp.styles.base import Fix
 
 
@@ -59,6 +60,7 @@ def test_rebuilds_and_statistics_match_lammps(name, tmp_path):
 class ForcedRebuild(Fix):
     """A fix asking for a rebuild on chosen steps (as fix pour does when it inserts)."""
 
+    hooks = (END_OF_STEP,)
     force_reneighbor = True
 
     def __init__(self, lmp, steps):

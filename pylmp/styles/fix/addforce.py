@@ -9,6 +9,7 @@ import numpy as np
 
 from ...engine.body_forces import add_force
 from ...errors import LammpsError
+from ...hooks import POST_FORCE
 from ...numeric import inumeric, numeric
 from ...registry import style
 from ..base import Fix
@@ -16,6 +17,7 @@ from ..base import Fix
 
 @style("fix", "addforce")
 class FixAddForce(Fix):
+    hooks = (POST_FORCE,)
     scalar_flag = True
     vector_flag = True
     size_vector = 3

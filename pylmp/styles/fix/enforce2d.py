@@ -6,12 +6,15 @@ from __future__ import annotations
 
 from ...engine.body_forces import enforce2d
 from ...errors import LammpsError
+from ...hooks import POST_FORCE
 from ...registry import style
 from ..base import Fix
 
 
 @style("fix", "enforce2d")
 class FixEnforce2D(Fix):
+    hooks = (POST_FORCE,)
+
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         if args:

@@ -9,12 +9,14 @@ import numpy as np
 
 from ...engine.body_forces import freeze
 from ...errors import LammpsError
+from ...hooks import POST_FORCE
 from ...registry import style
 from ..base import Fix
 
 
 @style("fix", "freeze")
 class FixFreeze(Fix):
+    hooks = (POST_FORCE,)
     vector_flag = True
     size_vector = 3
     extvector = True

@@ -15,6 +15,7 @@ import numpy as np
 
 from ...engine.body_forces import add_gravity
 from ...errors import LammpsError
+from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
@@ -25,6 +26,7 @@ _ARGS = {"chute": ("vert",), "spherical": ("phi", "theta"), "vector": ("xdir", "
 
 @style("fix", "gravity")
 class FixGravity(Fix):
+    hooks = (POST_FORCE,)
     scalar_flag = True
     extscalar = True
     energy_global_flag = True

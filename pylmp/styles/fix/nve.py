@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ...engine.integrate import nve_final, nve_initial
 from ...errors import LammpsError
+from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE
 from ...registry import style
 from ..base import Fix
 
@@ -13,6 +14,7 @@ FTM2V = 1.0
 
 @style("fix", "nve")
 class FixNVE(Fix):
+    hooks = (INITIAL_INTEGRATE, FINAL_INTEGRATE)
     time_integrate = True
 
     def __init__(self, lmp, fix_id, group, args):

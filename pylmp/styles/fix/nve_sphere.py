@@ -7,6 +7,7 @@ import numpy as np
 
 from ...engine.integrate import nve_sphere_final, nve_sphere_initial
 from ...errors import LammpsError
+from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE
 from ...registry import style
 from ..base import Fix
 from .nve import FTM2V
@@ -17,6 +18,7 @@ DISC_INERTIA = 0.5     # I = 1/2 m r^2
 
 @style("fix", "nve/sphere")
 class FixNVESphere(Fix):
+    hooks = (INITIAL_INTEGRATE, FINAL_INTEGRATE)
     time_integrate = True
 
     def __init__(self, lmp, fix_id, group, args):

@@ -15,6 +15,7 @@ import numpy as np
 
 from ...engine.random_park import RanPark
 from ...errors import LammpsError
+from ...hooks import PRE_EXCHANGE
 from ...numeric import inumeric, numeric
 from ...registry import style
 from ..base import Fix
@@ -135,6 +136,7 @@ def _near_mask(x, radius, radius_max, dimension, cylinder, xlo, xhi, ylo, yhi, x
 class FixPour(Fix):
     """fix ID group pour N type seed keyword values ..."""
 
+    hooks = (PRE_EXCHANGE,)
     scalar_flag = True
     extscalar = False
     force_reneighbor = True

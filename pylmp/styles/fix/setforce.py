@@ -8,6 +8,7 @@ import numpy as np
 
 from ...engine.body_forces import set_force
 from ...errors import LammpsError
+from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
@@ -15,6 +16,7 @@ from ..base import Fix
 
 @style("fix", "setforce")
 class FixSetForce(Fix):
+    hooks = (POST_FORCE,)
     vector_flag = True
     size_vector = 3
     extvector = True

@@ -18,6 +18,7 @@ import numpy as np
 
 from ...engine import walls
 from ...errors import LammpsError
+from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
@@ -46,6 +47,8 @@ def _not_modelled(what: str) -> LammpsError:
 
 @style("fix", "wall/gran")
 class FixWallGran(Fix):
+    hooks = (POST_FORCE,)
+
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         if not args:

@@ -1,7 +1,9 @@
-"""The Verlet loop in LAMMPS's order (src/verlet.cpp, src/run.cpp) and the plan of hooks.
+"""The Verlet loop in LAMMPS's order (src/verlet.cpp, src/run.cpp).
 
-At setup each style checks itself against the scene (``init``); the plan keeps, per hook, only
-the fixes that implement it, in input order, so the loop does exactly the work the scene needs.
+At setup each style checks itself against the scene (``init``); the run's plan (pylmp.hooks)
+keeps, per hook, only the fixes that declare it, in input order, and the work the run adds
+around them (the guards of pylmp.guards, the run style's extras), so the loop does exactly the
+work the scene needs.
 """
 
 from __future__ import annotations
@@ -10,8 +12,10 @@ from dataclasses import dataclass
 
 from . import contact_time, domain, guards
 from .errors import LammpsError
+from .hooks import (END_OF_STEP, FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE,
+                    POST_INTEGRATE, POST_RUN, PRE_EXCHANGE, PRE_FORCE, PRE_NEIGHBOR, SETUP,
+                    SETUP_PRE_EXCHANGE, SETUP_PRE_FORCE, SETUP_PRE_NEIGHBOR, Plan)
 from .output.progress import Progress
-from .styles.base import FIX_HOOKS
 
 
 @dataclass
@@ -24,18 +28,6 @@ class RunState:
     begin: int          # start keyword (for time-dependent fixes), default = first
     end: int            # stop keyword, default = last
     post: bool = True   # the full loop summary (run ... post yes), else the loop time only
-    hooks: object = None  # pylmp.guards.step_hooks: run-time guards, the run style's extras
-
-
-class Plan:
-    """The per-hook fix lists for this run."""
-
-    def __init__(self, fixes):
-        self.by_hook = {h: [f for f in fixes if h in f.hooks()] for h in FIX_HOOKS}
-
-    def call(self, hook: str) -> None:
-        for fix in self.by_hook[hook]:
-            getattr(fix, hook)()
 
 
 def init(lmp) -> None:
@@ -61,28 +53,24 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     # stand-in neighbor engines (tests without a pair style) have no cutoff: no sorting
     cutneighmax = getattr(lmp.neighbor, "cutneighmax", 0.0)
     domain.setup_sort(lmp, cutneighmax)
-    for fix in system.fixes:
-        fix.setup_pre_exchange()
+    plan.call(SETUP_PRE_EXCHANGE)
     domain.pbc(system)
     domain.reset_box(system)
     lmp.neighbor.setup_bins()
     domain.exchange(system)
     if system.atoms.sortfreq > 0:
         domain.sort_atoms(system, cutneighmax)
-    for fix in system.fixes:
-        fix.setup_pre_neighbor()
+    plan.call(SETUP_PRE_NEIGHBOR)
     lmp.neighbor.build()
     lmp.neighbor.ncalls = 0
     force_clear(system)
+    plan.call(SETUP_PRE_FORCE)
     if system.pair is not None:
         system.pair.compute(lmp.neighbor.list, setup=True)
     # Modify::setup: computes before fixes (fixes may read a temperature's dof)
     for compute in system.computes.values():
         compute.setup()
-    for fix in system.fixes:
-        fix.setup()
-    if run.hooks is not None:
-        run.hooks.setup_done()
+    plan.call(SETUP)
     lmp.output.setup(run)
 
 
@@ -95,18 +83,17 @@ def integrate(lmp, run: RunState, plan: Plan) -> None:
     """Verlet::run for run.nsteps steps."""
     box_change = domain.shrink_wrapped(lmp.system)
     stamp = lmp.output.timer.stamp   # charges the time since the last stamp to a loop section
-    hooks = run.hooks
     progress = Progress(lmp, run.nsteps)
     try:
         for _ in range(run.nsteps):
-            step(lmp, plan, hooks, stamp, box_change)
+            step(lmp, plan, stamp, box_change)
             if progress.active:
                 progress.step()
     finally:
         progress.close()
 
 
-def step(lmp, plan: Plan, hooks, stamp, box_change: bool) -> None:
+def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
     """One Verlet step."""
     system = lmp.system
     neighbor = lmp.neighbor
@@ -115,13 +102,11 @@ def step(lmp, plan: Plan, hooks, stamp, box_change: bool) -> None:
     pair = system.pair
     system.ntimestep += 1
     stamp()
-    hooks.step_start()
-    plan.call("initial_integrate")
-    plan.call("post_integrate")
-    hooks.after_drift()
+    plan.call(INITIAL_INTEGRATE)
+    plan.call(POST_INTEGRATE)
     stamp("Modify")
     if neighbor.decide():
-        plan.call("pre_exchange")
+        plan.call(PRE_EXCHANGE)
         domain.pbc(system)
         if box_change:
             domain.reset_box(system)
@@ -130,22 +115,19 @@ def step(lmp, plan: Plan, hooks, stamp, box_change: bool) -> None:
         if atoms.sortfreq > 0 and system.ntimestep >= atoms.nextsort:
             domain.sort_atoms(system, neighbor.cutneighmax)
         stamp("Comm")
-        plan.call("pre_neighbor")
+        plan.call(PRE_NEIGHBOR)
         neighbor.build()
         stamp("Neigh")
-    hooks.before_force()
     force_clear(system)
     stamp()
-    plan.call("pre_force")
+    plan.call(PRE_FORCE)
     stamp("Modify")
     if pair is not None:
         pair.compute(neighbor.list, setup=False)
         stamp("Pair")
-    plan.call("post_force")
-    plan.call("final_integrate")
-    hooks.after_final(plan)
-    plan.call("end_of_step")
-    hooks.after_step()
+    plan.call(POST_FORCE)
+    plan.call(FINAL_INTEGRATE)
+    plan.call(END_OF_STEP)
     stamp("Modify")
     if system.ntimestep == output.next:
         output.write(system.ntimestep)
@@ -174,8 +156,8 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
                 lmp.out.warning("No fixes with time integration, atoms won't move")
             init(lmp)
             contact_time.report(lmp)
-        plan = Plan(system.fixes)
-        run_state.hooks = guards.step_hooks(lmp, plan)
+        # the run style's extras, then the guards (which check what the step did)
+        plan = Plan(system.fixes, system.run_style.extras(lmp) + guards.extras(lmp))
         if full_setup:
             setup(lmp, run_state, plan)
         else:
@@ -183,8 +165,7 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
         lmp.output.timer.start()
         integrate(lmp, run_state, plan)
         lmp.output.timer.stop()
-        for fix in system.fixes:
-            fix.post_run()
+        plan.call(POST_RUN)
         # Verlet::cleanup banks the elapsed time (Update::update_time): later times add to it
         system.atime = system.time
         system.atimestep = system.ntimestep
