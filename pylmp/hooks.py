@@ -47,15 +47,10 @@ DECLARED_BY = {SETUP_PRE_EXCHANGE: PRE_EXCHANGE, SETUP_PRE_NEIGHBOR: PRE_NEIGHBO
                SETUP_PRE_FORCE: PRE_FORCE, SETUP: None, POST_RUN: None}
 
 
-def joins(fix, hook: str) -> bool:
-    """Whether ``fix`` is called at ``hook``."""
-    declared = DECLARED_BY.get(hook, hook)
-    return declared is None or declared in fix.hooks
-
-
 def fix_calls(fixes, hook: str) -> list[Callable[[], None]]:
-    """The bound ``hook`` methods of the fixes that join it, in input order."""
-    return [getattr(fix, hook) for fix in fixes if joins(fix, hook)]
+    """The bound ``hook`` methods of the fixes called at it, in input order."""
+    declared = DECLARED_BY.get(hook, hook)
+    return [getattr(fix, hook) for fix in fixes if declared is None or declared in fix.hooks]
 
 
 class RunExtra:
@@ -82,36 +77,40 @@ class Plan:
             method()
 
 
-def _overridden(cls, base, name: str) -> bool:
-    return getattr(cls, name, None) is not getattr(base, name, None)
-
-
 def mismatches(cls) -> list[str]:
     """What a Fix or RunExtra class gets wrong about its hooks: a hook method it overrides but
     does not declare (the plan would never call it), a hook it declares but does not
     implement, a declared name that is no hook. Empty when the declaration is right."""
-    problems = []
-    if issubclass(cls, RunExtra):
-        for where in ("before", "after"):
-            declared = set(getattr(cls, where))
-            problems += [f"{where} {name}: not a hook" for name in declared - set(HOOKS)]
-            for hook in HOOKS:
-                method = f"{where}_{hook}"
-                implemented = hasattr(cls, method)
-                if implemented and hook not in declared:
-                    problems.append(f"{method} is not declared in {where}")
-                elif hook in declared and not implemented:
-                    problems.append(f"{where} {hook} is declared, {method} is missing")
-        return problems
+    return _extra_mismatches(cls) if issubclass(cls, RunExtra) else _fix_mismatches(cls)
+
+
+def _fix_mismatches(cls) -> list[str]:
+    def overridden(name: str) -> bool:
+        return getattr(cls, name) is not getattr(Fix, name)
+
     declared = set(cls.hooks)
-    problems += [f"{name}: not a step hook" for name in declared - set(STEP_HOOKS)]
+    problems = [f"{name}: not a step hook" for name in declared - set(STEP_HOOKS)]
     for hook in STEP_HOOKS:
-        implemented = _overridden(cls, Fix, hook)
-        if implemented and hook not in declared:
+        if overridden(hook) and hook not in declared:
             problems.append(f"{hook} is overridden but not declared in hooks")
-        elif hook in declared and not implemented:
+        elif hook in declared and not overridden(hook):
             problems.append(f"{hook} is declared in hooks but not implemented")
     for hook, step in DECLARED_BY.items():
-        if step is not None and step not in declared and _overridden(cls, Fix, hook):
+        if step is not None and step not in declared and overridden(hook):
             problems.append(f"{hook} is overridden but {step} is not declared in hooks")
+    return problems
+
+
+def _extra_mismatches(cls) -> list[str]:
+    problems = []
+    for where in ("before", "after"):
+        declared = set(getattr(cls, where))
+        problems += [f"{where} {name}: not a hook" for name in declared - set(HOOKS)]
+        for hook in HOOKS:
+            method = f"{where}_{hook}"
+            implemented = hasattr(cls, method)
+            if implemented and hook not in declared:
+                problems.append(f"{method} is not declared in {where}")
+            elif hook in declared and not implemented:
+                problems.append(f"{where} {hook} is declared, {method} is missing")
     return problems

@@ -1,6 +1,6 @@
 """Differential harness for the fix tests: the same scene run by real LAMMPS (a data file written
 with numpy, per-atom dump every step at full precision) and by pylmp in-process (a System built
-from the same numbers, the real fix commands, pylmp.run's Verlet loop with no pair style).
+from the same numbers, the real fix commands, pylmp.verlet's Verlet loop with no pair style).
 
 The in-process route isolates the fixes from the rest of the pipeline (data file reading, the
 neighbor engine, pair styles, dumps); test_full_decks.py runs whole decks through

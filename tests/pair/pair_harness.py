@@ -1,7 +1,7 @@
 """Differential harness for the pair and neighbor tests: overlapping polydisperse packs written
 as LAMMPS data files with numpy, run by real LAMMPS (per-atom dump at full precision) and by
 pylmp in-process (a System built from the numbers LAMMPS derived from the data file, the real
-pair/neighbor/fix commands, pylmp.run's Verlet loop, the real neighbor engine)."""
+pair/neighbor/fix commands, pylmp.verlet's Verlet loop, the real neighbor engine)."""
 
 from __future__ import annotations
 
