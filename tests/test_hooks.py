@@ -16,7 +16,7 @@ from pylmp.hooks import (END_OF_STEP, FINAL_INTEGRATE, HOOKS, INITIAL_INTEGRATE,
                          SETUP_PRE_FORCE, SETUP_PRE_NEIGHBOR, STEP_HOOKS, Plan, RunExtra,
                          mismatches)
 from pylmp.registry import STYLES, load_all
-from pylmp.styles.base import Fix, RunStyle
+from pylmp.styles.base import Fix, Pair, RunStyle
 from pylmp.styles.run_style.accurate import Accurate
 from pylmp.styles.run_style.verlet import Verlet
 
@@ -181,7 +181,5 @@ def test_run_style_lookup_messages(name, message):
 
 @pytest.mark.parametrize("name", sorted(STYLES["pair"]))
 def test_pair_compute_takes_the_call_the_loop_makes(name):
-    from pylmp.styles.base import Pair
-
     for cls in (Pair, STYLES["pair"][name]):
         inspect.signature(cls.compute).bind(None, object(), setup=True)
