@@ -326,6 +326,9 @@ class Neighbor:
         for fix in self.reneighbor_fixes:
             if fix.next_reneighbor == step:
                 return True
+        restart = self.lmp.output.restart   # restart files are written on rebuild steps
+        if restart.active and restart.next == step:
+            return True
         s = self.settings
         self.ago += 1
         if self.ago >= s.delay and self.ago % s.every == 0:

@@ -54,7 +54,7 @@ def load_all() -> None:
     if _loaded:
         return
     _loaded = True
-    for pkg_name in ("pylmp.commands", "pylmp.styles"):
+    for pkg_name in ("pylmp.commands", "pylmp.styles", "pylmp.restart"):
         pkg = importlib.import_module(pkg_name)
         for info in pkgutil.walk_packages(pkg.__path__, pkg_name + "."):
             importlib.import_module(info.name)

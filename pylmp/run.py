@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from . import contact_time, domain, guards
 from .errors import LammpsError
 from .output.progress import Progress
+from .restart import fixstate
 from .styles.base import FIX_HOOKS
 
 
@@ -45,6 +46,7 @@ def init(lmp) -> None:
     output = lmp.output   # built now if need be: it owns the thermo computes initialized below
     if system.pair is not None:
         system.pair.init()
+    fixstate.init_done(lmp)   # Modify::init: restart file fix info not taken is reported
     for fix in system.fixes:
         fix.init()
     for compute in system.computes.values():

@@ -18,6 +18,7 @@ from ..registry import command
 from .box import PROCESSOR_GRID, check_2d_periodic_z, define_box, require_sphere
 from .comm import warn_zero_comm_cutoff
 from .create_atoms import remap
+from ..restart.format import write_atomic
 from .formatting import fmt
 
 LAMMPS_VERSION = "22 Jul 2025"
@@ -357,10 +358,10 @@ def write_data(lmp, args: list[str]) -> None:
     path = args[0].replace("*", str(system.ntimestep))
     lmp.out.message("System init for write_data ...")
     prepare_for_output(lmp)
-    Path(path).write_text(data_file_text(system))
+    write_atomic(path, data_file_text(system).encode(), "data file")
 
 
-def prepare_for_output(lmp) -> None:
+def prepare_for_output(lmp, what: str = "data") -> None:
     """What write_data does before writing: lmp->init(), then wrap atoms into periodic
     dimensions, shrink-wrap, and drop atoms outside non-periodic bounds (Comm::exchange)."""
     from ..run import init
@@ -373,7 +374,7 @@ def prepare_for_output(lmp) -> None:
     natoms = system.atoms.n
     domain.exchange(system)
     if system.atoms.n != natoms:
-        raise LammpsError("Atom count is inconsistent, cannot write data file")
+        raise LammpsError(f"Atom count is inconsistent, cannot write {what} file")
 
 
 def data_file_text(system) -> str:

@@ -8,6 +8,7 @@ import re
 from ..errors import LammpsError
 from ..numeric import inumeric, logical
 from ..registry import command, lookup_style, strip_suffix
+from ..restart import fixstate
 
 _FIX_ID = re.compile(r"^[A-Za-z0-9_]+$")
 
@@ -36,6 +37,7 @@ def fix(lmp, args: list[str]) -> None:
     else:
         old.unfix()
         system.fixes[system.fixes.index(old)] = new
+    fixstate.fix_added(lmp, new)
 
 
 @command("unfix")

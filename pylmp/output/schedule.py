@@ -9,6 +9,7 @@ from __future__ import annotations
 from ..commands.compute import create_compute
 from ..errors import LammpsError
 from ..numeric import inumeric
+from ..restart.schedule import RestartSchedule
 from . import finish, values
 from .cformat import fmt_default
 from .thermo import ID_PE, ID_PRESS, ID_TEMP, Thermo
@@ -30,6 +31,7 @@ class OutputSchedule:
         self.last_thermo = -1
         self.next_dump_any = 0
         self.last_run = None   # the RunState of the last run (thermo keywords between runs)
+        self.restart = RestartSchedule(lmp)
 
     @property
     def dumps(self) -> list:
@@ -145,7 +147,8 @@ class OutputSchedule:
                                    + self.thermo_every, run.last)
         else:
             self.next_thermo = run.last
-        self.next = min(self.next_dump_any, self.next_thermo)
+        self.restart.setup(run)
+        self.next = min(self.next_dump_any, self.next_thermo, self.restart.next)
 
     def write(self, step: int) -> None:
         """Output::write on a step where some output is due."""
@@ -162,6 +165,8 @@ class OutputSchedule:
                         dump.next_dump = self._variable_step(dump.var_every, "Dump")
                 self.next_dump_any = (dump.next_dump if i == 0
                                       else min(self.next_dump_any, dump.next_dump))
+        if self.restart.next == step:
+            self.restart.write(step)
         if self.next_thermo == step:
             if self.last_thermo != step:
                 self.thermo.compute(True)
@@ -173,7 +178,7 @@ class OutputSchedule:
             else:
                 self.next_thermo = run.last
             self.next_thermo = min(self.next_thermo, run.last)
-        self.next = min(self.next_dump_any, self.next_thermo)
+        self.next = min(self.next_dump_any, self.next_thermo, self.restart.next)
 
     def reset_timestep(self, step: int) -> None:
         """Output::reset_timestep during a run (dumps must be undumped first): thermo resumes

@@ -70,6 +70,16 @@ class FixWallGran(Fix):
         else:
             self.no_history = np.zeros((0, 3))
 
+    # restart files: the history styles keep each atom's shear (FixWallGran::pack_restart)
+    def restart_peratom_values(self):
+        if not self.use_history:
+            return None
+        return self.system.atoms.extra[self.history_name][: self.system.atoms.n]
+
+    def restart_peratom_restore(self, values) -> None:
+        if self.use_history and values.shape[1] == 3:
+            self.system.atoms.extra[self.history_name][: self.system.atoms.n] = values
+
     def _classic_model(self, args) -> int:
         """GranularModel::define_classic_model: the 7 words from fstyle to dampflag."""
         if len(args) <= 6:

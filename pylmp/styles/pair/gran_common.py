@@ -35,9 +35,12 @@ class GranularPair(Pair):
     hertz = False            # Hertzian contacts: Kn, Kt in pressure units
     virial_fdotr = False     # with newton on the virial is sum f.r (no_virial_fdotr_compute=0)
     single_extra = 10        # values single() offers compute pair/local (p1..p10)
+    instances = 0            # PairGranHookeHistory::instance_total: names NEIGH_HISTORY_HH<n>
 
     def __init__(self, lmp, args: list[str]):
         super().__init__(lmp, args)
+        self.instance = GranularPair.instances
+        GranularPair.instances += 1
         self.name_given = self.style_name   # as typed, e.g. with a /omp suffix
         self.setflag: np.ndarray | None = None
         self.cutsq = np.zeros((1, 1))
@@ -49,6 +52,10 @@ class GranularPair(Pair):
         self.history_list = None
         self.shear = np.zeros((0, 3))
         self.touch = np.zeros(0, np.bool_)
+        # restart files (pylmp.restart): partners read from a file, waiting for the first
+        # list; and the partners handed over at the last rebuild (FixNeighHistory's arrays)
+        self.restart_partners = None
+        self.exchange_partners = None
 
     # -- pair_style ---------------------------------------------------------------------------
     def settings(self, args: list[str]) -> None:
@@ -84,6 +91,31 @@ class GranularPair(Pair):
                 or self.dampflag > 1):
             raise LammpsError("Illegal pair_style command")
 
+    # -- restart files (PairGranHookeHistory::write_restart / read_restart) ------------------
+    def write_restart(self, writer) -> None:
+        """Settings (limit_damping is not stored), then setflag for each I <= J."""
+        for value in (self.kn, self.kt, self.gamman, self.gammat, self.xmu):
+            writer.double(value)
+        writer.int(self.dampflag)
+        ntypes = self.system.atoms.ntypes
+        for i in range(1, ntypes + 1):
+            for j in range(i, ntypes + 1):
+                writer.int(int(self.setflag is not None and self.setflag[i, j]))
+
+    @classmethod
+    def read_restart(cls, lmp, reader) -> "GranularPair":
+        pair = cls(lmp, ["0", "0", "0", "0", "0", "0"])
+        pair.kn, pair.kt, pair.gamman, pair.gammat, pair.xmu = (reader.double()
+                                                                 for _ in range(5))
+        pair.dampflag = reader.int()
+        pair.limit_damping = False
+        ntypes = pair.system.atoms.ntypes
+        pair.setflag = np.zeros((ntypes + 1, ntypes + 1), np.bool_)
+        for i in range(1, ntypes + 1):
+            for j in range(i, ntypes + 1):
+                pair.setflag[i, j] = reader.int() != 0
+        return pair
+
     # -- pair_coeff ---------------------------------------------------------------------------
     def coeff(self, args: list[str]) -> None:
         """No coefficients: pair_coeff I J only marks the type pairs as set."""
@@ -109,6 +141,9 @@ class GranularPair(Pair):
         moving/frozen grains (including grains fix pour or deposit will insert)."""
         system = self.system
         ntypes = system.atoms.ntypes
+        if self.history:
+            from ...restart import fixstate   # the history fix's restart data, if any
+            fixstate.pair_init(self.lmp, self)
         if self.setflag is None or self.setflag.shape[0] != ntypes + 1:
             raise LammpsError("All pair coeffs are not set. Status:\n"
                               "Pair style not yet initialized\n")
@@ -190,7 +225,16 @@ class GranularPair(Pair):
         shear = np.zeros((nlist.npairs, 3))
         touch = np.zeros(nlist.npairs, np.bool_)
         old = self.history_list
-        if old is not None and len(old.tag) and nlist.nlocal:
+        pending = self.restart_partners
+        if old is None and pending is not None and nlist.nlocal:
+            partners = pending.for_tags(nlist.tag[: nlist.nlocal])
+            neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
+                                        nlist.nlocal, partners.pfirst, partners.ptag,
+                                        partners.pvalue, shear, touch)
+            self.exchange_partners = (partners.owner_tags,
+                                      (partners.pfirst, partners.ptag, partners.pvalue))
+            self.restart_partners = None
+        elif old is not None and len(old.tag) and nlist.nlocal:
             row_of_tag = np.full(max(int(old.tag.max()), int(nlist.tag.max())) + 1, -1,
                                  np.int64)
             row_of_tag[nlist.tag[: nlist.nlocal]] = np.arange(nlist.nlocal)
@@ -199,6 +243,7 @@ class GranularPair(Pair):
                                                      old.newton, row_of_tag, nlist.nlocal)
             neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
                                         nlist.nlocal, *partners, shear, touch)
+            self.exchange_partners = (nlist.tag[: nlist.nlocal].copy(), partners)
         self.history_list = nlist
         self.shear = shear
         self.touch = touch

@@ -1,0 +1,253 @@
+"""Writing restart files (src/write_restart.cpp WriteRestart::write, header, type_arrays,
+force_fields; Group::write_restart; Modify::write_restart; AtomVec::pack_restart of
+atom_style sphere: x, tag, type, mask, image, v, radius, rmass, omega, then the fixes' blocks).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import LammpsError
+from . import state
+from .format import (ATIME, ATIMESTEP, ATOM_ID, ATOM_MAP_STYLE, ATOM_MAP_USER, ATOM_MAXSPECIAL,
+                     ATOM_SORTBIN, ATOM_SORTFREQ, ATOM_STYLE, BIGINT, BOUNDARY, BOUNDARY_CODES,
+                     BOUNDMIN, BOXHI, BOXLO, COMM_CUTOFF, COMM_MODE, COMM_VEL, DIMENSION,
+                     ENDIAN, EXTRA_ANGLE_PER_ATOM, EXTRA_BOND_PER_ATOM,
+                     EXTRA_DIHEDRAL_PER_ATOM, EXTRA_IMPROPER_PER_ATOM, FORMAT_REVISION,
+                     IMAGEINT, MAGIC_STRING, MULTIPROC, NATOMS, NBODIES, NELLIPSOIDS,
+                     NEWTON_BOND, NEWTON_EXTRA, NEWTON_PAIR, NLINES, NPROCS, NTIMESTEP, NTRIS,
+                     NTYPES, PAIR, PERPROC, PROCGRID, PROCSPERFILE, SMALLINT, SPECIAL_COUL,
+                     SPECIAL_LJ, TAGINT, TIMESTEP, TRICLINIC, TRICLINIC_GENERAL, UNITS,
+                     VERSION, XPERIODIC, XY, XZ, YPERIODIC, YZ, ZPERIODIC, RestartWriter,
+                     as_ubuf, pack_image, write_atomic)
+
+LAMMPS_VERSION = "22 Jul 2025"
+ATOM_VALUES = 16   # size, x(3), tag, type, mask, image, v(3), radius, rmass, omega(3)
+
+
+def header(w: RestartWriter, system) -> None:
+    box = system.box
+    w.flag_string(VERSION, LAMMPS_VERSION)
+    w.flag_int(SMALLINT, 4)
+    w.flag_int(IMAGEINT, 4)
+    w.flag_int(TAGINT, 4)
+    w.flag_int(BIGINT, 8)
+    w.flag_string(UNITS, system.units.style)
+    w.flag_bigint(NTIMESTEP, system.ntimestep)
+    w.flag_int(DIMENSION, system.dimension)
+    w.flag_int(NPROCS, 1)
+    w.flag_int_vec(PROCGRID, [1, 1, 1])
+    w.flag_int(NEWTON_PAIR, int(system.newton_pair))
+    w.flag_int(NEWTON_BOND, int(system.newton_bond))
+    periodic = box.periodic
+    for flag, d in ((XPERIODIC, 0), (YPERIODIC, 1), (ZPERIODIC, 2)):
+        w.flag_int(flag, int(periodic[d]))
+    w.flag_int_vec(BOUNDARY, [BOUNDARY_CODES[box.boundary[d][s]] for d in range(3)
+                              for s in (0, 1)])
+    # Domain's minxlo..minzhi: set only for 'm' sides (zero elsewhere)
+    minbound = []
+    for d in range(3):
+        minbound.append(float(box.minlo[d]) if box.boundary[d][0] == "m" else 0.0)
+        minbound.append(float(box.minhi[d]) if box.boundary[d][1] == "m" else 0.0)
+    w.flag_double_vec(BOUNDMIN, minbound)
+    w.flag_string(ATOM_STYLE, system.atom_style)
+    w.int(0)   # no atom_style arguments for sphere
+    w.flag_bigint(NATOMS, system.atoms.n)
+    w.flag_int(NTYPES, system.atoms.ntypes)
+    for kind in range(4):   # bonds, angles, dihedrals, impropers: counts, types, per atom
+        w.flag_bigint(18 + 3 * kind, 0)
+        w.flag_int(19 + 3 * kind, 0)
+        w.flag_int(20 + 3 * kind, 0)
+    w.flag_int(TRICLINIC, 0)
+    w.flag_double_vec(BOXLO, box.lo)
+    w.flag_double_vec(BOXHI, box.hi)
+    for flag in (XY, XZ, YZ):
+        w.flag_double(flag, 0.0)
+    w.flag_int(TRICLINIC_GENERAL, 0)
+    w.flag_double_vec(SPECIAL_LJ, [0.0, 0.0, 0.0])
+    w.flag_double_vec(SPECIAL_COUL, [0.0, 0.0, 0.0])
+    w.flag_double(TIMESTEP, system.dt)
+    w.flag_int(ATOM_ID, 1)
+    w.flag_int(ATOM_MAP_STYLE, 0)
+    w.flag_int(ATOM_MAP_USER, 0)
+    w.flag_int(ATOM_SORTFREQ, system.atoms.sortfreq)
+    w.flag_double(ATOM_SORTBIN, system.atoms.sort_binsize)
+    w.flag_int(COMM_MODE, 0)
+    w.flag_double(COMM_CUTOFF, system.comm_cutoff or 0.0)
+    w.flag_int(COMM_VEL, int(system.comm_vel))
+    for flag in (EXTRA_BOND_PER_ATOM, EXTRA_ANGLE_PER_ATOM, EXTRA_DIHEDRAL_PER_ATOM,
+                 EXTRA_IMPROPER_PER_ATOM):
+        w.flag_int(flag, 0)
+    w.flag_int(ATOM_MAXSPECIAL, 1)
+    w.flag_int(NEWTON_EXTRA, 0)
+    for flag in (NELLIPSOIDS, NLINES, NTRIS, NBODIES):
+        w.flag_bigint(flag, 0)
+    w.flag_bigint(ATIMESTEP, system.atimestep)
+    w.flag_double(ATIME, system.atime)
+    w.int(-1)
+
+
+def groups(w: RestartWriter, system) -> None:
+    """Group::write_restart: the count, then each slot up to the last group (0: empty)."""
+    names = system.groups.names
+    count = sum(1 for name in names if name is not None)
+    w.int(count)
+    written = 0
+    for name in names:
+        if written == count:
+            break
+        if name is None:
+            w.int(0)
+        else:
+            w.string(name)
+            written += 1
+
+
+def force_fields(w: RestartWriter, system) -> None:
+    pair = system.pair
+    if pair is not None:
+        w.int(PAIR)
+        w.string(pair.style_name)
+        pair.write_restart(w)
+    w.int(-1)
+
+
+class FixRecord:
+    """One fix's restart data: global state bytes (None: none) and per-atom blocks."""
+
+    def __init__(self, fix_id: str, style: str, global_state: bytes | None = None,
+                 lengths: np.ndarray | None = None, blocks: np.ndarray | None = None,
+                 maxsize: int = 0):
+        self.id, self.style = fix_id, style
+        self.global_state = global_state
+        self.lengths, self.blocks, self.maxsize = lengths, blocks, maxsize
+
+
+def fix_records(lmp, mid_run: bool) -> list[FixRecord]:
+    """The fixes with restart data, in LAMMPS's fix order: the pair's NEIGH_HISTORY fix stands
+    where pair_style put its placeholder, before the deck's fixes in the usual deck order;
+    then the deck's fixes."""
+    system = lmp.system
+    atoms = system.atoms
+    records = []
+    pair = system.pair
+    if pair is not None and getattr(pair, "history", False):
+        if mid_run and getattr(pair, "exchange_partners", None) is not None:
+            tags, arrays = pair.exchange_partners
+            partners = state.Partners(tags, *arrays).for_tags(atoms.id)
+        else:
+            partners = state.current_partners(pair, atoms)
+        if partners is None:
+            partners = state.Partners(atoms.id.copy(), np.zeros(atoms.n + 1, np.int64),
+                                      np.zeros(0, np.int64), np.zeros((0, 3)))
+        lengths, blocks = state.history_block(partners)
+        maxpartner = int(np.diff(partners.pfirst).max(initial=0))
+        records.append(FixRecord(state.history_fix_id(pair), state.HISTORY_STYLE, b"",
+                                 lengths, blocks, (partners.width + 1) * maxpartner + 2))
+    for fix in system.fixes:
+        values = getattr(fix, "restart_peratom_values", None)
+        global_state = getattr(fix, "restart_global_state", None)
+        record = FixRecord(fix.id, fix.style_name)
+        if global_state is not None:
+            record.global_state = global_state()
+        if values is not None:
+            per_atom = values()
+            if per_atom is not None:
+                record.lengths, record.blocks = state.fixed_block(per_atom)
+                record.maxsize = per_atom.shape[1] + 1
+        if record.global_state is not None or record.lengths is not None:
+            records.append(record)
+    return records
+
+
+def modify_section(w: RestartWriter, records: list[FixRecord]) -> None:
+    """Modify::write_restart: the global records (id, style, size, bytes), then the per-atom
+    ones (id, style, largest block)."""
+    global_records = [r for r in records if r.global_state is not None]
+    w.int(len(global_records))
+    for r in global_records:
+        w.string(r.id)
+        w.string(r.style)
+        w.int(len(r.global_state))
+        w.raw(r.global_state)
+    peratom = [r for r in records if r.lengths is not None]
+    w.int(len(peratom))
+    for r in peratom:
+        w.string(r.id)
+        w.string(r.style)
+        w.int(r.maxsize)
+
+
+def atom_values(system, records: list[FixRecord]) -> np.ndarray:
+    """Every atom's restart row (AtomVec::pack_restart) concatenated."""
+    atoms = system.atoms
+    n = atoms.n
+    own = np.empty((n, ATOM_VALUES))
+    peratom = [r for r in records if r.lengths is not None]
+    sizes = np.full(n, ATOM_VALUES, np.int64)
+    for r in peratom:
+        sizes += r.lengths
+    own[:, 0] = sizes
+    own[:, 1:4] = atoms.x
+    own[:, 4] = as_ubuf(atoms.id)
+    own[:, 5] = as_ubuf(atoms.type)
+    own[:, 6] = as_ubuf(atoms.mask.astype(np.int64))
+    own[:, 7] = as_ubuf(pack_image(atoms.image))
+    own[:, 8:11] = atoms.v
+    own[:, 11] = atoms.radius
+    own[:, 12] = atoms.rmass
+    own[:, 13:16] = atoms.omega
+    out = np.empty(int(sizes.sum()))
+    starts = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
+    out[(starts[:, None] + np.arange(ATOM_VALUES)).ravel()] = own.ravel()
+    offset = starts + ATOM_VALUES
+    for r in peratom:
+        owner = np.repeat(np.arange(n), r.lengths)
+        block_starts = np.concatenate([[0], np.cumsum(r.lengths)[:-1]]).astype(np.int64)
+        local = np.arange(len(r.blocks)) - block_starts[owner]
+        out[offset[owner] + local] = r.blocks
+        offset = offset + r.lengths
+    return out
+
+
+def restart_bytes(lmp, multiproc: int = 0, mid_run: bool = False) -> tuple[bytes, bytes]:
+    """The file's bytes: (single file or base file, per-proc file or b'')."""
+    system = lmp.system
+    w = RestartWriter()
+    w.raw(MAGIC_STRING)
+    w.int(ENDIAN)
+    w.int(FORMAT_REVISION)
+    header(w, system)
+    groups(w, system)
+    w.int(-1)   # type arrays: atom_style sphere has per-atom masses only
+    force_fields(w, system)
+    records = fix_records(lmp, mid_run)
+    modify_section(w, records)
+    w.flag_int(MULTIPROC, multiproc)
+    w.int(-1)
+    values = atom_values(system, records)
+    chunk = RestartWriter()
+    if multiproc:
+        chunk.flag_int(PROCSPERFILE, 1)
+    chunk.flag_int(PERPROC, len(values))
+    chunk.raw(values.astype("<f8").tobytes())
+    chunk.raw(MAGIC_STRING)
+    if multiproc:
+        w.raw(MAGIC_STRING)
+        return w.bytes(), chunk.bytes()
+    return w.bytes() + chunk.bytes(), b""
+
+
+def write(lmp, path: str, mid_run: bool = False) -> None:
+    """WriteRestart::write to ``path`` (with '%': the base file and one per-proc file)."""
+    system = lmp.system
+    thermo = lmp.output.thermo
+    if system.natoms_lost and getattr(thermo, "lostflag", "error") == "error":
+        raise LammpsError("Atom count is inconsistent, cannot write restart file")
+    multiproc = 1 if "%" in path else 0
+    main, perproc = restart_bytes(lmp, multiproc, mid_run)
+    if multiproc:
+        write_atomic(path.replace("%", "base", 1), main, "restart file")
+        write_atomic(path.replace("%", "0", 1), perproc, "restart file")
+    else:
+        write_atomic(path, main, "restart file")
