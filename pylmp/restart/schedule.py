@@ -81,11 +81,11 @@ class RestartSchedule:
     def write(self, step: int) -> None:
         if self.single is not None and self.next_single == step:
             if self.last != step:
-                write.write(self.lmp, self.single[2].replace("*", str(step), 1), mid_run=True)
+                write.write(self.lmp, self.single[2].replace("*", str(step), 1))
             self.next_single = self._next(*self.single[:2], step)
         if self.double is not None and self.next_double == step:
             if self.last != step:
-                write.write(self.lmp, self.double[2 + self.toggle], mid_run=True)
+                write.write(self.lmp, self.double[2 + self.toggle])
                 self.toggle = 1 - self.toggle
             self.next_double = self._next(*self.double[:2], step)
         self.last = step

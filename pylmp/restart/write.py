@@ -123,7 +123,7 @@ class FixRecord:
         self.lengths, self.blocks, self.maxsize = lengths, blocks, maxsize
 
 
-def fix_records(lmp, mid_run: bool) -> list[FixRecord]:
+def fix_records(lmp) -> list[FixRecord]:
     """The fixes with restart data, in LAMMPS's fix order: the pair's NEIGH_HISTORY fix stands
     where pair_style put its placeholder, before the deck's fixes in the usual deck order;
     then the deck's fixes."""
@@ -132,11 +132,7 @@ def fix_records(lmp, mid_run: bool) -> list[FixRecord]:
     records = []
     pair = system.pair
     if pair is not None and getattr(pair, "history", False):
-        if mid_run and getattr(pair, "exchange_partners", None) is not None:
-            tags, arrays = pair.exchange_partners
-            partners = state.Partners(tags, *arrays).for_tags(atoms.id)
-        else:
-            partners = state.current_partners(pair, atoms)
+        partners = state.current_partners(pair, atoms)
         if partners is None:
             partners = state.Partners(atoms.id.copy(), np.zeros(atoms.n + 1, np.int64),
                                       np.zeros(0, np.int64), np.zeros((0, 3)))
@@ -210,7 +206,7 @@ def atom_values(system, records: list[FixRecord]) -> np.ndarray:
     return out
 
 
-def restart_bytes(lmp, multiproc: int = 0, mid_run: bool = False) -> tuple[bytes, bytes]:
+def restart_bytes(lmp, multiproc: int = 0) -> tuple[bytes, bytes]:
     """The file's bytes: (single file or base file, per-proc file or b'')."""
     system = lmp.system
     w = RestartWriter()
@@ -221,7 +217,7 @@ def restart_bytes(lmp, multiproc: int = 0, mid_run: bool = False) -> tuple[bytes
     groups(w, system)
     w.int(-1)   # type arrays: atom_style sphere has per-atom masses only
     force_fields(w, system)
-    records = fix_records(lmp, mid_run)
+    records = fix_records(lmp)
     modify_section(w, records)
     w.flag_int(MULTIPROC, multiproc)
     w.int(-1)
@@ -238,14 +234,14 @@ def restart_bytes(lmp, multiproc: int = 0, mid_run: bool = False) -> tuple[bytes
     return w.bytes() + chunk.bytes(), b""
 
 
-def write(lmp, path: str, mid_run: bool = False) -> None:
+def write(lmp, path: str) -> None:
     """WriteRestart::write to ``path`` (with '%': the base file and one per-proc file)."""
     system = lmp.system
     thermo = lmp.output.thermo
     if system.natoms_lost and getattr(thermo, "lostflag", "error") == "error":
         raise LammpsError("Atom count is inconsistent, cannot write restart file")
     multiproc = 1 if "%" in path else 0
-    main, perproc = restart_bytes(lmp, multiproc, mid_run)
+    main, perproc = restart_bytes(lmp, multiproc)
     if multiproc:
         write_atomic(path.replace("%", "base", 1), main, "restart file")
         write_atomic(path.replace("%", "0", 1), perproc, "restart file")

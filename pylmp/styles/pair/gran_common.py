@@ -52,10 +52,8 @@ class GranularPair(Pair):
         self.history_list = None
         self.shear = np.zeros((0, 3))
         self.touch = np.zeros(0, np.bool_)
-        # restart files (pylmp.restart): partners read from a file, waiting for the first
-        # list; and the partners handed over at the last rebuild (FixNeighHistory's arrays)
+        # partners read from a restart file (pylmp.restart), waiting for the first list
         self.restart_partners = None
-        self.exchange_partners = None
 
     # -- pair_style ---------------------------------------------------------------------------
     def settings(self, args: list[str]) -> None:
@@ -231,8 +229,6 @@ class GranularPair(Pair):
             neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
                                         nlist.nlocal, partners.pfirst, partners.ptag,
                                         partners.pvalue, shear, touch)
-            self.exchange_partners = (partners.owner_tags,
-                                      (partners.pfirst, partners.ptag, partners.pvalue))
             self.restart_partners = None
         elif old is not None and len(old.tag) and nlist.nlocal:
             row_of_tag = np.full(max(int(old.tag.max()), int(nlist.tag.max())) + 1, -1,
@@ -243,7 +239,6 @@ class GranularPair(Pair):
                                                      old.newton, row_of_tag, nlist.nlocal)
             neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
                                         nlist.nlocal, *partners, shear, touch)
-            self.exchange_partners = (nlist.tag[: nlist.nlocal].copy(), partners)
         self.history_list = nlist
         self.shear = shear
         self.touch = touch
