@@ -60,6 +60,7 @@ class Options:
     unbuffered: bool = False
     help: bool = False
     version: bool = False
+    convert: list[str] | None = None   # -restart2data/-restart2dump: the commands instead
 
 
 def _invalid(arg: str) -> LammpsError:
@@ -122,8 +123,19 @@ def parse_args(argv: list[str]) -> Options:
         elif arg == "--version":
             opts.version = True
             i += 1
+        elif arg in ("-restart2data", "-r2data", "-restart2dump", "-r2dump"):
+            # LAMMPS: read_restart FILE, then write_data/write_dump ARGS noinit, no deck
+            if i + 2 >= len(argv):
+                raise _invalid(arg)
+            j = i + 2
+            while j < len(argv) and not argv[j].startswith("-"):
+                j += 1
+            writer = "write_data" if "data" in arg else "write_dump"
+            opts.convert = [f"read_restart {argv[i + 1]}",
+                            " ".join([writer, *argv[i + 2: j], "noinit"])]
+            i = j
         elif arg in ("-partition", "-p", "-plog", "-pscreen", "-kokkos", "-k", "-reorder",
-                     "-restart2data", "-r2data", "-restart2dump", "-r2dump", "-mpicolor",
+                     "-mpicolor",
                      "-cite", "-c", "-skiprun", "-sr", "-mdi"):
             raise LammpsError(f"Command-line option {arg} exists in LAMMPS but is not "
                               "modelled by pylmp")
@@ -282,4 +294,19 @@ def main(argv: list[str] | None = None) -> int:
     except LammpsError as err:
         print(err.format())
         return 1
+    if opts.convert is not None:
+        return convert(lmp, opts.convert)
     return run(lmp, opts.input)
+
+
+def convert(lmp, lines: list[str]) -> int:
+    """-restart2data / -restart2dump: the two commands, then exit (no wall-time line)."""
+    try:
+        lmp.commands_list(lines)
+        return 0
+    except LammpsError as err:
+        lmp.out.message(err.format())
+        return 1
+    finally:
+        lmp.out.close()
+        sys.stdout.flush()

@@ -348,16 +348,21 @@ def write_data(lmp, args: list[str]) -> None:
         raise LammpsError("Write_data command before simulation box is defined")
     if not args:
         raise LammpsError("Illegal write_data command: missing argument(s)")
+    noinit = False
     for key in args[1:]:
         if key in ("nocoeff", "nofix", "nolabelmap"):
             continue   # sphere data files carry no coefficients, fix sections or labels
+        if key == "noinit":
+            noinit = True
+            continue
         if key in ("pair", "types", "triclinic/general"):
             raise LammpsError(
                 f"Write_data keyword {key} exists in LAMMPS but is not modelled by pylmp")
         raise LammpsError(f"Unknown write_data keyword: {key}")
     path = args[0].replace("*", str(system.ntimestep))
-    lmp.out.message("System init for write_data ...")
-    prepare_for_output(lmp)
+    if not noinit:
+        lmp.out.message("System init for write_data ...")
+        prepare_for_output(lmp)
     write_atomic(path, data_file_text(system).encode(), "data file")
 
 

@@ -78,13 +78,16 @@ def undump(lmp, args: list[str]) -> None:
 @command("write_dump")
 def write_dump(lmp, args: list[str]) -> None:
     """write_dump group style file [args] [modify keyword value ...]: one snapshot now."""
+    noinit = args[-1:] == ["noinit"]   # WriteDump: no system init, no warning
+    if noinit:
+        args = args[:-1]
     if len(args) < 3:
         raise LammpsError("Illegal write_dump command: missing argument(s)")
     modindex = args.index("modify") if "modify" in args else len(args)
     snapshot = _create_dump(lmp, ["WRITE_DUMP"] + args[:modindex], every=1)
     if modindex < len(args):
         snapshot.modify_params(args[modindex + 1:])
-    if lmp.system.first_run:
+    if lmp.system.first_run and not noinit:
         lmp.out.warning("Calling write_dump before a full system init")
     try:
         snapshot.init()
