@@ -9,7 +9,7 @@ from ..registry import command
 from . import read, write
 
 
-def multiproc_options(words: list[str], multiproc: bool, command_name: str) -> bool:
+def multiproc_options(words: list[str], multiproc: bool) -> bool:
     """WriteRestart::multiproc_options on one rank: fileper and nfile (one file either way),
     noinit; returns whether noinit was given."""
     noinit = False
@@ -18,18 +18,21 @@ def multiproc_options(words: list[str], multiproc: bool, command_name: str) -> b
         key = words[i]
         if key in ("fileper", "nfile"):
             if i + 2 > len(words):
-                raise LammpsError(f"Illegal {command_name} {key} command: missing argument(s)")
+                raise LammpsError("Illegal write_restart command: missing argument(s)")
             if not multiproc:
-                raise LammpsError(f"Cannot use {command_name} {key} without % in restart "
+                raise LammpsError(f"Cannot use write_restart {key} without % in restart "
                                   "file name")
             if inumeric(words[i + 1]) <= 0:
-                raise LammpsError(f"Illegal {command_name} {key} value {words[i + 1]}")
+                # LAMMPS's own wording, the fileper typo and trailing colon included
+                raise LammpsError(f"Invalue write_restart fileper value {words[i + 1]}:"
+                                  if key == "fileper" else
+                                  f"Invalid write_restart nfile value {words[i + 1]}")
             i += 2
         elif key == "noinit":
             noinit = True
             i += 1
         else:
-            raise LammpsError(f"Unknown {command_name} keyword: {key}")
+            raise LammpsError(f"Unknown write_restart keyword: {key}")
     return noinit
 
 
@@ -47,7 +50,7 @@ def write_restart(lmp, args: list[str]) -> None:
     path = args[0].replace("*", str(system.ntimestep), 1)
     if ".mpiio" in args[0]:
         raise LammpsError("MPI-IO files are no longer supported by LAMMPS")
-    noinit = multiproc_options(args[1:], "%" in args[0], "write_restart")
+    noinit = multiproc_options(args[1:], "%" in args[0])
     if not noinit:
         lmp.out.message("System init for write_restart ...")
         prepare_for_output(lmp, "restart")

@@ -29,26 +29,22 @@ class RestartSchedule:
         from .commands import multiproc_options
 
         if not args:
-            raise LammpsError("Illegal restart command: missing argument(s)")
+            raise LammpsError("Illegal restart command")
         variable = args[0][2:] if args[0].startswith("v_") else None
         every = 0 if variable is not None else inumeric(args[0])
         if variable is None and every == 0:
             if len(args) != 1:
-                raise LammpsError("Illegal restart command: expected only 1 argument when 0")
+                raise LammpsError("Illegal restart command")
             self.single = self.double = None
             self.last = -1
             return
         if len(args) < 2:
-            raise LammpsError("Illegal restart command: missing argument(s)")
-        if variable is None and every < 0:
-            raise LammpsError(f"Illegal restart every value {every}")
+            raise LammpsError("Illegal restart command")
         nfile = 1 if len(args) % 2 == 0 else 2
         files = args[1: 1 + nfile]
-        if any(".mpiio" in f for f in files):
-            raise LammpsError("MPI-IO files are no longer supported by LAMMPS")
         if nfile == 2 and ("%" in files[0]) != ("%" in files[1]):
             raise LammpsError("Both restart files must use % or neither")
-        multiproc_options(args[1 + nfile:], "%" in files[0], "restart")
+        multiproc_options(args[1 + nfile:], "%" in files[0])
         if nfile == 1:
             self.single = (every, variable, files[0])
         else:
