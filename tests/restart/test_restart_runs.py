@@ -137,3 +137,16 @@ def test_multifile_and_star(pour):
         got = _ok(run_pylmp(deck, root / f"{name}_got", files=files))
         assert got.thermo() == ref.thermo()
         assert got.thermo()[0]["Step"] == "3000"   # mid.* picks mid.3000, the largest
+
+
+def test_continuation_from_mid_run_file(pour):
+    """mid.1000 was written inside a run (shear history alive, pour fix defined): both engines
+    continue from it alike. (Neither repeats the uninterrupted run from there: the continued
+    run has a setup, whose force pass does not advance the shear, and fix pour keeps no
+    restart state; LAMMPS itself differs from its own uninterrupted run.)"""
+    root = pour[0]
+    source = root / "lammps" / "mid.1000.restart"
+    deck = CONTINUE.format(file="mid.1000.restart").replace("run		300", "run		200")
+    ref = _ok(run_lammps(deck, root / "mid_ref", files=[source]))
+    got = _ok(run_pylmp(deck, root / "mid_got", files=[source]))
+    assert got.thermo() == ref.thermo()
