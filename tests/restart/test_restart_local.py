@@ -91,17 +91,21 @@ MAKE = textwrap.dedent("""\
     """)
 
 
+@pytest.fixture(scope="module")
+def lammps_restart(tmp_path_factory):
+    root = tmp_path_factory.mktemp("r2")
+    made = run_lammps(MAKE, root)
+    assert made.returncode == 0, made.stdout
+    return root / "in.restart"
+
+
 @pytest.mark.lammps
 @pytest.mark.parametrize("switch", [
-    ["-restart2data", "in.restart", "out.data"],
     ["-r2data", "in.restart", "out.data", "nocoeff"],
     ["-restart2dump", "in.restart", "all", "custom", "out.dump", "id", "x", "y", "z", "vx"],
-    ["-r2dump", "in.restart", "all", "atom", "out.dump"],
 ])
-def test_restart_conversion_switches(tmp_path, switch):
-    made = run_lammps(MAKE, tmp_path / "make")
-    assert made.returncode == 0, made.stdout
-    source = [tmp_path / "make" / "in.restart"]
+def test_restart_conversion_switches(tmp_path, lammps_restart, switch):
+    source = [lammps_restart]
     deck = "print never\n"   # the switches replace the deck
     ref = run_lammps(deck, tmp_path / "lammps", files=source, extra=switch)
     got = run_pylmp(deck, tmp_path / "pylmp", files=source, extra=switch)

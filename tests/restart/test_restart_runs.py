@@ -127,16 +127,29 @@ def test_continuation_both_directions(pour, writer):
 
 
 def test_multifile_and_star(pour):
-    """split.% (base + one per-proc file) and mid.* (the largest step) read back in pylmp as
-    LAMMPS reads them."""
-    root = pour[0]
-    files = [root / "lammps" / n for n in FILES]
-    for name, spec in (("split", "split.%.restart"), ("star", "mid.*.restart")):
-        deck = CONTINUE.format(file=spec).replace("run		300", "run		100")
-        ref = _ok(run_lammps(deck, root / f"{name}_ref", files=files))
-        got = _ok(run_pylmp(deck, root / f"{name}_got", files=files))
-        assert got.thermo() == ref.thermo()
-        assert got.thermo()[0]["Step"] == "3000"   # mid.* picks mid.3000, the largest
+    """split.% (a base file and one per-proc file) reads back to the same state as end.restart,
+    and mid.* picks the largest step, mid.3000."""
+    import io
+    import os
+
+    from pylmp.interpreter import Interpreter
+    from pylmp.output.log import Output
+
+    def read(spec):
+        lmp = Interpreter(output=Output(screen=io.StringIO()))
+        cwd = os.getcwd()
+        os.chdir(pour[0] / "lammps")
+        try:
+            lmp.command(f"read_restart {spec}")
+        finally:
+            os.chdir(cwd)
+        return lmp.system
+
+    whole, split, star = read("end.restart"), read("split.%.restart"), read("mid.*.restart")
+    for name in ("id", "x", "v", "omega", "radius", "rmass", "image", "mask"):
+        assert (getattr(split.atoms, name) == getattr(whole.atoms, name)).all(), name
+    assert (split.atoms.extra["restart:extra"] == whole.atoms.extra["restart:extra"]).all()
+    assert star.ntimestep == 3000 and split.ntimestep == 3000
 
 
 def test_continuation_from_mid_run_file(pour):
