@@ -15,10 +15,10 @@ from .. import domain
 from ..errors import LammpsError
 from ..numeric import inumeric, numeric
 from ..registry import command
+from ..restart.format import write_atomic
 from .box import PROCESSOR_GRID, check_2d_periodic_z, define_box, require_sphere
 from .comm import warn_zero_comm_cutoff
 from .create_atoms import remap
-from ..restart.format import write_atomic
 from .formatting import fmt
 
 LAMMPS_VERSION = "22 Jul 2025"

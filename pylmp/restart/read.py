@@ -16,15 +16,64 @@ from ..errors import LammpsError
 from ..registry import lookup_style
 from ..system import Units
 from . import fixstate, state
-from .format import (ATIME, ATIMESTEP, ATOM_ID, ATOM_MAP_STYLE, ATOM_MAP_USER, ATOM_MAXSPECIAL,
-                     ATOM_SORTBIN, ATOM_SORTFREQ, ATOM_STYLE, BIGINT, BOUNDARY, BOUNDARY_KINDS,
-                     BOUNDMIN, BOXHI, BOXLO, COMM_CUTOFF, COMM_MODE, COMM_VEL, DIMENSION,
-                     EXTRA_SPECIAL_PER_ATOM, FORMAT_REVISION, IMAGEINT, LABELMAP, MASS, MPIIO,
-                     MULTIPROC, NATOMS, NEWTON_BOND, NEWTON_EXTRA, NEWTON_PAIR, NO_PAIR, NPROCS,
-                     NTIMESTEP, NTYPES, PAIR, PERPROC, PROCGRID, PROCSPERFILE, SMALLINT,
-                     SPECIAL_COUL, SPECIAL_LJ, TAGINT, TIMESTEP, TRICLINIC, TRICLINIC_GENERAL,
-                     UNITS, VERSION, XPERIODIC, XY, XZ, YPERIODIC, YZ, ZPERIODIC, RestartReader,
-                     from_ubuf, unpack_image)
+from .format import (
+    ATIME,
+    ATIMESTEP,
+    ATOM_ID,
+    ATOM_MAP_STYLE,
+    ATOM_MAP_USER,
+    ATOM_MAXSPECIAL,
+    ATOM_SORTBIN,
+    ATOM_SORTFREQ,
+    ATOM_STYLE,
+    BIGINT,
+    BOUNDARY,
+    BOUNDARY_KINDS,
+    BOUNDMIN,
+    BOXHI,
+    BOXLO,
+    COMM_CUTOFF,
+    COMM_MODE,
+    COMM_VEL,
+    DIMENSION,
+    EXTRA_SPECIAL_PER_ATOM,
+    FORMAT_REVISION,
+    IMAGEINT,
+    LABELMAP,
+    MASS,
+    MPIIO,
+    MULTIPROC,
+    NATOMS,
+    NEWTON_BOND,
+    NEWTON_EXTRA,
+    NEWTON_PAIR,
+    NO_PAIR,
+    NPROCS,
+    NTIMESTEP,
+    NTYPES,
+    PAIR,
+    PERPROC,
+    PROCGRID,
+    PROCSPERFILE,
+    SMALLINT,
+    SPECIAL_COUL,
+    SPECIAL_LJ,
+    TAGINT,
+    TIMESTEP,
+    TRICLINIC,
+    TRICLINIC_GENERAL,
+    UNITS,
+    VERSION,
+    XPERIODIC,
+    XY,
+    XZ,
+    YPERIODIC,
+    YZ,
+    ZPERIODIC,
+    RestartReader,
+    from_ubuf,
+    unpack_image,
+)
 from .write import ATOM_VALUES, LAMMPS_VERSION
 
 _INT_FLAGS = {SMALLINT: 4, IMAGEINT: 4, TAGINT: 4, BIGINT: 8}
@@ -277,9 +326,8 @@ def file_layout(r: RestartReader, multiproc: bool) -> int:
                 raise LammpsError("Restart file is not a multi-proc file")
             if multiproc and not multiproc_file:
                 raise LammpsError("Restart file is a multi-proc file")
-        elif flag == MPIIO:
-            if r.int():
-                raise LammpsError("MPI-IO files are no longer supported by LAMMPS")
+        elif flag == MPIIO and r.int():
+            raise LammpsError("MPI-IO files are no longer supported by LAMMPS")
         flag = r.int()
     return multiproc_file
 

@@ -36,7 +36,7 @@ class Partners:
     def width(self) -> int:
         return self.pvalue.shape[1]
 
-    def for_tags(self, tags: np.ndarray) -> "Partners":
+    def for_tags(self, tags: np.ndarray) -> Partners:
         """The same partner lists filed under ``tags`` (atoms without an entry have none)."""
         tags = np.asarray(tags, np.int64)
         counts_own = np.diff(self.pfirst)

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "setup"))
-from setup_harness import assert_same_output, lammps_runs, pylmp_run  # noqa: E402
+from setup_harness import assert_same_output, lammps_runs, pylmp_run
 
 pytestmark = pytest.mark.lammps
 

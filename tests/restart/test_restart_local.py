@@ -62,7 +62,7 @@ def test_kill_mid_write_keeps_old_file(tmp_path, command):
     script.write_text(KILL.format(command=command))
     target = tmp_path / command.split()[1]
     proc = subprocess.run([sys.executable, str(script)], cwd=tmp_path, env=pylmp_env(),
-                          capture_output=True, text=True, timeout=300)
+                          capture_output=True, text=True, timeout=300, check=False)
     assert proc.returncode == -9, proc.stdout + proc.stderr
     data = target.read_bytes()
     if command.startswith("write_restart"):

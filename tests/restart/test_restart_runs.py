@@ -118,10 +118,10 @@ def test_continuation_both_directions(pour, writer):
     assert got.thermo() == pylmp_run.thermo()[-7:]
     # the printed read_restart and fix-restore lines are LAMMPS's
     for text in ("  restoring pair style gran/hooke/history from restart",
-                 "Resetting peratom fix info from restart file:\n"
-                 "  fix style: wall/gran, fix ID: zlower",
-                 "Resetting peratom fix info from restart file:\n"
-                 "  fix style: NEIGH_HISTORY, fix ID: NEIGH_HISTORY_HH0",
+                 ("Resetting peratom fix info from restart file:\n"
+                  "  fix style: wall/gran, fix ID: zlower"),
+                 ("Resetting peratom fix info from restart file:\n"
+                  "  fix style: NEIGH_HISTORY, fix ID: NEIGH_HISTORY_HH0"),
                  "All restart file peratom fix info was re-assigned"):
         assert text in ref.stdout and text in got.stdout
 

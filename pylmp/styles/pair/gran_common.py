@@ -14,7 +14,6 @@ from ...numeric import bounds, inumeric, numeric
 from ..base import Pair
 
 
-
 def classic_coefficients(words: list[str]) -> tuple[float, float, float, float, float, int]:
     """Kn Kt gamma_n gamma_t xmu dampflag as the gran pair styles and wall/gran read them:
     NULL Kt = 2/7 Kn, NULL gamma_t = gamma_n/2, dampflag 0 drops tangential damping."""
@@ -101,7 +100,7 @@ class GranularPair(Pair):
                 writer.int(int(self.setflag is not None and self.setflag[i, j]))
 
     @classmethod
-    def read_restart(cls, lmp, reader) -> "GranularPair":
+    def read_restart(cls, lmp, reader) -> GranularPair:
         pair = cls(lmp, ["0", "0", "0", "0", "0", "0"])
         pair.kn, pair.kt, pair.gamman, pair.gammat, pair.xmu = (reader.double()
                                                                  for _ in range(5))
@@ -140,7 +139,7 @@ class GranularPair(Pair):
         system = self.system
         ntypes = system.atoms.ntypes
         if self.history:
-            from ...restart import fixstate   # the history fix's restart data, if any
+            from ...restart import fixstate  # the history fix's restart data, if any
             fixstate.pair_init(self.lmp, self)
         if self.setflag is None or self.setflag.shape[0] != ntypes + 1:
             raise LammpsError("All pair coeffs are not set. Status:\n"
