@@ -108,12 +108,13 @@ def file_search(pattern_path: str) -> str:
     return found if not os.path.split(pattern_path)[0] else os.path.join(dirname, found)
 
 
-def header(lmp, r: RestartReader, revision: int) -> int:
-    """Header records up to -1; returns the number of per-proc chunks in the file."""
+def header(lmp, r: RestartReader, revision: int) -> tuple[int, int]:
+    """Header records up to -1; returns the number of per-proc chunks and of atoms."""
     system = lmp.system
     box = system.box
     periodic = [-1, -1, -1]
     nprocs_file = 1
+    natoms = 0
     lo, hi = np.full(3, -0.5), np.full(3, 0.5)
     flag = r.int()
     while flag >= 0:
@@ -185,7 +186,7 @@ def header(lmp, r: RestartReader, revision: int) -> int:
             system.atom_style = "sphere"
             lmp.out.message(f"  restoring atom style {style} from restart")
         elif flag == NATOMS:
-            system.restart_natoms = r.bigint()
+            natoms = r.bigint()
         elif flag == NTYPES:
             system.atoms.ntypes = r.int()
         elif flag in _BIGINT_SKIP:
@@ -227,7 +228,7 @@ def header(lmp, r: RestartReader, revision: int) -> int:
     minlo, minhi = box.minlo.copy(), box.minhi.copy()
     box.set_bounds(lo, hi)
     box.minlo, box.minhi = minlo, minhi
-    return nprocs_file
+    return nprocs_file, natoms
 
 
 def groups(system, r: RestartReader) -> None:
@@ -424,7 +425,7 @@ def read_restart(lmp, args: list[str]) -> None:
     lmp.out.message("Reading restart file ...")
     r = RestartReader(path.replace("%", "base", 1) if multiproc else path)
     revision = r.preamble()
-    nprocs_file = header(lmp, r, revision)
+    nprocs_file, natoms = header(lmp, r, revision)
     system.box.defined = True
     lmp.out.message(box_message("  ", system))
     domain.set_initial_box(system, expand=False)
@@ -440,7 +441,6 @@ def read_restart(lmp, args: list[str]) -> None:
         for k in range(multiproc_file):
             part = RestartReader(path.replace("%", str(k), 1))
             read_chunks(part, 0, lmp, nextra, remap, procs_per_file=True)
-    natoms = getattr(system, "restart_natoms", system.atoms.n)
     lmp.out.message(f"  {system.atoms.n} atoms")
     if system.atoms.n != natoms:
         raise LammpsError("Did not assign all restart atoms correctly")
