@@ -326,8 +326,9 @@ class Neighbor:
         for fix in self.reneighbor_fixes:
             if fix.next_reneighbor == step:
                 return True
-        restart = self.lmp.output.restart   # restart files are written on rebuild steps
-        if restart.active and restart.next == step:
+        # restart files are written on rebuild steps (an output stand-in may have none)
+        restart = getattr(self.lmp.output, "restart", None)
+        if restart is not None and restart.active and restart.next == step:
             return True
         s = self.settings
         self.ago += 1
