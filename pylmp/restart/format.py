@@ -205,7 +205,7 @@ def write_atomic(path: str, data: bytes, what: str) -> None:
     target = Path(path)
     tmp = target.with_name(f".{target.name}.tmp{os.getpid()}")
     try:
-        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o666)
     except OSError as exc:
         raise LammpsError(f"Cannot open {what} {path}: {exc.strerror}") from None
     try:

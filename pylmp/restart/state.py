@@ -79,7 +79,7 @@ def history_block(partners: Partners) -> tuple[np.ndarray, np.ndarray]:
     lengths = 2 + (width + 1) * counts
     n = len(counts)
     out = np.zeros(int(lengths.sum()))
-    starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
+    starts = np.concatenate([[0], np.cumsum(lengths)])[:-1].astype(np.int64)
     out[starts] = lengths
     out[starts + 1] = counts
     if partners.pfirst[-1]:

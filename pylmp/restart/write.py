@@ -247,12 +247,12 @@ def atom_values(system, records: list[FixRecord]) -> np.ndarray:
     own[:, 12] = atoms.rmass
     own[:, 13:16] = atoms.omega
     out = np.empty(int(sizes.sum()))
-    starts = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
+    starts = np.concatenate([[0], np.cumsum(sizes)])[:-1].astype(np.int64)
     out[(starts[:, None] + np.arange(ATOM_VALUES)).ravel()] = own.ravel()
     offset = starts + ATOM_VALUES
     for r in peratom:
         owner = np.repeat(np.arange(n), r.lengths)
-        block_starts = np.concatenate([[0], np.cumsum(r.lengths)[:-1]]).astype(np.int64)
+        block_starts = np.concatenate([[0], np.cumsum(r.lengths)])[:-1].astype(np.int64)
         local = np.arange(len(r.blocks)) - block_starts[owner]
         out[offset[owner] + local] = r.blocks
         offset = offset + r.lengths

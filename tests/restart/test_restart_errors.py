@@ -74,6 +74,8 @@ DECKS = {
     "write_keyword": BOX + "write_restart x.restart junk\n",
     "restart_zero_args": BOX + "restart 0 x.restart\n",
     "restart_missing": BOX + "restart 100\n",
+    "write_unopenable": BOX + "write_restart /nonexistent/dir/x.restart\n",
+    "empty_round_trip": BOX + "write_restart e.restart\nclear\nread_restart e.restart\n",
     "restart_options": BOX + "restart 10 a b c\n",
     "write_fileper_zero": BOX + "write_restart x.%.restart fileper 0\n",
     "write_nfile_zero": BOX + "write_restart x.%.restart nfile 0\n",
