@@ -16,6 +16,7 @@ from .hooks import (END_OF_STEP, FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE,
                     POST_INTEGRATE, POST_RUN, PRE_EXCHANGE, PRE_FORCE, PRE_NEIGHBOR, SETUP,
                     SETUP_PRE_EXCHANGE, SETUP_PRE_FORCE, SETUP_PRE_NEIGHBOR, Plan)
 from .output.progress import Progress
+from .restart import fixstate
 
 
 @dataclass
@@ -37,6 +38,7 @@ def init(lmp) -> None:
     output = lmp.output   # built now if need be: it owns the thermo computes initialized below
     if system.pair is not None:
         system.pair.init()
+    fixstate.init_done(lmp)   # Modify::init: restart file fix info not taken is reported
     for fix in system.fixes:
         fix.init()
     for compute in system.computes.values():

@@ -17,6 +17,7 @@ from ..errors import LammpsError
 from ..formatting import fmt, fmt_general
 from ..numeric import inumeric, numeric
 from ..registry import command
+from ..restart.format import write_atomic
 from .box import PROCESSOR_GRID, check_2d_periodic_z, define_box, require_sphere
 from .create_atoms import remap
 
@@ -347,20 +348,25 @@ def write_data(lmp, args: list[str]) -> None:
         raise LammpsError("Write_data command before simulation box is defined")
     if not args:
         raise LammpsError("Illegal write_data command: missing argument(s)")
+    noinit = False
     for key in args[1:]:
         if key in ("nocoeff", "nofix", "nolabelmap"):
             continue   # sphere data files carry no coefficients, fix sections or labels
+        if key == "noinit":
+            noinit = True
+            continue
         if key in ("pair", "types", "triclinic/general"):
             raise LammpsError(
                 f"Write_data keyword {key} exists in LAMMPS but is not modelled by pylmp")
         raise LammpsError(f"Unknown write_data keyword: {key}")
     path = args[0].replace("*", str(system.ntimestep))
-    lmp.out.message("System init for write_data ...")
-    prepare_for_output(lmp)
-    Path(path).write_text(data_file_text(system))
+    if not noinit:
+        lmp.out.message("System init for write_data ...")
+        prepare_for_output(lmp)
+    write_atomic(path, data_file_text(system).encode(), "data file")
 
 
-def prepare_for_output(lmp) -> None:
+def prepare_for_output(lmp, what: str = "data") -> None:
     """What write_data does before writing: lmp->init(), then wrap atoms into periodic
     dimensions, shrink-wrap, and drop atoms outside non-periodic bounds (Comm::exchange)."""
     from ..verlet import init
@@ -373,7 +379,7 @@ def prepare_for_output(lmp) -> None:
     natoms = system.atoms.n
     domain.exchange(system)
     if system.atoms.n != natoms:
-        raise LammpsError("Atom count is inconsistent, cannot write data file")
+        raise LammpsError(f"Atom count is inconsistent, cannot write {what} file")
 
 
 def data_file_text(system) -> str:
