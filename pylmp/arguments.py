@@ -94,13 +94,17 @@ class Words:
 Option = Callable[[Words], None]
 
 
-def options(words: Words, table: dict[str, Option], unknown: str) -> None:
+def options(words: Words, table: dict[str, Option],
+            unknown: str | Callable[[str], LammpsError]) -> None:
     """Read keyword/value pairs until the words run out: each keyword's function in ``table``
     reads its own values from ``words`` (positioned after the keyword). A word that is no
-    keyword raises ``unknown`` formatted with ``{word}`` (LAMMPS words this per command)."""
+    keyword raises ``unknown`` formatted with ``{word}`` (LAMMPS words this per command), or,
+    where the message depends on the word beyond naming it, the error ``unknown(word)`` returns."""
     while words:
         key = words.word()
         handler = table.get(key)
         if handler is None:
+            if callable(unknown):
+                raise unknown(key)
             raise LammpsError(unknown.format(word=key))
         handler(words)

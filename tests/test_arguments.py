@@ -48,3 +48,12 @@ def test_choice():
     assert Words(["in"], "region").choice(("in", "out"), "Illegal side: {word}") == "in"
     with pytest.raises(LammpsError, match="^Illegal side: up$"):
         Words(["up"], "region").choice(("in", "out"), "Illegal side: {word}")
+
+
+def test_options_unknown_may_depend_on_the_word():
+    def unknown(word):
+        return LammpsError(f"{word} is not modelled" if word == "far" else f"Unknown: {word}")
+    with pytest.raises(LammpsError, match="^far is not modelled$"):
+        options(Words(["far"], "fix demo"), {}, unknown)
+    with pytest.raises(LammpsError, match="^Unknown: near$"):
+        options(Words(["near"], "fix demo"), {}, unknown)

@@ -9,6 +9,7 @@ from typing import Callable
 
 import numpy as np
 
+from ..arguments import Words, missing, options
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
 from ..numeric import bounds, inumeric, numeric
@@ -42,13 +43,15 @@ def set_command(lmp, args: list[str]) -> None:
     if system.atoms.n == 0:
         raise LammpsError("Set command on system without atoms")
     if len(args) < 4:
-        raise LammpsError("Illegal set command: missing argument(s)")
+        raise missing("set")
     select = _selector(lmp, args[0], args[1])
-    actions = []
-    i = 2
-    while i < len(args):
-        action, i = _action(lmp, args, i)
-        actions.append(action)
+    actions: list[Action] = []
+
+    def keyword(key: str, read: Reader):
+        return lambda words: actions.append(Action(key, read(lmp, words, key)))
+
+    options(Words(args, "set", pos=2),
+            {key: keyword(key, read) for key, read in _READERS.items()}, _unknown_keyword)
     lmp.out.message("Setting atom values ...")
     rows = np.flatnonzero(select())      # chosen once, before any action changes atoms
     counts = [action.apply(rows) for action in actions]
@@ -90,134 +93,158 @@ def _value(lmp, word: str) -> float:
     return numeric(word)
 
 
-def _need(args: list[str], i: int, n: int) -> None:
-    if i + n > len(args):
-        raise LammpsError(f"Illegal set {args[i]} command: missing argument(s)")
+# A keyword's reader takes its values from the words and returns what it does to the chosen
+# rows (with the count it made, where it tallies its own).
+Apply = Callable[[np.ndarray], "int | None"]
+Reader = Callable[[object, Words, str], Apply]
 
 
-def _action(lmp, args: list[str], i: int) -> tuple[Action, int]:
+def _type(lmp, words: Words, key: str) -> Apply:
+    atoms = lmp.system.atoms
+    words.need(1, f"set {key}")
+    if words.peek().startswith("v_"):
+        _value(lmp, words.peek())
+    itype = words.int()
+    if itype <= 0 or itype > atoms.ntypes:
+        raise LammpsError("Invalid atom type in set command")
+
+    def apply_type(rows):
+        atoms.type[rows] = itype
+    return apply_type
+
+
+def _type_fraction(lmp, words: Words, key: str) -> Apply:
+    atoms = lmp.system.atoms
+    words.need(3, f"set {key}")
+    itype = words.int()
+    if itype <= 0 or itype > atoms.ntypes:
+        raise LammpsError("Invalid atom type in set command")
+    fraction = words.float()
+    if fraction < 0.0 or fraction > 1.0:
+        raise LammpsError("Invalid fraction in set command")
+    seed = words.int()
+    if seed <= 0:
+        raise LammpsError("Invalid random number seed in set command")
+
+    def apply_fraction(rows):
+        # each atom's draw comes from a generator seeded by its coordinates
+        random = RanPark(1)
+        count = 0
+        for row in rows:
+            random.reset(seed, atoms.x[row])
+            if random.uniform() > fraction:
+                continue
+            atoms.type[row] = itype
+            count += 1
+        return count
+    return apply_fraction
+
+
+def _mass(lmp, words: Words, key: str) -> Apply:
+    atoms = lmp.system.atoms
+    mass = _value(lmp, words.word(f"set {key}"))
+    if mass <= 0.0:
+        raise LammpsError(f"Invalid mass {fmt(mass)} in set command")
+
+    def apply_mass(rows):
+        atoms.rmass[rows] = mass
+    return apply_mass
+
+
+def _density(lmp, words: Words, key: str) -> Apply:
     system = lmp.system
     atoms = system.atoms
-    key = args[i]
-    if key == "type":
-        _need(args, i, 2)
-        if args[i + 1].startswith("v_"):
-            _value(lmp, args[i + 1])
-        itype = inumeric(args[i + 1])
-        if itype <= 0 or itype > atoms.ntypes:
-            raise LammpsError("Invalid atom type in set command")
+    density = _value(lmp, words.word(f"set {key}"))
+    if density <= 0.0:
+        raise LammpsError("Invalid density in set command")
+    disc = key == "density/disc"
+    if disc and system.dimension != 2:
+        raise LammpsError("Set density/disc requires 2d simulation")
 
-        def apply_type(rows):
-            atoms.type[rows] = itype
-        return Action(key, apply_type), i + 2
-    if key == "type/fraction":
-        _need(args, i, 4)
-        itype = inumeric(args[i + 1])
-        if itype <= 0 or itype > atoms.ntypes:
-            raise LammpsError("Invalid atom type in set command")
-        fraction = numeric(args[i + 2])
-        if fraction < 0.0 or fraction > 1.0:
-            raise LammpsError("Invalid fraction in set command")
-        seed = inumeric(args[i + 3])
-        if seed <= 0:
-            raise LammpsError("Invalid random number seed in set command")
+    def apply_density(rows):
+        # a sphere (or a disc) of the atom's radius; a point particle gets the value
+        r = atoms.radius[rows]
+        if disc:
+            solid = math.pi * r * r * density
+        else:
+            solid = FOUR_THIRDS_PI * r * r * r * density
+        atoms.rmass[rows] = np.where(r > 0.0, solid, density)
+    return apply_density
 
-        def apply_fraction(rows):
-            # each atom's draw comes from a generator seeded by its coordinates
-            random = RanPark(1)
-            count = 0
-            for row in rows:
-                random.reset(seed, atoms.x[row])
-                if random.uniform() > fraction:
-                    continue
-                atoms.type[row] = itype
-                count += 1
-            return count
-        return Action(key, apply_fraction), i + 4
+
+def _diameter(lmp, words: Words, key: str) -> Apply:
+    atoms = lmp.system.atoms
+    diameter = _value(lmp, words.word(f"set {key}"))
+    if diameter < 0.0:
+        raise LammpsError("Invalid diameter value diameter in set command")
+
+    def apply_diameter(rows):
+        atoms.radius[rows] = 0.5 * diameter
+    return apply_diameter
+
+
+def _omega(lmp, words: Words, key: str) -> Apply:
+    atoms = lmp.system.atoms
+    w = [_value(lmp, word) for word in words.take(3, f"set {key}")]
+
+    def apply_omega(rows):
+        atoms.omega[rows] = w
+    return apply_omega
+
+
+def _component(lmp, words: Words, key: str) -> Apply:
+    atoms = lmp.system.atoms
+    value = _value(lmp, words.word(f"set {key}"))
+    column = atoms.v if key.startswith("v") else atoms.x
+    dim = "xyz".index(key[-1])
+
+    def apply_component(rows):
+        column[rows, dim] = value
+    return apply_component
+
+
+def _image(lmp, words: Words, key: str) -> Apply:
+    system = lmp.system
+    atoms = system.atoms
+    flags = []
+    for d, word in enumerate(words.take(3, f"set {key}")):
+        if word == "NULL":
+            flags.append(None)
+            continue
+        periodic = system.box.boundary[d][0] == "p"
+        if word.startswith("v_"):
+            if not periodic:
+                raise LammpsError("Cannot set variable image flag for non-periodic dimension")
+            _value(lmp, word)
+        flag = inumeric(word)
+        if flag and not periodic:
+            raise LammpsError("Cannot set non-zero image flag for non-periodic dimension")
+        flags.append(flag)
+
+    def apply_image(rows):
+        for d, flag in enumerate(flags):
+            if flag is not None:
+                atoms.image[rows, d] = flag
+    return apply_image
+
+
+_READERS: dict[str, Reader] = {
+    "type": _type, "type/fraction": _type_fraction, "mass": _mass,
+    "density": _density, "density/disc": _density, "diameter": _diameter, "omega": _omega,
+    **{key: _component for key in ("vx", "vy", "vz", "x", "y", "z")},
+    "image": _image,
+}
+
+
+def _unknown_keyword(key: str) -> LammpsError:
     if key in ("type/ratio", "type/subset"):
-        raise LammpsError(f"Set keyword {key} exists in LAMMPS but is not modelled by pylmp")
-    if key == "mass":
-        _need(args, i, 2)
-        mass = _value(lmp, args[i + 1])
-        if mass <= 0.0:
-            raise LammpsError(f"Invalid mass {fmt(mass)} in set command")
-
-        def apply_mass(rows):
-            atoms.rmass[rows] = mass
-        return Action(key, apply_mass), i + 2
-    if key in ("density", "density/disc"):
-        _need(args, i, 2)
-        density = _value(lmp, args[i + 1])
-        if density <= 0.0:
-            raise LammpsError("Invalid density in set command")
-        disc = key == "density/disc"
-        if disc and system.dimension != 2:
-            raise LammpsError("Set density/disc requires 2d simulation")
-
-        def apply_density(rows):
-            # a sphere (or a disc) of the atom's radius; a point particle gets the value
-            r = atoms.radius[rows]
-            if disc:
-                solid = math.pi * r * r * density
-            else:
-                solid = FOUR_THIRDS_PI * r * r * r * density
-            atoms.rmass[rows] = np.where(r > 0.0, solid, density)
-        return Action(key, apply_density), i + 2
-    if key == "diameter":
-        _need(args, i, 2)
-        diameter = _value(lmp, args[i + 1])
-        if diameter < 0.0:
-            raise LammpsError("Invalid diameter value diameter in set command")
-
-        def apply_diameter(rows):
-            atoms.radius[rows] = 0.5 * diameter
-        return Action(key, apply_diameter), i + 2
-    if key == "omega":
-        _need(args, i, 4)
-        w = [_value(lmp, a) for a in args[i + 1: i + 4]]
-
-        def apply_omega(rows):
-            atoms.omega[rows] = w
-        return Action(key, apply_omega), i + 4
-    if key in ("vx", "vy", "vz", "x", "y", "z"):
-        _need(args, i, 2)
-        value = _value(lmp, args[i + 1])
-        column = atoms.v if key.startswith("v") else atoms.x
-        dim = "xyz".index(key[-1])
-
-        def apply_component(rows):
-            column[rows, dim] = value
-        return Action(key, apply_component), i + 2
-    if key == "image":
-        _need(args, i, 4)
-        flags = []
-        for d in range(3):
-            word = args[i + 1 + d]
-            if word == "NULL":
-                flags.append(None)
-                continue
-            periodic = system.box.boundary[d][0] == "p"
-            if word.startswith("v_"):
-                if not periodic:
-                    raise LammpsError(
-                        "Cannot set variable image flag for non-periodic dimension")
-                _value(lmp, word)
-            flag = inumeric(word)
-            if flag and not periodic:
-                raise LammpsError("Cannot set non-zero image flag for non-periodic dimension")
-            flags.append(flag)
-
-        def apply_image(rows):
-            for d, flag in enumerate(flags):
-                if flag is not None:
-                    atoms.image[rows, d] = flag
-        return Action(key, apply_image), i + 4
+        return LammpsError(f"Set keyword {key} exists in LAMMPS but is not modelled by pylmp")
     if key in NOT_IN_SPHERE:
-        raise LammpsError(f"Cannot set attribute {key} for atom style sphere")
+        return LammpsError(f"Cannot set attribute {key} for atom style sphere")
     if key == "temperature":
-        raise LammpsError("Cannot set this attribute for this atom style")
+        return LammpsError("Cannot set this attribute for this atom style")
     for prefix in ("i2_", "d2_", "i_", "d_"):
         if key.startswith(prefix):
-            raise LammpsError(
+            return LammpsError(
                 f"Set keyword or custom property {key[len(prefix):]} does not exist")
-    raise LammpsError(f"Unrecognized set or fix set command keyword {key}")
+    return LammpsError(f"Unrecognized set or fix set command keyword {key}")
