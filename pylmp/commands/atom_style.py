@@ -2,17 +2,18 @@
 
 from __future__ import annotations
 
+from ..arguments import Words, missing, options
 from ..errors import LammpsError
 from ..lammps_names import LAMMPS_STYLES
-from ..numeric import inumeric, logical, numeric
-from .formatting import fmt
+from ..numeric import logical
 from ..registry import command
+from .formatting import fmt
 
 
 @command("atom_style")
 def atom_style(lmp, args: list[str]) -> None:
     if not args:
-        raise LammpsError("Illegal atom_style command: missing argument(s)")
+        raise missing("atom_style")
     system = lmp.system
     if system.box.defined:
         raise LammpsError("Atom_style command after simulation box is defined")
@@ -38,46 +39,41 @@ def atom_modify(lmp, args: list[str]) -> None:
     dictionary, which behaves as any map), sort Nfreq binsize (atoms.sortfreq and
     atoms.sort_binsize: the run reorders atoms spatially every Nfreq steps, as LAMMPS)."""
     if not args:
-        raise LammpsError("Illegal atom_modify command: missing argument(s)")
+        raise missing("atom_modify")
     system = lmp.system
-    i = 0
-    while i < len(args):
-        key = args[i]
-        if key == "id":
-            if i + 2 > len(args):
-                raise LammpsError("Illegal atom_modify id command: missing argument(s)")
-            if system.box.defined:
-                raise LammpsError("Atom_modify id command after simulation box is defined")
-            if not logical(args[i + 1]):
-                raise LammpsError(
-                    "Atom_modify id no exists in LAMMPS but is not modelled by pylmp "
-                    "(atoms always carry IDs)")
-            i += 2
-        elif key == "map":
-            if i + 2 > len(args):
-                raise LammpsError("Illegal atom_modify map command: missing argument(s)")
-            if system.box.defined:
-                raise LammpsError("Atom_modify map command after simulation box is defined")
-            if args[i + 1] not in ("array", "hash", "yes"):
-                raise LammpsError(f"Illegal atom_modify map command argument {args[i + 1]}")
-            i += 2
-        elif key == "first":
+
+    def read_id(words: Words) -> None:
+        words.need(1, "atom_modify id")
+        if system.box.defined:
+            raise LammpsError("Atom_modify id command after simulation box is defined")
+        if not words.logical():
             raise LammpsError(
-                "Atom_modify first exists in LAMMPS but is not modelled by pylmp")
-        elif key == "sort":
-            if i + 3 > len(args):
-                raise LammpsError("Illegal atom_modify sort command: missing argument(s)")
-            freq = inumeric(args[i + 1])
-            binsize = numeric(args[i + 2])
-            if freq < 0:
-                raise LammpsError(f"Illegal atom_modify sort frequency {freq}")
-            if binsize < 0.0:
-                raise LammpsError(f"Illegal atom_modify sort bin size {fmt(binsize)}")
-            system.atoms.sortfreq = freq
-            system.atoms.sort_binsize = binsize
-            i += 3
-        else:
-            raise LammpsError(f"Illegal atom_modify command argument: {key}")
+                "Atom_modify id no exists in LAMMPS but is not modelled by pylmp "
+                "(atoms always carry IDs)")
+
+    def read_map(words: Words) -> None:
+        words.need(1, "atom_modify map")
+        if system.box.defined:
+            raise LammpsError("Atom_modify map command after simulation box is defined")
+        words.choice(("array", "hash", "yes"), "Illegal atom_modify map command argument {word}")
+
+    def read_first(words: Words) -> None:
+        raise LammpsError("Atom_modify first exists in LAMMPS but is not modelled by pylmp")
+
+    def read_sort(words: Words) -> None:
+        words.need(2, "atom_modify sort")
+        freq = words.int()
+        binsize = words.float()
+        if freq < 0:
+            raise LammpsError(f"Illegal atom_modify sort frequency {freq}")
+        if binsize < 0.0:
+            raise LammpsError(f"Illegal atom_modify sort bin size {fmt(binsize)}")
+        system.atoms.sortfreq = freq
+        system.atoms.sort_binsize = binsize
+
+    options(Words(args, "atom_modify"),
+            {"id": read_id, "map": read_map, "first": read_first, "sort": read_sort},
+            "Illegal atom_modify command argument: {word}")
 
 
 @command("mass")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from .. import domain
+from ..arguments import Words, missing, options
 from ..errors import LammpsError
 from ..numeric import inumeric
 from ..registry import command
@@ -122,7 +123,7 @@ def create_box(lmp, args: list[str]) -> None:
     if system.box.defined:
         raise LammpsError("Cannot create_box after simulation box is defined")
     if len(args) < 2:
-        raise LammpsError("Illegal create_box command: missing argument(s)")
+        raise missing("create_box")
     check_2d_periodic_z(system)
     region = find_region(lmp, args[1], f"Create_box region {args[1]} does not exist")
     if not getattr(region, "bboxflag", False):
@@ -131,20 +132,18 @@ def create_box(lmp, args: list[str]) -> None:
     if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
         raise LammpsError("Create_box region zlo/zhi for 2d simulation must straddle 0.0")
     ntypes = inumeric(args[0])
-    i = 2
-    while i < len(args):
-        key = args[i]
-        if key in TOPOLOGY_KEYWORDS or key == "extra/special/per/atom":
-            if i + 2 > len(args):
-                name = "bond/type" if key == "bond/types" else key
-                raise LammpsError(f"Illegal create_box {name} command: missing argument(s)")
-            inumeric(args[i + 1])
+
+    def topology(key: str):
+        def read(words: Words) -> None:
+            words.int("create_box bond/type" if key == "bond/types" else f"create_box {key}")
             if key in TOPOLOGY_KEYWORDS:
                 raise LammpsError(f"No {TOPOLOGY_KEYWORDS[key]} allowed with atom style sphere")
             # extra/special/per/atom only reserves memory for special-bond lists
-            i += 2
-        else:
-            raise LammpsError(f"Unknown create_box keyword: {key}")
+        return read
+
+    options(Words(args, "create_box", pos=2),
+            {key: topology(key) for key in (*TOPOLOGY_KEYWORDS, "extra/special/per/atom")},
+            "Unknown create_box keyword: {word}")
     require_sphere(system, "Create_box")
     define_box(lmp, lo, hi, ntypes, "Created ")
     lmp.out.message(PROCESSOR_GRID)

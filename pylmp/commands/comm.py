@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-from .formatting import fmt
+from ..arguments import Words, options
 from ..errors import LammpsError
-from ..numeric import logical, numeric
+from ..numeric import logical
 from ..registry import command
+from .formatting import fmt
 
 
 @command("newton")
@@ -26,34 +27,35 @@ def comm_modify(lmp, args: list[str]) -> None:
     """vel yes|no (ghost atoms carry velocities: system.comm_vel), cutoff Rcomm
     (system.comm_cutoff), mode single."""
     system = lmp.system
-    i = 0
-    while i < len(args):
-        key = args[i]
-        if key in ("vel", "cutoff", "mode", "group", "cutoff/multi", "reduce/multi"):
-            if i + 2 > len(args):
-                raise LammpsError(f"Illegal comm_modify {key} command: missing argument(s)")
-        if key == "vel":
-            system.comm_vel = logical(args[i + 1])
-            i += 2
-        elif key == "cutoff":
-            cut = numeric(args[i + 1])
-            if cut < 0.0:
-                raise LammpsError(f"Invalid cutoff {fmt(cut)} in comm_modify command")
-            system.comm_cutoff = cut
-            i += 2
-        elif key == "mode":
-            value = args[i + 1]
-            if value == "multi":
-                raise LammpsError(
-                    "Cannot use comm mode 'multi' without 'multi' style neighbor lists")
-            if value != "single":
-                raise LammpsError(f"Unknown comm_modify mode argument: {value}")
-            i += 2
-        elif key in ("group", "cutoff/multi", "reduce/multi", "vel/multi"):
+
+    def read_vel(words: Words) -> None:
+        system.comm_vel = words.logical("comm_modify vel")
+
+    def read_cutoff(words: Words) -> None:
+        cut = words.float("comm_modify cutoff")
+        if cut < 0.0:
+            raise LammpsError(f"Invalid cutoff {fmt(cut)} in comm_modify command")
+        system.comm_cutoff = cut
+
+    def read_mode(words: Words) -> None:
+        value = words.word("comm_modify mode")
+        if value == "multi":
+            raise LammpsError("Cannot use comm mode 'multi' without 'multi' style neighbor lists")
+        if value != "single":
+            raise LammpsError(f"Unknown comm_modify mode argument: {value}")
+
+    def not_modelled(key: str):
+        def read(words: Words) -> None:
+            if key != "vel/multi":
+                words.need(1, f"comm_modify {key}")
             raise LammpsError(
                 f"Comm_modify keyword {key} exists in LAMMPS but is not modelled by pylmp")
-        else:
-            raise LammpsError(f"Unknown comm_modify keyword: {key}")
+        return read
+
+    table = {"vel": read_vel, "cutoff": read_cutoff, "mode": read_mode}
+    table.update({key: not_modelled(key)
+                  for key in ("group", "cutoff/multi", "reduce/multi", "vel/multi")})
+    options(Words(args, "comm_modify"), table, "Unknown comm_modify keyword: {word}")
 
 
 def comm_cutoff(lmp) -> float:

@@ -8,10 +8,10 @@ import time
 
 import numpy as np
 
+from ..arguments import Words, missing, options
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
 from ..lattice import current_lattice
-from ..numeric import inumeric, logical, numeric
 from ..registry import command
 from .box import box_message
 from .formatting import fmt
@@ -93,93 +93,86 @@ def create_atoms(lmp, args: list[str]) -> None:
             system.dimension == 3 and lattice.style in ("sq", "sq2", "hex"):
         raise LammpsError("Lattice style incompatible with simulation dimension")
     if len(args) < 2:
-        raise LammpsError("Illegal create_atoms command: missing argument(s)")
-    ntype = inumeric(args[0])
-    style = args[1]
+        raise missing("create_atoms")
+    words = Words(args, "create_atoms")
+    ntype = words.int()
+    style = words.word()
     region = None
     xone = None
-    if style == "box":
-        i = 2
-    elif style == "region":
-        if len(args) < 3:
-            raise LammpsError("Illegal create_atoms region command: missing argument(s)")
-        region = find_region(lmp, args[2], f"Create_atoms region {args[2]} does not exist")
-        i = 3
+    if style == "region":
+        name = words.word("create_atoms region")
+        region = find_region(lmp, name, f"Create_atoms region {name} does not exist")
     elif style == "single":
-        if len(args) < 5:
-            raise LammpsError("Illegal create_atoms single command: missing argument(s)")
-        xone = [numeric(w) for w in args[2:5]]
+        xone = words.floats(3, "create_atoms single")
         if system.dimension == 2 and xone[2] != 0.0:
             raise LammpsError("Create_atoms single for 2d simulation requires z coord = 0.0")
-        i = 5
     elif style == "random":
-        if len(args) < 5:
-            raise LammpsError("Illegal create_atoms random command: missing argument(s)")
-        nrandom = inumeric(args[2])
+        words.need(3, "create_atoms random")
+        nrandom = words.int()
         if nrandom < 0:
             raise LammpsError(f"Illegal create_atoms number of random atoms {nrandom}")
-        seed = inumeric(args[3])
+        seed = words.int()
         if seed <= 0:
             raise LammpsError(f"Illegal create_atoms random seed {seed}")
-        if args[4] != "NULL":
-            region = find_region(lmp, args[4], f"Create_atoms region {args[4]} does not exist")
-        i = 5
+        name = words.word()
+        if name != "NULL":
+            region = find_region(lmp, name, f"Create_atoms region {name} does not exist")
     elif style == "mesh":
         raise LammpsError("Create_atoms style mesh exists in LAMMPS but is not modelled by pylmp")
-    else:
+    elif style != "box":
         raise LammpsError(f"Unknown create_atoms command option {style}")
 
-    scaleflag = True
-    remapflag = False
-    overlap = None
-    maxtry = DEFAULT_MAXTRY
+    settings = {"scale": True, "remap": False, "overlap": None, "maxtry": DEFAULT_MAXTRY}
     basistype = [ntype] * lattice.nbasis
-    while i < len(args):
-        key = args[i]
-        if key == "basis":
-            if i + 3 > len(args):
-                raise LammpsError("Illegal create_atoms basis command: missing argument(s)")
-            ibasis, itype = inumeric(args[i + 1]), inumeric(args[i + 2])
-            if ibasis <= 0 or ibasis > lattice.nbasis or itype <= 0 or itype > system.atoms.ntypes:
-                raise LammpsError(
-                    f"Out of range basis setting '{ibasis} {itype}' in create_atoms command")
-            basistype[ibasis - 1] = itype
-            i += 3
-        elif key == "remap":
-            if i + 2 > len(args):
-                raise LammpsError("Illegal create_atoms remap command: missing argument(s)")
-            remapflag = logical(args[i + 1])
-            i += 2
-        elif key == "units":
-            if i + 2 > len(args):
-                raise LammpsError("Illegal create_atoms units command: missing argument(s)")
-            if args[i + 1] not in ("box", "lattice"):
-                raise LammpsError(f"Unknown create_atoms units option {args[i + 1]}")
-            scaleflag = args[i + 1] == "lattice"
-            i += 2
-        elif key == "overlap":
-            if style != "random":
-                raise LammpsError("Create_atoms overlap can only be used with random style")
-            if i + 2 > len(args):
-                raise LammpsError("Illegal create_atoms command")
-            overlap = numeric(args[i + 1])
-            if overlap <= 0:
-                raise LammpsError(f"Illegal create_atoms overlap value: {fmt(overlap)}")
-            i += 2
-        elif key == "maxtry":
-            if style != "random":
-                raise LammpsError("Create_atoms maxtry can only be used with random style")
-            if i + 2 > len(args):
-                raise LammpsError("Illegal create_atoms command")
-            maxtry = inumeric(args[i + 1])
-            if maxtry <= 0:
-                raise LammpsError(f"Illegal create_atoms maxtry value {maxtry}")
-            i += 2
-        elif key in UNMODELLED_KEYWORDS:
+
+    def read_basis(words: Words) -> None:
+        words.need(2, "create_atoms basis")
+        ibasis, itype = words.int(), words.int()
+        if ibasis <= 0 or ibasis > lattice.nbasis or itype <= 0 or itype > system.atoms.ntypes:
             raise LammpsError(
+                f"Out of range basis setting '{ibasis} {itype}' in create_atoms command")
+        basistype[ibasis - 1] = itype
+
+    def read_remap(words: Words) -> None:
+        settings["remap"] = words.logical("create_atoms remap")
+
+    def read_units(words: Words) -> None:
+        units = words.choice(("box", "lattice"), "Unknown create_atoms units option {word}",
+                             "create_atoms units")
+        settings["scale"] = units == "lattice"
+
+    def random_only(key: str) -> None:
+        if style != "random":
+            raise LammpsError(f"Create_atoms {key} can only be used with random style")
+
+    def read_overlap(words: Words) -> None:
+        random_only("overlap")
+        if not words:
+            raise LammpsError("Illegal create_atoms command")
+        overlap = words.float()
+        if overlap <= 0:
+            raise LammpsError(f"Illegal create_atoms overlap value: {fmt(overlap)}")
+        settings["overlap"] = overlap
+
+    def read_maxtry(words: Words) -> None:
+        random_only("maxtry")
+        if not words:
+            raise LammpsError("Illegal create_atoms command")
+        maxtry = words.int()
+        if maxtry <= 0:
+            raise LammpsError(f"Illegal create_atoms maxtry value {maxtry}")
+        settings["maxtry"] = maxtry
+
+    def unknown(key: str) -> LammpsError:
+        if key in UNMODELLED_KEYWORDS:
+            return LammpsError(
                 f"Create_atoms keyword {key} exists in LAMMPS but is not modelled by pylmp")
-        else:
-            raise LammpsError(f"Illegal create_atoms command option {key}")
+        return LammpsError(f"Illegal create_atoms command option {key}")
+
+    options(words, {"basis": read_basis, "remap": read_remap, "units": read_units,
+                    "overlap": read_overlap, "maxtry": read_maxtry}, unknown)
+    scaleflag, remapflag = settings["scale"], settings["remap"]
+    overlap, maxtry = settings["overlap"], settings["maxtry"]
 
     if ntype <= 0 or ntype > system.atoms.ntypes:
         raise LammpsError("Invalid atom type in create_atoms command")
