@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import domain
+from ..arguments import Words, missing, options
 from ..errors import LammpsError
 from ..numeric import inumeric, numeric
 from ..registry import command
@@ -75,48 +76,48 @@ class _Reader:
         return text.strip(), hint.strip()
 
 
+_NOT_IN_SPHERE = {"bond": "bonds", "angle": "angles", "dihedral": "dihedrals",
+                  "improper": "impropers"}
+
+
+def _unknown_read_data_keyword(key: str) -> LammpsError:
+    if key == "shift":
+        return LammpsError("Cannot use read_data shift without add keyword")
+    for kind, plural in _NOT_IN_SPHERE.items():
+        if key in (f"extra/{kind}/types", f"extra/{kind}/per/atom"):
+            return LammpsError(f"No {plural} allowed with atom style sphere")
+    if key == "extra/special/per/atom":
+        return LammpsError("No bonded interactions allowed with atom style sphere")
+    if key in ("add", "offset", "fix"):
+        return LammpsError(f"Read_data keyword {key} exists in LAMMPS but is not modelled by pylmp")
+    return LammpsError(f"Unknown read_data keyword {key}")
+
+
 @command("read_data")
 def read_data(lmp, args: list[str]) -> None:
     if not args:
-        raise LammpsError("Illegal read_data command: missing argument(s)")
+        raise missing("read_data")
     system = lmp.system
     start = time.perf_counter()
-    coeffs = True
-    group_bit = 0
-    extra_types = 0
-    i = 1
-    while i < len(args):
-        key = args[i]
-        if key == "nocoeff":
-            coeffs = False
-            i += 1
-        elif key in ("group", "extra/atom/types"):
-            if i + 2 > len(args):
-                raise LammpsError(f"Illegal read_data {key} command: missing argument(s)")
-            if key == "group":
-                group_bit = system.groups.create(args[i + 1])
-            else:
-                extra_types = inumeric(args[i + 1])
-                if extra_types < 0:
-                    raise LammpsError(f"Illegal read_data extra/atom/types value {extra_types}")
-            i += 2
-        elif key == "shift":
-            raise LammpsError("Cannot use read_data shift without add keyword")
-        elif key in ("extra/bond/types", "extra/bond/per/atom"):
-            raise LammpsError("No bonds allowed with atom style sphere")
-        elif key in ("extra/angle/types", "extra/angle/per/atom"):
-            raise LammpsError("No angles allowed with atom style sphere")
-        elif key in ("extra/dihedral/types", "extra/dihedral/per/atom"):
-            raise LammpsError("No dihedrals allowed with atom style sphere")
-        elif key in ("extra/improper/types", "extra/improper/per/atom"):
-            raise LammpsError("No impropers allowed with atom style sphere")
-        elif key == "extra/special/per/atom":
-            raise LammpsError("No bonded interactions allowed with atom style sphere")
-        elif key in ("add", "offset", "fix"):
-            raise LammpsError(
-                f"Read_data keyword {key} exists in LAMMPS but is not modelled by pylmp")
-        else:
-            raise LammpsError(f"Unknown read_data keyword {key}")
+    settings = {"coeffs": True, "group_bit": 0, "extra_types": 0}
+
+    def read_nocoeff(words: Words) -> None:
+        settings["coeffs"] = False
+
+    def read_group(words: Words) -> None:
+        settings["group_bit"] = system.groups.create(words.word("read_data group"))
+
+    def read_extra_types(words: Words) -> None:
+        extra_types = words.int("read_data extra/atom/types")
+        if extra_types < 0:
+            raise LammpsError(f"Illegal read_data extra/atom/types value {extra_types}")
+        settings["extra_types"] = extra_types
+
+    options(Words(args, "read_data", pos=1),
+            {"nocoeff": read_nocoeff, "group": read_group, "extra/atom/types": read_extra_types},
+            _unknown_read_data_keyword)
+    coeffs, group_bit, extra_types = (
+        settings["coeffs"], settings["group_bit"], settings["extra_types"])
     check_2d_periodic_z(system)
     if system.box.defined:
         raise LammpsError(
@@ -346,7 +347,7 @@ def write_data(lmp, args: list[str]) -> None:
     if not system.box.defined:
         raise LammpsError("Write_data command before simulation box is defined")
     if not args:
-        raise LammpsError("Illegal write_data command: missing argument(s)")
+        raise missing("write_data")
     for key in args[1:]:
         if key in ("nocoeff", "nofix", "nolabelmap"):
             continue   # sphere data files carry no coefficients, fix sections or labels

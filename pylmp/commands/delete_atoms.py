@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..arguments import Words, missing, options
 from ..errors import LammpsError
-from ..numeric import logical
 from ..registry import command
 from .region import find_region
 
@@ -19,12 +19,12 @@ def delete_atoms(lmp, args: list[str]) -> None:
     if not system.box.defined:
         raise LammpsError("Delete_atoms command before simulation box is defined")
     if not args:
-        raise LammpsError("Illegal delete_atoms command: missing argument(s)")
+        raise missing("delete_atoms")
     style = args[0]
     atoms = system.atoms
     if style in ("group", "region"):
         if len(args) < 2:
-            raise LammpsError(f"Illegal delete_atoms {style} command: missing argument(s)")
+            raise missing(f"delete_atoms {style}")
         if style == "group":
             if system.groups.find(args[1]) < 0:
                 raise LammpsError(
@@ -40,21 +40,23 @@ def delete_atoms(lmp, args: list[str]) -> None:
                           "by pylmp")
     else:
         raise LammpsError(f"Unknown delete_atoms sub-command: {style}")
-    compress = True
-    while i < len(args):
-        key = args[i]
-        if key not in ("compress", "bond", "mol", "condense"):
-            raise LammpsError(f"Unknown delete_atoms option: {key}")
-        if i + 2 > len(args):
-            raise LammpsError(f"Illegal delete_atoms {key} command: missing argument(s)")
-        flag = logical(args[i + 1])
-        if key == "compress":
-            compress = flag
-        elif key in ("bond", "condense") and flag:
-            raise LammpsError(f"Cannot use delete_atoms {key} yes for non-molecular systems")
-        elif key == "mol" and flag:
-            raise LammpsError("Delete_atoms mol yes requires atom attribute molecule")
-        i += 2
+    settings = {"compress": True}
+
+    def flag(key: str):
+        def read(words: Words) -> None:
+            value = words.logical(f"delete_atoms {key}")
+            if key == "compress":
+                settings["compress"] = value
+            elif key in ("bond", "condense") and value:
+                raise LammpsError(f"Cannot use delete_atoms {key} yes for non-molecular systems")
+            elif key == "mol" and value:
+                raise LammpsError("Delete_atoms mol yes requires atom attribute molecule")
+        return read
+
+    options(Words(args, "delete_atoms", pos=i),
+            {key: flag(key) for key in ("compress", "bond", "mol", "condense")},
+            "Unknown delete_atoms option: {word}")
+    compress = settings["compress"]
     natoms_before = atoms.n
     remove_atoms(atoms, doomed())
     if compress:

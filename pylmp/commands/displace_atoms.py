@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..arguments import Words, options
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
 from ..lattice import current_lattice
@@ -31,21 +32,17 @@ def displace_atoms(lmp, args: list[str]) -> None:
             f"Displace_atoms style {style} exists in LAMMPS but is not modelled by pylmp")
     if style not in nargs:
         raise LammpsError(f"Unknown displace_atoms keyword {style}")
-    values = args[2: 2 + nargs[style]]
-    words = args[2 + nargs[style]:]
-    if len(values) < nargs[style]:
-        raise LammpsError("Illegal displace_atoms command: missing argument(s)")
+    words = Words(args, "displace_atoms", pos=2)
+    values = words.take(nargs[style])
     scale = True
-    i = 0
-    while i < len(words):
-        if words[i] != "units":
-            raise LammpsError(f"Unknown displace_atoms keyword {words[i]}")
-        if i + 2 > len(words):
-            raise LammpsError("Illegal displace_atoms units command: missing argument(s)")
-        if words[i + 1] not in ("box", "lattice"):
-            raise LammpsError(f"Unknown displace_atoms units argument {words[i + 1]}")
-        scale = words[i + 1] == "lattice"
-        i += 2
+
+    def read_units(words: Words) -> None:
+        nonlocal scale
+        units = words.choice(("box", "lattice"), "Unknown displace_atoms units argument {word}",
+                             "displace_atoms units")
+        scale = units == "lattice"
+
+    options(words, {"units": read_units}, "Unknown displace_atoms keyword {word}")
     spacing = current_lattice(system).spacings if scale else (1.0, 1.0, 1.0)
     atoms = system.atoms
     rows = np.flatnonzero((atoms.mask & system.groups.bit(group)) != 0)
