@@ -62,6 +62,10 @@ class Words:
         self.pos += n
         return self.words[self.pos - n:self.pos]
 
+    def ahead(self) -> list[str]:
+        """Every word left, without consuming them."""
+        return self.words[self.pos:]
+
     def rest(self) -> list[str]:
         """Every word left."""
         out = self.words[self.pos:]
@@ -108,3 +112,16 @@ def options(words: Words, table: dict[str, Option],
                 raise unknown(key)
             raise LammpsError(unknown.format(word=key))
         handler(words)
+
+
+def options_or(words: Words, table: dict[str, Option], other: Option) -> None:
+    """``options`` where a word that is no keyword of ``table`` goes to ``other`` with the
+    cursor still on it: ``other`` consumes what it reads or raises (fix_modify and
+    compute_modify hand a style's own keywords to the style this way)."""
+    while words:
+        handler = table.get(words.peek())
+        if handler is None:
+            other(words)
+        else:
+            words.pos += 1
+            handler(words)

@@ -57,3 +57,15 @@ def test_options_unknown_may_depend_on_the_word():
         options(Words(["far"], "fix demo"), {}, unknown)
     with pytest.raises(LammpsError, match="^Unknown: near$"):
         options(Words(["near"], "fix demo"), {}, unknown)
+
+
+def test_options_or_hands_other_words_over_in_place():
+    from pylmp.arguments import options_or
+    seen = []
+
+    def other(words):
+        seen.append(words.ahead())
+        words.take(2)
+    options_or(Words(["rate", "3", "own", "1", "rate", "4"], "fix demo"),
+               {"rate": lambda w: seen.append(w.float())}, other)
+    assert seen == [3.0, ["own", "1", "rate", "4"], 4.0]

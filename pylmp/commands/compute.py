@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import re
 
+from ..arguments import Words, missing, options_or
 from ..errors import LammpsError
-from ..numeric import logical, numeric
 from ..registry import command, lookup_style
 
 _COMPUTE_ID = re.compile(r"^[A-Za-z0-9_]+$")
@@ -15,7 +15,7 @@ _COMPUTE_ID = re.compile(r"^[A-Za-z0-9_]+$")
 def create_compute(lmp, args: list[str]):
     """Modify::add_compute: a new compute, stored by ID in input order."""
     if len(args) < 3:
-        raise LammpsError("Illegal compute command: missing argument(s)")
+        raise missing("compute")
     compute_id, group, style_name = args[0], args[1], args[2]
     system = lmp.system
     if compute_id in system.computes:
@@ -59,25 +59,26 @@ def compute_modify(lmp, args: list[str]) -> None:
     the compute's own ``modify_param(words) -> count`` (0: not one of its keywords)."""
     _with_thermo_computes(lmp)
     if len(args) < 2:
-        raise LammpsError("Illegal compute_modify command: missing argument(s)")
+        raise missing("compute_modify")
     target = lmp.system.computes.get(args[0])
     if target is None:
         raise LammpsError(f"Could not find compute_modify ID {args[0]}")
-    words = args[1:]
-    i = 0
-    while i < len(words):
-        key = words[i]
-        if key in ("extra/dof", "extra", "dynamic/dof"):
-            if i + 2 > len(words):
-                raise LammpsError(f"Illegal compute_modify {key} command: missing argument(s)")
-            if key == "dynamic/dof":
-                target.dynamic_user = logical(words[i + 1])
-            else:
-                target.extra_dof = numeric(words[i + 1])
-            i += 2
-            continue
-        used = target.modify_param(words[i:])
+
+    def read_extra_dof(key: str):
+        def read(words: Words) -> None:
+            target.extra_dof = words.float(f"compute_modify {key}")
+        return read
+
+    def read_dynamic(words: Words) -> None:
+        target.dynamic_user = words.logical("compute_modify dynamic/dof")
+
+    def style_keyword(words: Words) -> None:
+        used = target.modify_param(words.ahead())
         if used == 0:
             raise LammpsError(f"Compute {target.id} {target.style_name} does not support "
-                              f"compute_modify {key} command")
-        i += used
+                              f"compute_modify {words.peek()} command")
+        words.take(used)
+
+    options_or(Words(args, "compute_modify", pos=1),
+               {"extra/dof": read_extra_dof("extra/dof"), "extra": read_extra_dof("extra"),
+                "dynamic/dof": read_dynamic}, style_keyword)

@@ -5,8 +5,9 @@ from __future__ import annotations
 
 import re
 
+from ..arguments import Words, missing, options_or
 from ..errors import LammpsError
-from ..numeric import inumeric, logical
+from ..numeric import inumeric
 from ..registry import command, lookup_style, strip_suffix
 
 _FIX_ID = re.compile(r"^[A-Za-z0-9_]+$")
@@ -17,7 +18,7 @@ def fix(lmp, args: list[str]) -> None:
     """fix ID group style args: a new fix appended in input order, or, for an existing ID, a
     fix of the same style built in its place (it keeps its position among the hooks)."""
     if len(args) < 3:
-        raise LammpsError("Illegal fix command: missing argument(s)")
+        raise missing("fix")
     fix_id, group, style_name = args[0], args[1], args[2]
     system = lmp.system
     if not system.box.defined:
@@ -53,7 +54,7 @@ def unfix(lmp, args: list[str]) -> None:
 @command("fix_modify")
 def fix_modify(lmp, args: list[str]) -> None:
     if len(args) < 2:
-        raise LammpsError("Illegal fix_modify command: missing argument(s)")
+        raise missing("fix_modify")
     target = lmp.system.find_fix(args[0])
     if target is None:
         raise LammpsError(f"Could not find fix_modify ID {args[0]}")
@@ -63,39 +64,40 @@ def fix_modify(lmp, args: list[str]) -> None:
 def modify_params(fix, words: list[str]) -> None:
     """The keywords every fix takes (Fix::modify_params); any other keyword goes to the fix's
     own ``modify_param(words) -> count`` (0: not one of its keywords)."""
-    i = 0
-    while i < len(words):
-        key = words[i]
-        if key in ("dynamic/dof", "energy", "virial", "respa"):
-            if i + 2 > len(words):
-                raise LammpsError(f"Illegal fix_modify {key} command: missing argument(s)")
-            value = words[i + 1]
-            if key == "dynamic/dof":
-                fix.dynamic = logical(value)
-            elif key == "energy":
-                fix.thermo_energy = logical(value)
-                if fix.thermo_energy and not getattr(fix, "energy_global_flag", False):
-                    raise _unsupported(fix, key)
-            elif key == "virial":
-                thermo_virial = logical(value)
-                if thermo_virial and not getattr(fix, "virial_global_flag", False):
-                    raise _unsupported(fix, key)
-                if thermo_virial:
-                    # no fix adds to the pressure in pylmp
-                    raise LammpsError("fix_modify virial yes exists in LAMMPS but is not "
-                                      "modelled by pylmp")
-            else:
-                if not getattr(fix, "respa_level_support", False):
-                    raise LammpsError("Illegal fix_modify respa command")
-                # only run_style respa reads the level; pylmp runs verlet, where it has no
-                # effect in LAMMPS either
-                fix.respa_level = inumeric(value) - 1
-            i += 2
-            continue
-        used = fix.modify_param(words[i:])
+
+    def read_dynamic(words: Words) -> None:
+        fix.dynamic = words.logical("fix_modify dynamic/dof")
+
+    def read_energy(words: Words) -> None:
+        fix.thermo_energy = words.logical("fix_modify energy")
+        if fix.thermo_energy and not getattr(fix, "energy_global_flag", False):
+            raise _unsupported(fix, "energy")
+
+    def read_virial(words: Words) -> None:
+        thermo_virial = words.logical("fix_modify virial")
+        if thermo_virial and not getattr(fix, "virial_global_flag", False):
+            raise _unsupported(fix, "virial")
+        if thermo_virial:
+            # no fix adds to the pressure in pylmp
+            raise LammpsError("fix_modify virial yes exists in LAMMPS but is not modelled by pylmp")
+
+    def read_respa(words: Words) -> None:
+        value = words.word("fix_modify respa")
+        if not getattr(fix, "respa_level_support", False):
+            raise LammpsError("Illegal fix_modify respa command")
+        # only run_style respa reads the level; pylmp runs verlet, where it has no effect in
+        # LAMMPS either
+        fix.respa_level = inumeric(value) - 1
+
+    def style_keyword(words: Words) -> None:
+        used = fix.modify_param(words.ahead())
         if used == 0:
-            raise _unsupported(fix, key)
-        i += used
+            raise _unsupported(fix, words.peek())
+        words.take(used)
+
+    options_or(Words(words, "fix_modify"),
+               {"dynamic/dof": read_dynamic, "energy": read_energy, "virial": read_virial,
+                "respa": read_respa}, style_keyword)
 
 
 def _unsupported(fix, key: str) -> LammpsError:
