@@ -3,8 +3,9 @@ live in lmp.system.neighbor and take effect at the next run."""
 
 from __future__ import annotations
 
+from ..arguments import Words, options
 from ..errors import LammpsError
-from ..numeric import inumeric, logical, numeric
+from ..numeric import numeric
 from ..registry import command
 
 
@@ -29,86 +30,75 @@ def neighbor(lmp, args: list[str]) -> None:
     settings.style = args[1]
 
 
-def _value(args: list[str], i: int, what: str) -> str:
-    if i + 2 > len(args):
-        raise LammpsError(f"Illegal neigh_modify {what} command: missing argument(s)")
-    return args[i + 1]
-
-
 @command("neigh_modify")
 def neigh_modify(lmp, args: list[str]) -> None:
     """every N, delay N, check yes/no, once yes/no, page N, one N, binsize X,
     exclude type I J | group G1 G2 | none."""
     system = lmp.system
     s = system.neighbor
-    i = 0
-    while i < len(args):
-        key = args[i]
-        if key == "every":
-            s.every = inumeric(_value(args, i, key))
-            if s.every <= 0:
-                raise LammpsError(f"Invalid neigh_modify every argument: {s.every}")
-            i += 2
-        elif key == "delay":
-            s.delay = inumeric(_value(args, i, key))
-            if s.delay < 0:
-                raise LammpsError(f"Invalid neigh_modify delay argument: {s.delay}")
-            i += 2
-        elif key == "check":
-            s.check = logical(_value(args, i, key))
-            i += 2
-        elif key == "once":
-            s.once = logical(_value(args, i, key))
-            i += 2
-        elif key == "page":
-            s.page = inumeric(_value(args, i, key))
-            i += 2
-        elif key == "one":
-            s.one = inumeric(_value(args, i, key))
-            i += 2
-        elif key == "binsize":
-            binsize = numeric(_value(args, i, key))
-            s.binsize = binsize if binsize > 0.0 else 0.0
-            i += 2
-        elif key == "exclude":
-            i = _exclude(lmp, args, i)
-        elif key == "include":
-            group = _value(args, i, key)
-            if system.groups.find(group) < 0:
-                raise LammpsError(f"Invalid include keyword: group {group} not found")
-            raise LammpsError("Invalid include keyword: atom_modify first command must be used")
-        elif key in ("cluster", "collection/type", "collection/interval"):
-            raise LammpsError(
+
+    def read_every(words: Words) -> None:
+        s.every = words.int("neigh_modify every")
+        if s.every <= 0:
+            raise LammpsError(f"Invalid neigh_modify every argument: {s.every}")
+
+    def read_delay(words: Words) -> None:
+        s.delay = words.int("neigh_modify delay")
+        if s.delay < 0:
+            raise LammpsError(f"Invalid neigh_modify delay argument: {s.delay}")
+
+    def read_check(words: Words) -> None:
+        s.check = words.logical("neigh_modify check")
+
+    def read_once(words: Words) -> None:
+        s.once = words.logical("neigh_modify once")
+
+    def read_page(words: Words) -> None:
+        s.page = words.int("neigh_modify page")
+
+    def read_one(words: Words) -> None:
+        s.one = words.int("neigh_modify one")
+
+    def read_binsize(words: Words) -> None:
+        binsize = words.float("neigh_modify binsize")
+        s.binsize = binsize if binsize > 0.0 else 0.0
+
+    def read_include(words: Words) -> None:
+        group = words.word("neigh_modify include")
+        if system.groups.find(group) < 0:
+            raise LammpsError(f"Invalid include keyword: group {group} not found")
+        raise LammpsError("Invalid include keyword: atom_modify first command must be used")
+
+    def unknown(key: str) -> LammpsError:
+        if key in ("cluster", "collection/type", "collection/interval"):
+            return LammpsError(
                 f"Neigh_modify keyword {key} exists in LAMMPS but is not modelled by pylmp")
-        else:
-            raise LammpsError(f"Unknown neigh_modify keyword: {key}")
+        return LammpsError(f"Unknown neigh_modify keyword: {key}")
+
+    options(Words(args, "neigh_modify"),
+            {"every": read_every, "delay": read_delay, "check": read_check, "once": read_once,
+             "page": read_page, "one": read_one, "binsize": read_binsize,
+             "exclude": lambda words: _exclude(lmp, words), "include": read_include}, unknown)
 
 
-def _exclude(lmp, args: list[str], i: int) -> int:
+def _exclude(lmp, words: Words) -> None:
     system = lmp.system
     s = system.neighbor
-    kind = _value(args, i, "exclude")
+    kind = words.word("neigh_modify exclude")
     if kind == "type":
-        if i + 4 > len(args):
-            raise LammpsError("Illegal neigh_modify exclude type command: missing argument(s)")
-        s.exclude_types.append((inumeric(args[i + 2]), inumeric(args[i + 3])))
-        return i + 4
-    if kind == "group":
-        if i + 4 > len(args):
-            raise LammpsError(
-                "Illegal neigh_modify exclude group command: missing argument(s)")
-        for name in args[i + 2: i + 4]:
+        words.need(2, "neigh_modify exclude type")
+        s.exclude_types.append((words.int(), words.int()))
+    elif kind == "group":
+        names = words.take(2, "neigh_modify exclude group")
+        for name in names:
             if system.groups.find(name) < 0:
                 raise LammpsError(f"Invalid exclude group keyword: group {name} not found")
-        s.exclude_groups.append((system.groups.bit(args[i + 2]), system.groups.bit(args[i + 3])))
-        return i + 4
-    if kind in ("molecule/inter", "molecule/intra"):
-        if i + 3 > len(args):
-            raise LammpsError(
-                "Illegal neigh_modify exclude molecule command: missing argument(s)")
+        s.exclude_groups.append(tuple(system.groups.bit(name) for name in names))
+    elif kind in ("molecule/inter", "molecule/intra"):
+        words.need(1, "neigh_modify exclude molecule")
         raise LammpsError("Neigh_modify exclude molecule requires atom attribute molecule")
-    if kind == "none":
+    elif kind == "none":
         s.exclude_types.clear()
         s.exclude_groups.clear()
-        return i + 2
-    raise LammpsError(f"Unknown neigh_modify exclude keyword: {kind}")
+    else:
+        raise LammpsError(f"Unknown neigh_modify exclude keyword: {kind}")
