@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 
+from .arguments import missing
 from .errors import LammpsError
 from .commands.formatting import fmt, fmt8
 from .numeric import inumeric, numeric
@@ -44,7 +45,7 @@ class Lattice:
 
     def __init__(self, args: list[str], dimension: int, units_style: str):
         if not args:
-            raise LammpsError("Illegal lattice command: missing argument(s)")
+            raise missing("lattice")
         self.style = args[0]
         if self.style not in BASES and self.style != "none":
             raise LammpsError(f"Unknown lattice keyword: {self.style}")
@@ -60,7 +61,7 @@ class Lattice:
         if self.style in (STYLES_3D if dimension == 2 else STYLES_2D):
             raise LammpsError("Lattice style incompatible with simulation dimension")
         if len(args) < 2:
-            raise LammpsError("Illegal lattice command: missing argument(s)")
+            raise missing("lattice")
         self.scale = numeric(args[1])
         if self.scale <= 0.0:
             raise LammpsError(f"Invalid lattice {args[0]} argument: {args[1]}")
@@ -79,7 +80,7 @@ class Lattice:
             key = args[i]
             if key in ("origin", "spacing", "a1", "a2", "a3", "basis"):
                 if i + 4 > len(args):
-                    raise LammpsError(f"Illegal lattice {key} command: missing argument(s)")
+                    raise missing(f"lattice {key}")
                 values = [numeric(w) for w in args[i + 1: i + 4]]
                 if key == "origin":
                     for v in values:
@@ -102,7 +103,7 @@ class Lattice:
                 i += 4
             elif key == "orient":
                 if i + 5 > len(args):
-                    raise LammpsError("Illegal lattice orient command: missing argument(s)")
+                    raise missing("lattice orient")
                 if args[i + 1] not in orient:
                     raise LammpsError(f"Unknown lattice orient argument: {args[i + 1]}")
                 orient[args[i + 1]] = [inumeric(w) for w in args[i + 2: i + 5]]

@@ -6,6 +6,7 @@ import re
 
 import numpy as np
 
+from ..arguments import missing
 from ..errors import LammpsError
 from ..numeric import inumeric
 from ..registry import command
@@ -21,7 +22,7 @@ def group(lmp, args: list[str]) -> None:
     if not system.box.defined:
         raise LammpsError("Group command before simulation box is defined")
     if len(args) < 2:
-        raise LammpsError("Illegal group command: missing argument(s)")
+        raise missing("group")
     groups = system.groups
     atoms = system.atoms
     name, style = args[0], args[1]
@@ -90,7 +91,7 @@ def _members(lmp, args: list[str]):
         return None
     if style in ("type", "id", "molecule"):
         if len(args) < 3:
-            raise LammpsError(f"Illegal group {style} command: missing argument(s)")
+            raise missing(f"group {style}")
         if style == "molecule":
             raise LammpsError("Group molecule command requires atom attribute molecule")
         values = atoms.type if style == "type" else atoms.id
@@ -117,7 +118,7 @@ def _members(lmp, args: list[str]):
     if style in ("subtract", "union", "intersect"):
         minimum = 3 if style == "union" else 4
         if len(args) < minimum:
-            raise LammpsError(f"Illegal group {style} command: missing argument(s)")
+            raise missing(f"group {style}")
         bits = []
         for other in args[2:]:
             if groups.find(other) < 0:

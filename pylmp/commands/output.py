@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import re
 
+from ..arguments import missing
 from ..errors import LammpsError, more_info
 from ..numeric import inumeric
 from ..registry import command, lookup_style
@@ -54,14 +55,14 @@ def _create_dump(lmp, args: list[str], every: int | None = None):
 @command("dump")
 def dump(lmp, args: list[str]) -> None:
     if len(args) < 5:
-        raise LammpsError("Illegal dump command: missing argument(s)")
+        raise missing("dump")
     lmp.output.add_dump(_create_dump(lmp, args))
 
 
 @command("dump_modify")
 def dump_modify(lmp, args: list[str]) -> None:
     if len(args) < 2:
-        raise LammpsError("Illegal dump_modify command: missing argument(s)")
+        raise missing("dump_modify")
     target = lmp.output.find_dump(args[0])
     if target is None:
         raise LammpsError(f"Could not find dump_modify ID: {args[0]}")
@@ -79,7 +80,7 @@ def undump(lmp, args: list[str]) -> None:
 def write_dump(lmp, args: list[str]) -> None:
     """write_dump group style file [args] [modify keyword value ...]: one snapshot now."""
     if len(args) < 3:
-        raise LammpsError("Illegal write_dump command: missing argument(s)")
+        raise missing("write_dump")
     modindex = args.index("modify") if "modify" in args else len(args)
     snapshot = _create_dump(lmp, ["WRITE_DUMP"] + args[:modindex], every=1)
     if modindex < len(args):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+from ..arguments import missing
 from ..errors import LammpsError
 from ..registry import command, lookup_style
 
@@ -15,7 +16,7 @@ def pair_style(lmp, args: list[str]) -> None:
     """pair_style none | style args: the same style as the current one only changes its
     settings (coefficients and contact history are kept); another style replaces it."""
     if not args:
-        raise LammpsError("Illegal pair_style command: missing argument(s)")
+        raise missing("pair_style")
     system = lmp.system
     name = args[0]
     if system.pair is not None and system.pair.name_given == name:
@@ -40,7 +41,7 @@ def pair_coeff(lmp, args: list[str]) -> None:
     if system.pair is None:
         raise LammpsError("Pair_coeff command without a pair style")
     if len(args) < 2:
-        raise LammpsError("Illegal pair_coeff command: missing argument(s)")
+        raise missing("pair_coeff")
     if _INTEGER.match(args[0]) and _INTEGER.match(args[1]) and int(args[1]) < int(args[0]):
         args = [args[1], args[0], *args[2:]]
     system.pair.coeff(args)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import re
 
+from ..arguments import missing
 from ..errors import LammpsError, Where
 from ..numeric import bounds
 from ..registry import command
@@ -17,7 +18,7 @@ _MINIMUM_ARGS = {"processors": 3, "package": 1, "comm_style": 1, "balance": 2, "
 
 def _note(lmp, name: str, args: list[str]) -> None:
     if len(args) < _MINIMUM_ARGS[name]:
-        raise LammpsError(f"Illegal {name} command: missing argument(s)")
+        raise missing(f"{name}")
     lmp.out.message(f"pylmp: '{name}' tunes LAMMPS's parallel performance only; "
                     "pylmp runs one engine on one core and goes on without it")
 
@@ -58,7 +59,7 @@ def timer(lmp, args: list[str]) -> None:
 def partition(lmp, args: list[str]) -> None:
     """partition yes|no N command ...: pylmp is partition 1 of 1."""
     if len(args) < 3:
-        raise LammpsError("Illegal partition command: missing argument(s)")
+        raise missing("partition")
     if args[0] not in ("yes", "no"):
         raise LammpsError(f"Unknown partition keyword: {args[0]}")
     lo, hi = bounds(args[1], 1, 1)

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 from .. import run as verlet
+from ..arguments import missing
 from ..errors import LammpsError, more_info
 from ..numeric import inumeric, logical
 from ..registry import command
@@ -14,7 +15,7 @@ MAXSMALLINT = 0x7FFFFFFF
 @command("run")
 def run(lmp, args: list[str]) -> None:
     if not args:
-        raise LammpsError("Illegal run command: missing argument(s)")
+        raise missing("run")
     system = lmp.system
     if not system.box.defined:
         raise LammpsError("Run command before simulation box is defined" + more_info(33))
@@ -32,7 +33,7 @@ def run(lmp, args: list[str]) -> None:
             i += 1
             continue
         if key in ("start", "stop", "pre", "post", "every") and i + 2 > len(args):
-            raise LammpsError(f"Illegal run {key} command: missing argument(s)")
+            raise missing(f"run {key}")
         if key == "start":
             start = inumeric(args[i + 1])
             i += 2
@@ -47,7 +48,7 @@ def run(lmp, args: list[str]) -> None:
             i += 2
         elif key == "every":
             if i + 3 > len(args):
-                raise LammpsError("Illegal run every command: missing argument(s)")
+                raise missing("run every")
             nevery = inumeric(args[i + 1])
             if nevery <= 0:
                 raise LammpsError(f"Invalid run every argument: {nevery}")

@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 
+from ..arguments import missing
 from ..errors import LammpsError, QuitSignal, Where
 from ..numeric import inumeric, logical
 from ..registry import command
@@ -35,7 +36,7 @@ def _open(path: str, mode: str, what: str):
 @command("print")
 def print_(lmp, args: list[str]) -> None:
     if not args:
-        raise LammpsError("Illegal print command: missing argument(s)")
+        raise missing("print")
     text = lmp.substitute(args[0])
     fp = None
     screen = True
@@ -47,7 +48,7 @@ def print_(lmp, args: list[str]) -> None:
             if key not in ("file", "append", "screen", "universe"):
                 raise LammpsError(f"Unknown print keyword: {key}")
             if i + 2 > len(args):
-                raise LammpsError(f"Illegal print {key} command: missing argument(s)")
+                raise missing(f"print {key}")
             if key in ("file", "append"):
                 if fp is not None:
                     fp.close()
@@ -112,7 +113,7 @@ def label(lmp, args: list[str]) -> None:
 def if_(lmp, args: list[str]) -> None:
     """if BOOLEAN then CMDS... [elif BOOLEAN CMDS...]... [else CMDS...]"""
     if len(args) < 3:
-        raise LammpsError("Illegal if command: missing argument(s)")
+        raise missing("if")
     if args[1] != "then":
         raise LammpsError(f"Illegal if command: expected \"then\" but found \"{args[1]}\"")
     where = lmp.where
@@ -125,7 +126,7 @@ def if_(lmp, args: list[str]) -> None:
     i = end
     while i < len(args):
         if i + 2 > len(args):
-            raise LammpsError("Illegal if then command: missing argument(s)")
+            raise missing("if then")
         if args[i] == "elif":
             test = evaluate_boolean(lmp.substitute(args[i + 1]))
             first = i + 2
@@ -148,7 +149,7 @@ def _block_end(args: list[str], first: int) -> int:
 
 def _run_block(lmp, commands: list[str], kind: str, where: Where) -> None:
     if not commands:
-        raise LammpsError(f"Illegal if {kind} command: missing argument(s)")
+        raise missing(f"if {kind}")
     if any(c == "" for c in commands):
         raise LammpsError(f"Illegal if {kind} command: execute command is empty")
     for text in commands:
@@ -205,7 +206,7 @@ def shell(lmp, args: list[str]) -> None:
         raise LammpsError("The shell command runs programs named by the deck; "
                           "pylmp refuses it unless started with --allow-shell")
     if not args:
-        raise LammpsError("Illegal shell command: missing argument(s)")
+        raise missing("shell")
     sub, rest = args[0], args[1:]
     try:
         if sub == "cd":

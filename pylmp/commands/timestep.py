@@ -3,6 +3,7 @@ simulation time continuous as LAMMPS's Update does."""
 
 from __future__ import annotations
 
+from ..arguments import missing
 from ..errors import LammpsError
 from ..numeric import inumeric, numeric
 from ..registry import command
@@ -32,7 +33,7 @@ def timestep(lmp, args: list[str]) -> None:
 @command("reset_timestep")
 def reset_timestep(lmp, args: list[str]) -> None:
     if not args:
-        raise LammpsError("Illegal reset_timestep command: missing argument(s)")
+        raise missing("reset_timestep")
     system = lmp.system
     newstep = inumeric(args[0])
     newtime = None
@@ -40,7 +41,7 @@ def reset_timestep(lmp, args: list[str]) -> None:
     while i < len(args):
         if args[i] == "time":
             if i + 2 > len(args):
-                raise LammpsError("Illegal reset_timestep time command: missing argument(s)")
+                raise missing("reset_timestep time")
             newtime = numeric(args[i + 1])
             i += 2
         else:

@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 
+from ..arguments import missing
 from ..engine import sums
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
@@ -36,7 +37,7 @@ class Options:
 def velocity(lmp, args: list[str]) -> None:
     system = lmp.system
     if len(args) < 2:
-        raise LammpsError("Illegal velocity command: missing argument(s)")
+        raise missing("velocity")
     if not system.box.defined:
         raise LammpsError("Velocity command before simulation box is defined")
     if system.atoms.n == 0:
@@ -73,7 +74,7 @@ def _seed(word: str) -> int:
 
 def _options(lmp, words: list[str] | None) -> Options:
     if words is None:
-        raise LammpsError("Illegal velocity command: missing argument(s)")
+        raise missing("velocity")
     opts = Options()
     i = 0
     while i < len(words):
@@ -81,7 +82,7 @@ def _options(lmp, words: list[str] | None) -> Options:
         if key not in ("dist", "sum", "mom", "rot", "temp", "bias", "loop", "rigid", "units"):
             raise LammpsError(f"Unknown velocity keyword: {key}")
         if i + 2 > len(words):
-            raise LammpsError(f"Illegal velocity {key} command: missing argument(s)")
+            raise missing(f"velocity {key}")
         value = words[i + 1]
         if key == "dist":
             if value not in ("uniform", "gaussian"):

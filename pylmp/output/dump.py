@@ -9,6 +9,7 @@ import re
 
 import numpy as np
 
+from ..arguments import missing
 from ..errors import LammpsError
 from ..numeric import inumeric, logical
 from . import values
@@ -63,7 +64,7 @@ class Dump:
     # -- dump_modify ------------------------------------------------------------------------
     def modify_params(self, args: list[str]) -> None:
         if not args:
-            raise LammpsError("Illegal dump_modify command: missing argument(s)")
+            raise missing("dump_modify")
         i = 0
         while i < len(args):
             key = args[i]
@@ -76,7 +77,7 @@ class Dump:
             if key in ("append", "balance", "buffer", "delay", "every", "fileper", "first",
                        "flush", "format", "colname", "header", "maxfiles", "nfile", "pad",
                        "pbc", "skip", "sort", "units", "time") and i + nargs > len(args):
-                raise LammpsError(f"Illegal dump_modify {key} command: missing argument(s)")
+                raise missing(f"dump_modify {key}")
             value = args[i + 1] if i + 1 < len(args) else ""
             if key == "append":
                 self.append_flag = logical(value)
@@ -145,7 +146,7 @@ class Dump:
         elif key == "colname" and value == "default":
             self.colnames = {}
         else:
-            raise LammpsError(f"Illegal dump_modify {key} command: missing argument(s)")
+            raise missing(f"dump_modify {key}")
 
     def _set_every(self, word: str) -> None:
         if word.startswith("v_"):

@@ -6,6 +6,7 @@ computes thermo_temp, thermo_press and thermo_pe and starts with thermo_style on
 
 from __future__ import annotations
 
+from ..arguments import missing
 from ..commands.compute import create_compute
 from ..errors import LammpsError
 from ..numeric import inumeric
@@ -54,7 +55,7 @@ class OutputSchedule:
     def create_thermo(self, args: list[str]) -> None:
         """thermo_style: a new Thermo (its thermo_modify settings start over)."""
         if not args:
-            raise LammpsError("Illegal thermo_style command: missing argument(s)")
+            raise missing("thermo_style")
         if self.thermo.modified:
             self.lmp.out.warning(
                 "New thermo_style command, previous thermo_modify settings will be lost")

@@ -8,6 +8,7 @@ import math
 import re
 
 from .. import domain
+from ..arguments import missing
 from ..engine import sums
 from ..errors import LammpsError, more_info
 from ..numeric import inumeric, logical
@@ -289,7 +290,7 @@ class Thermo:
 
     def modify_params(self, args: list[str]) -> None:
         if not args:
-            raise LammpsError("Illegal thermo_modify command: missing argument(s)")
+            raise missing("thermo_modify")
         self.modified = True
         system = self.lmp.system
         i = 0
@@ -298,7 +299,7 @@ class Thermo:
 
             def need(n, key=key, i=i):
                 if i + n > len(args):
-                    raise LammpsError(f"Illegal thermo_modify {key} command: missing argument(s)")
+                    raise missing(f"thermo_modify {key}")
 
             if key == "temp":
                 need(2)

@@ -12,6 +12,7 @@ import re
 import time
 from dataclasses import dataclass, field
 
+from ..arguments import missing
 from ..errors import LammpsError, more_info
 from ..numeric import inumeric, numeric
 from . import cformat
@@ -93,7 +94,7 @@ class Variables:
     # -- the variable command --------------------------------------------------------------
     def command(self, args: list[str]) -> None:
         if len(args) < 2:
-            raise LammpsError("Illegal variable command: missing argument(s)")
+            raise missing("variable")
         name, style = args[0], args[1]
         if style == "delete":
             if len(args) != 2:
@@ -131,14 +132,14 @@ class Variables:
 
     def _define_index(self, name, rest, existing):
         if not rest:
-            raise LammpsError("Illegal variable index command: missing argument(s)")
+            raise missing("variable index")
         if existing is not None:
             return None
         return Variable(name, "index", values=list(rest), count=len(rest))
 
     def _define_loop(self, name, rest, existing):
         if not rest:
-            raise LammpsError("Illegal variable loop command: missing argument(s)")
+            raise missing("variable loop")
         if existing is not None:
             return None
         pad = rest[-1] == "pad"
@@ -160,7 +161,7 @@ class Variables:
 
     def _define_world(self, name, rest, existing):
         if not rest:
-            raise LammpsError("Illegal variable world command: missing argument(s)")
+            raise missing("variable world")
         if existing is not None:
             return None
         if len(rest) != 1:
@@ -205,7 +206,7 @@ class Variables:
 
     def _define_equal(self, name, rest, existing):
         if not rest:
-            raise LammpsError("Illegal variable equal command: missing argument(s)")
+            raise missing("variable equal")
         return Variable(name, "equal", formula=" ".join(rest), count=1)
 
     def _define_internal(self, name, rest, existing):
@@ -221,7 +222,7 @@ class Variables:
     def next(self, names: list[str]) -> bool:
         """Step every listed variable; True if one ran out (it is deleted, as in LAMMPS)."""
         if not names:
-            raise LammpsError("Illegal next command: missing argument(s)")
+            raise missing("next")
         first = None
         for name in names:
             var = self.table.get(name)

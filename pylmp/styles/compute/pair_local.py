@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import missing
 from ...engine import neighbor as neigh_engine
 from ...errors import LammpsError
 from ...registry import style
@@ -30,7 +31,7 @@ class ComputePairLocal(LammpsCompute):
     def __init__(self, lmp, compute_id, group, args):
         super().__init__(lmp, compute_id, group, args)
         if not args:
-            raise LammpsError("Illegal compute pair/local command: missing argument(s)")
+            raise missing("compute pair/local")
         self.values: list = []     # names, or the 0-based extra index of pN
         iarg = 0
         while iarg < len(args):
@@ -50,8 +51,7 @@ class ComputePairLocal(LammpsCompute):
             if args[iarg] != "cutoff":
                 raise LammpsError(f"Unknown compute pair/local keyword: {args[iarg]}")
             if iarg + 2 > len(args):
-                raise LammpsError(
-                    "Illegal compute pair/local cutoff command: missing argument(s)")
+                raise missing("compute pair/local cutoff")
             if args[iarg + 1] == "type":
                 self.by_radius = False
             elif args[iarg + 1] == "radius":

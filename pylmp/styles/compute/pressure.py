@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import missing
 from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute
@@ -29,7 +30,7 @@ class ComputePressure(LammpsCompute):
     def __init__(self, lmp, compute_id, group, args):
         super().__init__(lmp, compute_id, group, args)
         if not args:
-            raise LammpsError("Illegal compute pressure command: missing argument(s)")
+            raise missing("compute pressure")
         if self.groupbit != 1:
             raise LammpsError("Compute pressure must use group all")
         self.id_temp = None if args[0] == "NULL" else args[0]

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import missing
 from ...errors import LammpsError
 from ...output.peratom import ATTRIBUTES, OTHER_STYLE_ATTRIBUTES, attribute
 from ...registry import style
@@ -18,7 +19,7 @@ class ComputePropertyAtom(LammpsCompute):
     def __init__(self, lmp, compute_id, group, args):
         super().__init__(lmp, compute_id, group, args)
         if not args:
-            raise LammpsError("Illegal compute property/atom command: missing argument(s)")
+            raise missing("compute property/atom")
         for name in args:
             if name in ATTRIBUTES:
                 continue

@@ -13,6 +13,7 @@ import re
 
 import numpy as np
 
+from ...arguments import missing
 from ...engine import sums
 from ...errors import LammpsError, more_info
 from ...numeric import inumeric
@@ -44,7 +45,7 @@ class ComputeReduce(LammpsCompute):
     def __init__(self, lmp, compute_id, group, args):
         super().__init__(lmp, compute_id, group, args)
         if len(args) < 2:
-            raise LammpsError("Illegal compute reduce command: missing argument(s)")
+            raise missing("compute reduce")
         if args[0] not in MODES:
             raise LammpsError(f"Unknown compute reduce mode: {args[0]}")
         self.mode = MODES[args[0]]
@@ -59,7 +60,7 @@ class ComputeReduce(LammpsCompute):
             key = words[i]
             if key == "replace":
                 if i + 3 > len(words):
-                    raise LammpsError("Illegal compute reduce replace command: missing argument(s)")
+                    raise missing("compute reduce replace")
                 if self.mode not in (sums.MINN, sums.MAXX):
                     raise LammpsError("Compute reduce replace requires min or max mode")
                 col1 = inumeric(words[i + 1]) - 1
@@ -77,7 +78,7 @@ class ComputeReduce(LammpsCompute):
                 i += 3
             elif key == "inputs":
                 if i + 2 > len(words):
-                    raise LammpsError("Illegal compute reduce inputs command: missing argument(s)")
+                    raise missing("compute reduce inputs")
                 if words[i + 1] == "local":
                     raise LammpsError("Compute {} inputs must be all local")
                 if words[i + 1] != "peratom":
@@ -86,7 +87,7 @@ class ComputeReduce(LammpsCompute):
             else:
                 raise LammpsError(f"Unknown compute reduce keyword: {key}")
         if not self.inputs:
-            raise LammpsError("Illegal compute reduce command: missing argument(s)")
+            raise missing("compute reduce")
         for inp in self.inputs:
             self._check(inp)
         if len(self.inputs) == 1:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import missing
 from ...errors import LammpsError
 from ...numeric import logical
 from ...output.cformat import to_python
@@ -25,7 +26,7 @@ class DumpAtom(Dump):
     def modify_param(self, args: list[str]) -> int:
         if args[0] in ("scale", "image"):
             if len(args) < 2:
-                raise LammpsError(f"Illegal dump_modify {args[0]} command: missing argument(s)")
+                raise missing(f"dump_modify {args[0]}")
             setattr(self, args[0] + "_flag", logical(args[1]))
             return 2
         return 0

@@ -10,6 +10,7 @@ import re
 
 import numpy as np
 
+from ...arguments import missing
 from ...errors import LammpsError, more_info
 from ...numeric import numeric
 from ...output import values
@@ -110,12 +111,12 @@ class DumpCustom(Dump):
         key = args[0]
         if key == "thresh":
             if len(args) < 2:
-                raise LammpsError("Illegal dump_modify thresh command: missing argument(s)")
+                raise missing("dump_modify thresh")
             if args[1] == "none":
                 self.thresh = []
                 return 2
             if len(args) < 4:
-                raise LammpsError("Illegal dump_modify thresh command: missing argument(s)")
+                raise missing("dump_modify thresh")
             word, op, value = args[1], args[2], args[3]
             try:
                 column = self._parse(word)
@@ -132,7 +133,7 @@ class DumpCustom(Dump):
             return 4
         if key == "region":
             if len(args) < 2:
-                raise LammpsError("Illegal dump_modify command: missing argument(s)")
+                raise missing("dump_modify")
             if args[1] == "none":
                 self.region_id = None
             elif args[1] not in self.system.regions:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import missing
 from ...engine.body_forces import add_force
 from ...errors import LammpsError
 from ...numeric import inumeric, numeric
@@ -28,7 +29,7 @@ class FixAddForce(Fix):
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         if len(args) < 3:
-            raise LammpsError("Illegal fix addforce command: missing argument(s)")
+            raise missing("fix addforce")
         self.values = np.zeros(3)
         self.variables: dict[int, str] = {}   # component -> equal-style variable name
         for k, word in enumerate(args[:3]):
@@ -45,7 +46,7 @@ class FixAddForce(Fix):
             if key not in ("every", "region", "energy"):
                 raise LammpsError(f"Unknown fix addforce keyword: {key}")
             if i + 2 > len(args):
-                raise LammpsError(f"Illegal fix addforce {key} command: missing argument(s)")
+                raise missing(f"fix addforce {key}")
             value = args[i + 1]
             if key == "every":
                 self.nevery = inumeric(value)

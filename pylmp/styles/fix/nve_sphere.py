@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import missing
 from ...engine.integrate import nve_sphere_final, nve_sphere_initial
 from ...errors import LammpsError
 from ...registry import style
@@ -26,8 +27,7 @@ class FixNVESphere(Fix):
         while i < len(args):
             if args[i] == "update":
                 if i + 2 > len(args):
-                    raise LammpsError(
-                        "Illegal fix nve/sphere update command: missing argument(s)")
+                    raise missing("fix nve/sphere update")
                 if args[i + 1] not in ("dipole", "dipole/dlm"):
                     raise LammpsError(
                         f"Unknown keyword in fix nve/sphere update command: {args[i + 1]}")

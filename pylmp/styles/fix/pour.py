@@ -13,6 +13,7 @@ import math
 import numba
 import numpy as np
 
+from ...arguments import missing
 from ...engine.random_park import RanPark
 from ...errors import LammpsError
 from ...numeric import inumeric, numeric
@@ -189,7 +190,7 @@ class FixPour(Fix):
 
         def need(count: int, what: str) -> None:
             if iarg + count > len(args):
-                raise LammpsError(f"Illegal pour {what} command: missing argument(s)")
+                raise missing(f"pour {what}")
 
         iarg = 0
         while iarg < len(args):
@@ -260,14 +261,14 @@ class FixPour(Fix):
         kind = args[iarg + 1]
         if kind == "one":
             if iarg + 3 > len(args):
-                raise LammpsError("Illegal pour diam one command: missing argument(s)")
+                raise missing("pour diam one")
             self.dstyle = DIAM_ONE
             self.radius_one = 0.5 * numeric(args[iarg + 2])
             self.radius_max = self.radius_one
             return iarg + 3
         if kind == "range":
             if iarg + 4 > len(args):
-                raise LammpsError("Illegal pour diam range command: missing argument(s)")
+                raise missing("pour diam range")
             self.dstyle = DIAM_RANGE
             self.radius_lo = 0.5 * numeric(args[iarg + 2])
             self.radius_hi = 0.5 * numeric(args[iarg + 3])
@@ -279,12 +280,12 @@ class FixPour(Fix):
             return iarg + 4
         if kind == "poly":
             if iarg + 3 > len(args):
-                raise LammpsError("Illegal pour diam poly command: missing argument(s)")
+                raise missing("pour diam poly")
             npoly = inumeric(args[iarg + 2])
             if npoly <= 0:
                 raise LammpsError(f"Illegal fix pour poly number: {npoly}")
             if iarg + 3 + 2 * npoly > len(args):
-                raise LammpsError("Illegal pour diam poly command: missing argument(s)")
+                raise missing("pour diam poly")
             self.dstyle = DIAM_POLY
             self.radius_poly, self.frac_poly = [], []
             self.radius_max = 0.0

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import missing
 from ...engine.body_forces import set_force
 from ...errors import LammpsError
 from ...numeric import numeric
@@ -23,7 +24,7 @@ class FixSetForce(Fix):
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         if len(args) < 3:
-            raise LammpsError("Illegal fix setforce command: missing argument(s)")
+            raise missing("fix setforce")
         self.values = np.zeros(3)
         self.set_component = np.zeros(3, dtype=np.bool_)
         self.variables: dict[int, str] = {}   # component -> equal-style variable name
@@ -40,7 +41,7 @@ class FixSetForce(Fix):
             if args[i] != "region":
                 raise LammpsError(f"Unknown fix setforce keyword: {args[i]}")
             if i + 2 > len(args):
-                raise LammpsError("Illegal fix setforce region command: missing argument(s)")
+                raise missing("fix setforce region")
             self.region_id = args[i + 1]
             self._region()
             i += 2

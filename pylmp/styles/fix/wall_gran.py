@@ -16,6 +16,7 @@ import math
 
 import numpy as np
 
+from ...arguments import missing
 from ...engine import walls
 from ...errors import LammpsError
 from ...numeric import numeric
@@ -49,7 +50,7 @@ class FixWallGran(Fix):
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         if not args:
-            raise LammpsError("Illegal fix wall/gran command: missing argument(s)")
+            raise missing("fix wall/gran")
         if self.system.atom_style != "sphere":
             raise LammpsError("Fix wall/gran requires atom attribute omega")
         if args[0] == "granular":
