@@ -4,9 +4,9 @@
 from __future__ import annotations
 
 from .. import run as verlet
-from ..arguments import missing
+from ..arguments import Words, missing, options
 from ..errors import LammpsError, more_info
-from ..numeric import inumeric, logical
+from ..numeric import inumeric
 from ..registry import command
 
 MAXSMALLINT = 0x7FFFFFFF
@@ -25,39 +25,40 @@ def run(lmp, args: list[str]) -> None:
     pre = post = True
     nevery = 0
     commands: list[str] = []
-    i = 1
-    while i < len(args):
-        key = args[i]
-        if key == "upto":
-            upto = True
-            i += 1
-            continue
-        if key in ("start", "stop", "pre", "post", "every") and i + 2 > len(args):
-            raise missing(f"run {key}")
-        if key == "start":
-            start = inumeric(args[i + 1])
-            i += 2
-        elif key == "stop":
-            stop = inumeric(args[i + 1])
-            i += 2
-        elif key == "pre":
-            pre = logical(args[i + 1])
-            i += 2
-        elif key == "post":
-            post = logical(args[i + 1])
-            i += 2
-        elif key == "every":
-            if i + 3 > len(args):
-                raise missing("run every")
-            nevery = inumeric(args[i + 1])
-            if nevery <= 0:
-                raise LammpsError(f"Invalid run every argument: {nevery}")
-            commands = args[i + 2:]
-            if commands == ["NULL"]:
-                commands = []
-            i = len(args)
-        else:
-            raise LammpsError(f"Unknown run keyword: {key}")
+
+    def read_upto(words: Words) -> None:
+        nonlocal upto
+        upto = True
+
+    def read_start(words: Words) -> None:
+        nonlocal start
+        start = words.int("run start")
+
+    def read_stop(words: Words) -> None:
+        nonlocal stop
+        stop = words.int("run stop")
+
+    def read_pre(words: Words) -> None:
+        nonlocal pre
+        pre = words.logical("run pre")
+
+    def read_post(words: Words) -> None:
+        nonlocal post
+        post = words.logical("run post")
+
+    def read_every(words: Words) -> None:
+        nonlocal nevery, commands
+        words.need(2, "run every")
+        nevery = words.int()
+        if nevery <= 0:
+            raise LammpsError(f"Invalid run every argument: {nevery}")
+        commands = words.rest()
+        if commands == ["NULL"]:
+            commands = []
+
+    options(Words(args, "run", pos=1),
+            {"upto": read_upto, "start": read_start, "stop": read_stop, "pre": read_pre,
+             "post": read_post, "every": read_every}, "Unknown run keyword: {word}")
 
     step = system.ntimestep
     if not upto:

@@ -7,7 +7,7 @@ import os
 import subprocess
 import sys
 
-from ..arguments import missing
+from ..arguments import Words, missing, options
 from ..errors import LammpsError, QuitSignal, Where
 from ..numeric import inumeric, logical
 from ..registry import command
@@ -41,23 +41,25 @@ def print_(lmp, args: list[str]) -> None:
     fp = None
     screen = True
     universe = False
-    i = 1
-    try:
-        while i < len(args):
-            key = args[i]
-            if key not in ("file", "append", "screen", "universe"):
-                raise LammpsError(f"Unknown print keyword: {key}")
-            if i + 2 > len(args):
-                raise missing(f"print {key}")
+
+    def flag(key: str):
+        def read(words: Words) -> None:
+            nonlocal fp, screen, universe
+            value = words.word(f"print {key}")
             if key in ("file", "append"):
                 if fp is not None:
                     fp.close()
-                fp = _open(args[i + 1], "w" if key == "file" else "a", "print file")
+                fp = _open(value, "w" if key == "file" else "a", "print file")
             elif key == "screen":
-                screen = logical(args[i + 1])
+                screen = logical(value)
             else:
-                universe = logical(args[i + 1])
-            i += 2
+                universe = logical(value)
+        return read
+
+    try:
+        options(Words(args, "print", pos=1),
+                {key: flag(key) for key in ("file", "append", "screen", "universe")},
+                "Unknown print keyword: {word}")
         if screen:
             lmp.out.message(text)
         if fp is not None:

@@ -3,7 +3,7 @@ simulation time continuous as LAMMPS's Update does."""
 
 from __future__ import annotations
 
-from ..arguments import missing
+from ..arguments import Words, missing, options
 from ..errors import LammpsError
 from ..numeric import inumeric, numeric
 from ..registry import command
@@ -37,15 +37,13 @@ def reset_timestep(lmp, args: list[str]) -> None:
     system = lmp.system
     newstep = inumeric(args[0])
     newtime = None
-    i = 1
-    while i < len(args):
-        if args[i] == "time":
-            if i + 2 > len(args):
-                raise missing("reset_timestep time")
-            newtime = numeric(args[i + 1])
-            i += 2
-        else:
-            raise LammpsError(f"Unknown reset_timestep option {args[i]}")
+
+    def read_time(words: Words) -> None:
+        nonlocal newtime
+        newtime = words.float("reset_timestep time")
+
+    options(Words(args, "reset_timestep", pos=1), {"time": read_time},
+            "Unknown reset_timestep option {word}")
     if newstep < 0:
         raise LammpsError("Timestep must be >= 0")
     if system.dumps:
