@@ -8,12 +8,12 @@ import math
 
 import numpy as np
 
-from ..arguments import missing
+from ..arguments import Words, missing, options
 from ..engine import sums
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
 from ..lattice import current_lattice
-from ..numeric import inumeric, logical, numeric
+from ..numeric import inumeric, numeric
 from ..registry import command, lookup_style
 
 WARMUP = 100
@@ -76,42 +76,45 @@ def _options(lmp, words: list[str] | None) -> Options:
     if words is None:
         raise missing("velocity")
     opts = Options()
-    i = 0
-    while i < len(words):
-        key = words[i]
-        if key not in ("dist", "sum", "mom", "rot", "temp", "bias", "loop", "rigid", "units"):
-            raise LammpsError(f"Unknown velocity keyword: {key}")
-        if i + 2 > len(words):
-            raise missing(f"velocity {key}")
-        value = words[i + 1]
-        if key == "dist":
-            if value not in ("uniform", "gaussian"):
-                raise LammpsError(f"Unknown velocity dist argument: {value}")
-            opts.dist = value
-        elif key in ("sum", "mom", "rot", "bias"):
-            setattr(opts, key, logical(value))
-        elif key == "temp":
-            compute = lmp.system.computes.get(value)
-            if compute is None:
-                raise LammpsError(f"Could not find velocity temperature compute ID: {value}")
-            if not compute.tempflag:
-                raise LammpsError(
-                    f"Velocity temperature compute {value} does not compute temperature")
-            opts.temp = compute
-        elif key == "loop":
-            if value not in ("all", "local", "geom"):
-                raise LammpsError(f"Unknown velocity loop argument: {value}")
-            opts.loop = value
-        elif key == "rigid":
-            if lmp.system.find_fix(value) is None:
-                raise LammpsError(f"Fix ID {value} for velocity does not exist")
-            raise LammpsError("Velocity keyword rigid exists in LAMMPS but is not modelled by "
-                              "pylmp (no rigid-body fixes)")
-        elif key == "units":
-            if value not in ("box", "lattice"):
-                raise LammpsError(f"Unknown velocity units argument: {value}")
-            opts.scale = value == "lattice"
-        i += 2
+
+    def read_dist(words: Words) -> None:
+        opts.dist = words.choice(("uniform", "gaussian"), "Unknown velocity dist argument: {word}",
+                                 "velocity dist")
+
+    def read_flag(key: str):
+        def read(words: Words) -> None:
+            setattr(opts, key, words.logical(f"velocity {key}"))
+        return read
+
+    def read_temp(words: Words) -> None:
+        value = words.word("velocity temp")
+        compute = lmp.system.computes.get(value)
+        if compute is None:
+            raise LammpsError(f"Could not find velocity temperature compute ID: {value}")
+        if not compute.tempflag:
+            raise LammpsError(f"Velocity temperature compute {value} does not compute temperature")
+        opts.temp = compute
+
+    def read_loop(words: Words) -> None:
+        opts.loop = words.choice(("all", "local", "geom"), "Unknown velocity loop argument: {word}",
+                                 "velocity loop")
+
+    def read_rigid(words: Words) -> None:
+        value = words.word("velocity rigid")
+        if lmp.system.find_fix(value) is None:
+            raise LammpsError(f"Fix ID {value} for velocity does not exist")
+        raise LammpsError("Velocity keyword rigid exists in LAMMPS but is not modelled by "
+                          "pylmp (no rigid-body fixes)")
+
+    def read_units(words: Words) -> None:
+        units = words.choice(("box", "lattice"), "Unknown velocity units argument: {word}",
+                             "velocity units")
+        opts.scale = units == "lattice"
+
+    options(Words(words, "velocity"),
+            {"dist": read_dist, **{key: read_flag(key) for key in ("sum", "mom", "rot", "bias")},
+             "temp": read_temp, "loop": read_loop, "rigid": read_rigid, "units": read_units},
+            "Unknown velocity keyword: {word}")
     if opts.bias and opts.temp is None:
         raise LammpsError("Cannot use velocity bias command without temp keyword")
     if opts.bias:
