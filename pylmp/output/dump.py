@@ -9,14 +9,17 @@ import re
 
 import numpy as np
 
-from ..arguments import missing
+from ..arguments import Words, missing, options_or
 from ..errors import LammpsError
-from ..numeric import inumeric, logical
+from ..numeric import inumeric
 from . import values
 from .cformat import compile_format
 
 # dump_modify keywords of LAMMPS's Dump that pylmp does not model
 _NOT_MODELLED = ("every/time", "triclinic/general")
+# dump_modify's yes/no keywords and the attribute each sets
+_FLAGS = {"append": "append_flag", "first": "first_flag", "flush": "flush_flag",
+          "header": "header_flag", "pbc": "pbc_flag", "units": "unit_flag", "time": "time_flag"}
 
 
 class Dump:
@@ -65,80 +68,94 @@ class Dump:
     def modify_params(self, args: list[str]) -> None:
         if not args:
             raise missing("dump_modify")
-        i = 0
-        while i < len(args):
-            key = args[i]
-            if key in ("format", "colname") and i + 2 <= len(args) and args[i + 1] in (
-                    "none", "default"):
-                self._reset(key, args[i + 1])
-                i += 2
-                continue
-            nargs = 3 if key in ("format", "colname") else 2
-            if key in ("append", "balance", "buffer", "delay", "every", "fileper", "first",
-                       "flush", "format", "colname", "header", "maxfiles", "nfile", "pad",
-                       "pbc", "skip", "sort", "units", "time") and i + nargs > len(args):
-                raise missing(f"dump_modify {key}")
-            value = args[i + 1] if i + 1 < len(args) else ""
-            if key == "append":
-                self.append_flag = logical(value)
-            elif key in ("balance", "buffer"):
-                logical(value)   # how ranks share or buffer the writing: no effect on one rank
-            elif key == "delay":
-                self.delaystep = inumeric(value)
-            elif key == "every":
-                self._set_every(value)
-            elif key in ("fileper", "nfile"):
-                if not self.multiproc:
-                    raise LammpsError(f"Cannot use dump_modify {key} without % in dump file name")
-                inumeric(value)   # files per group of ranks: one rank writes one file
-            elif key == "first":
-                self.first_flag = logical(value)
-            elif key == "flush":
-                self.flush_flag = logical(value)
-            elif key == "format":
-                if value == "line":
-                    self.format_line_user = args[i + 2]
-                elif not self.modify_format(value, args[i + 2]):
-                    raise LammpsError(f"Unknown dump_modify format keyword: {value}")
-            elif key == "colname":
-                icol = self.colname_index(value)
-                if icol < 0:
-                    raise LammpsError(
-                        f"Incorrect dump_modify arguments: colname {value} {args[i + 2]}")
-                self.colnames[icol] = args[i + 2]
-            elif key == "header":
-                self.header_flag = logical(value)
-            elif key == "maxfiles":
-                if not self.multifile:
-                    raise LammpsError("Cannot use dump_modify maxfiles without * in dump file "
-                                      "name")
-                self.maxfiles = inumeric(value)
-            elif key == "pad":
-                pad = inumeric(value)
-                if pad < 0:
-                    raise LammpsError(f"Invalid dump_modify pad argument: {pad}")
-                self.padflag = pad
-            elif key == "pbc":
-                self.pbc_flag = logical(value)
-            elif key == "skip":
-                if not value.startswith("v_"):
-                    raise LammpsError("Illegal dump_modify command")
-                self.skip_var = value[2:]
-            elif key == "sort":
-                self._set_sort(value)
-            elif key == "units":
-                self.unit_flag = logical(value)
-            elif key == "time":
-                self.time_flag = logical(value)
-            elif key in _NOT_MODELLED:
-                raise LammpsError(f"dump_modify {key} is not supported by pylmp")
-            else:
-                used = self.modify_param(args[i:])
-                if not used:
-                    raise LammpsError(f"Unknown dump_modify keyword: {key}")
-                i += used
-                continue
-            i += nargs
+        table = {key: self._flag(key, attribute) for key, attribute in _FLAGS.items()}
+        table.update({key: self._not_modelled(key) for key in _NOT_MODELLED})
+        table.update({
+            "balance": self._flag("balance", None), "buffer": self._flag("buffer", None),
+            "delay": self._modify_delay, "every": self._modify_every,
+            "fileper": self._files_per_rank("fileper"), "nfile": self._files_per_rank("nfile"),
+            "format": self._modify_format, "colname": self._modify_colname,
+            "maxfiles": self._modify_maxfiles, "pad": self._modify_pad, "skip": self._modify_skip,
+            "sort": self._modify_sort})
+        options_or(Words(args, "dump_modify"), table, self._style_keyword)
+
+    def _flag(self, key: str, attribute: str | None):
+        """A yes/no keyword; with no attribute, one that changes nothing on one rank (how
+        ranks share or buffer the writing)."""
+        def read(words: Words) -> None:
+            value = words.logical(f"dump_modify {key}")
+            if attribute is not None:
+                setattr(self, attribute, value)
+        return read
+
+    @staticmethod
+    def _not_modelled(key: str):
+        def read(words: Words) -> None:
+            raise LammpsError(f"dump_modify {key} is not supported by pylmp")
+        return read
+
+    def _modify_delay(self, words: Words) -> None:
+        self.delaystep = words.int("dump_modify delay")
+
+    def _modify_every(self, words: Words) -> None:
+        self._set_every(words.word("dump_modify every"))
+
+    def _files_per_rank(self, key: str):
+        def read(words: Words) -> None:
+            value = words.word(f"dump_modify {key}")
+            if not self.multiproc:
+                raise LammpsError(f"Cannot use dump_modify {key} without % in dump file name")
+            inumeric(value)   # files per group of ranks: one rank writes one file
+        return read
+
+    def _modify_format(self, words: Words) -> None:
+        words.need(1, "dump_modify format")
+        if words.peek() in ("none", "default"):
+            self._reset("format", words.word())
+            return
+        what, fmt = words.take(2, "dump_modify format")
+        if what == "line":
+            self.format_line_user = fmt
+        elif not self.modify_format(what, fmt):
+            raise LammpsError(f"Unknown dump_modify format keyword: {what}")
+
+    def _modify_colname(self, words: Words) -> None:
+        words.need(1, "dump_modify colname")
+        if words.peek() in ("none", "default"):
+            self._reset("colname", words.word())
+            return
+        column, name = words.take(2, "dump_modify colname")
+        icol = self.colname_index(column)
+        if icol < 0:
+            raise LammpsError(f"Incorrect dump_modify arguments: colname {column} {name}")
+        self.colnames[icol] = name
+
+    def _modify_maxfiles(self, words: Words) -> None:
+        value = words.word("dump_modify maxfiles")
+        if not self.multifile:
+            raise LammpsError("Cannot use dump_modify maxfiles without * in dump file name")
+        self.maxfiles = inumeric(value)
+
+    def _modify_pad(self, words: Words) -> None:
+        pad = words.int("dump_modify pad")
+        if pad < 0:
+            raise LammpsError(f"Invalid dump_modify pad argument: {pad}")
+        self.padflag = pad
+
+    def _modify_skip(self, words: Words) -> None:
+        value = words.word("dump_modify skip")
+        if not value.startswith("v_"):
+            raise LammpsError("Illegal dump_modify command")
+        self.skip_var = value[2:]
+
+    def _modify_sort(self, words: Words) -> None:
+        self._set_sort(words.word("dump_modify sort"))
+
+    def _style_keyword(self, words: Words) -> None:
+        used = self.modify_param(words.ahead())
+        if not used:
+            raise LammpsError(f"Unknown dump_modify keyword: {words.peek()}")
+        words.take(used)
 
     def _reset(self, key: str, value: str) -> None:
         if key == "format" and value == "none":

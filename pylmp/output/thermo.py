@@ -8,10 +8,10 @@ import math
 import re
 
 from .. import domain
-from ..arguments import missing
+from ..arguments import Words, missing, options
 from ..engine import sums
 from ..errors import LammpsError, more_info
-from ..numeric import inumeric, logical
+from ..numeric import inumeric
 from ..registry import keyword
 from . import values
 from .cformat import compile_format, cprintf
@@ -292,131 +292,117 @@ class Thermo:
         if not args:
             raise missing("thermo_modify")
         self.modified = True
+        options(Words(args, "thermo_modify"),
+                {"temp": self._modify_temp, "press": self._modify_press,
+                 "lost": lambda words: self._modify_lost(words, "lost"),
+                 "lost/bond": lambda words: self._modify_lost(words, "lost/bond"),
+                 "warn": self._modify_warn, "norm": self._modify_norm,
+                 "flush": self._modify_flush, "line": self._modify_line,
+                 "colname": self._modify_colname, "format": self._modify_format},
+                "Unknown thermo_modify keyword: {word}")
+
+    def _modify_temp(self, words: Words) -> None:
+        new_id = words.word("thermo_modify temp")
+        if self.index_temp < 0:
+            raise LammpsError("Thermo style does not use temp")
         system = self.lmp.system
-        i = 0
-        while i < len(args):
-            key = args[i]
+        temperature = system.computes.get(new_id)
+        if temperature is None:
+            raise LammpsError(f"Could not find thermo_modify temperature compute {new_id}")
+        if not temperature.tempflag:
+            raise LammpsError(f"Thermo_modify compute {new_id} does not compute temperature")
+        self.compute_ids[self.index_temp] = new_id
+        self.temperature = temperature
+        if temperature.groupbit != 1:
+            self.lmp.out.warning("Temperature for thermo pressure is not for group all")
+        if self.index_press_scalar >= 0:
+            pid = self.compute_ids[self.index_press_scalar]
+        elif self.index_press_vector >= 0:
+            pid = self.compute_ids[self.index_press_vector]
+        else:
+            pid = ID_PRESS
+        pcompute = system.computes.get(pid)
+        if pcompute is None:
+            raise LammpsError(f"Pressure compute {pid} for thermo output does not exist")
+        pcompute.reset_extra_compute_fix(new_id)
 
-            def need(n, key=key, i=i):
-                if i + n > len(args):
-                    raise missing(f"thermo_modify {key}")
+    def _modify_press(self, words: Words) -> None:
+        new_id = words.word("thermo_modify press")
+        if self.index_press_scalar < 0 and self.index_press_vector < 0:
+            raise LammpsError("Thermo style does not use press")
+        if self.index_press_scalar >= 0:
+            self.compute_ids[self.index_press_scalar] = new_id
+        if self.index_press_vector >= 0:
+            self.compute_ids[self.index_press_vector] = new_id
+        pressure = self.lmp.system.computes.get(new_id)
+        if pressure is None:
+            raise LammpsError(f"Could not find thermo_modify pressure compute {new_id}")
+        if not getattr(pressure, "pressflag", False):
+            raise LammpsError(f"Thermo_modify compute {new_id} does not compute pressure")
+        self.pressure = pressure
 
-            if key == "temp":
-                need(2)
-                if self.index_temp < 0:
-                    raise LammpsError("Thermo style does not use temp")
-                new_id = args[i + 1]
-                temperature = system.computes.get(new_id)
-                if temperature is None:
-                    raise LammpsError(
-                        f"Could not find thermo_modify temperature compute {new_id}")
-                if not temperature.tempflag:
-                    raise LammpsError(f"Thermo_modify compute {new_id} does not compute temperature")
-                self.compute_ids[self.index_temp] = new_id
-                self.temperature = temperature
-                if temperature.groupbit != 1:
-                    self.lmp.out.warning("Temperature for thermo pressure is not for group all")
-                if self.index_press_scalar >= 0:
-                    pid = self.compute_ids[self.index_press_scalar]
-                elif self.index_press_vector >= 0:
-                    pid = self.compute_ids[self.index_press_vector]
-                else:
-                    pid = ID_PRESS
-                pcompute = system.computes.get(pid)
-                if pcompute is None:
-                    raise LammpsError(f"Pressure compute {pid} for thermo output does not exist")
-                pcompute.reset_extra_compute_fix(new_id)
-                i += 2
-            elif key == "press":
-                need(2)
-                if self.index_press_scalar < 0 and self.index_press_vector < 0:
-                    raise LammpsError("Thermo style does not use press")
-                new_id = args[i + 1]
-                if self.index_press_scalar >= 0:
-                    self.compute_ids[self.index_press_scalar] = new_id
-                if self.index_press_vector >= 0:
-                    self.compute_ids[self.index_press_vector] = new_id
-                pressure = system.computes.get(new_id)
-                if pressure is None:
-                    raise LammpsError(f"Could not find thermo_modify pressure compute {new_id}")
-                if not getattr(pressure, "pressflag", False):
-                    raise LammpsError(f"Thermo_modify compute {new_id} does not compute pressure")
-                self.pressure = pressure
-                i += 2
-            elif key in ("lost", "lost/bond"):
-                need(2)
-                value = args[i + 1]
-                if value not in ("ignore", "warn", "error"):
-                    raise LammpsError(f"Unknown thermo_modify {key} argument: {value}")
-                if key == "lost":
-                    self.lostflag = value
-                else:
-                    self.lostbond = value
-                i += 2
-            elif key == "warn":
-                need(2)
-                out = self.lmp.out
-                value = args[i + 1]
-                if value == "ignore":
-                    out.maxwarn = -1
-                elif value == "always":
-                    out.maxwarn = 0
-                elif value in ("reset", "default"):
-                    out.numwarn = 0
-                    self.warnbefore = False
-                    if value == "default":
-                        out.maxwarn = 100
-                else:
-                    out.maxwarn = inumeric(value)
-                i += 2
-            elif key == "norm":
-                need(2)
-                self.normuser = logical(args[i + 1])
-                i += 2
-            elif key == "flush":
-                need(2)
-                self.flushflag = logical(args[i + 1])
-                i += 2
-            elif key == "line":
-                need(2)
-                value = args[i + 1]
-                if value not in (ONELINE, MULTILINE, YAMLLINE):
-                    raise LammpsError(f"Unknown thermo_modify line argument: {value}")
-                self.lineflag = value
-                i += 2
-            elif key == "colname":
-                need(2)
-                if args[i + 1] == "default":
-                    self.keyword_user = [""] * len(self.keyword_user)
-                    i += 2
-                    continue
-                need(3)
-                self.keyword_user[self._column(args[i + 1], "colname")] = args[i + 2]
-                i += 3
-            elif key == "format":
-                need(2)
-                if args[i + 1] == "none":
-                    self.format_line_user = self.format_int_user = self.format_float_user = ""
-                    self.format_column_user = [""] * len(self.format_column_user)
-                    i += 2
-                    continue
-                need(3)
-                what, fmt = args[i + 1], args[i + 2]
-                if what == "line":
-                    self.format_line_user = fmt
-                elif what == "int":
-                    found = fmt.find("%")
-                    if found < 0 or fmt.find("d", found) < 0:
-                        raise LammpsError(
-                            "Thermo_modify int format does not contain a d conversion character")
-                    self.format_int_user = fmt
-                elif what == "float":
-                    self.format_float_user = fmt
-                else:
-                    self.format_column_user[self._column(what, "format")] = fmt
-                i += 3
-            else:
-                raise LammpsError(f"Unknown thermo_modify keyword: {key}")
+    def _modify_lost(self, words: Words, key: str) -> None:
+        value = words.choice(("ignore", "warn", "error"),
+                             f"Unknown thermo_modify {key} argument: {{word}}",
+                             f"thermo_modify {key}")
+        if key == "lost":
+            self.lostflag = value
+        else:
+            self.lostbond = value
+
+    def _modify_warn(self, words: Words) -> None:
+        value = words.word("thermo_modify warn")
+        out = self.lmp.out
+        if value == "ignore":
+            out.maxwarn = -1
+        elif value == "always":
+            out.maxwarn = 0
+        elif value in ("reset", "default"):
+            out.numwarn = 0
+            self.warnbefore = False
+            if value == "default":
+                out.maxwarn = 100
+        else:
+            out.maxwarn = inumeric(value)
+
+    def _modify_norm(self, words: Words) -> None:
+        self.normuser = words.logical("thermo_modify norm")
+
+    def _modify_flush(self, words: Words) -> None:
+        self.flushflag = words.logical("thermo_modify flush")
+
+    def _modify_line(self, words: Words) -> None:
+        self.lineflag = words.choice((ONELINE, MULTILINE, YAMLLINE),
+                                     "Unknown thermo_modify line argument: {word}",
+                                     "thermo_modify line")
+
+    def _modify_colname(self, words: Words) -> None:
+        column = words.word("thermo_modify colname")
+        if column == "default":
+            self.keyword_user = [""] * len(self.keyword_user)
+            return
+        name = words.word("thermo_modify colname")
+        self.keyword_user[self._column(column, "colname")] = name
+
+    def _modify_format(self, words: Words) -> None:
+        what = words.word("thermo_modify format")
+        if what == "none":
+            self.format_line_user = self.format_int_user = self.format_float_user = ""
+            self.format_column_user = [""] * len(self.format_column_user)
+            return
+        fmt = words.word("thermo_modify format")
+        if what == "line":
+            self.format_line_user = fmt
+        elif what == "int":
+            found = fmt.find("%")
+            if found < 0 or fmt.find("d", found) < 0:
+                raise LammpsError(
+                    "Thermo_modify int format does not contain a d conversion character")
+            self.format_int_user = fmt
+        elif what == "float":
+            self.format_float_user = fmt
+        else:
+            self.format_column_user[self._column(what, "format")] = fmt
 
     # -- run setup --------------------------------------------------------------------------
     def init(self) -> None:
