@@ -7,10 +7,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...arguments import missing
+from ...arguments import Words, missing, options
 from ...engine.body_forces import add_force
 from ...errors import LammpsError
-from ...numeric import inumeric, numeric
+from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
 
@@ -40,27 +40,25 @@ class FixAddForce(Fix):
         self.nevery = 1
         self.region_id = None
         self.energy_variable = None
-        i = 3
-        while i < len(args):
-            key = args[i]
-            if key not in ("every", "region", "energy"):
-                raise LammpsError(f"Unknown fix addforce keyword: {key}")
-            if i + 2 > len(args):
-                raise missing(f"fix addforce {key}")
-            value = args[i + 1]
-            if key == "every":
-                self.nevery = inumeric(value)
-                if self.nevery <= 0:
-                    raise LammpsError(f"Invalid fix addforce every argument: {self.nevery}")
-            elif key == "region":
-                self.region_id = value
-                self._region()
-            else:
-                if not value.startswith("v_"):
-                    raise LammpsError(f"Invalid fix addforce energy argument: {value}")
-                self.energy_variable = value[2:]
-            i += 2
+        options(Words(args, "fix addforce", pos=3),
+                {"every": self._read_every, "region": self._read_region,
+                 "energy": self._read_energy}, "Unknown fix addforce keyword: {word}")
         self.foriginal = np.zeros(4)
+
+    def _read_every(self, words: Words) -> None:
+        self.nevery = words.int("fix addforce every")
+        if self.nevery <= 0:
+            raise LammpsError(f"Invalid fix addforce every argument: {self.nevery}")
+
+    def _read_region(self, words: Words) -> None:
+        self.region_id = words.word("fix addforce region")
+        self._region()
+
+    def _read_energy(self, words: Words) -> None:
+        value = words.word("fix addforce energy")
+        if not value.startswith("v_"):
+            raise LammpsError(f"Invalid fix addforce energy argument: {value}")
+        self.energy_variable = value[2:]
 
     def _region(self):
         region = self.system.regions.get(self.region_id)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...arguments import missing
+from ...arguments import Words, options
 from ...engine.integrate import nve_sphere_final, nve_sphere_initial
 from ...errors import LammpsError
 from ...registry import style
@@ -23,25 +23,23 @@ class FixNVESphere(Fix):
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         self.inertia = SPHERE_INERTIA
-        i = 0
-        while i < len(args):
-            if args[i] == "update":
-                if i + 2 > len(args):
-                    raise missing("fix nve/sphere update")
-                if args[i + 1] not in ("dipole", "dipole/dlm"):
-                    raise LammpsError(
-                        f"Unknown keyword in fix nve/sphere update command: {args[i + 1]}")
-                # atom_style sphere has no dipole moment, the only style pylmp models
-                raise LammpsError("Fix nve/sphere update dipole requires atom attribute mu")
-            if args[i] == "disc":
-                if self.system.dimension != 2:
-                    raise LammpsError("Fix nve/sphere disc requires 2d simulation")
-                self.inertia = DISC_INERTIA
-                i += 1
-                continue
-            raise LammpsError(f"Unknown keyword in fix nve/sphere command: {args[i]}")
+        options(Words(args, "fix nve/sphere"), {"update": self._read_update, "disc": self._read_disc},
+                "Unknown keyword in fix nve/sphere command: {word}")
         if self.system.atom_style != "sphere":
             raise LammpsError("Fix nve/sphere requires atom attribute omega")
+
+    @staticmethod
+    def _read_update(words: Words) -> None:
+        words.choice(("dipole", "dipole/dlm"),
+                     "Unknown keyword in fix nve/sphere update command: {word}",
+                     "fix nve/sphere update")
+        # atom_style sphere has no dipole moment, the only style pylmp models
+        raise LammpsError("Fix nve/sphere update dipole requires atom attribute mu")
+
+    def _read_disc(self, words: Words) -> None:
+        if self.system.dimension != 2:
+            raise LammpsError("Fix nve/sphere disc requires 2d simulation")
+        self.inertia = DISC_INERTIA
 
     def init(self) -> None:
         a = self.system.atoms

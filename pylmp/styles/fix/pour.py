@@ -13,10 +13,10 @@ import math
 import numba
 import numpy as np
 
-from ...arguments import missing
+from ...arguments import Words, options
 from ...engine.random_park import RanPark
 from ...errors import LammpsError
-from ...numeric import inumeric, numeric
+from ...numeric import inumeric
 from ...registry import style
 from ..base import Fix
 
@@ -186,114 +186,92 @@ class FixPour(Fix):
         self.rate = 0.0
         self.vxlo = self.vxhi = self.vylo = self.vyhi = self.vy = self.vz = 0.0
         self.rigid = self.shake = False
-        dimension = self.system.dimension
+        options(Words(args, "fix pour"),
+                {"region": self._read_region, "mol": self._molecule_keyword("mol"),
+                 "molfrac": self._molecule_keyword("molfrac"),
+                 "rigid": self._molecule_fix("rigid"), "shake": self._molecule_fix("shake"),
+                 "id": self._read_id, "ignore": self._read_ignore, "diam": self._read_diam,
+                 "dens": self._read_dens, "vol": self._read_vol, "rate": self._read_rate,
+                 "vel": self._read_vel},
+                "Illegal fix pour command argument: {word}")
 
-        def need(count: int, what: str) -> None:
-            if iarg + count > len(args):
-                raise missing(f"pour {what}")
+    def _read_region(self, words: Words) -> None:
+        name = words.word("pour region")
+        region = self.system.regions.get(name)
+        if region is None:
+            raise LammpsError(f"Fix pour region {name} does not exist")
+        self.region = region
 
-        iarg = 0
-        while iarg < len(args):
-            word = args[iarg]
-            if word == "region":
-                need(2, "region")
-                region = self.system.regions.get(args[iarg + 1])
-                if region is None:
-                    raise LammpsError(f"Fix pour region {args[iarg + 1]} does not exist")
-                self.region = region
-                iarg += 2
-            elif word in ("mol", "molfrac"):
-                raise LammpsError(
-                    f"Fix pour keyword {word} exists in LAMMPS but is not modelled by pylmp "
-                    "(molecule templates are not supported)")
-            elif word in ("rigid", "shake"):
-                need(2, word)
-                setattr(self, word, True)
-                iarg += 2
-            elif word == "id":
-                need(2, "id")
-                if args[iarg + 1] == "max":
-                    self.idnext = False
-                elif args[iarg + 1] == "next":
-                    self.idnext = True
-                else:
-                    raise LammpsError(f"Illegal fix pour command id argument: {args[iarg + 1]}")
-                iarg += 2
-            elif word == "ignore":
-                # only line and triangle particles are ignored; atom_style sphere has none
-                iarg += 1
-            elif word == "diam":
-                need(2, "diam")
-                iarg = self._diam(args, iarg)
-            elif word == "dens":
-                need(3, "dens")
-                self.density_lo = numeric(args[iarg + 1])
-                self.density_hi = numeric(args[iarg + 2])
-                if self.density_lo > self.density_hi:
-                    raise LammpsError(
-                        f"Illegal fix pour densities: {_fmt(self.density_lo)} exceeds "
-                        f"{_fmt(self.density_hi)}")
-                iarg += 3
-            elif word == "vol":
-                need(3, "vol")
-                self.volfrac = numeric(args[iarg + 1])
-                self.maxattempt = inumeric(args[iarg + 2])
-                iarg += 3
-            elif word == "rate":
-                need(2, "rate")
-                self.rate = numeric(args[iarg + 1])
-                iarg += 2
-            elif word == "vel":
-                if dimension == 3:
-                    need(6, "vel")
-                    self.vxlo, self.vxhi, self.vylo, self.vyhi, self.vz = (
-                        numeric(w) for w in args[iarg + 1: iarg + 6])
-                    iarg += 6
-                else:
-                    need(4, "vel")
-                    self.vxlo, self.vxhi, self.vy = (numeric(w) for w in args[iarg + 1: iarg + 4])
-                    self.vz = 0.0
-                    iarg += 4
-            else:
-                raise LammpsError(f"Illegal fix pour command argument: {word}")
+    @staticmethod
+    def _molecule_keyword(key: str):
+        def read(words: Words) -> None:
+            raise LammpsError(
+                f"Fix pour keyword {key} exists in LAMMPS but is not modelled by pylmp "
+                "(molecule templates are not supported)")
+        return read
 
-    def _diam(self, args: list[str], iarg: int) -> int:
-        kind = args[iarg + 1]
+    def _molecule_fix(self, key: str):
+        """rigid or shake with its fix ID: refused later, as there is no molecule template."""
+        def read(words: Words) -> None:
+            words.word(f"pour {key}")
+            setattr(self, key, True)
+        return read
+
+    def _read_id(self, words: Words) -> None:
+        self.idnext = words.choice(("max", "next"), "Illegal fix pour command id argument: {word}",
+                                   "pour id") == "next"
+
+    def _read_ignore(self, words: Words) -> None:
+        """Only line and triangle particles are ignored; atom_style sphere has none."""
+
+    def _read_dens(self, words: Words) -> None:
+        self.density_lo, self.density_hi = words.floats(2, "pour dens")
+        if self.density_lo > self.density_hi:
+            raise LammpsError(
+                f"Illegal fix pour densities: {_fmt(self.density_lo)} exceeds "
+                f"{_fmt(self.density_hi)}")
+
+    def _read_vol(self, words: Words) -> None:
+        words.need(2, "pour vol")
+        self.volfrac = words.float()
+        self.maxattempt = words.int()
+
+    def _read_rate(self, words: Words) -> None:
+        self.rate = words.float("pour rate")
+
+    def _read_vel(self, words: Words) -> None:
+        if self.system.dimension == 3:
+            self.vxlo, self.vxhi, self.vylo, self.vyhi, self.vz = words.floats(5, "pour vel")
+        else:
+            self.vxlo, self.vxhi, self.vy = words.floats(3, "pour vel")
+            self.vz = 0.0
+
+    def _read_diam(self, words: Words) -> None:
+        kind = words.word("pour diam")
         if kind == "one":
-            if iarg + 3 > len(args):
-                raise missing("pour diam one")
             self.dstyle = DIAM_ONE
-            self.radius_one = 0.5 * numeric(args[iarg + 2])
+            self.radius_one = 0.5 * words.float("pour diam one")
             self.radius_max = self.radius_one
-            return iarg + 3
-        if kind == "range":
-            if iarg + 4 > len(args):
-                raise missing("pour diam range")
+        elif kind == "range":
             self.dstyle = DIAM_RANGE
-            self.radius_lo = 0.5 * numeric(args[iarg + 2])
-            self.radius_hi = 0.5 * numeric(args[iarg + 3])
+            diameters = words.floats(2, "pour diam range")
+            self.radius_lo, self.radius_hi = 0.5 * diameters[0], 0.5 * diameters[1]
             if self.radius_lo > self.radius_hi:
                 raise LammpsError(
                     f"Illegal fix pour radii: {_fmt(self.radius_lo)} exceeds "
                     f"{_fmt(self.radius_hi)}")
             self.radius_max = self.radius_hi
-            return iarg + 4
-        if kind == "poly":
-            if iarg + 3 > len(args):
-                raise missing("pour diam poly")
-            npoly = inumeric(args[iarg + 2])
+        elif kind == "poly":
+            npoly = words.int("pour diam poly")
             if npoly <= 0:
                 raise LammpsError(f"Illegal fix pour poly number: {npoly}")
-            if iarg + 3 + 2 * npoly > len(args):
-                raise missing("pour diam poly")
+            words.need(2 * npoly, "pour diam poly")
             self.dstyle = DIAM_POLY
             self.radius_poly, self.frac_poly = [], []
             self.radius_max = 0.0
-            iarg += 3
             for _ in range(npoly):
-                radius = 0.5 * numeric(args[iarg])
-                frac = numeric(args[iarg + 1])
-                iarg += 2
+                radius = 0.5 * words.float()
+                frac = words.float()
                 if radius <= 0.0:
                     raise LammpsError(f"Illegal fix pour poly radius: {_fmt(radius)}")
                 if frac < 0.0:
@@ -306,8 +284,8 @@ class FixPour(Fix):
                 total += frac
             if abs(total - 1.0) > POLY_SUM_SMALL:
                 raise LammpsError("Fix pour polydisperse fractions do not sum to 1.0")
-            return iarg
-        raise LammpsError("Illegal fix pour command")
+        else:
+            raise LammpsError("Illegal fix pour command")
 
     def _insertion_volume(self) -> None:
         """The block or z-cylinder to insert into; it must lie inside the box."""

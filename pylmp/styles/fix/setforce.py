@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...arguments import missing
+from ...arguments import Words, missing, options
 from ...engine.body_forces import set_force
 from ...errors import LammpsError
 from ...numeric import numeric
@@ -36,16 +36,13 @@ class FixSetForce(Fix):
                 self.values[k] = numeric(word)
                 self.set_component[k] = True
         self.region_id = None
-        i = 3
-        while i < len(args):
-            if args[i] != "region":
-                raise LammpsError(f"Unknown fix setforce keyword: {args[i]}")
-            if i + 2 > len(args):
-                raise missing("fix setforce region")
-            self.region_id = args[i + 1]
-            self._region()
-            i += 2
+        options(Words(args, "fix setforce", pos=3), {"region": self._read_region},
+                "Unknown fix setforce keyword: {word}")
         self.foriginal = np.zeros(3)
+
+    def _read_region(self, words: Words) -> None:
+        self.region_id = words.word("fix setforce region")
+        self._region()
 
     def _region(self):
         region = self.system.regions.get(self.region_id)
