@@ -23,7 +23,8 @@ class FixNVESphere(Fix):
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         self.inertia = SPHERE_INERTIA
-        options(Words(args, "fix nve/sphere"), {"update": self._read_update, "disc": self._read_disc},
+        options(Words(args, "fix nve/sphere"),
+                {"update": self._read_update, "disc": self._read_disc},
                 "Unknown keyword in fix nve/sphere command: {word}")
         if self.system.atom_style != "sphere":
             raise LammpsError("Fix nve/sphere requires atom attribute omega")
