@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...arguments import missing
+from ...arguments import Words, missing, options
 from ...engine import neighbor as neigh_engine
 from ...errors import LammpsError
 from ...registry import style
@@ -47,19 +47,8 @@ class ComputePairLocal(LammpsCompute):
                 break
             iarg += 1
         self.by_radius = False
-        while iarg < len(args):
-            if args[iarg] != "cutoff":
-                raise LammpsError(f"Unknown compute pair/local keyword: {args[iarg]}")
-            if iarg + 2 > len(args):
-                raise missing("compute pair/local cutoff")
-            if args[iarg + 1] == "type":
-                self.by_radius = False
-            elif args[iarg + 1] == "radius":
-                self.by_radius = True
-            else:
-                raise LammpsError(
-                    f"Unknown compute pair/local cutoff keyword: {args[iarg + 1]}")
-            iarg += 2
+        options(Words(args, "compute pair/local", pos=iarg), {"cutoff": self._read_cutoff},
+                "Unknown compute pair/local keyword: {word}")
         if not self.values:
             raise LammpsError(f"Unknown compute pair/local keyword: {args[0]}")
         self.size_local_cols = 0 if len(self.values) == 1 else len(self.values)
@@ -68,6 +57,11 @@ class ComputePairLocal(LammpsCompute):
         self._built_on = None                     # the perpetual list our list was made from
         self._list = None
         self.invoked_local = -1
+
+    def _read_cutoff(self, words: Words) -> None:
+        self.by_radius = words.choice(("type", "radius"),
+                                      "Unknown compute pair/local cutoff keyword: {word}",
+                                      "compute pair/local cutoff") == "radius"
 
     def init(self) -> None:
         pair = self.system.pair

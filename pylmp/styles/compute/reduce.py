@@ -13,10 +13,9 @@ import re
 
 import numpy as np
 
-from ...arguments import missing
+from ...arguments import Words, missing, options
 from ...engine import sums
 from ...errors import LammpsError, more_info
-from ...numeric import inumeric
 from ...output import values
 from ...output.expand import expand_args
 from ...registry import style
@@ -56,36 +55,9 @@ class ComputeReduce(LammpsCompute):
             self.inputs.append(self._parse_input(words[i]))
             i += 1
         self.replace: dict[int, int] = {}
-        while i < len(words):
-            key = words[i]
-            if key == "replace":
-                if i + 3 > len(words):
-                    raise missing("compute reduce replace")
-                if self.mode not in (sums.MINN, sums.MAXX):
-                    raise LammpsError("Compute reduce replace requires min or max mode")
-                col1 = inumeric(words[i + 1]) - 1
-                col2 = inumeric(words[i + 2]) - 1
-                if col1 < 0 or col1 >= len(self.inputs):
-                    raise LammpsError(
-                        f"Invalid compute reduce replace first column index {col1}")
-                if col2 < 0 or col2 >= len(self.inputs):
-                    raise LammpsError(
-                        f"Invalid compute reduce replace second column index {col2}")
-                if col1 == col2:
-                    # LAMMPS 22 Jul 2025 prints this message with its placeholder unfilled
-                    raise LammpsError("Compute {} replace columns must be different")
-                self.replace[col1] = col2
-                i += 3
-            elif key == "inputs":
-                if i + 2 > len(words):
-                    raise missing("compute reduce inputs")
-                if words[i + 1] == "local":
-                    raise LammpsError("Compute {} inputs must be all local")
-                if words[i + 1] != "peratom":
-                    raise LammpsError(f"Unknown compute reduce inputs argument: {words[i + 1]}")
-                i += 2
-            else:
-                raise LammpsError(f"Unknown compute reduce keyword: {key}")
+        options(Words(words, "compute reduce", pos=i),
+                {"replace": self._read_replace, "inputs": self._read_inputs},
+                "Unknown compute reduce keyword: {word}")
         if not self.inputs:
             raise missing("compute reduce")
         for inp in self.inputs:
@@ -99,6 +71,29 @@ class ComputeReduce(LammpsCompute):
             self.extvector = self.mode in EXTENSIVE
         self.scalar = 0.0
         self.vector = np.zeros(len(self.inputs))
+
+    def _read_replace(self, words: Words) -> None:
+        words.need(2, "compute reduce replace")
+        if self.mode not in (sums.MINN, sums.MAXX):
+            raise LammpsError("Compute reduce replace requires min or max mode")
+        col1 = words.int() - 1
+        col2 = words.int() - 1
+        if col1 < 0 or col1 >= len(self.inputs):
+            raise LammpsError(f"Invalid compute reduce replace first column index {col1}")
+        if col2 < 0 or col2 >= len(self.inputs):
+            raise LammpsError(f"Invalid compute reduce replace second column index {col2}")
+        if col1 == col2:
+            # LAMMPS 22 Jul 2025 prints this message with its placeholder unfilled
+            raise LammpsError("Compute {} replace columns must be different")
+        self.replace[col1] = col2
+
+    @staticmethod
+    def _read_inputs(words: Words) -> None:
+        kind = words.word("compute reduce inputs")
+        if kind == "local":
+            raise LammpsError("Compute {} inputs must be all local")
+        if kind != "peratom":
+            raise LammpsError(f"Unknown compute reduce inputs argument: {kind}")
 
     def _parse_input(self, word: str) -> Input:
         if word in ATOM_VALUES:
