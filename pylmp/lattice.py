@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import math
 
-from .arguments import missing
+from .arguments import Words, missing, options
 from .errors import LammpsError
 from .commands.formatting import fmt, fmt8
-from .numeric import inumeric, numeric
+from .numeric import numeric
 
 BIG = 1.0e30
 
@@ -75,41 +75,42 @@ class Lattice:
             a["a2"][1] = math.sqrt(3.0)
             a["a3"][2] = math.sqrt(8.0 / 3.0)
         spacing = None
-        i = 2
-        while i < len(args):
-            key = args[i]
-            if key in ("origin", "spacing", "a1", "a2", "a3", "basis"):
-                if i + 4 > len(args):
-                    raise missing(f"lattice {key}")
-                values = [numeric(w) for w in args[i + 1: i + 4]]
-                if key == "origin":
+
+        def read_origin(words: Words) -> None:
+            values = words.floats(3, "lattice origin")
+            for v in values:
+                if v < 0.0 or v >= 1.0:
+                    raise LammpsError(f"Invalid lattice origin argument: {fmt(v)}")
+            self.origin = values
+
+        def read_spacing(words: Words) -> None:
+            nonlocal spacing
+            spacing = words.floats(3, "lattice spacing")
+
+        def custom_only(key: str):
+            def read(words: Words) -> None:
+                values = words.floats(3, f"lattice {key}")
+                if self.style != "custom":
+                    raise LammpsError(
+                        f"Invalid {key} option in lattice command for non-custom style")
+                if key == "basis":
                     for v in values:
                         if v < 0.0 or v >= 1.0:
-                            raise LammpsError(f"Invalid lattice origin argument: {fmt(v)}")
-                    self.origin = values
-                elif key == "spacing":
-                    spacing = values
+                            raise LammpsError(f"Invalid lattice basis argument: {fmt(v)}")
+                    self.basis.append(tuple(values))
                 else:
-                    if self.style != "custom":
-                        raise LammpsError(
-                            f"Invalid {key} option in lattice command for non-custom style")
-                    if key == "basis":
-                        for v in values:
-                            if v < 0.0 or v >= 1.0:
-                                raise LammpsError(f"Invalid lattice basis argument: {fmt(v)}")
-                        self.basis.append(tuple(values))
-                    else:
-                        a[key] = values
-                i += 4
-            elif key == "orient":
-                if i + 5 > len(args):
-                    raise missing("lattice orient")
-                if args[i + 1] not in orient:
-                    raise LammpsError(f"Unknown lattice orient argument: {args[i + 1]}")
-                orient[args[i + 1]] = [inumeric(w) for w in args[i + 2: i + 5]]
-                i += 5
-            else:
-                raise LammpsError(f"Unknown lattice keyword: {key}")
+                    a[key] = values
+            return read
+
+        def read_orient(words: Words) -> None:
+            words.need(4, "lattice orient")
+            axis = words.choice(orient, "Unknown lattice orient argument: {word}")
+            orient[axis] = [words.int() for _ in range(3)]
+
+        options(Words(args, "lattice", pos=2),
+                {"origin": read_origin, "spacing": read_spacing, "orient": read_orient,
+                 **{key: custom_only(key) for key in ("a1", "a2", "a3", "basis")}},
+                "Unknown lattice keyword: {word}")
         self.a1, self.a2, self.a3 = a["a1"], a["a2"], a["a3"]
         ox, oy, oz = orient["x"], orient["y"], orient["z"]
         if not self.basis:
