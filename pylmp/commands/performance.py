@@ -18,7 +18,7 @@ _MINIMUM_ARGS = {"processors": 3, "package": 1, "comm_style": 1, "balance": 2, "
 
 def _note(lmp, name: str, args: list[str]) -> None:
     if len(args) < _MINIMUM_ARGS[name]:
-        raise missing(f"{name}")
+        raise missing(name)
     lmp.out.message(f"pylmp: '{name}' tunes LAMMPS's parallel performance only; "
                     "pylmp runs one engine on one core and goes on without it")
 

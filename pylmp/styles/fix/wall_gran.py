@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from ...arguments import missing
+from ...arguments import Words, missing, options
 from ...engine import walls
 from ...errors import LammpsError
 from ...numeric import numeric
@@ -123,34 +123,38 @@ class FixWallGran(Fix):
         self.axis = 0
         self.amplitude = self.period = self.vshear = 0.0
         wall_temperature = False
-        while i < len(args):
-            word = args[i]
-            if word == "wiggle":
-                if i + 4 > len(args):
-                    raise _illegal()
-                self.axis = self._axis(args[i + 1])
-                self.amplitude = numeric(args[i + 2])
-                self.period = numeric(args[i + 3])
-                self.wiggle = True
-                i += 4
-            elif word == "shear":
-                if i + 3 > len(args):
-                    raise _illegal()
-                self.axis = self._axis(args[i + 1])
-                self.vshear = numeric(args[i + 2])
-                self.wshear = True
-                i += 3
-            elif word == "contacts":
-                raise _not_modelled("keyword contacts")
-            elif word == "temperature":
-                if i + 2 > len(args):
-                    raise _illegal()
-                if not args[i + 1].startswith("v_"):
-                    numeric(args[i + 1])
-                wall_temperature = True
-                i += 2
-            else:
+
+        def values(words: Words, n: int) -> list[str]:
+            if len(words) < n:
                 raise _illegal()
+            return words.take(n)
+
+        def read_wiggle(words: Words) -> None:
+            axis, amplitude, period = values(words, 3)
+            self.axis = self._axis(axis)
+            self.amplitude = numeric(amplitude)
+            self.period = numeric(period)
+            self.wiggle = True
+
+        def read_shear(words: Words) -> None:
+            axis, vshear = values(words, 2)
+            self.axis = self._axis(axis)
+            self.vshear = numeric(vshear)
+            self.wshear = True
+
+        def read_contacts(words: Words) -> None:
+            raise _not_modelled("keyword contacts")
+
+        def read_temperature(words: Words) -> None:
+            nonlocal wall_temperature
+            (value,) = values(words, 1)
+            if not value.startswith("v_"):
+                numeric(value)
+            wall_temperature = True
+
+        options(Words(args, "fix wall/gran", pos=i),
+                {"wiggle": read_wiggle, "shear": read_shear, "contacts": read_contacts,
+                 "temperature": read_temperature}, lambda word: _illegal())
         # the classic models have no heat model, so a wall temperature is always an error
         if wall_temperature:
             raise LammpsError("Must define wall temperature with heat model")
