@@ -125,3 +125,15 @@ def options_or(words: Words, table: dict[str, Option], other: Option) -> None:
         else:
             words.pos += 1
             handler(words)
+
+
+def option_count(args: list[str], table: dict[str, Option], what: str) -> int:
+    """One keyword of a style's own ``modify_param(words) -> count``: runs ``table``'s function
+    for ``args[0]`` on the words after it and returns how many words it read (0: ``args[0]`` is
+    no keyword of the style, so the caller reports it)."""
+    read = table.get(args[0])
+    if read is None:
+        return 0
+    words = Words(args, what, pos=1)
+    read(words)
+    return words.pos

@@ -69,3 +69,12 @@ def test_options_or_hands_other_words_over_in_place():
     options_or(Words(["rate", "3", "own", "1", "rate", "4"], "fix demo"),
                {"rate": lambda w: seen.append(w.float())}, other)
     assert seen == [3.0, ["own", "1", "rate", "4"], 4.0]
+
+
+def test_option_count_reports_words_read_or_zero():
+    from pylmp.arguments import option_count
+    table = {"scale": lambda w: w.logical("dump_modify scale")}
+    assert option_count(["scale", "no", "image", "yes"], table, "dump_modify") == 2
+    assert option_count(["image", "yes"], table, "dump_modify") == 0
+    with pytest.raises(LammpsError, match=r"^Illegal dump_modify scale command: missing"):
+        option_count(["scale"], table, "dump_modify")

@@ -5,9 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...arguments import missing
+from ...arguments import option_count
 from ...errors import LammpsError
-from ...numeric import logical
 from ...output.cformat import to_python
 from ...output.dump import Dump
 from ...output.peratom import attribute
@@ -24,12 +23,8 @@ class DumpAtom(Dump):
         self.image_flag = False
 
     def modify_param(self, args: list[str]) -> int:
-        if args[0] in ("scale", "image"):
-            if len(args) < 2:
-                raise missing(f"dump_modify {args[0]}")
-            setattr(self, args[0] + "_flag", logical(args[1]))
-            return 2
-        return 0
+        return option_count(args, {"scale": self._flag("scale", "scale_flag"),
+                                   "image": self._flag("image", "image_flag")}, "dump_modify")
 
     def _names(self) -> list[str]:
         names = ["id", "type"] + (["xs", "ys", "zs"] if self.scale_flag else ["x", "y", "z"])

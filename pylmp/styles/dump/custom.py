@@ -10,7 +10,7 @@ import re
 
 import numpy as np
 
-from ...arguments import missing
+from ...arguments import Words, option_count
 from ...errors import LammpsError, more_info
 from ...numeric import numeric
 from ...output import values
@@ -108,49 +108,49 @@ class DumpCustom(Dump):
         return True
 
     def modify_param(self, args: list[str]) -> int:
-        key = args[0]
-        if key == "thresh":
-            if len(args) < 2:
-                raise missing("dump_modify thresh")
-            if args[1] == "none":
-                self.thresh = []
-                return 2
-            if len(args) < 4:
-                raise missing("dump_modify thresh")
-            word, op, value = args[1], args[2], args[3]
-            try:
-                column = self._parse(word)
-            except LammpsError:
-                raise LammpsError(f"Invalid dump_modify thresh attribute: {word}") from None
-            if column.source == "element":
-                raise LammpsError(f"Invalid dump_modify thresh attribute: {word}")
-            if op not in _THRESH_OPS:
-                raise LammpsError("Invalid dump_modify thresh operator")
-            if op == "|^" or value == "LAST":
-                raise LammpsError("dump_modify thresh with |^ or LAST (changes since the last "
-                                  "snapshot) is not supported by pylmp")
-            self.thresh.append((column, op, numeric(value)))
-            return 4
-        if key == "region":
-            if len(args) < 2:
-                raise missing("dump_modify")
-            if args[1] == "none":
-                self.region_id = None
-            elif args[1] not in self.system.regions:
-                raise LammpsError(f"Dump_modify region {args[1]} does not exist")
-            else:
-                self.region_id = args[1]
-            return 2
-        if key == "element":
-            ntypes = self.system.atoms.ntypes
-            if len(args) < ntypes + 1 or ntypes == 0:
-                raise LammpsError(
-                    "Number of dump_modify element names does not match number of atom types")
-            self.typenames = list(args[1: ntypes + 1])
-            return ntypes + 1
-        if key == "refresh":
-            raise LammpsError("dump_modify refresh is not supported by pylmp")
-        return 0
+        return option_count(args, {"thresh": self._modify_thresh, "region": self._modify_region,
+                                   "element": self._modify_element,
+                                   "refresh": self._modify_refresh}, "dump_modify")
+
+    def _modify_thresh(self, words: Words) -> None:
+        words.need(1, "dump_modify thresh")
+        if words.peek() == "none":
+            words.word()
+            self.thresh = []
+            return
+        word, op, value = words.take(3, "dump_modify thresh")
+        try:
+            column = self._parse(word)
+        except LammpsError:
+            raise LammpsError(f"Invalid dump_modify thresh attribute: {word}") from None
+        if column.source == "element":
+            raise LammpsError(f"Invalid dump_modify thresh attribute: {word}")
+        if op not in _THRESH_OPS:
+            raise LammpsError("Invalid dump_modify thresh operator")
+        if op == "|^" or value == "LAST":
+            raise LammpsError("dump_modify thresh with |^ or LAST (changes since the last "
+                              "snapshot) is not supported by pylmp")
+        self.thresh.append((column, op, numeric(value)))
+
+    def _modify_region(self, words: Words) -> None:
+        name = words.word()
+        if name == "none":
+            self.region_id = None
+        elif name not in self.system.regions:
+            raise LammpsError(f"Dump_modify region {name} does not exist")
+        else:
+            self.region_id = name
+
+    def _modify_element(self, words: Words) -> None:
+        ntypes = self.system.atoms.ntypes
+        if len(words) < ntypes or ntypes == 0:
+            raise LammpsError(
+                "Number of dump_modify element names does not match number of atom types")
+        self.typenames = words.take(ntypes)
+
+    @staticmethod
+    def _modify_refresh(words: Words) -> None:
+        raise LammpsError("dump_modify refresh is not supported by pylmp")
 
     def colname_index(self, word: str) -> int:
         """colname takes a column number or the attribute as written."""
