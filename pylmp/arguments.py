@@ -137,3 +137,12 @@ def option_count(args: list[str], table: dict[str, Option], what: str) -> int:
     words = Words(args, what, pos=1)
     read(words)
     return words.pos
+
+
+def value(settings: dict, key: str, read: Callable[[Words, str], object], what: str) -> Option:
+    """The ``options`` function of a keyword with one value: ``read`` (``Words.int``,
+    ``Words.logical``, ...) converts it, naming ``what`` if it is missing, into
+    ``settings[key]``."""
+    def handler(words: Words) -> None:
+        settings[key] = read(words, what)
+    return handler

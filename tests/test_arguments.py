@@ -78,3 +78,14 @@ def test_option_count_reports_words_read_or_zero():
     assert option_count(["image", "yes"], table, "dump_modify") == 0
     with pytest.raises(LammpsError, match=r"^Illegal dump_modify scale command: missing"):
         option_count(["scale"], table, "dump_modify")
+
+
+def test_value_stores_one_converted_word():
+    from pylmp.arguments import value
+    settings = {"start": None, "pre": True}
+    table = {"start": value(settings, "start", Words.int, "run start"),
+             "pre": value(settings, "pre", Words.logical, "run pre")}
+    options(Words(["pre", "no", "start", "5"], "run"), table, "Unknown run keyword: {word}")
+    assert settings == {"start": 5, "pre": False}
+    with pytest.raises(LammpsError, match=r"^Illegal run start command: missing"):
+        options(Words(["start"], "run"), table, "Unknown run keyword: {word}")

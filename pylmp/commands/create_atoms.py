@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from ..arguments import Words, missing, options
+from ..arguments import Words, missing, options, value
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
 from ..lattice import current_lattice
@@ -133,35 +133,24 @@ def create_atoms(lmp, args: list[str]) -> None:
                 f"Out of range basis setting '{ibasis} {itype}' in create_atoms command")
         basistype[ibasis - 1] = itype
 
-    def read_remap(words: Words) -> None:
-        settings["remap"] = words.logical("create_atoms remap")
-
     def read_units(words: Words) -> None:
         units = words.choice(("box", "lattice"), "Unknown create_atoms units option {word}",
                              "create_atoms units")
         settings["scale"] = units == "lattice"
 
-    def random_only(key: str) -> None:
-        if style != "random":
-            raise LammpsError(f"Create_atoms {key} can only be used with random style")
-
-    def read_overlap(words: Words) -> None:
-        random_only("overlap")
-        if not words:
-            raise LammpsError("Illegal create_atoms command")
-        overlap = words.float()
-        if overlap <= 0:
-            raise LammpsError(f"Illegal create_atoms overlap value: {fmt(overlap)}")
-        settings["overlap"] = overlap
-
-    def read_maxtry(words: Words) -> None:
-        random_only("maxtry")
-        if not words:
-            raise LammpsError("Illegal create_atoms command")
-        maxtry = words.int()
-        if maxtry <= 0:
-            raise LammpsError(f"Illegal create_atoms maxtry value {maxtry}")
-        settings["maxtry"] = maxtry
+    def random_only(key: str, read, invalid):
+        """overlap and maxtry: a positive value, for style random only (``invalid(value)`` is
+        the message for any other)."""
+        def handler(words: Words) -> None:
+            if style != "random":
+                raise LammpsError(f"Create_atoms {key} can only be used with random style")
+            if not words:
+                raise LammpsError("Illegal create_atoms command")
+            number = read(words)
+            if number <= 0:
+                raise LammpsError(invalid(number))
+            settings[key] = number
+        return handler
 
     def unknown(key: str) -> LammpsError:
         if key in UNMODELLED_KEYWORDS:
@@ -169,8 +158,15 @@ def create_atoms(lmp, args: list[str]) -> None:
                 f"Create_atoms keyword {key} exists in LAMMPS but is not modelled by pylmp")
         return LammpsError(f"Illegal create_atoms command option {key}")
 
-    options(words, {"basis": read_basis, "remap": read_remap, "units": read_units,
-                    "overlap": read_overlap, "maxtry": read_maxtry}, unknown)
+    options(words, {"basis": read_basis, "units": read_units,
+                    "remap": value(settings, "remap", Words.logical, "create_atoms remap"),
+                    "overlap": random_only(
+                        "overlap", Words.float,
+                        lambda overlap: f"Illegal create_atoms overlap value: {fmt(overlap)}"),
+                    "maxtry": random_only(
+                        "maxtry", Words.int,
+                        lambda maxtry: f"Illegal create_atoms maxtry value {maxtry}")},
+            unknown)
     scaleflag, remapflag = settings["scale"], settings["remap"]
     overlap, maxtry = settings["overlap"], settings["maxtry"]
 

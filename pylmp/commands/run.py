@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 from .. import run as verlet
-from ..arguments import Words, missing, options
+from ..arguments import Words, missing, options, value
 from ..errors import LammpsError, more_info
 from ..numeric import inumeric
 from ..registry import command
@@ -20,45 +20,29 @@ def run(lmp, args: list[str]) -> None:
     if not system.box.defined:
         raise LammpsError("Run command before simulation box is defined" + more_info(33))
     nsteps_input = inumeric(args[0])
-    upto = False
-    start = stop = None
-    pre = post = True
-    nevery = 0
-    commands: list[str] = []
+    settings = {"upto": False, "start": None, "stop": None, "pre": True, "post": True,
+                "nevery": 0, "commands": []}
 
     def read_upto(words: Words) -> None:
-        nonlocal upto
-        upto = True
-
-    def read_start(words: Words) -> None:
-        nonlocal start
-        start = words.int("run start")
-
-    def read_stop(words: Words) -> None:
-        nonlocal stop
-        stop = words.int("run stop")
-
-    def read_pre(words: Words) -> None:
-        nonlocal pre
-        pre = words.logical("run pre")
-
-    def read_post(words: Words) -> None:
-        nonlocal post
-        post = words.logical("run post")
+        settings["upto"] = True
 
     def read_every(words: Words) -> None:
-        nonlocal nevery, commands
         words.need(2, "run every")
         nevery = words.int()
         if nevery <= 0:
             raise LammpsError(f"Invalid run every argument: {nevery}")
         commands = words.rest()
-        if commands == ["NULL"]:
-            commands = []
+        settings["nevery"] = nevery
+        settings["commands"] = [] if commands == ["NULL"] else commands
 
     options(Words(args, "run", pos=1),
-            {"upto": read_upto, "start": read_start, "stop": read_stop, "pre": read_pre,
-             "post": read_post, "every": read_every}, "Unknown run keyword: {word}")
+            {"upto": read_upto, "every": read_every,
+             **{key: value(settings, key, Words.int, f"run {key}") for key in ("start", "stop")},
+             **{key: value(settings, key, Words.logical, f"run {key}") for key in ("pre", "post")}},
+            "Unknown run keyword: {word}")
+    upto, start, stop = settings["upto"], settings["start"], settings["stop"]
+    pre, post = settings["pre"], settings["post"]
+    nevery, commands = settings["nevery"], settings["commands"]
 
     step = system.ntimestep
     if not upto:

@@ -108,23 +108,30 @@ class Dump:
             inumeric(value)   # files per group of ranks: one rank writes one file
         return read
 
-    def _modify_format(self, words: Words) -> None:
-        words.need(1, "dump_modify format")
+    def _reset_or_pair(self, words: Words, key: str) -> list[str] | None:
+        """format and colname: ``none`` or ``default`` resets (see _reset), else the two
+        words that follow."""
+        words.need(1, f"dump_modify {key}")
         if words.peek() in ("none", "default"):
-            self._reset("format", words.word())
+            self._reset(key, words.word())
+            return None
+        return words.take(2, f"dump_modify {key}")
+
+    def _modify_format(self, words: Words) -> None:
+        pair = self._reset_or_pair(words, "format")
+        if pair is None:
             return
-        what, fmt = words.take(2, "dump_modify format")
+        what, fmt = pair
         if what == "line":
             self.format_line_user = fmt
         elif not self.modify_format(what, fmt):
             raise LammpsError(f"Unknown dump_modify format keyword: {what}")
 
     def _modify_colname(self, words: Words) -> None:
-        words.need(1, "dump_modify colname")
-        if words.peek() in ("none", "default"):
-            self._reset("colname", words.word())
+        pair = self._reset_or_pair(words, "colname")
+        if pair is None:
             return
-        column, name = words.take(2, "dump_modify colname")
+        column, name = pair
         icol = self.colname_index(column)
         if icol < 0:
             raise LammpsError(f"Incorrect dump_modify arguments: colname {column} {name}")
