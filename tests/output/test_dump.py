@@ -55,7 +55,7 @@ run 30
 
 
 def test_dump_modify_file_and_header_keywords(tmp_path):
-    """header no, colname on dump atom, pbc yes (coordinates remapped into the periodic box
+    """header no, colname on dump atom (forgotten by a later scale), pbc yes (coordinates remapped into the periodic box
     between neighbor builds), skip v_name, maxfiles, a per-rank file name, buffer, every
     v_name."""
     deck = SCENE.replace("velocity all create 1.5", "velocity all create 40.0") + """
@@ -64,6 +64,8 @@ dump h all custom 10 h.txt id x vx
 dump_modify h header no sort id buffer no colname -1 VX colname x X
 dump n all atom 10 n.txt
 dump_modify n colname 1 ID colname -5 Y colname -1 IZ sort id
+dump c all atom 10 c.txt
+dump_modify c colname 1 ID scale no sort id
 dump p all custom 1 p%.txt id x y xu ix iy
 dump_modify p pbc yes sort id format float %.12g nfile 1
 dump s all custom 1 s.txt id
@@ -75,7 +77,7 @@ dump v all custom 100 v.txt id vz
 dump_modify v every v_next sort id
 run 30
 """
-    _same_files(tmp_path, deck, ["h.txt", "n.txt", "p0.txt", "s.txt", "m.25.txt", "m.30.txt",
+    _same_files(tmp_path, deck, ["h.txt", "n.txt", "c.txt", "p0.txt", "s.txt", "m.25.txt", "m.30.txt",
                                  "v.txt"])
     assert sorted(f.name for f in (tmp_path / "pylmp").glob("m.*.txt")) == \
         sorted(f.name for f in (tmp_path / "lammps").glob("m.*.txt"))

@@ -74,6 +74,7 @@ READ_DATA.update({
     "rd_shift": "atom_style sphere\nread_data good.data shift 1 1 1",
     "rd_bond_keyword": "atom_style sphere\nread_data good.data extra/bond/per/atom 2",
     "rd_unknown_keyword": "atom_style sphere\nread_data good.data foo",
+    "rd_group_missing": "atom_style sphere\nread_data good.data group",
     "rd_2d_straddle": "atom_style sphere\ndimension 2\nread_data good.data",
     "rd_fixed_outside": "atom_style sphere\nboundary f f f\nread_data outside.data",
     "rd_extra_types": "atom_style sphere\nread_data good.data extra/atom/types 2\n"
@@ -368,6 +369,32 @@ SAME = {
     'vel_zero_empty_group': A2 + 'group e empty\nvelocity e zero linear',
     'vel_temp_not_temperature': A2 + 'compute k all ke\nvelocity all create 1 5 temp k',
 }
+
+# a keyword whose values run out: LAMMPS names the command, or the command and keyword
+SAME.update({
+    'missing_reset_timestep_time': A1 + 'reset_timestep 0 time',
+    'missing_run_start': A1 + 'run 1 start',
+    'missing_run_every': A1 + 'run 1 every 5',
+    'missing_lattice_orient': 'lattice sc 1 orient x 1 0',
+    'missing_lattice_spacing': 'lattice sc 1 spacing 1 1',
+    'missing_neigh_exclude_type': 'neigh_modify exclude type 1',
+    'missing_neigh_exclude_group': A1 + 'neigh_modify exclude group all',
+    'missing_velocity_dist': A2 + 'velocity all create 1 5 dist',
+    'missing_print_screen': 'print hi screen',
+    'missing_create_atoms_basis': A1 + 'create_atoms 1 box basis 1',
+    'missing_create_box_bond_types': REG + 'create_box 1 b bond/types',
+    'missing_set_omega': A2 + 'set group all omega 1 2',
+    'missing_atom_modify_sort': 'atom_modify sort 1',
+    'missing_delete_atoms_compress': A2 + 'delete_atoms group all compress',
+    'missing_displace_atoms_units': A2 + 'displace_atoms all move 1 0 0 units',
+    'missing_comm_modify_cutoff': 'comm_modify cutoff',
+    'missing_fix_modify_energy': A1 + 'fix 1 all nve/sphere\nfix_modify 1 energy',
+    'missing_compute_modify_extra': A1 + 'compute t all temp\ncompute_modify t extra/dof',
+    'missing_thermo_modify_colname': 'thermo_modify colname 1',
+    'bad_thermo_modify_lost': 'thermo_modify lost foo',
+    'missing_dump_modify_format': A1 + 'dump 1 all atom 1 d.txt\ndump_modify 1 format int',
+    'missing_dump_modify_scale': A1 + 'dump 1 all atom 1 d.txt\ndump_modify 1 scale',
+})
 
 # LAMMPS accepts these (or names a feature pylmp lacks); pylmp says it does not model them
 UNMODELLED = {

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...arguments import option_count
+from ...arguments import Words, option_count
 from ...errors import LammpsError
 from ...output.cformat import to_python
 from ...output.dump import Dump
@@ -23,8 +23,18 @@ class DumpAtom(Dump):
         self.image_flag = False
 
     def modify_param(self, args: list[str]) -> int:
-        return option_count(args, {"scale": self._flag("scale", "scale_flag"),
-                                   "image": self._flag("image", "image_flag")}, "dump_modify")
+        return option_count(args, {"scale": self._columns_flag("scale"),
+                                   "image": self._columns_flag("image")}, "dump_modify")
+
+    def _columns_flag(self, key: str):
+        """scale or image yes/no: they change the columns, so names given by colname are
+        forgotten (DumpAtom::modify_param)."""
+        def read(words: Words) -> None:
+            if not words:
+                raise LammpsError("Illegal dump_modify command")
+            setattr(self, key + "_flag", words.logical())
+            self.colnames = {}
+        return read
 
     def _names(self) -> list[str]:
         names = ["id", "type"] + (["xs", "ys", "zs"] if self.scale_flag else ["x", "y", "z"])
