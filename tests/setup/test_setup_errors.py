@@ -394,6 +394,9 @@ SAME.update({
     'bad_thermo_modify_lost': 'thermo_modify lost foo',
     'missing_dump_modify_format': A1 + 'dump 1 all atom 1 d.txt\ndump_modify 1 format int',
     'missing_dump_modify_scale': A1 + 'dump 1 all atom 1 d.txt\ndump_modify 1 scale',
+    'missing_dump_modify_region': A1 + 'dump 1 all custom 1 d.txt id\ndump_modify 1 region',
+    'missing_dump_modify_thresh': A1 + 'dump 1 all custom 1 d.txt id\ndump_modify 1 thresh x <',
+    'missing_dump_modify_element': A2 + 'dump 1 all custom 1 d.txt id\ndump_modify 1 element Fe',
 })
 
 # LAMMPS accepts these (or names a feature pylmp lacks); pylmp says it does not model them
