@@ -10,7 +10,7 @@ import math
 
 from .arguments import Words, missing, options
 from .errors import LammpsError
-from .commands.formatting import fmt, fmt8
+from .formatting import fmt, fmt8
 from .numeric import numeric
 
 BIG = 1.0e30

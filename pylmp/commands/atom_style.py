@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from ..arguments import Words, missing, options
 from ..errors import LammpsError
+from ..formatting import fmt
 from ..lammps_names import LAMMPS_STYLES
 from ..numeric import logical
 from ..registry import command
-from .formatting import fmt
 
 
 @command("atom_style")

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from ..arguments import Words, options
 from ..errors import LammpsError
+from ..formatting import fmt
 from ..numeric import logical
 from ..registry import command
-from .formatting import fmt
 
 
 @command("newton")
@@ -56,16 +56,3 @@ def comm_modify(lmp, args: list[str]) -> None:
     table.update({key: not_modelled(key)
                   for key in ("group", "cutoff/multi", "reduce/multi", "vel/multi")})
     options(Words(args, "comm_modify"), table, "Unknown comm_modify keyword: {word}")
-
-
-def comm_cutoff(lmp) -> float:
-    """Comm::get_comm_cutoff: the larger of the neighbor cutoff and comm_modify cutoff."""
-    return max(float(getattr(lmp.neighbor, "cutneighmax", 0.0) or 0.0),
-               lmp.system.comm_cutoff or 0.0)
-
-
-def warn_zero_comm_cutoff(lmp) -> None:
-    """CommBrick::setup's warning when ghost atoms would not exist at all."""
-    if comm_cutoff(lmp) == 0.0:
-        lmp.out.warning("Communication cutoff is 0.0. No ghost atoms will be generated. "
-                        "Energies and forces may be wrong and atoms may get lost.")

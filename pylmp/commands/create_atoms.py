@@ -11,10 +11,10 @@ import numpy as np
 from ..arguments import Words, missing, options, value
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
+from ..formatting import fmt
 from ..lattice import current_lattice
 from ..registry import command
 from .box import box_message
-from .formatting import fmt
 from .region import find_region
 
 BIG = 1.0e30

@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from .. import run as verlet
+from .. import verlet
 from ..arguments import Words, missing, options, value
 from ..errors import LammpsError, more_info
 from ..numeric import inumeric

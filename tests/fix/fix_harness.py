@@ -1,6 +1,6 @@
 """Differential harness for the fix tests: the same scene run by real LAMMPS (a data file written
 with numpy, per-atom dump every step at full precision) and by pylmp in-process (a System built
-from the same numbers, the real fix commands, pylmp.run's Verlet loop with no pair style).
+from the same numbers, the real fix commands, pylmp.verlet's Verlet loop with no pair style).
 
 The in-process route isolates the fixes from the rest of the pipeline (data file reading, the
 neighbor engine, pair styles, dumps); test_full_decks.py runs whole decks through
@@ -19,7 +19,7 @@ from pylmp.errors import LammpsError
 from pylmp.output.log import Output
 from pylmp.output.timer import Timer
 from pylmp.registry import load_all, lookup_command
-from pylmp.run import run
+from pylmp.verlet import run
 from pylmp.system import System
 
 COLUMNS = ("id type radius mass x y z vx vy vz omegax omegay omegaz "

@@ -16,6 +16,8 @@ import numpy as np
 from ...arguments import Words, options
 from ...engine.random_park import RanPark
 from ...errors import LammpsError
+from ...formatting import fmt as _fmt
+from ...hooks import PRE_EXCHANGE
 from ...numeric import inumeric
 from ...registry import style
 from ..base import Fix
@@ -27,12 +29,6 @@ WARMUP_DRAWS = 30         # LAMMPS discards this many draws of a new generator b
 INT_MIN = -(2 ** 31)
 
 DIAM_ONE, DIAM_RANGE, DIAM_POLY = "one", "range", "poly"
-
-
-def _fmt(value: float) -> str:
-    """A double as LAMMPS's fmt "{}" prints it: shortest round-trip, no trailing '.0'."""
-    text = repr(float(value))
-    return text[:-2] if text.endswith(".0") else text
 
 
 def _c_int(value: float) -> int:
@@ -136,6 +132,7 @@ def _near_mask(x, radius, radius_max, dimension, cylinder, xlo, xhi, ylo, yhi, x
 class FixPour(Fix):
     """fix ID group pour N type seed keyword values ..."""
 
+    hooks = (PRE_EXCHANGE,)
     scalar_flag = True
     extscalar = False
     force_reneighbor = True
