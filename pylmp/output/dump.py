@@ -68,10 +68,11 @@ class Dump:
     def modify_params(self, args: list[str]) -> None:
         if not args:
             raise missing("dump_modify")
-        table = {key: self._flag(key, attribute) for key, attribute in _FLAGS.items()}
-        table.update({key: self._not_modelled(key) for key in _NOT_MODELLED})
+        table = {key: self._modify_flag(key, attribute) for key, attribute in _FLAGS.items()}
+        table.update({key: self._modify_unsupported(key) for key in _NOT_MODELLED})
         table.update({
-            "balance": self._flag("balance", None), "buffer": self._flag("buffer", None),
+            "balance": self._modify_flag("balance", None),
+            "buffer": self._modify_flag("buffer", None),
             "delay": self._modify_delay, "every": self._modify_every,
             "fileper": self._files_per_rank("fileper"), "nfile": self._files_per_rank("nfile"),
             "format": self._modify_format, "colname": self._modify_colname,
@@ -79,7 +80,7 @@ class Dump:
             "sort": self._modify_sort})
         options_or(Words(args, "dump_modify"), table, self._style_keyword)
 
-    def _flag(self, key: str, attribute: str | None):
+    def _modify_flag(self, key: str, attribute: str | None):
         """A yes/no keyword; with no attribute, one that changes nothing on one rank (how
         ranks share or buffer the writing)."""
         def read(words: Words) -> None:
@@ -89,7 +90,7 @@ class Dump:
         return read
 
     @staticmethod
-    def _not_modelled(key: str):
+    def _modify_unsupported(key: str):
         def read(words: Words) -> None:
             raise LammpsError(f"dump_modify {key} is not supported by pylmp")
         return read
