@@ -55,9 +55,9 @@ run 30
 
 
 def test_dump_modify_file_and_header_keywords(tmp_path):
-    """header no, colname on dump atom (forgotten by a later scale), pbc yes (coordinates remapped into the periodic box
-    between neighbor builds), skip v_name, maxfiles, a per-rank file name, buffer, every
-    v_name."""
+    """header no, colname on dump atom (forgotten by a later scale), pbc yes (coordinates
+    remapped into the periodic box between neighbor builds), skip v_name, maxfiles, a per-rank
+    file name, buffer, every v_name."""
     deck = SCENE.replace("velocity all create 1.5", "velocity all create 40.0") + """
 variable odd equal step%2
 dump h all custom 10 h.txt id x vx
@@ -77,8 +77,8 @@ dump v all custom 100 v.txt id vz
 dump_modify v every v_next sort id
 run 30
 """
-    _same_files(tmp_path, deck, ["h.txt", "n.txt", "c.txt", "p0.txt", "s.txt", "m.25.txt", "m.30.txt",
-                                 "v.txt"])
+    _same_files(tmp_path, deck, ["h.txt", "n.txt", "c.txt", "p0.txt", "s.txt", "m.25.txt",
+                                 "m.30.txt", "v.txt"])
     assert sorted(f.name for f in (tmp_path / "pylmp").glob("m.*.txt")) == \
         sorted(f.name for f in (tmp_path / "lammps").glob("m.*.txt"))
 
