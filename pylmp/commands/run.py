@@ -4,8 +4,9 @@
 from __future__ import annotations
 
 from .. import verlet
+from ..arguments import Words, missing, options, value
 from ..errors import LammpsError, more_info
-from ..numeric import inumeric, logical
+from ..numeric import inumeric
 from ..registry import command
 
 MAXSMALLINT = 0x7FFFFFFF
@@ -14,49 +15,34 @@ MAXSMALLINT = 0x7FFFFFFF
 @command("run")
 def run(lmp, args: list[str]) -> None:
     if not args:
-        raise LammpsError("Illegal run command: missing argument(s)")
+        raise missing("run")
     system = lmp.system
     if not system.box.defined:
         raise LammpsError("Run command before simulation box is defined" + more_info(33))
     nsteps_input = inumeric(args[0])
-    upto = False
-    start = stop = None
-    pre = post = True
-    nevery = 0
-    commands: list[str] = []
-    i = 1
-    while i < len(args):
-        key = args[i]
-        if key == "upto":
-            upto = True
-            i += 1
-            continue
-        if key in ("start", "stop", "pre", "post", "every") and i + 2 > len(args):
-            raise LammpsError(f"Illegal run {key} command: missing argument(s)")
-        if key == "start":
-            start = inumeric(args[i + 1])
-            i += 2
-        elif key == "stop":
-            stop = inumeric(args[i + 1])
-            i += 2
-        elif key == "pre":
-            pre = logical(args[i + 1])
-            i += 2
-        elif key == "post":
-            post = logical(args[i + 1])
-            i += 2
-        elif key == "every":
-            if i + 3 > len(args):
-                raise LammpsError("Illegal run every command: missing argument(s)")
-            nevery = inumeric(args[i + 1])
-            if nevery <= 0:
-                raise LammpsError(f"Invalid run every argument: {nevery}")
-            commands = args[i + 2:]
-            if commands == ["NULL"]:
-                commands = []
-            i = len(args)
-        else:
-            raise LammpsError(f"Unknown run keyword: {key}")
+    settings = {"upto": False, "start": None, "stop": None, "pre": True, "post": True,
+                "nevery": 0, "commands": []}
+
+    def read_upto(words: Words) -> None:
+        settings["upto"] = True
+
+    def read_every(words: Words) -> None:
+        words.need(2, "run every")
+        nevery = words.int()
+        if nevery <= 0:
+            raise LammpsError(f"Invalid run every argument: {nevery}")
+        commands = words.rest()
+        settings["nevery"] = nevery
+        settings["commands"] = [] if commands == ["NULL"] else commands
+
+    options(Words(args, "run", pos=1),
+            {"upto": read_upto, "every": read_every,
+             **{key: value(settings, key, Words.int, f"run {key}") for key in ("start", "stop")},
+             **{key: value(settings, key, Words.logical, f"run {key}") for key in ("pre", "post")}},
+            "Unknown run keyword: {word}")
+    upto, start, stop = settings["upto"], settings["start"], settings["stop"]
+    pre, post = settings["pre"], settings["post"]
+    nevery, commands = settings["nevery"], settings["commands"]
 
     step = system.ntimestep
     if not upto:

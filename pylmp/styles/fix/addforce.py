@@ -7,10 +7,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import Words, missing, options
 from ...engine.body_forces import add_force
 from ...errors import LammpsError
 from ...hooks import POST_FORCE
-from ...numeric import inumeric, numeric
+from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
 
@@ -30,7 +31,7 @@ class FixAddForce(Fix):
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         if len(args) < 3:
-            raise LammpsError("Illegal fix addforce command: missing argument(s)")
+            raise missing("fix addforce")
         self.values = np.zeros(3)
         self.variables: dict[int, str] = {}   # component -> equal-style variable name
         for k, word in enumerate(args[:3]):
@@ -41,27 +42,25 @@ class FixAddForce(Fix):
         self.nevery = 1
         self.region_id = None
         self.energy_variable = None
-        i = 3
-        while i < len(args):
-            key = args[i]
-            if key not in ("every", "region", "energy"):
-                raise LammpsError(f"Unknown fix addforce keyword: {key}")
-            if i + 2 > len(args):
-                raise LammpsError(f"Illegal fix addforce {key} command: missing argument(s)")
-            value = args[i + 1]
-            if key == "every":
-                self.nevery = inumeric(value)
-                if self.nevery <= 0:
-                    raise LammpsError(f"Invalid fix addforce every argument: {self.nevery}")
-            elif key == "region":
-                self.region_id = value
-                self._region()
-            else:
-                if not value.startswith("v_"):
-                    raise LammpsError(f"Invalid fix addforce energy argument: {value}")
-                self.energy_variable = value[2:]
-            i += 2
+        options(Words(args, "fix addforce", pos=3),
+                {"every": self._read_every, "region": self._read_region,
+                 "energy": self._read_energy}, "Unknown fix addforce keyword: {word}")
         self.foriginal = np.zeros(4)
+
+    def _read_every(self, words: Words) -> None:
+        self.nevery = words.int("fix addforce every")
+        if self.nevery <= 0:
+            raise LammpsError(f"Invalid fix addforce every argument: {self.nevery}")
+
+    def _read_region(self, words: Words) -> None:
+        self.region_id = words.word("fix addforce region")
+        self._region()
+
+    def _read_energy(self, words: Words) -> None:
+        value = words.word("fix addforce energy")
+        if not value.startswith("v_"):
+            raise LammpsError(f"Invalid fix addforce energy argument: {value}")
+        self.energy_variable = value[2:]
 
     def _region(self):
         region = self.system.regions.get(self.region_id)
