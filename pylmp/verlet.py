@@ -32,9 +32,11 @@ class RunState:
 
 def init(lmp) -> None:
     """lmp->init(): every style checks itself against the current scene, in LAMMPS's order
-    (pair, fixes, computes, neighbor, output)."""
+    (regions, pair, fixes, computes, neighbor, output)."""
     system = lmp.system
     output = lmp.output   # built now if need be: it owns the thermo computes initialized below
+    for region in list(system.regions.values()):    # Domain::init
+        region.init()
     if system.pair is not None:
         system.pair.init()
     for fix in system.fixes:

@@ -154,13 +154,36 @@ class Pair(Style):
 
 
 class Region(Style):
-    """region ID style args keyword value ... ; ``inside`` answers for many points at once."""
+    """region ID style args keyword value ... (src/region.h); the styles share their machinery
+    in pylmp/styles/region/geometry.py.
+
+    Matching (points as (n, 3) float64 arrays in box units):
+      ``prematch()``          evaluate this step's shape variables and move/rotate variables
+                              (Region::prematch); callers looping over atoms call it once
+      ``match_points(x)``     (n,) bool, Region::match with the values of the last prematch
+      ``inside(x)``           prematch() then match_points(x): what group/set/delete_atoms use
+      ``match(x, y, z)``      one point; prematches once per timestep
+      ``extent()``, ``bboxflag``, ``interior``, ``dynamic``, ``varshape``, ``openflag``
+
+    Surface (for wall styles, fix wall/gran/region):
+      ``surface(x, cutoff)``  Contacts (pylmp/styles/region/contacts.py) of every point with
+                              the faces nearer than cutoff (scalar or (n,) per point, box
+                              units), LAMMPS's Region::surface: side and open faces honoured,
+                              moving/rotating regions transform the point and the delta
+      ``set_velocity()``      once per step after prematch (Region::set_velocity)
+      ``velocity_contact(x, contacts)``  (m, 3) wall velocity at each contact point
+      ``cmax``                most contacts per point (offsets union/intersect iwall)
+    """
 
     def __init__(self, lmp, region_id: str, args: list[str]):
         super().__init__(lmp)
         self.id = region_id
         self.args = args
         self.interior = True   # side in
+        self.bboxflag = False
+
+    def init(self) -> None:
+        """Run setup (Region::init): sub-regions of union/intersect must still exist."""
 
     def inside(self, x: np.ndarray) -> np.ndarray:
         """Boolean per row of x (n, 3): the point lies in the region (honouring side)."""

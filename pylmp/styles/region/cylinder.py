@@ -1,56 +1,147 @@
-"""region ID cylinder dim c1 c2 radius lo hi: a right circular cylinder along x, y or z,
-surface and end caps included."""
+"""region ID cylinder dim c1 c2 radius lo hi (src/region_cylinder.cpp): a right circular
+cylinder along x, y or z, side and end caps included. c1, c2 and radius may be equal-style
+variables; lo/hi may be INF or EDGE. Faces (open, iwall): 1/0 = lo cap, 2/1 = hi cap,
+3/2 = side."""
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from ...errors import LammpsError
 from ...formatting import fmt
-from ...numeric import numeric
+from ...errors import LammpsError
 from ...registry import style
-from .geometry import GeometricRegion
+from .contacts import BIG_DSQ, Contacts, Face, gather, point_contact
+from .geometry import BAD_VALUE, GeometricRegion
 
 # the axis's index and the two transverse coordinates c1, c2 refer to
 AXES = {"x": (0, 1, 2), "y": (1, 0, 2), "z": (2, 0, 1)}
 
 
+def axial_frame(region, args):
+    """Axis, c1, c2 (scaled by their dimensions) and the dims tuple of cylinder and cone."""
+    if args[0] not in AXES:
+        raise LammpsError(f"Illegal region {region.style_name} axis: {args[0]}")
+    region.axis = args[0]
+    region.dims = AXES[args[0]]
+    _, d1, d2 = region.dims
+    region.param(args[1], "c1", region.scales[d1])
+    region.param(args[2], "c2", region.scales[d2])
+
+
 @style("region", "cylinder")
 class CylinderRegion(GeometricRegion):
     nargs = 6
+    cmax = 3
+    max_open_face = 3
 
     def __init__(self, lmp, region_id, args):
         super().__init__(lmp, region_id, args)
-        if args[0] not in AXES:
-            raise LammpsError(f"Illegal region cylinder axis: {args[0]}")
-        self.axis = args[0]
-        a, d1, d2 = AXES[self.axis]
-        self.dims = (a, d1, d2)
-        self.c1 = self.scales[d1] * numeric(args[1])
-        self.c2 = self.scales[d2] * numeric(args[2])
-        self.radius = numeric(args[3]) * self.scales[d1]
-        self.lo = self.bound(args[4], a, self.scales[a], False)
-        self.hi = self.bound(args[5], a, self.scales[a], True)
+        axial_frame(self, args)
+        a, d1, _ = self.dims
+        self.param(args[3], "radius", self.scales[d1])
+        self.bound(args[4], "lo", a, False, variables=False)
+        self.bound(args[5], "hi", a, True, variables=False)
+        self.start_shape()
         if self.radius <= 0.0:
             raise LammpsError(f"Illegal radius {fmt(self.radius)} in region cylinder command")
         lo, hi = [0.0] * 3, [0.0] * 3
         lo[a], hi[a] = self.lo, self.hi
         lo[d1], hi[d1] = self.c1 - self.radius, self.c1 + self.radius
-        lo[d2], hi[d2] = self.c2 - self.radius, self.c2 + self.radius
+        lo[self.dims[2]], hi[self.dims[2]] = self.c2 - self.radius, self.c2 + self.radius
         self.set_extent(lo, hi)
+        self.rprev = self.radius
+        self.xcenter = np.zeros(3)
 
-    def contains(self, x):
+    def check_shape(self):
+        if self.radius < 0.0:
+            raise LammpsError(BAD_VALUE)
+
+    def _radial(self, x):
         a, d1, d2 = self.dims
         del1 = x[:, d1] - self.c1
         del2 = x[:, d2] - self.c2
-        dist = np.sqrt(del1 * del1 + del2 * del2)
-        return (dist <= self.radius) & (x[:, a] >= self.lo) & (x[:, a] <= self.hi)
+        return x[:, a], del1, del2, np.sqrt(del1 * del1 + del2 * del2)
 
-    def contains_point(self, x, y, z):
+    def _vector(self, along, c1, c2):
+        """Components (x, y, z) from an axial and two transverse parts."""
         a, d1, d2 = self.dims
-        p = (x, y, z)
-        del1, del2 = p[d1] - self.c1, p[d2] - self.c2
-        return (math.sqrt(del1 * del1 + del2 * del2) <= self.radius
-                and self.lo <= p[a] <= self.hi)
+        out = [0.0, 0.0, 0.0]
+        out[a], out[d1], out[d2] = along, c1, c2
+        return out
+
+    def contains(self, x):
+        z, _, _, r = self._radial(x)
+        return (r <= self.radius) & (z >= self.lo) & (z <= self.hi)
+
+    def surface_interior(self, x, cutoff):
+        z, del1, del2, r = self._radial(x)
+        inside = ~((r > self.radius) | (z < self.lo) | (z > self.hi))
+        faces = []
+        if not self.open_faces[2]:
+            delta = self.radius - r
+            with np.errstate(invalid="ignore", divide="ignore"):
+                scale = 1.0 - self.radius / r
+            faces.append(Face(inside & (delta < cutoff) & (r > 0.0), delta,
+                              *self._vector(0.0, del1 * scale, del2 * scale),
+                              -2.0 * self.radius, 2, True))
+        if not self.open_faces[0]:
+            delta = z - self.lo
+            faces.append(Face(inside & (delta < cutoff), delta, *self._vector(delta, 0.0, 0.0),
+                              0.0, 0))
+        if not self.open_faces[1]:
+            delta = self.hi - z
+            faces.append(Face(inside & (delta < cutoff), delta,
+                              *self._vector(-delta, 0.0, 0.0), 0.0, 1))
+        return gather(len(x), faces)
+
+    def surface_exterior(self, x, cutoff):
+        z, del1, del2, r = self._radial(x)
+        R, lo, hi = self.radius, self.lo, self.hi
+        candidates = ~((r >= R + cutoff) | (z <= lo - cutoff) | (z >= hi + cutoff))
+        candidates &= ~((r < R) & (z > lo) & (z < hi))
+        if not candidates.any():
+            return Contacts.empty()
+        a, d1, d2 = self.dims
+        with np.errstate(invalid="ignore", divide="ignore"):
+            rim1 = self.c1 + del1 * R / r
+            rim2 = self.c2 + del2 * R / r
+        nearest = np.empty_like(x)
+        if not self.openflag:
+            nearest[:, d1] = np.where(r > R, rim1, x[:, d1])
+            nearest[:, d2] = np.where(r > R, rim2, x[:, d2])
+            nearest[:, a] = np.clip(z, lo, hi)
+        else:
+            # the nearest of the closed faces: side, lo cap, hi cap (first wins a tie)
+            dr = r - R
+            dr2 = dr * dr
+            best = np.full(len(x), BIG_DSQ)
+            inner = r < R
+            if not self.open_faces[2]:
+                dz = np.where(z < lo, lo - z, np.where(z > hi, z - hi, 0.0))
+                best = dr2 + dz * dz
+                nearest[:, a] = np.clip(z, lo, hi)
+                nearest[:, d1] = rim1
+                nearest[:, d2] = rim2
+            for face, cap in ((0, lo), (1, hi)):
+                if self.open_faces[face]:
+                    continue
+                dz = cap - z
+                d2 = np.where(inner, dz * dz, dr2 + dz * dz)
+                better = d2 < best
+                nearest[better, a] = cap
+                nearest[better, d1] = np.where(inner, x[:, d1], rim1)[better]
+                nearest[better, d2] = np.where(inner, x[:, d2], rim2)[better]
+                best = np.where(better, d2, best)
+        found = point_contact(x, nearest, R, 0, candidates, varflag=True)
+        return found.take(found.r < np.broadcast_to(cutoff, (len(x),))[found.atom])
+
+    def set_velocity_shape(self):
+        centre = self._vector(0.0, self.c1, self.c2)
+        self.xcenter = self.forward_transform(np.array([centre]))[0]
+        self.rprev = self.prev[4] if self.system.ntimestep > 0 else self.radius
+        self.prev[4] = self.radius
+
+    def velocity_contact_shape(self, contact_points):
+        growth = (contact_points - self.xcenter) * (1.0 - self.rprev / self.radius)
+        growth[:, self.dims[0]] = 0.0
+        return growth / self.system.dt

@@ -1,80 +1,187 @@
-"""What every region style shares: the optional keywords (side, units, move, rotate, open),
-the lattice scaling of ``units lattice``, INF/EDGE bounds, and matching points.
+"""What every region style shares (src/region.cpp): the optional keywords (units, side, move,
+rotate, open), lattice scaling, INF/EDGE bounds, shape arguments given as equal-style
+variables, the per-step motion (move/rotate from variables, applied inversely to the tested
+point), matching, the surface contact list and the wall velocity at a contact.
 
-``contains(x)`` (per style) answers LAMMPS's Region::inside for an (n, 3) array: on the surface
-counts as inside. ``inside(x)`` and ``match(x, y, z)`` are Region::match: the answer for the
-region's side."""
+A style defines ``contains(x)`` (LAMMPS's per-style ``inside``: surface included) and
+``surface_interior`` / ``surface_exterior`` over points already in the region's own frame;
+this class adds the motion, the side and the open faces around them.
+"""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from ...arguments import Words, missing
 from ...errors import LammpsError
 from ...lattice import current_lattice
-from ...numeric import numeric
+from ...numeric import inumeric, numeric
 from ..base import Region
+from .contacts import Contacts, merge
 
 BIG = 1.0e20
+BAD_VALUE = "Variable evaluation in region gave bad value"
 
 
 class GeometricRegion(Region):
     """A region style with ``nargs`` positional arguments followed by keyword options."""
 
     nargs = 0
+    cmax = 1                 # most contacts a point can have (offsets union/intersect iwall)
+    max_open_face = 6        # open faces above this are illegal for the style
 
     def __init__(self, lmp, region_id: str, args: list[str]):
         super().__init__(lmp, region_id, args)
         if len(args) < self.nargs:
-            raise LammpsError("Illegal region command: missing argument(s)")
-        self.bboxflag = False
+            raise missing("region")
+        self.varshape = False
+        self._shape_vars: list[tuple[str, str, float]] = []
+        self.dx = self.dy = self.dz = 0.0
+        self.theta = 0.0
+        self.v = np.zeros(3)
+        self.omega = np.zeros(3)
+        self.rpoint = np.zeros(3)
+        self.prev = np.zeros(5)
+        self.vel_timestep = -1
+        self._matched_step = None
         self.extent_lo = np.zeros(3)
         self.extent_hi = np.zeros(3)
-        self._options(args[self.nargs:])
-        self.scales = current_lattice(self.system).spacings if self.scaleflag else (1.0, 1.0, 1.0)
-        self.xscale, self.yscale, self.zscale = self.scales
+        self.options(args[self.nargs:])
+        for face in range(self.max_open_face, 6):
+            if self.open_faces[face]:
+                raise LammpsError(
+                    f"Illegal region {self.style_name} open face: {face + 1}")
 
-    def _options(self, words: list[str]) -> None:
+    # -- keywords (Region::options) ----------------------------------------------------------
+    def options(self, words: list[str]) -> None:
         self.interior = True
         self.scaleflag = True
-        i = 0
-        while i < len(words):
-            key = words[i]
+        self.moveflag = self.rotateflag = False
+        self.openflag = False
+        self.open_faces = [False] * 6
+        self.move_vars: list[str | None] = [None, None, None]
+        self.theta_var: str | None = None
+        w = Words(words, "region")
+        while w:
+            key = w.word()
             if key == "units":
-                if i + 2 > len(words):
-                    raise LammpsError("Illegal region units command: missing argument(s)")
-                if words[i + 1] not in ("box", "lattice"):
-                    raise LammpsError(f"Unknown region units: {words[i + 1]}")
-                self.scaleflag = words[i + 1] == "lattice"
-                i += 2
+                w.need(1, "region units")
+                self.scaleflag = w.choice(("box", "lattice"), "Unknown region units: {word}") \
+                    == "lattice"
             elif key == "side":
-                if i + 2 > len(words):
-                    raise LammpsError("Illegal region side command: missing argument(s)")
-                if words[i + 1] not in ("in", "out"):
-                    raise LammpsError(f"Unknown region side setting: {words[i + 1]}")
-                self.interior = words[i + 1] == "in"
-                i += 2
-            elif key in ("move", "rotate", "open"):
-                raise LammpsError(
-                    f"Region keyword {key} exists in LAMMPS but is not modelled by pylmp "
-                    "(regions here are static and closed)")
+                w.need(1, "region side")
+                self.interior = w.choice(("in", "out"),
+                                         "Unknown region side setting: {word}") == "in"
+            elif key == "move":
+                w.need(3, "region move")
+                for dim, word in enumerate(w.take(3)):
+                    if word == "NULL":
+                        continue
+                    if not word.startswith("v_"):
+                        raise LammpsError(
+                            f"Illegal region move {'xyz'[dim]} displacement variable: {word}")
+                    self.move_vars[dim] = word[2:]
+                self.moveflag = True
+            elif key == "rotate":
+                w.need(7, "region rotate")
+                word = w.word()
+                if not word.startswith("v_"):
+                    raise LammpsError("Illegal region command")
+                self.theta_var = word[2:]
+                self.point = np.array(w.floats(3))
+                self.axis = np.array(w.floats(3))
+                self.rotateflag = True
+            elif key == "open":
+                w.need(1, "region open")
+                face = inumeric(w.word())
+                if face < 1 or face > 6:
+                    raise LammpsError(f"Illegal region open face index: {face}")
+                self.open_faces[face - 1] = True
+                self.openflag = True
             else:
                 raise LammpsError(f"Unknown region command argument: {key}")
+        if (self.moveflag or self.rotateflag) and self.style_name in ("union", "intersect"):
+            raise LammpsError("Region union or intersect cannot be dynamic")
+        self.scales = current_lattice(self.system).spacings if self.scaleflag else (1.0, 1.0, 1.0)
+        self.xscale, self.yscale, self.zscale = self.scales
+        if self.rotateflag:
+            self.point = self.point * np.array(self.scales)
+            length = math.sqrt(self.axis[0] * self.axis[0] + self.axis[1] * self.axis[1]
+                               + self.axis[2] * self.axis[2])
+            if length == 0.0:
+                raise LammpsError("Region cannot have 0 length rotation vector")
+            self.runit = self.axis / length
+        self.dynamic = self.moveflag or self.rotateflag
+        for dim, name in enumerate(self.move_vars):
+            if name is not None:
+                self._check_motion_variable(name, "invalid" if dim == 0 else "not equal")
+        if self.theta_var is not None:
+            self._check_motion_variable(self.theta_var, "not equal")
 
-    def bound(self, word: str, dim: int, scale: float, upper: bool) -> float:
-        """A lo/hi bound: a number (scaled), INF (+-BIG) or EDGE (the box face)."""
+    def _check_motion_variable(self, name: str, wrong: str) -> None:
+        where = f"Variable {name} for region {self.style_name} {self.id}"
+        if not self.lmp.variables.exists(name):
+            raise LammpsError(f"{where} does not exist")
+        if not self.lmp.variables.is_equal_style(name):
+            raise LammpsError(f"{where} is {wrong} style")
+
+    # -- shape arguments ---------------------------------------------------------------------
+    def param(self, word: str, attr: str, scale: float) -> None:
+        """A shape argument: a number (scaled) or ``v_name`` (evaluated by shape_update)."""
+        if word.startswith("v_"):
+            self._shape_vars.append((attr, word[2:], scale))
+            self.varshape = True
+            setattr(self, attr, 0.0)
+        else:
+            setattr(self, attr, scale * numeric(word))
+
+    def bound(self, word: str, attr: str, dim: int, upper: bool, variables=True) -> None:
+        """A lo/hi bound: a number (scaled), a variable, INF (+-BIG) or EDGE (the box face)."""
         if word in ("INF", "EDGE"):
             box = self.system.box
             if not box.defined:
                 raise LammpsError("Cannot use region INF or EDGE when box does not exist")
             if word == "INF":
-                return BIG if upper else -BIG
-            return float(box.hi[dim] if upper else box.lo[dim])
-        return scale * numeric(word)
+                setattr(self, attr, BIG if upper else -BIG)
+            else:
+                setattr(self, attr, float(box.hi[dim] if upper else box.lo[dim]))
+        elif variables:
+            self.param(word, attr, self.scales[dim])
+        else:
+            setattr(self, attr, self.scales[dim] * numeric(word))
+
+    def start_shape(self) -> None:
+        """After the arguments: check the shape variables and evaluate them once."""
+        for _attr, name, _scale in self._shape_vars:
+            where = f"Variable {name} for region {self.style_name}"
+            if not self.lmp.variables.exists(name):
+                raise LammpsError(f"{where} does not exist")
+            if not self.lmp.variables.is_equal_style(name):
+                raise LammpsError(f"{where} is invalid style")
+        if self.varshape:
+            self.shape_update()
+        else:
+            self.derive()
+
+    def shape_update(self) -> None:
+        """Re-evaluate the variable shape arguments (Region::shape_update)."""
+        for attr, name, scale in self._shape_vars:
+            setattr(self, attr, scale * self.lmp.variables.evaluate(name))
+        self.check_shape()
+        self.derive()
+
+    def check_shape(self) -> None:
+        """A style's test of variable-given values (LAMMPS: 'gave bad value')."""
+
+    def derive(self) -> None:
+        """A style's quantities computed from its arguments."""
 
     def set_extent(self, lo, hi) -> None:
-        """The bounding box of an interior region (none for side out)."""
-        self.bboxflag = self.interior
-        if self.interior:
+        """The bounding box: only a static interior region has one."""
+        self.bboxflag = self.interior and not self.dynamic and not self.varshape
+        if self.bboxflag:
             self.extent_lo = np.array(lo, dtype=np.float64)
             self.extent_hi = np.array(hi, dtype=np.float64)
 
@@ -83,17 +190,140 @@ class GeometricRegion(Region):
             raise LammpsError(f"Region {self.id} does not have a bounding box")
         return self.extent_lo, self.extent_hi
 
-    # -- matching ---------------------------------------------------------------------------
+    def dynamic_check(self) -> bool:
+        return self.dynamic or self.varshape
+
+    # -- motion (Region::pretransform / forward_transform / inverse_transform / rotate) ------
+    def prematch(self) -> None:
+        if self.varshape:
+            self.shape_update()
+        if self.dynamic:
+            self.pretransform()
+        self._matched_step = self.system.ntimestep
+
+    def pretransform(self) -> None:
+        variables = self.lmp.variables
+        if self.moveflag:
+            for dim, name in enumerate(self.move_vars):
+                if name is not None:
+                    setattr(self, "d" + "xyz"[dim], variables.evaluate(name))
+        if self.rotateflag:
+            self.theta = variables.evaluate(self.theta_var)
+
+    def rotate(self, x: np.ndarray, angle: float) -> np.ndarray:
+        """Rotate points (n, 3) by angle about the line through ``point`` along ``runit``."""
+        sine, cosine = math.sin(angle), math.cos(angle)
+        p, u = self.point, self.runit
+        d = x - p
+        dot = d[:, 0] * u[0] + d[:, 1] * u[1] + d[:, 2] * u[2]
+        c = dot[:, None] * u
+        a = d - c
+        b = np.stack([u[1] * a[:, 2] - u[2] * a[:, 1], u[2] * a[:, 0] - u[0] * a[:, 2],
+                      u[0] * a[:, 1] - u[1] * a[:, 0]], axis=1)
+        disp = a * cosine + b * sine
+        return p + c + disp
+
+    def forward_transform(self, x: np.ndarray) -> np.ndarray:
+        if self.rotateflag:
+            x = self.rotate(x, self.theta)
+        if self.moveflag:
+            x = x + np.array([self.dx, self.dy, self.dz])
+        return x
+
+    def inverse_transform(self, x: np.ndarray) -> np.ndarray:
+        if self.moveflag:
+            x = x - np.array([self.dx, self.dy, self.dz])
+        if self.rotateflag:
+            x = self.rotate(x, -self.theta)
+        return x
+
+    # -- matching (Region::match) ------------------------------------------------------------
     def contains(self, x: np.ndarray) -> np.ndarray:
         raise NotImplementedError
 
-    def contains_point(self, x: float, y: float, z: float) -> bool:
-        raise NotImplementedError
-
-    def inside(self, x: np.ndarray) -> np.ndarray:
+    def match_points(self, x: np.ndarray) -> np.ndarray:
         x = np.asarray(x, dtype=np.float64).reshape(-1, 3)
+        if self.dynamic:
+            x = self.inverse_transform(x)
+        if self.openflag:
+            return np.ones(len(x), dtype=bool)
         raw = self.contains(x)
         return raw if self.interior else ~raw
 
+    def inside(self, x: np.ndarray) -> np.ndarray:
+        self.prematch()
+        return self.match_points(x)
+
     def match(self, x: float, y: float, z: float) -> bool:
-        return self.contains_point(x, y, z) == self.interior
+        if self._matched_step != self.system.ntimestep:
+            self.prematch()
+        return bool(self.match_points(np.array([[x, y, z]]))[0])
+
+    # -- surface (Region::surface) -----------------------------------------------------------
+    def surface_interior(self, x: np.ndarray, cutoff) -> Contacts:
+        raise NotImplementedError
+
+    def surface_exterior(self, x: np.ndarray, cutoff) -> Contacts:
+        raise NotImplementedError
+
+    def surface(self, x: np.ndarray, cutoff, interior: bool | None = None) -> Contacts:
+        x = np.asarray(x, dtype=np.float64).reshape(-1, 3)
+        cutoff = np.asarray(cutoff, dtype=np.float64)
+        if interior is None:
+            interior = self.interior
+        near = self.inverse_transform(x) if self.dynamic else x
+        if not self.openflag:
+            found = (self.surface_interior(near, cutoff) if interior
+                     else self.surface_exterior(near, cutoff))
+        else:
+            # a point off the surface gets contacts from one of the two only
+            found = merge([self.surface_interior(near, cutoff),
+                           self.surface_exterior(near, cutoff)])
+        if self.rotateflag and len(found):
+            contact_point = self.forward_transform(near[found.atom] - found.delta)
+            found.delta = x[found.atom] - contact_point
+        return found
+
+    # -- wall velocity (Region::set_velocity / velocity_contact) -----------------------------
+    def set_velocity(self) -> None:
+        step = self.system.ntimestep
+        if self.vel_timestep == step:
+            return
+        self.vel_timestep = step
+        dt = self.system.dt
+        if self.moveflag:
+            current = np.array([self.dx, self.dy, self.dz])
+            self.v = (current - self.prev[:3]) / dt if step > 0 else np.zeros(3)
+            self.prev[:3] = current
+        if self.rotateflag:
+            self.rpoint = self.point + np.array([self.dx, self.dy, self.dz])
+            if step > 0:
+                self.omega = (self.theta - self.prev[3]) / dt * self.axis
+            else:
+                self.omega = np.zeros(3)
+            self.prev[3] = self.theta
+        if self.varshape:
+            self.set_velocity_shape()
+
+    def set_velocity_shape(self) -> None:
+        """A variable-shape style's state for the surface velocity (sphere, cylinder)."""
+
+    def velocity_contact_shape(self, contact_points: np.ndarray) -> np.ndarray:
+        return np.zeros_like(contact_points)
+
+    def velocity_contact(self, x: np.ndarray, contacts: Contacts) -> np.ndarray:
+        x = np.asarray(x, dtype=np.float64).reshape(-1, 3)
+        vwall = np.zeros((len(contacts), 3))
+        contact_points = x[contacts.atom] - contacts.delta
+        if self.moveflag:
+            vwall += self.v
+        if self.rotateflag:
+            w, rp = self.omega, self.rpoint
+            rel = contact_points - rp
+            vwall += np.stack([w[1] * rel[:, 2] - w[2] * rel[:, 1],
+                               w[2] * rel[:, 0] - w[0] * rel[:, 2],
+                               w[0] * rel[:, 1] - w[1] * rel[:, 0]], axis=1)
+        if self.varshape and contacts.varflag.any():
+            shaped = contacts.varflag
+            vwall[shaped] += self.velocity_contact_shape(contact_points[shaped])
+        return vwall

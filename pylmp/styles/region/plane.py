@@ -1,14 +1,15 @@
-"""region ID plane px py pz nx ny nz: the half-space on the normal's side of the plane (the
-plane itself included); it has no bounding box."""
+"""region ID plane px py pz nx ny nz (src/region_plane.cpp): the half-space on the normal's
+side of the plane, the plane itself included; no bounding box. The point's coordinates may be
+equal-style variables, the normal's three components all or none."""
 
 from __future__ import annotations
 
 import math
 
-from ...errors import LammpsError
 from ...formatting import fmt
-from ...numeric import numeric
+from ...errors import LammpsError
 from ...registry import style
+from .contacts import Face, gather
 from .geometry import GeometricRegion
 
 
@@ -18,21 +19,41 @@ class PlaneRegion(GeometricRegion):
 
     def __init__(self, lmp, region_id, args):
         super().__init__(lmp, region_id, args)
-        self.xp = self.xscale * numeric(args[0])
-        self.yp = self.yscale * numeric(args[1])
-        self.zp = self.zscale * numeric(args[2])
-        n = [self.scales[d] * numeric(args[3 + d]) for d in range(3)]
-        rsq = n[0] * n[0] + n[1] * n[1] + n[2] * n[2]
+        for d, attr in enumerate(("xp", "yp", "zp")):
+            self.param(args[d], attr, self.scales[d])
+        variable = [w.startswith("v_") for w in args[3:6]]
+        if any(variable) and not all(variable):
+            raise LammpsError("The components of the normal vector should be either all "
+                              "variables or all constants")
+        for d, attr in enumerate(("nx", "ny", "nz")):
+            self.param(args[3 + d], attr, self.scales[d])
+        self.start_shape()
+        rsq = self.nx * self.nx + self.ny * self.ny + self.nz * self.nz
         if rsq == 0.0:
-            raise LammpsError(
-                f"Illegal region plane normal vector: {fmt(n[0])} {fmt(n[1])} {fmt(n[2])}")
-        self.normal = [c / math.sqrt(rsq) for c in n]
+            raise LammpsError(f"Illegal region plane normal vector: {fmt(self.nx)} "
+                              f"{fmt(self.ny)} {fmt(self.nz)}")
+        self.bboxflag = False
+
+    def derive(self):
+        length = math.sqrt(self.nx * self.nx + self.ny * self.ny + self.nz * self.nz)
+        self.normal = [self.nx / length, self.ny / length, self.nz / length] if length else \
+            [self.nx, self.ny, self.nz]
+
+    def _dot(self, x):
+        n = self.normal
+        return (x[:, 0] - self.xp) * n[0] + (x[:, 1] - self.yp) * n[1] + (x[:, 2] - self.zp) * n[2]
 
     def contains(self, x):
-        n = self.normal
-        dot = (x[:, 0] - self.xp) * n[0] + (x[:, 1] - self.yp) * n[1] + (x[:, 2] - self.zp) * n[2]
-        return dot >= 0.0
+        return self._dot(x) >= 0.0
 
-    def contains_point(self, x, y, z):
+    def surface_interior(self, x, cutoff):
+        dot = self._dot(x)
         n = self.normal
-        return (x - self.xp) * n[0] + (y - self.yp) * n[1] + (z - self.zp) * n[2] >= 0.0
+        return gather(len(x), [Face((dot < cutoff) & (dot >= 0.0), dot, dot * n[0], dot * n[1],
+                                    dot * n[2], 0.0, 0)])
+
+    def surface_exterior(self, x, cutoff):
+        dot = -self._dot(x)
+        n = self.normal
+        return gather(len(x), [Face((dot < cutoff) & (dot >= 0.0), dot, -dot * n[0],
+                                    -dot * n[1], -dot * n[2], 0.0, 0)])

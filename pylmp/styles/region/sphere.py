@@ -1,16 +1,15 @@
-"""region ID sphere x y z radius: a ball, surface included."""
+"""region ID sphere x y z radius (src/region_sphere.cpp): a ball, surface included. Centre and
+radius may be equal-style variables (a varying radius moves the surface: varflag contacts)."""
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from ...errors import LammpsError
 from ...formatting import fmt
-from ...numeric import numeric
+from ...errors import LammpsError
 from ...registry import style
-from .geometry import GeometricRegion
+from .contacts import Face, gather
+from .geometry import BAD_VALUE, GeometricRegion
 
 
 @style("region", "sphere")
@@ -19,22 +18,55 @@ class SphereRegion(GeometricRegion):
 
     def __init__(self, lmp, region_id, args):
         super().__init__(lmp, region_id, args)
-        self.xc = self.xscale * numeric(args[0])
-        self.yc = self.yscale * numeric(args[1])
-        self.zc = self.zscale * numeric(args[2])
-        self.radius = self.xscale * numeric(args[3])
+        self.param(args[0], "xc", self.xscale)
+        self.param(args[1], "yc", self.yscale)
+        self.param(args[2], "zc", self.zscale)
+        self.param(args[3], "radius", self.xscale)
+        self.start_shape()
         if self.radius < 0.0:
             raise LammpsError(f"Illegal region sphere radius: {fmt(self.radius)}")
         r = self.radius
         self.set_extent((self.xc - r, self.yc - r, self.zc - r),
                         (self.xc + r, self.yc + r, self.zc + r))
+        self.rprev = self.radius
+        self.xcenter = np.zeros(3)
 
-    def contains(self, x):
+    def check_shape(self):
+        if self.radius < 0.0:
+            raise LammpsError(BAD_VALUE)
+
+    def _offsets(self, x):
         dx = x[:, 0] - self.xc
         dy = x[:, 1] - self.yc
         dz = x[:, 2] - self.zc
-        return np.sqrt(dx * dx + dy * dy + dz * dz) <= self.radius
+        return dx, dy, dz, np.sqrt(dx * dx + dy * dy + dz * dz)
 
-    def contains_point(self, x, y, z):
-        dx, dy, dz = x - self.xc, y - self.yc, z - self.zc
-        return math.sqrt(dx * dx + dy * dy + dz * dz) <= self.radius
+    def contains(self, x):
+        return self._offsets(x)[3] <= self.radius
+
+    def surface_interior(self, x, cutoff):
+        dx, dy, dz, r = self._offsets(x)
+        delta = self.radius - r
+        keep = ~((r > self.radius) | (r == 0.0)) & (delta < cutoff)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            scale = 1.0 - self.radius / r
+        return gather(len(x), [Face(keep, delta, dx * scale, dy * scale, dz * scale,
+                                    -self.radius, 0, True)])
+
+    def surface_exterior(self, x, cutoff):
+        dx, dy, dz, r = self._offsets(x)
+        delta = r - self.radius
+        keep = ~(r < self.radius) & (delta < cutoff)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            scale = 1.0 - self.radius / r
+        return gather(len(x), [Face(keep, delta, dx * scale, dy * scale, dz * scale,
+                                    self.radius, 0, True)])
+
+    def set_velocity_shape(self):
+        self.xcenter = self.forward_transform(np.array([[self.xc, self.yc, self.zc]]))[0]
+        self.rprev = self.prev[4] if self.system.ntimestep > 0 else self.radius
+        self.prev[4] = self.radius
+
+    def velocity_contact_shape(self, contact_points):
+        return (contact_points - self.xcenter) * (1.0 - self.rprev / self.radius) \
+            / self.system.dt

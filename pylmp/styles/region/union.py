@@ -1,0 +1,146 @@
+"""region ID union N reg-ID1 reg-ID2 ... and region ID intersect N ... (src/region_union.cpp,
+src/region_intersect.cpp): points matching any (all) of the sub-regions, each with its own
+side, open faces and motion. A surface contact of one sub-region counts if the contact point
+lies outside every other sub-region (union) or inside all of them (intersect); its iwall is
+offset by the cmax of the sub-regions before it."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...arguments import missing
+from ...errors import LammpsError
+from ...numeric import inumeric
+from ...registry import style
+from .contacts import Contacts, merge
+from .geometry import BIG, GeometricRegion
+
+
+class CombinedRegion(GeometricRegion):
+    """What union and intersect share: the sub-region list and the delegated updates."""
+
+    def __init__(self, lmp, region_id, args):
+        name = self.style_name
+        if len(args) < 3:
+            raise missing(f"region {name}")
+        n = inumeric(args[0])
+        if n < 2:
+            raise LammpsError(f"Illegal region {name} n: {n}")
+        if len(args) < n + 1:
+            raise missing(f"region {name}")
+        self.nargs = n + 1
+        super().__init__(lmp, region_id, args)
+        self.idsub = args[1:n + 1]
+        self.regions = [self._find(rid) for rid in self.idsub]
+        self.varshape = any(r.varshape for r in self.regions)
+        self.dynamic = any(r.dynamic for r in self.regions)
+        self.cmax = sum(r.cmax for r in self.regions)
+        self.bboxflag = self.interior and all(r.bboxflag for r in self.regions)
+        if self.bboxflag:
+            self.extent_lo, self.extent_hi = self.combined_extent()
+
+    def _find(self, rid):
+        found = self.system.regions.get(rid)
+        if found is None:
+            raise LammpsError(f"Region {self.style_name} region {rid} does not exist")
+        return found
+
+    def init(self):
+        self.regions = [self._find(rid) for rid in self.idsub]
+        for region in self.regions:
+            region.init()
+
+    def dynamic_check(self):
+        return any(r.dynamic_check() for r in self.regions)
+
+    def prematch(self):
+        for region in self.regions:
+            region.prematch()
+        self._matched_step = self.system.ntimestep
+
+    def shape_update(self):
+        for region in self.regions:
+            region.shape_update()
+
+    def pretransform(self):
+        for region in self.regions:
+            region.pretransform()
+
+    def inverse_transform(self, x):
+        return x
+
+    def set_velocity(self):
+        for region in self.regions:
+            region.set_velocity()
+
+    def velocity_contact(self, x, contacts):
+        # LAMMPS's union/intersect never move themselves: their walls have no velocity
+        return np.zeros((len(contacts), 3))
+
+    def _filtered(self, x, cutoff, flip: bool, keep_if_inside: bool, open_blocks: bool):
+        """Each sub-region's contacts (its own side, or flipped) kept when the contact point's
+        relation to every other sub-region is as asked; per point in sub-region order."""
+        parts = []
+        offset = 0
+        for i, region in enumerate(self.regions):
+            side = (not region.interior) if flip else region.interior
+            found = region.surface(x, cutoff, interior=side)
+            if len(found):
+                xs = x[found.atom] - found.delta
+                keep = np.ones(len(found), dtype=bool)
+                for j, other in enumerate(self.regions):
+                    if j == i:
+                        continue
+                    inside = other.match_points(xs)
+                    if open_blocks:
+                        inside &= not other.openflag
+                    keep &= inside if keep_if_inside else ~inside
+                found = found.take(keep)
+                found.iwall = found.iwall + offset
+                parts.append(found)
+            offset += region.cmax
+        return merge(parts)
+
+
+@style("region", "union")
+class UnionRegion(CombinedRegion):
+    def combined_extent(self):
+        lo, hi = np.full(3, BIG), np.full(3, -BIG)
+        for region in self.regions:
+            rlo, rhi = region.extent()
+            lo, hi = np.minimum(lo, rlo), np.maximum(hi, rhi)
+        return lo, hi
+
+    def contains(self, x):
+        found = np.zeros(len(x), dtype=bool)
+        for region in self.regions:
+            found |= region.match_points(x)
+        return found
+
+    def surface_interior(self, x, cutoff) -> Contacts:
+        return self._filtered(x, cutoff, flip=False, keep_if_inside=False, open_blocks=True)
+
+    def surface_exterior(self, x, cutoff) -> Contacts:
+        return self._filtered(x, cutoff, flip=True, keep_if_inside=False, open_blocks=False)
+
+
+@style("region", "intersect")
+class IntersectRegion(CombinedRegion):
+    def combined_extent(self):
+        lo, hi = np.full(3, -BIG), np.full(3, BIG)
+        for region in self.regions:
+            rlo, rhi = region.extent()
+            lo, hi = np.maximum(lo, rlo), np.minimum(hi, rhi)
+        return lo, hi
+
+    def contains(self, x):
+        found = np.ones(len(x), dtype=bool)
+        for region in self.regions:
+            found &= region.match_points(x)
+        return found
+
+    def surface_interior(self, x, cutoff) -> Contacts:
+        return self._filtered(x, cutoff, flip=False, keep_if_inside=True, open_blocks=False)
+
+    def surface_exterior(self, x, cutoff) -> Contacts:
+        return self._filtered(x, cutoff, flip=True, keep_if_inside=True, open_blocks=False)
