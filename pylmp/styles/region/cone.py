@@ -8,7 +8,15 @@ import numpy as np
 
 from ...errors import LammpsError
 from ...registry import style
-from .contacts import BIG_DSQ, Contacts, Face, closest, gather, point_contact, point_on_segment
+from .contacts import (
+    BIG_DSQ,
+    Contacts,
+    Face,
+    closest,
+    gather,
+    point_contact,
+    point_on_segment,
+)
 from .cylinder import axial_frame
 from .geometry import BAD_VALUE, GeometricRegion
 
@@ -87,11 +95,13 @@ class ConeRegion(GeometricRegion):
             delta = np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2])
             faces.append(Face(inside & (r > 0.0) & (delta < cutoff), delta, d[:, 0], d[:, 1],
                               d[:, 2], -2.0 * self._radius_at(xs[:, a]), 2))
+        # LAMMPS's y-axis cone puts the end caps' delta in z (region_cone.cpp); kept for parity
+        cap_dim = 2 if self.axis == "y" else a
         for face, delta, sign in ((0, z - self.lo, 1.0), (1, self.hi - z, -1.0)):
             if self.open_faces[face]:
                 continue
             comp = [0.0, 0.0, 0.0]
-            comp[a] = sign * delta
+            comp[cap_dim] = sign * delta
             faces.append(Face(inside & (delta < cutoff), delta, *comp, 0.0, face))
         return gather(len(x), faces)
 

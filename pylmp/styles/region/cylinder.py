@@ -126,12 +126,16 @@ class CylinderRegion(GeometricRegion):
                 if self.open_faces[face]:
                     continue
                 dz = cap - z
-                d2 = np.where(inner, dz * dz, dr2 + dz * dz)
-                better = d2 < best
+                dsq = np.where(inner, dz * dz, dr2 + dz * dz)
+                better = dsq < best
+                if self.open_faces[2]:
+                    # LAMMPS takes a cap's rim point from the (open, so never computed) side:
+                    # its contact is garbage there; observed: none
+                    better &= inner
                 nearest[better, a] = cap
                 nearest[better, d1] = np.where(inner, x[:, d1], rim1)[better]
                 nearest[better, d2] = np.where(inner, x[:, d2], rim2)[better]
-                best = np.where(better, d2, best)
+                best = np.where(better, dsq, best)
         found = point_contact(x, nearest, R, 0, candidates, varflag=True)
         return found.take(found.r < np.broadcast_to(cutoff, (len(x),))[found.atom])
 

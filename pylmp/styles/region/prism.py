@@ -12,7 +12,15 @@ from ...formatting import fmt
 from ...errors import LammpsError
 from ...registry import style
 from .block import NAMES
-from .contacts import BIG_DSQ, Contacts, Face, closest, gather, point_contact, point_on_segment
+from .contacts import (
+    BIG_DSQ,
+    Contacts,
+    Face,
+    closest,
+    gather,
+    point_contact,
+    point_on_segment,
+)
 from .geometry import BIG, GeometricRegion
 
 # the three corners of the two triangles of each face (inward by the right-hand rule)

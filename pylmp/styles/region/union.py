@@ -121,7 +121,7 @@ class UnionRegion(CombinedRegion):
         return self._filtered(x, cutoff, flip=False, keep_if_inside=False, open_blocks=True)
 
     def surface_exterior(self, x, cutoff) -> Contacts:
-        return self._filtered(x, cutoff, flip=True, keep_if_inside=False, open_blocks=False)
+        return self._filtered(x, cutoff, flip=True, keep_if_inside=True, open_blocks=False)
 
 
 @style("region", "intersect")
