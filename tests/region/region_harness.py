@@ -5,17 +5,13 @@ sum over contacts of 2 eps (rc - r) delta / r, so forces reveal every contact's 
 from __future__ import annotations
 
 import io
-import sys
 from pathlib import Path
 
 import numpy as np
+from setup_harness import lammps_runs
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "setup"))
-
-from setup_harness import lammps_runs  # noqa: E402
-
-from pylmp.interpreter import Interpreter  # noqa: E402
-from pylmp.output.log import Output  # noqa: E402
+from pylmp.interpreter import Interpreter
+from pylmp.output.log import Output
 
 BOX = "units lj\natom_style sphere\nregion box block 0 10 0 10 0 10\ncreate_box 1 box\n"
 EPS, CUTOFF = 1.0, 1.5

@@ -42,7 +42,7 @@ class ConeRegion(GeometricRegion):
             raise LammpsError("Illegal upper radius in region cone command")
         if self.radiuslo == 0.0 and self.radiushi == 0.0:
             raise LammpsError("Illegal radius in region cone command")
-        if self.hi == self.lo:
+        if self.hi <= self.lo:
             raise LammpsError("Illegal cone length in region cone command")
         lo, hi = [0.0] * 3, [0.0] * 3
         lo[a], hi[a] = self.lo, self.hi
