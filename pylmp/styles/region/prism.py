@@ -74,11 +74,13 @@ class PrismRegion(GeometricRegion):
                         (xhi, max(self.yhi, self.yhi + self.yz), self.zhi))
 
     def derive(self):
-        h00, h01, h02 = self.xhi - self.xlo, self.xy, self.xz
-        h11, h12, h22 = self.yhi - self.ylo, self.yz, self.zhi - self.zlo
-        self.hinv = (1.0 / h00, -h01 / (h00 * h11),
-                     (h01 * h12 - h02 * h11) / (h00 * h11 * h22), 1.0 / h11,
-                     -h12 / (h11 * h22), 1.0 / h22)
+        # numpy scalars: a flat prism (rejected after this) divides to inf, not an exception
+        h00, h01, h02 = np.float64(self.xhi - self.xlo), self.xy, self.xz
+        h11, h12, h22 = np.float64(self.yhi - self.ylo), self.yz, np.float64(self.zhi - self.zlo)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            self.hinv = tuple(float(v) for v in (
+                1.0 / h00, -h01 / (h00 * h11), (h01 * h12 - h02 * h11) / (h00 * h11 * h22),
+                1.0 / h11, -h12 / (h11 * h22), 1.0 / h22))
         a = np.array([h00, 0.0, 0.0])
         b = np.array([self.xy, h11, 0.0])
         c = np.array([self.xz, self.yz, h22])
@@ -88,8 +90,9 @@ class PrismRegion(GeometricRegion):
         self.clo, self.chi = self.corners[0], self.corners[7]
         faces = [_cross(a, b), _cross(b, a), _cross(c, a), _cross(a, c), _cross(b, c),
                  _cross(c, b)]
-        self.face = np.array([f / np.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
-                              for f in faces])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            self.face = np.array([f / np.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
+                                  for f in faces])
 
     def contains(self, x):
         i00, i01, i02, i11, i12, i22 = self.hinv
