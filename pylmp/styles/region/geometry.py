@@ -91,7 +91,7 @@ class GeometricRegion(Region):
                     raise LammpsError("Illegal region command")
                 self.theta_var = word[2:]
                 self.point = np.array(w.floats(3))
-                self.axis = np.array(w.floats(3))
+                self.rotate_axis = np.array(w.floats(3))
                 self.rotateflag = True
             elif key == "open":
                 w.need(1, "region open")
@@ -108,11 +108,11 @@ class GeometricRegion(Region):
         self.xscale, self.yscale, self.zscale = self.scales
         if self.rotateflag:
             self.point = self.point * np.array(self.scales)
-            length = math.sqrt(self.axis[0] * self.axis[0] + self.axis[1] * self.axis[1]
-                               + self.axis[2] * self.axis[2])
+            r = self.rotate_axis
+            length = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
             if length == 0.0:
                 raise LammpsError("Region cannot have 0 length rotation vector")
-            self.runit = self.axis / length
+            self.runit = self.rotate_axis / length
         self.dynamic = self.moveflag or self.rotateflag
         for dim, name in enumerate(self.move_vars):
             if name is not None:
@@ -298,7 +298,7 @@ class GeometricRegion(Region):
         if self.rotateflag:
             self.rpoint = self.point + np.array([self.dx, self.dy, self.dz])
             if step > 0:
-                self.omega = (self.theta - self.prev[3]) / dt * self.axis
+                self.omega = (self.theta - self.prev[3]) / dt * self.rotate_axis
             else:
                 self.omega = np.zeros(3)
             self.prev[3] = self.theta
