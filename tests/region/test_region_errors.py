@@ -11,6 +11,7 @@ BOX = ("units lj\natom_style sphere\nregion box block 0 10 0 10 0 10\ncreate_box
        "variable a equal 2\nvariable neg equal -1\nvariable zero equal 0\n"
        "variable big equal 6\nvariable s string 3\n")
 SPHERE = "region a sphere 5 5 5 1\n"
+POUR = "fix g all gravity 1.0 vector 0 0 -1\nfix p all pour 10 1 4767548 region r\n"
 
 CASES = {
     # keywords (Region::options)
@@ -117,6 +118,16 @@ CASES = {
     "create_atoms_missing": "create_atoms 1 region nope",
     "group_missing": "group g region nope",
     "delete_atoms_missing": "delete_atoms region nope",
+    # fix pour takes a static block or z-axis cylinder only (fix_pour.cpp)
+    "pour_sphere": "region r sphere 5 5 5 1\n" + POUR,
+    "pour_cone": "region r cone z 5 5 1 2 2 8\n" + POUR,
+    "pour_prism": "region r prism 2 8 2 8 2 8 0 0 0\n" + POUR,
+    "pour_union": SPHERE + "region b block 1 2 1 2 1 2\nregion r union 2 a b\n" + POUR,
+    "pour_side_out": "region r block 2 8 2 8 2 8 side out\n" + POUR,
+    "pour_moving": "region r block 2 8 2 8 2 8 move v_a NULL NULL\n" + POUR,
+    "pour_variable": "region r cylinder z 5 5 v_a 2 8\n" + POUR,
+    "pour_cylinder_x": "region r cylinder x 5 5 1 2 8\n" + POUR,
+    "pour_open_block": "region r block 2 8 2 8 2 8 open 6\n" + POUR + "print ok",
 }
 
 

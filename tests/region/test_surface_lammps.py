@@ -4,7 +4,13 @@ rotating regions (after a few steps)."""
 
 import numpy as np
 import pytest
-from region_harness import BOX, CUTOFF, lammps_wall_forces, pylmp_with, wall_region_forces
+from region_harness import (
+    BOX,
+    CUTOFF,
+    lammps_wall_forces,
+    pylmp_with,
+    wall_region_forces,
+)
 
 pytestmark = pytest.mark.lammps
 
@@ -34,19 +40,19 @@ CASES = {
     "prism_open": ("region R prism 2 7 2 7 2 7 1 0.5 -0.5 open 1 open 6\n", 0),
     "plane": ("region R plane 5 5 5 1 2 -1\n", 0),
     "plane_out": ("region R plane 5 5 5 0 0 1 side out\n", 0),
-    "union": ("region a sphere 4 5 5 2.5\nregion b block 5 8 3 7 3 7\n"
-              "region R union 2 a b\n", 0),
-    "union_out": ("region a sphere 4 5 5 2\nregion b cylinder z 6 5 1.5 3 7\n"
-                  "region R union 2 a b side out\n", 0),
-    "intersect": ("region a sphere 5 5 5 3.5\nregion b block 2 8 2 8 3 6.5\n"
-                  "region R intersect 2 a b\n", 0),
-    "intersect_out": ("region a sphere 5 5 5 3\nregion b cylinder x 5 5 2 0 10\n"
-                      "region R intersect 2 a b side out\n", 0),
-    "block_move_rotate": (MOTION + "region R block 3 7 3 7 3 7 move v_d NULL v_d "
-                          "rotate v_t 5 5 5 1 2 3\n", 5),
+    "union": ("region a sphere 4 5 5 2.5\nregion b block 5 8 3 7 3 7\nregion R union 2 a b\n",
+              0),
+    "union_out": (("region a sphere 4 5 5 2\nregion b cylinder z 6 5 1.5 3 7\n"
+                   "region R union 2 a b side out\n"), 0),
+    "intersect": (("region a sphere 5 5 5 3.5\nregion b block 2 8 2 8 3 6.5\n"
+                   "region R intersect 2 a b\n"), 0),
+    "intersect_out": (("region a sphere 5 5 5 3\nregion b cylinder x 5 5 2 0 10\n"
+                       "region R intersect 2 a b side out\n"), 0),
+    "block_move_rotate": (MOTION + ("region R block 3 7 3 7 3 7 move v_d NULL v_d "
+                                    "rotate v_t 5 5 5 1 2 3\n"), 5),
     "cylinder_rotate": (MOTION + "region R cylinder z 5 5 3 2 8 rotate v_t 4 5 5 1 0 0\n", 5),
-    "cone_rotate_out": (MOTION + "region R cone z 5 5 1 2.5 3 7 side out "
-                        "rotate v_t 5 5 5 0 1 1\n", 5),
+    "cone_rotate_out": (MOTION + ("region R cone z 5 5 1 2.5 3 7 side out "
+                                  "rotate v_t 5 5 5 0 1 1\n"), 5),
     "sphere_variable": (MOTION + "region R sphere v_rr 5 5 v_rr move NULL v_d NULL\n", 5),
 }
 
