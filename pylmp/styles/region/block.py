@@ -9,7 +9,15 @@ import numpy as np
 from ...errors import LammpsError
 from ...formatting import fmt
 from ...registry import style
-from .contacts import BIG_DSQ, Contacts, Face, gather, point_contact, point_on_segment
+from .contacts import (
+    BIG_DSQ,
+    Contacts,
+    Face,
+    gather,
+    on_rows,
+    point_contact,
+    point_on_segment,
+)
 from .geometry import BAD_VALUE, GeometricRegion
 
 NAMES = ("xlo", "xhi", "ylo", "yhi", "zlo", "zhi")
@@ -82,6 +90,9 @@ class BlockRegion(GeometricRegion):
         candidates = ~far & ~strictly_in
         if not candidates.any():
             return Contacts.empty()
+        subset = on_rows(self.surface_exterior, x, cutoff, candidates)
+        if subset is not None:
+            return subset
         if not self.openflag:
             nearest = np.clip(x, lo, hi)
         else:

@@ -14,6 +14,7 @@ from .contacts import (
     Face,
     closest,
     gather,
+    on_rows,
     point_contact,
     point_on_segment,
 )
@@ -112,6 +113,9 @@ class ConeRegion(GeometricRegion):
         candidates &= ~((r < self._radius_at(z)) & (z > self.lo) & (z < self.hi))
         if not candidates.any():
             return Contacts.empty()
+        subset = on_rows(self.surface_exterior, x, cutoff, candidates)
+        if subset is not None:
+            return subset
         corner1 = self._ring_point(del1, del2, r, self.radiuslo, self.lo)
         corner2 = self._ring_point(del1, del2, r, self.radiushi, self.hi)
         axis_lo = self._ring_point(del1, del2, r, 0.0, self.lo)

@@ -139,3 +139,15 @@ def closest(x: np.ndarray, candidate: np.ndarray, nearest: np.ndarray,
         better = ~(rsq >= dsq)
     nearest[better] = candidate[better]
     dsq[better] = rsq[better]
+
+
+def on_rows(method, x: np.ndarray, cutoff, candidates: np.ndarray) -> Contacts | None:
+    """Run ``method(x, cutoff)`` on the candidate rows only, when they are not all rows (the
+    nearest-point searches are costly; most points are far from the surface); None when
+    every row is a candidate, so the caller carries on."""
+    if candidates.all():
+        return None
+    rows = np.flatnonzero(candidates)
+    found = method(x[rows], np.broadcast_to(cutoff, (len(x),))[rows])
+    found.atom = rows[found.atom]
+    return found

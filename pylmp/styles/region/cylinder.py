@@ -10,7 +10,7 @@ import numpy as np
 from ...formatting import fmt
 from ...errors import LammpsError
 from ...registry import style
-from .contacts import BIG_DSQ, Contacts, Face, gather, point_contact
+from .contacts import BIG_DSQ, Contacts, Face, gather, on_rows, point_contact
 from .geometry import BAD_VALUE, GeometricRegion
 
 # the axis's index and the two transverse coordinates c1, c2 refer to
@@ -101,11 +101,14 @@ class CylinderRegion(GeometricRegion):
         candidates &= ~((r < R) & (z > lo) & (z < hi))
         if not candidates.any():
             return Contacts.empty()
+        subset = on_rows(self.surface_exterior, x, cutoff, candidates)
+        if subset is not None:
+            return subset
         a, d1, d2 = self.dims
         with np.errstate(invalid="ignore", divide="ignore"):
             rim1 = self.c1 + del1 * R / r
             rim2 = self.c2 + del2 * R / r
-        nearest = np.empty_like(x)
+        nearest = np.full_like(x, np.nan)    # NaN: no closed face found, no contact
         if not self.openflag:
             nearest[:, d1] = np.where(r > R, rim1, x[:, d1])
             nearest[:, d2] = np.where(r > R, rim2, x[:, d2])

@@ -18,6 +18,7 @@ from .contacts import (
     Face,
     closest,
     gather,
+    on_rows,
     point_contact,
     point_on_segment,
 )
@@ -131,6 +132,9 @@ class PrismRegion(GeometricRegion):
         candidates = ~far & ~strictly_in
         if not candidates.any():
             return Contacts.empty()
+        subset = on_rows(self.surface_exterior, x, cutoff, candidates)
+        if subset is not None:
+            return subset
         nearest = self._find_nearest(x)
         found = point_contact(x, nearest, 0.0, 0, candidates)
         return found.take(found.r < np.broadcast_to(cutoff, (len(x),))[found.atom])
