@@ -45,6 +45,10 @@ CASES = {
     "reuse": "region r block 0 5 0 5 0 5\nregion r sphere 1 1 1 1",
     "delete_missing": "region r delete",
     "delete_then_reuse": "region r block 0 5 0 5 0 5\nregion r delete\nregion r sphere 1 1 1 1",
+    "move_var_deleted": "region r block 0 5 0 5 0 5 move v_a NULL NULL\nvariable a delete\nrun 0",
+    "rotate_var_deleted": ("region r block 0 5 0 5 0 5 rotate v_a 0 0 0 0 0 1\n"
+                           "variable a delete\nrun 0"),
+    "shape_var_deleted": "region r sphere 5 5 5 v_a\nvariable a delete\nrun 0",
     # block
     "block_lo_gt_hi": "region r block 6 5 0 5 0 5",
     "block_flat": "region r block 5 5 0 5 0 5",

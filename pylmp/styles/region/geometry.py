@@ -114,6 +114,9 @@ class GeometricRegion(Region):
                 raise LammpsError("Region cannot have 0 length rotation vector")
             self.runit = self.rotate_axis / length
         self.dynamic = self.moveflag or self.rotateflag
+        self.check_motion_variables()
+
+    def check_motion_variables(self) -> None:
         for dim, name in enumerate(self.move_vars):
             if name is not None:
                 self._check_motion_variable(name, "invalid" if dim == 0 else "not equal")
@@ -152,14 +155,24 @@ class GeometricRegion(Region):
         else:
             setattr(self, attr, self.scales[dim] * numeric(word))
 
-    def start_shape(self) -> None:
-        """After the arguments: check the shape variables and evaluate them once."""
+    def check_shape_variables(self) -> None:
         for _attr, name, _scale in self._shape_vars:
             where = f"Variable {name} for region {self.style_name}"
             if not self.lmp.variables.exists(name):
                 raise LammpsError(f"{where} does not exist")
             if not self.lmp.variables.is_equal_style(name):
                 raise LammpsError(f"{where} is invalid style")
+
+    def init(self) -> None:
+        """Run setup (Region::init and the styles' variable_check): the variables are still
+        there and equal-style; the velocity history restarts."""
+        self.check_motion_variables()
+        self.check_shape_variables()
+        self.vel_timestep = -1
+
+    def start_shape(self) -> None:
+        """After the arguments: check the shape variables and evaluate them once."""
+        self.check_shape_variables()
         if self.varshape:
             self.shape_update()
         else:

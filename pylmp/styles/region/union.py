@@ -46,6 +46,7 @@ class CombinedRegion(GeometricRegion):
         return found
 
     def init(self):
+        self.vel_timestep = -1
         self.regions = [self._find(rid) for rid in self.idsub]
         for region in self.regions:
             region.init()
