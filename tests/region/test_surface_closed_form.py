@@ -146,14 +146,21 @@ def test_wall_velocity_of_moving_rotating_and_growing_regions():
     expected = [0.01 / dt - omega * rel[1], omega * rel[0], 0.0]
     np.testing.assert_allclose(v[0], expected, rtol=1e-12)
 
-    lmp, reg = region("sphere 5 5 5 v_rr", extra, step=0)
-    reg.set_velocity()
-    lmp.system.ntimestep = 1
-    reg.prematch()
-    reg.set_velocity()
-    x = np.array([[5.0, 5.0, 5.0 + 1.5]])
-    c = reg.surface(x, 1.0)
-    v = reg.velocity_contact(x, c)
-    assert c.varflag.all()
-    # the surface point moves outward at the radius' rate, (1 - rprev/r) r / dt
-    np.testing.assert_allclose(v[0], [0.0, 0.0, (2.03 - 2.0) / lmp.system.dt], rtol=1e-12)
+    # a growing sphere: its surface moves outward at the radius' rate, (1 - rprev/r) r / dt,
+    # when the region also rotates (LAMMPS: fix wall/gran/region forces agree with this) ...
+    extra += "variable zero equal 0\n"
+    for spec, centre_to_point in (("sphere 5 5 5 v_rr rotate v_zero 0 0 0 0 0 1", None),
+                                  ("sphere 5 5 5 v_rr", np.zeros(3))):
+        lmp, reg = region(spec, extra, step=0)
+        reg.set_velocity()
+        lmp.system.ntimestep = 1
+        reg.prematch()
+        reg.set_velocity()
+        x = np.array([[5.0, 5.0, 5.0 + 1.5]])
+        c = reg.surface(x, 1.0)
+        assert c.varflag.all()
+        point = x[0] - c.delta[0] if centre_to_point is None else centre_to_point
+        # ... else LAMMPS takes the contact point as the origin (its unset value)
+        expected = (point - [5.0, 5.0, 5.0]) * (1.0 - 2.0 / 2.03) / lmp.system.dt
+        np.testing.assert_allclose(reg.velocity_contact(x, c)[0], expected, rtol=1e-12,
+                                   atol=1e-12)

@@ -338,5 +338,9 @@ class GeometricRegion(Region):
                                w[0] * rel[:, 1] - w[1] * rel[:, 0]], axis=1)
         if self.varshape and contacts.varflag.any():
             shaped = contacts.varflag
-            vwall[shaped] += self.velocity_contact_shape(contact_points[shaped])
+            # LAMMPS sets the contact point only for a rotating region and otherwise passes an
+            # unset one, which the 22 Jul 2025 build reads as the origin (measured with fix
+            # wall/gran/region on a growing sphere); kept for parity
+            points = contact_points[shaped] if self.rotateflag else np.zeros((shaped.sum(), 3))
+            vwall[shaped] += self.velocity_contact_shape(points)
         return vwall
