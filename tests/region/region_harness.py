@@ -33,17 +33,20 @@ def wall_region_forces(region, x: np.ndarray, eps: float = EPS, cutoff: float = 
     return f, contacts
 
 
-def lammps_wall_forces(cases: dict[str, tuple[str, np.ndarray, int]], root: Path):
+WALL_REGION = f"fix w all wall/region R harmonic {EPS} 1.0 {CUTOFF}\n"
+
+
+def lammps_wall_forces(cases: dict[str, tuple[str, np.ndarray, int]], root: Path,
+                       fix: str = WALL_REGION, atoms_setup: str = ""):
     """Per case (setup commands defining region R, points, steps): LAMMPS's forces from
-    fix wall/region R harmonic after ``run steps``, rows in point order (or LAMMPS's error
-    message)."""
+    ``fix`` (default: fix wall/region R harmonic) after ``run steps``, rows in point order (or
+    LAMMPS's error message). ``atoms_setup`` runs after the atoms are created."""
     decks = {}
     for name, (setup, points, steps) in cases.items():
-        atoms = "".join(f"create_atoms 1 single {float(p[0])!r} {float(p[1])!r} {float(p[2])!r} units box\n"
-                        for p in points)
-        decks[name] = (BOX + setup + atoms
-                       + f"fix w all wall/region R harmonic {EPS} 1.0 {CUTOFF}\n"
-                       f"dump d all custom {max(steps, 1)} {{dir}}/f.dump id fx fy fz\n"
+        atoms = "".join(f"create_atoms 1 single {float(p[0])!r} {float(p[1])!r} "
+                        f"{float(p[2])!r} units box\n" for p in points)
+        decks[name] = (BOX + setup + atoms + atoms_setup + fix
+                       + f"dump d all custom {max(steps, 1)} {{dir}}/f.dump id fx fy fz\n"
                        "dump_modify d sort id format float %.17g\n"
                        f"run {steps}\n")
     results = lammps_runs(decks, root)
