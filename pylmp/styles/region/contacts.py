@@ -110,11 +110,6 @@ def point_contact(x: np.ndarray, nearest: np.ndarray, radius, iwall: int,
                     np.full(len(rows), iwall, np.int64), np.full(len(rows), varflag))
 
 
-def distance(x: np.ndarray, nearest: np.ndarray) -> np.ndarray:
-    d = x - nearest
-    return np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2])
-
-
 def point_on_segment(a, b, c: np.ndarray) -> np.ndarray:
     """Region::point_on_line_segment: the point of segment a-b nearest to each c (rows); a and
     b are (3,) or (n, 3). A NaN projection stays NaN, as in LAMMPS."""
