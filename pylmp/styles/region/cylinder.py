@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...formatting import fmt
 from ...errors import LammpsError
+from ...formatting import fmt
 from ...registry import style
 from .contacts import BIG_DSQ, Contacts, Face, gather, on_rows, point_contact
 from .geometry import BAD_VALUE, GeometricRegion

@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import math
 
-from ...formatting import fmt
 from ...errors import LammpsError
+from ...formatting import fmt
 from ...registry import style
 from .contacts import Face, gather
 from .geometry import GeometricRegion

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...formatting import fmt
 from ...errors import LammpsError
+from ...formatting import fmt
 from ...registry import style
 from .block import NAMES
 from .contacts import (

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...formatting import fmt
 from ...errors import LammpsError
+from ...formatting import fmt
 from ...registry import style
 from .contacts import Face, gather
 from .geometry import BAD_VALUE, GeometricRegion
