@@ -224,6 +224,8 @@ def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry) -> None:
     lo = [float(v) for v in box.lo]
     hi = [float(v) for v in box.hi]
     zmid = lo[2] + 0.5 * (hi[2] - lo[2])
+    if region is not None:
+        region.prematch()   # this command's values of the region's variables
     if region is not None and getattr(region, "bboxflag", False):
         rlo, rhi = region.extent()
         lo = [max(lo[d], float(rlo[d])) for d in range(3)]

@@ -69,6 +69,12 @@ DECKS = {
                      "print \"left $(count(all)) $(count(gi))\"\n"
                      "region k delete\nregion k block 0 3 0 3 0 3\n"
                      "print \"k $(count(all,k))\"\n"),
+    "create_random": ("units lj\natom_style sphere\nregion box block 0 10 0 10 0 10\n"
+                      "create_box 1 box\nvariable r equal 2\n"
+                      "region s sphere 5 5 5 v_r\nregion m block 2 4 2 4 2 4 rotate v_r 3 3 3 0 1 1\n"
+                      "create_atoms 1 random 60 4711 s\nvariable r equal 4\n"
+                      "create_atoms 1 random 60 4712 s\ncreate_atoms 1 random 30 4713 m\n"
+                      "print \"s $(count(all,s)) m $(count(all,m)) $(bound(all,xmax))\"\n"),
     "moving": (ATOMS + MOTION + "".join(f"region {k} {v}\n" for k, v in MOVING.items())
                + "".join(f"variable n{k} equal count(all,{k})\n" for k in MOVING)
                + "thermo_style custom step " + " ".join(f"v_n{k}" for k in MOVING)
@@ -89,7 +95,7 @@ def _thermo_rows(lines):
 def test_counts_groups_and_deletions_match_lammps(name, reference, tmp_path):
     got = pylmp_run(DECKS[name], tmp_path)
     assert_same_output(reference[name], got)
-    assert any(re.fullmatch(r"\w+ [1-9]\d*", ln) for ln in got.lines), "no region matched"
+    assert any(re.match(r"\w+ [1-9]\d* ?", ln) for ln in got.lines), "no region matched"
 
 
 def test_moving_rotating_and_variable_regions_step_by_step(reference, tmp_path):
