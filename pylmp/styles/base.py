@@ -163,7 +163,8 @@ class Region(Style):
       ``match_points(x)``     (n,) bool, Region::match with the values of the last prematch
       ``inside(x)``           prematch() then match_points(x): what group/set/delete_atoms use
       ``match(x, y, z)``      one point; prematches once per timestep
-      ``extent()``, ``bboxflag``, ``interior``, ``dynamic``, ``varshape``, ``openflag``
+      ``extent()``, ``bboxflag``, ``interior``, ``dynamic`` (move/rotate), ``varshape``
+      (variable shape arguments), ``dynamic_check()`` (either), ``openflag``
 
     Surface (for wall styles, fix wall/gran/region):
       ``surface(x, cutoff)``  Contacts (pylmp/styles/region/contacts.py) of every point with
@@ -172,6 +173,7 @@ class Region(Style):
                               moving/rotating regions transform the point and the delta
       ``set_velocity()``      once per step after prematch (Region::set_velocity)
       ``velocity_contact(x, contacts)``  (m, 3) wall velocity at each contact point
+                              (Region::velocity_contact; x the same points given to surface)
       ``cmax``                most contacts per point (offsets union/intersect iwall)
     """
 
@@ -183,7 +185,8 @@ class Region(Style):
         self.bboxflag = False
 
     def init(self) -> None:
-        """Run setup (Region::init): sub-regions of union/intersect must still exist."""
+        """Run setup (Region::init): the variables it uses still exist and are equal-style,
+        the sub-regions of union/intersect still exist."""
 
     def inside(self, x: np.ndarray) -> np.ndarray:
         """Boolean per row of x (n, 3): the point lies in the region (honouring side)."""
