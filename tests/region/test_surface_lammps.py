@@ -48,6 +48,16 @@ CASES = {
                    "region R intersect 2 a b\n"), 0),
     "intersect_out": (("region a sphere 5 5 5 3\nregion b cylinder x 5 5 2 0 10\n"
                        "region R intersect 2 a b side out\n"), 0),
+    "union_open_sub": (("region a block 2 6 2 8 2 8 open 2\nregion b sphere 6 5 5 2.5\n"
+                        "region R union 2 a b\n"), 0),
+    "intersect_open_sub": (("region a block 2 8 2 8 2 6 open 6\nregion b sphere 5 5 5 3.5\n"
+                            "region R intersect 2 a b\n"), 0),
+    "nested": (("region a sphere 4 5 5 2\nregion b block 4 8 3 7 3 7\n"
+                "region c cylinder x 5 5 1.5 1 9 side out\nregion u union 2 a b\n"
+                "region R intersect 2 u c\n"), 0),
+    "cone_x_open": ("region R cone x 5 5 3.5 1 2 8 open 1 open 3\n", 0),
+    "prism_rotate_open": (MOTION + ("region R prism 2 7 2 7 2 7 1 0.5 -0.5 open 3 "
+                                    "rotate v_t 5 5 5 1 1 1\n"), 4),
     "block_move_rotate": (MOTION + ("region R block 3 7 3 7 3 7 move v_d NULL v_d "
                                     "rotate v_t 5 5 5 1 2 3\n"), 5),
     "cylinder_rotate": (MOTION + "region R cylinder z 5 5 3 2 8 rotate v_t 4 5 5 1 0 0\n", 5),
