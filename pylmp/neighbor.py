@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from . import domain
-from .commands.comm import warn_zero_comm_cutoff
+from .comm import warn_zero_comm_cutoff
 from .engine import neighbor as engine
 from .errors import LammpsError
 
@@ -326,6 +326,10 @@ class Neighbor:
         for fix in self.reneighbor_fixes:
             if fix.next_reneighbor == step:
                 return True
+        # restart files are written on rebuild steps (an output stand-in may have none)
+        restart = getattr(self.lmp.output, "restart", None)
+        if restart is not None and restart.active and restart.next == step:
+            return True
         s = self.settings
         self.ago += 1
         if self.ago >= s.delay and self.ago % s.every == 0:

@@ -9,13 +9,17 @@ import re
 
 import numpy as np
 
+from ..arguments import Words, missing, options_or
 from ..errors import LammpsError
-from ..numeric import inumeric, logical
+from ..formatting import fmt_general, line_format, printf
+from ..numeric import inumeric
 from . import values
-from .cformat import compile_format
 
 # dump_modify keywords of LAMMPS's Dump that pylmp does not model
 _NOT_MODELLED = ("every/time", "triclinic/general")
+# dump_modify's yes/no keywords and the attribute each sets
+_FLAGS = {"append": "append_flag", "first": "first_flag", "flush": "flush_flag",
+          "header": "header_flag", "pbc": "pbc_flag", "units": "unit_flag", "time": "time_flag"}
 
 
 class Dump:
@@ -63,81 +67,103 @@ class Dump:
     # -- dump_modify ------------------------------------------------------------------------
     def modify_params(self, args: list[str]) -> None:
         if not args:
-            raise LammpsError("Illegal dump_modify command: missing argument(s)")
-        i = 0
-        while i < len(args):
-            key = args[i]
-            if key in ("format", "colname") and i + 2 <= len(args) and args[i + 1] in (
-                    "none", "default"):
-                self._reset(key, args[i + 1])
-                i += 2
-                continue
-            nargs = 3 if key in ("format", "colname") else 2
-            if key in ("append", "balance", "buffer", "delay", "every", "fileper", "first",
-                       "flush", "format", "colname", "header", "maxfiles", "nfile", "pad",
-                       "pbc", "skip", "sort", "units", "time") and i + nargs > len(args):
-                raise LammpsError(f"Illegal dump_modify {key} command: missing argument(s)")
-            value = args[i + 1] if i + 1 < len(args) else ""
-            if key == "append":
-                self.append_flag = logical(value)
-            elif key in ("balance", "buffer"):
-                logical(value)   # how ranks share or buffer the writing: no effect on one rank
-            elif key == "delay":
-                self.delaystep = inumeric(value)
-            elif key == "every":
-                self._set_every(value)
-            elif key in ("fileper", "nfile"):
-                if not self.multiproc:
-                    raise LammpsError(f"Cannot use dump_modify {key} without % in dump file name")
-                inumeric(value)   # files per group of ranks: one rank writes one file
-            elif key == "first":
-                self.first_flag = logical(value)
-            elif key == "flush":
-                self.flush_flag = logical(value)
-            elif key == "format":
-                if value == "line":
-                    self.format_line_user = args[i + 2]
-                elif not self.modify_format(value, args[i + 2]):
-                    raise LammpsError(f"Unknown dump_modify format keyword: {value}")
-            elif key == "colname":
-                icol = self.colname_index(value)
-                if icol < 0:
-                    raise LammpsError(
-                        f"Incorrect dump_modify arguments: colname {value} {args[i + 2]}")
-                self.colnames[icol] = args[i + 2]
-            elif key == "header":
-                self.header_flag = logical(value)
-            elif key == "maxfiles":
-                if not self.multifile:
-                    raise LammpsError("Cannot use dump_modify maxfiles without * in dump file "
-                                      "name")
-                self.maxfiles = inumeric(value)
-            elif key == "pad":
-                pad = inumeric(value)
-                if pad < 0:
-                    raise LammpsError(f"Invalid dump_modify pad argument: {pad}")
-                self.padflag = pad
-            elif key == "pbc":
-                self.pbc_flag = logical(value)
-            elif key == "skip":
-                if not value.startswith("v_"):
-                    raise LammpsError("Illegal dump_modify command")
-                self.skip_var = value[2:]
-            elif key == "sort":
-                self._set_sort(value)
-            elif key == "units":
-                self.unit_flag = logical(value)
-            elif key == "time":
-                self.time_flag = logical(value)
-            elif key in _NOT_MODELLED:
-                raise LammpsError(f"dump_modify {key} is not supported by pylmp")
-            else:
-                used = self.modify_param(args[i:])
-                if not used:
-                    raise LammpsError(f"Unknown dump_modify keyword: {key}")
-                i += used
-                continue
-            i += nargs
+            raise missing("dump_modify")
+        table = {key: self._modify_flag(key, attribute) for key, attribute in _FLAGS.items()}
+        table.update({key: self._modify_unsupported(key) for key in _NOT_MODELLED})
+        table.update({
+            "balance": self._modify_flag("balance", None),
+            "buffer": self._modify_flag("buffer", None),
+            "delay": self._modify_delay, "every": self._modify_every,
+            "fileper": self._files_per_rank("fileper"), "nfile": self._files_per_rank("nfile"),
+            "format": self._modify_format, "colname": self._modify_colname,
+            "maxfiles": self._modify_maxfiles, "pad": self._modify_pad, "skip": self._modify_skip,
+            "sort": self._modify_sort})
+        options_or(Words(args, "dump_modify"), table, self._style_keyword)
+
+    def _modify_flag(self, key: str, attribute: str | None):
+        """A yes/no keyword; with no attribute, one that changes nothing on one rank (how
+        ranks share or buffer the writing)."""
+        def read(words: Words) -> None:
+            value = words.logical(f"dump_modify {key}")
+            if attribute is not None:
+                setattr(self, attribute, value)
+        return read
+
+    @staticmethod
+    def _modify_unsupported(key: str):
+        def read(words: Words) -> None:
+            raise LammpsError(f"dump_modify {key} is not supported by pylmp")
+        return read
+
+    def _modify_delay(self, words: Words) -> None:
+        self.delaystep = words.int("dump_modify delay")
+
+    def _modify_every(self, words: Words) -> None:
+        self._set_every(words.word("dump_modify every"))
+
+    def _files_per_rank(self, key: str):
+        def read(words: Words) -> None:
+            value = words.word(f"dump_modify {key}")
+            if not self.multiproc:
+                raise LammpsError(f"Cannot use dump_modify {key} without % in dump file name")
+            inumeric(value)   # files per group of ranks: one rank writes one file
+        return read
+
+    def _reset_or_pair(self, words: Words, key: str) -> list[str] | None:
+        """format and colname: ``none`` or ``default`` resets (see _reset), else the two
+        words that follow."""
+        words.need(1, f"dump_modify {key}")
+        if words.peek() in ("none", "default"):
+            self._reset(key, words.word())
+            return None
+        return words.take(2, f"dump_modify {key}")
+
+    def _modify_format(self, words: Words) -> None:
+        pair = self._reset_or_pair(words, "format")
+        if pair is None:
+            return
+        what, fmt = pair
+        if what == "line":
+            self.format_line_user = fmt
+        elif not self.modify_format(what, fmt):
+            raise LammpsError(f"Unknown dump_modify format keyword: {what}")
+
+    def _modify_colname(self, words: Words) -> None:
+        pair = self._reset_or_pair(words, "colname")
+        if pair is None:
+            return
+        column, name = pair
+        icol = self.colname_index(column)
+        if icol < 0:
+            raise LammpsError(f"Incorrect dump_modify arguments: colname {column} {name}")
+        self.colnames[icol] = name
+
+    def _modify_maxfiles(self, words: Words) -> None:
+        value = words.word("dump_modify maxfiles")
+        if not self.multifile:
+            raise LammpsError("Cannot use dump_modify maxfiles without * in dump file name")
+        self.maxfiles = inumeric(value)
+
+    def _modify_pad(self, words: Words) -> None:
+        pad = words.int("dump_modify pad")
+        if pad < 0:
+            raise LammpsError(f"Invalid dump_modify pad argument: {pad}")
+        self.padflag = pad
+
+    def _modify_skip(self, words: Words) -> None:
+        value = words.word("dump_modify skip")
+        if not value.startswith("v_"):
+            raise LammpsError("Illegal dump_modify command")
+        self.skip_var = value[2:]
+
+    def _modify_sort(self, words: Words) -> None:
+        self._set_sort(words.word("dump_modify sort"))
+
+    def _style_keyword(self, words: Words) -> None:
+        used = self.modify_param(words.ahead())
+        if not used:
+            raise LammpsError(f"Unknown dump_modify keyword: {words.peek()}")
+        words.take(used)
 
     def _reset(self, key: str, value: str) -> None:
         if key == "format" and value == "none":
@@ -145,7 +171,7 @@ class Dump:
         elif key == "colname" and value == "default":
             self.colnames = {}
         else:
-            raise LammpsError(f"Illegal dump_modify {key} command: missing argument(s)")
+            raise missing(f"dump_modify {key}")
 
     def _set_every(self, word: str) -> None:
         if word.startswith("v_"):
@@ -243,11 +269,11 @@ class Dump:
             self.unit_count += 1
             text += f"ITEM: UNITS\n{system.units.style}\n"
         if self.time_flag:
-            text += f"ITEM: TIME\n{format(system.time, '.16g')}\n"
+            text += f"ITEM: TIME\n{fmt_general(system.time, 16)}\n"
         text += (f"ITEM: TIMESTEP\n{system.ntimestep}\nITEM: NUMBER OF ATOMS\n{ndump}\n"
                  f"ITEM: BOX BOUNDS {self.boundary_string()}\n")
         for d in range(3):
-            text += "%-1.16e %-1.16e\n" % (box.lo[d], box.hi[d])
+            text += printf("%-1.16e %-1.16e\n", box.lo[d], box.hi[d])
         names = [self.colnames.get(i, word) for i, word in enumerate(self.column_words())]
         return text + f"ITEM: ATOMS {' '.join(names)}\n"
 
@@ -300,9 +326,7 @@ class Dump:
 
     def format_lines(self, columns: list[np.ndarray]) -> str:
         """Each atom's line: one C format per column, joined by spaces."""
-        fmt = " ".join(compile_format(f) for f in self.line_formats()) + "\n"
-        rows = zip(*[c.tolist() for c in columns])
-        return "".join(fmt % row for row in rows)
+        return line_format(self.line_formats()).rows(columns)
 
 
 def _remap(system) -> None:

@@ -6,11 +6,13 @@ computes thermo_temp, thermo_press and thermo_pe and starts with thermo_style on
 
 from __future__ import annotations
 
+from ..arguments import missing
 from ..commands.compute import create_compute
 from ..errors import LammpsError
+from ..formatting import fmt
 from ..numeric import inumeric
+from ..restart.schedule import RestartSchedule
 from . import finish, values
-from .cformat import fmt_default
 from .thermo import ID_PE, ID_PRESS, ID_TEMP, Thermo
 from .timer import Timer
 
@@ -30,6 +32,7 @@ class OutputSchedule:
         self.last_thermo = -1
         self.next_dump_any = 0
         self.last_run = None   # the RunState of the last run (thermo keywords between runs)
+        self.restart = RestartSchedule(lmp)
 
     @property
     def dumps(self) -> list:
@@ -54,7 +57,7 @@ class OutputSchedule:
     def create_thermo(self, args: list[str]) -> None:
         """thermo_style: a new Thermo (its thermo_modify settings start over)."""
         if not args:
-            raise LammpsError("Illegal thermo_style command: missing argument(s)")
+            raise missing("thermo_style")
         if self.thermo.modified:
             self.lmp.out.warning(
                 "New thermo_style command, previous thermo_modify settings will be lost")
@@ -101,7 +104,7 @@ class OutputSchedule:
             "Setting up Verlet run ...\n"
             f"  Unit style    : {system.units.style}\n"
             f"  Current step  : {system.ntimestep}\n"
-            f"  Time step     : {fmt_default(system.dt)}")
+            f"  Time step     : {fmt(system.dt)}")
 
     def _variable_step(self, name: str, what: str) -> int:
         step = int(values.equal_variable(self.lmp, name))
@@ -145,7 +148,8 @@ class OutputSchedule:
                                    + self.thermo_every, run.last)
         else:
             self.next_thermo = run.last
-        self.next = min(self.next_dump_any, self.next_thermo)
+        self.restart.setup(run)
+        self.next = min(self.next_dump_any, self.next_thermo, self.restart.next)
 
     def write(self, step: int) -> None:
         """Output::write on a step where some output is due."""
@@ -162,6 +166,8 @@ class OutputSchedule:
                         dump.next_dump = self._variable_step(dump.var_every, "Dump")
                 self.next_dump_any = (dump.next_dump if i == 0
                                       else min(self.next_dump_any, dump.next_dump))
+        if self.restart.next == step:
+            self.restart.write(step)
         if self.next_thermo == step:
             if self.last_thermo != step:
                 self.thermo.compute(True)
@@ -173,7 +179,7 @@ class OutputSchedule:
             else:
                 self.next_thermo = run.last
             self.next_thermo = min(self.next_thermo, run.last)
-        self.next = min(self.next_dump_any, self.next_thermo)
+        self.next = min(self.next_dump_any, self.next_thermo, self.restart.next)
 
     def reset_timestep(self, step: int) -> None:
         """Output::reset_timestep during a run (dumps must be undumped first): thermo resumes

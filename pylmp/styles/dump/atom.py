@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import Words, option_count
 from ...errors import LammpsError
-from ...numeric import logical
-from ...output.cformat import to_python
+from ...formatting import c_format
 from ...output.dump import Dump
 from ...output.peratom import attribute
 from ...registry import style
@@ -23,12 +23,18 @@ class DumpAtom(Dump):
         self.image_flag = False
 
     def modify_param(self, args: list[str]) -> int:
-        if args[0] in ("scale", "image"):
-            if len(args) < 2:
-                raise LammpsError(f"Illegal dump_modify {args[0]} command: missing argument(s)")
-            setattr(self, args[0] + "_flag", logical(args[1]))
-            return 2
-        return 0
+        return option_count(args, {"scale": self._columns_flag("scale"),
+                                   "image": self._columns_flag("image")}, "dump_modify")
+
+    def _columns_flag(self, key: str):
+        """scale or image yes/no: they change the columns, so names given by colname are
+        forgotten (DumpAtom::modify_param)."""
+        def read(words: Words) -> None:
+            if not words:
+                raise LammpsError("Illegal dump_modify command")
+            setattr(self, key + "_flag", words.logical())
+            self.colnames = {}
+        return read
 
     def _names(self) -> list[str]:
         names = ["id", "type"] + (["xs", "ys", "zs"] if self.scale_flag else ["x", "y", "z"])
@@ -51,12 +57,11 @@ class DumpAtom(Dump):
         if not self.format_line_user:
             return super().format_lines(columns)
         # a user line format is one C format for the whole line; printf ignores extra values
-        spec, count = to_python(self.format_line_user)
-        if count > len(columns):
+        line = c_format(self.format_line_user + "\n")
+        if line.count > len(columns):
             raise LammpsError(f"Dump_modify format line has more conversions than the "
                               f"{len(columns)} values of dump atom: {self.format_line_user}")
-        rows = zip(*[c.tolist() for c in columns[:count]])
-        return "".join(spec % row + "\n" for row in rows)
+        return line.rows(columns)
 
     def line_formats(self) -> list[str]:
         return ["%d", "%d", "%g", "%g", "%g"] + (["%d", "%d", "%d"] if self.image_flag else [])
