@@ -16,11 +16,11 @@ import time
 import numpy as np
 
 from .. import domain
+from ..comm import warn_zero_comm_cutoff
 from ..errors import LammpsError, more_info
+from ..formatting import fmt, fmt8
 from ..numeric import inumeric, logical, numeric
 from ..registry import command
-from .comm import warn_zero_comm_cutoff
-from .formatting import fmt, fmt8
 
 
 class Weight:
@@ -335,7 +335,7 @@ def balance(lmp, args: list[str]) -> None:
         raise LammpsError("Balance rcb cannot be used with comm_style brick")
 
     worker.init_imbalance()
-    from ..run import init
+    from ..verlet import init
     init(lmp)
     domain.pbc(system)
     domain.reset_box(system)

@@ -12,10 +12,11 @@ With Nfreq > 0 it forces a neighbor list rebuild every Nfreq steps, as LAMMPS's 
 from __future__ import annotations
 
 from ... import domain
+from ...comm import warn_zero_comm_cutoff
 from ...commands.balance import Balance, check_shift_string, shift_iterations
-from ...commands.comm import warn_zero_comm_cutoff
-from ...commands.formatting import fmt
 from ...errors import LammpsError
+from ...formatting import fmt
+from ...hooks import PRE_EXCHANGE, PRE_NEIGHBOR
 from ...numeric import inumeric, numeric
 from ...registry import style
 from ..base import Fix
@@ -23,6 +24,7 @@ from ..base import Fix
 
 @style("fix", "balance")
 class FixBalance(Fix):
+    hooks = (PRE_EXCHANGE, PRE_NEIGHBOR)
     scalar_flag = True
     vector_flag = True
     size_vector = 3

@@ -12,6 +12,7 @@ import numpy as np
 from ...commands.velocity import group_inertia, group_omega, group_vcm, unmap
 from ...engine import sums
 from ...errors import LammpsError
+from ...hooks import END_OF_STEP
 from ...numeric import inumeric
 from ...registry import style
 from ..base import Fix
@@ -26,6 +27,7 @@ def _ordered_sum(values: np.ndarray) -> np.ndarray:
 
 @style("fix", "momentum")
 class FixMomentum(Fix):
+    hooks = (END_OF_STEP,)
 
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)

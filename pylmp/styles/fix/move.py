@@ -17,9 +17,10 @@ import math
 
 import numpy as np
 
-from ...commands.formatting import fmt
 from ...engine import motion
 from ...errors import LammpsError
+from ...formatting import fmt
+from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE
 from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
@@ -38,6 +39,7 @@ def _word(args: list[str], i: int) -> str | None:
 
 @style("fix", "move")
 class FixMove(Fix):
+    hooks = (INITIAL_INTEGRATE, FINAL_INTEGRATE)
     time_integrate = True
     peratom_flag = True
     size_peratom_cols = 3

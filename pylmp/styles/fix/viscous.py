@@ -7,6 +7,7 @@ import numpy as np
 
 from ...engine.motion import viscous
 from ...errors import LammpsError
+from ...hooks import POST_FORCE
 from ...numeric import inumeric, numeric
 from ...registry import style
 from ..base import Fix
@@ -14,6 +15,7 @@ from ..base import Fix
 
 @style("fix", "viscous")
 class FixViscous(Fix):
+    hooks = (POST_FORCE,)
     respa_level_support = True
 
     def __init__(self, lmp, fix_id, group, args):
