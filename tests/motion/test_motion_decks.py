@@ -176,3 +176,25 @@ thermo 50
 run 150
 """
     assert_agrees(deck, tmp_path)
+
+
+def test_move_state_survives_a_restart(tmp_path):
+    """write_restart keeps the time origin and the original positions; the fix defined again
+    after read_restart takes them (Resetting ... fix info lines) and moves on as before."""
+    deck = HEAD + """
+fix walls all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 1 zplane 0 6
+fix integrate top nve/sphere
+fix m bottom move wiggle 0.2 0.1 NULL 0.05 units box
+run 30
+write_restart moved.restart
+clear
+read_restart moved.restart
+comm_modify vel yes
+fix walls all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 1 zplane 0 6
+fix integrate top nve/sphere
+fix m bottom move wiggle 0.2 0.1 NULL 0.05 units box
+dump d all custom 10 grains.dump id x y z vx vy vz ix iy iz
+dump_modify d format float %.17g sort id
+run 30
+"""
+    assert_agrees(deck, tmp_path)

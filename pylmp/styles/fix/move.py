@@ -14,6 +14,7 @@ by pylmp's variable command, so every variable here is equal-style.
 from __future__ import annotations
 
 import math
+import struct
 
 import numpy as np
 
@@ -290,6 +291,21 @@ class FixMove(Fix):
             # LAMMPS backs transrot up by its rotation alone, not its translation
             unwrapped = self.point + c + (av * math.cos(arg) + b * math.sin(arg))
         xorig[in_group] = unwrapped
+
+    # restart data as LAMMPS's FixMove writes it: the time origin (one double), and per atom
+    # the original unwrapped position (restart_global/restart_peratom)
+    def restart_global_state(self) -> bytes:
+        return struct.pack("d", float(self.time_origin))
+
+    def restart_global_restore(self, data: bytes) -> None:
+        self.time_origin = int(struct.unpack_from("d", data)[0])
+
+    def restart_peratom_values(self) -> np.ndarray:
+        return self.compute_peratom()
+
+    def restart_peratom_restore(self, values: np.ndarray) -> None:
+        if values.shape[1] >= 3:
+            self.compute_peratom()[:] = values[:, :3]
 
     def compute_peratom(self) -> np.ndarray:
         a = self.system.atoms
