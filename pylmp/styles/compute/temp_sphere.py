@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ...arguments import Words, options
 from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute, degrees_of_freedom_of_fixes
@@ -80,25 +81,9 @@ class ComputeTempSphere(LammpsCompute):
         super().__init__(lmp, compute_id, group, args)
         self.id_bias = None
         self.rotate_only = False
-        i = 0
-        while i < len(args):
-            key = args[i]
-            if key == "bias":
-                if i + 2 > len(args):
-                    raise LammpsError(
-                        "Illegal compute temp/sphere bias command: missing argument(s)")
-                self.tempbias = 1
-                self.id_bias = args[i + 1]
-            elif key == "dof":
-                if i + 2 > len(args):
-                    raise LammpsError(
-                        "Illegal compute temp/sphere dof command: missing argument(s)")
-                if args[i + 1] not in ("rotate", "all"):
-                    raise LammpsError(f"Unknown compute temp/sphere dof keyword {args[i + 1]}")
-                self.rotate_only = args[i + 1] == "rotate"
-            else:
-                raise LammpsError(f"Unknown compute temp/sphere keyword {key}")
-            i += 2
+        options(Words(args, "compute temp/sphere"),
+                {"bias": self._read_bias, "dof": self._read_dof},
+                "Unknown compute temp/sphere keyword {word}")
         # the rotational temperature alone keeps its translational degrees of freedom
         if self.rotate_only:
             self.extra_dof = 0.0
@@ -111,6 +96,15 @@ class ComputeTempSphere(LammpsCompute):
         self.dynamic = False
         self.scalar = 0.0
         self.vector = np.zeros(6)
+
+    def _read_bias(self, words: Words) -> None:
+        self.tempbias = 1
+        self.id_bias = words.word("compute temp/sphere bias")
+
+    def _read_dof(self, words: Words) -> None:
+        mode = words.choice(("rotate", "all"), "Unknown compute temp/sphere dof keyword {word}",
+                            "compute temp/sphere dof")
+        self.rotate_only = mode == "rotate"
 
     def init(self) -> None:
         super().init()

@@ -18,6 +18,7 @@ import struct
 
 import numpy as np
 
+from ...arguments import Words, options
 from ...engine import motion
 from ...errors import LammpsError
 from ...formatting import fmt
@@ -83,30 +84,11 @@ class FixMove(Fix):
                 if not w.startswith("v_"):
                     raise LammpsError("Argument must be either NULL or variable reference")
                 self.variables[k] = w[2:]
-        i = 1 + STYLE_WORDS[mstyle]
-        scaleflag = True
-        while i < len(args):
-            key = args[i]
-            if key == "units":
-                if i + 2 > len(args):
-                    raise LammpsError("Illegal fix move units command: missing argument(s)")
-                if args[i + 1] not in ("box", "lattice"):
-                    raise LammpsError(f"Unknown fix move units setting {args[i + 1]}")
-                scaleflag = args[i + 1] == "lattice"
-            elif key == "update":
-                if i + 2 > len(args):
-                    raise LammpsError("Illegal fix move update command: missing argument(s)")
-                if args[i + 1] != "dipole":
-                    # LAMMPS's own spelling
-                    raise LammpsError(f"Unkown fix move update argument {args[i + 1]}")
-                if mstyle not in ("rotate", "transrot"):
-                    raise LammpsError(
-                        "Fix move keyword update dipole requires style rotate or transrot")
-                # atom_style sphere, the only style pylmp models, has no dipole moment
-                raise LammpsError("Fix move keyword update dipole requires atom attribute mu")
-            else:
-                raise LammpsError(f"Unknown fix move keyword {key}")
-            i += 2
+        self.scaleflag = True
+        options(Words(args, "fix move", pos=1 + STYLE_WORDS[mstyle]),
+                {"units": self._read_units, "update": self._read_update},
+                "Unknown fix move keyword {word}")
+        scaleflag = self.scaleflag
         if system.dimension == 2:
             vz = self.components[2]
             if mstyle in ("linear", "transrot") and vz is not None and vz != 0.0:
@@ -146,6 +128,19 @@ class FixMove(Fix):
         known[:] = True
         self.time_origin = system.ntimestep
         self.dt = self.dtv = self.dtf = 0.0
+
+    def _read_units(self, words: Words) -> None:
+        units = words.choice(("box", "lattice"), "Unknown fix move units setting {word}",
+                             "fix move units")
+        self.scaleflag = units == "lattice"
+
+    def _read_update(self, words: Words) -> None:
+        # LAMMPS's own spelling
+        words.choice(("dipole",), "Unkown fix move update argument {word}", "fix move update")
+        if self.mstyle not in ("rotate", "transrot"):
+            raise LammpsError("Fix move keyword update dipole requires style rotate or transrot")
+        # atom_style sphere, the only style pylmp models, has no dipole moment
+        raise LammpsError("Fix move keyword update dipole requires atom attribute mu")
 
     @staticmethod
     def _period(word: str | None, name: str) -> float:
