@@ -66,3 +66,22 @@ def test_move_matches_lammps(name, tmp_path, record_property):
     worst, step, where = worst_scaled_error(ref, ours)
     record_property("worst_scaled_error", worst)
     assert worst == 0.0, (worst, step, where)
+
+
+CASES_2D = {
+    "rotate 2d": ["fix 1 moved move rotate 5.0 4.0 0.0 0 0 1 2.5 units box"],
+    "linear wiggle 2d": ["fix 1 moved move linear 1.5 NULL 0.0 units box",
+                         "fix 2 others move wiggle 0.5 0.5 NULL 1.3 units box"],
+}
+
+
+@pytest.mark.parametrize("name", CASES_2D)
+def test_move_2d_matches_lammps(name, tmp_path):
+    s = scene(sum(map(ord, name)), boundary="f f p", dimension=2)
+    commands = ["fix 9 all gravity 2.0 vector 0.3 -1 0", "fix 8 all enforce2d"] + CASES_2D[name]
+    if "others" not in CASES_2D[name][-1]:
+        commands.insert(0, "fix 0 others nve/sphere")
+    ref, _ = lammps_frames(s, commands, STEPS, tmp_path)
+    ours = pylmp_frames(s, ref, commands, STEPS)
+    worst, step, where = worst_scaled_error(ref, ours)
+    assert worst == 0.0, (worst, step, where)
