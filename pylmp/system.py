@@ -144,6 +144,14 @@ class Atoms:
             arr[: len(idx)] = arr[idx]
         self.n = len(idx)
 
+    def select(self, rows: np.ndarray) -> None:
+        """Make the atoms the given rows of the current ones, in that order; rows may repeat
+        (replicate copies every atom)."""
+        self.reserve(len(rows))
+        for arr in list(self._data.values()) + list(self.extra.values()):
+            arr[: len(rows)] = arr[rows]
+        self.n = len(rows)
+
     def permute(self, order: np.ndarray) -> None:
         for arr in list(self._data.values()) + list(self.extra.values()):
             arr[: self.n] = arr[order]

@@ -43,6 +43,8 @@ class Fix(Style):
     # A fix that inserts atoms (pour) forces a neighbor rebuild on the steps it inserts.
     force_reneighbor = False
     next_reneighbor = -1
+    # per-atom values that live with the atoms (LAMMPS's atom->add_callback): replicate refuses
+    stores_per_atom = False
 
     def __init__(self, lmp, fix_id: str, group: str, args: list[str]):
         super().__init__(lmp)
@@ -137,6 +139,8 @@ class Compute(Style):
 
 class Pair(Style):
     """pair_style settings, pair_coeff per type pair, ``compute`` each step."""
+
+    history = False   # per-contact shear history (LAMMPS's fix NEIGH_HISTORY)
 
     def __init__(self, lmp, args: list[str]):
         super().__init__(lmp)

@@ -64,6 +64,7 @@ class FixWallGran(Fix):
         self.omega_wiggle = 2.0 * MY_PI / self.period if self.wiggle else 0.0
         self.time_origin = self.system.ntimestep
         self.use_history = self.tangential_model == walls.TANGENTIAL_CLASSIC
+        self.stores_per_atom = self.use_history
         if self.use_history:
             self.history_name = f"wall/gran:{fix_id}:{id(self)}"
             self.system.atoms.add_extra(self.history_name, np.float64, 3)
