@@ -67,6 +67,7 @@ class lammps:  # noqa: N801 - the lammps module's class name
         self._closed = True
         out = self.lmp.out
         out.message(wall_time(time.perf_counter() - self.lmp.start_time))
+        self.lmp.release()
         out.close()
 
     finalize = close

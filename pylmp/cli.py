@@ -208,6 +208,7 @@ def run(lmp, path: str | None) -> int:
     finally:
         if previous is signal.default_int_handler:
             signal.signal(signal.SIGINT, previous)
+        lmp.release()
         out.close()
         sys.stdout.flush()
 

@@ -59,6 +59,7 @@ class Interpreter:
         self.where: Where | None = None
         self.interrupted = False
         self.warned_non_ascii = False
+        self.system = System()
         self.clear()
 
     # -- the lammps-module-like entry points ------------------------------------------------
@@ -154,9 +155,16 @@ class Interpreter:
     # -- state --------------------------------------------------------------------------------
     def clear(self) -> None:
         """A fresh System (the clear command); variables and the output survive it."""
+        self.release()
         self.system = System()
         self._neighbor = None
         self._output_schedule = None
+
+    def release(self) -> None:
+        """Every fix lets go of what it holds (its files get their last lines), as LAMMPS's
+        destructors do at clear and at exit."""
+        for fix in self.system.fixes:
+            fix.unfix()
 
     @property
     def neighbor(self):

@@ -48,11 +48,13 @@ def _div(a: float, b: float) -> float:
 class Field:
     """One column: its header, value kind and how its value is found."""
 
-    def __init__(self, header: str, kind: str, value, index1: int = 0, source: int = -1):
+    def __init__(self, header: str, kind: str, value, index1: int = 0, source: int = -1,
+                 index2: int = 0):
         self.header = header
         self.kind = kind
         self.value = value      # bound method of Thermo: value(field)
         self.index1 = index1    # c_ID[i] / f_ID[i] / v_name[i] index, 0 if none
+        self.index2 = index2    # f_ID[i][j] column, 0 if none
         self.source = source    # index into the compute/fix/variable list
 
 
@@ -257,10 +259,14 @@ class Thermo:
                     raise LammpsError(f"Thermo custom fix {name} vector is accessed "
                                       "out-of-range" + more_info(20))
             if index2 > 0:
-                raise LammpsError(f"Thermo custom fix {name} does not compute an array")
+                if not fix.array_flag:
+                    raise LammpsError(f"Thermo custom fix {name} does not compute an array")
+                if index1 > fix.size_array_rows or index2 > fix.size_array_cols:
+                    raise LammpsError(f"Thermo custom fix {name} array is accessed "
+                                      "out-of-range" + more_info(20))
             self.fix_ids.append(name)
             self.fields.append(Field(word, FLOAT, self._fix_value, index1,
-                                     len(self.fix_ids) - 1))
+                                     len(self.fix_ids) - 1, index2))
         else:
             if not values.variable_exists(self.lmp, name):
                 raise LammpsError(f"Could not find thermo custom variable name: {name}")
@@ -590,8 +596,14 @@ class Thermo:
             if self.normflag and fix.extscalar:
                 value /= self.natoms
             return value
+        if field.index2:
+            value = float(fix.compute_array(field.index1 - 1, field.index2 - 1))
+            if self.normflag and fix.extarray:
+                value /= self.natoms
+            return value
         value = float(fix.compute_vector(field.index1 - 1))
-        if self.normflag and fix.extvector:
+        extensive = fix.extvector if fix.extlist is None else fix.extlist[field.index1 - 1]
+        if self.normflag and extensive:
             value /= self.natoms
         return value
 

@@ -1,9 +1,8 @@
 """fix print against LAMMPS: the printed lines and the file (title, append, screen no), the
 schedule across runs (N, a step variable, run pre no, start/stop), and LAMMPS's ERROR texts."""
 
-import re
-
 import pytest
+from error_decks import lammps_errors, pylmp_error
 
 pytestmark = pytest.mark.lammps
 
@@ -54,13 +53,14 @@ ERRORS = [
 ]
 
 
-def error_line(run) -> str:
-    line = next(ln for ln in run.stdout.splitlines() if ln.startswith("ERROR"))
-    return re.sub(r" \([^()]*:\d+\)$", "", line.replace("ERROR on proc 0:", "ERROR:"))
+@pytest.fixture(scope="module")
+def lammps_messages(tmp_path_factory):
+    return dict(zip(ERRORS, lammps_errors([SCENE + t + "\n" for t in ERRORS],
+                                          tmp_path_factory.mktemp("lammps"))))
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("tail", ERRORS)
-def test_errors_as_lammps(tail, lammps, pylmp):
-    ref, got = lammps(SCENE + tail + "\n"), pylmp(SCENE + tail + "\n")
-    assert ref.returncode == got.returncode == 1
-    assert error_line(got) == error_line(ref)
+def test_errors_as_lammps(tail, lammps_messages, tmp_path):
+    assert lammps_messages[tail] is not None
+    assert pylmp_error(SCENE + tail + "\n", tmp_path) == lammps_messages[tail]

@@ -1,0 +1,399 @@
+"""fix ID group ave/time Nevery Nrepeat Nfreq value ... [keyword args ...]
+(src/fix_ave_time.cpp, 22 Jul 2025).
+
+Values are global scalars (mode scalar: c_ID, c_ID[i], f_ID, f_ID[i], v_name) or global vectors
+(mode vector: c_ID, f_ID), with c_ID[*]-style wildcards. Each is sampled every Nevery steps,
+Nrepeat times, ending on multiples of Nfreq; the averages are combined across Nfreq epochs as
+``ave one|running|window M`` says, written to ``file`` (flushed at once) and offered to thermo
+and variables as f_ID, f_ID[i] (and, for several vectors, f_ID[i][j]).
+Keywords: mode, ave, start, off, file, overwrite, format, title1, title2, title3.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from ...arguments import Words, options
+from ...errors import LammpsError
+from ...output.cformat import cprintf, fmt_default
+from ...output.expand import expand_args
+from ...registry import style
+from ..base import Fix
+
+_VALUE = re.compile(r"^([cfv])_([^\[\]]+)((?:\[[^\]]*\])*)$")
+
+
+class Value:
+    """One input: kind 'c', 'f' or 'v', its ID, the 1-based index (0: none) and whether it is
+    averaged (``off`` keeps the latest sample)."""
+
+    def __init__(self, word: str):
+        m = _VALUE.match(word)
+        indices = re.findall(r"\[([^\]]*)\]", m.group(3)) if m else []
+        if m is None or len(indices) > 1 or (indices and not indices[0].isdigit()):
+            raise LammpsError(f"Invalid fix ave/time argument: {word}")
+        self.word = word
+        self.kind = m.group(1)
+        self.id = m.group(2)
+        self.index = int(indices[0]) if indices else 0
+        self.averaged = True
+
+
+@style("fix", "ave/time")
+class FixAveTime(Fix):
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        words = Words(args, "fix ave/time")
+        words.need(4)
+        self.nevery, self.nrepeat, self.nfreq = words.int(), words.int(), words.int()
+        self.global_freq = self.nfreq
+        value_words = []
+        while words and re.match(r"^[cfv]_", words.peek()):
+            value_words.append(words.word())
+        if not value_words:
+            raise LammpsError(
+                "No values from computes, fixes, or variables used in fix ave/time command")
+        self.file = None
+        self.yaml = False
+        self.ave = "one"
+        self.nwindow = 0
+        self.startstep = 0
+        self.mode = "scalar"
+        self.off: list[int] = []
+        self.overwrite = False
+        self.format = " %g"
+        self.titles: list[str | None] = [None, None, None]
+        options(words, {
+            "file": self._file, "ave": self._ave, "start": self._start, "mode": self._mode,
+            "off": self._off, "overwrite": self._overwrite, "format": self._format,
+            "title1": self._title(0), "title2": self._title(1), "title3": self._title(2),
+        }, "Unknown fix ave/time keyword {word}")
+
+        expanded = (expand_args(lmp, value_words, peratom=False) if self.mode == "scalar"
+                    else value_words)
+        self.values = [Value(w) for w in expanded]
+        for column in self.off:
+            if column < 1 or column > len(self.values):
+                raise LammpsError(f"Invalid fix ave/time off column: {column}")
+            self.values[column - 1].averaged = False
+        self._check_frequencies()
+        for value in self.values:
+            self._check(value)
+        self.nrows = self._column_length() if self.mode == "vector" else len(self.values)
+        self._declare_outputs()
+        self._write_header()
+
+        shape = (len(self.values),) if self.mode == "scalar" else (self.nrows, len(self.values))
+        self.sample = np.zeros(shape)
+        self.total = np.zeros(shape)
+        self.window = np.zeros((self.nwindow,) + shape) if self.ave == "window" else None
+        self.irepeat = 0
+        self.iwindow = 0
+        self.window_full = False
+        self.norm = 0
+        self.yaml_header = False
+        self.nvalid = self._next_valid()
+
+    # -- keywords -----------------------------------------------------------------------------
+    def _file(self, words: Words) -> None:
+        path = words.word("fix ave/time file")
+        self.yaml = re.search(r"\.[yY][aA]?[mM][lL]$", path) is not None
+        if self.file is not None:
+            self.file.close()
+        try:
+            self.file = open(path, "w")
+        except OSError as err:
+            raise LammpsError(
+                f"Cannot open fix ave/time file {path}: {err.strerror}") from None
+
+    def _ave(self, words: Words) -> None:
+        self.ave = words.word("fix ave/time ave")
+        if self.ave not in ("one", "running", "window"):
+            raise LammpsError(f"Unknown fix ave/time ave keyword {self.ave}")
+        if self.ave == "window":
+            self.nwindow = words.int("fix ave/time ave window")
+            if self.nwindow <= 0:
+                raise LammpsError(
+                    f"Illegal fix ave/time ave window argument {self.nwindow}; must be > 0")
+
+    def _start(self, words: Words) -> None:
+        self.startstep = words.int("fix ave/time start")
+
+    def _mode(self, words: Words) -> None:
+        self.mode = words.word("fix ave/time mode")
+        if self.mode not in ("scalar", "vector"):
+            raise LammpsError(f"Unknown fix ave/time mode {self.mode}")
+
+    def _off(self, words: Words) -> None:
+        self.off.append(words.int("fix ave/time off"))
+
+    def _overwrite(self, words: Words) -> None:
+        self.overwrite = True
+
+    def _format(self, words: Words) -> None:
+        self.format = words.word("fix ave/time format")
+
+    def _title(self, line: int):
+        def title(words: Words) -> None:
+            self.titles[line] = words.word(f"fix ave/time title{line + 1}")
+        return title
+
+    # -- checks -------------------------------------------------------------------------------
+    def _check_frequencies(self) -> None:
+        for name in ("nevery", "nrepeat", "nfreq"):
+            if getattr(self, name) <= 0:
+                raise LammpsError(f"Illegal fix ave/time {name} value: {getattr(self, name)}")
+        if self.nfreq % self.nevery or self.nrepeat * self.nevery > self.nfreq:
+            raise LammpsError("Inconsistent fix ave/time nevery/nrepeat/nfreq values")
+        if self.ave != "running" and self.overwrite:
+            raise LammpsError("Fix ave/time overwrite keyword requires ave running setting")
+
+    def _source(self, value: Value):
+        system = self.system
+        if value.kind == "c":
+            compute = system.computes.get(value.id)
+            if compute is None:
+                raise LammpsError(f"Compute ID {value.id} for fix ave/time does not exist")
+            return compute
+        if value.kind == "f":
+            fix = system.find_fix(value.id)
+            if fix is None:
+                raise LammpsError(f"Fix ID {value.id} for fix ave/time does not exist")
+            return fix
+        if not self.lmp.variables.exists(value.id):
+            raise LammpsError(f"Variable name {value.id} for fix ave/time does not exist")
+        return None
+
+    def _check(self, value: Value) -> None:
+        source = self._source(value)
+        what = {"c": "compute", "f": "fix"}.get(value.kind)
+        if value.kind == "v":
+            if self.mode == "vector" or value.index:
+                # vector-style variables are not modelled: no variable qualifies
+                raise LammpsError(
+                    f"Fix ave/time variable {value.id} is not vector-style variable")
+            if not self.lmp.variables.is_equal_style(value.id):
+                raise LammpsError(f"Fix ave/time variable {value.id} is not equal-style variable")
+            return
+        if self.mode == "scalar":
+            if value.index == 0 and not source.scalar_flag:
+                raise LammpsError(f"Fix ave/time {what} {value.id} does not calculate a scalar")
+            if value.index and not source.vector_flag:
+                raise LammpsError(f"Fix ave/time {what} {value.id} does not calculate a vector")
+            if value.index > source.size_vector:
+                raise LammpsError(
+                    f"Fix ave/time {what} {value.id} vector is accessed out-of-range")
+        else:
+            if value.index == 0 and not source.vector_flag:
+                raise LammpsError(f"Fix ave/time {what} {value.id} does not calculate a vector")
+            if value.index:   # no compute or fix of pylmp's makes a global array
+                raise LammpsError(f"Fix ave/time {what} {value.id} does not calculate an array")
+        if value.kind == "f" and self.nevery % getattr(source, "global_freq", 1):
+            raise LammpsError(
+                f"Fix {value.id} for fix ave/time not computed at compatible time")
+
+    def _column_length(self) -> int:
+        length = 0
+        for value in self.values:
+            size = self._source(value).size_vector
+            if length == 0:
+                length = size
+            elif size != length:
+                raise LammpsError("Fix ave/time columns have inconsistent lengths")
+        return length
+
+    def _declare_outputs(self) -> None:
+        """What this fix offers (scalar, vector or array) and whether each output is extensive,
+        from the inputs, as LAMMPS sets them."""
+        def extensive(value: Value) -> bool:
+            if value.kind == "v":
+                return False
+            source = self._source(value)
+            return bool(source.extscalar if value.index == 0 and self.mode == "scalar"
+                        else source.extvector)
+
+        n = len(self.values)
+        if self.mode == "scalar" and n == 1:
+            self.scalar_flag = True
+            self.extscalar = extensive(self.values[0])
+        elif self.mode == "scalar":
+            self.vector_flag = True
+            self.size_vector = n
+            self.extlist = [extensive(v) for v in self.values]
+            self.extvector = any(self.extlist) and all(self.extlist)
+        elif n == 1:
+            self.vector_flag = True
+            self.size_vector = self.nrows
+            self.extvector = extensive(self.values[0])
+        else:
+            self.array_flag = True
+            self.size_array_rows = self.nrows
+            self.size_array_cols = n
+            flags = {extensive(v) for v in self.values}
+            if len(flags) > 1:
+                raise LammpsError("Fix ave/time cannot set output array intensive/extensive "
+                                  "from these inputs")
+            self.extarray = flags.pop()
+
+    def _write_header(self) -> None:
+        if self.file is None:
+            return
+        names = " ".join(v.word for v in self.values)
+        lines = [self.titles[0] or f"# Time-averaged data for fix {self.id}"]
+        if self.titles[1] is not None:
+            lines.append(self.titles[1])
+        elif self.mode == "scalar":
+            lines.append(f"# TimeStep {names}")
+        else:
+            lines.append("# TimeStep Number-of-rows")
+        if self.mode == "vector":
+            lines.append(self.titles[2] if self.titles[2] is not None else f"# Row {names}")
+        text = "\n".join(lines) + "\n" + ("---\n" if self.yaml else "")
+        self.file.write(text)
+        self.file.flush()
+        self.filepos = self.file.tell()
+
+    # -- schedule -----------------------------------------------------------------------------
+    def _next_valid(self) -> int:
+        """The next step that samples: the first of the Nrepeat samples ending on the next
+        multiple of Nfreq at or after ``start`` (this step itself if it is a multiple and
+        Nrepeat is 1)."""
+        step = self.system.ntimestep
+        nvalid = (step // self.nfreq) * self.nfreq + self.nfreq
+        while nvalid < self.startstep:
+            nvalid += self.nfreq
+        if nvalid - self.nfreq == step and self.nrepeat == 1:
+            nvalid = step
+        else:
+            nvalid -= (self.nrepeat - 1) * self.nevery
+        if nvalid < step:
+            nvalid += self.nfreq
+        return nvalid
+
+    def init(self) -> None:
+        for value in self.values:
+            self._source(value)
+        if self.nvalid < self.system.ntimestep:
+            self.irepeat = 0
+            self.nvalid = self._next_valid()
+
+    def setup(self) -> None:
+        self.end_of_step()
+
+    def end_of_step(self) -> None:
+        step = self.system.ntimestep
+        if step != self.nvalid:
+            return
+        if self.irepeat == 0:
+            self.sample[...] = 0.0
+        for j, value in enumerate(self.values):
+            column = self._read(value)
+            if self.mode == "scalar":
+                self.sample[j] = self.sample[j] + column if value.averaged else column
+            else:
+                self.sample[:, j] = self.sample[:, j] + column if value.averaged else column
+        self.irepeat += 1
+        if self.irepeat < self.nrepeat:
+            self.nvalid += self.nevery
+            return
+        self.irepeat = 0
+        self.nvalid = step + self.nfreq - (self.nrepeat - 1) * self.nevery
+        averaged = np.array([v.averaged for v in self.values])
+        self.sample[..., averaged] /= float(self.nrepeat)
+        self._combine()
+        self._write(step)
+
+    def _read(self, value: Value):
+        source = self._source(value)
+        if value.kind == "v":
+            return float(self.lmp.variables.evaluate(value.id))
+        if self.mode == "vector":
+            if value.kind == "c":
+                return np.asarray(source.compute_vector(), dtype=np.float64)[: self.nrows]
+            return np.array([source.compute_vector(i) for i in range(self.nrows)])
+        if value.kind == "c":
+            if value.index == 0:
+                return float(source.compute_scalar())
+            return float(source.compute_vector()[value.index - 1])
+        if value.index == 0:
+            return float(source.compute_scalar())
+        return float(source.compute_vector(value.index - 1))
+
+    def _combine(self) -> None:
+        """ave one | running | window: fold this epoch's averages into the totals."""
+        if self.ave == "one":
+            self.total[...] = self.sample
+            self.norm = 1
+        elif self.ave == "running":
+            self.total += self.sample
+            self.norm += 1
+        else:
+            self.total += self.sample
+            if self.window_full:
+                self.total -= self.window[self.iwindow]
+            self.window[self.iwindow] = self.sample
+            self.iwindow += 1
+            if self.iwindow == self.nwindow:
+                self.iwindow = 0
+                self.window_full = True
+            self.norm = self.nwindow if self.window_full else self.iwindow
+        off = np.array([not v.averaged for v in self.values])
+        self.total[..., off] = self.norm * self.sample[..., off]
+
+    def _write(self, step: int) -> None:
+        if self.file is None:
+            return
+        if self.overwrite:
+            self.file.seek(self.filepos)
+        result = self.total / self.norm
+        names = [v.word for v in self.values]
+        if self.yaml:
+            text = self._yaml(step, result, names)
+        elif self.mode == "scalar":
+            text = f"{step}" + "".join(cprintf(self.format, float(x)) for x in result) + "\n"
+        else:
+            text = f"{step} {self.nrows}\n" + "".join(
+                f"{i + 1}" + "".join(cprintf(self.format, float(x)) for x in row) + "\n"
+                for i, row in enumerate(result))
+        self.file.write(text)
+        self.file.flush()
+        if self.overwrite:
+            self.file.truncate()
+
+    def _yaml(self, step: int, result, names: list[str]) -> str:
+        keys = "".join(f"'{n}', " for n in names)
+        header = ""
+        if not self.yaml_header or self.overwrite:
+            self.yaml_header = True
+            header = (f"keywords: ['Step', {keys}]\n" if self.mode == "scalar"
+                      else f"keywords: [{keys}]\n") + "data:\n"
+        if self.mode == "scalar":
+            return header + f"  - [{step}, " + "".join(
+                f"{fmt_default(x)}, " for x in result) + "]\n"
+        return header + f"  {step}:\n" + "".join(
+            "  - [" + "".join(f"{fmt_default(x)}, " for x in row) + "]\n" for row in result)
+
+    # -- outputs ------------------------------------------------------------------------------
+    def compute_scalar(self) -> float:
+        return float(self.total[0] / self.norm) if self.norm else 0.0
+
+    def compute_vector(self, i: int) -> float:
+        if i >= self.nrows or not self.norm:
+            return 0.0
+        if self.mode == "scalar":
+            return float(self.total[i] / self.norm)
+        return float(self.total[i, 0] / self.norm)
+
+    def compute_array(self, i: int, j: int) -> float:
+        if i >= self.nrows or not self.norm:
+            return 0.0
+        return float(self.total[i, j] / self.norm)
+
+    def unfix(self) -> None:
+        if self.file is not None:
+            if self.yaml:
+                self.file.write("...\n")
+            self.file.close()
+            self.file = None
