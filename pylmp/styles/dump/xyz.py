@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...errors import LammpsError
-from ...output.cformat import to_python
+from ...formatting import c_format
 from ...output.dump import Dump
 from ...registry import style
 
@@ -66,7 +66,6 @@ class DumpXYZ(Dump):
         return [atoms.id[chosen], atoms.type[chosen], x[:, 0], x[:, 1], x[:, 2]]
 
     def format_lines(self, columns: list[np.ndarray]) -> str:
-        spec, _count = to_python(self.format_line_user or "%s %g %g %g")
-        names = [self.typenames[t] for t in columns[1].tolist()]
-        rows = zip(names, columns[2].tolist(), columns[3].tolist(), columns[4].tolist())
-        return "".join(spec % row + "\n" for row in rows)
+        line = c_format((self.format_line_user or "%s %g %g %g") + "\n")
+        names = np.array([self.typenames[t] for t in columns[1].tolist()], dtype=object)
+        return line.rows([names, columns[2], columns[3], columns[4]])

@@ -17,7 +17,7 @@ import numpy as np
 
 from ...arguments import Words, options
 from ...errors import LammpsError
-from ...output.cformat import cprintf, fmt_default
+from ...formatting import fmt, printf_one
 from ...output.expand import expand_args
 from ...registry import style
 from ..base import Fix
@@ -352,10 +352,10 @@ class FixAveTime(Fix):
         if self.yaml:
             text = self._yaml(step, result, names)
         elif self.mode == "scalar":
-            text = f"{step}" + "".join(cprintf(self.format, float(x)) for x in result) + "\n"
+            text = f"{step}" + "".join(printf_one(self.format, float(x)) for x in result) + "\n"
         else:
             text = f"{step} {self.nrows}\n" + "".join(
-                f"{i + 1}" + "".join(cprintf(self.format, float(x)) for x in row) + "\n"
+                f"{i + 1}" + "".join(printf_one(self.format, float(x)) for x in row) + "\n"
                 for i, row in enumerate(result))
         self.file.write(text)
         self.file.flush()
@@ -371,9 +371,9 @@ class FixAveTime(Fix):
                       else f"keywords: [{keys}]\n") + "data:\n"
         if self.mode == "scalar":
             return header + f"  - [{step}, " + "".join(
-                f"{fmt_default(x)}, " for x in result) + "]\n"
+                f"{fmt(x)}, " for x in result) + "]\n"
         return header + f"  {step}:\n" + "".join(
-            "  - [" + "".join(f"{fmt_default(x)}, " for x in row) + "]\n" for row in result)
+            "  - [" + "".join(f"{fmt(x)}, " for x in row) + "]\n" for row in result)
 
     # -- outputs ------------------------------------------------------------------------------
     def compute_scalar(self) -> float:
