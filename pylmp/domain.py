@@ -173,3 +173,30 @@ def _sort_order(x, lo, bininv, counts):
             cell[d] = min(max(c, 0), counts[d] - 1)
         ibin[i] = (cell[2] * counts[1] + cell[1]) * counts[0] + cell[0]
     return np.argsort(ibin, kind="mergesort")
+
+
+def remap_all(system: System) -> None:
+    """Domain::remap of every atom (see remap_coords)."""
+    remap_coords(system.atoms.x, system.atoms.image, system.box)
+
+
+def remap_coords(x: np.ndarray, image: np.ndarray, box) -> None:
+    """Domain::remap of each row of x (n, 3) in place: periodic coordinates wrapped into
+    [lo, hi) one period at a time, however far they are, the crossings counted in ``image``."""
+    _remap(x, image, box.lo.copy(), box.hi.copy(), box.periodic.astype(np.bool_))
+
+
+@numba.njit(cache=True)
+def _remap(x, image, lo, hi, periodic):
+    for i in range(x.shape[0]):
+        for d in range(3):
+            if not periodic[d]:
+                continue
+            prd = hi[d] - lo[d]
+            while x[i, d] < lo[d]:
+                x[i, d] += prd
+                image[i, d] -= 1
+            while x[i, d] >= hi[d]:
+                x[i, d] -= prd
+                image[i, d] += 1
+            x[i, d] = max(x[i, d], lo[d])

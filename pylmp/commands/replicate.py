@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import time
 
-import numba
 import numpy as np
 
 from .. import domain
@@ -79,7 +78,7 @@ def replicate(lmp, args: list[str]) -> None:
     cells = np.stack([ix, iy, iz], axis=1)
     x = (unwrapped[None, :, :] + cells[:, None, :] * old_prd).reshape(-1, 3)
     image = np.zeros((nrep * n, 3), dtype=np.int32)
-    _remap(x, image, box.lo.copy(), box.hi.copy(), periodic.astype(np.bool_))
+    domain.remap_coords(x, image, box)
     sublo, subhi = box.lo.copy(), box.hi.copy()
     margin = EPSILON * box.prd
     sublo[periodic] -= margin[periodic]
@@ -115,20 +114,3 @@ def _stores_per_atom(system) -> bool:
         return True
     return any(fix.stores_per_atom for fix in system.fixes)
 
-
-@numba.njit(cache=True)
-def _remap(x, image, lo, hi, periodic):
-    """Domain::remap for each row: wrap into [lo, hi) one period at a time, counting the
-    crossings in ``image``."""
-    for i in range(x.shape[0]):
-        for d in range(3):
-            if not periodic[d]:
-                continue
-            prd = hi[d] - lo[d]
-            while x[i, d] < lo[d]:
-                x[i, d] += prd
-                image[i, d] -= 1
-            while x[i, d] >= hi[d]:
-                x[i, d] -= prd
-                image[i, d] += 1
-            x[i, d] = max(x[i, d], lo[d])

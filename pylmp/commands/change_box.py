@@ -1,0 +1,229 @@
+"""change_box group x|y|z final|delta|scale|volume ... boundary ... ortho set remap
+[units lattice|box] (src/change_box.cpp, 22 Jul 2025).
+
+The operations apply one after another to the box, each followed by Domain::set_initial_box
+(which widens shrink-wrapped sides again) and, for x/y/z, the box line. ``remap`` maps the
+group's atoms affinely from the box saved last (at the start or by ``set``) to the current one,
+through LAMMPS's lamda coordinates. After all operations: shrink-wrapping, every atom remapped
+into the periodic box, and atoms outside a fixed side dropped as LAMMPS's migration drops them
+(the next thermo reports them lost). Like LAMMPS, x/y/z values are in lattice units unless
+``units box`` (and a box without a lattice command has spacing 1). Tilt factors and the
+triclinic keyword need a triclinic box, which pylmp does not model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import domain
+from ..arguments import Words, missing
+from ..errors import LammpsError
+from ..lattice import current_lattice
+from ..registry import command
+from .box import BOUNDARY_KINDS, box_message
+
+
+@dataclass
+class Operation:
+    style: str                    # xyz, tilt, boundary, ortho, triclinic, set, remap
+    dim: int = -1
+    flavor: str = ""              # final, delta, scale
+    values: tuple = ()
+    volume_dims: tuple = ()       # the dims a following 'volume' keeps the volume with
+
+
+@command("change_box")
+def change_box(lmp, args: list[str]) -> None:
+    system = lmp.system
+    if not system.box.defined:
+        raise LammpsError("Change_box command before simulation box is defined")
+    if len(args) < 2:
+        raise missing("change_box")
+    lmp.out.message("Changing box ...")
+    if system.groups.find(args[0]) < 0:
+        raise LammpsError(f"Group ID {args[0]} requested by change_box does not exist")
+    groupbit = system.groups.bit(args[0])
+    words = Words(args, "change_box", pos=1)
+    ops = _operations(system, words)
+    lattice_units = True
+    while words:
+        key = words.word()
+        if key != "units":
+            raise LammpsError(f"Unknown change_box keyword: {key}")
+        value = words.word("change_box units")
+        if value not in ("box", "lattice"):
+            raise LammpsError(f"Invalid change_box units argument: {value}")
+        lattice_units = value == "lattice"
+    # LAMMPS tests the operations' style against its flavor constants here, so any x/y/z or
+    # tilt operation turns the lattice scaling on (scale keeps its factor either way)
+    scale = np.ones(3)
+    if lattice_units and any(op.style in ("xyz", "tilt") for op in ops):
+        scale = np.array(current_lattice(system).spacings, dtype=np.float64)
+
+    box = system.box
+    domain.pbc(system)
+    domain.reset_box(system)
+    saved_lo, saved_prd = box.lo.copy(), box.prd.copy()
+    for op in ops:
+        if op.style == "xyz":
+            _resize(lmp, op, scale)
+        elif op.style == "tilt":
+            raise LammpsError("Cannot change box tilt factors for orthogonal box")
+        elif op.style == "boundary":
+            _boundary(lmp, op.values)
+        elif op.style in ("ortho", "triclinic"):
+            if system.dumps:
+                raise LammpsError("Cannot change box ortho/triclinic with dumps defined")
+            if op.style == "triclinic":
+                raise LammpsError("change_box triclinic exists in LAMMPS but is not modelled "
+                                  "by pylmp (triclinic boxes)")
+            _initial_box(system)
+            lmp.out.message(box_message("  ", system))
+        elif op.style == "set":
+            saved_lo, saved_prd = box.lo.copy(), box.prd.copy()
+        else:
+            _remap_group(system, groupbit, saved_lo, saved_prd)
+            saved_lo, saved_prd = box.lo.copy(), box.prd.copy()
+    if domain.shrink_wrapped(system):
+        domain.reset_box(system)
+    if all(op.style in ("ortho", "triclinic") for op in ops):
+        return
+    domain.remap_all(system)
+    domain.reset_box(system)
+    domain.exchange(system)
+
+
+def _operations(system, words: Words) -> list[Operation]:
+    """The operations up to the first word that is none (the options follow)."""
+    ops: list[Operation] = []
+    while words:
+        key = words.peek()
+        if key in ("x", "y", "z"):
+            words.word()
+            dim = "xyz".index(key)
+            flavor = words.word(f"change_box {key}")
+            if system.dimension == 2 and dim == 2:
+                raise LammpsError("Cannot change_box in z dimension for 2d simulation")
+            if flavor in ("final", "delta"):
+                ops.append(Operation("xyz", dim, flavor,
+                                     tuple(words.floats(2, f"change_box {key} {flavor}"))))
+            elif flavor == "scale":
+                ops.append(Operation("xyz", dim, flavor,
+                                     (words.float(f"change_box {key} scale"),)))
+            elif flavor == "volume":
+                last = ops[-1] if ops else None
+                if last is None or last.style != "xyz" or last.dim == dim \
+                        or len(last.volume_dims) == 2:
+                    raise LammpsError("Change_box volume used incorrectly")
+                last.volume_dims += (dim,)
+            else:
+                raise LammpsError(f"Unknown change_box {key} argument: {flavor}")
+        elif key in ("xy", "xz", "yz"):
+            words.word()
+            flavor = words.word(f"change_box {key}")
+            if system.dimension == 2 and key in ("xz", "yz"):
+                raise LammpsError("Cannot change_box in xz or yz for 2d simulation")
+            if flavor not in ("final", "delta"):
+                raise LammpsError(f"Unknown change_box {key} argument: {flavor}")
+            ops.append(Operation("tilt", values=(words.float(f"change_box {key} {flavor}"),)))
+        elif key == "boundary":
+            words.word()
+            ops.append(Operation("boundary", values=tuple(words.take(3, "change_box boundary"))))
+        elif key in ("ortho", "triclinic", "set", "remap"):
+            words.word()
+            ops.append(Operation(key))
+        else:
+            break
+    if not ops:
+        raise LammpsError(f"Unknown change_box keyword: {words.peek()}")
+    return ops
+
+
+def _initial_box(system) -> None:
+    """Domain::set_initial_box, with its check of the bounds."""
+    box = system.box
+    if np.any(box.lo >= box.hi):
+        raise LammpsError("Box bounds are invalid or missing")
+    domain.set_initial_box(system)
+
+
+def _resize(lmp, op: Operation, scale: np.ndarray) -> None:
+    system = lmp.system
+    box = system.box
+    prd = box.prd
+    volume = prd[0] * prd[1] if system.dimension == 2 else prd[0] * prd[1] * prd[2]
+    d = op.dim
+    if op.flavor == "final":
+        box.lo[d] = scale[d] * op.values[0]
+        box.hi[d] = scale[d] * op.values[1]
+    elif op.flavor == "delta":
+        box.lo[d] += scale[d] * op.values[0]
+        box.hi[d] += scale[d] * op.values[1]
+    else:
+        _scale_about_middle(box, d, op.values[0])
+    if op.volume_dims:
+        _initial_box(system)
+        new = (box.hi[0] - box.lo[0]) * (box.hi[1] - box.lo[1])
+        if system.dimension == 3:
+            new *= box.hi[2] - box.lo[2]
+        factor = volume / new
+        if len(op.volume_dims) == 1:
+            _scale_about_middle(box, op.volume_dims[0], factor)
+        else:
+            for dim in op.volume_dims:
+                _scale_about_middle(box, dim, np.sqrt(factor))
+    _initial_box(system)
+    lmp.out.message(box_message("  ", system))
+
+
+def _scale_about_middle(box, d: int, factor: float) -> None:
+    mid = 0.5 * (box.lo[d] + box.hi[d])
+    box.lo[d] = mid + factor * (box.lo[d] - mid)
+    box.hi[d] = mid + factor * (box.hi[d] - mid)
+
+
+def _boundary(lmp, words: tuple) -> None:
+    """Domain::set_boundary as change_box calls it: image flags of dimensions that stop being
+    periodic are reset, with LAMMPS's warning when any was set."""
+    system = lmp.system
+    kinds = []
+    for word in words:
+        pair = [word[0], word[0] if len(word) == 1 else word[1]]
+        for c in pair:
+            if c not in BOUNDARY_KINDS:
+                raise LammpsError(f"Unknown change_box keyword: {c}")
+        if (pair[0] == "p") != (pair[1] == "p"):
+            raise LammpsError("Both sides of boundary must be periodic")
+        kinds.append(pair)
+    system.box.boundary = kinds
+    atoms = system.atoms
+    nonperiodic = ~system.box.periodic
+    if atoms.n and np.any(atoms.image[:, nonperiodic] != 0):
+        atoms.image[:, nonperiodic] = 0
+        lmp.out.warning("Resetting image flags for non-periodic dimensions")
+    if system.dimension == 2 and system.box.boundary[2][0] != "p":
+        raise LammpsError("Cannot change box z boundary to non-periodic for a 2d simulation")
+    _initial_box(system)
+
+
+def _remap_group(system, groupbit: int, saved_lo: np.ndarray, saved_prd: np.ndarray) -> None:
+    """Domain::x2lamda with the saved box, then lamda2x with the current one, written out for
+    an orthogonal box with LAMMPS's zero tilt terms kept (they fix the signs of zeros)."""
+    atoms = system.atoms
+    rows = (atoms.mask & groupbit) != 0
+    box = system.box
+    h_inv = np.array([1.0 / saved_prd[0], 1.0 / saved_prd[1], 1.0 / saved_prd[2],
+                      -0.0 / saved_prd[1], 0.0, -0.0 / saved_prd[0]])
+    delta = atoms.x[rows] - saved_lo
+    lamda = np.empty_like(delta)
+    lamda[:, 0] = h_inv[0] * delta[:, 0] + h_inv[5] * delta[:, 1] + h_inv[4] * delta[:, 2]
+    lamda[:, 1] = h_inv[1] * delta[:, 1] + h_inv[3] * delta[:, 2]
+    lamda[:, 2] = h_inv[2] * delta[:, 2]
+    prd = box.prd
+    x = np.empty_like(lamda)
+    x[:, 0] = prd[0] * lamda[:, 0] + 0.0 * lamda[:, 1] + 0.0 * lamda[:, 2] + box.lo[0]
+    x[:, 1] = prd[1] * lamda[:, 1] + 0.0 * lamda[:, 2] + box.lo[1]
+    x[:, 2] = prd[2] * lamda[:, 2] + box.lo[2]
+    atoms.x[rows] = x
