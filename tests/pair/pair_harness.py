@@ -1,7 +1,7 @@
 """Differential harness for the pair and neighbor tests: overlapping polydisperse packs written
 as LAMMPS data files with numpy, run by real LAMMPS (per-atom dump at full precision) and by
 pylmp in-process (a System built from the numbers LAMMPS derived from the data file, the real
-pair/neighbor/fix commands, pylmp.run's Verlet loop, the real neighbor engine)."""
+pair/neighbor/fix commands, pylmp.verlet's Verlet loop, the real neighbor engine)."""
 
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ from pylmp.neighbor import Neighbor
 from pylmp.output.log import Output
 from pylmp.output.timer import Timer
 from pylmp.registry import load_all, lookup_command
-from pylmp.run import run
+from pylmp.verlet import run
 from pylmp.system import System
 
 COLUMNS = ("id type radius mass x y z vx vy vz omegax omegay omegaz "

@@ -16,6 +16,7 @@ import numpy as np
 from ...engine.random_park import RanPark
 from ...errors import LammpsError
 from ...formatting import fmt as _fmt
+from ...hooks import PRE_EXCHANGE
 from ...numeric import inumeric, numeric
 from ...registry import style
 from ..base import Fix
@@ -130,6 +131,7 @@ def _near_mask(x, radius, radius_max, dimension, cylinder, xlo, xhi, ylo, yhi, x
 class FixPour(Fix):
     """fix ID group pour N type seed keyword values ..."""
 
+    hooks = (PRE_EXCHANGE,)
     scalar_flag = True
     extscalar = False
     force_reneighbor = True
