@@ -64,6 +64,12 @@ def shrink_wrapped(system: System) -> bool:
     return any(side in ("s", "m") for b in system.box.boundary for side in b)
 
 
+def box_changes(system: System) -> bool:
+    """Domain::box_change: the box may change size during a run, by shrink-wrapping or by a
+    fix that deforms it."""
+    return shrink_wrapped(system) or any(fix.box_change for fix in system.fixes)
+
+
 def reset_box(system: System) -> None:
     """Shrink-wrap 's' and 'm' sides to the atoms' extent ('m' never inside its minimum)."""
     atoms = system.atoms
@@ -200,3 +206,23 @@ def _remap(x, image, lo, hi, periodic):
                 x[i, d] -= prd
                 image[i, d] += 1
             x[i, d] = max(x[i, d], lo[d])
+
+
+def x2lamda(x: np.ndarray, lo: np.ndarray, prd: np.ndarray) -> np.ndarray:
+    """Domain::x2lamda of rows of x for an orthogonal box lo + prd, with LAMMPS's zero tilt
+    terms (they set the signs of zeros): h_inv[3] and h_inv[5] are -0.0, h_inv[4] is 0.0."""
+    delta = x - lo
+    lamda = np.empty_like(delta)
+    lamda[:, 0] = (1.0 / prd[0]) * delta[:, 0] + -0.0 * delta[:, 1] + 0.0 * delta[:, 2]
+    lamda[:, 1] = (1.0 / prd[1]) * delta[:, 1] + -0.0 * delta[:, 2]
+    lamda[:, 2] = (1.0 / prd[2]) * delta[:, 2]
+    return lamda
+
+
+def lamda2x(lamda: np.ndarray, lo: np.ndarray, prd: np.ndarray) -> np.ndarray:
+    """Domain::lamda2x of rows of lamda for an orthogonal box lo + prd (zero tilts)."""
+    x = np.empty_like(lamda)
+    x[:, 0] = prd[0] * lamda[:, 0] + 0.0 * lamda[:, 1] + 0.0 * lamda[:, 2] + lo[0]
+    x[:, 1] = prd[1] * lamda[:, 1] + 0.0 * lamda[:, 2] + lo[1]
+    x[:, 2] = prd[2] * lamda[:, 2] + lo[2]
+    return x

@@ -51,6 +51,11 @@ class NeighList:
         self.xall, self.src, self.swapdim, self.shift = engine.borders(
             atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
         self.nghost = len(self.src)
+        # a box that deforms during the run shifts its images by its current lengths
+        # (forward_comm's pbc * prd), so each ghost keeps the direction of its shift
+        self.box = box
+        self.deforming = any(fix.box_change for fix in system.fixes)
+        self.direction = np.sign(self.shift) if self.deforming else None
         owner = engine.owners(self.src, n)
         rows = np.concatenate([np.arange(n), owner])
         self.radius = atoms.radius[rows].copy()
@@ -95,6 +100,8 @@ class NeighList:
             raise LammpsError(
                 f"Internal error: {atoms.n} atoms but the neighbor list was built for "
                 f"{self.nlocal}; atoms may only be added or removed before a rebuild")
+        if self.deforming:
+            self.shift = self.direction * self.box.prd[self.swapdim]
         engine.forward(self.xall, self.vall, self.wall, atoms.x, atoms.v, atoms.omega,
                        self.nlocal, self.src, self.swapdim, self.shift)
 
@@ -168,7 +175,7 @@ class Neighbor:
         self.skin = system.skin
         self.triggersq = 0.25 * self.skin * self.skin
         periodic = system.box.periodic
-        self.boxcheck = domain.shrink_wrapped(system) and bool(
+        self.boxcheck = domain.box_changes(system) and bool(
             periodic[0] or periodic[1] or (system.dimension == 3 and periodic[2]))
 
         ntypes = system.atoms.ntypes

@@ -57,6 +57,10 @@ class Box:
         # for 'm' boundaries: the box may not shrink inside the initial bounds
         self.minlo = np.zeros(3)
         self.minhi = np.ones(3)
+        # the rate the box deforms at (Domain::h_rate: x y z lengths, then yz xz xy tilts;
+        # h_ratelo: the lower bounds), set by fix deform
+        self.h_rate = np.zeros(6)
+        self.h_ratelo = np.zeros(3)
 
     @property
     def periodic(self) -> np.ndarray:

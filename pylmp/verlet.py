@@ -81,7 +81,7 @@ def force_clear(system) -> None:
 
 def integrate(lmp, run: RunState, plan: Plan) -> None:
     """Verlet::run for run.nsteps steps."""
-    box_change = domain.shrink_wrapped(lmp.system)
+    box_change = domain.box_changes(lmp.system)
     stamp = lmp.output.timer.stamp   # charges the time since the last stamp to a loop section
     progress = Progress(lmp, run.nsteps)
     try:

@@ -209,21 +209,9 @@ def _boundary(lmp, words: tuple) -> None:
 
 
 def _remap_group(system, groupbit: int, saved_lo: np.ndarray, saved_prd: np.ndarray) -> None:
-    """Domain::x2lamda with the saved box, then lamda2x with the current one, written out for
-    an orthogonal box with LAMMPS's zero tilt terms kept (they fix the signs of zeros)."""
+    """The group's atoms from lamda coordinates of the saved box to the current box."""
     atoms = system.atoms
     rows = (atoms.mask & groupbit) != 0
     box = system.box
-    h_inv = np.array([1.0 / saved_prd[0], 1.0 / saved_prd[1], 1.0 / saved_prd[2],
-                      -0.0 / saved_prd[1], 0.0, -0.0 / saved_prd[0]])
-    delta = atoms.x[rows] - saved_lo
-    lamda = np.empty_like(delta)
-    lamda[:, 0] = h_inv[0] * delta[:, 0] + h_inv[5] * delta[:, 1] + h_inv[4] * delta[:, 2]
-    lamda[:, 1] = h_inv[1] * delta[:, 1] + h_inv[3] * delta[:, 2]
-    lamda[:, 2] = h_inv[2] * delta[:, 2]
-    prd = box.prd
-    x = np.empty_like(lamda)
-    x[:, 0] = prd[0] * lamda[:, 0] + 0.0 * lamda[:, 1] + 0.0 * lamda[:, 2] + box.lo[0]
-    x[:, 1] = prd[1] * lamda[:, 1] + 0.0 * lamda[:, 2] + box.lo[1]
-    x[:, 2] = prd[2] * lamda[:, 2] + box.lo[2]
-    atoms.x[rows] = x
+    lamda = domain.x2lamda(atoms.x[rows], saved_lo, saved_prd)
+    atoms.x[rows] = domain.lamda2x(lamda, box.lo, box.prd)

@@ -49,6 +49,8 @@ class Fix(Style):
     next_reneighbor = -1
     # per-atom values that live with the atoms (LAMMPS's atom->add_callback): replicate refuses
     stores_per_atom = False
+    # the fix changes the box during a run (LAMMPS's box_change flags)
+    box_change = False
 
     def __init__(self, lmp, fix_id: str, group: str, args: list[str]):
         super().__init__(lmp)

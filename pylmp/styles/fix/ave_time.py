@@ -17,6 +17,7 @@ import numpy as np
 
 from ...arguments import Words, options
 from ...errors import LammpsError
+from ...hooks import END_OF_STEP
 from ...formatting import fmt, printf_one
 from ...output.expand import expand_args
 from ...registry import style
@@ -43,6 +44,7 @@ class Value:
 
 @style("fix", "ave/time")
 class FixAveTime(Fix):
+    hooks = (END_OF_STEP,)
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         words = Words(args, "fix ave/time")

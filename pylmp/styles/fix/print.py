@@ -11,12 +11,14 @@ from __future__ import annotations
 
 from ...arguments import Words, options
 from ...errors import LammpsError
+from ...hooks import END_OF_STEP
 from ...registry import style
 from ..base import Fix
 
 
 @style("fix", "print")
 class FixPrint(Fix):
+    hooks = (END_OF_STEP,)
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         words = Words(args, "fix print")

@@ -1,0 +1,64 @@
+"""compute ID group temp/deform: the temperature after subtracting the streaming velocity a
+deforming box imposes, v - (h_rate * lamda + h_ratelo) (src/compute_temp_deform.cpp)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ... import domain
+from ...engine import sums
+from ...errors import LammpsError
+from ...registry import style
+from .common import per_atom_mass
+from .temp import ComputeTemp
+
+
+@style("compute", "temp/deform")
+class ComputeTempDeform(ComputeTemp):
+    def __init__(self, lmp, compute_id, group, args):
+        if args:
+            raise LammpsError("Illegal compute temp/deform command")
+        super().__init__(lmp, compute_id, group, args)
+
+    def init(self) -> None:
+        super().init()
+        deform = next((f for f in self.system.fixes if f.style_name == "deform"), None)
+        if deform is None:
+            self.lmp.out.warning("Using compute temp/deform with no fix deform defined")
+        elif deform.remap == "x":
+            self.lmp.out.warning(
+                "Using compute temp/deform with inconsistent fix deform remap option")
+
+    def thermal_velocities(self) -> np.ndarray:
+        """Each atom's velocity less the box's streaming velocity at its position."""
+        system = self.system
+        box = system.box
+        atoms = system.atoms
+        lamda = domain.x2lamda(atoms.x, box.lo, box.prd)
+        rate, ratelo = box.h_rate, box.h_ratelo
+        stream = np.empty_like(lamda)
+        stream[:, 0] = (rate[0] * lamda[:, 0] + rate[5] * lamda[:, 1] + rate[4] * lamda[:, 2]
+                        + ratelo[0])
+        stream[:, 1] = rate[1] * lamda[:, 1] + rate[3] * lamda[:, 2] + ratelo[1]
+        stream[:, 2] = rate[2] * lamda[:, 2] + ratelo[2]
+        return atoms.v - stream
+
+    def compute_scalar(self) -> float:
+        system = self.system
+        self.invoked_scalar = system.ntimestep
+        t = sums.mv2_sum(self.thermal_velocities(), per_atom_mass(system),
+                         system.atoms.mask, self.groupbit)
+        if self.dynamic:
+            self.dof_compute()
+        if self.dof < 0.0 and self.natoms_temp > 0:
+            raise LammpsError("Temperature compute degrees of freedom < 0")
+        self.scalar = t * self.tfactor
+        return self.scalar
+
+    def compute_vector(self) -> np.ndarray:
+        system = self.system
+        self.invoked_vector = system.ntimestep
+        t = sums.mv2_tensor(self.thermal_velocities(), per_atom_mass(system),
+                            system.atoms.mask, self.groupbit)
+        self.vector = t * system.units.mvv2e
+        return self.vector
