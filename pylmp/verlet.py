@@ -16,6 +16,7 @@ from .hooks import (END_OF_STEP, FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE,
                     POST_INTEGRATE, POST_RUN, PRE_EXCHANGE, PRE_FORCE, PRE_NEIGHBOR, SETUP,
                     SETUP_PRE_EXCHANGE, SETUP_PRE_FORCE, SETUP_PRE_NEIGHBOR, Plan)
 from .output.progress import Progress
+from .restart import fixstate
 
 
 @dataclass
@@ -32,11 +33,14 @@ class RunState:
 
 def init(lmp) -> None:
     """lmp->init(): every style checks itself against the current scene, in LAMMPS's order
-    (pair, fixes, computes, neighbor, output)."""
+    (regions, pair, fixes, computes, neighbor, output)."""
     system = lmp.system
     output = lmp.output   # built now if need be: it owns the thermo computes initialized below
+    for region in list(system.regions.values()):    # Domain::init
+        region.init()
     if system.pair is not None:
         system.pair.init()
+    fixstate.init_done(lmp)   # Modify::init: restart file fix info not taken is reported
     for fix in system.fixes:
         fix.init()
     for compute in system.computes.values():

@@ -48,3 +48,44 @@ def test_choice():
     assert Words(["in"], "region").choice(("in", "out"), "Illegal side: {word}") == "in"
     with pytest.raises(LammpsError, match="^Illegal side: up$"):
         Words(["up"], "region").choice(("in", "out"), "Illegal side: {word}")
+
+
+def test_options_unknown_may_depend_on_the_word():
+    def unknown(word):
+        return LammpsError(f"{word} is not modelled" if word == "far" else f"Unknown: {word}")
+    with pytest.raises(LammpsError, match="^far is not modelled$"):
+        options(Words(["far"], "fix demo"), {}, unknown)
+    with pytest.raises(LammpsError, match="^Unknown: near$"):
+        options(Words(["near"], "fix demo"), {}, unknown)
+
+
+def test_options_or_hands_other_words_over_in_place():
+    from pylmp.arguments import options_or
+    seen = []
+
+    def other(words):
+        seen.append(words.ahead())
+        words.take(2)
+    options_or(Words(["rate", "3", "own", "1", "rate", "4"], "fix demo"),
+               {"rate": lambda w: seen.append(w.float())}, other)
+    assert seen == [3.0, ["own", "1", "rate", "4"], 4.0]
+
+
+def test_option_count_reports_words_read_or_zero():
+    from pylmp.arguments import option_count
+    table = {"scale": lambda w: w.logical("dump_modify scale")}
+    assert option_count(["scale", "no", "image", "yes"], table, "dump_modify") == 2
+    assert option_count(["image", "yes"], table, "dump_modify") == 0
+    with pytest.raises(LammpsError, match=r"^Illegal dump_modify scale command: missing"):
+        option_count(["scale"], table, "dump_modify")
+
+
+def test_value_stores_one_converted_word():
+    from pylmp.arguments import value
+    settings = {"start": None, "pre": True}
+    table = {"start": value(settings, "start", Words.int, "run start"),
+             "pre": value(settings, "pre", Words.logical, "run pre")}
+    options(Words(["pre", "no", "start", "5"], "run"), table, "Unknown run keyword: {word}")
+    assert settings == {"start": 5, "pre": False}
+    with pytest.raises(LammpsError, match=r"^Illegal run start command: missing"):
+        options(Words(["start"], "run"), table, "Unknown run keyword: {word}")

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import Words, option_count
 from ...errors import LammpsError
 from ...formatting import c_format
-from ...numeric import logical
 from ...output.dump import Dump
 from ...output.peratom import attribute
 from ...registry import style
@@ -23,12 +23,18 @@ class DumpAtom(Dump):
         self.image_flag = False
 
     def modify_param(self, args: list[str]) -> int:
-        if args[0] in ("scale", "image"):
-            if len(args) < 2:
-                raise LammpsError(f"Illegal dump_modify {args[0]} command: missing argument(s)")
-            setattr(self, args[0] + "_flag", logical(args[1]))
-            return 2
-        return 0
+        return option_count(args, {"scale": self._columns_flag("scale"),
+                                   "image": self._columns_flag("image")}, "dump_modify")
+
+    def _columns_flag(self, key: str):
+        """scale or image yes/no: they change the columns, so names given by colname are
+        forgotten (DumpAtom::modify_param)."""
+        def read(words: Words) -> None:
+            if not words:
+                raise LammpsError("Illegal dump_modify command")
+            setattr(self, key + "_flag", words.logical())
+            self.colnames = {}
+        return read
 
     def _names(self) -> list[str]:
         names = ["id", "type"] + (["xs", "ys", "zs"] if self.scale_flag else ["x", "y", "z"])
