@@ -12,12 +12,12 @@ from ..arguments import Words, missing, options
 from ..engine import sums
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
+from ..group_motion import group_inertia, group_omega, group_vcm, ordered_sum, unmap
 from ..lattice import current_lattice
 from ..numeric import inumeric, numeric
 from ..registry import command, lookup_style
 
 WARMUP = 100
-EPSILON = 1.0e-6
 MAXSMALLINT = 0x7FFFFFFF
 
 
@@ -311,12 +311,12 @@ class Velocity:
         masstotal = sums.group_mass(atoms.rmass, atoms.mask, self.groupbit)
         unwrap = unmap(system, rows)
         mass = atoms.rmass[rows]
-        xcm = _ordered_sum(unwrap * mass[:, None])
+        xcm = ordered_sum(unwrap * mass[:, None])
         if masstotal > 0.0:
             xcm = xcm / masstotal
         d = unwrap - xcm
         v = atoms.v[rows]
-        angmom = _ordered_sum(np.stack([
+        angmom = ordered_sum(np.stack([
             mass * (d[:, 1] * v[:, 2] - d[:, 2] * v[:, 1]),
             mass * (d[:, 2] * v[:, 0] - d[:, 0] * v[:, 2]),
             mass * (d[:, 0] * v[:, 1] - d[:, 1] * v[:, 0])], axis=1))
@@ -328,71 +328,3 @@ class Velocity:
         atoms.v[rows, 2] -= w[0] * dy - w[1] * dx
 
 
-def _ordered_sum(values: np.ndarray) -> np.ndarray:
-    """Column sums added row by row, as LAMMPS's loops over atoms add them."""
-    if len(values) == 0:
-        return np.zeros(values.shape[1:])
-    return np.cumsum(values, axis=0)[-1]
-
-
-def unmap(system, rows) -> np.ndarray:
-    """Domain::unmap: coordinates with the periodic images they crossed added back."""
-    box = system.box
-    prd = box.hi - box.lo
-    atoms = system.atoms
-    return atoms.x[rows] + atoms.image[rows] * prd
-
-
-def group_vcm(atoms, rows, masstotal: float) -> np.ndarray:
-    """Group::vcm: the mass-weighted mean velocity."""
-    p = _ordered_sum(atoms.v[rows] * atoms.rmass[rows][:, None])
-    return p / masstotal if masstotal > 0.0 else p
-
-
-def group_inertia(mass: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """Group::inertia: the inertia tensor about the centre of mass."""
-    dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
-    diag = _ordered_sum(np.stack([mass * (dy * dy + dz * dz), mass * (dx * dx + dz * dz),
-                                  mass * (dx * dx + dy * dy)], axis=1))
-    off = _ordered_sum(np.stack([mass * dx * dy, mass * dy * dz, mass * dx * dz], axis=1))
-    # LAMMPS subtracts each product from zero in turn, the negative of the ordered sum
-    off = -off
-    i = np.empty((3, 3))
-    i[0, 0], i[1, 1], i[2, 2] = diag
-    i[0, 1] = i[1, 0] = off[0]
-    i[1, 2] = i[2, 1] = off[1]
-    i[0, 2] = i[2, 0] = off[2]
-    return i
-
-
-def group_omega(angmom: np.ndarray, inertia: np.ndarray) -> np.ndarray:
-    """Group::omega: angular velocity from angular momentum and inertia. A well-conditioned
-    tensor is inverted by cofactors as LAMMPS does (bitwise equal); a nearly singular one
-    (determinant <= 1e-6) goes through its principal axes, zeroing moments below 1e-6 of the
-    largest, as LAMMPS's Jacobi branch does (equal to round-off)."""
-    m = inertia
-    det = (m[0, 0] * m[1, 1] * m[2, 2] + m[0, 1] * m[1, 2] * m[2, 0]
-           + m[0, 2] * m[1, 0] * m[2, 1] - m[0, 0] * m[1, 2] * m[2, 1]
-           - m[0, 1] * m[1, 0] * m[2, 2] - m[2, 0] * m[1, 1] * m[0, 2])
-    if det > EPSILON:
-        inv = np.empty((3, 3))
-        inv[0, 0] = m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1]
-        inv[0, 1] = -(m[0, 1] * m[2, 2] - m[0, 2] * m[2, 1])
-        inv[0, 2] = m[0, 1] * m[1, 2] - m[0, 2] * m[1, 1]
-        inv[1, 0] = -(m[1, 0] * m[2, 2] - m[1, 2] * m[2, 0])
-        inv[1, 1] = m[0, 0] * m[2, 2] - m[0, 2] * m[2, 0]
-        inv[1, 2] = -(m[0, 0] * m[1, 2] - m[0, 2] * m[1, 0])
-        inv[2, 0] = m[1, 0] * m[2, 1] - m[1, 1] * m[2, 0]
-        inv[2, 1] = -(m[0, 0] * m[2, 1] - m[0, 1] * m[2, 0])
-        inv[2, 2] = m[0, 0] * m[1, 1] - m[0, 1] * m[1, 0]
-        inv /= det
-        return np.array([inv[k, 0] * angmom[0] + inv[k, 1] * angmom[1] + inv[k, 2] * angmom[2]
-                         for k in range(3)])
-    idiag, evectors = np.linalg.eigh(m)
-    big = idiag.max()
-    w = np.zeros(3)
-    for k in range(3):
-        if idiag[k] >= EPSILON * big and idiag[k] != 0.0:
-            axis = evectors[:, k]
-            w += (angmom @ axis) / idiag[k] * axis
-    return w

@@ -12,8 +12,8 @@ With Nfreq > 0 it forces a neighbor list rebuild every Nfreq steps, as LAMMPS's 
 from __future__ import annotations
 
 from ... import domain
+from ...balance import Balance, check_shift_string, shift_iterations
 from ...comm import warn_zero_comm_cutoff
-from ...commands.balance import Balance, check_shift_string, shift_iterations
 from ...errors import LammpsError
 from ...formatting import fmt
 from ...hooks import PRE_EXCHANGE, PRE_NEIGHBOR

@@ -9,9 +9,9 @@ import math
 
 import numpy as np
 
-from ...commands.velocity import group_inertia, group_omega, group_vcm, unmap
 from ...engine import sums
 from ...errors import LammpsError
+from ...group_motion import group_inertia, group_omega, group_vcm, unmap
 from ...hooks import END_OF_STEP
 from ...numeric import inumeric
 from ...registry import style
