@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from ...engine import walls
+from ...engine import law, walls
 from ...errors import LammpsError
 from ...numeric import numeric
 from ...registry import style
@@ -177,6 +177,12 @@ class FixWallGran(Fix):
 
     def init(self) -> None:
         self.dt = self.system.dt
+        # the classic model as the contact law takes it: gamma_t as read (the law forms
+        # GranularModel's ratio xt = gamma_t / gamma_n itself)
+        gammat = classic_coefficients(self.args[1:7])[3]
+        self.model = law.ContactModel.classic(
+            self.normal_model == walls.NORMAL_HERTZ, self.use_history, self.kn, self.kt,
+            self.damp, gammat, self.mu, self.limit_damping)
 
     def setup(self) -> None:
         self._apply(history_update=False)
@@ -200,11 +206,12 @@ class FixWallGran(Fix):
         a = self.system.atoms
         history = (a.extra[self.history_name][: a.n] if self.use_history
                    else self.no_history)
-        walls.wall_gran(a.x, a.v, a.f, a.omega, a.torque, a.radius, a.rmass, a.mask,
-                        self.groupbit, history, self.wallstyle, wlo, whi, self.cylradius,
-                        vwall, cylinder_shear, self.vshear, self.normal_model,
-                        self.tangential_model, self.kn, self.damp, self.kt, self.xt, self.mu,
-                        self.dt, self.limit_damping, history_update)
+        contacts = walls.wall_geometry(a.x, a.radius, a.mask, self.groupbit, self.wallstyle,
+                                       wlo, whi, self.cylradius, vwall, cylinder_shear,
+                                       self.vshear)
+        atoms_hit = contacts[0]   # an atom's history row is its own
+        walls.wall_contacts(self.model, *contacts, atoms_hit, history, a.v, a.omega, a.f,
+                            a.torque, a.radius, a.rmass, self.dt, history_update)
 
     def unfix(self) -> None:
         if self.use_history:

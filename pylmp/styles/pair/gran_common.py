@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...engine import contact
+from ...engine import contact, law
 from ...engine import neighbor as neigh_engine
 from ...errors import LammpsError
 from ...numeric import bounds, inumeric, numeric
@@ -180,7 +180,10 @@ class GranularPair(Pair):
 
     def kernel(self, nlist, fall, tall, shearupdate: bool, tally: bool) -> None:
         """The style's force kernel; ``tally``: sum the pair virial into self.virial."""
-        raise NotImplementedError
+        contact.pair_forces(self.model, nlist.xall, nlist.vall, nlist.wall, nlist.radius,
+                            nlist.rmass, nlist.mask, nlist.nlocal, nlist.first, nlist.jlist,
+                            self.shear, self.touch, fall, tall, self.dt, self.freeze_bit,
+                            nlist.newton, shearupdate, self.virial, tally)
 
     def sync_history(self, nlist) -> None:
         """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
@@ -203,10 +206,22 @@ class GranularPair(Pair):
         self.shear = shear
         self.touch = touch
 
+    @property
+    def model(self) -> law.ContactModel:
+        """The style's classic model as the contact law takes it."""
+        return law.ContactModel.classic(self.hertz, self.history, self.kn, self.kt,
+                                        self.gamman, self.gammat, self.xmu, self.limit_damping)
+
     # -- compute pair/local ---------------------------------------------------------------------
     def single(self, nlist, pi, pj, rsq):
         """single() for each pair (pi[m], pj[m]) of nlist's rows: (fforce, svector)."""
-        raise NotImplementedError
+        shears = self.pair_shears(nlist, pi, pj) if self.history else np.zeros((0, 3))
+        fforce = np.zeros(len(pi))
+        svector = np.zeros((len(pi), self.single_extra))
+        contact.pair_single(self.model, nlist.xall, nlist.vall, nlist.wall, nlist.radius,
+                            nlist.rmass, nlist.mask, pi, pj, rsq, shears, fforce, svector,
+                            self.freeze_bit)
+        return fforce, svector
 
     def pair_shears(self, nlist, pi, pj) -> np.ndarray:
         """The current shear of each pair, found in the pair's own list (zero if absent)."""
