@@ -19,8 +19,8 @@ The remedies, both generic (any number of grains and contacts, pair styles and f
    v(n+1/2) + dt/2 a(n+1). History (shear springs of the pair and of fix wall/gran) is put
    back before each evaluation, so it advances once per step, with the corrected velocity.
 2. Contact re-integration (operator splitting). After the step, the normal relative motion
-   of each contact is integrated again over the step: RK4 with the pair's own contact law
-   (the same kn, gamma_n, Hertz factor, limit_damping, effective mass as the kernel), the
+   of each contact is integrated again over the step: RK4 with the force kernels' own normal
+   law and effective mass (pylmp.engine.law, the functions the kernels call), the
    rest of the forces on the two grains interpolated linearly between the step's two ends.
    Where a contact starts, ends, happens only inside the step, or is shallow (its overlap
    less than SHALLOW_STEPS steps of normal motion), the step is cut into SUBSTEPS RK4
@@ -41,10 +41,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from .engine import law, walls
 from .engine import neighbor as neigh_engine
-from .engine import walls
+from .engine.jit import kernel
 
 SUBSTEPS = 8          # RK4 sub-steps per step in an event re-integration
 SMOOTH_SUBSTEPS = 1   # RK4 sub-steps per step of a contact that lasts the whole step
@@ -53,58 +53,75 @@ MAX_CROSSINGS = 8     # onsets and ends one pair may have within one step
 SHALLOW_STEPS = 2.0   # contacts this many steps of motion from onset or end are re-integrated
 
 
-# -- contact law and the re-integration of one contact (numba) --------------------------------
-@njit(cache=True)
-def normal_force(delta, vn, kn, gamma, meff, reff, hertz, limit):
-    """The normal force (repulsive > 0) of the classic gran/* and wall/gran models for an
-    overlap delta and a normal relative velocity vn (> 0 separating)."""
-    force = kn * delta - meff * gamma * vn
-    if hertz:
-        force *= math.sqrt(max(delta, 0.0) * reff)
-    if limit and force < 0.0:
-        force = 0.0
-    return force
+# -- the re-integration of one contact (numba), with the kernels' contact law -----------------
+@kernel
+def _radsum(c):
+    """The contact distance of c = (model, wall, radi, radj, meff)."""
+    return c[2] if c[1] else c[2] + c[3]
 
 
-@njit(cache=True)
-def _accel(dx, dy, dz, ux, uy, uz, t, q, contact):
+@kernel
+def contact_force(c, dx, dy, dz, ux, uy, uz, extend):
+    """The normal contact force on the first body at relative position d and velocity u, by
+    the force kernels' own law (pylmp.engine.law: its pair form, or its wall form for a
+    plane); c = (model, wall, radi, radj, meff). Zero apart, unless ``extend``: a contact
+    phase carried past its end inside an RK4 step keeps the Hookean law's continuation (a
+    Hertzian force is zero there)."""
+    model, wall, radi, radj, meff = c
+    radsum = _radsum(c)
+    rsq = dx * dx + dy * dy + dz * dz
+    if rsq == 0.0 or (rsq >= radsum * radsum and (model.hertz or not extend)):
+        return 0.0, 0.0, 0.0
+    r = math.sqrt(rsq)
+    rinv = 1.0 / r
+    if wall:
+        delta = radsum - r
+        # a plane: R_eff is the grain's radius
+        contact_radius = math.sqrt(delta * radi) if model.hertz else 0.0
+        nx0 = rinv * dx
+        nx1 = rinv * dy
+        nx2 = rinv * dz
+        vnnr = ux * nx0 + uy * nx1 + uz * nx2
+        fntot, _ = law.wall_normal_force(model, delta, contact_radius, vnnr, meff)
+        return fntot * nx0, fntot * nx1, fntot * nx2
+    vnnr = ux * dx + uy * dy + uz * dz
+    ccel, _ = law.normal_force(model, r, rinv, 1.0 / rsq, radi, radj, radsum, vnnr, meff)
+    return dx * ccel, dy * ccel, dz * ccel
+
+
+@kernel
+def _accel(dx, dy, dz, ux, uy, uz, t, c, q, contact):
     """The relative acceleration at relative state (d, u) and time t of the step: the rest of
     the forces interpolated in time, plus the contact force if the phase is ``contact``.
-    q = (radsum, kn, gamma, meff, reff, hertz, limit, invm, 1/dt, a0 (3), a1 - a0 (3))."""
-    frac = t * q[8]
-    ax = q[9] + q[12] * frac
-    ay = q[10] + q[13] * frac
-    az = q[11] + q[14] * frac
+    q = (invm, 1/dt, a0 (3), a1 - a0 (3))."""
+    frac = t * q[1]
+    ax = q[2] + q[5] * frac
+    ay = q[3] + q[6] * frac
+    az = q[4] + q[7] * frac
     if contact:
-        r = math.sqrt(dx * dx + dy * dy + dz * dz)
-        if r > 0.0:
-            rinv = 1.0 / r
-            vn = (ux * dx + uy * dy + uz * dz) * rinv
-            force = normal_force(q[0] - r, vn, q[1], q[2], q[3], q[4], q[5] != 0.0,
-                                 q[6] != 0.0)
-            scale = force * q[7] * rinv
-            ax += dx * scale
-            ay += dy * scale
-            az += dz * scale
+        fx, fy, fz = contact_force(c, dx, dy, dz, ux, uy, uz, True)
+        ax += fx * q[0]
+        ay += fy * q[0]
+        az += fz * q[0]
     return ax, ay, az
 
 
-@njit(cache=True)
-def _rk4(st, t, h, q, contact):
+@kernel
+def _rk4(st, t, h, c, q, contact):
     """One classical Runge-Kutta step of length h from state st = (d, u) at time t."""
     dx, dy, dz, ux, uy, uz = st
     half = 0.5 * h
-    a1x, a1y, a1z = _accel(dx, dy, dz, ux, uy, uz, t, q, contact)
+    a1x, a1y, a1z = _accel(dx, dy, dz, ux, uy, uz, t, c, q, contact)
     b1x, b1y, b1z = ux, uy, uz
     b2x, b2y, b2z = ux + half * a1x, uy + half * a1y, uz + half * a1z
     a2x, a2y, a2z = _accel(dx + half * b1x, dy + half * b1y, dz + half * b1z,
-                           b2x, b2y, b2z, t + half, q, contact)
+                           b2x, b2y, b2z, t + half, c, q, contact)
     b3x, b3y, b3z = ux + half * a2x, uy + half * a2y, uz + half * a2z
     a3x, a3y, a3z = _accel(dx + half * b2x, dy + half * b2y, dz + half * b2z,
-                           b3x, b3y, b3z, t + half, q, contact)
+                           b3x, b3y, b3z, t + half, c, q, contact)
     b4x, b4y, b4z = ux + h * a3x, uy + h * a3y, uz + h * a3z
     a4x, a4y, a4z = _accel(dx + h * b3x, dy + h * b3y, dz + h * b3z,
-                           b4x, b4y, b4z, t + h, q, contact)
+                           b4x, b4y, b4z, t + h, c, q, contact)
     sixth = h / 6.0
     return (dx + sixth * (b1x + 2.0 * b2x + 2.0 * b3x + b4x),
             dy + sixth * (b1y + 2.0 * b2y + 2.0 * b3y + b4y),
@@ -114,24 +131,24 @@ def _rk4(st, t, h, q, contact):
             uz + sixth * (a1z + 2.0 * a2z + 2.0 * a3z + a4z))
 
 
-@njit(cache=True)
+@kernel
 def _touching(st, radsum):
     return st[0] * st[0] + st[1] * st[1] + st[2] * st[2] < radsum * radsum
 
 
-@njit(cache=True)
-def reintegrate(st, q, dt, substeps):
+@kernel
+def reintegrate(st, c, q, dt, substeps):
     """The relative state st = (d, u) of one contact integrated over the step [0, dt]: RK4
     sub-steps in the current phase (free or in contact); where the phase changes inside a
     sub-step, the crossing is located by bisection and the new phase continues from it."""
-    radsum = q[0]
+    radsum = _radsum(c)
     h_max = dt / substeps
     t = 0.0
     contact = _touching(st, radsum)
     crossings = 0
     while t < dt:
         h = min(h_max, dt - t)
-        trial = _rk4(st, t, h, q, contact)
+        trial = _rk4(st, t, h, c, q, contact)
         if _touching(trial, radsum) == contact or crossings >= MAX_CROSSINGS:
             st = trial
             t += h
@@ -140,18 +157,18 @@ def reintegrate(st, q, dt, substeps):
         hi = h
         for _ in range(BISECTIONS):
             mid = 0.5 * (lo + hi)
-            if _touching(_rk4(st, t, mid, q, contact), radsum) == contact:
+            if _touching(_rk4(st, t, mid, c, q, contact), radsum) == contact:
                 lo = mid
             else:
                 hi = mid
-        st = _rk4(st, t, hi, q, contact)
+        st = _rk4(st, t, hi, c, q, contact)
         t += hi
         contact = not contact
         crossings += 1
     return st
 
 
-@njit(cache=True)
+@kernel
 def _segment_touches(d0, d1, radsum):
     """Whether the straight path from d0 to d1 (how the drift moved the pair) comes closer
     than radsum to the origin."""
@@ -169,7 +186,7 @@ def _segment_touches(d0, d1, radsum):
     return cx * cx + cy * cy + cz * cz < radsum * radsum
 
 
-@njit(cache=True)
+@kernel
 def _eventful(d0, d1, radsum):
     """Whether the step needs re-integrating: the contact starts or ends in it, happens only
     inside it, or is shallow at one end (its overlap less than SHALLOW_STEPS steps of the
@@ -187,50 +204,26 @@ def _eventful(d0, d1, radsum):
     return radsum - r0 < reach or radsum - r1 < reach
 
 
-@njit(cache=True)
-def _normal_vector(d, u, c):
-    """The normal contact force on the first grain at relative state (d, u) (3-tuples), or
-    zero; c = (radsum, kn, gamma, meff, reff, hertz, limit)."""
-    r = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
-    if r < c[0] and r > 0.0:
-        vn = (u[0] * d[0] + u[1] * d[1] + u[2] * d[2]) / r
-        scale = normal_force(c[0] - r, vn, c[1], c[2], c[3], c[4], c[5] != 0.0,
-                             c[6] != 0.0) / r
-        return d[0] * scale, d[1] * scale, d[2] * scale
-    return 0.0, 0.0, 0.0
-
-
-@njit(cache=True)
+@kernel
 def _correct(d0, u0, g0, d1, uf, g1, c, invm_sum, dt, substeps):
     """One contact's re-integration over the step: from its relative state at the start
     (d0, u0), the total relative accelerations g0, g1 at the step's ends (all forces on the
     two grains), the end position d1 and the velocities uf the end forces were computed with.
     Returns the re-integrated end state, the contact force the step used at its end, and the
     contact force at the re-integrated end."""
-    f0 = _normal_vector(d0, u0, c)
-    f1 = _normal_vector(d1, uf, c)
+    f0 = contact_force(c, d0[0], d0[1], d0[2], u0[0], u0[1], u0[2], False)
+    f1 = contact_force(c, d1[0], d1[1], d1[2], uf[0], uf[1], uf[2], False)
     # the rest of the forces: the contact's own force taken out as the kernel computed it
     a0 = (g0[0] - f0[0] * invm_sum, g0[1] - f0[1] * invm_sum, g0[2] - f0[2] * invm_sum)
     a1 = (g1[0] - f1[0] * invm_sum, g1[1] - f1[1] * invm_sum, g1[2] - f1[2] * invm_sum)
-    q = (c[0], c[1], c[2], c[3], c[4], c[5], c[6], invm_sum, 1.0 / dt, a0[0], a0[1], a0[2],
-         a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2])
-    st = reintegrate((d0[0], d0[1], d0[2], u0[0], u0[1], u0[2]), q, dt, substeps)
-    fnew = _normal_vector((st[0], st[1], st[2]), (st[3], st[4], st[5]), c)
+    q = (invm_sum, 1.0 / dt, a0[0], a0[1], a0[2], a1[0] - a0[0], a1[1] - a0[1],
+         a1[2] - a0[2])
+    st = reintegrate((d0[0], d0[1], d0[2], u0[0], u0[1], u0[2]), c, q, dt, substeps)
+    fnew = contact_force(c, st[0], st[1], st[2], st[3], st[4], st[5], False)
     return st, f1, fnew
 
 
-@njit(cache=True)
-def _meff(rmass, mask, i, j, freeze_bit):
-    """The effective mass the pair kernels use (a frozen grain: the other's mass)."""
-    meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j])
-    if mask[i] & freeze_bit:
-        meff = rmass[j]
-    if mask[j] & freeze_bit:
-        meff = rmass[i]
-    return meff
-
-
-@njit(cache=True)
+@kernel
 def inverse_masses(rmass, mask, n, integrate_bits, freeze_bit):
     """1/m of the atoms a time integrator moves and no fix freeze holds, else 0."""
     invm = np.zeros(n)
@@ -240,10 +233,9 @@ def inverse_masses(rmass, mask, n, integrate_bits, freeze_bit):
     return invm
 
 
-@njit(cache=True)
+@kernel
 def pair_events(xall, radius, nlocal, first, jlist, owner, newton, v, vf, f, rmass, mask,
-                v0, f0, disp, valid, invm, dx, dv, df, kn, gamman, hertz, limit, freeze_bit,
-                dt, whole):
+                v0, f0, disp, valid, invm, dx, dv, df, model, freeze_bit, dt, whole):
     """Re-integrate every listed pair whose contact starts, ends or happens inside this step
     (with ``whole``: every pair in contact); add the corrections of positions, velocities and
     forces to dx, dv, df. Returns the number of contacts re-integrated."""
@@ -277,9 +269,8 @@ def pair_events(xall, radius, nlocal, first, jlist, owner, newton, v, vf, f, rma
             if not eventful and not (whole and r1_sq < radsum * radsum):
                 continue
             nevents += 1
-            c = (radsum, kn, gamman, _meff(rmass, mask, i, oj, freeze_bit),
-                 radius[i] * radius[j] / radsum, 1.0 if hertz else 0.0,
-                 1.0 if limit else 0.0)
+            c = (model, False, radius[i], radius[j],
+                 law.effective_mass(rmass, mask, i, oj, freeze_bit))
             wi = invm[i]
             wj = invm[oj]
             st, fold, fnew = _correct(
@@ -309,9 +300,9 @@ def pair_events(xall, radius, nlocal, first, jlist, owner, newton, v, vf, f, rma
     return nevents
 
 
-@njit(cache=True)
+@kernel
 def wall_events(x, v, vf, f, radius, rmass, mask, groupbit, v0, f0, disp, valid, invm, dx, dv,
-                df, dim, wlo, whi, kn, gamma, hertz, limit, dt, whole):
+                df, dim, wlo, whi, model, dt, whole):
     """The same re-integration for grains meeting, leaving or touching a plane of fix
     wall/gran (an immovable partner: m_eff is the grain's mass, R_eff its radius); the
     relative coordinate is the signed distance to the plane."""
@@ -334,7 +325,7 @@ def wall_events(x, v, vf, f, radius, rmass, mask, groupbit, v0, f0, disp, valid,
             if not eventful and not (whole and abs(gap1) < radi):
                 continue
             nevents += 1
-            c = (radi, kn, gamma, rmass[i], radi, 1.0 if hertz else 0.0, 1.0 if limit else 0.0)
+            c = (model, True, radi, 0.0, rmass[i])
             w = invm[i]
             st, fold, fnew = _correct(
                 (gap0, 0.0, 0.0), (sign * v0[i, dim], 0.0, 0.0),
@@ -520,15 +511,13 @@ class AccurateStepper:
             nevents += pair_events(
                 nlist.xall, nlist.radius, nlist.nlocal, nlist.first, nlist.jlist,
                 self._owners(nlist), nlist.newton, atoms.v, self.v_force, atoms.f, atoms.rmass,
-                atoms.mask, v0, f0, disp, valid, invm, dx, dv, df, pair.kn, pair.gamman,
-                pair.hertz, pair.limit_damping, pair.freeze_bit, system.dt, self.whole)
+                atoms.mask, v0, f0, disp, valid, invm, dx, dv, df, pair.model,
+                pair.freeze_bit, system.dt, self.whole)
         for wall in self.walls:
             nevents += wall_events(
                 atoms.x, atoms.v, self.v_force, atoms.f, atoms.radius, atoms.rmass, atoms.mask,
                 wall.groupbit, v0, f0, disp, valid, invm, dx, dv, df, wall.wallstyle,
-                wall.lo, wall.hi, wall.kn, wall.damp,
-                wall.normal_model == walls.NORMAL_HERTZ, wall.limit_damping, system.dt,
-                self.whole)
+                wall.lo, wall.hi, wall.model, system.dt, self.whole)
         if nevents:
             atoms.x[:] += dx
             atoms.v[:] += dv
