@@ -4,9 +4,9 @@ of atoms (Atom::sort) that fixes the order pair forces are summed in."""
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
+from .engine.jit import kernel
 from .errors import LammpsError
 from .system import System
 
@@ -162,7 +162,7 @@ def sort_atoms(system: System, cutneighmax: float) -> None:
     atoms.permute(order)
 
 
-@numba.njit(cache=True)
+@kernel
 def _sort_order(x, lo, bininv, counts):
     n = x.shape[0]
     ibin = np.empty(n, dtype=np.int64)

@@ -27,9 +27,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from . import contact_time
+from .engine.jit import kernel, reduction_kernel
 from .errors import LammpsError
 
 MAX_NAMED = 5   # atom IDs an error message lists
@@ -39,7 +39,7 @@ ENABLED = True
 
 
 # -- kernels ------------------------------------------------------------------------------------
-@njit(cache=True)
+@kernel
 def _drift_check(v, radius, mask, integrate_bits, dt, half_skin_sq):
     """The first time-integrated atom whose drift this step (dt v: the integrators move x by
     dt v(n+1/2)) is non-finite, or longer than its radius and half the skin, and the length
@@ -54,7 +54,7 @@ def _drift_check(v, radius, mask, integrate_bits, dt, half_skin_sq):
     return -1, 0.0
 
 
-@njit(cache=True, fastmath={"reassoc"})   # several accumulators; NaN/inf semantics kept
+@reduction_kernel   # several accumulators; NaN/inf semantics kept
 def _any_nonfinite(x, v, f, omega, torque):
     """Whether some value of the (n, 3) columns is inf or NaN: inf * 0 and NaN * 0 are NaN,
     so one sum tells."""
@@ -66,7 +66,7 @@ def _any_nonfinite(x, v, f, omega, torque):
     return total != total
 
 
-@njit(cache=True)
+@kernel
 def _moved_beyond(x, xhold, n, limit_sq):
     """Whether some atom moved more than sqrt(limit_sq) since xhold."""
     for i in range(n):
@@ -78,7 +78,7 @@ def _moved_beyond(x, xhold, n, limit_sq):
     return False
 
 
-@njit(cache=True)
+@kernel
 def _missing_contacts(x, radius, tag, candidates, first, jlist, ltag, lo, prd, periodic,
                       binsize, most):
     """Touching pairs (c, a), c a candidate, that neither c's nor a's row of the half list
@@ -139,7 +139,7 @@ def _missing_contacts(x, radius, tag, candidates, first, jlist, ltag, lo, prd, p
     return found[:m]
 
 
-@njit(cache=True)
+@kernel
 def _listed(c, a, tag, first, jlist, ltag):
     for k in range(first[c], first[c + 1]):
         if ltag[jlist[k]] == tag[a]:

@@ -7,10 +7,11 @@ Sums run over atoms in index order, as LAMMPS's loops do, so reductions agree to
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from .jit import ieee_kernel
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def add_gravity(x, f, rmass, mask, groupbit, xacc, yacc, zacc):
     """f += m g for the group; returns the group's potential energy -sum m g.x."""
     egrav = 0.0
@@ -24,7 +25,7 @@ def add_gravity(x, f, rmass, mask, groupbit, xacc, yacc, zacc):
     return egrav
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def freeze(f, torque, mask, groupbit):
     """Zero force and torque of the group; returns the summed force before zeroing."""
     total = np.zeros(3)
@@ -37,7 +38,7 @@ def freeze(f, torque, mask, groupbit):
     return total
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def enforce2d(v, f, omega, torque, mask, groupbit):
     """Zero the out-of-plane components: z of v and f, x and y of omega and torque."""
     for i in range(v.shape[0]):
@@ -50,7 +51,7 @@ def enforce2d(v, f, omega, torque, mask, groupbit):
             torque[i, 1] = 0.0
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def set_force(f, selected, values, set_component):
     """Overwrite the chosen force components of the selected atoms; returns the summed force
     of those atoms before overwriting."""
@@ -65,7 +66,7 @@ def set_force(f, selected, values, set_component):
     return total
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def add_force(x, f, image, prd, selected, values, separate_terms):
     """f += values for the selected atoms; returns (potential energy -sum value.x_unwrapped,
     summed force before adding). LAMMPS sums the energy in one expression for constant forces

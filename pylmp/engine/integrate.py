@@ -6,10 +6,10 @@ expressions term by term so the two engines agree to the last bit.
 
 from __future__ import annotations
 
-from numba import njit
+from .jit import ieee_kernel
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def nve_initial(x, v, f, rmass, mask, groupbit, dtv, dtf):
     """Half kick then drift: v += dtf/m f; x += dtv v."""
     for i in range(x.shape[0]):
@@ -21,7 +21,7 @@ def nve_initial(x, v, f, rmass, mask, groupbit, dtv, dtf):
                 x[i, k] += dtv * v[i, k]
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def nve_final(v, f, rmass, mask, groupbit, dtf):
     """Second half kick: v += dtf/m f."""
     for i in range(v.shape[0]):
@@ -31,7 +31,7 @@ def nve_final(v, f, rmass, mask, groupbit, dtf):
                 v[i, k] += dtfm * f[i, k]
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def nve_sphere_initial(x, v, f, omega, torque, radius, rmass, mask, groupbit, dtv, dtf,
                        inertia):
     """nve plus the half spin kick omega += dtf/(inertia r^2 m) torque."""
@@ -48,7 +48,7 @@ def nve_sphere_initial(x, v, f, omega, torque, radius, rmass, mask, groupbit, dt
                 omega[i, k] += dtirotate * torque[i, k]
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def nve_sphere_final(v, f, omega, torque, radius, rmass, mask, groupbit, dtf, inertia):
     dtfrotate = dtf / inertia
     for i in range(v.shape[0]):

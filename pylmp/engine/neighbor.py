@@ -20,26 +20,27 @@ LAMMPS's history bit. The shear history of a pair moves from list to list by ato
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from .jit import kernel
 
 BIG = 1.0e20
 
 
-@njit(cache=True)
+@kernel
 def _grow2(a, n):
     b = np.empty((n, a.shape[1]), a.dtype)
     b[: a.shape[0]] = a
     return b
 
 
-@njit(cache=True)
+@kernel
 def _grow1(a, n):
     b = np.empty(n, a.dtype)
     b[: a.shape[0]] = a
     return b
 
 
-@njit(cache=True)
+@kernel
 def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
     """Ghost atoms of the first nlocal rows of x.
 
@@ -89,7 +90,7 @@ def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
     return xall[:n].copy(), src[:ng].copy(), swapdim[:ng].copy(), shift[:ng].copy()
 
 
-@njit(cache=True)
+@kernel
 def owners(src, nlocal):
     """The owned atom each ghost is an image of."""
     own = np.empty(src.shape[0], np.int64)
@@ -99,7 +100,7 @@ def owners(src, nlocal):
     return own
 
 
-@njit(cache=True)
+@kernel
 def forward(xall, vall, wall, x, v, omega, nlocal, src, swapdim, shift):
     """Owned rows from x, v, omega; ghost rows from their sources (CommBrick::forward_comm)."""
     for i in range(nlocal):
@@ -117,7 +118,7 @@ def forward(xall, vall, wall, x, v, omega, nlocal, src, swapdim, shift):
             wall[k, d] = wall[s, d]
 
 
-@njit(cache=True)
+@kernel
 def reverse(fall, tall, nlocal, src):
     """Add ghost forces and torques to their sources, last ghost first (reverse_comm)."""
     for g in range(src.shape[0] - 1, -1, -1):
@@ -128,7 +129,7 @@ def reverse(fall, tall, nlocal, src):
             tall[s, d] += tall[k, d]
 
 
-@njit(cache=True)
+@kernel
 def _excluded(ti, tj, mi, mj, ex_type, ex1, ex2):
     if ex_type.shape[0] > 0 and ex_type[ti, tj]:
         return True
@@ -143,7 +144,7 @@ def _excluded(ti, tj, mi, mj, ex_type, ex1, ex2):
 BIN_SMALL = 1.0e-6   # round-off margin of the ghost bin range (nbin_standard.cpp)
 
 
-@njit(cache=True)
+@kernel
 def _coord2bin(x, d, boxlo, boxhi, bininv, nbin):
     """NBin::coord2bin along one dimension (global bin index, may lie outside [0, nbin))."""
     if x >= boxhi[d]:
@@ -153,7 +154,7 @@ def _coord2bin(x, d, boxlo, boxhi, bininv, nbin):
     return int((x - boxlo[d]) * bininv[d]) - 1
 
 
-@njit(cache=True)
+@kernel
 def _bin_distance(i, binsize):
     if i > 0:
         return (i - 1) * binsize
@@ -162,7 +163,7 @@ def _bin_distance(i, binsize):
     return (i + 1) * binsize
 
 
-@njit(cache=True)
+@kernel
 def _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1, ex2,
                binhead, bins, atom2bin, stencil, first, jlist, touching):
     """The pair search of build_half_size into fixed buffers: returns the number of pairs
@@ -213,7 +214,7 @@ def _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type
     return n
 
 
-@njit(cache=True)
+@kernel
 def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, ex_type, ex1,
                     ex2, boxlo, boxhi, cutneighmax, cutghost, binsize_user, size_hint):
     """Half list of all pairs within radi + radj + skin, i owned, j owned or ghost, in the
@@ -312,7 +313,7 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
         cap = n
 
 
-@njit(cache=True)
+@kernel
 def build_half_size_nsq(xall, radius, types, tags, mask, nlocal, skin, newton, ex_type, ex1,
                         ex2, size_hint):
     """The same half list in the order of LAMMPS's half/size/nsq/newtoff (or /newton): for
@@ -331,7 +332,7 @@ def build_half_size_nsq(xall, radius, types, tags, mask, nlocal, skin, newton, e
         cap = n
 
 
-@njit(cache=True)
+@kernel
 def _scan_all(xall, radius, types, tags, mask, nlocal, skin, newton, exclude, ex_type, ex1,
               ex2, first, jlist, touching):
     """The pair search of build_half_size_nsq into fixed buffers (as _scan_bins)."""
@@ -376,7 +377,7 @@ def _scan_all(xall, radius, types, tags, mask, nlocal, skin, newton, exclude, ex
     return n
 
 
-@njit(cache=True)
+@kernel
 def max_displacement_exceeded(x, xhold, n, deltasq):
     """Neighbor::check_distance: some atom moved more than sqrt(deltasq) since the build."""
     for i in range(n):
@@ -389,7 +390,7 @@ def max_displacement_exceeded(x, xhold, n, deltasq):
     return False
 
 
-@njit(cache=True)
+@kernel
 def history_partners(first, jlist, touch, shear, tag, nlocal, newton, row_of_tag, nrows):
     """FixNeighHistory::pre_exchange: each atom's touching partners (atom IDs) and shears, in
     list order, filed under the atom's row in the new list (row_of_tag[ID], -1: gone): the
@@ -435,7 +436,7 @@ def history_partners(first, jlist, touch, shear, tag, nlocal, newton, row_of_tag
     return pfirst, ptag, pvalue
 
 
-@njit(cache=True)
+@kernel
 def history_import(first, jlist, touching, tag, nlocal, pfirst, ptag, pvalue, shear, touch):
     """FixNeighHistory::post_neighbor: a pair touching at the build takes the shear of the
     first partner of i with j's ID; every other pair starts from zero."""
@@ -455,7 +456,7 @@ def history_import(first, jlist, touching, tag, nlocal, pfirst, ptag, pvalue, sh
                     break
 
 
-@njit(cache=True)
+@kernel
 def find_entries(first, jlist, pi, pj):
     """For each pair (pi[m], pj[m]) its entry in the list, -1 if absent."""
     found = np.full(pi.shape[0], -1, np.int64)
@@ -467,7 +468,7 @@ def find_entries(first, jlist, pi, pj):
     return found
 
 
-@njit(cache=True)
+@kernel
 def select_pairs(first, jlist, xall, radius, types, mask, tag, nlocal, groupbit, newton,
                  cutsq, by_radius):
     """ComputePairLocal::compute_pairs: the listed pairs with both atoms in the group, each

@@ -5,15 +5,16 @@ so every reduction here is an explicit loop in that order with LAMMPS's operand 
 
 from __future__ import annotations
 
-import numba
 import numpy as np
+
+from .jit import kernel
 
 # reduction modes of compute reduce (and the thermo helpers that reuse them)
 SUM, SUMSQ, SUMABS, MINN, MAXX, AVE, AVESQ, AVEABS = range(8)
 BIG = 1.0e20
 
 
-@numba.njit(cache=True)
+@kernel
 def count_group(mask, groupbit):
     n = 0
     for i in range(mask.shape[0]):
@@ -22,7 +23,7 @@ def count_group(mask, groupbit):
     return n
 
 
-@numba.njit(cache=True)
+@kernel
 def group_mass(mass, mask, groupbit):
     one = 0.0
     for i in range(mask.shape[0]):
@@ -31,7 +32,7 @@ def group_mass(mass, mask, groupbit):
     return one
 
 
-@numba.njit(cache=True)
+@kernel
 def mv2_sum(v, mass, mask, groupbit):
     """sum (vx*vx + vy*vy + vz*vz) * m, as compute temp/ke add it."""
     t = 0.0
@@ -41,7 +42,7 @@ def mv2_sum(v, mass, mask, groupbit):
     return t
 
 
-@numba.njit(cache=True)
+@kernel
 def mv2_tensor(v, mass, mask, groupbit):
     """The six m*vi*vj sums of compute temp's vector (xx yy zz xy xz yz)."""
     t = np.zeros(6)
@@ -57,7 +58,7 @@ def mv2_tensor(v, mass, mask, groupbit):
     return t
 
 
-@numba.njit(cache=True)
+@kernel
 def erotate_sum(omega, radius, rmass, mask, groupbit):
     """sum |omega|^2 * r * r * m, as compute erotate/sphere adds it."""
     e = 0.0
@@ -68,7 +69,7 @@ def erotate_sum(omega, radius, rmass, mask, groupbit):
     return e
 
 
-@numba.njit(cache=True)
+@kernel
 def combine(values, mask, groupbit, mode):
     """compute reduce's scan over one per-atom column: (value, index of the min/max winner).
     mask None-like (empty) means every entry counts (values that are not per-atom)."""
@@ -100,7 +101,7 @@ def combine(values, mask, groupbit, mode):
     return one, index
 
 
-@numba.njit(cache=True)
+@kernel
 def force_max_norm(f, mask):
     """fmax (largest |f component|) and the squared force norm sum, for thermo fmax/fnorm."""
     fmax = 0.0

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 
+from ...engine.jit import kernel
 from ...engine.random_park import RanPark
 from ...errors import LammpsError
 from ...numeric import inumeric, numeric
@@ -47,7 +47,7 @@ def _c_div(a: int, b: int) -> int:
     return q if (a >= 0) == (b >= 0) else -q
 
 
-@numba.njit(cache=True)
+@kernel
 def _minimum_image(d, prd, periodic):
     """Domain::minimum_image for one orthogonal component."""
     if periodic:
@@ -60,7 +60,7 @@ def _minimum_image(d, prd, periodic):
     return d
 
 
-@numba.njit(cache=True)
+@kernel
 def _overlaps(cx, cy, cz, crad, xnear, nnear, prd, periodic):
     """True if the candidate sphere touches any of the first nnear spheres of xnear (x, y, z,
     radius rows), distances by minimum image, as FixPour::pre_exchange tests them."""
@@ -75,7 +75,7 @@ def _overlaps(cx, cy, cz, crad, xnear, nnear, prd, periodic):
     return False
 
 
-@numba.njit(cache=True)
+@kernel
 def _outside(value, lo, hi, boxlo, boxhi, prd, periodic):
     """FixPour::outside: value lies outside [lo, hi], the interval wrapping around a periodic
     boundary when it crosses one."""
@@ -91,7 +91,7 @@ def _outside(value, lo, hi, boxlo, boxhi, prd, periodic):
     return outside_pbc and outside_regular
 
 
-@numba.njit(cache=True)
+@kernel
 def _near_mask(x, radius, radius_max, dimension, cylinder, xlo, xhi, ylo, yhi, xc, yc, rc,
                lo_current, hi_current, boxlo, boxhi, prd, periodic):
     """FixPour::overlap for every atom: could atom i touch a grain inserted this step?"""
