@@ -18,16 +18,43 @@ No kernel runs in parallel today; the threading layer is fixed to numba's own wo
 (no TBB or OpenMP runtime needed) so that a parallel kernel, if one comes, behaves the same
 on every machine.
 
-The on-disk cache is keyed by the source file of the kernel itself, not of the functions it
-calls: after editing pylmp/engine/law.py alone, clear the __pycache__ *.nbi/*.nbc files of
-the modules that call it (or touch them) before trusting a run.
+numba keys a cached kernel by its own source file only, not by the files of the kernels it
+calls (pylmp.engine.law from contact.py, walls.py, accurate.py): pylmp's kernels are stamped
+with every source file of pylmp/engine as well, so editing the law recompiles its callers.
 """
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import numba
+from numba.core import caching
 
 numba.config.THREADING_LAYER = "workqueue"
+
+_PACKAGE = Path(__file__).resolve().parent.parent
+_ENGINE = Path(__file__).resolve().parent
+
+
+class _EngineStampedLocator(caching.InTreeCacheLocator):
+    """numba's cache next to the source, stamped with pylmp/engine's sources too."""
+
+    @classmethod
+    def from_function(cls, py_func, py_file):
+        if not Path(py_file).resolve().is_relative_to(_PACKAGE):
+            return None
+        return super().from_function(py_func, py_file)
+
+    def get_source_stamp(self):
+        engine = tuple((path.name, os.stat(path).st_mtime, os.stat(path).st_size)
+                       for path in sorted(_ENGINE.glob("*.py")))
+        return super().get_source_stamp(), engine
+
+
+_locators = caching.CacheImpl._locator_classes
+if _EngineStampedLocator not in _locators:
+    _locators.insert(_locators.index(caching.InTreeCacheLocator), _EngineStampedLocator)
 
 _COMMON = {"cache": True, "fastmath": False}
 
