@@ -99,9 +99,12 @@ def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jli
                                                vnnr, meff)
             if history:
                 touch[k] = True
-                fs1, fs2, fs3, _ = law.spring_tangential(model, shear, k, vtr, meff, ccel, r,
-                                                         rsqinv, delx, dely, delz, polyhertz,
-                                                         dt, shearupdate, True)
+                fs1, fs2, fs3, _, sh = law.spring_tangential(
+                    model, (shear[k, 0], shear[k, 1], shear[k, 2]), vtr, meff, ccel, r,
+                    rsqinv, delx, dely, delz, polyhertz, dt, shearupdate)
+                shear[k, 0] = sh[0]
+                shear[k, 1] = sh[1]
+                shear[k, 2] = sh[2]
             else:
                 fs1, fs2, fs3 = law.damping_tangential(model, vtr, meff, ccel, r)
 
@@ -159,9 +162,9 @@ def pair_single(model, xall, vall, wall, radius, rmass, mask, pi, pj, rsqs, shea
                                            meff)
         fforce[m] = ccel
         if model.history:
-            fs1, fs2, fs3, fs = law.spring_tangential(model, shears, m, vtr, meff, ccel, r,
-                                                      rsqinv, delx, dely, delz, polyhertz,
-                                                      0.0, False, False)
+            fs1, fs2, fs3, fs, _ = law.spring_tangential(
+                model, (shears[m, 0], shears[m, 1], shears[m, 2]), vtr, meff, ccel, r, rsqinv,
+                delx, dely, delz, polyhertz, 0.0, False)
         else:
             fs1, fs2, fs3 = law.damping_tangential(model, vtr, meff, ccel, r)
             fs = math.sqrt(fs1 * fs1 + fs2 * fs2 + fs3 * fs3)

@@ -119,42 +119,40 @@ def damping_tangential(model, vtr, meff, ccel, r):
 
 
 @kernel
-def spring_tangential(model, shear, k, vtr, meff, ccel, r, rsqinv, delx, dely, delz,
-                      polyhertz, dt, update, rescale):
-    """gran/hooke/history and gran/hertz/history: the tangential spring on shear[k] plus
-    damping, rescaled to the Coulomb limit; (fs1, fs2, fs3, |fs|) on i. ``update`` advances
-    the shear by vtr dt and rotates it into the tangent plane (off during setup); ``rescale``
-    writes the Coulomb-limited shear back (the force kernel; single() leaves it alone)."""
+def spring_tangential(model, shear, vtr, meff, ccel, r, rsqinv, delx, dely, delz, polyhertz,
+                      dt, update):
+    """gran/hooke/history and gran/hertz/history: the tangential spring on the contact's
+    shear displacement plus damping, rescaled to the Coulomb limit. Returns the force on i
+    (fs1, fs2, fs3), its magnitude and the new shear. ``update`` advances the shear by vtr dt
+    and rotates it into the tangent plane (off during setup, and in single()). The shear
+    travels by value: the kernel stores it back (an array argument here costs the inner loop
+    ~8%)."""
     vtr1, vtr2, vtr3 = vtr
+    s0, s1, s2 = shear
     kt = model.kt
     gammat = model.gammat
     if update:
-        shear[k, 0] += vtr1 * dt
-        shear[k, 1] += vtr2 * dt
-        shear[k, 2] += vtr3 * dt
-    shrmag = math.sqrt(shear[k, 0] * shear[k, 0] + shear[k, 1] * shear[k, 1]
-                       + shear[k, 2] * shear[k, 2])
+        s0 += vtr1 * dt
+        s1 += vtr2 * dt
+        s2 += vtr3 * dt
+    shrmag = math.sqrt(s0 * s0 + s1 * s1 + s2 * s2)
     if update:
-        rsht = shear[k, 0] * delx + shear[k, 1] * dely + shear[k, 2] * delz
+        rsht = s0 * delx + s1 * dely + s2 * delz
         rsht *= rsqinv
-        shear[k, 0] -= rsht * delx
-        shear[k, 1] -= rsht * dely
-        shear[k, 2] -= rsht * delz
+        s0 -= rsht * delx
+        s1 -= rsht * dely
+        s2 -= rsht * delz
     # -1 * (...) is exactly -(...): one expression for hooke and hertz
-    fs1 = -polyhertz * (kt * shear[k, 0] + meff * gammat * vtr1)
-    fs2 = -polyhertz * (kt * shear[k, 1] + meff * gammat * vtr2)
-    fs3 = -polyhertz * (kt * shear[k, 2] + meff * gammat * vtr3)
+    fs1 = -polyhertz * (kt * s0 + meff * gammat * vtr1)
+    fs2 = -polyhertz * (kt * s1 + meff * gammat * vtr2)
+    fs3 = -polyhertz * (kt * s2 + meff * gammat * vtr3)
     fs = math.sqrt(fs1 * fs1 + fs2 * fs2 + fs3 * fs3)
     fn = model.xmu * abs(ccel * r)
     if fs > fn:
         if shrmag != 0.0:
-            if rescale:
-                shear[k, 0] = (fn / fs) * (shear[k, 0] + meff * gammat * vtr1 / kt) - \
-                    meff * gammat * vtr1 / kt
-                shear[k, 1] = (fn / fs) * (shear[k, 1] + meff * gammat * vtr2 / kt) - \
-                    meff * gammat * vtr2 / kt
-                shear[k, 2] = (fn / fs) * (shear[k, 2] + meff * gammat * vtr3 / kt) - \
-                    meff * gammat * vtr3 / kt
+            s0 = (fn / fs) * (s0 + meff * gammat * vtr1 / kt) - meff * gammat * vtr1 / kt
+            s1 = (fn / fs) * (s1 + meff * gammat * vtr2 / kt) - meff * gammat * vtr2 / kt
+            s2 = (fn / fs) * (s2 + meff * gammat * vtr3 / kt) - meff * gammat * vtr3 / kt
             fs1 *= fn / fs
             fs2 *= fn / fs
             fs3 *= fn / fs
@@ -164,7 +162,7 @@ def spring_tangential(model, shear, k, vtr, meff, ccel, r, rsqinv, delx, dely, d
             fs2 = 0.0
             fs3 = 0.0
             fs = 0.0
-    return fs1, fs2, fs3, fs
+    return fs1, fs2, fs3, fs, (s0, s1, s2)
 
 
 # -- wall form (GranularModel) ------------------------------------------------------------------
@@ -220,16 +218,15 @@ def wall_damping_tangential(model, fncrit, damp_t, vtr, vrel):
 
 
 @ieee_kernel
-def wall_spring_tangential(model, history, slot, fncrit, damp_t, contact_radius, vtr,
-                           nx0, nx1, nx2, dt, update):
-    """Tangential linear_history_classic / mindlin_classic on history[slot]: spring scaled
-    by the contact radius plus damping, Coulomb-rescaled; ``update`` advances the history
-    (off during setup)."""
+def wall_spring_tangential(model, history, fncrit, damp_t, contact_radius, vtr, nx0, nx1,
+                           nx2, dt, update):
+    """Tangential linear_history_classic / mindlin_classic: spring on the contact's history
+    scaled by the contact radius plus damping, Coulomb-rescaled. Returns the force and the
+    new history (by value, as spring_tangential); ``update`` advances the history (off
+    during setup)."""
     vtr0, vtr1, vtr2 = vtr
     fscrit = fncrit * model.xmu
-    h0 = history[slot, 0]
-    h1 = history[slot, 1]
-    h2 = history[slot, 2]
+    h0, h1, h2 = history
     if update:
         h0 = h0 + dt * vtr0
         h1 = h1 + dt * vtr1
@@ -268,7 +265,4 @@ def wall_spring_tangential(model, history, slot, fncrit, damp_t, contact_radius,
             fs0 = 0.0
             fs1 = 0.0
             fs2 = 0.0
-    history[slot, 0] = h0
-    history[slot, 1] = h1
-    history[slot, 2] = h2
-    return fs0, fs1, fs2
+    return (fs0, fs1, fs2), (h0, h1, h2)

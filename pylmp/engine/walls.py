@@ -129,9 +129,13 @@ def wall_contacts(model, atoms, dels, rwalls, vwalls, slots, history, v, omega, 
         fncrit = abs(fntot)
         damp_t = xt * damp_prefactor
         if model.history:
-            fs0, fs1, fs2 = law.wall_spring_tangential(model, history, slots[c], fncrit,
-                                                       damp_t, contact_radius, vtr, nx0, nx1,
-                                                       nx2, dt, history_update)
+            slot = slots[c]
+            (fs0, fs1, fs2), h = law.wall_spring_tangential(
+                model, (history[slot, 0], history[slot, 1], history[slot, 2]), fncrit, damp_t,
+                contact_radius, vtr, nx0, nx1, nx2, dt, history_update)
+            history[slot, 0] = h[0]
+            history[slot, 1] = h[1]
+            history[slot, 2] = h[2]
         else:
             fs0, fs1, fs2 = law.wall_damping_tangential(model, fncrit, damp_t, vtr, vrel)
 
