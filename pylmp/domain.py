@@ -4,9 +4,9 @@ of atoms (Atom::sort) that fixes the order pair forces are summed in."""
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
+from .engine.jit import kernel
 from .errors import LammpsError
 from .system import System
 
@@ -168,7 +168,7 @@ def sort_atoms(system: System, cutneighmax: float) -> None:
     atoms.permute(order)
 
 
-@numba.njit(cache=True)
+@kernel
 def _sort_order(x, lo, bininv, counts):
     n = x.shape[0]
     ibin = np.empty(n, dtype=np.int64)
@@ -192,7 +192,7 @@ def remap_coords(x: np.ndarray, image: np.ndarray, box) -> None:
     _remap(x, image, box.lo.copy(), box.hi.copy(), box.periodic.astype(np.bool_))
 
 
-@numba.njit(cache=True)
+@kernel
 def _remap(x, image, lo, hi, periodic):
     for i in range(x.shape[0]):
         for d in range(3):

@@ -5,7 +5,7 @@
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from .jit import ieee_kernel, kernel
 
 # per-component modes of fix move's initial integration
 NVE = 0        # no prescription: fix nve's half kick and drift
@@ -14,7 +14,7 @@ SET_X = 2      # position from the origin plus a displacement, velocity left alo
 SET_V = 3      # velocity set, position drifted with it
 
 
-@njit(cache=True)
+@kernel
 def remap_near(xi, xold, prd, periodic):
     """Domain::remap_near for an orthogonal box: the periodic image of xi nearest xold."""
     for d in range(3):
@@ -34,7 +34,7 @@ def remap_near(xi, xold, prd, periodic):
             xi[d] += period
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def move_components(x, v, f, rmass, mask, groupbit, xorig, modes, disp, vel, dtv, dtf, prd,
                     periodic):
     """fix move linear/wiggle/variable: each component per its mode (NVE, SET, SET_X, SET_V)
@@ -62,7 +62,7 @@ def move_components(x, v, f, rmass, mask, groupbit, xorig, modes, disp, vel, dtv
         remap_near(x[i], xold, prd, periodic)
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def move_rotate(x, v, omega, radius, mask, groupbit, xorig, point, runit, omega_rotate,
                 cosine, sine, shift, vtrans, prd, periodic):
     """fix move rotate (and transrot, which adds ``shift`` to x and ``vtrans`` to v): rigid
@@ -100,7 +100,7 @@ def move_rotate(x, v, omega, radius, mask, groupbit, xorig, point, runit, omega_
         remap_near(x[i], xold, prd, periodic)
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def move_final(v, f, rmass, mask, groupbit, free):
     """fix move's second half kick on the components nothing prescribes (free[k] = dtf, else
     0: skipped)."""
@@ -113,7 +113,7 @@ def move_final(v, f, rmass, mask, groupbit, free):
                 v[i, k] += dtfm * f[i, k]
 
 
-@njit(cache=True)
+@kernel
 def unmap(x, image, prd, out, mask, groupbit):
     """Domain::unmap into out for the group's atoms (others get 0)."""
     for i in range(x.shape[0]):
@@ -125,7 +125,7 @@ def unmap(x, image, prd, out, mask, groupbit):
                 out[i, k] = 0.0
 
 
-@njit(cache=True, error_model="numpy")
+@ieee_kernel
 def viscous(v, f, mask, groupbit, gamma_of_type, atype):
     """fix viscous: f -= gamma(type) v."""
     for i in range(v.shape[0]):

@@ -7,17 +7,17 @@ velocity bias while summing. The moment of inertia is that of a solid sphere, 0.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from ...arguments import Words, options
 from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute, degrees_of_freedom_of_fixes
+from ...engine.jit import kernel
 
 INERTIA = 0.4
 
 
-@njit(cache=True)
+@kernel
 def _dof_count(radius, mask, groupbit, dimension, rotate_only):
     count = 0
     for i in range(mask.shape[0]):
@@ -32,7 +32,7 @@ def _dof_count(radius, mask, groupbit, dimension, rotate_only):
     return count
 
 
-@njit(cache=True)
+@kernel
 def _scalar_sum(v, omega, radius, rmass, mask, groupbit, rotate_only):
     t = 0.0
     for i in range(mask.shape[0]):
@@ -44,7 +44,7 @@ def _scalar_sum(v, omega, radius, rmass, mask, groupbit, rotate_only):
     return t
 
 
-@njit(cache=True)
+@kernel
 def _tensor_sum(v, omega, radius, rmass, mask, groupbit, rotate_only):
     t = np.zeros(6)
     for i in range(mask.shape[0]):
