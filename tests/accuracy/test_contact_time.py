@@ -13,6 +13,8 @@ import pytest
 from pylmp.compare.engines import run_lammps, run_pylmp
 from pylmp.contact_time import HERTZ_DURATION, hertz_time, hooke_time
 
+pytestmark = pytest.mark.lammps
+
 SCENE = """clear
 atom_style sphere
 boundary p p f

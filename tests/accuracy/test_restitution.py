@@ -27,6 +27,7 @@ def outcome(scene, workdir, engine=run_pylmp):
     return frame, errors(scene, measure(scene, frame))
 
 
+@pytest.mark.lammps
 def test_verlet_is_lammps_and_first_order(tmp_path):
     """The default integrator is LAMMPS's: identical final states; its restitution error
     halves when dt halves, and is ~7% at t_c/20 as measured with LAMMPS."""

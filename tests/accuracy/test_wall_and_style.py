@@ -34,7 +34,8 @@ def wall_deck(steps_per_contact: float, extra: str = "") -> tuple[str, float, np
     return "\n".join(lines) + "\n", t_c, heights
 
 
-@pytest.mark.parametrize("extra, bound", [("", 0.05), ("run_style pylmp/accurate", 1e-4)])
+@pytest.mark.parametrize("extra, bound", [pytest.param("", 0.05, marks=pytest.mark.lammps),
+                                          ("run_style pylmp/accurate", 1e-4)])
 def test_wall_restitution(tmp_path, extra, bound):
     deck, t_c, _ = wall_deck(20, extra)
     run = run_pylmp(deck, tmp_path)
@@ -50,6 +51,7 @@ def test_wall_restitution(tmp_path, extra, bound):
                               last_frame(tmp_path / "final.dump"))
 
 
+@pytest.mark.lammps
 def test_accurate_mode_in_a_poured_pack(tmp_path):
     """Pour, walls, gravity, shear history, grains inserted mid-run: the accurate mode runs
     through and its kinetic energy follows LAMMPS's within what velocity Verlet's own
@@ -113,6 +115,7 @@ def test_run_style_errors(line, message):
     assert message in caught.value.format()
 
 
+@pytest.mark.lammps
 def test_run_style_before_box_and_verlet(tmp_path):
     """LAMMPS's own messages; verlet ignores arguments as LAMMPS does, with a warning."""
     deck = "atom_style sphere\nrun_style verlet\n"

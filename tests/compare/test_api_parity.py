@@ -9,6 +9,8 @@ import pytest
 from pylmp.api import lammps as pylmp_lammps
 from pylmp.compare.library import lammps_class
 
+pytestmark = pytest.mark.lammps
+
 DECK = """\
 atom_style sphere
 boundary p p fm

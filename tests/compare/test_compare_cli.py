@@ -18,6 +18,7 @@ def pylmp_cli(*args, cwd):
                           capture_output=True, text=True, stdin=subprocess.DEVNULL)
 
 
+@pytest.mark.lammps
 def test_agreeing_deck_exit_0_report_and_plot(tmp_path):
     proc = pylmp_cli("compare", str(DECK), "--report", "r.json", "--plot", "p.png",
                      cwd=tmp_path)
@@ -30,6 +31,7 @@ def test_agreeing_deck_exit_0_report_and_plot(tmp_path):
     assert "AGREE" in proc.stdout
 
 
+@pytest.mark.lammps
 def test_injected_difference_names_step_column_and_atom(tmp_path):
     # one grain 1% denser on pylmp's side only: its weight, so fz of atom 3, differs by 1%
     proc = pylmp_cli("compare", str(DECK), "--pylmp-var", "rho3", "1.01", "--report", "r.json",
@@ -45,6 +47,7 @@ def test_injected_difference_names_step_column_and_atom(tmp_path):
     assert "DIFFER" in proc.stdout
 
 
+@pytest.mark.lammps
 def test_deck_failing_in_pylmp_exit_2_names_engine(tmp_path):
     deck = tmp_path / "in.atomic"
     deck.write_text("atom_style atomic\nregion b block 0 1 0 1 0 1\ncreate_box 1 b\n")
@@ -55,6 +58,7 @@ def test_deck_failing_in_pylmp_exit_2_names_engine(tmp_path):
     assert json.loads((tmp_path / "r.json").read_text())["agree"] is False
 
 
+@pytest.mark.lammps
 def test_deck_failing_in_lammps_exit_2_names_engine(tmp_path):
     deck = tmp_path / "in.bad"
     deck.write_text("region b block 0 1 0 1 0 1\ncreate_box 1 b\nrun -5\n")
@@ -67,6 +71,7 @@ def test_missing_deck_exit_2(tmp_path):
     assert pylmp_cli("compare", "no-such-deck", cwd=tmp_path).returncode == 2
 
 
+@pytest.mark.lammps
 def test_pytest_helper_one_line(tmp_path):
     report = assert_agrees(DECK, tmp_path)
     assert report["thermo"]["rows_compared"] == 4
@@ -74,6 +79,7 @@ def test_pytest_helper_one_line(tmp_path):
     assert not differing["agree"]
 
 
+@pytest.mark.lammps
 def test_engine_lammps_hands_off_with_lammps_exit_status(tmp_path):
     (tmp_path / "in.ok").write_text('print "hello from the deck"\n')
     (tmp_path / "in.err").write_text("bogus_command 1\n")

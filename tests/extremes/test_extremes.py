@@ -13,6 +13,8 @@ from scenes import Block, Pack
 
 from pylmp.compare.testing import compare_deck
 
+pytestmark = pytest.mark.lammps
+
 BLOCKS = {
     **{f"kn{int(math.log10(kn))}": Block(Pack(f"kn{int(math.log10(kn))}", seed=2), kn=kn)
        for kn in (1e2, 1e4, 1e6, 1e8, 1e10)},

@@ -60,6 +60,7 @@ def error_line(run) -> str:
     return next(line for line in run.stdout.splitlines() if line.startswith("ERROR"))
 
 
+@pytest.mark.lammps
 def test_coincident_centres(tmp_path):
     deck = HEAD + "set atom 2 x 0 y 0 z 0\nrun 20\n"
     ref, ours = both(tmp_path, deck)
@@ -72,6 +73,7 @@ def test_coincident_centres(tmp_path):
     assert [r["Step"] for r in ours.thermo()] == ["0", "10", "20"]
 
 
+@pytest.mark.lammps
 def test_centre_on_a_wall_plane(tmp_path):
     deck = HEAD + "set atom 3 z -5\nrun 20\n"
     ref, ours = both(tmp_path, deck)
@@ -82,6 +84,7 @@ def test_centre_on_a_wall_plane(tmp_path):
     outputs_clean(ours)
 
 
+@pytest.mark.lammps
 def test_wall_without_normal_damping(tmp_path):
     """gamma_n = 0 on fix wall/gran: LAMMPS's classic wall computes gamma_t/gamma_n = 0/0."""
     deck = HEAD.replace(
@@ -94,6 +97,7 @@ def test_wall_without_normal_damping(tmp_path):
     outputs_clean(ours)
 
 
+@pytest.mark.lammps
 def test_timestep_far_above_the_contact_time(tmp_path):
     """LAMMPS: 'Lost atoms' two steps after the contact blew up; pylmp names the runaway."""
     deck = HEAD.replace("timestep 0.001", "timestep 0.4").replace(
@@ -110,6 +114,7 @@ def test_timestep_far_above_the_contact_time(tmp_path):
     outputs_clean(ours)
 
 
+@pytest.mark.lammps
 def test_stale_neighbor_list(tmp_path):
     """neigh_modify every 10 check no with a small skin misses a contact in LAMMPS (which goes
     on); pylmp finds the contact missing from the list and stops."""
@@ -126,6 +131,7 @@ def test_stale_neighbor_list(tmp_path):
     outputs_clean(ours)
 
 
+@pytest.mark.lammps
 def test_fast_grains_with_a_tiny_skin_are_fine(tmp_path):
     """Moving more than half the skin per step is safe when the list is checked every step
     (and less than the radius): no guard fires and the run is LAMMPS's."""
@@ -164,6 +170,7 @@ def test_ctrl_c_ends_the_step_and_keeps_the_outputs(tmp_path):
     assert text.endswith("\n")
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("n", [0])
 def test_zero_atoms_run_zero(tmp_path, n):
     """No atoms and run 0: the guards have nothing to check and stay quiet."""

@@ -67,12 +67,14 @@ def scene(**kw):
                  1.0, **kw)
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("commands", CASES, ids=lambda c: " | ".join(c))
 def test_message_is_lammps_own(commands, tmp_path):
     s = scene()
     assert pylmp_error(s, commands) == lammps_error(tmp_path, s, commands)
 
 
+@pytest.mark.lammps
 def test_periodic_wall_and_2d_disc(tmp_path):
     periodic = scene(boundary="f f p")
     commands = [f"{WALL} hooke 1 1 1 1 0.5 1 zplane 0 1"]
@@ -82,6 +84,7 @@ def test_periodic_wall_and_2d_disc(tmp_path):
     assert pylmp_error(periodic_x, cylinder) == lammps_error(tmp_path, periodic_x, cylinder)
 
 
+@pytest.mark.lammps
 def test_point_particles_cannot_spin(tmp_path):
     s = scene()
     s.diameter[1] = 0.0
@@ -89,6 +92,7 @@ def test_point_particles_cannot_spin(tmp_path):
     assert pylmp_error(s, commands) == lammps_error(tmp_path, s, commands)
 
 
+@pytest.mark.lammps
 def test_gravity_variable_of_another_style(tmp_path):
     s = scene()
     message = lammps_error(tmp_path, s, ["variable g atom 1.0",
@@ -102,6 +106,7 @@ def _lammps_deck_error(tmp_path, lines) -> str:
     return line.split(": ", 1)[1].rsplit(" (", 1)[0]
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("style", ["nve/sphere", "freeze",
                                    "wall/gran hooke 1 1 1 1 0.5 1 zplane 0 1"])
 def test_styles_needing_spheres(style, tmp_path):
@@ -112,6 +117,7 @@ def test_styles_needing_spheres(style, tmp_path):
     assert pylmp_error(s, [f"fix 1 all {style}"], atom_style="atomic") == expected
 
 
+@pytest.mark.lammps
 def test_fix_before_box(tmp_path):
     expected = _lammps_deck_error(tmp_path, ["atom_style sphere", "fix 1 all nve"])
     assert pylmp_error(scene(), ["fix 1 all nve"], box_defined=False) == expected

@@ -10,6 +10,8 @@ from fix_harness import Scene
 from pylmp.compare.diff import compare_thermo, read_dump
 from pylmp.compare.engines import run_lammps, run_pylmp
 
+pytestmark = pytest.mark.lammps
+
 DUMP = ("dump d all custom 10 grains.dump id type radius mass x y z vx vy vz "
         "omegax omegay omegaz fx fy fz tqx tqy tqz\n"
         "dump_modify d format float %.17g sort id\n")

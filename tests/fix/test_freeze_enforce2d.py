@@ -3,7 +3,10 @@
 import math
 
 import numpy as np
+import pytest
 from fix_harness import Scene, lammps_frames, pylmp_frames, worst_scaled_error
+
+pytestmark = pytest.mark.lammps
 
 STEPS = 100
 

@@ -7,6 +7,8 @@ import numpy as np
 import pytest
 from fix_harness import Scene, lammps_frames, pylmp_frames, worst_scaled_error
 
+pytestmark = pytest.mark.lammps
+
 STEPS = 100
 rng = np.random.default_rng(7)
 

@@ -11,6 +11,7 @@ from fix_harness import Scene, lammps_error, lammps_frames, pylmp_error, pylmp_f
 STEPS = 100
 
 
+@pytest.mark.lammps
 def test_setforce_matches_lammps(tmp_path, record_property):
     rng = np.random.default_rng(9)
     n = 8
@@ -42,6 +43,7 @@ def test_setforce_matches_lammps(tmp_path, record_property):
                                 abs_tol=1e-12), (step, key)
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("commands", [
     ["fix 1 all setforce"], ["fix 1 all setforce 0 0"], ["fix 1 all setforce x 0 0"],
     ["fix 1 all setforce 0 0 0 region"], ["fix 1 all setforce 0 0 0 region r"],
@@ -53,6 +55,7 @@ def test_setforce_errors(commands, tmp_path):
     assert pylmp_error(s, commands) == lammps_error(tmp_path, s, commands)
 
 
+@pytest.mark.lammps
 def test_addforce_matches_lammps(tmp_path, record_property):
     rng = np.random.default_rng(10)
     n = 8
@@ -82,6 +85,7 @@ def test_addforce_matches_lammps(tmp_path, record_property):
                                 abs_tol=1e-12), (step, key)
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("commands", [
     ["fix 1 all addforce"], ["fix 1 all addforce 1 1"], ["fix 1 all addforce x 1 1"],
     ["fix 1 all addforce NULL 1 1"], ["fix 1 all addforce 1 1 1 every"],
@@ -96,6 +100,7 @@ def test_addforce_errors(commands, tmp_path):
     assert pylmp_error(s, commands) == lammps_error(tmp_path, s, commands)
 
 
+@pytest.mark.lammps
 def test_addforce_energy_needs_an_atom_style_variable(tmp_path):
     s = Scene([[5.0, 5.0, 5.0]], [[0, 0, 0]], [[0, 0, 0]], 1.0, 1.0)
     commands = ["fix 1 all addforce 1 1 1 energy v_e"]

@@ -10,6 +10,8 @@ import numpy as np
 import pytest
 from fix_harness import Scene, lammps_frames, pylmp_frames, worst_scaled_error
 
+pytestmark = pytest.mark.lammps
+
 STEPS = 100
 MODELS = {"hooke": "2000.0 NULL 50.0 NULL", "hooke/history": "2000.0 NULL 50.0 NULL",
           "hertz/history": "200000.0 NULL 50.0 NULL"}

@@ -39,6 +39,7 @@ def test_every_deck_is_covered():
     assert sorted(p.name for p in INPUTS.glob("in.*")) == sorted(SHORT)
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("name", sorted(SHORT))
 def test_deck_thermo_matches_lammps(name, runs):
     ref, ours = runs(name)
@@ -51,6 +52,7 @@ def test_deck_thermo_matches_lammps(name, runs):
     assert len(our_rows) == len(ref_rows)
 
 
+@pytest.mark.lammps
 def test_restitution_closed_form(runs):
     """The kinetic energy after the collision is e^2 times the energy before, e from the
     damped linear spring (to the accuracy of the time step)."""
@@ -65,6 +67,7 @@ def test_restitution_closed_form(runs):
     assert after / before == pytest.approx(e * e, rel=0.01)
 
 
+@pytest.mark.lammps
 def test_chute_restarts_from_the_written_pack(runs):
     """Stage 2 starts from stage 1's last state: its first row repeats stage 1's last."""
     ref, ours = runs("in.chute")

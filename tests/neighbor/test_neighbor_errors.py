@@ -30,6 +30,7 @@ CASES = {
 }
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_error_matches_lammps(case, tmp_path):
     x, rad, lo, hi = overlapping_pack(30, 3, seed=1)

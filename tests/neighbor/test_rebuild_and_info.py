@@ -10,6 +10,8 @@ from pair_harness import (Scene, in_process, lammps_frames, overlapping_pack, pa
 from pylmp.hooks import END_OF_STEP
 from pylmp.styles.base import Fix
 
+pytestmark = pytest.mark.lammps
+
 
 def scene(dimension=3, boundary="p p p", newton=False, n=80, dt=4e-4, **kw):
     x, rad, lo, hi = overlapping_pack(n, dimension, seed=9,

@@ -109,6 +109,7 @@ def test_property_atom_zero_outside_the_group():
     assert values[ids.index(2)].tolist() == [0.0, 0.0]
 
 
+@pytest.mark.lammps
 def test_values_against_lammps(tmp_path):
     deck = SCENE + """
 compute rot all erotate/sphere

@@ -3,7 +3,10 @@ line format, sort, pad, delay and one file per step), dump custom with every att
 per-atom computes, formats, colname, thresh, region, element, units/time headers, every, first,
 undump between runs and write_dump. Snapshots come at multiples of N and at each run's setup."""
 
+import pytest
 from output_harness import SCENE, both
+
+pytestmark = pytest.mark.lammps
 
 ATTRIBUTES = ("id type proc procp1 mass radius diameter x y z xs ys zs xu yu zu xsu ysu zsu "
               "ix iy iz vx vy vz fx fy fz omegax omegay omegaz tqx tqy tqz")

@@ -5,6 +5,8 @@ the loop summary count what is left."""
 import pytest
 from output_harness import both, lammps_messages, pylmp_messages, thermo_blocks
 
+pytestmark = pytest.mark.lammps
+
 ESCAPE = """\
 atom_style sphere
 boundary p p f

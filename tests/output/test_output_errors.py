@@ -5,6 +5,8 @@ write_dump, compute, compute_modify, uncompute and the compute styles: pylmp pri
 import pytest
 from output_harness import lammps_messages, pylmp_messages
 
+pytestmark = pytest.mark.lammps
+
 PREFIX = """\
 atom_style sphere
 boundary p p fm

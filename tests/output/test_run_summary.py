@@ -2,7 +2,10 @@
 the loop summary (timings masked: they are each engine's own), per-rank statistics, neighbor
 counts, and which thermo rows each of run's options (pre/post/every/upto/start/stop) prints."""
 
+import pytest
 from output_harness import SCENE, both, summary_lines, thermo_blocks
+
+pytestmark = pytest.mark.lammps
 
 
 def test_run_options(tmp_path):

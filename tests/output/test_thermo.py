@@ -2,7 +2,10 @@
 thermo_style one/multi/yaml/custom with many keywords, user formats, column names, norm,
 thermo every N / v_name, and several runs; "-0" for KinEng with no atoms and dynamic dof."""
 
+import pytest
 from output_harness import SCENE, both, thermo_blocks
+
+pytestmark = pytest.mark.lammps
 
 # grains far apart and slow: no contacts in these short runs, the pressure is kinetic only
 DILUTE = """\

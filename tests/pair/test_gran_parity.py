@@ -11,6 +11,8 @@ import pytest
 from pair_harness import (STYLE_ARGS, Scene, in_process, lammps_frames, overlapping_pack,
                           pair_commands, scaled_errors)
 
+pytestmark = pytest.mark.lammps
+
 SCENES = {
     "3d periodic, newton off": (3, "p p p", False),
     "3d fixed, newton on": (3, "f f f", True),

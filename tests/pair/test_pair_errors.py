@@ -36,6 +36,7 @@ CASES = {
 }
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_error_matches_lammps(case, tmp_path):
     x, rad, lo, hi = overlapping_pack(10, 3, seed=1)
@@ -52,6 +53,7 @@ def test_reversed_type_pair_is_accepted():
                             "run 0"])
 
 
+@pytest.mark.lammps
 def test_atom_style_without_radius_is_refused_as_lammps_does(tmp_path):
     """The default atom style (atomic) has no radius, per-atom mass or omega (pylmp itself
     refuses atomic boxes, so its pair style is checked in-process)."""

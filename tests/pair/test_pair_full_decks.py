@@ -10,6 +10,8 @@ from pair_harness import Scene, overlapping_pack, pair_commands
 from pylmp.compare.command import render
 from pylmp.compare.testing import compare_deck
 
+pytestmark = pytest.mark.lammps
+
 DECKS = {
     "3d periodic hertz, two types, frozen, pair/local, newton off": dict(
         dimension=3, boundary="p p p", newton=False, ntypes=2, style="gran/hertz/history",

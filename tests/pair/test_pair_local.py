@@ -9,6 +9,8 @@ import pytest
 from pair_harness import (STYLE_ARGS, Scene, in_process, lammps_error, lammps_frames,
                           overlapping_pack, pair_commands, pylmp_error)
 
+pytestmark = pytest.mark.lammps
+
 VALUES = "dist dx dy dz eng force fx fy fz p1 p2 p3 p4 p5 p6 p7 p8 p9 p10"
 
 

@@ -9,6 +9,8 @@ import pytest
 
 from pylmp.compare.engines import run_lammps, run_pylmp, thermo_tables
 
+pytestmark = pytest.mark.lammps
+
 FLYING = """atom_style sphere
 boundary s m f
 region box block 0 10 0 10 0 10 units box

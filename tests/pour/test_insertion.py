@@ -61,6 +61,7 @@ CASES = {
 }
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("name", CASES)
 def test_insertions_match_lammps(name, tmp_path):
     head, pour, nsteps, runs = CASES[name]
@@ -101,6 +102,7 @@ def test_free_fall_velocity_and_schedule():
     assert pour.compute_scalar() == 402.0
 
 
+@pytest.mark.lammps
 def test_first_insertion_through_both_engines(tmp_path):
     """in.pour's first step end to end (the CLI, integration, walls, dump): the same dump file,
     character for character, with the grains' state after step 1 at full precision."""

@@ -56,16 +56,19 @@ def _same_error(lines, tmp_path):
     assert pylmp_error(lines) == lammps_error(lines, tmp_path)
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("line", BAD_3D)
 def test_bad_pour_command(line, tmp_path):
     _same_error(HEAD_3D + [line], tmp_path)
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("region,region_id", BAD_REGIONS)
 def test_bad_insertion_region(region, region_id, tmp_path):
     _same_error(HEAD_3D + [region, f"{POUR} region {region_id}"], tmp_path)
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("extra", [
     [],                                                           # no gravity at all
     [GRAVITY, GRAVITY.replace("fix 2", "fix 3")],                 # two gravity fixes
@@ -76,6 +79,7 @@ def test_gravity_requirements(extra, tmp_path):
     _same_error(NO_GRAVITY + [f"{POUR} region slab"] + extra, tmp_path)
 
 
+@pytest.mark.lammps
 def test_2d_requirements(tmp_path):
     _same_error(HEAD_2D[:-1] + ["region cyl cylinder z 50 40 5 -0.5 0.5 units box",
                                 f"{POUR} region cyl"], tmp_path)
@@ -88,10 +92,12 @@ def test_molecules_are_not_modelled():
     assert "not modelled by pylmp" in pylmp_error(HEAD_3D + [f"{POUR} region slab mol m"])
 
 
+@pytest.mark.lammps
 def test_pour_is_time_dependent(tmp_path):
     _same_error(HEAD_3D + [f"{POUR} region slab", "reset_timestep 10"], tmp_path)
 
 
+@pytest.mark.lammps
 def test_timestep_fixed_once_a_run_has_used_it(tmp_path):
     """timestep may change before the first run (the schedule uses it), not after."""
     from pylmp.compare.engines import run_lammps, run_pylmp

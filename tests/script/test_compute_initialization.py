@@ -8,6 +8,8 @@ import pytest
 
 from pylmp.compare.engines import run_lammps, run_pylmp
 
+pytestmark = pytest.mark.lammps
+
 DECKS = Path(__file__).resolve().parents[1] / "decks" / "script" / "engine"
 
 

@@ -60,6 +60,7 @@ def lammps_ok(tmp_path_factory):
                                                        DECKS_OK[deck][0]), sorted(DECKS_OK))
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("deck", sorted(DECKS_OK))
 def test_deck_prints_what_lammps_prints(deck, tmp_path, lammps_ok, monkeypatch):
     monkeypatch.setenv(*ENV)
@@ -73,6 +74,7 @@ def test_deck_prints_what_lammps_prints(deck, tmp_path, lammps_ok, monkeypatch):
     assert _log_lines(got.log) == _log_lines(ref.log)
 
 
+@pytest.mark.lammps
 def test_written_files_match_lammps(tmp_path, lammps_ok):
     run_pylmp("in.files", tmp_path / "pylmp")
     for name in ("out.txt", "generated.in", "second.log"):
@@ -88,6 +90,7 @@ def test_quit_inside_loop_stops_without_wall_time(tmp_path):
     assert "Total wall time" not in got.stdout
 
 
+@pytest.mark.lammps
 def test_echo_to_screen_from_command_line(tmp_path):
     ref = run_reference("in.late", tmp_path / "lammps", extra=["-echo", "screen"])
     got = run_pylmp("in.late", tmp_path / "pylmp", extra=["-echo", "screen"])
@@ -101,6 +104,7 @@ def lammps_errors(tmp_path_factory):
     return _in_parallel(lambda deck: run_reference(f"errors/{deck}", root / deck), ERROR_DECKS)
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("deck", ERROR_DECKS)
 def test_error_deck_reports_what_lammps_reports(deck, tmp_path, lammps_errors):
     name = f"errors/{deck}"

@@ -6,7 +6,10 @@ from __future__ import annotations
 
 import re
 
+import pytest
 from script_harness import DECKS, run_pylmp, run_reference
+
+pytestmark = pytest.mark.lammps
 
 DECK = "in.references"
 

@@ -92,6 +92,7 @@ def reference(tmp_path_factory):
     return lammps_runs(DECKS, tmp_path_factory.mktemp("create_atoms"))
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("name", DECKS)
 def test_same_atoms_as_lammps(name, reference, tmp_path):
     ref = reference[name]

@@ -6,6 +6,8 @@ behave as LAMMPS's."""
 import pytest
 from setup_harness import assert_same_data, assert_same_output, lammps_runs, pylmp_run
 
+pytestmark = pytest.mark.lammps
+
 SOURCE = """atom_style sphere
 boundary p p fm
 region b block -3 3 -2 2 0 5 units box

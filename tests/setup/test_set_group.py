@@ -4,6 +4,8 @@ one selection for all keywords of a command, group styles and their printed coun
 import pytest
 from setup_harness import assert_same_data, assert_same_output, lammps_runs, pylmp_run
 
+pytestmark = pytest.mark.lammps
+
 FCC = ("atom_style sphere\nlattice fcc 0.9\nregion b block 0 3 0 3 0 3\ncreate_box 3 b\n"
        "create_atoms 1 box\n")
 DECKS = {

@@ -1,7 +1,10 @@
 """The setup commands through the command line: the same deck through ``lmp`` and
 ``python -m pylmp`` (pylmp.compare.engines), data files and printed lines compared."""
 
+import pytest
 from setup_harness import normalise
+
+pytestmark = pytest.mark.lammps
 
 DECK = """# a granular scene built every way the setup commands allow
 units           lj

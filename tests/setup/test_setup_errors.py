@@ -427,6 +427,7 @@ def reference(tmp_path_factory):
     return files, lammps_runs(decks, tmp_path_factory.mktemp("errors"), files)
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("name", list(SAME) + list(READ_DATA))
 def test_same_error_as_lammps(name, reference, tmp_path):
     files, runs = reference

@@ -40,6 +40,7 @@ def reference(tmp_path_factory):
     return lammps_runs(DECKS, tmp_path_factory.mktemp("misc"))
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("name", DECKS)
 def test_same_as_lammps(name, reference, tmp_path):
     got = pylmp_run(DECKS[name], tmp_path)

@@ -52,6 +52,7 @@ def reference(tmp_path_factory):
     return lammps_runs({**DECKS, **SI}, tmp_path_factory.mktemp("velocity"))
 
 
+@pytest.mark.lammps
 @pytest.mark.parametrize("name", DECKS)
 def test_same_velocities_as_lammps(name, reference, tmp_path):
     got = pylmp_run(DECKS[name], tmp_path)
@@ -59,6 +60,7 @@ def test_same_velocities_as_lammps(name, reference, tmp_path):
     assert_same_data(reference[name], got)
 
 
+@pytest.mark.lammps
 def test_si_rotation_removed_to_roundoff(reference, tmp_path):
     got = pylmp_run(SI["si_rot"], tmp_path)
     assert_same_output(reference["si_rot"], got)
