@@ -9,16 +9,24 @@ from .command import compare_runs, first_error, render
 from .engines import run_lammps, run_pylmp
 
 
-def compare_deck(deck, workdir: Path, variables=None, files=(), rtol=1e-10, lines=False,
-                 pylmp_variables=None) -> dict:
-    """Run both engines; the comparison report (raises AssertionError if a run failed)."""
+def run_both(deck, workdir: Path, variables=None, files=(), pylmp_variables=None, extra=()):
+    """(LAMMPS run, pylmp run) of one deck in workdir/lammps and workdir/pylmp, pylmp with
+    ``pylmp_variables`` on top of ``variables``; AssertionError naming the engine that
+    failed."""
     workdir = Path(workdir)
-    ref = run_lammps(deck, workdir / "lammps", variables, files)
+    ref = run_lammps(deck, workdir / "lammps", variables, files, extra)
     cand = run_pylmp(deck, workdir / "pylmp", {**(variables or {}), **(pylmp_variables or {})},
-                     files)
+                     files, extra)
     for r in (ref, cand):
         if r.returncode != 0:
             raise AssertionError(f"{r.engine} failed: {first_error(r)}")
+    return ref, cand
+
+
+def compare_deck(deck, workdir: Path, variables=None, files=(), rtol=1e-10, lines=False,
+                 pylmp_variables=None) -> dict:
+    """Run both engines; the comparison report (raises AssertionError if a run failed)."""
+    ref, cand = run_both(deck, workdir, variables, files, pylmp_variables)
     return compare_runs(ref, cand, rtol, lines)
 
 

@@ -4,16 +4,15 @@ deck ends with in each engine (pylmp's in-process, LAMMPS's from a real run)."""
 
 from __future__ import annotations
 
-import io
 import os
 import re
 from pathlib import Path
 
-from pylmp.compare.engines import run_lammps, run_pylmp
+from shared_harness import run_deck
+
+from pylmp.compare.engines import run_lammps
 from pylmp.compare.library import lammps_class
-from pylmp.errors import LammpsError
-from pylmp.interpreter import Interpreter
-from pylmp.output.log import Output
+from pylmp.compare.testing import run_both
 
 # a small granular scene both engines build identically (random positions from the same seed)
 SCENE = """\
@@ -41,11 +40,7 @@ fix 3 all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 6.0
 
 def both(tmp_path: Path, deck: str):
     """(LAMMPS run, pylmp run) of one deck, each in its own directory; both must succeed."""
-    ref = run_lammps(deck, tmp_path / "lammps", extra=["-log", "none"])
-    ours = run_pylmp(deck, tmp_path / "pylmp", extra=["-log", "none"])
-    assert ref.returncode == 0, ref.stdout[-2000:] + ref.stderr[-2000:]
-    assert ours.returncode == 0, ours.stdout[-2000:] + ours.stderr[-2000:]
-    return ref, ours
+    return run_both(deck, tmp_path, extra=["-log", "none"])
 
 
 _TABLE_START = re.compile(r"^(\s*Step\s|---$|------------ Step)")
@@ -155,16 +150,6 @@ def _warnings(text: str, strip) -> list[str]:
 
 def pylmp_messages(tmp_path: Path, deck: str) -> list[str]:
     """The same lines from pylmp run in-process (without deck locations)."""
-    workdir = tmp_path / "pylmp_error"
-    workdir.mkdir(parents=True, exist_ok=True)
-    screen = io.StringIO()
-    here = os.getcwd()
-    os.chdir(workdir)
-    error = []
-    try:
-        Interpreter(output=Output(screen=screen)).commands_string(deck)
-    except LammpsError as err:
-        error = ["ERROR: " + err.message]
-    finally:
-        os.chdir(here)
-    return _warnings(screen.getvalue(), lambda line: re.sub(r" \([^()]*:\d+\)$", "", line)) + error
+    ran = run_deck(deck, tmp_path / "pylmp_error")
+    error = [] if ran.error is None else ["ERROR: " + ran.error]
+    return _warnings(ran.screen, lambda line: re.sub(r" \([^()]*:\d+\)$", "", line)) + error

@@ -9,11 +9,11 @@ import io
 from pathlib import Path
 
 import numpy as np
+from shared_harness import first_error_line, run_deck
 
 from pylmp.compare.diff import read_dump
 from pylmp.compare.engines import run_lammps
 from pylmp.errors import LammpsError
-from pylmp.interpreter import Interpreter
 from pylmp.output.log import Output
 from pylmp.registry import load_all, lookup_command
 from pylmp.system import System
@@ -81,18 +81,19 @@ def atom_table(system: System) -> np.ndarray:
 def lammps_error(setup_lines: list[str], workdir: Path) -> str:
     """LAMMPS's ERROR message for the deck followed by ``run 0``."""
     result = run_lammps("\n".join(list(setup_lines) + ["run 0"]) + "\n", workdir)
-    for line in result.stdout.splitlines():
-        if line.startswith("ERROR"):
-            return line.split(": ", 1)[1].rsplit(" (", 1)[0]
-    raise AssertionError("LAMMPS accepted the deck")
+    message = first_error_line(result.stdout)
+    if message is None:
+        raise AssertionError("LAMMPS accepted the deck")
+    return message
 
 
 def pylmp_error(setup_lines: list[str]) -> str:
     """pylmp's error message for the same deck (the whole interpreter) and the run's init."""
+    ran = run_deck(setup_lines)
+    if ran.error is not None:
+        return ran.error
     try:
-        lmp = Interpreter(output=Output(screen=io.StringIO()))
-        lmp.commands_list(setup_lines)
-        for fix in lmp.system.fixes:
+        for fix in ran.system.fixes:
             fix.init()
     except LammpsError as err:
         return err.message

@@ -6,7 +6,6 @@ harness points ``{data}`` at a file per engine and compares the files and the pr
 
 from __future__ import annotations
 
-import io
 import json
 import os
 import re
@@ -16,10 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-
-from pylmp.errors import LammpsError
-from pylmp.interpreter import Interpreter
-from pylmp.output.log import Output
+from shared_harness import run_deck
 
 BATCH = Path(__file__).with_name("lammps_batch.py")
 BANNER = ("LAMMPS (", "OMP_NUM_THREADS environment", "  using 1 OpenMP thread")
@@ -101,23 +97,10 @@ def _lammps_result(workdir: Path) -> Result:
 
 def pylmp_run(deck: str, workdir: Path, files: dict[str, str] | None = None) -> Result:
     """Run the deck in pylmp in-process, from ``workdir``."""
-    workdir.mkdir(parents=True, exist_ok=True)
-    for fname, text in (files or {}).items():
-        (workdir / fname).write_text(text)
-    screen = io.StringIO()
-    lmp = Interpreter(output=Output(screen=screen))
-    error = None
-    cwd = os.getcwd()
-    os.chdir(workdir)
-    try:
-        lmp.commands_string(_substitute(deck, workdir))
-    except LammpsError as err:
-        error = err.message
-    finally:
-        os.chdir(cwd)
+    ran = run_deck(_substitute(deck, workdir), workdir, files)
     data = workdir / "out.data"
-    return Result(normalise(screen.getvalue().splitlines(), errors=False), error,
-                  data.read_text() if data.exists() else None, workdir, lmp)
+    return Result(normalise(ran.screen.splitlines(), errors=False), ran.error,
+                  data.read_text() if data.exists() else None, workdir, ran.lmp)
 
 
 def pylmp_runs(decks: dict[str, str], root: Path, files=None) -> dict[str, Result]:
