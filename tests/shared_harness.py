@@ -237,6 +237,15 @@ def lammps_frames(scene: Grains, commands: list[str], nsteps, workdir: Path, eve
     return read_dump(workdir / "scene.dump"), result
 
 
+# where a message was raised: LAMMPS names its source file and line, pylmp the deck and line
+_LOCATION = re.compile(r" \((src/[^()]*|[^()]*:\d+)\)$")
+
+
+def strip_location(line: str) -> str:
+    """An ERROR or WARNING line without the place it names (LAMMPS's source, pylmp's deck)."""
+    return _LOCATION.sub("", line)
+
+
 def first_error_line(text: str) -> str | None:
     """The message of the first ERROR line in ``text``, without LAMMPS's source location."""
     for line in text.splitlines():

@@ -8,7 +8,7 @@ import os
 import re
 from pathlib import Path
 
-from shared_harness import run_deck
+from shared_harness import run_deck, strip_location
 
 from pylmp.compare.engines import run_lammps
 from pylmp.compare.library import lammps_class
@@ -95,10 +95,6 @@ def summary_lines(text: str) -> list[str]:
     return out
 
 
-def _strip_source(line: str) -> str:
-    return re.sub(r" \(src/[^)]*\)$", "", line)
-
-
 def _lammps_library():
     """LAMMPS's own library (the liblammps.so behind ``lmp``): a deck runs in it in
     milliseconds instead of a process start. None if it cannot be loaded here."""
@@ -116,7 +112,7 @@ def lammps_messages(tmp_path: Path, deck: str) -> list[str]:
     if library is None:
         result = run_lammps(deck, workdir, extra=["-log", "none"])
         lines = (result.stdout + result.stderr).splitlines()
-        return [_strip_source(line) for line in lines if line.startswith(("ERROR", "WARNING"))]
+        return [strip_location(line) for line in lines if line.startswith(("ERROR", "WARNING"))]
     screen = workdir / "screen.txt"
     here = os.getcwd()
     os.chdir(workdir)
@@ -127,12 +123,12 @@ def lammps_messages(tmp_path: Path, deck: str) -> list[str]:
             lmp.commands_string(deck)
         except Exception as exc:
             text = str(exc).split("\nLast input line:")[0]
-            error = [_strip_source(text)]
+            error = [strip_location(text)]
         finally:
             lmp.close()
     finally:
         os.chdir(here)
-    return _warnings(screen.read_text(), _strip_source) + error
+    return _warnings(screen.read_text(), strip_location) + error
 
 
 def _warnings(text: str, strip) -> list[str]:
@@ -152,4 +148,4 @@ def pylmp_messages(tmp_path: Path, deck: str) -> list[str]:
     """The same lines from pylmp run in-process (without deck locations)."""
     ran = run_deck(deck, tmp_path / "pylmp_error")
     error = [] if ran.error is None else ["ERROR: " + ran.error]
-    return _warnings(ran.screen, lambda line: re.sub(r" \([^()]*:\d+\)$", "", line)) + error
+    return _warnings(ran.screen, strip_location) + error

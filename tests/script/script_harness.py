@@ -11,6 +11,8 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
+from shared_harness import strip_location
+
 from pylmp.cli import main
 from pylmp.compare.engines import run_lammps
 
@@ -18,8 +20,6 @@ DECKS = Path(__file__).resolve().parents[1] / "decks" / "script"
 
 # lines that differ by design: the engines' banners, LAMMPS's OpenMP notes, the wall time
 _BANNER = re.compile(r"^(LAMMPS \(|pylmp \d|OMP_NUM_THREADS|  using \d+ OpenMP|Total wall time)")
-# where an error was raised: LAMMPS names its source file, pylmp the deck line
-_LOCATION = re.compile(r" \((src/[^()]*|[^()]*:\d+)\)$")
 
 
 @dataclass
@@ -48,8 +48,7 @@ def printed(text: str) -> list[str]:
 
 def error_message(line: str) -> str:
     """An ERROR or WARNING line without the place it names (LAMMPS's source, pylmp's deck)."""
-    line = line.replace("ERROR on proc 0:", "ERROR:")
-    return _LOCATION.sub("", line)
+    return strip_location(line.replace("ERROR on proc 0:", "ERROR:"))
 
 
 def error_lines(text: str) -> list[str]:

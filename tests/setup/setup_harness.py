@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from shared_harness import run_deck
+from shared_harness import run_deck, strip_location
 
 BATCH = Path(__file__).with_name("lammps_batch.py")
 BANNER = ("LAMMPS (", "OMP_NUM_THREADS environment", "  using 1 OpenMP thread")
@@ -43,7 +43,7 @@ def normalise(lines, errors: bool = True) -> list[str]:
         line = re.sub(r"CPU = \d+\.\d+ seconds", "CPU = <t> seconds", line)
         if line.startswith(("WARNING", "ERROR")):
             line = line.replace("ERROR on proc 0:", "ERROR:")
-            line = re.sub(r" \([^()]*:\d+\)$", "", line)
+            line = strip_location(line)
             if line.startswith("ERROR"):
                 if errors:
                     out.append(line)
