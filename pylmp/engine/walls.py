@@ -89,18 +89,45 @@ def wall_contacts(model, atoms, dels, rwalls, vwalls, slots, history, v, omega, 
     wall's radius of curvature there (0 flat, < 0 concave, LAMMPS's rwall), vwalls[c] the
     wall's velocity at the contact point, slots[c] the contact's row of ``history`` (n, 3)
     (with a history model; zeroed when the contact is not touching). mass[i] is the wall
-    contact's effective mass (rmass, or the atom's rigid body's mass)."""
+    contact's effective mass (rmass, or the atom's rigid body's mass). The distance is
+    |dels[c]| (GranularModel's contact_type WALL)."""
+    _apply_contacts(model, atoms, dels, np.empty(0), rwalls, vwalls, slots, history,
+                    np.empty((0, 3)), v, omega, f, torque, radius, mass, dt, history_update,
+                    np.empty((0, 8)))
+
+
+@ieee_kernel
+def region_wall_contacts(model, atoms, dels, rs, rwalls, vwalls, slots, history, x, v, omega,
+                         f, torque, radius, mass, dt, history_update, peratom):
+    """wall_contacts for a region's surface contacts (fix wall/gran/region, GranularModel's
+    contact_type WALLREGION): the distance is the region's own rs[c], not |dels[c]|. With
+    ``peratom`` (n, 8) (the ``contacts`` keyword) each touching contact writes its atom's row:
+    1, the contact's force (3), the contact point x - dels (3), the atom's radius (the last
+    touching contact of an atom stands, as in LAMMPS)."""
+    _apply_contacts(model, atoms, dels, rs, rwalls, vwalls, slots, history, x, v, omega, f,
+                    torque, radius, mass, dt, history_update, peratom)
+
+
+@ieee_kernel
+def _apply_contacts(model, atoms, dels, rs, rwalls, vwalls, slots, history, x, v, omega, f,
+                    torque, radius, mass, dt, history_update, peratom):
+    """The classic law on each contact; rs empty: the distance from dels (fix wall/gran)."""
     # GranularModel's tangential damping is a fraction xt of the normal one
     xt = model.gammat / model.gamman
+    given_r = rs.shape[0] > 0
+    store = peratom.shape[0] > 0
     for c in range(atoms.shape[0]):
         i = atoms[c]
         dx = dels[c, 0]
         dy = dels[c, 1]
         dz = dels[c, 2]
-        # GranularModel::check_contact (contact_type WALL)
+        # GranularModel::check_contact (contact_type WALL or WALLREGION)
         radi = radius[i]
         radj = rwalls[c]
-        rsq = dx * dx + dy * dy + dz * dz
+        if given_r:
+            rsq = rs[c] * rs[c]
+        else:
+            rsq = dx * dx + dy * dy + dz * dz
         radsum = radi
         if radj == 0.0:
             reff = radi
@@ -114,7 +141,8 @@ def wall_contacts(model, atoms, dels, rwalls, vwalls, slots, history, v, omega, 
             continue
 
         meff = mass[i]
-        r = math.sqrt(rsq)
+        # GranularModel::calculate_forces: a region contact keeps the region's distance
+        r = rs[c] if given_r else math.sqrt(rsq)
         rinv = 1.0 / r
         delta = radsum - r
         dR = delta * reff
@@ -140,9 +168,94 @@ def wall_contacts(model, atoms, dels, rwalls, vwalls, slots, history, v, omega, 
             fs0, fs1, fs2 = law.wall_damping_tangential(model, fncrit, damp_t, vtr, vrel)
 
         # sum normal and tangential parts; torque = -radi (n x fs)
-        f[i, 0] += fntot * nx0 + fs0
-        f[i, 1] += fntot * nx1 + fs1
-        f[i, 2] += fntot * nx2 + fs2
+        fx = fntot * nx0 + fs0
+        fy = fntot * nx1 + fs1
+        fz = fntot * nx2 + fs2
+        f[i, 0] += fx
+        f[i, 1] += fy
+        f[i, 2] += fz
         torque[i, 0] += radi * (-1.0 * (nx1 * fs2 - nx2 * fs1))
         torque[i, 1] += radi * (-1.0 * (nx2 * fs0 - nx0 * fs2))
         torque[i, 2] += radi * (-1.0 * (nx0 * fs1 - nx1 * fs0))
+        if store:
+            peratom[i, 0] = 1.0
+            peratom[i, 1] = fx
+            peratom[i, 2] = fy
+            peratom[i, 3] = fz
+            peratom[i, 4] = x[i, 0] - dx
+            peratom[i, 5] = x[i, 1] - dy
+            peratom[i, 6] = x[i, 2] - dz
+            peratom[i, 7] = radi
+
+
+@ieee_kernel
+def region_wall_slots(rows, counts, iwalls, ncontact, walls, history, c2r, tmax):
+    """FixWallGranRegion's history bookkeeping (post_force and update_contacts), atom by atom:
+    rows[k] an atom the wall treats (in the group, matched by the region) with counts[k]
+    contacts, whose faces are iwalls[...] in the region's order. Each atom keeps ncontact[i]
+    slots, walls[i, s] the face slot s belongs to, history rows i*tmax + s. A slot whose face
+    has no contact now is dropped (the last slot copied over it), a new face gets a zeroed
+    slot at the end. c2r is LAMMPS's one array for all atoms: c2r[slot] = contact, and the
+    contact ic reads slot c2r[ic] (LAMMPS's indexing, kept as is). Returns each contact's
+    history row."""
+    slots = np.zeros(iwalls.shape[0], np.int64)
+    start = 0
+    for k in range(rows.shape[0]):
+        i = rows[k]
+        nc = counts[k]
+        if nc == 0:
+            ncontact[i] = 0
+            continue
+        base = i * tmax
+        if nc == 1:
+            c2r[0] = 0
+            iwall = iwalls[start]
+            if ncontact[i] == 0:
+                ncontact[i] = 1
+                walls[i, 0] = iwall
+                history[base, 0] = 0.0
+                history[base, 1] = 0.0
+                history[base, 2] = 0.0
+            elif ncontact[i] > 1 or iwall != walls[i, 0]:
+                _update_slots(i, start, nc, iwalls, ncontact, walls, history, c2r, base)
+        else:
+            _update_slots(i, start, nc, iwalls, ncontact, walls, history, c2r, base)
+        for ic in range(nc):
+            slots[start + ic] = base + c2r[ic]
+        start += nc
+    return slots
+
+
+@ieee_kernel
+def _update_slots(i, start, nc, iwalls, ncontact, walls, history, c2r, base):
+    """FixWallGranRegion::update_contacts for atom i."""
+    iold = 0
+    while iold < ncontact[i]:
+        found = False
+        for m in range(nc):
+            if iwalls[start + m] == walls[i, iold]:
+                found = True
+                break
+        if not found:
+            ilast = ncontact[i] - 1
+            for j in range(3):
+                history[base + iold, j] = history[base + ilast, j]
+            walls[i, iold] = walls[i, ilast]
+            ncontact[i] -= 1
+        else:
+            iold += 1
+    nold = ncontact[i]
+    for inew in range(nc):
+        iwall = iwalls[start + inew]
+        m = 0
+        while m < nold and walls[i, m] != iwall:
+            m += 1
+        if m < nold:
+            c2r[m] = inew
+        else:
+            iadd = ncontact[i]
+            c2r[iadd] = inew
+            for j in range(3):
+                history[base + iadd, j] = 0.0
+            walls[i, iadd] = iwall
+            ncontact[i] += 1

@@ -4,8 +4,11 @@ restart_deallocate at the next init).
 
 A fix offers restart data through optional methods: ``restart_peratom_values() -> (n, k)``
 array or None and ``restart_peratom_restore(values)``; ``restart_global_state() -> bytes`` and
-``restart_global_restore(data)``. The gran pair styles' shear history is the per-atom data of
-LAMMPS's fix NEIGH_HISTORY_HH<instance>, restored when the pair is first initialized.
+``restart_global_restore(data)``; a fix whose per-atom blocks vary in length offers
+``restart_peratom_blocks() -> (lengths, values, maxsize)`` and
+``restart_peratom_unpack(extra, offsets)`` instead. The gran pair styles' shear history is
+the per-atom data of LAMMPS's fix NEIGH_HISTORY_HH<instance>, restored when the pair is first
+initialized.
 """
 
 from __future__ import annotations
@@ -55,9 +58,13 @@ def _restore(lmp, fix_id: str, style: str, global_restore, peratom_restore) -> N
 def fix_added(lmp, fix) -> None:
     """A fix the deck just defined takes the state the file kept under its ID and style."""
     values = getattr(fix, "restart_peratom_restore", None)
+    # a fix with blocks of per-atom length reads its own (restart_peratom_unpack)
+    unpack = getattr(fix, "restart_peratom_unpack", None)
 
     def peratom(extra, nth):
-        if values is not None:
+        if unpack is not None:
+            unpack(extra, state.block_offsets(extra, nth))
+        elif values is not None:
             values(state.unpack_fixed(extra, nth, _width(extra, nth)))
 
     _restore(lmp, fix.id, fix.style_name, getattr(fix, "restart_global_restore", None),

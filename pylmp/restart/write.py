@@ -204,6 +204,10 @@ def fix_records(lmp) -> list[FixRecord]:
             if per_atom is not None:
                 record.lengths, record.blocks = state.fixed_block(per_atom)
                 record.maxsize = per_atom.shape[1] + 1
+        # a fix whose blocks differ in length per atom gives them whole (fix wall/gran/region)
+        blocks = getattr(fix, "restart_peratom_blocks", None)
+        if blocks is not None and (given := blocks()) is not None:
+            record.lengths, record.blocks, record.maxsize = given
         if record.global_state is not None or record.lengths is not None:
             records.append(record)
     return records

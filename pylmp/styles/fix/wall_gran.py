@@ -27,6 +27,7 @@ from ..pair.gran_common import classic_coefficients
 
 MY_PI = 3.14159265358979323846
 BIG = 1.0e20
+REGION = 4            # wallstyle of fix wall/gran/region (FixWallGran's REGION)
 _WALLS = {"xplane": walls.XPLANE, "yplane": walls.YPLANE, "zplane": walls.ZPLANE,
           "zcylinder": walls.ZCYLINDER}
 _AXES = {"x": 0, "y": 1, "z": 2}
@@ -42,8 +43,8 @@ def _illegal() -> LammpsError:
     return LammpsError("Illegal fix wall/gran command")
 
 
-def _not_modelled(what: str) -> LammpsError:
-    return LammpsError(f"Fix wall/gran {what} exists in LAMMPS but is not modelled by pylmp")
+def _not_modelled(what: str, style_name: str = "wall/gran") -> LammpsError:
+    return LammpsError(f"Fix {style_name} {what} exists in LAMMPS but is not modelled by pylmp")
 
 
 @style("fix", "wall/gran")
@@ -57,7 +58,7 @@ class FixWallGran(Fix):
         if self.system.atom_style != "sphere":
             raise LammpsError("Fix wall/gran requires atom attribute omega")
         if args[0] == "granular":
-            raise _not_modelled("model style granular")
+            raise _not_modelled("model style granular", self.style_name)
         i = self._classic_model(args)
         self.limit_damping = i < len(args) and args[i] == "limit_damping"
         if self.limit_damping:
@@ -69,8 +70,12 @@ class FixWallGran(Fix):
         self.time_origin = self.system.ntimestep
         self.use_history = self.tangential_model == walls.TANGENTIAL_CLASSIC
         self.stores_per_atom = self.use_history
+        self._allocate_history()
+
+    def _allocate_history(self) -> None:
+        """One shear history per atom (FixWallGran's history_one)."""
         if self.use_history:
-            self.history_name = f"wall/gran:{fix_id}:{id(self)}"
+            self.history_name = f"wall/gran:{self.id}:{id(self)}"
             self.system.atoms.add_extra(self.history_name, np.float64, 3)
         else:
             self.no_history = np.zeros((0, 3))
@@ -128,7 +133,13 @@ class FixWallGran(Fix):
             self.cylradius = numeric(args[i + 1])
             return i + 2
         if word == "region":
-            raise LammpsError("Region option only compatible with fix wall/gran/region")
+            if len(args) < i + 2:
+                raise _illegal()
+            if self.style_name != "wall/gran/region":
+                raise LammpsError("Region option only compatible with fix wall/gran/region")
+            self.wallstyle = REGION
+            self.idregion = args[i + 1]
+            return i + 2
         self.wallstyle = None
         return i
 
@@ -156,8 +167,12 @@ class FixWallGran(Fix):
             self.vshear = numeric(vshear)
             self.wshear = True
 
+        self.contacts = False
+
         def read_contacts(words: Words) -> None:
-            raise _not_modelled("keyword contacts")
+            if self.style_name != "wall/gran/region":
+                raise _not_modelled("keyword contacts")
+            self.contacts = True
 
         def read_temperature(words: Words) -> None:
             nonlocal wall_temperature
@@ -193,6 +208,8 @@ class FixWallGran(Fix):
             raise LammpsError("Invalid wiggle direction for fix wall/gran")
         if self.wshear and self.wallstyle == self.axis:
             raise LammpsError("Invalid shear direction for fix wall/gran")
+        if (self.wiggle or self.wshear) and self.wallstyle == REGION:
+            raise LammpsError("Cannot wiggle or shear with fix wall/gran/region")
 
     def init(self) -> None:
         self.dt = self.system.dt

@@ -1,0 +1,265 @@
+"""fix wall/gran/region: a region's surface as a frictional granular wall
+(src/GRANULAR/fix_wall_gran_region.cpp, fix_wall_gran.cpp, granular_model.cpp;
+doc/src/fix_wall_gran_region.rst).
+
+    fix ID group wall/gran/region fstyle Kn Kt gamma_n gamma_t xmu dampflag [limit_damping] &
+        region RID [contacts]
+
+The classic models of fix wall/gran (hooke, hooke/history, hertz/history) against every face of
+region RID within an atom's radius (Region::surface: side, open faces, union/intersect, moving
+and rotating regions). Only atoms of the group that the region matches are treated. Each
+contact uses the region's own distance and curvature (GranularModel's WALLREGION contact), the
+wall velocity at the contact point when the region is dynamic (Region::velocity_contact), and,
+with a history model, its own shear history: an atom keeps up to tmax slots, each tied to a
+region face (iwall), matched to the faces touched now as LAMMPS's update_contacts does.
+``contacts`` adds a per-atom array of 8 columns (1 if touching, the force of the atom's last
+touching contact, its contact point, the atom's radius), cleared every step.
+"""
+
+from __future__ import annotations
+
+import struct
+
+import numpy as np
+
+from ...engine import walls
+from ...errors import LammpsError
+from ...registry import style
+from ...restart.format import as_ubuf, from_ubuf
+from .wall_gran import REGION, FixWallGran
+
+PREV_SIZE = 5      # Region::size_restart: the motion values a restart keeps
+CONTACT_COLS = 8
+
+
+def region_tmax(region) -> int:
+    """Region::tmax, the most contacts an atom may have with the region at once (the styles'
+    constructors): an interior block or prism 3, cylinder or cone 2, else 1; union and
+    intersect add their sub-regions' (each counts 1 on side out)."""
+    name = region.style_name
+    if name in ("union", "intersect"):
+        return sum(region_tmax(sub) if region.interior else 1 for sub in region.regions)
+    if name in ("block", "prism"):
+        return 3 if region.interior else 1
+    if name in ("cylinder", "cone"):
+        return 2 if region.interior else 1
+    return 1
+
+
+def region_nregion(region) -> int:
+    return len(region.regions) if hasattr(region, "regions") else 1
+
+
+def reset_motion(region) -> None:
+    """Region::reset_vel: the previous displacement, angle and shape values start over."""
+    for sub in getattr(region, "regions", ()):
+        reset_motion(sub)
+    if not hasattr(region, "regions"):
+        region.prev[:] = 0.0
+
+
+def region_restart_bytes(region) -> bytes:
+    """Region::write_restart: id, style, nregion, then the motion values (union/intersect:
+    their sub-regions' records instead)."""
+    out = b""
+    for text in (region.id, region.style_name):
+        raw = text.encode() + b"\0"
+        out += struct.pack("i", len(raw)) + raw
+    out += struct.pack("i", region_nregion(region))
+    if hasattr(region, "regions"):
+        return out + b"".join(region_restart_bytes(sub) for sub in region.regions)
+    return out + np.asarray(region.prev, dtype=np.float64)[:PREV_SIZE].tobytes()
+
+
+def region_restart_read(region, data: bytes, n: int) -> int:
+    """Region::restart: the position after this region's record, or -1 when the record is not
+    this region's (id, style or nregion differ); the motion values are taken when it is."""
+    for text in (region.id, region.style_name):
+        (size,) = struct.unpack_from("i", data, n)
+        n += 4
+        if size <= 0 or data[n:n + size].split(b"\0")[0] != text.encode():
+            return -1
+        n += size
+    (nregion,) = struct.unpack_from("i", data, n)
+    n += 4
+    if nregion != region_nregion(region):
+        return -1
+    if hasattr(region, "regions"):
+        for sub in region.regions:
+            n = region_restart_read(sub, data, n)
+            if n < 0:
+                return -1
+        return n
+    region.prev[:PREV_SIZE] = np.frombuffer(data, np.float64, PREV_SIZE, n)
+    return n + 8 * PREV_SIZE
+
+
+@style("fix", "wall/gran/region")
+class FixWallGranRegion(FixWallGran):
+    """fix wall/gran with the region wall style; see the module docstring."""
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        if self.wallstyle != REGION:
+            # LAMMPS finds no region ID and fails tearing the half-built fix down
+            raise LammpsError("Trying to delete non-existent Atom::grow() callback")
+        region = self.system.regions.get(self.idregion)
+        if region is None:
+            raise LammpsError(f"Region {self.idregion} for fix wall/gran/region does not exist")
+        self.region = region
+        self.motion_reset = False
+        self._size_slots(region_tmax(region))
+        if self.contacts:
+            self.peratom_flag = True
+            self.size_peratom_cols = CONTACT_COLS
+            self.peratom_freq = 1
+            self.peratom_name = f"wall/gran/region:{fix_id}:{id(self)}:contacts"
+            self.system.atoms.add_extra(self.peratom_name, np.float64, CONTACT_COLS)
+        self.stores_per_atom = self.use_history or self.contacts
+
+    def _allocate_history(self) -> None:
+        """The per-contact slots are sized by the region (_size_slots)."""
+
+    def _size_slots(self, tmax: int) -> None:
+        """ncontact, walls and history_many per atom for tmax slots (kept across a region
+        re-definition as far as they fit), and LAMMPS's c2r array."""
+        self.tmax = tmax
+        self.c2r = np.zeros(tmax, np.int64)
+        if not self.use_history:
+            return
+        atoms = self.system.atoms
+        tag = f"wall/gran/region:{self.id}:{id(self)}"
+        self.ncontact_name = tag + ":ncontact"
+        self.walls_name = tag + ":walls"
+        self.history_name = tag + ":history"
+        atoms.add_extra(self.ncontact_name, np.int64)
+        old_walls = atoms.extra.pop(self.walls_name, None)
+        old_history = atoms.extra.pop(self.history_name, None)
+        atoms.add_extra(self.walls_name, np.int64, tmax)
+        atoms.add_extra(self.history_name, np.float64, 3 * tmax)
+        if old_walls is not None:
+            keep = min(tmax, old_walls.shape[1])
+            atoms.extra[self.walls_name][:, :keep] = old_walls[:, :keep]
+            atoms.extra[self.history_name][:, :3 * keep] = old_history[:, :3 * keep]
+            ncontact = atoms.extra[self.ncontact_name]
+            np.minimum(ncontact, tmax, out=ncontact)
+
+    def init(self) -> None:
+        super().init()
+        region = self.system.regions.get(self.idregion)
+        if region is None:
+            raise LammpsError(f"Region {self.idregion} for fix wall/gran/region does not exist")
+        # LAMMPS compares the region objects (C++ pointers: a region re-defined at the freed
+        # one's address passes unnoticed there; here every re-definition is noticed)
+        if region is not self.region:
+            self.lmp.out.warning(f"Region properties for region {self.idregion} changed "
+                                 "between runs, resetting its motion")
+            self.region = region
+            self._size_slots(region_tmax(region))
+            reset_motion(region)
+        if self.motion_reset:
+            self.lmp.out.warning(f"Region properties for region {self.idregion} are "
+                                 "inconsistent with restart file, resetting its motion")
+            reset_motion(region)
+
+    def _apply(self, history_update: bool) -> None:
+        region = self.region
+        a = self.system.atoms
+        n = a.n
+        dynamic = region.dynamic_check()
+        if dynamic:
+            region.prematch()
+            region.set_velocity()
+        peratom = (a.extra[self.peratom_name][:n] if self.contacts
+                   else np.zeros((0, CONTACT_COLS)))
+        peratom[:] = 0.0
+        candidates = np.flatnonzero(a.mask[:n] & self.groupbit)
+        x = a.x
+        rows = candidates[region.match_points(x[candidates])] if len(candidates) else candidates
+        if not len(rows):
+            return
+        found = region.surface(x[rows], a.radius[rows])
+        counts = found.count(len(rows))
+        if counts.max(initial=0) > self.tmax:
+            raise LammpsError("Too many wallgran/region contacts for one particle")
+        atoms = rows[found.atom]
+        if dynamic:
+            vwalls = region.velocity_contact(x[rows], found)
+        else:
+            vwalls = np.zeros((len(found), 3))
+        if self.use_history:
+            history = a.extra[self.history_name][:n].reshape(n * self.tmax, 3)
+            slots = walls.region_wall_slots(rows, counts, found.iwall,
+                                            a.extra[self.ncontact_name][:n],
+                                            a.extra[self.walls_name][:n], history, self.c2r,
+                                            self.tmax)
+        else:
+            history = np.zeros((0, 3))
+            slots = np.zeros(len(found), np.int64)
+        walls.region_wall_contacts(self.model, atoms, found.delta, found.r, found.radius,
+                                   vwalls, slots, history, x, a.v, a.omega, a.f, a.torque,
+                                   a.radius, a.rmass, self.dt, history_update, peratom)
+
+    def compute_peratom(self) -> np.ndarray:
+        a = self.system.atoms
+        return a.extra[self.peratom_name][: a.n]
+
+    # restart files: the region's motion (global) and each atom's contact slots (per atom),
+    # in LAMMPS's layout: [size, ncontact, (iwall, 3 history values) per slot]
+    def restart_global_state(self) -> bytes:
+        return region_restart_bytes(self.region)
+
+    def restart_global_restore(self, data: bytes) -> None:
+        if region_restart_read(self.region, data, 0) < 0:
+            self.motion_reset = True
+
+    def restart_peratom_blocks(self):
+        """(lengths, flat values, largest block) or None without a history model."""
+        if not self.use_history:
+            return None
+        a = self.system.atoms
+        n = a.n
+        count = a.extra[self.ncontact_name][:n]
+        lengths = 2 + 4 * count
+        starts = np.concatenate([[0], np.cumsum(lengths)])[:-1]
+        out = np.empty(int(lengths.sum()))
+        out[starts] = lengths
+        out[starts + 1] = as_ubuf(count)
+        slot = np.arange(self.tmax)
+        used = slot[None, :] < count[:, None]
+        where = starts[:, None] + 2 + 4 * slot[None, :]
+        wall_ids = a.extra[self.walls_name][:n]
+        history = a.extra[self.history_name][:n].reshape(n, self.tmax, 3)
+        out[where[used]] = as_ubuf(wall_ids[used])
+        for q in range(3):
+            out[where[used] + 1 + q] = history[:, :, q][used]
+        return lengths, out, 2 + self.tmax * 4
+
+    def restart_peratom_unpack(self, extra: np.ndarray, offsets: np.ndarray) -> None:
+        """FixWallGranRegion::unpack_restart, every atom's block starting at offsets."""
+        if not self.use_history:
+            return
+        a = self.system.atoms
+        n = a.n
+        rows = np.arange(n)
+        count = from_ubuf(extra[rows, offsets + 1]).astype(np.int64)
+        count = np.minimum(count, self.tmax)
+        ncontact = a.extra[self.ncontact_name][:n]
+        walls_ids = a.extra[self.walls_name][:n]
+        history = a.extra[self.history_name][:n].reshape(n, self.tmax, 3)
+        ncontact[:] = count
+        for s in range(self.tmax):
+            has = count > s
+            at = offsets[has] + 2 + 4 * s
+            walls_ids[has, s] = from_ubuf(extra[rows[has], at]).astype(np.int64)
+            for q in range(3):
+                history[has, s, q] = extra[rows[has], at + 1 + q]
+
+    def restart_peratom_values(self):
+        return None
+
+    def unfix(self) -> None:
+        extra = self.system.atoms.extra
+        for name in ("ncontact_name", "walls_name", "history_name", "peratom_name"):
+            if hasattr(self, name):
+                extra.pop(getattr(self, name), None)
