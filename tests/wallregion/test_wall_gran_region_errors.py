@@ -1,0 +1,89 @@
+"""fix wall/gran/region's bad arguments and run-time checks: pylmp stops with LAMMPS's ERROR
+text (LAMMPS runs of the same decks in one batch; the two decks that crash LAMMPS's library
+while it tears the half-built fix down run in lmp). A region re-defined between runs warns and
+starts its motion over."""
+
+import numpy as np
+import pytest
+from setup_harness import lammps_runs, pylmp_run
+from shared_harness import first_error_line
+
+from pylmp.compare.engines import run_lammps
+
+pytestmark = pytest.mark.lammps
+
+BOX = ("units lj\natom_style sphere\nboundary f f f\nregion box block 0 10 0 10 0 10\n"
+       "create_box 1 box\ncreate_atoms 1 single 5 5 0.45\ncreate_atoms 1 single 3 3 5\n"
+       "set group all diameter 1.0 density 1.0\nregion R block 0 10 0 10 0 10\n")
+W = "fix 1 all wall/gran/region"
+HOOKE = "hooke 2000 NULL 50 NULL 0.5 1"
+CASES = {
+    "no_args": W,
+    "model_only": f"{W} hooke",
+    "too_few_coeffs": f"{W} hooke 1 1 1 1 0.5 1",
+    "bad_model": f"{W} foo 1 1 1 1 0.5 1 region R",
+    "negative_kn": f"{W} hooke -1 1 1 1 0.5 1 region R",
+    "bad_dampflag": f"{W} hooke 1 1 1 1 0.5 2 region R",
+    "no_wall": f"{W} {HOOKE}",
+    "region_no_id": f"{W} {HOOKE} region",
+    "wiggle": f"{W} {HOOKE} region R wiggle z 1 1",
+    "shear": f"{W} {HOOKE} region R shear x 1",
+    "wiggle_and_shear": f"{W} {HOOKE} region R wiggle z 1 1 shear x 1",
+    "unknown_keyword": f"{W} {HOOKE} region R foo",
+    "second_region": f"{W} {HOOKE} region R region R",
+    "temperature": f"{W} {HOOKE} region R temperature 1",
+    "wall_gran_region_word": f"fix 1 all wall/gran {HOOKE} region R",
+    "fix_modify_energy": f"{W} {HOOKE} region R\nfix_modify 1 energy yes",
+    "fix_modify_virial": f"{W} {HOOKE} region R\nfix_modify 1 virial yes",
+    "region_deleted": f"{W} {HOOKE} region R\nregion R delete\nrun 0",
+    "too_many_contacts": ("region T block 4.7 5.3 4.7 5.3 0 10\n"
+                          f"{W} {HOOKE} region T\nrun 0"),
+    "accepted": f"{W} hooke/history 2000 NULL 50 NULL 0.5 1 limit_damping region R contacts"
+                "\nrun 0 post no",
+}
+# the decks LAMMPS's library does not survive: lmp prints their ERROR line
+LMP_CASES = {"missing_region": f"{W} {HOOKE} region Q", "plane_wall": f"{W} {HOOKE} xplane 0 1"}
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    decks = {name: BOX + text + "\n" for name, text in CASES.items()}
+    return lammps_runs(decks, tmp_path_factory.mktemp("wallregion_errors"))
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_same_error_as_lammps(name, reference, tmp_path):
+    got = pylmp_run(BOX + CASES[name] + "\n", tmp_path)
+    assert got.error == reference[name].error
+
+
+@pytest.mark.parametrize("name", list(LMP_CASES))
+def test_same_error_as_lmp(name, tmp_path):
+    ref = run_lammps(BOX + LMP_CASES[name] + "\nrun 0\n", tmp_path / "lammps")
+    expected = first_error_line(ref.stdout + ref.stderr)
+    assert expected is not None
+    got = pylmp_run(BOX + LMP_CASES[name] + "\nrun 0\n", tmp_path / "pylmp")
+    assert got.error == expected
+
+
+def test_granular_model_is_not_modelled(tmp_path):
+    got = pylmp_run(BOX + f"{W} granular hooke 1000 50 region R\n", tmp_path)
+    assert got.error == ("Fix wall/gran/region model style granular exists in LAMMPS but is "
+                         "not modelled by pylmp")
+
+
+def test_redefined_region_warns_and_restarts_its_motion(tmp_path):
+    """LAMMPS compares region pointers, so whether it warns depends on where the allocator
+    puts the new region; pylmp warns at every re-definition, and the new region's motion
+    starts from rest (Region::reset_vel)."""
+    deck = (BOX + "variable d equal 0.01*step\n"
+            f"{W} hooke/history 2000 NULL 50 NULL 0.5 1 region R\nrun 3 post no\n"
+            "region R delete\nregion R block 0 10 0 10 0 9 move v_d NULL NULL\n"
+            "run 2 post no\nrun 2 post no\n")
+    got = pylmp_run(deck, tmp_path)
+    assert got.error is None
+    warning = ("WARNING: Region properties for region R changed between runs, resetting its "
+               "motion")
+    assert got.lines.count(warning) == 1
+    region = got.lmp.system.regions["R"]
+    assert np.allclose(region.prev[:3], [0.07, 0.0, 0.0])
