@@ -33,18 +33,26 @@ REGIONS = {
     "rotating": ("variable theta equal 20.0*step*dt\n"
                  "region W block -3 3 -3 3 0.5 9 rotate v_theta 0 0 0 0 0 1\n",
                  lambda p, r: np.all(np.abs(p[:2]) < 2.1 - r) and 0.5 + r < p[2] < 9 - r),
+    # a small box with gravity into one corner: two and three faces per grain, contacts
+    # made and broken face by face (the history slots' bookkeeping)
+    "corner": ("region W block -2 2 -2 2 0 4\n",
+               lambda p, r: np.all(-2 + r < p[:2]) and np.all(p[:2] < 0.5) and r < p[2] < 2.5),
     "moving": ("variable dx equal 0.8*sin(2*PI*step*dt/0.3)\n"
                "region W sphere 0 0 5 4 move v_dx NULL NULL side in\n",
                lambda p, r: np.linalg.norm(p - [0, 0, 5]) < 4 - r - 0.1),
 }
 
 
+GRAVITY = {"corner": "40.0 vector -1 -1 -1"}
+
+
 def body(model: str, region: str) -> str:
     pair, coeffs = MODELS[model]
+    gravity = GRAVITY.get(region, "5.0 vector 0 0 -1")
     return (f"{REGIONS[region][0]}"
             f"pair_style {pair} {coeffs}\npair_coeff * *\n"
             "neighbor 0.3 bin\nneigh_modify delay 0\ncomm_modify vel yes\n"
-            "fix 1 all nve/sphere\nfix 2 all gravity 5.0 vector 0 0 -1\n"
+            f"fix 1 all nve/sphere\nfix 2 all gravity {gravity}\n"
             f"fix w all wall/gran/region {model} {coeffs} region W contacts\n"
             f"dump d all custom 20 {{dir}}/grains.dump {DUMP_COLUMNS}\n"
             "dump_modify d format float %.17g sort id\n"
@@ -59,7 +67,8 @@ def body(model: str, region: str) -> str:
 def runs(tmp_path_factory):
     decks = {}
     for k, region in enumerate(REGIONS):
-        scene = grains_inside(REGIONS[region][1], 30, seed=11 + k)
+        scene = grains_inside(REGIONS[region][1], 8 if region == "corner" else 30,
+                              seed=11 + k)
         for model in MODELS:
             decks[f"{region}-{model.replace('/', '_')}"] = (scene, body(model, region))
     return run_pair(decks, tmp_path_factory.mktemp("wallregion"))
@@ -80,3 +89,7 @@ def test_grains_in_region_walls_match_lammps(region, model, runs, record_propert
     contacts, _ = dump_error(ref.workdir / "contacts.dump", got.workdir / "contacts.dump")
     record_property("contacts_worst_scaled_error", contacts)
     assert contacts <= 1e-10, contacts
+    if region == "corner" and model == "hooke/history":
+        # grains held by two or three faces at the end: several slots per atom were in use
+        slots = next(v for k, v in got.atoms.extra.items() if k.endswith(":ncontact"))
+        assert slots[: got.atoms.n].max() >= 2
