@@ -54,7 +54,7 @@ def test_cylinder_side_caps_and_open_side():
     assert one(region("cylinder z 5 5 2 1 9 open 3")[1], (6.5, 5.0, 1.25), 1.0) == [got[1]]
     (r, d, rad, _), = one(region("cylinder x 5 5 2 1 9 side out")[1], (9.5, 5.0, 8.0), 2.0)
     assert r == pytest.approx(math.hypot(0.5, 1.0)) and d == pytest.approx([0.5, 0.0, 1.0])
-    assert rad == 2.0
+    assert rad == 4.0      # LAMMPS's crad: twice the radius on the curved side
 
 
 def test_cone_side_is_the_nearest_point_of_the_slant_line():

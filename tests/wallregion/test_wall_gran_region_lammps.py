@@ -37,6 +37,13 @@ REGIONS = {
     # made and broken face by face (the history slots' bookkeeping)
     "corner": ("region W block -2 2 -2 2 0 4\n",
                lambda p, r: np.all(-2 + r < p[:2]) and np.all(p[:2] < 0.5) and r < p[2] < 2.5),
+    # convex obstacles: a side-out cylinder and cone inside a block (their curvature radii)
+    "obstacles": ("region b block -4 4 -4 4 0 9\n"
+                  "region p1 cylinder z -2 0 1 -1 11 side out\n"
+                  "region p2 cone z 2 0 0.4 1.5 -1 7 side out\n"
+                  "region W intersect 3 b p1 p2\n",
+                  lambda p, r: np.all(np.abs(p[:2]) < 4 - r) and r < p[2] < 9 - r
+                  and math.hypot(p[0] + 2, p[1]) > 1 + r and math.hypot(p[0] - 2, p[1]) > 1.6 + r),
     "moving": ("variable dx equal 0.8*sin(2*PI*step*dt/0.3)\n"
                "region W sphere 0 0 5 4 move v_dx NULL NULL side in\n",
                lambda p, r: np.linalg.norm(p - [0, 0, 5]) < 4 - r - 0.1),

@@ -4,10 +4,14 @@ record and each atom's contact slots: count, then face and shear history per slo
 continued from either engine's file prints the same thermo as LAMMPS's continuation and as the
 uninterrupted run."""
 
+import numpy as np
 import pytest
+from setup_harness import lammps_runs
+from shared_harness import run_deck
 from wallregion_harness import grains_inside
 
 from pylmp.compare.engines import run_lammps, run_pylmp
+from pylmp.styles.pair.gran_common import GranularPair
 
 pytestmark = pytest.mark.lammps
 
@@ -67,3 +71,47 @@ def test_continuation(written, writer):
                  "Resetting peratom fix info from restart file:\n"
                  "  fix style: wall/gran/region, fix ID: w"):
         assert text in ref.stdout and text in got.stdout
+
+
+# region styles whose restart records and slot counts (Region::tmax, in the file's largest
+# per-atom block) differ: sub-regions of union/intersect, side out, dynamic sub-regions
+REGIONS = {
+    "sphere": "region W sphere 0 0 4 4.5\n",
+    "cylinder_out": ("region c cylinder z 0 0 1 -1 11 side out\n"
+                     "region b block -4 4 -4 4 0 9\nregion W intersect 2 b c\n"),
+    "funnel": ("region cyl cylinder z 0 0 4 5 10 side in open 1 open 2\n"
+               "region cone cone z 0 0 1.5 4 1 5 side in open 1 open 2\n"
+               "region W union 2 cyl cone\n"),
+    "mixer": ("variable theta equal 30.0*step*dt\n"
+              "region cyl cylinder z 0 0 4 0 10 side in\n"
+              "region b1 block -3 3 -0.5 0.5 0 2 side out rotate v_theta 0 0 0 0 0 1\n"
+              "region b2 block -0.5 0.5 -3 3 0 1.9 side out rotate v_theta 0 0 0 0 0 1\n"
+              "region W intersect 3 cyl b1 b2 side in\n"),
+}
+
+
+@pytest.fixture(scope="module")
+def region_files(tmp_path_factory):
+    root = tmp_path_factory.mktemp("wallregion_restart_styles")
+    scene = grains_inside(lambda p, r: np.hypot(p[0], p[1]) < 1.5 and 1.2 < p[2] < 6, 15,
+                          seed=8, speed=1.0)
+    neighbors = "neighbor 0.3 bin\nneigh_modify delay 0\ncomm_modify vel yes\n"
+    decks = {name: ("\n".join(scene.head()) + "\n" + setup + neighbors + PAIR + FIXES
+                    + "run 120\nwrite_restart {dir}/end.restart\n")
+             for name, setup in REGIONS.items()}
+    files = {"scene.data": scene.data_file()}
+    ref = lammps_runs(decks, root, files)
+    # LAMMPS's batch process numbers the pair history fixes NEIGH_HISTORY_HH0, 1, ... deck by
+    # deck (a count per process): so does this one, from 0
+    GranularPair.instances = 0
+    ours = {name: run_deck(deck.replace("{dir}", str(root / "pylmp" / name)),
+                           root / "pylmp" / name, files) for name, deck in decks.items()}
+    return ref, ours
+
+
+@pytest.mark.parametrize("name", list(REGIONS))
+def test_file_is_lammps_bytes_for_region_styles(region_files, name):
+    ref, ours = region_files
+    assert ref[name].error is None and ours[name].error is None
+    theirs = (ref[name].workdir / "end.restart").read_bytes()
+    assert (ours[name].workdir / "end.restart").read_bytes() == theirs

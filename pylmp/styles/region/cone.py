@@ -125,10 +125,18 @@ class ConeRegion(GeometricRegion):
         axis_lo[:, d2] = axis_hi[:, d2] = self.c2
         nearest = np.zeros_like(x)
         dsq = np.full(len(x), BIG_DSQ)
+        # LAMMPS's curvature of the contact: -2 R at the nearest point of the side (negative
+        # although the side is convex from outside), 0 when an end cap is nearer
+        crad = np.zeros(len(x))
         for face, (p, q) in ((2, (corner1, corner2)), (0, (corner1, axis_lo)),
                              (1, (corner2, axis_hi))):
             if not self.open_faces[face]:
+                before = dsq.copy()
                 closest(x, point_on_segment(p, q, x), nearest, dsq)
-        found = point_contact(x, nearest, self._radius_at(nearest[:, a]), 0, candidates)
+                if face == 2:
+                    crad = -2.0 * self._radius_at(nearest[:, a])
+                else:
+                    crad = np.where(dsq < before, 0.0, crad)
+        found = point_contact(x, nearest, crad, 0, candidates)
         with np.errstate(invalid="ignore"):
             return found.take(found.r < np.broadcast_to(cutoff, (len(x),))[found.atom])

@@ -139,7 +139,12 @@ class CylinderRegion(GeometricRegion):
                 nearest[better, d1] = np.where(inner, x[:, d1], rim1)[better]
                 nearest[better, d2] = np.where(inner, x[:, d2], rim2)[better]
                 best = np.where(better, dsq, best)
-        found = point_contact(x, nearest, R, 0, candidates, varflag=True)
+        # curvature 2R (convex) only from the curved side of a cylinder without open faces;
+        # a cap's contact, and any contact of one with open faces, counts as flat (LAMMPS's
+        # crad and varflag)
+        curved = (r > R) if not self.openflag else np.zeros(len(x), dtype=bool)
+        found = point_contact(x, nearest, np.where(curved, 2.0 * R, 0.0), 0, candidates)
+        found.varflag = curved[found.atom]
         return found.take(found.r < np.broadcast_to(cutoff, (len(x),))[found.atom])
 
     def set_velocity_shape(self):
