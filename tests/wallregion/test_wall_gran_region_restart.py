@@ -115,3 +115,17 @@ def test_file_is_lammps_bytes_for_region_styles(region_files, name):
     assert ref[name].error is None and ours[name].error is None
     theirs = (ref[name].workdir / "end.restart").read_bytes()
     assert (ours[name].workdir / "end.restart").read_bytes() == theirs
+
+
+def test_region_unlike_the_file_resets_its_motion(written, tmp_path):
+    """The continuation defines W as another style: both engines warn and run on."""
+    root, _, _ = written
+    source = root / "lammps" / "end.restart"
+    deck = CONTINUE.replace("region W block -3 3 -3 3 0.5 9 rotate v_theta 0 0 0 0 0 1",
+                            "region W sphere 0 0 4 4.5").replace("run 60", "run 20")
+    ref = _ok(run_lammps(deck, tmp_path / "lammps", files=[source]))
+    got = _ok(run_pylmp(deck, tmp_path / "pylmp", files=[source]))
+    warning = ("WARNING: Region properties for region W are inconsistent with restart file, "
+               "resetting its motion")
+    assert warning in ref.stdout and warning in got.stdout
+    assert got.thermo() == ref.thermo()
