@@ -87,3 +87,22 @@ def test_redefined_region_warns_and_restarts_its_motion(tmp_path):
     assert got.lines.count(warning) == 1
     region = got.lmp.system.regions["R"]
     assert np.allclose(region.prev[:3], [0.07, 0.0, 0.0])
+
+
+def test_only_group_atoms_the_region_matches_feel_the_wall(tmp_path):
+    """Atom 1 (in the group) touches the floor, atom 2 (not in it) too, atom 3 (in it) lies
+    outside the region W: LAMMPS's forces on all three, and pylmp's, after run 0."""
+    deck = ("units lj\natom_style sphere\nboundary f f f\nregion box block 0 10 0 10 0 10\n"
+            "create_box 1 box\ncreate_atoms 1 single 5 5 0.45\ncreate_atoms 1 single 3 3 0.45\n"
+            "create_atoms 1 single 8 8 0.45\nset group all diameter 1.0 density 1.0\n"
+            "group g id 1 3\nregion W block 0 7 0 7 0 10\n"
+            f"fix 1 g wall/gran/region {HOOKE} region W contacts\n"
+            "dump d all custom 1 {dir}/f.dump id fx fy fz f_1[1] f_1[2] f_1[3] f_1[4] f_1[5] "
+            "f_1[6] f_1[7] f_1[8]\ndump_modify d format float %.17g sort id\nrun 0\n")
+    ref = lammps_runs({"group": deck}, tmp_path)["group"]
+    got = pylmp_run(deck, tmp_path / "pylmp")
+    assert ref.error is None and got.error is None
+    theirs = (ref.workdir / "f.dump").read_text().splitlines()
+    ours = (got.workdir / "f.dump").read_text().splitlines()
+    assert ours[9:] == theirs[9:]
+    assert theirs[9].split()[3] != "0" and theirs[10].split()[1:] == ["0"] * 11

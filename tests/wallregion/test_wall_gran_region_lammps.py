@@ -1,8 +1,9 @@
 """fix wall/gran/region against LAMMPS: each classic model in each kind of region wall (a block
 container, a funnel of a cone and a cylinder with open faces, a sphere, a block rotating by
-v_theta, a moving sphere), fast spinning grains colliding with the walls and with each other
-(the matching gran pair style) under gravity for 200 steps. Every atom's position, velocity,
-spin, force and torque every 20 steps, and the contacts array, agree within 1e-10 (scaled)."""
+v_theta, grains driven into a corner, convex side-out obstacles, a breathing sphere, a moving
+sphere), fast spinning grains colliding with the walls and with each other (the matching gran
+pair style) under gravity for 200 steps. Every atom's position, velocity, spin, force and
+torque every 20 steps, and the contacts array, agree within 1e-10 (scaled)."""
 
 import math
 
@@ -44,6 +45,11 @@ REGIONS = {
                   "region W intersect 3 b p1 p2\n",
                   lambda p, r: np.all(np.abs(p[:2]) < 4 - r) and r < p[2] < 9 - r
                   and math.hypot(p[0] + 2, p[1]) > 1 + r and math.hypot(p[0] - 2, p[1]) > 1.6 + r),
+    # a breathing sphere (variable radius: the wall moves with the shape, Region::
+    # velocity_contact_shape)
+    "breathing": ("variable rr equal 4.0+0.4*sin(2*PI*step*dt/0.2)\n"
+                  "region W sphere 0 0 5 v_rr\n",
+                  lambda p, r: np.linalg.norm(p - [0, 0, 5]) < 3.6 - r),
     "moving": ("variable dx equal 0.8*sin(2*PI*step*dt/0.3)\n"
                "region W sphere 0 0 5 4 move v_dx NULL NULL side in\n",
                lambda p, r: np.linalg.norm(p - [0, 0, 5]) < 4 - r - 0.1),
