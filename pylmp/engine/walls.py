@@ -97,13 +97,14 @@ def wall_contacts(model, atoms, dels, rwalls, vwalls, slots, history, v, omega, 
 
 
 @ieee_kernel
-def region_wall_contacts(model, atoms, dels, rs, rwalls, vwalls, slots, history, x, v, omega,
-                         f, torque, radius, mass, dt, history_update, peratom):
-    """wall_contacts for a region's surface contacts (fix wall/gran/region, GranularModel's
-    contact_type WALLREGION): the distance is the region's own rs[c], not |dels[c]|. With
-    ``peratom`` (n, 8) (the ``contacts`` keyword) each touching contact writes its atom's row:
-    1, the contact's force (3), the contact point x - dels (3), the atom's radius (the last
-    touching contact of an atom stands, as in LAMMPS)."""
+def recorded_wall_contacts(model, atoms, dels, rs, rwalls, vwalls, slots, history, x, v, omega,
+                           f, torque, radius, mass, dt, history_update, peratom):
+    """wall_contacts with the distances given and the contacts recorded. rs[c] is the
+    contact's distance as a region gives it (fix wall/gran/region, GranularModel's contact_type
+    WALLREGION), or rs empty: |dels[c]| (fix wall/gran). With ``peratom`` (n, 8) (the
+    ``contacts`` keyword; (0, 8) for none) each touching contact writes its atom's row: 1, the
+    contact's force (3), the contact point x - dels (3), the atom's radius (the last touching
+    contact of an atom stands, as in LAMMPS)."""
     _apply_contacts(model, atoms, dels, rs, rwalls, vwalls, slots, history, x, v, omega, f,
                     torque, radius, mass, dt, history_update, peratom)
 

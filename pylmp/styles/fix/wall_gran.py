@@ -1,13 +1,15 @@
 """fix wall/gran: a frictional wall for granular particles (src/GRANULAR/fix_wall_gran.cpp).
 
     fix ID group wall/gran fstyle Kn Kt gamma_n gamma_t xmu dampflag [limit_damping] &
-        wallstyle args [wiggle dim amplitude period | shear dim vshear]
+        wallstyle args [wiggle dim amplitude period | shear dim vshear] [contacts]
 
 fstyle hooke, hooke/history or hertz/history (LAMMPS's classic models, GranularModel::
 define_classic_model); wallstyle xplane/yplane/zplane lo hi (NULL = no wall on that side) or
-zcylinder radius (axis along z through x = y = 0). The history styles keep a per-atom shear
-displacement that grows and permutes with the atoms, is zeroed when the atom leaves the wall,
-and is not advanced during run setup. The wall's effective mass in a contact is the atom's.
+zcylinder radius (axis along z through x = y = 0); ``contacts`` adds a per-atom array of 8
+columns (1 if touching, the contact's force, the contact point, the radius), cleared every
+step. The history styles keep a per-atom shear displacement that grows and permutes with the
+atoms, is zeroed when the atom leaves the wall, and is not advanced during run setup. The
+wall's effective mass in a contact is the atom's.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from ..base import Fix
 from ..pair.gran_common import classic_coefficients
 
 MY_PI = 3.14159265358979323846
+CONTACT_COLS = 8      # the contacts keyword's per-atom array
 BIG = 1.0e20
 REGION = 4            # wallstyle of fix wall/gran/region (FixWallGran's REGION)
 _WALLS = {"xplane": walls.XPLANE, "yplane": walls.YPLANE, "zplane": walls.ZPLANE,
@@ -69,8 +72,15 @@ class FixWallGran(Fix):
         self.omega_wiggle = 2.0 * MY_PI / self.period if self.wiggle else 0.0
         self.time_origin = self.system.ntimestep
         self.use_history = self.tangential_model == walls.TANGENTIAL_CLASSIC
-        self.stores_per_atom = self.use_history
         self._allocate_history()
+        if self.contacts:
+            # per atom: touching, the contact's force, the contact point, the radius
+            self.peratom_flag = True
+            self.size_peratom_cols = CONTACT_COLS
+            self.peratom_freq = 1
+            self.peratom_name = f"{self.style_name}:{fix_id}:{id(self)}:contacts"
+            self.system.atoms.add_extra(self.peratom_name, np.float64, CONTACT_COLS)
+        self.stores_per_atom = self.use_history or self.contacts
 
     def _allocate_history(self) -> None:
         """One shear history per atom (FixWallGran's history_one)."""
@@ -170,8 +180,6 @@ class FixWallGran(Fix):
         self.contacts = False
 
         def read_contacts(words: Words) -> None:
-            if self.style_name != "wall/gran/region":
-                raise _not_modelled("keyword contacts")
             self.contacts = True
 
         def read_temperature(words: Words) -> None:
@@ -246,9 +254,23 @@ class FixWallGran(Fix):
                                        wlo, whi, self.cylradius, vwall, cylinder_shear,
                                        self.vshear)
         atoms_hit = contacts[0]   # an atom's history row is its own
-        walls.wall_contacts(self.model, *contacts, atoms_hit, history, a.v, a.omega, a.f,
-                            a.torque, a.radius, a.rmass, self.dt, history_update)
+        if not self.contacts:
+            walls.wall_contacts(self.model, *contacts, atoms_hit, history, a.v, a.omega, a.f,
+                                a.torque, a.radius, a.rmass, self.dt, history_update)
+            return
+        peratom = self.compute_peratom()
+        peratom[:] = 0.0
+        atoms, dels, rwalls, vwalls = contacts
+        walls.recorded_wall_contacts(self.model, atoms, dels, np.empty(0), rwalls, vwalls,
+                                     atoms_hit, history, a.x, a.v, a.omega, a.f, a.torque,
+                                     a.radius, a.rmass, self.dt, history_update, peratom)
+
+    def compute_peratom(self) -> np.ndarray:
+        a = self.system.atoms
+        return a.extra[self.peratom_name][: a.n]
 
     def unfix(self) -> None:
         if self.use_history:
             self.system.atoms.extra.pop(self.history_name, None)
+        if self.contacts:
+            self.system.atoms.extra.pop(self.peratom_name, None)

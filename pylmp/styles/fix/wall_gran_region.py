@@ -26,10 +26,9 @@ from ...engine import walls
 from ...errors import LammpsError
 from ...registry import style
 from ...restart.format import as_ubuf, from_ubuf
-from .wall_gran import REGION, FixWallGran
+from .wall_gran import CONTACT_COLS, REGION, FixWallGran
 
 PREV_SIZE = 5      # Region::size_restart: the motion values a restart keeps
-CONTACT_COLS = 8
 
 
 def region_tmax(region) -> int:
@@ -109,13 +108,6 @@ class FixWallGranRegion(FixWallGran):
         self.region = region
         self.motion_reset = False
         self._size_slots(region_tmax(region))
-        if self.contacts:
-            self.peratom_flag = True
-            self.size_peratom_cols = CONTACT_COLS
-            self.peratom_freq = 1
-            self.peratom_name = f"wall/gran/region:{fix_id}:{id(self)}:contacts"
-            self.system.atoms.add_extra(self.peratom_name, np.float64, CONTACT_COLS)
-        self.stores_per_atom = self.use_history or self.contacts
 
     def _allocate_history(self) -> None:
         """The per-contact slots are sized by the region (_size_slots)."""
@@ -196,13 +188,9 @@ class FixWallGranRegion(FixWallGran):
         else:
             history = np.zeros((0, 3))
             slots = np.zeros(len(found), np.int64)
-        walls.region_wall_contacts(self.model, atoms, found.delta, found.r, found.radius,
-                                   vwalls, slots, history, x, a.v, a.omega, a.f, a.torque,
-                                   a.radius, a.rmass, self.dt, history_update, peratom)
-
-    def compute_peratom(self) -> np.ndarray:
-        a = self.system.atoms
-        return a.extra[self.peratom_name][: a.n]
+        walls.recorded_wall_contacts(self.model, atoms, found.delta, found.r, found.radius,
+                                     vwalls, slots, history, x, a.v, a.omega, a.f, a.torque,
+                                     a.radius, a.rmass, self.dt, history_update, peratom)
 
     # restart files: the region's motion (global) and each atom's contact slots (per atom),
     # in LAMMPS's layout: [size, ncontact, (iwall, 3 history values) per slot]
