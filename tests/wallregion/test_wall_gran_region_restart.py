@@ -99,6 +99,9 @@ def region_files(tmp_path_factory):
     decks = {name: ("\n".join(scene.head()) + "\n" + setup + neighbors + PAIR + FIXES
                     + "run 120\nwrite_restart {dir}/end.restart\n")
              for name, setup in REGIONS.items()}
+    # without a history model the fix keeps the region's record only (no per-atom blocks)
+    decks["sphere_hooke"] = decks["sphere"].replace("wall/gran/region hooke/history",
+                                                    "wall/gran/region hooke")
     files = {"scene.data": scene.data_file()}
     ref = lammps_runs(decks, root, files)
     # LAMMPS's batch process numbers the pair history fixes NEIGH_HISTORY_HH0, 1, ... deck by
@@ -109,7 +112,7 @@ def region_files(tmp_path_factory):
     return ref, ours
 
 
-@pytest.mark.parametrize("name", list(REGIONS))
+@pytest.mark.parametrize("name", [*REGIONS, "sphere_hooke"])
 def test_file_is_lammps_bytes_for_region_styles(region_files, name):
     ref, ours = region_files
     assert ref[name].error is None and ours[name].error is None
