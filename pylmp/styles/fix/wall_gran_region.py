@@ -162,8 +162,7 @@ class FixWallGranRegion(FixWallGran):
         if dynamic:
             region.prematch()
             region.set_velocity()
-        peratom = (a.extra[self.peratom_name][:n] if self.contacts
-                   else np.zeros((0, CONTACT_COLS)))
+        peratom = self.compute_peratom() if self.contacts else np.zeros((0, CONTACT_COLS))
         peratom[:] = 0.0
         candidates = np.flatnonzero(a.mask[:n] & self.groupbit)
         x = a.x
