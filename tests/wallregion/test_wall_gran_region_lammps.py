@@ -1,9 +1,9 @@
 """fix wall/gran/region against LAMMPS: each classic model in each kind of region wall (a block
 container, a funnel of a cone and a cylinder with open faces, a sphere, a block rotating by
-v_theta, grains driven into a corner, convex side-out obstacles, a breathing sphere, a moving
-sphere), fast spinning grains colliding with the walls and with each other (the matching gran
-pair style) under gravity for 200 steps. Every atom's position, velocity, spin, force and
-torque every 20 steps, and the contacts array, agree within 1e-10 (scaled)."""
+v_theta, grains driven into a corner, convex side-out obstacles, a breathing sphere, a tilted
+plane, a moving sphere), fast spinning grains colliding with the walls and with each other
+(the matching gran pair style) under gravity for 200 steps. Every atom's position, velocity,
+spin, force and torque every 20 steps, and the contacts array, agree within 1e-10 (scaled)."""
 
 import math
 
@@ -50,6 +50,10 @@ REGIONS = {
     "breathing": ("variable rr equal 4.0+0.4*sin(2*PI*step*dt/0.2)\n"
                   "region W sphere 0 0 5 v_rr\n",
                   lambda p, r: np.linalg.norm(p - [0, 0, 5]) < 3.6 - r),
+    # a tilted plane floor (region plane: one flat face, side in = above it)
+    "plane": ("region W plane 0 0 0.5 0.3 0.1 1\n",
+              lambda p, r: (0.3 * p[0] + 0.1 * p[1] + (p[2] - 0.5)) / math.sqrt(1.1) > r
+              and p[2] < 2.5 and max(abs(p[0]), abs(p[1])) < 2.5),
     "moving": ("variable dx equal 0.8*sin(2*PI*step*dt/0.3)\n"
                "region W sphere 0 0 5 4 move v_dx NULL NULL side in\n",
                lambda p, r: np.linalg.norm(p - [0, 0, 5]) < 4 - r - 0.1),
