@@ -152,8 +152,9 @@ def estimate(lmp) -> ContactTime | None:
         if has_frozen:   # a frozen partner: m_eff is the mobile grain's mass
             add(source, pair.kn, pair.gamman, m1, r1 / 2.0, pair.hertz)
     for fix in system.fixes:
-        if fix.style_name == "wall/gran":
-            add(f"fix {fix.id} wall/gran", fix.kn, fix.damp, m1, r1,
+        # a region wall counted as flat (R_eff = r; a concave face's is a little larger)
+        if fix.style_name in ("wall/gran", "wall/gran/region"):
+            add(f"fix {fix.id} {fix.style_name}", fix.kn, fix.damp, m1, r1,
                 fix.normal_model == walls.NORMAL_HERTZ)
     return min(found, key=lambda c: c.t_c) if found else None
 

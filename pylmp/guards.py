@@ -364,10 +364,11 @@ def cause_of_nonfinite(lmp) -> str:
         return (f"atom {int(atoms.id[row])} has its centre on the wall of fix {fix.id} "
                 "(a contact with no normal direction)")
     for fix in lmp.system.fixes:
-        if fix.style_name == "wall/gran" and not math.isfinite(getattr(fix, "xt", 0.0)):
-            return (f"fix {fix.id} wall/gran has gamma_n = 0, and its tangential damping is "
-                    "gamma_t/gamma_n = 0/0 (LAMMPS's classic wall models divide): use a "
-                    "small gamma_n")
+        if (fix.style_name in ("wall/gran", "wall/gran/region")
+                and not math.isfinite(getattr(fix, "xt", 0.0))):
+            return (f"fix {fix.id} {fix.style_name} has gamma_n = 0, and its tangential "
+                    "damping is gamma_t/gamma_n = 0/0 (LAMMPS's classic wall models "
+                    "divide): use a small gamma_n")
     return _timestep_cause(lmp, "a force diverged (an overlap too deep for the timestep, or "
                                 "a fix or variable producing inf/NaN)")
 

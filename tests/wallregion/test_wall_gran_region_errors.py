@@ -106,3 +106,12 @@ def test_only_group_atoms_the_region_matches_feel_the_wall(tmp_path):
     ours = (got.workdir / "f.dump").read_text().splitlines()
     assert ours[9:] == theirs[9:]
     assert theirs[9].split()[3] != "0" and theirs[10].split()[1:] == ["0"] * 11
+
+
+def test_no_normal_damping_is_diagnosed(tmp_path):
+    """gamma_n = 0: the classic wall's gamma_t/gamma_n is 0/0 (LAMMPS runs on with NaN
+    forces); pylmp stops at the first non-finite force and names the fix."""
+    deck = (BOX + "fix 0 all nve/sphere\n"
+            f"{W} hooke/history 2000 NULL 0 NULL 0.5 1 region R\nrun 20\n")
+    got = pylmp_run(deck, tmp_path)
+    assert got.error is not None and "fix 1 wall/gran/region has gamma_n = 0" in got.error
