@@ -4,8 +4,8 @@ velocity), and computes' scalars and vectors recorded each step beside the fixes
 
 from fix_harness import (
     PYLMP_COMMANDS,
-    InProcess,
     Scene,
+    in_process,
     lammps_frames,
     worst_scaled_error,
 )
@@ -20,8 +20,8 @@ def pylmp_frames(scene, frames0, commands, nsteps, variables=None):
     c_ID[k] of every compute with a scalar or vector."""
     first = frames0[0]
     cols = first.columns
-    lmp = InProcess(scene, first.data[:, cols.index("mass")],
-                    first.data[:, cols.index("radius")], variables)
+    lmp = in_process(scene, first.data[:, cols.index("mass")],
+                     first.data[:, cols.index("radius")], variables)
     record = lmp.output.write
 
     def write(step):
