@@ -44,6 +44,7 @@ def pbc(system: System) -> None:
     if not np.isfinite(x).all():
         raise LammpsError("Non-numeric atom coords - simulation unstable")
     box = system.box
+    deforming = (atoms.mask & box.deform_groupbit) != 0 if box.deform_vremap else None
     for d in range(3):
         if box.boundary[d][0] != "p":
             continue
@@ -53,11 +54,30 @@ def pbc(system: System) -> None:
         if below.any():
             x[below, d] += prd
             atoms.image[below, d] -= 1
+            if deforming is not None:
+                _remap_velocity(atoms.v, below & deforming, box.h_rate, d, 1.0)
         above = x[:, d] >= hi
         if above.any():
             x[above, d] -= prd
             atoms.image[above, d] += 1
             x[above, d] = np.maximum(x[above, d], lo)
+            if deforming is not None:
+                _remap_velocity(atoms.v, above & deforming, box.h_rate, d, -1.0)
+
+
+# the h_rate components a crossing in each dimension adds to vx, vy, vz (Domain::pbc)
+_VREMAP = {0: ((0, 0),), 1: ((0, 5), (1, 1)), 2: ((0, 4), (1, 3), (2, 2))}
+
+
+def _remap_velocity(v: np.ndarray, rows: np.ndarray, rate: np.ndarray, d: int,
+                    sign: float) -> None:
+    """fix deform remap v: an atom crossing a periodic boundary of dimension d takes the box's
+    velocity difference, component by component in LAMMPS's order."""
+    for component, k in _VREMAP[d]:
+        if sign > 0:
+            v[rows, component] += rate[k]
+        else:
+            v[rows, component] -= rate[k]
 
 
 def shrink_wrapped(system: System) -> bool:

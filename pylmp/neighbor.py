@@ -56,6 +56,7 @@ class NeighList:
         self.box = box
         self.deforming = any(fix.box_change for fix in system.fixes)
         self.direction = np.sign(self.shift) if self.deforming else None
+        self.vremap = self.deforming and box.deform_vremap
         owner = engine.owners(self.src, n)
         rows = np.concatenate([np.arange(n), owner])
         self.radius = atoms.radius[rows].copy()
@@ -102,8 +103,30 @@ class NeighList:
                 f"{self.nlocal}; atoms may only be added or removed before a rebuild")
         if self.deforming:
             self.shift = self.direction * self.box.prd[self.swapdim]
+        if self.vremap:
+            dv, moving = self._deform_velocity_shift()
+            engine.forward_deforming(self.xall, self.vall, self.wall, atoms.x, atoms.v,
+                                     atoms.omega, self.nlocal, self.src, self.swapdim,
+                                     self.shift, dv, moving)
+            return
         engine.forward(self.xall, self.vall, self.wall, atoms.x, atoms.v, atoms.omega,
                        self.nlocal, self.src, self.swapdim, self.shift)
+
+    def _deform_velocity_shift(self):
+        """Per ghost: the velocity the deforming box adds across its boundary, from the pbc
+        flags of its swap as LAMMPS sums them (x: pbc0 h0 + pbc5 h5 + pbc4 h4, y: pbc1 h1 +
+        pbc3 h3, z: pbc2 h2; an orthogonal swap sets one flag), and whether its atom is in
+        the deforming group."""
+        box = self.box
+        rate = box.h_rate
+        pbc = np.zeros((len(self.src), 6))
+        pbc[np.arange(len(self.src)), self.swapdim] = self.direction
+        dv = np.empty((len(self.src), 3))
+        dv[:, 0] = pbc[:, 0] * rate[0] + pbc[:, 5] * rate[5] + pbc[:, 4] * rate[4]
+        dv[:, 1] = pbc[:, 1] * rate[1] + pbc[:, 3] * rate[3]
+        dv[:, 2] = pbc[:, 2] * rate[2]
+        moving = (self.mask[self.nlocal:] & box.deform_groupbit) != 0
+        return dv, moving
 
     def refresh_owned(self, atoms) -> None:
         """Owned rows only; ghost rows keep what the last forward communicated (as a LAMMPS

@@ -61,6 +61,10 @@ class Box:
         # h_ratelo: the lower bounds), set by fix deform
         self.h_rate = np.zeros(6)
         self.h_ratelo = np.zeros(3)
+        # fix deform remap v: atoms of this group crossing a periodic boundary, and their
+        # ghosts, take the box's velocity difference (Domain::deform_vremap)
+        self.deform_vremap = False
+        self.deform_groupbit = 0
 
     @property
     def periodic(self) -> np.ndarray:

@@ -119,6 +119,20 @@ def forward(xall, vall, wall, x, v, omega, nlocal, src, swapdim, shift):
 
 
 @kernel
+def forward_deforming(xall, vall, wall, x, v, omega, nlocal, src, swapdim, shift, dv, moving):
+    """forward for a box that deforms with ``remap v``: a ghost of an atom in the deforming
+    group also gets the box's velocity difference dv[g] across the boundary it was made
+    through (AtomVec::pack_comm_vel with deform_vremap)."""
+    forward(xall, vall, wall, x, v, omega, nlocal, src, swapdim, shift)
+    for g in range(src.shape[0]):
+        if moving[g]:
+            k = nlocal + g
+            s = src[g]
+            for d in range(3):
+                vall[k, d] = vall[s, d] + dv[g, d]
+
+
+@kernel
 def reverse(fall, tall, nlocal, src):
     """Add ghost forces and torques to their sources, last ghost first (reverse_comm)."""
     for g in range(src.shape[0] - 1, -1, -1):

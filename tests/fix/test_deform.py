@@ -1,5 +1,6 @@
 """fix deform (orthogonal boxes) and compute temp/deform against LAMMPS: a granular pack
-deformed by every style, remapped or not, over two runs (the second with start/stop); the box,
+deformed by every style, with remap x, none and v (grains and their ghosts crossing periodic
+boundaries take the box's velocity), over two runs (the second with start/stop); the box,
 thermo and every atom bit-identical; LAMMPS's ERROR texts."""
 
 import re
@@ -39,6 +40,7 @@ DEFORMS = [
     "1 x scale 0.8 y vel -0.3 z delta -0.1 0.1 remap none units box",
     "1 z trate -0.3 x wiggle 0.4 0.2 y variable v_dy v_ry units box",
     "3 x erate -0.3 y erate -0.3 z volume remap none",
+    "1 x erate 0.3 z volume remap v",
 ]
 
 

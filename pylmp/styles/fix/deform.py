@@ -6,7 +6,7 @@ current step (final, delta, scale, vel and erate move linearly from the start to
 values over the run; trate, wiggle and variable are evaluated at the current time; volume
 keeps the volume the other dimensions change) and the group's atoms are remapped affinely
 with the box (remap x), left where they are (remap none), or get the box's rate added to
-their velocity when they cross a periodic boundary (remap v). The box rate (Domain::h_rate,
+their velocity when they (or their ghosts) cross a periodic boundary (remap v). The box rate (Domain::h_rate,
 h_ratelo) is what compute temp/deform subtracts. Tilt factors need a triclinic box, which pylmp
 does not model; the pressure styles belong to fix deform/pressure, which it does not model
 either.
@@ -102,9 +102,6 @@ class FixDeform(Fix):
                 words.logical("fix deform flip")   # flips happen to tilted boxes only
             else:
                 raise LammpsError(f"Unknown fix deform keyword: {key}")
-        if self.remap == "v":
-            raise LammpsError("Fix deform remap v exists in LAMMPS but is not modelled by pylmp "
-                              "(use remap x or remap none)")
         box = self.system.box
         for d, setting in enumerate(self.set):
             if setting.style and any(side in ("s", "m") for side in box.boundary[d]):
@@ -171,6 +168,9 @@ class FixDeform(Fix):
             self._stop(s, delt)
         box.h_rate[:] = 0.0
         box.h_ratelo[:] = 0.0
+        # Domain::init: remap v makes periodic crossings carry the box's velocity
+        box.deform_vremap = self.remap == "v"
+        box.deform_groupbit = self.groupbit if self.remap == "v" else 0
         for d, s in enumerate(self.set):
             if s.style in ("final", "delta", "scale", "vel", "erate"):
                 if delt != 0.0:
@@ -293,6 +293,9 @@ class FixDeform(Fix):
 
     def unfix(self) -> None:
         # LAMMPS's destructor: the box stops deforming
-        self.system.box.h_rate[:] = 0.0
-        self.system.box.h_ratelo[:] = 0.0
+        box = self.system.box
+        box.h_rate[:] = 0.0
+        box.h_ratelo[:] = 0.0
+        box.deform_vremap = False
+        box.deform_groupbit = 0
 
