@@ -17,6 +17,7 @@ SHORT = {
     "in.pour.2d": {"steps": 3500, "every": 100},
     "in.chute": {"steps": 1500, "every": 100},
     "in.restitution": {},
+    "in.compress": {"steps": 2000, "every": 200},
 }
 
 
