@@ -96,16 +96,22 @@ def boundary(lmp, args: list[str]) -> None:
     box = lmp.system.box
     if box.defined:
         raise LammpsError("Boundary command after simulation box is defined")
+    box.boundary = boundary_kinds(args, "boundary")
+
+
+def boundary_kinds(words, command: str) -> list[list[str]]:
+    """Domain::set_boundary: per dimension one letter for both sides or two (lo, hi), as the
+    boundary and change_box commands give them."""
     kinds = []
-    for word in args:
+    for word in words:
         pair = [word[0], word[0] if len(word) == 1 else word[1]]
         for c in pair:
             if c not in BOUNDARY_KINDS:
-                raise LammpsError(f"Unknown boundary keyword: {word}")
+                raise LammpsError(f"Unknown {command} keyword: {c}")
         if (pair[0] == "p") != (pair[1] == "p"):
             raise LammpsError("Both sides of boundary must be periodic")
         kinds.append(pair)
-    box.boundary = kinds
+    return kinds
 
 
 # create_box keywords that reserve topology: what LAMMPS says for atom style sphere

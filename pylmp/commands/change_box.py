@@ -22,7 +22,7 @@ from ..arguments import Words, missing
 from ..errors import LammpsError
 from ..lattice import current_lattice
 from ..registry import command
-from .box import BOUNDARY_KINDS, box_message
+from .box import boundary_kinds, box_message
 
 
 @dataclass
@@ -188,16 +188,7 @@ def _boundary(lmp, words: tuple) -> None:
     """Domain::set_boundary as change_box calls it: image flags of dimensions that stop being
     periodic are reset, with LAMMPS's warning when any was set."""
     system = lmp.system
-    kinds = []
-    for word in words:
-        pair = [word[0], word[0] if len(word) == 1 else word[1]]
-        for c in pair:
-            if c not in BOUNDARY_KINDS:
-                raise LammpsError(f"Unknown change_box keyword: {c}")
-        if (pair[0] == "p") != (pair[1] == "p"):
-            raise LammpsError("Both sides of boundary must be periodic")
-        kinds.append(pair)
-    system.box.boundary = kinds
+    system.box.boundary = boundary_kinds(words, "change_box")
     atoms = system.atoms
     nonperiodic = ~system.box.periodic
     if atoms.n and np.any(atoms.image[:, nonperiodic] != 0):

@@ -92,6 +92,7 @@ SAME = {
     'dim_2_z': ('dimension 2\natom_style sphere\nregion b block 0 4 0 4 -1 1\ncreate_box 1 b\n'
         'print ok'),
     'bound_bad': 'boundary p p x',
+    'bound_bad_side': 'boundary p p fq',
     'bound_pf': 'boundary p pf p',
     'bound_short': 'boundary p p',
     'bound_after': BOX1 + 'boundary f f f',

@@ -44,11 +44,16 @@ class ComputeTemp(LammpsCompute):
         units = system.units
         self.tfactor = units.mvv2e / (self.dof * units.boltz) if self.dof > 0.0 else 0.0
 
+    def thermal_velocities(self) -> np.ndarray:
+        """The velocities the temperature counts (temp/deform removes the box's streaming)."""
+        return self.system.atoms.v
+
     def compute_scalar(self) -> float:
         system = self.system
         self.invoked_scalar = system.ntimestep
         atoms = system.atoms
-        t = sums.mv2_sum(atoms.v, per_atom_mass(system), atoms.mask, self.groupbit)
+        t = sums.mv2_sum(self.thermal_velocities(), per_atom_mass(system), atoms.mask,
+                         self.groupbit)
         if self.dynamic:
             self.dof_compute()
         if self.dof < 0.0 and self.natoms_temp > 0:
@@ -60,6 +65,7 @@ class ComputeTemp(LammpsCompute):
         system = self.system
         self.invoked_vector = system.ntimestep
         atoms = system.atoms
-        t = sums.mv2_tensor(atoms.v, per_atom_mass(system), atoms.mask, self.groupbit)
+        t = sums.mv2_tensor(self.thermal_velocities(), per_atom_mass(system), atoms.mask,
+                            self.groupbit)
         self.vector = t * system.units.mvv2e
         return self.vector

@@ -6,10 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from ... import domain
-from ...engine import sums
 from ...errors import LammpsError
 from ...registry import style
-from .common import per_atom_mass
 from .temp import ComputeTemp
 
 
@@ -42,23 +40,3 @@ class ComputeTempDeform(ComputeTemp):
         stream[:, 1] = rate[1] * lamda[:, 1] + rate[3] * lamda[:, 2] + ratelo[1]
         stream[:, 2] = rate[2] * lamda[:, 2] + ratelo[2]
         return atoms.v - stream
-
-    def compute_scalar(self) -> float:
-        system = self.system
-        self.invoked_scalar = system.ntimestep
-        t = sums.mv2_sum(self.thermal_velocities(), per_atom_mass(system),
-                         system.atoms.mask, self.groupbit)
-        if self.dynamic:
-            self.dof_compute()
-        if self.dof < 0.0 and self.natoms_temp > 0:
-            raise LammpsError("Temperature compute degrees of freedom < 0")
-        self.scalar = t * self.tfactor
-        return self.scalar
-
-    def compute_vector(self) -> np.ndarray:
-        system = self.system
-        self.invoked_vector = system.ntimestep
-        t = sums.mv2_tensor(self.thermal_velocities(), per_atom_mass(system),
-                            system.atoms.mask, self.groupbit)
-        self.vector = t * system.units.mvv2e
-        return self.vector
