@@ -25,6 +25,7 @@ _FLAGS = {"append": "append_flag", "first": "first_flag", "flush": "flush_flag",
 class Dump:
     style_name = "?"
     clearstep = False
+    binary = False   # styles that write bytes (dump image) open their files in binary mode
 
     def __init__(self, lmp, dump_id: str, group: str, every: int, filename: str,
                  args: list[str]):
@@ -244,7 +245,7 @@ class Dump:
         else:
             name = self.filename
         try:
-            self.fp = open(name, "a" if self.append_flag else "w")
+            self.fp = open(name, ("a" if self.append_flag else "w") + ("b" if self.binary else ""))
         except OSError:
             raise LammpsError(f"Cannot open dump file {name}") from None
         if self.multifile and self.maxfiles > 0:
