@@ -115,6 +115,8 @@ class Image:
         self.order = np.full(npixels, np.iinfo(np.int64).max, dtype=np.int64)
         self.normal = np.zeros((npixels, 3))
         self.color = np.zeros((npixels, 3))
+        self._best = np.empty(npixels)
+        self._first = np.empty(npixels, dtype=np.int64)
         self.drawn = 0   # objects drawn so far: the draw order that breaks depth ties
 
     def _project(self, x: np.ndarray):
@@ -138,23 +140,26 @@ class Image:
         return (xc.astype(np.int64) + self.width // 2, yc.astype(np.int64) + self.height // 2,
                 xf - xc, yf - yc)
 
-    def _keep(self, pixel, depth, normal, color, order) -> None:
+    def _keep(self, pixel, depth, order) -> np.ndarray:
         """Merge fragments into the depth buffer: a pixel takes the nearest fragment, or at
-        equal depth the one drawn first (Image::draw_pixel's test, in draw order)."""
-        front = depth >= 0.0
-        pixel, depth, order = pixel[front], depth[front], order[front]
-        normal, color = normal[front], color[front]
-        best = self.depth.copy()
+        equal depth the one drawn first (Image::draw_pixel's test, in draw order). Returns
+        the fragments that won their pixel, whose normals and colours the caller stores.
+        The scratch buffers are touched only at the fragments' pixels."""
+        held_depth = self.depth[pixel]
+        best = self._best
+        best[pixel] = held_depth
         np.minimum.at(best, pixel, depth)
-        nearest = depth == best[pixel]
-        first = np.where(self.depth == best, self.order, np.iinfo(np.int64).max)
-        np.minimum.at(first, pixel[nearest], order[nearest])
-        win = nearest & (order == first[pixel])
-        pixel = pixel[win]
-        self.depth[pixel] = depth[win]
-        self.order[pixel] = order[win]
-        self.normal[pixel] = normal[win]
-        self.color[pixel] = color[win]
+        best_here = best[pixel]
+        nearest = np.flatnonzero((depth == best_here) & (depth >= 0.0))
+        first = self._first
+        first[pixel] = np.where(held_depth == best_here, self.order[pixel],
+                                np.iinfo(np.int64).max)
+        pixel_n, order_n = pixel[nearest], order[nearest]
+        np.minimum.at(first, pixel_n, order_n)
+        win = nearest[order_n == first[pixel_n]]
+        self.depth[pixel[win]] = depth[win]
+        self.order[pixel[win]] = order[win]
+        return win
 
     def draw_spheres(self, x: np.ndarray, colors: np.ndarray, diameters: np.ndarray,
                      orders: np.ndarray | None = None) -> None:
@@ -179,6 +184,11 @@ class Image:
             group = np.flatnonzero(reach == r)
             offsets = np.arange(-r, r + 1)
             dy, dx = (a.ravel() for a in np.meshgrid(offsets, offsets, indexing="ij"))
+            # a sphere is off its pixel by less than one pixel and reaches less than r - 0.5
+            gap_x = np.maximum(np.abs(dx) - 1, 0)
+            gap_y = np.maximum(np.abs(dy) - 1, 0)
+            reachable = gap_x * gap_x + gap_y * gap_y <= (r - 0.5) ** 2
+            dx, dy = dx[reachable], dy[reachable]
             batch = max(1, _FRAGMENTS_PER_BATCH // len(dx))
             for start in range(0, len(group), batch):
                 self._sphere_fragments(group[start:start + batch], dx, dy, xc, yc, werr, herr,
@@ -187,22 +197,27 @@ class Image:
     def _sphere_fragments(self, idx, dx, dy, xc, yc, werr, herr, dist, radius, radsq, colors,
                           orders) -> None:
         pw = self.pixel_width
-        ix = xc[idx, None] + dx[None, :]
-        iy = yc[idx, None] + dy[None, :]
-        inside = (iy >= 0) & (iy < self.height) & (ix >= 0) & (ix < self.width)
-        s1 = (dy[None, :] - herr[idx, None]) * pw
         s0 = (dx[None, :] - werr[idx, None]) * pw
-        proj = s0 * s0 + s1 * s1
-        inside &= proj <= radsq[idx, None]
-        sphere, cell = np.nonzero(inside)
+        s1 = (dy[None, :] - herr[idx, None]) * pw
+        proj = s0 * s0
+        proj += s1 * s1
+        flat = np.flatnonzero(proj <= radsq[idx, None])
+        sphere = flat // len(dx)
+        cell = flat - sphere * len(dx)
         atom = idx[sphere]
-        s0, s1, proj = s0[sphere, cell], s1[sphere, cell], proj[sphere, cell]
+        ix = xc[atom] + dx[cell]
+        iy = yc[atom] + dy[cell]
+        on_screen = np.flatnonzero((iy >= 0) & (iy < self.height) & (ix >= 0)
+                                   & (ix < self.width))
+        flat, atom = flat[on_screen], atom[on_screen]
+        s0, s1, proj = s0.ravel()[flat], s1.ravel()[flat], proj.ravel()[flat]
         s2 = np.sqrt(radsq[atom] - proj)
         depth = dist[atom] - s2
-        r = radius[atom]
-        normal = np.stack([s0 / r, s1 / r, s2 / r], axis=1)
-        pixel = ix[sphere, cell] + iy[sphere, cell] * self.width
-        self._keep(pixel, depth, normal, colors[atom], orders[atom])
+        pixel = ix[on_screen] + iy[on_screen] * self.width
+        win = self._keep(pixel, depth, orders[atom])
+        r = radius[atom[win]]
+        self.normal[pixel[win]] = np.stack([s0[win] / r, s1[win] / r, s2[win] / r], axis=1)
+        self.color[pixel[win]] = colors[atom[win]]
 
     def draw_cylinder(self, a, b, color, diameter: float, sflag: int = 3) -> None:
         """Image::draw_cylinder from a to b, with the end spheres sflag asks for (1 the
@@ -276,15 +291,25 @@ class Image:
                            n0 * lup[0] + n1 * lup[1] + 0.0 * lup[2],
                            n0 * ldir[0] + n1 * ldir[1] + 0.0 * ldir[2]], axis=1)
         depth = dist - t
-        count = len(ix)
-        self._keep(ix + iy * self.width, depth, normal, np.tile(color, (count, 1)),
-                   np.full(count, order, dtype=np.int64))
+        pixel = ix + iy * self.width
+        win = self._keep(pixel, depth, np.full(len(ix), order, dtype=np.int64))
+        self.normal[pixel[win]] = normal[win]
+        self.color[pixel[win]] = color
 
     def draw_box(self, corners, color, diameter: float) -> None:
-        """Image::draw_box: the 12 edges of a box from its 8 corners."""
-        for i, j in ((0, 1), (2, 3), (0, 2), (1, 3), (0, 4), (1, 5), (2, 6), (3, 7), (4, 5),
-                     (6, 7), (4, 6), (5, 7)):
-            self.draw_cylinder(corners[i], corners[j], color, diameter, 3)
+        """Image::draw_box: the 12 edges of a box from its 8 corners, each a cylinder with
+        its end spheres (the 24 spheres drawn in one batch, in their places in the order)."""
+        edges = ((0, 1), (2, 3), (0, 2), (1, 3), (0, 4), (1, 5), (2, 6), (3, 7), (4, 5),
+                 (6, 7), (4, 6), (5, 7))
+        ends = np.array([corners[k] for edge in edges for k in edge], dtype=np.float64)
+        start = self.drawn
+        sphere_orders = start + np.array([3 * e + k for e in range(12) for k in (0, 1)])
+        self.draw_spheres(ends, np.tile(np.asarray(color, dtype=np.float64), (24, 1)),
+                          np.full(24, diameter), sphere_orders)
+        for e, (i, j) in enumerate(edges):
+            self.drawn = start + 3 * e + 2
+            self.draw_cylinder(corners[i], corners[j], color, diameter, 0)
+        self.drawn = start + 36
 
     # -- lighting and output ----------------------------------------------------------------
     def pixels(self) -> np.ndarray:

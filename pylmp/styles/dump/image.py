@@ -404,7 +404,8 @@ class DumpImage(DumpCustom):
             return
         if self.skip_var is not None and values.equal_variable(self.lmp, self.skip_var) != 0.0:
             return
-        self.openfile()
+        if self.multifile or self.fp is None:
+            self.openfile()
         if self.center_dynamic:
             self._box_center()
         if self.view_dynamic:
