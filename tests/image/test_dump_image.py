@@ -50,6 +50,7 @@ SCENES = {
     "value_radius_size": ATOMS + IMG + "type radius size 200 160" + RUN0,
     "element": ATOMS + IMG + "element element size 200 160\n"
                "dump_modify d element C O Fe" + RUN0,
+    "element_default_carbon": ATOMS + IMG + "element type size 120 100" + RUN0,
     "thresh_region": ATOMS + "region half block 0 5 INF INF INF INF\n" + IMG
                      + "type diameter size 160 130\ndump_modify d region half thresh "
                      "type < 3" + RUN0,

@@ -61,7 +61,11 @@ class DumpImage(DumpCustom):
         nfield = _field_count(args)
         if nfield == 0:
             raise LammpsError("Dump image command is missing attributes for color and size")
-        super().__init__(lmp, dump_id, group, every, filename, args[:nfield])
+        try:
+            super().__init__(lmp, dump_id, group, every, filename, args[:nfield])
+        except LammpsError as err:
+            # DumpCustom's messages name the style of the dump (here image or movie)
+            raise LammpsError(err.message.replace("dump custom", f"dump {self.style_label()}"))
         if nfield != 2:
             raise LammpsError("Dump image command is missing attributes for color and size")
         suffix = filename[filename.rfind("."):].lower() if "." in filename else ""
@@ -363,12 +367,11 @@ class DumpImage(DumpCustom):
                 raise LammpsError("Invalid dump image element name")
 
     def _typenames(self) -> list[str]:
-        """Type names for element colours and sizes: dump_modify element's, else the type
-        numbers (which name no element)."""
-        ntypes = self.system.atoms.ntypes
+        """Type names for element colours and sizes: dump_modify element's, else carbon
+        for every type (DumpCustom's default)."""
         if self.typenames is not None:
             return [""] + list(self.typenames)
-        return [""] + [str(i) for i in range(1, ntypes + 1)]
+        return [""] + ["C"] * self.system.atoms.ntypes
 
     def _box_center(self) -> None:
         box = self.system.box
