@@ -244,8 +244,9 @@ class Dump:
             name = self.filename.replace("*", stamp, 1)
         else:
             name = self.filename
+        mode = ("a" if self.append_flag else "w") + ("b" if self.binary else "")
         try:
-            self.fp = open(name, ("a" if self.append_flag else "w") + ("b" if self.binary else ""))
+            self.fp = open(name, mode)
         except OSError:
             raise LammpsError(f"Cannot open dump file {name}") from None
         if self.multifile and self.maxfiles > 0:

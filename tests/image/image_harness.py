@@ -15,7 +15,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "setup"))
 
-from setup_harness import lammps_runs, pylmp_run  # noqa: E402,F401
+from setup_harness import lammps_runs, pylmp_run  # noqa: F401
 
 
 def read_picture(path: Path) -> np.ndarray:

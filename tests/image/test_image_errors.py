@@ -2,6 +2,7 @@
 stop with the same ERROR text (all decks in one LAMMPS batch). What pylmp does not model says
 so instead; PNG, which this LAMMPS build lacks, pylmp writes (test_dump_image)."""
 
+import os
 import shutil
 
 import pytest
@@ -149,10 +150,23 @@ def test_movie_without_ffmpeg(reference, tmp_path, monkeypatch):
     assert got.error == reference["movie_run"].error
 
 
-@pytest.mark.skipif(shutil.which("ffmpeg") is None, reason="ffmpeg not installed")
-def test_movie_with_ffmpeg(tmp_path):
-    deck = BASE + "fix 1 all nve/sphere\ndump 1 all movie 1 a.mp4 type type size 64 64\n" \
-        "run 3\nundump 1\n"
-    got = pylmp_run(deck, tmp_path)
+def test_movie_pipes_ppm_frames(tmp_path, monkeypatch):
+    """With an ffmpeg on PATH, dump movie starts it with LAMMPS's command line and writes
+    one PPM frame per snapshot into its input. A stand-in ffmpeg records both."""
+    fake = tmp_path / "bin" / "ffmpeg"
+    fake.parent.mkdir()
+    fake.write_text('#!/bin/sh\necho "$@" > args.txt\ncat > frames.ppm\n')
+    fake.chmod(0o755)
+    monkeypatch.setenv("PATH", f"{fake.parent}:{os.environ['PATH']}")
+    deck = BASE + ("velocity all set 1 0 0\nfix 1 all nve/sphere\n"
+                   "dump 1 all movie 1 a.mp4 type type size 64 48\n"
+                   "dump_modify 1 framerate 12 bitrate 500\n"
+                   "dump 2 all image 1 f.*.ppm type type size 64 48\nrun 3\nundump 1\n")
+    got = pylmp_run(deck, tmp_path / "run")
     assert got.error is None, got.error
-    assert (tmp_path / "a.mp4").stat().st_size > 0
+    args = (tmp_path / "run" / "args.txt").read_text().split()
+    assert args == ["-v", "error", "-y", "-r", "12.00", "-f", "image2pipe", "-c:v", "ppm",
+                    "-i", "-", "-r", "24.0", "-b:v", "500k", "a.mp4"]
+    frames = (tmp_path / "run" / "frames.ppm").read_bytes()
+    pictures = b"".join((tmp_path / "run" / f"f.{step}.ppm").read_bytes() for step in range(4))
+    assert frames == pictures

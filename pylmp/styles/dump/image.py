@@ -21,8 +21,14 @@ from ...errors import LammpsError
 from ...formatting import fmt
 from ...numeric import inumeric, numeric
 from ...output import values
-from ...output.colors import (ELEMENT_COLOR, ELEMENT_DIAMETER, NAMED, TYPE_COLOR_CYCLE,
-                              ColorMap, Palette)
+from ...output.colors import (
+    ELEMENT_COLOR,
+    ELEMENT_DIAMETER,
+    NAMED,
+    TYPE_COLOR_CYCLE,
+    ColorMap,
+    Palette,
+)
 from ...output.peratom import ATTRIBUTES, OTHER_STYLE_ATTRIBUTES
 from ...output.render import Image
 from ...registry import style
@@ -33,6 +39,10 @@ _FIELD = re.compile(r"^(c|f|v|i|d|i2|d2)_\S")
 _ILLEGAL = "Illegal dump image command"
 _ILLEGAL_MODIFY = "Illegal dump_modify command"
 _IMAGE_FORMATS = {".jpg": "JPEG", ".jpeg": "JPEG", ".png": "PNG"}
+# how many values each dump image keyword takes
+_VALUE_COUNTS = {"atom": 1, "adiam": 1, "bond": 2, "grid": 1, "line": 2, "tri": 3, "body": 3,
+                 "fix": 4, "size": 2, "view": 2, "center": 4, "up": 3, "zoom": 1, "box": 2,
+                 "axes": 3, "subbox": 2, "shiny": 1, "fsaa": 1, "ssao": 3}
 
 
 def _field_count(args: list[str]) -> int:
@@ -123,7 +133,7 @@ class DumpImage(DumpCustom):
             handler = table.get(key)
             if handler is None:
                 raise LammpsError(_ILLEGAL)
-            words.need(self._counts[key], f"dump image {key}")
+            words.need(_VALUE_COUNTS[key], f"dump image {key}")
             result = handler(words)
             if key in ("line", "tri", "body"):
                 shapes.append(key)
@@ -138,10 +148,6 @@ class DumpImage(DumpCustom):
             if self.system.find_fix(fix_id) is None:
                 raise LammpsError(f"Fix ID {fix_id} for dump image does not exist")
             raise _not_modelled("dump image fix (objects a fix draws)")
-
-    _counts = {"atom": 1, "adiam": 1, "bond": 2, "grid": 1, "line": 2, "tri": 3, "body": 3,
-               "fix": 4, "size": 2, "view": 2, "center": 4, "up": 3, "zoom": 1, "box": 2,
-               "axes": 3, "subbox": 2, "shiny": 1, "fsaa": 1, "ssao": 3}
 
     def _kw_atom(self, words: Words) -> None:
         self.atomflag = words.logical()
