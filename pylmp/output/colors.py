@@ -88,11 +88,13 @@ _ELEMENT_COLORS = {
     "Ca": (0.8, 0.8, 0.7), "Cr": (0, 0.8, 0), "Fe": (0.5176470588, 0.5764705882, 0.6529411765),
     "Ni": (0.257254902, 0.2666666667, 0.271372549),
     "Cu": (0.95, 0.7900735294, 0.01385869565), "Ga": (0.9, 0, 1), "As": (1, 1, 0.3),
-    "Br": (0.5, 0.08, 0.12), "I": (0.5, 0.1, 0.5)}
+    "Br": (0.5, 0.08, 0.12), "I": (0.5, 0.1, 0.5), "Ce": (0.8, 0.8, 0),
+    "Gd": (1, 0.8431372549, 0), "Au": (0.9, 0.8, 0), "At": (0.8, 0.2, 0.2),
+    "Cf": (0.1, 0.7, 0.3), "Es": (0.1, 0.3, 0.7), "Db": (0.9, 0.8, 0)}
 ELEMENT_COLOR = {name: _ELEMENT_COLORS.get(name, _ELEMENT_GREY) for name in ELEMENTS}
 
 # DumpImage's default colour of type i (1-based): cycles through six names
-TYPE_COLOR_CYCLE = ("cyan", "red", "green", "blue", "yellow", "aqua")   # index i % 6
+TYPE_COLOR_CYCLE = ("magenta", "red", "green", "blue", "yellow", "aqua")   # index i % 6
 
 
 class Palette:

@@ -67,10 +67,29 @@ SCENES = {
                   "modify backcolor navy\n",
     "jpeg": ATOMS + IMG.replace("ppm", "jpg") + "type diameter size 200 160" + RUN0,
 }
+
+
+def _all_elements() -> str:
+    """One atom of each of the 109 elements LAMMPS colours and sizes, in a grid seen from
+    above: every element colour and diameter, and the default colours of 109 types."""
+    from pylmp.output.colors import ELEMENTS
+    lines = ["atom_style sphere", "region b block 0 11 0 10 -1 1", "create_box 109 b"]
+    lines += [f"create_atoms {i + 1} single {0.5 + i % 11} {0.5 + i // 11} 0"
+              for i in range(len(ELEMENTS))]
+    lines += ["dump d all image 100 img.*.ppm element element size 220 200 view 0 0 "
+              "box no 0.0 zoom 1.9", "dump_modify d element " + " ".join(ELEMENTS),
+              "dump t all image 100 types.*.ppm type type size 220 200 view 0 0 "
+              "box no 0.0 zoom 1.9", "run 0"]
+    return "\n".join(lines) + "\n"
+
+
+SCENES["all_elements"] = _all_elements()
+
 # pictures each scene writes
 FILES = {name: ["img.0.ppm"] for name in SCENES}
 FILES["run"] = ["img.0.ppm", "img.5.ppm", "img.10.ppm"]
 FILES["jpeg"] = ["img.0.jpg"]
+FILES["all_elements"] = ["img.0.ppm", "types.0.ppm"]
 
 
 @pytest.fixture(scope="module")
