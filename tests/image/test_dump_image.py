@@ -63,6 +63,14 @@ SCENES = {
           "set type 2 diameter 2.0\n" + IMG + "type diameter size 240 160" + RUN0,
     "run": ATOMS + "fix 1 all nve/sphere\n" + IMG.replace("100", "5")
            + "type diameter size 140 120\nrun 10\n",
+    "run_dynamic_view": ATOMS + "fix 1 all nve/sphere\nvariable th equal 30+4*step\n"
+                        "variable cx equal 0.4+0.01*step\n" + IMG.replace("100", "5")
+                        + "type diameter size 140 120 view v_th 60 center d v_cx 0.5 0.5"
+                        "\nrun 10\n",
+    "compute_colors": ATOMS + "compute ke all ke/atom\n"
+                      "compute p all property/atom radius\n" + IMG
+                      + "c_ke c_p size 160 130\ndump_modify d amap min max cf 0.0 3 "
+                      "min navy 0.5 lime max red" + RUN0,
     "write_dump": ATOMS + "write_dump all image img.0.ppm type diameter size 150 120 "
                   "modify backcolor navy\n",
     "jpeg": ATOMS + IMG.replace("ppm", "jpg") + "type diameter size 200 160" + RUN0,
@@ -87,7 +95,7 @@ SCENES["all_elements"] = _all_elements()
 
 # pictures each scene writes
 FILES = {name: ["img.0.ppm"] for name in SCENES}
-FILES["run"] = ["img.0.ppm", "img.5.ppm", "img.10.ppm"]
+FILES["run"] = FILES["run_dynamic_view"] = ["img.0.ppm", "img.5.ppm", "img.10.ppm"]
 FILES["jpeg"] = ["img.0.jpg"]
 FILES["all_elements"] = ["img.0.ppm", "types.0.ppm"]
 
