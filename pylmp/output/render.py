@@ -62,6 +62,7 @@ class Image:
         self.up = [0.0, 0.0, 1.0]
         self.background = (0, 0, 0)
         self.center = [0.0, 0.0, 0.0]
+        self.fsaa = False   # width and height are then twice the written picture's
 
     # -- camera -----------------------------------------------------------------------------
     def view_params(self, lo, hi) -> None:
@@ -334,4 +335,8 @@ class Image:
         c = c + col * BACK_LIGHT[2] * back[:, None]
         out[drawn] = (_saturate(c) * 255.0).astype(np.int64).astype(np.uint8)
         # row 0 of the buffer is the bottom of the picture
-        return out.reshape(self.height, self.width, 3)[::-1]
+        picture = out.reshape(self.height, self.width, 3)[::-1]
+        if self.fsaa:
+            blocks = picture.reshape(self.height // 2, 2, self.width // 2, 2, 3)
+            picture = (blocks.sum(axis=(1, 3), dtype=np.int64) // 4).astype(np.uint8)
+        return np.ascontiguousarray(picture)

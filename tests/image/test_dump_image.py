@@ -71,6 +71,11 @@ SCENES = {
                       "compute p all property/atom radius\n" + IMG
                       + "c_ke c_p size 160 130\ndump_modify d amap min max cf 0.0 3 "
                       "min navy 0.5 lime max red" + RUN0,
+    "fsaa": ATOMS + IMG + "type diameter fsaa yes size 100 80" + RUN0,
+    "fsaa_toggled": ATOMS + IMG + "type diameter size 100 80 fsaa yes fsaa no fsaa yes"
+                    + RUN0,
+    "zoom_clipped": ATOMS + IMG + "type diameter size 160 120 zoom 4 center s 0.2 0.1 0.6 "
+                    "view 70 200\ndump_modify d color pale 0.9 0.9 1.0 acolor 1 pale" + RUN0,
     "write_dump": ATOMS + "write_dump all image img.0.ppm type diameter size 150 120 "
                   "modify backcolor navy\n",
     "jpeg": ATOMS + IMG.replace("ppm", "jpg") + "type diameter size 200 160" + RUN0,

@@ -7,7 +7,7 @@ are drawn as cylinders. The camera keywords view, center, up and zoom take numbe
 equal-style variables (v_name), evaluated at every snapshot when any is a variable.
 
 Not modelled (they say so): bonds (granular atoms have none: LAMMPS's own error), grid, line,
-tri, body and fix objects, ssao and fsaa."""
+tri, body and fix objects, and ssao."""
 
 from __future__ import annotations
 
@@ -188,7 +188,8 @@ class DumpImage(DumpCustom):
         width, height = words.int(), words.int()
         if width <= 0 or height <= 0:
             raise LammpsError(_ILLEGAL)
-        self.image.width, self.image.height = width, height
+        scale = 2 if self.image.fsaa else 1
+        self.image.width, self.image.height = width * scale, height * scale
 
     def _number_or_variable(self, word: str, key: str):
         """A v_name word sets the camera setting's variable; a number is returned."""
@@ -257,8 +258,14 @@ class DumpImage(DumpCustom):
         self.image.shiny = shiny
 
     def _kw_fsaa(self, words: Words) -> None:
-        if words.logical():
-            raise _not_modelled("dump image fsaa yes (anti-aliasing)")
+        """Anti-aliasing: render at twice the size, write the means of 2x2 pixels."""
+        fsaa = words.logical()
+        image = self.image
+        if fsaa and not image.fsaa:
+            image.width, image.height = image.width * 2, image.height * 2
+        elif image.fsaa and not fsaa:
+            image.width, image.height = image.width // 2, image.height // 2
+        image.fsaa = fsaa
 
     def _kw_ssao(self, words: Words) -> None:
         flag = words.logical()
