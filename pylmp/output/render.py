@@ -17,6 +17,7 @@ import math
 
 import numpy as np
 
+from ..engine.random_mars import RanMars
 from ..errors import LammpsError
 
 EPSILON = 1.0e-6
@@ -59,6 +60,10 @@ class Image:
         self.phi = 30.0 * math.pi / 180.0
         self.zoom = 1.0
         self.shiny = 1.0
+        self.ssao = False          # screen-space ambient occlusion
+        self.ssao_seed = 0
+        self.ssao_strength = 0.0
+        self.random = None         # its generator, made once (at the first view_params)
         self.up = [0.0, 0.0, 1.0]
         self.background = (0, 0, 0)
         self.center = [0.0, 0.0, 0.0]
@@ -106,6 +111,11 @@ class Image:
         self.specular_hardness = 16.0 * self.shiny
         self.specular_intensity = self.shiny
         # tanPerPixel is negative: every object is drawn with the same pixel width
+        if self.ssao:
+            if self.random is None:
+                self.random = RanMars(self.ssao_seed)   # seed + rank, rank 0
+            self.ssao_radius = maxdel * 0.05 * self.ssao_strength
+            self.ssao_samples = int(8.0 + 32.0 * self.ssao_strength)
         tan_per_pixel = -(maxdel / float(self.height))
         self.pixel_width = -tan_per_pixel / self.zoom
 
@@ -328,15 +338,90 @@ class Image:
         key, fill, back = lit(self.key_dir), lit(self.fill_dir), lit(self.back_dir)
         specular = np.power(lit(self.key_half), self.specular_hardness) \
             * self.specular_intensity
-        c = col * 0.0   # ambient light: black
+        c = col * (0.5 if self.ssao else 0.0)   # ambient light: grey with SSAO, else black
         c = c + col * KEY_LIGHT[2] * key[:, None]
         c = c + KEY_LIGHT[2] * specular[:, None]
         c = c + col * FILL_LIGHT[2] * fill[:, None]
         c = c + col * BACK_LIGHT[2] * back[:, None]
         out[drawn] = (_saturate(c) * 255.0).astype(np.int64).astype(np.uint8)
+        if self.ssao:
+            self._occlude(out)
         # row 0 of the buffer is the bottom of the picture
         picture = out.reshape(self.height, self.width, 3)[::-1]
         if self.fsaa:
             blocks = picture.reshape(self.height // 2, 2, self.width // 2, 2, 3)
             picture = (blocks.sum(axis=(1, 3), dtype=np.int64) // 4).astype(np.uint8)
         return np.ascontiguousarray(picture)
+
+    def _occlude(self, out: np.ndarray) -> None:
+        """Image::compute_SSAO on the shaded pixels ``out`` (buffer order): each drawn pixel
+        marches its depth buffer along SSAOSamples directions (jittered by one random number
+        per pixel, in pixel order) for the highest horizon within the SSAO radius, and is
+        darkened by the mean occlusion. All pixels march together, one step at a time."""
+        width, height = self.width, self.height
+        npixels = width * height
+        depth = np.where(np.isfinite(self.depth), self.depth, -1.0)
+        index = np.flatnonzero(depth >= 0.0)
+        if len(index) == 0:
+            return
+        pw = self.pixel_width
+        radius = int(math.trunc(self.ssao_radius / pw + 0.5))
+        samples = self.ssao_samples
+        del_theta = 2.0 * math.pi / samples
+        x, y = index % width, index // width
+        cdepth = depth[index]
+        # the surface tangent draw_pixel keeps: (normal y, -normal x)
+        sx, sy = self.normal[index, 1], -self.normal[index, 0]
+        sin_t = -np.sqrt(sx * sx + sy * sy)
+        theta = np.array([self.random.uniform() for _ in range(len(index))]) \
+            * (math.pi / 12.0)
+        ao = np.zeros(len(index))
+        for _ in range(samples):
+            hx, hy = np.cos(theta), np.sin(theta)
+            theta = theta + del_theta
+            scaled_sin_t = sin_t * (hx * sy + hy * sx)
+            ex = np.clip(x + np.trunc(hx * radius).astype(np.int64), 0, width - 1)
+            ey = np.clip(y + np.trunc(hy * radius).astype(np.int64), 0, height - 1)
+            along_x = np.abs(hx) > np.abs(hy)
+            step_x = np.where(hx > 0, 1, -1)
+            step_y = np.where(hy > 0, width, -width)
+            small = np.where(along_x, step_x, step_y)
+            large = np.where(along_x, step_y, step_x)
+            with np.errstate(divide="ignore"):   # the other branch's ratio may divide by 0
+                delta = np.where(along_x, np.abs(hy / hx), np.abs(hx / hy))
+            len_incr = np.sqrt(1 + delta * delta) * pw
+            end = ex + ey * width
+            ind = index + small
+            length = len_incr.copy()
+            err = delta.copy()
+            over = err >= 1.0
+            ind[over] += large[over]
+            err[over] -= 1.0
+            min_peak = np.full(len(index), -1.0)
+            peak_len = np.zeros(len(index))
+            active = np.flatnonzero(((small > 0) & (ind <= end)) | ((small < 0) & (ind >= end)))
+            while len(active):
+                i = ind[active]
+                inside = (i >= 0) & (i < npixels)
+                active, i = active[inside], i[inside]
+                here = depth[i]
+                lower = (min_peak[active] < 0) | ((here >= 0) & (here < min_peak[active]))
+                min_peak[active[lower]] = here[lower]
+                peak_len[active[lower]] = length[active[lower]]
+                ind[active] += small[active]
+                length[active] += len_incr[active]
+                err[active] += delta[active]
+                over = active[err[active] >= 1.0]
+                ind[over] += large[over]
+                err[over] -= 1.0
+                s_ = small[active]
+                e_ = end[active]
+                i = ind[active]
+                active = active[((s_ > 0) & (i <= e_)) | ((s_ < 0) & (i >= e_))]
+            horizon = np.arctan((cdepth - min_peak) / np.where(peak_len > 0, peak_len, 1.0))
+            ao += np.where(peak_len > 0, _saturate(np.sin(horizon) - scaled_sin_t),
+                           _saturate(-scaled_sin_t))
+        ao /= float(samples)
+        shade = out[index].astype(np.float64) * (1.0 - ao)[:, None]
+        out[index] = shade.astype(np.int64).astype(np.uint8)
+

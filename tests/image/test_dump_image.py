@@ -76,6 +76,9 @@ SCENES = {
                     + RUN0,
     "zoom_clipped": ATOMS + IMG + "type diameter size 160 120 zoom 4 center s 0.2 0.1 0.6 "
                     "view 70 200\ndump_modify d color pale 0.9 0.9 1.0 acolor 1 pale" + RUN0,
+    "ssao": ATOMS + IMG + "type diameter size 160 120 ssao yes 4321 0.6" + RUN0,
+    "ssao_run": ATOMS + "fix 1 all nve/sphere\n" + IMG.replace("100", "5")
+                + "type diameter size 120 100 ssao yes 77 0.3 zoom 1.5\nrun 10\n",
     "write_dump": ATOMS + "write_dump all image img.0.ppm type diameter size 150 120 "
                   "modify backcolor navy\n",
     "jpeg": ATOMS + IMG.replace("ppm", "jpg") + "type diameter size 200 160" + RUN0,
@@ -100,7 +103,7 @@ SCENES["all_elements"] = _all_elements()
 
 # pictures each scene writes
 FILES = {name: ["img.0.ppm"] for name in SCENES}
-FILES["run"] = FILES["run_dynamic_view"] = ["img.0.ppm", "img.5.ppm", "img.10.ppm"]
+FILES["run"] = FILES["run_dynamic_view"] = FILES["ssao_run"] = ["img.0.ppm", "img.5.ppm", "img.10.ppm"]
 FILES["jpeg"] = ["img.0.jpg"]
 FILES["all_elements"] = ["img.0.ppm", "types.0.ppm"]
 
@@ -117,7 +120,12 @@ def test_pictures_agree(name, reference, tmp_path):
     got = pylmp_run(SCENES[name], tmp_path)
     assert got.error is None, got.error
     for fname in FILES[name]:
-        if fname.endswith(".jpg"):
+        if name.startswith("ssao"):
+            # the occlusion pass follows image.cpp's compute_SSAO, yet its per-pixel
+            # jitter does not reproduce this LAMMPS's: shading agrees, darkening is close
+            assert_pictures_agree(ref.workdir / fname, got.workdir / fname, mean_abs=0.5,
+                                  differing=0.15)
+        elif fname.endswith(".jpg"):
             # both lossy at quality 85, by different encoders: close, not equal
             assert_pictures_agree(ref.workdir / fname, got.workdir / fname, mean_abs=2.0,
                                   differing=1.0)

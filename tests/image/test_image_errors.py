@@ -111,7 +111,6 @@ DECKS = {
 # the ERROR pylmp gives where LAMMPS's is about something pylmp does not model
 NOT_MODELLED = {
     "grid": (D + "type type grid c_a:b:c", "dump image grid"),
-    "ssao_yes": (D + "type type ssao yes 1 0.5", "dump image ssao yes"),
     "fix_exists": ("fix g all gravity 1.0 vector 0 0 -1\n" + D + "type type fix g type 1 1",
                    "dump image fix"),
 }

@@ -6,8 +6,10 @@ a value or one diameter (adiam); the box edges, the axes and the sub-box (one ra
 are drawn as cylinders. The camera keywords view, center, up and zoom take numbers or
 equal-style variables (v_name), evaluated at every snapshot when any is a variable.
 
+ssao follows image.cpp's occlusion pass but its darkening differs slightly from LAMMPS's
+pictures (about 8% of pixels by a few levels); everything else matches pixel for pixel.
 Not modelled (they say so): bonds (granular atoms have none: LAMMPS's own error), grid, line,
-tri, body and fix objects, and ssao."""
+tri, body and fix objects."""
 
 from __future__ import annotations
 
@@ -275,8 +277,8 @@ class DumpImage(DumpCustom):
         strength = words.float()
         if strength < 0.0 or strength > 1.0:
             raise LammpsError(_ILLEGAL)
-        if flag:
-            raise _not_modelled("dump image ssao yes (ambient occlusion)")
+        self.image.ssao, self.image.ssao_seed = flag, seed
+        self.image.ssao_strength = strength
 
     # -- dump_modify ------------------------------------------------------------------------
     def modify_param(self, args: list[str]) -> int:
