@@ -365,7 +365,7 @@ class Image:
         if len(index) == 0:
             return
         pw = self.pixel_width
-        radius = int(math.trunc(self.ssao_radius / pw + 0.5))
+        radius = math.trunc(self.ssao_radius / pw + 0.5)
         samples = self.ssao_samples
         del_theta = 2.0 * math.pi / samples
         x, y = index % width, index // width

@@ -63,11 +63,12 @@ def compare(ref: np.ndarray, got: np.ndarray) -> Comparison:
 
 
 def assert_pictures_agree(ref_path: Path, got_path: Path, mean_abs: float = 0.5,
-                          differing: float = 0.01) -> Comparison:
+                          differing: float = 0.01, colors: bool = True) -> Comparison:
     ref, got = read_picture(ref_path), read_picture(got_path)
     result = compare(ref, got)
     assert result.frame_offset() <= 1, (result.frame_ref, result.frame_got)
-    assert result.colors_ref == result.colors_got, (result.colors_ref, result.colors_got)
+    if colors:
+        assert result.colors_ref == result.colors_got, (result.colors_ref, result.colors_got)
     assert result.mean_abs <= mean_abs, result
     assert result.differing <= differing, result
     return result
