@@ -355,7 +355,7 @@ class Image:
 
     def _occlude(self, out: np.ndarray) -> None:
         """Image::compute_SSAO on the shaded pixels ``out`` (buffer order): each drawn pixel
-        marches its depth buffer along SSAOSamples directions (jittered by one random number
+        marches the depth buffer along SSAOSamples directions (jittered by one random number
         per pixel, in pixel order) for the highest horizon within the SSAO radius, and is
         darkened by the mean occlusion. All pixels march together, one step at a time."""
         width, height = self.width, self.height
@@ -373,8 +373,9 @@ class Image:
         # the surface tangent draw_pixel keeps: (normal y, -normal x)
         sx, sy = self.normal[index, 1], -self.normal[index, 0]
         sin_t = -np.sqrt(sx * sx + sy * sy)
-        theta = np.array([self.random.uniform() for _ in range(len(index))]) \
-            * (math.pi / 12.0)
+        # LAMMPS 22 Jul 2025 draws a jitter for every pixel, drawn or not, in pixel order
+        uniform = self.random.uniform
+        theta = np.array([uniform() for _ in range(npixels)])[index] * (math.pi / 12.0)
         ao = np.zeros(len(index))
         for _ in range(samples):
             hx, hy = np.cos(theta), np.sin(theta)

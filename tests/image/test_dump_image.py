@@ -120,12 +120,7 @@ def test_pictures_agree(name, reference, tmp_path):
     got = pylmp_run(SCENES[name], tmp_path)
     assert got.error is None, got.error
     for fname in FILES[name]:
-        if name.startswith("ssao"):
-            # the occlusion pass follows image.cpp's compute_SSAO, yet its per-pixel
-            # jitter does not reproduce this LAMMPS's: shading agrees, darkening is close
-            assert_pictures_agree(ref.workdir / fname, got.workdir / fname, mean_abs=1.0,
-                                  differing=0.3, colors=False)
-        elif fname.endswith(".jpg"):
+        if fname.endswith(".jpg"):
             # both lossy at quality 85, by different encoders: close, not equal
             assert_pictures_agree(ref.workdir / fname, got.workdir / fname, mean_abs=2.0,
                                   differing=1.0)

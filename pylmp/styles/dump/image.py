@@ -6,8 +6,8 @@ a value or one diameter (adiam); the box edges, the axes and the sub-box (one ra
 are drawn as cylinders. The camera keywords view, center, up and zoom take numbers or
 equal-style variables (v_name), evaluated at every snapshot when any is a variable.
 
-ssao follows image.cpp's occlusion pass but its darkening differs slightly from LAMMPS's
-pictures (about 8% of pixels by a few levels); everything else matches pixel for pixel.
+fsaa renders at twice the size and writes the means of 2x2 pixels; ssao darkens by image.cpp's
+ambient occlusion pass.
 Not modelled (they say so): bonds (granular atoms have none: LAMMPS's own error), grid, line,
 tri, body and fix objects."""
 
