@@ -28,6 +28,8 @@ FILL_LIGHT = (math.pi / 6.0, 0.0, 0.45)
 BACK_LIGHT = (math.pi, math.pi / 12.0, 0.9)
 # how many fragments one batch of spheres may make (bounds the memory of a frame)
 _FRAGMENTS_PER_BATCH = 1 << 21
+# spheres reaching farther (in pixels) are drawn one by one over the picture's pixels only
+_LARGE_REACH = 256
 
 
 def _dot(a, b) -> float:
@@ -188,10 +190,25 @@ class Image:
         radius = 0.5 * diameters
         radsq = radius * radius
         pw = self.pixel_width
-        reach = np.trunc(radius / pw + 0.5).astype(np.int64) + 1
-        xc, yc, werr, herr = self._pixel_centre(xmap, ymap)
+        with np.errstate(invalid="ignore"):
+            reach_f = np.trunc(radius / pw + 0.5)
+        # a sphere of no size, or of none a number can hold, covers no pixel
+        drawable = np.isfinite(reach_f) & (reach_f >= 0.0) & np.isfinite(xmap) \
+            & np.isfinite(ymap)
+        reach = np.where(drawable, reach_f, -2.0).astype(np.int64) + 1
+        xc, yc, werr, herr = self._pixel_centre(np.where(drawable, xmap, 0.0),
+                                                np.where(drawable, ymap, 0.0))
+        # spheres larger than the picture: only the pixels on the picture
+        for i in np.flatnonzero(reach > _LARGE_REACH):
+            r = int(reach[i])
+            dx_range = np.arange(max(-r, -int(xc[i])), min(r, self.width - 1 - int(xc[i])) + 1)
+            dy_range = np.arange(max(-r, -int(yc[i])), min(r, self.height - 1 - int(yc[i])) + 1)
+            if len(dx_range) and len(dy_range):
+                dy, dx = (a.ravel() for a in np.meshgrid(dy_range, dx_range, indexing="ij"))
+                self._sphere_fragments(np.array([i]), dx, dy, xc, yc, werr, herr, dist,
+                                       radius, radsq, colors, orders)
         # spheres of one pixel reach share one stencil of pixel offsets
-        for r in np.unique(reach):
+        for r in np.unique(reach[(reach >= 0) & (reach <= _LARGE_REACH)]):
             group = np.flatnonzero(reach == r)
             offsets = np.arange(-r, r + 1)
             dy, dx = (a.ravel() for a in np.meshgrid(offsets, offsets, indexing="ij"))

@@ -79,6 +79,9 @@ SCENES = {
     "ssao": ATOMS + IMG + "type diameter size 160 120 ssao yes 4321 0.6" + RUN0,
     "ssao_run": ATOMS + "fix 1 all nve/sphere\n" + IMG.replace("100", "5")
                 + "type diameter size 120 100 ssao yes 77 0.3 zoom 1.5\nrun 10\n",
+    "huge_and_tiny": ATOMS + "create_atoms 1 single 2 2 2\nset atom 67 diameter 40.0\n"
+                     "set atom 1 diameter 0.01\n" + IMG + "type diameter size 120 100 zoom 4"
+                     + RUN0,
     "write_dump": ATOMS + "write_dump all image img.0.ppm type diameter size 150 120 "
                   "modify backcolor navy\n",
     "jpeg": ATOMS + IMG.replace("ppm", "jpg") + "type diameter size 200 160" + RUN0,

@@ -307,6 +307,8 @@ class DumpImage(DumpCustom):
         self._need(words, 2)
         lo, hi = words.bounds(1, self.system.atoms.ntypes)
         names = [name for name in words.word().split("/") if name]
+        if not names:
+            raise LammpsError("Invalid color in dump_modify command")
         for m, itype in enumerate(range(lo, hi + 1)):
             self.colortype[itype] = self._color(names[m % len(names)])
 
