@@ -6,6 +6,8 @@ import os
 import shutil
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from image_harness import lammps_runs, pylmp_run
 
 pytestmark = pytest.mark.lammps
@@ -168,3 +170,24 @@ def test_movie_pipes_ppm_frames(tmp_path, monkeypatch):
     frames = (tmp_path / "run" / "frames.ppm").read_bytes()
     pictures = b"".join((tmp_path / "run" / f"f.{step}.ppm").read_bytes() for step in range(4))
     assert frames == pictures
+
+
+WORDS = ["type", "element", "diameter", "x", "c_ke", "v_t", "atom", "adiam", "size", "view",
+         "center", "up", "zoom", "box", "axes", "subbox", "shiny", "fsaa", "ssao", "bond",
+         "acolor", "amap", "color", "backcolor", "boxcolor", "min", "max", "ca", "cf", "df",
+         "sa", "red", "blue", "white", "/", "red/", "*", "1*2", "yes", "no", "s", "d", "0", "1",
+         "2", "-1", "0.5", "180", "1e300", "nan", "inf", "-inf", "3"]
+
+
+@given(image=st.lists(st.sampled_from(WORDS), max_size=8),
+       modify=st.lists(st.sampled_from(WORDS), max_size=8))
+@settings(max_examples=60, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+def test_random_keywords_only_raise_pylmp_errors(image, modify, tmp_path):
+    """Any words after dump image and dump_modify: a picture or LAMMPS-style ERROR, never a
+    Python exception (pylmp_run lets only LammpsError through)."""
+    deck = (BASE + "compute ke all ke/atom\nvariable t equal 10\n"
+            + "dump 1 all image 1 a.*.ppm " + " ".join(["type", "type"] + image) + "\n")
+    if modify:
+        deck += "dump_modify 1 " + " ".join(modify) + "\n"
+    pylmp_run(deck + "run 0\n", tmp_path)
