@@ -106,7 +106,8 @@ SCENES["all_elements"] = _all_elements()
 
 # pictures each scene writes
 FILES = {name: ["img.0.ppm"] for name in SCENES}
-FILES["run"] = FILES["run_dynamic_view"] = FILES["ssao_run"] = ["img.0.ppm", "img.5.ppm", "img.10.ppm"]
+for name in ("run", "run_dynamic_view", "ssao_run"):
+    FILES[name] = ["img.0.ppm", "img.5.ppm", "img.10.ppm"]
 FILES["jpeg"] = ["img.0.jpg"]
 FILES["all_elements"] = ["img.0.ppm", "types.0.ppm"]
 
