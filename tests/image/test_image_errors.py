@@ -103,6 +103,11 @@ DECKS = {
     "color_missing": D + "type type\n" + M + "color foo 1 0",
     "framerate_on_image": D + "type type\n" + M + "framerate 2",
     "unknown_modify": D + "type type\n" + M + "foo 2",
+    "persp": D + "type type persp 0.5",
+    "amap_abs_cross": "dump 1 all image 10 a.*.ppm x type\n" + M
+                      + "amap min max ca 0.0 3 min blue 5 white max red\nrun 0",
+    "amap_static_map_ok_then_sort": "dump 1 all image 10 a.*.ppm x type\n" + M
+                                    + "amap 0 1 cf 0.0 2 min blue max red sort 1\nrun 0",
     "value_map_empty": "group none empty\ndump 1 none image 10 a.*.ppm x type\nrun 0",
     "movie_star": "dump 1 all movie 10 a.*.mp4 type type",
     "movie_percent": "dump 1 all movie 10 a%.mp4 type type",
