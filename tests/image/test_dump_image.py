@@ -6,6 +6,7 @@ type, value and adiam, thresh/region selections, 2d, several snapshots of a run,
 and the JPEG and PNG writers."""
 
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -104,11 +105,26 @@ def _all_elements() -> str:
 
 SCENES["all_elements"] = _all_elements()
 
+
+
+def _pour() -> str:
+    """LAMMPS's pour example, shortened: pictures of the pour and of the chute flow."""
+    deck = (Path(__file__).parents[2] / "inputs" / "in.pour").read_text()
+    deck = deck.replace("variable\tsteps index 25000", "variable\tsteps index 800")
+    first_run = "run\t\t${steps}\n"
+    assert first_run in deck
+    return deck.replace(first_run, "dump img all image 800 img.*.ppm type diameter "
+                        "size 200 200 zoom 1.3\n" + first_run, 1)
+
+
+SCENES["pour"] = _pour()
+
 # pictures each scene writes
 FILES = {name: ["img.0.ppm"] for name in SCENES}
 for name in ("run", "run_dynamic_view", "ssao_run"):
     FILES[name] = ["img.0.ppm", "img.5.ppm", "img.10.ppm"]
 FILES["jpeg"] = ["img.0.jpg"]
+FILES["pour"] = ["img.0.ppm", "img.800.ppm", "img.1600.ppm"]
 FILES["all_elements"] = ["img.0.ppm", "types.0.ppm"]
 
 
