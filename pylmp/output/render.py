@@ -154,16 +154,19 @@ class Image:
                 xf - xc, yf - yc)
 
     def _keep(self, pixel, depth, order) -> np.ndarray:
-        """Merge fragments into the depth buffer: a pixel takes the nearest fragment, or at
-        equal depth the one drawn first (Image::draw_pixel's test, in draw order). Returns
-        the fragments that won their pixel, whose normals and colours the caller stores.
-        The scratch buffers are touched only at the fragments' pixels."""
+        """Merge fragments into the depth buffer: a pixel takes the nearest fragment in front
+        of the camera, or at equal depth the one drawn first (Image::draw_pixel's test, in
+        draw order). Returns the indices of the fragments that won their pixel, whose
+        normals and colours the caller stores. The scratch buffers are touched only at the
+        fragments' pixels."""
+        front = np.flatnonzero(depth >= 0.0)
+        pixel, depth, order = pixel[front], depth[front], order[front]
         held_depth = self.depth[pixel]
         best = self._best
         best[pixel] = held_depth
         np.minimum.at(best, pixel, depth)
         best_here = best[pixel]
-        nearest = np.flatnonzero((depth == best_here) & (depth >= 0.0))
+        nearest = np.flatnonzero(depth == best_here)
         first = self._first
         first[pixel] = np.where(held_depth == best_here, self.order[pixel],
                                 np.iinfo(np.int64).max)
@@ -172,7 +175,7 @@ class Image:
         win = nearest[order_n == first[pixel_n]]
         self.depth[pixel[win]] = depth[win]
         self.order[pixel[win]] = order[win]
-        return win
+        return front[win]
 
     def draw_spheres(self, x: np.ndarray, colors: np.ndarray, diameters: np.ndarray,
                      orders: np.ndarray | None = None) -> None:

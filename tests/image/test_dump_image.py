@@ -83,6 +83,11 @@ SCENES = {
     "huge_and_tiny": ATOMS + "create_atoms 1 single 2 2 2\nset atom 67 diameter 40.0\n"
                      "set atom 1 diameter 0.01\n" + IMG + "type diameter size 120 100 zoom 4"
                      + RUN0,
+    "view_along_up": ATOMS + IMG + "type diameter size 120 100 view 90 0 up 1 0 0" + RUN0,
+    "pad_first": ATOMS + "fix 1 all nve/sphere\n" + IMG.replace("100", "7")
+                 + "type diameter size 80 60\ndump_modify d pad 4 first yes\nrun 10\n",
+    "camera_inside": ATOMS + IMG + "type diameter size 120 100 zoom 9 center s 0.9 0.9 0.9"
+                     + RUN0,
     "write_dump": ATOMS + "write_dump all image img.0.ppm type diameter size 150 120 "
                   "modify backcolor navy\n",
     "jpeg": ATOMS + IMG.replace("ppm", "jpg") + "type diameter size 200 160" + RUN0,
@@ -124,6 +129,7 @@ FILES = {name: ["img.0.ppm"] for name in SCENES}
 for name in ("run", "run_dynamic_view", "ssao_run"):
     FILES[name] = ["img.0.ppm", "img.5.ppm", "img.10.ppm"]
 FILES["jpeg"] = ["img.0.jpg"]
+FILES["pad_first"] = ["img.0000.ppm", "img.0007.ppm"]
 FILES["pour"] = ["img.0.ppm", "img.800.ppm", "img.1600.ppm"]
 FILES["all_elements"] = ["img.0.ppm", "types.0.ppm"]
 
