@@ -421,7 +421,7 @@ class AccurateStepper(RunExtra):
         # final_integrate kicked the extrapolated velocities: rebase the kick on v(n+1/2)
         atoms.v[:] -= vh - self._extra("v0")
         atoms.omega[:] -= wh - self._extra("w0")
-        timer = self.lmp.output.timer
+        timer = self.lmp.schedule.timer
         for _ in range(self.corrections):
             self._restore_history(self.saved_history)
             timer.stamp("Modify")

@@ -49,7 +49,7 @@ class TimeWeight(Weight):
         self.last = 0.0
 
     def apply(self, weights: np.ndarray) -> None:
-        sections = self.balance.lmp.output.timer.sections
+        sections = self.balance.lmp.schedule.timer.sections
         cost = -self.last + sections.get("Pair", 0.0) + sections.get("Neigh", 0.0)
         if cost <= 0.0 or len(weights) == 0:
             return

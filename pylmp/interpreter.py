@@ -176,7 +176,7 @@ class Interpreter:
         return self._neighbor
 
     @property
-    def output(self):
+    def schedule(self):
         """The thermo/dump output schedule, built on first use."""
         if self._output_schedule is None:
             from .output.schedule import OutputSchedule

@@ -66,7 +66,7 @@ class NeighList:
         self.tag = atoms.id[rows].copy()
         nall = n + self.nghost
         self.vall = np.zeros((nall, 3))
-        self.wall = np.zeros((nall, 3))
+        self.omegaall = np.zeros((nall, 3))
         self.dimension = system.dimension
         if with_pairs:
             self.first, self.jlist, self.touching = self.pairs(self.xall)
@@ -105,11 +105,11 @@ class NeighList:
             self.shift = self.direction * self.box.prd[self.swapdim]
         if self.vremap:
             dv, moving = self._deform_velocity_shift()
-            engine.forward_deforming(self.xall, self.vall, self.wall, atoms.x, atoms.v,
+            engine.forward_deforming(self.xall, self.vall, self.omegaall, atoms.x, atoms.v,
                                      atoms.omega, self.nlocal, self.src, self.swapdim,
                                      self.shift, dv, moving)
             return
-        engine.forward(self.xall, self.vall, self.wall, atoms.x, atoms.v, atoms.omega,
+        engine.forward(self.xall, self.vall, self.omegaall, atoms.x, atoms.v, atoms.omega,
                        self.nlocal, self.src, self.swapdim, self.shift)
 
     def _deform_velocity_shift(self):
@@ -133,7 +133,7 @@ class NeighList:
         compute between steps sees ghost atoms)."""
         self.xall[: self.nlocal] = atoms.x
         self.vall[: self.nlocal] = atoms.v
-        self.wall[: self.nlocal] = atoms.omega
+        self.omegaall[: self.nlocal] = atoms.omega
 
     def reverse(self, fall, tall) -> None:
         engine.reverse(fall, tall, self.nlocal, self.src)
@@ -357,7 +357,7 @@ class Neighbor:
             if fix.next_reneighbor == step:
                 return True
         # restart files are written on rebuild steps (an output stand-in may have none)
-        restart = getattr(self.lmp.output, "restart", None)
+        restart = getattr(self.lmp.schedule, "restart", None)
         if restart is not None and restart.active and restart.next == step:
             return True
         s = self.settings

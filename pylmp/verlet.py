@@ -35,7 +35,7 @@ def init(lmp) -> None:
     """lmp->init(): every style checks itself against the current scene, in LAMMPS's order
     (regions, pair, fixes, computes, neighbor, output)."""
     system = lmp.system
-    output = lmp.output   # built now if need be: it owns the thermo computes initialized below
+    output = lmp.schedule   # built now if need be: it owns the thermo computes initialized below
     for region in list(system.regions.values()):    # Domain::init
         region.init()
     if system.pair is not None:
@@ -53,7 +53,7 @@ def init(lmp) -> None:
 def setup(lmp, run: RunState, plan: Plan) -> None:
     """Verlet::setup: wrap, exchange, build neighbors, compute forces, fix setup, first output."""
     system = lmp.system
-    lmp.output.setup_banner(run)
+    lmp.schedule.setup_banner(run)
     # stand-in neighbor engines (tests without a pair style) have no cutoff: no sorting
     cutneighmax = getattr(lmp.neighbor, "cutneighmax", 0.0)
     domain.setup_sort(lmp, cutneighmax)
@@ -75,7 +75,7 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     for compute in system.computes.values():
         compute.setup()
     plan.call(SETUP)
-    lmp.output.setup(run)
+    lmp.schedule.setup(run)
 
 
 def force_clear(system) -> None:
@@ -86,7 +86,7 @@ def force_clear(system) -> None:
 def integrate(lmp, run: RunState, plan: Plan) -> None:
     """Verlet::run for run.nsteps steps."""
     box_change = domain.box_changes(lmp.system)
-    stamp = lmp.output.timer.stamp   # charges the time since the last stamp to a loop section
+    stamp = lmp.schedule.timer.stamp   # charges the time since the last stamp to a loop section
     progress = Progress(lmp, run.nsteps)
     try:
         for _ in range(run.nsteps):
@@ -101,7 +101,7 @@ def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
     """One Verlet step."""
     system = lmp.system
     neighbor = lmp.neighbor
-    output = lmp.output
+    output = lmp.schedule
     atoms = system.atoms
     pair = system.pair
     system.ntimestep += 1
@@ -165,15 +165,15 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
         if full_setup:
             setup(lmp, run_state, plan)
         else:
-            lmp.output.setup(run_state, memflag=False)
-        lmp.output.timer.start()
+            lmp.schedule.setup(run_state, memflag=False)
+        lmp.schedule.timer.start()
         integrate(lmp, run_state, plan)
-        lmp.output.timer.stop()
+        lmp.schedule.timer.stop()
         plan.call(POST_RUN)
         # Verlet::cleanup banks the elapsed time (Update::update_time): later times add to it
         system.atime = system.time
         system.atimestep = system.ntimestep
-        lmp.output.finish(run_state)
+        lmp.schedule.finish(run_state)
     except ArithmeticError as exc:   # a numba kernel divided by zero
         raise guards.arithmetic_error(lmp, exc) from None
     finally:

@@ -380,7 +380,7 @@ class InProcess:
             atoms.mask[np.asarray(ids, dtype=np.int64) - 1] |= bit
         self.system = system
         self.neighbor = Neighbor(self) if neighbor else _NoNeighbor()
-        self.output = _Recorder(self, every, fix_values)
+        self.schedule = _Recorder(self, every, fix_values)
         self.variables = EqualVariables(self, variables or {})
 
     def check_interrupt(self): ...
@@ -391,7 +391,7 @@ class InProcess:
 
     def run(self, nsteps: int) -> dict[int, dict[str, np.ndarray]]:
         run(self, nsteps)
-        return self.output.frames
+        return self.schedule.frames
 
 
 def in_process(scene: Grains, frame0, every=1, **options) -> InProcess:

@@ -34,7 +34,7 @@ def create_compute(lmp, args: list[str]):
 def _with_thermo_computes(lmp) -> None:
     """The output schedule (built on first use) creates thermo_temp, thermo_press and
     thermo_pe; LAMMPS has them from the start, before any compute of the deck."""
-    lmp.output
+    lmp.schedule
 
 
 @command("compute")

@@ -15,7 +15,7 @@ _DUMP_ID = re.compile(r"^[A-Za-z0-9_]+$")
 
 @command("thermo")
 def thermo(lmp, args: list[str]) -> None:
-    lmp.output.set_thermo(args)
+    lmp.schedule.set_thermo(args)
 
 
 @command("thermo_style")
@@ -23,18 +23,18 @@ def thermo_style(lmp, args: list[str]) -> None:
     if not lmp.system.box.defined:
         raise LammpsError("Thermo_style command before simulation box is defined"
                           + more_info(33))
-    lmp.output.create_thermo(args)
+    lmp.schedule.create_thermo(args)
 
 
 @command("thermo_modify")
 def thermo_modify(lmp, args: list[str]) -> None:
-    lmp.output.thermo.modify_params(args)
+    lmp.schedule.thermo.modify_params(args)
 
 
 def _create_dump(lmp, args: list[str], every: int | None = None):
     """Output::add_dump's checks and construction: dump ID group style N file args."""
     dump_id, group, style_name = args[0], args[1], args[2]
-    if lmp.output.find_dump(dump_id) is not None:
+    if lmp.schedule.find_dump(dump_id) is not None:
         raise LammpsError(f"Reuse of dump ID: {dump_id}")
     if lmp.system.groups.find(group) < 0:
         raise LammpsError(f"Could not find dump group ID: {group}")
@@ -56,14 +56,14 @@ def _create_dump(lmp, args: list[str], every: int | None = None):
 def dump(lmp, args: list[str]) -> None:
     if len(args) < 5:
         raise missing("dump")
-    lmp.output.add_dump(_create_dump(lmp, args))
+    lmp.schedule.add_dump(_create_dump(lmp, args))
 
 
 @command("dump_modify")
 def dump_modify(lmp, args: list[str]) -> None:
     if len(args) < 2:
         raise missing("dump_modify")
-    target = lmp.output.find_dump(args[0])
+    target = lmp.schedule.find_dump(args[0])
     if target is None:
         raise LammpsError(f"Could not find dump_modify ID: {args[0]}")
     target.modify_params(args[1:])
@@ -73,7 +73,7 @@ def dump_modify(lmp, args: list[str]) -> None:
 def undump(lmp, args: list[str]) -> None:
     if len(args) != 1:
         raise LammpsError("Illegal undump command")
-    lmp.output.delete_dump(args[0])
+    lmp.schedule.delete_dump(args[0])
 
 
 @command("write_dump")

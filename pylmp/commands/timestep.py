@@ -61,7 +61,7 @@ def reset_timestep(lmp, args: list[str]) -> None:
     system.atimestep = newstep
     if newtime is not None:
         system.atime = newtime
-    for part in (lmp.output, lmp.neighbor):
+    for part in (lmp.schedule, lmp.neighbor):
         reset = getattr(part, "reset_timestep", None)
         if reset is not None:
             reset(newstep)

@@ -59,7 +59,7 @@ def virial_fdotr(xall, fall, virial):
 
 
 @kernel
-def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear,
+def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first, jlist, shear,
                 touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally):
     """PairGranHooke::compute (model without history), PairGranHookeHistory::compute and
     PairGranHertzHistory::compute: the normal force plus tangential damping capped by Coulomb
@@ -92,7 +92,7 @@ def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jli
             rinv = 1.0 / r
             rsqinv = 1.0 / rsq
 
-            vnnr, _, _, vtr = law.relative_velocity(vall, wall, i, j, radi, radj, delx, dely,
+            vnnr, _, _, vtr = law.relative_velocity(vall, omegaall, i, j, radi, radj, delx, dely,
                                                     delz, rinv, rsqinv)
             meff = law.effective_mass(rmass, mask, i, j, freeze_bit)
             ccel, polyhertz = law.normal_force(model, r, rinv, rsqinv, radi, radj, radsum,
@@ -132,7 +132,7 @@ def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jli
 
 
 @kernel
-def pair_single(model, xall, vall, wall, radius, rmass, mask, pi, pj, rsqs, shears, fforce,
+def pair_single(model, xall, vall, omegaall, radius, rmass, mask, pi, pj, rsqs, shears, fforce,
                 svector, freeze_bit):
     """PairGranHooke::single, PairGranHookeHistory::single and PairGranHertzHistory::single
     for each (pi[m], pj[m]) at squared distance rsqs[m], with the pair's current shear
@@ -155,7 +155,7 @@ def pair_single(model, xall, vall, wall, radius, rmass, mask, pi, pj, rsqs, shea
         delx = xall[i, 0] - xall[j, 0]
         dely = xall[i, 1] - xall[j, 1]
         delz = xall[i, 2] - xall[j, 2]
-        vnnr, vn, vt, vtr = law.relative_velocity(vall, wall, i, j, radi, radj, delx, dely,
+        vnnr, vn, vt, vtr = law.relative_velocity(vall, omegaall, i, j, radi, radj, delx, dely,
                                                   delz, rinv, rsqinv)
         meff = law.effective_mass(rmass, mask, i, j, freeze_bit)
         ccel, polyhertz = law.normal_force(model, r, rinv, rsqinv, radi, radj, radsum, vnnr,

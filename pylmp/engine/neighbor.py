@@ -101,13 +101,13 @@ def owners(src, nlocal):
 
 
 @kernel
-def forward(xall, vall, wall, x, v, omega, nlocal, src, swapdim, shift):
+def forward(xall, vall, omegaall, x, v, omega, nlocal, src, swapdim, shift):
     """Owned rows from x, v, omega; ghost rows from their sources (CommBrick::forward_comm)."""
     for i in range(nlocal):
         for d in range(3):
             xall[i, d] = x[i, d]
             vall[i, d] = v[i, d]
-            wall[i, d] = omega[i, d]
+            omegaall[i, d] = omega[i, d]
     for g in range(src.shape[0]):
         k = nlocal + g
         s = src[g]
@@ -115,15 +115,15 @@ def forward(xall, vall, wall, x, v, omega, nlocal, src, swapdim, shift):
         for d in range(3):
             xall[k, d] = xall[s, d] + (shift[g] if d == dim else 0.0)
             vall[k, d] = vall[s, d]
-            wall[k, d] = wall[s, d]
+            omegaall[k, d] = omegaall[s, d]
 
 
 @kernel
-def forward_deforming(xall, vall, wall, x, v, omega, nlocal, src, swapdim, shift, dv, moving):
+def forward_deforming(xall, vall, omegaall, x, v, omega, nlocal, src, swapdim, shift, dv, moving):
     """forward for a box that deforms with ``remap v``: a ghost of an atom in the deforming
     group also gets the box's velocity difference dv[g] across the boundary it was made
     through (AtomVec::pack_comm_vel with deform_vremap)."""
-    forward(xall, vall, wall, x, v, omega, nlocal, src, swapdim, shift)
+    forward(xall, vall, omegaall, x, v, omega, nlocal, src, swapdim, shift)
     for g in range(src.shape[0]):
         if moving[g]:
             k = nlocal + g

@@ -51,7 +51,7 @@ def end(lmp, run, full: bool) -> None:
     timing breakdown, per-rank statistics and neighbor counts."""
     out = lmp.out
     system = lmp.system
-    timer = lmp.output.timer
+    timer = lmp.schedule.timer
     natoms = system.atoms.n
     time_loop = timer.wall
     cpu_loop = timer.cpu / time_loop * 100.0 if time_loop > 0.0 else 0.0

@@ -1,7 +1,7 @@
 """When output happens (src/output.cpp): thermo every N (or at steps an equal-style variable
 names) plus the last step of every run, each dump every N, and the step of the next output.
 
-The interpreter keeps one OutputSchedule as ``lmp.output``; like LAMMPS's Output it creates the
+The interpreter keeps one OutputSchedule as ``lmp.schedule``; like LAMMPS's Output it creates the
 computes thermo_temp, thermo_press and thermo_pe and starts with thermo_style one."""
 
 from __future__ import annotations

@@ -428,7 +428,7 @@ class Thermo:
                 raise LammpsError(f"Could not find thermo compute with ID {cid}")
             self.computes.append(compute)
         self.fixes = []
-        every = self.lmp.output.thermo_every
+        every = self.lmp.schedule.thermo_every
         for fid in self.fix_ids:
             fix = system.find_fix(fid)
             if fix is None:
@@ -520,7 +520,7 @@ class Thermo:
         self._invoke_computes()
         line = ""
         if self.lineflag == MULTILINE:
-            cpu = self.lmp.output.timer.elapsed() if flag else 0.0
+            cpu = self.lmp.schedule.timer.elapsed() if flag else 0.0
             line += MULTI_HEADER.format(system.ntimestep, cpu)
         for field, fmt in zip(self.active, self.formats):
             line += printf_one(fmt, field.value(field))
@@ -607,7 +607,7 @@ class Thermo:
 
     def _run(self):
         run = self.lmp.system.run_state
-        return run if run is not None else self.lmp.output.last_run
+        return run if run is not None else self.lmp.schedule.last_run
 
     def _elapsed(self, _=None):
         run = self._run()
@@ -625,7 +625,7 @@ class Thermo:
         return system.atime + (system.ntimestep - system.atimestep) * system.dt
 
     def _cpu(self, _=None):
-        return self.lmp.output.timer.elapsed() if self.firststep else 0.0
+        return self.lmp.schedule.timer.elapsed() if self.firststep else 0.0
 
     def _tpcpu(self, _=None):
         system = self.lmp.system
@@ -634,7 +634,7 @@ class Thermo:
             new_cpu = 0.0
             value = 0.0
         else:
-            new_cpu = self.lmp.output.timer.elapsed()
+            new_cpu = self.lmp.schedule.timer.elapsed()
             cpu_diff = new_cpu - self.last_tpcpu
             time_diff = new_time - self.last_time
             value = time_diff / cpu_diff if time_diff > 0.0 and cpu_diff > 0.0 else 0.0
@@ -648,7 +648,7 @@ class Thermo:
             new_cpu = 0.0
             value = 0.0
         else:
-            new_cpu = self.lmp.output.timer.elapsed()
+            new_cpu = self.lmp.schedule.timer.elapsed()
             cpu_diff = new_cpu - self.last_spcpu
             value = (new_step - self.last_step) / cpu_diff if cpu_diff > 0.0 else 0.0
         self.last_step = new_step
@@ -656,14 +656,14 @@ class Thermo:
         return value
 
     def _cpuuse(self, _=None):
-        return self.lmp.output.timer.cpu_use() if self.firststep else 0.0
+        return self.lmp.schedule.timer.cpu_use() if self.firststep else 0.0
 
     def _cpuremain(self, _=None):
         if not self.firststep:
             return 0.0
         run = self._run()
         step = self.lmp.system.ntimestep
-        return _div(self.lmp.output.timer.elapsed() * (run.last - step), float(step - run.first))
+        return _div(self.lmp.schedule.timer.elapsed() * (run.last - step), float(step - run.first))
 
     def _part(self, _=None):
         return 0
@@ -871,7 +871,7 @@ class Thermo:
 
 def _register_keywords() -> None:
     for name in KEYWORDS:
-        keyword(name)(lambda lmp, _name=name: lmp.output.thermo.evaluate_keyword(_name))
+        keyword(name)(lambda lmp, _name=name: lmp.schedule.thermo.evaluate_keyword(_name))
 
 
 _register_keywords()

@@ -64,4 +64,4 @@ def read_restart(lmp, args: list[str]) -> None:
 
 @command("restart")
 def restart(lmp, args: list[str]) -> None:
-    lmp.output.restart.create(args)
+    lmp.schedule.restart.create(args)

@@ -290,7 +290,7 @@ def restart_bytes(lmp, multiproc: int = 0) -> tuple[bytes, bytes]:
 def write(lmp, path: str) -> None:
     """WriteRestart::write to ``path`` (with '%': the base file and one per-proc file)."""
     system = lmp.system
-    thermo = lmp.output.thermo
+    thermo = lmp.schedule.thermo
     if system.natoms_lost and getattr(thermo, "lostflag", "error") == "error":
         raise LammpsError("Atom count is inconsistent, cannot write restart file")
     multiproc = 1 if "%" in path else 0

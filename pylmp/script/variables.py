@@ -340,7 +340,7 @@ class Variables:
 
         fn = KEYWORDS.get(word)
         if fn is None:
-            self.lmp.output   # building the output schedule registers the thermo keywords
+            self.lmp.schedule   # building the output schedule registers the thermo keywords
             fn = KEYWORDS.get(word)
         if fn is None:
             raise FormulaError(f"Invalid thermo keyword '{word}' in variable formula")
@@ -348,7 +348,7 @@ class Variables:
 
     def _compute(self, cid: str):
         self._require_box()
-        self.lmp.output   # the output schedule owns thermo_temp, thermo_press, thermo_pe
+        self.lmp.schedule   # the output schedule owns thermo_temp, thermo_press, thermo_pe
         compute = self.lmp.system.computes.get(cid)
         if compute is None:
             raise FormulaError(f"Invalid compute ID '{cid}' in variable formula")
@@ -450,7 +450,7 @@ class Variables:
         system = self.lmp.system
         run = system.run_state
         if run is None:
-            run = self.lmp.output.last_run
+            run = self.lmp.schedule.last_run
         if run is None:
             return system.ntimestep, 0, 0
         return system.ntimestep, run.begin, run.end

@@ -176,7 +176,7 @@ set type 2 diameter 2.0
 dump d all image 100 img.*.ppm type diameter
 """
     got = pylmp_run(deck, tmp_path)
-    snapshot = got.lmp.output.find_dump("d")
+    snapshot = got.lmp.schedule.find_dump("d")
     snapshot.init()
     snapshot.render()   # first call: imports, allocations
     start = time.perf_counter()

@@ -22,11 +22,11 @@ def pylmp_frames(scene, frames0, commands, nsteps, variables=None):
     cols = first.columns
     lmp = in_process(scene, first.data[:, cols.index("mass")],
                      first.data[:, cols.index("radius")], variables)
-    record = lmp.output.write
+    record = lmp.schedule.write
 
     def write(step):
         record(step)
-        frame = lmp.output.frames[step]
+        frame = lmp.schedule.frames[step]
         for cid, compute in lmp.system.computes.items():
             if compute.scalar_flag:
                 frame[f"c_{cid}"] = compute.compute_scalar()
@@ -34,7 +34,7 @@ def pylmp_frames(scene, frames0, commands, nsteps, variables=None):
                 for k, value in enumerate(compute.compute_vector()):
                     frame[f"c_{cid}[{k + 1}]"] = float(value)
 
-    lmp.output.write = write
+    lmp.schedule.write = write
     for line in commands:
         if line.split()[0] in MOTION_COMMANDS:
             lmp.command(line)

@@ -56,7 +56,7 @@ def test_rebuilds_and_statistics_match_lammps(name, tmp_path):
             "dangerous": str(neighbor.ndanger) if lmp.system.neighbor.check else "not checked",
             "neighbors": neighbor.total_neighbors(), "ghosts": neighbor.nghost}
     assert ours == theirs
-    assert max(scaled_errors(ref, lmp.output.frames).values()) <= 1e-10
+    assert max(scaled_errors(ref, lmp.schedule.frames).values()) <= 1e-10
 
 
 class ForcedRebuild(Fix):
@@ -163,6 +163,6 @@ def test_small_periodic_2d_box_with_many_images(tmp_path):
     for line in commands:
         lmp.command(line)
     lmp.run(100)
-    assert max(scaled_errors(ref, lmp.output.frames).values()) <= 1e-10
+    assert max(scaled_errors(ref, lmp.schedule.frames).values()) <= 1e-10
     assert summary(result.stdout)["ghosts"] == lmp.neighbor.nghost > 3 * len(x)
     assert np.all(np.diff(lmp.neighbor.list.first) >= 0)

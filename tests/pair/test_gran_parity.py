@@ -56,7 +56,7 @@ def test_trajectory_matches_lammps(style, damp, frozen, scene_name, tmp_path):
     commands = ["neighbor 0.004 bin"] + pair_commands(style, damp, frozen=frozen,
                                                         dimension=scene.dimension)
     ref, result, lmp = run_both(scene, commands, tmp_path)
-    ours = lmp.output.frames
+    ours = lmp.schedule.frames
     start = scaled_errors(ref, ours, steps=[0])
     assert start["f"] <= 1e-12 and start["torque"] <= 1e-12, start
     errors = scaled_errors(ref, ours)
@@ -77,7 +77,7 @@ def test_radii_spanning_twenty_fold_in_a_small_periodic_box(style, tmp_path):
     assert (hi - lo).min() < 2 * (2 * rad.max())
     commands = ["neighbor 0.01 bin"] + pair_commands(style, 1)
     ref, _, lmp = run_both(scene, commands, tmp_path)
-    errors = scaled_errors(ref, lmp.output.frames)
+    errors = scaled_errors(ref, lmp.schedule.frames)
     assert max(errors.values()) <= 1e-10, errors
 
 
@@ -88,13 +88,13 @@ def test_limit_damping_matches_lammps(tmp_path):
     style = "pair_style gran/hooke/history 2000.0 NULL 1000.0 NULL 0.5 1"
     commands = [style + " limit_damping", "pair_coeff * *", "fix 1 all nve/sphere"]
     ref, _, lmp = run_both(scene, commands, tmp_path)
-    errors = scaled_errors(ref, lmp.output.frames)
+    errors = scaled_errors(ref, lmp.schedule.frames)
     assert max(errors.values()) <= 1e-10, errors
     plain = in_process(scene, ref[0], 20)
     for line in [style] + commands[1:]:
         plain.command(line)
     plain.run(100)
-    assert scaled_errors(ref, plain.output.frames, steps=[100])["v"] > 1e-6
+    assert scaled_errors(ref, plain.schedule.frames, steps=[100])["v"] > 1e-6
 
 
 def test_shear_history_survives_a_second_pair_style_command(tmp_path):
@@ -106,7 +106,7 @@ def test_shear_history_survives_a_second_pair_style_command(tmp_path):
               "pair_style gran/hertz/history 20000.0 NULL 500.0 NULL 0.5 1", "pair_coeff * *",
               "run 20"]
     ref, _, lmp = run_both(scene, commands, tmp_path, script, every=10)
-    errors = scaled_errors(ref, lmp.output.frames)
+    errors = scaled_errors(ref, lmp.schedule.frames)
     assert max(errors.values()) <= 1e-10, errors
 
 
@@ -120,7 +120,7 @@ def test_two_types_and_exclusions_match_lammps(tmp_path):
                 "neigh_modify exclude type 1 2 exclude group small small"] + \
         pair_commands("gran/hertz/history", 1)
     ref, _, lmp = run_both(scene, commands, tmp_path)
-    errors = scaled_errors(ref, lmp.output.frames)
+    errors = scaled_errors(ref, lmp.schedule.frames)
     assert max(errors.values()) <= 1e-10, errors
     nlist = lmp.neighbor.list
     ti = np.repeat(nlist.type[: nlist.nlocal], np.diff(nlist.first))
@@ -137,7 +137,7 @@ def test_omp_suffix_is_the_same_style(style, tmp_path):
     commands = ["neighbor 0.004 bin"] + [line.replace(style, style + "/omp")
                                          for line in pair_commands(style, 1)]
     ref, result, lmp = run_both(scene, commands, tmp_path)
-    errors = scaled_errors(ref, lmp.output.frames)
+    errors = scaled_errors(ref, lmp.schedule.frames)
     assert max(errors.values()) <= 1e-10, errors
     block = lmp.neighbor.info_block()
     assert block in result.stdout and f"pair {style}/omp" in block

@@ -212,7 +212,7 @@ class GranularPair(Pair):
 
     def kernel(self, nlist, fall, tall, shearupdate: bool, tally: bool) -> None:
         """The style's force kernel; ``tally``: sum the pair virial into self.virial."""
-        contact.pair_forces(self.model, nlist.xall, nlist.vall, nlist.wall, nlist.radius,
+        contact.pair_forces(self.model, nlist.xall, nlist.vall, nlist.omegaall, nlist.radius,
                             nlist.rmass, nlist.mask, nlist.nlocal, nlist.first, nlist.jlist,
                             self.shear, self.touch, fall, tall, self.dt, self.freeze_bit,
                             nlist.newton, shearupdate, self.virial, tally)
@@ -257,7 +257,7 @@ class GranularPair(Pair):
         shears = self.pair_shears(nlist, pi, pj) if self.history else np.zeros((0, 3))
         fforce = np.zeros(len(pi))
         svector = np.zeros((len(pi), self.single_extra))
-        contact.pair_single(self.model, nlist.xall, nlist.vall, nlist.wall, nlist.radius,
+        contact.pair_single(self.model, nlist.xall, nlist.vall, nlist.omegaall, nlist.radius,
                             nlist.rmass, nlist.mask, pi, pj, rsq, shears, fforce, svector,
                             self.freeze_bit)
         return fforce, svector
