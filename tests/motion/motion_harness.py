@@ -4,8 +4,8 @@ velocity), and computes' scalars and vectors recorded each step beside the fixes
 
 from fix_harness import (
     PYLMP_COMMANDS,
-    InProcess,
     Scene,
+    in_process,
     lammps_frames,
     worst_scaled_error,
 )
@@ -20,13 +20,13 @@ def pylmp_frames(scene, frames0, commands, nsteps, variables=None):
     c_ID[k] of every compute with a scalar or vector."""
     first = frames0[0]
     cols = first.columns
-    lmp = InProcess(scene, first.data[:, cols.index("mass")],
-                    first.data[:, cols.index("radius")], variables)
-    record = lmp.output.write
+    lmp = in_process(scene, first.data[:, cols.index("mass")],
+                     first.data[:, cols.index("radius")], variables)
+    record = lmp.schedule.write
 
     def write(step):
         record(step)
-        frame = lmp.output.frames[step]
+        frame = lmp.schedule.frames[step]
         for cid, compute in lmp.system.computes.items():
             if compute.scalar_flag:
                 frame[f"c_{cid}"] = compute.compute_scalar()
@@ -34,7 +34,7 @@ def pylmp_frames(scene, frames0, commands, nsteps, variables=None):
                 for k, value in enumerate(compute.compute_vector()):
                     frame[f"c_{cid}[{k + 1}]"] = float(value)
 
-    lmp.output.write = write
+    lmp.schedule.write = write
     for line in commands:
         if line.split()[0] in MOTION_COMMANDS:
             lmp.command(line)
