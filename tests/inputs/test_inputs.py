@@ -18,6 +18,9 @@ SHORT = {
     "in.chute": {"steps": 1500, "every": 100},
     "in.restitution": {},
     "in.compress": {"steps": 2000, "every": 200},
+    "in.granregion.box": {"steps": 600},
+    "in.granregion.funnel": {"nfill": 400, "nsettle": 100, "nflow": 100, "logfreq": 100},
+    "in.granregion.mixer": {"npour": 400, "nmix": 200, "logfreq": 100},
 }
 
 
@@ -46,7 +49,9 @@ def test_deck_thermo_matches_lammps(name, runs):
     ref, ours = runs(name)
     assert ref.returncode == 0, ref.stdout[-2000:]
     assert ours.returncode == 0, ours.stdout[-2000:] + ours.stderr[-2000:]
-    ref_rows, our_rows = thermo_tables(ref.log), thermo_tables(ours.log)
+    # a CPU column (the granregion decks print one) is the machine's, never the engine's
+    ref_rows, our_rows = ([{k: v for k, v in row.items() if k != "CPU"} for row in
+                           thermo_tables(run.log)] for run in (ref, ours))
     assert ref_rows, "LAMMPS printed no thermo"
     for r, o in zip(ref_rows, our_rows):
         assert o == r, f"first difference at step {r['Step']}: {o} vs {r}"
