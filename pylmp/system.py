@@ -114,6 +114,7 @@ class Atoms:
         self._cap = 0
         self._data: dict[str, np.ndarray] = {}
         self.extra: dict[str, np.ndarray] = {}  # fix-owned per-atom columns (grown in step)
+        self.extra_count = 0   # columns named so far (extra_name)
         self.reserve(capacity)
         self.next_id_hint = 1
         # Atom::sort settings (atom_modify sort Nfreq binsize) and the next step to sort on
@@ -164,6 +165,12 @@ class Atoms:
     def permute(self, order: np.ndarray) -> None:
         for arr in list(self._data.values()) + list(self.extra.values()):
             arr[: self.n] = arr[order]
+
+    def extra_name(self, owner: str) -> str:
+        """A column name no other column has: a fix redefined under the same ID is built
+        before the old one is deleted, so each instance names its columns afresh."""
+        self.extra_count += 1
+        return f"{owner}#{self.extra_count}"
 
     def add_extra(self, name: str, dtype, width: int = 0) -> np.ndarray:
         if name not in self.extra:

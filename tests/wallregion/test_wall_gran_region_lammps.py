@@ -108,5 +108,5 @@ def test_grains_in_region_walls_match_lammps(region, model, runs, record_propert
     assert contacts <= 1e-10, contacts
     if region == "corner" and model == "hooke/history":
         # grains held by two or three faces at the end: several slots per atom were in use
-        slots = next(v for k, v in got.atoms.extra.items() if k.endswith(":ncontact"))
+        slots = next(v for k, v in got.atoms.extra.items() if k.endswith(" ncontact"))
         assert slots[: got.atoms.n].max() >= 2

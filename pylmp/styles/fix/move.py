@@ -119,9 +119,8 @@ class FixMove(Fix):
         # xoriginal follows the atoms through sorts and deletions; known marks the atoms whose
         # origin is set (atoms created later are zero-filled, so unknown until seen)
         atoms = system.atoms
-        # named per instance: a fix replacing this one (same ID) is built before it is deleted
-        self.xorig_name = f"fix_move_{fix_id}_{id(self)}_xoriginal"
-        self.known_name = f"fix_move_{fix_id}_{id(self)}_known"
+        self.xorig_name = atoms.extra_name(f"fix move {fix_id} xoriginal")
+        self.known_name = atoms.extra_name(f"fix move {fix_id} known")
         xorig = atoms.add_extra(self.xorig_name, np.float64, 3)
         known = atoms.add_extra(self.known_name, np.bool_)
         motion.unmap(atoms.x, atoms.image, system.box.prd, xorig, atoms.mask, self.groupbit)

@@ -78,14 +78,14 @@ class FixWallGran(Fix):
             self.peratom_flag = True
             self.size_peratom_cols = CONTACT_COLS
             self.peratom_freq = 1
-            self.peratom_name = f"{self.style_name}:{fix_id}:{id(self)}:contacts"
+            self.peratom_name = self.system.atoms.extra_name(f"{self.style_name} {fix_id} contacts")
             self.system.atoms.add_extra(self.peratom_name, np.float64, CONTACT_COLS)
         self.stores_per_atom = self.use_history or self.contacts
 
     def _allocate_history(self) -> None:
         """One shear history per atom (FixWallGran's history_one)."""
         if self.use_history:
-            self.history_name = f"wall/gran:{self.id}:{id(self)}"
+            self.history_name = self.system.atoms.extra_name(f"{self.style_name} {self.id} history")
             self.system.atoms.add_extra(self.history_name, np.float64, 3)
         else:
             self.no_history = np.zeros((0, 3))

@@ -107,6 +107,7 @@ class FixWallGranRegion(FixWallGran):
             raise LammpsError(f"Region {self.idregion} for fix wall/gran/region does not exist")
         self.region = region
         self.motion_reset = False
+        self.column_tag = self.system.atoms.extra_name(f"wall/gran/region {fix_id}")
         self._size_slots(region_tmax(region))
 
     def _allocate_history(self) -> None:
@@ -120,10 +121,10 @@ class FixWallGranRegion(FixWallGran):
         if not self.use_history:
             return
         atoms = self.system.atoms
-        tag = f"wall/gran/region:{self.id}:{id(self)}"
-        self.ncontact_name = tag + ":ncontact"
-        self.walls_name = tag + ":walls"
-        self.history_name = tag + ":history"
+        tag = self.column_tag
+        self.ncontact_name = tag + " ncontact"
+        self.walls_name = tag + " walls"
+        self.history_name = tag + " history"
         atoms.add_extra(self.ncontact_name, np.int64)
         old_walls = atoms.extra.pop(self.walls_name, None)
         old_history = atoms.extra.pop(self.history_name, None)
