@@ -113,17 +113,19 @@ class ListRequest:
     """A neighbor list some style asks for (NeighRequest): what the info block reports."""
 
     def __init__(self, requestor, kind: str, name: str, occasional: bool, history: bool,
-                 size: bool):
+                 size: bool, full: bool = False):
         self.requestor = requestor
         self.kind = kind
         self.name = name
         self.occasional = occasional
         self.history = history
         self.size = size
+        self.full = full
 
     def same_as(self, other: "ListRequest") -> bool:
         return (self.requestor is other.requestor and self.occasional == other.occasional
-                and self.history == other.history and self.size == other.size)
+                and self.history == other.history and self.size == other.size
+                and self.full == other.full)
 
 
 class Neighbor:
@@ -210,8 +212,10 @@ class Neighbor:
                                         True))
         for compute in system.computes.values():
             if getattr(compute, "neighbor_request", False):
+                # a full list (compute coord/atom) is by type cutoff, never with sizes
+                full = getattr(compute, "neighbor_full", False)
                 requests.append(ListRequest(compute, "compute", compute.style_name, True,
-                                            False, pair is not None))
+                                            False, pair is not None and not full, full))
         return requests
 
     def _same_report(self, report) -> bool:
@@ -250,7 +254,7 @@ class Neighbor:
             if copies[k] is not None:
                 head += f", copy from ({copies[k] + 1})"
             lines.append(head)
-            attrs = ["half", "newton on" if newton else "newton off"]
+            attrs = ["full" if req.full else "half", "newton on" if newton else "newton off"]
             if req.size:
                 attrs.append("size")
             if req.history:
@@ -260,6 +264,12 @@ class Neighbor:
             lines.append("      attributes: " + ", ".join(attrs))
             if copies[k] is not None:
                 build, stencil, binning = "copy", "none", "none"
+            elif req.full:
+                if s.style == "nsq":
+                    build, stencil, binning = "full/nsq", "none", "none"
+                else:
+                    build, stencil = "full/bin/atomonly", f"full/bin/{system.dimension}d"
+                    binning = "standard"
             elif s.style == "nsq":
                 build = f"half/{'size/' if req.size else ''}nsq/{newton_word}"
                 stencil, binning = "none", "none"
@@ -281,7 +291,8 @@ class Neighbor:
             source = None
             if not req.history:
                 for j, other in enumerate(self.requests):
-                    if j == k or other.occasional or other.history or other.size != req.size:
+                    if (j == k or other.occasional or other.history or other.size != req.size
+                            or other.full != req.full):
                         continue
                     if req.occasional or j < k:
                         source = j
@@ -388,6 +399,14 @@ class Neighbor:
         if self.list is None or self.lmp.system.pair is None:
             return 0
         return self.list.npairs
+
+    def total_full_neighbors(self) -> int | None:
+        """Neighbor::get_nneigh_full: pairs in the first full list (a compute's occasional
+        list, 0 if not built yet); None when no style asked for a full list."""
+        for req in self.requests:
+            if req.full:
+                return req.requestor.full_list_size()
+        return None
 
     @property
     def nghost(self) -> int:

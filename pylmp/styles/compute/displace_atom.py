@@ -1,0 +1,95 @@
+"""compute ID group displace/atom [refresh v_name]: per atom of the group, dx dy dz and |d|
+from its unwrapped position when the compute was defined; 0 for atoms outside the group
+(src/compute_displace_atom.cpp).
+
+LAMMPS keeps the original positions in a fix STORE/PERATOM; pylmp keeps them in a per-atom
+column that follows the atoms. ``refresh`` names an atom-style variable; a dump's
+``dump_modify refresh c_ID`` would reset the original positions of the atoms where it is
+nonzero (``refresh()``), and pylmp's dumps do not model dump_modify refresh, so as in LAMMPS
+without it the keyword changes nothing. LAMMPS sets the original position of an atom created
+later (fix pour, create_atoms) at its creation; pylmp has no hook there, so such atoms stop
+the compute with an error rather than a wrong displacement."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...errors import LammpsError
+from ...output import values
+from ...registry import style
+from .common import LammpsCompute
+
+
+@style("compute", "displace/atom")
+class ComputeDisplaceAtom(LammpsCompute):
+    peratom_flag = True
+    size_peratom_cols = 4
+
+    def __init__(self, lmp, compute_id, group, args):
+        super().__init__(lmp, compute_id, group, args)
+        self.refresh_var: str | None = None
+        iarg = 0
+        while iarg < len(args):
+            if args[iarg] == "refresh":
+                if iarg + 2 > len(args):
+                    raise LammpsError("Illegal compute displace/atom command")
+                self.refresh_var = args[iarg + 1]
+                iarg += 2
+            else:
+                raise LammpsError("Illegal compute displace/atom command")
+        if self.refresh_var is not None:
+            if not values.variable_exists(lmp, self.refresh_var):
+                raise LammpsError("Variable name for compute displace/atom does not exist")
+            if not values.variable_is_atom_style(lmp, self.refresh_var):
+                raise LammpsError("Compute displace/atom variable is not atom-style variable")
+        self.store_name = f"{compute_id}_COMPUTE_STORE"
+        self.known_name = f"{compute_id}_COMPUTE_STORE:known"
+        atoms = self.system.atoms
+        original = atoms.add_extra(self.store_name, np.float64, 3)
+        known = atoms.add_extra(self.known_name, np.bool_)
+        inside = (atoms.mask & self.groupbit) != 0
+        original[:] = 0.0
+        original[inside] = self._unwrapped()[inside]
+        known[:] = True
+
+    def _unwrapped(self) -> np.ndarray:
+        """Domain::unmap for an orthogonal box: x + image * prd."""
+        atoms = self.system.atoms
+        prd = self.system.box.prd
+        return atoms.x + atoms.image.astype(np.float64) * prd
+
+    def _store(self):
+        atoms = self.system.atoms
+        return atoms.extra[self.store_name][: atoms.n], atoms.extra[self.known_name][: atoms.n]
+
+    def init(self) -> None:
+        super().init()
+        if self.refresh_var is not None and not values.variable_exists(self.lmp,
+                                                                        self.refresh_var):
+            raise LammpsError("Variable name for compute displace/atom does not exist")
+
+    def compute_peratom(self) -> np.ndarray:
+        system = self.system
+        self.invoked_peratom = system.ntimestep
+        original, known = self._store()
+        if not known.all():
+            raise LammpsError(
+                f"Compute displace/atom {self.id}: atoms created after the compute was defined "
+                "(their original position is set at creation in LAMMPS) exist in LAMMPS but "
+                "are not modelled by pylmp")
+        atoms = system.atoms
+        d = self._unwrapped() - original
+        out = np.zeros((atoms.n, 4))
+        inside = (atoms.mask & self.groupbit) != 0
+        out[inside, :3] = d[inside]
+        dd = d[inside]
+        out[inside, 3] = np.sqrt(dd[:, 0] * dd[:, 0] + dd[:, 1] * dd[:, 1]
+                                 + dd[:, 2] * dd[:, 2])
+        return out
+
+    def refresh(self) -> None:
+        """Reset the original position of atoms where the refresh variable is nonzero."""
+        original, _ = self._store()
+        flags = values.atom_variable(self.lmp, self.refresh_var, self.groupbit)
+        chosen = np.asarray(flags) != 0.0
+        original[chosen] = self._unwrapped()[chosen]
