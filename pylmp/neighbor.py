@@ -51,6 +51,9 @@ class NeighList:
         self.xall, self.src, self.swapdim, self.shift = engine.borders(
             atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
         self.nghost = len(self.src)
+        # the positions the bins were laid with: occasional lists built later search these
+        # bins (LAMMPS bins atoms only at a rebuild) while measuring current distances
+        self.xbuild = self.xall.copy()
         owner = engine.owners(self.src, n)
         rows = np.concatenate([np.arange(n), owner])
         self.radius = atoms.radius[rows].copy()

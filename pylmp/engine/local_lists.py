@@ -79,6 +79,28 @@ def build_full(xall, types, mask, nlocal, cutneighsq, cutmax, ex_type, ex1, ex2)
 
 
 @njit(cache=True)
+def within_size_cutoff(first, jlist, xall, radius, nlocal, skin):
+    """The entries of a candidate list within radi + radj + skin at positions xall, in the
+    candidates' order (npair half/size's acceptance test)."""
+    kept_first = np.zeros(nlocal + 1, np.int64)
+    kept = np.empty(jlist.shape[0], np.int64)
+    m = 0
+    for i in range(nlocal):
+        for k in range(first[i], first[i + 1]):
+            j = jlist[k]
+            delx = xall[i, 0] - xall[j, 0]
+            dely = xall[i, 1] - xall[j, 1]
+            delz = xall[i, 2] - xall[j, 2]
+            rsq = delx * delx + dely * dely + delz * delz
+            cut = radius[i] + radius[j] + skin
+            if rsq <= cut * cut:
+                kept[m] = j
+                m += 1
+        kept_first[i + 1] = m
+    return kept_first, kept[:m].copy()
+
+
+@njit(cache=True)
 def count_contacts(first, jlist, xall, radius, mask, nlocal, groupbit, jgroupbit):
     """ComputeContactAtom::compute_peratom over a half list: per row of xall (owned and
     ghost), the touching partners (rsq <= (radi + radj)^2) in group2 of atoms in the group."""

@@ -30,7 +30,13 @@ def current_list(lmp, what: str):
 
 
 class HalfList:
-    """A compute's occasional half/size list."""
+    """A compute's occasional half/size list. LAMMPS builds it over the bins of the last
+    rebuild (atoms binned where they were then) with current distances, so the order of each
+    atom's neighbors follows the old bins: the candidates are every atom of the stencil's bins
+    at the rebuild positions (the perpetual list's search with an unbounded skin), kept when
+    within radi + radj + skin now. (With newton on, ghosts in an atom's own bin are chosen by
+    their rebuild positions rather than current ones: they differ only if such a ghost and the
+    atom swapped sides in z, y or x since the rebuild.)"""
 
     def __init__(self):
         self._built_on = None
@@ -41,10 +47,22 @@ class HalfList:
         if pair is not None and not pair.history:
             return nlist.first, nlist.jlist
         if self._built_on is not nlist:
-            first, jlist, _ = nlist.pairs(nlist.xall)
-            self._list = (first, jlist)
+            self._list = self._build(nlist)
             self._built_on = nlist
         return self._list
+
+    @staticmethod
+    def _build(nlist):
+        if nlist.nsq:   # no bins: the order is the atoms' own
+            first, jlist, _ = nlist.pairs(nlist.xall)
+            return first, jlist
+        ex_type, ex1, ex2 = nlist.exclusions
+        first, jlist, _ = neigh_engine.build_half_size(
+            nlist.xbuild, nlist.radius, nlist.type, nlist.mask, nlist.nlocal, math.inf,
+            nlist.newton, nlist.dimension, ex_type, ex1, ex2, nlist.boxlo, nlist.boxhi,
+            nlist.cutneighmax, nlist.cutghost, nlist.binsize, 0)
+        return local_lists.within_size_cutoff(first, jlist, nlist.xall, nlist.radius,
+                                               nlist.nlocal, nlist.skin)
 
 
 class FullList:

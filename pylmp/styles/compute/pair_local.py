@@ -6,8 +6,9 @@ tangential relative velocity). Optional keyword: cutoff type (pairs within the t
 cutoff, the default) or cutoff radius (touching pairs only).
 
 Like LAMMPS, the pairs come from a neighbor list of their own built on the first invocation
-after each reneighboring, or from the pair style's list when that list is the same (pair
-styles without history); owned-ghost pairs count once with newton off.
+after each reneighboring over that reneighboring's bins, or from the pair style's list when
+that list is the same (pair styles without history); owned-ghost pairs count once with newton
+off.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from ...engine import neighbor as neigh_engine
 from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute
+from .occasional import HalfList
 
 _VALUES = ("dist", "dx", "dy", "dz", "eng", "force", "fx", "fy", "fz")
 
@@ -54,8 +56,7 @@ class ComputePairLocal(LammpsCompute):
         self.size_local_cols = 0 if len(self.values) == 1 else len(self.values)
         self.singleflag = any(v != "dist" for v in self.values)
         self.pairs = np.zeros((0, 2), np.int64)   # atom IDs (I, J) of each row
-        self._built_on = None                     # the perpetual list our list was made from
-        self._list = None
+        self._half = HalfList()
         self.invoked_local = -1
 
     def _read_cutoff(self, words: Words) -> None:
@@ -76,15 +77,8 @@ class ComputePairLocal(LammpsCompute):
 
     def _neighbors(self, nlist):
         """(first, jlist): the pair style's list when it has no history, else our own
-        occasional list, built once per reneighboring from the positions at that time."""
-        pair = self.system.pair
-        if pair is not None and not pair.history:
-            return nlist.first, nlist.jlist
-        if self._built_on is not nlist:
-            first, jlist, _ = nlist.pairs(nlist.xall)
-            self._list = (first, jlist)
-            self._built_on = nlist
-        return self._list
+        occasional list, built once per reneighboring (pylmp.styles.compute.occasional)."""
+        return self._half.get(self.lmp, nlist)
 
     def compute_local(self) -> np.ndarray:
         """One row per pair: a vector when one value is asked for, else an (n, k) array."""
