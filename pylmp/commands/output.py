@@ -86,6 +86,8 @@ def write_dump(lmp, args: list[str]) -> None:
         raise missing("write_dump")
     modindex = args.index("modify") if "modify" in args else len(args)
     snapshot = _create_dump(lmp, ["WRITE_DUMP"] + args[:modindex], every=1)
+    if hasattr(snapshot, "multifile_override"):   # dump cfg: one file without a "*"
+        snapshot.multifile_override = True
     if modindex < len(args):
         snapshot.modify_params(args[modindex + 1:])
     if lmp.system.first_run and not noinit:

@@ -222,6 +222,10 @@ class Dump:
 
     # -- run setup --------------------------------------------------------------------------
     def init(self) -> None:
+        if not self.sort_flag and not self.has_ids():
+            self.lmp.out.warning(f"Dump {self.id} includes no atom IDs and is not sorted by "
+                                 "ID. This may complicate post-processing tasks or "
+                                 "visualization")
         self.init_style()
         if self.sort_flag and self.sortcol > self.size_one:
             raise LammpsError(f"Dump sort column index {self.sortcol} is invalid")
@@ -235,6 +239,11 @@ class Dump:
 
     def init_style(self) -> None:
         raise NotImplementedError
+
+    def has_ids(self) -> bool:
+        """Whether each line names its atom (Dump's has_id; a dump without ids and unsorted
+        draws LAMMPS's warning at each init)."""
+        return True
 
     def openfile(self) -> None:
         if self.multifile:

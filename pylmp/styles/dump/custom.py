@@ -41,7 +41,7 @@ class DumpCustom(Dump):
     def __init__(self, lmp, dump_id, group, every, filename, args):
         super().__init__(lmp, dump_id, group, every, filename, args)
         if not args:
-            raise LammpsError("No dump custom arguments specified")
+            raise LammpsError(f"No dump {self.style_name} arguments specified")
         self.fields = [self._parse(word) for word in expand_args(lmp, args, peratom=True)]
         self.size_one = len(self.fields)
         self.format_int_user = ""
@@ -60,30 +60,30 @@ class DumpCustom(Dump):
             raise LammpsError("Dumping an atom property that isn't allocated")
         m = _REFERENCE.match(word)
         if m is None:
-            raise LammpsError(f"Invalid attribute {word} in dump custom command")
+            raise LammpsError(f"Invalid attribute {word} in dump {self.style_name} command")
         kind, name, index = m.group(1), m.group(2), int(m.group(3) or 0)
         system = self.system
         if kind in "cf":
             what = "compute" if kind == "c" else "fix"
             source = system.computes.get(name) if kind == "c" else system.find_fix(name)
             if source is None:
-                raise LammpsError(f"Could not find dump custom {what} ID: {name}")
+                raise LammpsError(f"Could not find dump {self.style_name} {what} ID: {name}")
             if not getattr(source, "peratom_flag", False):
-                raise LammpsError(f"Dump custom {what} {name} does not compute per-atom info")
+                raise LammpsError(f"Dump {self.style_name} {what} {name} does not compute per-atom info")
             cols = getattr(source, "size_peratom_cols", 0)
             if index == 0 and cols > 0:
                 raise LammpsError(
-                    f"Dump custom {what} {name} does not calculate per-atom vector")
+                    f"Dump {self.style_name} {what} {name} does not calculate per-atom vector")
             if index > 0 and cols == 0:
-                raise LammpsError(f"Dump custom {what} {name} does not calculate per-atom array")
+                raise LammpsError(f"Dump {self.style_name} {what} {name} does not calculate per-atom array")
             if index > cols:
-                raise LammpsError(f"Dump custom {what} {name} vector is accessed out-of-range"
+                raise LammpsError(f"Dump {self.style_name} {what} {name} vector is accessed out-of-range"
                                   + more_info(20))
         else:
             if not values.variable_exists(self.lmp, name):
-                raise LammpsError(f"Could not find dump custom variable name {name}")
+                raise LammpsError(f"Could not find dump {self.style_name} variable name {name}")
             if not values.variable_is_atom_style(self.lmp, name):
-                raise LammpsError(f"Dump custom variable {name} is not atom-style variable")
+                raise LammpsError(f"Dump {self.style_name} variable {name} is not atom-style variable")
         return Column(word, FLOAT, kind, name, index)
 
     # -- dump_modify ------------------------------------------------------------------------
@@ -183,6 +183,9 @@ class DumpCustom(Dump):
 
     def column_words(self) -> list[str]:
         return [field.word for field in self.fields]
+
+    def has_ids(self) -> bool:
+        return any(field.word == "id" for field in self.fields)
 
     def _values(self, column: Column) -> np.ndarray:
         system = self.system
