@@ -144,13 +144,8 @@ class DumpLocal(Dump):
             if not field.source or key in data:
                 continue
             if field.source == "c":
-                compute = system.computes[field.name]
-                # between runs only a compute already invoked on this step may be dumped
-                # (its values are the same when computed again from the same state)
-                if (system.run_state is None
-                        and getattr(compute, "invoked_local", -1) != system.ntimestep):
-                    raise LammpsError("Compute used in dump between runs is not current")
-                data[key] = compute.compute_local()
+                # LAMMPS 22 Jul 2025 invokes local computes between runs too (write_dump)
+                data[key] = system.computes[field.name].compute_local()
             else:
                 data[key] = system.find_fix(field.name).compute_local()
         nrows = {len(values) for values in data.values()}
