@@ -1,0 +1,135 @@
+"""compute contact/atom, coord/atom, displace/atom, property/local (with pair/local), dump
+local, dump cfg and write_dump of every dump style, against LAMMPS 22 Jul 2025 on a falling,
+drifting pile of two grain sizes (216 grains, 400 steps, 44 neighbor rebuilds, grains crossing
+the periodic sides): every dump file byte-identical (per-atom values at %.17g), the thermo
+rows (compute reduce over contact/atom and displace/atom), the neighbor list info block and
+the neighbor totals identical. Variants: newton off and on, nsq lists, a pair style without
+history (whose list the computes share)."""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parents[1] / "setup"))
+from setup_harness import lammps_runs, pylmp_run  # noqa: E402
+
+pytestmark = pytest.mark.lammps
+
+SCENE = """units lj
+atom_style sphere
+boundary p p fm
+newton {newton}
+comm_modify vel yes
+region box block 0 6 0 6 0 10
+create_box 2 box
+lattice sc 1.0
+region fill block 0 6 0 6 0.5 6.5
+create_atoms 1 region fill
+set type 1 type/fraction 2 0.4 12345
+set type 1 diameter 0.95
+set type 2 diameter 0.8
+set group all density 1.0
+velocity all create 1.0 4928 loop geom
+velocity all set 2.0 NULL NULL sum yes
+pair_style {pair} 2000.0 NULL 50.0 NULL 0.5 0
+pair_coeff * *
+neighbor 0.2 {neighbor}
+fix 1 all nve/sphere
+fix 2 all gravity 50.0 vector 0 0 -1
+fix zl all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 NULL
+timestep 0.001
+group small type 2
+group big type 1
+compute ct all contact/atom
+compute cs big contact/atom small
+compute cn all coord/atom cutoff 0.95
+compute cm small coord/atom cutoff 0.9 group big 1 2 1*2
+compute cd all displace/atom
+compute cdb big displace/atom
+compute pl all property/local patom1 patom2 ptype1 ptype2
+compute plr big property/local patom2 patom1 cutoff radius
+compute nl all property/local natom1 natom2 ntype1 ntype2
+compute pr all pair/local dist force p4
+compute sc all reduce sum c_ct
+compute mx all reduce max c_cd[4]
+thermo_style custom step atoms ke c_sc c_mx
+thermo 100
+dump a all custom 100 atoms.dump id type c_ct c_cs c_cn c_cm[*] c_cd[*] c_cdb[4]
+dump_modify a sort id format float %.17g
+dump l all local 100 pairs.dump index c_pl[*] c_pr[*]
+dump_modify l format float %.17g
+dump r all local 100 radius.dump c_plr[*]
+dump_modify r label CONTACTS colname 1 j colname 2 i
+dump n all local 100 neigh.dump c_nl[*]
+dump c all cfg 200 snap.*.cfg mass type xs ys zs c_ct c_cd[4] id
+dump_modify c element A B
+dump u all cfg 200 wrap.*.cfg mass type xsu ysu zsu c_cm[*]
+run 400
+write_dump all atom final.atom
+write_dump all custom final.custom id type c_ct c_cn modify sort id
+write_dump all local final.local c_pl[1] c_pl[2] c_pr[1] modify label PAIRS format float %.17g
+write_dump all cfg final.cfg mass type xs ys zs id modify element A B
+"""
+
+VARIANTS = {
+    "newton_off": dict(newton="off", neighbor="bin", pair="gran/hooke/history"),
+    "newton_on": dict(newton="on", neighbor="bin", pair="gran/hooke/history"),
+    "nsq": dict(newton="off", neighbor="nsq", pair="gran/hooke/history"),
+    "no_history": dict(newton="on", neighbor="bin", pair="gran/hooke"),
+}
+HARNESS_FILES = {"screen.txt", "error.txt", "done"}
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    decks = {name: SCENE.format(**v) for name, v in VARIANTS.items()}
+    return lammps_runs(decks, tmp_path_factory.mktemp("analysis"))
+
+
+def _block(lines, start, stop):
+    """The lines from the one starting with ``start`` up to the one starting with ``stop``."""
+    i = next(k for k, line in enumerate(lines) if line.startswith(start))
+    j = next(k for k in range(i, len(lines)) if lines[k].startswith(stop))
+    return lines[i:j]
+
+
+def _info_block(lines):
+    """LAMMPS's "Neighbor list info ..." block (its lines after the first are indented)."""
+    i = lines.index("Neighbor list info ...")
+    j = i + 1
+    while j < len(lines) and lines[j].startswith("  "):
+        j += 1
+    return lines[i:j]
+
+
+def _neighbor_totals(lines):
+    return [line for line in lines if line.startswith(
+        ("Neighs:", "FullNghs:", "Total # of neighbors", "Ave neighs", "Neighbor list builds",
+         "Dangerous builds"))]
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_dumps_and_thermo_match_lammps(variant, reference, tmp_path):
+    ref = reference[variant]
+    assert ref.error is None, ref.error
+    got = pylmp_run(SCENE.format(**VARIANTS[variant]), tmp_path)
+    assert got.error is None, got.error
+    files = sorted(p.name for p in ref.workdir.iterdir() if p.name not in HARNESS_FILES)
+    assert len(files) == 14
+    for name in files:
+        theirs = (ref.workdir / name).read_bytes()
+        ours = (tmp_path / name).read_bytes()
+        assert ours == theirs, f"{name} differs"
+    assert _block(got.lines, "   Step", "Loop time") == _block(ref.lines, "   Step", "Loop time")
+    assert _info_block(got.lines) == _info_block(ref.lines)
+    assert _neighbor_totals(got.lines) == _neighbor_totals(ref.lines)
+    assert any(line.startswith("FullNghs:") for line in got.lines)
+
+    # the scene exercises what it claims: contacts, rebuilds, periodic crossings
+    system = got.lmp.system
+    contacts = system.computes["ct"].compute_peratom()
+    assert contacts.sum() > 500 and contacts.max() >= 5
+    assert np.count_nonzero(system.atoms.image[:, :2]) > 10
+    assert got.lmp.neighbor.ncalls > 20
