@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "setup"))
-from setup_harness import lammps_runs, pylmp_run  # noqa: E402
+from setup_harness import lammps_runs, pylmp_run
 
 pytestmark = pytest.mark.lammps
 
@@ -74,10 +74,10 @@ write_dump all cfg final.cfg mass type xs ys zs id modify element A B
 """
 
 VARIANTS = {
-    "newton_off": dict(newton="off", neighbor="bin", pair="gran/hooke/history"),
-    "newton_on": dict(newton="on", neighbor="bin", pair="gran/hooke/history"),
-    "nsq": dict(newton="off", neighbor="nsq", pair="gran/hooke/history"),
-    "no_history": dict(newton="on", neighbor="bin", pair="gran/hooke"),
+    "newton_off": {"newton": "off", "neighbor": "bin", "pair": "gran/hooke/history"},
+    "newton_on": {"newton": "on", "neighbor": "bin", "pair": "gran/hooke/history"},
+    "nsq": {"newton": "off", "neighbor": "nsq", "pair": "gran/hooke/history"},
+    "no_history": {"newton": "on", "neighbor": "bin", "pair": "gran/hooke"},
 }
 HARNESS_FILES = {"screen.txt", "error.txt", "done"}
 

@@ -63,27 +63,28 @@ class DumpCustom(Dump):
             raise LammpsError(f"Invalid attribute {word} in dump {self.style_name} command")
         kind, name, index = m.group(1), m.group(2), int(m.group(3) or 0)
         system = self.system
+        dump = self.style_name
         if kind in "cf":
             what = "compute" if kind == "c" else "fix"
             source = system.computes.get(name) if kind == "c" else system.find_fix(name)
             if source is None:
-                raise LammpsError(f"Could not find dump {self.style_name} {what} ID: {name}")
+                raise LammpsError(f"Could not find dump {dump} {what} ID: {name}")
             if not getattr(source, "peratom_flag", False):
-                raise LammpsError(f"Dump {self.style_name} {what} {name} does not compute per-atom info")
+                raise LammpsError(f"Dump {dump} {what} {name} does not compute per-atom info")
             cols = getattr(source, "size_peratom_cols", 0)
             if index == 0 and cols > 0:
                 raise LammpsError(
-                    f"Dump {self.style_name} {what} {name} does not calculate per-atom vector")
+                    f"Dump {dump} {what} {name} does not calculate per-atom vector")
             if index > 0 and cols == 0:
-                raise LammpsError(f"Dump {self.style_name} {what} {name} does not calculate per-atom array")
+                raise LammpsError(f"Dump {dump} {what} {name} does not calculate per-atom array")
             if index > cols:
-                raise LammpsError(f"Dump {self.style_name} {what} {name} vector is accessed out-of-range"
+                raise LammpsError(f"Dump {dump} {what} {name} vector is accessed out-of-range"
                                   + more_info(20))
         else:
             if not values.variable_exists(self.lmp, name):
-                raise LammpsError(f"Could not find dump {self.style_name} variable name {name}")
+                raise LammpsError(f"Could not find dump {dump} variable name {name}")
             if not values.variable_is_atom_style(self.lmp, name):
-                raise LammpsError(f"Dump {self.style_name} variable {name} is not atom-style variable")
+                raise LammpsError(f"Dump {dump} variable {name} is not atom-style variable")
         return Column(word, FLOAT, kind, name, index)
 
     # -- dump_modify ------------------------------------------------------------------------

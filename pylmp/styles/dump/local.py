@@ -9,7 +9,7 @@ import re
 import numpy as np
 
 from ...arguments import option_count
-from ...errors import LammpsError, more_info
+from ...errors import LammpsError
 from ...formatting import line_format
 from ...output.dump import Dump
 from ...output.expand import expand_args
@@ -67,8 +67,7 @@ class DumpLocal(Dump):
         if index > 0 and cols == 0:
             raise LammpsError(f"Dump local {what} {name} does not {verb} local array")
         if index > cols:
-            raise LammpsError(f"Dump local {what} {name} vector is accessed out-of-range"
-                              + more_info(20))
+            raise LammpsError(f"Dump local {what} {name} vector is accessed out-of-range")
         return LocalColumn(word, DOUBLE, kind, name, index)
 
     # -- dump_modify ------------------------------------------------------------------------
@@ -94,7 +93,8 @@ class DumpLocal(Dump):
         else:
             icol = int(what) - 1 if re.fullmatch(r"\d+", what) else -1
             if icol < 0 or icol >= self.size_one:
-                raise LammpsError(f"Illegal dump_modify format column number {icol + 1}")
+                # LAMMPS names the column by its 0-based index here
+                raise LammpsError(f"Illegal dump_modify format column number {icol}")
             self.format_column_user[icol] = fmt
         return True
 
