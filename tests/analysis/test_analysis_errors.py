@@ -72,6 +72,15 @@ CASES = {
     "plocal_cutoff_word": "compute p all property/local patom1 cutoff foo",
     "plocal_no_pair": "compute p all property/local patom1\nrun 0",
     "plocal_neigh_no_pair": "compute p all property/local natom1 ntype2\nrun 0",
+    # compute reduce over local rows
+    "reduce_local_vector": LOCAL + "compute r all reduce sum c_pl inputs local",
+    "reduce_local_array": LOCAL + "compute r all reduce sum c_one[1] inputs local",
+    "reduce_local_range": LOCAL + "compute r all reduce sum c_pl[3] inputs local",
+    "reduce_local_atom": LOCAL + "compute r all reduce sum x inputs local",
+    "reduce_local_peratom": LOCAL + "compute k all ke/atom\n"
+                                    "compute r all reduce sum c_k inputs local",
+    "reduce_local_runs": LOCAL + "compute r all reduce ave c_pl[1] c_one inputs local\n"
+                                 "thermo_style custom step c_r[*]\nrun 0",
     # dump local
     "local_no_args": "dump d all local 1 f.dump",
     "local_index_only": "dump d all local 1 f.dump index",

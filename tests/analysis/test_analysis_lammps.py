@@ -2,9 +2,10 @@
 local, dump cfg and write_dump of every dump style, against LAMMPS 22 Jul 2025 on a falling,
 drifting pile of two grain sizes (216 grains, 400 steps, 44 neighbor rebuilds, grains crossing
 the periodic sides): every dump file byte-identical (per-atom values at %.17g), the thermo
-rows (compute reduce over contact/atom and displace/atom), the neighbor list info block and
-the neighbor totals identical. Variants: newton off and on, nsq lists, a pair style without
-history (whose list the computes share)."""
+rows (compute reduce over contact/atom and displace/atom, and with inputs local over
+property/local and pair/local rows), the neighbor list info block and the neighbor totals
+identical. Variants: newton off and on, nsq lists, a pair style without history (whose list
+the computes share)."""
 
 import sys
 from pathlib import Path
@@ -54,7 +55,10 @@ compute nl all property/local natom1 natom2 ntype1 ntype2
 compute pr all pair/local dist force p4
 compute sc all reduce sum c_ct
 compute mx all reduce max c_cd[4]
-thermo_style custom step atoms ke c_sc c_mx
+compute fa all reduce ave c_pr[2] inputs local
+compute pm all reduce max c_pl[1] c_pr[3] inputs local
+thermo_style custom step atoms ke c_sc c_mx c_fa c_pm[*]
+thermo_modify format float %.15g
 thermo 100
 dump a all custom 100 atoms.dump id type c_ct c_cs c_cn c_cm[*] c_cd[*] c_cdb[4]
 dump_modify a sort id format float %.17g

@@ -1,8 +1,10 @@
-"""compute ID group reduce mode input ... [replace N M] [inputs peratom]: sum/min/max/ave
+"""compute ID group reduce mode input ... [replace N M] [inputs peratom|local]: sum/min/max/ave
 (and sq/abs variants) of per-atom values over a group (src/compute_reduce.cpp).
 
 Inputs: x y z vx vy vz fx fy fz, c_ID / c_ID[i] (per-atom compute), f_ID / f_ID[i] (per-atom
-fix: ``peratom_flag`` and ``compute_peratom()``), v_name (atom-style variable). One input
+fix: ``peratom_flag`` and ``compute_peratom()``), v_name (atom-style variable); with
+``inputs local``, c_ID / c_ID[i] / f_ID / f_ID[i] of local computes and fixes, over all their
+rows (a contact count from compute property/local, a mean pair force). One input
 gives a scalar, several a vector. As LAMMPS 22 Jul 2025 does, aveabs with several inputs sums
 without averaging; sumabs with several inputs leaves LAMMPS's vector unset (it prints whatever
 memory held), where pylmp gives the sums."""
@@ -55,6 +57,8 @@ class ComputeReduce(LammpsCompute):
             self.inputs.append(self._parse_input(words[i]))
             i += 1
         self.replace: dict[int, int] = {}
+        self.local_inputs = False   # inputs local: reduce the rows of local computes
+        self._rows: dict[int, int] = {}
         options(Words(words, "compute reduce", pos=i),
                 {"replace": self._read_replace, "inputs": self._read_inputs},
                 "Unknown compute reduce keyword: {word}")
@@ -87,13 +91,11 @@ class ComputeReduce(LammpsCompute):
             raise LammpsError("Compute {} replace columns must be different")
         self.replace[col1] = col2
 
-    @staticmethod
-    def _read_inputs(words: Words) -> None:
+    def _read_inputs(self, words: Words) -> None:
         kind = words.word("compute reduce inputs")
-        if kind == "local":
-            raise LammpsError("Compute {} inputs must be all local")
-        if kind != "peratom":
+        if kind not in ("peratom", "local"):
             raise LammpsError(f"Unknown compute reduce inputs argument: {kind}")
+        self.local_inputs = kind == "local"
 
     def _parse_input(self, word: str) -> Input:
         if word in ATOM_VALUES:
@@ -109,16 +111,20 @@ class ComputeReduce(LammpsCompute):
 
     def _check(self, inp: Input) -> None:
         system = self.system
+        if self.local_inputs and inp.kind in ("atom", "v"):
+            # LAMMPS 22 Jul 2025 prints this message with its placeholder unfilled
+            raise LammpsError("Compute {} inputs must be all local")
+        check = self._check_local if self.local_inputs else self._check_peratom
         if inp.kind == "c":
             compute = system.computes.get(inp.name)
             if compute is None:
                 raise LammpsError(f"Compute ID {inp.name} for compute reduce does not exist")
-            self._check_peratom("compute", inp, compute)
+            check("compute", inp, compute)
         elif inp.kind == "f":
             fix = system.find_fix(inp.name)
             if fix is None:
                 raise LammpsError(f"Fix ID {inp.name} for compute reduce does not exist")
-            self._check_peratom("fix", inp, fix)
+            check("fix", inp, fix)
         elif inp.kind == "v":
             if not values.variable_exists(self.lmp, inp.name):
                 raise LammpsError(
@@ -143,6 +149,21 @@ class ComputeReduce(LammpsCompute):
             raise LammpsError(f"Compute reduce {kind} {inp.name} array is accessed out-of-range"
                               + more_info(20))
 
+    @staticmethod
+    def _check_local(kind: str, inp: Input, source) -> None:
+        if not getattr(source, "local_flag", False):
+            raise LammpsError(
+                f"Compute reduce {kind} {inp.name} does not calculate local values")
+        cols = getattr(source, "size_local_cols", 0)
+        if inp.index == 0 and cols != 0:
+            raise LammpsError(
+                f"Compute reduce {kind} {inp.name} does not calculate a local vector")
+        if inp.index and cols == 0:
+            raise LammpsError(
+                f"Compute reduce {kind} {inp.name} does not calculate a local array")
+        if inp.index and inp.index > cols:
+            raise LammpsError(f"Compute reduce {kind} {inp.name} array is accessed out-of-range")
+
     def init(self) -> None:
         super().init()
         for inp in self.inputs:
@@ -153,7 +174,11 @@ class ComputeReduce(LammpsCompute):
         system = self.system
         if inp.kind == "atom":
             return np.ascontiguousarray(getattr(system.atoms, inp.name)[:, inp.index])
-        if inp.kind == "c":
+        if self.local_inputs:
+            source = (system.computes[inp.name] if inp.kind == "c"
+                      else system.find_fix(inp.name))
+            data = source.compute_local()
+        elif inp.kind == "c":
             data = system.computes[inp.name].compute_peratom()
         elif inp.kind == "f":
             data = system.find_fix(inp.name).compute_peratom()
@@ -164,10 +189,16 @@ class ComputeReduce(LammpsCompute):
         return np.ascontiguousarray(data, dtype=np.float64)
 
     def _one(self, m: int) -> tuple[float, int]:
-        return sums.combine(self._column(self.inputs[m]), self.system.atoms.mask,
-                            self.groupbit, self.mode)
+        column = self._column(self.inputs[m])
+        if self.local_inputs:   # every row counts: local rows belong to no group
+            self._rows[m] = len(column)
+            return sums.combine(column, np.zeros(0, np.int32), 0, self.mode)
+        return sums.combine(column, self.system.atoms.mask, self.groupbit, self.mode)
 
-    def _count(self) -> int:
+    def _count(self, m: int = 0) -> int:
+        """ComputeReduce::count: the atoms of the group, or input m's local rows."""
+        if self.local_inputs:
+            return self._rows[m]
         return sums.count_group(self.system.atoms.mask, self.groupbit)
 
     def compute_scalar(self) -> float:
@@ -194,8 +225,9 @@ class ComputeReduce(LammpsCompute):
             out[m] = self._column(self.inputs[m])[winner] if winner >= 0 else self._one(m)[0]
         # LAMMPS 22 Jul 2025 sums aveabs inputs without dividing when there are several
         if self.mode in (sums.AVE, sums.AVESQ):
-            n = self._count()
-            if n:
-                out /= n
+            for m in range(nvalues):
+                n = self._count(m)
+                if n:
+                    out[m] /= n
         self.vector = out
         return out
