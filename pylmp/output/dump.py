@@ -322,7 +322,7 @@ class Dump:
         if self.sort_flag and nme > 1:
             key = system.atoms.id[chosen] if self.sortcol == 0 else columns[self.sortcol - 1]
             key = np.asarray(key, dtype=np.float64)
-            order = np.argsort(-key if self.sort_descend else key, kind="stable")
+            order = merge_sort_order(-key if self.sort_descend else key)
             columns = [c[order] for c in columns]
         text = self.header_text(nme) if self.header_flag else ""
         if nme:
@@ -336,6 +336,23 @@ class Dump:
     def format_lines(self, columns: list[np.ndarray]) -> str:
         """Each atom's line: one C format per column, joined by spaces."""
         return line_format(self.line_formats()).rows(columns)
+
+
+def merge_sort_order(key: np.ndarray) -> np.ndarray:
+    """The order utils::merge_sort gives Dump::sort: insertion sort (stable) of runs of 64,
+    then merges of neighbouring runs that take the right run's entry on a tie, so equal keys
+    from a later run come first. A merge of runs L and R is a stable sort of R + L; each
+    level sorts all its pairs at once by (pair, key, left-side-last)."""
+    n = len(key)
+    chunk = 64
+    position = np.arange(n)
+    order = np.lexsort((key, position // chunk))
+    while chunk < n:
+        pair = position // (2 * chunk)
+        left = (position // chunk) % 2 == 0
+        order = order[np.lexsort((left, key[order], pair))]
+        chunk *= 2
+    return order
 
 
 def _remap(system) -> None:

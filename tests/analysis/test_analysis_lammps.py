@@ -1,7 +1,8 @@
 """compute contact/atom, coord/atom, displace/atom, property/local (with pair/local), dump
 local, dump cfg and write_dump of every dump style, against LAMMPS 22 Jul 2025 on a falling,
 drifting pile of two grain sizes (216 grains, 400 steps, 44 neighbor rebuilds, grains crossing
-the periodic sides): every dump file byte-identical (per-atom values at %.17g), the thermo
+the periodic sides): every dump file byte-identical (per-atom values at %.17g; sorting by a
+column with ties in LAMMPS's merge-sort order), the thermo
 rows (compute reduce over contact/atom and displace/atom, and with inputs local over
 property/local and pair/local rows), the neighbor list info block and the neighbor totals
 identical. Variants: newton off and on, nsq lists, a pair style without history (whose list
@@ -65,8 +66,11 @@ dump_modify a sort id format float %.17g
 dump l all local 100 pairs.dump index c_pl[*] c_pr[*]
 dump_modify l format float %.17g
 dump r all local 100 radius.dump c_plr[*]
-dump_modify r label CONTACTS colname 1 j colname 2 i
+dump_modify r label CONTACTS colname 1 j colname 2 i sort -2 append yes header no
 dump n all local 100 neigh.dump c_nl[*]
+dump_modify n sort 3
+dump b all custom 100 ties.dump id type c_ct c_cn
+dump_modify b sort -3
 dump c all cfg 200 snap.*.cfg mass type xs ys zs c_ct c_cd[4] id
 dump_modify c element A B
 dump u all cfg 200 wrap.*.cfg mass type xsu ysu zsu c_cm[*]
@@ -121,7 +125,7 @@ def test_dumps_and_thermo_match_lammps(variant, reference, tmp_path):
     got = pylmp_run(SCENE.format(**VARIANTS[variant]), tmp_path)
     assert got.error is None, got.error
     files = sorted(p.name for p in ref.workdir.iterdir() if p.name not in HARNESS_FILES)
-    assert len(files) == 14
+    assert len(files) == 15
     for name in files:
         theirs = (ref.workdir / name).read_bytes()
         ours = (tmp_path / name).read_bytes()
