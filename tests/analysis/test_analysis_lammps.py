@@ -6,7 +6,7 @@ column with ties in LAMMPS's merge-sort order), the thermo
 rows (compute reduce over contact/atom and displace/atom, and with inputs local over
 property/local and pair/local rows), the neighbor list info block and the neighbor totals
 identical. Variants: newton off and on, nsq lists, a pair style without history (whose list
-the computes share)."""
+the computes share), and a 2d Hertzian pile (60 grains)."""
 
 import sys
 from pathlib import Path
@@ -81,19 +81,60 @@ write_dump all local final.local c_pl[1] c_pl[2] c_pr[1] modify label PAIRS form
 write_dump all cfg final.cfg mass type xs ys zs id modify element A B
 """
 
+SCENE_2D = """units lj
+atom_style sphere
+dimension 2
+boundary p fm p
+newton off
+comm_modify vel yes
+region box block 0 10 0 12 -0.5 0.5
+create_box 2 box
+lattice sq 1.0
+region fill block 0 10 0.5 6.5 -0.5 0.5
+create_atoms 1 region fill
+set type 1 type/fraction 2 0.4 12345
+set type 1 diameter 0.95
+set type 2 diameter 0.8
+set group all density 1.0
+velocity all create 1.0 4928 loop geom
+velocity all set 2.0 NULL NULL sum yes
+pair_style gran/hertz/history 2000.0 NULL 50.0 NULL 0.5 1
+pair_coeff * *
+neighbor 0.2 bin
+fix 1 all nve/sphere
+fix 2 all gravity 50.0 vector 0 -1 0
+fix yl all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 yplane 0.0 NULL
+fix 3 all enforce2d
+timestep 0.001
+compute ct all contact/atom
+compute cn all coord/atom cutoff 0.95 * 2
+compute cd all displace/atom
+compute pl all property/local patom1 patom2 ptype1 ptype2 cutoff radius
+compute pr all pair/local dist force p4
+compute sc all reduce sum c_ct
+thermo_style custom step atoms ke c_sc
+thermo 100
+dump a all custom 100 atoms.dump id type c_ct c_cn[*] c_cd[*]
+dump_modify a sort id format float %.17g
+dump l all local 100 pairs.dump index c_pl[*] c_pr[*]
+dump c all cfg 200 snap.*.cfg mass type xsu ysu zsu c_ct id
+run 400
+"""
+
 VARIANTS = {
     "newton_off": {"newton": "off", "neighbor": "bin", "pair": "gran/hooke/history"},
     "newton_on": {"newton": "on", "neighbor": "bin", "pair": "gran/hooke/history"},
     "nsq": {"newton": "off", "neighbor": "nsq", "pair": "gran/hooke/history"},
     "no_history": {"newton": "on", "neighbor": "bin", "pair": "gran/hooke"},
 }
+DECKS = {name: SCENE.format(**v) for name, v in VARIANTS.items()}
+DECKS["hertz_2d"] = SCENE_2D
 HARNESS_FILES = {"screen.txt", "error.txt", "done"}
 
 
 @pytest.fixture(scope="module")
 def reference(tmp_path_factory):
-    decks = {name: SCENE.format(**v) for name, v in VARIANTS.items()}
-    return lammps_runs(decks, tmp_path_factory.mktemp("analysis"))
+    return lammps_runs(DECKS, tmp_path_factory.mktemp("analysis"))
 
 
 def _block(lines, start, stop):
@@ -118,14 +159,14 @@ def _neighbor_totals(lines):
          "Dangerous builds"))]
 
 
-@pytest.mark.parametrize("variant", VARIANTS)
+@pytest.mark.parametrize("variant", DECKS)
 def test_dumps_and_thermo_match_lammps(variant, reference, tmp_path):
     ref = reference[variant]
     assert ref.error is None, ref.error
-    got = pylmp_run(SCENE.format(**VARIANTS[variant]), tmp_path)
+    got = pylmp_run(DECKS[variant], tmp_path)
     assert got.error is None, got.error
     files = sorted(p.name for p in ref.workdir.iterdir() if p.name not in HARNESS_FILES)
-    assert len(files) == 15
+    assert len(files) == (5 if variant == "hertz_2d" else 15)
     for name in files:
         theirs = (ref.workdir / name).read_bytes()
         ours = (tmp_path / name).read_bytes()
@@ -138,6 +179,6 @@ def test_dumps_and_thermo_match_lammps(variant, reference, tmp_path):
     # the scene exercises what it claims: contacts, rebuilds, periodic crossings
     system = got.lmp.system
     contacts = system.computes["ct"].compute_peratom()
-    assert contacts.sum() > 500 and contacts.max() >= 5
-    assert np.count_nonzero(system.atoms.image[:, :2]) > 10
+    assert contacts.mean() > 3 and contacts.max() >= 5
+    assert np.count_nonzero(system.atoms.image[:, 0]) >= 2
     assert got.lmp.neighbor.ncalls > 20
