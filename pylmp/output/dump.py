@@ -222,11 +222,11 @@ class Dump:
 
     # -- run setup --------------------------------------------------------------------------
     def init(self) -> None:
+        self.init_style()
         if not self.sort_flag and not self.has_ids():
             self.lmp.out.warning(f"Dump {self.id} includes no atom IDs and is not sorted by "
                                  "ID. This may complicate post-processing tasks or "
                                  "visualization")
-        self.init_style()
         if self.sort_flag and self.sortcol > self.size_one:
             raise LammpsError(f"Dump sort column index {self.sortcol} is invalid")
         if self.skip_var is not None:

@@ -101,9 +101,10 @@ def end(lmp, run, full: bool) -> None:
     lines += _histogram_lines("Neighs:", float(nneigh))
     full = getattr(neighbor, "total_full_neighbors", None)
     nfull = full() if callable(full) else None
-    if nfull is not None:   # with a full list, its pairs are the ones LAMMPS totals
+    if nfull is not None:   # with a full list built, its pairs are the ones LAMMPS totals
         lines += _histogram_lines("FullNghs:", float(nfull))
-        nneigh = nfull
+        if nfull > 0:
+            nneigh = nfull
     lines.append("")
     lines.append(f"Total # of neighbors = {float(nneigh):.8g}")
     if natoms > 0:

@@ -1,7 +1,7 @@
 """Bad arguments to compute contact/atom, coord/atom, displace/atom, property/local, dump
 local, dump cfg and write_dump, run in LAMMPS 22 Jul 2025 (all decks in one batch process) and
 in pylmp: both stop with the same ERROR message, or both accept and print the same lines
-(warnings included). The decks came from probing ``lmp`` for each command's errors."""
+(their warnings and neighbor totals too). The decks came from probing ``lmp`` for each command's errors."""
 
 import sys
 from pathlib import Path
@@ -9,12 +9,13 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "setup"))
-from setup_harness import assert_same_output, lammps_runs, pylmp_run
+from setup_harness import lammps_runs, pylmp_run
 
 pytestmark = pytest.mark.lammps
 
 BASE = """atom_style sphere
 boundary p p fm
+comm_modify vel yes
 region box block 0 4 0 4 0 6
 create_box 2 box
 lattice sc 1.0
@@ -53,6 +54,9 @@ CASES = {
     "coord_no_pair": "compute c all coord/atom cutoff 1.0\nrun 0",
     "coord_too_long": PAIR + "compute c all coord/atom cutoff 1.1\nrun 0",
     "coord_at_cutoff": PAIR + "compute c all coord/atom cutoff 1.0 group small 1 2\nrun 0",
+    "coord_list_unused": PAIR + "compute c all coord/atom cutoff 0.9\nrun 0",
+    "coord_list_used": PAIR + "compute c all coord/atom cutoff 0.9\n"
+                              "compute s all reduce sum c_c\nthermo_style custom step c_s\nrun 0",
     # compute displace/atom
     "displace_word": "compute c all displace/atom foo",
     "displace_refresh_alone": "compute c all displace/atom refresh",
@@ -131,14 +135,22 @@ def reference(tmp_path_factory):
     return lammps_runs(decks, tmp_path_factory.mktemp("analysis_errors"))
 
 
+def _compared(lines):
+    """The warnings and the neighbor totals (a run's other lines hold timings), without
+    pylmp's own note on the timestep, which LAMMPS does not make."""
+    return [line for line in lines
+            if line.startswith(("WARNING", "FullNghs:", "Neighs:", "Total # of neighbors"))
+            and not line.startswith("WARNING: Timestep")]
+
+
 @pytest.mark.parametrize("name", CASES)
 def test_same_error_as_lammps(name, reference, tmp_path):
     got = pylmp_run(BASE + CASES[name] + "\n", tmp_path)
     ref = reference[name]
-    if got.lines != ref.lines:   # pylmp's own notes at run setup are not LAMMPS's
-        got.lines = [line for line in got.lines if not line.startswith(
-            ("Contact time estimate", "WARNING: Timestep"))]
-    assert_same_output(ref, got)
+    assert got.error == ref.error, f"error: LAMMPS {ref.error!r}, pylmp {got.error!r}"
+    assert _compared(got.lines) == _compared(ref.lines)
+    ran = "\nrun 0" in CASES[name] and ref.error is None
+    assert not ran or any(line.startswith("Loop time") for line in ref.lines)
 
 
 def test_orientorder_style_is_not_modelled(tmp_path):

@@ -112,7 +112,7 @@ class DumpLocal(Dump):
             raise LammpsError("Dump local cannot sort by atom ID")
         tokens = self.format_line_user.split() if self.format_line_user else None
         if tokens is not None and len(tokens) < self.size_one:
-            raise LammpsError("Dump_modify format line is too short")
+            raise LammpsError(f"Dump_modify format line is too short: {self.format_line_user}")
         system = self.system
         for field in self.fields:
             if field.source == "c" and field.name not in system.computes:
