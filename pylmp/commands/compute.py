@@ -50,7 +50,9 @@ def uncompute(lmp, args: list[str]) -> None:
         raise LammpsError("Illegal uncompute command")
     if args[0] not in lmp.system.computes:
         raise LammpsError(f"Could not find compute ID {args[0]} to delete")
-    del lmp.system.computes[args[0]]
+    release = getattr(lmp.system.computes.pop(args[0]), "release", None)
+    if release is not None:   # a compute that added a fix deletes it (compute displace/atom)
+        release()
 
 
 @command("compute_modify")

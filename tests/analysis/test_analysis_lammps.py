@@ -182,3 +182,56 @@ def test_dumps_and_thermo_match_lammps(variant, reference, tmp_path):
     assert contacts.mean() > 3 and contacts.max() >= 5
     assert np.count_nonzero(system.atoms.image[:, 0]) >= 2
     assert got.lmp.neighbor.ncalls > 20
+
+
+RESTART = """atom_style sphere
+boundary p p fm
+comm_modify vel yes
+region box block 0 5 0 5 0 8
+create_box 2 box
+lattice sc 1.0
+region fill block 0 5 0 5 1 4
+create_atoms 1 region fill
+set type 1 type/fraction 2 0.3 12345
+set type 1 diameter 0.95
+set type 2 diameter 0.9
+set group all density 1.0
+velocity all create 1.0 4928 loop geom
+pair_style gran/hooke 2000.0 NULL 50.0 NULL 0.5 0
+pair_coeff * *
+fix 1 all nve/sphere
+fix 2 all gravity 1.0 vector 0 0 -1
+compute cd all displace/atom
+fix zl all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 NULL
+timestep 0.001
+run 100
+write_restart a.restart
+clear
+read_restart a.restart
+comm_modify vel yes
+fix 1 all nve/sphere
+fix 2 all gravity 1.0 vector 0 0 -1
+fix zl all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 NULL
+compute cd all displace/atom
+timestep 0.001
+dump a all custom 50 a.dump id c_cd[*]
+dump_modify a sort id format float %.17g
+run 100
+undump a
+uncompute cd
+write_restart b.restart
+"""
+
+
+def test_displace_atom_origins_in_restart_files(tmp_path):
+    """compute displace/atom's fix STORE/ATOM sits in the fix order where LAMMPS puts it, so
+    restart files are byte-identical with it (and without it after uncompute), and the compute
+    defined again after read_restart measures from the stored origins."""
+    ref = lammps_runs({"restart": RESTART}, tmp_path / "ref")["restart"]
+    got = pylmp_run(RESTART, tmp_path / "pylmp")
+    assert ref.error is None and got.error is None, (ref.error, got.error)
+    for name in ("a.restart", "b.restart", "a.dump"):
+        assert (tmp_path / "pylmp" / name).read_bytes() == (ref.workdir / name).read_bytes(), name
+    reset = "  fix style: STORE/ATOM, fix ID: cd_COMPUTE_STORE"
+    assert reset in got.lines and reset in ref.lines
+    assert got.lmp.system.find_fix("cd_COMPUTE_STORE") is None

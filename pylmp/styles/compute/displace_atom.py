@@ -2,8 +2,10 @@
 from its unwrapped position when the compute was defined; 0 for atoms outside the group
 (src/compute_displace_atom.cpp).
 
-LAMMPS keeps the original positions in a fix STORE/PERATOM; pylmp keeps them in a per-atom
-column that follows the atoms. ``refresh`` names an atom-style variable; a dump's
+LAMMPS keeps the original positions in a fix STORE/ATOM (ID ``<compute ID>_COMPUTE_STORE``)
+the compute adds to the fix list; pylmp adds the same fix (OriginalPositions), so restart
+files carry the positions where LAMMPS's do and a compute defined again with the same ID
+after read_restart takes them back. ``refresh`` names an atom-style variable; a dump's
 ``dump_modify refresh c_ID`` would reset the original positions of the atoms where it is
 nonzero (``refresh()``), and pylmp's dumps do not model dump_modify refresh, so as in LAMMPS
 without it the keyword changes nothing. LAMMPS sets the original position of an atom created
@@ -17,7 +19,42 @@ import numpy as np
 from ...errors import LammpsError
 from ...output import values
 from ...registry import style
+from ...restart import fixstate
+from ..base import Fix
 from .common import LammpsCompute
+
+
+class OriginalPositions(Fix):
+    """fix ID_COMPUTE_STORE group STORE/ATOM 3 0 0 1 of compute displace/atom: each atom's
+    original unwrapped position in a per-atom column, kept in restart files. It joins no
+    hooks; ``known`` marks the atoms that had a position when it was set."""
+
+    style_name = "STORE/ATOM"
+
+    def __init__(self, lmp, fix_id, group):
+        super().__init__(lmp, fix_id, group, ["3", "0", "0", "1"])
+        atoms = self.system.atoms
+        self.column = fix_id
+        self.known_column = fix_id + ":known"
+        atoms.add_extra(self.column, np.float64, 3)[:] = 0.0
+        atoms.add_extra(self.known_column, np.bool_)[:] = True
+        self.restored = False
+
+    def arrays(self):
+        atoms = self.system.atoms
+        return (atoms.extra[self.column][: atoms.n],
+                atoms.extra[self.known_column][: atoms.n])
+
+    def restart_peratom_values(self) -> np.ndarray:
+        return self.arrays()[0].copy()
+
+    def restart_peratom_restore(self, stored: np.ndarray) -> None:
+        self.arrays()[0][:] = stored
+        self.restored = True
+
+    def unfix(self) -> None:
+        self.system.atoms.extra.pop(self.column, None)
+        self.system.atoms.extra.pop(self.known_column, None)
 
 
 @style("compute", "displace/atom")
@@ -42,15 +79,15 @@ class ComputeDisplaceAtom(LammpsCompute):
                 raise LammpsError("Variable name for compute displace/atom does not exist")
             if not values.variable_is_atom_style(lmp, self.refresh_var):
                 raise LammpsError("Compute displace/atom variable is not atom-style variable")
-        self.store_name = f"{compute_id}_COMPUTE_STORE"
-        self.known_name = f"{compute_id}_COMPUTE_STORE:known"
-        atoms = self.system.atoms
-        original = atoms.add_extra(self.store_name, np.float64, 3)
-        known = atoms.add_extra(self.known_name, np.bool_)
-        inside = (atoms.mask & self.groupbit) != 0
-        original[:] = 0.0
-        original[inside] = self._unwrapped()[inside]
-        known[:] = True
+        # Modify::add_fix, then the positions unless the restart file gave them
+        system = self.system
+        self.store = OriginalPositions(lmp, f"{compute_id}_COMPUTE_STORE", group)
+        system.fixes.append(self.store)
+        fixstate.fix_added(lmp, self.store)
+        if not self.store.restored:
+            original, _ = self.store.arrays()
+            inside = (system.atoms.mask & self.groupbit) != 0
+            original[inside] = self._unwrapped()[inside]
 
     def _unwrapped(self) -> np.ndarray:
         """Domain::unmap for an orthogonal box: x + image * prd."""
@@ -59,11 +96,19 @@ class ComputeDisplaceAtom(LammpsCompute):
         return atoms.x + atoms.image.astype(np.float64) * prd
 
     def _store(self):
-        atoms = self.system.atoms
-        return atoms.extra[self.store_name][: atoms.n], atoms.extra[self.known_name][: atoms.n]
+        return self.store.arrays()
+
+    def release(self) -> None:
+        """uncompute: the compute deletes its fix (~ComputeDisplaceAtom)."""
+        if self.store in self.system.fixes:
+            self.store.unfix()
+            self.system.fixes.remove(self.store)
 
     def init(self) -> None:
         super().init()
+        if self.system.find_fix(self.store.id) is not self.store:
+            raise LammpsError(
+                f"Could not find compute displace/atom fix with ID {self.store.id}")
         if self.refresh_var is not None and not values.variable_exists(self.lmp,
                                                                         self.refresh_var):
             raise LammpsError("Variable name for compute displace/atom does not exist")
