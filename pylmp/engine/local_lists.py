@@ -6,12 +6,12 @@ over a list (src/GRANULAR/compute_contact_atom.cpp, src/compute_coord_atom.cpp).
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from .jit import kernel
 from .neighbor import _excluded
 
 
-@njit(cache=True)
+@kernel
 def build_full(xall, types, mask, nlocal, cutneighsq, cutmax, ex_type, ex1, ex2):
     """(first, jlist): for each owned i, every j != i of xall with rsq <= cutneighsq[ti, tj],
     in bins of the largest cutoff laid over the atoms' extent. The order within a row is not
@@ -78,7 +78,7 @@ def build_full(xall, types, mask, nlocal, cutneighsq, cutmax, ex_type, ex1, ex2)
     return first, jlist[:m].copy()
 
 
-@njit(cache=True)
+@kernel
 def within_size_cutoff(first, jlist, xall, radius, nlocal, skin):
     """The entries of a candidate list within radi + radj + skin at positions xall, in the
     candidates' order (npair half/size's acceptance test)."""
@@ -100,7 +100,7 @@ def within_size_cutoff(first, jlist, xall, radius, nlocal, skin):
     return kept_first, kept[:m].copy()
 
 
-@njit(cache=True)
+@kernel
 def count_contacts(first, jlist, xall, radius, mask, nlocal, groupbit, jgroupbit):
     """ComputeContactAtom::compute_peratom over a half list: per row of xall (owned and
     ghost), the touching partners (rsq <= (radi + radj)^2) in group2 of atoms in the group."""
@@ -128,14 +128,14 @@ def count_contacts(first, jlist, xall, radius, mask, nlocal, groupbit, jgroupbit
     return contact
 
 
-@njit(cache=True)
+@kernel
 def fold_ghosts(values, owner, nlocal):
     """reverse_comm: add each ghost row's tally to the atom it images."""
     for g in range(owner.shape[0]):
         values[owner[g]] += values[nlocal + g]
 
 
-@njit(cache=True)
+@kernel
 def count_coordination(first, jlist, xall, types, mask, nlocal, groupbit, jgroupbit, cutsq,
                        typelo, typehi):
     """ComputeCoordAtom::compute_peratom, cutoff style: per owned atom of the group and per

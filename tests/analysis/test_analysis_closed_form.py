@@ -2,16 +2,11 @@
 touching grains (every distance exactly 1 = radi + radj) contact/atom counts the 6 touching
 neighbors (rsq <= radsum^2 is inclusive) while coord/atom with cutoff 1 counts none (rsq <
 cutoff^2 is strict); the group2 arguments count only neighbors in group2; property/local
-lists each neighbor pair once and no interacting pair (interaction needs rsq < radsum^2); displace/atom of grains drifting freely across periodic sides
-is v t, unwrapped."""
-
-import sys
-from pathlib import Path
+lists each neighbor pair once and no interacting pair (interaction needs rsq < radsum^2);
+displace/atom of grains drifting freely across periodic sides is v t, unwrapped."""
 
 import numpy as np
 import pytest
-
-sys.path.insert(0, str(Path(__file__).parents[1] / "setup"))
 from setup_harness import pylmp_run
 
 N = 4   # lattice points per side

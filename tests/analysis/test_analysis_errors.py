@@ -1,14 +1,10 @@
 """Bad arguments to compute contact/atom, coord/atom, displace/atom, property/local, dump
 local, dump cfg and write_dump, run in LAMMPS 22 Jul 2025 (all decks in one batch process) and
 in pylmp: both stop with the same ERROR message, or both accept and print the same lines
-(their warnings and neighbor totals too). The decks came from probing ``lmp`` for each command's errors."""
-
-import sys
-from pathlib import Path
+(their warnings and neighbor totals too). The decks came from probing ``lmp`` for each
+command's errors."""
 
 import pytest
-
-sys.path.insert(0, str(Path(__file__).parents[1] / "setup"))
 from setup_harness import lammps_runs, pylmp_run
 
 pytestmark = pytest.mark.lammps

@@ -8,13 +8,8 @@ property/local and pair/local rows), the neighbor list info block and the neighb
 identical. Variants: newton off and on, nsq lists, a pair style without history (whose list
 the computes share), and a 2d Hertzian pile (60 grains)."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
-
-sys.path.insert(0, str(Path(__file__).parents[1] / "setup"))
 from setup_harness import lammps_runs, pylmp_run
 
 pytestmark = pytest.mark.lammps
