@@ -74,6 +74,7 @@ write_dump all atom final.atom
 write_dump all custom final.custom id type c_ct c_cn modify sort id
 write_dump all local final.local c_pl[1] c_pl[2] c_pr[1] modify label PAIRS format float %.17g
 write_dump all cfg final.cfg mass type xs ys zs id modify element A B
+write_dump all xyz final.xyz modify element A B
 """
 
 SCENE_2D = """units lj
@@ -161,7 +162,7 @@ def test_dumps_and_thermo_match_lammps(variant, reference, tmp_path):
     got = pylmp_run(DECKS[variant], tmp_path)
     assert got.error is None, got.error
     files = sorted(p.name for p in ref.workdir.iterdir() if p.name not in HARNESS_FILES)
-    assert len(files) == (5 if variant == "hertz_2d" else 15)
+    assert len(files) == (5 if variant == "hertz_2d" else 16)
     for name in files:
         theirs = (ref.workdir / name).read_bytes()
         ours = (tmp_path / name).read_bytes()
