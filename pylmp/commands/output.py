@@ -86,7 +86,7 @@ def write_dump(lmp, args: list[str]) -> None:
         raise missing("write_dump")
     modindex = args.index("modify") if "modify" in args else len(args)
     snapshot = _create_dump(lmp, ["WRITE_DUMP"] + args[:modindex], every=1)
-    if hasattr(snapshot, "multifile_override"):   # dump cfg: one file without a "*"
+    if args[1] in ("image", "cfg"):   # one snapshot: the '*' they need otherwise is not
         snapshot.multifile_override = True
     if modindex < len(args):
         snapshot.modify_params(args[modindex + 1:])
