@@ -186,6 +186,9 @@ class DumpCustom(Dump):
         return [field.word for field in self.fields]
 
     def has_ids(self) -> bool:
+        # dump image and movie draw the atoms rather than list them: no warning for them
+        if self.style_name in ("image", "movie"):
+            return True
         return any(field.word == "id" for field in self.fields)
 
     def _values(self, column: Column) -> np.ndarray:
