@@ -6,7 +6,8 @@ column with ties in LAMMPS's merge-sort order), the thermo
 rows (compute reduce over contact/atom and displace/atom, and with inputs local over
 property/local and pair/local rows), the neighbor list info block and the neighbor totals
 identical. Variants: newton off and on, nsq lists, a pair style without history (whose list
-the computes share), and a 2d Hertzian pile (60 grains)."""
+the computes share), a 2d Hertzian pile (60 grains), and 400 grains of two fix pour
+insertions landing (4000 steps)."""
 
 import numpy as np
 import pytest
@@ -117,6 +118,38 @@ dump c all cfg 200 snap.*.cfg mass type xsu ysu zsu c_ct id
 run 400
 """
 
+POUR = """atom_style	sphere
+boundary	p p fm
+newton		off
+comm_modify	vel yes
+region		reg block -5 5 -5 5 -0.5 16 units box
+create_box	1 reg
+neighbor	0.2 bin
+neigh_modify	delay 0
+pair_style      gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0
+pair_coeff	* *
+timestep	0.001
+fix		1 all nve/sphere
+fix		2 all gravity 1.0 spherical 0.0 -180.0
+fix		zlower all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 2000.0
+region		slab block -4.0 4.0 -4.0 4.0 1.0 7.0 units box
+fix		ins all pour 400 1 300719 vol 0.3 50 diam range 0.5 1.0 region slab
+compute ct all contact/atom
+compute cn all coord/atom cutoff 0.9
+compute pl all property/local patom1 patom2 cutoff radius
+compute pr all pair/local force p4 cutoff radius
+compute nc all reduce ave c_ct
+thermo_style	custom step atoms ke c_nc
+thermo		500
+thermo_modify	lost ignore norm no
+dump a all custom 1000 atoms.dump id type radius c_ct c_cn
+dump_modify a sort id
+dump l all local 1000 contacts.dump c_pl[*] c_pr[*]
+dump_modify l format float %.17g
+dump c all cfg 4000 pour.*.cfg mass type xs ys zs c_ct
+run 4000
+"""
+
 VARIANTS = {
     "newton_off": {"newton": "off", "neighbor": "bin", "pair": "gran/hooke/history"},
     "newton_on": {"newton": "on", "neighbor": "bin", "pair": "gran/hooke/history"},
@@ -125,6 +158,8 @@ VARIANTS = {
 }
 DECKS = {name: SCENE.format(**v) for name, v in VARIANTS.items()}
 DECKS["hertz_2d"] = SCENE_2D
+DECKS["pour"] = POUR
+FILES = {"hertz_2d": 5, "pour": 4}
 HARNESS_FILES = {"screen.txt", "error.txt", "done"}
 
 
@@ -162,7 +197,7 @@ def test_dumps_and_thermo_match_lammps(variant, reference, tmp_path):
     got = pylmp_run(DECKS[variant], tmp_path)
     assert got.error is None, got.error
     files = sorted(p.name for p in ref.workdir.iterdir() if p.name not in HARNESS_FILES)
-    assert len(files) == (5 if variant == "hertz_2d" else 16)
+    assert len(files) == FILES.get(variant, 16)
     for name in files:
         theirs = (ref.workdir / name).read_bytes()
         ours = (tmp_path / name).read_bytes()
@@ -175,9 +210,12 @@ def test_dumps_and_thermo_match_lammps(variant, reference, tmp_path):
     # the scene exercises what it claims: contacts, rebuilds, periodic crossings
     system = got.lmp.system
     contacts = system.computes["ct"].compute_peratom()
+    assert got.lmp.neighbor.ncalls > 20
+    if variant == "pour":   # grains still raining in: a few contacts, on the floor
+        assert system.atoms.n == 400 and contacts.sum() > 50
+        return
     assert contacts.mean() > 3 and contacts.max() >= 5
     assert np.count_nonzero(system.atoms.image[:, 0]) >= 2
-    assert got.lmp.neighbor.ncalls > 20
 
 
 RESTART = """atom_style sphere
