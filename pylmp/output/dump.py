@@ -224,7 +224,8 @@ class Dump:
     # -- run setup --------------------------------------------------------------------------
     def init(self) -> None:
         self.init_style()
-        if not self.sort_flag and not self.has_ids():
+        sorted_by_id = self.sort_flag and self.sortcol == 0
+        if not sorted_by_id and not self.has_ids():
             self.lmp.out.warning(f"Dump {self.id} includes no atom IDs and is not sorted by "
                                  "ID. This may complicate post-processing tasks or "
                                  "visualization")

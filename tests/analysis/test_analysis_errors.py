@@ -115,6 +115,11 @@ CASES = {
     "cfg_attribute": "dump d all cfg 1 f*.cfg mass type xs ys zs foo",
     "cfg_not_peratom": PAIR + "compute t all temp\ndump d all cfg 1 f*.cfg mass type xs ys zs c_t",
     "cfg_no_ids_warning": PAIR + "dump d all cfg 1 f*.cfg mass type xs ys zs\nrun 0",
+    "custom_no_ids": PAIR + "dump a all custom 1 a.dump type x\nrun 0",
+    "custom_no_ids_by_column": PAIR + "dump a all custom 1 a.dump type x\n"
+                                      "dump_modify a sort 2\nrun 0",
+    "custom_no_ids_by_id": PAIR + "dump a all custom 1 a.dump type x\n"
+                                  "dump_modify a sort id\nrun 0",
     # write_dump
     "write_dump_short": "write_dump all local",
     "write_dump_local_args": "write_dump all local f.dump",
