@@ -5,12 +5,16 @@ from its unwrapped position when the compute was defined; 0 for atoms outside th
 LAMMPS keeps the original positions in a fix STORE/ATOM (ID ``<compute ID>_COMPUTE_STORE``)
 the compute adds to the fix list; pylmp adds the same fix (OriginalPositions), so restart
 files carry the positions where LAMMPS's do and a compute defined again with the same ID
-after read_restart takes them back. ``refresh`` names an atom-style variable; a dump's
-``dump_modify refresh c_ID`` would reset the original positions of the atoms where it is
-nonzero (``refresh()``), and pylmp's dumps do not model dump_modify refresh, so as in LAMMPS
-without it the keyword changes nothing. LAMMPS sets the original position of an atom created
-later (fix pour, create_atoms) at its creation; pylmp has no hook there, so such atoms stop
-the compute with an error rather than a wrong displacement."""
+after read_restart takes them back.
+
+``refresh`` names an atom-style variable (checked as LAMMPS checks it); LAMMPS acts on it
+only when a dump's ``dump_modify refresh c_ID`` resets the original positions of the atoms
+where it is nonzero, and pylmp's dumps refuse dump_modify refresh, so here too the keyword
+changes nothing.
+
+LAMMPS sets the original position of an atom created later (fix pour, create_atoms) at its
+creation; pylmp has no hook there, so such atoms stop the compute with an error rather than
+a wrong displacement."""
 
 from __future__ import annotations
 
@@ -131,10 +135,3 @@ class ComputeDisplaceAtom(LammpsCompute):
         out[inside, 3] = np.sqrt(dd[:, 0] * dd[:, 0] + dd[:, 1] * dd[:, 1]
                                  + dd[:, 2] * dd[:, 2])
         return out
-
-    def refresh(self) -> None:
-        """Reset the original position of atoms where the refresh variable is nonzero."""
-        original, _ = self._store()
-        flags = values.atom_variable(self.lmp, self.refresh_var, self.groupbit)
-        chosen = np.asarray(flags) != 0.0
-        original[chosen] = self._unwrapped()[chosen]
