@@ -104,7 +104,11 @@ def test_redefined_compute_starts_from_now(tmp_path):
     assert np.array_equal(run.lmp.system.computes["d"].compute_peratom(), np.zeros((2, 4)))
 
 
-def test_atoms_created_later_are_refused(tmp_path):
-    run = pylmp_run(DRIFT + "create_atoms 1 single 1.0 0.2 1.0\n"
-                    "dump a all custom 1 a.dump id c_d[4]\nrun 1\n", tmp_path)
-    assert "exist in LAMMPS but are not modelled by pylmp" in run.error
+def test_atoms_created_later_start_from_where_they_are_made(tmp_path):
+    run = pylmp_run(DRIFT + "create_atoms 1 single 1.0 0.2 1.0\nset atom 3 diameter 0.2\n"
+                    "run 100\n", tmp_path)
+    assert run.error is None, run.error
+    d = run.lmp.system.computes["d"].compute_peratom()
+    # at rest, no force: the new grain has not moved; the others drifted on 100 steps more
+    assert np.array_equal(d[2], np.zeros(4))
+    assert np.abs(d[:2, 0] - 3.3).max() < 1e-12

@@ -7,7 +7,8 @@ rows (compute reduce over contact/atom and displace/atom, and with inputs local 
 property/local and pair/local rows), the neighbor list info block and the neighbor totals
 identical. Variants: newton off and on, nsq lists, a pair style without history (whose list
 the computes share), a 2d Hertzian pile (60 grains), and 400 grains of two fix pour
-insertions landing (4000 steps)."""
+insertions landing (4000 steps), then two grains made by create_atoms falling (1000 steps):
+displace/atom measures grains created after it from where they were made."""
 
 import numpy as np
 import pytest
@@ -135,6 +136,7 @@ fix		zlower all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 2
 region		slab block -4.0 4.0 -4.0 4.0 1.0 7.0 units box
 fix		ins all pour 400 1 300719 vol 0.3 50 diam range 0.5 1.0 region slab
 compute ct all contact/atom
+compute cd all displace/atom
 compute cn all coord/atom cutoff 0.9
 compute pl all property/local patom1 patom2 cutoff radius
 compute pr all pair/local force p4 cutoff radius
@@ -142,12 +144,18 @@ compute nc all reduce ave c_ct
 thermo_style	custom step atoms ke c_nc
 thermo		500
 thermo_modify	lost ignore norm no
-dump a all custom 1000 atoms.dump id type radius c_ct c_cn
+dump a all custom 1000 atoms.dump id type radius c_ct c_cn c_cd[*]
+dump_modify a format float %.17g
 dump_modify a sort id
 dump l all local 1000 contacts.dump c_pl[*] c_pr[*]
 dump_modify l format float %.17g
 dump c all cfg 4000 pour.*.cfg mass type xs ys zs c_ct
 run 4000
+create_atoms 1 single 0.5 0.5 10.0
+create_atoms 1 single 1.5 1.5 11.0
+set atom 401*402 diameter 0.8
+write_dump all custom w.dump id c_cd[*] modify sort id format float %.17g
+run 1000
 """
 
 VARIANTS = {
@@ -159,7 +167,7 @@ VARIANTS = {
 DECKS = {name: SCENE.format(**v) for name, v in VARIANTS.items()}
 DECKS["hertz_2d"] = SCENE_2D
 DECKS["pour"] = POUR
-FILES = {"hertz_2d": 5, "pour": 4}
+FILES = {"hertz_2d": 5, "pour": 5}
 HARNESS_FILES = {"screen.txt", "error.txt", "done"}
 
 
@@ -212,7 +220,7 @@ def test_dumps_and_thermo_match_lammps(variant, reference, tmp_path):
     contacts = system.computes["ct"].compute_peratom()
     assert got.lmp.neighbor.ncalls > 20
     if variant == "pour":   # grains still raining in: a few contacts, on the floor
-        assert system.atoms.n == 400 and contacts.sum() > 50
+        assert system.atoms.n == 402 and contacts.sum() > 50
         return
     assert contacts.mean() > 3 and contacts.max() >= 5
     assert np.count_nonzero(system.atoms.image[:, 0]) >= 2

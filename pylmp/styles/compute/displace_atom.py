@@ -12,15 +12,18 @@ only when a dump's ``dump_modify refresh c_ID`` resets the original positions of
 where it is nonzero, and pylmp's dumps refuse dump_modify refresh, so here too the keyword
 changes nothing.
 
-LAMMPS sets the original position of an atom created later (fix pour, create_atoms) at its
-creation; pylmp has no hook there, so such atoms stop the compute with an error rather than
-a wrong displacement."""
+An atom created later (fix pour, create_atoms, read_data add) takes its position at creation
+as its origin (ComputeDisplaceAtom::set_arrays through Modify::create_attribute): pylmp's
+fix sees such atoms at the pre_neighbor hook of the step that made them (fix pour inserts
+in pre_exchange and forces a rebuild) and, between runs, when the compute is next invoked;
+atoms did not move since they were made either way."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from ...errors import LammpsError
+from ...hooks import PRE_NEIGHBOR
 from ...output import values
 from ...registry import style
 from ...restart import fixstate
@@ -30,10 +33,12 @@ from .common import LammpsCompute
 
 class OriginalPositions(Fix):
     """fix ID_COMPUTE_STORE group STORE/ATOM 3 0 0 1 of compute displace/atom: each atom's
-    original unwrapped position in a per-atom column, kept in restart files. It joins no
-    hooks; ``known`` marks the atoms that had a position when it was set."""
+    original unwrapped position in a per-atom column, kept in restart files; ``known`` marks
+    the atoms given one. LAMMPS's fix joins no hook; pylmp's joins pre_neighbor to give atoms
+    created during a run their origin on the step they appear."""
 
     style_name = "STORE/ATOM"
+    hooks = (PRE_NEIGHBOR,)
 
     def __init__(self, lmp, fix_id, group):
         super().__init__(lmp, fix_id, group, ["3", "0", "0", "1"])
@@ -48,6 +53,22 @@ class OriginalPositions(Fix):
         atoms = self.system.atoms
         return (atoms.extra[self.column][: atoms.n],
                 atoms.extra[self.known_column][: atoms.n])
+
+    def originate_new_atoms(self) -> None:
+        """ComputeDisplaceAtom::set_arrays for the atoms created since the last look: the
+        origin is the position as made (not unwrapped: a new atom has no image count)."""
+        original, known = self.arrays()
+        if known.all():
+            return
+        new = ~known
+        original[new] = self.system.atoms.x[new]
+        known[new] = True
+
+    def setup_pre_neighbor(self) -> None:
+        self.originate_new_atoms()
+
+    def pre_neighbor(self) -> None:
+        self.originate_new_atoms()
 
     def restart_peratom_values(self) -> np.ndarray:
         return self.arrays()[0].copy()
@@ -122,10 +143,11 @@ class ComputeDisplaceAtom(LammpsCompute):
         self.invoked_peratom = system.ntimestep
         original, known = self._store()
         if not known.all():
-            raise LammpsError(
-                f"Compute displace/atom {self.id}: atoms created after the compute was defined "
-                "(their original position is set at creation in LAMMPS) exist in LAMMPS but "
-                "are not modelled by pylmp")
+            if system.run_state is not None:
+                raise LammpsError(
+                    f"Internal error: compute displace/atom {self.id} found atoms created "
+                    "during a step that did not rebuild the neighbor lists")
+            self.store.originate_new_atoms()   # made between runs: still where they were made
         atoms = system.atoms
         d = self._unwrapped() - original
         out = np.zeros((atoms.n, 4))
