@@ -126,6 +126,14 @@ CASES = {
     "write_dump_cfg_args": "write_dump all cfg f.cfg",
     "write_dump_style": "write_dump all foo f.dump",
     "write_dump_local_sort": LOCAL + "write_dump all local f.dump c_one modify sort id",
+    "write_dump_local_before_run": LOCAL + "write_dump all local f.dump c_one",
+    "write_dump_custom_before_run": PAIR + "compute k all ke/atom\n"
+                                           "write_dump all custom f.dump id c_k",
+    "write_dump_cfg_before_run": PAIR + "compute c all contact/atom\n"
+                                        "write_dump all cfg f.cfg mass type xs ys zs c_c",
+    "write_dump_after_run": LOCAL + "compute k all ke/atom\nrun 0\n"
+                                    "write_dump all custom f.dump id c_k\n"
+                                    "write_dump all local g.dump c_one",
     "write_dump_cfg": PAIR + "write_dump all cfg f.cfg mass type xs ys zs id modify element A",
 }
 

@@ -199,7 +199,11 @@ class DumpCustom(Dump):
             names = self.typenames or ["C"] * system.atoms.ntypes
             return np.array([names[t - 1] for t in system.atoms.type.tolist()], dtype=object)
         if column.source == "c":
-            data = system.computes[column.name].compute_peratom()
+            compute = system.computes[column.name]
+            if not compute.initialized:
+                raise LammpsError(f"Dump compute ID {column.name} cannot be invoked before "
+                                  "initialization by a run")
+            data = compute.compute_peratom()
         elif column.source == "f":
             data = system.find_fix(column.name).compute_peratom()
         else:

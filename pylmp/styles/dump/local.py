@@ -144,8 +144,13 @@ class DumpLocal(Dump):
             if not field.source or key in data:
                 continue
             if field.source == "c":
-                # LAMMPS 22 Jul 2025 invokes local computes between runs too (write_dump)
-                data[key] = system.computes[field.name].compute_local()
+                # LAMMPS 22 Jul 2025 invokes local computes between runs too (write_dump),
+                # once a run has initialized them
+                compute = system.computes[field.name]
+                if not compute.initialized:
+                    raise LammpsError(f"Dump compute ID {field.name} cannot be invoked before "
+                                      "initialization by a run")
+                data[key] = compute.compute_local()
             else:
                 data[key] = system.find_fix(field.name).compute_local()
         nrows = {len(values) for values in data.values()}
