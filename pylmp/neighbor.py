@@ -51,6 +51,9 @@ class NeighList:
         self.xall, self.src, self.swapdim, self.shift = engine.borders(
             atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
         self.nghost = len(self.src)
+        # the positions the bins were laid with: occasional lists built later search these
+        # bins (LAMMPS bins atoms only at a rebuild) while measuring current distances
+        self.xbuild = self.xall.copy()
         # a box that deforms during the run shifts its images by its current lengths
         # (forward_comm's pbc * prd), so each ghost keeps the direction of its shift
         self.box = box
@@ -143,17 +146,19 @@ class ListRequest:
     """A neighbor list some style asks for (NeighRequest): what the info block reports."""
 
     def __init__(self, requestor, kind: str, name: str, occasional: bool, history: bool,
-                 size: bool):
+                 size: bool, full: bool = False):
         self.requestor = requestor
         self.kind = kind
         self.name = name
         self.occasional = occasional
         self.history = history
         self.size = size
+        self.full = full
 
     def same_as(self, other: "ListRequest") -> bool:
         return (self.requestor is other.requestor and self.occasional == other.occasional
-                and self.history == other.history and self.size == other.size)
+                and self.history == other.history and self.size == other.size
+                and self.full == other.full)
 
 
 class Neighbor:
@@ -240,8 +245,10 @@ class Neighbor:
                                         True))
         for compute in system.computes.values():
             if getattr(compute, "neighbor_request", False):
+                # a full list (compute coord/atom) is by type cutoff, never with sizes
+                full = getattr(compute, "neighbor_full", False)
                 requests.append(ListRequest(compute, "compute", compute.style_name, True,
-                                            False, pair is not None))
+                                            False, pair is not None and not full, full))
         return requests
 
     def _same_report(self, report) -> bool:
@@ -280,7 +287,7 @@ class Neighbor:
             if copies[k] is not None:
                 head += f", copy from ({copies[k] + 1})"
             lines.append(head)
-            attrs = ["half", "newton on" if newton else "newton off"]
+            attrs = ["full" if req.full else "half", "newton on" if newton else "newton off"]
             if req.size:
                 attrs.append("size")
             if req.history:
@@ -290,6 +297,12 @@ class Neighbor:
             lines.append("      attributes: " + ", ".join(attrs))
             if copies[k] is not None:
                 build, stencil, binning = "copy", "none", "none"
+            elif req.full:
+                if s.style == "nsq":
+                    build, stencil, binning = "full/nsq", "none", "none"
+                else:
+                    build, stencil = "full/bin/atomonly", f"full/bin/{system.dimension}d"
+                    binning = "standard"
             elif s.style == "nsq":
                 build = f"half/{'size/' if req.size else ''}nsq/{newton_word}"
                 stencil, binning = "none", "none"
@@ -311,7 +324,8 @@ class Neighbor:
             source = None
             if not req.history:
                 for j, other in enumerate(self.requests):
-                    if j == k or other.occasional or other.history or other.size != req.size:
+                    if (j == k or other.occasional or other.history or other.size != req.size
+                            or other.full != req.full):
                         continue
                     if req.occasional or j < k:
                         source = j
@@ -418,6 +432,14 @@ class Neighbor:
         if self.list is None or self.lmp.system.pair is None:
             return 0
         return self.list.npairs
+
+    def total_full_neighbors(self) -> int | None:
+        """Neighbor::get_nneigh_full: pairs in the first full list (a compute's occasional
+        list, 0 if not built yet); None when no style asked for a full list."""
+        for req in self.requests:
+            if req.full:
+                return req.requestor.full_list_size()
+        return None
 
     @property
     def nghost(self) -> int:
