@@ -4,7 +4,6 @@ first line of the ERROR message, without its source location."""
 
 from __future__ import annotations
 
-import io
 import json
 import os
 import re
@@ -12,9 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from pylmp.errors import LammpsError
-from pylmp.interpreter import Interpreter
-from pylmp.output.log import Output
+from shared_harness import run_deck
 
 BATCH = Path(__file__).parent / "setup" / "lammps_batch.py"
 
@@ -44,15 +41,6 @@ def lammps_errors(decks: list[str], root: Path) -> list[str | None]:
 
 def pylmp_error(deck: str, workdir: Path) -> str | None:
     """The message pylmp raises for the deck, run in this process from ``workdir``."""
-    workdir.mkdir(parents=True, exist_ok=True)
-    lmp = Interpreter(output=Output(screen=io.StringIO()))
-    cwd = os.getcwd()
-    os.chdir(workdir)
-    try:
-        lmp.commands_string(deck)
-    except LammpsError as err:
-        return err.message.splitlines()[0]
-    finally:
-        lmp.release()
-        os.chdir(cwd)
-    return None
+    run = run_deck(deck, workdir)
+    run.lmp.release()
+    return None if run.error is None else run.error.splitlines()[0]
