@@ -9,6 +9,7 @@ import time
 import numpy as np
 
 from ..arguments import Words, missing, options, value
+from ..engine import random_streams
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
 from ..formatting import fmt
@@ -65,22 +66,6 @@ def remap(box, x, image=(0, 0, 0)) -> tuple[list[float], list[int]]:
             image[d] += 1
         x[d] = max(x[d], lo)
     return x, image
-
-
-def minimum_image(box, d: np.ndarray) -> np.ndarray:
-    """Domain::minimum_image for an (n, 3) array of separations."""
-    for k in range(3):
-        if box.boundary[k][0] != "p":
-            continue
-        prd = float(box.hi[k] - box.lo[k])
-        half = 0.5 * prd
-        col = d[:, k]
-        far = np.abs(col) > half
-        below = far & (col < 0.0)
-        above = far & (col >= 0.0)
-        col[below] += prd
-        col[above] -= prd
-    return d
 
 
 @command("create_atoms")
@@ -205,11 +190,15 @@ def add_single(system, ntype: int, xone, remapflag: bool) -> None:
 
 
 def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry) -> None:
+    """CreateAtoms::add_random: up to ``maxtry`` candidate points per atom, each three draws
+    of one RanPark stream, accepted if the region holds it and no atom lies within the
+    overlap distance. Candidates are drawn and region-tested in chunks (numpy), the
+    acceptance walk is compiled (pylmp.engine.random_streams)."""
     system = lmp.system
     box = system.box
-    random = RanPark(seed)
-    for _ in range(30):   # LAMMPS warms the generator up against consecutive seeds
-        random.uniform()
+    RanPark(seed)   # LAMMPS's seed check
+    state = np.array([float(seed), 0.0, 0.0])
+    random_streams.stream_triples(state, 0, False, 30)   # warm-up against consecutive seeds
     lo = [float(v) for v in box.lo]
     hi = [float(v) for v in box.hi]
     zmid = lo[2] + 0.5 * (hi[2] - lo[2])
@@ -221,43 +210,34 @@ def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry) -> None:
         hi = [min(hi[d], float(rhi[d])) for d in range(3)]
     if any(lo[d] > hi[d] for d in range(3)):
         raise LammpsError("No overlap of box and region for create_atoms")
-    odistsq = overlap * overlap if overlap is not None else None
+    odistsq = overlap * overlap if overlap is not None else -1.0
     # overlap is checked against the atoms that existed and those placed so far
-    others = np.concatenate([system.atoms.x, np.empty((nrandom, 3))])
-    nothers = system.atoms.n
-    first_new = nothers
-    ninsert = 0
-    for _ in range(nrandom):
-        for _attempt in range(maxtry):
-            x = lo[0] + random.uniform() * (hi[0] - lo[0])
-            y = lo[1] + random.uniform() * (hi[1] - lo[1])
-            z = lo[2] + random.uniform() * (hi[2] - lo[2])
-            if system.dimension == 2:
-                z = zmid
-            if region is not None and not region.match(x, y, z):
-                continue
-            if odistsq is not None and nothers and _overlaps(box, others[:nothers], (x, y, z),
-                                                               odistsq):
-                continue
-            break
-        else:
-            continue
-        ninsert += 1
-        if all(box.lo[d] <= v < box.hi[d] for d, v in enumerate((x, y, z))):
-            others[nothers] = (x, y, z)
-            nothers += 1
+    first_new = system.atoms.n
+    placed = np.concatenate([system.atoms.x, np.empty((nrandom, 3))])
+    nplaced = first_new
+    progress = np.zeros(3, dtype=np.int64)
+    periodic = np.array([b[0] == "p" for b in box.boundary])
+    prd = np.asarray(box.hi - box.lo, dtype=np.float64)
+    sublo = np.asarray(box.lo, dtype=np.float64)
+    subhi = np.asarray(box.hi, dtype=np.float64)
+    lo_arr, hi_arr = np.array(lo), np.array(hi)
+    while progress[0] < nrandom:
+        # enough candidates for the atoms left if every first try succeeds, at least 4096
+        chunk = int(min(max(nrandom - progress[0], 4096), 1 << 20))
+        candidates = random_streams.uniform_points(state, chunk, lo_arr, hi_arr)
+        if system.dimension == 2:
+            candidates[:, 2] = zmid
+        matched = region.match_points(candidates) if region is not None else \
+            np.ones(chunk, dtype=bool)
+        nplaced = random_streams.place_random(
+            candidates, matched, progress, placed, nplaced, sublo, subhi, periodic, prd,
+            odistsq, maxtry, nrandom)
+    ninsert = int(progress[2])
     if ninsert < nrandom:
         lmp.out.warning(f"Only inserted {ninsert} particles out of {nrandom}")
-    if nothers > first_new:
-        placed = others[first_new:nothers]
-        add_sphere_atoms(system, np.full(len(placed), ntype), placed)
-
-
-def _overlaps(box, others: np.ndarray, point, odistsq: float) -> bool:
-    """Is ``point`` closer than the overlap distance to any of ``others``?"""
-    d = minimum_image(box, np.asarray(point) - others)
-    distsq = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2]
-    return bool((distsq < odistsq).any())
+    if nplaced > first_new:
+        new = placed[first_new:nplaced]
+        add_sphere_atoms(system, np.full(len(new), ntype), new)
 
 
 def add_lattice(system, lattice, basistype, region) -> None:

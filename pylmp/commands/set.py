@@ -10,7 +10,7 @@ from typing import Callable
 import numpy as np
 
 from ..arguments import Words, missing, options
-from ..engine.random_park import RanPark
+from ..engine import random_streams
 from ..errors import LammpsError
 from ..formatting import fmt
 from ..numeric import bounds, inumeric, numeric
@@ -128,15 +128,10 @@ def _type_fraction(lmp, words: Words, key: str) -> Apply:
 
     def apply_fraction(rows):
         # each atom's draw comes from a generator seeded by its coordinates
-        random = RanPark(1)
-        count = 0
-        for row in rows:
-            random.reset(seed, atoms.x[row])
-            if random.uniform() > fraction:
-                continue
-            atoms.type[row] = itype
-            count += 1
-        return count
+        bits = np.ascontiguousarray(atoms.x[rows]).view(np.uint64)
+        chosen = rows[random_streams.geom_uniforms(seed, bits) <= fraction]
+        atoms.type[chosen] = itype
+        return len(chosen)
     return apply_fraction
 
 

@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 from ..arguments import Words, missing, options
-from ..engine import sums
+from ..engine import random_streams, sums
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
 from ..lattice import current_lattice
@@ -63,6 +63,12 @@ def velocity(lmp, args: list[str]) -> None:
         task.ramp(values)
     else:
         task.zero(values[0])
+
+
+def _state(seed: int) -> np.ndarray:
+    """A fresh RanPark(seed)'s state for pylmp.engine.random_streams."""
+    RanPark(seed)   # LAMMPS's seed check and error
+    return np.array([float(seed), 0.0, 0.0])
 
 
 def _seed(word: str) -> int:
@@ -157,45 +163,26 @@ class Velocity:
             atoms.v[rows] += vhold[rows]
 
     def _draws(self, seed: int, members: np.ndarray) -> np.ndarray:
-        """The three random numbers of each group atom, in group-atom storage order."""
+        """The three random numbers of each group atom, in group-atom storage order
+        (compiled: pylmp.engine.random_streams)."""
         atoms = self.system.atoms
-        opts = self.opts
-        if opts.dist == "uniform":
-            def triple(rng):
-                return rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5
-        else:
-            def triple(rng):
-                return rng.gaussian(), rng.gaussian(), rng.gaussian()
+        gaussian = self.opts.dist == "gaussian"
         rows = np.flatnonzero(members)
-        out = np.empty((len(rows), 3))
-        if opts.loop == "all":
+        if self.opts.loop == "all":
             natoms = atoms.n
             if natoms > MAXSMALLINT:
                 raise LammpsError("Too big a problem to use velocity create loop all")
             if atoms.max_id() != natoms:
                 raise LammpsError("Atom IDs must be consecutive for velocity create loop all")
             # one stream over atom IDs 1..N; each atom takes the triple drawn at its ID
-            slot = np.full(natoms + 1, -1, dtype=np.int64)
-            slot[atoms.id[rows]] = np.arange(len(rows))
-            rng = RanPark(seed)
-            for atom_id in range(1, natoms + 1):
-                values = triple(rng)
-                if slot[atom_id] >= 0:
-                    out[slot[atom_id]] = values
-        elif opts.loop == "local":
-            rng = RanPark(seed)   # seed + the rank, which is 0
-            for _ in range(WARMUP):
-                rng.uniform()
-            for k in range(len(rows)):
-                out[k] = triple(rng)
-        else:
-            # a generator per atom, seeded by its coordinates
-            rng = RanPark(1)
-            x = atoms.x
-            for k, row in enumerate(rows):
-                rng.reset(seed, x[row])
-                out[k] = triple(rng)
-        return out
+            draws = random_streams.stream_triples(_state(seed), natoms, gaussian, 0)
+            return draws[atoms.id[rows] - 1]
+        if self.opts.loop == "local":
+            # seed + the rank, which is 0
+            return random_streams.stream_triples(_state(seed), len(rows), gaussian, WARMUP)
+        # a generator per atom, seeded by its coordinates
+        bits = np.ascontiguousarray(atoms.x[rows]).view(np.uint64)
+        return random_streams.geom_triples(seed, bits, gaussian)
 
     def _temperature_compute(self):
         """The temperature compute velocity scales by: the temp keyword's, else a new
