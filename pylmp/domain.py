@@ -173,3 +173,29 @@ def _sort_order(x, lo, bininv, counts):
             cell[d] = min(max(c, 0), counts[d] - 1)
         ibin[i] = (cell[2] * counts[1] + cell[1]) * counts[0] + cell[0]
     return np.argsort(ibin, kind="mergesort")
+
+
+def remap_all(system) -> None:
+    """Domain::remap of every atom (displace_atoms, dump_modify pbc): periodic coordinates back into the box
+    a period at a time, image flags counting the periods."""
+    atoms = system.atoms
+    box = system.box
+    x = atoms.x
+    for d in range(3):
+        if box.boundary[d][0] != "p":
+            continue
+        lo, hi = box.lo[d], box.hi[d]
+        prd = hi - lo
+        while True:
+            below = x[:, d] < lo
+            if not below.any():
+                break
+            x[below, d] += prd
+            atoms.image[below, d] -= 1
+        while True:
+            above = x[:, d] >= hi
+            if not above.any():
+                break
+            x[above, d] -= prd
+            atoms.image[above, d] += 1
+        np.maximum(x[:, d], lo, out=x[:, d])

@@ -6,12 +6,13 @@ from __future__ import annotations
 import numpy as np
 
 from ..arguments import Words, options
+from ..domain import remap_all
+from ..engine import random_streams
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
 from ..lattice import current_lattice
 from ..numeric import inumeric, numeric
 from ..registry import command
-from .create_atoms import remap
 
 
 @command("displace_atoms")
@@ -54,14 +55,10 @@ def displace_atoms(lmp, args: list[str]) -> None:
         seed = inumeric(values[3])
         if seed <= 0:
             raise LammpsError(f"Illegal displace_atoms random seed {seed}")
+        RanPark(seed)   # LAMMPS's seed check
         # each atom's displacement comes from a generator seeded by its coordinates
-        random = RanPark(seed)
-        for row in rows:
-            random.reset(seed, atoms.x[row])
-            for d in range(3):
-                atoms.x[row, d] += delta[d] * 2.0 * (random.uniform() - 0.5)
-    box = system.box
-    for row in range(atoms.n):
-        x, image = remap(box, atoms.x[row], atoms.image[row])
-        atoms.x[row] = x
-        atoms.image[row] = image
+        bits = np.ascontiguousarray(atoms.x[rows]).view(np.uint64)
+        draws = random_streams.geom_triples(seed, bits, False)
+        for d in range(3):
+            atoms.x[rows, d] += delta[d] * 2.0 * draws[:, d]
+    remap_all(system)

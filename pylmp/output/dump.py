@@ -10,6 +10,7 @@ import re
 import numpy as np
 
 from ..arguments import Words, missing, options_or
+from ..domain import remap_all
 from ..errors import LammpsError
 from ..formatting import fmt_general, line_format, printf
 from ..numeric import inumeric
@@ -302,7 +303,7 @@ class Dump:
             self.openfile()
         if self.pbc_flag:
             saved = (system.atoms.x.copy(), system.atoms.image.copy())
-            _remap(system)
+            remap_all(system)
         try:
             chosen = self.choose()
             columns = self.pack(chosen)
@@ -328,28 +329,3 @@ class Dump:
         """Each atom's line: one C format per column, joined by spaces."""
         return line_format(self.line_formats()).rows(columns)
 
-
-def _remap(system) -> None:
-    """Domain::remap of every atom (dump_modify pbc): periodic coordinates back into the box
-    a period at a time, image flags counting the periods."""
-    atoms = system.atoms
-    box = system.box
-    x = atoms.x
-    for d in range(3):
-        if box.boundary[d][0] != "p":
-            continue
-        lo, hi = box.lo[d], box.hi[d]
-        prd = hi - lo
-        while True:
-            below = x[:, d] < lo
-            if not below.any():
-                break
-            x[below, d] += prd
-            atoms.image[below, d] -= 1
-        while True:
-            above = x[:, d] >= hi
-            if not above.any():
-                break
-            x[above, d] -= prd
-            atoms.image[above, d] += 1
-        np.maximum(x[:, d], lo, out=x[:, d])
