@@ -176,11 +176,13 @@ def _sort_order(x, lo, bininv, counts):
 
 
 def remap_all(system) -> None:
-    """Domain::remap of every atom (displace_atoms, dump_modify pbc): periodic coordinates back into the box
-    a period at a time, image flags counting the periods."""
-    atoms = system.atoms
-    box = system.box
-    x = atoms.x
+    """Domain::remap of every atom (displace_atoms, dump_modify pbc)."""
+    remap_arrays(system.box, system.atoms.x, system.atoms.image)
+
+
+def remap_arrays(box, x: np.ndarray, image: np.ndarray) -> None:
+    """Domain::remap of each row of ``x`` in place: periodic coordinates back into the box a
+    period at a time, ``image`` counting the periods."""
     for d in range(3):
         if box.boundary[d][0] != "p":
             continue
@@ -191,11 +193,11 @@ def remap_all(system) -> None:
             if not below.any():
                 break
             x[below, d] += prd
-            atoms.image[below, d] -= 1
+            image[below, d] -= 1
         while True:
             above = x[:, d] >= hi
             if not above.any():
                 break
             x[above, d] -= prd
-            atoms.image[above, d] += 1
+            image[above, d] += 1
         np.maximum(x[:, d], lo, out=x[:, d])

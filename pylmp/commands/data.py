@@ -14,6 +14,7 @@ import numpy as np
 from .. import domain
 from ..arguments import Words, missing, options
 from ..comm import warn_zero_comm_cutoff
+from ..engine import tables
 from ..errors import LammpsError
 from ..formatting import fmt, fmt_general
 from ..numeric import inumeric, numeric
@@ -40,6 +41,7 @@ BONUS = ("ellipsoids", "lines", "triangles", "bodies")
 FLOAT = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
 ATOM_COLUMNS = 7        # id type diameter density x y z
 VELOCITY_COLUMNS = 7    # id vx vy vz omegax omegay omegaz
+TABLE_CHUNK = 65536     # lines parsed at once by the vectorised reader
 
 
 class _Reader:
@@ -227,9 +229,40 @@ def _header(reader: _Reader) -> dict:
     return info
 
 
+def _table_values(lines: list[str], nwords: int, int_columns: tuple[int, ...]):
+    """The section as (rows, len(int_columns)) int64 and (rows, rest) float64 arrays, when
+    every line is ``nwords`` plain decimal numbers (no comment, no blank line, no
+    nan/inf/hex, each integer column integral); else None and the caller reads it line by
+    line with LAMMPS's checks and messages. Read in chunks to keep the text's copies
+    small."""
+    float_columns = [c for c in range(nwords) if c not in int_columns]
+    ints = np.empty((len(lines), len(int_columns)), dtype=np.int64)
+    floats = np.empty((len(lines), len(float_columns)))
+    for start in range(0, len(lines), TABLE_CHUNK):
+        text = "\n".join(lines[start: start + TABLE_CHUNK])
+        if not tables.plain_numbers(text, nwords):
+            return None
+        words = text.split()
+        count = len(words) // nwords
+        try:
+            for k, c in enumerate(int_columns):
+                ints[start: start + count, k] = np.fromiter(
+                    map(int, words[c::nwords]), dtype=np.int64, count=count)
+            for k, c in enumerate(float_columns):
+                floats[start: start + count, k] = np.fromiter(
+                    map(float, words[c::nwords]), dtype=np.float64, count=count)
+        except (ValueError, OverflowError):
+            return None
+    if not np.isfinite(floats).all():
+        return None
+    return ints, floats
+
+
 def _atoms(lmp, lines: list[str], natoms: int) -> None:
     """Atom::data_atoms + AtomVecSphere::data_atom_post: id type diameter density x y z
     [ix iy iz]; coordinates wrapped into periodic dimensions with their image flags."""
+    if natoms and _atoms_table(lmp, lines, natoms):
+        return
     system = lmp.system
     box = system.box
     location = "Atoms section of data file"
@@ -305,7 +338,68 @@ def _atoms(lmp, lines: list[str], natoms: int) -> None:
         raise LammpsError("Duplicate atom IDs exist")
 
 
+def _atoms_table(lmp, lines: list[str], natoms: int) -> bool:
+    """_atoms for a plain table, vectorised; False (nothing done) when the table is not plain
+    or holds anything the line-by-line reader reports (it then reports it)."""
+    system = lmp.system
+    box = system.box
+    atoms = system.atoms
+    nwords = len(lines[0].split())
+    if nwords not in (ATOM_COLUMNS, ATOM_COLUMNS + 3):
+        return False
+    imageflag = nwords == ATOM_COLUMNS + 3
+    table = _table_values(lines, nwords, (0, 1, 7, 8, 9) if imageflag else (0, 1))
+    if table is None:
+        return False
+    ints, floats = table
+    image = ints[:, 2:5].astype(np.int32) if imageflag else np.zeros((len(lines), 3), np.int32)
+    periodic = [box.boundary[d][0] == "p" for d in range(3)]
+    if system.dimension == 2 and (image[:, 2] != 0).any():
+        return False
+    reset_image = [not periodic[d] and bool((image[:, d] != 0).any()) for d in range(3)]
+    for d in range(3):
+        if reset_image[d]:
+            image[:, d] = 0
+    x = floats[:, 2:5].copy()
+    domain.remap_arrays(box, x, image)
+    keep = np.ones(len(lines), dtype=bool)
+    for d in range(3):
+        lo, hi = float(box.lo[d]), float(box.hi[d])
+        if periodic[d]:
+            eps = (hi - lo) * EPSILON
+            lo, hi = lo - eps, hi + eps
+        keep &= (x[:, d] >= lo) & (x[:, d] < hi)
+    ids, types = ints[keep, 0], ints[keep, 1]
+    radius = 0.5 * floats[keep, 0]
+    density = floats[keep, 1]
+    rmass = np.where(radius > 0.0, density * (FOUR_THIRDS_PI * radius * radius * radius),
+                     density)
+    if (ids <= 0).any() or (types < 1).any() or (types > atoms.ntypes).any() or \
+            (rmass <= 0.0).any():
+        return False
+    for d, axis in enumerate("xyz"):
+        if reset_image[d]:
+            lmp.out.warning(f"Non-zero imageflag(s) in {axis} direction for non-periodic "
+                            "boundary reset to zero")
+    new = atoms.add(len(ids))
+    atoms.id[new] = ids
+    atoms.type[new] = types
+    atoms.radius[new] = radius
+    atoms.rmass[new] = rmass
+    atoms.x[new] = x[keep]
+    atoms.image[new] = image[keep]
+    atoms.mask[new] = 1
+    lmp.out.message(f"  {len(ids)} atoms")
+    if len(ids) != natoms:
+        raise LammpsError("Did not assign all atoms correctly")
+    if len(np.unique(atoms.id)) != atoms.n:
+        raise LammpsError("Duplicate atom IDs exist")
+    return True
+
+
 def _velocities(lmp, lines: list[str], natoms: int) -> None:
+    if natoms and _velocities_table(lmp, lines, natoms):
+        return
     atoms = lmp.system.atoms
     where = atoms.index_of_ids()
     max_id = atoms.max_id()
@@ -325,6 +419,28 @@ def _velocities(lmp, lines: list[str], natoms: int) -> None:
             atoms.v[row] = [numeric(w) for w in values[1:4]]
             atoms.omega[row] = [numeric(w) for w in values[4:7]]
     lmp.out.message(f"  {natoms} velocities")
+
+
+def _velocities_table(lmp, lines: list[str], natoms: int) -> bool:
+    """_velocities for a plain table, vectorised; False when the line-by-line reader must
+    read (and report on) it."""
+    atoms = lmp.system.atoms
+    table = _table_values(lines, VELOCITY_COLUMNS, (0,))
+    if table is None:
+        return False
+    ints, floats = table
+    ids = ints[:, 0]
+    max_id = atoms.max_id()
+    if (ids <= 0).any() or (ids > max_id).any():
+        return False
+    row_of = np.full(max_id + 1, -1, dtype=np.int64)
+    row_of[atoms.id] = np.arange(atoms.n)
+    rows = row_of[ids]
+    known = rows >= 0
+    atoms.v[rows[known]] = floats[known, 0:3]
+    atoms.omega[rows[known]] = floats[known, 3:6]
+    lmp.out.message(f"  {natoms} velocities")
+    return True
 
 
 def _pair_coeffs(lmp, section: str, lines: list[str]) -> None:
@@ -392,19 +508,34 @@ def data_file_text(system) -> str:
     for d, axis in enumerate("xyz"):
         out.append(f"{fmt(box.lo[d])} {fmt(box.hi[d])} {axis}lo {axis}hi")
     if atoms.n:
-        out += ["", "Atoms # sphere", ""]
         radius, rmass = atoms.radius, atoms.rmass
-        for i in range(atoms.n):
-            r = float(radius[i])
-            density = float(rmass[i]) / (FOUR_THIRDS_PI * r * r * r) if r != 0.0 else rmass[i]
-            x, im = atoms.x[i], atoms.image[i]
-            # AtomVec::write_data: per-atom scalars as {:.16}, vectors as {}
-            out.append(f"{atoms.id[i]} {atoms.type[i]} {fmt_general(2.0 * r, 16)} "
-                       f"{fmt_general(density, 16)} "
-                       f"{fmt(x[0])} {fmt(x[1])} {fmt(x[2])} {im[0]} {im[1]} {im[2]}")
-        out += ["", "Velocities", ""]
-        for i in range(atoms.n):
-            v, w = atoms.v[i], atoms.omega[i]
-            out.append(f"{atoms.id[i]} {fmt(v[0])} {fmt(v[1])} {fmt(v[2])} "
-                       f"{fmt(w[0])} {fmt(w[1])} {fmt(w[2])}")
+        with np.errstate(divide="ignore", invalid="ignore"):
+            density = np.where(radius != 0.0,
+                               rmass / (FOUR_THIRDS_PI * radius * radius * radius), rmass)
+        # AtomVec::write_data: per-atom scalars as {:.16}, vectors as {}
+        out += ["", "Atoms # sphere", "",
+                _table("%d %d %.16g %.16g %r %r %r %d %d %d",
+                       [atoms.id, atoms.type, 2.0 * radius, density, atoms.x[:, 0],
+                        atoms.x[:, 1], atoms.x[:, 2], atoms.image[:, 0], atoms.image[:, 1],
+                        atoms.image[:, 2]]),
+                "", "Velocities", "",
+                _table("%d %r %r %r %r %r %r",
+                       [atoms.id, atoms.v[:, 0], atoms.v[:, 1], atoms.v[:, 2],
+                        atoms.omega[:, 0], atoms.omega[:, 1], atoms.omega[:, 2]])]
     return "\n".join(out) + "\n"
+
+
+_INTEGRAL_REPR = re.compile(r"\.0(?=[ \n]|$)")
+
+
+def _table(spec: str, columns: list[np.ndarray]) -> str:
+    """One line per atom: %r is repr, the shortest round-trip digits, and {fmt}'s {} drops
+    repr's trailing ``.0`` (%.16g never leaves one, integers have no point). Non-finite
+    values take the per-value formatters (their sign of NaN)."""
+    if all(np.isfinite(c).all() for c in columns if c.dtype.kind == "f"):
+        rows = zip(*[c.tolist() for c in columns])
+        return _INTEGRAL_REPR.sub("", "\n".join([spec % row for row in rows]))
+    convert = [fmt if word == "%r" else (lambda v: fmt_general(v, 16)) if word == "%.16g"
+               else str for word in spec.split()]
+    return "\n".join(" ".join(f(v) for f, v in zip(convert, row))
+                     for row in zip(*[c.tolist() for c in columns]))
