@@ -4,9 +4,9 @@ of atoms (Atom::sort) that fixes the order pair forces are summed in."""
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
+from .engine.jit import kernel
 from .errors import LammpsError
 from .system import System
 
@@ -62,6 +62,12 @@ def pbc(system: System) -> None:
 
 def shrink_wrapped(system: System) -> bool:
     return any(side in ("s", "m") for b in system.box.boundary for side in b)
+
+
+def box_changes(system: System) -> bool:
+    """Domain::box_change: the box may change size during a run, by shrink-wrapping or by a
+    fix that deforms it."""
+    return shrink_wrapped(system) or any(fix.box_change for fix in system.fixes)
 
 
 def reset_box(system: System) -> None:
@@ -162,7 +168,7 @@ def sort_atoms(system: System, cutneighmax: float) -> None:
     atoms.permute(order)
 
 
-@numba.njit(cache=True)
+@kernel
 def _sort_order(x, lo, bininv, counts):
     n = x.shape[0]
     ibin = np.empty(n, dtype=np.int64)
@@ -175,29 +181,48 @@ def _sort_order(x, lo, bininv, counts):
     return np.argsort(ibin, kind="mergesort")
 
 
-def remap_all(system) -> None:
-    """Domain::remap of every atom (displace_atoms, dump_modify pbc)."""
-    remap_arrays(system.box, system.atoms.x, system.atoms.image)
+def remap_all(system: System) -> None:
+    """Domain::remap of every atom (see remap_coords)."""
+    remap_coords(system.atoms.x, system.atoms.image, system.box)
 
 
-def remap_arrays(box, x: np.ndarray, image: np.ndarray) -> None:
-    """Domain::remap of each row of ``x`` in place: periodic coordinates back into the box a
-    period at a time, ``image`` counting the periods."""
-    for d in range(3):
-        if box.boundary[d][0] != "p":
-            continue
-        lo, hi = box.lo[d], box.hi[d]
-        prd = hi - lo
-        while True:
-            below = x[:, d] < lo
-            if not below.any():
-                break
-            x[below, d] += prd
-            image[below, d] -= 1
-        while True:
-            above = x[:, d] >= hi
-            if not above.any():
-                break
-            x[above, d] -= prd
-            image[above, d] += 1
-        np.maximum(x[:, d], lo, out=x[:, d])
+def remap_coords(x: np.ndarray, image: np.ndarray, box) -> None:
+    """Domain::remap of each row of x (n, 3) in place: periodic coordinates wrapped into
+    [lo, hi) one period at a time, however far they are, the crossings counted in ``image``."""
+    _remap(x, image, box.lo.copy(), box.hi.copy(), box.periodic.astype(np.bool_))
+
+
+@kernel
+def _remap(x, image, lo, hi, periodic):
+    for i in range(x.shape[0]):
+        for d in range(3):
+            if not periodic[d]:
+                continue
+            prd = hi[d] - lo[d]
+            while x[i, d] < lo[d]:
+                x[i, d] += prd
+                image[i, d] -= 1
+            while x[i, d] >= hi[d]:
+                x[i, d] -= prd
+                image[i, d] += 1
+            x[i, d] = max(x[i, d], lo[d])
+
+
+def x2lamda(x: np.ndarray, lo: np.ndarray, prd: np.ndarray) -> np.ndarray:
+    """Domain::x2lamda of rows of x for an orthogonal box lo + prd, with LAMMPS's zero tilt
+    terms (they set the signs of zeros): h_inv[3] and h_inv[5] are -0.0, h_inv[4] is 0.0."""
+    delta = x - lo
+    lamda = np.empty_like(delta)
+    lamda[:, 0] = (1.0 / prd[0]) * delta[:, 0] + -0.0 * delta[:, 1] + 0.0 * delta[:, 2]
+    lamda[:, 1] = (1.0 / prd[1]) * delta[:, 1] + -0.0 * delta[:, 2]
+    lamda[:, 2] = (1.0 / prd[2]) * delta[:, 2]
+    return lamda
+
+
+def lamda2x(lamda: np.ndarray, lo: np.ndarray, prd: np.ndarray) -> np.ndarray:
+    """Domain::lamda2x of rows of lamda for an orthogonal box lo + prd (zero tilts)."""
+    x = np.empty_like(lamda)
+    x[:, 0] = prd[0] * lamda[:, 0] + 0.0 * lamda[:, 1] + 0.0 * lamda[:, 2] + lo[0]
+    x[:, 1] = prd[1] * lamda[:, 1] + 0.0 * lamda[:, 2] + lo[1]
+    x[:, 2] = prd[2] * lamda[:, 2] + lo[2]
+    return x

@@ -57,6 +57,10 @@ class Box:
         # for 'm' boundaries: the box may not shrink inside the initial bounds
         self.minlo = np.zeros(3)
         self.minhi = np.ones(3)
+        # the rate the box deforms at (Domain::h_rate: x y z lengths, then yz xz xy tilts;
+        # h_ratelo: the lower bounds), set by fix deform
+        self.h_rate = np.zeros(6)
+        self.h_ratelo = np.zeros(3)
 
     @property
     def periodic(self) -> np.ndarray:
@@ -144,6 +148,14 @@ class Atoms:
         for arr in list(self._data.values()) + list(self.extra.values()):
             arr[: len(idx)] = arr[idx]
         self.n = len(idx)
+
+    def select(self, rows: np.ndarray) -> None:
+        """Make the atoms the given rows of the current ones, in that order; rows may repeat
+        (replicate copies every atom)."""
+        self.reserve(len(rows))
+        for arr in list(self._data.values()) + list(self.extra.values()):
+            arr[: len(rows)] = arr[rows]
+        self.n = len(rows)
 
     def permute(self, order: np.ndarray) -> None:
         for arr in list(self._data.values()) + list(self.extra.values()):

@@ -361,7 +361,7 @@ def _atoms_table(lmp, lines: list[str], natoms: int) -> bool:
         if reset_image[d]:
             image[:, d] = 0
     x = floats[:, 2:5].copy()
-    domain.remap_arrays(box, x, image)
+    domain.remap_coords(x, image, box)
     keep = np.ones(len(lines), dtype=bool)
     for d in range(3):
         lo, hi = float(box.lo[d]), float(box.hi[d])

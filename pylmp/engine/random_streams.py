@@ -9,15 +9,15 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 
+from .jit import kernel
 from .random_park import AM, IA, IM, IQ, IR
 
 MASK32 = 0xFFFFFFFF
 
 
-@numba.njit(cache=True)
+@kernel
 def _next(seed):
     """One Park-Miller step; ``seed`` is always in [1, IM), so // truncates as C's / does."""
     k = seed // IQ
@@ -27,7 +27,7 @@ def _next(seed):
     return seed
 
 
-@numba.njit(cache=True)
+@kernel
 def _gaussian(seed, save, second):
     """RanPark::gaussian (Marsaglia's polar method) -> (value, seed, save, second)."""
     if save:
@@ -44,7 +44,7 @@ def _gaussian(seed, save, second):
     return v2 * fac, seed, True, v1 * fac
 
 
-@numba.njit(cache=True)
+@kernel
 def _add_byte(h, byte):
     if byte > 127:
         byte -= 256
@@ -53,7 +53,7 @@ def _add_byte(h, byte):
     return h ^ (h >> 6)
 
 
-@numba.njit(cache=True)
+@kernel
 def _hashed_seed(seed, bits):
     """RanPark::reset(seed, coord)'s seed: the Jenkins one-at-a-time hash of the seed's four
     bytes and the coordinates' 24 (little-endian, each as a signed char), then 5 draws."""
@@ -76,7 +76,7 @@ def _hashed_seed(seed, bits):
     return out
 
 
-@numba.njit(cache=True)
+@kernel
 def geom_triples(seed, bits, gaussian):
     """Velocity's loop geom: per atom, reset(seed, x) then three uniform()-0.5 or three
     gaussian() draws. ``bits`` is the atoms' coordinates viewed as uint64, (n, 3)."""
@@ -96,7 +96,7 @@ def geom_triples(seed, bits, gaussian):
     return out
 
 
-@numba.njit(cache=True)
+@kernel
 def geom_uniforms(seed, bits):
     """Per atom: reset(seed, x) then one uniform() (set type/fraction)."""
     n = bits.shape[0]
@@ -106,7 +106,7 @@ def geom_uniforms(seed, bits):
     return out
 
 
-@numba.njit(cache=True)
+@kernel
 def stream_triples(state, n, gaussian, warmup):
     """``warmup`` uniform() draws, then ``n`` triples from one stream (uniform()-0.5 or
     gaussian()), continuing ``state`` and leaving it updated."""
@@ -129,7 +129,7 @@ def stream_triples(state, n, gaussian, warmup):
     return out
 
 
-@numba.njit(cache=True)
+@kernel
 def uniform_points(state, n, lo, hi):
     """``n`` candidate points lo + uniform() * (hi - lo), x then y then z each (create_atoms
     random's order), continuing ``state``."""
@@ -143,7 +143,7 @@ def uniform_points(state, n, lo, hi):
     return out
 
 
-@numba.njit(cache=True)
+@kernel
 def place_random(candidates, matched, progress, placed, nplaced, sublo, subhi, periodic, prd,
                  odistsq, maxtry, nrandom):
     """create_atoms random's acceptance walk over one chunk of candidate points.

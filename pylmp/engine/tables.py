@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-import numba
 import numpy as np
+
+from .jit import kernel
 
 SPACE, TAB, NEWLINE = 32, 9, 10
 
 
-@numba.njit(cache=True)
+@kernel
 def uniform_rows(buf, nwords):
     """True if every line of the ASCII bytes ``buf`` (lines joined by newlines) has exactly
     ``nwords`` words separated by spaces or tabs."""

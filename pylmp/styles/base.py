@@ -38,10 +38,19 @@ class Fix(Style):
     size_vector = 0
     extscalar = False
     extvector = False
+    extlist = None          # per-element extensive flags where a vector mixes them
+    array_flag = False      # a global array (f_ID[i][j])
+    size_array_rows = 0
+    size_array_cols = 0
+    extarray = False
     time_integrate = False
     # A fix that inserts atoms (pour) forces a neighbor rebuild on the steps it inserts.
     force_reneighbor = False
     next_reneighbor = -1
+    # per-atom values that live with the atoms (LAMMPS's atom->add_callback): replicate refuses
+    stores_per_atom = False
+    # the fix changes the box during a run (LAMMPS's box_change flags)
+    box_change = False
 
     def __init__(self, lmp, fix_id: str, group: str, args: list[str]):
         super().__init__(lmp)
@@ -85,6 +94,9 @@ class Fix(Style):
 
     def compute_vector(self, i: int) -> float:
         raise LammpsError(f"Fix {self.id} does not calculate a vector")
+
+    def compute_array(self, i: int, j: int) -> float:
+        raise LammpsError(f"Fix {self.id} does not calculate an array")
 
     def unfix(self) -> None:
         """Release per-atom storage when the fix is deleted."""
@@ -135,6 +147,8 @@ class Compute(Style):
 
 class Pair(Style):
     """pair_style settings, pair_coeff per type pair, ``compute`` each step."""
+
+    history = False   # per-contact shear history (LAMMPS's fix NEIGH_HISTORY)
 
     def __init__(self, lmp, args: list[str]):
         super().__init__(lmp)

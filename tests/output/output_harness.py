@@ -4,16 +4,15 @@ deck ends with in each engine (pylmp's in-process, LAMMPS's from a real run)."""
 
 from __future__ import annotations
 
-import io
 import os
 import re
 from pathlib import Path
 
-from pylmp.compare.engines import run_lammps, run_pylmp
+from shared_harness import run_deck, strip_location
+
+from pylmp.compare.engines import run_lammps
 from pylmp.compare.library import lammps_class
-from pylmp.errors import LammpsError
-from pylmp.interpreter import Interpreter
-from pylmp.output.log import Output
+from pylmp.compare.testing import run_both
 
 # a small granular scene both engines build identically (random positions from the same seed)
 SCENE = """\
@@ -41,11 +40,7 @@ fix 3 all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 6.0
 
 def both(tmp_path: Path, deck: str):
     """(LAMMPS run, pylmp run) of one deck, each in its own directory; both must succeed."""
-    ref = run_lammps(deck, tmp_path / "lammps", extra=["-log", "none"])
-    ours = run_pylmp(deck, tmp_path / "pylmp", extra=["-log", "none"])
-    assert ref.returncode == 0, ref.stdout[-2000:] + ref.stderr[-2000:]
-    assert ours.returncode == 0, ours.stdout[-2000:] + ours.stderr[-2000:]
-    return ref, ours
+    return run_both(deck, tmp_path, extra=["-log", "none"])
 
 
 _TABLE_START = re.compile(r"^(\s*Step\s|---$|------------ Step)")
@@ -100,10 +95,6 @@ def summary_lines(text: str) -> list[str]:
     return out
 
 
-def _strip_source(line: str) -> str:
-    return re.sub(r" \(src/[^)]*\)$", "", line)
-
-
 def _lammps_library():
     """LAMMPS's own library (the liblammps.so behind ``lmp``): a deck runs in it in
     milliseconds instead of a process start. None if it cannot be loaded here."""
@@ -121,7 +112,7 @@ def lammps_messages(tmp_path: Path, deck: str) -> list[str]:
     if library is None:
         result = run_lammps(deck, workdir, extra=["-log", "none"])
         lines = (result.stdout + result.stderr).splitlines()
-        return [_strip_source(line) for line in lines if line.startswith(("ERROR", "WARNING"))]
+        return [strip_location(line) for line in lines if line.startswith(("ERROR", "WARNING"))]
     screen = workdir / "screen.txt"
     here = os.getcwd()
     os.chdir(workdir)
@@ -132,12 +123,12 @@ def lammps_messages(tmp_path: Path, deck: str) -> list[str]:
             lmp.commands_string(deck)
         except Exception as exc:
             text = str(exc).split("\nLast input line:")[0]
-            error = [_strip_source(text)]
+            error = [strip_location(text)]
         finally:
             lmp.close()
     finally:
         os.chdir(here)
-    return _warnings(screen.read_text(), _strip_source) + error
+    return _warnings(screen.read_text(), strip_location) + error
 
 
 def _warnings(text: str, strip) -> list[str]:
@@ -155,16 +146,6 @@ def _warnings(text: str, strip) -> list[str]:
 
 def pylmp_messages(tmp_path: Path, deck: str) -> list[str]:
     """The same lines from pylmp run in-process (without deck locations)."""
-    workdir = tmp_path / "pylmp_error"
-    workdir.mkdir(parents=True, exist_ok=True)
-    screen = io.StringIO()
-    here = os.getcwd()
-    os.chdir(workdir)
-    error = []
-    try:
-        Interpreter(output=Output(screen=screen)).commands_string(deck)
-    except LammpsError as err:
-        error = ["ERROR: " + err.message]
-    finally:
-        os.chdir(here)
-    return _warnings(screen.getvalue(), lambda line: re.sub(r" \([^()]*:\d+\)$", "", line)) + error
+    ran = run_deck(deck, tmp_path / "pylmp_error")
+    error = [] if ran.error is None else ["ERROR: " + ran.error]
+    return _warnings(ran.screen, strip_location) + error
