@@ -108,18 +108,26 @@ def exchange(system: System) -> None:
         out = (xd < box.lo[d]) | (xd >= box.hi[d])
         if not out.any():
             continue
-        order = np.arange(atoms.n)
-        n = atoms.n
-        i = 0
-        while i < n:
-            if out[order[i]]:
-                order[i] = order[n - 1]
-                n -= 1
-            else:
-                i += 1
+        order, n = _exchange_order(out)
         atoms.permute(np.concatenate([order[:n], np.flatnonzero(out)]))
         system.natoms_lost += atoms.n - n
         atoms.n = n
+
+
+@kernel
+def _exchange_order(out):
+    """Comm::exchange's compaction: each atom found outside is replaced by the current last
+    atom (checked in turn); the kept rows in their new order and how many there are."""
+    order = np.arange(out.shape[0])
+    n = out.shape[0]
+    i = 0
+    while i < n:
+        if out[order[i]]:
+            order[i] = order[n - 1]
+            n -= 1
+        else:
+            i += 1
+    return order, n
 
 
 class SortBins:

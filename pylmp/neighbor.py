@@ -94,6 +94,16 @@ class NeighList:
     def npairs(self) -> int:
         return len(self.jlist)
 
+    def release_rows(self) -> None:
+        """Drop the per-row copies (coordinates, velocities, radii, masses, types, masks) of a
+        list being replaced, before its successor is built: only its pairs and tags are
+        needed after that (to carry the shear history over), so the two lists' copies never
+        coexist."""
+        empty = np.empty((0, 3))
+        self.xall = self.vall = self.wall = empty
+        self.radius = self.rmass = np.empty(0)
+        self.type = self.mask = np.empty(0, np.int32)
+
     def forward(self, atoms) -> None:
         """Ghost positions and velocities from their owners, as forward_comm each step."""
         if atoms.n != self.nlocal:
@@ -375,12 +385,17 @@ class Neighbor:
         self.lastcall = system.ntimestep
         atoms = system.atoms
         if self.settings.check:
-            self.xhold = atoms.x.copy()
+            if self.xhold.shape == atoms.x.shape:
+                self.xhold[:] = atoms.x
+            else:
+                self.xhold = atoms.x.copy()
             self.boxlo_hold = system.box.lo.copy()
             self.boxhi_hold = system.box.hi.copy()
         pair = system.pair
         # buffers sized a little above the last list's pair count: one pass of the search
         hint = int(1.25 * self.list.npairs) if self.list is not None else 0
+        if self.list is not None:
+            self.list.release_rows()
         self.list = NeighList(self.lmp, self.cutghost, self.skin, self.cutneighmax,
                               system.newton_pair, self.exclusions, with_pairs=pair is not None,
                               size_hint=hint)

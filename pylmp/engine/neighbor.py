@@ -302,7 +302,7 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
                     stencil[nstencil] = (k * mbin[1] + j) * mbin[0] + i
                     nstencil += 1
 
-    cap = max(64, 8 * nlocal, size_hint)
+    cap = size_hint if size_hint > 0 else max(64, 8 * nlocal)
     while True:
         jlist = np.empty(cap, np.int64)
         touching = np.empty(cap, np.bool_)
@@ -321,7 +321,7 @@ def build_half_size_nsq(xall, radius, types, tags, mask, nlocal, skin, newton, e
     tag parity rule (or, for an image of i itself, when it lies above and right of i)."""
     first = np.zeros(nlocal + 1, np.int64)
     exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
-    cap = max(64, 8 * nlocal, size_hint)
+    cap = size_hint if size_hint > 0 else max(64, 8 * nlocal)
     while True:
         jlist = np.empty(cap, np.int64)
         touching = np.empty(cap, np.bool_)
