@@ -71,7 +71,7 @@ class NeighList:
             self.first, self.jlist, self.touching = self.pairs(self.xall)
         else:
             self.first = np.zeros(n + 1, np.int64)
-            self.jlist = np.empty(0, np.int64)
+            self.jlist = np.empty(0, np.int32)
             self.touching = np.empty(0, np.bool_)
 
     def pairs(self, xall):

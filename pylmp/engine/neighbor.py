@@ -229,7 +229,7 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
     first = np.zeros(nlocal + 1, np.int64)
     exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
     if nlocal == 0:
-        return first, np.empty(0, np.int64), np.empty(0, np.bool_)
+        return first, np.empty(0, np.int32), np.empty(0, np.bool_)
     # NBinStandard::setup_bins
     bbox = np.empty(3)
     for d in range(3):
@@ -304,7 +304,7 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
 
     cap = size_hint if size_hint > 0 else max(64, 8 * nlocal)
     while True:
-        jlist = np.empty(cap, np.int64)
+        jlist = np.empty(cap, np.int32)
         touching = np.empty(cap, np.bool_)
         n = _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1,
                        ex2, binhead, bins, atom2bin, stencil[:nstencil], first, jlist, touching)
@@ -323,7 +323,7 @@ def build_half_size_nsq(xall, radius, types, tags, mask, nlocal, skin, newton, e
     exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
     cap = size_hint if size_hint > 0 else max(64, 8 * nlocal)
     while True:
-        jlist = np.empty(cap, np.int64)
+        jlist = np.empty(cap, np.int32)
         touching = np.empty(cap, np.bool_)
         n = _scan_all(xall, radius, types, tags, mask, nlocal, skin, newton, exclude, ex_type,
                       ex1, ex2, first, jlist, touching)
