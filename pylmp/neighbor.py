@@ -62,7 +62,9 @@ class NeighList:
         self.rmass = atoms.rmass[rows].copy()
         self.type = atoms.type[rows].copy()
         self.mask = atoms.mask[rows].copy()
-        self.tag = atoms.id[rows].copy()
+        # IDs as int32, LAMMPS's tagint, where they fit
+        self.tag = atoms.id[rows].astype(np.int32 if n == 0 or atoms.max_id() <= MAXSMALLINT
+                                         else np.int64)
         nall = n + self.nghost
         self.vall = np.zeros((nall, 3))
         self.wall = np.zeros((nall, 3))
@@ -70,7 +72,7 @@ class NeighList:
         if with_pairs:
             self.first, self.jlist, self.touching = self.pairs(self.xall)
         else:
-            self.first = np.zeros(n + 1, np.int64)
+            self.first = np.zeros(n + 1, np.int32)
             self.jlist = np.empty(0, np.int32)
             self.touching = np.empty(0, np.bool_)
 

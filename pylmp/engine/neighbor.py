@@ -226,7 +226,7 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
     Returns (first, jlist, touching): the neighbors of i are jlist[first[i]:first[i+1]];
     touching[k] is rsq < radsum^2 at build time."""
     nall = xall.shape[0]
-    first = np.zeros(nlocal + 1, np.int64)
+    first = np.zeros(nlocal + 1, np.int32)
     exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
     if nlocal == 0:
         return first, np.empty(0, np.int32), np.empty(0, np.bool_)
@@ -319,7 +319,7 @@ def build_half_size_nsq(xall, radius, types, tags, mask, nlocal, skin, newton, e
     """The same half list in the order of LAMMPS's half/size/nsq/newtoff (or /newton): for
     each owned i every later atom, owned then ghost; with newton on a ghost j is kept by the
     tag parity rule (or, for an image of i itself, when it lies above and right of i)."""
-    first = np.zeros(nlocal + 1, np.int64)
+    first = np.zeros(nlocal + 1, np.int32)
     exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
     cap = size_hint if size_hint > 0 else max(64, 8 * nlocal)
     while True:
