@@ -103,7 +103,7 @@ class NeighList:
         needed after that (to carry the shear history over), so the two lists' copies never
         coexist."""
         empty = np.empty((0, 3))
-        self.xall = self.vall = self.wall = empty
+        self.xall = self.vall = self.omegaall = empty
         self.radius = self.rmass = np.empty(0)
         self.type = self.mask = np.empty(0, np.int32)
 
