@@ -148,7 +148,9 @@ def table(results: list[Result], compile_s: float, reduced: bool) -> str:
     lines = ["# Scaling: pylmp and LAMMPS" + (" (reduced sizes)" if reduced else ""), "",
              "Measured in one run of `python benchmarks/scaling.py"
              + (" --reduced" if reduced else "") + "` (2-core machine). Matom-step/s from the "
-             "loop time; start-up = wall - loop; peak = largest process's resident memory.",
+             "loop time; start-up = wall - loop; peak = largest process's resident memory; "
+             "bytes/grain is peak / grains, so it includes each engine's fixed footprint "
+             "(LAMMPS about 34 MB, pylmp about 160 MB: Python, numpy, numba and the kernels).",
              "", "| scene | grains | steps | engine | wall s | loop s | start-up s | "
              "Matom-step/s | peak MB | bytes/grain |", "|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
