@@ -80,8 +80,10 @@ def _lightest(lmp):
         if fix.style_name == "freeze":
             frozen_bit |= fix.groupbit
     mobile = (atoms.mask & frozen_bit) == 0 if atoms.n else np.zeros(0, bool)
-    candidates = list(zip(atoms.rmass[mobile], atoms.radius[mobile]))
-    candidates = sorted(candidates)[:2]
+    mass, radius = atoms.rmass[mobile], atoms.radius[mobile]
+    # the two smallest (mass, radius) pairs, as sorting the pairs would order them
+    lightest = np.lexsort((radius, mass))[:2]
+    candidates = list(zip(mass[lightest], radius[lightest]))
     for fix in system.fixes:
         if fix.style_name == "pour":
             r = {"one": fix.radius_one, "range": fix.radius_lo}.get(fix.dstyle)
