@@ -271,6 +271,10 @@ class System:
         self.atimestep = 0
         self.run_state = None   # set while a run is in progress (begin/end/first/last)
         self.natoms_lost = 0    # atoms removed through a boundary since thermo last checked
+        # per-atom virial (pylmp.virial_steps): the computes that need it, the last step
+        # it was tallied on (update->vflag_atom)
+        self.vlist_atom: list = []
+        self.vflag_atom = -1
 
     @property
     def skin(self) -> float:

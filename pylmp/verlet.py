@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from . import contact_time, domain, guards
+from . import contact_time, domain, guards, virial_steps
 from .errors import LammpsError
 from .hooks import (END_OF_STEP, FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE,
                     POST_INTEGRATE, POST_RUN, PRE_EXCHANGE, PRE_FORCE, PRE_NEIGHBOR, SETUP,
@@ -46,6 +46,9 @@ def init(lmp) -> None:
     for compute in system.computes.values():
         compute.init()
         compute.initialized = True
+    # Modify::init: the first thermo may invoke any compute; Verlet::init's ev_setup
+    virial_steps.addstep_compute_all(system, system.ntimestep)
+    virial_steps.ev_setup(system)
     lmp.neighbor.init()
     output.init()
 
@@ -69,6 +72,8 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     lmp.neighbor.ncalls = 0
     force_clear(system)
     plan.call(SETUP_PRE_FORCE)
+    if system.vlist_atom:
+        virial_steps.ev_set(system)
     if system.pair is not None:
         system.pair.compute(lmp.neighbor.list, setup=True)
     # Modify::setup: computes before fixes (fixes may read a temperature's dof)
@@ -126,6 +131,8 @@ def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
     stamp()
     plan.call(PRE_FORCE)
     stamp("Modify")
+    if system.vlist_atom:
+        virial_steps.ev_set(system)
     if pair is not None:
         pair.compute(neighbor.list, setup=False)
         stamp("Pair")

@@ -6,6 +6,10 @@ their order of operations (a*b*c is (a*b)*c, 1/r and 1/r^2 computed once), so ea
 force is LAMMPS's to the last bit. Rows are owned atoms then ghosts (pylmp.engine.neighbor);
 forces on ghost rows are kept only with newton on and added to their owners afterwards.
 
+The per-atom virial (Pair::ev_tally_xyz with vflag_atom, for compute stress/atom) is a
+specialisation of ``pair_forces``: passed ``vatom=None`` numba prunes the tally at compile time,
+so the steps and scenes that need no per-atom virial run the kernel they always ran.
+
 ``pair_single`` is the styles' single(): the normal force factor and the 10 extra
 per-contact values compute pair/local reports (tangential force on I and its magnitude, normal
 and tangential relative velocity), without touching the shear history.
@@ -46,6 +50,32 @@ def _tally(virial, newton, j_owned, fx, fy, fz, delx, dely, delz):
 
 
 @kernel
+def _tally_atom(vatom, newton, i, j, nlocal, fx, fy, fz, delx, dely, delz):
+    """Pair::ev_tally_xyz, per-atom virial: half of the pair's to each of i and j that is
+    owned, or to both (ghost rows too) with newton on."""
+    v0 = delx * fx
+    v1 = dely * fy
+    v2 = delz * fz
+    v3 = delx * fy
+    v4 = delx * fz
+    v5 = dely * fz
+    if newton or i < nlocal:
+        vatom[i, 0] += 0.5 * v0
+        vatom[i, 1] += 0.5 * v1
+        vatom[i, 2] += 0.5 * v2
+        vatom[i, 3] += 0.5 * v3
+        vatom[i, 4] += 0.5 * v4
+        vatom[i, 5] += 0.5 * v5
+    if newton or j < nlocal:
+        vatom[j, 0] += 0.5 * v0
+        vatom[j, 1] += 0.5 * v1
+        vatom[j, 2] += 0.5 * v2
+        vatom[j, 3] += 0.5 * v3
+        vatom[j, 4] += 0.5 * v4
+        vatom[j, 5] += 0.5 * v5
+
+
+@kernel
 def virial_fdotr(xall, fall, virial):
     """Pair::virial_fdotr_compute: sum of f.x over owned and ghost atoms (before the ghost
     forces go back to their owners)."""
@@ -60,13 +90,14 @@ def virial_fdotr(xall, fall, virial):
 
 @kernel
 def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear,
-                touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally):
+                touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally, vatom):
     """PairGranHooke::compute (model without history), PairGranHookeHistory::compute and
     PairGranHertzHistory::compute: the normal force plus tangential damping capped by Coulomb
     (hooke) or a tangential spring on the shear history (shear[k], touch[k] of list entry k;
     (0, 3) and (0,) without history), rescaled to the Coulomb limit. shearupdate is off during
     setup, as LAMMPS's update->setupflag turns it off. With ``tally`` the pairs' virial is
-    summed into ``virial`` (else LAMMPS uses f.r)."""
+    summed into ``virial`` (else LAMMPS uses f.r); ``vatom`` (rows as xall, or None: not
+    compiled in) receives each pair's per-atom virial."""
     history = model.history
     for i in range(nlocal):
         xtmp = xall[i, 0]
@@ -129,6 +160,8 @@ def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jli
                 tall[j, 2] -= radj * tor3
             if tally:
                 _tally(virial, newton, j < nlocal, fx, fy, fz, delx, dely, delz)
+            if vatom is not None:
+                _tally_atom(vatom, newton, i, j, nlocal, fx, fy, fz, delx, dely, delz)
 
 
 @kernel

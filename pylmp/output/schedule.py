@@ -6,6 +6,7 @@ computes thermo_temp, thermo_press and thermo_pe and starts with thermo_style on
 
 from __future__ import annotations
 
+from .. import virial_steps
 from ..arguments import missing
 from ..commands.compute import create_compute
 from ..errors import LammpsError
@@ -123,6 +124,8 @@ class OutputSchedule:
                 write = (dump.every and step % dump.every == 0 and dump.last_dump != step)
                 if dump.last_dump < 0 and dump.first_flag:
                     write = True
+                # dumps may invoke computes: wrapped with clear/add (Output::setup)
+                virial_steps.clearstep_compute(system)
                 if write:
                     dump.write()
                     dump.last_dump = step
@@ -130,6 +133,10 @@ class OutputSchedule:
                     dump.next_dump = (step // dump.every) * dump.every + dump.every
                 else:
                     dump.next_dump = self._variable_step(dump.var_every, "Dump")
+                if write:
+                    virial_steps.addstep_compute(system, dump.next_dump)
+                else:
+                    virial_steps.addstep_compute_all(system, dump.next_dump)
                 self.next_dump_any = (dump.next_dump if i == 0
                                       else min(self.next_dump_any, dump.next_dump))
         else:
@@ -138,6 +145,7 @@ class OutputSchedule:
             finish.memory_usage(self.lmp)
         if not self.thermo.formats:   # a thermo_style given before a run with pre no
             self.thermo.init()
+        virial_steps.clearstep_compute(system)
         self.thermo.header()
         self.thermo.compute(False)
         self.last_thermo = step
@@ -148,15 +156,18 @@ class OutputSchedule:
                                    + self.thermo_every, run.last)
         else:
             self.next_thermo = run.last
+        virial_steps.addstep_compute(system, self.next_thermo)
         self.restart.setup(run)
         self.next = min(self.next_dump_any, self.next_thermo, self.restart.next)
 
     def write(self, step: int) -> None:
         """Output::write on a step where some output is due."""
-        run = self.lmp.system.run_state
+        system = self.lmp.system
+        run = system.run_state
         if self.next_dump_any == step:
             for i, dump in enumerate(self.dumps):
                 if dump.next_dump == step:
+                    virial_steps.clearstep_compute(system)
                     if dump.last_dump != step:
                         dump.write()
                         dump.last_dump = step
@@ -164,11 +175,13 @@ class OutputSchedule:
                         dump.next_dump += dump.every
                     else:
                         dump.next_dump = self._variable_step(dump.var_every, "Dump")
+                    virial_steps.addstep_compute(system, dump.next_dump)
                 self.next_dump_any = (dump.next_dump if i == 0
                                       else min(self.next_dump_any, dump.next_dump))
         if self.restart.next == step:
             self.restart.write(step)
         if self.next_thermo == step:
+            virial_steps.clearstep_compute(system)
             if self.last_thermo != step:
                 self.thermo.compute(True)
             self.last_thermo = step
@@ -179,6 +192,7 @@ class OutputSchedule:
             else:
                 self.next_thermo = run.last
             self.next_thermo = min(self.next_thermo, run.last)
+            virial_steps.addstep_compute(system, self.next_thermo)
         self.next = min(self.next_dump_any, self.next_thermo, self.restart.next)
 
     def reset_timestep(self, step: int) -> None:

@@ -15,6 +15,7 @@ import re
 
 import numpy as np
 
+from ... import virial_steps
 from ...arguments import Words, options
 from ...errors import LammpsError
 from ...hooks import END_OF_STEP
@@ -97,6 +98,8 @@ class FixAveTime(Fix):
         self.norm = 0
         self.yaml_header = False
         self.nvalid = self._next_valid()
+        # which computes the values invoke is known only once they are read
+        virial_steps.addstep_compute_all(self.system, self.nvalid)
 
     # -- keywords -----------------------------------------------------------------------------
     def _file(self, words: Words) -> None:
@@ -280,6 +283,7 @@ class FixAveTime(Fix):
         if self.nvalid < self.system.ntimestep:
             self.irepeat = 0
             self.nvalid = self._next_valid()
+            virial_steps.addstep_compute_all(self.system, self.nvalid)
 
     def setup(self) -> None:
         self.end_of_step()
@@ -290,6 +294,7 @@ class FixAveTime(Fix):
             return
         if self.irepeat == 0:
             self.sample[...] = 0.0
+        virial_steps.clearstep_compute(self.system)   # the values may invoke computes
         for j, value in enumerate(self.values):
             column = self._read(value)
             if self.mode == "scalar":
@@ -299,9 +304,11 @@ class FixAveTime(Fix):
         self.irepeat += 1
         if self.irepeat < self.nrepeat:
             self.nvalid += self.nevery
+            virial_steps.addstep_compute(self.system, self.nvalid)
             return
         self.irepeat = 0
         self.nvalid = step + self.nfreq - (self.nrepeat - 1) * self.nevery
+        virial_steps.addstep_compute(self.system, self.nvalid)
         averaged = np.array([v.averaged for v in self.values])
         self.sample[..., averaged] /= float(self.nrepeat)
         self._combine()

@@ -47,6 +47,9 @@ class GranularPair(Pair):
         self.dt = self.system.dt
         self.settings(args)
         self.virial = np.zeros(6)   # xx yy zz xy xz yz of the last compute
+        # per-atom virial of the last compute on a step that tallied it (Pair::vatom; rows
+        # as the list's, ghosts included), else None
+        self.vatom: np.ndarray | None = None
         # shear history: values per entry of the list it was computed on
         self.history_list = None
         self.shear = np.zeros((0, 3))
@@ -202,6 +205,8 @@ class GranularPair(Pair):
         self.virial[:] = 0.0
         # Integrate::init: the virial is f.r with newton on, else summed pair by pair
         fdotr = self.virial_fdotr and nlist.newton
+        system = self.system
+        self.vatom = (np.zeros((nall, 6)) if system.vflag_atom == system.ntimestep else None)
         self.kernel(nlist, fall, tall, not setup, not fdotr)
         if fdotr:
             contact.virial_fdotr(nlist.xall, fall, self.virial)
@@ -211,11 +216,12 @@ class GranularPair(Pair):
         atoms.torque[:] = tall[:n]
 
     def kernel(self, nlist, fall, tall, shearupdate: bool, tally: bool) -> None:
-        """The style's force kernel; ``tally``: sum the pair virial into self.virial."""
+        """The style's force kernel; ``tally``: sum the pair virial into self.virial, and
+        the per-atom virial into self.vatom if there is one."""
         contact.pair_forces(self.model, nlist.xall, nlist.vall, nlist.wall, nlist.radius,
                             nlist.rmass, nlist.mask, nlist.nlocal, nlist.first, nlist.jlist,
                             self.shear, self.touch, fall, tall, self.dt, self.freeze_bit,
-                            nlist.newton, shearupdate, self.virial, tally)
+                            nlist.newton, shearupdate, self.virial, tally, self.vatom)
 
     def sync_history(self, nlist) -> None:
         """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
