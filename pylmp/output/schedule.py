@@ -124,8 +124,6 @@ class OutputSchedule:
                 write = (dump.every and step % dump.every == 0 and dump.last_dump != step)
                 if dump.last_dump < 0 and dump.first_flag:
                     write = True
-                # dumps may invoke computes: wrapped with clear/add (Output::setup)
-                virial_steps.clearstep_compute(system)
                 if write:
                     dump.write()
                     dump.last_dump = step
@@ -133,10 +131,11 @@ class OutputSchedule:
                     dump.next_dump = (step // dump.every) * dump.every + dump.every
                 else:
                     dump.next_dump = self._variable_step(dump.var_every, "Dump")
-                if write:
-                    virial_steps.addstep_compute(system, dump.next_dump)
-                else:
-                    virial_steps.addstep_compute_all(system, dump.next_dump)
+                if dump.clearstep or dump.var_every is not None:   # may invoke computes
+                    if write:
+                        virial_steps.addstep_compute(system, dump.next_dump)
+                    else:
+                        virial_steps.addstep_compute_all(system, dump.next_dump)
                 self.next_dump_any = (dump.next_dump if i == 0
                                       else min(self.next_dump_any, dump.next_dump))
         else:
@@ -145,7 +144,6 @@ class OutputSchedule:
             finish.memory_usage(self.lmp)
         if not self.thermo.formats:   # a thermo_style given before a run with pre no
             self.thermo.init()
-        virial_steps.clearstep_compute(system)
         self.thermo.header()
         self.thermo.compute(False)
         self.last_thermo = step
@@ -167,7 +165,6 @@ class OutputSchedule:
         if self.next_dump_any == step:
             for i, dump in enumerate(self.dumps):
                 if dump.next_dump == step:
-                    virial_steps.clearstep_compute(system)
                     if dump.last_dump != step:
                         dump.write()
                         dump.last_dump = step
@@ -175,13 +172,13 @@ class OutputSchedule:
                         dump.next_dump += dump.every
                     else:
                         dump.next_dump = self._variable_step(dump.var_every, "Dump")
-                    virial_steps.addstep_compute(system, dump.next_dump)
+                    if dump.clearstep or dump.var_every is not None:
+                        virial_steps.addstep_compute(system, dump.next_dump)
                 self.next_dump_any = (dump.next_dump if i == 0
                                       else min(self.next_dump_any, dump.next_dump))
         if self.restart.next == step:
             self.restart.write(step)
         if self.next_thermo == step:
-            virial_steps.clearstep_compute(system)
             if self.last_thermo != step:
                 self.thermo.compute(True)
             self.last_thermo = step

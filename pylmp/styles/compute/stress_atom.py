@@ -69,7 +69,6 @@ class ComputeStressAtom(StepList, LammpsCompute):
         system = self.system
         step = system.ntimestep
         self.invoked_peratom = step
-        self.invoked_flag = True
         if system.vflag_atom != step:
             raise LammpsError("Per-atom virial was not tallied on needed timestep")
         atoms = system.atoms

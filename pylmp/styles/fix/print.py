@@ -9,6 +9,7 @@ when opened and is flushed after every line, so nothing printed is lost if the r
 
 from __future__ import annotations
 
+from ... import virial_steps
 from ...arguments import Words, options
 from ...errors import LammpsError
 from ...hooks import END_OF_STEP
@@ -69,6 +70,8 @@ class FixPrint(Fix):
             self.next_print = (step // self.nevery) * self.nevery + self.nevery
         else:
             self.next_print = step
+        # which computes the string's variables invoke is known once it is printed
+        virial_steps.addstep_compute_all(self.system, self.next_print)
 
     def _variable_step(self) -> int:
         variables = self.lmp.variables
@@ -94,6 +97,7 @@ class FixPrint(Fix):
             self.next_print = self._variable_step()
         else:
             self.next_print = (step // self.nevery) * self.nevery + self.nevery
+        virial_steps.addstep_compute(self.system, self.next_print)
         if self.screen:
             self.lmp.out.message(line)
         if self.file is not None:
