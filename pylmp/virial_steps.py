@@ -4,27 +4,31 @@ addstep_compute, addstep_compute_all, src/compute.cpp addstep/matchstep).
 
 A compute with ``timeflag`` keeps the steps it will be needed on (``StepList``). Run init adds
 the current step to every such compute (the first thermo may use any of them); each output
-(thermo, dumps, fix ave/time, fix print) adds its next step to the computes it invoked. Before
-the forces of a step, the step is the per-atom-virial step (``system.vflag_atom``) if any
-compute with ``pressatomflag`` holds it; only then does the pair kernel tally per-atom virials.
+(thermo, dumps, fix ave/time, fix print) clears the computes' invoked flags before it
+evaluates (a compute computes once per output, as LAMMPS's callers check the flag) and adds
+its next step to the computes it invoked. Before the forces of a step, the step is the
+per-atom-virial step (``system.vflag_atom``) if any compute with ``pressatomflag`` holds it;
+only then does the pair kernel tally per-atom virials.
 
-LAMMPS clears every compute's invoked flag before each output (clearstep_compute), so an output
-re-invokes a chain such as reduce -> stress/atom that an earlier output of the step already
-ran. pylmp's computes keep their value for the step instead, so a compute counts as invoked by
-an output if it was invoked on this step at all: it may be tallied on a step more than LAMMPS
-tallies it (the values are the same), never on one less."""
+LAMMPS's clearstep_compute clears every compute's flag, so an output re-invokes a chain such as
+reduce -> stress/atom that an earlier output of the step already ran; pylmp's other computes
+keep their value for the step instead. So a compute counts as invoked by an output if it was
+invoked on this step at all: it may be tallied on a step more than LAMMPS tallies it (the
+values are the same), never on one less."""
 
 from __future__ import annotations
 
 
 class StepList:
-    """Compute::addstep / matchstep: the steps a compute will be invoked on, latest first."""
+    """Compute::addstep / matchstep: the steps a compute will be invoked on, latest first;
+    ``invoked_flag``: computed since the last clearstep_compute."""
 
     timeflag = True
     pressatomflag = False
 
     def __init__(self):
         self.tlist: list[int] = []
+        self.invoked_flag = False
 
     def addstep(self, step: int) -> None:
         tlist = self.tlist
@@ -52,6 +56,11 @@ class StepList:
 
 def _timeflag_computes(system):
     return [c for c in system.computes.values() if getattr(c, "timeflag", False)]
+
+
+def clearstep_compute(system) -> None:
+    for compute in _timeflag_computes(system):
+        compute.invoked_flag = False
 
 
 def addstep_compute(system, step: int) -> None:

@@ -124,6 +124,8 @@ class OutputSchedule:
                 write = (dump.every and step % dump.every == 0 and dump.last_dump != step)
                 if dump.last_dump < 0 and dump.first_flag:
                     write = True
+                if dump.clearstep or dump.var_every is not None:   # may invoke computes
+                    virial_steps.clearstep_compute(system)
                 if write:
                     dump.write()
                     dump.last_dump = step
@@ -131,7 +133,7 @@ class OutputSchedule:
                     dump.next_dump = (step // dump.every) * dump.every + dump.every
                 else:
                     dump.next_dump = self._variable_step(dump.var_every, "Dump")
-                if dump.clearstep or dump.var_every is not None:   # may invoke computes
+                if dump.clearstep or dump.var_every is not None:
                     if write:
                         virial_steps.addstep_compute(system, dump.next_dump)
                     else:
@@ -144,6 +146,7 @@ class OutputSchedule:
             finish.memory_usage(self.lmp)
         if not self.thermo.formats:   # a thermo_style given before a run with pre no
             self.thermo.init()
+        virial_steps.clearstep_compute(system)
         self.thermo.header()
         self.thermo.compute(False)
         self.last_thermo = step
@@ -165,6 +168,8 @@ class OutputSchedule:
         if self.next_dump_any == step:
             for i, dump in enumerate(self.dumps):
                 if dump.next_dump == step:
+                    if dump.clearstep or dump.var_every is not None:
+                        virial_steps.clearstep_compute(system)
                     if dump.last_dump != step:
                         dump.write()
                         dump.last_dump = step
@@ -179,6 +184,7 @@ class OutputSchedule:
         if self.restart.next == step:
             self.restart.write(step)
         if self.next_thermo == step:
+            virial_steps.clearstep_compute(system)
             if self.last_thermo != step:
                 self.thermo.compute(True)
             self.last_thermo = step

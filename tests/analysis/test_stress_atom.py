@@ -4,8 +4,9 @@ A small overlapping pile (every lattice neighbour in contact) for each granular 
 newton on and off, periodic in z or bounded by fix wall/gran: the dump custom of c_ID[1..6]
 (sorted by id, %.17g) is byte-identical to LAMMPS's, for the default terms, a group with a
 temperature compute's ke plus pair, and ``NULL virial``; the fix ave/time and fix print values
-of a reduce over it, due on steps no dump or thermo asks for, too. LAMMPS runs every deck in one
-process (tests/setup/lammps_batch.py), pylmp in this one.
+of a reduce over it, due on steps no dump or thermo asks for, too; and the kinetic term less
+temp/deform's velocity bias in a deforming box. LAMMPS runs every deck in one process
+(tests/setup/lammps_batch.py), pylmp in this one.
 
 Closed form: the sum over atoms of stress/atom is minus the pressure tensor times the volume
 (compute pressure with the same terms), the identity LAMMPS's documentation states. The pair
@@ -75,6 +76,39 @@ run {steps}
 SCENES = [(style, newton, walls) for style in PAIRS for newton in ("on", "off")
           for walls in (True, False)]
 
+# the kinetic term less a temperature's velocity bias: temp/deform's streaming velocity,
+# directly and through temp/sphere's bias; the bias is removed from and restored to each
+# atom's velocity in place, so the velocities dumped afterwards carry LAMMPS's rounding
+SHEARED = """units lj
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+region box block 0 5 0 5 0 4
+create_box 1 box
+lattice sc 1.0 origin 0.5 0.5 0.5
+create_atoms 1 box
+set type 1 diameter 1.04
+velocity all create 0.5 4928 loop geom
+pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 1
+pair_coeff * *
+neighbor 0.2 bin
+fix 1 all nve/sphere
+fix d all deform 1 x erate 0.5 z erate -0.2 remap x
+timestep 0.001
+compute td all temp/deform
+compute ts all temp/sphere bias td
+compute s1 all stress/atom td
+compute s2 all stress/atom ts ke
+compute s3 all stress/atom thermo_temp ke
+thermo_style custom step c_td c_ts
+thermo 50
+dump d all custom 50 stress.dump id c_s1[*] c_s2[*] c_s3[*]
+dump_modify d sort id format float %.17g
+dump v all custom 50 v.dump id vx vy vz
+dump_modify v sort id format float %.17g
+run 200
+"""
+
 
 def lammps_outputs(decks: list[str], root: Path) -> list[Path]:
     """Run each deck in LAMMPS (one batch process), each in its own directory."""
@@ -95,12 +129,13 @@ def lammps_outputs(decks: list[str], root: Path) -> list[Path]:
 
 @pytest.mark.lammps
 def test_dumps_and_averages_are_lammps_bytes(tmp_path):
-    decks = [pile(*scene) for scene in SCENES]
+    decks = [pile(*scene) for scene in SCENES] + [SHEARED]
+    outputs = [OUTPUTS] * len(SCENES) + [["stress.dump", "v.dump"]]
     theirs = lammps_outputs(decks, tmp_path)
-    for k, (scene, deck) in enumerate(zip(SCENES, decks)):
+    for k, (scene, deck) in enumerate(zip(SCENES + ["sheared"], decks)):
         run = run_deck(deck, tmp_path / f"pylmp{k}")
         assert run.error is None, (scene, run.error)
-        for name in OUTPUTS:
+        for name in outputs[k]:
             ours = (tmp_path / f"pylmp{k}" / name).read_bytes()
             assert ours == (theirs[k] / name).read_bytes(), (scene, name)
         frames = (tmp_path / f"pylmp{k}" / "stress.dump").read_text().split("ITEM: TIMESTEP")

@@ -51,24 +51,28 @@ class ComputeStressAtom(StepList, LammpsCompute):
             self.keflag = "ke" in terms
             self.pairflag = bool(terms & {"pair", "virial"})
             self.fixflag = bool(terms & {"fix", "virial"})
+        self.temperature = None
+        self.biased = False
         self.stress = np.zeros((0, 6))
 
     def init(self) -> None:
         super().init()
+        temperature = None
         if self.id_temp is not None:
             temperature = self.system.computes.get(self.id_temp)
             if temperature is None:
                 raise LammpsError("Could not find compute stress/atom temperature compute "
                                   f"{self.id_temp}")
-            if _removes_bias(temperature):
-                raise LammpsError(f"compute stress/atom with the velocity bias of compute "
-                                  f"{temperature.style_name} exists in LAMMPS but is not "
-                                  "modelled by pylmp")
+        self.temperature = temperature
+        self.biased = bool(temperature is not None and getattr(temperature, "tempbias", 0))
 
     def compute_peratom(self) -> np.ndarray:
         system = self.system
         step = system.ntimestep
+        if self.invoked_flag and self.invoked_peratom == step:
+            return self.stress   # once per output, as LAMMPS's callers check invoked_flag
         self.invoked_peratom = step
+        self.invoked_flag = True
         if system.vflag_atom != step:
             raise LammpsError("Per-atom virial was not tallied on needed timestep")
         atoms = system.atoms
@@ -97,16 +101,19 @@ class ComputeStressAtom(StepList, LammpsCompute):
         stress[~ingroup] = 0.0
         if self.keflag:
             v = atoms.v
+            if self.biased:
+                # the temperature's bias, removed from and restored to each atom in place
+                # (remove_bias / restore_bias: v - b + b, rounding included)
+                temperature = self.temperature
+                if temperature.invoked_scalar != step:
+                    temperature.compute_scalar()
+                bias = temperature.velocity_bias()
+                v[ingroup] -= bias[ingroup]
             onemass = system.units.mvv2e * per_atom_mass(system)
             for k, (a, b) in enumerate(((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))):
                 stress[ingroup, k] += (onemass * v[:, a] * v[:, b])[ingroup]
+            if self.biased:
+                v[ingroup] += bias[ingroup]
         stress[ingroup] *= -system.units.nktv2p
         self.stress = stress
         return stress
-
-
-def _removes_bias(temperature) -> bool:
-    """Whether LAMMPS's counterpart of a temperature compute has a velocity bias (tempbias):
-    compute temp/deform always, temp/sphere given ``bias``."""
-    return (temperature.style_name == "temp/deform"
-            or getattr(temperature, "id_bias", None) is not None)

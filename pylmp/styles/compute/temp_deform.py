@@ -29,19 +29,40 @@ class ComputeTempDeform(ComputeTemp):
             self.lmp.out.warning(
                 "Using compute temp/deform with inconsistent fix deform remap option")
 
-    def thermal_velocities(self) -> np.ndarray:
-        """Each atom's velocity less the box's streaming velocity at its position."""
+    tempbias = 1
+
+    def velocity_bias(self) -> np.ndarray:
+        """The box's streaming velocity at each atom's position: the bias remove_bias takes
+        from an atom's velocity."""
         system = self.system
         box = system.box
-        atoms = system.atoms
-        lamda = domain.x2lamda(atoms.x, box.lo, box.prd)
+        lamda = domain.x2lamda(system.atoms.x, box.lo, box.prd)
         rate, ratelo = box.h_rate, box.h_ratelo
         stream = np.empty_like(lamda)
         stream[:, 0] = (rate[0] * lamda[:, 0] + rate[5] * lamda[:, 1] + rate[4] * lamda[:, 2]
                         + ratelo[0])
         stream[:, 1] = rate[1] * lamda[:, 1] + rate[3] * lamda[:, 2] + ratelo[1]
         stream[:, 2] = rate[2] * lamda[:, 2] + ratelo[2]
-        return atoms.v - stream
+        return stream
+
+    def thermal_velocities(self) -> np.ndarray:
+        """Each atom's velocity less the box's streaming velocity at its position."""
+        return self.system.atoms.v - self.velocity_bias()
+
+    def dof_remove(self, i: int) -> int:
+        """Compute::dof_remove: the bias takes no degrees of freedom."""
+        return 0
+
+    def remove_bias_all(self) -> None:
+        """Subtract the streaming velocity from the group's atoms (kept for restore)."""
+        atoms = self.system.atoms
+        self.ingroup = (atoms.mask & self.groupbit) != 0
+        self.vbiasall = self.velocity_bias()
+        atoms.v[self.ingroup] -= self.vbiasall[self.ingroup]
+
+    def restore_bias_all(self) -> None:
+        """Add back what remove_bias_all took (v - b + b: rounding as LAMMPS's)."""
+        self.system.atoms.v[self.ingroup] += self.vbiasall[self.ingroup]
 
     def compute_scalar(self) -> float:
         system = self.system

@@ -123,6 +123,10 @@ class ComputeTempSphere(LammpsCompute):
             bias.init()
             bias.setup()
 
+    def velocity_bias(self):
+        """remove_bias passes to the bias compute: its per-atom velocity bias."""
+        return self.tbias.velocity_bias()
+
     def setup(self) -> None:
         self.dynamic = bool(self.dynamic_user or self.group in self.system.groups.dynamic)
         self.dof_compute()

@@ -294,6 +294,7 @@ class FixAveTime(Fix):
             return
         if self.irepeat == 0:
             self.sample[...] = 0.0
+        virial_steps.clearstep_compute(self.system)   # the values may invoke computes
         for j, value in enumerate(self.values):
             column = self._read(value)
             if self.mode == "scalar":

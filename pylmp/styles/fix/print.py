@@ -92,6 +92,7 @@ class FixPrint(Fix):
         step = self.system.ntimestep
         if step != self.next_print:
             return
+        virial_steps.clearstep_compute(self.system)   # the variables may invoke computes
         line = self.lmp.substitute(self.text)
         if self.variable is not None:
             self.next_print = self._variable_step()
