@@ -75,7 +75,6 @@ run {steps}
 
 SCENES = [(style, newton, walls) for style in PAIRS for newton in ("on", "off")
           for walls in (True, False)]
-
 # the kinetic term less a temperature's velocity bias: temp/deform's streaming velocity,
 # directly and through temp/sphere's bias; the bias is removed from and restored to each
 # atom's velocity in place, so the velocities dumped afterwards carry LAMMPS's rounding
@@ -132,7 +131,7 @@ def test_dumps_and_averages_are_lammps_bytes(tmp_path):
     decks = [pile(*scene) for scene in SCENES] + [SHEARED]
     outputs = [OUTPUTS] * len(SCENES) + [["stress.dump", "v.dump"]]
     theirs = lammps_outputs(decks, tmp_path)
-    for k, (scene, deck) in enumerate(zip(SCENES + ["sheared"], decks)):
+    for k, (scene, deck) in enumerate(zip([*SCENES, "sheared"], decks)):
         run = run_deck(deck, tmp_path / f"pylmp{k}")
         assert run.error is None, (scene, run.error)
         for name in outputs[k]:
@@ -197,12 +196,14 @@ ERROR_DECKS = [
     "compute s all stress/atom NULL bogus",
     "compute s all stress/atom thermo_temp ke pair nope",
     "compute t all temp\ncompute s all stress/atom t\nuncompute t\nrun 0",
+    # fix wall/gran has no virial in LAMMPS: its fix term is empty
+    "fix_modify 3 virial yes",
 ]
 
 
 @pytest.mark.lammps
 def test_errors_match_lammps(tmp_path):
-    head = pile("gran/hooke", "on", walls=False, steps=0).split("compute s all")[0]
+    head = pile("gran/hooke", "on", walls=True, steps=0).split("compute s all")[0]
     decks = [head + tail + "\n" for tail in ERROR_DECKS]
     theirs = lammps_errors(decks, tmp_path / "lammps")
     for k, deck in enumerate(decks):
