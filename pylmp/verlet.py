@@ -70,10 +70,10 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     plan.call(SETUP_PRE_NEIGHBOR)
     lmp.neighbor.build()
     lmp.neighbor.ncalls = 0
-    force_clear(system)
-    plan.call(SETUP_PRE_FORCE)
     if system.vlist_atom:
         virial_steps.ev_set(system)
+    force_clear(system)
+    plan.call(SETUP_PRE_FORCE)
     if system.pair is not None:
         system.pair.compute(lmp.neighbor.list, setup=True)
     # Modify::setup: computes before fixes (fixes may read a temperature's dof)
@@ -110,6 +110,8 @@ def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
     atoms = system.atoms
     pair = system.pair
     system.ntimestep += 1
+    if system.vlist_atom:
+        virial_steps.ev_set(system)
     stamp()
     plan.call(INITIAL_INTEGRATE)
     plan.call(POST_INTEGRATE)
@@ -131,8 +133,6 @@ def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
     stamp()
     plan.call(PRE_FORCE)
     stamp("Modify")
-    if system.vlist_atom:
-        virial_steps.ev_set(system)
     if pair is not None:
         pair.compute(neighbor.list, setup=False)
         stamp("Pair")

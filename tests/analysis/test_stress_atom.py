@@ -4,7 +4,8 @@ A small overlapping pile (every lattice neighbour in contact) for each granular 
 newton on and off, periodic in z or bounded by fix wall/gran: the dump custom of c_ID[1..6]
 (sorted by id, %.17g) is byte-identical to LAMMPS's, for the default terms, a group with a
 temperature compute's ke plus pair, and ``NULL virial``; the fix ave/time and fix print values
-of a reduce over it, due on steps no dump or thermo asks for, too; and the kinetic term less
+of a reduce over it, due on steps no dump or thermo asks for, too, and of fixes whose variables
+read it every step (addforce, setforce, gravity); and the kinetic term less
 temp/deform's velocity bias in a deforming box. LAMMPS runs every deck in one process
 (tests/setup/lammps_batch.py), pylmp in this one.
 
@@ -75,6 +76,13 @@ run {steps}
 
 SCENES = [(style, newton, walls) for style in PAIRS for newton in ("on", "off")
           for walls in (True, False)]
+# fixes whose variables read the compute each step (after the forces): due on every step
+FORCED = pile("gran/hooke/history", "on", True).replace(
+    "variable r1 equal c_r[1]\n",
+    "variable r1 equal c_r[1]\nvariable fz equal 1.0e-4*c_r[1]\n"
+    "fix af all addforce 0.0 0.0 v_fz\nfix sf low setforce NULL v_fz NULL\n"
+    "fix gv all gravity v_fz vector 1 0 0\n")
+
 # the kinetic term less a temperature's velocity bias: temp/deform's streaming velocity,
 # directly and through temp/sphere's bias; the bias is removed from and restored to each
 # atom's velocity in place, so the velocities dumped afterwards carry LAMMPS's rounding
@@ -128,10 +136,10 @@ def lammps_outputs(decks: list[str], root: Path) -> list[Path]:
 
 @pytest.mark.lammps
 def test_dumps_and_averages_are_lammps_bytes(tmp_path):
-    decks = [pile(*scene) for scene in SCENES] + [SHEARED]
-    outputs = [OUTPUTS] * len(SCENES) + [["stress.dump", "v.dump"]]
+    decks = [pile(*scene) for scene in SCENES] + [FORCED, SHEARED]
+    outputs = [OUTPUTS] * (len(SCENES) + 1) + [["stress.dump", "v.dump"]]
     theirs = lammps_outputs(decks, tmp_path)
-    for k, (scene, deck) in enumerate(zip([*SCENES, "sheared"], decks)):
+    for k, (scene, deck) in enumerate(zip([*SCENES, "forced", "sheared"], decks)):
         run = run_deck(deck, tmp_path / f"pylmp{k}")
         assert run.error is None, (scene, run.error)
         for name in outputs[k]:

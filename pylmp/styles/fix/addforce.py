@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ... import virial_steps
 from ...arguments import Words, missing, options
 from ...engine.body_forces import add_force
 from ...errors import LammpsError
@@ -91,8 +92,11 @@ class FixAddForce(Fix):
         system = self.system
         if system.ntimestep % self.nevery:
             return
-        for k, name in self.variables.items():
-            self.values[k] = self.lmp.variables.evaluate(name)
+        if self.variables:
+            virial_steps.clearstep_compute(system)   # the variables may invoke computes
+            for k, name in self.variables.items():
+                self.values[k] = self.lmp.variables.evaluate(name)
+            virial_steps.addstep_compute(system, system.ntimestep + 1)
         a = system.atoms
         selected = (a.mask & self.groupbit) != 0
         if self.region_id is not None:

@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from ... import virial_steps
 from ...engine.body_forces import add_gravity
 from ...errors import LammpsError
 from ...hooks import POST_FORCE
@@ -79,8 +80,11 @@ class FixGravity(Fix):
 
     def post_force(self) -> None:
         if self.varflag:
+            system = self.system
+            virial_steps.clearstep_compute(system)   # the variables may invoke computes
             for param, name in self.variables.items():
                 setattr(self, param, self.lmp.variables.evaluate(name))
+            virial_steps.addstep_compute(system, system.ntimestep + 1)
             self.set_acceleration()
         if self.disable:
             return

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ... import virial_steps
 from ...arguments import Words, missing, options
 from ...engine.body_forces import set_force
 from ...errors import LammpsError
@@ -65,8 +66,12 @@ class FixSetForce(Fix):
         self.post_force()
 
     def post_force(self) -> None:
-        for k, name in self.variables.items():
-            self.values[k] = self.lmp.variables.evaluate(name)
+        if self.variables:
+            system = self.system
+            virial_steps.clearstep_compute(system)   # the variables may invoke computes
+            for k, name in self.variables.items():
+                self.values[k] = self.lmp.variables.evaluate(name)
+            virial_steps.addstep_compute(system, system.ntimestep + 1)
         a = self.system.atoms
         selected = (a.mask & self.groupbit) != 0
         if self.region_id is not None:
