@@ -6,15 +6,15 @@ from __future__ import annotations
 import numpy as np
 
 from ... import domain
-from ...engine import sums
 from ...errors import LammpsError
 from ...registry import style
-from .common import per_atom_mass
 from .temp import ComputeTemp
 
 
 @style("compute", "temp/deform")
 class ComputeTempDeform(ComputeTemp):
+    tempbias = 1
+
     def __init__(self, lmp, compute_id, group, args):
         if args:
             raise LammpsError("Illegal compute temp/deform command")
@@ -28,8 +28,6 @@ class ComputeTempDeform(ComputeTemp):
         elif deform.remap == "x":
             self.lmp.out.warning(
                 "Using compute temp/deform with inconsistent fix deform remap option")
-
-    tempbias = 1
 
     def velocity_bias(self) -> np.ndarray:
         """The box's streaming velocity at each atom's position: the bias remove_bias takes
@@ -64,22 +62,3 @@ class ComputeTempDeform(ComputeTemp):
         """Add back what remove_bias_all took (v - b + b: rounding as LAMMPS's)."""
         self.system.atoms.v[self.ingroup] += self.vbiasall[self.ingroup]
 
-    def compute_scalar(self) -> float:
-        system = self.system
-        self.invoked_scalar = system.ntimestep
-        t = sums.mv2_sum(self.thermal_velocities(), per_atom_mass(system),
-                         system.atoms.mask, self.groupbit)
-        if self.dynamic:
-            self.dof_compute()
-        if self.dof < 0.0 and self.natoms_temp > 0:
-            raise LammpsError("Temperature compute degrees of freedom < 0")
-        self.scalar = t * self.tfactor
-        return self.scalar
-
-    def compute_vector(self) -> np.ndarray:
-        system = self.system
-        self.invoked_vector = system.ntimestep
-        t = sums.mv2_tensor(self.thermal_velocities(), per_atom_mass(system),
-                            system.atoms.mask, self.groupbit)
-        self.vector = t * system.units.mvv2e
-        return self.vector
