@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from . import contact_time, domain, guards
+from . import contact_time, domain, guards, virial_steps
 from .errors import LammpsError
 from .hooks import (END_OF_STEP, FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE,
                     POST_INTEGRATE, POST_RUN, PRE_EXCHANGE, PRE_FORCE, PRE_NEIGHBOR, SETUP,
@@ -46,6 +46,9 @@ def init(lmp) -> None:
     for compute in system.computes.values():
         compute.init()
         compute.initialized = True
+    # Modify::init: the first thermo may invoke any compute; Verlet::init's ev_setup
+    virial_steps.addstep_compute_all(system, system.ntimestep)
+    virial_steps.ev_setup(system)
     lmp.neighbor.init()
     output.init()
 
@@ -67,6 +70,8 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     plan.call(SETUP_PRE_NEIGHBOR)
     lmp.neighbor.build()
     lmp.neighbor.ncalls = 0
+    if system.vlist_atom:
+        virial_steps.ev_set(system)
     force_clear(system)
     plan.call(SETUP_PRE_FORCE)
     if system.pair is not None:
@@ -105,6 +110,8 @@ def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
     atoms = system.atoms
     pair = system.pair
     system.ntimestep += 1
+    if system.vlist_atom:
+        virial_steps.ev_set(system)
     stamp()
     plan.call(INITIAL_INTEGRATE)
     plan.call(POST_INTEGRATE)
