@@ -45,8 +45,15 @@ import numpy as np
 from .engine import law, walls
 from .engine import neighbor as neigh_engine
 from .engine.jit import kernel
-from .hooks import (FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, POST_INTEGRATE, PRE_FORCE,
-                    Plan, RunExtra)
+from .hooks import (
+    FINAL_INTEGRATE,
+    INITIAL_INTEGRATE,
+    POST_FORCE,
+    POST_INTEGRATE,
+    PRE_FORCE,
+    Plan,
+    RunExtra,
+)
 from .verlet import force_clear
 
 SUBSTEPS = 8          # RK4 sub-steps per step in an event re-integration

@@ -12,7 +12,6 @@ class here also serves fix balance, which shares these keywords (Balance::option
 
 from __future__ import annotations
 
-
 import numpy as np
 
 from .errors import LammpsError

@@ -22,7 +22,7 @@ from .output.log import Output
 LAMMPS_SYNTAX = "22 Jul 2025"
 BANNER = f"pylmp {__version__} (LAMMPS {LAMMPS_SYNTAX} syntax)"
 
-USAGE = f"""\
+USAGE = """\
 Usage: pylmp [options] [< input]
        pylmp compare DECK [-var NAME VALUE ...] [--report R.json] [--plot P.png] [--rtol X]
        pylmp --engine lammps [--np N] [lmp options]

@@ -12,9 +12,22 @@ from dataclasses import dataclass
 
 from . import contact_time, domain, guards, virial_steps
 from .errors import LammpsError
-from .hooks import (END_OF_STEP, FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE,
-                    POST_INTEGRATE, POST_RUN, PRE_EXCHANGE, PRE_FORCE, PRE_NEIGHBOR, SETUP,
-                    SETUP_PRE_EXCHANGE, SETUP_PRE_FORCE, SETUP_PRE_NEIGHBOR, Plan)
+from .hooks import (
+    END_OF_STEP,
+    FINAL_INTEGRATE,
+    INITIAL_INTEGRATE,
+    POST_FORCE,
+    POST_INTEGRATE,
+    POST_RUN,
+    PRE_EXCHANGE,
+    PRE_FORCE,
+    PRE_NEIGHBOR,
+    SETUP,
+    SETUP_PRE_EXCHANGE,
+    SETUP_PRE_FORCE,
+    SETUP_PRE_NEIGHBOR,
+    Plan,
+)
 from .output.progress import Progress
 from .restart import fixstate
 

@@ -16,9 +16,19 @@ import numpy as np
 import pytest
 
 from pylmp.errors import LammpsError
-from pylmp.formatting import (c_format, equal_text, fmt, fmt8, fmt_general, immediate_text,
-                              line_format, printf, printf_one, single_value_format,
-                              variable_format_text)
+from pylmp.formatting import (
+    c_format,
+    equal_text,
+    fmt,
+    fmt8,
+    fmt_general,
+    immediate_text,
+    line_format,
+    printf,
+    printf_one,
+    single_value_format,
+    variable_format_text,
+)
 
 _LIBC = ctypes.CDLL(ctypes.util.find_library("c"))
 _LIBC.snprintf.restype = ctypes.c_int

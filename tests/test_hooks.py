@@ -11,10 +11,24 @@ import pytest
 from pylmp import accurate, guards
 from pylmp.api import lammps
 from pylmp.errors import LammpsError
-from pylmp.hooks import (END_OF_STEP, FINAL_INTEGRATE, HOOKS, INITIAL_INTEGRATE, POST_FORCE,
-                         POST_RUN, PRE_EXCHANGE, RUN_HOOKS, SETUP, SETUP_PRE_EXCHANGE,
-                         SETUP_PRE_FORCE, SETUP_PRE_NEIGHBOR, STEP_HOOKS, Plan, RunExtra,
-                         mismatches)
+from pylmp.hooks import (
+    END_OF_STEP,
+    FINAL_INTEGRATE,
+    HOOKS,
+    INITIAL_INTEGRATE,
+    POST_FORCE,
+    POST_RUN,
+    PRE_EXCHANGE,
+    RUN_HOOKS,
+    SETUP,
+    SETUP_PRE_EXCHANGE,
+    SETUP_PRE_FORCE,
+    SETUP_PRE_NEIGHBOR,
+    STEP_HOOKS,
+    Plan,
+    RunExtra,
+    mismatches,
+)
 from pylmp.registry import STYLES, load_all
 from pylmp.styles.base import Fix, Pair, RunStyle
 from pylmp.styles.run_style.accurate import Accurate

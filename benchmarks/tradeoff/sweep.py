@@ -16,8 +16,9 @@ into --out. Runs on demand, not in CI; a few minutes on one core (--quick: about
   at once; error = worst final velocity difference to a run at dt = t_c/400 (in units of the
   impact speed).
 * Neighbor knobs on the collisions at dt = t_c/50 with speed 10 (pairs approach by 0.0075
-  per step, starting 27 steps from contact): skin 0.3, 0.05, 0.01 with every 1 / 10 and check yes / no. LAMMPS computes through
-  missed contacts; pylmp's guard stops the run with an ERROR instead.
+  per step, starting 27 steps from contact): skin 0.3, 0.05, 0.01 with every 1 / 10 and check
+  yes / no. LAMMPS computes through missed contacts; pylmp's guard stops the run with an ERROR
+  instead.
 * Cost: wall time per atom-step of the run itself (the collision decks), and of 1000 steps of
   a settled 3000-grain chute flow (LAMMPS's in.pour pack, benchmarks/in.chute) for every
   integrator and neighbor setting, with and without pylmp's run-time guards.
@@ -45,7 +46,6 @@ sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parents[1]))
 
 import numpy as np  # noqa: E402
-
 from collisions import Collision, Cradle, errors, last_frame, measure, reference  # noqa: E402
 
 from pylmp import guards  # noqa: E402
@@ -289,7 +289,8 @@ def write_markdown(path: Path, rows: list, costs: dict) -> None:
            "cost of resolving a contact is the pack cost times the steps per contact.", ""]
     for model in ("hooke", "hertz"):
         e_ref, t_ref, source = reference(Collision(model=model, gamman=50.0))
-        out += [f"## {'Hookean (gran/hooke)' if model == 'hooke' else 'Hertzian (gran/hertz/history)'}"
+        title = "Hookean (gran/hooke)" if model == "hooke" else "Hertzian (gran/hertz/history)"
+        out += [f"## {title}"
                 f", kn 2000, gamma_n 50, head-on at speed 1", "",
                 f"Reference ({source}): e = {e_ref:.6g}, t_c = {t_ref:.6g}; energy kept "
                 "with gamma_n = 0 is 1.", "",

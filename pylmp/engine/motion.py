@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import numpy as np
+
 from .jit import ieee_kernel, kernel
 
 # per-component modes of fix move's initial integration

@@ -18,7 +18,7 @@ class RanMars(PolarGaussian):
         i = (ij // 177) % 177 + 2
         j = ij % 177 + 2
         k = (kl // 169) % 178 + 1
-        l = kl % 169
+        lval = kl % 169
         self.u = [0.0] * 98
         for ii in range(1, 98):
             s = 0.0
@@ -26,8 +26,8 @@ class RanMars(PolarGaussian):
             for _ in range(24):
                 m = ((i * j) % 179) * k % 179
                 i, j, k = j, k, m
-                l = (53 * l + 1) % 169
-                if (l * m) % 64 >= 32:
+                lval = (53 * lval + 1) % 169
+                if (lval * m) % 64 >= 32:
                     s = s + t
                 t = 0.5 * t
             self.u[ii] = s

@@ -51,7 +51,7 @@ def _parse(text: str) -> list[str]:
         _PARSER = parser("script.lark", transformer=_Words())
     try:
         return _PARSER.parse(text)
-    except lark.exceptions.UnexpectedToken as err:
+    except lark.exceptions.UnexpectedToken:
         # the only way two words can touch is a closing quote followed by more text
         raise LammpsError("Input line quote not followed by white-space") from None
     except lark.exceptions.UnexpectedCharacters:

@@ -12,6 +12,7 @@ import numpy as np
 
 from ..errors import LammpsError
 
+
 class Style:
     """What every style shares: the interpreter and the system it acts on."""
 

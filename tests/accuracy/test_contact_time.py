@@ -82,13 +82,13 @@ def notes(runs):
     ours, _ = runs
     found = []
     for lines in blocks(ours.stdout):
-        found.append([NOTE.match(l).groups() for l in lines if NOTE.match(l)])
+        found.append([NOTE.match(ln).groups() for ln in lines if NOTE.match(ln)])
     return found
 
 
 def warnings(runs):
     ours, _ = runs
-    return [[l for l in lines if l.startswith("WARNING")] for lines in blocks(ours.stdout)]
+    return [[ln for ln in lines if ln.startswith("WARNING")] for lines in blocks(ours.stdout)]
 
 
 def test_once_per_scene_and_outside_the_tables(runs):
@@ -97,7 +97,7 @@ def test_once_per_scene_and_outside_the_tables(runs):
     assert [len(n) for n in found] == [1] * len(SCENES) + [0]   # not repeated by the 2nd run
     assert ours.thermo() == ref.thermo()
     lines = blocks(ours.stdout)[0]
-    assert lines.index(next(l for l in lines if l.startswith("Contact time"))) < \
+    assert lines.index(next(ln for ln in lines if ln.startswith("Contact time"))) < \
         lines.index("Setting up Verlet run ...")
 
 

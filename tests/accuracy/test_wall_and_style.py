@@ -11,8 +11,8 @@ from collisions import MASS, last_frame
 
 from pylmp.api import lammps
 from pylmp.compare.engines import run_lammps, run_pylmp
-from pylmp.errors import LammpsError
 from pylmp.contact_time import hooke_time
+from pylmp.errors import LammpsError
 
 KN, GAMMA, SPEED, NGRAINS = 2000.0, 50.0, 1.0, 16
 
@@ -46,7 +46,7 @@ def test_wall_restitution(tmp_path, extra, bound):
         assert error < bound
     else:   # velocity Verlet misses by several percent, as LAMMPS does
         assert error > bound
-        lammps = run_lammps(deck, tmp_path / "lammps")
+        run_lammps(deck, tmp_path / "lammps")
         assert np.array_equal(last_frame(tmp_path / "lammps" / "final.dump"),
                               last_frame(tmp_path / "final.dump"))
 

@@ -48,7 +48,7 @@ def outputs_clean(run) -> None:
     for frame in frames:
         lines = frame.strip().splitlines()
         natoms = int(lines[lines.index("ITEM: NUMBER OF ATOMS") + 1])
-        assert len(lines) == lines.index(next(l for l in lines if l.startswith(
+        assert len(lines) == lines.index(next(ln for ln in lines if ln.startswith(
             "ITEM: ATOMS"))) + 1 + natoms
 
 

@@ -4,6 +4,7 @@ prints for the same commands (taken from a LAMMPS run, not written down here).""
 import numpy as np
 import pytest
 from fix_harness import Scene, lammps_error, pylmp_error
+
 from pylmp.compare.engines import run_lammps
 
 WALL = "fix 1 all wall/gran"

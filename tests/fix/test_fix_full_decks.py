@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fix_harness import Scene
+
 from pylmp.compare.diff import compare_thermo, read_dump
 from pylmp.compare.engines import run_lammps, run_pylmp
 

@@ -5,8 +5,14 @@ import math
 
 import numpy as np
 import pytest
-from fix_harness import Scene, lammps_error, lammps_frames, pylmp_error, pylmp_frames, \
-    worst_scaled_error
+from fix_harness import (
+    Scene,
+    lammps_error,
+    lammps_frames,
+    pylmp_error,
+    pylmp_frames,
+    worst_scaled_error,
+)
 
 STEPS = 100
 

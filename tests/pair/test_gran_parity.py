@@ -8,8 +8,15 @@ import re
 
 import numpy as np
 import pytest
-from pair_harness import (STYLE_ARGS, Scene, in_process, lammps_frames, overlapping_pack,
-                          pair_commands, scaled_errors)
+from pair_harness import (
+    STYLE_ARGS,
+    Scene,
+    in_process,
+    lammps_frames,
+    overlapping_pack,
+    pair_commands,
+    scaled_errors,
+)
 
 pytestmark = pytest.mark.lammps
 

@@ -3,8 +3,15 @@ message (LAMMPS is run on the same deck to read it)."""
 
 import numpy as np
 import pytest
-from pair_harness import (InProcess, Scene, error_message, lammps_error, overlapping_pack,
-                          pylmp_error)
+from pair_harness import (
+    InProcess,
+    Scene,
+    error_message,
+    lammps_error,
+    overlapping_pack,
+    pylmp_error,
+)
+
 from pylmp.compare.engines import run_lammps
 from pylmp.errors import LammpsError
 

@@ -4,9 +4,9 @@ statistics of the run summaries must agree."""
 
 import re
 
-
 import pytest
 from pair_harness import Scene, overlapping_pack, pair_commands
+
 from pylmp.compare.command import render
 from pylmp.compare.testing import compare_deck
 

@@ -6,8 +6,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from pair_harness import (STYLE_ARGS, Scene, in_process, lammps_error, lammps_frames,
-                          overlapping_pack, pair_commands, pylmp_error)
+from pair_harness import (
+    STYLE_ARGS,
+    Scene,
+    in_process,
+    lammps_error,
+    lammps_frames,
+    overlapping_pack,
+    pair_commands,
+    pylmp_error,
+)
 
 pytestmark = pytest.mark.lammps
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from inprocess import atom_table, lammps_pour, pylmp_pour
 
 HEAD_3D = """atom_style sphere
@@ -120,7 +119,7 @@ def test_first_insertion_through_both_engines(tmp_path):
         "dump_modify d format float %.17g sort id",
         "run 2",
     ]) + "\n"
-    ref = run_lammps(deck, tmp_path / "lammps")
+    run_lammps(deck, tmp_path / "lammps")
     ours = run_pylmp(deck, tmp_path / "pylmp")
     assert ours.returncode == 0, ours.stdout[-2000:] + ours.stderr[-2000:]
     expected = (tmp_path / "lammps" / "first.dump").read_text()

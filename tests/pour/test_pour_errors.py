@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pytest
-
 from inprocess import lammps_error, pylmp_error
 from test_insertion import HEAD_2D, HEAD_3D
 

@@ -8,9 +8,7 @@ import re
 from concurrent.futures import ThreadPoolExecutor
 
 import pytest
-
-from script_harness import (DECKS, error_lines, error_message, printed, run_pylmp,
-                            run_reference)
+from script_harness import DECKS, error_lines, error_message, printed, run_pylmp, run_reference
 
 # deck -> (extra files it reads, -var variables)
 DECKS_OK = {

@@ -4,7 +4,6 @@ and the deck goes on."""
 from __future__ import annotations
 
 import pytest
-
 from script_harness import printed, run_pylmp
 
 

@@ -14,7 +14,6 @@ from pylmp import registry
 from pylmp.compare.engines import pylmp_env
 
 
-
 def _error(deck: str, tmp_path, extra=()) -> tuple[str, str]:
     run = run_pylmp(deck, tmp_path, extra=extra)
     assert run.returncode == 1, run.stdout

@@ -3,7 +3,7 @@ simple setting commands leave (newton, comm_modify, boundary, atom_modify sort, 
 
 import numpy as np
 import pytest
-from setup_harness import assert_same_data, assert_same_output, lammps_runs, pylmp_run
+from setup_harness import assert_same_output, lammps_runs, pylmp_run
 
 FCC = ("atom_style sphere\nlattice fcc 0.9\nregion b block 0 3 0 3 0 3\ncreate_box 3 b\n"
        "create_atoms 1 box\n")

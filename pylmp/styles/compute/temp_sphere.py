@@ -9,10 +9,10 @@ from __future__ import annotations
 import numpy as np
 
 from ...arguments import Words, options
+from ...engine.jit import kernel
 from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute, degrees_of_freedom_of_fixes
-from ...engine.jit import kernel
 
 INERTIA = 0.4
 

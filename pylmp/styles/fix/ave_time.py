@@ -18,8 +18,8 @@ import numpy as np
 from ... import virial_steps
 from ...arguments import Words, options
 from ...errors import LammpsError
-from ...hooks import END_OF_STEP
 from ...formatting import fmt, printf_one
+from ...hooks import END_OF_STEP
 from ...output.expand import expand_args
 from ...registry import style
 from ..base import Fix

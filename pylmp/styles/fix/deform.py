@@ -6,10 +6,10 @@ current step (final, delta, scale, vel and erate move linearly from the start to
 values over the run; trate, wiggle and variable are evaluated at the current time; volume
 keeps the volume the other dimensions change) and the group's atoms are remapped affinely
 with the box (remap x), left where they are (remap none), or get the box's rate added to
-their velocity when they (or their ghosts) cross a periodic boundary (remap v). The box rate (Domain::h_rate,
-h_ratelo) is what compute temp/deform subtracts. Tilt factors need a triclinic box, which pylmp
-does not model; the pressure styles belong to fix deform/pressure, which it does not model
-either.
+their velocity when they (or their ghosts) cross a periodic boundary (remap v). The box rate
+(Domain::h_rate, h_ratelo) is what compute temp/deform subtracts. Tilt factors need a
+triclinic box, which pylmp does not model; the pressure styles belong to fix deform/pressure,
+which it does not model either.
 """
 
 from __future__ import annotations
