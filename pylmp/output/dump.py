@@ -358,3 +358,30 @@ def merge_sort_order(key: np.ndarray) -> np.ndarray:
         chunk *= 2
     return order
 
+
+class ColumnFormats:
+    """dump_modify format int|float|N for dumps of typed columns (dump custom, dump local):
+    the user's formats by kind and by column, ahead of the defaults."""
+
+    def format_none(self) -> None:
+        super().format_none()
+        self.format_int_user = self.format_float_user = ""
+        self.format_column_user = [""] * self.size_one
+
+    def modify_format(self, what: str, fmt: str) -> bool:
+        if what == "int":
+            found = fmt.find("%")
+            if found < 0 or fmt.find("d", found) < 0:
+                raise LammpsError("Dump_modify int format does not contain d character")
+            self.format_int_user = fmt
+        elif what == "float":
+            self.format_float_user = fmt
+        else:
+            icol = int(what) - 1 if re.fullmatch(r"\d+", what) else -1
+            if icol < 0 or icol >= self.size_one:
+                raise self.bad_format_column(what, icol)
+            self.format_column_user[icol] = fmt
+        return True
+
+    def bad_format_column(self, what: str, icol: int) -> LammpsError:
+        return LammpsError(f"Unknown dump_modify format ID keyword: {what}")

@@ -14,7 +14,7 @@ from ...arguments import Words, option_count
 from ...errors import LammpsError, more_info
 from ...numeric import numeric
 from ...output import values
-from ...output.dump import Dump
+from ...output.dump import ColumnFormats, Dump
 from ...output.expand import expand_args
 from ...output.peratom import ATTRIBUTES, FLOAT, INT, OTHER_STYLE_ATTRIBUTES, attribute
 from ...registry import style
@@ -35,7 +35,7 @@ class Column:
 
 
 @style("dump", "custom")
-class DumpCustom(Dump):
+class DumpCustom(ColumnFormats, Dump):
     clearstep = True
 
     def __init__(self, lmp, dump_id, group, every, filename, args):
@@ -88,25 +88,6 @@ class DumpCustom(Dump):
         return Column(word, FLOAT, kind, name, index)
 
     # -- dump_modify ------------------------------------------------------------------------
-    def format_none(self) -> None:
-        super().format_none()
-        self.format_int_user = self.format_float_user = ""
-        self.format_column_user = [""] * self.size_one
-
-    def modify_format(self, what: str, fmt: str) -> int:
-        if what == "int":
-            found = fmt.find("%")
-            if found < 0 or fmt.find("d", found) < 0:
-                raise LammpsError("Dump_modify int format does not contain d character")
-            self.format_int_user = fmt
-        elif what == "float":
-            self.format_float_user = fmt
-        else:
-            icol = int(what) - 1 if re.fullmatch(r"\d+", what) else -1
-            if icol < 0 or icol >= self.size_one:
-                raise LammpsError(f"Unknown dump_modify format ID keyword: {what}")
-            self.format_column_user[icol] = fmt
-        return True
 
     def modify_param(self, args: list[str]) -> int:
         return option_count(args, {"thresh": self._modify_thresh, "region": self._modify_region,

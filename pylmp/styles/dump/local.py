@@ -11,7 +11,7 @@ import numpy as np
 from ...arguments import option_count
 from ...errors import LammpsError
 from ...formatting import line_format
-from ...output.dump import Dump
+from ...output.dump import ColumnFormats, Dump
 from ...output.expand import expand_args
 from ...registry import style
 
@@ -30,7 +30,7 @@ class LocalColumn:
 
 
 @style("dump", "local")
-class DumpLocal(Dump):
+class DumpLocal(ColumnFormats, Dump):
     clearstep = True
 
     def __init__(self, lmp, dump_id, group, every, filename, args):
@@ -77,26 +77,9 @@ class DumpLocal(Dump):
     def _modify_label(self, words) -> None:
         self.label = words.word("dump_modify label")
 
-    def format_none(self) -> None:
-        super().format_none()
-        self.format_int_user = self.format_float_user = ""
-        self.format_column_user = [""] * self.size_one
-
-    def modify_format(self, what: str, fmt: str) -> bool:
-        if what == "int":
-            found = fmt.find("%")
-            if found < 0 or fmt.find("d", found) < 0:
-                raise LammpsError("Dump_modify int format does not contain d character")
-            self.format_int_user = fmt
-        elif what == "float":
-            self.format_float_user = fmt
-        else:
-            icol = int(what) - 1 if re.fullmatch(r"\d+", what) else -1
-            if icol < 0 or icol >= self.size_one:
-                # LAMMPS names the column by its 0-based index here
-                raise LammpsError(f"Illegal dump_modify format column number {icol}")
-            self.format_column_user[icol] = fmt
-        return True
+    def bad_format_column(self, what: str, icol: int) -> LammpsError:
+        # LAMMPS names the column by its 0-based index here
+        return LammpsError(f"Illegal dump_modify format column number {icol}")
 
     def colname_index(self, word: str) -> int:
         if re.fullmatch(r"[+-]?\d+", word):
