@@ -41,6 +41,10 @@ class Fix(Style):
     extvector = False
     extlist = None          # per-element extensive flags where a vector mixes them
     array_flag = False      # a global array (f_ID[i][j])
+    peratom_flag = False    # per-atom values (f_ID in dumps, compute reduce)
+    size_peratom_cols = 0   # 0: a vector per atom, else an array with this many columns
+    local_flag = False
+    size_local_cols = 0
     size_array_rows = 0
     size_array_cols = 0
     extarray = False

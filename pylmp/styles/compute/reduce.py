@@ -114,7 +114,7 @@ class ComputeReduce(LammpsCompute):
         if self.local_inputs and inp.kind in ("atom", "v"):
             # LAMMPS 22 Jul 2025 prints this message with its placeholder unfilled
             raise LammpsError("Compute {} inputs must be all local")
-        check = self._check_local if self.local_inputs else self._check_peratom
+        check = self._check_source
         if inp.kind == "c":
             compute = system.computes.get(inp.name)
             if compute is None:
@@ -133,36 +133,24 @@ class ComputeReduce(LammpsCompute):
                 raise LammpsError(
                     f"Compute reduce variable {inp.name} is not atom-style variable")
 
-    @staticmethod
-    def _check_peratom(kind: str, inp: Input, source) -> None:
-        if not getattr(source, "peratom_flag", False):
-            raise LammpsError(
-                f"Compute reduce {kind} {inp.name} does not calculate per-atom values")
-        cols = getattr(source, "size_peratom_cols", 0)
+    def _check_source(self, kind: str, inp: Input, source) -> None:
+        """The source gives per-atom (or, with inputs local, local) values of the shape the
+        input names: a vector without an index, an array column with one."""
+        what = "local" if self.local_inputs else "per-atom"
+        flag, cols = ((source.local_flag, source.size_local_cols) if self.local_inputs
+                      else (source.peratom_flag, source.size_peratom_cols))
+        if not flag:
+            values = "local values" if self.local_inputs else "per-atom values"
+            raise LammpsError(f"Compute reduce {kind} {inp.name} does not calculate {values}")
         if inp.index == 0 and cols != 0:
             raise LammpsError(
-                f"Compute reduce {kind} {inp.name} does not calculate a per-atom vector")
+                f"Compute reduce {kind} {inp.name} does not calculate a {what} vector")
         if inp.index and cols == 0:
             raise LammpsError(
-                f"Compute reduce {kind} {inp.name} does not calculate a per-atom array")
+                f"Compute reduce {kind} {inp.name} does not calculate a {what} array")
         if inp.index and inp.index > cols:
             raise LammpsError(f"Compute reduce {kind} {inp.name} array is accessed out-of-range"
-                              + more_info(20))
-
-    @staticmethod
-    def _check_local(kind: str, inp: Input, source) -> None:
-        if not getattr(source, "local_flag", False):
-            raise LammpsError(
-                f"Compute reduce {kind} {inp.name} does not calculate local values")
-        cols = getattr(source, "size_local_cols", 0)
-        if inp.index == 0 and cols != 0:
-            raise LammpsError(
-                f"Compute reduce {kind} {inp.name} does not calculate a local vector")
-        if inp.index and cols == 0:
-            raise LammpsError(
-                f"Compute reduce {kind} {inp.name} does not calculate a local array")
-        if inp.index and inp.index > cols:
-            raise LammpsError(f"Compute reduce {kind} {inp.name} array is accessed out-of-range")
+                              + ("" if self.local_inputs else more_info(20)))
 
     def init(self) -> None:
         super().init()
