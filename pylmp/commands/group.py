@@ -106,8 +106,9 @@ def _members(lmp, args: list[str]):
         if len(args) < 3 or variables is None or not variables.exists(args[2]):
             word = args[2] if len(args) > 2 else ""
             raise LammpsError(f"Variable name {word} for group does not exist")
-        # the group needs an atom-style variable; pylmp's variables are never atom-style
-        raise LammpsError(f"Variable {args[2]} for group is invalid style")
+        if not variables.is_atom_style(args[2]):
+            raise LammpsError(f"Variable {args[2]} for group is invalid style")
+        return variables.compute_atom(args[2], 1) != 0.0
     if style == "include":
         if len(args) != 3:
             raise LammpsError("Illegal group include command")

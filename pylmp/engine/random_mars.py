@@ -57,3 +57,15 @@ class RanMars(PolarGaussian):
         if uni < 0.0:
             uni += 1.0
         return uni
+
+    def uniform_many(self, n: int):
+        """n successive uniform() draws, as an array."""
+        import numpy as np
+
+        return np.array([self.uniform() for _ in range(n)], dtype=np.float64)
+
+    def gaussian_many(self, n: int):
+        """n successive gaussian() draws, as an array."""
+        import numpy as np
+
+        return np.array([self.gaussian() for _ in range(n)], dtype=np.float64)

@@ -23,7 +23,7 @@ def variable_is_equal_style(lmp, name: str) -> bool:
 
 
 def variable_is_atom_style(lmp, name: str) -> bool:
-    return _style(lmp, name) == "atom"
+    return _style(lmp, name) in ("atom", "atomfile")
 
 
 def variable_is_vector_style(lmp, name: str) -> bool:

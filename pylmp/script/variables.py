@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from ..errors import LammpsError, more_info
 from ..formatting import equal_text, variable_format_text
 from ..numeric import inumeric, numeric
+from . import atom_formula
 from .expression import FormulaError, compile_formula
 
 _NAME = re.compile(r"[A-Za-z0-9_]+")
@@ -22,10 +23,11 @@ _DOUBLE = re.compile(r"^\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*$")
 _FORMAT = re.compile(r"%[0-9 ]*\.[0-9]+[efgEFG]")   # the whole format of a format variable
 
 # styles whose values ``next`` steps through
-_STEPPED = ("index", "loop", "file")
+_STEPPED = ("index", "loop", "file", "atomfile")
 # styles a later definition replaces (the others keep their first definition)
-_REPLACEABLE = ("string", "getenv", "equal", "internal", "timer", "format")
-_NOT_MODELLED = ("atom", "atomfile", "vector", "python", "universe", "uloop")
+_REPLACEABLE = ("string", "getenv", "equal", "internal", "timer", "format", "atom")
+_NOT_MODELLED = ("vector", "python", "universe", "uloop")
+_PER_ATOM = ("atom", "atomfile")
 
 
 @dataclass
@@ -38,7 +40,9 @@ class Variable:
     pad: int = 0
     formula: str = ""          # equal
     value: float = 0.0         # internal, timer
-    reader: object = None      # file: the open file being read
+    reader: object = None      # file, atomfile: the open file being read
+    ids: object = None         # atomfile: the atom IDs read, sorted
+    per_atom: object = None    # atomfile: their values
 
 
 def _normalize(value: float) -> float:
@@ -66,6 +70,7 @@ class Variables:
         self.table: dict[str, Variable] = {}
         self._in_progress: set[str] = set()
         self._random = None
+        self._random_atom = None
 
     # -- what other code asks ----------------------------------------------------------------
     def exists(self, name: str) -> bool:
@@ -208,6 +213,49 @@ class Variables:
             raise LammpsError("Illegal variable equal command: missing argument(s)")
         return Variable(name, "equal", formula=" ".join(rest), count=1)
 
+    def _define_atom(self, name, rest, existing):
+        if not rest:
+            raise LammpsError("Illegal variable atom command: missing argument(s)")
+        return Variable(name, "atom", formula=" ".join(rest), count=1)
+
+    def _define_atomfile(self, name, rest, existing):
+        self._expect(rest, 1)
+        if existing is not None:
+            return None
+        try:
+            reader = open(rest[0])
+        except OSError as err:
+            raise LammpsError(
+                f"Cannot open atomfile variable {name} file {rest[0]}: {err.strerror}") from None
+        var = Variable(name, "atomfile", count=1, reader=reader)
+        if not self._read_atomfile(var):
+            raise LammpsError("Atomfile variable could not read values")
+        return var
+
+    def _read_atomfile(self, var: Variable) -> bool:
+        """The next set of an atomfile variable (VarReader::read_peratom): a count, then that
+        many 'ID value' lines; atoms not listed get 0. False at the end of the file."""
+        import numpy as np
+
+        count = _read_value(var.reader)
+        if count is None:
+            return False
+        n = inumeric(count.split()[0])
+        ids = np.zeros(n, dtype=np.int64)
+        per_atom = np.zeros(n)
+        for k in range(n):
+            line = _read_value(var.reader)
+            words = line.split() if line is not None else []
+            if len(words) != 2:
+                raise LammpsError(f"Invalid atomfile line '{line or ''}'")
+            ids[k] = inumeric(words[0])
+            per_atom[k] = numeric(words[1])
+            if ids[k] <= 0 or ids[k] > self.lmp.system.atoms.max_id():
+                raise LammpsError(f"Invalid atom ID {ids[k]} in variable file")
+        order = np.argsort(ids, kind="stable")
+        var.ids, var.per_atom = ids[order], per_atom[order]
+        return True
+
     def _define_internal(self, name, rest, existing):
         self._expect(rest, 1)
         return Variable(name, "internal", value=numeric(rest[0]), count=1)
@@ -237,6 +285,12 @@ class Variables:
         exhausted = False
         for name in names:
             var = self.table[name]
+            if var.style == "atomfile":
+                if not self._read_atomfile(var):
+                    var.reader.close()
+                    exhausted = True
+                    del self.table[name]
+                continue
             if var.style == "file":
                 value = _read_value(var.reader)
                 if value is None:
@@ -315,6 +369,8 @@ class Variables:
             raise _tagged("has a circular dependency", name)
         if var.style in ("internal", "timer"):
             return var.value
+        if var.style in _PER_ATOM:
+            raise FormulaError("Atom-style variable in equal-style variable formula")
         text = self.retrieve(name)
         if text is None:
             raise FormulaError("Invalid variable evaluation in variable formula")
@@ -324,8 +380,17 @@ class Variables:
 
     def variable_element(self, name: str, index: int) -> float:
         """v_name[i] in a formula: only vector- and atom-style variables have elements."""
-        if name not in self.table:
+        var = self.table.get(name)
+        if var is None:
             raise FormulaError(f"Invalid variable reference v_{name} in variable formula")
+        if var.style in _PER_ATOM:
+            import numpy as np
+
+            atoms = self.lmp.system.atoms
+            if index > atoms.max_id():
+                raise FormulaError("Variable atom ID is too large")
+            rows = np.flatnonzero(atoms.id[: atoms.n] == index)
+            return float(self._all_atoms(name)[rows[0]]) if len(rows) else 0.0
         raise _tagged("Mismatched variable in variable formula", name)
 
     def _require_box(self) -> None:
@@ -433,6 +498,153 @@ class Variables:
 
             self._random = RanMars(seed)
         return self._random
+
+    # -- atom-style variables (src/variable.cpp compute_atom) --------------------------------
+    def is_atom_style(self, name: str) -> bool:
+        var = self.table.get(name)
+        return var is not None and var.style in _PER_ATOM
+
+    def compute_atom(self, name: str, groupbit: int):
+        """The per-atom values of atom-style or atomfile variable ``name`` for every atom:
+        the formula's value for atoms in the group (mask & groupbit), 0 for the others."""
+        import numpy as np
+
+        var = self.table.get(name)
+        if var is None:
+            raise LammpsError(f"Variable name {name} does not exist")
+        if var.style not in _PER_ATOM:
+            raise LammpsError(f"Variable {name} is not atom-style")
+        atoms = self.lmp.system.atoms
+        rows = np.flatnonzero((atoms.mask[: atoms.n] & groupbit) != 0)
+        result = np.zeros(atoms.n)
+        if var.style == "atomfile":
+            result[rows] = self._atomfile_values(var, atoms.id[rows])
+            return result
+        if name in self._in_progress:
+            raise _tagged("has a circular dependency", name)
+        self._in_progress.add(name)
+        try:
+            result[rows] = atom_formula.evaluate(self, var.formula, rows)
+        except LammpsError as err:
+            raise _named(err, name) from None
+        finally:
+            self._in_progress.discard(name)
+        return result
+
+    @staticmethod
+    def _atomfile_values(var: Variable, ids):
+        import numpy as np
+
+        where = np.searchsorted(var.ids, ids)
+        where = np.minimum(where, max(len(var.ids) - 1, 0))
+        found = (var.ids[where] == ids) if len(var.ids) else np.zeros(len(ids), dtype=bool)
+        return np.where(found, var.per_atom[where] if len(var.ids) else 0.0, 0.0)
+
+    def _all_atoms(self, name: str):
+        return self.compute_atom(name, 1)   # group all is bit 0
+
+    def atom_formula_variable(self, name: str, rows):
+        """v_name in an atom-style formula: a per-atom variable's values, else a value."""
+        var = self.table.get(name)
+        if var is None:
+            raise FormulaError(f"Invalid variable reference v_{name} in variable formula")
+        if var.style in _PER_ATOM:
+            return self._all_atoms(name)[rows]
+        if var.style == "vector":
+            raise FormulaError("Vector-style variable in atom-style variable formula")
+        return self.variable_scalar(name)
+
+    def atom_vector(self, word: str):
+        """A per-atom vector named bare in an atom-style formula (variable.cpp atom_vector)."""
+        self._require_box()
+        import numpy as np
+
+        atoms = self.lmp.system.atoms
+        n = atoms.n
+        if word in ("mol", "q"):
+            raise LammpsError(f"Variable uses atom property '{word}' that isn't allocated")
+        if word == "id":
+            return atoms.id[:n].astype(np.float64)
+        if word == "type":
+            return atoms.type[:n].astype(np.float64)
+        if word == "mass":
+            return atoms.rmass[:n]
+        if word == "radius":
+            return atoms.radius[:n]
+        column, dim = {"x": ("x", 0), "y": ("x", 1), "z": ("x", 2), "vx": ("v", 0),
+                       "vy": ("v", 1), "vz": ("v", 2), "fx": ("f", 0), "fy": ("f", 1),
+                       "fz": ("f", 2)}[word]
+        return getattr(atoms, column)[:n, dim]
+
+    def atom_formula_compute(self, cid: str, index: int, rows):
+        """c_ID / c_ID[i] in an atom-style formula: a per-atom vector or array column, or an
+        element of a global vector."""
+        import numpy as np
+
+        compute = self._compute(cid)
+        if index == 0:
+            if compute.peratom_flag and compute.size_peratom_cols == 0:
+                return np.asarray(compute.compute_peratom(), dtype=np.float64)[rows]
+            raise FormulaError("Mismatched compute in variable formula")
+        if compute.vector_flag:
+            return self.compute_element(cid, index)
+        if compute.peratom_flag and compute.size_peratom_cols > 0:
+            if index > compute.size_peratom_cols:
+                raise FormulaError("Variable formula compute array is accessed out-of-range")
+            data = np.asarray(compute.compute_peratom(), dtype=np.float64)
+            return data[rows, index - 1]
+        raise FormulaError("Mismatched compute in variable formula")
+
+    def atom_formula_fix(self, fid: str, index: int, rows):
+        """f_ID / f_ID[i] in an atom-style formula."""
+        import numpy as np
+
+        fix = self._fix(fid)
+        peratom = getattr(fix, "peratom_flag", False)
+        cols = getattr(fix, "size_peratom_cols", 0)
+        if index == 0 and not (peratom and cols == 0):
+            raise FormulaError("Mismatched fix in variable formula")
+        if index > 0:
+            if fix.vector_flag:
+                return self.fix_element(fid, index)
+            if not (peratom and cols > 0):
+                raise FormulaError("Mismatched fix in variable formula")
+            if index > cols:
+                raise FormulaError("Variable formula fix array is accessed out-of-range")
+        if self.lmp.system.ntimestep % getattr(fix, "peratom_freq", 1):
+            raise FormulaError("Fix in variable not computed at a compatible time")
+        data = np.asarray(fix.compute_peratom(), dtype=np.float64)
+        return data[rows] if index == 0 else data[rows, index - 1]
+
+    def atom_mask(self, name: str, words: list[str], rows):
+        """gmask(g), rmask(r), grmask(g,r): 1 for the atoms in the group/region, else 0."""
+        import numpy as np
+
+        system = self.lmp.system
+        atoms = system.atoms
+        chosen = np.ones(len(rows), dtype=bool)
+        if name in ("gmask", "grmask"):
+            bit = system.groups.find(words[0])
+            if bit < 0:
+                raise FormulaError("Group ID in variable formula does not exist")
+            chosen &= (atoms.mask[rows] & (1 << bit)) != 0
+        if name in ("rmask", "grmask"):
+            region = system.regions.get(words[-1])
+            if region is None:
+                raise FormulaError("Region ID in variable formula does not exist")
+            chosen &= np.asarray(region.inside(atoms.x[rows]), dtype=bool)
+        return chosen.astype(np.float64)
+
+    def random_atom(self, seed: int):
+        """The per-atom Marsaglia generator of atom-style formulas (seed + rank 0), seeded by
+        its first use."""
+        if self._random_atom is None:
+            if seed <= 0:
+                raise LammpsError("Invalid math function in variable formula")
+            from ..engine.random_mars import RanMars
+
+            self._random_atom = RanMars(seed)
+        return self._random_atom
 
     def ntimestep(self) -> int:
         return self.lmp.system.ntimestep
