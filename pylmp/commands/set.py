@@ -79,15 +79,43 @@ def _selector(lmp, style: str, ident: str) -> Callable[[], np.ndarray]:
     raise LammpsError(f"Unknown set or fix set command style: {style}")
 
 
-def _value(lmp, word: str) -> float:
-    """A number; atom-style variables (v_name) are what LAMMPS accepts here, and pylmp's
-    variables are never atom-style."""
+class _AtomVariable:
+    """v_name as a set value: an atom-style variable, evaluated for each atom when its
+    keyword is applied (after the keywords before it)."""
+
+    def __init__(self, lmp, name: str):
+        self.lmp = lmp
+        self.name = name
+
+    def at(self, rows: np.ndarray) -> np.ndarray:
+        return self.lmp.variables.compute_atom(self.name, 1)[rows]
+
+
+def _value(lmp, word: str):
+    """A number, or an atom-style variable (v_name) evaluated per atom at apply time."""
     if word.startswith("v_"):
         variables = getattr(lmp, "variables", None)
         if variables is None or not variables.exists(word[2:]):
             raise LammpsError(f"Variable name {word} for set command does not exist")
-        raise LammpsError(f"Variable {word} for set command is invalid style")
+        if not variables.is_atom_style(word[2:]):
+            raise LammpsError(f"Variable {word} for set command is invalid style")
+        return _AtomVariable(lmp, word[2:])
     return numeric(word)
+
+
+def _at(value, rows: np.ndarray):
+    return value.at(rows) if isinstance(value, _AtomVariable) else value
+
+
+def _check(value, rows: np.ndarray, bad, message) -> np.ndarray | float:
+    """The value for these rows, with LAMMPS's per-value check (message(v) for the first
+    value that fails)."""
+    v = _at(value, rows)
+    arr = np.atleast_1d(v)
+    failing = bad(arr)
+    if np.any(failing):
+        raise LammpsError(message(arr[np.argmax(failing)]))
+    return v
 
 
 def _need(args: list[str], i: int, n: int) -> None:
@@ -103,6 +131,8 @@ def _action(lmp, args: list[str], i: int) -> tuple[Action, int]:
         _need(args, i, 2)
         if args[i + 1].startswith("v_"):
             _value(lmp, args[i + 1])
+            raise LammpsError("Set type with an atom-style variable exists in LAMMPS but is "
+                              "not modelled by pylmp")
         itype = inumeric(args[i + 1])
         if itype <= 0 or itype > atoms.ntypes:
             raise LammpsError("Invalid atom type in set command")
@@ -139,16 +169,17 @@ def _action(lmp, args: list[str], i: int) -> tuple[Action, int]:
     if key == "mass":
         _need(args, i, 2)
         mass = _value(lmp, args[i + 1])
-        if mass <= 0.0:
-            raise LammpsError(f"Invalid mass {fmt(mass)} in set command")
+        mass_message = lambda m: f"Invalid mass {fmt(float(m))} in set command"  # noqa: E731
+        if not isinstance(mass, _AtomVariable) and mass <= 0.0:
+            raise LammpsError(mass_message(mass))
 
         def apply_mass(rows):
-            atoms.rmass[rows] = mass
+            atoms.rmass[rows] = _check(mass, rows, lambda m: m <= 0.0, mass_message)
         return Action(key, apply_mass), i + 2
     if key in ("density", "density/disc"):
         _need(args, i, 2)
         density = _value(lmp, args[i + 1])
-        if density <= 0.0:
+        if not isinstance(density, _AtomVariable) and density <= 0.0:
             raise LammpsError("Invalid density in set command")
         disc = key == "density/disc"
         if disc and system.dimension != 2:
@@ -156,28 +187,33 @@ def _action(lmp, args: list[str], i: int) -> tuple[Action, int]:
 
         def apply_density(rows):
             # a sphere (or a disc) of the atom's radius; a point particle gets the value
+            density_v = _check(density, rows, lambda d: d <= 0.0,
+                               lambda d: "Invalid density in set command")
             r = atoms.radius[rows]
             if disc:
-                solid = math.pi * r * r * density
+                solid = math.pi * r * r * density_v
             else:
-                solid = FOUR_THIRDS_PI * r * r * r * density
-            atoms.rmass[rows] = np.where(r > 0.0, solid, density)
+                solid = FOUR_THIRDS_PI * r * r * r * density_v
+            atoms.rmass[rows] = np.where(r > 0.0, solid, density_v)
         return Action(key, apply_density), i + 2
     if key == "diameter":
         _need(args, i, 2)
         diameter = _value(lmp, args[i + 1])
-        if diameter < 0.0:
-            raise LammpsError("Invalid diameter value diameter in set command")
+        diameter_message = lambda d: "Invalid diameter value diameter in set command"  # noqa
+        if not isinstance(diameter, _AtomVariable) and diameter < 0.0:
+            raise LammpsError(diameter_message(diameter))
 
         def apply_diameter(rows):
-            atoms.radius[rows] = 0.5 * diameter
+            atoms.radius[rows] = 0.5 * _check(diameter, rows, lambda d: d < 0.0,
+                                              diameter_message)
         return Action(key, apply_diameter), i + 2
     if key == "omega":
         _need(args, i, 4)
         w = [_value(lmp, a) for a in args[i + 1: i + 4]]
 
         def apply_omega(rows):
-            atoms.omega[rows] = w
+            for d, value in enumerate(w):
+                atoms.omega[rows, d] = _at(value, rows)
         return Action(key, apply_omega), i + 4
     if key in ("vx", "vy", "vz", "x", "y", "z"):
         _need(args, i, 2)
@@ -186,7 +222,7 @@ def _action(lmp, args: list[str], i: int) -> tuple[Action, int]:
         dim = "xyz".index(key[-1])
 
         def apply_component(rows):
-            column[rows, dim] = value
+            column[rows, dim] = _at(value, rows)
         return Action(key, apply_component), i + 2
     if key == "image":
         _need(args, i, 4)
@@ -202,6 +238,8 @@ def _action(lmp, args: list[str], i: int) -> tuple[Action, int]:
                     raise LammpsError(
                         "Cannot set variable image flag for non-periodic dimension")
                 _value(lmp, word)
+                raise LammpsError("Set image with an atom-style variable exists in LAMMPS "
+                                  "but is not modelled by pylmp")
             flag = inumeric(word)
             if flag and not periodic:
                 raise LammpsError("Cannot set non-zero image flag for non-periodic dimension")

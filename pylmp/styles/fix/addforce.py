@@ -69,17 +69,21 @@ class FixAddForce(Fix):
 
     def init(self) -> None:
         variables = self.lmp.variables
-        for name in self.variables.values():
+        self.atom_components = {}
+        for k, name in self.variables.items():
             if not variables.exists(name):
                 raise LammpsError(f"Variable {name} for fix addforce does not exist")
-            if not variables.is_equal_style(name):
+            if variables.is_atom_style(name):
+                self.atom_components[k] = name
+            elif not variables.is_equal_style(name):
                 raise LammpsError(f"Variable {name} for fix addforce is invalid style")
         name = self.energy_variable
         if name is not None:
             if not variables.exists(name):
                 raise LammpsError(f"Variable {name} for fix addforce does not exist")
-            # the energy must be an atom-style variable, a style pylmp does not model
-            raise LammpsError(f"Variable {name} for fix addforce is invalid style")
+            if not variables.is_atom_style(name):
+                raise LammpsError(f"Variable {name} for fix addforce is invalid style")
+
         if self.region_id is not None:
             self._region()
 
@@ -90,14 +94,41 @@ class FixAddForce(Fix):
         system = self.system
         if system.ntimestep % self.nevery:
             return
+        variables = self.lmp.variables
         for k, name in self.variables.items():
-            self.values[k] = self.lmp.variables.evaluate(name)
+            if k not in self.atom_components:
+                self.values[k] = variables.evaluate(name)
         a = system.atoms
         selected = (a.mask & self.groupbit) != 0
         if self.region_id is not None:
             selected &= self._region().inside(a.x)
+        if self.atom_components:
+            self._add_per_atom(selected)
+            return
         self.foriginal = add_force(a.x, a.f, a.image, system.box.prd, selected, self.values,
                                    bool(self.variables))
+
+    def _add_per_atom(self, selected) -> None:
+        """Atom-style components (fix_addforce.cpp, variable branch): each atom's own force
+        from the variables evaluated over the fix group, the energy term by term in atom
+        order (or the energy variable's values summed)."""
+        a = self.system.atoms
+        rows = np.flatnonzero(selected)
+        per_atom = np.empty((len(rows), 3))
+        for k in range(3):
+            name = self.atom_components.get(k)
+            per_atom[:, k] = self.lmp.variables.compute_atom(name, self.groupbit)[rows] \
+                if name is not None else self.values[k]
+        if self.energy_variable is not None:
+            terms = self.lmp.variables.compute_atom(self.energy_variable, self.groupbit)[rows]
+        else:
+            unwrapped = a.x[rows] + a.image[rows] * self.system.box.prd
+            terms = -(per_atom * unwrapped).ravel()
+        self.foriginal = np.zeros(4)
+        if len(rows):
+            self.foriginal[0] = np.add.accumulate(terms)[-1]
+            self.foriginal[1:] = np.add.accumulate(a.f[rows], axis=0)[-1]
+        a.f[rows] += per_atom
 
     def compute_scalar(self) -> float:
         return float(self.foriginal[0])

@@ -53,10 +53,13 @@ class FixSetForce(Fix):
         return region
 
     def init(self) -> None:
-        for name in self.variables.values():
+        self.atom_components = {}
+        for k, name in self.variables.items():
             if not self.lmp.variables.exists(name):
                 raise LammpsError(f"Variable {name} for fix setforce does not exist")
-            if not self.lmp.variables.is_equal_style(name):
+            if self.lmp.variables.is_atom_style(name):
+                self.atom_components[k] = name
+            elif not self.lmp.variables.is_equal_style(name):
                 raise LammpsError(f"Variable {name} for fix setforce is invalid style")
         if self.region_id is not None:
             self._region()
@@ -65,13 +68,26 @@ class FixSetForce(Fix):
         self.post_force()
 
     def post_force(self) -> None:
+        variables = self.lmp.variables
         for k, name in self.variables.items():
-            self.values[k] = self.lmp.variables.evaluate(name)
+            if k not in self.atom_components:
+                self.values[k] = variables.evaluate(name)
         a = self.system.atoms
         selected = (a.mask & self.groupbit) != 0
         if self.region_id is not None:
             selected &= self._region().inside(a.x)
-        self.foriginal = set_force(a.f, selected, self.values, self.set_component)
+        if not self.atom_components:
+            self.foriginal = set_force(a.f, selected, self.values, self.set_component)
+            return
+        # atom-style components: each atom's own value, from the variable over the fix group
+        per_atom = {k: variables.compute_atom(name, self.groupbit)
+                    for k, name in self.atom_components.items()}
+        uniform = self.set_component.copy()
+        for k in per_atom:
+            uniform[k] = False
+        self.foriginal = set_force(a.f, selected, self.values, uniform)
+        for k, values in per_atom.items():
+            a.f[selected, k] = values[selected]
 
     def compute_vector(self, i: int) -> float:
         return float(self.foriginal[i])
