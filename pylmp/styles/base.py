@@ -39,6 +39,11 @@ class Fix(Style):
     size_vector = 0
     extscalar = False
     extvector = False
+    extlist = None          # per-element extensive flags where a vector mixes them
+    array_flag = False      # a global array (f_ID[i][j])
+    size_array_rows = 0
+    size_array_cols = 0
+    extarray = False
     time_integrate = False
     # A fix that inserts atoms (pour) forces a neighbor rebuild on the steps it inserts.
     force_reneighbor = False
@@ -87,6 +92,9 @@ class Fix(Style):
 
     def compute_vector(self, i: int) -> float:
         raise LammpsError(f"Fix {self.id} does not calculate a vector")
+
+    def compute_array(self, i: int, j: int) -> float:
+        raise LammpsError(f"Fix {self.id} does not calculate an array")
 
     def unfix(self) -> None:
         """Release per-atom storage when the fix is deleted."""

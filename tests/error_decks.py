@@ -1,0 +1,58 @@
+"""Many bad decks checked against LAMMPS at once: LAMMPS runs them all in one batch process
+(tests/setup/lammps_batch.py, a fresh instance per deck), pylmp in this process; both give the
+first line of the ERROR message, without its source location."""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+from pylmp.errors import LammpsError
+from pylmp.interpreter import Interpreter
+from pylmp.output.log import Output
+
+BATCH = Path(__file__).parent / "setup" / "lammps_batch.py"
+
+
+def _message(text: str) -> str:
+    text = text.strip().replace("ERROR on proc 0: ", "").replace("ERROR: ", "")
+    return re.sub(r" \([^()]*:\d+\)$", "", text)
+
+
+def lammps_errors(decks: list[str], root: Path) -> list[str | None]:
+    """The ERROR message LAMMPS gives for each deck (None if it ran through)."""
+    entries = []
+    for k, deck in enumerate(decks):
+        workdir = root / f"deck{k}"
+        workdir.mkdir(parents=True, exist_ok=True)
+        entries.append([str(k), str(workdir), deck])
+    manifest = root / "manifest.json"
+    manifest.write_text(json.dumps(entries))
+    subprocess.run([sys.executable, str(BATCH), str(manifest)], capture_output=True,
+                   env=dict(os.environ, OMP_NUM_THREADS="1"), check=False)
+    out = []
+    for _, workdir, _ in entries:
+        error = Path(workdir) / "error.txt"
+        out.append(_message(error.read_text()) if error.exists() else None)
+    return out
+
+
+def pylmp_error(deck: str, workdir: Path) -> str | None:
+    """The message pylmp raises for the deck, run in this process from ``workdir``."""
+    workdir.mkdir(parents=True, exist_ok=True)
+    lmp = Interpreter(output=Output(screen=io.StringIO()))
+    cwd = os.getcwd()
+    os.chdir(workdir)
+    try:
+        lmp.commands_string(deck)
+    except LammpsError as err:
+        return err.message.splitlines()[0]
+    finally:
+        lmp.release()
+        os.chdir(cwd)
+    return None
