@@ -1,0 +1,764 @@
+"""compute ID group chunk/atom style args keyword value ... (src/compute_chunk_atom.cpp):
+a chunk ID from 1 to Nchunk for each atom, 0 for an atom in no chunk.
+
+Styles bin/1d, bin/2d, bin/3d, bin/sphere, bin/cylinder, type, molecule (which atom_style sphere
+cannot have), c_ID, c_ID[i], f_ID, f_ID[i], v_name; keywords region, nchunk, limit, ids,
+compress, discard, bound, units, pbc. Bin bounds, bin indices and bin volumes follow LAMMPS's
+arithmetic (bin index = static_cast<int>((x - offset) * invdelta), one less below the offset),
+vectorised over the atoms. Fix ave/chunk drives it through setup_chunks() and compute_ichunk()
+and may lock the chunk count for the span of its averaging."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...errors import LammpsError
+from ...numeric import inumeric, numeric
+from ...registry import style
+from .common import LammpsCompute
+
+LOWER, CENTER, UPPER, COORD = "lower", "center", "upper", "coord"
+BIN_STYLES = ("bin/1d", "bin/2d", "bin/3d", "bin/sphere", "bin/cylinder")
+_DIMS = {"x": 0, "y": 1, "z": 2}
+
+
+def _illegal() -> LammpsError:
+    return LammpsError("Illegal compute chunk/atom command")
+
+
+def _trunc_int(values: np.ndarray) -> np.ndarray:
+    """static_cast<int> of doubles: truncation toward zero."""
+    return np.trunc(values).astype(np.int64)
+
+
+@style("compute", "chunk/atom")
+class ComputeChunkAtom(LammpsCompute):
+    peratom_flag = True
+    scalar_flag = True
+    size_peratom_cols = 0
+
+    def __init__(self, lmp, compute_id, group, args):
+        super().__init__(lmp, compute_id, group, args)
+        if len(args) < 1:
+            raise _illegal()
+        system = self.system
+        self.which = args[0]
+        self.binflag = self.which in BIN_STYLES
+        self.dim = [0, 0, 0]
+        self.originflag = [LOWER] * 3
+        self.origin = [0.0] * 3
+        self.delta = [0.0] * 3
+        self.ndim = 0
+        self.cfvid = None
+        self.argindex = 0
+        i = 1
+        if self.which == "bin/1d":
+            self._readdim(args, i, 0)
+            i += 3
+        elif self.which == "bin/2d":
+            self._readdim(args, i, 0)
+            self._readdim(args, i + 3, 1)
+            i += 6
+        elif self.which == "bin/3d":
+            for m in range(3):
+                self._readdim(args, i + 3 * m, m)
+            i += 9
+        elif self.which == "bin/sphere":
+            if i + 6 > len(args):
+                raise _illegal()
+            self.sorigin_user = [numeric(w) for w in args[i:i + 3]]
+            self.sradmin_user = numeric(args[i + 3])
+            self.sradmax_user = numeric(args[i + 4])
+            self.nsbin = inumeric(args[i + 5])
+            i += 6
+        elif self.which == "bin/cylinder":
+            self._readdim(args, i, 0)
+            i += 3
+            self.cdim1, self.cdim2 = [d for d in range(3) if d != self.dim[0]]
+            if i + 5 > len(args):
+                raise _illegal()
+            self.corigin_user = [0.0] * 3
+            self.corigin_user[self.cdim1] = numeric(args[i])
+            self.corigin_user[self.cdim2] = numeric(args[i + 1])
+            self.cradmin_user = numeric(args[i + 2])
+            self.cradmax_user = numeric(args[i + 3])
+            self.ncbin = inumeric(args[i + 4])
+            i += 5
+        elif self.which in ("type", "molecule"):
+            pass
+        elif self.which[:2] in ("c_", "f_", "v_"):
+            name = self.which[2:]
+            if "[" in name:
+                if not name.endswith("]") or name.count("[") > 1:
+                    raise _illegal()
+                name, index = name[:-1].split("[")
+                self.argindex = inumeric(index)
+            self.cfvid = name
+            self.which = self.which[0]
+        else:
+            raise _illegal()
+
+        self.region_id = None
+        nchunk_set = False
+        self.nchunkflag = "every"
+        self.limit = 0
+        self.limitstyle = "max"
+        self.limitfirst = False
+        self.idsflag = "every"
+        self.compress = False
+        discard_set = False
+        self.discard = "mixed"
+        self.minflag = [LOWER] * 3
+        self.maxflag = [UPPER] * 3
+        self.minvalue = [0.0] * 3
+        self.maxvalue = [0.0] * 3
+        self.scaleflag = "lattice"
+        self.pbcflag = False
+        while i < len(args):
+            key = args[i]
+            if key == "limit":
+                if i + 2 > len(args):
+                    raise _illegal()
+                self.limit = inumeric(args[i + 1])
+                if self.limit < 0:
+                    raise _illegal()
+                if self.limit and not self.compress:
+                    self.limitfirst = True
+                i += 2
+                if self.limit:
+                    if i >= len(args) or args[i] not in ("max", "exact"):
+                        raise _illegal()
+                    self.limitstyle = args[i]
+                    i += 1
+                continue
+            if key == "bound":
+                if i + 4 > len(args):
+                    raise _illegal()
+                if args[i + 1] not in _DIMS:
+                    raise _illegal()
+                d = _DIMS[args[i + 1]]
+                self.minflag[d] = LOWER if args[i + 2] == "lower" else COORD
+                if self.minflag[d] == COORD:
+                    self.minvalue[d] = numeric(args[i + 2])
+                self.maxflag[d] = UPPER if args[i + 3] == "upper" else COORD
+                if self.maxflag[d] == COORD:
+                    self.maxvalue[d] = numeric(args[i + 3])
+                i += 4
+                continue
+            if i + 2 > len(args):
+                raise _illegal()
+            value = args[i + 1]
+            if key == "region":
+                if value not in system.regions:
+                    raise LammpsError("Region ID for compute chunk/atom does not exist")
+                self.region_id = value
+            elif key == "nchunk":
+                if value not in ("once", "every"):
+                    raise _illegal()
+                self.nchunkflag = value
+                nchunk_set = True
+            elif key == "ids":
+                if value not in ("once", "nfreq", "every"):
+                    raise _illegal()
+                self.idsflag = value
+            elif key == "compress":
+                if value not in ("no", "yes"):
+                    raise _illegal()
+                self.compress = value == "yes"
+            elif key == "discard":
+                if value not in ("mixed", "no", "yes"):
+                    raise _illegal()
+                self.discard = value
+                discard_set = True
+            elif key == "units":
+                if value not in ("box", "lattice", "reduced"):
+                    raise _illegal()
+                self.scaleflag = value
+            elif key == "pbc":
+                if value not in ("no", "yes"):
+                    raise _illegal()
+                self.pbcflag = value == "yes"
+            else:
+                raise _illegal()
+            i += 2
+
+        self.nchunk_set = nchunk_set
+        if not nchunk_set:
+            if self.binflag:
+                self.nchunkflag = "once" if self.scaleflag == "reduced" else "every"
+            if self.which == "type":
+                self.nchunkflag = "once"
+            if self.compress:
+                self.nchunkflag = "every"
+        if not discard_set:
+            self.discard = "mixed" if self.binflag else "yes"
+
+        if self.which == "molecule":
+            raise LammpsError("Compute chunk/atom molecule for non-molecular system")
+        if not self.binflag and self.discard == "mixed":
+            raise LammpsError("Compute chunk/atom without bins cannot use discard mixed")
+        w = self.which
+        if w in ("bin/1d", "bin/cylinder") and self.delta[0] <= 0.0:
+            raise _illegal()
+        if w == "bin/2d" and (self.delta[0] <= 0.0 or self.delta[1] <= 0.0
+                              or self.dim[0] == self.dim[1]):
+            raise _illegal()
+        if w == "bin/3d" and (min(self.delta) <= 0.0 or len(set(self.dim)) < 3):
+            raise _illegal()
+        if w == "bin/sphere":
+            if system.dimension == 2 and self.sorigin_user[2] != 0.0:
+                raise LammpsError("Compute chunk/atom sphere z origin must be 0.0 for 2d")
+            if self.sradmin_user < 0.0 or self.sradmin_user >= self.sradmax_user or \
+                    self.nsbin < 1:
+                raise _illegal()
+        if w == "bin/cylinder":
+            if system.dimension == 2 and self.dim[0] != 2:
+                raise LammpsError("Compute chunk/atom cylinder axis must be z for 2d")
+            if self.cradmin_user < 0.0 or self.cradmin_user >= self.cradmax_user or \
+                    self.ncbin < 1:
+                raise _illegal()
+        self._check_source()
+        self._scale()
+
+        self.nchunk = 0
+        self.invoked_setup = -1
+        self.invoked_ichunk = -1
+        self.ichunk = np.zeros(0, dtype=np.int64)
+        self.exclude = np.zeros(0, dtype=bool)
+        self.chunk_volume_scalar = 1.0
+        self.chunk_volume_vec = None
+        self.coord = None
+        self.chunkID = None
+        self.hash: dict[int, int] = {}
+        self.lockfix = None
+        self.lockstart = self.lockstop = 0
+        self.lockcount = 0
+        self.stored: dict[int, int] | None = None   # ids once/nfreq: chunk ID by atom ID
+
+    # -- construction helpers ---------------------------------------------------------------
+    def _readdim(self, args, i, m):
+        if len(args) < i + 3:
+            raise _illegal()
+        if args[i] not in _DIMS:
+            raise _illegal()
+        self.dim[m] = _DIMS[args[i]]
+        if self.dim[m] == 2 and self.system.dimension == 2:
+            raise LammpsError("Cannot use compute chunk/atom bin z for 2d model")
+        word = args[i + 1]
+        self.originflag[m] = word if word in (LOWER, CENTER, UPPER) else COORD
+        if self.originflag[m] == COORD:
+            self.origin[m] = numeric(word)
+        self.delta[m] = numeric(args[i + 2])
+        self.ndim = max(self.ndim, m + 1)
+
+    def _check_source(self):
+        system = self.system
+        kind, name, index = self.which, self.cfvid, self.argindex
+        if kind in ("c", "f"):
+            what = "compute" if kind == "c" else "fix"
+            source = system.computes.get(name) if kind == "c" else system.find_fix(name)
+            if source is None:
+                raise LammpsError("Compute ID for compute chunk /atom does not exist"
+                                  if kind == "c" else
+                                  "Fix ID for compute chunk/atom does not exist")
+            if not getattr(source, "peratom_flag", False):
+                raise LammpsError(f"Compute chunk/atom {what} does not calculate "
+                                  "per-atom values")
+            cols = getattr(source, "size_peratom_cols", 0)
+            if index == 0 and cols != 0:
+                raise LammpsError(f"Compute chunk/atom {what} does not calculate a "
+                                  "per-atom vector")
+            if index and cols == 0:
+                raise LammpsError(f"Compute chunk/atom {what} does not calculate a "
+                                  "per-atom array")
+            if index and index > cols:
+                raise LammpsError(f"Compute chunk/atom {what} array is accessed out-of-range")
+        elif kind == "v":
+            variables = self.lmp.variables
+            if not variables.exists(name):
+                raise LammpsError("Variable name for compute chunk/atom does not exist")
+            if not variables.is_atom_style(name):
+                raise LammpsError("Compute chunk/atom variable is not atom-style variable")
+
+    def _scale(self):
+        if self.scaleflag == "lattice":
+            lattice = self.system.lattice
+            if lattice is None:
+                scales = [1.0, 1.0, 1.0]
+            else:
+                scales = [lattice.xlattice, lattice.ylattice, lattice.zlattice]
+        else:
+            scales = [1.0, 1.0, 1.0]
+        self.invdelta = [0.0] * 3
+        if not self.binflag:
+            return
+        if self.which in ("bin/1d", "bin/2d", "bin/3d", "bin/cylinder"):
+            if self.which == "bin/cylinder":
+                self.ndim = 1
+            for m in range(self.ndim):
+                scale = scales[self.dim[m]]
+                self.delta[m] *= scale
+                self.invdelta[m] = 1.0 / self.delta[m]
+                if self.originflag[m] == COORD:
+                    self.origin[m] *= scale
+                d = self.dim[m]
+                if self.minflag[d] == COORD:
+                    self.minvalue[d] *= scale
+                if self.maxflag[d] == COORD:
+                    self.maxvalue[d] *= scale
+        if self.which == "bin/sphere":
+            self.sorigin_user = [self.sorigin_user[d] * scales[d] for d in range(3)]
+            self.sradmin_user *= scales[0]
+            self.sradmax_user *= scales[0]
+        if self.which == "bin/cylinder":
+            first = scales[self.cdim1]
+            self.corigin_user[self.cdim1] *= scales[self.cdim1]
+            self.corigin_user[self.cdim2] *= scales[self.cdim2]
+            self.cradmin_user *= first
+            self.cradmax_user *= first
+
+    # -- run setup ---------------------------------------------------------------------------
+    def _box_changes(self) -> bool:
+        return any(side in ("s", "m") for sides in self.system.box.boundary for side in sides)
+
+    def init(self) -> None:
+        super().init()
+        if self.region_id is not None and self.region_id not in self.system.regions:
+            raise LammpsError("Region ID for compute chunk/atom does not exist")
+        if self.which == "c" and self.cfvid not in self.system.computes:
+            raise LammpsError("Compute ID for compute chunk/atom does not exist")
+        if self.which == "f" and self.system.find_fix(self.cfvid) is None:
+            raise LammpsError("Fix ID for compute chunk/atom does not exist")
+        if self.which == "v" and not self.lmp.variables.exists(self.cfvid):
+            raise LammpsError("Variable name for compute chunk/atom does not exist")
+        if self.binflag and not self.nchunk_set and not self.compress and \
+                self.scaleflag != "reduced":
+            if not self._box_changes():
+                if self.nchunkflag == "every" and self.invoked_setup >= 0:
+                    self.invoked_setup = -1
+                self.nchunkflag = "once"
+            else:
+                self.nchunkflag = "every"
+        if self.idsflag == "once" and self.nchunkflag != "once":
+            raise LammpsError("Compute chunk/atom ids once but nchunk is not once")
+
+    def setup(self) -> None:
+        if self.nchunkflag == "once":
+            self.setup_chunks()
+        if self.idsflag == "once":
+            self.compute_ichunk()
+        else:
+            self.invoked_ichunk = -1
+
+    # -- what other styles use ---------------------------------------------------------------
+    def compute_peratom(self) -> np.ndarray:
+        self.invoked_peratom = self.system.ntimestep
+        self.setup_chunks()
+        self.compute_ichunk()
+        return self.ichunk.astype(np.float64)
+
+    def compute_scalar(self) -> float:
+        if self.invoked_peratom != self.system.ntimestep:
+            self.compute_peratom()
+        self.invoked_scalar = self.system.ntimestep
+        self.scalar = float(self.nchunk)
+        return self.scalar
+
+    def lock(self, fix, startstep: int, stopstep: int) -> None:
+        if self.lockfix is None:
+            self.lockfix, self.lockstart, self.lockstop = fix, startstep, stopstep
+            return
+        if startstep != self.lockstart or stopstep != self.lockstop:
+            raise LammpsError("Two fix commands using same compute chunk/atom command in "
+                              "incompatible ways")
+        self.lockfix = fix
+
+    def unlock(self, fix) -> None:
+        if fix is self.lockfix:
+            self.lockfix = None
+
+    # -- chunk IDs ---------------------------------------------------------------------------
+    def compute_ichunk(self) -> None:
+        step = self.system.ntimestep
+        if self.invoked_ichunk == step:
+            return
+        atoms = self.system.atoms
+        restore = (self.idsflag == "once" and self.invoked_ichunk >= 0) or \
+            (self.idsflag == "nfreq" and self.lockfix is not None and step > self.lockstart)
+        if restore and self.stored is not None:
+            self.invoked_ichunk = step
+            ids = atoms.id[: atoms.n]
+            self.ichunk = np.array([self.stored.get(int(t), 0) for t in ids.tolist()],
+                                   dtype=np.int64)
+            return
+        if step > self.invoked_setup or self.invoked_ichunk < 0:
+            self._assign_chunk_ids()
+        self.invoked_ichunk = step
+        ichunk, exclude = self.ichunk, self.exclude
+        if self.compress:
+            keys = np.array(sorted(self.hash), dtype=np.int64)
+            pos = np.searchsorted(keys, ichunk)
+            pos_c = np.minimum(pos, max(len(keys) - 1, 0))
+            known = (keys[pos_c] == ichunk) if len(keys) else np.zeros(len(ichunk), bool)
+            mapped = pos_c + 1
+            live = ~exclude
+            if self.binflag or self.discard != "no":
+                exclude |= live & ~known
+                ichunk[live & known] = mapped[live & known]
+            else:
+                ichunk[live & ~known] = self.nchunk
+                ichunk[live & known] = mapped[live & known]
+        else:
+            live = ~exclude
+            outside = live & ((ichunk < 1) | (ichunk > self.nchunk))
+            if self.discard == "no":
+                ichunk[outside] = self.nchunk
+            else:
+                exclude |= outside
+        ichunk[exclude] = 0
+        if self.idsflag == "once" or (self.idsflag == "nfreq" and self.lockfix is not None):
+            self.stored = dict(zip(atoms.id[: atoms.n].tolist(), ichunk.tolist()))
+
+    def setup_chunks(self) -> int:
+        step = self.system.ntimestep
+        if self.invoked_setup == step:
+            return self.nchunk
+        if self.lockfix is not None or (self.nchunkflag == "once" and self.invoked_setup >= 0):
+            if self.binflag and self.scaleflag == "reduced" and self._box_changes():
+                self._bin_volumes()
+            return self.nchunk
+        self.invoked_setup = step
+        box = self.system.box
+        if self.binflag:
+            if self.which in ("bin/1d", "bin/2d", "bin/3d"):
+                self.nchunk = self._setup_xyz_bins()
+            elif self.which == "bin/sphere":
+                self.nchunk = self._setup_sphere_bins()
+            else:
+                self.nchunk = self._setup_cylinder_bins()
+            self._bin_volumes()
+        else:
+            prd = box.prd
+            volume = prd[0] * prd[1]
+            if self.system.dimension == 3:
+                volume *= prd[2]
+            self.chunk_volume_scalar = float(volume)
+        self._assign_chunk_ids()
+        if self.which == "type":
+            self.nchunk = self.system.atoms.ntypes
+        elif not self.binflag:
+            live = self.ichunk[~self.exclude]
+            self.nchunk = int(live.max()) if len(live) else -1
+            if self.nchunk <= 0:
+                self.nchunk = 1
+        if self.limit and not self.binflag:
+            if not self.compress:
+                self.nchunk = min(self.nchunk, self.limit) if self.limitstyle == "max" \
+                    else self.limit
+            elif self.limitfirst:
+                self.nchunk = min(self.nchunk, self.limit)
+        if self.compress:
+            keys = sorted(set(self.ichunk[~self.exclude].tolist()))
+            self.hash = {k: n + 1 for n, k in enumerate(keys)}
+            self.chunkID = np.array(keys, dtype=np.int64)
+            self.nchunk = len(keys)
+        if self.limit and not self.binflag and self.compress:
+            self.nchunk = min(self.nchunk, self.limit) if self.limitstyle == "max" \
+                else self.limit
+        return self.nchunk
+
+    def _assign_chunk_ids(self) -> None:
+        system = self.system
+        atoms = system.atoms
+        n = atoms.n
+        exclude = (atoms.mask[:n] & self.groupbit) == 0
+        if self.region_id is not None:
+            exclude |= ~np.asarray(system.regions[self.region_id].inside(atoms.x[:n]),
+                                   dtype=bool)
+        self.exclude = exclude
+        self.ichunk = np.zeros(n, dtype=np.int64)
+        if self.binflag:
+            if self.which == "bin/sphere":
+                self._atom2binsphere()
+            elif self.which == "bin/cylinder":
+                self._atom2bincylinder()
+            else:
+                self._atom2binxyz()
+            return
+        if self.which == "type":
+            values = atoms.type[:n].astype(np.int64)
+        elif self.which == "c":
+            data = np.asarray(system.computes[self.cfvid].compute_peratom(), dtype=np.float64)
+            values = _trunc_int(data if not self.argindex else data[:, self.argindex - 1])
+        elif self.which == "f":
+            fix = system.find_fix(self.cfvid)
+            if system.ntimestep % getattr(fix, "peratom_freq", 1):
+                raise LammpsError("Fix used in compute chunk/atom not computed at "
+                                  "compatible time")
+            data = np.asarray(fix.compute_peratom(), dtype=np.float64)
+            values = _trunc_int(data if not self.argindex else data[:, self.argindex - 1])
+        else:
+            values = _trunc_int(self.lmp.variables.compute_atom(self.cfvid, self.groupbit))
+        live = ~exclude
+        self.ichunk[live] = values[live]
+
+    # -- bins --------------------------------------------------------------------------------
+    def _box_bounds(self):
+        box = self.system.box
+        if self.scaleflag == "reduced":
+            return np.zeros(3), np.ones(3)
+        return box.lo.copy(), box.hi.copy()
+
+    def _setup_xyz_bins(self) -> int:
+        binlo, binhi = self._box_bounds()
+        for d in range(3):
+            if self.minflag[d] == COORD:
+                binlo[d] = self.minvalue[d]
+            if self.maxflag[d] == COORD:
+                binhi[d] = self.maxvalue[d]
+        nbins = 1
+        self.offset = [0.0] * 3
+        self.nlayers = [0] * 3
+        for m in range(self.ndim):
+            d = self.dim[m]
+            lo_d, hi_d = float(binlo[d]), float(binhi[d])
+            if self.originflag[m] == LOWER:
+                self.origin[m] = lo_d
+            elif self.originflag[m] == UPPER:
+                self.origin[m] = hi_d
+            elif self.originflag[m] == CENTER:
+                self.origin[m] = 0.5 * (lo_d + hi_d)
+            origin, delta, inv = self.origin[m], self.delta[m], self.invdelta[m]
+            if origin < lo_d:
+                k = int((lo_d - origin) * inv)
+                lo = origin + k * delta
+            else:
+                k = int((origin - lo_d) * inv)
+                lo = origin - k * delta
+                if lo > lo_d:
+                    lo -= delta
+            if origin < hi_d:
+                k = int((hi_d - origin) * inv)
+                hi = origin + k * delta
+                if hi < hi_d:
+                    hi += delta
+            else:
+                k = int((origin - hi_d) * inv)
+                hi = origin - k * delta
+            if lo > hi:
+                raise LammpsError("Invalid bin bounds in compute chunk/atom")
+            self.offset[m] = lo
+            self.nlayers[m] = int((hi - lo) * inv + 0.5)
+            nbins *= self.nlayers[m]
+        centers = [self.offset[m] + (np.arange(self.nlayers[m]) + 0.5) * self.delta[m]
+                   for m in range(self.ndim)]
+        grids = np.meshgrid(*centers, indexing="ij")
+        self.coord = np.stack([g.ravel() for g in grids], axis=1)
+        return nbins
+
+    def _setup_sphere_bins(self) -> int:
+        box = self.system.box
+        if self.scaleflag == "reduced":
+            self.sorigin = [box.lo[d] + self.sorigin_user[d] * box.prd[d] for d in range(3)]
+            self.sradmin = self.sradmin_user * (box.hi[0] - box.lo[0])
+            self.sradmax = self.sradmax_user * (box.hi[0] - box.lo[0])
+        else:
+            self.sorigin = list(self.sorigin_user)
+            self.sradmin, self.sradmax = self.sradmin_user, self.sradmax_user
+        if self.pbcflag:
+            half = 0.5 * box.prd
+            periodic = box.periodic
+            dims = 3 if self.system.dimension == 3 else 2
+            if any(periodic[d] and self.sradmax > half[d] for d in range(dims)):
+                raise LammpsError("Compute chunk/atom bin/sphere radius is too large for "
+                                  "periodic box")
+        self.sinvrad = self.nsbin / (self.sradmax - self.sradmin)
+        self.coord = self._shell_centers(self.sradmin, self.sradmax, self.nsbin)[:, None]
+        return self.nsbin
+
+    @staticmethod
+    def _shell_edges(rmin, rmax, n):
+        i = np.arange(n)
+        rlo = rmin + i * (rmax - rmin) / n
+        rhi = rmin + (i + 1) * (rmax - rmin) / n
+        rhi[-1] = rmax
+        return rlo, rhi
+
+    def _shell_centers(self, rmin, rmax, n):
+        rlo, rhi = self._shell_edges(rmin, rmax, n)
+        return 0.5 * (rlo + rhi)
+
+    def _setup_cylinder_bins(self) -> int:
+        self.ncplane = self._setup_xyz_bins()
+        axiscoord = self.coord[:, 0]
+        box = self.system.box
+        c1, c2 = self.cdim1, self.cdim2
+        self.corigin = [0.0] * 3
+        if self.scaleflag == "reduced":
+            for d in (c1, c2):
+                self.corigin[d] = box.lo[d] + self.corigin_user[d] * box.prd[d]
+            self.cradmin = self.cradmin_user * (box.hi[c1] - box.lo[c1])
+            self.cradmax = self.cradmax_user * (box.hi[c1] - box.lo[c1])
+        else:
+            self.corigin[c1], self.corigin[c2] = self.corigin_user[c1], self.corigin_user[c2]
+            self.cradmin, self.cradmax = self.cradmin_user, self.cradmax_user
+        if self.pbcflag:
+            half = 0.5 * box.prd
+            periodic = box.periodic
+            # LAMMPS compares the sphere radius here (sradmax), which a cylinder never sets
+            if any(periodic[d] and getattr(self, "sradmax", 0.0) > half[d] for d in (c1, c2)):
+                raise LammpsError("Compute chunk/atom bin/cylinder radius is too large for "
+                                  "periodic box")
+        self.cinvrad = self.ncbin / (self.cradmax - self.cradmin)
+        radcoord = self._shell_centers(self.cradmin, self.cradmax, self.ncbin)
+        self.coord = np.stack([np.repeat(radcoord, self.ncplane),
+                               np.tile(axiscoord, self.ncbin)], axis=1)
+        return self.ncbin * self.ncplane
+
+    def _bin_volumes(self) -> None:
+        box = self.system.box
+        prd = box.prd
+        if self.which in ("bin/1d", "bin/2d", "bin/3d"):
+            volume = prd[0] * prd[1] * prd[2] if self.system.dimension == 3 else \
+                prd[0] * prd[1]
+            scaled = np.ones(3) if self.scaleflag == "reduced" else prd
+            for m in range(self.ndim):
+                volume *= self.delta[m] / scaled[self.dim[m]]
+            self.chunk_volume_scalar = float(volume)
+        elif self.which == "bin/sphere":
+            rlo, rhi = self._shell_edges(self.sradmin, self.sradmax, self.nsbin)
+            self.chunk_volume_vec = 4.0 / 3.0 * math.pi * rhi * rhi * rhi - \
+                4.0 / 3.0 * math.pi * rlo * rlo * rlo
+        elif self.which == "bin/cylinder":
+            scaled = np.ones(3) if self.scaleflag == "reduced" else prd
+            slabthick = prd[self.dim[0]] * self.delta[0] / scaled[self.dim[0]]
+            rlo, rhi = self._shell_edges(self.cradmin, self.cradmax, self.ncbin)
+            rlo = np.repeat(rlo, self.ncplane)
+            rhi = np.repeat(rhi, self.ncplane)
+            self.chunk_volume_vec = (math.pi * rhi * rhi - math.pi * rlo * rlo) * slabthick
+
+    def _coordinate(self, d: int, rows: np.ndarray, single_remap: bool = True) -> np.ndarray:
+        """x[rows, d], wrapped once into the box in a periodic dimension (reduced units in
+        box fractions)."""
+        box = self.system.box
+        x = self.system.atoms.x[rows, d].copy()
+        if self.scaleflag == "reduced":
+            x = (x - box.lo[d]) * (1.0 / box.prd[d])
+            lo, hi, prd = 0.0, 1.0, 1.0
+        else:
+            lo, hi, prd = box.lo[d], box.hi[d], box.prd[d]
+        if box.periodic[d]:
+            below = x < lo
+            x[below] += prd
+            above = x >= hi
+            x[above] -= prd
+        return x
+
+    def _layer(self, m: int, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Bin index along binning dimension m for the atoms of rows, and which of them the
+        discard rule drops."""
+        d = self.dim[m]
+        x = self._coordinate(d, rows)
+        ibin = _trunc_int((x - self.offset[m]) * self.invdelta[m])
+        ibin[x < self.offset[m]] -= 1
+        top = self.nlayers[m] - 1
+        drop = np.zeros(len(rows), dtype=bool)
+        if self.discard == "mixed":
+            if self.minflag[d] == LOWER:
+                ibin = np.maximum(ibin, 0)
+            else:
+                drop |= ibin < 0
+            if self.maxflag[d] == UPPER:
+                ibin = np.minimum(ibin, top)
+            else:
+                drop |= ibin > top
+        elif self.discard == "no":
+            ibin = np.clip(ibin, 0, top)
+        else:
+            drop |= (ibin < 0) | (ibin > top)
+        return ibin, drop
+
+    def _atom2binxyz(self) -> None:
+        rows = np.flatnonzero(~self.exclude)
+        index = np.zeros(len(rows), dtype=np.int64)
+        dropped = np.zeros(len(rows), dtype=bool)
+        stride = 1
+        for m in reversed(range(self.ndim)):
+            ibin, drop = self._layer(m, rows)
+            dropped |= drop
+            index += ibin * stride
+            stride *= self.nlayers[m]
+        self.exclude[rows[dropped]] = True
+        keep = ~dropped
+        self.ichunk[rows[keep]] = index[keep] + 1
+
+    def _atom2binsphere(self) -> None:
+        box = self.system.box
+        rows = np.flatnonzero(~self.exclude)
+        x = self.system.atoms.x[rows].copy()
+        periodic = box.periodic
+        for d in range(3):
+            if periodic[d]:
+                while True:
+                    low = x[:, d] < box.lo[d]
+                    if not low.any():
+                        break
+                    x[low, d] += box.prd[d]
+                while True:
+                    high = x[:, d] >= box.hi[d]
+                    if not high.any():
+                        break
+                    x[high, d] -= box.prd[d]
+        dx = [x[:, d] - self.sorigin[d] for d in range(3)]
+        if self.pbcflag:
+            half = 0.5 * box.prd
+            for d in range(3):
+                if periodic[d]:
+                    while True:
+                        far = np.fabs(dx[d]) > half[d]
+                        if not far.any():
+                            break
+                        dx[d][far] += np.where(dx[d][far] < 0.0, box.prd[d], -box.prd[d])
+        r = np.sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2])
+        ibin = _trunc_int((r - self.sradmin) * self.sinvrad)
+        ibin[r < self.sradmin] -= 1
+        if self.discard in ("mixed", "no"):
+            ibin = np.clip(ibin, 0, self.nchunk - 1)
+            keep = np.ones(len(rows), dtype=bool)
+        else:
+            keep = (ibin >= 0) & (ibin < self.nchunk)
+            self.exclude[rows[~keep]] = True
+        self.ichunk[rows[keep]] = ibin[keep] + 1
+
+    def _atom2bincylinder(self) -> None:
+        self._atom2binxyz()
+        box = self.system.box
+        rows = np.flatnonzero(~self.exclude)
+        kbin = self.ichunk[rows] - 1
+        c1, c2 = self.cdim1, self.cdim2
+        x = self.system.atoms.x
+        remap = []
+        for d in (c1, c2):
+            v = x[rows, d].copy()
+            if box.periodic[d]:
+                v[v < box.lo[d]] += box.prd[d]
+                v[v >= box.hi[d]] -= box.prd[d]
+            remap.append(v - self.corigin[d])
+        if self.pbcflag:
+            half = 0.5 * box.prd
+            for k, d in enumerate((c1, c2)):
+                if box.periodic[d]:
+                    far = np.fabs(remap[k]) > half[d]
+                    remap[k][far] += np.where(remap[k][far] < 0.0, box.prd[d], -box.prd[d])
+        r = np.sqrt(remap[0] * remap[0] + remap[1] * remap[1])
+        rbin = _trunc_int((r - self.cradmin) * self.cinvrad)
+        rbin[r < self.cradmin] -= 1
+        if self.discard in ("mixed", "no"):
+            rbin = np.clip(rbin, 0, self.ncbin - 1)
+            keep = np.ones(len(rows), dtype=bool)
+        else:
+            keep = (rbin >= 0) & (rbin < self.ncbin)
+            self.exclude[rows[~keep]] = True
+        self.ichunk[rows[keep]] = rbin[keep] * self.ncplane + kbin[keep] + 1
