@@ -376,7 +376,7 @@ class FixAveChunk(Fix):
                     for j, value in enumerate(self.values):
                         if value.kind == "temp":
                             values_sum[m, j] *= units.mvv2e / (
-                                (self.cdof + self.adof * count) * units.boltz)
+                                (repeat * self.cdof + self.adof * count) * units.boltz)
                         elif value.kind == "density/number":
                             values_sum[m, j] /= volume[m]
                             values_sum[m, j] /= repeat
