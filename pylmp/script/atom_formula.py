@@ -312,7 +312,7 @@ def _call(name: str, arg_trees: list, counter: dict) -> AtomNode:
             return fn(ev, *values)
         return context
     if name in ("sum", "min", "max", "ave", "trap", "slope", "sort", "rsort"):
-        raise FormulaError("Invalid special function in variable formula")
+        raise LammpsError("Invalid special function in variable formula")
     if name in ex.NOT_MODELLED_FUNCTIONS:
         raise FormulaError(f"Function {name}() exists in LAMMPS formulas but is not modelled "
                            "by pylmp")

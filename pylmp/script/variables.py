@@ -370,7 +370,7 @@ class Variables:
         if var.style in ("internal", "timer"):
             return var.value
         if var.style in _PER_ATOM:
-            raise FormulaError("Atom-style variable in equal-style variable formula")
+            raise _tagged("Atom-style variable in equal-style variable formula", name)
         text = self.retrieve(name)
         if text is None:
             raise FormulaError("Invalid variable evaluation in variable formula")

@@ -152,11 +152,11 @@ class ComputeChunkAtom(LammpsCompute):
             value = args[i + 1]
             if key == "region":
                 if value not in system.regions:
-                    raise LammpsError("Region ID for compute chunk/atom does not exist")
+                    raise LammpsError(f"Region {value} for compute chunk/atom does not exist")
                 self.region_id = value
             elif key == "nchunk":
                 if value not in ("once", "every"):
-                    raise _illegal()
+                    raise LammpsError(f"Unknown compute chunk/atom nchunk argument {value}")
                 self.nchunkflag = value
                 nchunk_set = True
             elif key == "ids":
@@ -200,25 +200,26 @@ class ComputeChunkAtom(LammpsCompute):
         if not self.binflag and self.discard == "mixed":
             raise LammpsError("Compute chunk/atom without bins cannot use discard mixed")
         w = self.which
+        bad = LammpsError(f"Illegal compute chunk/atom {w} command")
         if w in ("bin/1d", "bin/cylinder") and self.delta[0] <= 0.0:
-            raise _illegal()
+            raise bad
         if w == "bin/2d" and (self.delta[0] <= 0.0 or self.delta[1] <= 0.0
                               or self.dim[0] == self.dim[1]):
-            raise _illegal()
+            raise bad
         if w == "bin/3d" and (min(self.delta) <= 0.0 or len(set(self.dim)) < 3):
-            raise _illegal()
+            raise bad
         if w == "bin/sphere":
             if system.dimension == 2 and self.sorigin_user[2] != 0.0:
                 raise LammpsError("Compute chunk/atom sphere z origin must be 0.0 for 2d")
             if self.sradmin_user < 0.0 or self.sradmin_user >= self.sradmax_user or \
                     self.nsbin < 1:
-                raise _illegal()
+                raise bad
         if w == "bin/cylinder":
             if system.dimension == 2 and self.dim[0] != 2:
                 raise LammpsError("Compute chunk/atom cylinder axis must be z for 2d")
             if self.cradmin_user < 0.0 or self.cradmin_user >= self.cradmax_user or \
                     self.ncbin < 1:
-                raise _illegal()
+                raise bad
         self._check_source()
         self._scale()
 
@@ -240,9 +241,9 @@ class ComputeChunkAtom(LammpsCompute):
     # -- construction helpers ---------------------------------------------------------------
     def _readdim(self, args, i, m):
         if len(args) < i + 3:
-            raise _illegal()
+            raise LammpsError("Illegal compute chunk/atom command: missing argument(s)")
         if args[i] not in _DIMS:
-            raise _illegal()
+            raise LammpsError(f"Illegal compute chunk/atom dimension {args[i]}")
         self.dim[m] = _DIMS[args[i]]
         if self.dim[m] == 2 and self.system.dimension == 2:
             raise LammpsError("Cannot use compute chunk/atom bin z for 2d model")
@@ -278,7 +279,7 @@ class ComputeChunkAtom(LammpsCompute):
         elif kind == "v":
             variables = self.lmp.variables
             if not variables.exists(name):
-                raise LammpsError("Variable name for compute chunk/atom does not exist")
+                raise LammpsError(f"Variable name {name} for compute chunk/atom does not exist")
             if not variables.is_atom_style(name):
                 raise LammpsError("Compute chunk/atom variable is not atom-style variable")
 

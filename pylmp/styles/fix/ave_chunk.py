@@ -89,7 +89,7 @@ class FixAveChunk(Fix):
             value = args[i + 1]
             if key == "norm":
                 if value not in ("all", "sample", "none"):
-                    raise _illegal()
+                    raise LammpsError(f"Unknown fix ave/chunk norm mode: {value}")
                 self.normflag = "sample" if value == "none" else value
                 self.scaleflag_none = value == "none"
             elif key == "ave":
@@ -121,7 +121,7 @@ class FixAveChunk(Fix):
         if self.nevery <= 0 or self.nrepeat <= 0 or self.nfreq <= 0:
             raise _illegal()
         if self.nfreq % self.nevery or self.nrepeat * self.nevery > self.nfreq:
-            raise _illegal()
+            raise LammpsError("Inconsistent fix ave/chunk nevery/nrepeat/nfreq values")
         if self.ave != "running" and self.overwrite:
             raise _illegal()
         if not value_words:
@@ -161,11 +161,9 @@ class FixAveChunk(Fix):
     # -- construction ------------------------------------------------------------------------
     def _chunk(self):
         compute = self.system.computes.get(self.idchunk)
-        if compute is None:
-            raise LammpsError("Chunk/atom compute does not exist for fix ave/chunk")
-        if getattr(compute, "style_name", "") != "chunk/atom" and \
-                not hasattr(compute, "setup_chunks"):
-            raise LammpsError("Fix ave/chunk does not use chunk/atom compute")
+        if compute is None or not hasattr(compute, "setup_chunks"):
+            raise LammpsError(f"Chunk/atom compute {self.idchunk} does not exist or is "
+                              "incorrect style for fix ave/chunk")
         return compute
 
     @staticmethod

@@ -1,0 +1,183 @@
+"""compute chunk/atom and fix ave/chunk against LAMMPS: per-atom chunk IDs of every binning
+style and keyword (dump custom c_ID byte-identical); fix ave/chunk files (every value kind,
+norm all/sample/none, ave one/running/window, overwrite, format, titles, compress, adof/cdof)
+byte-identical in a granular scene under gravity over 300 steps; LAMMPS's ERROR texts."""
+
+from pathlib import Path
+
+import pytest
+import io
+import os
+
+from error_decks import lammps_errors
+
+from pylmp.errors import LammpsError
+from pylmp.interpreter import Interpreter
+from pylmp.output.log import Output
+
+pytestmark = pytest.mark.lammps
+
+CHUNK_IDS = """atom_style sphere
+atom_modify map array
+boundary p p p
+lattice sc 0.8
+region box block 0 6 0 5 0 4 units box
+create_box 3 box
+create_atoms 1 random 60 123 NULL
+create_atoms 2 random 60 321 NULL
+create_atoms 3 random 30 99 NULL
+set type 1 diameter 0.5
+velocity all create 1.0 4928 loop geom
+region half block 0 3 INF INF INF INF units box
+compute b1 all chunk/atom bin/1d x lower 0.7
+compute b1b all chunk/atom bin/1d y 0.3 0.45 units box bound y 0.5 4.2 discard mixed
+compute b2 all chunk/atom bin/2d x center 0.9 z upper 0.8 units box discard yes
+compute b3 all chunk/atom bin/3d x lower 1 y lower 1.3 z 0.2 1.1 units reduced discard no
+compute b3r all chunk/atom bin/3d x lower 0.25 y lower 0.3 z lower 0.34 units reduced
+compute bs all chunk/atom bin/sphere 3 2.5 2 0.5 2.2 4 units box discard yes
+compute bs2 all chunk/atom bin/sphere 3 2.5 2 0.5 1.9 4 units box pbc yes
+compute bc all chunk/atom bin/cylinder z lower 0.7 3 2.5 0.2 2.1 5 units box
+compute bc2 all chunk/atom bin/cylinder y lower 1.0 3 2 0.2 1.9 3 units box discard yes
+compute ty all chunk/atom type region half
+compute tc all chunk/atom type compress yes region half
+variable v atom "floor(x)*3+1"
+compute vv all chunk/atom v_v compress yes
+compute vl all chunk/atom v_v limit 7 max discard no
+compute vl2 all chunk/atom v_v limit 9 exact
+variable n1 equal c_b1
+variable n2 equal c_bc
+variable n3 equal c_vv
+thermo_style custom step v_n1 v_n2 v_n3 c_b3r
+dump 1 all custom 10 d.txt id c_b1 c_b1b c_b2 c_b3 c_b3r c_bs c_bs2 c_bc c_bc2 c_ty c_tc c_vv c_vl c_vl2
+timestep 0.01
+fix 1 all nve/sphere
+run 30
+"""
+
+AVERAGES = """atom_style sphere
+boundary p p p
+region box block 0 6 0 5 0 4 units box
+create_box 3 box
+create_atoms 1 random 60 123 NULL
+set type 1 diameter 0.5
+velocity all create 1.0 4928 loop geom
+compute b1 all chunk/atom bin/1d x lower 0.7 units box
+compute b2 all chunk/atom bin/2d x lower 2 y lower 2 units box compress yes
+fix a all ave/chunk 2 3 10 b1 vx density/mass temp file a.txt
+fix b all ave/chunk 2 3 10 b2 vx mass file b.txt title1 "hello" format %12.5f
+fix 1 all nve/sphere
+timestep 0.01
+run 20
+"""
+
+GRANULAR = """units lj
+atom_style sphere
+boundary p p f
+comm_modify vel yes
+region box block 0 8 0 8 0 12 units box
+create_box 2 box
+create_atoms 1 random 150 5151 NULL units box overlap 1.0 maxtry 200
+create_atoms 2 random 80 777 NULL units box overlap 1.0 maxtry 200
+set type 2 diameter 0.8
+velocity all create 2.0 4321 loop geom
+pair_style gran/hooke/history 2000 NULL 50 NULL 0.5 0
+pair_coeff * *
+neighbor 0.3 bin
+fix 1 all nve/sphere
+fix g all gravity 1.0 vector 0 0 -1
+fix w all wall/gran hooke/history 2000 NULL 50 NULL 0.5 0 zplane 0 12
+timestep 0.001
+compute ke all ke/atom
+variable speed atom "sqrt(vx*vx+vy*vy+vz*vz)"
+variable hot atom "v_speed>1.5"
+group hot variable hot
+compute lay all chunk/atom bin/1d z lower 1.5 units box
+compute cyl all chunk/atom bin/cylinder z lower 2.0 4 4 0.5 3.5 3 units box
+compute sph all chunk/atom bin/sphere 4 4 3 0 4 4 units box discard yes
+compute typ all chunk/atom type
+compute vb all chunk/atom v_hot compress yes discard no
+compute b2 all chunk/atom bin/2d x lower 2 z lower 3 units box compress yes
+fix a1 all ave/chunk 10 5 100 lay vx vz density/number density/mass temp c_ke v_speed file lay.txt
+fix a2 all ave/chunk 25 2 50 cyl mass fz temp norm sample ave running file cyl.txt format %14.7g
+fix a3 all ave/chunk 25 1 50 sph density/number vy norm none ave window 3 file sph.txt title1 "sphere bins" title3 "# cols"
+fix a4 hot ave/chunk 10 10 100 typ vx vy temp adof 2 cdof 1 file typ.txt overwrite ave running
+compute typ2 all chunk/atom type
+fix a6 hot ave/chunk 10 5 50 typ2 temp norm sample cdof 2 file typ2.txt
+fix a5 all ave/chunk 5 4 25 b2 density/mass c_ke file b2.txt
+dump 1 all custom 100 d.txt id c_lay c_cyl c_sph c_typ c_vb c_b2 v_speed v_hot
+dump_modify 1 format float %.17g
+thermo 100
+run 300
+"""
+
+
+def _same_files(lammps, pylmp, deck, names):
+    ref, cand = lammps(deck), pylmp(deck)
+    assert ref.returncode == 0 and cand.returncode == 0, (ref.stdout[-500:], cand.stdout[-500:])
+    for name in names:
+        a = (Path(ref.workdir) / name).read_bytes()
+        b = (Path(cand.workdir) / name).read_bytes()
+        assert a == b, name
+    return ref, cand
+
+
+def test_chunk_ids_identical(lammps, pylmp):
+    ref, cand = _same_files(lammps, pylmp, CHUNK_IDS, ["d.txt"])
+    assert ref.thermo() == cand.thermo()
+
+
+def test_ave_chunk_files_identical(lammps, pylmp):
+    _same_files(lammps, pylmp, AVERAGES, ["a.txt", "b.txt"])
+
+
+def test_granular_scene_files_identical(lammps, pylmp):
+    _same_files(lammps, pylmp, GRANULAR,
+                ["d.txt", "lay.txt", "cyl.txt", "sph.txt", "typ.txt", "typ2.txt", "b2.txt"])
+
+
+BASE = """atom_style sphere
+region box block 0 4 0 4 0 4
+create_box 2 box
+create_atoms 1 random 10 123 NULL
+compute b all chunk/atom bin/1d x lower 0.5 units box
+"""
+ERRORS = [
+    "compute c all chunk/atom bin/1d x lower",
+    "compute c all chunk/atom bin/1d w lower 0.5",
+    "compute c all chunk/atom bin/1d x lower -0.5",
+    "compute c all chunk/atom bin/2d x lower 0.5 x lower 0.5",
+    "compute c all chunk/atom molecule",
+    "compute c all chunk/atom type discard mixed",
+    "compute c all chunk/atom type region nope",
+    "compute c all chunk/atom v_nope",
+    "compute c all chunk/atom bin/sphere 2 2 2 1 0.5 3",
+    "compute c all chunk/atom type nchunk sometimes",
+    "compute c all chunk/atom type ids once compress yes\nrun 0",
+    "fix a all ave/chunk 2 3 10 nope vx",
+    "fix a all ave/chunk 3 3 10 b vx",
+    "fix a all ave/chunk 2 3 10 b c_nope",
+    "fix a all ave/chunk 2 3 10 b vx norm some",
+]
+
+
+def pylmp_error(deck: str, workdir: Path) -> str | None:
+    """The first line of the message pylmp raises for the deck, run from ``workdir``."""
+    workdir.mkdir(parents=True, exist_ok=True)
+    lmp = Interpreter(output=Output(screen=io.StringIO()))
+    cwd = os.getcwd()
+    os.chdir(workdir)
+    try:
+        lmp.commands_string(deck)
+    except LammpsError as err:
+        return err.message.splitlines()[0]
+    finally:
+        os.chdir(cwd)
+    return None
+
+
+def test_error_texts(tmp_path):
+    decks = [BASE + body for body in ERRORS]
+    expected = lammps_errors(decks, tmp_path / "lammps")
+    got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
+    mismatched = [(body, e, g) for body, e, g in zip(ERRORS, expected, got) if e != g]
+    assert not mismatched, mismatched
