@@ -153,6 +153,9 @@ class EqualVariables:
     def is_equal_style(self, name) -> bool:
         return name in self.functions
 
+    def is_atom_style(self, name) -> bool:
+        return False
+
     def evaluate(self, name) -> float:
         return float(self.functions[name](self.lmp.system))
 

@@ -32,8 +32,8 @@ def _error(deck: str, tmp_path, extra=()) -> tuple[str, str]:
     ("print hi\nminimize 0 0 10 10", "Command minimize exists in LAMMPS but is not modelled "
                                      "by pylmp"),
     ("print hi\nprnt hello", "Unknown command: prnt hello (did you mean: print?)"),
-    ("print hi\nvariable a atom x*2", "Variable style atom exists in LAMMPS but is not "
-                                      "modelled by pylmp"),
+    ("print hi\nvariable a vector 1", "Variable style vector exists in LAMMPS but is not "
+                                     "modelled by pylmp"),
     ("print hi\nvariable a universe x y", "Variable style universe exists in LAMMPS but is "
                                           "not modelled by pylmp"),
     ("print hi\nvariable a loop 1.5", "Expected integer parameter instead of '1.5' in input "
