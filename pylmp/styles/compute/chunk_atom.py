@@ -236,7 +236,8 @@ class ComputeChunkAtom(LammpsCompute):
         self.lockfix = None
         self.lockstart = self.lockstop = 0
         self.lockcount = 0
-        self.stored: dict[int, int] | None = None   # ids once/nfreq: chunk ID by atom ID
+        self.stored = False   # ids once/nfreq: chunk IDs kept in a per-atom column
+        self._store_name = f"chunk/atom:{compute_id}"
 
     # -- construction helpers ---------------------------------------------------------------
     def _readdim(self, args, i, m):
@@ -388,11 +389,9 @@ class ComputeChunkAtom(LammpsCompute):
         atoms = self.system.atoms
         restore = (self.idsflag == "once" and self.invoked_ichunk >= 0) or \
             (self.idsflag == "nfreq" and self.lockfix is not None and step > self.lockstart)
-        if restore and self.stored is not None:
+        if restore and self.stored:
             self.invoked_ichunk = step
-            ids = atoms.id[: atoms.n]
-            self.ichunk = np.array([self.stored.get(int(t), 0) for t in ids.tolist()],
-                                   dtype=np.int64)
+            self.ichunk = atoms.add_extra(self._store_name, np.int64).copy()
             return
         if step > self.invoked_setup or self.invoked_ichunk < 0:
             self._assign_chunk_ids()
@@ -420,7 +419,9 @@ class ComputeChunkAtom(LammpsCompute):
                 exclude |= outside
         ichunk[exclude] = 0
         if self.idsflag == "once" or (self.idsflag == "nfreq" and self.lockfix is not None):
-            self.stored = dict(zip(atoms.id[: atoms.n].tolist(), ichunk.tolist()))
+            # LAMMPS's fix STORE: the IDs travel with the atoms; atoms added later get 0
+            atoms.add_extra(self._store_name, np.int64)[:] = ichunk
+            self.stored = True
 
     def setup_chunks(self) -> int:
         step = self.system.ntimestep

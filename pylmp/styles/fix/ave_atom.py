@@ -1,0 +1,164 @@
+"""fix ID group ave/atom Nevery Nrepeat Nfreq value ... (src/fix_ave_atom.cpp): per-atom
+values sampled every Nevery steps, Nrepeat times ending on multiples of Nfreq, and averaged;
+a per-atom vector (one value) or array for dump custom, compute reduce, variables and chunk
+averages, updated on multiples of Nfreq (peratom_freq). Atoms outside the group get 0.
+
+Values: x y z vx vy vz fx fy fz c_ID c_ID[i] f_ID f_ID[i] v_name, with c_ID[*]-style
+wildcards. The sums travel with the atoms (a per-atom column); atoms added later start at 0."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from ...errors import LammpsError
+from ...numeric import inumeric
+from ...output import values as variable_values
+from ...output.expand import expand_args
+from ...registry import style
+from ..base import Fix
+
+_REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
+_ATTRIBUTES = {"x": ("x", 0), "y": ("x", 1), "z": ("x", 2), "vx": ("v", 0), "vy": ("v", 1),
+               "vz": ("v", 2), "fx": ("f", 0), "fy": ("f", 1), "fz": ("f", 2)}
+
+
+class _Value:
+    def __init__(self, word: str):
+        self.word = word
+        self.index = 0
+        self.id = ""
+        if word in _ATTRIBUTES:
+            self.kind = word
+            return
+        m = _REFERENCE.match(word)
+        if m is None:
+            raise LammpsError(f"Invalid fix ave/atom argument: {word}")
+        self.kind, self.id, self.index = m.group(1), m.group(2), int(m.group(3) or 0)
+
+
+@style("fix", "ave/atom")
+class FixAveAtom(Fix):
+    peratom_flag = True
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        if len(args) < 4:
+            raise LammpsError("Illegal fix ave/atom command: missing argument(s)")
+        self.nevery, self.nrepeat, self.peratom_freq = (inumeric(w) for w in args[:3])
+        words = expand_args(lmp, args[3:], peratom=True)
+        self.values = [_Value(w) for w in words]
+        if self.nevery <= 0 or self.nrepeat <= 0 or self.peratom_freq <= 0:
+            raise LammpsError("Illegal fix ave/atom nevery/nrepeat/nfreq value(s)")
+        if self.peratom_freq % self.nevery or self.nrepeat * self.nevery > self.peratom_freq:
+            raise LammpsError("Inconsistent fix ave/atom nevery/nrepeat/nfreq values")
+        self._check_values()
+        self.size_peratom_cols = 0 if len(self.values) == 1 else len(self.values)
+        self._column = f"ave/atom:{fix_id}"
+        self._sums()[:] = 0.0
+        self.irepeat = 0
+        self.nvalid_last = -1
+        self.nvalid = self._nextvalid()
+
+    def _sums(self) -> np.ndarray:
+        width = len(self.values)
+        return self.system.atoms.add_extra(self._column, np.float64, width)
+
+    def _check_values(self) -> None:
+        system = self.system
+        for v in self.values:
+            if v.kind in ("c", "f"):
+                what = "compute" if v.kind == "c" else "fix"
+                source = system.computes.get(v.id) if v.kind == "c" else system.find_fix(v.id)
+                if source is None:
+                    raise LammpsError(f"{what.capitalize()} ID {v.id} for fix ave/atom does "
+                                      "not exist")
+                if not getattr(source, "peratom_flag", False):
+                    raise LammpsError(f"Fix ave/atom {what} {v.id} does not calculate "
+                                      "per-atom values")
+                cols = getattr(source, "size_peratom_cols", 0)
+                if v.index == 0 and cols != 0:
+                    raise LammpsError(f"Fix ave/atom {what} {v.id} does not calculate a "
+                                      "per-atom vector")
+                if v.index and cols == 0:
+                    raise LammpsError(f"Fix ave/atom {what} {v.id} does not calculate a "
+                                      "per-atom array")
+                if v.index and v.index > cols:
+                    raise LammpsError(f"Fix ave/atom {what} {v.id} array is accessed "
+                                      "out-of-range")
+                if v.kind == "f" and self.nevery % getattr(source, "peratom_freq", 1):
+                    raise LammpsError(f"Fix {v.id} for fix ave/atom not computed at "
+                                      "compatible time")
+            elif v.kind == "v":
+                if not variable_values.variable_exists(self.lmp, v.id):
+                    raise LammpsError(f"Variable name {v.id} for fix ave/atom does not exist")
+                if not variable_values.variable_is_atom_style(self.lmp, v.id):
+                    raise LammpsError(f"Fix ave/atom variable {v.id} is not atom-style "
+                                      "variable")
+
+    def _nextvalid(self) -> int:
+        step = self.system.ntimestep
+        freq = self.peratom_freq
+        nvalid = (step // freq) * freq + freq
+        if nvalid - freq == step and self.nrepeat == 1:
+            nvalid = step
+        else:
+            nvalid -= (self.nrepeat - 1) * self.nevery
+        if nvalid < step:
+            nvalid += freq
+        return nvalid
+
+    def init(self) -> None:
+        self._check_values()
+        if self.nvalid < self.system.ntimestep:
+            self.irepeat = 0
+            self.nvalid = self._nextvalid()
+
+    def setup(self) -> None:
+        self.end_of_step()
+
+    def _sample(self, value: _Value) -> np.ndarray:
+        system = self.system
+        atoms = system.atoms
+        n = atoms.n
+        if value.kind in _ATTRIBUTES:
+            column, d = _ATTRIBUTES[value.kind]
+            return getattr(atoms, column)[:n, d]
+        if value.kind == "c":
+            data = np.asarray(system.computes[value.id].compute_peratom(), dtype=np.float64)
+        elif value.kind == "f":
+            data = np.asarray(system.find_fix(value.id).compute_peratom(), dtype=np.float64)
+        else:
+            return self.lmp.variables.compute_atom(value.id, self.groupbit)
+        return data[:, value.index - 1] if value.index else data
+
+    def end_of_step(self) -> None:
+        step = self.system.ntimestep
+        if step < self.nvalid_last or step > self.nvalid:
+            raise LammpsError("Invalid timestep reset for fix ave/atom")
+        if step != self.nvalid:
+            return
+        self.nvalid_last = self.nvalid
+        sums = self._sums()
+        if self.irepeat == 0:
+            sums[:] = 0.0
+        atoms = self.system.atoms
+        chosen = (atoms.mask[: atoms.n] & self.groupbit) != 0
+        for m, value in enumerate(self.values):
+            column = sums[:, m] if sums.ndim == 2 else sums
+            column[chosen] += self._sample(value)[chosen]
+        self.irepeat += 1
+        if self.irepeat < self.nrepeat:
+            self.nvalid += self.nevery
+            return
+        self.irepeat = 0
+        self.nvalid = step + self.peratom_freq - (self.nrepeat - 1) * self.nevery
+        sums /= float(self.nrepeat)
+
+    def compute_peratom(self) -> np.ndarray:
+        sums = self._sums()
+        return sums[:, 0].copy() if self.size_peratom_cols == 0 else sums.copy()
+
+    def unfix(self) -> None:
+        self.system.atoms.extra.pop(self._column, None)
