@@ -237,7 +237,8 @@ class Thermo:
             if index1 > 0 and index2 == 0:
                 if not compute.vector_flag:
                     raise LammpsError(f"Thermo custom compute {name} does not compute a vector")
-                if index1 > compute.size_vector:
+                if index1 > compute.size_vector and \
+                        not getattr(compute, "size_vector_variable", False):
                     raise LammpsError(f"Thermo custom compute {name} vector is accessed "
                                       "out-of-range" + more_info(20))
             if index2 > 0:
@@ -578,6 +579,8 @@ class Thermo:
             if self.normflag and compute.extscalar:
                 value /= self.natoms
             return value
+        if field.index1 > len(result):   # a variable-length vector shorter now
+            raise LammpsError("Thermo compute vector is accessed out-of-range" + more_info(20))
         value = float(result[field.index1 - 1])
         if self.normflag and compute.extvector:
             value /= self.natoms

@@ -439,9 +439,12 @@ class Variables:
         compute = self._compute(cid)
         if not compute.vector_flag:
             raise FormulaError("Mismatched compute in variable formula")
-        if index > compute.size_vector:
+        variable_size = getattr(compute, "size_vector_variable", False)
+        if index > compute.size_vector and not variable_size:
             raise FormulaError("Variable formula compute vector is accessed out-of-range")
         vector = self._current(compute, "invoked_vector", "vector", compute.compute_vector)
+        if index > len(vector):
+            raise FormulaError("Variable formula compute vector is accessed out-of-range")
         return float(vector[index - 1])
 
     def _fix(self, fid: str):
