@@ -24,10 +24,9 @@ _REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
 def chunk_compute(lmp, chunk_id: str, what: str):
     """The compute chunk/atom a per-chunk style uses (init_chunk())."""
     compute = lmp.system.computes.get(chunk_id)
-    if compute is None:
-        raise LammpsError(f"Chunk/atom compute {chunk_id} does not exist for {what}")
-    if not hasattr(compute, "setup_chunks"):
-        raise LammpsError(f"{what[0].upper()}{what[1:]} does not use chunk/atom compute")
+    if compute is None or not hasattr(compute, "setup_chunks"):
+        raise LammpsError(f"Chunk/atom compute {chunk_id} does not exist or is incorrect "
+                          f"style for {what}")
     return compute
 
 
