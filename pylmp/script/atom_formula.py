@@ -13,7 +13,7 @@ it, so a domain error in a branch not taken stays silent, as in eval_tree."""
 from __future__ import annotations
 
 import math
-from typing import Callable
+from collections.abc import Callable
 
 import lark
 import numpy as np

@@ -3,12 +3,11 @@ style and keyword (dump custom c_ID byte-identical); fix ave/chunk files (every 
 norm all/sample/none, ave one/running/window, overwrite, format, titles, compress, adof/cdof)
 byte-identical in a granular scene under gravity over 300 steps; LAMMPS's ERROR texts."""
 
+import io
+import os
 from pathlib import Path
 
 import pytest
-import io
-import os
-
 from error_decks import lammps_errors
 
 from pylmp.errors import LammpsError

@@ -4,12 +4,11 @@ through dump custom byte-identical; group variable; set, fix addforce (energy va
 setforce and compute reduce with atom-style variables over a short run; misuse errors with
 LAMMPS's texts."""
 
+import io
+import os
 from pathlib import Path
 
 import pytest
-import io
-import os
-
 from error_decks import lammps_errors
 
 from pylmp.errors import LammpsError

@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...errors import LammpsError
 from ...engine import sums
+from ...errors import LammpsError
 from ...registry import style
 from .reduce import ComputeReduce
 

@@ -140,7 +140,7 @@ class FixAveChunk(Fix):
         self.fp = None
         if self.filename is not None:
             try:
-                self.fp = open(self.filename, "w")
+                self.fp = open(self.filename, "w")  # noqa: SIM115 (held for the run)
             except OSError as err:
                 raise LammpsError(f"Cannot open fix ave/chunk file {self.filename}: "
                                   f"{err.strerror}") from None
