@@ -75,8 +75,44 @@ run 20
 """
 
 
-def _same_files(lammps, pylmp, deck, names):
-    ref, cand = lammps(deck), pylmp(deck)
+RANDOM_AND_FILE = """atom_style sphere
+atom_modify map array
+region box block 0 4 0 4 0 4
+create_box 2 box
+create_atoms 1 random 30 123 NULL
+create_atoms 2 random 30 321 NULL
+velocity all create 1.0 4928 loop geom
+variable n atom "normal(1,0.5,4321)+x"
+variable m atom "ternary(type==1, random(0,2,99), 0)"
+dump 1 all custom 1 d.txt id v_n v_m
+dump_modify 1 format float %.17g
+run 0
+variable af atomfile af.txt
+dump 2 all custom 1 d2.txt id v_af
+dump_modify 2 format float %.17g
+run 0
+next af
+run 0
+compute ke all ke/atom
+compute t all temp
+compute b all chunk/atom bin/1d x lower 0.5 units box
+run 0
+"""
+
+ATOMFILE = """# comment
+3
+1 2.5
+5 -1.0e-3
+17 7
+# next set
+2
+2 1.5   # trailing
+60 9
+"""
+
+
+def _same_files(lammps, pylmp, deck, names, files=()):
+    ref, cand = lammps(deck, files=files), pylmp(deck, files=files)
     assert ref.returncode == 0 and cand.returncode == 0, (ref.stdout[-500:], cand.stdout[-500:])
     for name in names:
         a = (Path(ref.workdir) / name).read_bytes()
@@ -89,6 +125,14 @@ def test_formulas_per_atom_identical(lammps, pylmp):
     ref, cand = _same_files(lammps, pylmp, FORMULAS, ["d.txt"])
     printed = [line for line in ref.stdout.splitlines() if line.startswith("1.0468")]
     assert printed and printed[0] in cand.stdout
+
+
+def test_random_normal_and_atomfile(lammps, pylmp, tmp_path):
+    """normal() and random() in a ternary branch draw per atom in atom order from one
+    generator shared by all atom-style variables; an atomfile's two sets via next."""
+    values = tmp_path / "af.txt"
+    values.write_text(ATOMFILE)
+    _same_files(lammps, pylmp, RANDOM_AND_FILE, ["d.txt", "d2.txt"], files=[values])
 
 
 def test_set_addforce_setforce_reduce(lammps, pylmp):

@@ -11,21 +11,23 @@ and may lock the chunk count for the span of its averaging."""
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 
 from ...errors import LammpsError
-from ...numeric import inumeric, numeric
+from ...numeric import inumeric, logical, numeric
 from ...registry import style
 from .common import LammpsCompute
 
 LOWER, CENTER, UPPER, COORD = "lower", "center", "upper", "coord"
 BIN_STYLES = ("bin/1d", "bin/2d", "bin/3d", "bin/sphere", "bin/cylinder")
 _DIMS = {"x": 0, "y": 1, "z": 2}
-
-
-def _illegal() -> LammpsError:
-    return LammpsError("Illegal compute chunk/atom command")
+# keyword -> words it takes (limit may take one more: max|exact)
+_KEYWORDS = {"region": 2, "nchunk": 2, "limit": 2, "ids": 2, "compress": 2, "discard": 2,
+             "bound": 4, "units": 2, "pbc": 2}
+_CHOICES = {"nchunk": ("once", "every"), "ids": ("once", "nfreq", "every"),
+            "discard": ("mixed", "no", "yes"), "units": ("box", "lattice", "reduced")}
 
 
 def _trunc_int(values: np.ndarray) -> np.ndarray:
@@ -42,7 +44,7 @@ class ComputeChunkAtom(LammpsCompute):
     def __init__(self, lmp, compute_id, group, args):
         super().__init__(lmp, compute_id, group, args)
         if len(args) < 1:
-            raise _illegal()
+            raise LammpsError("Illegal compute chunk/atom command: missing argument(s)")
         system = self.system
         self.which = args[0]
         self.binflag = self.which in BIN_STYLES
@@ -67,7 +69,8 @@ class ComputeChunkAtom(LammpsCompute):
             i += 9
         elif self.which == "bin/sphere":
             if i + 6 > len(args):
-                raise _illegal()
+                raise LammpsError("Illegal compute chunk/atom bin/sphere command: missing "
+                                  "argument(s)")
             self.sorigin_user = [numeric(w) for w in args[i:i + 3]]
             self.sradmin_user = numeric(args[i + 3])
             self.sradmax_user = numeric(args[i + 4])
@@ -78,7 +81,8 @@ class ComputeChunkAtom(LammpsCompute):
             i += 3
             self.cdim1, self.cdim2 = [d for d in range(3) if d != self.dim[0]]
             if i + 5 > len(args):
-                raise _illegal()
+                raise LammpsError("Illegal compute chunk/atom bin/cylinder command: missing "
+                                  "argument(s)")
             self.corigin_user = [0.0] * 3
             self.corigin_user[self.cdim1] = numeric(args[i])
             self.corigin_user[self.cdim2] = numeric(args[i + 1])
@@ -88,17 +92,12 @@ class ComputeChunkAtom(LammpsCompute):
             i += 5
         elif self.which in ("type", "molecule"):
             pass
-        elif self.which[:2] in ("c_", "f_", "v_"):
-            name = self.which[2:]
-            if "[" in name:
-                if not name.endswith("]") or name.count("[") > 1:
-                    raise _illegal()
-                name, index = name[:-1].split("[")
-                self.argindex = inumeric(index)
-            self.cfvid = name
-            self.which = self.which[0]
         else:
-            raise _illegal()
+            m = re.fullmatch(r"([cfv])_([^\[\]]+)(?:\[(\d+)\])?", self.which)
+            if m is None:
+                raise LammpsError(f"Invalid compute chunk/atom argument {self.which}")
+            self.which, self.cfvid = m.group(1), m.group(2)
+            self.argindex = int(m.group(3) or 0)
 
         self.region_id = None
         nchunk_set = False
@@ -118,27 +117,30 @@ class ComputeChunkAtom(LammpsCompute):
         self.pbcflag = False
         while i < len(args):
             key = args[i]
+            if key not in _KEYWORDS:
+                raise LammpsError(f"Unknown compute chunk/atom keyword {key}")
+            if i + _KEYWORDS[key] > len(args):
+                raise LammpsError(f"Illegal compute chunk/atom {key} command: missing "
+                                  "argument(s)")
+            value = args[i + 1]
             if key == "limit":
-                if i + 2 > len(args):
-                    raise _illegal()
-                self.limit = inumeric(args[i + 1])
+                self.limit = inumeric(value)
                 if self.limit < 0:
-                    raise _illegal()
+                    raise LammpsError(f"Illegal compute chunk/atom limit value {self.limit}")
                 if self.limit and not self.compress:
                     self.limitfirst = True
                 i += 2
-                if self.limit:
-                    if i >= len(args) or args[i] not in ("max", "exact"):
-                        raise _illegal()
+                if self.limit and i < len(args):
+                    if args[i] not in ("max", "exact"):
+                        raise LammpsError(
+                            f"Unknown compute chunk/atom limit keyword {args[i]}")
                     self.limitstyle = args[i]
                     i += 1
                 continue
             if key == "bound":
-                if i + 4 > len(args):
-                    raise _illegal()
-                if args[i + 1] not in _DIMS:
-                    raise _illegal()
-                d = _DIMS[args[i + 1]]
+                if value not in _DIMS:
+                    raise LammpsError(f"Unknown compute chunk/atom bound argument {value}")
+                d = _DIMS[value]
                 self.minflag[d] = LOWER if args[i + 2] == "lower" else COORD
                 if self.minflag[d] == COORD:
                     self.minvalue[d] = numeric(args[i + 2])
@@ -147,41 +149,21 @@ class ComputeChunkAtom(LammpsCompute):
                     self.maxvalue[d] = numeric(args[i + 3])
                 i += 4
                 continue
-            if i + 2 > len(args):
-                raise _illegal()
-            value = args[i + 1]
             if key == "region":
                 if value not in system.regions:
                     raise LammpsError(f"Region {value} for compute chunk/atom does not exist")
                 self.region_id = value
-            elif key == "nchunk":
-                if value not in ("once", "every"):
-                    raise LammpsError(f"Unknown compute chunk/atom nchunk argument {value}")
-                self.nchunkflag = value
-                nchunk_set = True
-            elif key == "ids":
-                if value not in ("once", "nfreq", "every"):
-                    raise _illegal()
-                self.idsflag = value
+            elif key in _CHOICES:
+                if value not in _CHOICES[key]:
+                    raise LammpsError(f"Unknown compute chunk/atom {key} argument {value}")
+                setattr(self, {"nchunk": "nchunkflag", "ids": "idsflag", "discard": "discard",
+                               "units": "scaleflag"}[key], value)
+                nchunk_set = nchunk_set or key == "nchunk"
+                discard_set = discard_set or key == "discard"
             elif key == "compress":
-                if value not in ("no", "yes"):
-                    raise _illegal()
-                self.compress = value == "yes"
-            elif key == "discard":
-                if value not in ("mixed", "no", "yes"):
-                    raise _illegal()
-                self.discard = value
-                discard_set = True
-            elif key == "units":
-                if value not in ("box", "lattice", "reduced"):
-                    raise _illegal()
-                self.scaleflag = value
-            elif key == "pbc":
-                if value not in ("no", "yes"):
-                    raise _illegal()
-                self.pbcflag = value == "yes"
+                self.compress = logical(value)
             else:
-                raise _illegal()
+                self.pbcflag = logical(value)
             i += 2
 
         self.nchunk_set = nchunk_set
@@ -262,27 +244,30 @@ class ComputeChunkAtom(LammpsCompute):
             what = "compute" if kind == "c" else "fix"
             source = system.computes.get(name) if kind == "c" else system.find_fix(name)
             if source is None:
-                raise LammpsError("Compute ID for compute chunk /atom does not exist"
+                # LAMMPS 22 Jul 2025 spells the compute message "chunk /atom"
+                raise LammpsError(f"Compute ID {name} for compute chunk /atom does not exist"
                                   if kind == "c" else
-                                  "Fix ID for compute chunk/atom does not exist")
+                                  f"Fix ID {name} for compute chunk/atom does not exist")
             if not getattr(source, "peratom_flag", False):
-                raise LammpsError(f"Compute chunk/atom {what} does not calculate "
+                raise LammpsError(f"Compute chunk/atom {what} {name} does not calculate "
                                   "per-atom values")
             cols = getattr(source, "size_peratom_cols", 0)
             if index == 0 and cols != 0:
-                raise LammpsError(f"Compute chunk/atom {what} does not calculate a "
+                raise LammpsError(f"Compute chunk/atom {what} {name} does not calculate a "
                                   "per-atom vector")
             if index and cols == 0:
-                raise LammpsError(f"Compute chunk/atom {what} does not calculate a "
+                raise LammpsError(f"Compute chunk/atom {what} {name} does not calculate a "
                                   "per-atom array")
             if index and index > cols:
-                raise LammpsError(f"Compute chunk/atom {what} array is accessed out-of-range")
+                raise LammpsError(f"Compute chunk/atom {what} {name} array is accessed "
+                                  "out-of-range")
         elif kind == "v":
             variables = self.lmp.variables
             if not variables.exists(name):
                 raise LammpsError(f"Variable name {name} for compute chunk/atom does not exist")
             if not variables.is_atom_style(name):
-                raise LammpsError("Compute chunk/atom variable is not atom-style variable")
+                raise LammpsError(f"Compute chunk/atom variable {name} is not atom-style "
+                                  "variable")
 
     def _scale(self):
         if self.scaleflag == "lattice":

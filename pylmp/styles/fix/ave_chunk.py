@@ -26,11 +26,9 @@ _REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
 _ATTRIBUTES = {"vx": ("v", 0), "vy": ("v", 1), "vz": ("v", 2), "fx": ("f", 0),
                "fy": ("f", 1), "fz": ("f", 2)}
 _SIMPLE = ("density/number", "density/mass", "mass", "temp")
+_KEYWORDS = ("norm", "ave", "bias", "adof", "cdof", "file", "format", "title1", "title2",
+             "title3")
 MV2D = 1.0   # force->mv2d of the unit styles pylmp models (lj, si, cgs)
-
-
-def _illegal(detail: str = "") -> LammpsError:
-    return LammpsError("Illegal fix ave/chunk command" + detail)
 
 
 class _Value:
@@ -57,7 +55,7 @@ class FixAveChunk(Fix):
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         if len(args) < 5:
-            raise _illegal()
+            raise LammpsError("Illegal fix ave/chunk command: missing argument(s)")
         self.nevery, self.nrepeat, self.nfreq = (inumeric(w) for w in args[:3])
         self.idchunk = args[3]
         self.global_freq = self.nfreq
@@ -78,14 +76,19 @@ class FixAveChunk(Fix):
         self.overwrite = False
         self.format = " %g"
         self.titles: list[str | None] = [None, None, None]
+        if not value_words:
+            raise LammpsError("No values from computes, fixes, or variables used in fix "
+                              "ave/chunk command")
         while i < len(args):
             key = args[i]
             if key == "overwrite":
                 self.overwrite = True
                 i += 1
                 continue
+            if key not in _KEYWORDS:
+                raise LammpsError(f"Unknown fix ave/chunk keyword: {key}")
             if i + 2 > len(args):
-                raise _illegal()
+                raise LammpsError(f"Illegal fix ave/chunk {key} command: missing argument(s)")
             value = args[i + 1]
             if key == "norm":
                 if value not in ("all", "sample", "none"):
@@ -94,14 +97,16 @@ class FixAveChunk(Fix):
                 self.scaleflag_none = value == "none"
             elif key == "ave":
                 if value not in ("one", "running", "window"):
-                    raise _illegal()
+                    raise LammpsError(f"Unknown fix ave/chunk ave mode: {value}")
                 self.ave = value
                 if value == "window":
                     if i + 3 > len(args):
-                        raise _illegal()
+                        raise LammpsError("Illegal fix ave/chunk ave window command: missing "
+                                          "argument(s)")
                     self.nwindow = inumeric(args[i + 2])
                     if self.nwindow <= 0:
-                        raise _illegal()
+                        raise LammpsError("Illegal fix ave/chunk number of windows: "
+                                          f"{self.nwindow}")
                     i += 1
             elif key == "bias":
                 self.bias_id = value
@@ -113,20 +118,20 @@ class FixAveChunk(Fix):
                 self.filename = value
             elif key == "format":
                 self.format = value
-            elif key in ("title1", "title2", "title3"):
-                self.titles[int(key[-1]) - 1] = value
             else:
-                raise _illegal()
+                self.titles[int(key[-1]) - 1] = value
             i += 2
-        if self.nevery <= 0 or self.nrepeat <= 0 or self.nfreq <= 0:
-            raise _illegal()
+        for what, value in (("nevery", self.nevery), ("nrepeat", self.nrepeat),
+                            ("nfreq", self.nfreq)):
+            if value <= 0:
+                raise LammpsError(f"Illegal fix ave/chunk {what} value: {value}")
         if self.nfreq % self.nevery or self.nrepeat * self.nevery > self.nfreq:
             raise LammpsError("Inconsistent fix ave/chunk nevery/nrepeat/nfreq values")
         if self.ave != "running" and self.overwrite:
-            raise _illegal()
-        if not value_words:
-            raise _illegal()
+            raise LammpsError("Fix ave/chunk overwrite keyword requires ave running setting")
         self.values = [_Value(w) for w in expand_args(lmp, value_words, peratom=True)]
+        if self.bias_id is not None:
+            self._bias()
         self.densityflag = any(v.kind.startswith("density/") for v in self.values)
         self._check_values()
         chunk = self._chunk()
@@ -165,6 +170,17 @@ class FixAveChunk(Fix):
             raise LammpsError(f"Chunk/atom compute {self.idchunk} does not exist or is "
                               "incorrect style for fix ave/chunk")
         return compute
+
+    def _bias(self) -> None:
+        """The bias compute: a temperature compute with a velocity bias, which none of
+        pylmp's temperature computes has (so a bias is refused as LAMMPS refuses one)."""
+        tbias = self.system.computes.get(self.bias_id)
+        if tbias is None:
+            raise LammpsError(f"Could not find compute ID {self.bias_id} for temperature bias")
+        if not getattr(tbias, "tempbias", False):
+            raise LammpsError(f"Bias compute {self.bias_id} does not calculate a velocity "
+                              "bias")
+        raise LammpsError("Fix ave/chunk bias exists in LAMMPS but is not modelled by pylmp")
 
     @staticmethod
     def _ncoord(chunk) -> int:
@@ -240,11 +256,7 @@ class FixAveChunk(Fix):
     def init(self) -> None:
         self.cchunk = self._chunk()
         if self.bias_id is not None:
-            tbias = self.system.computes.get(self.bias_id)
-            if tbias is None:
-                raise LammpsError("Could not find compute ID for temperature bias")
-            raise LammpsError("Fix ave/chunk bias exists in LAMMPS but is not modelled by "
-                              "pylmp")
+            self._bias()
         self._check_values()
         if self.nvalid < self.system.ntimestep:
             self.irepeat = 0
