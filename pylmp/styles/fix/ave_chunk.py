@@ -348,23 +348,20 @@ class FixAveChunk(Fix):
         else:
             self.count_many = count_one.copy()
             volume = self._volume()
-            for m in range(nchunk):
-                count = self.count_many[m]
-                if count > 0.0:
-                    for j, value in enumerate(self.values):
-                        one = values_one[m, j]
-                        if value.kind == "temp":
-                            self.values_many[m, j] += units.mvv2e * one / (
-                                (self.cdof + self.adof * count) * units.boltz)
-                        elif value.kind == "density/number":
-                            self.values_many[m, j] += one / volume[m]
-                        elif value.kind == "density/mass":
-                            self.values_many[m, j] += MV2D * (one / volume[m])
-                        elif self.scaleflag_none:
-                            self.values_many[m, j] += one
-                        else:
-                            self.values_many[m, j] += one / count
-                self.count_sum[m] += count
+            live = self.count_many > 0.0
+            count, vol = self.count_many[live], volume[live]
+            for j, value in enumerate(self.values):
+                one = values_one[live, j]
+                if value.kind == "temp":
+                    one = units.mvv2e * one / ((self.cdof + self.adof * count) * units.boltz)
+                elif value.kind == "density/number":
+                    one = one / vol
+                elif value.kind == "density/mass":
+                    one = MV2D * (one / vol)
+                elif not self.scaleflag_none:
+                    one = one / count
+                self.values_many[live, j] += one
+            self.count_sum += self.count_many
 
         self.irepeat += 1
         if self.irepeat < self.nrepeat:
@@ -380,24 +377,25 @@ class FixAveChunk(Fix):
             count_sum = self.count_many.copy()
             values_sum = self.values_many.copy()
             volume = self._volume()
-            for m in range(nchunk):
-                count = count_sum[m]
-                if count > 0.0:
-                    for j, value in enumerate(self.values):
-                        if value.kind == "temp":
-                            values_sum[m, j] *= units.mvv2e / (
-                                (repeat * self.cdof + self.adof * count) * units.boltz)
-                        elif value.kind == "density/number":
-                            values_sum[m, j] /= volume[m]
-                            values_sum[m, j] /= repeat
-                        elif value.kind == "density/mass":
-                            values_sum[m, j] /= volume[m]
-                            values_sum[m, j] *= MV2D / repeat
-                        elif self.scaleflag_none:
-                            values_sum[m, j] /= repeat
-                        else:
-                            values_sum[m, j] /= count
-                count_sum[m] /= repeat
+            live = count_sum > 0.0
+            count, vol = count_sum[live], volume[live]
+            for j, value in enumerate(self.values):
+                column = values_sum[live, j]
+                if value.kind == "temp":
+                    column *= units.mvv2e / ((repeat * self.cdof + self.adof * count)
+                                             * units.boltz)
+                elif value.kind == "density/number":
+                    column /= vol
+                    column /= repeat
+                elif value.kind == "density/mass":
+                    column /= vol
+                    column *= MV2D / repeat
+                elif self.scaleflag_none:
+                    column /= repeat
+                else:
+                    column /= count
+                values_sum[live, j] = column
+            count_sum /= repeat
         else:
             values_sum = self.values_many / repeat
             count_sum = self.count_sum / repeat
