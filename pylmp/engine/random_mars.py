@@ -3,6 +3,11 @@ normal() functions of variable formulas draw from it as LAMMPS's Variable class 
 
 from __future__ import annotations
 
+import math
+
+import numba
+import numpy as np
+
 from ..errors import LammpsError
 from .random_park import PolarGaussian
 
@@ -58,14 +63,81 @@ class RanMars(PolarGaussian):
             uni += 1.0
         return uni
 
-    def uniform_many(self, n: int):
-        """n successive uniform() draws, as an array."""
+    def _state(self):
         import numpy as np
 
-        return np.array([self.uniform() for _ in range(n)], dtype=np.float64)
+        u = np.array(self.u)
+        state = np.array([self.i97, self.j97, self.c, self.cd, self.cm,
+                          1.0 if self.save else 0.0, self.second], dtype=np.float64)
+        return u, state
+
+    def _restore(self, u, state) -> None:
+        self.u = u.tolist()
+        self.i97, self.j97, self.c = int(state[0]), int(state[1]), float(state[2])
+        self.save, self.second = bool(state[5]), float(state[6])
+
+    def uniform_many(self, n: int):
+        """n successive uniform() draws, as an array (a numba loop over the state)."""
+        u, state = self._state()
+        out = _uniform_block(u, state, n)
+        self._restore(u, state)
+        return out
 
     def gaussian_many(self, n: int):
-        """n successive gaussian() draws, as an array."""
-        import numpy as np
+        """n successive gaussian() draws, as an array (a numba loop over the state)."""
+        u, state = self._state()
+        out = _gaussian_block(u, state, n)
+        self._restore(u, state)
+        return out
 
-        return np.array([self.gaussian() for _ in range(n)], dtype=np.float64)
+
+@numba.njit(cache=True)
+def _uniform_step(u, state):
+    i97, j97 = int(state[0]), int(state[1])
+    uni = u[i97] - u[j97]
+    if uni < 0.0:
+        uni += 1.0
+    u[i97] = uni
+    i97 -= 1
+    if i97 == 0:
+        i97 = 97
+    j97 -= 1
+    if j97 == 0:
+        j97 = 97
+    c = state[2] - state[3]
+    if c < 0.0:
+        c += state[4]
+    state[0], state[1], state[2] = i97, j97, c
+    uni -= c
+    if uni < 0.0:
+        uni += 1.0
+    return uni
+
+
+@numba.njit(cache=True)
+def _uniform_block(u, state, n):
+    out = np.empty(n)
+    for k in range(n):
+        out[k] = _uniform_step(u, state)
+    return out
+
+
+@numba.njit(cache=True)
+def _gaussian_block(u, state, n):
+    out = np.empty(n)
+    for k in range(n):
+        if state[5] != 0.0:
+            state[5] = 0.0
+            out[k] = state[6]
+            continue
+        while True:
+            v1 = 2.0 * _uniform_step(u, state) - 1.0
+            v2 = 2.0 * _uniform_step(u, state) - 1.0
+            rsq = v1 * v1 + v2 * v2
+            if rsq < 1.0 and rsq != 0.0:
+                break
+        fac = math.sqrt(-2.0 * math.log(rsq) / rsq)
+        state[6] = v1 * fac
+        state[5] = 1.0
+        out[k] = v2 * fac
+    return out
