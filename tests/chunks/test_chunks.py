@@ -110,6 +110,66 @@ run 300
 """
 
 
+# grains poured while chunk/atom (ids nfreq, compress yes), fix ave/atom and fix ave/chunk
+# run: atoms added mid-run join their bins and start their averages at 0
+POURING = """units lj
+atom_style sphere
+boundary p p f
+comm_modify vel yes
+region box block 0 10 0 10 0 20 units box
+create_box 2 box
+pair_style gran/hooke/history 2000 NULL 50 NULL 0.5 0
+pair_coeff * *
+neighbor 0.3 bin
+timestep 0.001
+fix 1 all nve/sphere
+fix g all gravity 1.0 vector 0 0 -1
+fix w all wall/gran hooke/history 2000 NULL 50 NULL 0.5 0 zplane 0 20
+region ins block 1 9 1 9 12 19 units box
+fix p all pour 200 1 4767 region ins diam one 1.0 vel 0 0 0 0 -1
+compute lay all chunk/atom bin/1d z lower 2 units box ids nfreq
+compute cmp all chunk/atom bin/2d x lower 2.5 z lower 2.5 units box compress yes
+variable zz atom z
+fix av all ave/atom 10 10 100 vz v_zz
+fix a1 all ave/chunk 10 10 100 lay vz density/mass file pr1.txt
+fix a4 all ave/chunk 100 1 100 cmp f_av[2] file pr4.txt
+fix a3 all ave/chunk 50 2 100 cmp vx vz temp file pr3.txt norm sample ave running
+dump 1 all custom 100 d.txt id c_lay c_cmp f_av[1] f_av[2]
+dump_modify 1 format float %.17g
+thermo 100
+run 500
+"""
+
+# chunk IDs frozen once and per Nfreq epoch. (LAMMPS 22 Jul 2025 corrupts its heap when an
+# ids-once compute meets fix pour's insertions, so this scene creates its grains up front.)
+FROZEN_IDS = """units lj
+atom_style sphere
+boundary p p f
+comm_modify vel yes
+region box block 0 8 0 8 0 12 units box
+create_box 2 box
+create_atoms 1 random 150 5151 NULL units box overlap 1.0 maxtry 200
+create_atoms 2 random 80 777 NULL units box overlap 1.0 maxtry 200
+set type 2 diameter 0.8
+velocity all create 2.0 4321 loop geom
+pair_style gran/hooke/history 2000 NULL 50 NULL 0.5 0
+pair_coeff * *
+neighbor 0.3 bin
+fix 1 all nve/sphere
+fix g all gravity 1.0 vector 0 0 -1
+fix w all wall/gran hooke/history 2000 NULL 50 NULL 0.5 0 zplane 0 12
+timestep 0.001
+compute ke all ke/atom
+compute once all chunk/atom bin/1d z lower 2 units box ids once nchunk once
+compute nf all chunk/atom bin/2d x lower 2 z lower 2 units box ids nfreq
+fix a2 all ave/chunk 50 2 100 once vz density/number file pr2.txt ave window 2
+fix a5 all ave/chunk 25 4 100 nf vz vx file pr5.txt
+dump 1 all custom 50 d.txt id c_once c_nf
+thermo 100
+run 300
+"""
+
+
 def _same_files(lammps, pylmp, deck, names):
     ref, cand = lammps(deck), pylmp(deck)
     assert ref.returncode == 0 and cand.returncode == 0, (ref.stdout[-500:], cand.stdout[-500:])
@@ -132,6 +192,14 @@ def test_ave_chunk_files_identical(lammps, pylmp):
 def test_granular_scene_files_identical(lammps, pylmp):
     _same_files(lammps, pylmp, GRANULAR,
                 ["d.txt", "lay.txt", "cyl.txt", "sph.txt", "typ.txt", "typ2.txt", "b2.txt"])
+
+
+def test_pouring_scene_files_identical(lammps, pylmp):
+    _same_files(lammps, pylmp, POURING, ["d.txt", "pr1.txt", "pr3.txt", "pr4.txt"])
+
+
+def test_frozen_chunk_ids(lammps, pylmp):
+    _same_files(lammps, pylmp, FROZEN_IDS, ["d.txt", "pr2.txt", "pr5.txt"])
 
 
 BASE = """atom_style sphere
