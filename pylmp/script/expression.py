@@ -505,6 +505,8 @@ def _call(name: str, arg_trees: list) -> Node:
         if len(args) != nargs:
             raise _math_error()
         return lambda ev: fn(ev, *[a(ev) for a in args])
+    if name in ("gmask", "rmask", "grmask"):
+        raise FormulaError(f"{name.capitalize()} function in equal-style variable formula")
     if name in NOT_MODELLED_FUNCTIONS:
         raise FormulaError(f"Function {name}() exists in LAMMPS formulas but is not modelled "
                            "by pylmp")

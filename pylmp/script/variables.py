@@ -550,7 +550,8 @@ class Variables:
         """v_name in an atom-style formula: a per-atom variable's values, else a value."""
         var = self.table.get(name)
         if var is None:
-            raise FormulaError(f"Invalid variable reference v_{name} in variable formula")
+            # raised with error->one in the atom-style path: no variable name in front
+            raise LammpsError(f"Invalid variable reference v_{name} in variable formula")
         if var.style in _PER_ATOM:
             return self._all_atoms(name)[rows]
         if var.style == "vector":
@@ -634,7 +635,7 @@ class Variables:
         if name in ("rmask", "grmask"):
             region = system.regions.get(words[-1])
             if region is None:
-                raise FormulaError("Region ID in variable formula does not exist")
+                raise FormulaError(f"Region {words[-1]} in variable formula does not exist")
             chosen &= np.asarray(region.inside(atoms.x[rows]), dtype=bool)
         return chosen.astype(np.float64)
 

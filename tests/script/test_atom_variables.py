@@ -163,6 +163,22 @@ ERRORS = [
     "set group all mass v_nope",
     "dump 1 all custom 1 d.txt v_e",
     "variable b atom ln(x-10)\ndump 1 all custom 1 d.txt v_b\nrun 0",
+    "run 0\nvariable b equal c_kea\nprint $b",
+    "run 0\nvariable b equal c_kea[1]\nprint $b",
+    "variable b equal gmask(all)\nprint $b",
+    "variable b equal rmask(box)\nprint $b",
+    "fix av all ave/atom 1 1 1 x\nrun 0\nvariable b equal f_av\nprint $b",
+    "variable b atom gmask(nope)\ndump 1 all custom 1 d.txt v_b\nrun 0",
+    "variable b atom rmask(nope)\ndump 1 all custom 1 d.txt v_b\nrun 0",
+    "variable b atom v_nope+x\ndump 1 all custom 1 d.txt v_b\nrun 0",
+    "variable b atom x*(y\ndump 1 all custom 1 d.txt v_b\nrun 0",
+    "variable b atom\n",
+    "variable a equal 1",
+    "variable b atom v_b+1\ndump 1 all custom 1 d.txt v_b\nrun 0",
+    "variable b atom normal(1,-1,5)\ndump 1 all custom 1 d.txt v_b\nrun 0",
+    "variable b atom random(1,2,-5)\ndump 1 all custom 1 d.txt v_b\nrun 0",
+    "variable b atomfile nofile.txt",
+    "next a",
 ]
 
 
