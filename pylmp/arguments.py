@@ -4,8 +4,11 @@
 LAMMPS's rules (pylmp.numeric) and, when words run out, raises LAMMPS's
 ``Illegal <what> command: missing argument(s)`` (utils::missing_cmd_args). ``options`` reads the
 keyword/value tail most commands end with from a table of per-keyword functions, so a command
-declares its keywords instead of hand-writing the loop. The interpreter attaches the deck
-location to every error raised here.
+declares its keywords instead of hand-writing the loop; ``value`` makes the function of a
+keyword with one plain value. ``options_or`` hands words no table names to another reader in
+place (fix_modify, compute_modify, dump_modify pass a style's own keywords on), and
+``option_count`` serves a style's ``modify_param(words) -> count`` from a table. The
+interpreter attaches the deck location to every error raised here.
 """
 
 from __future__ import annotations
@@ -62,6 +65,10 @@ class Words:
         self.pos += n
         return self.words[self.pos - n:self.pos]
 
+    def ahead(self) -> list[str]:
+        """Every word left, without consuming them."""
+        return self.words[self.pos:]
+
     def rest(self) -> list[str]:
         """Every word left."""
         out = self.words[self.pos:]
@@ -94,13 +101,51 @@ class Words:
 Option = Callable[[Words], None]
 
 
-def options(words: Words, table: dict[str, Option], unknown: str) -> None:
+def options(words: Words, table: dict[str, Option],
+            unknown: str | Callable[[str], LammpsError]) -> None:
     """Read keyword/value pairs until the words run out: each keyword's function in ``table``
     reads its own values from ``words`` (positioned after the keyword). A word that is no
-    keyword raises ``unknown`` formatted with ``{word}`` (LAMMPS words this per command)."""
+    keyword raises ``unknown`` formatted with ``{word}`` (LAMMPS words this per command), or,
+    where the message depends on the word beyond naming it, the error ``unknown(word)`` returns."""
     while words:
         key = words.word()
         handler = table.get(key)
         if handler is None:
+            if callable(unknown):
+                raise unknown(key)
             raise LammpsError(unknown.format(word=key))
         handler(words)
+
+
+def options_or(words: Words, table: dict[str, Option], other: Option) -> None:
+    """``options`` where a word that is no keyword of ``table`` goes to ``other`` with the
+    cursor still on it: ``other`` consumes what it reads or raises (fix_modify and
+    compute_modify hand a style's own keywords to the style this way)."""
+    while words:
+        handler = table.get(words.peek())
+        if handler is None:
+            other(words)
+        else:
+            words.pos += 1
+            handler(words)
+
+
+def option_count(args: list[str], table: dict[str, Option], what: str) -> int:
+    """One keyword of a style's own ``modify_param(words) -> count``: runs ``table``'s function
+    for ``args[0]`` on the words after it and returns how many words it read (0: ``args[0]`` is
+    no keyword of the style, so the caller reports it)."""
+    read = table.get(args[0])
+    if read is None:
+        return 0
+    words = Words(args, what, pos=1)
+    read(words)
+    return words.pos
+
+
+def value(settings: dict, key: str, read: Callable[[Words, str], object], what: str) -> Option:
+    """The ``options`` function of a keyword with one value: ``read`` (``Words.int``,
+    ``Words.logical``, ...) converts it, naming ``what`` if it is missing, into
+    ``settings[key]``."""
+    def handler(words: Words) -> None:
+        settings[key] = read(words, what)
+    return handler

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import LammpsError
+from .styles.run_style.verlet import Verlet
 
 
 @dataclass(frozen=True)
@@ -56,6 +57,10 @@ class Box:
         # for 'm' boundaries: the box may not shrink inside the initial bounds
         self.minlo = np.zeros(3)
         self.minhi = np.ones(3)
+        # the rate the box deforms at (Domain::h_rate: x y z lengths, then yz xz xy tilts;
+        # h_ratelo: the lower bounds), set by fix deform
+        self.h_rate = np.zeros(6)
+        self.h_ratelo = np.zeros(3)
 
     @property
     def periodic(self) -> np.ndarray:
@@ -143,6 +148,14 @@ class Atoms:
         for arr in list(self._data.values()) + list(self.extra.values()):
             arr[: len(idx)] = arr[idx]
         self.n = len(idx)
+
+    def select(self, rows: np.ndarray) -> None:
+        """Make the atoms the given rows of the current ones, in that order; rows may repeat
+        (replicate copies every atom)."""
+        self.reserve(len(rows))
+        for arr in list(self._data.values()) + list(self.extra.values()):
+            arr[: len(rows)] = arr[rows]
+        self.n = len(rows)
 
     def permute(self, order: np.ndarray) -> None:
         for arr in list(self._data.values()) + list(self.extra.values()):
@@ -253,6 +266,7 @@ class System:
         self.dt_set = False
         self.ntimestep = 0
         self.first_run = True
+        self.run_style = Verlet()   # run_style replaces it
         self.atime = 0.0        # elapsed simulation time at atimestep
         self.atimestep = 0
         self.run_state = None   # set while a run is in progress (begin/end/first/last)

@@ -1,30 +1,26 @@
-"""Commands that only tune LAMMPS's parallel performance (processors, package, comm_style,
-balance, suffix, timer) and partition. pylmp runs one engine on one core, so they change
-nothing here; each is accepted with a one-line note so the deck runs unchanged."""
+"""Commands that only tune LAMMPS's parallel performance (package, comm_style, suffix, timer)
+and partition. pylmp runs one engine on one core, so they change nothing here; each is
+accepted with a one-line note so the deck runs unchanged. (processors and balance, which
+LAMMPS runs on one rank with their own messages, have their own modules.)"""
 
 from __future__ import annotations
 
 import re
 
+from ..arguments import missing
 from ..errors import LammpsError, Where
 from ..numeric import bounds
 from ..registry import command
 
 _AFTER_THREE_WORDS = re.compile(r"\s*\S+\s+\S+\s+\S+\s+(.*)", re.DOTALL)
-_MINIMUM_ARGS = {"processors": 3, "package": 1, "comm_style": 1, "balance": 2, "suffix": 1,
-                 "timer": 1}
+_MINIMUM_ARGS = {"package": 1, "comm_style": 1, "suffix": 1, "timer": 1}
 
 
 def _note(lmp, name: str, args: list[str]) -> None:
     if len(args) < _MINIMUM_ARGS[name]:
-        raise LammpsError(f"Illegal {name} command: missing argument(s)")
+        raise missing(name)
     lmp.out.message(f"pylmp: '{name}' tunes LAMMPS's parallel performance only; "
                     "pylmp runs one engine on one core and goes on without it")
-
-
-@command("processors")
-def processors(lmp, args: list[str]) -> None:
-    _note(lmp, "processors", args)
 
 
 @command("package")
@@ -37,11 +33,7 @@ def comm_style(lmp, args: list[str]) -> None:
     if args and args[0] not in ("brick", "tiled"):
         raise LammpsError(f"Unknown comm_style argument: {args[0]}")
     _note(lmp, "comm_style", args)
-
-
-@command("balance")
-def balance(lmp, args: list[str]) -> None:
-    _note(lmp, "balance", args)
+    lmp.system.comm_style = args[0]   # balance and fix balance rcb need the tiled style
 
 
 @command("suffix")
@@ -58,7 +50,7 @@ def timer(lmp, args: list[str]) -> None:
 def partition(lmp, args: list[str]) -> None:
     """partition yes|no N command ...: pylmp is partition 1 of 1."""
     if len(args) < 3:
-        raise LammpsError("Illegal partition command: missing argument(s)")
+        raise missing("partition")
     if args[0] not in ("yes", "no"):
         raise LammpsError(f"Unknown partition keyword: {args[0]}")
     lo, hi = bounds(args[1], 1, 1)

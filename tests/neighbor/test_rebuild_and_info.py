@@ -7,7 +7,10 @@ import numpy as np
 import pytest
 from pair_harness import (Scene, in_process, lammps_frames, overlapping_pack, pair_commands,
                           scaled_errors)
+from pylmp.hooks import END_OF_STEP
 from pylmp.styles.base import Fix
+
+pytestmark = pytest.mark.lammps
 
 
 def scene(dimension=3, boundary="p p p", newton=False, n=80, dt=4e-4, **kw):
@@ -59,6 +62,7 @@ def test_rebuilds_and_statistics_match_lammps(name, tmp_path):
 class ForcedRebuild(Fix):
     """A fix asking for a rebuild on chosen steps (as fix pour does when it inserts)."""
 
+    hooks = (END_OF_STEP,)
     force_reneighbor = True
 
     def __init__(self, lmp, steps):

@@ -13,6 +13,7 @@ import re
 import numpy as np
 
 from ...errors import LammpsError
+from ...hooks import END_OF_STEP
 from ...numeric import inumeric
 from ...output import values as variable_values
 from ...output.expand import expand_args
@@ -40,6 +41,7 @@ class _Value:
 
 @style("fix", "ave/atom")
 class FixAveAtom(Fix):
+    hooks = (END_OF_STEP,)
     peratom_flag = True
 
     def __init__(self, lmp, fix_id, group, args):

@@ -15,6 +15,7 @@ import re
 import numpy as np
 
 from ...errors import LammpsError
+from ...hooks import END_OF_STEP
 from ...formatting import fmt, printf_one
 from ...numeric import inumeric, numeric
 from ...output import values as variable_values
@@ -49,8 +50,10 @@ class _Value:
 
 @style("fix", "ave/chunk")
 class FixAveChunk(Fix):
+    hooks = (END_OF_STEP,)
     array_flag = True
     extarray = False
+    size_array_rows_variable = True   # the row count is the current number of chunks
 
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)

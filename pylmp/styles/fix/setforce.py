@@ -6,8 +6,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import Words, missing, options
 from ...engine.body_forces import set_force
 from ...errors import LammpsError
+from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
@@ -15,6 +17,7 @@ from ..base import Fix
 
 @style("fix", "setforce")
 class FixSetForce(Fix):
+    hooks = (POST_FORCE,)
     vector_flag = True
     size_vector = 3
     extvector = True
@@ -23,7 +26,7 @@ class FixSetForce(Fix):
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         if len(args) < 3:
-            raise LammpsError("Illegal fix setforce command: missing argument(s)")
+            raise missing("fix setforce")
         self.values = np.zeros(3)
         self.set_component = np.zeros(3, dtype=np.bool_)
         self.variables: dict[int, str] = {}   # component -> equal-style variable name
@@ -35,16 +38,13 @@ class FixSetForce(Fix):
                 self.values[k] = numeric(word)
                 self.set_component[k] = True
         self.region_id = None
-        i = 3
-        while i < len(args):
-            if args[i] != "region":
-                raise LammpsError(f"Unknown fix setforce keyword: {args[i]}")
-            if i + 2 > len(args):
-                raise LammpsError("Illegal fix setforce region command: missing argument(s)")
-            self.region_id = args[i + 1]
-            self._region()
-            i += 2
+        options(Words(args, "fix setforce", pos=3), {"region": self._read_region},
+                "Unknown fix setforce keyword: {word}")
         self.foriginal = np.zeros(3)
+
+    def _read_region(self, words: Words) -> None:
+        self.region_id = words.word("fix setforce region")
+        self._region()
 
     def _region(self):
         region = self.system.regions.get(self.region_id)

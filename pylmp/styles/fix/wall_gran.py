@@ -16,8 +16,10 @@ import math
 
 import numpy as np
 
-from ...engine import walls
+from ...arguments import Words, missing, options
+from ...engine import law, walls
 from ...errors import LammpsError
+from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
@@ -46,10 +48,12 @@ def _not_modelled(what: str) -> LammpsError:
 
 @style("fix", "wall/gran")
 class FixWallGran(Fix):
+    hooks = (POST_FORCE,)
+
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
         if not args:
-            raise LammpsError("Illegal fix wall/gran command: missing argument(s)")
+            raise missing("fix wall/gran")
         if self.system.atom_style != "sphere":
             raise LammpsError("Fix wall/gran requires atom attribute omega")
         if args[0] == "granular":
@@ -64,11 +68,22 @@ class FixWallGran(Fix):
         self.omega_wiggle = 2.0 * MY_PI / self.period if self.wiggle else 0.0
         self.time_origin = self.system.ntimestep
         self.use_history = self.tangential_model == walls.TANGENTIAL_CLASSIC
+        self.stores_per_atom = self.use_history
         if self.use_history:
             self.history_name = f"wall/gran:{fix_id}:{id(self)}"
             self.system.atoms.add_extra(self.history_name, np.float64, 3)
         else:
             self.no_history = np.zeros((0, 3))
+
+    # restart files: the history styles keep each atom's shear (FixWallGran::pack_restart)
+    def restart_peratom_values(self):
+        if not self.use_history:
+            return None
+        return self.system.atoms.extra[self.history_name][: self.system.atoms.n]
+
+    def restart_peratom_restore(self, values) -> None:
+        if self.use_history and values.shape[1] == 3:
+            self.system.atoms.extra[self.history_name][: self.system.atoms.n] = values
 
     def _classic_model(self, args) -> int:
         """GranularModel::define_classic_model: the 7 words from fstyle to dampflag."""
@@ -122,34 +137,38 @@ class FixWallGran(Fix):
         self.axis = 0
         self.amplitude = self.period = self.vshear = 0.0
         wall_temperature = False
-        while i < len(args):
-            word = args[i]
-            if word == "wiggle":
-                if i + 4 > len(args):
-                    raise _illegal()
-                self.axis = self._axis(args[i + 1])
-                self.amplitude = numeric(args[i + 2])
-                self.period = numeric(args[i + 3])
-                self.wiggle = True
-                i += 4
-            elif word == "shear":
-                if i + 3 > len(args):
-                    raise _illegal()
-                self.axis = self._axis(args[i + 1])
-                self.vshear = numeric(args[i + 2])
-                self.wshear = True
-                i += 3
-            elif word == "contacts":
-                raise _not_modelled("keyword contacts")
-            elif word == "temperature":
-                if i + 2 > len(args):
-                    raise _illegal()
-                if not args[i + 1].startswith("v_"):
-                    numeric(args[i + 1])
-                wall_temperature = True
-                i += 2
-            else:
+
+        def values(words: Words, n: int) -> list[str]:
+            if len(words) < n:
                 raise _illegal()
+            return words.take(n)
+
+        def read_wiggle(words: Words) -> None:
+            axis, amplitude, period = values(words, 3)
+            self.axis = self._axis(axis)
+            self.amplitude = numeric(amplitude)
+            self.period = numeric(period)
+            self.wiggle = True
+
+        def read_shear(words: Words) -> None:
+            axis, vshear = values(words, 2)
+            self.axis = self._axis(axis)
+            self.vshear = numeric(vshear)
+            self.wshear = True
+
+        def read_contacts(words: Words) -> None:
+            raise _not_modelled("keyword contacts")
+
+        def read_temperature(words: Words) -> None:
+            nonlocal wall_temperature
+            (value,) = values(words, 1)
+            if not value.startswith("v_"):
+                numeric(value)
+            wall_temperature = True
+
+        options(Words(args, "fix wall/gran", pos=i),
+                {"wiggle": read_wiggle, "shear": read_shear, "contacts": read_contacts,
+                 "temperature": read_temperature}, lambda word: _illegal())
         # the classic models have no heat model, so a wall temperature is always an error
         if wall_temperature:
             raise LammpsError("Must define wall temperature with heat model")
@@ -177,6 +196,12 @@ class FixWallGran(Fix):
 
     def init(self) -> None:
         self.dt = self.system.dt
+        # the classic model as the contact law takes it: gamma_t as read (the law forms
+        # GranularModel's ratio xt = gamma_t / gamma_n itself)
+        gammat = classic_coefficients(self.args[1:7])[3]
+        self.model = law.ContactModel.classic(
+            self.normal_model == walls.NORMAL_HERTZ, self.use_history, self.kn, self.kt,
+            self.damp, gammat, self.mu, self.limit_damping)
 
     def setup(self) -> None:
         self._apply(history_update=False)
@@ -200,11 +225,12 @@ class FixWallGran(Fix):
         a = self.system.atoms
         history = (a.extra[self.history_name][: a.n] if self.use_history
                    else self.no_history)
-        walls.wall_gran(a.x, a.v, a.f, a.omega, a.torque, a.radius, a.rmass, a.mask,
-                        self.groupbit, history, self.wallstyle, wlo, whi, self.cylradius,
-                        vwall, cylinder_shear, self.vshear, self.normal_model,
-                        self.tangential_model, self.kn, self.damp, self.kt, self.xt, self.mu,
-                        self.dt, self.limit_damping, history_update)
+        contacts = walls.wall_geometry(a.x, a.radius, a.mask, self.groupbit, self.wallstyle,
+                                       wlo, whi, self.cylradius, vwall, cylinder_shear,
+                                       self.vshear)
+        atoms_hit = contacts[0]   # an atom's history row is its own
+        walls.wall_contacts(self.model, *contacts, atoms_hit, history, a.v, a.omega, a.f,
+                            a.torque, a.radius, a.rmass, self.dt, history_update)
 
     def unfix(self) -> None:
         if self.use_history:
