@@ -263,7 +263,9 @@ class Thermo:
             if index2 > 0:
                 if not fix.array_flag:
                     raise LammpsError(f"Thermo custom fix {name} does not compute an array")
-                if index1 > fix.size_array_rows or index2 > fix.size_array_cols:
+                rows_fixed = not getattr(fix, "size_array_rows_variable", False)
+                if (rows_fixed and index1 > fix.size_array_rows) or \
+                        index2 > fix.size_array_cols:
                     raise LammpsError(f"Thermo custom fix {name} array is accessed "
                                       "out-of-range" + more_info(20))
             self.fix_ids.append(name)

@@ -177,9 +177,11 @@ def _build(tree: lark.Tree, counter: dict) -> AtomNode:
     if kind == "name":
         return _reference(str(children[0]))
     if kind == "indexed":
-        text = str(children[0])
-        bracket = text.index("[")
-        return _indexed(text[:bracket], text[bracket + 1: -1])
+        word, inside, second = ex.split_indexed(str(children[0]))
+        if second is not None:
+            element = ex._element_reference(word, inside, second)
+            return lambda ev, rows: element(ev)
+        return _indexed(word, inside)
     if kind == "call":
         args = children[1].children if children[1] is not None else []
         return _call(str(children[0])[:-1], args, counter)

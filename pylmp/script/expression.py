@@ -388,9 +388,10 @@ def _build(tree: lark.Tree) -> Node:
     if kind == "name":
         return _reference(str(children[0]))
     if kind == "indexed":
-        text = str(children[0])
-        bracket = text.index("[")
-        return _indexed_reference(text[:bracket], text[bracket + 1: -1])
+        word, inside, second = split_indexed(str(children[0]))
+        if second is not None:
+            return _element_reference(word, inside, second)
+        return _indexed_reference(word, inside)
     if kind == "call":
         args = children[1].children if children[1] is not None else []
         return _call(str(children[0])[:-1], args)
@@ -451,6 +452,27 @@ def _index(text: str) -> Callable[[object], int]:
     if index == 0:
         raise FormulaError("Index between variable brackets must be positive")
     return lambda ev: index
+
+
+def split_indexed(text: str) -> tuple[str, str, str | None]:
+    """name[i] or name[i][j]: the name and the text between each pair of brackets."""
+    bracket = text.index("[")
+    word, rest = text[:bracket], text[bracket + 1:]
+    first, _, rest = rest.partition("]")
+    second = rest[1:-1] if rest else None
+    return word, first, second
+
+
+def _element_reference(word: str, inside: str, second: str) -> Node:
+    """c_ID[i][j] and f_ID[i][j]: an element of a global array."""
+    index1, index2 = _index(inside), _index(second)
+    if word.startswith("c_"):
+        cid = word[2:]
+        return lambda ev: ev.compute_array_element(cid, index1(ev), index2(ev))
+    if word.startswith("f_"):
+        fid = word[2:]
+        return lambda ev: ev.fix_array_element(fid, index1(ev), index2(ev))
+    raise _syntax()
 
 
 def _indexed_reference(word: str, inside: str) -> Node:

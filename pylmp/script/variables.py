@@ -448,6 +448,30 @@ class Variables:
             raise FormulaError("Variable formula compute vector is accessed out-of-range")
         return float(vector[index - 1])
 
+    def compute_array_element(self, cid: str, index1: int, index2: int) -> float:
+        """c_ID[i][j]: an element of a compute's global array."""
+        compute = self._compute(cid)
+        if not getattr(compute, "array_flag", False):
+            raise FormulaError("Mismatched compute in variable formula")
+        rows_fixed = not getattr(compute, "size_array_rows_variable", False)
+        if (rows_fixed and index1 > compute.size_array_rows) or \
+                index2 > compute.size_array_cols:
+            raise FormulaError("Variable formula compute array is accessed out-of-range")
+        array = self._current(compute, "invoked_array", "array", compute.compute_array)
+        if index1 > len(array):
+            raise FormulaError("Variable formula compute array is accessed out-of-range")
+        return float(array[index1 - 1][index2 - 1])
+
+    def fix_array_element(self, fid: str, index1: int, index2: int) -> float:
+        """f_ID[i][j]: an element of a fix's global array."""
+        fix = self._fix(fid)
+        if not getattr(fix, "array_flag", False):
+            raise FormulaError("Mismatched fix in variable formula")
+        rows_fixed = not getattr(fix, "size_array_rows_variable", False)
+        if (rows_fixed and index1 > fix.size_array_rows) or index2 > fix.size_array_cols:
+            raise FormulaError("Variable formula fix array is accessed out-of-range")
+        return float(fix.compute_array(index1 - 1, index2 - 1))
+
     def _fix(self, fid: str):
         self._require_box()
         fix = self.lmp.system.find_fix(fid)

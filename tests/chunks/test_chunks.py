@@ -170,6 +170,37 @@ run 300
 """
 
 
+# fix ave/chunk's global array in thermo (f_ID[i][j], rows past Nchunk give 0) and in a
+# formula with compute reduce/chunk's array (c_ID[i][j])
+ARRAYS = """units lj
+atom_style sphere
+boundary p p f
+comm_modify vel yes
+region box block 0 8 0 8 0 12 units box
+create_box 2 box
+create_atoms 1 random 150 5151 NULL units box overlap 1.0 maxtry 200
+velocity all create 2.0 4321 loop geom
+pair_style gran/hooke/history 2000 NULL 50 NULL 0.5 0
+pair_coeff * *
+fix 1 all nve/sphere
+fix g all gravity 1.0 vector 0 0 -1
+fix w all wall/gran hooke/history 2000 NULL 50 NULL 0.5 0 zplane 0 12
+timestep 0.001
+compute lay all chunk/atom bin/1d z lower 2 units box
+compute c2 all chunk/atom bin/2d x lower 4 z lower 3 units box compress yes
+fix ac all ave/chunk 10 5 50 lay vz density/number
+fix a2 all ave/chunk 10 5 50 c2 vx
+compute ke all ke/atom
+variable vz atom vz
+compute ra all reduce/chunk lay sum c_ke v_vz
+variable q equal f_ac[2][3]+f_a2[3][1]+c_ra[2][2]*1000+c_ra[3][1]
+thermo_style custom step f_ac[1][1] f_ac[2][2] f_ac[3][3] f_ac[4][4] f_a2[2][1] f_a2[2][2] f_a2[3][3] f_a2[5][4] f_ac[10][2] v_q
+thermo_modify format float %.15g
+thermo 50
+run 200
+"""
+
+
 def _same_files(lammps, pylmp, deck, names):
     ref, cand = lammps(deck), pylmp(deck)
     assert ref.returncode == 0 and cand.returncode == 0, (ref.stdout[-500:], cand.stdout[-500:])
@@ -192,6 +223,30 @@ def test_ave_chunk_files_identical(lammps, pylmp):
 def test_granular_scene_files_identical(lammps, pylmp):
     _same_files(lammps, pylmp, GRANULAR,
                 ["d.txt", "lay.txt", "cyl.txt", "sph.txt", "typ.txt", "typ2.txt", "b2.txt"])
+
+
+def _grammar_reads_array_elements() -> bool:
+    """The formula grammar pylmp loads knows name[i][j] (an editable install of an older
+    checkout serves its own grammar/ to every worktree)."""
+    from pylmp.script.grammars import grammar_text
+
+    return r"(\[[^\]]*\])?" in grammar_text("expression.lark")
+
+
+def test_global_arrays_in_thermo_and_formulas(lammps, pylmp):
+    if not _grammar_reads_array_elements():
+        pytest.skip("the installed pylmp.grammar predates name[i][j] in formulas")
+    ref, cand = _same_files(lammps, pylmp, ARRAYS, [])
+    assert ref.thermo() == cand.thermo()
+
+
+def test_global_arrays_in_thermo(lammps, pylmp):
+    deck = "\n".join(line for line in ARRAYS.splitlines() if "v_q" not in line
+                      and not line.startswith("variable q"))
+    deck += "\nthermo_style custom step f_ac[1][1] f_ac[2][2] f_ac[3][3] f_a2[2][1] " \
+            "f_a2[5][4] f_ac[10][2]\nthermo_modify format float %.15g\nrun 100\n"
+    ref, cand = _same_files(lammps, pylmp, deck, [])
+    assert ref.thermo() == cand.thermo()
 
 
 def test_pouring_scene_files_identical(lammps, pylmp):
@@ -262,6 +317,15 @@ ERRORS = [
     "fix a all ave/chunk 2 3 10 b vx file",
     "fix a all ave/chunk 2 3 10 b vx adof",
     "fix a all ave/chunk 2 3 10 b vx ave window",
+    "fix a all ave/chunk 2 3 10 b vx\nvariable q equal f_a[1]\nrun 0\nprint $q",
+    "fix a all ave/chunk 2 3 10 b vx\nthermo_style custom step f_a[1][4]\nrun 0",
+]
+ARRAY_ERRORS = [
+    "fix a all ave/chunk 2 3 10 b vx\nvariable q equal f_a[1][5]\nrun 0\nprint $q",
+    "compute k all ke/atom\ncompute r all reduce/chunk b sum c_k c_k\n"
+    "variable q equal c_r[1][3]\nrun 0\nprint $q",
+    "compute k all ke/atom\ncompute r all reduce/chunk b sum c_k\n"
+    "variable q equal c_r[1][1]\nrun 0\nprint $q",
 ]
 
 
@@ -285,4 +349,14 @@ def test_error_texts(tmp_path):
     expected = lammps_errors(decks, tmp_path / "lammps")
     got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
     mismatched = [(body, e, g) for body, e, g in zip(ERRORS, expected, got) if e != g]
+    assert not mismatched, mismatched
+
+
+def test_array_element_error_texts(tmp_path):
+    if not _grammar_reads_array_elements():
+        pytest.skip("the installed pylmp.grammar predates name[i][j] in formulas")
+    decks = [BASE + body for body in ARRAY_ERRORS]
+    expected = lammps_errors(decks, tmp_path / "lammps")
+    got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
+    mismatched = [(body, e, g) for body, e, g in zip(ARRAY_ERRORS, expected, got) if e != g]
     assert not mismatched, mismatched

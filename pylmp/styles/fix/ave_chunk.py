@@ -162,7 +162,6 @@ class FixAveChunk(Fix):
         self.nchunk = 1
         self.size_array_rows = 1
         self._zero_totals(1)
-        self.values_total_set = False
         self.nvalid_last = -1
         self.nvalid = self._nextvalid()
 
@@ -426,7 +425,6 @@ class FixAveChunk(Fix):
                 self.iwindow = 0
                 self.window_limit = True
             self.normcount = self.nwindow if self.window_limit else self.iwindow
-        self.values_total_set = True
         if self.fp is not None:
             self._write(step)
 
@@ -469,12 +467,13 @@ class FixAveChunk(Fix):
 
     # -- outputs -----------------------------------------------------------------------------
     def compute_array(self, i: int, j: int) -> float:
-        if not self.values_total_set:
-            return 0.0
         if i >= self.nchunk:
             return 0.0
-        cchunk = self.cchunk
+        cchunk = self.system.computes.get(self.idchunk)
         if j < self.colextra:
+            # the chunk coordinates exist once the chunks were set up (a run's setup)
+            if cchunk is None or cchunk.coord is None:
+                return 0.0
             if cchunk.compress:
                 if j == 0:
                     return float(cchunk.chunkID[i])
