@@ -15,8 +15,8 @@ import re
 import numpy as np
 
 from ...errors import LammpsError
-from ...hooks import END_OF_STEP
 from ...formatting import fmt, printf_one
+from ...hooks import END_OF_STEP
 from ...numeric import inumeric, numeric
 from ...output import values as variable_values
 from ...output.expand import expand_args
