@@ -47,7 +47,8 @@ variable n1 equal c_b1
 variable n2 equal c_bc
 variable n3 equal c_vv
 thermo_style custom step v_n1 v_n2 v_n3 c_b3r
-dump 1 all custom 10 d.txt id c_b1 c_b1b c_b2 c_b3 c_b3r c_bs c_bs2 c_bc c_bc2 c_ty c_tc c_vv c_vl c_vl2
+dump 1 all custom 10 d.txt id c_b1 c_b1b c_b2 c_b3 c_b3r c_bs c_bs2 c_bc c_bc2 c_ty c_tc c_vv &
+  c_vl c_vl2
 timestep 0.01
 fix 1 all nve/sphere
 run 30
@@ -98,7 +99,8 @@ compute vb all chunk/atom v_hot compress yes discard no
 compute b2 all chunk/atom bin/2d x lower 2 z lower 3 units box compress yes
 fix a1 all ave/chunk 10 5 100 lay vx vz density/number density/mass temp c_ke v_speed file lay.txt
 fix a2 all ave/chunk 25 2 50 cyl mass fz temp norm sample ave running file cyl.txt format %14.7g
-fix a3 all ave/chunk 25 1 50 sph density/number vy norm none ave window 3 file sph.txt title1 "sphere bins" title3 "# cols"
+fix a3 all ave/chunk 25 1 50 sph density/number vy norm none ave window 3 file sph.txt title1 &
+  "sphere bins" title3 "# cols"
 fix a4 hot ave/chunk 10 10 100 typ vx vy temp adof 2 cdof 1 file typ.txt overwrite ave running
 compute typ2 all chunk/atom type
 fix a6 hot ave/chunk 10 5 50 typ2 temp norm sample cdof 2 file typ2.txt
@@ -194,7 +196,8 @@ compute ke all ke/atom
 variable vz atom vz
 compute ra all reduce/chunk lay sum c_ke v_vz
 variable q equal f_ac[2][3]+f_a2[3][1]+c_ra[2][2]*1000+c_ra[3][1]
-thermo_style custom step f_ac[1][1] f_ac[2][2] f_ac[3][3] f_ac[4][4] f_a2[2][1] f_a2[2][2] f_a2[3][3] f_a2[5][4] f_ac[10][2] v_q
+thermo_style custom step f_ac[1][1] f_ac[2][2] f_ac[3][3] f_ac[4][4] f_a2[2][1] f_a2[2][2] &
+  f_a2[3][3] f_a2[5][4] f_ac[10][2] v_q
 thermo_modify format float %.15g
 thermo 50
 run 200
@@ -241,8 +244,7 @@ def test_global_arrays_in_thermo_and_formulas(lammps, pylmp):
 
 
 def test_global_arrays_in_thermo(lammps, pylmp):
-    deck = "\n".join(line for line in ARRAYS.splitlines() if "v_q" not in line
-                      and not line.startswith("variable q"))
+    deck = ARRAYS[:ARRAYS.index("compute ke all ke/atom")]
     deck += "\nthermo_style custom step f_ac[1][1] f_ac[2][2] f_ac[3][3] f_a2[2][1] " \
             "f_a2[5][4] f_ac[10][2]\nthermo_modify format float %.15g\nrun 100\n"
     ref, cand = _same_files(lammps, pylmp, deck, [])

@@ -28,8 +28,10 @@ set type 2 diameter 0.3
 velocity all create 1.0 4928 loop geom
 variable eq equal 1.0/3
 variable a atom "x*y/(z+1) - v_eq*vx^2 + sqrt(radius)*exp(-vy) + sin(id)*cos(type) + atan2(y,x)"
-variable b atom "ternary(x>2, ln(x), log(y+1)) + (x>1 && y<3) + (z>2 || vz>0) + !(vx>0) + round(vx*3) + floor(vy) + ceil(vz) + abs(vx) + asin(vx/10)+acos(vy/10)+tan(vz)"
-variable c atom "mass*v_a + gmask(all) + rmask(box) + count(all) + xcm(all,x) + (type==2)*v_b % 0.7 + ramp(1,2)*id"
+variable b atom "ternary(x>2, ln(x), log(y+1)) + (x>1 && y<3) + (z>2 || vz>0) + !(vx>0) + &
+  round(vx*3) + floor(vy) + ceil(vz) + abs(vx) + asin(vx/10)+acos(vy/10)+tan(vz)"
+variable c atom "mass*v_a + gmask(all) + rmask(box) + count(all) + xcm(all,x) + (type==2)*v_b % &
+  0.7 + ramp(1,2)*id"
 variable d atom "random(0,1,777)*x"
 region half block 0 2 INF INF INF INF
 group big variable c
