@@ -214,7 +214,6 @@ class ComputeChunkAtom(LammpsCompute):
         self.chunk_volume_vec = None
         self.coord = None
         self.chunkID = None
-        self.hash: dict[int, int] = {}
         self.lockfix = None
         self.lockstart = self.lockstop = 0
         self.lockcount = 0
@@ -383,7 +382,7 @@ class ComputeChunkAtom(LammpsCompute):
         self.invoked_ichunk = step
         ichunk, exclude = self.ichunk, self.exclude
         if self.compress:
-            keys = np.array(sorted(self.hash), dtype=np.int64)
+            keys = self.chunkID if self.chunkID is not None else np.zeros(0, np.int64)
             pos = np.searchsorted(keys, ichunk)
             pos_c = np.minimum(pos, max(len(keys) - 1, 0))
             known = (keys[pos_c] == ichunk) if len(keys) else np.zeros(len(ichunk), bool)
@@ -447,10 +446,9 @@ class ComputeChunkAtom(LammpsCompute):
             elif self.limitfirst:
                 self.nchunk = min(self.nchunk, self.limit)
         if self.compress:
-            keys = sorted(set(self.ichunk[~self.exclude].tolist()))
-            self.hash = {k: n + 1 for n, k in enumerate(keys)}
-            self.chunkID = np.array(keys, dtype=np.int64)
-            self.nchunk = len(keys)
+            # the populated original IDs, ascending (LAMMPS's std::map of them)
+            self.chunkID = np.unique(self.ichunk[~self.exclude])
+            self.nchunk = len(self.chunkID)
         if self.limit and not self.binflag and self.compress:
             self.nchunk = min(self.nchunk, self.limit) if self.limitstyle == "max" \
                 else self.limit
