@@ -3,7 +3,12 @@ formulas, ``next``, and the references a formula can make (the evaluation contex
 
 Two ways to read an equal-style variable, as in LAMMPS: ``$a`` and ``v_a`` inside a formula go
 through its text (%.15g, so v_a carries 15 significant digits); ``evaluate(name)`` (used by
-fixes with v_ arguments) returns the full double."""
+fixes with v_ arguments) returns the full double.
+
+Atom-style variables (``atom``) and ``atomfile`` variables give one value per atom:
+``compute_atom(name, groupbit)`` evaluates the formula (pylmp.script.atom_formula) for the
+atoms of a group, 0 for the others, as Variable::compute_atom; the context methods
+``atom_*`` answer the formula's per-atom references."""
 
 from __future__ import annotations
 
