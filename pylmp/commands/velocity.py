@@ -221,7 +221,7 @@ class Velocity:
             if word == "NULL":
                 values.append(None)
             elif word.startswith("v_"):
-                values.append(self._equal_variable(word[2:]))
+                values.append(self._variable(word[2:]))
                 variable_dims.append(d)
             else:
                 values.append(numeric(word) * spacing[d])
@@ -235,15 +235,21 @@ class Velocity:
         for d, value in enumerate(values):
             if value is None:
                 continue
+            if isinstance(value, np.ndarray):   # an atom-style variable: its value per atom
+                value = value[rows]
             if self.opts.sum:
                 v[rows, d] += value
             else:
                 v[rows, d] = value
 
-    def _equal_variable(self, name: str) -> float:
+    def _variable(self, name: str):
+        """An equal-style variable's value, or an atom-style variable's values for every
+        atom (evaluated over the velocity group, as Velocity::set)."""
         variables = getattr(self.lmp, "variables", None)
         if variables is None or not variables.exists(name):
             raise LammpsError("Variable name for velocity set does not exist")
+        if getattr(variables, "is_atom_style", lambda _: False)(name):
+            return variables.compute_atom(name, self.groupbit)
         if not variables.is_equal_style(name):
             raise LammpsError("Variable for velocity set is invalid style")
         return variables.evaluate(name)

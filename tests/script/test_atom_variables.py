@@ -113,6 +113,23 @@ ATOMFILE = """# comment
 """
 
 
+VELOCITY = """atom_style sphere
+region box block 0 4 0 4 0 4
+create_box 2 box
+create_atoms 1 random 30 123 NULL
+create_atoms 2 random 30 321 NULL
+group t2 type 2
+variable vx atom "x*0.5-y"
+variable vz atom "sin(z)"
+variable e equal 0.25
+velocity t2 set v_vx v_e v_vz
+velocity all set NULL v_vx NULL sum yes
+dump 1 all custom 1 d.txt id vx vy vz
+dump_modify 1 format float %.17g
+run 0
+"""
+
+
 def _same_files(lammps, pylmp, deck, names, files=()):
     ref, cand = lammps(deck, files=files), pylmp(deck, files=files)
     assert ref.returncode == 0 and cand.returncode == 0, (ref.stdout[-500:], cand.stdout[-500:])
@@ -135,6 +152,10 @@ def test_random_normal_and_atomfile(lammps, pylmp, tmp_path):
     values = tmp_path / "af.txt"
     values.write_text(ATOMFILE)
     _same_files(lammps, pylmp, RANDOM_AND_FILE, ["d.txt", "d2.txt"], files=[values])
+
+
+def test_velocity_set_with_atom_variables(lammps, pylmp):
+    _same_files(lammps, pylmp, VELOCITY, ["d.txt"])
 
 
 def test_set_addforce_setforce_reduce(lammps, pylmp):
