@@ -22,7 +22,6 @@ from ..errors import LammpsError
 from . import expression as ex
 from .expression import FormulaError
 
-Value = "float | np.ndarray"
 AtomNode = Callable[[object, np.ndarray], object]
 
 # per-atom vectors an atom-style formula names bare (variable.cpp is_atom_vector)

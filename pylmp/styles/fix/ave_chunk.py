@@ -280,9 +280,7 @@ class FixAveChunk(Fix):
     def _allocate(self) -> None:
         self.size_array_rows = self.nchunk
         if self.nchunk > self.maxchunk:
-            old_count, old_values = self.count_total, self.values_total
-            self._zero_totals(self.nchunk)
-            del old_count, old_values   # LAMMPS re-zeroes the totals when they grow
+            self._zero_totals(self.nchunk)   # LAMMPS re-zeroes the totals when they grow
 
     def _per_atom(self, value: _Value) -> np.ndarray:
         system = self.system
