@@ -204,6 +204,35 @@ run 200
 """
 
 
+# reduced units: LAMMPS bins atoms by converting them to box fractions and back, which can
+# move an atom by a rounding; pylmp's atoms take the same round trips (dump and fix paths)
+REDUCED = """units lj
+atom_style sphere
+boundary p p f
+comm_modify vel yes
+region box block 0 8 0 8 0 12 units box
+create_box 2 box
+create_atoms 1 random 150 5151 NULL units box overlap 1.0 maxtry 200
+create_atoms 2 random 80 777 NULL units box overlap 1.0 maxtry 200
+set type 2 diameter 0.8
+velocity all create 2.0 4321 loop geom
+pair_style gran/hooke/history 2000 NULL 50 NULL 0.5 0
+pair_coeff * *
+neighbor 0.3 bin
+fix 1 all nve/sphere
+fix g all gravity 1.0 vector 0 0 -1
+fix w all wall/gran hooke/history 2000 NULL 50 NULL 0.5 0 zplane 0 12
+timestep 0.001
+compute ke all ke/atom
+compute r3 all chunk/atom bin/3d x lower 0.13 y lower 0.21 z lower 0.1 units reduced
+compute r1 all chunk/atom bin/1d z lower 0.07 units reduced
+fix ac all ave/chunk 1 1 1 r1 vz density/number file red.txt
+dump 1 all custom 1 d.txt id x y z c_r3
+dump_modify 1 format float %.17g
+run 40
+"""
+
+
 def _same_files(lammps, pylmp, deck, names):
     ref, cand = lammps(deck), pylmp(deck)
     assert ref.returncode == 0 and cand.returncode == 0, (ref.stdout[-500:], cand.stdout[-500:])
@@ -249,6 +278,10 @@ def test_global_arrays_in_thermo(lammps, pylmp):
             "f_a2[5][4] f_ac[10][2]\nthermo_modify format float %.15g\nrun 100\n"
     ref, cand = _same_files(lammps, pylmp, deck, [])
     assert ref.thermo() == cand.thermo()
+
+
+def test_reduced_units_round_trips(lammps, pylmp):
+    _same_files(lammps, pylmp, REDUCED, ["d.txt", "red.txt"])
 
 
 def test_pouring_scene_files_identical(lammps, pylmp):

@@ -15,6 +15,7 @@ import re
 
 import numpy as np
 
+from ...domain import box_changes, lamda2x, x2lamda
 from ...errors import LammpsError
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
@@ -307,7 +308,8 @@ class ComputeChunkAtom(LammpsCompute):
 
     # -- run setup ---------------------------------------------------------------------------
     def _box_changes(self) -> bool:
-        return any(side in ("s", "m") for sides in self.system.box.boundary for side in sides)
+        """Domain::box_change: shrink-wrapping or a fix that deforms the box."""
+        return box_changes(self.system)
 
     def init(self) -> None:
         super().init()
@@ -624,22 +626,34 @@ class ComputeChunkAtom(LammpsCompute):
             rhi = np.repeat(rhi, self.ncplane)
             self.chunk_volume_vec = (math.pi * rhi * rhi - math.pi * rlo * rlo) * slabthick
 
-    def _coordinate(self, d: int, rows: np.ndarray, single_remap: bool = True) -> np.ndarray:
-        """x[rows, d], wrapped once into the box in a periodic dimension (reduced units in
-        box fractions)."""
+    def _coordinate(self, d: int, rows: np.ndarray) -> np.ndarray:
+        """x[rows, d] (box fractions in reduced units), wrapped once into the box in a
+        periodic dimension."""
         box = self.system.box
-        x = self.system.atoms.x[rows, d].copy()
         if self.scaleflag == "reduced":
-            x = (x - box.lo[d]) * (1.0 / box.prd[d])
+            x = self._lamda[rows, d].copy()
             lo, hi, prd = 0.0, 1.0, 1.0
         else:
+            x = self.system.atoms.x[rows, d].copy()
             lo, hi, prd = box.lo[d], box.hi[d], box.prd[d]
         if box.periodic[d]:
-            below = x < lo
-            x[below] += prd
-            above = x >= hi
-            x[above] -= prd
+            x[x < lo] += prd
+            x[x >= hi] -= prd
         return x
+
+    def _to_lamda(self) -> None:
+        """Reduced units: every atom to box fractions (Domain::x2lamda), as LAMMPS converts
+        the atoms themselves while it bins them."""
+        if self.scaleflag == "reduced":
+            box = self.system.box
+            self._lamda = x2lamda(self.system.atoms.x, box.lo, box.prd)
+
+    def _from_lamda(self) -> None:
+        """Back to box coordinates (Domain::lamda2x): LAMMPS's round trip can move an atom by
+        a rounding, so pylmp's atoms take the same round trip."""
+        if self.scaleflag == "reduced":
+            box = self.system.box
+            self.system.atoms.x[:] = lamda2x(self._lamda, box.lo, box.prd)
 
     def _layer(self, m: int, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Bin index along binning dimension m for the atoms of rows, and which of them the
@@ -666,6 +680,7 @@ class ComputeChunkAtom(LammpsCompute):
         return ibin, drop
 
     def _atom2binxyz(self) -> None:
+        self._to_lamda()
         rows = np.flatnonzero(~self.exclude)
         index = np.zeros(len(rows), dtype=np.int64)
         dropped = np.zeros(len(rows), dtype=bool)
@@ -678,6 +693,7 @@ class ComputeChunkAtom(LammpsCompute):
         self.exclude[rows[dropped]] = True
         keep = ~dropped
         self.ichunk[rows[keep]] = index[keep] + 1
+        self._from_lamda()
 
     def _atom2binsphere(self) -> None:
         box = self.system.box

@@ -185,6 +185,9 @@ class DumpCustom(Dump):
         return [field.word for field in self.fields]
 
     def _values(self, column: Column) -> np.ndarray:
+        derived = getattr(self, "_derived", {}).get(column.word)
+        if derived is not None:
+            return derived
         system = self.system
         if column.source == "atom":
             return attribute(system, column.name)
@@ -201,6 +204,12 @@ class DumpCustom(Dump):
         return data[:, column.index - 1] if column.index else data
 
     def choose(self) -> np.ndarray:
+        # DumpCustom::count: the computes, fixes and variables are evaluated first, then the
+        # atoms chosen and packed (a compute may move atoms: chunk/atom in reduced units)
+        self._derived = {}
+        for column in self.fields + [t[0] for t in self.thresh]:
+            if column.source in ("c", "f", "v") and column.word not in self._derived:
+                self._derived[column.word] = self._values(column)
         chosen = super().choose()
         if self.region_id is not None:
             region = self.system.regions[self.region_id]
@@ -210,7 +219,9 @@ class DumpCustom(Dump):
         return chosen
 
     def pack(self, chosen: np.ndarray) -> list[np.ndarray]:
-        return [self._values(field)[chosen] for field in self.fields]
+        columns = [self._values(field)[chosen] for field in self.fields]
+        self._derived = {}
+        return columns
 
     def line_formats(self) -> list[str]:
         tokens = self.format_line_user.split() if self.format_line_user else None
