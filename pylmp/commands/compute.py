@@ -34,7 +34,7 @@ def create_compute(lmp, args: list[str]):
 def _with_thermo_computes(lmp) -> None:
     """The output schedule (built on first use) creates thermo_temp, thermo_press and
     thermo_pe; LAMMPS has them from the start, before any compute of the deck."""
-    lmp.output
+    lmp.schedule
 
 
 @command("compute")
@@ -50,7 +50,9 @@ def uncompute(lmp, args: list[str]) -> None:
         raise LammpsError("Illegal uncompute command")
     if args[0] not in lmp.system.computes:
         raise LammpsError(f"Could not find compute ID {args[0]} to delete")
-    del lmp.system.computes[args[0]]
+    release = getattr(lmp.system.computes.pop(args[0]), "release", None)
+    if release is not None:   # a compute that added a fix deletes it (compute displace/atom)
+        release()
 
 
 @command("compute_modify")

@@ -204,6 +204,10 @@ def fix_records(lmp) -> list[FixRecord]:
             if per_atom is not None:
                 record.lengths, record.blocks = state.fixed_block(per_atom)
                 record.maxsize = per_atom.shape[1] + 1
+        # a fix whose blocks differ in length per atom gives them whole (fix wall/gran/region)
+        blocks = getattr(fix, "restart_peratom_blocks", None)
+        if blocks is not None and (given := blocks()) is not None:
+            record.lengths, record.blocks, record.maxsize = given
         if record.global_state is not None or record.lengths is not None:
             records.append(record)
     return records
@@ -290,7 +294,7 @@ def restart_bytes(lmp, multiproc: int = 0) -> tuple[bytes, bytes]:
 def write(lmp, path: str) -> None:
     """WriteRestart::write to ``path`` (with '%': the base file and one per-proc file)."""
     system = lmp.system
-    thermo = lmp.output.thermo
+    thermo = lmp.schedule.thermo
     if system.natoms_lost and getattr(thermo, "lostflag", "error") == "error":
         raise LammpsError("Atom count is inconsistent, cannot write restart file")
     multiproc = 1 if "%" in path else 0

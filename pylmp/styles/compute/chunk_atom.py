@@ -219,7 +219,7 @@ class ComputeChunkAtom(LammpsCompute):
         self.lockstart = self.lockstop = 0
         self.lockcount = 0
         self.stored = False   # ids once/nfreq: chunk IDs kept in a per-atom column
-        self._store_name = f"chunk/atom:{compute_id}"
+        self._store_name = self.system.atoms.extra_name(f"compute chunk/atom {compute_id}")
 
     # -- construction helpers ---------------------------------------------------------------
     def _readdim(self, args, i, m):

@@ -57,7 +57,7 @@ class FixAveAtom(Fix):
             raise LammpsError("Inconsistent fix ave/atom nevery/nrepeat/nfreq values")
         self._check_values()
         self.size_peratom_cols = 0 if len(self.values) == 1 else len(self.values)
-        self._column = f"ave/atom:{fix_id}"
+        self._column = self.system.atoms.extra_name(f"fix ave/atom {fix_id}")
         self._sums()[:] = 0.0
         self.irepeat = 0
         self.nvalid_last = -1

@@ -1,13 +1,15 @@
 """fix wall/gran: a frictional wall for granular particles (src/GRANULAR/fix_wall_gran.cpp).
 
     fix ID group wall/gran fstyle Kn Kt gamma_n gamma_t xmu dampflag [limit_damping] &
-        wallstyle args [wiggle dim amplitude period | shear dim vshear]
+        wallstyle args [wiggle dim amplitude period | shear dim vshear] [contacts]
 
 fstyle hooke, hooke/history or hertz/history (LAMMPS's classic models, GranularModel::
 define_classic_model); wallstyle xplane/yplane/zplane lo hi (NULL = no wall on that side) or
-zcylinder radius (axis along z through x = y = 0). The history styles keep a per-atom shear
-displacement that grows and permutes with the atoms, is zeroed when the atom leaves the wall,
-and is not advanced during run setup. The wall's effective mass in a contact is the atom's.
+zcylinder radius (axis along z through x = y = 0); ``contacts`` adds a per-atom array of 8
+columns (1 if touching, the contact's force, the contact point, the radius), cleared every
+step. The history styles keep a per-atom shear displacement that grows and permutes with the
+atoms, is zeroed when the atom leaves the wall, and is not advanced during run setup. The
+wall's effective mass in a contact is the atom's.
 """
 
 from __future__ import annotations
@@ -26,7 +28,9 @@ from ..base import Fix
 from ..pair.gran_common import classic_coefficients
 
 MY_PI = 3.14159265358979323846
+CONTACT_COLS = 8      # the contacts keyword's per-atom array
 BIG = 1.0e20
+REGION = 4            # wallstyle of fix wall/gran/region (FixWallGran's REGION)
 _WALLS = {"xplane": walls.XPLANE, "yplane": walls.YPLANE, "zplane": walls.ZPLANE,
           "zcylinder": walls.ZCYLINDER}
 _AXES = {"x": 0, "y": 1, "z": 2}
@@ -42,8 +46,8 @@ def _illegal() -> LammpsError:
     return LammpsError("Illegal fix wall/gran command")
 
 
-def _not_modelled(what: str) -> LammpsError:
-    return LammpsError(f"Fix wall/gran {what} exists in LAMMPS but is not modelled by pylmp")
+def _not_modelled(what: str, style_name: str = "wall/gran") -> LammpsError:
+    return LammpsError(f"Fix {style_name} {what} exists in LAMMPS but is not modelled by pylmp")
 
 
 @style("fix", "wall/gran")
@@ -57,7 +61,7 @@ class FixWallGran(Fix):
         if self.system.atom_style != "sphere":
             raise LammpsError("Fix wall/gran requires atom attribute omega")
         if args[0] == "granular":
-            raise _not_modelled("model style granular")
+            raise _not_modelled("model style granular", self.style_name)
         i = self._classic_model(args)
         self.limit_damping = i < len(args) and args[i] == "limit_damping"
         if self.limit_damping:
@@ -68,9 +72,20 @@ class FixWallGran(Fix):
         self.omega_wiggle = 2.0 * MY_PI / self.period if self.wiggle else 0.0
         self.time_origin = self.system.ntimestep
         self.use_history = self.tangential_model == walls.TANGENTIAL_CLASSIC
-        self.stores_per_atom = self.use_history
+        self._allocate_history()
+        if self.contacts:
+            # per atom: touching, the contact's force, the contact point, the radius
+            self.peratom_flag = True
+            self.size_peratom_cols = CONTACT_COLS
+            self.peratom_freq = 1
+            self.peratom_name = self.system.atoms.extra_name(f"{self.style_name} {fix_id} contacts")
+            self.system.atoms.add_extra(self.peratom_name, np.float64, CONTACT_COLS)
+        self.stores_per_atom = self.use_history or self.contacts
+
+    def _allocate_history(self) -> None:
+        """One shear history per atom (FixWallGran's history_one)."""
         if self.use_history:
-            self.history_name = f"wall/gran:{fix_id}:{id(self)}"
+            self.history_name = self.system.atoms.extra_name(f"{self.style_name} {self.id} history")
             self.system.atoms.add_extra(self.history_name, np.float64, 3)
         else:
             self.no_history = np.zeros((0, 3))
@@ -128,7 +143,13 @@ class FixWallGran(Fix):
             self.cylradius = numeric(args[i + 1])
             return i + 2
         if word == "region":
-            raise LammpsError("Region option only compatible with fix wall/gran/region")
+            if len(args) < i + 2:
+                raise _illegal()
+            if self.style_name != "wall/gran/region":
+                raise LammpsError("Region option only compatible with fix wall/gran/region")
+            self.wallstyle = REGION
+            self.idregion = args[i + 1]
+            return i + 2
         self.wallstyle = None
         return i
 
@@ -156,8 +177,10 @@ class FixWallGran(Fix):
             self.vshear = numeric(vshear)
             self.wshear = True
 
+        self.contacts = False
+
         def read_contacts(words: Words) -> None:
-            raise _not_modelled("keyword contacts")
+            self.contacts = True
 
         def read_temperature(words: Words) -> None:
             nonlocal wall_temperature
@@ -193,6 +216,8 @@ class FixWallGran(Fix):
             raise LammpsError("Invalid wiggle direction for fix wall/gran")
         if self.wshear and self.wallstyle == self.axis:
             raise LammpsError("Invalid shear direction for fix wall/gran")
+        if (self.wiggle or self.wshear) and self.wallstyle == REGION:
+            raise LammpsError("Cannot wiggle or shear with fix wall/gran/region")
 
     def init(self) -> None:
         self.dt = self.system.dt
@@ -229,9 +254,23 @@ class FixWallGran(Fix):
                                        wlo, whi, self.cylradius, vwall, cylinder_shear,
                                        self.vshear)
         atoms_hit = contacts[0]   # an atom's history row is its own
-        walls.wall_contacts(self.model, *contacts, atoms_hit, history, a.v, a.omega, a.f,
-                            a.torque, a.radius, a.rmass, self.dt, history_update)
+        if not self.contacts:
+            walls.wall_contacts(self.model, *contacts, atoms_hit, history, a.v, a.omega, a.f,
+                                a.torque, a.radius, a.rmass, self.dt, history_update)
+            return
+        peratom = self.compute_peratom()
+        peratom[:] = 0.0
+        atoms, dels, rwalls, vwalls = contacts
+        walls.recorded_wall_contacts(self.model, atoms, dels, np.empty(0), rwalls, vwalls,
+                                     atoms_hit, history, a.x, a.v, a.omega, a.f, a.torque,
+                                     a.radius, a.rmass, self.dt, history_update, peratom)
+
+    def compute_peratom(self) -> np.ndarray:
+        a = self.system.atoms
+        return a.extra[self.peratom_name][: a.n]
 
     def unfix(self) -> None:
         if self.use_history:
             self.system.atoms.extra.pop(self.history_name, None)
+        if self.contacts:
+            self.system.atoms.extra.pop(self.peratom_name, None)

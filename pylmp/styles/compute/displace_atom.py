@@ -1,0 +1,159 @@
+"""compute ID group displace/atom [refresh v_name]: per atom of the group, dx dy dz and |d|
+from its unwrapped position when the compute was defined; 0 for atoms outside the group
+(src/compute_displace_atom.cpp).
+
+LAMMPS keeps the original positions in a fix STORE/ATOM (ID ``<compute ID>_COMPUTE_STORE``)
+the compute adds to the fix list; pylmp adds the same fix (OriginalPositions), so restart
+files carry the positions where LAMMPS's do and a compute defined again with the same ID
+after read_restart takes them back.
+
+``refresh`` names an atom-style variable (checked as LAMMPS checks it); LAMMPS acts on it
+only when a dump's ``dump_modify refresh c_ID`` resets the original positions of the atoms
+where it is nonzero, and pylmp's dumps refuse dump_modify refresh, so here too the keyword
+changes nothing.
+
+An atom created later (fix pour, create_atoms, read_data add) takes its position at creation
+as its origin (ComputeDisplaceAtom::set_arrays through Modify::create_attribute): pylmp's
+fix sees such atoms at the pre_neighbor hook of the step that made them (fix pour inserts
+in pre_exchange and forces a rebuild) and, between runs, when the compute is next invoked;
+atoms did not move since they were made either way."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...errors import LammpsError
+from ...hooks import PRE_NEIGHBOR
+from ...output import values
+from ...registry import style
+from ...restart import fixstate
+from ..base import Fix
+from .common import LammpsCompute
+
+
+class OriginalPositions(Fix):
+    """fix ID_COMPUTE_STORE group STORE/ATOM 3 0 0 1 of compute displace/atom: each atom's
+    original unwrapped position in a per-atom column, kept in restart files; ``known`` marks
+    the atoms given one. LAMMPS's fix joins no hook; pylmp's joins pre_neighbor to give atoms
+    created during a run their origin on the step they appear."""
+
+    style_name = "STORE/ATOM"
+    hooks = (PRE_NEIGHBOR,)
+
+    def __init__(self, lmp, fix_id, group):
+        super().__init__(lmp, fix_id, group, ["3", "0", "0", "1"])
+        atoms = self.system.atoms
+        self.column = fix_id
+        self.known_column = fix_id + ":known"
+        atoms.add_extra(self.column, np.float64, 3)[:] = 0.0
+        atoms.add_extra(self.known_column, np.bool_)[:] = True
+        self.restored = False
+
+    def arrays(self):
+        atoms = self.system.atoms
+        return (atoms.extra[self.column][: atoms.n],
+                atoms.extra[self.known_column][: atoms.n])
+
+    def originate_new_atoms(self) -> None:
+        """ComputeDisplaceAtom::set_arrays for the atoms created since the last look: the
+        origin is the position as made (not unwrapped: a new atom has no image count)."""
+        original, known = self.arrays()
+        if known.all():
+            return
+        new = ~known
+        original[new] = self.system.atoms.x[new]
+        known[new] = True
+
+    def setup_pre_neighbor(self) -> None:
+        self.originate_new_atoms()
+
+    def pre_neighbor(self) -> None:
+        self.originate_new_atoms()
+
+    def restart_peratom_values(self) -> np.ndarray:
+        return self.arrays()[0].copy()
+
+    def restart_peratom_restore(self, stored: np.ndarray) -> None:
+        self.arrays()[0][:] = stored
+        self.restored = True
+
+    def unfix(self) -> None:
+        self.system.atoms.extra.pop(self.column, None)
+        self.system.atoms.extra.pop(self.known_column, None)
+
+
+@style("compute", "displace/atom")
+class ComputeDisplaceAtom(LammpsCompute):
+    peratom_flag = True
+    size_peratom_cols = 4
+
+    def __init__(self, lmp, compute_id, group, args):
+        super().__init__(lmp, compute_id, group, args)
+        self.refresh_var: str | None = None
+        iarg = 0
+        while iarg < len(args):
+            if args[iarg] == "refresh":
+                if iarg + 2 > len(args):
+                    raise LammpsError("Illegal compute displace/atom command")
+                self.refresh_var = args[iarg + 1]
+                iarg += 2
+            else:
+                raise LammpsError("Illegal compute displace/atom command")
+        if self.refresh_var is not None:
+            if not values.variable_exists(lmp, self.refresh_var):
+                raise LammpsError("Variable name for compute displace/atom does not exist")
+            if not values.variable_is_atom_style(lmp, self.refresh_var):
+                raise LammpsError("Compute displace/atom variable is not atom-style variable")
+        # Modify::add_fix, then the positions unless the restart file gave them
+        system = self.system
+        self.store = OriginalPositions(lmp, f"{compute_id}_COMPUTE_STORE", group)
+        system.fixes.append(self.store)
+        fixstate.fix_added(lmp, self.store)
+        if not self.store.restored:
+            original, _ = self.store.arrays()
+            inside = (system.atoms.mask & self.groupbit) != 0
+            original[inside] = self._unwrapped()[inside]
+
+    def _unwrapped(self) -> np.ndarray:
+        """Domain::unmap for an orthogonal box: x + image * prd."""
+        atoms = self.system.atoms
+        prd = self.system.box.prd
+        return atoms.x + atoms.image.astype(np.float64) * prd
+
+    def _store(self):
+        return self.store.arrays()
+
+    def release(self) -> None:
+        """uncompute: the compute deletes its fix (~ComputeDisplaceAtom)."""
+        if self.store in self.system.fixes:
+            self.store.unfix()
+            self.system.fixes.remove(self.store)
+
+    def init(self) -> None:
+        super().init()
+        if self.system.find_fix(self.store.id) is not self.store:
+            raise LammpsError(
+                f"Could not find compute displace/atom fix with ID {self.store.id}")
+        if self.refresh_var is not None and not values.variable_exists(self.lmp,
+                                                                        self.refresh_var):
+            raise LammpsError("Variable name for compute displace/atom does not exist")
+
+    def compute_peratom(self) -> np.ndarray:
+        system = self.system
+        self.invoked_peratom = system.ntimestep
+        original, known = self._store()
+        if not known.all():
+            if system.run_state is not None:
+                raise LammpsError(
+                    f"Internal error: compute displace/atom {self.id} found atoms created "
+                    "during a step that did not rebuild the neighbor lists")
+            self.store.originate_new_atoms()   # made between runs: still where they were made
+        atoms = system.atoms
+        d = self._unwrapped() - original
+        out = np.zeros((atoms.n, 4))
+        inside = (atoms.mask & self.groupbit) != 0
+        out[inside, :3] = d[inside]
+        dd = d[inside]
+        out[inside, 3] = np.sqrt(dd[:, 0] * dd[:, 0] + dd[:, 1] * dd[:, 1]
+                                 + dd[:, 2] * dd[:, 2])
+        return out
