@@ -36,8 +36,12 @@ class ComputeReduceRegion(ComputeReduce):
         return np.where(inside, atoms.mask, 0).astype(atoms.mask.dtype)
 
     def _one(self, m: int) -> tuple[float, int]:
+        if self.local_inputs:   # local rows belong to no atom: no region test
+            return super()._one(m)
         return sums.combine(self._column(self.inputs[m]), self._mask(), self.groupbit,
                             self.mode)
 
-    def _count(self) -> int:
+    def _count(self, m: int = 0) -> int:
+        if self.local_inputs:
+            return super()._count(m)
         return sums.count_group(self._mask(), self.groupbit)
