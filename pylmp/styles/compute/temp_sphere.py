@@ -9,10 +9,10 @@ from __future__ import annotations
 import numpy as np
 
 from ...arguments import Words, options
+from ...engine.jit import kernel
 from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute, degrees_of_freedom_of_fixes
-from ...engine.jit import kernel
 
 INERTIA = 0.4
 
@@ -122,6 +122,10 @@ class ComputeTempSphere(LammpsCompute):
             self.tbias = bias
             bias.init()
             bias.setup()
+
+    def velocity_bias(self):
+        """remove_bias passes to the bias compute: its per-atom velocity bias."""
+        return self.tbias.velocity_bias()
 
     def setup(self) -> None:
         self.dynamic = bool(self.dynamic_user or self.group in self.system.groups.dynamic)
