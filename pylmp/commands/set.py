@@ -82,15 +82,47 @@ def _selector(lmp, style: str, ident: str) -> Callable[[], np.ndarray]:
     raise LammpsError(f"Unknown set or fix set command style: {style}")
 
 
-def _value(lmp, word: str) -> float:
-    """A number; atom-style variables (v_name) are what LAMMPS accepts here, and pylmp's
-    variables are never atom-style."""
+class _AtomVariable:
+    """v_name as a set value: an atom-style variable, evaluated for each atom when its
+    keyword is applied (after the keywords before it)."""
+
+    def __init__(self, lmp, name: str):
+        self.lmp = lmp
+        self.name = name
+
+    def at(self, rows: np.ndarray) -> np.ndarray:
+        return self.lmp.variables.compute_atom(self.name, 1)[rows]
+
+
+def _value(lmp, word: str):
+    """A number, or an atom-style variable (v_name) evaluated per atom at apply time."""
     if word.startswith("v_"):
         variables = getattr(lmp, "variables", None)
         if variables is None or not variables.exists(word[2:]):
             raise LammpsError(f"Variable name {word} for set command does not exist")
-        raise LammpsError(f"Variable {word} for set command is invalid style")
+        if not variables.is_atom_style(word[2:]):
+            raise LammpsError(f"Variable {word} for set command is invalid style")
+        return _AtomVariable(lmp, word[2:])
     return numeric(word)
+
+
+def _at(value, rows: np.ndarray):
+    return value.at(rows) if isinstance(value, _AtomVariable) else value
+
+
+def _check(value, rows: np.ndarray, bad, message):
+    """The value for these rows, with LAMMPS's per-value check (message(v) for the first
+    value that fails)."""
+    v = _at(value, rows)
+    arr = np.atleast_1d(v)
+    failing = bad(arr)
+    if np.any(failing):
+        raise LammpsError(message(arr[np.argmax(failing)]))
+    return v
+
+
+def _constant(value) -> bool:
+    return not isinstance(value, _AtomVariable)
 
 
 # A keyword's reader takes its values from the words and returns what it does to the chosen
@@ -104,6 +136,8 @@ def _type(lmp, words: Words, key: str) -> Apply:
     words.need(1, f"set {key}")
     if words.peek().startswith("v_"):
         _value(lmp, words.peek())
+        raise LammpsError("Set type with an atom-style variable exists in LAMMPS but is not "
+                          "modelled by pylmp")
     itype = words.int()
     if itype <= 0 or itype > atoms.ntypes:
         raise LammpsError("Invalid atom type in set command")
@@ -138,11 +172,14 @@ def _type_fraction(lmp, words: Words, key: str) -> Apply:
 def _mass(lmp, words: Words, key: str) -> Apply:
     atoms = lmp.system.atoms
     mass = _value(lmp, words.word(f"set {key}"))
-    if mass <= 0.0:
-        raise LammpsError(f"Invalid mass {fmt(mass)} in set command")
+
+    def message(m):
+        return f"Invalid mass {fmt(float(m))} in set command"
+    if _constant(mass) and mass <= 0.0:
+        raise LammpsError(message(mass))
 
     def apply_mass(rows):
-        atoms.rmass[rows] = mass
+        atoms.rmass[rows] = _check(mass, rows, lambda m: m <= 0.0, message)
     return apply_mass
 
 
@@ -150,7 +187,7 @@ def _density(lmp, words: Words, key: str) -> Apply:
     system = lmp.system
     atoms = system.atoms
     density = _value(lmp, words.word(f"set {key}"))
-    if density <= 0.0:
+    if _constant(density) and density <= 0.0:
         raise LammpsError("Invalid density in set command")
     disc = key == "density/disc"
     if disc and system.dimension != 2:
@@ -158,23 +195,28 @@ def _density(lmp, words: Words, key: str) -> Apply:
 
     def apply_density(rows):
         # a sphere (or a disc) of the atom's radius; a point particle gets the value
+        value = _check(density, rows, lambda d: d <= 0.0,
+                       lambda d: "Invalid density in set command")
         r = atoms.radius[rows]
         if disc:
-            solid = math.pi * r * r * density
+            solid = math.pi * r * r * value
         else:
-            solid = FOUR_THIRDS_PI * r * r * r * density
-        atoms.rmass[rows] = np.where(r > 0.0, solid, density)
+            solid = FOUR_THIRDS_PI * r * r * r * value
+        atoms.rmass[rows] = np.where(r > 0.0, solid, value)
     return apply_density
 
 
 def _diameter(lmp, words: Words, key: str) -> Apply:
     atoms = lmp.system.atoms
     diameter = _value(lmp, words.word(f"set {key}"))
-    if diameter < 0.0:
-        raise LammpsError("Invalid diameter value diameter in set command")
+
+    def message(d):
+        return "Invalid diameter value diameter in set command"
+    if _constant(diameter) and diameter < 0.0:
+        raise LammpsError(message(diameter))
 
     def apply_diameter(rows):
-        atoms.radius[rows] = 0.5 * diameter
+        atoms.radius[rows] = 0.5 * _check(diameter, rows, lambda d: d < 0.0, message)
     return apply_diameter
 
 
@@ -183,7 +225,8 @@ def _omega(lmp, words: Words, key: str) -> Apply:
     w = [_value(lmp, word) for word in words.take(3, f"set {key}")]
 
     def apply_omega(rows):
-        atoms.omega[rows] = w
+        for d, value in enumerate(w):
+            atoms.omega[rows, d] = _at(value, rows)
     return apply_omega
 
 
@@ -194,7 +237,7 @@ def _component(lmp, words: Words, key: str) -> Apply:
     dim = "xyz".index(key[-1])
 
     def apply_component(rows):
-        column[rows, dim] = value
+        column[rows, dim] = _at(value, rows)
     return apply_component
 
 
@@ -211,6 +254,8 @@ def _image(lmp, words: Words, key: str) -> Apply:
             if not periodic:
                 raise LammpsError("Cannot set variable image flag for non-periodic dimension")
             _value(lmp, word)
+            raise LammpsError("Set image with an atom-style variable exists in LAMMPS but is "
+                              "not modelled by pylmp")
         flag = inumeric(word)
         if flag and not periodic:
             raise LammpsError("Cannot set non-zero image flag for non-periodic dimension")

@@ -240,7 +240,8 @@ class Thermo:
             if index1 > 0 and index2 == 0:
                 if not compute.vector_flag:
                     raise LammpsError(f"Thermo custom compute {name} does not compute a vector")
-                if index1 > compute.size_vector:
+                if index1 > compute.size_vector and \
+                        not getattr(compute, "size_vector_variable", False):
                     raise LammpsError(f"Thermo custom compute {name} vector is accessed "
                                       "out-of-range" + more_info(20))
             if index2 > 0:
@@ -262,7 +263,9 @@ class Thermo:
             if index2 > 0:
                 if not fix.array_flag:
                     raise LammpsError(f"Thermo custom fix {name} does not compute an array")
-                if index1 > fix.size_array_rows or index2 > fix.size_array_cols:
+                rows_fixed = not getattr(fix, "size_array_rows_variable", False)
+                if (rows_fixed and index1 > fix.size_array_rows) or \
+                        index2 > fix.size_array_cols:
                     raise LammpsError(f"Thermo custom fix {name} array is accessed "
                                       "out-of-range" + more_info(20))
             self.fix_ids.append(name)
@@ -571,6 +574,8 @@ class Thermo:
             if self.normflag and compute.extscalar:
                 value /= self.natoms
             return value
+        if field.index1 > len(result):   # a variable-length vector shorter now
+            raise LammpsError("Thermo compute vector is accessed out-of-range" + more_info(20))
         value = float(result[field.index1 - 1])
         if self.normflag and compute.extvector:
             value /= self.natoms
