@@ -19,7 +19,8 @@ from ..formatting import fmt, fmt_general
 from ..numeric import inumeric, numeric
 from ..registry import command
 from ..restart.format import write_atomic
-from .box import PROCESSOR_GRID, check_2d_periodic_z, define_box, require_sphere
+from .box import (PROCESSOR_GRID, box_message, check_2d_periodic_z, define_box,
+                  require_sphere)
 from .create_atoms import remap
 
 LAMMPS_VERSION = "22 Jul 2025"
@@ -82,25 +83,32 @@ _NOT_IN_SPHERE = {"bond": "bonds", "angle": "angles", "dihedral": "dihedrals",
 
 
 def _unknown_read_data_keyword(key: str) -> LammpsError:
-    if key == "shift":
-        return LammpsError("Cannot use read_data shift without add keyword")
     for kind, plural in _NOT_IN_SPHERE.items():
         if key in (f"extra/{kind}/types", f"extra/{kind}/per/atom"):
             return LammpsError(f"No {plural} allowed with atom style sphere")
     if key == "extra/special/per/atom":
         return LammpsError("No bonded interactions allowed with atom style sphere")
-    if key in ("add", "offset", "fix"):
+    if key == "fix":
         return LammpsError(f"Read_data keyword {key} exists in LAMMPS but is not modelled by pylmp")
     return LammpsError(f"Unknown read_data keyword {key}")
 
 
+MAXTAGINT = 2**31 - 1
+ADD_MODES = ("append", "merge")
+
+
 @command("read_data")
 def read_data(lmp, args: list[str]) -> None:
+    """read_data file [add append|merge|N] [offset toff boff aoff doff ioff] [shift Sx Sy Sz]
+    [nocoeff] [extra/atom/types N] [group G] (src/read_data.cpp ReadData::command): with add,
+    the atoms join the existing ones, the box becomes the union of the old box and the file's
+    box + shift, atom IDs are offset (append: by the largest existing ID) and types by toff."""
     if not args:
         raise missing("read_data")
     system = lmp.system
     start = time.perf_counter()
-    settings = {"coeffs": True, "group_bit": 0, "extra_types": 0}
+    settings = {"coeffs": True, "group_bit": 0, "extra_types": 0, "add": None,
+                "id_offset": 0, "toffset": None, "shift": None}
 
     def read_nocoeff(words: Words) -> None:
         settings["coeffs"] = False
@@ -114,48 +122,92 @@ def read_data(lmp, args: list[str]) -> None:
             raise LammpsError(f"Illegal read_data extra/atom/types value {extra_types}")
         settings["extra_types"] = extra_types
 
+    def read_add(words: Words) -> None:
+        mode = words.word("read_data add")
+        if mode in ADD_MODES:
+            settings["add"] = mode
+            return
+        offset = inumeric(mode)
+        if offset > MAXTAGINT:
+            raise LammpsError(f"Read data add IDoffset {offset} is too big")
+        settings["add"] = "value"
+        settings["id_offset"] = offset
+
+    def read_offset(words: Words) -> None:
+        words.need(5, "read_data offset")
+        offsets = [words.int() for _ in range(5)]
+        if min(offsets) < 0:
+            raise LammpsError("Illegal read_data offset value(s)")
+        settings["toffset"] = offsets[0]   # the other four offset topology this style lacks
+
+    def read_shift(words: Words) -> None:
+        words.need(3, "read_data shift")
+        shift = [words.float() for _ in range(3)]
+        if system.dimension == 2 and shift[2] != 0.0:
+            raise LammpsError("Non-zero read_data shift z value for 2d simulation not allowed")
+        settings["shift"] = shift
+
     options(Words(args, "read_data", pos=1),
-            {"nocoeff": read_nocoeff, "group": read_group, "extra/atom/types": read_extra_types},
+            {"nocoeff": read_nocoeff, "group": read_group, "extra/atom/types": read_extra_types,
+             "add": read_add, "offset": read_offset, "shift": read_shift},
             _unknown_read_data_keyword)
     coeffs, group_bit, extra_types = (
         settings["coeffs"], settings["group_bit"], settings["extra_types"])
+    add, shift = settings["add"], settings["shift"]
     check_2d_periodic_z(system)
-    if system.box.defined:
+    if system.box.defined and add is None:
         raise LammpsError(
             "Cannot use read_data without add keyword after simulation box is defined")
+    if not system.box.defined and add is not None:
+        raise LammpsError("Cannot use read_data add before simulation box is defined")
+    if settings["toffset"] is not None and add is None:
+        raise LammpsError("Cannot use read_data offset without add keyword")
+    if shift is not None and add is None:
+        raise LammpsError("Cannot use read_data shift without add keyword")
+    if add is not None and extra_types:
+        raise LammpsError("Cannot use any read_data extra/*/types keyword with add keyword")
     reader = _Reader(args[0])
     require_sphere(system, "Read_data")
-    system.ntimestep = 0
+    atoms = system.atoms
+    id_offset = atoms.max_id() if add == "append" and atoms.n else settings["id_offset"]
+    toffset = settings["toffset"] or 0
+    if add is None:
+        system.ntimestep = 0
     lmp.out.message("Reading data file ...")
     header = _header(reader)
-    ntypes = header["ntypes"] + extra_types
     lo, hi = header["lo"], header["hi"]
-    if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
-        raise LammpsError("Read_data zlo/zhi for 2d simulation must straddle 0.0")
-    define_box(lmp, lo, hi, ntypes, "  ")
+    if add is None:
+        ntypes = header["ntypes"] + extra_types
+        if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
+            raise LammpsError("Read_data zlo/zhi for 2d simulation must straddle 0.0")
+        define_box(lmp, lo, hi, ntypes, "  ")
+    else:
+        _grow_box(lmp, lo, hi, shift or [0.0, 0.0, 0.0])
     lmp.out.message(PROCESSOR_GRID)
 
     natoms = header["natoms"]
-    first = system.atoms.n
+    first = atoms.n
     atoms_read = False
     section, hint = header["keyword"]
     while section:
         if section == "Atoms":
             atoms_read = True
             lmp.out.message("  reading atoms ...")
-            _atoms(lmp, reader.take(natoms), natoms)
+            _atoms(lmp, reader.take(natoms), natoms, id_offset, toffset, shift)
         elif section == "Velocities":
             if not atoms_read:
                 raise LammpsError("Must read Atoms before Velocities")
             lmp.out.message("  reading velocities ...")
-            _velocities(lmp, reader.take(natoms), natoms)
+            _velocities(lmp, reader.take(natoms), natoms, id_offset)
         elif section == "Masses":
             raise LammpsError("Cannot set mass for atom style sphere")
         elif section in ("Pair Coeffs", "PairIJ Coeffs"):
-            count = ntypes if section == "Pair Coeffs" else ntypes * (ntypes + 1) // 2
+            # as many lines as the file's own atom types (ReadData::ntypes)
+            nfile = header["ntypes"]
+            count = nfile if section == "Pair Coeffs" else nfile * (nfile + 1) // 2
             lines = reader.take(count)
             if coeffs:
-                _pair_coeffs(lmp, section, lines)
+                _pair_coeffs(lmp, section, lines, toffset)
         elif section in ("Ellipsoids", "Lines", "Triangles", "Bodies"):
             raise LammpsError(f"Invalid data file section: {section}")
         elif section in ("Bonds", "Angles", "Dihedrals", "Impropers") or section.endswith(
@@ -170,10 +222,27 @@ def read_data(lmp, args: list[str]) -> None:
     if natoms > 0 and not atoms_read:
         raise LammpsError("No valid atoms found in data file")
     if group_bit:
-        system.atoms.mask[first:] |= group_bit
+        atoms.mask[first:] |= group_bit
     if domain.shrink_wrapped(system):
         domain.reset_box(system)
     lmp.out.message(f"  read_data CPU = {time.perf_counter() - start:.3f} seconds")
+
+
+def _grow_box(lmp, lo, hi, shift) -> None:
+    """read_data add: the box becomes the union of the existing box and the file's box moved
+    by shift. LAMMPS warns about image flags whenever the box changes (its check of the
+    flags never clears the flag it starts with)."""
+    system = lmp.system
+    box = system.box
+    old_lo, old_hi = box.lo.copy(), box.hi.copy()
+    new_lo = [min(float(box.lo[d]), lo[d] + shift[d]) for d in range(3)]
+    new_hi = [max(float(box.hi[d]), hi[d] + shift[d]) for d in range(3)]
+    if any(new_lo[d] != old_lo[d] or new_hi[d] != old_hi[d] for d in range(3)):
+        lmp.out.warning("Non-zero image flags with growing box can produce bad coordinates")
+    box.lo = np.array(new_lo)
+    box.hi = np.array(new_hi)
+    lmp.out.message(box_message("  ", system))
+    domain.set_initial_box(system)
 
 
 def _header(reader: _Reader) -> dict:
@@ -227,9 +296,11 @@ def _header(reader: _Reader) -> dict:
     return info
 
 
-def _atoms(lmp, lines: list[str], natoms: int) -> None:
+def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int = 0,
+           shift=None) -> None:
     """Atom::data_atoms + AtomVecSphere::data_atom_post: id type diameter density x y z
-    [ix iy iz]; coordinates wrapped into periodic dimensions with their image flags."""
+    [ix iy iz]; coordinates moved by read_data's shift, then wrapped into periodic dimensions
+    with their image flags; IDs and types offset as read_data add and offset ask."""
     system = lmp.system
     box = system.box
     location = "Atoms section of data file"
@@ -267,13 +338,16 @@ def _atoms(lmp, lines: list[str], natoms: int) -> None:
                     reset_image[d] = True
                     image[d] = 0
         x = [numeric(w) for w in values[4:7]]
+        if shift is not None:
+            x = [x[d] + shift[d] for d in range(3)]
         x, image = remap(box, x, image)
         if not all(sublo[d] <= x[d] < subhi[d] for d in range(3)):
             continue
         atom_id = inumeric(values[0])
         if atom_id <= 0:
             raise LammpsError(f"Invalid atom ID {atom_id} in line {number} of {location}")
-        itype = inumeric(values[1])
+        atom_id += id_offset
+        itype = inumeric(values[1]) + toffset
         if itype < 1 or itype > system.atoms.ntypes:
             raise LammpsError(f"Invalid atom type {itype} in {location}: {line.strip()}")
         radius = 0.5 * numeric(values[2])
@@ -301,13 +375,16 @@ def _atoms(lmp, lines: list[str], natoms: int) -> None:
     lmp.out.message(f"  {atoms.n - n_before} atoms")
     if atoms.n - n_before != natoms:
         raise LammpsError("Did not assign all atoms correctly")
-    if len(np.unique(atoms.id)) != atoms.n:
+    # Atom::tag_check: IDs repeat when the largest is below the count (read_data add merge
+    # may repeat IDs without reaching that)
+    if atoms.max_id() < atoms.n:
         raise LammpsError("Duplicate atom IDs exist")
 
 
-def _velocities(lmp, lines: list[str], natoms: int) -> None:
+def _velocities(lmp, lines: list[str], natoms: int, id_offset: int = 0) -> None:
     atoms = lmp.system.atoms
-    where = atoms.index_of_ids()
+    # Atom::map_set: an ID that repeats maps to its first row
+    where = {int(t): i for i, t in reversed(list(enumerate(atoms.id)))}
     max_id = atoms.max_id()
     for line in lines:
         values = line.split("#", 1)[0].split()
@@ -316,7 +393,7 @@ def _velocities(lmp, lines: list[str], natoms: int) -> None:
         if len(values) != VELOCITY_COLUMNS:
             raise LammpsError(
                 f"Incorrect format in Velocities section of data file: {line.strip()}")
-        atom_id = inumeric(values[0])
+        atom_id = inumeric(values[0]) + id_offset
         if atom_id <= 0 or atom_id > max_id:
             raise LammpsError(
                 f"Invalid atom ID {atom_id} in Velocities section of data file: {line}")
@@ -327,8 +404,9 @@ def _velocities(lmp, lines: list[str], natoms: int) -> None:
     lmp.out.message(f"  {natoms} velocities")
 
 
-def _pair_coeffs(lmp, section: str, lines: list[str]) -> None:
-    """Each line's coefficients go to the pair style's coeff, as a pair_coeff command."""
+def _pair_coeffs(lmp, section: str, lines: list[str], toffset: int = 0) -> None:
+    """Each line's coefficients go to the pair style's coeff, as a pair_coeff command (type
+    numbers moved by read_data's type offset)."""
     pair = lmp.system.pair
     if pair is None:
         raise LammpsError(f"Must define pair_style before {section}")
@@ -336,6 +414,9 @@ def _pair_coeffs(lmp, section: str, lines: list[str]) -> None:
         words = line.split("#", 1)[0].split()
         if not words:
             continue
+        ntype_words = 1 if section == "Pair Coeffs" else 2
+        if toffset:
+            words[:ntype_words] = [str(inumeric(w) + toffset) for w in words[:ntype_words]]
         if section == "Pair Coeffs":
             pair.coeff([words[0], words[0]] + words[1:])
         else:
