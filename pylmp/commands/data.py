@@ -19,7 +19,13 @@ from ..formatting import fmt, fmt_general
 from ..numeric import inumeric, numeric
 from ..registry import command
 from ..restart.format import write_atomic
-from .box import PROCESSOR_GRID, box_message, check_2d_periodic_z, define_box, require_sphere
+from .box import (
+    PROCESSOR_GRID,
+    box_message,
+    check_2d_periodic_z,
+    define_box,
+    require_sphere,
+)
 from .create_atoms import remap
 
 LAMMPS_VERSION = "22 Jul 2025"
