@@ -110,20 +110,27 @@ class NeighList:
 
 
 class ListRequest:
-    """A neighbor list some style asks for (NeighRequest): what the info block reports."""
+    """A neighbor list some style asks for (NeighRequest): what the info block reports.
+    ``skip``: a skip list (a hybrid sub-style's), built from request ``skip_from``;
+    ``cut``: a custom cutoff as the info block shows it."""
 
     def __init__(self, requestor, kind: str, name: str, occasional: bool, history: bool,
-                 size: bool):
+                 size: bool, skip: bool = False, cut: str | None = None):
         self.requestor = requestor
         self.kind = kind
         self.name = name
         self.occasional = occasional
         self.history = history
         self.size = size
+        self.skip = skip
+        self.cut = cut
+        self.skip_from: int | None = None
 
     def same_as(self, other: "ListRequest") -> bool:
         return (self.requestor is other.requestor and self.occasional == other.occasional
-                and self.history == other.history and self.size == other.size)
+                and self.history == other.history and self.size == other.size
+                and self.skip == other.skip and self.cut == other.cut
+                and self.skip_from == other.skip_from)
 
 
 class Neighbor:
@@ -205,13 +212,31 @@ class Neighbor:
         system = self.lmp.system
         pair = system.pair
         requests = []
-        if pair is not None:
+        if pair is not None and hasattr(pair, "list_requests"):
+            for sub, name, history, skip, cut in pair.list_requests():
+                requests.append(ListRequest(sub, "pair", name, False, history, True, skip, cut))
+        elif pair is not None:
             requests.append(ListRequest(pair, "pair", pair.name_given, False, pair.history,
                                         True))
         for compute in system.computes.values():
             if getattr(compute, "neighbor_request", False):
+                if hasattr(pair, "list_requests"):
+                    raise LammpsError(f"Compute {compute.style_name} with pair_style hybrid "
+                                      "exists in LAMMPS but is not modelled by pylmp")
                 requests.append(ListRequest(compute, "compute", compute.style_name, True,
                                             False, pair is not None))
+        # Neighbor::morph_skip: each skip list is built from a parent list of the same kind,
+        # added as "neighbor class addition"; the parents come in the order the skip lists
+        # are met from the last request back
+        parents: dict[bool, int] = {}
+        for req in reversed(requests[:]):
+            if not req.skip:
+                continue
+            if req.history not in parents:
+                parents[req.history] = len(requests)
+                requests.append(ListRequest(self, "neighbor", "class addition", False,
+                                            req.history, req.size))
+            req.skip_from = parents[req.history]
         return requests
 
     def _same_report(self, report) -> bool:
@@ -247,7 +272,9 @@ class Neighbor:
         for k, req in enumerate(self.requests):
             head = f"  ({k + 1}) {req.kind} {req.name}, "
             head += "occasional" if req.occasional else "perpetual"
-            if copies[k] is not None:
+            if req.skip_from is not None:
+                head += f", skip from ({req.skip_from + 1})"
+            elif copies[k] is not None:
                 head += f", copy from ({copies[k] + 1})"
             lines.append(head)
             attrs = ["half", "newton on" if newton else "newton off"]
@@ -257,8 +284,13 @@ class Neighbor:
                 attrs.append("history")
             if omp:
                 attrs.append("omp")
+            if req.cut is not None:
+                attrs.append(f"cut {req.cut}")
             lines.append("      attributes: " + ", ".join(attrs))
-            if copies[k] is not None:
+            if req.skip_from is not None:
+                build = f"skip/half{'/size' if req.size else ''}"
+                stencil, binning = "none", "none"
+            elif copies[k] is not None:
                 build, stencil, binning = "copy", "none", "none"
             elif s.style == "nsq":
                 build = f"half/{'size/' if req.size else ''}nsq/{newton_word}"
@@ -274,20 +306,31 @@ class Neighbor:
         return "\n".join(lines)
 
     def _copy_sources(self) -> list:
-        """Neighbor::morph_copy_trim: a list identical to an earlier perpetual list without
-        history (or any perpetual one, for an occasional list) is a copy of it."""
+        """Neighbor::morph_copy_trim: an occasional list identical to a perpetual list
+        without history is a copy of it; of two identical perpetual lists (hybrid
+        sub-styles') the first is a copy of the second. Skip lists and their parents are
+        never copies."""
         sources = []
         for k, req in enumerate(self.requests):
             source = None
-            if not req.history:
-                for j, other in enumerate(self.requests):
-                    if j == k or other.occasional or other.history or other.size != req.size:
-                        continue
-                    if req.occasional or j < k:
-                        source = j
-                        break
+            if req.skip or req.kind == "neighbor":
+                pass
+            elif req.occasional:
+                if not req.history:
+                    source = next((j for j, other in enumerate(self.requests)
+                                   if j != k and not other.occasional and not other.history
+                                   and not other.skip and other.kind != "neighbor"
+                                   and other.size == req.size), None)
+            else:
+                source = next((j for j in range(k + 1, len(self.requests))
+                               if self._identical(req, self.requests[j])), None)
             sources.append(source)
         return sources
+
+    @staticmethod
+    def _identical(a: ListRequest, b: ListRequest) -> bool:
+        return (not b.occasional and not b.skip and b.kind == a.kind
+                and b.history == a.history and b.size == a.size and b.cut == a.cut)
 
     def binsize(self) -> float:
         """NBinStandard's target bin size: neigh_modify binsize, else half the cutoff (the box

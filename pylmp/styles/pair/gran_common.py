@@ -136,8 +136,7 @@ class GranularPair(Pair):
         """Pair::init + init_style + init_one: coefficients set, atoms carry what contacts
         need, frozen group, and per type pair the cutoff = sum of the largest radii of
         moving/frozen grains (including grains fix pour or deposit will insert)."""
-        system = self.system
-        ntypes = system.atoms.ntypes
+        ntypes = self.system.atoms.ntypes
         if self.history:
             from ...restart import fixstate  # the history fix's restart data, if any
             fixstate.pair_init(self.lmp, self)
@@ -149,6 +148,15 @@ class GranularPair(Pair):
                 f"{i:6d} {j:6d}: is {'' if self.setflag[i, j] else 'not '}set\n"
                 for i in range(1, ntypes + 1) for j in range(i, ntypes + 1))
             raise LammpsError("All pair coeffs are not set. Status:\n" + status)
+        self.init_style()
+        # Pair::init's report; granular styles have no coefficients to mix
+        self.lmp.out.message(f"Generated 0 of {ntypes * (ntypes - 1) // 2} mixed pair_coeff "
+                             "terms from geometric mixing rule")
+
+    def init_style(self) -> None:
+        """init_style + init_one (also a hybrid sub-style's part of its init)."""
+        system = self.system
+        ntypes = system.atoms.ntypes
         if system.atom_style != "sphere":
             raise LammpsError("Pair gran/h* requires atom attributes radius, rmass, omega")
         if not system.comm_vel:
@@ -178,9 +186,6 @@ class GranularPair(Pair):
                 cut = max(cut, frozen[i] + dynamic[j])
                 cut = max(cut, dynamic[i] + frozen[j])
                 self.cutsq[i, j] = self.cutsq[j, i] = cut * cut
-        # Pair::init's report; granular styles have no coefficients to mix
-        self.lmp.out.message(f"Generated 0 of {ntypes * (ntypes - 1) // 2} mixed pair_coeff "
-                             "terms from geometric mixing rule")
 
     def cutoff(self) -> float:
         return float(np.sqrt(self.cutsq.max()))
