@@ -14,6 +14,7 @@ import numpy as np
 from . import domain
 from .comm import warn_zero_comm_cutoff
 from .engine import neighbor as engine
+from .engine import neighbor_multi
 from .errors import LammpsError
 
 CUT2BIN_RATIO = 100
@@ -48,11 +49,23 @@ class NeighList:
         for d in range(system.dimension):
             if box.boundary[d][0] == "p":
                 maxneed[d] = int(cutghost / prd[d]) + 1
-        self.xall, self.src, self.swapdim, self.shift = engine.borders(
-            atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
+        self.multi = system.neighbor.style == "multi"
+        collections = lmp.neighbor.collections
+        if self.multi:
+            own_collection = collections.of(atoms.type, atoms.radius)
+        if self.multi and system.comm_mode == "multi":
+            self.xall, self.src, self.swapdim, self.shift = neighbor_multi.borders_multi(
+                atoms.x, n, box.lo, box.hi, prd, collections.cutghost[own_collection],
+                maxneed)
+        else:
+            self.xall, self.src, self.swapdim, self.shift = engine.borders(
+                atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
         self.nghost = len(self.src)
         owner = engine.owners(self.src, n)
         rows = np.concatenate([np.arange(n), owner])
+        if self.multi:
+            self.collection = own_collection[rows]
+            self.cutcollsq = collections.cutsq
         self.radius = atoms.radius[rows].copy()
         self.rmass = atoms.rmass[rows].copy()
         self.type = atoms.type[rows].copy()
@@ -72,7 +85,12 @@ class NeighList:
     def pairs(self, xall):
         """The half list for coordinates xall (rows as this list's atoms)."""
         ex_type, ex1, ex2 = self.exclusions
-        if self.nsq:
+        if self.multi:
+            first, jlist, touching = neighbor_multi.build_half_size_multi(
+                xall, self.radius, self.type, self.mask, self.collection, self.nlocal,
+                self.skin, self.newton, self.dimension, ex_type, ex1, ex2, self.boxlo,
+                self.boxhi, self.cutghost, self.cutcollsq, self.binsize, self.size_hint)
+        elif self.nsq:
             first, jlist, touching = engine.build_half_size_nsq(
                 xall, self.radius, self.type, self.tag, self.mask, self.nlocal, self.skin,
                 self.newton, ex_type, ex1, ex2, self.size_hint)
@@ -133,6 +151,75 @@ class ListRequest:
                 and self.skip_from == other.skip_from)
 
 
+def collection_count(system) -> int:
+    """How many collections neighbor multi has now (comm_modify cutoff/multi counts them)."""
+    s = system.neighbor
+    if s.collection_types is not None:
+        return len(s.collection_types)
+    if s.collection_cuts is not None:
+        return len(s.collection_cuts)
+    return system.atoms.ntypes
+
+
+class Collections:
+    """neighbor multi's collections (Neighbor::init, build_collection, CommBrick::setup):
+    by type (one per type unless neigh_modify collection/type groups them) or, with
+    collection/interval, by diameter (a grain belongs to the first interval whose cutoff is
+    at least its diameter, the gran styles' atom2cut). ``cutsq[a, b]``: the squared list
+    cutoff between collections a and b; ``cutghost[a]``: collection a's ghost cutoff in
+    comm mode multi."""
+
+    def __init__(self, system, cutneighsq: np.ndarray, skin: float):
+        s = system.neighbor
+        ntypes = system.atoms.ntypes
+        self.cuts = None
+        self.type2collection = np.arange(-1, ntypes, dtype=np.int64)
+        if s.collection_types is not None:
+            for c, types in enumerate(s.collection_types):
+                for t in types:
+                    if t <= ntypes:
+                        self.type2collection[t] = c
+        if s.collection_cuts is not None:
+            # a finite-size pair style: cutoffs from the intervals' radii (radii2cut)
+            self.cuts = np.array(s.collection_cuts)
+            n = len(self.cuts)
+            radii = 0.5 * self.cuts
+            self.cutsq = np.zeros((n, n))
+            for a in range(n):
+                for b in range(n):
+                    cut = radii[a] + radii[b] + skin
+                    self.cutsq[a, b] = cut * cut
+        else:
+            n = collection_count(system)
+            self.cutsq = np.zeros((n, n))
+            for i in range(1, ntypes + 1):
+                a = self.type2collection[i]
+                for j in range(1, ntypes + 1):
+                    b = self.type2collection[j]
+                    if cutneighsq[i, j] > self.cutsq[a, b]:
+                        self.cutsq[a, b] = self.cutsq[b, a] = cutneighsq[i, j]
+        self.n = n
+        # CommBrick::setup (mode multi): the largest cutoff to any collection (reduce/multi:
+        # to collections no larger), or comm_modify cutoff/multi if larger
+        self.cutghost = np.zeros(n)
+        for a in range(n):
+            cut = system.comm_cutoff_multi.get(a, 0.0)
+            for b in range(n):
+                if system.comm_reduce_multi and self.cutsq[b, b] > self.cutsq[a, a]:
+                    continue
+                cut = max(cut, math.sqrt(self.cutsq[a, b]))
+            self.cutghost[a] = cut
+
+    def of(self, types: np.ndarray, radius: np.ndarray) -> np.ndarray:
+        """Neighbor::build_collection: the collection of each atom."""
+        if self.cuts is None:
+            return self.type2collection[types]
+        collection = np.searchsorted(self.cuts, 2.0 * radius, side="left")
+        if len(collection) and int(collection.max()) >= self.n:
+            raise LammpsError("Atom cutoff exceeds interval cutoffs for multi")
+        return collection.astype(np.int64)
+
+
 class Neighbor:
     """lmp.neighbor: settings come from lmp.system.neighbor (neighbor, neigh_modify)."""
 
@@ -152,6 +239,8 @@ class Neighbor:
         self.exclusions = (np.zeros((0, 0), np.bool_), np.zeros(0, np.int32),
                            np.zeros(0, np.int32))
         self.requests: list[ListRequest] = []
+        self.collections: Collections | None = None
+        self.cutneighmin = 0.0
         self._reported: tuple | None = None   # what the last printed info block described
         self.xhold = np.zeros((0, 3))
         self.boxlo_hold = np.zeros(3)
@@ -181,12 +270,21 @@ class Neighbor:
         ntypes = system.atoms.ntypes
         pair = system.pair
         self.cutneighmax = 0.0
+        self.cutneighmin = math.inf
+        cutneighsq = np.zeros((ntypes + 1, ntypes + 1))
         for i in range(1, ntypes + 1):
             for j in range(1, ntypes + 1):
                 cutoff = math.sqrt(pair.cutsq[i, j]) if pair is not None else 0.0
                 cut = cutoff + (self.skin if cutoff > 0.0 else 0.0)
+                cutneighsq[i, j] = cut * cut
                 self.cutneighmax = max(self.cutneighmax, cut)
+                self.cutneighmin = min(self.cutneighmin, cut)
         self.cutghost = max(self.cutneighmax, system.comm_cutoff or 0.0)
+        self.collections = None
+        if s.style == "multi":
+            self.collections = Collections(system, cutneighsq, self.skin)
+            if system.comm_mode == "multi" and len(self.collections.cutghost):
+                self.cutghost = max(self.cutghost, float(self.collections.cutghost.max()))
 
         self.reneighbor_fixes = [f for f in system.fixes if f.force_reneighbor]
         self.exclusions = self._exclusions(ntypes)
@@ -195,6 +293,9 @@ class Neighbor:
         if self.requests and not self._same_report(report):
             self.lmp.out.message(self.info_block())
         self._reported = report
+        if system.comm_mode == "multi" and s.style != "multi":
+            raise LammpsError(
+                "Cannot use comm mode multi without multi-style neighbor lists")
 
     def _exclusions(self, ntypes: int):
         s = self.settings
@@ -295,6 +396,10 @@ class Neighbor:
             elif s.style == "nsq":
                 build = f"half/{'size/' if req.size else ''}nsq/{newton_word}"
                 stencil, binning = "none", "none"
+            elif s.style == "multi":
+                build = f"half/{'size/' if req.size else ''}multi/atomonly/{newton_word}"
+                stencil = f"{'half' if newton else 'full'}/multi/{system.dimension}d"
+                binning = "multi"
             else:
                 build = f"half/{'size/' if req.size else ''}bin/atomonly/{newton_word}"
                 stencil = f"{'half' if newton else 'full'}/bin/{system.dimension}d"
@@ -337,7 +442,9 @@ class Neighbor:
         length without a cutoff)."""
         if self.settings.binsize > 0.0:
             return self.settings.binsize
-        binsize = 0.5 * self.cutneighmax
+        # Neighbor::print_pairwise_info: multi reports the bins of the smallest cutoff
+        multi = self.settings.style == "multi" and math.isfinite(self.cutneighmin)
+        binsize = 0.5 * (self.cutneighmin if multi else self.cutneighmax)
         if binsize == 0.0:
             box = self.lmp.system.box
             binsize = float(box.hi[0] - box.lo[0])
@@ -353,14 +460,30 @@ class Neighbor:
             return
         system = self.lmp.system
         bbox = system.box.hi - system.box.lo
-        binsize = self.binsize()
-        binsizeinv = 1.0 / binsize
-        if any(b * binsizeinv > MAXSMALLINT for b in bbox):
-            raise LammpsError("Domain too large for neighbor bins")
-        for d in range(3):
-            nbin = max(int(bbox[d] * binsizeinv), 1) if d < system.dimension else 1
-            if binsize * nbin / bbox[d] > CUT2BIN_RATIO:
-                raise LammpsError("Cannot use neighbor bins - box size << cutoff")
+        for binsize in self._bin_sizes():
+            binsizeinv = 1.0 / binsize
+            if any(b * binsizeinv > MAXSMALLINT for b in bbox):
+                raise LammpsError("Domain too large for neighbor bins")
+            for d in range(3):
+                nbin = max(int(bbox[d] * binsizeinv), 1) if d < system.dimension else 1
+                if binsize * nbin / bbox[d] > CUT2BIN_RATIO:
+                    raise LammpsError("Cannot use neighbor bins - box size << cutoff")
+
+    def _bin_sizes(self) -> list[float]:
+        """The target bin size of each grid: one (NBinStandard), or one per collection
+        (NBinMulti: neigh_modify binsize sizes the smallest collection's)."""
+        collections = self.collections
+        if self.settings.style != "multi" or collections is None or collections.n == 0:
+            return [self.binsize()]
+        box = self.lmp.system.box
+        diagonal = np.diag(collections.cutsq)
+        smallest = int(np.argmin(diagonal))
+        sizes = []
+        for c, cutsq in enumerate(diagonal):
+            size = (self.settings.binsize if c == smallest and self.settings.binsize > 0.0
+                    else 0.5 * math.sqrt(cutsq))
+            sizes.append(size if size > 0.0 else float(box.hi[0] - box.lo[0]))
+        return sizes
 
     def decide(self) -> bool:
         """Neighbor::decide: rebuild now?"""

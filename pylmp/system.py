@@ -226,6 +226,10 @@ class NeighborSettings:
     one: int = 2000
     page: int = 100000
     binsize: float = 0.0   # neigh_modify binsize; 0: half the neighbor cutoff
+    # neighbor multi: neigh_modify collection/type (the types of each collection) or
+    # collection/interval (each collection's largest diameter); neither: one per type
+    collection_types: list | None = None
+    collection_cuts: list | None = None
 
 
 class System:
@@ -239,6 +243,9 @@ class System:
         self.newton_bond = True
         self.comm_vel = False
         self.comm_cutoff: float | None = None
+        self.comm_mode = "single"          # comm_modify mode single|multi
+        self.comm_cutoff_multi: dict = {}  # comm_modify cutoff/multi: collection -> cutoff
+        self.comm_reduce_multi = False     # comm_modify reduce/multi
         self.box = Box()
         self.atoms = Atoms()
         self.groups = Groups()

@@ -5,14 +5,14 @@ from __future__ import annotations
 
 from ..arguments import Words, options
 from ..errors import LammpsError
-from ..numeric import numeric
+from ..numeric import bounds, numeric
 from ..registry import command
 
 
 @command("neighbor")
 def neighbor(lmp, args: list[str]) -> None:
-    """neighbor skin style: style bin or nsq (the lists are the same; nsq only changes what
-    the info block reports)."""
+    """neighbor skin style: bin, nsq (the same lists as bin; only the info block differs) or
+    multi (per-collection bins and stencils, pylmp.engine.neighbor_multi)."""
     if len(args) != 2:
         raise LammpsError(
             f"Illegal neighbor command: expected 2 arguments but found {len(args)}")
@@ -20,11 +20,11 @@ def neighbor(lmp, args: list[str]) -> None:
     skin = numeric(args[0])
     if skin < 0.0:
         raise LammpsError(f"Invalid neighbor argument: {args[0]}")
-    if args[1] in ("multi", "multi/old"):
+    if args[1] == "multi/old":
         raise LammpsError(
-            f"Neighbor style {args[1]} exists in LAMMPS but is not modelled by pylmp "
-            "(pylmp models bin and nsq)")
-    if args[1] not in ("bin", "nsq"):
+            "Neighbor style multi/old exists in LAMMPS but is not modelled by pylmp "
+            "(pylmp models bin, nsq and multi)")
+    if args[1] not in ("bin", "nsq", "multi"):
         raise LammpsError(f"Unknown neighbor {args[0]} argument: {args[1]}")
     settings.skin = skin
     settings.style = args[1]
@@ -33,7 +33,8 @@ def neighbor(lmp, args: list[str]) -> None:
 @command("neigh_modify")
 def neigh_modify(lmp, args: list[str]) -> None:
     """every N, delay N, check yes/no, once yes/no, page N, one N, binsize X,
-    exclude type I J | group G1 G2 | none."""
+    exclude type I J | group G1 G2 | none, collection/type N types1 ... typesN,
+    collection/interval N cut1 ... cutN (src/neighbor.cpp Neighbor::modify_params)."""
     system = lmp.system
     s = system.neighbor
 
@@ -69,8 +70,60 @@ def neigh_modify(lmp, args: list[str]) -> None:
             raise LammpsError(f"Invalid include keyword: group {group} not found")
         raise LammpsError("Invalid include keyword: atom_modify first command must be used")
 
+    def read_collection_type(words: Words) -> None:
+        if s.style != "multi":
+            raise LammpsError("Cannot use collection/type command without multi setting")
+        words.need(1, "neigh_modify collection/type")
+        count = words.int()
+        if count < 1:
+            raise LammpsError("Invalid collection/type keyword: illegal number of custom "
+                              f"collections: {count}")
+        if len(words) < count:
+            raise LammpsError(f"Invalid collection/type keyword: expected {count} separate "
+                              "lists of types")
+        ntypes = system.atoms.ntypes
+        owner = [-1] * (ntypes + 1)
+        collections = []
+        for c in range(count):
+            types = []
+            for word in words.word().split(","):
+                lo, hi = bounds(word, 1, ntypes)
+                for t in range(lo, hi + 1):
+                    if owner[t] != -1:
+                        raise LammpsError(
+                            "Type specified more than once in collection/type command")
+                    owner[t] = c
+                    types.append(t)
+            collections.append(types)
+        if -1 in owner[1:]:
+            raise LammpsError("Type missing in collection/type command")
+        s.collection_types = collections
+        s.collection_cuts = None
+        system.comm_cutoff_multi = {}
+
+    def read_collection_interval(words: Words) -> None:
+        if s.style != "multi":
+            raise LammpsError("Cannot use collection/interval command without multi setting")
+        words.need(1, "neigh_modify collection/interval")
+        count = words.int()
+        if count < 1:
+            raise LammpsError("Invalid collection/interval keyword: illegal number of custom "
+                              f"collections: {count}")
+        if len(words) < count:
+            raise LammpsError(f"Invalid collection/interval keyword: expected {count} "
+                              "separate lists of types")
+        cuts = []
+        for _ in range(count):
+            cuts.append(words.float())
+            if len(cuts) > 1 and cuts[-2] >= cuts[-1]:
+                raise LammpsError(
+                    "Nonsequential interval cutoffs in collection/interval setting")
+        s.collection_cuts = cuts
+        s.collection_types = None
+        system.comm_cutoff_multi = {}
+
     def unknown(key: str) -> LammpsError:
-        if key in ("cluster", "collection/type", "collection/interval"):
+        if key == "cluster":
             return LammpsError(
                 f"Neigh_modify keyword {key} exists in LAMMPS but is not modelled by pylmp")
         return LammpsError(f"Unknown neigh_modify keyword: {key}")
@@ -78,7 +131,9 @@ def neigh_modify(lmp, args: list[str]) -> None:
     options(Words(args, "neigh_modify"),
             {"every": read_every, "delay": read_delay, "check": read_check, "once": read_once,
              "page": read_page, "one": read_one, "binsize": read_binsize,
-             "exclude": lambda words: _exclude(lmp, words), "include": read_include}, unknown)
+             "exclude": lambda words: _exclude(lmp, words), "include": read_include,
+             "collection/type": read_collection_type,
+             "collection/interval": read_collection_interval}, unknown)
 
 
 def _exclude(lmp, words: Words) -> None:

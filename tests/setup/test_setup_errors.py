@@ -406,7 +406,7 @@ UNMODELLED = {
     "no atom_style": "region b block 0 4 0 4 0 4\ncreate_box 1 b",
     "atom_modify first": "atom_modify first g",
     "atom_modify id no": "atom_modify id no",
-    "comm_modify group": "comm_modify group all",
+    "comm_modify group": A2 + "group g type 1\ncomm_modify group g",
     "region ellipsoid": "region r ellipsoid 0 0 0 1 2 3",
     "create_atoms mol": A1 + "create_atoms 1 single 1 1 1 mol foo 5",
     "group dynamic": A2 + "group g dynamic all region b",
