@@ -283,8 +283,10 @@ class Neighbor:
         self.collections = None
         if s.style == "multi":
             self.collections = Collections(system, cutneighsq, self.skin)
-            if system.comm_mode == "multi" and len(self.collections.cutghost):
-                self.cutghost = max(self.cutghost, float(self.collections.cutghost.max()))
+            # Comm::get_comm_cutoff: comm_modify cutoff/multi values count, the cutoffs
+            # derived from the collections do not
+            if system.comm_mode == "multi" and system.comm_cutoff_multi:
+                self.cutghost = max(self.cutghost, max(system.comm_cutoff_multi.values()))
 
         self.reneighbor_fixes = [f for f in system.fixes if f.force_reneighbor]
         self.exclusions = self._exclusions(ntypes)
