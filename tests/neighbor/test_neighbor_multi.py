@@ -9,7 +9,13 @@ import re
 
 import numpy as np
 import pytest
-from pair_harness import Scene, in_process, lammps_frames, overlapping_pack, scaled_errors
+from pair_harness import (
+    Scene,
+    in_process,
+    lammps_frames,
+    overlapping_pack,
+    scaled_errors,
+)
 
 pytestmark = pytest.mark.lammps
 
@@ -98,10 +104,11 @@ def test_comm_multi_sends_fewer_ghosts(tmp_path):
     s = scene(True, boundary="p p p")
     counts = {}
     for mode in ("single", "multi"):
-        commands = ["neighbor 0.2 multi", f"comm_modify mode {mode} vel yes "
-                    "reduce/multi" if mode == "multi" else "comm_modify vel yes", *HOOKE]
-        _, result = lammps_frames(s, commands, 0, tmp_path / mode, 1, ("run 0",))
-        lmp = run_pylmp(s, _[0], commands, 0, 1)
+        comm = ("comm_modify mode multi vel yes reduce/multi" if mode == "multi"
+                else "comm_modify vel yes")
+        commands = ["neighbor 0.2 multi", comm, *HOOKE]
+        ref, result = lammps_frames(s, commands, 0, tmp_path / mode, 1, ("run 0",))
+        lmp = run_pylmp(s, ref[0], commands, 0, 1)
         counts[mode] = last(r"Nghost:\s+(\d+)", result.stdout)
         assert counts[mode] == lmp.neighbor.nghost
     assert counts["multi"] < counts["single"]
