@@ -50,6 +50,9 @@ class NeighList:
             if box.boundary[d][0] == "p":
                 maxneed[d] = int(cutghost / prd[d]) + 1
         self.multi = system.neighbor.style == "multi"
+        self.multi_old = system.neighbor.style == "multi/old"
+        self.cutneighmin = lmp.neighbor.cutneighmin
+        self.cutneighsq = lmp.neighbor.cutneighsq
         collections = lmp.neighbor.collections
         if self.multi:
             own_collection = collections.of(atoms.type, atoms.radius)
@@ -90,6 +93,12 @@ class NeighList:
                 xall, self.radius, self.type, self.mask, self.collection, self.nlocal,
                 self.skin, self.newton, self.dimension, ex_type, ex1, ex2, self.boxlo,
                 self.boxhi, self.cutghost, self.cutcollsq, self.binsize, self.size_hint)
+        elif self.multi_old:
+            first, jlist, touching = neighbor_multi.build_half_size_multi_old(
+                xall, self.radius, self.type, self.mask, self.nlocal, self.skin, self.newton,
+                self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.cutneighmax,
+                self.cutneighmin, self.cutneighsq, self.cutghost, self.binsize,
+                self.size_hint)
         elif self.nsq:
             first, jlist, touching = engine.build_half_size_nsq(
                 xall, self.radius, self.type, self.tag, self.mask, self.nlocal, self.skin,
@@ -241,6 +250,7 @@ class Neighbor:
         self.requests: list[ListRequest] = []
         self.collections: Collections | None = None
         self.cutneighmin = 0.0
+        self.cutneighsq = np.zeros((1, 1))
         self._reported: tuple | None = None   # what the last printed info block described
         self.xhold = np.zeros((0, 3))
         self.boxlo_hold = np.zeros(3)
@@ -279,6 +289,7 @@ class Neighbor:
                 cutneighsq[i, j] = cut * cut
                 self.cutneighmax = max(self.cutneighmax, cut)
                 self.cutneighmin = min(self.cutneighmin, cut)
+        self.cutneighsq = cutneighsq
         self.cutghost = max(self.cutneighmax, system.comm_cutoff or 0.0)
         self.collections = None
         if s.style == "multi":
@@ -398,6 +409,10 @@ class Neighbor:
             elif s.style == "nsq":
                 build = f"half/{'size/' if req.size else ''}nsq/{newton_word}"
                 stencil, binning = "none", "none"
+            elif s.style == "multi/old":
+                build = f"half/{'size/' if req.size else ''}multi/old/{newton_word}"
+                stencil = f"{'half' if newton else 'full'}/multi/old/{system.dimension}d"
+                binning = "standard"
             elif s.style == "multi":
                 build = f"half/{'size/' if req.size else ''}multi/atomonly/{newton_word}"
                 stencil = f"{'half' if newton else 'full'}/multi/{system.dimension}d"
@@ -445,7 +460,7 @@ class Neighbor:
         if self.settings.binsize > 0.0:
             return self.settings.binsize
         # Neighbor::print_pairwise_info: multi reports the bins of the smallest cutoff
-        multi = self.settings.style == "multi" and math.isfinite(self.cutneighmin)
+        multi = self.settings.style.startswith("multi") and math.isfinite(self.cutneighmin)
         binsize = 0.5 * (self.cutneighmin if multi else self.cutneighmax)
         if binsize == 0.0:
             box = self.lmp.system.box

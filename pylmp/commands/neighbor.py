@@ -20,12 +20,11 @@ def neighbor(lmp, args: list[str]) -> None:
     skin = numeric(args[0])
     if skin < 0.0:
         raise LammpsError(f"Invalid neighbor argument: {args[0]}")
-    if args[1] == "multi/old":
-        raise LammpsError(
-            "Neighbor style multi/old exists in LAMMPS but is not modelled by pylmp "
-            "(pylmp models bin, nsq and multi)")
-    if args[1] not in ("bin", "nsq", "multi"):
+    if args[1] not in ("bin", "nsq", "multi", "multi/old"):
         raise LammpsError(f"Unknown neighbor {args[0]} argument: {args[1]}")
+    if args[1] == "multi/old":
+        lmp.out.warning("Neighbor list style 'multi/old' is deprecated and will be removed "
+                        "soon.")
     settings.skin = skin
     settings.style = args[1]
 

@@ -297,3 +297,153 @@ def borders_multi(x, nlocal, lo, hi, prd, cutghost_row, maxneed):
                     n += 1
     ng = n - nlocal
     return xall[:n].copy(), src[:ng].copy(), swapdim[:ng].copy(), shift[:ng].copy()
+
+
+@njit(cache=True)
+def build_half_size_multi_old(xall, radius, types, mask, nlocal, skin, newton, dimension,
+                              ex_type, ex1, ex2, boxlo, boxhi, cutneighmax, cutneighmin,
+                              cutneighsq, cutghost, binsize_user, size_hint):
+    """The half list of neighbor style multi/old (src/npair_multi_old.cpp,
+    src/nstencil_multi_old.cpp): NBinStandard's bins of half the smallest type-pair cutoff,
+    one stencil per type i (the bins nearer than i's largest cutoff, each with its
+    distance), and a stencil bin skipped for atom j when it is farther than the i-j cutoff.
+    As LAMMPS's 2025 stencil, the distance of a bin ignores its z offset, and the own bin of
+    a half stencil has distance 0."""
+    nall = xall.shape[0]
+    ntypes = cutneighsq.shape[0] - 1
+    first = np.zeros(nlocal + 1, np.int64)
+    exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
+    if nlocal == 0:
+        return first, np.empty(0, np.int64), np.empty(0, np.bool_)
+    bbox = np.empty(3)
+    for d in range(3):
+        bbox[d] = boxhi[d] - boxlo[d]
+    optimal = binsize_user if binsize_user > 0.0 else 0.5 * cutneighmin
+    if optimal == 0.0:
+        optimal = bbox[0]
+    inv = 1.0 / optimal
+    nbin = np.ones((1, 3), np.int64)
+    binsize = np.empty((1, 3))
+    bininv = np.empty((1, 3))
+    mbinlo = np.zeros((1, 3), np.int64)
+    mbin = np.ones((1, 3), np.int64)
+    for d in range(3):
+        if d < dimension:
+            nbin[0, d] = max(int(bbox[d] * inv), 1)
+        binsize[0, d] = bbox[d] / nbin[0, d]
+        bininv[0, d] = 1.0 / binsize[0, d]
+        if d < dimension:
+            coord = (boxlo[d] - cutghost) - BIN_SMALL * bbox[d]
+            lo = int((coord - boxlo[d]) * bininv[0, d])
+            if coord < boxlo[d]:
+                lo -= 1
+            coord = (boxhi[d] + cutghost) + BIN_SMALL * bbox[d]
+            hi = int((coord - boxlo[d]) * bininv[0, d])
+            mbinlo[0, d] = lo - 1
+            mbin[0, d] = (hi + 1) - mbinlo[0, d] + 1
+    binhead = np.full(mbin[0, 0] * mbin[0, 1] * mbin[0, 2] + 1, -1, np.int64)
+    bins = np.empty(nall, np.int64)
+    atom2bin = np.empty(nall, np.int64)
+    for i in range(nall - 1, -1, -1):
+        b = _coord2bin(xall[i], 0, dimension, boxlo, boxhi, bininv, nbin, mbinlo, mbin)
+        atom2bin[i] = b
+        bins[i] = binhead[b]
+        binhead[b] = i
+    sx = np.zeros(3, np.int64)
+    for d in range(dimension):
+        sx[d] = int(cutneighmax * bininv[0, d])
+        if sx[d] * binsize[0, d] < cutneighmax:
+            sx[d] += 1
+    size = (2 * sx[0] + 1) * (2 * sx[1] + 1) * (2 * sx[2] + 1) + 1
+    stencil = np.zeros((ntypes + 1, size), np.int64)
+    distsq = np.zeros((ntypes + 1, size))
+    nstencil = np.zeros(ntypes + 1, np.int64)
+    zmin = 0 if (newton and dimension == 3) else -sx[2]
+    ymin = 0 if (newton and dimension == 2) else -sx[1]
+    for t in range(1, ntypes + 1):
+        typesq = 0.0
+        for u in range(1, ntypes + 1):
+            typesq = max(typesq, cutneighsq[t, u])
+        n = 0
+        if newton:
+            n = 1   # the own bin, at distance 0
+        for k in range(zmin, sx[2] + 1):
+            for j in range(ymin, sx[1] + 1):
+                for i in range(-sx[0], sx[0] + 1):
+                    if newton:
+                        if dimension == 3 and not (k > 0 or j > 0 or (j == 0 and i > 0)):
+                            continue
+                        if dimension == 2 and not (j > 0 or (j == 0 and i > 0)):
+                            continue
+                    dx = _bin_distance(i, binsize[0, 0])
+                    dy = _bin_distance(j, binsize[0, 1])
+                    rsq = dx * dx + dy * dy
+                    if rsq < typesq:
+                        distsq[t, n] = rsq
+                        stencil[t, n] = (k * mbin[0, 1] + j) * mbin[0, 0] + i
+                        n += 1
+        nstencil[t] = n
+    cap = max(64, 8 * nlocal, size_hint)
+    while True:
+        jlist = np.empty(cap, np.int64)
+        touching = np.empty(cap, np.bool_)
+        n = _scan_multi_old(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type,
+                            ex1, ex2, binhead, bins, atom2bin, stencil, distsq, nstencil,
+                            cutneighsq, first, jlist, touching)
+        if n <= cap:
+            return first, jlist[:n].copy(), touching[:n].copy()
+        cap = n
+
+
+@njit(cache=True)
+def _scan_multi_old(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1,
+                    ex2, binhead, bins, atom2bin, stencil, distsq, nstencil, cutneighsq,
+                    first, jlist, touching):
+    cap = jlist.shape[0]
+    n = 0
+    for i in range(nlocal):
+        first[i] = n
+        xi = xall[i, 0]
+        yi = xall[i, 1]
+        zi = xall[i, 2]
+        ri = radius[i]
+        ti = types[i]
+        mi = mask[i]
+        ibin = atom2bin[i]
+        for k in range(nstencil[ti]):
+            j = binhead[ibin + stencil[ti, k]]
+            if newton and k == 0:
+                j = bins[i]
+            while j >= 0:
+                jnext = bins[j]
+                if not newton:
+                    if j <= i:
+                        j = jnext
+                        continue
+                elif k == 0 and j >= nlocal:
+                    zj = xall[j, 2]
+                    if zj < zi or (zj == zi and (
+                            xall[j, 1] < yi or (xall[j, 1] == yi and xall[j, 0] < xi))):
+                        j = jnext
+                        continue
+                tj = types[j]
+                if cutneighsq[ti, tj] < distsq[ti, k]:
+                    j = jnext
+                    continue
+                if exclude and _excluded(ti, tj, mi, mask[j], ex_type, ex1, ex2):
+                    j = jnext
+                    continue
+                delx = xi - xall[j, 0]
+                dely = yi - xall[j, 1]
+                delz = zi - xall[j, 2]
+                rsq = delx * delx + dely * dely + delz * delz
+                radsum = ri + radius[j]
+                cut = radsum + skin
+                if rsq <= cut * cut:
+                    if n < cap:
+                        jlist[n] = j
+                        touching[n] = rsq < radsum * radsum
+                    n += 1
+                j = jnext
+    first[nlocal] = n
+    return n

@@ -38,7 +38,7 @@ def test_error_matches_lammps(case, tmp_path):
     assert pylmp_error(scene, commands) == lammps_error(tmp_path, scene, commands)
 
 
-@pytest.mark.parametrize("command", ["neighbor 0.3 multi/old", "neigh_modify cluster yes"])
+@pytest.mark.parametrize("command", ["neigh_modify cluster yes"])
 def test_unmodelled_options_say_so(command):
     x, rad, lo, hi = overlapping_pack(5, 3, seed=1)
     assert "not modelled by pylmp" in pylmp_error(Scene(x, rad, lo, hi), [command])

@@ -1,4 +1,4 @@
-"""neighbor SKIN multi against LAMMPS on polydisperse packs (radii 1:5): collections by type,
+"""neighbor SKIN multi (and multi/old) against LAMMPS on polydisperse packs (radii 1:5): collections by type,
 by neigh_modify collection/type and collection/interval, newton on and off, 2d and 3d,
 comm_modify mode multi (per-collection ghost cutoffs, reduce/multi, cutoff/multi). The pair
 order of multi's lists decides the order forces are summed, so per-atom x, v, omega, f and
@@ -47,6 +47,9 @@ CASES = {
         dict(newton=True, boundary="p p f"),
         ["neigh_modify collection/interval 3 0.4 0.7 1.0",
          "comm_modify mode multi vel yes reduce/multi"], HERTZ),
+    "multi/old, newton on": (dict(newton=True), ["neighbor 0.2 multi/old"], HERTZ),
+    "multi/old, newton off, 2d": (dict(newton=False, dimension=2),
+                                  ["neighbor 0.15 multi/old"], HOOKE + ["fix 2 all enforce2d"]),
     "comm multi cutoff/multi, binsize": (
         dict(newton=True), ["neigh_modify binsize 0.17", "comm_modify mode multi vel yes",
                             "comm_modify cutoff/multi 1*2 1.6"], HOOKE),
@@ -76,7 +79,8 @@ def run_pylmp(s, frame0, commands, nsteps, every):
 def test_multi_matches_lammps_bit_for_bit(name, tmp_path):
     spec, settings, pair = CASES[name]
     s = scene(**spec)
-    commands = ["neighbor 0.2 multi", *settings, *pair]
+    neighbor = [] if settings and settings[0].startswith("neighbor") else ["neighbor 0.2 multi"]
+    commands = [*neighbor, *settings, *pair]
     ref, result = lammps_frames(s, commands, 0, tmp_path, 10, ("run 60",))
     lmp = run_pylmp(s, ref[0], commands, 60, 10)
     errors = scaled_errors(ref, lmp.output.frames)

@@ -5,8 +5,15 @@ import re
 
 import numpy as np
 import pytest
-from pair_harness import (Scene, in_process, lammps_frames, overlapping_pack, pair_commands,
-                          scaled_errors)
+from pair_harness import (
+    Scene,
+    in_process,
+    lammps_frames,
+    overlapping_pack,
+    pair_commands,
+    scaled_errors,
+)
+
 from pylmp.hooks import END_OF_STEP
 from pylmp.styles.base import Fix
 

@@ -51,9 +51,8 @@ DECKS = {
     "multi with binsize": "neighbor 0.2 multi\nneigh_modify binsize 0.2\ncomm_modify vel yes\n"
                           + RUN,
     "nsq with collections": "neighbor 0.2 nsq\nneigh_modify collection/type 1 *",
-    "multi/old is not modelled": "neighbor 0.2 multi/old",
+    "multi/old warns": "neighbor 0.2 multi/old\nprint ok",
 }
-UNMODELLED = {"multi/old is not modelled"}
 
 
 @pytest.fixture(scope="module")
@@ -62,7 +61,7 @@ def reference(tmp_path_factory):
     return lammps_runs(decks, tmp_path_factory.mktemp("multi_errors"))
 
 
-@pytest.mark.parametrize("name", [n for n in DECKS if n not in UNMODELLED])
+@pytest.mark.parametrize("name", DECKS)
 def test_same_as_lammps(name, reference, tmp_path):
     ref = reference[name]
     got = pylmp_run(BASE + DECKS[name] + "\n", tmp_path)
@@ -73,9 +72,3 @@ def test_same_as_lammps(name, reference, tmp_path):
         shown = [line for line in got.lines if "Neighbor list info" in line
                  or line.startswith(("  ghost", "  binsize", "ok", "WARNING"))]
         assert shown == wanted
-
-
-def test_multi_old_says_it_is_not_modelled(reference, tmp_path):
-    assert reference["multi/old is not modelled"].error is None
-    got = pylmp_run(BASE + DECKS["multi/old is not modelled"] + "\n", tmp_path)
-    assert "exists in LAMMPS but is not modelled by pylmp" in got.error
