@@ -47,6 +47,12 @@ CASES = {
         dict(newton=True, boundary="p p f"),
         ["neigh_modify collection/interval 3 0.4 0.7 1.0",
          "comm_modify mode multi vel yes reduce/multi"], HERTZ),
+    "hybrid sub-styles on skip lists of a multi list, newton off": (
+        dict(newton=False), ["comm_modify mode multi vel yes"],
+        ["pair_style hybrid gran/hooke 2000.0 NULL 50.0 NULL 0.5 1 "
+         "gran/hertz/history 8000.0 NULL 200.0 NULL 0.5 1", "pair_coeff * * gran/hooke",
+         "pair_coeff 2 3 gran/hertz/history", "pair_coeff 3 3 gran/hertz/history",
+         "fix 1 all nve/sphere"]),
     "multi/old, newton on": (dict(newton=True), ["neighbor 0.2 multi/old"], HERTZ),
     "multi/old, newton off, 2d": (dict(newton=False, dimension=2),
                                   ["neighbor 0.15 multi/old"], HOOKE + ["fix 2 all enforce2d"]),
