@@ -65,7 +65,8 @@ CASES = {
 def info_block(text: str) -> str:
     lines = text.splitlines()
     start = next(k for k, line in enumerate(lines) if line.startswith("Neighbor list info"))
-    end = next(k for k in range(start + 1, len(lines)) if not lines[k].startswith("  "))
+    end = next((k for k in range(start + 1, len(lines)) if not lines[k].startswith("  ")),
+               len(lines))
     return "\n".join(lines[start:end])
 
 
