@@ -567,8 +567,10 @@ class Neighbor:
 
     # -- end-of-run statistics ------------------------------------------------------------
     def total_neighbors(self) -> int:
-        """Neighbor::get_nneigh_half: pairs in the pair style's list (0 without one)."""
-        if self.list is None or self.lmp.system.pair is None:
+        """Neighbor::get_nneigh_half: pairs in the pair style's own list (0 without one)."""
+        pair = self.lmp.system.pair
+        # with hybrid no list belongs to the pair style itself, only to its sub-styles
+        if self.list is None or pair is None or hasattr(pair, "list_requests"):
             return 0
         return self.list.npairs
 
