@@ -567,10 +567,14 @@ class Neighbor:
 
     # -- end-of-run statistics ------------------------------------------------------------
     def total_neighbors(self) -> int:
-        """Neighbor::get_nneigh_half: pairs in the pair style's own list (0 without one)."""
+        """Neighbor::get_nneigh_half: pairs in the first requested list that is no skip
+        list (0 without one)."""
         pair = self.lmp.system.pair
-        # with hybrid no list belongs to the pair style itself, only to its sub-styles
-        if self.list is None or pair is None or hasattr(pair, "list_requests"):
+        if self.list is None or pair is None:
+            return 0
+        # the first list asked for that is not a skip list (hybrid: a sub-style's list
+        # holding all pairs; none when every sub-style has a skip list)
+        if all(req.skip for req in self.requests if req.kind == "pair"):
             return 0
         return self.list.npairs
 

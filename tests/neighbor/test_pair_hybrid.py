@@ -95,9 +95,9 @@ def test_hybrid_matches_lammps_bit_for_bit(name, tmp_path):
     assert info_block(lmp.out.screen.getvalue()) == info_block(result.stdout)
     builds = [int(b) for b in re.findall(r"Neighbor list builds = (\d+)", result.stdout)]
     assert builds[-1] == lmp.neighbor.ncalls > 2
-    # the run summary counts the pair style's own list, which hybrid does not have
+    # the run summary counts the first list that is no skip list (none: 0)
     neighbors = [int(b) for b in re.findall(r"Total # of neighbors = (\d+)", result.stdout)]
-    assert neighbors[-1] == lmp.neighbor.total_neighbors() == 0
+    assert neighbors[-1] == lmp.neighbor.total_neighbors()
 
 
 def test_skip_list_keeps_the_master_order(tmp_path):
