@@ -17,6 +17,8 @@ from pair_harness import (
     scaled_errors,
 )
 
+from pylmp.compare.testing import assert_agrees
+
 pytestmark = pytest.mark.lammps
 
 HERTZ = ["pair_style gran/hertz/history 8000.0 NULL 200.0 NULL 0.5 1", "pair_coeff * *",
@@ -123,3 +125,32 @@ def test_comm_multi_sends_fewer_ghosts(tmp_path):
         counts[mode] = last(r"Nghost:\s+(\d+)", result.stdout)
         assert counts[mode] == lmp.neighbor.nghost
     assert counts["multi"] < counts["single"]
+
+
+POUR = """atom_style sphere
+boundary p p f
+region box block 0 8 0 8 0 12
+create_box 2 box
+pair_style gran/hertz/history 100000 NULL 600 NULL 0.5 1
+pair_coeff * *
+neighbor 0.3 multi
+neigh_modify collection/interval 2 0.7 1.2
+comm_modify mode multi vel yes reduce/multi
+timestep 0.001
+fix grav all gravity 1.0 vector 0 0 -1
+fix 1 all nve/sphere
+fix wall all wall/gran hertz/history 100000 NULL 600 NULL 0.5 1 zplane 0 12
+region ins block 0.5 7.5 0.5 7.5 6 11.5
+fix ins all pour 150 1 4242 region ins diam range 0.3 1.1 dens 1 1
+fix ins2 all pour 60 2 977 region ins diam one 0.4
+compute_modify thermo_temp dynamic/dof yes
+thermo_style custom step atoms ke press
+thermo 500
+run 5000
+"""
+
+
+def test_pouring_into_interval_collections_agrees(tmp_path):
+    """fix pour adds grains of many sizes while lists are rebuilt: each new grain joins the
+    collection of its diameter; every thermo digit (kinetic energy, pressure) agrees."""
+    assert_agrees(POUR, tmp_path)
