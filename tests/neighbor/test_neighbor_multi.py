@@ -42,6 +42,9 @@ CASES = {
     "by type, newton on": (dict(newton=True), [], HERTZ),
     "by type, newton off, 2d, fixed y": (
         dict(newton=False, dimension=2, boundary="p f p"), [], HERTZ + ["fix 2 all enforce2d"]),
+    "by type, newton on, 2d, exclusions": (
+        dict(newton=True, dimension=2), ["neighbor 0.05 multi", "neigh_modify exclude type 1 3"],
+        HERTZ + ["fix 2 all enforce2d"]),
     "collection/type, comm multi, newton off": (
         dict(newton=False), ["neigh_modify collection/type 2 1 2*3",
                              "comm_modify mode multi vel yes"], HOOKE),
