@@ -125,6 +125,12 @@ def test_skip_list_keeps_the_master_order(tmp_path):
 ERRORS = {
     "no sub-style": ["pair_style hybrid"],
     "hybrid in hybrid": ["pair_style hybrid hybrid"],
+    "hybrid/overlay in hybrid": ["pair_style hybrid hybrid/overlay"],
+    "hybrid in hybrid/overlay": ["pair_style hybrid/overlay hybrid"],
+    "none as the first sub-style": ["pair_style hybrid none"],
+    "re-issued pair_style drops the coefficients": [
+        f"pair_style hybrid {HOOKE}", "pair_coeff * * gran/hooke", f"pair_style hybrid {HOOKE}",
+        "run 0"],
     "bad sub-style settings": ["pair_style hybrid gran/hooke 1 2"],
     "unknown sub-style": ["pair_style hybrid foo 1 2"],
     "pair_coeff without sub-style": [f"pair_style hybrid {HOOKE}", "pair_coeff * *"],

@@ -92,9 +92,11 @@ class PairHybrid(Pair):
         while iarg < len(args):
             name = args[iarg]
             if name.startswith("hybrid"):
-                raise LammpsError(f"Pair style hybrid cannot have {name} as a sub-style")
+                raise LammpsError(
+                    f"Pair style {self.style_name} cannot have hybrid as a sub-style")
             if name == "none":
-                raise LammpsError("Pair style hybrid cannot have none as a sub-style")
+                raise LammpsError(
+                    f"Pair style {self.style_name} cannot have none as a sub-style")
             cls = lookup_style("pair", name)
             jarg = iarg + 1
             while jarg < len(args) and not _is_pair_style(args[jarg]):
