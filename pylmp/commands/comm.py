@@ -53,6 +53,8 @@ def comm_modify(lmp, args: list[str]) -> None:
     def read_cutoff_multi(words: Words) -> None:
         if system.comm_mode != "multi":
             raise LammpsError("Use cutoff keyword to set cutoff in single mode")
+        if not system.box.defined:
+            raise LammpsError("Cannot set cutoff/multi before simulation box is defined")
         words.need(1, "comm_modify cutoff/multi")
         ranges = words.word()
         cut = numeric(words.peek())

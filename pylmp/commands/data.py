@@ -181,11 +181,10 @@ def read_data(lmp, args: list[str]) -> None:
     lmp.out.message("Reading data file ...")
     header = _header(reader)
     lo, hi = header["lo"], header["hi"]
+    if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
+        raise LammpsError("Read_data zlo/zhi for 2d simulation must straddle 0.0")
     if add is None:
-        ntypes = header["ntypes"] + extra_types
-        if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
-            raise LammpsError("Read_data zlo/zhi for 2d simulation must straddle 0.0")
-        define_box(lmp, lo, hi, ntypes, "  ")
+        define_box(lmp, lo, hi, header["ntypes"] + extra_types, "  ")
     else:
         _grow_box(lmp, lo, hi, shift or [0.0, 0.0, 0.0])
     lmp.out.message(PROCESSOR_GRID)

@@ -43,6 +43,8 @@ DECKS = {
     "cutoff/multi raises ghost cutoff": "neighbor 0.2 multi\n"
                                         "comm_modify mode multi cutoff/multi * 2.0 vel yes\n"
                                         + RUN,
+    "cutoff/multi before the box": "NO_BOX neighbor 0.2 multi\ncomm_modify mode multi "
+                                   "cutoff/multi 1 2.0",
     "reduce/multi in single mode": "neighbor 0.2 multi\ncomm_modify reduce/multi",
     "vel/multi": "neighbor 0.2 multi\ncomm_modify mode multi vel/multi",
     "group all": "comm_modify group all\nprint ok",
@@ -55,16 +57,23 @@ DECKS = {
 }
 
 
+def deck_text(name: str) -> str:
+    deck = DECKS[name]
+    if deck.startswith("NO_BOX "):
+        return "atom_style sphere\n" + deck[len("NO_BOX "):] + "\n"
+    return BASE + deck + "\n"
+
+
 @pytest.fixture(scope="module")
 def reference(tmp_path_factory):
-    decks = {name: BASE + deck + "\n" for name, deck in DECKS.items()}
+    decks = {name: deck_text(name) for name in DECKS}
     return lammps_runs(decks, tmp_path_factory.mktemp("multi_errors"))
 
 
 @pytest.mark.parametrize("name", DECKS)
 def test_same_as_lammps(name, reference, tmp_path):
     ref = reference[name]
-    got = pylmp_run(BASE + DECKS[name] + "\n", tmp_path)
+    got = pylmp_run(deck_text(name), tmp_path)
     assert got.error == ref.error
     if ref.error is None:
         wanted = [line for line in ref.lines if "Neighbor list info" in line

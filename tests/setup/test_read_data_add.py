@@ -91,6 +91,9 @@ ERRORS = {
     "shift_short": BASE + "read_data second.data add merge shift 1 2",
     "shift_2d_z": "atom_style sphere\ndimension 2\nregion b block 0 4 0 4 -0.5 0.5\n"
                   "create_box 2 b\nread_data second.data add merge shift 0 0 1",
+    "add_2d_z_not_straddling": "atom_style sphere\ndimension 2\n"
+                               "region b block 0 4 0 4 -0.5 0.5\ncreate_box 2 b\n"
+                               "read_data second.data add merge",
     "type_past_ntypes": BASE + "read_data second.data add append offset 2 0 0 0 0",
     "merge_duplicate_ids": BASE + "read_data second.data add merge",
     "velocity_id_offset": BASE + "read_data second.data add 1",
