@@ -4,9 +4,9 @@ of atoms (Atom::sort) that fixes the order pair forces are summed in."""
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
+from .engine.jit import kernel
 from .errors import LammpsError
 from .system import System
 
@@ -44,6 +44,7 @@ def pbc(system: System) -> None:
     if not np.isfinite(x).all():
         raise LammpsError("Non-numeric atom coords - simulation unstable")
     box = system.box
+    deforming = (atoms.mask & box.deform_groupbit) != 0 if box.deform_vremap else None
     for d in range(3):
         if box.boundary[d][0] != "p":
             continue
@@ -53,15 +54,40 @@ def pbc(system: System) -> None:
         if below.any():
             x[below, d] += prd
             atoms.image[below, d] -= 1
+            if deforming is not None:
+                _remap_velocity(atoms.v, below & deforming, box.h_rate, d, 1.0)
         above = x[:, d] >= hi
         if above.any():
             x[above, d] -= prd
             atoms.image[above, d] += 1
             x[above, d] = np.maximum(x[above, d], lo)
+            if deforming is not None:
+                _remap_velocity(atoms.v, above & deforming, box.h_rate, d, -1.0)
+
+
+# the h_rate components a crossing in each dimension adds to vx, vy, vz (Domain::pbc)
+_VREMAP = {0: ((0, 0),), 1: ((0, 5), (1, 1)), 2: ((0, 4), (1, 3), (2, 2))}
+
+
+def _remap_velocity(v: np.ndarray, rows: np.ndarray, rate: np.ndarray, d: int,
+                    sign: float) -> None:
+    """fix deform remap v: an atom crossing a periodic boundary of dimension d takes the box's
+    velocity difference, component by component in LAMMPS's order."""
+    for component, k in _VREMAP[d]:
+        if sign > 0:
+            v[rows, component] += rate[k]
+        else:
+            v[rows, component] -= rate[k]
 
 
 def shrink_wrapped(system: System) -> bool:
     return any(side in ("s", "m") for b in system.box.boundary for side in b)
+
+
+def box_changes(system: System) -> bool:
+    """Domain::box_change: the box may change size during a run, by shrink-wrapping or by a
+    fix that deforms it."""
+    return shrink_wrapped(system) or any(fix.box_change for fix in system.fixes)
 
 
 def reset_box(system: System) -> None:
@@ -162,7 +188,7 @@ def sort_atoms(system: System, cutneighmax: float) -> None:
     atoms.permute(order)
 
 
-@numba.njit(cache=True)
+@kernel
 def _sort_order(x, lo, bininv, counts):
     n = x.shape[0]
     ibin = np.empty(n, dtype=np.int64)
@@ -173,3 +199,50 @@ def _sort_order(x, lo, bininv, counts):
             cell[d] = min(max(c, 0), counts[d] - 1)
         ibin[i] = (cell[2] * counts[1] + cell[1]) * counts[0] + cell[0]
     return np.argsort(ibin, kind="mergesort")
+
+
+def remap_all(system: System) -> None:
+    """Domain::remap of every atom (see remap_coords)."""
+    remap_coords(system.atoms.x, system.atoms.image, system.box)
+
+
+def remap_coords(x: np.ndarray, image: np.ndarray, box) -> None:
+    """Domain::remap of each row of x (n, 3) in place: periodic coordinates wrapped into
+    [lo, hi) one period at a time, however far they are, the crossings counted in ``image``."""
+    _remap(x, image, box.lo.copy(), box.hi.copy(), box.periodic.astype(np.bool_))
+
+
+@kernel
+def _remap(x, image, lo, hi, periodic):
+    for i in range(x.shape[0]):
+        for d in range(3):
+            if not periodic[d]:
+                continue
+            prd = hi[d] - lo[d]
+            while x[i, d] < lo[d]:
+                x[i, d] += prd
+                image[i, d] -= 1
+            while x[i, d] >= hi[d]:
+                x[i, d] -= prd
+                image[i, d] += 1
+            x[i, d] = max(x[i, d], lo[d])
+
+
+def x2lamda(x: np.ndarray, lo: np.ndarray, prd: np.ndarray) -> np.ndarray:
+    """Domain::x2lamda of rows of x for an orthogonal box lo + prd, with LAMMPS's zero tilt
+    terms (they set the signs of zeros): h_inv[3] and h_inv[5] are -0.0, h_inv[4] is 0.0."""
+    delta = x - lo
+    lamda = np.empty_like(delta)
+    lamda[:, 0] = (1.0 / prd[0]) * delta[:, 0] + -0.0 * delta[:, 1] + 0.0 * delta[:, 2]
+    lamda[:, 1] = (1.0 / prd[1]) * delta[:, 1] + -0.0 * delta[:, 2]
+    lamda[:, 2] = (1.0 / prd[2]) * delta[:, 2]
+    return lamda
+
+
+def lamda2x(lamda: np.ndarray, lo: np.ndarray, prd: np.ndarray) -> np.ndarray:
+    """Domain::lamda2x of rows of lamda for an orthogonal box lo + prd (zero tilts)."""
+    x = np.empty_like(lamda)
+    x[:, 0] = prd[0] * lamda[:, 0] + 0.0 * lamda[:, 1] + 0.0 * lamda[:, 2] + lo[0]
+    x[:, 1] = prd[1] * lamda[:, 1] + 0.0 * lamda[:, 2] + lo[1]
+    x[:, 2] = prd[2] * lamda[:, 2] + lo[2]
+    return x
