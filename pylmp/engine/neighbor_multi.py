@@ -14,12 +14,12 @@ forces are summed, so it is LAMMPS's order exactly.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from .jit import kernel
 
 from .neighbor import BIN_SMALL, _bin_distance, _excluded
 
 
-@njit(cache=True)
+@kernel
 def _coord2bin(xi, c, dimension, boxlo, boxhi, bininv, nbin, mbinlo, mbin):
     """NBinMulti::coord2bin_multi: the bin of point xi in collection c's grid."""
     index = 0
@@ -37,7 +37,7 @@ def _coord2bin(xi, c, dimension, boxlo, boxhi, bininv, nbin, mbinlo, mbin):
     return index
 
 
-@njit(cache=True)
+@kernel
 def _scan(xall, radius, types, mask, collection, nlocal, skin, newton, dimension, exclude,
           ex_type, ex1, ex2, boxlo, boxhi, bininv, nbin, mbinlo, mbin, binbase, binhead, bins,
           atom2bin, sfirst, stencil, same, first, jlist, touching):
@@ -100,7 +100,7 @@ def _scan(xall, radius, types, mask, collection, nlocal, skin, newton, dimension
     return n
 
 
-@njit(cache=True)
+@kernel
 def build_half_size_multi(xall, radius, types, mask, collection, nlocal, skin, newton,
                           dimension, ex_type, ex1, ex2, boxlo, boxhi, cutghost, cutcollsq,
                           binsize_user, size_hint):
@@ -237,7 +237,7 @@ def build_half_size_multi(xall, radius, types, mask, collection, nlocal, skin, n
         cap = n
 
 
-@njit(cache=True)
+@kernel
 def borders_multi(x, nlocal, lo, hi, prd, cutghost_row, maxneed):
     """CommBrick::borders in comm mode multi: as pylmp.engine.neighbor.borders, but an atom is
     copied when it lies within its own collection's ghost cutoff of a periodic side
@@ -299,7 +299,7 @@ def borders_multi(x, nlocal, lo, hi, prd, cutghost_row, maxneed):
     return xall[:n].copy(), src[:ng].copy(), swapdim[:ng].copy(), shift[:ng].copy()
 
 
-@njit(cache=True)
+@kernel
 def build_half_size_multi_old(xall, radius, types, mask, nlocal, skin, newton, dimension,
                               ex_type, ex1, ex2, boxlo, boxhi, cutneighmax, cutneighmin,
                               cutneighsq, cutghost, binsize_user, size_hint):
@@ -395,7 +395,7 @@ def build_half_size_multi_old(xall, radius, types, mask, nlocal, skin, newton, d
         cap = n
 
 
-@njit(cache=True)
+@kernel
 def _scan_multi_old(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1,
                     ex2, binhead, bins, atom2bin, stencil, distsq, nstencil, cutneighsq,
                     first, jlist, touching):
