@@ -4,7 +4,7 @@ live in lmp.system.neighbor and take effect at the next run."""
 from __future__ import annotations
 
 from ..arguments import Words, options
-from ..errors import LammpsError
+from ..errors import LammpsError, more_info
 from ..numeric import bounds, numeric
 from ..registry import command
 
@@ -24,7 +24,8 @@ def neighbor(lmp, args: list[str]) -> None:
         raise LammpsError(f"Unknown neighbor {args[0]} argument: {args[1]}")
     if args[1] == "multi/old":
         lmp.out.warning("Neighbor list style 'multi/old' is deprecated and will be removed "
-                        "soon.")
+                        "soon.\nPlease contact the LAMMPS developers if you cannot use style "
+                        "'multi'." + more_info(35))
     settings.skin = skin
     settings.style = args[1]
 

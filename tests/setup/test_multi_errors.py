@@ -76,8 +76,9 @@ def test_same_as_lammps(name, reference, tmp_path):
     got = pylmp_run(deck_text(name), tmp_path)
     assert got.error == ref.error
     if ref.error is None:
-        wanted = [line for line in ref.lines if "Neighbor list info" in line
-                  or line.startswith(("  ghost", "  binsize", "ok", "WARNING"))]
-        shown = [line for line in got.lines if "Neighbor list info" in line
-                 or line.startswith(("  ghost", "  binsize", "ok", "WARNING"))]
+        starts = ("  ghost", "  binsize", "ok", "WARNING", "Please", "For more")
+        wanted = [line for line in ref.lines
+                  if "Neighbor list info" in line or line.startswith(starts)]
+        shown = [line for line in got.lines
+                 if "Neighbor list info" in line or line.startswith(starts)]
         assert shown == wanted
