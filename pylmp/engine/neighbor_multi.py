@@ -14,8 +14,8 @@ forces are summed, so it is LAMMPS's order exactly.
 from __future__ import annotations
 
 import numpy as np
-from .jit import kernel
 
+from .jit import kernel
 from .neighbor import BIN_SMALL, _bin_distance, _excluded
 
 
