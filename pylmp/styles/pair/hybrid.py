@@ -187,6 +187,9 @@ class PairHybrid(Pair):
         the cutoff of I,J the largest of its sub-styles'; then the skip flags of each
         sub-style's list."""
         system = self.system
+        if system.run_style.style_name != "verlet":
+            raise LammpsError(f"run_style {system.run_style.style_name} with pair_style "
+                              f"{self.style_name} is not modelled by pylmp")
         ntypes = system.atoms.ntypes
         setflag = self.setflag
         if setflag is None or setflag.shape[0] != ntypes + 1:
@@ -304,10 +307,6 @@ class PairHybrid(Pair):
     def single(self, nlist, pi, pj, rsq):
         raise LammpsError("Compute pair/local with pair_style hybrid exists in LAMMPS but is "
                           "not modelled by pylmp")
-
-    def sync_history(self, nlist) -> None:
-        raise LammpsError("pair_style hybrid with pylmp's accurate engine is not modelled by "
-                          "pylmp")
 
     def write_restart(self, writer) -> None:
         raise LammpsError("Restart files with pair_style hybrid exist in LAMMPS but are not "
