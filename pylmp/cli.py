@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 from . import __version__
 from .errors import LammpsError, QuitSignal
+from .output import cite
 from .output.log import Output
 
 LAMMPS_SYNTAX = "22 Jul 2025"
@@ -36,7 +37,7 @@ Options, as lmp's:
                          echo commands (default: log)
   -suffix/-sf STYLE      accepted; pylmp has one engine
   -package/-pk ARGS      accepted; pylmp has one engine
-  -nocite/-nc            accepted (pylmp writes no citation file)
+  -nocite/-nc            no citation notice
   -nonbuf/-nb            flush screen and log after every line
   -help/-h               this text and the commands and styles pylmp has
 
@@ -58,6 +59,7 @@ class Options:
     echo: str | None = None
     allow_shell: bool = False
     unbuffered: bool = False
+    nocite: bool = False
     help: bool = False
     version: bool = False
     convert: list[str] | None = None   # -restart2data/-restart2dump: the commands instead
@@ -110,6 +112,7 @@ def parse_args(argv: list[str]) -> Options:
                 j += 1
             i = j
         elif arg in ("-nocite", "-nc"):
+            opts.nocite = True
             i += 1
         elif arg in ("-nonbuf", "-nb"):
             opts.unbuffered = True
@@ -158,6 +161,8 @@ def open_output(opts: Options) -> Output:
             if stream is not None and hasattr(stream, "reconfigure"):
                 stream.reconfigure(line_buffering=True)
     out = Output(screen=screen, log=log)
+    if opts.nocite:
+        cite.disable(out)
     out.message(BANNER)
     return out
 
@@ -205,6 +210,7 @@ def run(lmp, path: str | None) -> int:
     out = lmp.out
     try:
         lmp.file(path)
+        cite.flush(out)   # as LAMMPS's CiteMe does when the input ends
         out.message(wall_time(time.perf_counter() - lmp.start_time))
         return 0
     except QuitSignal as stop:

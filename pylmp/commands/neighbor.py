@@ -6,6 +6,7 @@ from __future__ import annotations
 from ..arguments import Words, options
 from ..errors import LammpsError, more_info
 from ..numeric import bounds, numeric
+from ..output import cite
 from ..registry import command
 
 
@@ -22,7 +23,10 @@ def neighbor(lmp, args: list[str]) -> None:
         raise LammpsError(f"Invalid neighbor argument: {args[0]}")
     if args[1] not in ("bin", "nsq", "multi", "multi/old"):
         raise LammpsError(f"Unknown neighbor {args[0]} argument: {args[1]}")
+    if args[1] == "multi":
+        cite.add(lmp.out, cite.NEIGHBOR_MULTI)
     if args[1] == "multi/old":
+        cite.add(lmp.out, cite.NEIGHBOR_MULTI_OLD)
         lmp.out.warning("Neighbor list style 'multi/old' is deprecated and will be removed "
                         "soon.\nPlease contact the LAMMPS developers if you cannot use style "
                         "'multi'." + more_info(35))

@@ -7,6 +7,7 @@ from .. import verlet
 from ..arguments import Words, missing, options, value
 from ..errors import LammpsError, more_info
 from ..numeric import inumeric
+from ..output import cite
 from ..registry import command
 
 MAXSMALLINT = 0x7FFFFFFF
@@ -68,6 +69,7 @@ def run(lmp, args: list[str]) -> None:
             raise LammpsError(
                 f"Run command stop value {stop} is before end of run at step {step + nsteps}")
 
+    cite.flush(lmp.out)   # Run::command: the citations of the commands so far, then init
     if nevery == 0:
         verlet.run(lmp, nsteps, begin=start, end=stop, pre=pre, post=post)
         return

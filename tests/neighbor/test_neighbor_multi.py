@@ -155,5 +155,10 @@ run 5000
 
 def test_pouring_into_interval_collections_agrees(tmp_path):
     """fix pour adds grains of many sizes while lists are rebuilt: each new grain joins the
-    collection of its diameter; every thermo digit (kinetic energy, pressure) agrees."""
-    assert_agrees(POUR, tmp_path)
+    collection of its diameter; every thermo digit (kinetic energy, pressure) agrees, and
+    so does every printed line but pylmp's own contact-time advice (the info block's bins
+    come from both pours' radii; the citation notice of neighbor multi)."""
+    report = assert_agrees(POUR, tmp_path)
+    differing = [d["pylmp"] for d in report["printed_lines"]["first"]]
+    assert all(line.startswith(("Contact time", "WARNING: Timestep")) for line in differing), \
+        differing

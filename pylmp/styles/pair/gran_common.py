@@ -165,15 +165,16 @@ class GranularPair(Pair):
         freeze = next((f for f in system.fixes if f.style_name.startswith("freeze")), None)
         self.freeze_bit = freeze.groupbit if freeze is not None else 0
 
-        pour = next((f for f in system.fixes if f.style_name.startswith("pour")), None)
-        deposit = next((f for f in system.fixes if f.style_name.startswith("deposit")), None)
+        # every fix pour, then every fix deposit: a later one's non-zero radius wins
+        inserters = ([f for f in system.fixes if f.style_name.startswith("pour")]
+                     + [f for f in system.fixes if f.style_name.startswith("deposit")])
         dynamic = np.zeros(ntypes + 1)
         frozen = np.zeros(ntypes + 1)
         for itype in range(1, ntypes + 1):
-            if pour is not None:
-                dynamic[itype] = pour.max_insert_radius(itype)
-            if deposit is not None:
-                dynamic[itype] = deposit.max_insert_radius(itype)
+            for inserter in inserters:
+                maxrad = inserter.max_insert_radius(itype)
+                if maxrad > 0.0:
+                    dynamic[itype] = maxrad
         atoms = system.atoms
         is_frozen = (atoms.mask & self.freeze_bit) != 0
         np.maximum.at(frozen, atoms.type[is_frozen], atoms.radius[is_frozen])
