@@ -95,7 +95,7 @@ def test_multi_matches_lammps_bit_for_bit(name, tmp_path):
     commands = [*neighbor, *settings, *pair]
     ref, result = lammps_frames(s, commands, 0, tmp_path, 10, ("run 60",))
     lmp = run_pylmp(s, ref[0], commands, 60, 10)
-    errors = scaled_errors(ref, lmp.output.frames)
+    errors = scaled_errors(ref, lmp.schedule.frames)
     assert max(errors.values()) == 0.0, errors
     assert info_block(lmp.out.screen.getvalue()) == info_block(result.stdout)
     assert last(r"Neighbor list builds = (\d+)", result.stdout) == lmp.neighbor.ncalls > 3
@@ -110,7 +110,7 @@ def test_bin_lists_do_not_sum_in_multi_order(tmp_path):
     s = scene(True)
     ref, _ = lammps_frames(s, ["neighbor 0.2 multi", *HERTZ], 0, tmp_path, 10, ("run 10",))
     binned = run_pylmp(s, ref[0], ["neighbor 0.2 bin", *HERTZ], 10, 10)
-    errors = scaled_errors(ref, binned.output.frames, steps=[0])
+    errors = scaled_errors(ref, binned.schedule.frames, steps=[0])
     assert 0.0 < errors["f"] < 1e-13, errors
 
 

@@ -90,7 +90,7 @@ def test_hybrid_matches_lammps_bit_for_bit(name, tmp_path):
         lmp.command(line)
     lmp.run(50)
     lmp.run(30)
-    errors = scaled_errors(ref, lmp.output.frames)
+    errors = scaled_errors(ref, lmp.schedule.frames)
     assert max(errors.values()) == 0.0, errors
     assert info_block(lmp.out.screen.getvalue()) == info_block(result.stdout)
     builds = [int(b) for b in re.findall(r"Neighbor list builds = (\d+)", result.stdout)]
