@@ -64,6 +64,9 @@ class NeighList:
             self.xall, self.src, self.swapdim, self.shift = engine.borders(
                 atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
         self.nghost = len(self.src)
+        # the positions the bins were laid with: occasional lists built later search these
+        # bins (LAMMPS bins atoms only at a rebuild) while measuring current distances
+        self.xbuild = self.xall.copy()
         # a box that deforms during the run shifts its images by its current lengths
         # (forward_comm's pbc * prd), so each ghost keeps the direction of its shift
         self.box = box
@@ -172,13 +175,15 @@ class ListRequest:
     ``cut``: a custom cutoff as the info block shows it."""
 
     def __init__(self, requestor, kind: str, name: str, occasional: bool, history: bool,
-                 size: bool, skip: bool = False, cut: str | None = None):
+                 size: bool, full: bool = False, skip: bool = False,
+                 cut: str | None = None):
         self.requestor = requestor
         self.kind = kind
         self.name = name
         self.occasional = occasional
         self.history = history
         self.size = size
+        self.full = full
         self.skip = skip
         self.cut = cut
         self.skip_from: int | None = None
@@ -186,8 +191,8 @@ class ListRequest:
     def same_as(self, other: "ListRequest") -> bool:
         return (self.requestor is other.requestor and self.occasional == other.occasional
                 and self.history == other.history and self.size == other.size
-                and self.skip == other.skip and self.cut == other.cut
-                and self.skip_from == other.skip_from)
+                and self.full == other.full and self.skip == other.skip
+                and self.cut == other.cut and self.skip_from == other.skip_from)
 
 
 def collection_count(system) -> int:
@@ -358,17 +363,20 @@ class Neighbor:
         requests = []
         if pair is not None and hasattr(pair, "list_requests"):
             for sub, name, history, skip, cut in pair.list_requests():
-                requests.append(ListRequest(sub, "pair", name, False, history, True, skip, cut))
+                requests.append(ListRequest(sub, "pair", name, False, history, True,
+                                        skip=skip, cut=cut))
         elif pair is not None:
             requests.append(ListRequest(pair, "pair", pair.name_given, False, pair.history,
                                         True))
         for compute in system.computes.values():
             if getattr(compute, "neighbor_request", False):
-                if hasattr(pair, "list_requests"):
+                full = getattr(compute, "neighbor_full", False)
+                if hasattr(pair, "list_requests") and not full:
                     raise LammpsError(f"Compute {compute.style_name} with pair_style hybrid "
                                       "exists in LAMMPS but is not modelled by pylmp")
+                # a full list (compute coord/atom) is by type cutoff, never with sizes
                 requests.append(ListRequest(compute, "compute", compute.style_name, True,
-                                            False, pair is not None))
+                                            False, pair is not None and not full, full))
         # Neighbor::morph_skip: each skip list is built from a parent list of the same kind,
         # added as "neighbor class addition"; the parents come in the order the skip lists
         # are met from the last request back
@@ -421,7 +429,7 @@ class Neighbor:
             elif copies[k] is not None:
                 head += f", copy from ({copies[k] + 1})"
             lines.append(head)
-            attrs = ["half", "newton on" if newton else "newton off"]
+            attrs = ["full" if req.full else "half", "newton on" if newton else "newton off"]
             if req.size:
                 attrs.append("size")
             if req.history:
@@ -436,6 +444,12 @@ class Neighbor:
                 stencil, binning = "none", "none"
             elif copies[k] is not None:
                 build, stencil, binning = "copy", "none", "none"
+            elif req.full:
+                if s.style == "nsq":
+                    build, stencil, binning = "full/nsq", "none", "none"
+                else:
+                    build, stencil = "full/bin/atomonly", f"full/bin/{system.dimension}d"
+                    binning = "standard"
             elif s.style == "nsq":
                 build = f"half/{'size/' if req.size else ''}nsq/{newton_word}"
                 stencil, binning = "none", "none"
@@ -472,7 +486,8 @@ class Neighbor:
                     source = next((j for j, other in enumerate(self.requests)
                                    if j != k and not other.occasional and not other.history
                                    and not other.skip and other.kind != "neighbor"
-                                   and other.size == req.size), None)
+                                   and other.size == req.size
+                                   and other.full == req.full), None)
             else:
                 source = next((j for j in range(k + 1, len(self.requests))
                                if self._identical(req, self.requests[j])), None)
@@ -607,6 +622,14 @@ class Neighbor:
         if all(req.skip for req in self.requests if req.kind == "pair"):
             return 0
         return self.list.npairs
+
+    def total_full_neighbors(self) -> int | None:
+        """Neighbor::get_nneigh_full: pairs in the first full list (a compute's occasional
+        list, 0 if not built yet); None when no style asked for a full list."""
+        for req in self.requests:
+            if req.full:
+                return req.requestor.full_list_size()
+        return None
 
     @property
     def nghost(self) -> int:
