@@ -447,6 +447,11 @@ class Neighbor:
             elif req.full:
                 if s.style == "nsq":
                     build, stencil, binning = "full/nsq", "none", "none"
+                elif s.style.startswith("multi"):
+                    # multi/old prints "multi/old" in place of multi
+                    build = f"full/{s.style}{'' if s.style == 'multi/old' else '/atomonly'}"
+                    stencil = f"full/{s.style}/{system.dimension}d"
+                    binning = "multi" if s.style == "multi" else "standard"
                 else:
                     build, stencil = "full/bin/atomonly", f"full/bin/{system.dimension}d"
                     binning = "standard"

@@ -1,6 +1,7 @@
 """neighbor multi's keywords (neigh_modify collection/type, collection/interval; comm_modify
 mode multi, cutoff/multi, reduce/multi, group all) with bad and borderline arguments, run in
-LAMMPS and pylmp in one batch: the same ERROR text, or the same printed lines."""
+LAMMPS and pylmp in one batch: the same ERROR text, or the same printed lines (the neighbor
+info block's lists among them)."""
 
 import pytest
 from setup_harness import lammps_runs, pylmp_run
@@ -54,6 +55,10 @@ DECKS = {
                           + RUN,
     "nsq with collections": "neighbor 0.2 nsq\nneigh_modify collection/type 1 *",
     "multi/old warns": "neighbor 0.2 multi/old\nprint ok",
+    "full list of coord/atom with multi": "neighbor 0.2 multi\ncomm_modify vel yes\n"
+                                          "compute c all coord/atom cutoff 0.5\n" + RUN,
+    "full list of coord/atom with multi/old": "neighbor 0.2 multi/old\ncomm_modify vel yes\n"
+                                              "compute c all coord/atom cutoff 0.5\n" + RUN,
 }
 
 
@@ -76,7 +81,8 @@ def test_same_as_lammps(name, reference, tmp_path):
     got = pylmp_run(deck_text(name), tmp_path)
     assert got.error == ref.error
     if ref.error is None:
-        starts = ("  ghost", "  binsize", "ok", "WARNING", "Please", "For more")
+        starts = ("  ghost", "  binsize", "ok", "WARNING", "Please", "For more", "  (",
+                  "      pair build", "      stencil", "      bin", "      attributes")
         wanted = [line for line in ref.lines
                   if "Neighbor list info" in line or line.startswith(starts)]
         shown = [line for line in got.lines
