@@ -240,10 +240,10 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
     Returns (first, jlist, touching): the neighbors of i are jlist[first[i]:first[i+1]];
     touching[k] is rsq < radsum^2 at build time."""
     nall = xall.shape[0]
-    first = np.zeros(nlocal + 1, np.int64)
+    first = np.zeros(nlocal + 1, np.int32)
     exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
     if nlocal == 0:
-        return first, np.empty(0, np.int64), np.empty(0, np.bool_)
+        return first, np.empty(0, np.int32), np.empty(0, np.bool_)
     # NBinStandard::setup_bins
     bbox = np.empty(3)
     for d in range(3):
@@ -316,9 +316,9 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
                     stencil[nstencil] = (k * mbin[1] + j) * mbin[0] + i
                     nstencil += 1
 
-    cap = max(64, 8 * nlocal, size_hint)
+    cap = size_hint if size_hint > 0 else max(64, 8 * nlocal)
     while True:
-        jlist = np.empty(cap, np.int64)
+        jlist = np.empty(cap, np.int32)
         touching = np.empty(cap, np.bool_)
         n = _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1,
                        ex2, binhead, bins, atom2bin, stencil[:nstencil], first, jlist, touching)
@@ -333,11 +333,11 @@ def build_half_size_nsq(xall, radius, types, tags, mask, nlocal, skin, newton, e
     """The same half list in the order of LAMMPS's half/size/nsq/newtoff (or /newton): for
     each owned i every later atom, owned then ghost; with newton on a ghost j is kept by the
     tag parity rule (or, for an image of i itself, when it lies above and right of i)."""
-    first = np.zeros(nlocal + 1, np.int64)
+    first = np.zeros(nlocal + 1, np.int32)
     exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
-    cap = max(64, 8 * nlocal, size_hint)
+    cap = size_hint if size_hint > 0 else max(64, 8 * nlocal)
     while True:
-        jlist = np.empty(cap, np.int64)
+        jlist = np.empty(cap, np.int32)
         touching = np.empty(cap, np.bool_)
         n = _scan_all(xall, radius, types, tags, mask, nlocal, skin, newton, exclude, ex_type,
                       ex1, ex2, first, jlist, touching)

@@ -10,6 +10,7 @@ import re
 import numpy as np
 
 from ..arguments import Words, missing, options_or
+from ..domain import remap_all
 from ..errors import LammpsError
 from ..formatting import fmt_general, line_format, printf
 from ..numeric import inumeric
@@ -314,7 +315,7 @@ class Dump:
             self.openfile()
         if self.pbc_flag:
             saved = (system.atoms.x.copy(), system.atoms.image.copy())
-            _remap(system)
+            remap_all(system)
         try:
             chosen = self.choose()
             columns = self.pack(chosen)
@@ -358,27 +359,29 @@ def merge_sort_order(key: np.ndarray) -> np.ndarray:
     return order
 
 
-def _remap(system) -> None:
-    """Domain::remap of every atom (dump_modify pbc): periodic coordinates back into the box
-    a period at a time, image flags counting the periods."""
-    atoms = system.atoms
-    box = system.box
-    x = atoms.x
-    for d in range(3):
-        if box.boundary[d][0] != "p":
-            continue
-        lo, hi = box.lo[d], box.hi[d]
-        prd = hi - lo
-        while True:
-            below = x[:, d] < lo
-            if not below.any():
-                break
-            x[below, d] += prd
-            atoms.image[below, d] -= 1
-        while True:
-            above = x[:, d] >= hi
-            if not above.any():
-                break
-            x[above, d] -= prd
-            atoms.image[above, d] += 1
-        np.maximum(x[:, d], lo, out=x[:, d])
+class ColumnFormats:
+    """dump_modify format int|float|N for dumps of typed columns (dump custom, dump local):
+    the user's formats by kind and by column, ahead of the defaults."""
+
+    def format_none(self) -> None:
+        super().format_none()
+        self.format_int_user = self.format_float_user = ""
+        self.format_column_user = [""] * self.size_one
+
+    def modify_format(self, what: str, fmt: str) -> bool:
+        if what == "int":
+            found = fmt.find("%")
+            if found < 0 or fmt.find("d", found) < 0:
+                raise LammpsError("Dump_modify int format does not contain d character")
+            self.format_int_user = fmt
+        elif what == "float":
+            self.format_float_user = fmt
+        else:
+            icol = int(what) - 1 if re.fullmatch(r"\d+", what) else -1
+            if icol < 0 or icol >= self.size_one:
+                raise self.bad_format_column(what, icol)
+            self.format_column_user[icol] = fmt
+        return True
+
+    def bad_format_column(self, what: str, icol: int) -> LammpsError:
+        return LammpsError(f"Unknown dump_modify format ID keyword: {what}")
