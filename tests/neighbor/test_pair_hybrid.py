@@ -19,6 +19,8 @@ from pair_harness import (
     scaled_errors,
 )
 
+from pylmp.compare.testing import assert_agrees
+
 pytestmark = pytest.mark.lammps
 
 HOOKE = "gran/hooke 2000.0 NULL 50.0 NULL 0.5 1"
@@ -157,3 +159,34 @@ def test_errors_as_lammps(name, tmp_path):
     expected = lammps_error(tmp_path, s, ERRORS[name])
     got = pylmp_error(s, ERRORS[name])
     assert got.splitlines()[0] == expected.splitlines()[0]
+
+
+STRESS = """atom_style sphere
+boundary p p p
+comm_modify vel yes
+region b block 0 6 0 6 0 6 units box
+create_box 3 b
+create_atoms 1 random 90 1234 NULL units box overlap 0.3
+set type 1 diameter 0.5
+set atom 30*60 type 2
+set atom 61*90 type 3
+set type 2 diameter 0.8
+set type 3 diameter 0.6
+velocity all create 1.0 77
+pair_style hybrid gran/hooke 2000 NULL 50 NULL 0.5 1 gran/hertz/history 2000 NULL 50 NULL 0.5 1
+pair_coeff * * gran/hooke
+pair_coeff 2 3 gran/hertz/history
+fix 1 all nve/sphere
+timestep 0.0005
+compute s all stress/atom NULL pair
+compute r all reduce sum c_s[1] c_s[2] c_s[4]
+thermo_style custom step ke press c_r[1] c_r[2] c_r[3]
+thermo 20
+run 100
+"""
+
+
+def test_per_atom_virial_is_the_sub_styles_sum(tmp_path):
+    """compute stress/atom with hybrid: each sub-style tallies its own pairs' per-atom virial,
+    hybrid adds them up; every thermo digit of their sums agrees with LAMMPS."""
+    assert_agrees(STRESS, tmp_path)

@@ -116,6 +116,7 @@ class PairHybrid(Pair):
         self.map: dict[tuple[int, int], list[int]] = {}
         self.cutsq = np.zeros((1, 1))
         self.virial = np.zeros(6)
+        self.vatom: np.ndarray | None = None
         self._built_on = None
         self._lists: list = []
 
@@ -290,12 +291,19 @@ class PairHybrid(Pair):
         # virial is always summed pair by pair (Integrate::init)
         fdotr = nlist.newton and all(s.virial_fdotr for s in self.styles)
         self.virial[:] = 0.0
+        # the per-atom virial on the steps a compute asks for it: the sum of the sub-styles'
+        system = self.system
+        per_atom = system.vflag_atom == system.ntimestep
+        self.vatom = np.zeros((nall, 6)) if per_atom else None
         for sub, sublist in zip(self.styles, self.sublists(nlist)):
             if sub.history:
                 sub.sync_history(sublist)
             sub.virial[:] = 0.0
+            sub.vatom = np.zeros((nall, 6)) if per_atom else None
             sub.kernel(sublist, fall, tall, not setup, not fdotr)
             self.virial += sub.virial
+            if per_atom:
+                self.vatom += sub.vatom
         if fdotr:
             contact.virial_fdotr(nlist.xall, fall, self.virial)
         if nlist.newton:
