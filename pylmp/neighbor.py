@@ -14,6 +14,7 @@ import numpy as np
 from . import domain
 from .comm import warn_zero_comm_cutoff
 from .engine import neighbor as engine
+from .engine import neighbor_multi
 from .errors import LammpsError
 
 CUT2BIN_RATIO = 100
@@ -48,8 +49,20 @@ class NeighList:
         for d in range(system.dimension):
             if box.boundary[d][0] == "p":
                 maxneed[d] = int(cutghost / prd[d]) + 1
-        self.xall, self.src, self.swapdim, self.shift = engine.borders(
-            atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
+        self.multi = system.neighbor.style == "multi"
+        self.multi_old = system.neighbor.style == "multi/old"
+        self.cutneighmin = lmp.neighbor.cutneighmin
+        self.cutneighsq = lmp.neighbor.cutneighsq
+        collections = lmp.neighbor.collections
+        if self.multi:
+            own_collection = collections.of(atoms.type, atoms.radius)
+        if self.multi and system.comm_mode == "multi":
+            self.xall, self.src, self.swapdim, self.shift = neighbor_multi.borders_multi(
+                atoms.x, n, box.lo, box.hi, prd, collections.cutghost[own_collection],
+                maxneed)
+        else:
+            self.xall, self.src, self.swapdim, self.shift = engine.borders(
+                atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
         self.nghost = len(self.src)
         # the positions the bins were laid with: occasional lists built later search these
         # bins (LAMMPS bins atoms only at a rebuild) while measuring current distances
@@ -62,6 +75,9 @@ class NeighList:
         self.vremap = self.deforming and box.deform_vremap
         owner = engine.owners(self.src, n)
         rows = np.concatenate([np.arange(n), owner])
+        if self.multi:
+            self.collection = own_collection[rows]
+            self.cutcollsq = collections.cutsq
         self.radius = atoms.radius[rows].copy()
         self.rmass = atoms.rmass[rows].copy()
         self.type = atoms.type[rows].copy()
@@ -83,7 +99,18 @@ class NeighList:
     def pairs(self, xall):
         """The half list for coordinates xall (rows as this list's atoms)."""
         ex_type, ex1, ex2 = self.exclusions
-        if self.nsq:
+        if self.multi:
+            first, jlist, touching = neighbor_multi.build_half_size_multi(
+                xall, self.radius, self.type, self.mask, self.collection, self.nlocal,
+                self.skin, self.newton, self.dimension, ex_type, ex1, ex2, self.boxlo,
+                self.boxhi, self.cutghost, self.cutcollsq, self.binsize, self.size_hint)
+        elif self.multi_old:
+            first, jlist, touching = neighbor_multi.build_half_size_multi_old(
+                xall, self.radius, self.type, self.mask, self.nlocal, self.skin, self.newton,
+                self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.cutneighmax,
+                self.cutneighmin, self.cutneighsq, self.cutghost, self.binsize,
+                self.size_hint)
+        elif self.nsq:
             first, jlist, touching = engine.build_half_size_nsq(
                 xall, self.radius, self.type, self.tag, self.mask, self.nlocal, self.skin,
                 self.newton, ex_type, ex1, ex2, self.size_hint)
@@ -155,10 +182,13 @@ class NeighList:
 
 
 class ListRequest:
-    """A neighbor list some style asks for (NeighRequest): what the info block reports."""
+    """A neighbor list some style asks for (NeighRequest): what the info block reports.
+    ``skip``: a skip list (a hybrid sub-style's), built from request ``skip_from``;
+    ``cut``: a custom cutoff as the info block shows it."""
 
     def __init__(self, requestor, kind: str, name: str, occasional: bool, history: bool,
-                 size: bool, full: bool = False):
+                 size: bool, full: bool = False, skip: bool = False,
+                 cut: str | None = None):
         self.requestor = requestor
         self.kind = kind
         self.name = name
@@ -166,11 +196,84 @@ class ListRequest:
         self.history = history
         self.size = size
         self.full = full
+        self.skip = skip
+        self.cut = cut
+        self.skip_from: int | None = None
 
     def same_as(self, other: "ListRequest") -> bool:
         return (self.requestor is other.requestor and self.occasional == other.occasional
                 and self.history == other.history and self.size == other.size
-                and self.full == other.full)
+                and self.full == other.full and self.skip == other.skip
+                and self.cut == other.cut and self.skip_from == other.skip_from)
+
+
+def collection_count(system) -> int:
+    """How many collections neighbor multi has now (comm_modify cutoff/multi counts them)."""
+    s = system.neighbor
+    if s.collection_types is not None:
+        return len(s.collection_types)
+    if s.collection_cuts is not None:
+        return len(s.collection_cuts)
+    return system.atoms.ntypes
+
+
+class Collections:
+    """neighbor multi's collections (Neighbor::init, build_collection, CommBrick::setup):
+    by type (one per type unless neigh_modify collection/type groups them) or, with
+    collection/interval, by diameter (a grain belongs to the first interval whose cutoff is
+    at least its diameter, the gran styles' atom2cut). ``cutsq[a, b]``: the squared list
+    cutoff between collections a and b; ``cutghost[a]``: collection a's ghost cutoff in
+    comm mode multi."""
+
+    def __init__(self, system, cutneighsq: np.ndarray, skin: float):
+        s = system.neighbor
+        ntypes = system.atoms.ntypes
+        self.cuts = None
+        self.type2collection = np.arange(-1, ntypes, dtype=np.int64)
+        if s.collection_types is not None:
+            for c, types in enumerate(s.collection_types):
+                for t in types:
+                    if t <= ntypes:
+                        self.type2collection[t] = c
+        if s.collection_cuts is not None:
+            # a finite-size pair style: cutoffs from the intervals' radii (radii2cut)
+            self.cuts = np.array(s.collection_cuts)
+            n = len(self.cuts)
+            radii = 0.5 * self.cuts
+            self.cutsq = np.zeros((n, n))
+            for a in range(n):
+                for b in range(n):
+                    cut = radii[a] + radii[b] + skin
+                    self.cutsq[a, b] = cut * cut
+        else:
+            n = collection_count(system)
+            self.cutsq = np.zeros((n, n))
+            for i in range(1, ntypes + 1):
+                a = self.type2collection[i]
+                for j in range(1, ntypes + 1):
+                    b = self.type2collection[j]
+                    if cutneighsq[i, j] > self.cutsq[a, b]:
+                        self.cutsq[a, b] = self.cutsq[b, a] = cutneighsq[i, j]
+        self.n = n
+        # CommBrick::setup (mode multi): the largest cutoff to any collection (reduce/multi:
+        # to collections no larger), or comm_modify cutoff/multi if larger
+        self.cutghost = np.zeros(n)
+        for a in range(n):
+            cut = system.comm_cutoff_multi.get(a, 0.0)
+            for b in range(n):
+                if system.comm_reduce_multi and self.cutsq[b, b] > self.cutsq[a, a]:
+                    continue
+                cut = max(cut, math.sqrt(self.cutsq[a, b]))
+            self.cutghost[a] = cut
+
+    def of(self, types: np.ndarray, radius: np.ndarray) -> np.ndarray:
+        """Neighbor::build_collection: the collection of each atom."""
+        if self.cuts is None:
+            return self.type2collection[types]
+        collection = np.searchsorted(self.cuts, 2.0 * radius, side="left")
+        if len(collection) and int(collection.max()) >= self.n:
+            raise LammpsError("Atom cutoff exceeds interval cutoffs for multi")
+        return collection.astype(np.int64)
 
 
 class Neighbor:
@@ -192,6 +295,9 @@ class Neighbor:
         self.exclusions = (np.zeros((0, 0), np.bool_), np.zeros(0, np.int32),
                            np.zeros(0, np.int32))
         self.requests: list[ListRequest] = []
+        self.collections: Collections | None = None
+        self.cutneighmin = 0.0
+        self.cutneighsq = np.zeros((1, 1))
         self._reported: tuple | None = None   # what the last printed info block described
         self.xhold = np.zeros((0, 3))
         self.boxlo_hold = np.zeros(3)
@@ -221,12 +327,24 @@ class Neighbor:
         ntypes = system.atoms.ntypes
         pair = system.pair
         self.cutneighmax = 0.0
+        self.cutneighmin = math.inf
+        cutneighsq = np.zeros((ntypes + 1, ntypes + 1))
         for i in range(1, ntypes + 1):
             for j in range(1, ntypes + 1):
                 cutoff = math.sqrt(pair.cutsq[i, j]) if pair is not None else 0.0
                 cut = cutoff + (self.skin if cutoff > 0.0 else 0.0)
+                cutneighsq[i, j] = cut * cut
                 self.cutneighmax = max(self.cutneighmax, cut)
+                self.cutneighmin = min(self.cutneighmin, cut)
+        self.cutneighsq = cutneighsq
         self.cutghost = max(self.cutneighmax, system.comm_cutoff or 0.0)
+        self.collections = None
+        if s.style == "multi":
+            self.collections = Collections(system, cutneighsq, self.skin)
+            # Comm::get_comm_cutoff: comm_modify cutoff/multi values count, the cutoffs
+            # derived from the collections do not
+            if system.comm_mode == "multi" and system.comm_cutoff_multi:
+                self.cutghost = max(self.cutghost, max(system.comm_cutoff_multi.values()))
 
         self.reneighbor_fixes = [f for f in system.fixes if f.force_reneighbor]
         self.exclusions = self._exclusions(ntypes)
@@ -235,6 +353,9 @@ class Neighbor:
         if self.requests and not self._same_report(report):
             self.lmp.out.message(self.info_block())
         self._reported = report
+        if system.comm_mode == "multi" and s.style != "multi":
+            raise LammpsError(
+                "Cannot use comm mode multi without multi-style neighbor lists")
 
     def _exclusions(self, ntypes: int):
         s = self.settings
@@ -252,15 +373,34 @@ class Neighbor:
         system = self.lmp.system
         pair = system.pair
         requests = []
-        if pair is not None:
+        if pair is not None and hasattr(pair, "list_requests"):
+            for sub, name, history, skip, cut in pair.list_requests():
+                requests.append(ListRequest(sub, "pair", name, False, history, True,
+                                        skip=skip, cut=cut))
+        elif pair is not None:
             requests.append(ListRequest(pair, "pair", pair.name_given, False, pair.history,
                                         True))
         for compute in system.computes.values():
             if getattr(compute, "neighbor_request", False):
-                # a full list (compute coord/atom) is by type cutoff, never with sizes
                 full = getattr(compute, "neighbor_full", False)
+                if hasattr(pair, "list_requests") and not full:
+                    raise LammpsError(f"Compute {compute.style_name} with pair_style hybrid "
+                                      "exists in LAMMPS but is not modelled by pylmp")
+                # a full list (compute coord/atom) is by type cutoff, never with sizes
                 requests.append(ListRequest(compute, "compute", compute.style_name, True,
                                             False, pair is not None and not full, full))
+        # Neighbor::morph_skip: each skip list is built from a parent list of the same kind,
+        # added as "neighbor class addition"; the parents come in the order the skip lists
+        # are met from the last request back
+        parents: dict[bool, int] = {}
+        for req in reversed(requests[:]):
+            if not req.skip:
+                continue
+            if req.history not in parents:
+                parents[req.history] = len(requests)
+                requests.append(ListRequest(self, "neighbor", "class addition", False,
+                                            req.history, req.size))
+            req.skip_from = parents[req.history]
         return requests
 
     def _same_report(self, report) -> bool:
@@ -296,7 +436,9 @@ class Neighbor:
         for k, req in enumerate(self.requests):
             head = f"  ({k + 1}) {req.kind} {req.name}, "
             head += "occasional" if req.occasional else "perpetual"
-            if copies[k] is not None:
+            if req.skip_from is not None:
+                head += f", skip from ({req.skip_from + 1})"
+            elif copies[k] is not None:
                 head += f", copy from ({copies[k] + 1})"
             lines.append(head)
             attrs = ["full" if req.full else "half", "newton on" if newton else "newton off"]
@@ -306,18 +448,36 @@ class Neighbor:
                 attrs.append("history")
             if omp:
                 attrs.append("omp")
+            if req.cut is not None:
+                attrs.append(f"cut {req.cut}")
             lines.append("      attributes: " + ", ".join(attrs))
-            if copies[k] is not None:
+            if req.skip_from is not None:
+                build = f"skip/half{'/size' if req.size else ''}"
+                stencil, binning = "none", "none"
+            elif copies[k] is not None:
                 build, stencil, binning = "copy", "none", "none"
             elif req.full:
                 if s.style == "nsq":
                     build, stencil, binning = "full/nsq", "none", "none"
+                elif s.style.startswith("multi"):
+                    # multi/old prints "multi/old" in place of multi
+                    build = f"full/{s.style}{'' if s.style == 'multi/old' else '/atomonly'}"
+                    stencil = f"full/{s.style}/{system.dimension}d"
+                    binning = "multi" if s.style == "multi" else "standard"
                 else:
                     build, stencil = "full/bin/atomonly", f"full/bin/{system.dimension}d"
                     binning = "standard"
             elif s.style == "nsq":
                 build = f"half/{'size/' if req.size else ''}nsq/{newton_word}"
                 stencil, binning = "none", "none"
+            elif s.style == "multi/old":
+                build = f"half/{'size/' if req.size else ''}multi/old/{newton_word}"
+                stencil = f"{'half' if newton else 'full'}/multi/old/{system.dimension}d"
+                binning = "standard"
+            elif s.style == "multi":
+                build = f"half/{'size/' if req.size else ''}multi/atomonly/{newton_word}"
+                stencil = f"{'half' if newton else 'full'}/multi/{system.dimension}d"
+                binning = "multi"
             else:
                 build = f"half/{'size/' if req.size else ''}bin/atomonly/{newton_word}"
                 stencil = f"{'half' if newton else 'full'}/bin/{system.dimension}d"
@@ -329,28 +489,41 @@ class Neighbor:
         return "\n".join(lines)
 
     def _copy_sources(self) -> list:
-        """Neighbor::morph_copy_trim: a list identical to an earlier perpetual list without
-        history (or any perpetual one, for an occasional list) is a copy of it."""
+        """Neighbor::morph_copy_trim: an occasional list identical to a perpetual list
+        without history is a copy of it; of two identical perpetual lists (hybrid
+        sub-styles') the first is a copy of the second. Skip lists and their parents are
+        never copies."""
         sources = []
         for k, req in enumerate(self.requests):
             source = None
-            if not req.history:
-                for j, other in enumerate(self.requests):
-                    if (j == k or other.occasional or other.history or other.size != req.size
-                            or other.full != req.full):
-                        continue
-                    if req.occasional or j < k:
-                        source = j
-                        break
+            if req.skip or req.kind == "neighbor":
+                pass
+            elif req.occasional:
+                if not req.history:
+                    source = next((j for j, other in enumerate(self.requests)
+                                   if j != k and not other.occasional and not other.history
+                                   and not other.skip and other.kind != "neighbor"
+                                   and other.size == req.size
+                                   and other.full == req.full), None)
+            else:
+                source = next((j for j in range(k + 1, len(self.requests))
+                               if self._identical(req, self.requests[j])), None)
             sources.append(source)
         return sources
+
+    @staticmethod
+    def _identical(a: ListRequest, b: ListRequest) -> bool:
+        return (not b.occasional and not b.skip and b.kind == a.kind
+                and b.history == a.history and b.size == a.size and b.cut == a.cut)
 
     def binsize(self) -> float:
         """NBinStandard's target bin size: neigh_modify binsize, else half the cutoff (the box
         length without a cutoff)."""
         if self.settings.binsize > 0.0:
             return self.settings.binsize
-        binsize = 0.5 * self.cutneighmax
+        # Neighbor::print_pairwise_info: multi reports the bins of the smallest cutoff
+        multi = self.settings.style.startswith("multi") and math.isfinite(self.cutneighmin)
+        binsize = 0.5 * (self.cutneighmin if multi else self.cutneighmax)
         if binsize == 0.0:
             box = self.lmp.system.box
             binsize = float(box.hi[0] - box.lo[0])
@@ -366,14 +539,30 @@ class Neighbor:
             return
         system = self.lmp.system
         bbox = system.box.hi - system.box.lo
-        binsize = self.binsize()
-        binsizeinv = 1.0 / binsize
-        if any(b * binsizeinv > MAXSMALLINT for b in bbox):
-            raise LammpsError("Domain too large for neighbor bins")
-        for d in range(3):
-            nbin = max(int(bbox[d] * binsizeinv), 1) if d < system.dimension else 1
-            if binsize * nbin / bbox[d] > CUT2BIN_RATIO:
-                raise LammpsError("Cannot use neighbor bins - box size << cutoff")
+        for binsize in self._bin_sizes():
+            binsizeinv = 1.0 / binsize
+            if any(b * binsizeinv > MAXSMALLINT for b in bbox):
+                raise LammpsError("Domain too large for neighbor bins")
+            for d in range(3):
+                nbin = max(int(bbox[d] * binsizeinv), 1) if d < system.dimension else 1
+                if binsize * nbin / bbox[d] > CUT2BIN_RATIO:
+                    raise LammpsError("Cannot use neighbor bins - box size << cutoff")
+
+    def _bin_sizes(self) -> list[float]:
+        """The target bin size of each grid: one (NBinStandard), or one per collection
+        (NBinMulti: neigh_modify binsize sizes the smallest collection's)."""
+        collections = self.collections
+        if self.settings.style != "multi" or collections is None or collections.n == 0:
+            return [self.binsize()]
+        box = self.lmp.system.box
+        diagonal = np.diag(collections.cutsq)
+        smallest = int(np.argmin(diagonal))
+        sizes = []
+        for c, cutsq in enumerate(diagonal):
+            size = (self.settings.binsize if c == smallest and self.settings.binsize > 0.0
+                    else 0.5 * math.sqrt(cutsq))
+            sizes.append(size if size > 0.0 else float(box.hi[0] - box.lo[0]))
+        return sizes
 
     def decide(self) -> bool:
         """Neighbor::decide: rebuild now?"""
@@ -445,8 +634,14 @@ class Neighbor:
 
     # -- end-of-run statistics ------------------------------------------------------------
     def total_neighbors(self) -> int:
-        """Neighbor::get_nneigh_half: pairs in the pair style's list (0 without one)."""
-        if self.list is None or self.lmp.system.pair is None:
+        """Neighbor::get_nneigh_half: pairs in the first requested list that is no skip
+        list (0 without one)."""
+        pair = self.lmp.system.pair
+        if self.list is None or pair is None:
+            return 0
+        # the first list asked for that is not a skip list (hybrid: a sub-style's list
+        # holding all pairs; none when every sub-style has a skip list)
+        if all(req.skip for req in self.requests if req.kind == "pair"):
             return 0
         return self.list.npairs
 
