@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 
 from ..errors import LammpsError
+from .jit import kernel
 from .random_park import PolarGaussian
 
 
@@ -91,7 +91,7 @@ class RanMars(PolarGaussian):
         return out
 
 
-@numba.njit(cache=True)
+@kernel
 def _uniform_step(u, state):
     i97, j97 = int(state[0]), int(state[1])
     uni = u[i97] - u[j97]
@@ -114,7 +114,7 @@ def _uniform_step(u, state):
     return uni
 
 
-@numba.njit(cache=True)
+@kernel
 def _uniform_block(u, state, n):
     out = np.empty(n)
     for k in range(n):
@@ -122,7 +122,7 @@ def _uniform_block(u, state, n):
     return out
 
 
-@numba.njit(cache=True)
+@kernel
 def _gaussian_block(u, state, n):
     out = np.empty(n)
     for k in range(n):
