@@ -45,6 +45,8 @@ pylmp's own options:
   --engine pylmp|lammps  lammps: hand the same command line to LAMMPS (the lmp of the
                          lammps package), e.g. when a deck outgrows one core
   --np N                 with --engine lammps: run it as mpirun -np N lmp ...
+  --threads N            run the parallel kernels on N threads (default 1; the results
+                         are the same bits at any count)
   --version              print the version and exit
 """
 
@@ -61,6 +63,7 @@ class Options:
     help: bool = False
     version: bool = False
     convert: list[str] | None = None   # -restart2data/-restart2dump: the commands instead
+    threads: int = 1
 
 
 def _invalid(arg: str) -> LammpsError:
@@ -123,6 +126,11 @@ def parse_args(argv: list[str]) -> Options:
         elif arg == "--version":
             opts.version = True
             i += 1
+        elif arg == "--threads":
+            if not value(1).isdigit() or int(value(1)) < 1:
+                raise _invalid(arg)
+            opts.threads = int(value(1))
+            i += 2
         elif arg in ("-restart2data", "-r2data", "-restart2dump", "-r2dump"):
             # LAMMPS: read_restart FILE, then write_data/write_dump ARGS noinit, no deck
             if i + 2 >= len(argv):
@@ -171,8 +179,10 @@ def _open_file(path: str, what: str):
 
 def start(opts: Options):
     """An interpreter with the outputs, -var variables and -echo setting of ``opts``."""
+    from .engine import jit
     from .interpreter import Interpreter
 
+    jit.use_threads(opts.threads)
     out = open_output(opts)
     lmp = Interpreter(output=out, allow_shell=opts.allow_shell)
     try:

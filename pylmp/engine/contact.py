@@ -15,8 +15,10 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from . import law
-from .jit import kernel
+from .jit import dense_kernel, ieee_kernel, kernel, prange, sqrt
 
 
 @kernel
@@ -58,16 +60,49 @@ def virial_fdotr(xall, fall, virial):
         virial[5] += fall[i, 2] * xall[i, 1]
 
 
+# The pair kernel runs in three passes so that the contact arithmetic, the bulk of the work,
+# runs over dense arrays LLVM vectorises: (1) _touching tests each list entry's distance and
+# gathers the touching pairs' inputs into columns of ``values``; (2) _contact_forces applies
+# the law to every column (independent iterations: pylmp.engine.jit.dense_kernel); (3)
+# _scatter adds the forces to the atoms in list order, the order LAMMPS's loop adds them in,
+# so every sum is LAMMPS's to the last bit.
+# Rows of ``values``: the pass-1 gathers.
+DELX, DELY, DELZ, RSQ, RADI, RADJ, VR1, VR2, VR3, SPIN1, SPIN2, SPIN3, MEFF = range(13)
+SHEAR0, SHEAR1, SHEAR2 = range(13, 16)
+NVALUES = 16
+# rows of ``results``: pass 2's
+FX, FY, FZ, TORI1, TORI2, TORI3, TORJ1, TORJ2, TORJ3, NEW_SHEAR0, NEW_SHEAR1, NEW_SHEAR2 = (
+    range(12))
+NRESULTS = 12
+# rows of ``index``: atom rows i and j, list entry k
+PAIR_I, PAIR_J, PAIR_K = range(3)
+
+
+class ContactWork:
+    """The pair kernel's dense contact arrays, kept from step to step (grown as needed)."""
+
+    def __init__(self):
+        self.values = np.zeros((NVALUES, 0))
+        self.results = np.zeros((NRESULTS, 0))
+        self.index = np.zeros((3, 0), np.int64)
+
+    def arrays(self, npairs: int):
+        """(values, results, index) with room for ``npairs`` contacts."""
+        if self.values.shape[1] < npairs:
+            capacity = max(npairs, int(1.25 * self.values.shape[1]))
+            self.values = np.zeros((NVALUES, capacity))
+            self.results = np.zeros((NRESULTS, capacity))
+            self.index = np.zeros((3, capacity), np.int64)
+        return self.values, self.results, self.index
+
+
 @kernel
-def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear,
-                touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally):
-    """PairGranHooke::compute (model without history), PairGranHookeHistory::compute and
-    PairGranHertzHistory::compute: the normal force plus tangential damping capped by Coulomb
-    (hooke) or a tangential spring on the shear history (shear[k], touch[k] of list entry k;
-    (0, 3) and (0,) without history), rescaled to the Coulomb limit. shearupdate is off during
-    setup, as LAMMPS's update->setupflag turns it off. With ``tally`` the pairs' virial is
-    summed into ``virial`` (else LAMMPS uses f.r)."""
-    history = model.history
+def _touching(history, xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear,
+              touch, freeze_bit, values, index):
+    """Pass 1: the list entries whose grains overlap, their inputs gathered into columns
+    (returns how many); entries apart lose their shear history. A zero distance raises as
+    the 1/r of LAMMPS's loop divides by zero."""
+    n = 0
     for i in range(nlocal):
         xtmp = xall[i, 0]
         ytmp = xall[i, 1]
@@ -88,47 +123,169 @@ def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jli
                     shear[k, 1] = 0.0
                     shear[k, 2] = 0.0
                 continue
-            r = math.sqrt(rsq)
-            rinv = 1.0 / r
-            rsqinv = 1.0 / rsq
-
-            vnnr, _, _, vtr = law.relative_velocity(vall, wall, i, j, radi, radj, delx, dely,
-                                                    delz, rinv, rsqinv)
-            meff = law.effective_mass(rmass, mask, i, j, freeze_bit)
-            ccel, polyhertz = law.normal_force(model, r, rinv, rsqinv, radi, radj, radsum,
-                                               vnnr, meff)
+            if rsq == 0.0:
+                raise ZeroDivisionError("division by zero")
+            index[PAIR_I, n] = i
+            index[PAIR_J, n] = j
+            index[PAIR_K, n] = k
+            values[DELX, n] = delx
+            values[DELY, n] = dely
+            values[DELZ, n] = delz
+            values[RSQ, n] = rsq
+            values[RADI, n] = radi
+            values[RADJ, n] = radj
+            values[VR1, n] = vall[i, 0] - vall[j, 0]
+            values[VR2, n] = vall[i, 1] - vall[j, 1]
+            values[VR3, n] = vall[i, 2] - vall[j, 2]
+            values[SPIN1, n] = radi * wall[i, 0] + radj * wall[j, 0]
+            values[SPIN2, n] = radi * wall[i, 1] + radj * wall[j, 1]
+            values[SPIN3, n] = radi * wall[i, 2] + radj * wall[j, 2]
+            values[MEFF, n] = law.effective_mass(rmass, mask, i, j, freeze_bit)
             if history:
-                touch[k] = True
-                fs1, fs2, fs3, _, sh = law.spring_tangential(
-                    model, (shear[k, 0], shear[k, 1], shear[k, 2]), vtr, meff, ccel, r,
-                    rsqinv, delx, dely, delz, polyhertz, dt, shearupdate)
-                shear[k, 0] = sh[0]
-                shear[k, 1] = sh[1]
-                shear[k, 2] = sh[2]
-            else:
-                fs1, fs2, fs3 = law.damping_tangential(model, vtr, meff, ccel, r)
+                values[SHEAR0, n] = shear[k, 0]
+                values[SHEAR1, n] = shear[k, 1]
+                values[SHEAR2, n] = shear[k, 2]
+            n += 1
+    return n
 
-            fx = delx * ccel + fs1
-            fy = dely * ccel + fs2
-            fz = delz * ccel + fs3
-            fall[i, 0] += fx
-            fall[i, 1] += fy
-            fall[i, 2] += fz
-            tor1 = rinv * (dely * fs3 - delz * fs2)
-            tor2 = rinv * (delz * fs1 - delx * fs3)
-            tor3 = rinv * (delx * fs2 - dely * fs1)
-            tall[i, 0] -= radi * tor1
-            tall[i, 1] -= radi * tor2
-            tall[i, 2] -= radi * tor3
-            if newton or j < nlocal:
-                fall[j, 0] -= fx
-                fall[j, 1] -= fy
-                fall[j, 2] -= fz
-                tall[j, 0] -= radj * tor1
-                tall[j, 1] -= radj * tor2
-                tall[j, 2] -= radj * tor3
-            if tally:
-                _tally(virial, newton, j < nlocal, fx, fy, fz, delx, dely, delz)
+
+# The law's helpers return nested tuples; the dense kernel calls them through these flat
+# adapters: a tuple-valued variable in a parfor body counts as a possible alias, and numba
+# then withholds the arrays' noalias attribute that lets LLVM vectorise the loop.
+@ieee_kernel
+def _flat_velocity(vr1, vr2, vr3, spin1, spin2, spin3, delx, dely, delz, rinv, rsqinv):
+    vnnr, _, _, vtr = law.relative_velocity_of((vr1, vr2, vr3), (spin1, spin2, spin3), delx,
+                                               dely, delz, rinv, rsqinv)
+    return vnnr, vtr[0], vtr[1], vtr[2]
+
+
+@ieee_kernel
+def _flat_spring(model, s0, s1, s2, vtr1, vtr2, vtr3, meff, ccel, r, rsqinv, delx, dely, delz,
+                 polyhertz, dt, update):
+    fs1, fs2, fs3, _, sh = law.spring_tangential(model, (s0, s1, s2), (vtr1, vtr2, vtr3), meff,
+                                                 ccel, r, rsqinv, delx, dely, delz, polyhertz,
+                                                 dt, update)
+    return fs1, fs2, fs3, sh[0], sh[1], sh[2]
+
+
+@ieee_kernel
+def _flat_damping(model, vtr1, vtr2, vtr3, meff, ccel, r):
+    return law.damping_tangential(model, (vtr1, vtr2, vtr3), meff, ccel, r)
+
+
+@dense_kernel
+def _contact_forces(model, values, n, dt, shearupdate, fx, fy, fz, tori1, tori2, tori3, torj1,
+                    torj2, torj3, shear0, shear1, shear2):
+    """Pass 2: the law on each gathered contact: the force on i, the torques' radius-scaled
+    parts on i and j, the new shear (history models). Each result has an array of its own
+    (rows of one array could overlap as far as LLVM knows)."""
+    for m in prange(n):
+        delx = values[DELX, m]
+        dely = values[DELY, m]
+        delz = values[DELZ, m]
+        rsq = values[RSQ, m]
+        radi = values[RADI, m]
+        radj = values[RADJ, m]
+        meff = values[MEFF, m]
+        r = sqrt(rsq)
+        rinv = 1.0 / r
+        rsqinv = 1.0 / rsq
+        vnnr, vtr1, vtr2, vtr3 = _flat_velocity(values[VR1, m], values[VR2, m], values[VR3, m],
+                                                values[SPIN1, m], values[SPIN2, m],
+                                                values[SPIN3, m], delx, dely, delz, rinv,
+                                                rsqinv)
+        ccel, polyhertz = law.normal_force(model, r, rinv, rsqinv, radi, radj, radi + radj,
+                                           vnnr, meff)
+        if model.history:
+            fs1, fs2, fs3, s0, s1, s2 = _flat_spring(
+                model, values[SHEAR0, m], values[SHEAR1, m], values[SHEAR2, m], vtr1, vtr2,
+                vtr3, meff, ccel, r, rsqinv, delx, dely, delz, polyhertz, dt, shearupdate)
+            shear0[m] = s0
+            shear1[m] = s1
+            shear2[m] = s2
+        else:
+            fs1, fs2, fs3 = _flat_damping(model, vtr1, vtr2, vtr3, meff, ccel, r)
+        fx[m] = delx * ccel + fs1
+        fy[m] = dely * ccel + fs2
+        fz[m] = delz * ccel + fs3
+        tor1 = rinv * (dely * fs3 - delz * fs2)
+        tor2 = rinv * (delz * fs1 - delx * fs3)
+        tor3 = rinv * (delx * fs2 - dely * fs1)
+        tori1[m] = radi * tor1
+        tori2[m] = radi * tor2
+        tori3[m] = radi * tor3
+        torj1[m] = radj * tor1
+        torj2[m] = radj * tor2
+        torj3[m] = radj * tor3
+
+
+@kernel
+def _scatter(history, values, results, index, n, nlocal, newton, fall, tall, shear, touch, virial,
+             tally):
+    """Pass 3: each contact's force and torques added to its atoms in list order (ghost
+    rows only with newton on), the shear history stored, the virial tallied."""
+    for m in range(n):
+        i = index[PAIR_I, m]
+        j = index[PAIR_J, m]
+        fx = results[FX, m]
+        fy = results[FY, m]
+        fz = results[FZ, m]
+        fall[i, 0] += fx
+        fall[i, 1] += fy
+        fall[i, 2] += fz
+        tall[i, 0] -= results[TORI1, m]
+        tall[i, 1] -= results[TORI2, m]
+        tall[i, 2] -= results[TORI3, m]
+        if newton or j < nlocal:
+            fall[j, 0] -= fx
+            fall[j, 1] -= fy
+            fall[j, 2] -= fz
+            tall[j, 0] -= results[TORJ1, m]
+            tall[j, 1] -= results[TORJ2, m]
+            tall[j, 2] -= results[TORJ3, m]
+        if history:
+            k = index[PAIR_K, m]
+            touch[k] = True
+            shear[k, 0] = results[NEW_SHEAR0, m]
+            shear[k, 1] = results[NEW_SHEAR1, m]
+            shear[k, 2] = results[NEW_SHEAR2, m]
+        if tally:
+            _tally(virial, newton, j < nlocal, fx, fy, fz, values[DELX, m], values[DELY, m],
+                   values[DELZ, m])
+
+
+@kernel
+def _spring_divided_by_zero(results, n):
+    """With kt = 0 a Coulomb-capped history divides by kt: non-finite shear where LAMMPS's
+    loop would divide by zero (raised here as the raising error model does)."""
+    for m in range(n):
+        for row in (NEW_SHEAR0, NEW_SHEAR1, NEW_SHEAR2):
+            if not math.isfinite(results[row, m]):
+                raise ZeroDivisionError("division by zero")
+
+
+@kernel
+def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear,
+                touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally, values,
+                results, index):
+    """PairGranHooke::compute (model without history), PairGranHookeHistory::compute and
+    PairGranHertzHistory::compute: the normal force plus tangential damping capped by Coulomb
+    (hooke) or a tangential spring on the shear history (shear[k], touch[k] of list entry k;
+    (0, 3) and (0,) without history), rescaled to the Coulomb limit. shearupdate is off during
+    setup, as LAMMPS's update->setupflag turns it off. With ``tally`` the pairs' virial is
+    summed into ``virial`` (else LAMMPS uses f.r). ``values``, ``results`` and ``index`` are
+    the dense contact arrays (ContactWork) with room for every list entry."""
+    history = model.history
+    n = _touching(history, xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear,
+                  touch, freeze_bit, values, index)
+    _contact_forces(model, values, n, dt, shearupdate, results[FX], results[FY], results[FZ],
+                    results[TORI1], results[TORI2], results[TORI3], results[TORJ1],
+                    results[TORJ2], results[TORJ3], results[NEW_SHEAR0], results[NEW_SHEAR1],
+                    results[NEW_SHEAR2])
+    if history and model.kt == 0.0:
+        _spring_divided_by_zero(results, n)
+    _scatter(history, values, results, index, n, nlocal, newton, fall, tall, shear, touch,
+             virial, tally)
 
 
 @kernel

@@ -14,9 +14,14 @@ of operations). Two error models:
 ``reduction_kernel`` alone may reassociate additions (several accumulators); it is for sums
 whose value is only compared against NaN, never reported.
 
-No kernel runs in parallel today; the threading layer is fixed to numba's own workqueue
-(no TBB or OpenMP runtime needed) so that a parallel kernel, if one comes, behaves the same
-on every machine.
+``dense_kernel`` is for loops over dense per-contact arrays whose iterations are
+independent (each writes only its own entries): compiled with parallel=True, whose parfors
+mark the arrays non-aliasing so LLVM vectorises the arithmetic (packed sqrt and division are
+IEEE-exact, no reassociation), with C++'s inf/NaN. Since no iteration reads another's result,
+the bits are the same at any thread count. The thread count is ``use_threads`` (default 1).
+The threading layer is OpenMP where numba finds it (on one thread the calling thread runs the
+loop: ~2 us a call), else numba's own workqueue (no runtime needed, but every call hands the
+loop to a worker thread: ~200 us a call on a loaded machine). Either gives the same bits.
 
 numba keys a cached kernel by its own source file only, not by the files of the kernels it
 calls (pylmp.engine.law from contact.py, walls.py, accurate.py): pylmp's kernels are stamped
@@ -29,9 +34,15 @@ import os
 from pathlib import Path
 
 import numba
-from numba.core import caching
+from llvmlite import ir as llvm_ir
+from numba.core import caching, cgutils, types
+from numba.extending import intrinsic
 
-numba.config.THREADING_LAYER = "workqueue"
+# an idle OpenMP thread sleeps rather than spins: spinning takes the core from the work on
+# a shared machine (2 threads: 29 s instead of 6 s for a short in.pour on a loaded 2-core box)
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+numba.config.THREADING_LAYER_PRIORITY = ["omp", "workqueue", "tbb"]
+numba.config.THREADING_LAYER = "default"
 
 _PACKAGE = Path(__file__).resolve().parent.parent
 _ENGINE = Path(__file__).resolve().parent
@@ -61,3 +72,41 @@ _COMMON = {"cache": True, "fastmath": False}
 kernel = numba.njit(error_model="python", **_COMMON)
 ieee_kernel = numba.njit(error_model="numpy", **_COMMON)
 reduction_kernel = numba.njit(cache=True, fastmath={"reassoc"})
+dense_kernel = numba.njit(parallel=True, error_model="numpy", **_COMMON)
+prange = numba.prange
+
+
+def use_threads(nthreads: int) -> int:
+    """Run the parallel kernels on ``nthreads`` threads (at most numba's pool size); returns
+    the count in use."""
+    nthreads = max(1, min(int(nthreads), numba.config.NUMBA_NUM_THREADS))
+    numba.set_num_threads(nthreads)
+    return nthreads
+
+
+@intrinsic
+def sqrt(typingctx, x):
+    """math.sqrt as LLVM's sqrt intrinsic: the same correctly rounded IEEE square root, but
+    without math.sqrt's libm call (which may set errno, so LLVM cannot vectorise a loop
+    calling it unless it proves the argument non-negative)."""
+    if not isinstance(x, types.Float):
+        return None
+    sig = types.float64(types.float64)
+
+    def codegen(context, builder, signature, args):
+        double = llvm_ir.DoubleType()
+        fn = cgutils.get_or_insert_function(builder.module,
+                                            llvm_ir.FunctionType(double, [double]),
+                                            "llvm.sqrt.f64")
+        return builder.call(fn, [context.cast(builder, args[0], signature.args[0],
+                                              types.float64)])
+
+    return sig, codegen
+
+
+def threads() -> int:
+    """The thread count the parallel kernels run on."""
+    return numba.get_num_threads()
+
+
+use_threads(1)

@@ -15,9 +15,11 @@ every force is LAMMPS's to the last bit:
   radius sqrt(delta Reff), and the Coulomb rescale of the history divides by the bare spring
   constant; measured against that release, not the documentation.
 
-A model's coefficients travel as one ``ContactModel`` record. The pair helpers compile with
-the raising error model (a zero distance is diagnosed, pylmp.guards), the wall helpers with
-C++'s inf/NaN (pylmp.engine.jit).
+A model's coefficients travel as one ``ContactModel`` record. The helpers compile with C++'s
+inf/NaN (pylmp.engine.jit), so that the pair kernel's dense loop vectorises (a raising division
+is an exit from the loop); the callers that LAMMPS's 1/r would make divide by zero raise
+themselves (a zero distance is diagnosed, pylmp.guards), and effective_mass raises on a zero
+mass sum. Square roots are jit.sqrt (LLVM's intrinsic: the same bits as libm's).
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from .jit import ieee_kernel, kernel
+from .jit import ieee_kernel, kernel, sqrt
 
 
 class ContactModel(NamedTuple):
@@ -65,13 +67,21 @@ def effective_mass(mass, mask, i, j, freeze_bit):
 
 
 # -- pair form ----------------------------------------------------------------------------------
-@kernel
+@ieee_kernel
 def relative_velocity(v, omega, i, j, radi, radj, delx, dely, delz, rinv, rsqinv):
     """The relative velocity at the contact of i and j: (vnnr = v_rel . del, its normal part
     vn, tangential part vt, and vtr = vt minus the spin's contribution)."""
-    vr1 = v[i, 0] - v[j, 0]
-    vr2 = v[i, 1] - v[j, 1]
-    vr3 = v[i, 2] - v[j, 2]
+    vr = (v[i, 0] - v[j, 0], v[i, 1] - v[j, 1], v[i, 2] - v[j, 2])
+    spin = (radi * omega[i, 0] + radj * omega[j, 0], radi * omega[i, 1] + radj * omega[j, 1],
+            radi * omega[i, 2] + radj * omega[j, 2])
+    return relative_velocity_of(vr, spin, delx, dely, delz, rinv, rsqinv)
+
+
+@ieee_kernel
+def relative_velocity_of(vr, spin, delx, dely, delz, rinv, rsqinv):
+    """relative_velocity from the pair's gathered values: vr = v_i - v_j and
+    spin = r_i omega_i + r_j omega_j (the dense contact kernels gather them)."""
+    vr1, vr2, vr3 = vr
     vnnr = vr1 * delx + vr2 * dely + vr3 * delz
     vn1 = delx * vnnr * rsqinv
     vn2 = dely * vnnr * rsqinv
@@ -79,16 +89,16 @@ def relative_velocity(v, omega, i, j, radi, radj, delx, dely, delz, rinv, rsqinv
     vt1 = vr1 - vn1
     vt2 = vr2 - vn2
     vt3 = vr3 - vn3
-    wr1 = (radi * omega[i, 0] + radj * omega[j, 0]) * rinv
-    wr2 = (radi * omega[i, 1] + radj * omega[j, 1]) * rinv
-    wr3 = (radi * omega[i, 2] + radj * omega[j, 2]) * rinv
+    wr1 = spin[0] * rinv
+    wr2 = spin[1] * rinv
+    wr3 = spin[2] * rinv
     vtr1 = vt1 - (delz * wr2 - dely * wr3)
     vtr2 = vt2 - (delx * wr3 - delz * wr1)
     vtr3 = vt3 - (dely * wr1 - delx * wr2)
     return vnnr, (vn1, vn2, vn3), (vt1, vt2, vt3), (vtr1, vtr2, vtr3)
 
 
-@kernel
+@ieee_kernel
 def normal_force(model, r, rinv, rsqinv, radi, radj, radsum, vnnr, meff):
     """(ccel, polyhertz): the normal force is del * ccel (repulsive > 0); polyhertz is the
     Hertzian factor sqrt(delta Ri Rj / (Ri + Rj)) (1 for hooke) the tangential force reuses."""
@@ -96,19 +106,19 @@ def normal_force(model, r, rinv, rsqinv, radi, radj, radsum, vnnr, meff):
     ccel = model.kn * (radsum - r) * rinv - damp
     polyhertz = 1.0
     if model.hertz:
-        polyhertz = math.sqrt((radsum - r) * radi * radj / radsum)
+        polyhertz = sqrt((radsum - r) * radi * radj / radsum)
         ccel *= polyhertz
     if model.limit_damping and ccel < 0.0:
         ccel = 0.0
     return ccel, polyhertz
 
 
-@kernel
+@ieee_kernel
 def damping_tangential(model, vtr, meff, ccel, r):
     """gran/hooke: tangential damping capped by the Coulomb limit, force on i."""
     vtr1, vtr2, vtr3 = vtr
     vrel = vtr1 * vtr1 + vtr2 * vtr2 + vtr3 * vtr3
-    vrel = math.sqrt(vrel)
+    vrel = sqrt(vrel)
     fn = model.xmu * abs(ccel * r)
     fs = meff * model.gammat * vrel
     if vrel != 0.0:
@@ -118,7 +128,7 @@ def damping_tangential(model, vtr, meff, ccel, r):
     return -ft * vtr1, -ft * vtr2, -ft * vtr3
 
 
-@kernel
+@ieee_kernel
 def spring_tangential(model, shear, vtr, meff, ccel, r, rsqinv, delx, dely, delz, polyhertz,
                       dt, update):
     """gran/hooke/history and gran/hertz/history: the tangential spring on the contact's
@@ -135,7 +145,7 @@ def spring_tangential(model, shear, vtr, meff, ccel, r, rsqinv, delx, dely, delz
         s0 += vtr1 * dt
         s1 += vtr2 * dt
         s2 += vtr3 * dt
-    shrmag = math.sqrt(s0 * s0 + s1 * s1 + s2 * s2)
+    shrmag = sqrt(s0 * s0 + s1 * s1 + s2 * s2)
     if update:
         rsht = s0 * delx + s1 * dely + s2 * delz
         rsht *= rsqinv
@@ -146,7 +156,7 @@ def spring_tangential(model, shear, vtr, meff, ccel, r, rsqinv, delx, dely, delz
     fs1 = -polyhertz * (kt * s0 + meff * gammat * vtr1)
     fs2 = -polyhertz * (kt * s1 + meff * gammat * vtr2)
     fs3 = -polyhertz * (kt * s2 + meff * gammat * vtr3)
-    fs = math.sqrt(fs1 * fs1 + fs2 * fs2 + fs3 * fs3)
+    fs = sqrt(fs1 * fs1 + fs2 * fs2 + fs3 * fs3)
     fn = model.xmu * abs(ccel * r)
     if fs > fn:
         if shrmag != 0.0:

@@ -1,5 +1,6 @@
 """The loop summary LAMMPS prints after a run (src/finish.cpp) and the memory line of its
-setup (Output::memory_usage), on one MPI rank with one OpenMP thread.
+setup (Output::memory_usage), on one MPI rank; the thread count is that of pylmp's parallel
+kernels (pylmp.engine.jit).
 
 Timings are pylmp's own; the memory figure is what pylmp's per-atom and neighbor arrays
 occupy, so neither is expected to equal LAMMPS's numbers."""
@@ -8,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..engine import jit
 from .timer import SECTIONS
 
 # unit styles for which LAMMPS prints the Performance line
@@ -77,7 +79,7 @@ def end(lmp, run, full: bool) -> None:
     if not full:
         out.message("\n".join(lines))
         return
-    lines.append(f"{cpu_loop:.1f}% CPU use with 1 MPI tasks x 1 OpenMP threads")
+    lines.append(f"{cpu_loop:.1f}% CPU use with 1 MPI tasks x {jit.threads()} OpenMP threads")
     if time_loop == 0.0:
         time_loop = 1.0
     lines += ["", "MPI task timing breakdown:",

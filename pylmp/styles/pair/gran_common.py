@@ -51,6 +51,7 @@ class GranularPair(Pair):
         self.history_list = None
         self.shear = np.zeros((0, 3))
         self.touch = np.zeros(0, np.bool_)
+        self.contact_work = contact.ContactWork()
         # partners read from a restart file (pylmp.restart), waiting for the first list
         self.restart_partners = None
 
@@ -215,7 +216,8 @@ class GranularPair(Pair):
         contact.pair_forces(self.model, nlist.xall, nlist.vall, nlist.wall, nlist.radius,
                             nlist.rmass, nlist.mask, nlist.nlocal, nlist.first, nlist.jlist,
                             self.shear, self.touch, fall, tall, self.dt, self.freeze_bit,
-                            nlist.newton, shearupdate, self.virial, tally)
+                            nlist.newton, shearupdate, self.virial, tally,
+                            *self.contact_work.arrays(nlist.npairs))
 
     def sync_history(self, nlist) -> None:
         """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
