@@ -63,22 +63,25 @@ def main() -> None:
     tall = np.zeros((nall, 3))
     shear = pair.shear.copy()
     touch = pair.touch.copy()
-    values, results, index = pair.contact_work.arrays(nlist.npairs)
+    results, index = pair.contact_work.arrays(nlist.npairs)
     lists = (nlist.xall, nlist.vall, nlist.wall, nlist.radius, nlist.rmass, nlist.mask,
              nlist.nlocal, nlist.first, nlist.jlist, shear, touch)
-    ncontacts = contact._touching(model.history, *lists, pair.freeze_bit, values, index)
+    ncontacts = contact._touching(model.history, nlist.xall, nlist.radius, nlist.rmass,
+                                  nlist.nlocal, nlist.first, nlist.jlist, shear, touch, index)
     rows = [results[r] for r in range(contact.NRESULTS)]
     passes = {
-        "touching (test + gather)": (lambda: contact._touching(
-            model.history, *lists, pair.freeze_bit, values, index), nlist.npairs),
+        "touching (test + list)": (lambda: contact._touching(
+            model.history, nlist.xall, nlist.radius, nlist.rmass, nlist.nlocal, nlist.first,
+            nlist.jlist, shear, touch, index), nlist.npairs),
         "contact forces (dense)": (lambda: contact._contact_forces(
-            model, values, ncontacts, pair.dt, True, *rows), ncontacts),
+            model, nlist.xall, nlist.vall, nlist.wall, nlist.radius, nlist.rmass, nlist.mask,
+            pair.freeze_bit, shear, index, ncontacts, pair.dt, True, *rows), ncontacts),
         "scatter (list order)": (lambda: contact._scatter(
-            model.history, values, results, index, ncontacts, nlist.nlocal, nlist.newton, fall,
-            tall, shear, touch, pair.virial, True), ncontacts),
+            model.history, nlist.xall, results, index, ncontacts, nlist.nlocal, nlist.newton,
+            fall, tall, shear, touch, pair.virial, True), ncontacts),
         "pair_forces (all three)": (lambda: contact.pair_forces(
             model, *lists, fall, tall, pair.dt, pair.freeze_bit, nlist.newton, True,
-            pair.virial, True, values, results, index), ncontacts),
+            pair.virial, True, results, index), ncontacts),
         "pair.compute (with copies)": (lambda: pair.compute(nlist), ncontacts),
     }
     print(f"{nlist.npairs} list entries, {ncontacts} contacts, {jit.threads()} thread(s)")

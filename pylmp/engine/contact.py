@@ -61,15 +61,12 @@ def virial_fdotr(xall, fall, virial):
 
 
 # The pair kernel runs in three passes so that the contact arithmetic, the bulk of the work,
-# runs over dense arrays LLVM vectorises: (1) _touching tests each list entry's distance and
-# gathers the touching pairs' inputs into columns of ``values``; (2) _contact_forces applies
-# the law to every column (independent iterations: pylmp.engine.jit.dense_kernel); (3)
+# runs in a loop LLVM vectorises: (1) _touching tests each list entry's distance and lists the
+# touching pairs (atom rows and list entry); (2) _contact_forces gathers each listed pair's
+# values and applies the law (independent iterations: pylmp.engine.jit.dense_kernel); (3)
 # _scatter adds the forces to the atoms in list order, the order LAMMPS's loop adds them in,
-# so every sum is LAMMPS's to the last bit.
-# Rows of ``values``: the pass-1 gathers.
-DELX, DELY, DELZ, RSQ, RADI, RADJ, VR1, VR2, VR3, SPIN1, SPIN2, SPIN3, MEFF = range(13)
-SHEAR0, SHEAR1, SHEAR2 = range(13, 16)
-NVALUES = 16
+# so every sum is LAMMPS's to the last bit. Pass 2 recomputes the separation from the
+# positions with pass 1's expressions (the same bits).
 # rows of ``results``: pass 2's
 FX, FY, FZ, TORI1, TORI2, TORI3, TORJ1, TORJ2, TORJ3, NEW_SHEAR0, NEW_SHEAR1, NEW_SHEAR2 = (
     range(12))
@@ -79,29 +76,26 @@ PAIR_I, PAIR_J, PAIR_K = range(3)
 
 
 class ContactWork:
-    """The pair kernel's dense contact arrays, kept from step to step (grown as needed)."""
+    """The pair kernel's contact arrays, kept from step to step (grown as needed)."""
 
     def __init__(self):
-        self.values = np.zeros((NVALUES, 0))
         self.results = np.zeros((NRESULTS, 0))
         self.index = np.zeros((3, 0), np.int64)
 
     def arrays(self, npairs: int):
-        """(values, results, index) with room for ``npairs`` contacts."""
-        if self.values.shape[1] < npairs:
-            capacity = max(npairs, int(1.25 * self.values.shape[1]))
-            self.values = np.zeros((NVALUES, capacity))
+        """(results, index) with room for ``npairs`` contacts."""
+        if self.index.shape[1] < npairs:
+            capacity = max(npairs, int(1.25 * self.index.shape[1]))
             self.results = np.zeros((NRESULTS, capacity))
             self.index = np.zeros((3, capacity), np.int64)
-        return self.values, self.results, self.index
+        return self.results, self.index
 
 
 @kernel
-def _touching(history, xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear,
-              touch, freeze_bit, values, index):
-    """Pass 1: the list entries whose grains overlap, their inputs gathered into columns
-    (returns how many); entries apart lose their shear history. A zero distance raises as
-    the 1/r of LAMMPS's loop divides by zero."""
+def _touching(history, xall, radius, rmass, nlocal, first, jlist, shear, touch, index):
+    """Pass 1: the list entries whose grains overlap, listed in ``index`` (returns how many);
+    entries apart lose their shear history. A zero distance raises as the 1/r of LAMMPS's
+    loop divides by zero, a zero mass sum as the effective mass's division would."""
     n = 0
     for i in range(nlocal):
         xtmp = xall[i, 0]
@@ -114,38 +108,21 @@ def _touching(history, xall, vall, wall, radius, rmass, mask, nlocal, first, jli
             dely = ytmp - xall[j, 1]
             delz = ztmp - xall[j, 2]
             rsq = delx * delx + dely * dely + delz * delz
-            radj = radius[j]
-            radsum = radi + radj
-            if rsq >= radsum * radsum:
-                if history:
-                    touch[k] = False
-                    shear[k, 0] = 0.0
-                    shear[k, 1] = 0.0
-                    shear[k, 2] = 0.0
-                continue
-            if rsq == 0.0:
+            radsum = radi + radius[j]
+            # branch-free: about half the entries of a dense pack touch (a branch on it
+            # mispredicts)
+            touching = not rsq >= radsum * radsum   # a NaN distance counts as touching, as in C++
+            if history:
+                touch[k] = touching
+                shear[k, 0] = shear[k, 0] if touching else 0.0
+                shear[k, 1] = shear[k, 1] if touching else 0.0
+                shear[k, 2] = shear[k, 2] if touching else 0.0
+            if touching & ((rsq == 0.0) | (rmass[i] + rmass[j] == 0.0)):
                 raise ZeroDivisionError("division by zero")
             index[PAIR_I, n] = i
             index[PAIR_J, n] = j
             index[PAIR_K, n] = k
-            values[DELX, n] = delx
-            values[DELY, n] = dely
-            values[DELZ, n] = delz
-            values[RSQ, n] = rsq
-            values[RADI, n] = radi
-            values[RADJ, n] = radj
-            values[VR1, n] = vall[i, 0] - vall[j, 0]
-            values[VR2, n] = vall[i, 1] - vall[j, 1]
-            values[VR3, n] = vall[i, 2] - vall[j, 2]
-            values[SPIN1, n] = radi * wall[i, 0] + radj * wall[j, 0]
-            values[SPIN2, n] = radi * wall[i, 1] + radj * wall[j, 1]
-            values[SPIN3, n] = radi * wall[i, 2] + radj * wall[j, 2]
-            values[MEFF, n] = law.effective_mass(rmass, mask, i, j, freeze_bit)
-            if history:
-                values[SHEAR0, n] = shear[k, 0]
-                values[SHEAR1, n] = shear[k, 1]
-                values[SHEAR2, n] = shear[k, 2]
-            n += 1
+            n += touching
     return n
 
 
@@ -174,32 +151,36 @@ def _flat_damping(model, vtr1, vtr2, vtr3, meff, ccel, r):
 
 
 @dense_kernel
-def _contact_forces(model, values, n, dt, shearupdate, fx, fy, fz, tori1, tori2, tori3, torj1,
-                    torj2, torj3, shear0, shear1, shear2):
-    """Pass 2: the law on each gathered contact: the force on i, the torques' radius-scaled
-    parts on i and j, the new shear (history models). Each result has an array of its own
-    (rows of one array could overlap as far as LLVM knows)."""
+def _contact_forces(model, xall, vall, wall, radius, rmass, mask, freeze_bit, shear, index, n,
+                    dt, shearupdate, fx, fy, fz, tori1, tori2, tori3, torj1, torj2, torj3,
+                    shear0, shear1, shear2):
+    """Pass 2: the law on each listed contact: the force on i, the torques' radius-scaled
+    parts on i and j, the new shear (history models; ``shear`` is only read here). Each
+    result has an array of its own (rows of one array could overlap as far as LLVM knows)."""
     for m in prange(n):
-        delx = values[DELX, m]
-        dely = values[DELY, m]
-        delz = values[DELZ, m]
-        rsq = values[RSQ, m]
-        radi = values[RADI, m]
-        radj = values[RADJ, m]
-        meff = values[MEFF, m]
+        i = index[PAIR_I, m]
+        j = index[PAIR_J, m]
+        delx = xall[i, 0] - xall[j, 0]
+        dely = xall[i, 1] - xall[j, 1]
+        delz = xall[i, 2] - xall[j, 2]
+        rsq = delx * delx + dely * dely + delz * delz
+        radi = radius[i]
+        radj = radius[j]
+        meff = law.effective_mass(rmass, mask, i, j, freeze_bit)
         r = sqrt(rsq)
         rinv = 1.0 / r
         rsqinv = 1.0 / rsq
-        vnnr, vtr1, vtr2, vtr3 = _flat_velocity(values[VR1, m], values[VR2, m], values[VR3, m],
-                                                values[SPIN1, m], values[SPIN2, m],
-                                                values[SPIN3, m], delx, dely, delz, rinv,
-                                                rsqinv)
+        vnnr, vtr1, vtr2, vtr3 = _flat_velocity(
+            vall[i, 0] - vall[j, 0], vall[i, 1] - vall[j, 1], vall[i, 2] - vall[j, 2],
+            radi * wall[i, 0] + radj * wall[j, 0], radi * wall[i, 1] + radj * wall[j, 1],
+            radi * wall[i, 2] + radj * wall[j, 2], delx, dely, delz, rinv, rsqinv)
         ccel, polyhertz = law.normal_force(model, r, rinv, rsqinv, radi, radj, radi + radj,
                                            vnnr, meff)
         if model.history:
+            k = index[PAIR_K, m]
             fs1, fs2, fs3, s0, s1, s2 = _flat_spring(
-                model, values[SHEAR0, m], values[SHEAR1, m], values[SHEAR2, m], vtr1, vtr2,
-                vtr3, meff, ccel, r, rsqinv, delx, dely, delz, polyhertz, dt, shearupdate)
+                model, shear[k, 0], shear[k, 1], shear[k, 2], vtr1, vtr2, vtr3, meff, ccel, r,
+                rsqinv, delx, dely, delz, polyhertz, dt, shearupdate)
             shear0[m] = s0
             shear1[m] = s1
             shear2[m] = s2
@@ -220,7 +201,7 @@ def _contact_forces(model, values, n, dt, shearupdate, fx, fy, fz, tori1, tori2,
 
 
 @kernel
-def _scatter(history, values, results, index, n, nlocal, newton, fall, tall, shear, touch, virial,
+def _scatter(history, xall, results, index, n, nlocal, newton, fall, tall, shear, touch, virial,
              tally):
     """Pass 3: each contact's force and torques added to its atoms in list order (ghost
     rows only with newton on), the shear history stored, the virial tallied."""
@@ -250,8 +231,8 @@ def _scatter(history, values, results, index, n, nlocal, newton, fall, tall, she
             shear[k, 1] = results[NEW_SHEAR1, m]
             shear[k, 2] = results[NEW_SHEAR2, m]
         if tally:
-            _tally(virial, newton, j < nlocal, fx, fy, fz, values[DELX, m], values[DELY, m],
-                   values[DELZ, m])
+            _tally(virial, newton, j < nlocal, fx, fy, fz, xall[i, 0] - xall[j, 0],
+                   xall[i, 1] - xall[j, 1], xall[i, 2] - xall[j, 2])
 
 
 @kernel
@@ -266,25 +247,25 @@ def _spring_divided_by_zero(results, n):
 
 @kernel
 def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear,
-                touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally, values,
-                results, index):
+                touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally, results,
+                index):
     """PairGranHooke::compute (model without history), PairGranHookeHistory::compute and
     PairGranHertzHistory::compute: the normal force plus tangential damping capped by Coulomb
     (hooke) or a tangential spring on the shear history (shear[k], touch[k] of list entry k;
     (0, 3) and (0,) without history), rescaled to the Coulomb limit. shearupdate is off during
     setup, as LAMMPS's update->setupflag turns it off. With ``tally`` the pairs' virial is
-    summed into ``virial`` (else LAMMPS uses f.r). ``values``, ``results`` and ``index`` are
-    the dense contact arrays (ContactWork) with room for every list entry."""
+    summed into ``virial`` (else LAMMPS uses f.r). ``results`` and ``index`` are the contact
+    arrays (ContactWork) with room for every list entry."""
     history = model.history
-    n = _touching(history, xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear,
-                  touch, freeze_bit, values, index)
-    _contact_forces(model, values, n, dt, shearupdate, results[FX], results[FY], results[FZ],
-                    results[TORI1], results[TORI2], results[TORI3], results[TORJ1],
-                    results[TORJ2], results[TORJ3], results[NEW_SHEAR0], results[NEW_SHEAR1],
+    n = _touching(history, xall, radius, rmass, nlocal, first, jlist, shear, touch, index)
+    _contact_forces(model, xall, vall, wall, radius, rmass, mask, freeze_bit, shear, index, n,
+                    dt, shearupdate, results[FX], results[FY], results[FZ], results[TORI1],
+                    results[TORI2], results[TORI3], results[TORJ1], results[TORJ2],
+                    results[TORJ3], results[NEW_SHEAR0], results[NEW_SHEAR1],
                     results[NEW_SHEAR2])
     if history and model.kt == 0.0:
         _spring_divided_by_zero(results, n)
-    _scatter(history, values, results, index, n, nlocal, newton, fall, tall, shear, touch,
+    _scatter(history, xall, results, index, n, nlocal, newton, fall, tall, shear, touch,
              virial, tally)
 
 

@@ -18,8 +18,8 @@ every force is LAMMPS's to the last bit:
 A model's coefficients travel as one ``ContactModel`` record. The helpers compile with C++'s
 inf/NaN (pylmp.engine.jit), so that the pair kernel's dense loop vectorises (a raising division
 is an exit from the loop); the callers that LAMMPS's 1/r would make divide by zero raise
-themselves (a zero distance is diagnosed, pylmp.guards), and effective_mass raises on a zero
-mass sum. Square roots are jit.sqrt (LLVM's intrinsic: the same bits as libm's).
+themselves (a zero distance is diagnosed, pylmp.guards), as do those whose effective mass
+would divide a zero mass sum. Square roots are jit.sqrt (LLVM's intrinsic: the same bits as libm's).
 """
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from .jit import ieee_kernel, kernel, sqrt
+from .jit import ieee_kernel, sqrt
 
 
 class ContactModel(NamedTuple):
@@ -51,7 +51,7 @@ class ContactModel(NamedTuple):
 
 
 # -- effective mass -----------------------------------------------------------------------------
-@kernel
+@ieee_kernel
 def effective_mass(mass, mask, i, j, freeze_bit):
     """m_i m_j / (m_i + m_j); a frozen grain counts as immovable (the other's mass). ``mass``
     is rmass, or the masses of the grains' rigid bodies. Against a wall, m_eff is the grain's
