@@ -64,7 +64,7 @@ def main() -> None:
     shear = pair.shear.copy()
     touch = pair.touch.copy()
     results, index = pair.contact_work.arrays(nlist.npairs)
-    lists = (nlist.xall, nlist.vall, nlist.wall, nlist.radius, nlist.rmass, nlist.mask,
+    lists = (nlist.xall, nlist.vall, nlist.omegaall, nlist.radius, nlist.rmass, nlist.mask,
              nlist.nlocal, nlist.first, nlist.jlist, shear, touch)
     ncontacts = contact._touching(model.history, nlist.xall, nlist.radius, nlist.rmass,
                                   nlist.nlocal, nlist.first, nlist.jlist, shear, touch, index)
@@ -74,14 +74,14 @@ def main() -> None:
             model.history, nlist.xall, nlist.radius, nlist.rmass, nlist.nlocal, nlist.first,
             nlist.jlist, shear, touch, index), nlist.npairs),
         "contact forces (dense)": (lambda: contact._contact_forces(
-            model, nlist.xall, nlist.vall, nlist.wall, nlist.radius, nlist.rmass, nlist.mask,
+            model, nlist.xall, nlist.vall, nlist.omegaall, nlist.radius, nlist.rmass, nlist.mask,
             pair.freeze_bit, shear, index, ncontacts, pair.dt, True, *rows), ncontacts),
         "scatter (list order)": (lambda: contact._scatter(
             model.history, nlist.xall, results, index, ncontacts, nlist.nlocal, nlist.newton,
-            fall, tall, shear, touch, pair.virial, True), ncontacts),
+            fall, tall, shear, touch, pair.virial, True, None), ncontacts),
         "pair_forces (all three)": (lambda: contact.pair_forces(
             model, *lists, fall, tall, pair.dt, pair.freeze_bit, nlist.newton, True,
-            pair.virial, True, results, index), ncontacts),
+            pair.virial, True, None, results, index), ncontacts),
         "pair.compute (with copies)": (lambda: pair.compute(nlist), ncontacts),
     }
     print(f"{nlist.npairs} list entries, {ncontacts} contacts, {jit.threads()} thread(s)")

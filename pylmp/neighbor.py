@@ -51,27 +51,33 @@ class NeighList:
         self.xall, self.src, self.swapdim, self.shift = engine.borders(
             atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
         self.nghost = len(self.src)
+        # the positions the bins were laid with: occasional lists built later search these
+        # bins (LAMMPS bins atoms only at a rebuild) while measuring current distances
+        self.xbuild = self.xall.copy()
         # a box that deforms during the run shifts its images by its current lengths
         # (forward_comm's pbc * prd), so each ghost keeps the direction of its shift
         self.box = box
         self.deforming = any(fix.box_change for fix in system.fixes)
         self.direction = np.sign(self.shift) if self.deforming else None
+        self.vremap = self.deforming and box.deform_vremap
         owner = engine.owners(self.src, n)
         rows = np.concatenate([np.arange(n), owner])
         self.radius = atoms.radius[rows].copy()
         self.rmass = atoms.rmass[rows].copy()
         self.type = atoms.type[rows].copy()
         self.mask = atoms.mask[rows].copy()
-        self.tag = atoms.id[rows].copy()
+        # IDs as int32, LAMMPS's tagint, where they fit
+        self.tag = atoms.id[rows].astype(np.int32 if n == 0 or atoms.max_id() <= MAXSMALLINT
+                                         else np.int64)
         nall = n + self.nghost
         self.vall = np.zeros((nall, 3))
-        self.wall = np.zeros((nall, 3))
+        self.omegaall = np.zeros((nall, 3))
         self.dimension = system.dimension
         if with_pairs:
             self.first, self.jlist, self.touching = self.pairs(self.xall)
         else:
-            self.first = np.zeros(n + 1, np.int64)
-            self.jlist = np.empty(0, np.int64)
+            self.first = np.zeros(n + 1, np.int32)
+            self.jlist = np.empty(0, np.int32)
             self.touching = np.empty(0, np.bool_)
 
     def pairs(self, xall):
@@ -94,6 +100,16 @@ class NeighList:
     def npairs(self) -> int:
         return len(self.jlist)
 
+    def release_rows(self) -> None:
+        """Drop the per-row copies (coordinates, velocities, radii, masses, types, masks) of a
+        list being replaced, before its successor is built: only its pairs and tags are
+        needed after that (to carry the shear history over), so the two lists' copies never
+        coexist."""
+        empty = np.empty((0, 3))
+        self.xall = self.vall = self.omegaall = empty
+        self.radius = self.rmass = np.empty(0)
+        self.type = self.mask = np.empty(0, np.int32)
+
     def forward(self, atoms) -> None:
         """Ghost positions and velocities from their owners, as forward_comm each step."""
         if atoms.n != self.nlocal:
@@ -102,15 +118,37 @@ class NeighList:
                 f"{self.nlocal}; atoms may only be added or removed before a rebuild")
         if self.deforming:
             self.shift = self.direction * self.box.prd[self.swapdim]
-        engine.forward(self.xall, self.vall, self.wall, atoms.x, atoms.v, atoms.omega,
+        if self.vremap:
+            dv, moving = self._deform_velocity_shift()
+            engine.forward_deforming(self.xall, self.vall, self.omegaall, atoms.x, atoms.v,
+                                     atoms.omega, self.nlocal, self.src, self.swapdim,
+                                     self.shift, dv, moving)
+            return
+        engine.forward(self.xall, self.vall, self.omegaall, atoms.x, atoms.v, atoms.omega,
                        self.nlocal, self.src, self.swapdim, self.shift)
+
+    def _deform_velocity_shift(self):
+        """Per ghost: the velocity the deforming box adds across its boundary, from the pbc
+        flags of its swap as LAMMPS sums them (x: pbc0 h0 + pbc5 h5 + pbc4 h4, y: pbc1 h1 +
+        pbc3 h3, z: pbc2 h2; an orthogonal swap sets one flag), and whether its atom is in
+        the deforming group."""
+        box = self.box
+        rate = box.h_rate
+        pbc = np.zeros((len(self.src), 6))
+        pbc[np.arange(len(self.src)), self.swapdim] = self.direction
+        dv = np.empty((len(self.src), 3))
+        dv[:, 0] = pbc[:, 0] * rate[0] + pbc[:, 5] * rate[5] + pbc[:, 4] * rate[4]
+        dv[:, 1] = pbc[:, 1] * rate[1] + pbc[:, 3] * rate[3]
+        dv[:, 2] = pbc[:, 2] * rate[2]
+        moving = (self.mask[self.nlocal:] & box.deform_groupbit) != 0
+        return dv, moving
 
     def refresh_owned(self, atoms) -> None:
         """Owned rows only; ghost rows keep what the last forward communicated (as a LAMMPS
         compute between steps sees ghost atoms)."""
         self.xall[: self.nlocal] = atoms.x
         self.vall[: self.nlocal] = atoms.v
-        self.wall[: self.nlocal] = atoms.omega
+        self.omegaall[: self.nlocal] = atoms.omega
 
     def reverse(self, fall, tall) -> None:
         engine.reverse(fall, tall, self.nlocal, self.src)
@@ -120,17 +158,19 @@ class ListRequest:
     """A neighbor list some style asks for (NeighRequest): what the info block reports."""
 
     def __init__(self, requestor, kind: str, name: str, occasional: bool, history: bool,
-                 size: bool):
+                 size: bool, full: bool = False):
         self.requestor = requestor
         self.kind = kind
         self.name = name
         self.occasional = occasional
         self.history = history
         self.size = size
+        self.full = full
 
     def same_as(self, other: "ListRequest") -> bool:
         return (self.requestor is other.requestor and self.occasional == other.occasional
-                and self.history == other.history and self.size == other.size)
+                and self.history == other.history and self.size == other.size
+                and self.full == other.full)
 
 
 class Neighbor:
@@ -217,8 +257,10 @@ class Neighbor:
                                         True))
         for compute in system.computes.values():
             if getattr(compute, "neighbor_request", False):
+                # a full list (compute coord/atom) is by type cutoff, never with sizes
+                full = getattr(compute, "neighbor_full", False)
                 requests.append(ListRequest(compute, "compute", compute.style_name, True,
-                                            False, pair is not None))
+                                            False, pair is not None and not full, full))
         return requests
 
     def _same_report(self, report) -> bool:
@@ -257,7 +299,7 @@ class Neighbor:
             if copies[k] is not None:
                 head += f", copy from ({copies[k] + 1})"
             lines.append(head)
-            attrs = ["half", "newton on" if newton else "newton off"]
+            attrs = ["full" if req.full else "half", "newton on" if newton else "newton off"]
             if req.size:
                 attrs.append("size")
             if req.history:
@@ -267,6 +309,12 @@ class Neighbor:
             lines.append("      attributes: " + ", ".join(attrs))
             if copies[k] is not None:
                 build, stencil, binning = "copy", "none", "none"
+            elif req.full:
+                if s.style == "nsq":
+                    build, stencil, binning = "full/nsq", "none", "none"
+                else:
+                    build, stencil = "full/bin/atomonly", f"full/bin/{system.dimension}d"
+                    binning = "standard"
             elif s.style == "nsq":
                 build = f"half/{'size/' if req.size else ''}nsq/{newton_word}"
                 stencil, binning = "none", "none"
@@ -288,7 +336,8 @@ class Neighbor:
             source = None
             if not req.history:
                 for j, other in enumerate(self.requests):
-                    if j == k or other.occasional or other.history or other.size != req.size:
+                    if (j == k or other.occasional or other.history or other.size != req.size
+                            or other.full != req.full):
                         continue
                     if req.occasional or j < k:
                         source = j
@@ -334,7 +383,7 @@ class Neighbor:
             if fix.next_reneighbor == step:
                 return True
         # restart files are written on rebuild steps (an output stand-in may have none)
-        restart = getattr(self.lmp.output, "restart", None)
+        restart = getattr(self.lmp.schedule, "restart", None)
         if restart is not None and restart.active and restart.next == step:
             return True
         s = self.settings
@@ -375,12 +424,17 @@ class Neighbor:
         self.lastcall = system.ntimestep
         atoms = system.atoms
         if self.settings.check:
-            self.xhold = atoms.x.copy()
+            if self.xhold.shape == atoms.x.shape:
+                self.xhold[:] = atoms.x
+            else:
+                self.xhold = atoms.x.copy()
             self.boxlo_hold = system.box.lo.copy()
             self.boxhi_hold = system.box.hi.copy()
         pair = system.pair
         # buffers sized a little above the last list's pair count: one pass of the search
         hint = int(1.25 * self.list.npairs) if self.list is not None else 0
+        if self.list is not None:
+            self.list.release_rows()
         self.list = NeighList(self.lmp, self.cutghost, self.skin, self.cutneighmax,
                               system.newton_pair, self.exclusions, with_pairs=pair is not None,
                               size_hint=hint)
@@ -395,6 +449,14 @@ class Neighbor:
         if self.list is None or self.lmp.system.pair is None:
             return 0
         return self.list.npairs
+
+    def total_full_neighbors(self) -> int | None:
+        """Neighbor::get_nneigh_full: pairs in the first full list (a compute's occasional
+        list, 0 if not built yet); None when no style asked for a full list."""
+        for req in self.requests:
+            if req.full:
+                return req.requestor.full_list_size()
+        return None
 
     @property
     def nghost(self) -> int:

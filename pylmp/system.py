@@ -61,6 +61,10 @@ class Box:
         # h_ratelo: the lower bounds), set by fix deform
         self.h_rate = np.zeros(6)
         self.h_ratelo = np.zeros(3)
+        # fix deform remap v: atoms of this group crossing a periodic boundary, and their
+        # ghosts, take the box's velocity difference (Domain::deform_vremap)
+        self.deform_vremap = False
+        self.deform_groupbit = 0
 
     @property
     def periodic(self) -> np.ndarray:
@@ -110,6 +114,7 @@ class Atoms:
         self._cap = 0
         self._data: dict[str, np.ndarray] = {}
         self.extra: dict[str, np.ndarray] = {}  # fix-owned per-atom columns (grown in step)
+        self.extra_count = 0   # columns named so far (extra_name)
         self.reserve(capacity)
         self.next_id_hint = 1
         # Atom::sort settings (atom_modify sort Nfreq binsize) and the next step to sort on
@@ -160,6 +165,12 @@ class Atoms:
     def permute(self, order: np.ndarray) -> None:
         for arr in list(self._data.values()) + list(self.extra.values()):
             arr[: self.n] = arr[order]
+
+    def extra_name(self, owner: str) -> str:
+        """A column name no other column has: a fix redefined under the same ID is built
+        before the old one is deleted, so each instance names its columns afresh."""
+        self.extra_count += 1
+        return f"{owner}#{self.extra_count}"
 
     def add_extra(self, name: str, dtype, width: int = 0) -> np.ndarray:
         if name not in self.extra:
@@ -271,6 +282,10 @@ class System:
         self.atimestep = 0
         self.run_state = None   # set while a run is in progress (begin/end/first/last)
         self.natoms_lost = 0    # atoms removed through a boundary since thermo last checked
+        # per-atom virial (pylmp.virial_steps): the computes that need it, the last step
+        # it was tallied on (update->vflag_atom)
+        self.vlist_atom: list = []
+        self.vflag_atom = -1
 
     @property
     def skin(self) -> float:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from . import contact_time, domain, guards
+from . import contact_time, domain, guards, virial_steps
 from .errors import LammpsError
 from .hooks import (END_OF_STEP, FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE,
                     POST_INTEGRATE, POST_RUN, PRE_EXCHANGE, PRE_FORCE, PRE_NEIGHBOR, SETUP,
@@ -35,7 +35,7 @@ def init(lmp) -> None:
     """lmp->init(): every style checks itself against the current scene, in LAMMPS's order
     (regions, pair, fixes, computes, neighbor, output)."""
     system = lmp.system
-    output = lmp.output   # built now if need be: it owns the thermo computes initialized below
+    output = lmp.schedule   # built now if need be: it owns the thermo computes initialized below
     for region in list(system.regions.values()):    # Domain::init
         region.init()
     if system.pair is not None:
@@ -46,6 +46,9 @@ def init(lmp) -> None:
     for compute in system.computes.values():
         compute.init()
         compute.initialized = True
+    # Modify::init: the first thermo may invoke any compute; Verlet::init's ev_setup
+    virial_steps.addstep_compute_all(system, system.ntimestep)
+    virial_steps.ev_setup(system)
     lmp.neighbor.init()
     output.init()
 
@@ -53,7 +56,7 @@ def init(lmp) -> None:
 def setup(lmp, run: RunState, plan: Plan) -> None:
     """Verlet::setup: wrap, exchange, build neighbors, compute forces, fix setup, first output."""
     system = lmp.system
-    lmp.output.setup_banner(run)
+    lmp.schedule.setup_banner(run)
     # stand-in neighbor engines (tests without a pair style) have no cutoff: no sorting
     cutneighmax = getattr(lmp.neighbor, "cutneighmax", 0.0)
     domain.setup_sort(lmp, cutneighmax)
@@ -67,6 +70,8 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     plan.call(SETUP_PRE_NEIGHBOR)
     lmp.neighbor.build()
     lmp.neighbor.ncalls = 0
+    if system.vlist_atom:
+        virial_steps.ev_set(system)
     force_clear(system)
     plan.call(SETUP_PRE_FORCE)
     if system.pair is not None:
@@ -75,7 +80,7 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     for compute in system.computes.values():
         compute.setup()
     plan.call(SETUP)
-    lmp.output.setup(run)
+    lmp.schedule.setup(run)
 
 
 def force_clear(system) -> None:
@@ -86,7 +91,7 @@ def force_clear(system) -> None:
 def integrate(lmp, run: RunState, plan: Plan) -> None:
     """Verlet::run for run.nsteps steps."""
     box_change = domain.box_changes(lmp.system)
-    stamp = lmp.output.timer.stamp   # charges the time since the last stamp to a loop section
+    stamp = lmp.schedule.timer.stamp   # charges the time since the last stamp to a loop section
     progress = Progress(lmp, run.nsteps)
     try:
         for _ in range(run.nsteps):
@@ -101,10 +106,12 @@ def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
     """One Verlet step."""
     system = lmp.system
     neighbor = lmp.neighbor
-    output = lmp.output
+    output = lmp.schedule
     atoms = system.atoms
     pair = system.pair
     system.ntimestep += 1
+    if system.vlist_atom:
+        virial_steps.ev_set(system)
     stamp()
     plan.call(INITIAL_INTEGRATE)
     plan.call(POST_INTEGRATE)
@@ -165,15 +172,15 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
         if full_setup:
             setup(lmp, run_state, plan)
         else:
-            lmp.output.setup(run_state, memflag=False)
-        lmp.output.timer.start()
+            lmp.schedule.setup(run_state, memflag=False)
+        lmp.schedule.timer.start()
         integrate(lmp, run_state, plan)
-        lmp.output.timer.stop()
+        lmp.schedule.timer.stop()
         plan.call(POST_RUN)
         # Verlet::cleanup banks the elapsed time (Update::update_time): later times add to it
         system.atime = system.time
         system.atimestep = system.ntimestep
-        lmp.output.finish(run_state)
+        lmp.schedule.finish(run_state)
     except ArithmeticError as exc:   # a numba kernel divided by zero
         raise guards.arithmetic_error(lmp, exc) from None
     finally:

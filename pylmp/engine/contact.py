@@ -6,6 +6,11 @@ their order of operations (a*b*c is (a*b)*c, 1/r and 1/r^2 computed once), so ea
 force is LAMMPS's to the last bit. Rows are owned atoms then ghosts (pylmp.engine.neighbor);
 forces on ghost rows are kept only with newton on and added to their owners afterwards.
 
+The per-atom virial (Pair::ev_tally_xyz with vflag_atom, for compute stress/atom) is a
+specialisation of ``pair_forces`` (its scatter pass): passed ``vatom=None`` numba prunes the
+tally at compile time, so the steps and scenes that need no per-atom virial run the kernel they
+always ran.
+
 ``pair_single`` is the styles' single(): the normal force factor and the 10 extra
 per-contact values compute pair/local reports (tangential force on I and its magnitude, normal
 and tangential relative velocity), without touching the shear history.
@@ -45,6 +50,32 @@ def _tally(virial, newton, j_owned, fx, fy, fz, delx, dely, delz):
             virial[3] += 0.5 * v3
             virial[4] += 0.5 * v4
             virial[5] += 0.5 * v5
+
+
+@kernel
+def _tally_atom(vatom, newton, i, j, nlocal, fx, fy, fz, delx, dely, delz):
+    """Pair::ev_tally_xyz, per-atom virial: half of the pair's to each of i and j that is
+    owned, or to both (ghost rows too) with newton on."""
+    v0 = delx * fx
+    v1 = dely * fy
+    v2 = delz * fz
+    v3 = delx * fy
+    v4 = delx * fz
+    v5 = dely * fz
+    if newton or i < nlocal:
+        vatom[i, 0] += 0.5 * v0
+        vatom[i, 1] += 0.5 * v1
+        vatom[i, 2] += 0.5 * v2
+        vatom[i, 3] += 0.5 * v3
+        vatom[i, 4] += 0.5 * v4
+        vatom[i, 5] += 0.5 * v5
+    if newton or j < nlocal:
+        vatom[j, 0] += 0.5 * v0
+        vatom[j, 1] += 0.5 * v1
+        vatom[j, 2] += 0.5 * v2
+        vatom[j, 3] += 0.5 * v3
+        vatom[j, 4] += 0.5 * v4
+        vatom[j, 5] += 0.5 * v5
 
 
 @kernel
@@ -151,7 +182,7 @@ def _flat_damping(model, vtr1, vtr2, vtr3, meff, ccel, r):
 
 
 @dense_kernel
-def _contact_forces(model, xall, vall, wall, radius, rmass, mask, freeze_bit, shear, index, n,
+def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, index, n,
                     dt, shearupdate, fx, fy, fz, tori1, tori2, tori3, torj1, torj2, torj3,
                     shear0, shear1, shear2):
     """Pass 2: the law on each listed contact: the force on i, the torques' radius-scaled
@@ -172,8 +203,9 @@ def _contact_forces(model, xall, vall, wall, radius, rmass, mask, freeze_bit, sh
         rsqinv = 1.0 / rsq
         vnnr, vtr1, vtr2, vtr3 = _flat_velocity(
             vall[i, 0] - vall[j, 0], vall[i, 1] - vall[j, 1], vall[i, 2] - vall[j, 2],
-            radi * wall[i, 0] + radj * wall[j, 0], radi * wall[i, 1] + radj * wall[j, 1],
-            radi * wall[i, 2] + radj * wall[j, 2], delx, dely, delz, rinv, rsqinv)
+            radi * omegaall[i, 0] + radj * omegaall[j, 0],
+            radi * omegaall[i, 1] + radj * omegaall[j, 1],
+            radi * omegaall[i, 2] + radj * omegaall[j, 2], delx, dely, delz, rinv, rsqinv)
         ccel, polyhertz = law.normal_force(model, r, rinv, rsqinv, radi, radj, radi + radj,
                                            vnnr, meff)
         if model.history:
@@ -202,9 +234,10 @@ def _contact_forces(model, xall, vall, wall, radius, rmass, mask, freeze_bit, sh
 
 @kernel
 def _scatter(history, xall, results, index, n, nlocal, newton, fall, tall, shear, touch, virial,
-             tally):
+             tally, vatom):
     """Pass 3: each contact's force and torques added to its atoms in list order (ghost
-    rows only with newton on), the shear history stored, the virial tallied."""
+    rows only with newton on), the shear history stored, the virial tallied (per atom too
+    into ``vatom`` unless it is None)."""
     for m in range(n):
         i = index[PAIR_I, m]
         j = index[PAIR_J, m]
@@ -233,6 +266,9 @@ def _scatter(history, xall, results, index, n, nlocal, newton, fall, tall, shear
         if tally:
             _tally(virial, newton, j < nlocal, fx, fy, fz, xall[i, 0] - xall[j, 0],
                    xall[i, 1] - xall[j, 1], xall[i, 2] - xall[j, 2])
+        if vatom is not None:
+            _tally_atom(vatom, newton, i, j, nlocal, fx, fy, fz, xall[i, 0] - xall[j, 0],
+                        xall[i, 1] - xall[j, 1], xall[i, 2] - xall[j, 2])
 
 
 @kernel
@@ -246,19 +282,20 @@ def _spring_divided_by_zero(results, n):
 
 
 @kernel
-def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jlist, shear,
-                touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally, results,
-                index):
+def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first, jlist, shear,
+                touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally, vatom,
+                results, index):
     """PairGranHooke::compute (model without history), PairGranHookeHistory::compute and
     PairGranHertzHistory::compute: the normal force plus tangential damping capped by Coulomb
     (hooke) or a tangential spring on the shear history (shear[k], touch[k] of list entry k;
     (0, 3) and (0,) without history), rescaled to the Coulomb limit. shearupdate is off during
     setup, as LAMMPS's update->setupflag turns it off. With ``tally`` the pairs' virial is
-    summed into ``virial`` (else LAMMPS uses f.r). ``results`` and ``index`` are the contact
-    arrays (ContactWork) with room for every list entry."""
+    summed into ``virial`` (else LAMMPS uses f.r); ``vatom`` (rows as xall, or None: not
+    compiled in) receives each pair's per-atom virial. ``results`` and ``index`` are the
+    contact arrays (ContactWork) with room for every list entry."""
     history = model.history
     n = _touching(history, xall, radius, rmass, nlocal, first, jlist, shear, touch, index)
-    _contact_forces(model, xall, vall, wall, radius, rmass, mask, freeze_bit, shear, index, n,
+    _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, index, n,
                     dt, shearupdate, results[FX], results[FY], results[FZ], results[TORI1],
                     results[TORI2], results[TORI3], results[TORJ1], results[TORJ2],
                     results[TORJ3], results[NEW_SHEAR0], results[NEW_SHEAR1],
@@ -266,11 +303,11 @@ def pair_forces(model, xall, vall, wall, radius, rmass, mask, nlocal, first, jli
     if history and model.kt == 0.0:
         _spring_divided_by_zero(results, n)
     _scatter(history, xall, results, index, n, nlocal, newton, fall, tall, shear, touch,
-             virial, tally)
+             virial, tally, vatom)
 
 
 @kernel
-def pair_single(model, xall, vall, wall, radius, rmass, mask, pi, pj, rsqs, shears, fforce,
+def pair_single(model, xall, vall, omegaall, radius, rmass, mask, pi, pj, rsqs, shears, fforce,
                 svector, freeze_bit):
     """PairGranHooke::single, PairGranHookeHistory::single and PairGranHertzHistory::single
     for each (pi[m], pj[m]) at squared distance rsqs[m], with the pair's current shear
@@ -293,7 +330,7 @@ def pair_single(model, xall, vall, wall, radius, rmass, mask, pi, pj, rsqs, shea
         delx = xall[i, 0] - xall[j, 0]
         dely = xall[i, 1] - xall[j, 1]
         delz = xall[i, 2] - xall[j, 2]
-        vnnr, vn, vt, vtr = law.relative_velocity(vall, wall, i, j, radi, radj, delx, dely,
+        vnnr, vn, vt, vtr = law.relative_velocity(vall, omegaall, i, j, radi, radj, delx, dely,
                                                   delz, rinv, rsqinv)
         meff = law.effective_mass(rmass, mask, i, j, freeze_bit)
         ccel, polyhertz = law.normal_force(model, r, rinv, rsqinv, radi, radj, radsum, vnnr,

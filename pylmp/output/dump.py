@@ -10,6 +10,7 @@ import re
 import numpy as np
 
 from ..arguments import Words, missing, options_or
+from ..domain import remap_all
 from ..errors import LammpsError
 from ..formatting import fmt_general, line_format, printf
 from ..numeric import inumeric
@@ -25,6 +26,7 @@ _FLAGS = {"append": "append_flag", "first": "first_flag", "flush": "flush_flag",
 class Dump:
     style_name = "?"
     clearstep = False
+    binary = False   # styles that write bytes (dump image) open their files in binary mode
 
     def __init__(self, lmp, dump_id: str, group: str, every: int, filename: str,
                  args: list[str]):
@@ -223,6 +225,11 @@ class Dump:
     # -- run setup --------------------------------------------------------------------------
     def init(self) -> None:
         self.init_style()
+        sorted_by_id = self.sort_flag and self.sortcol == 0
+        if not sorted_by_id and not self.has_ids():
+            self.lmp.out.warning(f"Dump {self.id} includes no atom IDs and is not sorted by "
+                                 "ID. This may complicate post-processing tasks or "
+                                 "visualization")
         if self.sort_flag and self.sortcol > self.size_one:
             raise LammpsError(f"Dump sort column index {self.sortcol} is invalid")
         if self.skip_var is not None:
@@ -236,6 +243,11 @@ class Dump:
     def init_style(self) -> None:
         raise NotImplementedError
 
+    def has_ids(self) -> bool:
+        """Whether each line names its atom (Dump's has_id; a dump without ids and unsorted
+        draws LAMMPS's warning at each init)."""
+        return True
+
     def openfile(self) -> None:
         if self.multifile:
             step = self.system.ntimestep
@@ -243,8 +255,9 @@ class Dump:
             name = self.filename.replace("*", stamp, 1)
         else:
             name = self.filename
+        mode = ("a" if self.append_flag else "w") + ("b" if self.binary else "")
         try:
-            self.fp = open(name, "a" if self.append_flag else "w")
+            self.fp = open(name, mode)
         except OSError:
             raise LammpsError(f"Cannot open dump file {name}") from None
         if self.multifile and self.maxfiles > 0:
@@ -302,7 +315,7 @@ class Dump:
             self.openfile()
         if self.pbc_flag:
             saved = (system.atoms.x.copy(), system.atoms.image.copy())
-            _remap(system)
+            remap_all(system)
         try:
             chosen = self.choose()
             columns = self.pack(chosen)
@@ -313,7 +326,7 @@ class Dump:
         if self.sort_flag and nme > 1:
             key = system.atoms.id[chosen] if self.sortcol == 0 else columns[self.sortcol - 1]
             key = np.asarray(key, dtype=np.float64)
-            order = np.argsort(-key if self.sort_descend else key, kind="stable")
+            order = merge_sort_order(-key if self.sort_descend else key)
             columns = [c[order] for c in columns]
         text = self.header_text(nme) if self.header_flag else ""
         if nme:
@@ -329,27 +342,19 @@ class Dump:
         return line_format(self.line_formats()).rows(columns)
 
 
-def _remap(system) -> None:
-    """Domain::remap of every atom (dump_modify pbc): periodic coordinates back into the box
-    a period at a time, image flags counting the periods."""
-    atoms = system.atoms
-    box = system.box
-    x = atoms.x
-    for d in range(3):
-        if box.boundary[d][0] != "p":
-            continue
-        lo, hi = box.lo[d], box.hi[d]
-        prd = hi - lo
-        while True:
-            below = x[:, d] < lo
-            if not below.any():
-                break
-            x[below, d] += prd
-            atoms.image[below, d] -= 1
-        while True:
-            above = x[:, d] >= hi
-            if not above.any():
-                break
-            x[above, d] -= prd
-            atoms.image[above, d] += 1
-        np.maximum(x[:, d], lo, out=x[:, d])
+def merge_sort_order(key: np.ndarray) -> np.ndarray:
+    """The order utils::merge_sort gives Dump::sort: insertion sort (stable) of runs of 64,
+    then merges of neighbouring runs that take the right run's entry on a tie, so equal keys
+    from a later run come first. A merge of runs L and R is a stable sort of R + L; each
+    level sorts all its pairs at once by (pair, key, left-side-last)."""
+    n = len(key)
+    chunk = 64
+    position = np.arange(n)
+    order = np.lexsort((key, position // chunk))
+    while chunk < n:
+        pair = position // (2 * chunk)
+        left = (position // chunk) % 2 == 0
+        order = order[np.lexsort((left, key[order], pair))]
+        chunk *= 2
+    return order
+

@@ -41,7 +41,7 @@ class DumpCustom(Dump):
     def __init__(self, lmp, dump_id, group, every, filename, args):
         super().__init__(lmp, dump_id, group, every, filename, args)
         if not args:
-            raise LammpsError("No dump custom arguments specified")
+            raise LammpsError(f"No dump {self.style_name} arguments specified")
         self.fields = [self._parse(word) for word in expand_args(lmp, args, peratom=True)]
         self.size_one = len(self.fields)
         self.format_int_user = ""
@@ -60,30 +60,31 @@ class DumpCustom(Dump):
             raise LammpsError("Dumping an atom property that isn't allocated")
         m = _REFERENCE.match(word)
         if m is None:
-            raise LammpsError(f"Invalid attribute {word} in dump custom command")
+            raise LammpsError(f"Invalid attribute {word} in dump {self.style_name} command")
         kind, name, index = m.group(1), m.group(2), int(m.group(3) or 0)
         system = self.system
+        dump = self.style_name
         if kind in "cf":
             what = "compute" if kind == "c" else "fix"
             source = system.computes.get(name) if kind == "c" else system.find_fix(name)
             if source is None:
-                raise LammpsError(f"Could not find dump custom {what} ID: {name}")
+                raise LammpsError(f"Could not find dump {dump} {what} ID: {name}")
             if not getattr(source, "peratom_flag", False):
-                raise LammpsError(f"Dump custom {what} {name} does not compute per-atom info")
+                raise LammpsError(f"Dump {dump} {what} {name} does not compute per-atom info")
             cols = getattr(source, "size_peratom_cols", 0)
             if index == 0 and cols > 0:
                 raise LammpsError(
-                    f"Dump custom {what} {name} does not calculate per-atom vector")
+                    f"Dump {dump} {what} {name} does not calculate per-atom vector")
             if index > 0 and cols == 0:
-                raise LammpsError(f"Dump custom {what} {name} does not calculate per-atom array")
+                raise LammpsError(f"Dump {dump} {what} {name} does not calculate per-atom array")
             if index > cols:
-                raise LammpsError(f"Dump custom {what} {name} vector is accessed out-of-range"
+                raise LammpsError(f"Dump {dump} {what} {name} vector is accessed out-of-range"
                                   + more_info(20))
         else:
             if not values.variable_exists(self.lmp, name):
-                raise LammpsError(f"Could not find dump custom variable name {name}")
+                raise LammpsError(f"Could not find dump {dump} variable name {name}")
             if not values.variable_is_atom_style(self.lmp, name):
-                raise LammpsError(f"Dump custom variable {name} is not atom-style variable")
+                raise LammpsError(f"Dump {dump} variable {name} is not atom-style variable")
         return Column(word, FLOAT, kind, name, index)
 
     # -- dump_modify ------------------------------------------------------------------------
@@ -184,6 +185,12 @@ class DumpCustom(Dump):
     def column_words(self) -> list[str]:
         return [field.word for field in self.fields]
 
+    def has_ids(self) -> bool:
+        # dump image and movie draw the atoms rather than list them: no warning for them
+        if self.style_name in ("image", "movie"):
+            return True
+        return any(field.word == "id" for field in self.fields)
+
     def _values(self, column: Column) -> np.ndarray:
         system = self.system
         if column.source == "atom":
@@ -192,7 +199,11 @@ class DumpCustom(Dump):
             names = self.typenames or ["C"] * system.atoms.ntypes
             return np.array([names[t - 1] for t in system.atoms.type.tolist()], dtype=object)
         if column.source == "c":
-            data = system.computes[column.name].compute_peratom()
+            compute = system.computes[column.name]
+            if not compute.initialized:
+                raise LammpsError(f"Dump compute ID {column.name} cannot be invoked before "
+                                  "initialization by a run")
+            data = compute.compute_peratom()
         elif column.source == "f":
             data = system.find_fix(column.name).compute_peratom()
         else:
