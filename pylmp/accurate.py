@@ -43,7 +43,7 @@ import math
 import numpy as np
 
 from .engine import law, walls
-from .engine import neighbor as neigh_engine
+from .engine import neighbor_kernels as neigh_engine
 from .engine.jit import kernel
 from .hooks import (
     FINAL_INTEGRATE,

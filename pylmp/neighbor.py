@@ -1,7 +1,7 @@
 """The neighbor engine (LAMMPS's Neighbor with CommBrick's ghost atoms, on one rank).
 
 ``lmp.neighbor`` decides when to rebuild (Neighbor::decide + check_distance), builds ghost
-atoms and the half neighbor list the pair style needs (pylmp.engine.neighbor), counts builds
+atoms and the half neighbor list the pair style needs (pylmp.engine.neighbor_kernels), counts builds
 and dangerous builds, and prints LAMMPS's "Neighbor list info ..." block at run init.
 """
 
@@ -13,7 +13,7 @@ import numpy as np
 
 from . import domain
 from .comm import warn_zero_comm_cutoff
-from .engine import neighbor as engine
+from .engine import neighbor_kernels as engine
 from .engine import neighbor_multi
 from .errors import LammpsError
 

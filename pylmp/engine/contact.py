@@ -3,7 +3,7 @@
 The loops of src/GRANULAR/pair_gran_hooke.cpp, pair_gran_hooke_history.cpp and
 pair_gran_hertz_history.cpp around the contact law of pylmp.engine.law (its pair form), in
 their order of operations (a*b*c is (a*b)*c, 1/r and 1/r^2 computed once), so each pair's
-force is LAMMPS's to the last bit. Rows are owned atoms then ghosts (pylmp.engine.neighbor);
+force is LAMMPS's to the last bit. Rows are owned atoms then ghosts (pylmp.engine.neighbor_kernels);
 forces on ghost rows are kept only with newton on and added to their owners afterwards.
 
 The per-atom virial (Pair::ev_tally_xyz with vflag_atom, for compute stress/atom) is a

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from .jit import kernel
-from .neighbor import _excluded
+from .neighbor_kernels import _excluded
 
 
 @kernel

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from .jit import kernel
-from .neighbor import BIN_SMALL, _bin_distance, _excluded
+from .neighbor_kernels import BIN_SMALL, _bin_distance, _excluded
 
 
 @kernel
@@ -107,7 +107,7 @@ def build_half_size_multi(xall, radius, types, mask, collection, nlocal, skin, n
     """The half list of all pairs within radi + radj + skin in the order of LAMMPS's
     half/size/multi/newtoff (or /newton). collection[k]: the collection of row k (owned and
     ghost); cutcollsq: the collections' squared cutoffs. Returns (first, jlist, touching)
-    as pylmp.engine.neighbor.build_half_size does."""
+    as pylmp.engine.neighbor_kernels.build_half_size does."""
     nall = xall.shape[0]
     nc = cutcollsq.shape[0]
     first = np.zeros(nlocal + 1, np.int64)
@@ -239,8 +239,8 @@ def build_half_size_multi(xall, radius, types, mask, collection, nlocal, skin, n
 
 @kernel
 def borders_multi(x, nlocal, lo, hi, prd, cutghost_row, maxneed):
-    """CommBrick::borders in comm mode multi: as pylmp.engine.neighbor.borders, but an atom is
-    copied when it lies within its own collection's ghost cutoff of a periodic side
+    """CommBrick::borders in comm mode multi: as pylmp.engine.neighbor_kernels.borders, but an
+    atom is copied when it lies within its own collection's ghost cutoff of a periodic side
     (cutghost_row[k]: that cutoff for owned row k; a ghost has its source's)."""
     cap = max(16, nlocal // 2)
     xall = np.empty((nlocal + cap, 3))

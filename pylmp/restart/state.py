@@ -54,7 +54,7 @@ class Partners:
 def current_partners(pair, atoms) -> Partners | None:
     """FixNeighHistory::pre_exchange now (as post_run does between runs): the touching pairs of
     the pair's last list with their current shear, filed under the atoms as they are now."""
-    from ..engine import neighbor as neigh_engine
+    from ..engine import neighbor_kernels as neigh_engine
 
     nlist = pair.history_list
     if nlist is None:

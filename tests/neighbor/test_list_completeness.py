@@ -57,7 +57,7 @@ def listed(lmp):
 
 
 def _owners(nlist):
-    from pylmp.engine.neighbor import owners
+    from pylmp.engine.neighbor_kernels import owners
     return owners(nlist.src, nlist.nlocal)
 
 

@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from ...engine import local_lists
-from ...engine import neighbor as neigh_engine
+from ...engine import neighbor_kernels as neigh_engine
 from ...errors import LammpsError
 
 

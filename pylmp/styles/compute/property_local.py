@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...arguments import Words, missing, options
-from ...engine import neighbor as neigh_engine
+from ...engine import neighbor_kernels as neigh_engine
 from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute

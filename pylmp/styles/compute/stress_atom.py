@@ -90,7 +90,7 @@ class ComputeStressAtom(StepList, LammpsCompute):
                         and getattr(fix, "thermo_virial", False) and fix_vatom is not None):
                     stress[:nlocal] += fix_vatom[:nlocal]
         if nlist is not None and nlist.newton:
-            # Comm::reverse_comm of the 6 columns, as the forces' (engine.neighbor.reverse)
+            # Comm::reverse_comm of the 6 columns, as the forces' (engine.neighbor_kernels.reverse)
             diagonal = np.ascontiguousarray(stress[:, :3])
             offdiagonal = np.ascontiguousarray(stress[:, 3:])
             nlist.reverse(diagonal, offdiagonal)

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...engine import contact, law
-from ...engine import neighbor as neigh_engine
+from ...engine import neighbor_kernels as neigh_engine
 from ...errors import LammpsError
 from ...numeric import bounds, inumeric, numeric
 from ..base import Pair
