@@ -15,10 +15,10 @@ import numpy as np
 from ...errors import LammpsError
 from ...hooks import END_OF_STEP
 from ...numeric import inumeric
-from ...output import values as variable_values
 from ...output.expand import expand_args
 from ...registry import style
 from ..base import Fix
+from .peratom_inputs import check_peratom_inputs
 
 _REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
 _ATTRIBUTES = {"x": ("x", 0), "y": ("x", 1), "z": ("x", 2), "vx": ("v", 0), "vy": ("v", 1),
@@ -55,7 +55,7 @@ class FixAveAtom(Fix):
             raise LammpsError("Illegal fix ave/atom nevery/nrepeat/nfreq value(s)")
         if self.peratom_freq % self.nevery or self.nrepeat * self.nevery > self.peratom_freq:
             raise LammpsError("Inconsistent fix ave/atom nevery/nrepeat/nfreq values")
-        self._check_values()
+        check_peratom_inputs(self, "ave/atom")
         self.size_peratom_cols = 0 if len(self.values) == 1 else len(self.values)
         self._column = self.system.atoms.extra_name(f"fix ave/atom {fix_id}")
         self._sums()[:] = 0.0
@@ -66,38 +66,6 @@ class FixAveAtom(Fix):
     def _sums(self) -> np.ndarray:
         width = len(self.values)
         return self.system.atoms.add_extra(self._column, np.float64, width)
-
-    def _check_values(self) -> None:
-        system = self.system
-        for v in self.values:
-            if v.kind in ("c", "f"):
-                what = "compute" if v.kind == "c" else "fix"
-                source = system.computes.get(v.id) if v.kind == "c" else system.find_fix(v.id)
-                if source is None:
-                    raise LammpsError(f"{what.capitalize()} ID {v.id} for fix ave/atom does "
-                                      "not exist")
-                if not getattr(source, "peratom_flag", False):
-                    raise LammpsError(f"Fix ave/atom {what} {v.id} does not calculate "
-                                      "per-atom values")
-                cols = getattr(source, "size_peratom_cols", 0)
-                if v.index == 0 and cols != 0:
-                    raise LammpsError(f"Fix ave/atom {what} {v.id} does not calculate a "
-                                      "per-atom vector")
-                if v.index and cols == 0:
-                    raise LammpsError(f"Fix ave/atom {what} {v.id} does not calculate a "
-                                      "per-atom array")
-                if v.index and v.index > cols:
-                    raise LammpsError(f"Fix ave/atom {what} {v.id} array is accessed "
-                                      "out-of-range")
-                if v.kind == "f" and self.nevery % getattr(source, "peratom_freq", 1):
-                    raise LammpsError(f"Fix {v.id} for fix ave/atom not computed at "
-                                      "compatible time")
-            elif v.kind == "v":
-                if not variable_values.variable_exists(self.lmp, v.id):
-                    raise LammpsError(f"Variable name {v.id} for fix ave/atom does not exist")
-                if not variable_values.variable_is_atom_style(self.lmp, v.id):
-                    raise LammpsError(f"Fix ave/atom variable {v.id} is not atom-style "
-                                      "variable")
 
     def _nextvalid(self) -> int:
         step = self.system.ntimestep
@@ -112,7 +80,7 @@ class FixAveAtom(Fix):
         return nvalid
 
     def init(self) -> None:
-        self._check_values()
+        check_peratom_inputs(self, "ave/atom")
         if self.nvalid < self.system.ntimestep:
             self.irepeat = 0
             self.nvalid = self._nextvalid()

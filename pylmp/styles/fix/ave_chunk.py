@@ -18,10 +18,10 @@ from ...errors import LammpsError
 from ...formatting import fmt, printf_one
 from ...hooks import END_OF_STEP
 from ...numeric import inumeric, numeric
-from ...output import values as variable_values
 from ...output.expand import expand_args
 from ...registry import style
 from ..base import Fix
+from .peratom_inputs import check_peratom_inputs
 
 _REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
 _ATTRIBUTES = {"vx": ("v", 0), "vy": ("v", 1), "vz": ("v", 2), "fx": ("f", 0),
@@ -136,7 +136,7 @@ class FixAveChunk(Fix):
         if self.bias_id is not None:
             self._bias()
         self.densityflag = any(v.kind.startswith("density/") for v in self.values)
-        self._check_values()
+        check_peratom_inputs(self, "ave/chunk")
         chunk = self._chunk()
         self.ncoord = self._ncoord(chunk)
         self.colextra = int(chunk.compress) + self.ncoord
@@ -189,38 +189,6 @@ class FixAveChunk(Fix):
         return {"bin/1d": 1, "bin/2d": 2, "bin/3d": 3, "bin/sphere": 1,
                 "bin/cylinder": 2}.get(chunk.which, 0)
 
-    def _check_values(self):
-        system = self.system
-        for v in self.values:
-            if v.kind in ("c", "f"):
-                what = "compute" if v.kind == "c" else "fix"
-                source = system.computes.get(v.id) if v.kind == "c" else system.find_fix(v.id)
-                if source is None:
-                    raise LammpsError(f"{'Compute' if v.kind == 'c' else 'Fix'} ID {v.id} "
-                                      "for fix ave/chunk does not exist")
-                if not getattr(source, "peratom_flag", False):
-                    raise LammpsError(f"Fix ave/chunk {what} {v.id} does not calculate "
-                                      "per-atom values")
-                cols = getattr(source, "size_peratom_cols", 0)
-                if v.index == 0 and cols != 0:
-                    raise LammpsError(f"Fix ave/chunk {what} {v.id} does not calculate a "
-                                      "per-atom vector")
-                if v.index and cols == 0:
-                    raise LammpsError(f"Fix ave/chunk {what} {v.id} does not calculate a "
-                                      "per-atom array")
-                if v.index and v.index > cols:
-                    raise LammpsError(f"Fix ave/chunk {what} {v.id} array is accessed "
-                                      "out-of-range")
-                if v.kind == "f" and self.nevery % getattr(source, "peratom_freq", 1):
-                    raise LammpsError(f"Fix {v.id} for fix ave/chunk not computed at "
-                                      "compatible time")
-            elif v.kind == "v":
-                if not variable_values.variable_exists(self.lmp, v.id):
-                    raise LammpsError(f"Variable name {v.id} for fix ave/chunk does not exist")
-                if not variable_values.variable_is_atom_style(self.lmp, v.id):
-                    raise LammpsError(f"Fix ave/chunk variable {v.id} is not atom-style "
-                                      "variable")
-
     def _header(self, chunk) -> None:
         fp = self.fp
         group = self.group
@@ -259,7 +227,7 @@ class FixAveChunk(Fix):
         self.cchunk = self._chunk()
         if self.bias_id is not None:
             self._bias()
-        self._check_values()
+        check_peratom_inputs(self, "ave/chunk")
         if self.nvalid < self.system.ntimestep:
             self.irepeat = 0
             self.nvalid = self._nextvalid()

@@ -1,0 +1,41 @@
+"""The per-atom inputs fix ave/atom and fix ave/chunk average (c_ID, c_ID[i], f_ID, f_ID[i],
+v_name), checked with LAMMPS's messages (FixAveAtom::init, FixAveChunk::init)."""
+
+from __future__ import annotations
+
+from ...errors import LammpsError
+from ...output import values as variable_values
+
+
+def check_peratom_inputs(fix, style: str) -> None:
+    """Each input of ``fix`` (its ``values``: kind, id, index) names a per-atom vector, an
+    array column, or an atom-style variable that exists; ``style`` names the fix in messages
+    (``ave/atom``)."""
+    system = fix.system
+    for v in fix.values:
+        if v.kind in ("c", "f"):
+            what = "compute" if v.kind == "c" else "fix"
+            source = system.computes.get(v.id) if v.kind == "c" else system.find_fix(v.id)
+            if source is None:
+                raise LammpsError(f"{what.capitalize()} ID {v.id} for fix {style} does not "
+                                  "exist")
+            if not source.peratom_flag:
+                raise LammpsError(f"Fix {style} {what} {v.id} does not calculate per-atom "
+                                  "values")
+            cols = source.size_peratom_cols
+            if v.index == 0 and cols != 0:
+                raise LammpsError(f"Fix {style} {what} {v.id} does not calculate a per-atom "
+                                  "vector")
+            if v.index and cols == 0:
+                raise LammpsError(f"Fix {style} {what} {v.id} does not calculate a per-atom "
+                                  "array")
+            if v.index and v.index > cols:
+                raise LammpsError(f"Fix {style} {what} {v.id} array is accessed out-of-range")
+            if v.kind == "f" and fix.nevery % getattr(source, "peratom_freq", 1):
+                raise LammpsError(f"Fix {v.id} for fix {style} not computed at compatible "
+                                  "time")
+        elif v.kind == "v":
+            if not variable_values.variable_exists(fix.lmp, v.id):
+                raise LammpsError(f"Variable name {v.id} for fix {style} does not exist")
+            if not variable_values.variable_is_atom_style(fix.lmp, v.id):
+                raise LammpsError(f"Fix {style} variable {v.id} is not atom-style variable")
