@@ -3,16 +3,10 @@ style and keyword (dump custom c_ID byte-identical); fix ave/chunk files (every 
 norm all/sample/none, ave one/running/window, overwrite, format, titles, compress, adof/cdof)
 byte-identical in a granular scene under gravity over 300 steps; LAMMPS's ERROR texts."""
 
-import io
-import os
 from pathlib import Path
 
 import pytest
-from error_decks import lammps_errors
-
-from pylmp.errors import LammpsError
-from pylmp.interpreter import Interpreter
-from pylmp.output.log import Output
+from error_decks import lammps_errors, pylmp_error
 
 pytestmark = pytest.mark.lammps
 
@@ -362,21 +356,6 @@ ARRAY_ERRORS = [
     "compute k all ke/atom\ncompute r all reduce/chunk b sum c_k\n"
     "variable q equal c_r[1][1]\nrun 0\nprint $q",
 ]
-
-
-def pylmp_error(deck: str, workdir: Path) -> str | None:
-    """The first line of the message pylmp raises for the deck, run from ``workdir``."""
-    workdir.mkdir(parents=True, exist_ok=True)
-    lmp = Interpreter(output=Output(screen=io.StringIO()))
-    cwd = os.getcwd()
-    os.chdir(workdir)
-    try:
-        lmp.commands_string(deck)
-    except LammpsError as err:
-        return err.message.splitlines()[0]
-    finally:
-        os.chdir(cwd)
-    return None
 
 
 def test_error_texts(tmp_path):

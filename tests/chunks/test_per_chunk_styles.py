@@ -2,16 +2,10 @@
 against LAMMPS in a granular scene under gravity: per-atom outputs through dump custom
 byte-identical, reductions through thermo identical; LAMMPS's ERROR texts."""
 
-import io
-import os
 from pathlib import Path
 
 import pytest
-from error_decks import lammps_errors
-
-from pylmp.errors import LammpsError
-from pylmp.interpreter import Interpreter
-from pylmp.output.log import Output
+from error_decks import lammps_errors, pylmp_error
 
 pytestmark = pytest.mark.lammps
 
@@ -160,21 +154,6 @@ ERRORS = [
     "compute q all chunk/spread/atom nope c_r",
     "thermo_style custom step c_r[9]\nrun 0",
 ]
-
-
-def pylmp_error(deck: str, workdir: Path) -> str | None:
-    """The first line of the message pylmp raises for the deck, run from ``workdir``."""
-    workdir.mkdir(parents=True, exist_ok=True)
-    lmp = Interpreter(output=Output(screen=io.StringIO()))
-    cwd = os.getcwd()
-    os.chdir(workdir)
-    try:
-        lmp.commands_string(deck)
-    except LammpsError as err:
-        return err.message.splitlines()[0]
-    finally:
-        os.chdir(cwd)
-    return None
 
 
 def test_error_texts(tmp_path):

@@ -4,16 +4,10 @@ through dump custom byte-identical; group variable; set, fix addforce (energy va
 setforce and compute reduce with atom-style variables over a short run; misuse errors with
 LAMMPS's texts."""
 
-import io
-import os
 from pathlib import Path
 
 import pytest
-from error_decks import lammps_errors
-
-from pylmp.errors import LammpsError
-from pylmp.interpreter import Interpreter
-from pylmp.output.log import Output
+from error_decks import lammps_errors, pylmp_error
 
 pytestmark = pytest.mark.lammps
 
@@ -203,21 +197,6 @@ ERRORS = [
     "variable b atomfile nofile.txt",
     "next a",
 ]
-
-
-def pylmp_error(deck: str, workdir: Path) -> str | None:
-    """The first line of the message pylmp raises for the deck, run from ``workdir``."""
-    workdir.mkdir(parents=True, exist_ok=True)
-    lmp = Interpreter(output=Output(screen=io.StringIO()))
-    cwd = os.getcwd()
-    os.chdir(workdir)
-    try:
-        lmp.commands_string(deck)
-    except LammpsError as err:
-        return err.message.splitlines()[0]
-    finally:
-        os.chdir(cwd)
-    return None
 
 
 def test_error_texts(tmp_path):
