@@ -63,6 +63,11 @@ class Fix(Style):
         self.group = group
         self.groupbit = self.system.groups.bit(group)
         self.args = args
+        self.settings(args)
+
+    def settings(self, args: list[str]) -> None:
+        """Read the style's own arguments (those after the style name), as LAMMPS's fix
+        constructor does; called last in the constructor."""
 
     def modify_param(self, words: list[str]) -> int:
         """A style's own fix_modify keyword at words[0]: the number of words it used, 0 if
@@ -128,6 +133,11 @@ class Compute(Style):
         self.group = group
         self.groupbit = self.system.groups.bit(group)
         self.args = args
+        self.settings(args)
+
+    def settings(self, args: list[str]) -> None:
+        """Read the style's own arguments (those after the style name), as LAMMPS's compute
+        constructor does; called last in the constructor."""
 
     def modify_param(self, words: list[str]) -> int:
         """A compute_modify keyword of this style's own at words[0]: the number of words it

@@ -42,8 +42,7 @@ class ComputeChunkAtom(LammpsCompute):
     scalar_flag = True
     size_peratom_cols = 0
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if len(args) < 1:
             raise LammpsError("Illegal compute chunk/atom command: missing argument(s)")
         system = self.system
@@ -219,7 +218,7 @@ class ComputeChunkAtom(LammpsCompute):
         self.lockstart = self.lockstop = 0
         self.lockcount = 0
         self.stored = False   # ids once/nfreq: chunk IDs kept in a per-atom column
-        self._store_name = self.system.atoms.extra_name(f"compute chunk/atom {compute_id}")
+        self._store_name = self.system.atoms.extra_name(f"compute chunk/atom {self.id}")
 
     # -- construction helpers ---------------------------------------------------------------
     def _readdim(self, args, i, m):

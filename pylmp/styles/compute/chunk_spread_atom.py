@@ -30,14 +30,13 @@ def _spread_chunk(lmp, chunk_id: str):
 class ComputeChunkSpreadAtom(LammpsCompute):
     peratom_flag = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if len(args) < 2:
             raise LammpsError("Illegal compute chunk/spread/atom command")
         self.idchunk = args[0]
-        _spread_chunk(lmp, self.idchunk)
+        _spread_chunk(self.lmp, self.idchunk)
         self.inputs = []
-        for word in _expand(lmp, args[1:]):
+        for word in _expand(self.lmp, args[1:]):
             m = _REFERENCE.match(word)
             if m is None:
                 raise LammpsError(f"Illegal compute chunk/spread/atom argument: {word}")

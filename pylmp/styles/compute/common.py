@@ -12,12 +12,13 @@ class LammpsCompute(Compute):
     """Compute with the state LAMMPS's Compute constructor gives every compute."""
 
     def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
-        self.extra_dof = float(self.system.dimension)   # compute_modify extra/dof
+        # before the base constructor, which ends by reading the style's settings
+        self.extra_dof = float(lmp.system.dimension)     # compute_modify extra/dof
         self.dynamic_user = False                        # compute_modify dynamic/dof
         self.invoked_scalar = -1
         self.invoked_vector = -1
         self.invoked_peratom = -1
+        super().__init__(lmp, compute_id, group, args)
 
     def init(self) -> None:
         """Modify::init: a new run computes everything afresh."""

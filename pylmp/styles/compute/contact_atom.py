@@ -21,8 +21,7 @@ class ComputeContactAtom(LammpsCompute):
     peratom_flag = True
     neighbor_request = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if len(args) > 1:
             raise LammpsError("Illegal compute contact/atom command")
         groups = self.system.groups

@@ -24,8 +24,7 @@ class ComputeCoordAtom(LammpsCompute):
     neighbor_request = True
     neighbor_full = True     # a full list without sizes (see Neighbor's info block)
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if len(args) < 2:
             raise LammpsError("Illegal compute coord/atom command")
         groups = self.system.groups

@@ -87,8 +87,7 @@ class ComputeDisplaceAtom(LammpsCompute):
     peratom_flag = True
     size_peratom_cols = 4
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         self.refresh_var: str | None = None
         iarg = 0
         while iarg < len(args):
@@ -100,15 +99,15 @@ class ComputeDisplaceAtom(LammpsCompute):
             else:
                 raise LammpsError("Illegal compute displace/atom command")
         if self.refresh_var is not None:
-            if not values.variable_exists(lmp, self.refresh_var):
+            if not values.variable_exists(self.lmp, self.refresh_var):
                 raise LammpsError("Variable name for compute displace/atom does not exist")
-            if not values.variable_is_atom_style(lmp, self.refresh_var):
+            if not values.variable_is_atom_style(self.lmp, self.refresh_var):
                 raise LammpsError("Compute displace/atom variable is not atom-style variable")
         # Modify::add_fix, then the positions unless the restart file gave them
         system = self.system
-        self.store = OriginalPositions(lmp, f"{compute_id}_COMPUTE_STORE", group)
+        self.store = OriginalPositions(self.lmp, f"{self.id}_COMPUTE_STORE", self.group)
         system.fixes.append(self.store)
-        fixstate.fix_added(lmp, self.store)
+        fixstate.fix_added(self.lmp, self.store)
         if not self.store.restored:
             original, _ = self.store.arrays()
             inside = (system.atoms.mask & self.groupbit) != 0

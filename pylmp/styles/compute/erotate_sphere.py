@@ -16,8 +16,7 @@ class ComputeERotateSphere(LammpsCompute):
     scalar_flag = True
     extscalar = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if args:
             raise LammpsError("Illegal compute erotate/sphere command")
         if self.system.atom_style != "sphere":

@@ -15,8 +15,7 @@ from .erotate_sphere import INERTIA
 class ComputeERotateSphereAtom(LammpsCompute):
     peratom_flag = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if args:
             # LAMMPS 22 Jul 2025 spells its own style name with a doubled slash here
             raise LammpsError("Illegal compute erotate/sphere//atom command")

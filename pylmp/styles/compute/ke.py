@@ -13,8 +13,7 @@ class ComputeKE(LammpsCompute):
     scalar_flag = True
     extscalar = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if args:
             raise LammpsError("Illegal compute ke command")
         self.scalar = 0.0

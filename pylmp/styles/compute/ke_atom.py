@@ -14,8 +14,7 @@ from .common import LammpsCompute, per_atom_mass
 class ComputeKEAtom(LammpsCompute):
     peratom_flag = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if args:
             raise LammpsError("Illegal compute ke/atom command")
 

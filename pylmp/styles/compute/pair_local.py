@@ -30,8 +30,7 @@ class ComputePairLocal(LammpsCompute):
     local_flag = True
     neighbor_request = True     # an occasional list of its own (see Neighbor.info_block)
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if not args:
             raise missing("compute pair/local")
         self.values: list = []     # names, or the 0-based extra index of pN

@@ -17,8 +17,7 @@ class ComputePE(LammpsCompute):
     extscalar = True
     peflag = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if self.groupbit != 1:
             raise LammpsError("Compute pe must use group all")
         for word in args:

@@ -27,8 +27,7 @@ class ComputePressure(LammpsCompute):
     extvector = False
     pressflag = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if not args:
             raise missing("compute pressure")
         if self.groupbit != 1:

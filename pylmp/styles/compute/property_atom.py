@@ -16,8 +16,7 @@ from .common import LammpsCompute
 class ComputePropertyAtom(LammpsCompute):
     peratom_flag = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if not args:
             raise missing("compute property/atom")
         for name in args:

@@ -41,8 +41,7 @@ class ComputePropertyLocal(LammpsCompute):
     local_flag = True
     neighbor_request = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if not args:
             raise missing("compute property/local")
         self.kind: str | None = None

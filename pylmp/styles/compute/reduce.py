@@ -43,14 +43,13 @@ class Input:
 
 @style("compute", "reduce")
 class ComputeReduce(LammpsCompute):
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if len(args) < 2:
             raise missing("compute reduce")
         if args[0] not in MODES:
             raise LammpsError(f"Unknown compute reduce mode: {args[0]}")
         self.mode = MODES[args[0]]
-        words = expand_args(lmp, args[1:], peratom=True)
+        words = expand_args(self.lmp, args[1:], peratom=True)
         self.inputs: list[Input] = []
         i = 0
         while i < len(words) and words[i] not in ("replace", "inputs"):

@@ -35,17 +35,16 @@ class ComputeReduceChunk(LammpsCompute):
     size_vector_variable = True
     size_array_rows_variable = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if len(args) < 3:
             raise LammpsError("Illegal compute reduce/chunk command: missing argument(s)")
         self.idchunk = args[0]
-        chunk_compute(lmp, self.idchunk, "compute reduce/chunk")
+        chunk_compute(self.lmp, self.idchunk, "compute reduce/chunk")
         if args[1] not in _INIT:
             raise LammpsError(f"Unknown compute reduce/chunk mode: {args[1]}")
         self.mode = args[1]
         self.inputs = []
-        for word in expand_args(lmp, args[2:], peratom=True):
+        for word in expand_args(self.lmp, args[2:], peratom=True):
             m = _REFERENCE.match(word)
             if m is None:
                 raise LammpsError(f"Illegal compute reduce/chunk argument: {word}")

@@ -19,8 +19,7 @@ class ComputeTemp(LammpsCompute):
     extvector = True
     tempflag = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if args:
             raise LammpsError("Illegal compute temp command")
         self.dof = 0.0

@@ -77,8 +77,7 @@ class ComputeTempSphere(LammpsCompute):
     tempflag = True
     tempbias = 0
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         self.id_bias = None
         self.rotate_only = False
         options(Words(args, "compute temp/sphere"),

@@ -29,8 +29,7 @@ class FixAddForce(Fix):
     virial_global_flag = True
     respa_level_support = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if len(args) < 3:
             raise missing("fix addforce")
         self.values = np.zeros(3)

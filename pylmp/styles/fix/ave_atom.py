@@ -44,12 +44,11 @@ class FixAveAtom(Fix):
     hooks = (END_OF_STEP,)
     peratom_flag = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if len(args) < 4:
             raise LammpsError("Illegal fix ave/atom command: missing argument(s)")
         self.nevery, self.nrepeat, self.peratom_freq = (inumeric(w) for w in args[:3])
-        words = expand_args(lmp, args[3:], peratom=True)
+        words = expand_args(self.lmp, args[3:], peratom=True)
         self.values = [_Value(w) for w in words]
         if self.nevery <= 0 or self.nrepeat <= 0 or self.peratom_freq <= 0:
             raise LammpsError("Illegal fix ave/atom nevery/nrepeat/nfreq value(s)")
@@ -57,7 +56,7 @@ class FixAveAtom(Fix):
             raise LammpsError("Inconsistent fix ave/atom nevery/nrepeat/nfreq values")
         check_peratom_inputs(self, "ave/atom")
         self.size_peratom_cols = 0 if len(self.values) == 1 else len(self.values)
-        self._column = self.system.atoms.extra_name(f"fix ave/atom {fix_id}")
+        self._column = self.system.atoms.extra_name(f"fix ave/atom {self.id}")
         self._sums()[:] = 0.0
         self.irepeat = 0
         self.nvalid_last = -1

@@ -55,8 +55,7 @@ class FixAveChunk(Fix):
     extarray = False
     size_array_rows_variable = True   # the row count is the current number of chunks
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if len(args) < 5:
             raise LammpsError("Illegal fix ave/chunk command: missing argument(s)")
         self.nevery, self.nrepeat, self.nfreq = (inumeric(w) for w in args[:3])
@@ -132,7 +131,7 @@ class FixAveChunk(Fix):
             raise LammpsError("Inconsistent fix ave/chunk nevery/nrepeat/nfreq values")
         if self.ave != "running" and self.overwrite:
             raise LammpsError("Fix ave/chunk overwrite keyword requires ave running setting")
-        self.values = [_Value(w) for w in expand_args(lmp, value_words, peratom=True)]
+        self.values = [_Value(w) for w in expand_args(self.lmp, value_words, peratom=True)]
         if self.bias_id is not None:
             self._bias()
         self.densityflag = any(v.kind.startswith("density/") for v in self.values)

@@ -46,8 +46,7 @@ class Value:
 @style("fix", "ave/time")
 class FixAveTime(Fix):
     hooks = (END_OF_STEP,)
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         words = Words(args, "fix ave/time")
         words.need(4)
         self.nevery, self.nrepeat, self.nfreq = words.int(), words.int(), words.int()
@@ -74,7 +73,7 @@ class FixAveTime(Fix):
             "title1": self._title(0), "title2": self._title(1), "title3": self._title(2),
         }, "Unknown fix ave/time keyword {word}")
 
-        expanded = (expand_args(lmp, value_words, peratom=False) if self.mode == "scalar"
+        expanded = (expand_args(self.lmp, value_words, peratom=False) if self.mode == "scalar"
                     else value_words)
         self.values = [Value(w) for w in expanded]
         for column in self.off:

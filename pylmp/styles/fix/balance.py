@@ -31,8 +31,7 @@ class FixBalance(Fix):
     extscalar = False
     extvector = False
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         system = self.system
         if len(args) < 3:
             raise LammpsError("Illegal fix balance command: missing argument(s)")
@@ -63,7 +62,7 @@ class FixBalance(Fix):
                                f"Fix balance shift string {self.dims} is invalid")
         if self.lbstyle == "rcb" and getattr(system, "comm_style", "brick") != "tiled":
             raise LammpsError("Fix balance rcb cannot be used with comm_style brick")
-        self.balance = Balance(lmp)
+        self.balance = Balance(self.lmp)
         self.balance.options(args, i, False)
         self.force_reneighbor = self.nevery > 0
         self.next_reneighbor = -1

@@ -58,8 +58,7 @@ class FixDeform(Fix):
     hooks = (END_OF_STEP,)
     box_change = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         words = Words(args, "fix deform")
         self.nevery = words.int()
         if self.nevery <= 0:

@@ -15,8 +15,7 @@ from ..base import Fix
 class FixEnforce2D(Fix):
     hooks = (POST_FORCE,)
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if args:
             raise LammpsError("Illegal fix enforce2d command")
 

@@ -21,8 +21,7 @@ class FixFreeze(Fix):
     size_vector = 3
     extvector = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if args:
             raise LammpsError("Illegal fix freeze command")
         if self.system.atom_style != "sphere":

@@ -33,8 +33,7 @@ class FixGravity(Fix):
     energy_global_flag = True
     respa_level_support = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if len(args) < 2:
             raise LammpsError("Illegal fix gravity command")
         # parameter name -> variable name, for the values given as v_name

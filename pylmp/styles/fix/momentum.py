@@ -29,8 +29,7 @@ def _ordered_sum(values: np.ndarray) -> np.ndarray:
 class FixMomentum(Fix):
     hooks = (END_OF_STEP,)
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if not args:
             raise LammpsError("Illegal fix momentum command")
         self.nevery = inumeric(args[0])

@@ -47,8 +47,7 @@ class FixMove(Fix):
     size_peratom_cols = 3
     peratom_freq = 1
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         system = self.system
         if not args:
             raise LammpsError("Illegal fix move command: missing argument(s)")
@@ -119,8 +118,8 @@ class FixMove(Fix):
         # xoriginal follows the atoms through sorts and deletions; known marks the atoms whose
         # origin is set (atoms created later are zero-filled, so unknown until seen)
         atoms = system.atoms
-        self.xorig_name = atoms.extra_name(f"fix move {fix_id} xoriginal")
-        self.known_name = atoms.extra_name(f"fix move {fix_id} known")
+        self.xorig_name = atoms.extra_name(f"fix move {self.id} xoriginal")
+        self.known_name = atoms.extra_name(f"fix move {self.id} known")
         xorig = atoms.add_extra(self.xorig_name, np.float64, 3)
         known = atoms.add_extra(self.known_name, np.bool_)
         motion.unmap(atoms.x, atoms.image, system.box.prd, xorig, atoms.mask, self.groupbit)

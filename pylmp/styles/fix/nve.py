@@ -17,8 +17,7 @@ class FixNVE(Fix):
     hooks = (INITIAL_INTEGRATE, FINAL_INTEGRATE)
     time_integrate = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if args:
             raise LammpsError("Unsupported additional arguments for fix nve")
 

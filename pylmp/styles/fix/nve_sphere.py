@@ -22,8 +22,7 @@ class FixNVESphere(Fix):
     hooks = (INITIAL_INTEGRATE, FINAL_INTEGRATE)
     time_integrate = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         self.inertia = SPHERE_INERTIA
         options(Words(args, "fix nve/sphere"),
                 {"update": self._read_update, "disc": self._read_disc},

@@ -138,8 +138,7 @@ class FixPour(Fix):
     force_reneighbor = True
     time_depend = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         system = self.system
         if len(args) < 3:
             raise LammpsError("Illegal fix pour command")

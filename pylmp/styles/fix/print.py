@@ -20,8 +20,7 @@ from ..base import Fix
 @style("fix", "print")
 class FixPrint(Fix):
     hooks = (END_OF_STEP,)
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         words = Words(args, "fix print")
         words.need(2)
         every = words.word()
@@ -41,7 +40,7 @@ class FixPrint(Fix):
                 "Unknown fix print keyword: {word}")
         if self.file is not None:
             self.file.write((self.title if self.title is not None
-                             else f"# Fix print output for fix {fix_id}") + "\n")
+                             else f"# Fix print output for fix {self.id}") + "\n")
             self.file.flush()
 
     def _file(self, mode: str):

@@ -24,8 +24,7 @@ class FixSetForce(Fix):
     extvector = True
     respa_level_support = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if len(args) < 3:
             raise missing("fix setforce")
         self.values = np.zeros(3)

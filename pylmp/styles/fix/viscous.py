@@ -18,8 +18,7 @@ class FixViscous(Fix):
     hooks = (POST_FORCE,)
     respa_level_support = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if not args:
             raise LammpsError("Illegal fix viscous command")
         gamma_one = numeric(args[0])

@@ -54,8 +54,7 @@ def _not_modelled(what: str, style_name: str = "wall/gran") -> LammpsError:
 class FixWallGran(Fix):
     hooks = (POST_FORCE,)
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if not args:
             raise missing("fix wall/gran")
         if self.system.atom_style != "sphere":
@@ -78,7 +77,8 @@ class FixWallGran(Fix):
             self.peratom_flag = True
             self.size_peratom_cols = CONTACT_COLS
             self.peratom_freq = 1
-            self.peratom_name = self.system.atoms.extra_name(f"{self.style_name} {fix_id} contacts")
+            self.peratom_name = self.system.atoms.extra_name(
+                f"{self.style_name} {self.id} contacts")
             self.system.atoms.add_extra(self.peratom_name, np.float64, CONTACT_COLS)
         self.stores_per_atom = self.use_history or self.contacts
 

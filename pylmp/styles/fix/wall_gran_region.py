@@ -97,8 +97,8 @@ def region_restart_read(region, data: bytes, n: int) -> int:
 class FixWallGranRegion(FixWallGran):
     """fix wall/gran with the region wall style; see the module docstring."""
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
+        super().settings(args)
         if self.wallstyle != REGION:
             # LAMMPS finds no region ID and fails tearing the half-built fix down
             raise LammpsError("Trying to delete non-existent Atom::grow() callback")
@@ -107,7 +107,7 @@ class FixWallGranRegion(FixWallGran):
             raise LammpsError(f"Region {self.idregion} for fix wall/gran/region does not exist")
         self.region = region
         self.motion_reset = False
-        self.column_tag = self.system.atoms.extra_name(f"wall/gran/region {fix_id}")
+        self.column_tag = self.system.atoms.extra_name(f"wall/gran/region {self.id}")
         self._size_slots(region_tmax(region))
 
     def _allocate_history(self) -> None:
