@@ -17,72 +17,23 @@ from ..registry import lookup_style
 from ..system import Units
 from . import fixstate, state
 from .format import (
-    ATIME,
-    ATIMESTEP,
-    ATOM_ID,
-    ATOM_MAP_STYLE,
-    ATOM_MAP_USER,
-    ATOM_MAXSPECIAL,
-    ATOM_SORTBIN,
-    ATOM_SORTFREQ,
-    ATOM_STYLE,
-    BIGINT,
-    BOUNDARY,
     BOUNDARY_KINDS,
-    BOUNDMIN,
-    BOXHI,
-    BOXLO,
-    COMM_CUTOFF,
-    COMM_MODE,
-    COMM_VEL,
-    DIMENSION,
-    EXTRA_SPECIAL_PER_ATOM,
     FORMAT_REVISION,
-    IMAGEINT,
-    LABELMAP,
-    MASS,
-    MPIIO,
-    MULTIPROC,
-    NATOMS,
-    NEWTON_BOND,
-    NEWTON_EXTRA,
-    NEWTON_PAIR,
-    NO_PAIR,
-    NPROCS,
-    NTIMESTEP,
-    NTYPES,
-    PAIR,
-    PERPROC,
-    PROCGRID,
-    PROCSPERFILE,
-    SMALLINT,
-    SPECIAL_COUL,
-    SPECIAL_LJ,
-    TAGINT,
-    TIMESTEP,
-    TRICLINIC,
-    TRICLINIC_GENERAL,
-    UNITS,
-    VERSION,
-    XPERIODIC,
-    XY,
-    XZ,
-    YPERIODIC,
-    YZ,
-    ZPERIODIC,
+    Flag,
     RestartReader,
     from_ubuf,
     unpack_image,
 )
 from .write import ATOM_VALUES, LAMMPS_VERSION
 
-_INT_FLAGS = {SMALLINT: 4, IMAGEINT: 4, TAGINT: 4, BIGINT: 8}
-_INT_NAMES = {SMALLINT: "Smallint", IMAGEINT: "Imageint", TAGINT: "Tagint", BIGINT: "Bigint"}
+_INT_FLAGS = {Flag.SMALLINT: 4, Flag.IMAGEINT: 4, Flag.TAGINT: 4, Flag.BIGINT: 8}
+_INT_NAMES = {Flag.SMALLINT: "Smallint", Flag.IMAGEINT: "Imageint", Flag.TAGINT: "Tagint",
+              Flag.BIGINT: "Bigint"}
 # header records read and dropped: per-atom topology and bonus counts, all zero for sphere
 _BIGINT_SKIP = {18, 21, 24, 27, 66, 67, 68, 69}
-_INT_SKIP = {19, 20, 22, 23, 25, 26, 28, 29, 60, 61, 62, 63, ATOM_MAXSPECIAL, NEWTON_EXTRA,
-             ATOM_ID, ATOM_MAP_STYLE, ATOM_MAP_USER, COMM_MODE, EXTRA_SPECIAL_PER_ATOM,
-             TRICLINIC_GENERAL}
+_INT_SKIP = {19, 20, 22, 23, 25, 26, 28, 29, 60, 61, 62, 63, Flag.ATOM_MAXSPECIAL,
+             Flag.NEWTON_EXTRA, Flag.ATOM_ID, Flag.ATOM_MAP_STYLE, Flag.ATOM_MAP_USER,
+             Flag.COMM_MODE, Flag.EXTRA_SPECIAL_PER_ATOM, Flag.TRICLINIC_GENERAL}
 
 
 def file_search(pattern_path: str) -> str:
@@ -118,7 +69,7 @@ def header(lmp, r: RestartReader, revision: int) -> tuple[int, int]:
     lo, hi = np.full(3, -0.5), np.full(3, 0.5)
     flag = r.int()
     while flag >= 0:
-        if flag == VERSION:
+        if flag == Flag.VERSION:
             version = r.string()
             lmp.out.message(f"  restart file = {version}, LAMMPS = {LAMMPS_VERSION}")
             if revision > FORMAT_REVISION:
@@ -130,39 +81,39 @@ def header(lmp, r: RestartReader, revision: int) -> tuple[int, int]:
         elif flag in _INT_FLAGS:
             if r.int() != _INT_FLAGS[flag]:
                 raise LammpsError(f"{_INT_NAMES[flag]} setting in lmptype.h is not compatible")
-        elif flag == UNITS:
+        elif flag == Flag.UNITS:
             style = r.string()
             if style != system.units.style:
                 system.units = Units.of(style)   # Update::set_units: its dt and skin
                 system.dt = system.units.dt
                 system.neighbor.skin = None
-        elif flag == NTIMESTEP:
+        elif flag == Flag.NTIMESTEP:
             system.ntimestep = r.bigint()
-        elif flag == DIMENSION:
+        elif flag == Flag.DIMENSION:
             system.dimension = r.int()
             if system.dimension == 2 and periodic[2] == 0:
                 raise LammpsError("Cannot run 2d simulation with non-periodic Z dimension")
-        elif flag == NPROCS:
+        elif flag == Flag.NPROCS:
             nprocs_file = r.int()
             if nprocs_file != 1:
                 lmp.out.warning(
                     f"Restart file used different # of processors: {nprocs_file} vs. 1")
-        elif flag == PROCGRID:
+        elif flag == Flag.PROCGRID:
             r.int_vec(r.int())
-        elif flag == NEWTON_PAIR:
+        elif flag == Flag.NEWTON_PAIR:
             newton_file = r.int()
             if not system.newton_pair and newton_file != int(system.newton_pair):
                 lmp.out.warning("Restart file used different newton pair setting, using "
                                 "input script value")
-        elif flag == NEWTON_BOND:
+        elif flag == Flag.NEWTON_BOND:
             newton_file = r.int()
             if not system.newton_bond and newton_file != int(system.newton_bond):
                 lmp.out.warning("Restart file used different newton bond setting, using "
                                 "restart file value")
             system.newton_bond = bool(newton_file)
-        elif flag in (XPERIODIC, YPERIODIC, ZPERIODIC):
-            periodic[flag - XPERIODIC] = r.int()
-        elif flag == BOUNDARY:
+        elif flag in (Flag.XPERIODIC, Flag.YPERIODIC, Flag.ZPERIODIC):
+            periodic[flag - Flag.XPERIODIC] = r.int()
+        elif flag == Flag.BOUNDARY:
             codes = r.int_vec(r.int())
             kinds = [[BOUNDARY_KINDS.get(int(codes[2 * d + s]), "f") for s in (0, 1)]
                      for d in range(3)]
@@ -172,11 +123,11 @@ def header(lmp, r: RestartReader, revision: int) -> tuple[int, int]:
             box.boundary = kinds
             if min(periodic) < 0:
                 raise LammpsError("Illegal or unset periodicity in restart")
-        elif flag == BOUNDMIN:
+        elif flag == Flag.BOUNDMIN:
             minbound = r.double_vec(r.int())
             box.minlo = minbound[0::2].copy()
             box.minhi = minbound[1::2].copy()
-        elif flag == ATOM_STYLE:
+        elif flag == Flag.ATOM_STYLE:
             style = r.string()
             for _ in range(r.int()):
                 r.string()
@@ -185,9 +136,9 @@ def header(lmp, r: RestartReader, revision: int) -> tuple[int, int]:
                                   "is not modelled by pylmp")
             system.atom_style = "sphere"
             lmp.out.message(f"  restoring atom style {style} from restart")
-        elif flag == NATOMS:
+        elif flag == Flag.NATOMS:
             natoms = r.bigint()
-        elif flag == NTYPES:
+        elif flag == Flag.NTYPES:
             system.atoms.ntypes = r.int()
         elif flag in _BIGINT_SKIP:
             if r.bigint() != 0:
@@ -196,31 +147,31 @@ def header(lmp, r: RestartReader, revision: int) -> tuple[int, int]:
                                   "pylmp")
         elif flag in _INT_SKIP:
             r.int()
-        elif flag == TRICLINIC:
+        elif flag == Flag.TRICLINIC:
             if r.int():
                 raise LammpsError(
                     "Triclinic box (xy xz yz) exists in LAMMPS but is not modelled by pylmp")
-        elif flag == BOXLO:
+        elif flag == Flag.BOXLO:
             lo = r.double_vec(r.int())
-        elif flag == BOXHI:
+        elif flag == Flag.BOXHI:
             hi = r.double_vec(r.int())
-        elif flag in (XY, XZ, YZ):
+        elif flag in (Flag.XY, Flag.XZ, Flag.YZ):
             r.double()
-        elif flag in (SPECIAL_LJ, SPECIAL_COUL):
+        elif flag in (Flag.SPECIAL_LJ, Flag.SPECIAL_COUL):
             r.double_vec(r.int())
-        elif flag == TIMESTEP:
+        elif flag == Flag.TIMESTEP:
             system.dt = r.double()
-        elif flag == ATOM_SORTFREQ:
+        elif flag == Flag.ATOM_SORTFREQ:
             system.atoms.sortfreq = r.int()
-        elif flag == ATOM_SORTBIN:
+        elif flag == Flag.ATOM_SORTBIN:
             system.atoms.sort_binsize = r.double()
-        elif flag == COMM_CUTOFF:
+        elif flag == Flag.COMM_CUTOFF:
             system.comm_cutoff = r.double()
-        elif flag == COMM_VEL:
+        elif flag == Flag.COMM_VEL:
             system.comm_vel = bool(r.int())
-        elif flag == ATIMESTEP:
+        elif flag == Flag.ATIMESTEP:
             system.atimestep = r.bigint()
-        elif flag == ATIME:
+        elif flag == Flag.ATIME:
             system.atime = r.double()
         else:
             raise LammpsError("Invalid flag in header section of restart file")
@@ -249,9 +200,9 @@ def groups(system, r: RestartReader) -> None:
 def type_arrays(r: RestartReader) -> None:
     flag = r.int()
     while flag >= 0:
-        if flag == MASS:
+        if flag == Flag.MASS:
             raise LammpsError("Cannot set per-type atom mass for atom style sphere")
-        if flag == LABELMAP:
+        if flag == Flag.LABELMAP:
             raise LammpsError("Type labels in restart file exist in LAMMPS but are not "
                               "modelled by pylmp")
         raise LammpsError("Invalid flag in type arrays section of restart file")
@@ -261,7 +212,7 @@ def force_fields(lmp, r: RestartReader) -> None:
     system = lmp.system
     flag = r.int()
     while flag >= 0:
-        if flag == PAIR:
+        if flag == Flag.PAIR:
             style = r.string()
             cls = lookup_style("pair", style)
             reader = getattr(cls, "read_restart", None)
@@ -271,7 +222,7 @@ def force_fields(lmp, r: RestartReader) -> None:
             system.pair = reader(lmp, r)
             system.pair.name_given = style
             lmp.out.message(f"  restoring pair style {style} from restart")
-        elif flag == NO_PAIR:
+        elif flag == Flag.NO_PAIR:
             style = r.string()
             lmp.out.message(f"  pair style {style} stores no restart info")
             system.pair = None
@@ -321,13 +272,13 @@ def file_layout(r: RestartReader, multiproc: bool) -> int:
     multiproc_file = 0
     flag = r.int()
     while flag >= 0:
-        if flag == MULTIPROC:
+        if flag == Flag.MULTIPROC:
             multiproc_file = r.int()
             if not multiproc and multiproc_file:
                 raise LammpsError("Restart file is not a multi-proc file")
             if multiproc and not multiproc_file:
                 raise LammpsError("Restart file is a multi-proc file")
-        elif flag == MPIIO and r.int():
+        elif flag == Flag.MPIIO and r.int():
             raise LammpsError("MPI-IO files are no longer supported by LAMMPS")
         flag = r.int()
     return multiproc_file
@@ -395,11 +346,11 @@ def unpack_atoms(lmp, buf: np.ndarray, nextra: int, remap: bool) -> None:
 def read_chunks(r: RestartReader, count: int, lmp, nextra: int, remap: bool,
                 procs_per_file: bool) -> None:
     if procs_per_file:
-        if r.int() != PROCSPERFILE:
+        if r.int() != Flag.PROCSPERFILE:
             raise LammpsError("Invalid flag in peratom section of restart file")
         count = r.int()
     for _ in range(count):
-        if r.int() != PERPROC:
+        if r.int() != Flag.PERPROC:
             raise LammpsError("Invalid flag in peratom section of restart file")
         n = r.int()
         unpack_atoms(lmp, r.double_vec(n), nextra, remap)

@@ -10,64 +10,11 @@ import numpy as np
 from ..errors import LammpsError
 from . import state
 from .format import (
-    ATIME,
-    ATIMESTEP,
-    ATOM_ID,
-    ATOM_MAP_STYLE,
-    ATOM_MAP_USER,
-    ATOM_MAXSPECIAL,
-    ATOM_SORTBIN,
-    ATOM_SORTFREQ,
-    ATOM_STYLE,
-    BIGINT,
-    BOUNDARY,
     BOUNDARY_CODES,
-    BOUNDMIN,
-    BOXHI,
-    BOXLO,
-    COMM_CUTOFF,
-    COMM_MODE,
-    COMM_VEL,
-    DIMENSION,
     ENDIAN,
-    EXTRA_ANGLE_PER_ATOM,
-    EXTRA_BOND_PER_ATOM,
-    EXTRA_DIHEDRAL_PER_ATOM,
-    EXTRA_IMPROPER_PER_ATOM,
     FORMAT_REVISION,
-    IMAGEINT,
     MAGIC_STRING,
-    MULTIPROC,
-    NATOMS,
-    NBODIES,
-    NELLIPSOIDS,
-    NEWTON_BOND,
-    NEWTON_EXTRA,
-    NEWTON_PAIR,
-    NLINES,
-    NPROCS,
-    NTIMESTEP,
-    NTRIS,
-    NTYPES,
-    PAIR,
-    PERPROC,
-    PROCGRID,
-    PROCSPERFILE,
-    SMALLINT,
-    SPECIAL_COUL,
-    SPECIAL_LJ,
-    TAGINT,
-    TIMESTEP,
-    TRICLINIC,
-    TRICLINIC_GENERAL,
-    UNITS,
-    VERSION,
-    XPERIODIC,
-    XY,
-    XZ,
-    YPERIODIC,
-    YZ,
-    ZPERIODIC,
+    Flag,
     RestartWriter,
     as_ubuf,
     pack_image,
@@ -80,63 +27,63 @@ ATOM_VALUES = 16   # size, x(3), tag, type, mask, image, v(3), radius, rmass, om
 
 def header(w: RestartWriter, system) -> None:
     box = system.box
-    w.flag_string(VERSION, LAMMPS_VERSION)
-    w.flag_int(SMALLINT, 4)
-    w.flag_int(IMAGEINT, 4)
-    w.flag_int(TAGINT, 4)
-    w.flag_int(BIGINT, 8)
-    w.flag_string(UNITS, system.units.style)
-    w.flag_bigint(NTIMESTEP, system.ntimestep)
-    w.flag_int(DIMENSION, system.dimension)
-    w.flag_int(NPROCS, 1)
-    w.flag_int_vec(PROCGRID, [1, 1, 1])
-    w.flag_int(NEWTON_PAIR, int(system.newton_pair))
-    w.flag_int(NEWTON_BOND, int(system.newton_bond))
+    w.flag_string(Flag.VERSION, LAMMPS_VERSION)
+    w.flag_int(Flag.SMALLINT, 4)
+    w.flag_int(Flag.IMAGEINT, 4)
+    w.flag_int(Flag.TAGINT, 4)
+    w.flag_int(Flag.BIGINT, 8)
+    w.flag_string(Flag.UNITS, system.units.style)
+    w.flag_bigint(Flag.NTIMESTEP, system.ntimestep)
+    w.flag_int(Flag.DIMENSION, system.dimension)
+    w.flag_int(Flag.NPROCS, 1)
+    w.flag_int_vec(Flag.PROCGRID, [1, 1, 1])
+    w.flag_int(Flag.NEWTON_PAIR, int(system.newton_pair))
+    w.flag_int(Flag.NEWTON_BOND, int(system.newton_bond))
     periodic = box.periodic
-    for flag, d in ((XPERIODIC, 0), (YPERIODIC, 1), (ZPERIODIC, 2)):
+    for flag, d in ((Flag.XPERIODIC, 0), (Flag.YPERIODIC, 1), (Flag.ZPERIODIC, 2)):
         w.flag_int(flag, int(periodic[d]))
-    w.flag_int_vec(BOUNDARY, [BOUNDARY_CODES[box.boundary[d][s]] for d in range(3)
+    w.flag_int_vec(Flag.BOUNDARY, [BOUNDARY_CODES[box.boundary[d][s]] for d in range(3)
                               for s in (0, 1)])
     # Domain's minxlo..minzhi: set only for 'm' sides (zero elsewhere)
     minbound = []
     for d in range(3):
         minbound.append(float(box.minlo[d]) if box.boundary[d][0] == "m" else 0.0)
         minbound.append(float(box.minhi[d]) if box.boundary[d][1] == "m" else 0.0)
-    w.flag_double_vec(BOUNDMIN, minbound)
-    w.flag_string(ATOM_STYLE, system.atom_style)
+    w.flag_double_vec(Flag.BOUNDMIN, minbound)
+    w.flag_string(Flag.ATOM_STYLE, system.atom_style)
     w.int(0)   # no atom_style arguments for sphere
-    w.flag_bigint(NATOMS, system.atoms.n)
-    w.flag_int(NTYPES, system.atoms.ntypes)
+    w.flag_bigint(Flag.NATOMS, system.atoms.n)
+    w.flag_int(Flag.NTYPES, system.atoms.ntypes)
     for kind in range(4):   # bonds, angles, dihedrals, impropers: counts, types, per atom
         w.flag_bigint(18 + 3 * kind, 0)
         w.flag_int(19 + 3 * kind, 0)
         w.flag_int(20 + 3 * kind, 0)
-    w.flag_int(TRICLINIC, 0)
-    w.flag_double_vec(BOXLO, box.lo)
-    w.flag_double_vec(BOXHI, box.hi)
-    for flag in (XY, XZ, YZ):
+    w.flag_int(Flag.TRICLINIC, 0)
+    w.flag_double_vec(Flag.BOXLO, box.lo)
+    w.flag_double_vec(Flag.BOXHI, box.hi)
+    for flag in (Flag.XY, Flag.XZ, Flag.YZ):
         w.flag_double(flag, 0.0)
-    w.flag_int(TRICLINIC_GENERAL, 0)
-    w.flag_double_vec(SPECIAL_LJ, [0.0, 0.0, 0.0])
-    w.flag_double_vec(SPECIAL_COUL, [0.0, 0.0, 0.0])
-    w.flag_double(TIMESTEP, system.dt)
-    w.flag_int(ATOM_ID, 1)
-    w.flag_int(ATOM_MAP_STYLE, 0)
-    w.flag_int(ATOM_MAP_USER, 0)
-    w.flag_int(ATOM_SORTFREQ, system.atoms.sortfreq)
-    w.flag_double(ATOM_SORTBIN, system.atoms.sort_binsize)
-    w.flag_int(COMM_MODE, 0)
-    w.flag_double(COMM_CUTOFF, system.comm_cutoff or 0.0)
-    w.flag_int(COMM_VEL, int(system.comm_vel))
-    for flag in (EXTRA_BOND_PER_ATOM, EXTRA_ANGLE_PER_ATOM, EXTRA_DIHEDRAL_PER_ATOM,
-                 EXTRA_IMPROPER_PER_ATOM):
+    w.flag_int(Flag.TRICLINIC_GENERAL, 0)
+    w.flag_double_vec(Flag.SPECIAL_LJ, [0.0, 0.0, 0.0])
+    w.flag_double_vec(Flag.SPECIAL_COUL, [0.0, 0.0, 0.0])
+    w.flag_double(Flag.TIMESTEP, system.dt)
+    w.flag_int(Flag.ATOM_ID, 1)
+    w.flag_int(Flag.ATOM_MAP_STYLE, 0)
+    w.flag_int(Flag.ATOM_MAP_USER, 0)
+    w.flag_int(Flag.ATOM_SORTFREQ, system.atoms.sortfreq)
+    w.flag_double(Flag.ATOM_SORTBIN, system.atoms.sort_binsize)
+    w.flag_int(Flag.COMM_MODE, 0)
+    w.flag_double(Flag.COMM_CUTOFF, system.comm_cutoff or 0.0)
+    w.flag_int(Flag.COMM_VEL, int(system.comm_vel))
+    for flag in (Flag.EXTRA_BOND_PER_ATOM, Flag.EXTRA_ANGLE_PER_ATOM, Flag.EXTRA_DIHEDRAL_PER_ATOM,
+                 Flag.EXTRA_IMPROPER_PER_ATOM):
         w.flag_int(flag, 0)
-    w.flag_int(ATOM_MAXSPECIAL, 1)
-    w.flag_int(NEWTON_EXTRA, 0)
-    for flag in (NELLIPSOIDS, NLINES, NTRIS, NBODIES):
+    w.flag_int(Flag.ATOM_MAXSPECIAL, 1)
+    w.flag_int(Flag.NEWTON_EXTRA, 0)
+    for flag in (Flag.NELLIPSOIDS, Flag.NLINES, Flag.NTRIS, Flag.NBODIES):
         w.flag_bigint(flag, 0)
-    w.flag_bigint(ATIMESTEP, system.atimestep)
-    w.flag_double(ATIME, system.atime)
+    w.flag_bigint(Flag.ATIMESTEP, system.atimestep)
+    w.flag_double(Flag.ATIME, system.atime)
     w.int(-1)
 
 
@@ -159,7 +106,7 @@ def groups(w: RestartWriter, system) -> None:
 def force_fields(w: RestartWriter, system) -> None:
     pair = system.pair
     if pair is not None:
-        w.int(PAIR)
+        w.int(Flag.PAIR)
         w.string(pair.style_name)
         pair.write_restart(w)
     w.int(-1)
@@ -276,13 +223,13 @@ def restart_bytes(lmp, multiproc: int = 0) -> tuple[bytes, bytes]:
     force_fields(w, system)
     records = fix_records(lmp)
     modify_section(w, records)
-    w.flag_int(MULTIPROC, multiproc)
+    w.flag_int(Flag.MULTIPROC, multiproc)
     w.int(-1)
     values = atom_values(system, records)
     chunk = RestartWriter()
     if multiproc:
-        chunk.flag_int(PROCSPERFILE, 1)
-    chunk.flag_int(PERPROC, len(values))
+        chunk.flag_int(Flag.PROCSPERFILE, 1)
+    chunk.flag_int(Flag.PERPROC, len(values))
     chunk.raw(values.astype("<f8").tobytes())
     chunk.raw(MAGIC_STRING)
     if multiproc:

@@ -26,7 +26,23 @@ class Style:
         """Run setup: validate against the scene as it is now."""
 
 
-class Fix(Style):
+class GroupStyle(Style):
+    """A style acting on a group, with an ID: what fixes and computes share."""
+
+    def __init__(self, lmp, style_id: str, group: str, args: list[str]):
+        super().__init__(lmp)
+        self.id = style_id
+        self.group = group
+        self.groupbit = self.system.groups.bit(group)
+        self.args = args
+        self.settings(args)
+
+    def settings(self, args: list[str]) -> None:
+        """Read the style's own arguments (those after the style name), as LAMMPS's fix and
+        compute constructors do; called last in the constructor."""
+
+
+class Fix(GroupStyle):
     """fix ID group style args ... ; hooks run in input order within each hook."""
 
     # The step hooks the fix joins (pylmp.hooks names, as LAMMPS's setmask): the plan calls
@@ -56,18 +72,6 @@ class Fix(Style):
     stores_per_atom = False
     # the fix changes the box during a run (LAMMPS's box_change flags)
     box_change = False
-
-    def __init__(self, lmp, fix_id: str, group: str, args: list[str]):
-        super().__init__(lmp)
-        self.id = fix_id
-        self.group = group
-        self.groupbit = self.system.groups.bit(group)
-        self.args = args
-        self.settings(args)
-
-    def settings(self, args: list[str]) -> None:
-        """Read the style's own arguments (those after the style name), as LAMMPS's fix
-        constructor does; called last in the constructor."""
 
     def modify_param(self, words: list[str]) -> int:
         """A style's own fix_modify keyword at words[0]: the number of words it used, 0 if
@@ -112,7 +116,7 @@ class Fix(Style):
         """Release per-atom storage when the fix is deleted."""
 
 
-class Compute(Style):
+class Compute(GroupStyle):
     """compute ID group style args ... ; values are computed on demand."""
 
     scalar_flag = False
@@ -126,18 +130,6 @@ class Compute(Style):
     extvector = False
     tempflag = False        # a temperature compute (thermo_temp and friends)
     initialized = False     # set by a run's init; formulas may not invoke it before
-
-    def __init__(self, lmp, compute_id: str, group: str, args: list[str]):
-        super().__init__(lmp)
-        self.id = compute_id
-        self.group = group
-        self.groupbit = self.system.groups.bit(group)
-        self.args = args
-        self.settings(args)
-
-    def settings(self, args: list[str]) -> None:
-        """Read the style's own arguments (those after the style name), as LAMMPS's compute
-        constructor does; called last in the constructor."""
 
     def modify_param(self, words: list[str]) -> int:
         """A compute_modify keyword of this style's own at words[0]: the number of words it
