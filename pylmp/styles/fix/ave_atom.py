@@ -18,7 +18,8 @@ from ...numeric import inumeric
 from ...output.expand import expand_args
 from ...registry import style
 from ..base import Fix
-from .peratom_inputs import check_peratom_inputs
+from .ave_schedule import next_valid
+from .peratom_inputs import check_peratom_inputs, sample_peratom_input
 
 _REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
 _ATTRIBUTES = {"x": ("x", 0), "y": ("x", 1), "z": ("x", 2), "vx": ("v", 0), "vy": ("v", 1),
@@ -67,16 +68,7 @@ class FixAveAtom(Fix):
         return self.system.atoms.add_extra(self._column, np.float64, width)
 
     def _nextvalid(self) -> int:
-        step = self.system.ntimestep
-        freq = self.peratom_freq
-        nvalid = (step // freq) * freq + freq
-        if nvalid - freq == step and self.nrepeat == 1:
-            nvalid = step
-        else:
-            nvalid -= (self.nrepeat - 1) * self.nevery
-        if nvalid < step:
-            nvalid += freq
-        return nvalid
+        return next_valid(self.system.ntimestep, self.nevery, self.nrepeat, self.peratom_freq)
 
     def init(self) -> None:
         check_peratom_inputs(self, "ave/atom")
@@ -94,13 +86,7 @@ class FixAveAtom(Fix):
         if value.kind in _ATTRIBUTES:
             column, d = _ATTRIBUTES[value.kind]
             return getattr(atoms, column)[:n, d]
-        if value.kind == "c":
-            data = np.asarray(system.computes[value.id].compute_peratom(), dtype=np.float64)
-        elif value.kind == "f":
-            data = np.asarray(system.find_fix(value.id).compute_peratom(), dtype=np.float64)
-        else:
-            return self.lmp.variables.compute_atom(value.id, self.groupbit)
-        return data[:, value.index - 1] if value.index else data
+        return sample_peratom_input(self, value)
 
     def end_of_step(self) -> None:
         step = self.system.ntimestep

@@ -21,7 +21,8 @@ from ...numeric import inumeric, numeric
 from ...output.expand import expand_args
 from ...registry import style
 from ..base import Fix
-from .peratom_inputs import check_peratom_inputs
+from .ave_schedule import next_valid
+from .peratom_inputs import check_peratom_inputs, sample_peratom_input
 
 _REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
 _ATTRIBUTES = {"vx": ("v", 0), "vy": ("v", 1), "vz": ("v", 2), "fx": ("f", 0),
@@ -212,15 +213,7 @@ class FixAveChunk(Fix):
 
     # -- schedule ----------------------------------------------------------------------------
     def _nextvalid(self) -> int:
-        step = self.system.ntimestep
-        nvalid = (step // self.nfreq) * self.nfreq + self.nfreq
-        if nvalid - self.nfreq == step and self.nrepeat == 1:
-            nvalid = step
-        else:
-            nvalid -= (self.nrepeat - 1) * self.nevery
-        if nvalid < step:
-            nvalid += self.nfreq
-        return nvalid
+        return next_valid(self.system.ntimestep, self.nevery, self.nrepeat, self.nfreq)
 
     def init(self) -> None:
         self.cchunk = self._chunk()
@@ -264,13 +257,7 @@ class FixAveChunk(Fix):
             v = atoms.v[:n]
             return (v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1] + v[:, 2] * v[:, 2]) * \
                 atoms.rmass[:n]
-        if value.kind == "c":
-            data = np.asarray(system.computes[value.id].compute_peratom(), dtype=np.float64)
-        elif value.kind == "f":
-            data = np.asarray(system.find_fix(value.id).compute_peratom(), dtype=np.float64)
-        else:
-            return self.lmp.variables.compute_atom(value.id, self.groupbit)
-        return data[:, value.index - 1] if value.index else data
+        return sample_peratom_input(self, value)
 
     def end_of_step(self) -> None:
         system = self.system

@@ -23,6 +23,7 @@ from ...hooks import END_OF_STEP
 from ...output.expand import expand_args
 from ...registry import style
 from ..base import Fix
+from .ave_schedule import next_valid
 
 _VALUE = re.compile(r"^([cfv])_([^\[\]]+)((?:\[[^\]]*\])*)$")
 
@@ -264,17 +265,8 @@ class FixAveTime(Fix):
         """The next step that samples: the first of the Nrepeat samples ending on the next
         multiple of Nfreq at or after ``start`` (this step itself if it is a multiple and
         Nrepeat is 1)."""
-        step = self.system.ntimestep
-        nvalid = (step // self.nfreq) * self.nfreq + self.nfreq
-        while nvalid < self.startstep:
-            nvalid += self.nfreq
-        if nvalid - self.nfreq == step and self.nrepeat == 1:
-            nvalid = step
-        else:
-            nvalid -= (self.nrepeat - 1) * self.nevery
-        if nvalid < step:
-            nvalid += self.nfreq
-        return nvalid
+        return next_valid(self.system.ntimestep, self.nevery, self.nrepeat, self.nfreq,
+                          self.startstep)
 
     def init(self) -> None:
         for value in self.values:

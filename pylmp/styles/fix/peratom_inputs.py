@@ -3,6 +3,8 @@ v_name), checked with LAMMPS's messages (FixAveAtom::init, FixAveChunk::init).""
 
 from __future__ import annotations
 
+import numpy as np
+
 from ...errors import LammpsError
 from ...output import values as variable_values
 
@@ -39,3 +41,15 @@ def check_peratom_inputs(fix, style: str) -> None:
                 raise LammpsError(f"Variable name {v.id} for fix {style} does not exist")
             if not variable_values.variable_is_atom_style(fix.lmp, v.id):
                 raise LammpsError(f"Fix {style} variable {v.id} is not atom-style variable")
+
+
+def sample_peratom_input(fix, value) -> np.ndarray:
+    """This step's values of one c_/f_/v_ input of ``fix`` for its owned atoms."""
+    system = fix.system
+    if value.kind == "c":
+        data = np.asarray(system.computes[value.id].compute_peratom(), dtype=np.float64)
+    elif value.kind == "f":
+        data = np.asarray(system.find_fix(value.id).compute_peratom(), dtype=np.float64)
+    else:
+        return fix.lmp.variables.compute_atom(value.id, fix.groupbit)
+    return data[:, value.index - 1] if value.index else data
