@@ -27,6 +27,7 @@ class Dump:
     style_name = "?"
     clearstep = False
     binary = False   # styles that write bytes (dump image) open their files in binary mode
+    fields: tuple = ()   # the named columns of custom and local dumps (each has .word)
 
     def __init__(self, lmp, dump_id: str, group: str, every: int, filename: str,
                  args: list[str]):
@@ -198,9 +199,11 @@ class Dump:
             self.sort_flag, self.sortcol, self.sort_descend = True, abs(col), col < 0
 
     def colname_index(self, word: str) -> int:
-        """The 0-based column a colname argument names (a 1-based or negative index), or -1."""
+        """The 0-based column a colname argument names (a 1-based or negative index, or for
+        styles with named fields the field as written), or -1."""
         if not re.fullmatch(r"[+-]?\d+", word):
-            return -1
+            fields = [field.word for field in self.fields]
+            return fields.index(word) if word in fields else -1
         icol = int(word)
         if icol < 0:
             icol += self.colname_slots() + 1

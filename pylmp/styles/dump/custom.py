@@ -134,15 +134,6 @@ class DumpCustom(ColumnFormats, Dump):
     def _modify_refresh(words: Words) -> None:
         raise LammpsError("dump_modify refresh is not supported by pylmp")
 
-    def colname_index(self, word: str) -> int:
-        """colname takes a column number or the attribute as written."""
-        if re.fullmatch(r"[+-]?\d+", word):
-            return super().colname_index(word)
-        for i, field in enumerate(self.fields):
-            if field.word == word:
-                return i
-        return -1
-
     # -- snapshots --------------------------------------------------------------------------
     def init_style(self) -> None:
         if self.format_line_user:

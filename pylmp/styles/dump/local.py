@@ -81,14 +81,6 @@ class DumpLocal(ColumnFormats, Dump):
         # LAMMPS names the column by its 0-based index here
         return LammpsError(f"Illegal dump_modify format column number {icol}")
 
-    def colname_index(self, word: str) -> int:
-        if re.fullmatch(r"[+-]?\d+", word):
-            return super().colname_index(word)
-        for i, field in enumerate(self.fields):
-            if field.word == word:
-                return i
-        return -1
-
     # -- snapshots --------------------------------------------------------------------------
     def init_style(self) -> None:
         if self.sort_flag and self.sortcol == 0:
