@@ -23,6 +23,7 @@ from ...hooks import END_OF_STEP
 from ...output.expand import expand_args
 from ...registry import style
 from ..base import Fix
+from .ave_schedule import next_valid
 
 _VALUE = re.compile(r"^([cfv])_([^\[\]]+)((?:\[[^\]]*\])*)$")
 
@@ -46,8 +47,7 @@ class Value:
 @style("fix", "ave/time")
 class FixAveTime(Fix):
     hooks = (END_OF_STEP,)
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         words = Words(args, "fix ave/time")
         words.need(4)
         self.nevery, self.nrepeat, self.nfreq = words.int(), words.int(), words.int()
@@ -74,7 +74,7 @@ class FixAveTime(Fix):
             "title1": self._title(0), "title2": self._title(1), "title3": self._title(2),
         }, "Unknown fix ave/time keyword {word}")
 
-        expanded = (expand_args(lmp, value_words, peratom=False) if self.mode == "scalar"
+        expanded = (expand_args(self.lmp, value_words, peratom=False) if self.mode == "scalar"
                     else value_words)
         self.values = [Value(w) for w in expanded]
         for column in self.off:
@@ -265,17 +265,8 @@ class FixAveTime(Fix):
         """The next step that samples: the first of the Nrepeat samples ending on the next
         multiple of Nfreq at or after ``start`` (this step itself if it is a multiple and
         Nrepeat is 1)."""
-        step = self.system.ntimestep
-        nvalid = (step // self.nfreq) * self.nfreq + self.nfreq
-        while nvalid < self.startstep:
-            nvalid += self.nfreq
-        if nvalid - self.nfreq == step and self.nrepeat == 1:
-            nvalid = step
-        else:
-            nvalid -= (self.nrepeat - 1) * self.nevery
-        if nvalid < step:
-            nvalid += self.nfreq
-        return nvalid
+        return next_valid(self.system.ntimestep, self.nevery, self.nrepeat, self.nfreq,
+                          self.startstep)
 
     def init(self) -> None:
         for value in self.values:
