@@ -19,6 +19,7 @@ from ...domain import box_changes, lamda2x, x2lamda
 from ...errors import LammpsError
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
+from ..peratom_source import check_peratom_columns
 from .common import LammpsCompute
 
 LOWER, CENTER, UPPER, COORD = "lower", "center", "upper", "coord"
@@ -247,19 +248,7 @@ class ComputeChunkAtom(LammpsCompute):
                 raise LammpsError(f"Compute ID {name} for compute chunk /atom does not exist"
                                   if kind == "c" else
                                   f"Fix ID {name} for compute chunk/atom does not exist")
-            if not getattr(source, "peratom_flag", False):
-                raise LammpsError(f"Compute chunk/atom {what} {name} does not calculate "
-                                  "per-atom values")
-            cols = getattr(source, "size_peratom_cols", 0)
-            if index == 0 and cols != 0:
-                raise LammpsError(f"Compute chunk/atom {what} {name} does not calculate a "
-                                  "per-atom vector")
-            if index and cols == 0:
-                raise LammpsError(f"Compute chunk/atom {what} {name} does not calculate a "
-                                  "per-atom array")
-            if index and index > cols:
-                raise LammpsError(f"Compute chunk/atom {what} {name} array is accessed "
-                                  "out-of-range")
+            check_peratom_columns(source, "Compute chunk/atom", what, name, index)
         elif kind == "v":
             variables = self.lmp.variables
             if not variables.exists(name):

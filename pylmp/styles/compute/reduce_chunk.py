@@ -14,6 +14,7 @@ from ...errors import LammpsError
 from ...output import values as variable_values
 from ...output.expand import expand_args
 from ...registry import style
+from ..peratom_source import check_peratom_columns
 from .common import LammpsCompute
 
 BIG = 1.0e20
@@ -71,19 +72,7 @@ class ComputeReduceChunk(LammpsCompute):
                 if source is None:
                     raise LammpsError(f"{what.capitalize()} ID {name} for compute "
                                       "reduce/chunk does not exist")
-                if not getattr(source, "peratom_flag", False):
-                    raise LammpsError(f"Compute reduce/chunk {what} {name} does not "
-                                      "calculate per-atom values")
-                cols = getattr(source, "size_peratom_cols", 0)
-                if index == 0 and cols != 0:
-                    raise LammpsError(f"Compute reduce/chunk {what} {name} does not "
-                                      "calculate a per-atom vector")
-                if index and cols == 0:
-                    raise LammpsError(f"Compute reduce/chunk {what} {name} does not "
-                                      "calculate a per-atom array")
-                if index and index > cols:
-                    raise LammpsError(f"Compute reduce/chunk {what} {name} array is "
-                                      "accessed out-of-range")
+                check_peratom_columns(source, "Compute reduce/chunk", what, name, index)
             else:
                 if not variable_values.variable_exists(self.lmp, name):
                     raise LammpsError(f"Variable name {name} for compute reduce/chunk does "

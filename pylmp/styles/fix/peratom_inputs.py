@@ -7,6 +7,7 @@ import numpy as np
 
 from ...errors import LammpsError
 from ...output import values as variable_values
+from ..peratom_source import check_peratom_columns
 
 
 def check_peratom_inputs(fix, style: str) -> None:
@@ -21,18 +22,7 @@ def check_peratom_inputs(fix, style: str) -> None:
             if source is None:
                 raise LammpsError(f"{what.capitalize()} ID {v.id} for fix {style} does not "
                                   "exist")
-            if not source.peratom_flag:
-                raise LammpsError(f"Fix {style} {what} {v.id} does not calculate per-atom "
-                                  "values")
-            cols = source.size_peratom_cols
-            if v.index == 0 and cols != 0:
-                raise LammpsError(f"Fix {style} {what} {v.id} does not calculate a per-atom "
-                                  "vector")
-            if v.index and cols == 0:
-                raise LammpsError(f"Fix {style} {what} {v.id} does not calculate a per-atom "
-                                  "array")
-            if v.index and v.index > cols:
-                raise LammpsError(f"Fix {style} {what} {v.id} array is accessed out-of-range")
+            check_peratom_columns(source, f"Fix {style}", what, v.id, v.index)
             if v.kind == "f" and fix.nevery % getattr(source, "peratom_freq", 1):
                 raise LammpsError(f"Fix {v.id} for fix {style} not computed at compatible "
                                   "time")
