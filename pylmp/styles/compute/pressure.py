@@ -18,6 +18,15 @@ _TERMS = ("ke", "pair", "bond", "angle", "dihedral", "improper", "kspace",
           "fix", "virial")
 
 
+
+def virial_terms(words: list[str]) -> tuple[bool, bool, bool]:
+    """(ke, pair, fix): the contributions a compute pressure or stress/atom keyword list
+    selects (``virial`` means pair and fix; no keywords, all three)."""
+    terms = set(words)
+    if not terms:
+        return True, True, True
+    return "ke" in terms, bool(terms & {"pair", "virial"}), bool(terms & {"fix", "virial"})
+
 @style("compute", "pressure")
 class ComputePressure(LammpsCompute):
     scalar_flag = True
@@ -35,16 +44,10 @@ class ComputePressure(LammpsCompute):
         self.id_temp = None if args[0] == "NULL" else args[0]
         if self.id_temp is not None:
             self._temperature()
-        terms = set(args[1:])
         for word in args[1:]:
             if word not in _TERMS:
                 raise LammpsError(f"Unknown compute pressure keyword {word}")
-        if not terms:
-            self.keflag = self.pairflag = self.fixflag = True
-        else:
-            self.keflag = "ke" in terms
-            self.pairflag = bool(terms & {"pair", "virial"})
-            self.fixflag = bool(terms & {"fix", "virial"})
+        self.keflag, self.pairflag, self.fixflag = virial_terms(args[1:])
         if self.keflag and self.id_temp is None:
             raise LammpsError(
                 "Compute pressure requires temperature ID to include kinetic energy")

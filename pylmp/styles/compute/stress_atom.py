@@ -17,6 +17,7 @@ from ...errors import LammpsError
 from ...registry import style
 from ...virial_steps import StepList
 from .common import LammpsCompute, per_atom_mass
+from .pressure import virial_terms
 
 _TERMS = ("ke", "pair", "bond", "angle", "dihedral", "improper", "kspace", "fix", "virial")
 
@@ -44,13 +45,7 @@ class ComputeStressAtom(StepList, LammpsCompute):
         for word in args[1:]:
             if word not in _TERMS:
                 raise LammpsError("Illegal compute stress/atom command")
-        terms = set(args[1:])
-        if not terms:
-            self.keflag = self.pairflag = self.fixflag = True
-        else:
-            self.keflag = "ke" in terms
-            self.pairflag = bool(terms & {"pair", "virial"})
-            self.fixflag = bool(terms & {"fix", "virial"})
+        self.keflag, self.pairflag, self.fixflag = virial_terms(args[1:])
         self.temperature = None
         self.biased = False
         self.stress = np.zeros((0, 6))
