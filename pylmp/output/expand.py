@@ -10,11 +10,14 @@ from ..numeric import bounds
 _WILDCARD = re.compile(r"^([cf])_([^\[\]]+)\[(\d*\*\d*)\]$")
 
 
-def _size(lmp, kind: str, name: str, peratom: bool, local: bool = False) -> int:
+def _size(lmp, kind: str, name: str, peratom: bool, local: bool, array: bool) -> int:
     system = lmp.system
     source = system.computes.get(name) if kind == "c" else system.find_fix(name)
     if source is None:
         return 0
+    if array:
+        return getattr(source, "size_array_cols", 0) if getattr(source, "array_flag",
+                                                                False) else 0
     if local:
         return getattr(source, "size_local_cols", 0) if getattr(source, "local_flag",
                                                                 False) else 0
@@ -24,14 +27,15 @@ def _size(lmp, kind: str, name: str, peratom: bool, local: bool = False) -> int:
     return getattr(source, "size_vector", 0) if getattr(source, "vector_flag", False) else 0
 
 
-def expand_args(lmp, words: list[str], peratom: bool, local: bool = False) -> list[str]:
+def expand_args(lmp, words: list[str], peratom: bool, local: bool = False,
+                array: bool = False) -> list[str]:
     """Each c_ID[*]-style word (also [n*], [*n], [m*n]) replaced by one word per column;
-    words whose ID does not name a vector or per-atom (``local``: local) array are kept as
-    written."""
+    words whose ID does not name a vector or per-atom (``local``: local, ``array``: global)
+    array are kept as written."""
     out: list[str] = []
     for word in words:
         m = _WILDCARD.match(word)
-        size = _size(lmp, m.group(1), m.group(2), peratom, local) if m else 0
+        size = _size(lmp, m.group(1), m.group(2), peratom, local, array) if m else 0
         if not size:
             out.append(word)
             continue

@@ -11,7 +11,7 @@ import re
 import numpy as np
 
 from ...errors import LammpsError
-from ...numeric import bounds
+from ...output.expand import expand_args
 from ...registry import style
 from .common import LammpsCompute
 
@@ -36,7 +36,7 @@ class ComputeChunkSpreadAtom(LammpsCompute):
         self.idchunk = args[0]
         _spread_chunk(self.lmp, self.idchunk)
         self.inputs = []
-        for word in _expand(self.lmp, args[1:]):
+        for word in expand_args(self.lmp, args[1:], peratom=False, array=True):
             m = _REFERENCE.match(word)
             if m is None:
                 raise LammpsError(f"Illegal compute chunk/spread/atom argument: {word}")
@@ -126,24 +126,3 @@ class ComputeChunkSpreadAtom(LammpsCompute):
             ok = in_group & (index >= 0) & (index < len(table))
             out[ok, m] = table[index[ok]]
         return out[:, 0] if self.size_peratom_cols == 0 else out
-
-
-def _expand(lmp, words: list[str]) -> list[str]:
-    """c_ID[*] over the columns of a global array, f_ID[*] over a fix's array columns."""
-    out = []
-    for word in words:
-        m = re.match(r"^([cf])_([^\[\]]+)\[(\d*\*\d*)\]$", word)
-        if m is None:
-            out.append(word)
-            continue
-        system = lmp.system
-        source = system.computes.get(m.group(2)) if m.group(1) == "c" else \
-            system.find_fix(m.group(2))
-        cols = getattr(source, "size_array_cols", 0) if getattr(source, "array_flag", False) \
-            else 0
-        if not cols:
-            out.append(word)
-            continue
-        lo, hi = bounds(m.group(3), 1, cols)
-        out.extend(f"{m.group(1)}_{m.group(2)}[{i}]" for i in range(lo, hi + 1))
-    return out
