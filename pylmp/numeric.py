@@ -11,28 +11,25 @@ _FLOAT = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 _INT = re.compile(r"^[+-]?\d+$")
 
 
-def numeric(word: str) -> float:
-    """A floating point parameter."""
+def _parse(word: str, pattern: re.Pattern, kind: str, convert):
     if word is None or word == "":
         raise LammpsError(
-            "Expected floating point parameter instead of NULL or empty string in input script "
-            "or data file")
-    if not _FLOAT.match(word):
+            f"Expected {kind} parameter instead of NULL or empty string in input script or "
+            "data file")
+    if not pattern.match(word):
         raise LammpsError(
-            f"Expected floating point parameter instead of '{word}' in input script or data file")
-    return float(word)
+            f"Expected {kind} parameter instead of '{word}' in input script or data file")
+    return convert(word)
+
+
+def numeric(word: str) -> float:
+    """A floating point parameter."""
+    return _parse(word, _FLOAT, "floating point", float)
 
 
 def inumeric(word: str) -> int:
     """An integer parameter."""
-    if word is None or word == "":
-        raise LammpsError(
-            "Expected integer parameter instead of NULL or empty string in input script or "
-            "data file")
-    if not _INT.match(word):
-        raise LammpsError(
-            f"Expected integer parameter instead of '{word}' in input script or data file")
-    return int(word)
+    return _parse(word, _INT, "integer", int)
 
 
 def logical(word: str) -> bool:
