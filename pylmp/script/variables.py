@@ -192,11 +192,7 @@ class Variables:
         self._expect(rest, 1)
         if existing is not None:
             return None
-        try:
-            reader = open(rest[0])
-        except OSError as err:
-            raise LammpsError(
-                f"Cannot open file variable {name} file {rest[0]}: {err.strerror}") from None
+        reader = _open_variable_file("file", name, rest[0])
         value = _read_value(reader)
         if value is None:
             raise LammpsError(f"File variable {name} could not read value")
@@ -228,11 +224,7 @@ class Variables:
         self._expect(rest, 1)
         if existing is not None:
             return None
-        try:
-            reader = open(rest[0])
-        except OSError as err:
-            raise LammpsError(
-                f"Cannot open atomfile variable {name} file {rest[0]}: {err.strerror}") from None
+        reader = _open_variable_file("atomfile", name, rest[0])
         var = Variable(name, "atomfile", count=1, reader=reader)
         if not self._read_atomfile(var):
             raise LammpsError("Atomfile variable could not read values")
@@ -699,6 +691,14 @@ class Variables:
         if run is None:
             return system.ntimestep, 0, 0
         return system.ntimestep, run.begin, run.end
+
+
+def _open_variable_file(style: str, name: str, path: str):
+    try:
+        return open(path)
+    except OSError as err:
+        raise LammpsError(
+            f"Cannot open {style} variable {name} file {path}: {err.strerror}") from None
 
 
 def _read_value(reader) -> str | None:
