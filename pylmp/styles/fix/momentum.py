@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from ...arguments import Words, options
 from ...engine import sums
 from ...errors import LammpsError
 from ...group_motion import group_inertia, group_omega, group_vcm, unmap
@@ -37,29 +38,27 @@ class FixMomentum(Fix):
             raise LammpsError("Illegal fix momentum command")
         self.linear = self.angular = self.rescale = False
         self.flags = [1, 1, 1]
-        i = 1
-        while i < len(args):
-            key = args[i]
-            if key == "linear":
-                if i + 4 > len(args):
-                    raise LammpsError("Illegal fix momentum command")
-                self.linear = True
-                self.flags = [inumeric(w) for w in args[i + 1:i + 4]]
-                i += 4
-            elif key == "angular":
-                self.angular = True
-                i += 1
-            elif key == "rescale":
-                self.rescale = True
-                i += 1
-            else:
-                raise LammpsError("Illegal fix momentum command")
+        options(Words(args, "fix momentum", pos=1),
+                {"linear": self._read_linear, "angular": self._read_angular,
+                 "rescale": self._read_rescale}, "Illegal fix momentum command")
         if not (self.linear or self.angular):
             raise LammpsError("Illegal fix momentum command")
         if self.linear and any(flag not in (0, 1) for flag in self.flags):
             raise LammpsError("Illegal fix momentum command")
         self.dynamic = False
         self.masstotal = 0.0
+
+    def _read_linear(self, words: Words) -> None:
+        if len(words) < 3:
+            raise LammpsError("Illegal fix momentum command")
+        self.linear = True
+        self.flags = [words.int() for _ in range(3)]
+
+    def _read_angular(self, words: Words) -> None:
+        self.angular = True
+
+    def _read_rescale(self, words: Words) -> None:
+        self.rescale = True
 
     def init(self) -> None:
         system = self.system
