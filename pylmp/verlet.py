@@ -11,7 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from . import contact_time, domain, guards, virial_steps
-from .errors import LammpsError
 from .hooks import (
     END_OF_STEP,
     FINAL_INTEGRATE,
@@ -164,8 +163,7 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
     """One ``run`` command: init, setup, loop, summary. With ``pre`` false (and not the first
     run) only the output is set up; with ``post`` false the summary is the loop time only."""
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Run command before simulation box is defined")
+    system.require_box("Run")
     first = system.ntimestep
     last = first + nsteps
     run_state = RunState(nsteps, first, last,

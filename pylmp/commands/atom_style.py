@@ -81,7 +81,6 @@ def mass(lmp, args: list[str]) -> None:
     if len(args) != 2:
         raise LammpsError(f"Illegal mass command: expected 2 arguments but found {len(args)}")
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Mass command before simulation box is defined")
+    system.require_box("Mass")
     # atom_style sphere keeps a mass per atom (rmass); LAMMPS refuses per-type masses for it
     raise LammpsError("Cannot set per-type atom mass for atom style sphere")

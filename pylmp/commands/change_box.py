@@ -37,8 +37,7 @@ class Operation:
 @command("change_box")
 def change_box(lmp, args: list[str]) -> None:
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Change_box command before simulation box is defined")
+    system.require_box("Change_box")
     if len(args) < 2:
         raise missing("change_box")
     lmp.out.message("Changing box ...")

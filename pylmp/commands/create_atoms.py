@@ -71,8 +71,7 @@ def remap(box, x, image=(0, 0, 0)) -> tuple[list[float], list[int]]:
 @command("create_atoms")
 def create_atoms(lmp, args: list[str]) -> None:
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Create_atoms command before simulation box is defined")
+    system.require_box("Create_atoms")
     lattice = current_lattice(system)
     if system.dimension == 2 and lattice.style in ("sc", "bcc", "fcc", "hcp", "diamond") or \
             system.dimension == 3 and lattice.style in ("sq", "sq2", "hex"):

@@ -550,8 +550,7 @@ def _pair_coeffs(lmp, section: str, lines: list[str], toffset: int = 0) -> None:
 @command("write_data")
 def write_data(lmp, args: list[str]) -> None:
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Write_data command before simulation box is defined")
+    system.require_box("Write_data")
     if not args:
         raise missing("write_data")
     noinit = False

@@ -16,8 +16,7 @@ UNMODELLED = ("overlap", "random", "variable", "partial", "porosity")
 @command("delete_atoms")
 def delete_atoms(lmp, args: list[str]) -> None:
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Delete_atoms command before simulation box is defined")
+    system.require_box("Delete_atoms")
     if not args:
         raise missing("delete_atoms")
     style = args[0]

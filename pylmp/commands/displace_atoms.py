@@ -18,8 +18,7 @@ from ..registry import command
 @command("displace_atoms")
 def displace_atoms(lmp, args: list[str]) -> None:
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Displace_atoms command before simulation box is defined")
+    system.require_box("Displace_atoms")
     if len(args) < 2:
         raise LammpsError("Illegal displace_atoms command")
     lmp.out.message("Displacing atoms ...")

@@ -22,8 +22,7 @@ def fix(lmp, args: list[str]) -> None:
         raise missing("fix")
     fix_id, group, style_name = args[0], args[1], args[2]
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError(f"Fix {style_name} command before simulation box is defined")
+    system.require_box(f"Fix {style_name}")
     if system.groups.find(group) < 0:
         raise LammpsError(f"Could not find fix group ID {group}")
     old = system.find_fix(fix_id)

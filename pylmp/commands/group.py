@@ -19,8 +19,7 @@ COMPARISONS = ("<", "<=", ">", ">=", "==", "!=", "<>")
 @command("group")
 def group(lmp, args: list[str]) -> None:
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Group command before simulation box is defined")
+    system.require_box("Group")
     if len(args) < 2:
         raise missing("group")
     groups = system.groups

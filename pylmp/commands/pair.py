@@ -36,8 +36,7 @@ def pair_style(lmp, args: list[str]) -> None:
 def pair_coeff(lmp, args: list[str]) -> None:
     """pair_coeff I J args: two plain type numbers are put in ascending order."""
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Pair_coeff command before simulation box is defined")
+    system.require_box("Pair_coeff")
     if system.pair is None:
         raise LammpsError("Pair_coeff command without a pair style")
     if len(args) < 2:

@@ -32,8 +32,7 @@ RESTART_DOUBLES_SPHERE = 16
 @command("replicate")
 def replicate(lmp, args: list[str]) -> None:
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Replicate command before simulation box is defined")
+    system.require_box("Replicate")
     if len(args) < 3 or len(args) > 4:
         raise LammpsError("Illegal replicate command")
     words = Words(args, "replicate")

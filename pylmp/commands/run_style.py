@@ -12,8 +12,7 @@ from ..registry import STYLES, command, load_all
 @command("run_style")
 def run_style(lmp, args: list[str]) -> None:
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Run_style command before simulation box is defined")
+    system.require_box("Run_style")
     words = Words(args, "run_style")
     name = words.word()
     system.run_style = style_class(name).from_words(lmp, words)

@@ -38,8 +38,7 @@ class Action:
 @command("set")
 def set_command(lmp, args: list[str]) -> None:
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Set command before simulation box is defined")
+    system.require_box("Set")
     if system.atoms.n == 0:
         raise LammpsError("Set command on system without atoms")
     if len(args) < 4:

@@ -38,8 +38,7 @@ def velocity(lmp, args: list[str]) -> None:
     system = lmp.system
     if len(args) < 2:
         raise missing("velocity")
-    if not system.box.defined:
-        raise LammpsError("Velocity command before simulation box is defined")
+    system.require_box("Velocity")
     if system.atoms.n == 0:
         raise LammpsError("Velocity command with no atoms existing")
     group = args[0]

@@ -43,8 +43,7 @@ def write_restart(lmp, args: list[str]) -> None:
     from ..commands.data import prepare_for_output
 
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Write_restart command before simulation box is defined")
+    system.require_box("Write_restart")
     if not args:
         raise LammpsError("Illegal write_restart command: missing argument(s)")
     path = args[0].replace("*", str(system.ntimestep), 1)
