@@ -88,3 +88,31 @@ def add_force(x, f, image, prd, selected, values, separate_terms):
             for k in range(3):
                 f[i, k] += values[k]
     return out
+
+
+
+@ieee_kernel
+def sum_selected_force(f, selected):
+    """The selected atoms' summed force and their count (fix aveforce's foriginal)."""
+    total = np.zeros(4)
+    for i in range(f.shape[0]):
+        if selected[i]:
+            for k in range(3):
+                total[k] += f[i, k]
+            total[3] += 1.0
+    return total
+
+
+@ieee_kernel
+def set_mean_force(f, selected, total, extra, set_component):
+    """fix aveforce: each selected atom's chosen components set to the mean of ``total``
+    (sum_selected_force) plus ``extra``."""
+    ncount = int(total[3])
+    fave = np.empty(3)
+    for k in range(3):
+        fave[k] = total[k] / ncount + extra[k]
+    for i in range(f.shape[0]):
+        if selected[i]:
+            for k in range(3):
+                if set_component[k]:
+                    f[i, k] = fave[k]
