@@ -116,3 +116,18 @@ def set_mean_force(f, selected, total, extra, set_component):
             for k in range(3):
                 if set_component[k]:
                     f[i, k] = fave[k]
+
+
+@ieee_kernel
+def reflect(x, v, selected, dim, upper, coord):
+    """fix wall/reflect: a selected atom beyond the wall at ``coord`` (below it, or above it
+    for an ``upper`` wall) is mirrored back through it, its velocity component reversed."""
+    for i in range(x.shape[0]):
+        if selected[i]:
+            if not upper:
+                if x[i, dim] < coord:
+                    x[i, dim] = coord + (coord - x[i, dim])
+                    v[i, dim] = -v[i, dim]
+            elif x[i, dim] > coord:
+                x[i, dim] = coord - (x[i, dim] - coord)
+                v[i, dim] = -v[i, dim]
