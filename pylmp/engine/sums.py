@@ -113,3 +113,40 @@ def force_max_norm(f, mask):
                 fmax = a
         dot += f[i, 0] * f[i, 0] + f[i, 1] * f[i, 1] + f[i, 2] * f[i, 2]
     return fmax, dot
+
+
+@kernel
+def group_xcm(x, image, prd, mass, mask, groupbit, masstotal):
+    """Group::xcm of an orthogonal box: the mass-weighted mean unwrapped position, summed in
+    atom order; zero when ``masstotal`` is not positive."""
+    cm = np.zeros(3)
+    for i in range(mask.shape[0]):
+        if mask[i] & groupbit:
+            for k in range(3):
+                cm[k] += (x[i, k] + image[i, k] * prd[k]) * mass[i]
+    if masstotal > 0.0:
+        for k in range(3):
+            cm[k] /= masstotal
+    return cm
+
+
+@kernel
+def msd_sums(x, image, prd, mask, groupbit, cm, original, naverage):
+    """ComputeMSD::compute_vector's sums over the group of an orthogonal box: dx^2, dy^2,
+    dz^2 and |d|^2 from each atom's reference position (unwrapped, relative to ``cm``);
+    ``naverage`` > 0 first moves the reference to the running mean of that many samples."""
+    out = np.zeros(4)
+    navfac = 1.0 / (naverage + 1) if naverage > 0 else 0.0
+    d = np.empty(3)
+    for i in range(mask.shape[0]):
+        if mask[i] & groupbit:
+            for k in range(3):
+                xk = x[i, k] + image[i, k] * prd[k] - cm[k]
+                if naverage > 0:
+                    original[i, k] = (original[i, k] * naverage + xk) * navfac
+                d[k] = xk - original[i, k]
+            out[0] += d[0] * d[0]
+            out[1] += d[1] * d[1]
+            out[2] += d[2] * d[2]
+            out[3] += d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
+    return out

@@ -1,0 +1,46 @@
+"""compute ID group com: the group's center of mass in unwrapped coordinates, a global vector
+of 3 (src/compute_com.cpp). The group's mass is taken at each run's init, as LAMMPS takes
+it, so atoms added during a run enter the sum but not the mass until the next run."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...engine import sums
+from ...errors import LammpsError
+from ...registry import style
+from .common import LammpsCompute
+
+
+def group_center_of_mass(system, groupbit: int, masstotal: float) -> np.ndarray:
+    """Group::xcm: the mass-weighted mean unwrapped position of the group's atoms."""
+    a = system.atoms
+    n = a.n
+    return sums.group_xcm(a.x[:n], a.image[:n].astype(np.float64), system.box.prd,
+                          a.rmass[:n], a.mask[:n], groupbit, masstotal)
+
+
+@style("compute", "com")
+class ComputeCOM(LammpsCompute):
+    vector_flag = True
+    size_vector = 3
+
+    def settings(self, args):
+        if args:
+            raise LammpsError("Illegal compute com command")
+        self.masstotal = 0.0
+        self.vector = np.zeros(3)
+
+    def init(self) -> None:
+        super().init()
+        a = self.system.atoms
+        self.masstotal = sums.group_mass(a.rmass[:a.n], a.mask[:a.n], self.groupbit)
+
+    def compute_vector(self) -> np.ndarray:
+        system = self.system
+        self.invoked_vector = system.ntimestep
+        if self.group in system.groups.dynamic:
+            a = system.atoms
+            self.masstotal = sums.group_mass(a.rmass[:a.n], a.mask[:a.n], self.groupbit)
+        self.vector = group_center_of_mass(system, self.groupbit, self.masstotal)
+        return self.vector
