@@ -131,3 +131,23 @@ def reflect(x, v, selected, dim, upper, coord):
             elif x[i, dim] > coord:
                 x[i, dim] = coord - (x[i, dim] - coord)
                 v[i, dim] = -v[i, dim]
+
+
+@ieee_kernel
+def tether_force(x, image, prd, f, selected, original, k, kper, use_kper, dims):
+    """fix spring/self: pull each selected atom back to its original unwrapped position with
+    stiffness ``k`` (or its own ``kper[i]``), only along ``dims`` (x, y, z flags); returns the
+    stored energy, k |d|^2 / 2 summed in atom order."""
+    energy = 0.0
+    d = np.empty(3)
+    for i in range(x.shape[0]):
+        if selected[i]:
+            ki = kper[i] if use_kper else k
+            for c in range(3):
+                d[c] = (x[i, c] + image[i, c] * prd[c]) - original[i, c]
+                if not dims[c]:
+                    d[c] = 0.0
+            for c in range(3):
+                f[i, c] -= ki * d[c]
+            energy += ki * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+    return 0.5 * energy
