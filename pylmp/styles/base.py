@@ -41,9 +41,19 @@ class GroupStyle(Style):
         """Read the style's own arguments (those after the style name), as LAMMPS's fix and
         compute constructors do; called last in the constructor."""
 
+    def find_region(self, region_id: str):
+        """The region a keyword of this style names, with LAMMPS's message if it is gone."""
+        region = self.system.regions.get(region_id)
+        if region is None:
+            raise LammpsError(f"Region {region_id} for {self.family} {self.style_name} does "
+                              "not exist")
+        return region
+
 
 class Fix(GroupStyle):
     """fix ID group style args ... ; hooks run in input order within each hook."""
+
+    family = "fix"
 
     # The step hooks the fix joins (pylmp.hooks names, as LAMMPS's setmask): the plan calls
     # only these, and the setup hooks that go with them.
@@ -118,6 +128,8 @@ class Fix(GroupStyle):
 
 class Compute(GroupStyle):
     """compute ID group style args ... ; values are computed on demand."""
+
+    family = "compute"
 
     scalar_flag = False
     vector_flag = False

@@ -54,19 +54,13 @@ class FixAddForce(Fix):
 
     def _read_region(self, words: Words) -> None:
         self.region_id = words.word("fix addforce region")
-        self._region()
+        self.find_region(self.region_id)
 
     def _read_energy(self, words: Words) -> None:
         value = words.word("fix addforce energy")
         if not value.startswith("v_"):
             raise LammpsError(f"Invalid fix addforce energy argument: {value}")
         self.energy_variable = value[2:]
-
-    def _region(self):
-        region = self.system.regions.get(self.region_id)
-        if region is None:
-            raise LammpsError(f"Region {self.region_id} for fix addforce does not exist")
-        return region
 
     def init(self) -> None:
         variables = self.lmp.variables
@@ -86,7 +80,7 @@ class FixAddForce(Fix):
                 raise LammpsError(f"Variable {name} for fix addforce is invalid style")
 
         if self.region_id is not None:
-            self._region()
+            self.find_region(self.region_id)
 
     def setup(self) -> None:
         self.post_force()
@@ -104,7 +98,7 @@ class FixAddForce(Fix):
         a = system.atoms
         selected = (a.mask & self.groupbit) != 0
         if self.region_id is not None:
-            selected &= self._region().inside(a.x)
+            selected &= self.find_region(self.region_id).inside(a.x)
         if self.atom_components:
             self._add_per_atom(selected)
             return

@@ -13,9 +13,9 @@ from ...arguments import Words, options
 from ...engine.body_forces import set_mean_force, sum_selected_force
 from ...errors import LammpsError
 from ...hooks import POST_FORCE
-from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
+from .setforce import force_components
 
 
 @style("fix", "aveforce")
@@ -29,16 +29,7 @@ class FixAveForce(Fix):
     def settings(self, args):
         if len(args) < 3:
             raise LammpsError("Illegal fix aveforce command")
-        self.values = np.zeros(3)
-        self.set_component = np.zeros(3, dtype=np.bool_)
-        self.variables: dict[int, str] = {}   # component -> equal-style variable name
-        for k, word in enumerate(args[:3]):
-            if word.startswith("v_"):
-                self.variables[k] = word[2:]
-                self.set_component[k] = True
-            elif word != "NULL":
-                self.values[k] = numeric(word)
-                self.set_component[k] = True
+        self.values, self.set_component, self.variables = force_components(args[:3])
         self.region_id = None
         options(Words(args, "fix aveforce", pos=3), {"region": self._read_region},
                 "Illegal fix aveforce command")
@@ -48,13 +39,7 @@ class FixAveForce(Fix):
         if not words:
             raise LammpsError("Illegal fix aveforce command")
         self.region_id = words.word()
-        self._region()
-
-    def _region(self):
-        region = self.system.regions.get(self.region_id)
-        if region is None:
-            raise LammpsError(f"Region {self.region_id} for fix aveforce does not exist")
-        return region
+        self.find_region(self.region_id)
 
     def init(self) -> None:
         variables = self.lmp.variables
@@ -64,7 +49,7 @@ class FixAveForce(Fix):
             if not variables.is_equal_style(name):
                 raise LammpsError("Variable for fix aveforce is invalid style")
         if self.region_id is not None:
-            self._region()
+            self.find_region(self.region_id)
 
     def setup(self) -> None:
         self.post_force()
@@ -74,7 +59,7 @@ class FixAveForce(Fix):
         a = system.atoms
         selected = (a.mask & self.groupbit) != 0
         if self.region_id is not None:
-            selected &= self._region().inside(a.x)
+            selected &= self.find_region(self.region_id).inside(a.x)
         self.foriginal = sum_selected_force(a.f, selected)
         if int(self.foriginal[3]) == 0:
             return

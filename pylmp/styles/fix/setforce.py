@@ -16,6 +16,22 @@ from ...registry import style
 from ..base import Fix
 
 
+def force_components(words: list[str]) -> tuple[np.ndarray, np.ndarray, dict[int, str]]:
+    """The fx fy fz words of fix setforce and fix aveforce: (constant values, which
+    components are set, component -> variable name for v_name words); NULL leaves one alone."""
+    values = np.zeros(3)
+    chosen = np.zeros(3, dtype=np.bool_)
+    variables: dict[int, str] = {}
+    for k, word in enumerate(words):
+        if word.startswith("v_"):
+            variables[k] = word[2:]
+            chosen[k] = True
+        elif word != "NULL":
+            values[k] = numeric(word)
+            chosen[k] = True
+    return values, chosen, variables
+
+
 @style("fix", "setforce")
 class FixSetForce(Fix):
     hooks = (POST_FORCE,)
@@ -27,16 +43,7 @@ class FixSetForce(Fix):
     def settings(self, args):
         if len(args) < 3:
             raise missing("fix setforce")
-        self.values = np.zeros(3)
-        self.set_component = np.zeros(3, dtype=np.bool_)
-        self.variables: dict[int, str] = {}   # component -> equal-style variable name
-        for k, word in enumerate(args[:3]):
-            if word.startswith("v_"):
-                self.variables[k] = word[2:]
-                self.set_component[k] = True
-            elif word != "NULL":
-                self.values[k] = numeric(word)
-                self.set_component[k] = True
+        self.values, self.set_component, self.variables = force_components(args[:3])
         self.region_id = None
         options(Words(args, "fix setforce", pos=3), {"region": self._read_region},
                 "Unknown fix setforce keyword: {word}")
@@ -44,13 +51,7 @@ class FixSetForce(Fix):
 
     def _read_region(self, words: Words) -> None:
         self.region_id = words.word("fix setforce region")
-        self._region()
-
-    def _region(self):
-        region = self.system.regions.get(self.region_id)
-        if region is None:
-            raise LammpsError(f"Region {self.region_id} for fix setforce does not exist")
-        return region
+        self.find_region(self.region_id)
 
     def init(self) -> None:
         self.atom_components = {}
@@ -62,7 +63,7 @@ class FixSetForce(Fix):
             elif not self.lmp.variables.is_equal_style(name):
                 raise LammpsError(f"Variable {name} for fix setforce is invalid style")
         if self.region_id is not None:
-            self._region()
+            self.find_region(self.region_id)
 
     def setup(self) -> None:
         self.post_force()
@@ -79,7 +80,7 @@ class FixSetForce(Fix):
         a = self.system.atoms
         selected = (a.mask & self.groupbit) != 0
         if self.region_id is not None:
-            selected &= self._region().inside(a.x)
+            selected &= self.find_region(self.region_id).inside(a.x)
         if not self.atom_components:
             self.foriginal = set_force(a.f, selected, self.values, self.set_component)
             return
