@@ -81,6 +81,21 @@ class OriginalPositions(Fix):
         self.system.atoms.extra.pop(self.column, None)
         self.system.atoms.extra.pop(self.known_column, None)
 
+    @classmethod
+    def add_for(cls, compute) -> OriginalPositions:
+        """Modify::add_fix of the compute's store (restored from a restart file if it holds
+        one under this ID)."""
+        store = cls(compute.lmp, f"{compute.id}_COMPUTE_STORE", compute.group)
+        compute.system.fixes.append(store)
+        fixstate.fix_added(compute.lmp, store)
+        return store
+
+    def remove(self) -> None:
+        """uncompute: the compute deletes its store."""
+        if self in self.system.fixes:
+            self.unfix()
+            self.system.fixes.remove(self)
+
 
 @style("compute", "displace/atom")
 class ComputeDisplaceAtom(LammpsCompute):
@@ -105,9 +120,7 @@ class ComputeDisplaceAtom(LammpsCompute):
                 raise LammpsError("Compute displace/atom variable is not atom-style variable")
         # Modify::add_fix, then the positions unless the restart file gave them
         system = self.system
-        self.store = OriginalPositions(self.lmp, f"{self.id}_COMPUTE_STORE", self.group)
-        system.fixes.append(self.store)
-        fixstate.fix_added(self.lmp, self.store)
+        self.store = OriginalPositions.add_for(self)
         if not self.store.restored:
             original, _ = self.store.arrays()
             inside = (system.atoms.mask & self.groupbit) != 0
@@ -124,9 +137,7 @@ class ComputeDisplaceAtom(LammpsCompute):
 
     def release(self) -> None:
         """uncompute: the compute deletes its fix (~ComputeDisplaceAtom)."""
-        if self.store in self.system.fixes:
-            self.store.unfix()
-            self.system.fixes.remove(self.store)
+        self.store.remove()
 
     def init(self) -> None:
         super().init()

@@ -14,7 +14,6 @@ from ...arguments import Words, options
 from ...engine import sums
 from ...errors import LammpsError
 from ...registry import style
-from ...restart import fixstate
 from .com import group_center_of_mass
 from .common import LammpsCompute
 from .displace_atom import OriginalPositions
@@ -34,9 +33,7 @@ class ComputeMSD(LammpsCompute):
         system = self.system
         if self.group in system.groups.dynamic:
             raise LammpsError("Compute msd is not compatible with dynamic groups")
-        self.store = OriginalPositions(self.lmp, f"{self.id}_COMPUTE_STORE", self.group)
-        system.fixes.append(self.store)
-        fixstate.fix_added(self.lmp, self.store)
+        self.store = OriginalPositions.add_for(self)
         self.naverage = 0
         self.nmsd = 0
         self.masstotal = 0.0
@@ -62,9 +59,7 @@ class ComputeMSD(LammpsCompute):
 
     def release(self) -> None:
         """uncompute: the compute deletes its fix (~ComputeMSD)."""
-        if self.store in self.system.fixes:
-            self.store.unfix()
-            self.system.fixes.remove(self.store)
+        self.store.remove()
 
     def init(self) -> None:
         super().init()
