@@ -150,3 +150,24 @@ def msd_sums(x, image, prd, mask, groupbit, cm, original, naverage):
             out[2] += d[2] * d[2]
             out[3] += d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
     return out
+
+
+@kernel
+def gyration_sums(x, image, prd, mass, mask, groupbit, cm):
+    """Group::gyration's sum of m |d|^2 and compute gyration's six m d_a d_b sums (xx yy zz
+    xy xz yz), with d the unwrapped position less ``cm``, in atom order."""
+    out = np.zeros(7)
+    d = np.empty(3)
+    for i in range(mask.shape[0]):
+        if mask[i] & groupbit:
+            m = mass[i]
+            for k in range(3):
+                d[k] = (x[i, k] + image[i, k] * prd[k]) - cm[k]
+            out[0] += (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * m
+            out[1] += d[0] * d[0] * m
+            out[2] += d[1] * d[1] * m
+            out[3] += d[2] * d[2] * m
+            out[4] += d[0] * d[1] * m
+            out[5] += d[0] * d[2] * m
+            out[6] += d[1] * d[2] * m
+    return out

@@ -1,4 +1,4 @@
-"""compute com and compute msd (com, average) against LAMMPS 22 Jul 2025 on grains drifting
+"""compute com, compute gyration and compute msd (com, average) against LAMMPS 22 Jul 2025 on grains drifting
 across periodic sides and settling on a wall: thermo identical to the printed digit
 (%.17g); their argument errors; and the closed form of a grain in uniform motion."""
 
@@ -35,7 +35,9 @@ compute m all msd
 compute mc small msd com yes
 compute ma all msd average yes
 compute mb small msd com yes average yes
-thermo_style custom step c_cm[*] c_cms[3] c_m[*] c_mc[*] c_ma[4] c_mb[*]
+compute g all gyration
+compute gs small gyration
+thermo_style custom step c_cm[*] c_cms[3] c_m[*] c_mc[*] c_ma[4] c_mb[*] c_g c_g[*] c_gs
 thermo_modify format float %.17g
 thermo 50
 run 400
@@ -91,7 +93,7 @@ def test_msd_of_uniform_motion_is_its_displacement_squared(tmp_path):
         assert math.isclose(a, b, rel_tol=1e-9)
 
 
-ERRORS = ["compute a all com 1", "compute a all msd foo", "compute a all msd com",
+ERRORS = ["compute a all com 1", "compute a all gyration 1", "compute a all msd foo", "compute a all msd com",
           "compute a all msd com maybe", "compute a all msd average",
           "compute a all msd average yes com"]
 
