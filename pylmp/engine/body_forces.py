@@ -151,3 +151,17 @@ def tether_force(x, image, prd, f, selected, original, k, kper, use_kper, dims):
                 f[i, c] -= ki * d[c]
             energy += ki * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
     return 0.5 * energy
+
+
+@ieee_kernel
+def project_force(f, selected, direction, onto_line):
+    """fix lineforce (``onto_line``: keep only the force along the unit ``direction``) and
+    fix planeforce (remove that component, keeping the force in the plane normal to it)."""
+    for i in range(f.shape[0]):
+        if selected[i]:
+            dot = f[i, 0] * direction[0] + f[i, 1] * direction[1] + f[i, 2] * direction[2]
+            for k in range(3):
+                if onto_line:
+                    f[i, k] = dot * direction[k]
+                else:
+                    f[i, k] -= dot * direction[k]
