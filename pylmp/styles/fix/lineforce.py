@@ -18,14 +18,15 @@ from ..base import Fix
 @style("fix", "lineforce")
 class FixLineForce(Fix):
     hooks = (POST_FORCE,)
+    onto_line = True   # keep the force along the direction (planeforce: remove it)
 
     def settings(self, args):
         if len(args) != 3:
-            raise LammpsError("Illegal fix lineforce command")
+            raise LammpsError(f"Illegal fix {self.style_name} command")
         xdir, ydir, zdir = (numeric(w) for w in args)
         length = math.sqrt(xdir * xdir + ydir * ydir + zdir * zdir)
         if length == 0.0:
-            raise LammpsError("Illegal fix lineforce command")
+            raise LammpsError(f"Illegal fix {self.style_name} command")
         self.direction = np.array([xdir / length, ydir / length, zdir / length])
 
     def setup(self) -> None:
@@ -35,4 +36,4 @@ class FixLineForce(Fix):
         a = self.system.atoms
         n = a.n
         project_force(a.f[:n], (a.mask[:n] & self.groupbit) != 0, self.direction,
-                      True)
+                      self.onto_line)

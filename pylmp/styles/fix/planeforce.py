@@ -3,36 +3,10 @@ the direction (x y z), so the atoms move in planes normal to it (src/fix_planefo
 
 from __future__ import annotations
 
-import math
-
-import numpy as np
-
-from ...engine.body_forces import project_force
-from ...errors import LammpsError
-from ...hooks import POST_FORCE
-from ...numeric import numeric
 from ...registry import style
-from ..base import Fix
+from .lineforce import FixLineForce
 
 
 @style("fix", "planeforce")
-class FixPlaneForce(Fix):
-    hooks = (POST_FORCE,)
-
-    def settings(self, args):
-        if len(args) != 3:
-            raise LammpsError("Illegal fix planeforce command")
-        xdir, ydir, zdir = (numeric(w) for w in args)
-        length = math.sqrt(xdir * xdir + ydir * ydir + zdir * zdir)
-        if length == 0.0:
-            raise LammpsError("Illegal fix planeforce command")
-        self.direction = np.array([xdir / length, ydir / length, zdir / length])
-
-    def setup(self) -> None:
-        self.post_force()
-
-    def post_force(self) -> None:
-        a = self.system.atoms
-        n = a.n
-        project_force(a.f[:n], (a.mask[:n] & self.groupbit) != 0, self.direction,
-                      False)
+class FixPlaneForce(FixLineForce):
+    onto_line = False
