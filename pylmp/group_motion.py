@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .engine import sums
+
 # below this determinant an inertia tensor is inverted through its principal axes (group.cpp)
 EPSILON = 1.0e-6
 
@@ -77,3 +79,11 @@ def group_omega(angmom: np.ndarray, inertia: np.ndarray) -> np.ndarray:
             axis = evectors[:, k]
             w += (angmom @ axis) / idiag[k] * axis
     return w
+
+
+def group_center_of_mass(system, groupbit: int, masstotal: float) -> np.ndarray:
+    """Group::xcm: the mass-weighted mean unwrapped position of the group's atoms."""
+    a = system.atoms
+    n = a.n
+    return sums.group_xcm(a.x[:n], a.image[:n].astype(np.float64), system.box.prd,
+                          a.rmass[:n], a.mask[:n], groupbit, masstotal)

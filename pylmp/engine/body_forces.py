@@ -165,3 +165,17 @@ def project_force(f, selected, direction, onto_line):
                     f[i, k] = dot * direction[k]
                 else:
                     f[i, k] -= dot * direction[k]
+
+
+@ieee_kernel
+def mass_weighted_force(f, rmass, selected, force_per_mass, sign):
+    """f += sign * force_per_mass * m for the selected atoms (a force on a group's center of
+    mass shared out by mass, as fix spring shares its spring force)."""
+    for i in range(f.shape[0]):
+        if selected[i]:
+            m = rmass[i]
+            for k in range(3):
+                if sign > 0:
+                    f[i, k] += force_per_mass[k] * m
+                else:
+                    f[i, k] -= force_per_mass[k] * m

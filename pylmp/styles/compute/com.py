@@ -8,16 +8,9 @@ import numpy as np
 
 from ...engine import sums
 from ...errors import LammpsError
+from ...group_motion import group_center_of_mass
 from ...registry import style
 from .common import LammpsCompute
-
-
-def group_center_of_mass(system, groupbit: int, masstotal: float) -> np.ndarray:
-    """Group::xcm: the mass-weighted mean unwrapped position of the group's atoms."""
-    a = system.atoms
-    n = a.n
-    return sums.group_xcm(a.x[:n], a.image[:n].astype(np.float64), system.box.prd,
-                          a.rmass[:n], a.mask[:n], groupbit, masstotal)
 
 
 @style("compute", "com")

@@ -11,8 +11,8 @@ import numpy as np
 
 from ...engine import sums
 from ...errors import LammpsError
+from ...group_motion import group_center_of_mass
 from ...registry import style
-from .com import group_center_of_mass
 from .common import LammpsCompute
 
 

@@ -13,8 +13,8 @@ import numpy as np
 from ...arguments import Words, options
 from ...engine import sums
 from ...errors import LammpsError
+from ...group_motion import group_center_of_mass
 from ...registry import style
-from .com import group_center_of_mass
 from .common import LammpsCompute
 from .displace_atom import OriginalPositions
 

@@ -1,0 +1,129 @@
+"""fix spring tether K x y z R0 | couple group2 K x y z R0: a spring on the group's center of
+mass, to a fixed point (tether) or to the center of mass of a second group at offset x y z
+(couple), with rest length R0; NULL drops a dimension (src/fix_spring.cpp, 22 Jul 2025). The
+force is shared out over a group's atoms by mass. Scalar: the spring energy (thermo pe with
+``fix_modify energy yes``); vector: the spring force on the group and its signed magnitude.
+The groups' masses are taken at each run's init, as LAMMPS takes them."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...arguments import missing
+from ...engine import sums
+from ...engine.body_forces import mass_weighted_force
+from ...errors import LammpsError
+from ...group_motion import group_center_of_mass
+from ...hooks import POST_FORCE
+from ...numeric import numeric
+from ...registry import style
+from ..base import Fix
+
+SMALL = 1.0e-10
+
+
+@style("fix", "spring")
+class FixSpring(Fix):
+    hooks = (POST_FORCE,)
+    scalar_flag = True
+    vector_flag = True
+    size_vector = 4
+    extscalar = True
+    extvector = True
+    energy_global_flag = True
+    respa_level_support = True
+
+    def settings(self, args):
+        if len(args) < 6:
+            raise missing("fix spring")
+        mode = args[0]
+        self.group2 = None
+        if mode == "tether":
+            if len(args) != 6:
+                raise LammpsError("Incorrect number of arguments for tether mode")
+            values = args[1:]
+        elif mode == "couple":
+            if len(args) != 7:
+                raise LammpsError("Incorrect number of arguments for couple mode")
+            self.group2 = args[1]
+            if self.system.groups.find(self.group2) < 0:
+                raise LammpsError(
+                    f"Could not find fix spring couple second group ID {self.group2}")
+            if self.group2 == self.group:
+                raise LammpsError("The two groups cannot be the same in fix spring couple")
+            values = args[2:]
+        else:
+            raise LammpsError(f"Unknown fix spring keyword {mode}")
+        self.k_spring = numeric(values[0])
+        self.flags = np.array([w != "NULL" for w in values[1:4]])
+        self.center = np.array([0.0 if w == "NULL" else numeric(w) for w in values[1:4]])
+        self.r0 = numeric(values[4])
+        if self.r0 < 0.0:
+            raise LammpsError("R0 < 0 for fix spring command")
+        self.ftotal = np.zeros(4)
+        self.espring = 0.0
+
+    def _mass(self, groupbit: int) -> float:
+        a = self.system.atoms
+        return sums.group_mass(a.rmass[:a.n], a.mask[:a.n], groupbit)
+
+    def init(self) -> None:
+        groups = self.system.groups
+        if self.group2 is not None:
+            if groups.find(self.group2) < 0:
+                raise LammpsError(
+                    f"Could not find fix spring couple second group ID {self.group2}")
+            self.group2bit = groups.bit(self.group2)
+            self.masstotal2 = self._mass(self.group2bit)
+        self.masstotal = self._mass(self.groupbit)
+
+    def setup(self) -> None:
+        self.post_force()
+
+    def post_force(self) -> None:
+        system = self.system
+        xcm = group_center_of_mass(system, self.groupbit, self.masstotal)
+        if self.group2 is None:
+            d = xcm - self.center
+        else:
+            xcm2 = group_center_of_mass(system, self.group2bit, self.masstotal2)
+            d = xcm2 - xcm - self.center
+        d = np.where(self.flags, d, 0.0)
+        r = max(math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), SMALL)
+        dr = r - self.r0
+        force = np.array([self.k_spring * d[k] * dr / r for k in range(3)])
+        sign = -1.0 if self.group2 is None else 1.0
+        self.ftotal[:3] = sign * force
+        magnitude = math.sqrt(force[0] * force[0] + force[1] * force[1] + force[2] * force[2])
+        self.ftotal[3] = -magnitude if dr < 0.0 else magnitude
+        self.espring = 0.5 * self.k_spring * dr * dr
+        a = system.atoms
+        n = a.n
+        mask = a.mask[:n]
+        if self.group2 is None:
+            mass_weighted_force(a.f[:n], a.rmass[:n], (mask & self.groupbit) != 0,
+                                force / self.masstotal, -1)
+            return
+        # one pass over the atoms in LAMMPS: an atom in both groups gets both shares in turn
+        in1 = (mask & self.groupbit) != 0
+        in2 = (mask & self.group2bit) != 0
+        share1 = force / self.masstotal
+        share2 = force / self.masstotal2
+        both = in1 & in2
+        if both.any():
+            f = a.f[:n]
+            rows = np.flatnonzero(both)
+            f[rows] += share1 * a.rmass[:n][rows, None]
+            f[rows] -= share2 * a.rmass[:n][rows, None]
+            in1 &= ~both
+            in2 &= ~both
+        mass_weighted_force(a.f[:n], a.rmass[:n], in1, share1, 1)
+        mass_weighted_force(a.f[:n], a.rmass[:n], in2, share2, -1)
+
+    def compute_scalar(self) -> float:
+        return self.espring
+
+    def compute_vector(self, i: int) -> float:
+        return float(self.ftotal[i])
