@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .jit import kernel
+from .jit import kernel, sqrt
 from .neighbor_kernels import _excluded
 
 
@@ -159,3 +159,35 @@ def count_coordination(first, jlist, xall, types, mask, nlocal, groupbit, jgroup
                     if typelo[m] <= tj <= typehi[m]:
                         count[i, m] += 1.0
     return count
+
+
+@kernel
+def rdf_histogram(first, jlist, xall, types, mask, nlocal, groupbit, histo_of, nhisto_of,
+                  delrinv, nbin, npairs):
+    """compute rdf's pair counts: for each owned atom i of the group and each neighbor j of
+    the group (a full list), one count in every histogram the type pair (ti, tj) belongs to,
+    in the bin of their distance (bins past nbin dropped). A full list visits each pair from
+    both ends, as LAMMPS's half-list tally does with its reverse count."""
+    hist = np.zeros((npairs, nbin))
+    for i in range(nlocal):
+        if not mask[i] & groupbit:
+            continue
+        ti = types[i]
+        for jj in range(first[i], first[i + 1]):
+            j = jlist[jj]
+            if not mask[j] & groupbit:
+                continue
+            tj = types[j]
+            count = nhisto_of[ti, tj]
+            if count == 0:
+                continue
+            dx = xall[i, 0] - xall[j, 0]
+            dy = xall[i, 1] - xall[j, 1]
+            dz = xall[i, 2] - xall[j, 2]
+            r = sqrt(dx * dx + dy * dy + dz * dz)
+            ibin = int(r * delrinv)
+            if ibin >= nbin:
+                continue
+            for h in range(count):
+                hist[histo_of[h, ti, tj], ibin] += 1.0
+    return hist

@@ -19,7 +19,7 @@ from .expand import expand_args
 
 ONELINE, MULTILINE, YAMLLINE = "one", "multi", "yaml"
 INT, BIGINT, FLOAT = "int", "bigint", "float"
-SCALAR, VECTOR = "scalar", "vector"
+SCALAR, VECTOR, ARRAY = "scalar", "vector", "array"
 
 STYLE_LINES = {
     "one": "step temp epair emol etotal press",
@@ -245,9 +245,14 @@ class Thermo:
                     raise LammpsError(f"Thermo custom compute {name} vector is accessed "
                                       "out-of-range" + more_info(20))
             if index2 > 0:
-                raise LammpsError(f"Thermo custom compute {name} does not compute an array")
-            source = self._add_compute(name, SCALAR if index1 == 0 else VECTOR)
-            self.fields.append(Field(word, FLOAT, self._compute_value, index1, source))
+                if not compute.array_flag:
+                    raise LammpsError(f"Thermo custom compute {name} does not compute an array")
+                if index1 > compute.size_array_rows or index2 > compute.size_array_cols:
+                    raise LammpsError(f"Thermo custom compute {name} array is accessed "
+                                      "out-of-range" + more_info(20))
+            which = SCALAR if index1 == 0 else VECTOR if index2 == 0 else ARRAY
+            source = self._add_compute(name, which)
+            self.fields.append(Field(word, FLOAT, self._compute_value, index1, source, index2))
         elif kind == "f":
             fix = system.find_fix(name)
             if fix is None:
@@ -537,8 +542,10 @@ class Thermo:
         for i, compute in enumerate(self.computes):
             if self.compute_which[i] == SCALAR:
                 self.results[i] = compute.compute_scalar()
-            else:
+            elif self.compute_which[i] == VECTOR:
                 self.results[i] = compute.compute_vector()
+            else:
+                self.results[i] = compute.compute_array()
 
     def lost_check(self) -> int:
         """The current number of atoms; atoms lost through a boundary since the last check
@@ -572,6 +579,11 @@ class Thermo:
         if field.index1 == 0:
             value = float(result)
             if self.normflag and compute.extscalar:
+                value /= self.natoms
+            return value
+        if field.index2:
+            value = float(result[field.index1 - 1][field.index2 - 1])
+            if self.normflag and compute.extarray:
                 value /= self.natoms
             return value
         if field.index1 > len(result):   # a variable-length vector shorter now

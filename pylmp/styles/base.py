@@ -140,6 +140,10 @@ class Compute(GroupStyle):
     size_local_cols = 0
     extscalar = False
     extvector = False
+    array_flag = False      # a global array (c_ID[i][j])
+    size_array_rows = 0
+    size_array_cols = 0
+    extarray = False
     tempflag = False        # a temperature compute (thermo_temp and friends)
     initialized = False     # set by a run's init; formulas may not invoke it before
 
@@ -159,6 +163,9 @@ class Compute(GroupStyle):
 
     def compute_peratom(self) -> np.ndarray:
         raise LammpsError(f"Compute {self.id} does not calculate per-atom values")
+
+    def compute_array(self) -> np.ndarray:
+        raise LammpsError(f"Compute {self.id} does not calculate an array")
 
     def compute_local(self) -> np.ndarray:
         raise LammpsError(f"Compute {self.id} does not calculate local values")

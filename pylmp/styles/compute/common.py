@@ -18,11 +18,13 @@ class LammpsCompute(Compute):
         self.invoked_scalar = -1
         self.invoked_vector = -1
         self.invoked_peratom = -1
+        self.invoked_array = -1
         super().__init__(lmp, compute_id, group, args)
 
     def init(self) -> None:
         """Modify::init: a new run computes everything afresh."""
         self.invoked_scalar = self.invoked_vector = self.invoked_peratom = -1
+        self.invoked_array = -1
 
     def setup(self) -> None:
         """Modify::setup at each run's setup, before the fixes' setup."""

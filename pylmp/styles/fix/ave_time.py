@@ -75,7 +75,7 @@ class FixAveTime(Fix):
         }, "Unknown fix ave/time keyword {word}")
 
         expanded = (expand_args(self.lmp, value_words, peratom=False) if self.mode == "scalar"
-                    else value_words)
+                    else expand_args(self.lmp, value_words, peratom=False, array=True))
         self.values = [Value(w) for w in expanded]
         for column in self.off:
             if column < 1 or column > len(self.values):
@@ -193,8 +193,11 @@ class FixAveTime(Fix):
         else:
             if value.index == 0 and not source.vector_flag:
                 raise LammpsError(f"Fix ave/time {what} {value.id} does not calculate a vector")
-            if value.index:   # no compute or fix of pylmp's makes a global array
+            if value.index and not source.array_flag:
                 raise LammpsError(f"Fix ave/time {what} {value.id} does not calculate an array")
+            if value.index and value.index > source.size_array_cols:
+                raise LammpsError(
+                    f"Fix ave/time {what} {value.id} array is accessed out-of-range")
         if value.kind == "f" and self.nevery % getattr(source, "global_freq", 1):
             raise LammpsError(
                 f"Fix {value.id} for fix ave/time not computed at compatible time")
@@ -202,7 +205,8 @@ class FixAveTime(Fix):
     def _column_length(self) -> int:
         length = 0
         for value in self.values:
-            size = self._source(value).size_vector
+            source = self._source(value)
+            size = source.size_array_rows if value.index else source.size_vector
             if length == 0:
                 length = size
             elif size != length:
@@ -216,6 +220,8 @@ class FixAveTime(Fix):
             if value.kind == "v":
                 return False
             source = self._source(value)
+            if self.mode == "vector" and value.index:
+                return bool(source.extarray)
             return bool(source.extscalar if value.index == 0 and self.mode == "scalar"
                         else source.extvector)
 
@@ -310,8 +316,13 @@ class FixAveTime(Fix):
         if value.kind == "v":
             return float(self.lmp.variables.evaluate(value.id))
         if self.mode == "vector":
+            column = value.index - 1
             if value.kind == "c":
-                return np.asarray(source.compute_vector(), dtype=np.float64)[: self.nrows]
+                data = source.compute_array()[:, column] if value.index else \
+                    source.compute_vector()
+                return np.asarray(data, dtype=np.float64)[: self.nrows]
+            if value.index:
+                return np.array([source.compute_array(i, column) for i in range(self.nrows)])
             return np.array([source.compute_vector(i) for i in range(self.nrows)])
         if value.kind == "c":
             if value.index == 0:
