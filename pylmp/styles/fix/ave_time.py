@@ -32,11 +32,11 @@ class Value:
     """One input: kind 'c', 'f' or 'v', its ID, the 1-based index (0: none) and whether it is
     averaged (``off`` keeps the latest sample)."""
 
-    def __init__(self, word: str):
+    def __init__(self, word: str, style: str = "fix ave/time"):
         m = _VALUE.match(word)
         indices = re.findall(r"\[([^\]]*)\]", m.group(3)) if m else []
         if m is None or len(indices) > 1 or (indices and not indices[0].isdigit()):
-            raise LammpsError(f"Invalid fix ave/time argument: {word}")
+            raise LammpsError(f"Invalid {style} argument: {word}")
         self.word = word
         self.kind = m.group(1)
         self.id = m.group(2)
