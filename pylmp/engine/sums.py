@@ -171,3 +171,23 @@ def gyration_sums(x, image, prd, mass, mask, groupbit, cm):
             out[5] += d[0] * d[2] * m
             out[6] += d[1] * d[2] * m
     return out
+
+
+@kernel
+def partial_mv2(v, mass, mask, groupbit, flags):
+    """compute temp/partial's sums over the group: the scalar's sum of
+    (fx vx^2 + fy vy^2 + fz vz^2) m and the six flagged tensor sums, in atom order."""
+    out = np.zeros(7)
+    fx, fy, fz = flags[0], flags[1], flags[2]
+    for i in range(mask.shape[0]):
+        if mask[i] & groupbit:
+            m = mass[i]
+            out[0] += (fx * v[i, 0] * v[i, 0] + fy * v[i, 1] * v[i, 1]
+                       + fz * v[i, 2] * v[i, 2]) * m
+            out[1] += m * fx * v[i, 0] * v[i, 0]
+            out[2] += m * fy * v[i, 1] * v[i, 1]
+            out[3] += m * fz * v[i, 2] * v[i, 2]
+            out[4] += m * fx * fy * v[i, 0] * v[i, 1]
+            out[5] += m * fx * fz * v[i, 0] * v[i, 2]
+            out[6] += m * fy * fz * v[i, 1] * v[i, 2]
+    return out
