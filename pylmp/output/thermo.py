@@ -247,7 +247,9 @@ class Thermo:
             if index2 > 0:
                 if not compute.array_flag:
                     raise LammpsError(f"Thermo custom compute {name} does not compute an array")
-                if index1 > compute.size_array_rows or index2 > compute.size_array_cols:
+                rows_fixed = not getattr(compute, "size_array_rows_variable", False)
+                if (rows_fixed and index1 > compute.size_array_rows) or \
+                        index2 > compute.size_array_cols:
                     raise LammpsError(f"Thermo custom compute {name} array is accessed "
                                       "out-of-range" + more_info(20))
             which = SCALAR if index1 == 0 else VECTOR if index2 == 0 else ARRAY
@@ -582,6 +584,9 @@ class Thermo:
                 value /= self.natoms
             return value
         if field.index2:
+            if field.index1 > len(result):   # a variable-length array shorter now
+                raise LammpsError("Thermo compute array is accessed out-of-range"
+                                  + more_info(20))
             value = float(result[field.index1 - 1][field.index2 - 1])
             if self.normflag and compute.extarray:
                 value /= self.natoms

@@ -87,11 +87,7 @@ class FixAveTime(Fix):
         self.nrows = self._column_length() if self.mode == "vector" else len(self.values)
         self._declare_outputs()
         self._write_header()
-
-        shape = (len(self.values),) if self.mode == "scalar" else (self.nrows, len(self.values))
-        self.sample = np.zeros(shape)
-        self.total = np.zeros(shape)
-        self.window = np.zeros((self.nwindow,) + shape) if self.ave == "window" else None
+        self._allocate()
         self.irepeat = 0
         self.iwindow = 0
         self.window_full = False
@@ -202,6 +198,39 @@ class FixAveTime(Fix):
             raise LammpsError(
                 f"Fix {value.id} for fix ave/time not computed at compatible time")
 
+    def _allocate(self) -> None:
+        shape = (len(self.values),) if self.mode == "scalar" else (self.nrows, len(self.values))
+        self.sample = np.zeros(shape)
+        self.total = np.zeros(shape)
+        self.window = np.zeros((self.nwindow,) + shape) if self.ave == "window" else None
+
+    def _variable_length(self) -> bool:
+        """An input whose length the run may change (a per-chunk compute)."""
+        return self.mode == "vector" and any(
+            getattr(self._source(v), "size_array_rows_variable" if v.index
+                    else "size_vector_variable", False) for v in self.values if v.kind == "c")
+
+    def _resize(self) -> None:
+        """column_length(1): a per-chunk compute's current row count, taken by invoking it
+        (LAMMPS locks the chunk count); the averages restart when it changes."""
+        lengths = set()
+        for v in self.values:
+            source = self._source(v)
+            if v.kind == "c":
+                lengths.add(len(source.compute_array() if v.index else source.compute_vector()))
+            else:
+                lengths.add(source.size_array_rows if v.index else source.size_vector)
+        if len(lengths) > 1:
+            raise LammpsError("Fix ave/time columns have inconsistent lengths")
+        nrows = lengths.pop()
+        if nrows != self.nrows:
+            self.nrows = nrows
+            self._declare_outputs()
+            self._allocate()
+            self.norm = 0
+            self.iwindow = 0
+            self.window_full = False
+
     def _column_length(self) -> int:
         length = 0
         for value in self.values:
@@ -289,9 +318,11 @@ class FixAveTime(Fix):
         step = self.system.ntimestep
         if step != self.nvalid:
             return
-        if self.irepeat == 0:
-            self.sample[...] = 0.0
         virial_steps.clearstep_compute(self.system)   # the values may invoke computes
+        if self.irepeat == 0:
+            if self._variable_length():
+                self._resize()
+            self.sample[...] = 0.0
         for j, value in enumerate(self.values):
             column = self._read(value)
             if self.mode == "scalar":
