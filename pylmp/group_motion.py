@@ -87,3 +87,9 @@ def group_center_of_mass(system, groupbit: int, masstotal: float) -> np.ndarray:
     n = a.n
     return sums.group_xcm(a.x[:n], a.image[:n].astype(np.float64), system.box.prd,
                           a.rmass[:n], a.mask[:n], groupbit, masstotal)
+
+
+def group_mass(system, groupbit: int) -> float:
+    """Group::mass: the summed mass of the group's owned atoms, in atom order."""
+    a = system.atoms
+    return sums.group_mass(a.rmass[:a.n], a.mask[:a.n], groupbit)

@@ -6,9 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...engine import sums
 from ...errors import LammpsError
-from ...group_motion import group_center_of_mass
+from ...group_motion import group_center_of_mass, group_mass
 from ...registry import style
 from .common import LammpsCompute
 
@@ -26,14 +25,12 @@ class ComputeCOM(LammpsCompute):
 
     def init(self) -> None:
         super().init()
-        a = self.system.atoms
-        self.masstotal = sums.group_mass(a.rmass[:a.n], a.mask[:a.n], self.groupbit)
+        self.masstotal = group_mass(self.system, self.groupbit)
 
     def compute_vector(self) -> np.ndarray:
         system = self.system
         self.invoked_vector = system.ntimestep
         if self.group in system.groups.dynamic:
-            a = system.atoms
-            self.masstotal = sums.group_mass(a.rmass[:a.n], a.mask[:a.n], self.groupbit)
+            self.masstotal = group_mass(self.system, self.groupbit)
         self.vector = group_center_of_mass(system, self.groupbit, self.masstotal)
         return self.vector

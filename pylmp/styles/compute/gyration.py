@@ -11,7 +11,7 @@ import numpy as np
 
 from ...engine import sums
 from ...errors import LammpsError
-from ...group_motion import group_center_of_mass
+from ...group_motion import group_center_of_mass, group_mass
 from ...registry import style
 from .common import LammpsCompute
 
@@ -31,8 +31,7 @@ class ComputeGyration(LammpsCompute):
 
     def init(self) -> None:
         super().init()
-        a = self.system.atoms
-        self.masstotal = sums.group_mass(a.rmass[:a.n], a.mask[:a.n], self.groupbit)
+        self.masstotal = group_mass(self.system, self.groupbit)
 
     def _sums(self) -> np.ndarray:
         system = self.system
@@ -46,8 +45,7 @@ class ComputeGyration(LammpsCompute):
         system = self.system
         self.invoked_scalar = system.ntimestep
         if self.group in system.groups.dynamic:
-            a = system.atoms
-            self.masstotal = sums.group_mass(a.rmass[:a.n], a.mask[:a.n], self.groupbit)
+            self.masstotal = group_mass(self.system, self.groupbit)
         rg = self._sums()[0]
         self.scalar = math.sqrt(rg / self.masstotal) if self.masstotal > 0.0 else 0.0
         return self.scalar

@@ -13,7 +13,7 @@ import numpy as np
 from ...arguments import Words, options
 from ...engine import sums
 from ...errors import LammpsError
-from ...group_motion import group_center_of_mass
+from ...group_motion import group_center_of_mass, group_mass
 from ...registry import style
 from .common import LammpsCompute
 from .displace_atom import OriginalPositions
@@ -47,7 +47,7 @@ class ComputeMSD(LammpsCompute):
             original[inside] = (a.x[:n] + a.image[:n].astype(np.float64)
                                 * system.box.prd)[inside]
             if self.comflag:
-                self.masstotal = sums.group_mass(a.rmass[:n], a.mask[:n], self.groupbit)
+                self.masstotal = group_mass(system, self.groupbit)
                 original[inside] -= group_center_of_mass(system, self.groupbit,
                                                          self.masstotal)
 
@@ -68,7 +68,7 @@ class ComputeMSD(LammpsCompute):
             raise LammpsError(f"Could not find compute msd fix with ID {self.store.id}")
         a = system.atoms
         self.nmsd = sums.count_group(a.mask[:a.n], self.groupbit)
-        self.masstotal = sums.group_mass(a.rmass[:a.n], a.mask[:a.n], self.groupbit)
+        self.masstotal = group_mass(self.system, self.groupbit)
 
     def compute_vector(self) -> np.ndarray:
         system = self.system

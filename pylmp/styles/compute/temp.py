@@ -47,12 +47,20 @@ class ComputeTemp(LammpsCompute):
         """The velocities the temperature counts (temp/deform removes the box's streaming)."""
         return self.system.atoms.v
 
+    def kinetic_sum(self) -> float:
+        """sum m v.v over the group, of the velocities this temperature counts."""
+        return sums.mv2_sum(self.thermal_velocities(), per_atom_mass(self.system),
+                            self.system.atoms.mask, self.groupbit)
+
+    def kinetic_tensor(self) -> np.ndarray:
+        """The six m vi vj sums (xx yy zz xy xz yz) of those velocities."""
+        return sums.mv2_tensor(self.thermal_velocities(), per_atom_mass(self.system),
+                               self.system.atoms.mask, self.groupbit)
+
     def compute_scalar(self) -> float:
         system = self.system
         self.invoked_scalar = system.ntimestep
-        atoms = system.atoms
-        t = sums.mv2_sum(self.thermal_velocities(), per_atom_mass(system), atoms.mask,
-                         self.groupbit)
+        t = self.kinetic_sum()
         if self.dynamic:
             self.dof_compute()
         if self.dof < 0.0 and self.natoms_temp > 0:
@@ -63,8 +71,5 @@ class ComputeTemp(LammpsCompute):
     def compute_vector(self) -> np.ndarray:
         system = self.system
         self.invoked_vector = system.ntimestep
-        atoms = system.atoms
-        t = sums.mv2_tensor(self.thermal_velocities(), per_atom_mass(system), atoms.mask,
-                            self.groupbit)
-        self.vector = t * system.units.mvv2e
+        self.vector = self.kinetic_tensor() * system.units.mvv2e
         return self.vector

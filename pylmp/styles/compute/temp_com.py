@@ -6,9 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...engine import sums
 from ...errors import LammpsError
-from ...group_motion import group_vcm
+from ...group_motion import group_mass, group_vcm
 from ...registry import style
 from .temp import ComputeTemp
 
@@ -26,14 +25,13 @@ class ComputeTempCOM(ComputeTemp):
 
     def init(self) -> None:
         super().init()
-        a = self.system.atoms
-        self.masstotal = sums.group_mass(a.rmass[:a.n], a.mask[:a.n], self.groupbit)
+        self.masstotal = group_mass(self.system, self.groupbit)
 
     def thermal_velocities(self) -> np.ndarray:
         """Each velocity less the group's center-of-mass velocity (computed now)."""
         a = self.system.atoms
         if self.dynamic:
-            self.masstotal = sums.group_mass(a.rmass[:a.n], a.mask[:a.n], self.groupbit)
+            self.masstotal = group_mass(self.system, self.groupbit)
         rows = np.flatnonzero((a.mask[:a.n] & self.groupbit) != 0)
         self.vbias = group_vcm(a, rows, self.masstotal)
         return a.v - self.vbias

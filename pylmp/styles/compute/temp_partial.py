@@ -39,27 +39,16 @@ class ComputeTempPartial(ComputeTemp):
         units = system.units
         self.tfactor = units.mvv2e / (self.dof * units.boltz) if self.dof > 0.0 else 0.0
 
+    def kinetic_sum(self) -> float:
+        return self._sums()[0]
+
+    def kinetic_tensor(self) -> np.ndarray:
+        return self._sums()[1:]
+
     def _sums(self) -> np.ndarray:
         a = self.system.atoms
         return sums.partial_mv2(a.v, per_atom_mass(self.system), a.mask, self.groupbit,
                                 self.flags)
-
-    def compute_scalar(self) -> float:
-        system = self.system
-        self.invoked_scalar = system.ntimestep
-        t = self._sums()[0]
-        if self.dynamic:
-            self.dof_compute()
-        if self.dof < 0.0 and self.natoms_temp > 0:
-            raise LammpsError("Temperature compute degrees of freedom < 0")
-        self.scalar = t * self.tfactor
-        return self.scalar
-
-    def compute_vector(self) -> np.ndarray:
-        system = self.system
-        self.invoked_vector = system.ntimestep
-        self.vector = self._sums()[1:] * system.units.mvv2e
-        return self.vector
 
     def dof_remove(self, i: int) -> int:
         return self.system.dimension - self.nper

@@ -12,10 +12,9 @@ import math
 import numpy as np
 
 from ...arguments import missing
-from ...engine import sums
 from ...engine.body_forces import mass_weighted_force
 from ...errors import LammpsError
-from ...group_motion import group_center_of_mass
+from ...group_motion import group_center_of_mass, group_mass
 from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
@@ -65,10 +64,6 @@ class FixSpring(Fix):
         self.ftotal = np.zeros(4)
         self.espring = 0.0
 
-    def _mass(self, groupbit: int) -> float:
-        a = self.system.atoms
-        return sums.group_mass(a.rmass[:a.n], a.mask[:a.n], groupbit)
-
     def init(self) -> None:
         groups = self.system.groups
         if self.group2 is not None:
@@ -76,8 +71,8 @@ class FixSpring(Fix):
                 raise LammpsError(
                     f"Could not find fix spring couple second group ID {self.group2}")
             self.group2bit = groups.bit(self.group2)
-            self.masstotal2 = self._mass(self.group2bit)
-        self.masstotal = self._mass(self.groupbit)
+            self.masstotal2 = group_mass(self.system, self.group2bit)
+        self.masstotal = group_mass(self.system, self.groupbit)
 
     def setup(self) -> None:
         self.post_force()
