@@ -1,0 +1,603 @@
+"""fix deposit: insert one atom or molecule every M steps (src/fix_deposit.cpp, 22 Jul 2025).
+
+On one rank, as LAMMPS: the same RanPark draws in the same order (trial positions inside the
+region, uniform or gaussian, the var test, global/local heights, the molecule's type and
+orientation, the velocity), the same arithmetic for positions, rotations and velocities, the
+same IDs, warnings and restart record, so a seed deposits the same particles as LAMMPS.
+"""
+
+from __future__ import annotations
+
+import math
+import struct
+
+import numpy as np
+
+from ...domain import remap_coords
+from ...engine.jit import kernel
+from ...engine.random_park import RanPark
+from ...errors import LammpsError
+from ...formatting import fmt
+from ...hooks import PRE_EXCHANGE
+from ...numeric import inumeric, numeric
+from ...registry import style
+from ..base import Fix
+from .insertion import (
+    MY_2PI,
+    SPHERE_MASS,
+    SPHERE_RADIUS,
+    WARMUP_DRAWS,
+    axisangle_to_quat,
+    c_div,
+    find_template,
+    matvec,
+    minimum_image,
+    norm3,
+    quat_to_mat,
+)
+
+MOLFRAC_EPSILON = 1.0e6   # LAMMPS's tolerance of the molfrac sum (sic: any sum passes)
+ATOM, MOLECULE = "atom", "molecule"
+ILLEGAL = "Illegal fix deposit command"
+RESTART_LAYOUT = "<ddqqq"
+
+
+@kernel
+def _too_near(coords, natom, x, nearsq, prd, periodic):
+    """Any existing atom closer than sqrt(nearsq) to any of the candidate's atoms, distances
+    by minimum image (FixDeposit::pre_exchange's near test)."""
+    for m in range(natom):
+        for i in range(x.shape[0]):
+            delx = minimum_image(coords[m, 0] - x[i, 0], prd[0], periodic[0])
+            dely = minimum_image(coords[m, 1] - x[i, 1], prd[1], periodic[1])
+            delz = minimum_image(coords[m, 2] - x[i, 2], prd[2], periodic[2])
+            if delx * delx + dely * dely + delz * delz < nearsq:
+                return True
+    return False
+
+
+@kernel
+def _highest(x, cx, cy, dim, start, local, deltasq, dimension, prd, periodic):
+    """The highest atom (coordinate dim) of all, or of those laterally within sqrt(deltasq)
+    of (cx, cy) by minimum image (the global and local keywords)."""
+    top = start
+    for i in range(x.shape[0]):
+        if local:
+            delx = minimum_image(cx - x[i, 0], prd[0], periodic[0])
+            dely = minimum_image(cy - x[i, 1], prd[1], periodic[1])
+            rsq = delx * delx if dimension == 2 else delx * delx + dely * dely
+            if rsq > deltasq:
+                continue
+        if x[i, dim] > top:
+            top = x[i, dim]
+    return top
+
+
+@style("fix", "deposit")
+class FixDeposit(Fix):
+    """fix ID group deposit N type M seed keyword values ..."""
+
+    hooks = (PRE_EXCHANGE,)
+    scalar_flag = True
+    extscalar = False
+    force_reneighbor = True
+    time_depend = True
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        system = self.system
+        if len(args) < 4:
+            raise LammpsError(ILLEGAL)
+        self.ninsert = inumeric(args[0])
+        self.ntype = inumeric(args[1])
+        self.nfreq = inumeric(args[2])
+        self.seed = inumeric(args[3])
+        if self.seed <= 0:
+            raise LammpsError(ILLEGAL)
+        self._options(args[4:])
+
+        if self.mode == ATOM and (self.ntype <= 0 or self.ntype > system.atoms.ntypes):
+            raise LammpsError("Invalid atom type in fix deposit command")
+        region = self.region
+        if region is None:
+            raise LammpsError("Must specify a region in fix deposit")
+        if not region.bboxflag:
+            raise LammpsError("Fix deposit region does not support a bounding box")
+        if region.dynamic_check():
+            raise LammpsError("Fix deposit region cannot be dynamic")
+        lo, hi = region.extent()
+        self.xlo, self.ylo, self.zlo = (float(v) for v in lo)
+        self.xhi, self.yhi, self.zhi = (float(v) for v in hi)
+        box = system.box
+        if (self.xlo < box.lo[0] or self.xhi > box.hi[0] or self.ylo < box.lo[1]
+                or self.yhi > box.hi[1] or self.zlo < box.lo[2] or self.zhi > box.hi[2]):
+            raise LammpsError("Deposition region extends outside simulation box")
+
+        if self.mode == MOLECULE:
+            self._check_templates()
+        if self.rigid_id is not None and self.mode == ATOM:
+            raise LammpsError("Cannot use fix deposit rigid and not molecule")
+        if self.shake_id is not None and self.mode == ATOM:
+            raise LammpsError("Cannot use fix deposit shake and not molecule")
+        if self.rigid_id is not None and self.shake_id is not None:
+            raise LammpsError("Cannot use fix deposit rigid and shake")
+        self._scale()
+
+        self.maxtag_all = 0
+        self.maxmol_all = 0
+        if self.idnext:
+            self._find_maxid()
+        self.random = RanPark(self.seed)
+        for _ in range(WARMUP_DRAWS):
+            self.random.uniform()
+        self.next_reneighbor = system.ntimestep + 1
+        self.nfirst = self.next_reneighbor - self.nfreq
+        self.ninserted = 0
+        self.warnflag = True
+        self.fixrigid = None
+
+    # -- the command line ---------------------------------------------------------------------
+    def _options(self, args: list[str]) -> None:
+        """FixDeposit::options: LAMMPS checks each keyword's word count itself."""
+        self.region_id = None
+        self.region = None
+        self.var_name = None
+        self.set_names = {"x": None, "y": None, "z": None}
+        self.mode = ATOM
+        self.templates = []
+        self.molfrac: list[float] = []
+        self.rigid_id = self.shake_id = None
+        self.idnext = False
+        self.globalflag = self.localflag = False
+        self.lo = self.hi = self.deltasq = 0.0
+        self.nearsq = 0.0
+        self.maxattempt = 10
+        self.rateflag = False
+        self.rate = 0.0
+        self.vxlo = self.vxhi = self.vylo = self.vyhi = self.vzlo = self.vzhi = 0.0
+        self.gaussian = False
+        self.sigma = 1.0
+        self.xmid = self.ymid = self.zmid = 0.0
+        self.scaleflag = True
+        self.targetflag = False
+        self.tx = self.ty = self.tz = 0.0
+        self.orientflag = False
+        self.rx = self.ry = self.rz = 0.0
+
+        narg = len(args)
+        iarg = 0
+
+        def need(n: int) -> None:
+            if iarg + n > narg:
+                raise LammpsError(ILLEGAL)
+
+        while iarg < narg:
+            key = args[iarg]
+            if key == "region":
+                need(2)
+                region = self.system.regions.get(args[iarg + 1])
+                if region is None:
+                    raise LammpsError(
+                        f"Region ID {args[iarg + 1]} for fix deposit does not exist")
+                self.region, self.region_id = region, args[iarg + 1]
+                iarg += 2
+            elif key == "var":
+                if iarg + 2 > narg:
+                    raise LammpsError("Illegal fix deposit var command: missing argument(s)")
+                self.var_name = args[iarg + 1]
+                iarg += 2
+            elif key == "set":
+                if iarg + 3 > narg:
+                    raise LammpsError("Illegal fix deposit set command: missing argument(s)")
+                if args[iarg + 1] not in self.set_names:
+                    # LAMMPS names the variable, not the dimension, in this message
+                    raise LammpsError(f"Unknown fix deposit set option {args[iarg + 2]}")
+                self.set_names[args[iarg + 1]] = args[iarg + 2]
+                iarg += 3
+            elif key == "mol":
+                need(2)
+                templates = find_template(self.system, args[iarg + 1])
+                if templates is None:
+                    raise LammpsError("Molecule template ID for fix deposit does not exist")
+                self.mode = MOLECULE
+                self.templates = templates
+                nmol = len(templates)
+                self.molfrac = [0.0] * nmol
+                self.molfrac[0] = 1.0 / nmol
+                for i in range(1, nmol - 1):
+                    self.molfrac[i] = self.molfrac[i - 1] + 1.0 / nmol
+                self.molfrac[nmol - 1] = 1.0
+                iarg += 2
+            elif key == "molfrac":
+                if self.mode != MOLECULE:
+                    raise LammpsError(ILLEGAL)
+                nmol = len(self.templates)
+                need(nmol + 1)
+                self.molfrac[0] = numeric(args[iarg + 1])
+                for i in range(1, nmol):
+                    self.molfrac[i] = self.molfrac[i - 1] + numeric(args[iarg + i + 1])
+                total = self.molfrac[nmol - 1]
+                if total < 1.0 - MOLFRAC_EPSILON or total > 1.0 + MOLFRAC_EPSILON:
+                    raise LammpsError(ILLEGAL)
+                self.molfrac[nmol - 1] = 1.0
+                iarg += nmol + 1
+            elif key in ("rigid", "shake"):
+                need(2)
+                setattr(self, f"{key}_id", args[iarg + 1])
+                iarg += 2
+            elif key == "id":
+                need(2)
+                if args[iarg + 1] not in ("max", "next"):
+                    raise LammpsError(ILLEGAL)
+                self.idnext = args[iarg + 1] == "next"
+                iarg += 2
+            elif key == "global":
+                need(3)
+                self.globalflag, self.localflag = True, False
+                self.lo, self.hi = numeric(args[iarg + 1]), numeric(args[iarg + 2])
+                iarg += 3
+            elif key == "local":
+                need(4)
+                self.localflag, self.globalflag = True, False
+                self.lo, self.hi = numeric(args[iarg + 1]), numeric(args[iarg + 2])
+                delta = numeric(args[iarg + 3])
+                self.deltasq = delta * delta
+                iarg += 4
+            elif key == "near":
+                need(2)
+                near = numeric(args[iarg + 1])
+                self.nearsq = near * near
+                iarg += 2
+            elif key == "attempt":
+                need(2)
+                self.maxattempt = inumeric(args[iarg + 1])
+                iarg += 2
+            elif key == "rate":
+                need(2)
+                self.rateflag = True
+                self.rate = numeric(args[iarg + 1])
+                iarg += 2
+            elif key in ("vx", "vy", "vz"):
+                need(3)
+                setattr(self, f"{key}lo", numeric(args[iarg + 1]))
+                setattr(self, f"{key}hi", numeric(args[iarg + 2]))
+                iarg += 3
+            elif key == "orient":
+                need(4)
+                self.orientflag = True
+                self.rx, self.ry, self.rz = (numeric(w) for w in args[iarg + 1:iarg + 4])
+                if self.system.dimension == 2 and (self.rx != 0.0 or self.ry != 0.0):
+                    raise LammpsError("Illegal fix deposit orient settings")
+                if self.rx == 0.0 and self.ry == 0.0 and self.rz == 0.0:
+                    raise LammpsError("Illegal fix deposit orient settings")
+                iarg += 4
+            elif key == "units":
+                need(2)
+                if args[iarg + 1] not in ("box", "lattice"):
+                    raise LammpsError(ILLEGAL)
+                self.scaleflag = args[iarg + 1] == "lattice"
+                iarg += 2
+            elif key == "gaussian":
+                need(5)
+                self.xmid, self.ymid, self.zmid, self.sigma = (
+                    numeric(w) for w in args[iarg + 1:iarg + 5])
+                self.gaussian = True
+                iarg += 5
+            elif key == "target":
+                need(4)
+                self.tx, self.ty, self.tz = (numeric(w) for w in args[iarg + 1:iarg + 4])
+                self.targetflag = True
+                iarg += 4
+            else:
+                raise LammpsError(ILLEGAL)
+        self._check_variables()
+
+    def _check_variables(self) -> None:
+        named = [n for n in self.set_names.values() if n is not None]
+        if (self.var_name is None) != (not named):
+            raise LammpsError("Incomplete use of variables in fix deposit command")
+        if self.var_name is None:
+            return
+        table = self.lmp.variables.table
+        if self.var_name not in table:
+            raise LammpsError(f"Variable {self.var_name} for fix deposit does not exist")
+        if not self.lmp.variables.is_equal_style(self.var_name):
+            raise LammpsError("Variable for fix deposit is invalid style")
+        name = self.set_names["x"]
+        if name is not None:
+            if name not in table:
+                raise LammpsError(f"Variable {name} for fix deposit does not exist")
+            if table[name].style != "internal":
+                raise LammpsError(f"Variable {name} for fix deposit is invalid style")
+        # LAMMPS looks the y and z variables up without checking that they exist; one that
+        # does not is never set (as there)
+        for dim in "yz":
+            name = self.set_names[dim]
+            if name in table and table[name].style != "internal":
+                raise LammpsError(f"Variable {name} for fix deposit is invalid style")
+
+    def _check_templates(self) -> None:
+        system = self.system
+        for mol in self.templates:
+            if not mol.xflag:
+                raise LammpsError("Fix deposit molecule must have coordinates")
+            if not mol.typeflag:
+                raise LammpsError("Fix deposit molecule must have atom types")
+            if self.ntype + mol.ntypes <= 0 or self.ntype + mol.ntypes > system.atoms.ntypes:
+                raise LammpsError("Invalid atom type in fix deposit mol command")
+            mol.check_attributes()
+            # fix deposit places a molecule by its geometric center
+            mol.compute_center()
+
+    def _scale(self) -> None:
+        """Distances and velocities in lattice spacings unless ``units box``."""
+        lattice = self.system.lattice
+        if self.scaleflag and lattice is not None:
+            xscale, yscale, zscale = lattice.xlattice, lattice.ylattice, lattice.zlattice
+        else:
+            xscale = yscale = zscale = 1.0
+        vertical = yscale if self.system.dimension == 2 else zscale
+        self.lo *= vertical
+        self.hi *= vertical
+        self.rate *= vertical
+        self.deltasq *= xscale * xscale
+        self.nearsq *= xscale * xscale
+        self.vxlo *= xscale
+        self.vxhi *= xscale
+        self.vylo *= yscale
+        self.vyhi *= yscale
+        self.vzlo *= zscale
+        self.vzhi *= zscale
+        self.xmid *= xscale
+        self.ymid *= yscale
+        self.zmid *= zscale
+        self.sigma *= xscale
+        self.tx *= xscale
+        self.ty *= yscale
+        self.tz *= zscale
+
+    # -- run setup ----------------------------------------------------------------------------
+    def init(self) -> None:
+        system = self.system
+        self.warnflag = True
+        region = system.regions.get(self.region_id)
+        if region is None:
+            raise LammpsError(f"Region ID {self.region_id} for fix deposit does not exist")
+        self.region = region
+        self.fixrigid = None
+        if self.rigid_id is not None:
+            self.fixrigid = system.find_fix(self.rigid_id)
+            if self.fixrigid is None:
+                raise LammpsError(f"Fix deposit rigid fix ID {self.rigid_id} does not exist")
+            if getattr(self.fixrigid, "templates", None) is not self.templates:
+                raise LammpsError("Fix deposit and rigid fix are not using the same molecule "
+                                  "template ID")
+        if self.shake_id is not None:
+            if system.find_fix(self.shake_id) is None:
+                raise LammpsError(f"Fix deposit shake fix ID {self.shake_id} does not exist")
+            raise LammpsError("Fix deposit shake exists in LAMMPS but is not modelled by pylmp "
+                              "(pylmp has no fix shake)")
+        # inserted atoms closer than the sum of radii would overlap: LAMMPS warns
+        maxradall = float(system.atoms.radius.max()) if system.atoms.n else 0.0
+        maxradall = max(maxradall, 0.0)
+        if self.mode == MOLECULE:
+            maxradinsert = 0.0
+            for mol in self.templates:
+                maxradinsert = max(maxradinsert, mol.maxradius if mol.radiusflag else 0.5)
+        else:
+            maxradinsert = 0.5
+        separation = max(2.0 * maxradinsert, maxradall + maxradinsert)
+        if math.sqrt(self.nearsq) < separation:
+            self.lmp.out.warning(
+                f"Fix deposit near setting < possible overlap separation {fmt(separation)}")
+
+    def setup_pre_exchange(self) -> None:
+        if self.ninserted < self.ninsert:
+            steps = self.system.ntimestep - self.nfirst
+            self.next_reneighbor = self.nfirst + c_div(steps, self.nfreq) * self.nfreq + self.nfreq
+        else:
+            self.next_reneighbor = 0
+
+    def compute_scalar(self) -> float:
+        return float(self.ninserted)
+
+    def max_insert_radius(self, itype: int) -> float:
+        """FixDeposit::extract("radius"): the largest radius of type-itype atoms to come (0.5
+        where a template gives no diameters, as AtomVecSphere::create_atom)."""
+        if self.mode == ATOM:
+            return 0.5 if itype == self.ntype else 0.0
+        radius = 0.0
+        for mol in self.templates:
+            if itype > self.ntype + mol.ntypes:
+                continue
+            for m in range(mol.natoms):
+                if mol.type[m] + self.ntype == itype:
+                    radius = max(radius, float(mol.radius[m]) if mol.radiusflag else 0.5)
+        return radius
+
+    # -- restart (FixDeposit::write_restart / restart) ----------------------------------------
+    def restart_global_state(self) -> bytes:
+        return struct.pack(RESTART_LAYOUT, float(self.random.seed), float(self.ninserted),
+                           self.nfirst, self.next_reneighbor, self.system.ntimestep)
+
+    def restart_global_restore(self, data: bytes) -> None:
+        seed, ninserted, nfirst, next_reneighbor, ntimestep = struct.unpack_from(
+            RESTART_LAYOUT, data)
+        self.seed = int(seed)
+        self.ninserted = int(ninserted)
+        self.nfirst = nfirst
+        self.next_reneighbor = next_reneighbor
+        if ntimestep != self.system.ntimestep:
+            raise LammpsError("Must not reset timestep when restarting this fix")
+        self.random.reset(self.seed)
+
+    # -- insertion ----------------------------------------------------------------------------
+    def _find_maxid(self) -> None:
+        atoms = self.system.atoms
+        self.maxtag_all = atoms.max_id()
+        if self.mode == MOLECULE:
+            molecule = atoms.extra.get("molecule")
+            if molecule is not None:
+                self.maxmol_all = int(molecule[: atoms.n].max()) if atoms.n else 0
+
+    def _trial_point(self) -> tuple[float, float, float]:
+        """A point in the region: uniform in its bounding box, or gaussian about the centre,
+        drawn again until the region holds it."""
+        region = self.region
+        draw = self.random.uniform
+        gauss = self.random.gaussian
+        while True:
+            if self.gaussian:
+                x = self.xmid + gauss() * self.sigma
+                y = self.ymid + gauss() * self.sigma
+                z = self.zmid + gauss() * self.sigma
+            else:
+                x = self.xlo + draw() * (self.xhi - self.xlo)
+                y = self.ylo + draw() * (self.yhi - self.ylo)
+                z = self.zlo + draw() * (self.zhi - self.zlo)
+            if region.match(x, y, z):
+                return x, y, z
+
+    def _variable_accepts(self, coord) -> bool:
+        table = self.lmp.variables.table
+        for dim, value in zip("xyz", coord):
+            variable = table.get(self.set_names[dim])
+            if variable is not None:
+                variable.value = value
+        return self.lmp.variables.evaluate(self.var_name) != 0.0
+
+    def pre_exchange(self) -> None:
+        system = self.system
+        if self.next_reneighbor != system.ntimestep:
+            return
+        atoms = system.atoms
+        box = system.box
+        dimension = system.dimension
+        draw = self.random.uniform
+        offset = 0.0
+        if self.rateflag:
+            offset = float(system.ntimestep - self.nfirst) * system.dt * self.rate
+        if not self.idnext:
+            self._find_maxid()
+        prd = box.hi - box.lo
+        periodic = np.array(box.periodic, dtype=np.bool_)
+        vertical = 1 if dimension == 2 else 2
+
+        success = False
+        attempt = 0
+        while attempt < self.maxattempt:
+            attempt += 1
+            coord = list(self._trial_point())
+            if self.var_name is not None and not self._variable_accepts(coord):
+                continue
+            coord[vertical] += offset
+            if self.globalflag or self.localflag:
+                top = _highest(atoms.x, coord[0], coord[1], vertical, float(box.lo[vertical]),
+                               self.localflag, self.deltasq, dimension, prd, periodic)
+                coord[vertical] = top + self.lo + draw() * (self.hi - self.lo)
+
+            if self.mode == ATOM:
+                imol = -1
+                coords = np.array([coord])
+                images = np.zeros((1, 3), dtype=np.int32)
+                quat = None
+            else:
+                imol, coords, images, quat = self._place_molecule(coord)
+            if _too_near(coords, len(coords), atoms.x, self.nearsq, prd, periodic):
+                continue
+
+            vnew = [self.vxlo + draw() * (self.vxhi - self.vxlo),
+                    self.vylo + draw() * (self.vyhi - self.vylo),
+                    self.vzlo + draw() * (self.vzhi - self.vzlo)]
+            if self.targetflag:
+                vel = math.sqrt(vnew[0] * vnew[0] + vnew[1] * vnew[1] + vnew[2] * vnew[2])
+                delx = self.tx - coord[0]
+                dely = self.ty - coord[1]
+                delz = self.tz - coord[2]
+                rsq = delx * delx + dely * dely + delz * delz
+                if rsq > 0.0:
+                    rinv = math.sqrt(1.0 / rsq)
+                    vnew = [delx * rinv * vel, dely * rinv * vel, delz * rinv * vel]
+            nlocalprev = atoms.n
+            self._create(coords, images, vnew, imol)
+            if self.fixrigid is not None:
+                # FixRigidSmall::set_molecule: coord is the geometric centre, not the COM
+                self.fixrigid.set_molecule(nlocalprev, self.maxtag_all, imol, coord, vnew, quat)
+            success = True
+            break
+
+        if self.warnflag and not success:
+            self.lmp.out.warning("One or more particle depositions were unsuccessful")
+            self.warnflag = False
+        if success:
+            self.maxtag_all += len(coords)
+            if self.mode == MOLECULE and "molecule" in atoms.extra:
+                mol = self.templates[imol]
+                self.maxmol_all += mol.nmolecules if mol.moleculeflag else 1
+            self.ninserted += 1
+        if self.ninserted < self.ninsert:
+            self.next_reneighbor += self.nfreq
+        else:
+            self.next_reneighbor = 0
+
+    def _place_molecule(self, coord):
+        """The template picked by molfrac, rotated about a random (or the orient) axis by a
+        random angle about coord, each atom remapped into a periodic box."""
+        draw = self.random.uniform
+        rng = draw()
+        imol = 0
+        while rng > self.molfrac[imol]:
+            imol += 1
+        mol = self.templates[imol]
+        if self.system.dimension == 3:
+            if self.orientflag:
+                r = [self.rx, self.ry, self.rz]
+            else:
+                r = [draw() - 0.5, draw() - 0.5, draw() - 0.5]
+        else:
+            r = [0.0, 0.0, 1.0]
+        theta = draw() * MY_2PI
+        r = norm3(r)
+        quat = axisangle_to_quat(r, theta)
+        rotmat = quat_to_mat(quat)
+        coords = np.empty((mol.natoms, 3))
+        images = np.zeros((mol.natoms, 3), dtype=np.int32)
+        for i in range(mol.natoms):
+            point = matvec(rotmat, mol.dx[i])
+            coords[i] = (point[0] + coord[0], point[1] + coord[1], point[2] + coord[2])
+        remap_coords(coords, images, self.system.box)
+        return imol, coords, images, quat
+
+    def _owned(self, point) -> bool:
+        """One rank owns the box and the space above a non-periodic top (sub-box test)."""
+        box = self.system.box
+        lo, hi = box.lo, box.hi
+        inside = all(lo[d] <= point[d] < hi[d] for d in range(3))
+        if inside:
+            return True
+        if self.system.dimension == 3:
+            return point[2] >= hi[2] and lo[0] <= point[0] < hi[0] and lo[1] <= point[1] < hi[1]
+        return point[1] >= hi[1] and lo[0] <= point[0] < hi[0]
+
+    def _create(self, coords, images, vnew, imol) -> None:
+        """AtomVecSphere::create_atom for each owned atom: radius 0.5 and density 1 unless
+        the template gives them, ID after the largest, groups all + the fix group."""
+        atoms = self.system.atoms
+        owned = [m for m in range(len(coords)) if self._owned(coords[m])]
+        if not owned:
+            return
+        rows = atoms.add(len(owned))
+        index = np.array(owned)
+        atoms.x[rows] = coords[index]
+        atoms.v[rows] = vnew
+        atoms.image[rows] = images[index]
+        atoms.id[rows] = self.maxtag_all + index + 1
+        atoms.mask[rows] = 1 | self.groupbit
+        if self.mode == ATOM:
+            atoms.type[rows] = self.ntype
+            atoms.radius[rows] = SPHERE_RADIUS
+            atoms.rmass[rows] = SPHERE_MASS
+            return
+        mol = self.templates[imol]
+        atoms.type[rows] = self.ntype + np.asarray(mol.type)[index]
+        mol.add_atoms(self.system, rows, index, self.maxtag_all, self.maxmol_all)
