@@ -87,8 +87,10 @@ def test_2d_requirements(tmp_path):
     _same_error(sideways + [f"{POUR} region slab"], tmp_path)
 
 
-def test_molecules_are_not_modelled():
-    assert "not modelled by pylmp" in pylmp_error(HEAD_3D + [f"{POUR} region slab mol m"])
+@pytest.mark.lammps
+def test_missing_molecule_template(tmp_path):
+    """(the molecule keywords' other errors: tests/insert/test_pour_clumps.py)"""
+    _same_error(HEAD_3D + [f"{POUR} region slab mol m"], tmp_path)
 
 
 @pytest.mark.lammps

@@ -13,7 +13,6 @@ import struct
 
 import numpy as np
 
-from ...domain import remap_coords
 from ...engine.jit import kernel
 from ...engine.random_park import RanPark
 from ...errors import LammpsError
@@ -27,13 +26,13 @@ from .insertion import (
     SPHERE_MASS,
     SPHERE_RADIUS,
     WARMUP_DRAWS,
-    axisangle_to_quat,
+    add_template_atoms,
     c_div,
     find_template,
-    matvec,
     minimum_image,
-    norm3,
-    quat_to_mat,
+    molecule_ids,
+    owned,
+    place_template,
 )
 
 MOLFRAC_EPSILON = 1.0e6   # LAMMPS's tolerance of the molfrac sum (sic: any sum passes)
@@ -435,10 +434,9 @@ class FixDeposit(Fix):
     def _find_maxid(self) -> None:
         atoms = self.system.atoms
         self.maxtag_all = atoms.max_id()
-        if self.mode == MOLECULE:
-            molecule = atoms.extra.get("molecule")
-            if molecule is not None:
-                self.maxmol_all = int(molecule[: atoms.n].max()) if atoms.n else 0
+        ids = molecule_ids(atoms)
+        if self.mode == MOLECULE and ids is not None:
+            self.maxmol_all = int(ids.max()) if atoms.n else 0
 
     def _trial_point(self) -> tuple[float, float, float]:
         """A point in the region: uniform in its bounding box, or gaussian about the centre,
@@ -531,7 +529,7 @@ class FixDeposit(Fix):
             self.warnflag = False
         if success:
             self.maxtag_all += len(coords)
-            if self.mode == MOLECULE and "molecule" in atoms.extra:
+            if self.mode == MOLECULE and molecule_ids(atoms) is not None:
                 mol = self.templates[imol]
                 self.maxmol_all += mol.nmolecules if mol.moleculeflag else 1
             self.ninserted += 1
@@ -541,63 +539,44 @@ class FixDeposit(Fix):
             self.next_reneighbor = 0
 
     def _place_molecule(self, coord):
-        """The template picked by molfrac, rotated about a random (or the orient) axis by a
-        random angle about coord, each atom remapped into a periodic box."""
+        """The template picked by molfrac, turned about a random (or the orient) axis by a
+        random angle around coord."""
         draw = self.random.uniform
         rng = draw()
         imol = 0
         while rng > self.molfrac[imol]:
             imol += 1
-        mol = self.templates[imol]
         if self.system.dimension == 3:
             if self.orientflag:
-                r = [self.rx, self.ry, self.rz]
+                axis = [self.rx, self.ry, self.rz]
             else:
-                r = [draw() - 0.5, draw() - 0.5, draw() - 0.5]
+                axis = [draw() - 0.5, draw() - 0.5, draw() - 0.5]
         else:
-            r = [0.0, 0.0, 1.0]
+            axis = [0.0, 0.0, 1.0]
         theta = draw() * MY_2PI
-        r = norm3(r)
-        quat = axisangle_to_quat(r, theta)
-        rotmat = quat_to_mat(quat)
-        coords = np.empty((mol.natoms, 3))
-        images = np.zeros((mol.natoms, 3), dtype=np.int32)
-        for i in range(mol.natoms):
-            point = matvec(rotmat, mol.dx[i])
-            coords[i] = (point[0] + coord[0], point[1] + coord[1], point[2] + coord[2])
-        remap_coords(coords, images, self.system.box)
+        coords, images, quat = place_template(self.templates[imol], coord, axis, theta,
+                                              self.system.box)
         return imol, coords, images, quat
 
-    def _owned(self, point) -> bool:
-        """One rank owns the box and the space above a non-periodic top (sub-box test)."""
-        box = self.system.box
-        lo, hi = box.lo, box.hi
-        inside = all(lo[d] <= point[d] < hi[d] for d in range(3))
-        if inside:
-            return True
-        if self.system.dimension == 3:
-            return point[2] >= hi[2] and lo[0] <= point[0] < hi[0] and lo[1] <= point[1] < hi[1]
-        return point[1] >= hi[1] and lo[0] <= point[0] < hi[0]
-
     def _create(self, coords, images, vnew, imol) -> None:
-        """AtomVecSphere::create_atom for each owned atom: radius 0.5 and density 1 unless
-        the template gives them, ID after the largest, groups all + the fix group."""
-        atoms = self.system.atoms
-        owned = [m for m in range(len(coords)) if self._owned(coords[m])]
-        if not owned:
+        """The atoms this rank owns, as AtomVecSphere::create_atom makes them (radius 0.5,
+        density 1) unless the template gives them; IDs after the largest; groups all + the
+        fix group."""
+        system = self.system
+        which = [m for m in range(len(coords)) if owned(system.box, system.dimension,
+                                                        coords[m])]
+        if not which:
             return
-        rows = atoms.add(len(owned))
-        index = np.array(owned)
-        atoms.x[rows] = coords[index]
+        if self.mode == MOLECULE:
+            add_template_atoms(system, self.templates[imol], which, coords, images, vnew,
+                               self.ntype, self.groupbit, self.maxtag_all, self.maxmol_all)
+            return
+        atoms = system.atoms
+        rows = atoms.add(1)
+        atoms.x[rows] = coords[0]
         atoms.v[rows] = vnew
-        atoms.image[rows] = images[index]
-        atoms.id[rows] = self.maxtag_all + index + 1
+        atoms.id[rows] = self.maxtag_all + 1
         atoms.mask[rows] = 1 | self.groupbit
-        if self.mode == ATOM:
-            atoms.type[rows] = self.ntype
-            atoms.radius[rows] = SPHERE_RADIUS
-            atoms.rmass[rows] = SPHERE_MASS
-            return
-        mol = self.templates[imol]
-        atoms.type[rows] = self.ntype + np.asarray(mol.type)[index]
-        mol.add_atoms(self.system, rows, index, self.maxtag_all, self.maxmol_all)
+        atoms.type[rows] = self.ntype
+        atoms.radius[rows] = SPHERE_RADIUS
+        atoms.rmass[rows] = SPHERE_MASS

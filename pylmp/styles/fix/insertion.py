@@ -6,6 +6,9 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
+from ...domain import remap_coords
 from ...engine.jit import kernel
 
 MY_2PI = 2.0 * math.pi
@@ -73,3 +76,65 @@ def find_template(system, name: str):
     """Atom::find_molecule: the template set of that ID (a list, one per molecule in the
     file), or None."""
     return getattr(system, "molecules", {}).get(name)
+
+
+def place_template(mol, center, axis, theta: float, box):
+    """A template's atoms turned by theta about axis (normalised here) around its geometric
+    centre put at center, then remapped into a periodic box: (coords (n, 3), images (n, 3),
+    the rotation's quaternion)."""
+    quat = axisangle_to_quat(norm3(axis), theta)
+    rotmat = quat_to_mat(quat)
+    coords = np.empty((mol.natoms, 3))
+    for i in range(mol.natoms):
+        p = matvec(rotmat, mol.dx[i])
+        coords[i] = (p[0] + center[0], p[1] + center[1], p[2] + center[2])
+    images = np.zeros((mol.natoms, 3), dtype=np.int32)
+    remap_coords(coords, images, box)
+    return coords, images, quat
+
+
+def owned(box, dimension: int, point) -> bool:
+    """The sub-box test of one rank owning the whole box, and the space above a non-periodic
+    top where inserted atoms may start."""
+    lo, hi = box.lo, box.hi
+    if all(lo[d] <= point[d] < hi[d] for d in range(3)):
+        return True
+    if dimension == 3:
+        return point[2] >= hi[2] and lo[0] <= point[0] < hi[0] and lo[1] <= point[1] < hi[1]
+    return point[1] >= hi[1] and lo[0] <= point[0] < hi[0]
+
+
+def molecule_ids(atoms):
+    """The atoms' molecule IDs (fix property/atom mol), or None where they have none."""
+    return getattr(atoms, "molecule", None)
+
+
+def add_template_atoms(system, mol, which, coords, images, velocity, ntype: int, groupbit: int,
+                       maxtag: int, maxmol: int) -> slice:
+    """Append atoms ``which`` of a placed template as AtomVecSphere::create_atom and
+    Atom::add_molecule_atom make them: type offset by ntype, ID maxtag + index + 1, molecule
+    maxmol + the template's molecule (or + 1), groups all + the fix group, the template's
+    radius (default 0.5) and mass (default density 1)."""
+    atoms = system.atoms
+    index = np.asarray(which, dtype=np.int64)
+    rows = atoms.add(len(index))
+    atoms.x[rows] = coords[index]
+    atoms.v[rows] = velocity
+    atoms.image[rows] = images[index]
+    atoms.id[rows] = maxtag + index + 1
+    atoms.mask[rows] = 1 | groupbit
+    atoms.type[rows] = ntype + np.asarray(mol.type)[index]
+    radius = np.asarray(mol.radius)[index] if mol.radiusflag else np.full(len(index),
+                                                                         SPHERE_RADIUS)
+    atoms.radius[rows] = radius
+    if mol.rmassflag:
+        atoms.rmass[rows] = np.asarray(mol.rmass)[index]
+    else:
+        atoms.rmass[rows] = 4.0 * MY_PI / 3.0 * radius * radius * radius
+    ids = molecule_ids(atoms)
+    if ids is not None:
+        if mol.moleculeflag:
+            ids[rows] = maxmol + np.asarray(mol.molecule)[index]
+        else:
+            ids[rows] = maxmol + 1
+    return rows

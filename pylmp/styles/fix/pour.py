@@ -1,9 +1,13 @@
-"""fix pour: pour granular particles into a region under gravity (src/GRANULAR/fix_pour.cpp).
+"""fix pour: pour granular particles, or clumps from a molecule template, into a region under
+gravity (src/GRANULAR/fix_pour.cpp).
 
 The insertion schedule, the random draws and their order, the overlap tests and the atom IDs
 follow LAMMPS (22 Jul 2025, one MPI rank), so a seed inserts the same grains at the same
-places with the same velocities as LAMMPS does. The per-attempt overlap test is a numba kernel;
-the random numbers come from RanPark, drawn in LAMMPS's order.
+places with the same velocities as LAMMPS does. A molecule (``mol``) is placed by its
+geometric centre, turned by a random rotation (MathExtra's quaternion arithmetic), remapped into
+a periodic box, and tested for overlap sphere by sphere; ``rigid`` hands each one to fix
+rigid/small as a new body. The per-attempt overlap test is a numba kernel; the random numbers
+come from RanPark, drawn in LAMMPS's order.
 """
 
 from __future__ import annotations
@@ -21,8 +25,16 @@ from ...hooks import PRE_EXCHANGE
 from ...numeric import inumeric
 from ...registry import style
 from ..base import Fix
+from .insertion import (
+    MY_2PI,
+    add_template_atoms,
+    find_template,
+    molecule_ids,
+    owned,
+    place_template,
+)
 
-EPSILON = 0.001         # tolerance of the gravity direction check (fix_pour.cpp)
+EPSILON = 0.001         # tolerance of the gravity direction check and the molfrac sum
 POLY_SUM_SMALL = 1.0e-10  # tolerance of the diam poly fractions summing to 1
 MY_PI = math.pi
 WARMUP_DRAWS = 30         # LAMMPS discards this many draws of a new generator before using it
@@ -68,6 +80,17 @@ def _overlaps(cx, cy, cz, crad, xnear, nnear, prd, periodic):
         rsq = delx * delx + dely * dely + delz * delz
         radsum = crad + xnear[i, 3]
         if rsq <= radsum * radsum:
+            return True
+    return False
+
+
+@kernel
+def _clump_overlaps(coords, xnear, nnear, prd, periodic):
+    """True if any sphere of the candidate clump (x, y, z, radius rows) touches any of the
+    first nnear spheres of xnear."""
+    for m in range(coords.shape[0]):
+        if _overlaps(coords[m, 0], coords[m, 1], coords[m, 2], coords[m, 3], xnear, nnear,
+                     prd, periodic):
             return True
     return False
 
@@ -152,13 +175,28 @@ class FixPour(Fix):
             raise LammpsError("Illegal fix pour command")
         self._options(args[3:])
 
-        if self.ntype <= 0 or self.ntype > system.atoms.ntypes:
+        if not self.templates and (self.ntype <= 0 or self.ntype > system.atoms.ntypes):
             raise LammpsError("Invalid atom type in fix pour command")
         self._insertion_volume()
-        if self.rigid:
+        for mol in self.templates:
+            if not mol.xflag:
+                raise LammpsError("Fix pour molecule must have coordinates")
+            if not mol.typeflag:
+                raise LammpsError("Fix pour molecule must have atom types")
+            if self.ntype + mol.ntypes <= 0 or self.ntype + mol.ntypes > system.atoms.ntypes:
+                raise LammpsError("Invalid atom type in fix pour mol command")
+            mol.check_attributes()
+            # fix pour places a molecule by its geometric centre
+            mol.compute_center()
+        if self.rigid_id is not None and not self.templates:
             raise LammpsError("Cannot use fix pour rigid and not molecule")
-        if self.shake:
+        if self.shake_id is not None and not self.templates:
             raise LammpsError("Cannot use fix pour shake and not molecule")
+        if self.rigid_id is not None and self.shake_id is not None:
+            raise LammpsError("Cannot use fix pour rigid and shake")
+        self.natom_max = max((mol.natoms for mol in self.templates), default=1)
+        self.molradius_max = max((mol.molradius for mol in self.templates), default=0.0)
+        self.fixrigid = None
 
         self.random = RanPark(self.seed)
         for _ in range(WARMUP_DRAWS):
@@ -167,6 +205,7 @@ class FixPour(Fix):
         self.ninserted = 0
         self.first_init = True
         self.maxtag_all = 0
+        self.maxmol_all = 0
 
     # -- the command line ---------------------------------------------------------------------
     def _options(self, args: list[str]) -> None:
@@ -182,10 +221,12 @@ class FixPour(Fix):
         self.maxattempt = 50
         self.rate = 0.0
         self.vxlo = self.vxhi = self.vylo = self.vyhi = self.vy = self.vz = 0.0
-        self.rigid = self.shake = False
+        self.templates = []
+        self.molfrac: list[float] = []
+        self.rigid_id = self.shake_id = None
         options(Words(args, "fix pour"),
-                {"region": self._read_region, "mol": self._molecule_keyword("mol"),
-                 "molfrac": self._molecule_keyword("molfrac"),
+                {"region": self._read_region, "mol": self._read_mol,
+                 "molfrac": self._read_molfrac,
                  "rigid": self._molecule_fix("rigid"), "shake": self._molecule_fix("shake"),
                  "id": self._read_id, "ignore": self._read_ignore, "diam": self._read_diam,
                  "dens": self._read_dens, "vol": self._read_vol, "rate": self._read_rate,
@@ -199,19 +240,36 @@ class FixPour(Fix):
             raise LammpsError(f"Fix pour region {name} does not exist")
         self.region = region
 
-    @staticmethod
-    def _molecule_keyword(key: str):
-        def read(words: Words) -> None:
-            raise LammpsError(
-                f"Fix pour keyword {key} exists in LAMMPS but is not modelled by pylmp "
-                "(molecule templates are not supported)")
-        return read
+    def _read_mol(self, words: Words) -> None:
+        templates = find_template(self.system, words.word("pour mol"))
+        if templates is None:
+            raise LammpsError("Molecule template ID for fix pour does not exist")
+        self.templates = templates
+        nmol = len(templates)
+        # equal odds for each molecule of the template, the last cumulative value exactly 1
+        self.molfrac = [0.0] * nmol
+        self.molfrac[0] = 1.0 / nmol
+        for i in range(1, nmol - 1):
+            self.molfrac[i] = self.molfrac[i - 1] + 1.0 / nmol
+        self.molfrac[nmol - 1] = 1.0
+
+    def _read_molfrac(self, words: Words) -> None:
+        if not self.templates:
+            raise LammpsError("Illegal fix pour command, must specify mol keyword before molfrac")
+        nmol = len(self.templates)
+        values = words.floats(nmol, "pour molfrac")
+        self.molfrac[0] = values[0]
+        for i in range(1, nmol):
+            self.molfrac[i] = self.molfrac[i - 1] + values[i]
+        total = self.molfrac[nmol - 1]
+        if total < 1.0 - EPSILON or total > 1.0 + EPSILON:
+            raise LammpsError(f"Illegal fix pour command molfrac: {_fmt(total)}")
+        self.molfrac[nmol - 1] = 1.0
 
     def _molecule_fix(self, key: str):
-        """rigid or shake with its fix ID: refused later, as there is no molecule template."""
+        """rigid or shake with its fix ID, looked up at init."""
         def read(words: Words) -> None:
-            words.word(f"pour {key}")
-            setattr(self, key, True)
+            setattr(self, f"{key}_id", words.word(f"pour {key}"))
         return read
 
     def _read_id(self, words: Words) -> None:
@@ -344,6 +402,19 @@ class FixPour(Fix):
             raise LammpsError("Gravity must point in -y to use with fix pour in 2d")
         if -gravity.magnitude != self.grav:
             raise LammpsError("Gravity changed since fix pour was created")
+        self.fixrigid = None
+        if self.rigid_id is not None:
+            self.fixrigid = system.find_fix(self.rigid_id)
+            if self.fixrigid is None:
+                raise LammpsError(f"Fix pour rigid fix {self.rigid_id} does not exist")
+            if getattr(self.fixrigid, "templates", None) is not self.templates:
+                raise LammpsError("Fix pour and fix rigid/small not using same molecule "
+                                  "template ID")
+        if self.shake_id is not None:
+            if system.find_fix(self.shake_id) is None:
+                raise LammpsError(f"Fix pour shake fix {self.shake_id} does not exist")
+            raise LammpsError("Fix pour shake exists in LAMMPS but is not modelled by pylmp "
+                              "(pylmp has no fix shake)")
 
     def _schedule(self) -> None:
         """First init: the insertion period (the fall time through the region), the number per
@@ -353,7 +424,7 @@ class FixPour(Fix):
         self.grav = -self._gravity().magnitude
         grav = self.grav
         if self.idnext:
-            self.maxtag_all = system.atoms.max_id()
+            self._find_maxid()
         # the time to fall from the region top to its (moving) bottom
         if system.dimension == 3:
             v_relative = self.vz - self.rate
@@ -373,7 +444,10 @@ class FixPour(Fix):
                 volume = (self.xhi - self.xlo) * dy * (self.zhi - self.zlo)
             else:
                 volume = MY_PI * self.rc * self.rc * (self.zhi - self.zlo)
-            if self.dstyle == DIAM_POLY:
+            if self.templates:
+                r = self.molradius_max
+                volume_one = 4.0 / 3.0 * MY_PI * r * r * r
+            elif self.dstyle == DIAM_POLY:
                 volume_one = 0.0
                 for r, frac in zip(self.radius_poly, self.frac_poly):
                     volume_one += (4.0 / 3.0 * MY_PI * r * r * r) * frac
@@ -382,7 +456,10 @@ class FixPour(Fix):
                 volume_one = 4.0 / 3.0 * MY_PI * r * r * r
         else:
             volume = (self.xhi - self.xlo) * (self.yhi - self.ylo)
-            if self.dstyle == DIAM_POLY:
+            if self.templates:
+                r = self.molradius_max
+                volume_one = MY_PI * r * r
+            elif self.dstyle == DIAM_POLY:
                 volume_one = 0.0
                 for r, frac in zip(self.radius_poly, self.frac_poly):
                     volume_one += (MY_PI * r * r) * frac
@@ -409,7 +486,18 @@ class FixPour(Fix):
             raise LammpsError("Cannot change timestep with fix pour")
 
     def max_insert_radius(self, itype: int) -> float:
-        return self.radius_max if itype == self.ntype else 0.0
+        """FixPour::extract("radius"): the largest radius of type-itype atoms to come (0.5
+        where a template gives no diameters)."""
+        if not self.templates:
+            return self.radius_max if itype == self.ntype else 0.0
+        radius = 0.0
+        for mol in self.templates:
+            if itype > self.ntype + mol.ntypes:
+                continue
+            for m in range(mol.natoms):
+                if mol.type[m] + self.ntype == itype:
+                    radius = max(radius, float(mol.radius[m]) if mol.radiusflag else 0.5)
+        return radius
 
     def compute_scalar(self) -> float:
         return float(self.ninserted)
@@ -455,9 +543,10 @@ class FixPour(Fix):
         return x, h, 0.0
 
     def insert(self) -> None:
-        """FixPour::pre_exchange on one rank: up to nper grains, each at a random height drawn
-        to spread insertion uniformly in time, retried at that height until it overlaps
-        neither an existing nearby atom nor a grain inserted before it."""
+        """FixPour::pre_exchange on one rank: up to nper grains (or clumps), each at a random
+        height drawn to spread insertion uniformly in time, retried at that height until it
+        (each of its spheres) overlaps neither an existing nearby atom nor one inserted before
+        it."""
         system = self.system
         atoms = system.atoms
         box = system.box
@@ -465,7 +554,7 @@ class FixPour(Fix):
         dt = system.dt
         uniform = self.random.uniform
         if not self.idnext:
-            self.maxtag_all = atoms.max_id()
+            self._find_maxid()
 
         nnew = self.nper
         if self.ninserted + nnew > self.ninsert:
@@ -482,11 +571,12 @@ class FixPour(Fix):
         boxhi = box.hi.copy()
         prd = boxhi - boxlo
         periodic = np.array(box.periodic, dtype=np.bool_)
-        near = _near_mask(atoms.x, atoms.radius, self.radius_max, dimension, self.cylinder,
+        reach = self.molradius_max if self.templates else self.radius_max
+        near = _near_mask(atoms.x, atoms.radius, reach, dimension, self.cylinder,
                           self.xlo, self.xhi, self.ylo, self.yhi, self.xc, self.yc, self.rc,
                           lo_current, hi_current, boxlo, boxhi, prd, periodic)
         nprevious = int(near.sum())
-        xnear = np.empty((nprevious + max(nnew, 0), 4))
+        xnear = np.empty((nprevious + max(nnew, 0) * self.natom_max, 4))
         xnear[:nprevious, :3] = atoms.x[near]
         xnear[:nprevious, 3] = atoms.radius[near]
         nnear = nprevious
@@ -495,23 +585,34 @@ class FixPour(Fix):
         nsuccess = 0
         attempt = 0
         maxiter = nnew * self.maxattempt
-        maxtag = self.maxtag_all
+        natom = 1
         while nsuccess < nnew:
             rn = uniform()
             h = hi_current - rn * rn * (hi_current - lo_current)
-            radtmp = self._radius_sample()
+            if not self.templates:
+                radtmp = self._radius_sample()
             success = False
             while attempt < maxiter:
                 attempt += 1
                 cx, cy, cz = self._xyz_random(h)
-                if not _overlaps(cx, cy, cz, radtmp, xnear, nnear, prd, periodic):
+                if not self.templates:
+                    if not _overlaps(cx, cy, cz, radtmp, xnear, nnear, prd, periodic):
+                        success = True
+                        break
+                    continue
+                imol, spheres, images, quat = self._place_molecule((cx, cy, cz))
+                natom = len(spheres)
+                if not _clump_overlaps(spheres, xnear, nnear, prd, periodic):
                     success = True
                     break
             if not success:
                 break
             nsuccess += 1
-            xnear[nnear] = (cx, cy, cz, radtmp)
-            nnear += 1
+            if self.templates:
+                xnear[nnear:nnear + natom] = spheres
+            else:
+                xnear[nnear] = (cx, cy, cz, radtmp)
+            nnear += natom
             # the velocity a grain would have after falling from the region top to here
             if dimension == 3:
                 vx = self.vxlo + uniform() * (self.vxhi - self.vxlo)
@@ -521,24 +622,66 @@ class FixPour(Fix):
                 vx = self.vxlo + uniform() * (self.vxhi - self.vxlo)
                 vy = -math.sqrt(self.vy * self.vy + 2.0 * self.grav * (cy - hi_current))
                 vz = 0.0
+            if self.templates:
+                self._add_molecule(imol, spheres, images, (vx, vy, vz), (cx, cy, cz), quat)
+                continue
             denstmp = self.density_lo + uniform() * (self.density_hi - self.density_lo)
-            coord = (cx, cy, cz)
-            inside = all(boxlo[d] <= coord[d] < boxhi[d] for d in range(3))
-            # one rank owns the whole box, including the space above a non-periodic top
-            above = (dimension == 3 and cz >= boxhi[2] and boxlo[0] <= cx < boxhi[0]
-                     and boxlo[1] <= cy < boxhi[1]) or (
-                dimension == 2 and cy >= boxhi[1] and boxlo[0] <= cx < boxhi[0])
-            if inside or above:
-                created.append((cx, cy, cz, radtmp, vx, vy, vz, denstmp, maxtag + 1))
-            maxtag += 1
+            if owned(box, dimension, (cx, cy, cz)):
+                created.append((cx, cy, cz, radtmp, vx, vy, vz, denstmp, self.maxtag_all + 1))
+            self.maxtag_all += 1
 
         ninserted_atoms = nnear - nprevious
-        self.ninserted += ninserted_atoms
-        self.maxtag_all = maxtag
-        if ninserted_atoms < nnew:
+        # LAMMPS counts molecules by the size of the last one tried
+        ninserted_mols = ninserted_atoms // natom
+        self.ninserted += ninserted_mols
+        if ninserted_mols < nnew:
             self.lmp.out.warning("Fewer insertions than requested")
         if created:
             self._create(created)
+
+    def _find_maxid(self) -> None:
+        atoms = self.system.atoms
+        self.maxtag_all = atoms.max_id()
+        ids = molecule_ids(atoms)
+        if self.templates and ids is not None:
+            self.maxmol_all = int(ids.max()) if atoms.n else 0
+
+    def _place_molecule(self, center):
+        """The template molfrac picks, turned by a random rotation around its centre put at
+        center: (index, spheres (n, 4) of x, y, z, radius, images, quaternion)."""
+        draw = self.random.uniform
+        rng = draw()
+        imol = 0
+        while rng > self.molfrac[imol]:
+            imol += 1
+        mol = self.templates[imol]
+        if self.system.dimension == 3:
+            axis = [draw() - 0.5, draw() - 0.5, draw() - 0.5]
+        else:
+            axis = [0.0, 0.0, 1.0]
+        theta = draw() * MY_2PI
+        coords, images, quat = place_template(mol, center, axis, theta, self.system.box)
+        spheres = np.empty((mol.natoms, 4))
+        spheres[:, :3] = coords
+        spheres[:, 3] = np.asarray(mol.radius) if mol.radiusflag else 0.5
+        return imol, spheres, images, quat
+
+    def _add_molecule(self, imol, spheres, images, velocity, center, quat) -> None:
+        """The clump's atoms this rank owns, then the new body for fix rigid/small (placed by
+        its geometric centre, not its centre of mass)."""
+        system = self.system
+        mol = self.templates[imol]
+        which = [m for m in range(mol.natoms) if owned(system.box, system.dimension,
+                                                       spheres[m])]
+        first = system.atoms.n
+        if which:
+            add_template_atoms(system, mol, which, spheres[:, :3], images, velocity,
+                               self.ntype, self.groupbit, self.maxtag_all, self.maxmol_all)
+        if self.fixrigid is not None:
+            self.fixrigid.set_molecule(first, self.maxtag_all, imol, center, velocity, quat)
+        self.maxtag_all += mol.natoms
+        if molecule_ids(system.atoms) is not None:
+            self.maxmol_all += mol.nmolecules if mol.moleculeflag else 1
 
     def _create(self, created: list) -> None:
         """Append the new atoms: type, groups all + fix group, zero image, LAMMPS's mass."""
