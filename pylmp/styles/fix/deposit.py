@@ -33,6 +33,7 @@ from .insertion import (
     molecule_ids,
     owned,
     place_template,
+    same_templates,
 )
 
 MOLFRAC_EPSILON = 1.0e6   # LAMMPS's tolerance of the molfrac sum (sic: any sum passes)
@@ -368,7 +369,7 @@ class FixDeposit(Fix):
             self.fixrigid = system.find_fix(self.rigid_id)
             if self.fixrigid is None:
                 raise LammpsError(f"Fix deposit rigid fix ID {self.rigid_id} does not exist")
-            if getattr(self.fixrigid, "templates", None) is not self.templates:
+            if not same_templates(getattr(self.fixrigid, "onemols", None), self.templates):
                 raise LammpsError("Fix deposit and rigid fix are not using the same molecule "
                                   "template ID")
         if self.shake_id is not None:

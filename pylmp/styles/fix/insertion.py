@@ -78,6 +78,12 @@ def find_template(system, name: str):
     return getattr(system, "molecules", {}).get(name)
 
 
+def same_templates(a, b) -> bool:
+    """Two fixes use the same molecule template ID (LAMMPS compares the pointers to the
+    first molecule of the set)."""
+    return bool(a) and bool(b) and len(a) == len(b) and all(x is y for x, y in zip(a, b))
+
+
 def place_template(mol, center, axis, theta: float, box):
     """A template's atoms turned by theta about axis (normalised here) around its geometric
     centre put at center, then remapped into a periodic box: (coords (n, 3), images (n, 3),

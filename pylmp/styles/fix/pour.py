@@ -32,6 +32,7 @@ from .insertion import (
     molecule_ids,
     owned,
     place_template,
+    same_templates,
 )
 
 EPSILON = 0.001         # tolerance of the gravity direction check and the molfrac sum
@@ -407,7 +408,7 @@ class FixPour(Fix):
             self.fixrigid = system.find_fix(self.rigid_id)
             if self.fixrigid is None:
                 raise LammpsError(f"Fix pour rigid fix {self.rigid_id} does not exist")
-            if getattr(self.fixrigid, "templates", None) is not self.templates:
+            if not same_templates(getattr(self.fixrigid, "onemols", None), self.templates):
                 raise LammpsError("Fix pour and fix rigid/small not using same molecule "
                                   "template ID")
         if self.shake_id is not None:
