@@ -102,11 +102,29 @@ ATOM_COLUMNS = {
 }
 
 
+# Optional per-atom properties of LAMMPS's Atom that atom_style sphere lacks and fix
+# property/atom (or a hybrid atom style) adds: name -> dtype. They live in ``Atoms.extra``
+# under these names, so they follow the atoms through sorting, insertion and deletion.
+OPTIONAL_COLUMNS = {
+    "molecule": np.int64,      # tagint molecule ID, 0 = none
+    "q": np.float64,
+    "temperature": np.float64,
+    "heatflow": np.float64,
+}
+CUSTOM_PREFIX = "custom:"      # Atoms.extra key of custom vector/array NAME
+
+
 class Atoms:
     """atom_style sphere as structure-of-arrays numpy columns with room to grow.
 
     ``atoms.x`` etc. are views of the first ``n`` rows; they are invalidated by ``grow``,
-    ``add`` and ``keep``, so kernels take them fresh each step."""
+    ``add`` and ``keep``, so kernels take them fresh each step.
+
+    Optional columns (OPTIONAL_COLUMNS: ``molecule``, ``q``, ...) exist once an owner
+    calls ``add_optional``; ``atoms.molecule`` is then the int64 view of the first ``n``
+    rows, else None. Custom properties (LAMMPS's i_/d_/i2_/d2_ names) are registered in
+    ``atoms.custom`` (name -> (is_double, cols), cols 0 for a vector) and read through
+    ``custom_column(name)``."""
 
     def __init__(self, capacity: int = 1024):
         self.n = 0
@@ -115,6 +133,7 @@ class Atoms:
         self._data: dict[str, np.ndarray] = {}
         self.extra: dict[str, np.ndarray] = {}  # fix-owned per-atom columns (grown in step)
         self.extra_count = 0   # columns named so far (extra_name)
+        self.custom: dict[str, tuple[bool, int]] = {}
         self.reserve(capacity)
         self.next_id_hint = 1
         # Atom::sort settings (atom_modify sort Nfreq binsize) and the next step to sort on
@@ -180,6 +199,39 @@ class Atoms:
 
     def column(self, name: str) -> np.ndarray:
         return self._data[name][: self.n]
+
+    def has(self, name: str) -> bool:
+        """Whether optional column ``name`` (OPTIONAL_COLUMNS) exists."""
+        return name in self.extra
+
+    def add_optional(self, name: str) -> np.ndarray:
+        return self.add_extra(name, OPTIONAL_COLUMNS[name])
+
+    def remove_optional(self, name: str) -> None:
+        self.extra.pop(name, None)
+
+    @property
+    def molecule(self) -> np.ndarray | None:
+        """The molecule IDs (int64) of the owned atoms, None without a molecule attribute."""
+        column = self.extra.get("molecule")
+        return None if column is None else column[: self.n]
+
+    def optional(self, name: str) -> np.ndarray | None:
+        column = self.extra.get(name)
+        return None if column is None else column[: self.n]
+
+    def add_custom(self, name: str, is_double: bool, cols: int = 0) -> np.ndarray:
+        """A custom per-atom vector (cols 0) or array: int32 (i_) or float64 (d_)."""
+        self.custom[name] = (is_double, cols)
+        return self.add_extra(CUSTOM_PREFIX + name, np.float64 if is_double else np.int32,
+                              cols)
+
+    def remove_custom(self, name: str) -> None:
+        self.custom.pop(name, None)
+        self.extra.pop(CUSTOM_PREFIX + name, None)
+
+    def custom_column(self, name: str) -> np.ndarray:
+        return self.extra[CUSTOM_PREFIX + name][: self.n]
 
     def max_id(self) -> int:
         return int(self._data["id"][: self.n].max()) if self.n else 0

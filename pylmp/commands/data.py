@@ -95,8 +95,6 @@ def _unknown_read_data_keyword(key: str) -> LammpsError:
             return LammpsError(f"No {plural} allowed with atom style sphere")
     if key == "extra/special/per/atom":
         return LammpsError("No bonded interactions allowed with atom style sphere")
-    if key == "fix":
-        return LammpsError(f"Read_data keyword {key} exists in LAMMPS but is not modelled by pylmp")
     return LammpsError(f"Unknown read_data keyword {key}")
 
 
@@ -116,6 +114,18 @@ def read_data(lmp, args: list[str]) -> None:
     start = time.perf_counter()
     settings = {"coeffs": True, "group_bit": 0, "extra_types": 0, "add": None,
                 "id_offset": 0, "toffset": None, "shift": None}
+    fix_sections: dict[str, object] = {}   # section name -> the fix that reads it
+
+    def read_fix(words: Words) -> None:
+        words.need(3, "read_data fix")
+        fix_id, _header_string, section = words.take(3)
+        target = system.find_fix(fix_id)
+        if target is None:
+            raise LammpsError(f"Fix ID {fix_id} for read_data does not exist")
+        if not hasattr(target, "read_data_section"):
+            raise LammpsError(f"Read_data fix {fix_id} of style {target.style_name} exists "
+                              "in LAMMPS but is not modelled by pylmp")
+        fix_sections[section] = target
 
     def read_nocoeff(words: Words) -> None:
         settings["coeffs"] = False
@@ -156,7 +166,7 @@ def read_data(lmp, args: list[str]) -> None:
 
     options(Words(args, "read_data", pos=1),
             {"nocoeff": read_nocoeff, "group": read_group, "extra/atom/types": read_extra_types,
-             "add": read_add, "offset": read_offset, "shift": read_shift},
+             "add": read_add, "offset": read_offset, "shift": read_shift, "fix": read_fix},
             _unknown_read_data_keyword)
     coeffs, group_bit, extra_types = (
         settings["coeffs"], settings["group_bit"], settings["extra_types"])
@@ -205,6 +215,9 @@ def read_data(lmp, args: list[str]) -> None:
                 raise LammpsError("Must read Atoms before Velocities")
             lmp.out.message("  reading velocities ...")
             _velocities(lmp, reader.take(natoms), natoms, id_offset)
+        elif section in fix_sections:
+            # FixPropertyAtom::read_data_skip_lines: one line per atom of this file
+            fix_sections[section].read_data_section(section, reader.take(natoms), id_offset)
         elif section == "Masses":
             raise LammpsError("Cannot set mass for atom style sphere")
         elif section in ("Pair Coeffs", "PairIJ Coeffs"):
@@ -555,9 +568,13 @@ def write_data(lmp, args: list[str]) -> None:
     if not args:
         raise missing("write_data")
     noinit = False
+    fixes = True
     for key in args[1:]:
-        if key in ("nocoeff", "nofix", "nolabelmap"):
-            continue   # sphere data files carry no coefficients, fix sections or labels
+        if key == "nofix":
+            fixes = False
+            continue
+        if key in ("nocoeff", "nolabelmap"):
+            continue   # sphere data files carry no coefficients or labels
         if key == "noinit":
             noinit = True
             continue
@@ -569,7 +586,7 @@ def write_data(lmp, args: list[str]) -> None:
     if not noinit:
         lmp.out.message("System init for write_data ...")
         prepare_for_output(lmp)
-    write_atomic(path, data_file_text(system).encode(), "data file")
+    write_atomic(path, data_file_text(system, fixes).encode(), "data file")
 
 
 def prepare_for_output(lmp, what: str = "data") -> None:
@@ -588,7 +605,10 @@ def prepare_for_output(lmp, what: str = "data") -> None:
         raise LammpsError(f"Atom count is inconsistent, cannot write {what} file")
 
 
-def data_file_text(system) -> str:
+def data_file_text(system, fixes: bool = True) -> str:
+    """The data file write_data writes; ``fixes``: with the sections of fixes that write one
+    (fix property/atom, unless its writedata is no), after Velocities as LAMMPS orders
+    them."""
     atoms = system.atoms
     box = system.box
     out = [f"LAMMPS data file via write_data, version {LAMMPS_VERSION}, "
@@ -611,6 +631,12 @@ def data_file_text(system) -> str:
                 _table("%d %r %r %r %r %r %r",
                        [atoms.id, atoms.v[:, 0], atoms.v[:, 1], atoms.v[:, 2],
                         atoms.omega[:, 0], atoms.omega[:, 1], atoms.omega[:, 2]])]
+    if fixes:
+        for fix in system.fixes:
+            if getattr(fix, "write_data", False) and hasattr(fix, "data_section_text"):
+                out += ["", fix.data_section_keyword(), ""]
+                if atoms.n:
+                    out.append(fix.data_section_text())
     return "\n".join(out) + "\n"
 
 

@@ -12,6 +12,8 @@ from ..registry import command, lookup_style, strip_suffix
 from ..restart import fixstate
 
 _FIX_ID = re.compile(r"^[A-Za-z0-9_]+$")
+# fix styles LAMMPS lets a deck define before the box exists (Modify::add_fix's exceptions)
+_BEFORE_BOX = ("property/atom",)
 
 
 @command("fix")
@@ -22,7 +24,7 @@ def fix(lmp, args: list[str]) -> None:
         raise missing("fix")
     fix_id, group, style_name = args[0], args[1], args[2]
     system = lmp.system
-    if not system.box.defined:
+    if not system.box.defined and strip_suffix(style_name) not in _BEFORE_BOX:
         raise LammpsError(f"Fix {style_name} command before simulation box is defined")
     if system.groups.find(group) < 0:
         raise LammpsError(f"Could not find fix group ID {group}")

@@ -92,9 +92,9 @@ def _members(lmp, args: list[str]):
     if style in ("type", "id", "molecule"):
         if len(args) < 3:
             raise missing(f"group {style}")
-        if style == "molecule":
+        if style == "molecule" and atoms.molecule is None:
             raise LammpsError("Group molecule command requires atom attribute molecule")
-        values = atoms.type if style == "type" else atoms.id
+        values = {"type": atoms.type, "id": atoms.id, "molecule": atoms.molecule}[style]
         if len(args) > 3 and args[2] in COMPARISONS:
             return _compare(values, args)
         chosen = np.zeros(atoms.n, dtype=bool)
@@ -114,7 +114,12 @@ def _members(lmp, args: list[str]):
         if len(args) != 3:
             raise LammpsError("Illegal group include command")
         if args[2] == "molecule":
-            raise LammpsError("Group include molecule command requires atom attribute molecule")
+            if atoms.molecule is None:
+                raise LammpsError(
+                    "Group include molecule command requires atom attribute molecule")
+            # Group::add_molecules: every atom whose molecule has a member in the group
+            inside = (atoms.mask & mask_bit(groups.bit(args[0]))) != 0
+            return np.isin(atoms.molecule, np.unique(atoms.molecule[inside]))
         raise LammpsError(f"Unknown group include keyword {args[2]}")
     if style in ("subtract", "union", "intersect"):
         minimum = 3 if style == "union" else 4

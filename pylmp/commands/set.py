@@ -4,12 +4,13 @@ or region, for the attributes atom_style sphere has (LAMMPS's Set command)."""
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
-from ..arguments import Words, missing, options
+from ..arguments import Words, missing, options_or
 from ..engine import random_streams
 from ..errors import LammpsError
 from ..formatting import fmt
@@ -22,8 +23,8 @@ FOUR_THIRDS_PI = 4.0 * math.pi / 3.0
 
 # keywords LAMMPS's set knows that need per-atom data atom_style sphere does not have
 NOT_IN_SPHERE = frozenset("""
-angmom bond angle dihedral improper cc charge dipole dipole/random dpd/theta edpd/cv edpd/temp
-epsilon length mol quat quat/random radius/electron shape smd/contact/radius smd/mass/density
+angmom bond angle dihedral improper cc dipole dipole/random dpd/theta edpd/cv edpd/temp
+epsilon length quat quat/random radius/electron shape smd/contact/radius smd/mass/density
 sph/cv sph/e sph/rho spin/atom spin spin/atom/random spin/random spin/electron theta
 theta/random tri volume
 """.split())
@@ -50,8 +51,14 @@ def set_command(lmp, args: list[str]) -> None:
     def keyword(key: str, read: Reader):
         return lambda words: actions.append(Action(key, read(lmp, words, key)))
 
-    options(Words(args, "set", pos=2),
-            {key: keyword(key, read) for key, read in _READERS.items()}, _unknown_keyword)
+    def other(words: Words) -> None:
+        key = words.word()
+        if not re.match(r"^[id]2?_", key):
+            raise _unknown_keyword(key)
+        keyword(key, _custom)(words)
+
+    options_or(Words(args, "set", pos=2),
+               {key: keyword(key, read) for key, read in _READERS.items()}, other)
     lmp.out.message("Setting atom values ...")
     rows = np.flatnonzero(select())      # chosen once, before any action changes atoms
     counts = [action.apply(rows) for action in actions]
@@ -67,7 +74,10 @@ def _selector(lmp, style: str, ident: str) -> Callable[[], np.ndarray]:
         lo, hi = bounds(ident, 1, MAXTAGINT)
         return lambda: (atoms.id >= lo) & (atoms.id <= hi)
     if style == "mol":
-        raise LammpsError("Cannot use set mol with no molecule IDs defined")
+        if atoms.molecule is None:
+            raise LammpsError("Cannot use set mol with no molecule IDs defined")
+        lo, hi = bounds(ident, 1, MAXTAGINT)
+        return lambda: (atoms.molecule >= lo) & (atoms.molecule <= hi)
     if style == "type":
         lo, hi = bounds(ident, 1, atoms.ntypes)
         return lambda: (atoms.type >= lo) & (atoms.type <= hi)
@@ -268,11 +278,86 @@ def _image(lmp, words: Words, key: str) -> Apply:
     return apply_image
 
 
+def _optional(column: str, check=None):
+    """A keyword setting an optional column (set mol, charge, temperature), which exists
+    only once fix property/atom adds it."""
+    def read(lmp, words: Words, key: str) -> Apply:
+        atoms = lmp.system.atoms
+        if not atoms.has(column):
+            if key == "temperature":
+                raise LammpsError("Cannot set this attribute for this atom style")
+            raise LammpsError(f"Cannot set attribute {key} for atom style "
+                              f"{lmp.system.atom_style}")
+        word = words.word(f"set {key}")
+        value = _value(lmp, word) if word.startswith("v_") else (
+            inumeric(word) if column == "molecule" else numeric(word))
+        if check is not None and _constant(value) and check[0](np.atleast_1d(value)).any():
+            raise LammpsError(check[1](value))
+
+        def apply(rows):
+            v = _at(value, rows) if check is None else _check(value, rows, *check)
+            target = atoms.optional(column)
+            target[rows] = v.astype(np.int64) if column == "molecule" and \
+                isinstance(v, np.ndarray) else v
+        return apply
+    return read
+
+
+def _custom(lmp, words: Words, key: str) -> Apply:
+    """i_name, d_name, i2_name[k], d2_name[k] (Set::process_custom)."""
+    atoms = lmp.system.atoms
+    integer = key[0] == "i"
+    array = key[1] == "2"
+    rest = key[3:] if array else key[2:]
+    index = 0
+    name = rest
+    if rest.endswith("]") and "[" in rest:
+        name, _, inner = rest[:-1].partition("[")
+        index = inumeric(inner)
+    words.need(1, "set")
+    if name not in atoms.custom:
+        raise LammpsError(f"Set keyword or custom property {name} does not exist")
+    is_double, cols = atoms.custom[name]
+    kind = "integer" if integer else "double"
+    if integer and is_double:
+        raise LammpsError(f"Set command custom property {name} is not integer")
+    if not integer and not is_double:
+        raise LammpsError(f"Custom property {name} is not floating-point")
+    word = words.word()
+    value = _value(lmp, word) if word.startswith("v_") else (
+        inumeric(word) if integer else numeric(word))
+    if index == 0:
+        if cols > 0:
+            raise LammpsError(f"Set command custom {kind} property {name} is not a vector")
+    else:
+        if cols == 0:
+            raise LammpsError(f"Set command custom {kind} property {name} is not an array")
+        if index < 1 or index > cols:
+            raise LammpsError(f"Set command per-atom custom {kind} array {name} is accessed "
+                              "out-of-range")
+
+    def apply_custom(rows):
+        v = _at(value, rows)
+        if integer and isinstance(v, np.ndarray):
+            v = v.astype(np.int32)     # static_cast<int> of the variable's value
+        column = atoms.custom_column(name)
+        if index:
+            column[rows, index - 1] = v
+        else:
+            column[rows] = v
+    return apply_custom
+
+
 _READERS: dict[str, Reader] = {
     "type": _type, "type/fraction": _type_fraction, "mass": _mass,
     "density": _density, "density/disc": _density, "diameter": _diameter, "omega": _omega,
     **{key: _component for key in ("vx", "vy", "vz", "x", "y", "z")},
     "image": _image,
+    "mol": _optional("molecule", (lambda m: m < 0,
+                                  lambda m: f"Invalid molecule ID {int(m)} in set command")),
+    "charge": _optional("q"),
+    "temperature": _optional(
+        "temperature", (lambda t: t < 0.0, lambda t: "Invalid temperature in set command")),
 }
 
 
@@ -281,10 +366,4 @@ def _unknown_keyword(key: str) -> LammpsError:
         return LammpsError(f"Set keyword {key} exists in LAMMPS but is not modelled by pylmp")
     if key in NOT_IN_SPHERE:
         return LammpsError(f"Cannot set attribute {key} for atom style sphere")
-    if key == "temperature":
-        return LammpsError("Cannot set this attribute for this atom style")
-    for prefix in ("i2_", "d2_", "i_", "d_"):
-        if key.startswith(prefix):
-            return LammpsError(
-                f"Set keyword or custom property {key[len(prefix):]} does not exist")
     return LammpsError(f"Unrecognized set or fix set command keyword {key}")

@@ -3,6 +3,8 @@ LAMMPS's arithmetic (src/dump_custom.cpp and src/compute_property_atom.cpp pack 
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 # image flags are stored as offsets from IMGMAX in LAMMPS; the unwrapped scaled coordinate
@@ -86,5 +88,42 @@ rho dpdTheta edpd/temp edpd/cv cc vfrac s0 espin eradius ervel erforce ervelforc
 """.split())
 
 
+# attributes that exist once fix property/atom adds their column: name -> Atoms column
+OPTIONAL_ATTRIBUTES = {"mol": "molecule", "q": "q", "temperature": "temperature",
+                       "heatflow": "heatflow"}
+_CUSTOM = re.compile(r"^([id])(2?)_([^\[\]]+)(?:\[(\d+)\])?$")
+
+
+def lookup(system, name: str, optional=tuple(OPTIONAL_ATTRIBUTES)):
+    """(kind, fn(system) -> per-atom array) of a named attribute, including those of the
+    ``optional`` ones the atoms have now (dump custom knows mol and q only); None if it is
+    neither."""
+    known = ATTRIBUTES.get(name)
+    if known is not None:
+        return known
+    column = OPTIONAL_ATTRIBUTES.get(name) if name in optional else None
+    if column is not None and system.atoms.has(column):
+        return (INT if name == "mol" else FLOAT,
+                lambda s: s.atoms.optional(column).copy())
+    return None
+
+
+def custom_reference(word: str):
+    """A custom property reference: (integer, array_prefix, name, index) for i_name,
+    d_name, i2_name[k], d2_name[k] (index 0 without brackets), else None."""
+    m = _CUSTOM.match(word)
+    if m is None:
+        return None
+    return m.group(1) == "i", m.group(2) == "2", m.group(3), int(m.group(4) or 0)
+
+
+def custom_attribute(name: str, index: int, integer: bool):
+    """(kind, fn) of custom vector ``name`` (index 0) or column ``index`` of an array."""
+    def value(system):
+        data = system.atoms.custom_column(name)
+        return (data[:, index - 1] if index else data).copy()
+    return (INT if integer else FLOAT), value
+
+
 def attribute(system, name: str) -> np.ndarray:
-    return ATTRIBUTES[name][1](system)
+    return lookup(system, name)[1](system)

@@ -16,10 +16,19 @@ from ...numeric import numeric
 from ...output import values
 from ...output.dump import ColumnFormats, Dump
 from ...output.expand import expand_args
-from ...output.peratom import ATTRIBUTES, FLOAT, INT, OTHER_STYLE_ATTRIBUTES, attribute
+from ...output.peratom import (
+    FLOAT,
+    INT,
+    OTHER_STYLE_ATTRIBUTES,
+    attribute,
+    custom_attribute,
+    custom_reference,
+    lookup,
+)
 from ...registry import style
 
 STRING = "string"
+DUMP_OPTIONAL = ("mol", "q")   # the optional attributes dump custom knows
 _REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
 _THRESH_OPS = {"<": operator.lt, "<=": operator.le, ">": operator.gt, ">=": operator.ge,
                "==": operator.eq, "!=": operator.ne, "|^": None}
@@ -52,10 +61,16 @@ class DumpCustom(ColumnFormats, Dump):
         self.typenames: list[str] | None = None
 
     def _parse(self, word: str) -> Column:
-        if word in ATTRIBUTES:
-            return Column(word, ATTRIBUTES[word][0], "atom", word)
+        known = lookup(self.system, word, DUMP_OPTIONAL)
+        if known is not None:
+            return Column(word, known[0], "atom", word)
+        custom = custom_reference(word)
+        if custom is not None:
+            return self._custom_column(word, *custom)
         if word == "element":
             return Column(word, STRING, "element")
+        if word in ("temperature", "heatflow"):
+            raise LammpsError(f"Invalid attribute {word} in dump {self.style_name} command")
         if word in OTHER_STYLE_ATTRIBUTES:
             raise LammpsError("Dumping an atom property that isn't allocated")
         m = _REFERENCE.match(word)
@@ -86,6 +101,22 @@ class DumpCustom(ColumnFormats, Dump):
             if not values.variable_is_atom_style(self.lmp, name):
                 raise LammpsError(f"Dump {dump} variable {name} is not atom-style variable")
         return Column(word, FLOAT, kind, name, index)
+
+    def _custom_column(self, word, integer, _, name, index) -> Column:
+        """i_name / d_name / [id]2_name[k] (DumpCustom::parse_fields' custom branch)."""
+        atoms = self.system.atoms
+        if name not in atoms.custom:
+            raise LammpsError(f"Could not find custom per-atom property ID: {name}")
+        is_double, cols = atoms.custom[name]
+        what = ("integer" if integer else "double") + (" array" if index else " vector")
+        if is_double == integer or (cols > 0) != (index > 0):
+            raise LammpsError(f"Property {what} {name} for dump {self.style_name} does not "
+                              "exist")
+        if index > cols:
+            raise LammpsError(f"Dump {self.style_name} property array {name} is accessed "
+                              "out-of-range" + more_info(20))
+        column = Column(word, INT if integer else FLOAT, "custom", name, index)
+        return column
 
     # -- dump_modify ------------------------------------------------------------------------
 
@@ -179,6 +210,8 @@ class DumpCustom(ColumnFormats, Dump):
         system = self.system
         if column.source == "atom":
             return attribute(system, column.name)
+        if column.source == "custom":
+            return custom_attribute(column.name, column.index, column.kind == INT)[1](system)
         if column.source == "element":
             names = self.typenames or ["C"] * system.atoms.ntypes
             return np.array([names[t - 1] for t in system.atoms.type.tolist()], dtype=object)
