@@ -24,6 +24,7 @@ from ...errors import LammpsError
 from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
+from .. import rigid_masses
 from ..base import Fix
 from ..pair.gran_common import classic_coefficients
 
@@ -227,6 +228,14 @@ class FixWallGran(Fix):
         self.model = law.ContactModel.classic(
             self.normal_model == walls.NORMAL_HERTZ, self.use_history, self.kn, self.kt,
             self.damp, gammat, self.mu, self.limit_damping)
+        self.fix_rigid = rigid_masses.find_rigid_fix(self.system)
+
+    def contact_masses(self):
+        """Each atom's mass for the wall contact: its rigid body's if it is in one."""
+        a = self.system.atoms
+        if self.fix_rigid is None:
+            return a.rmass
+        return rigid_masses.atom_masses(self.fix_rigid, a.rmass)
 
     def setup(self) -> None:
         self._apply(history_update=False)
@@ -256,14 +265,16 @@ class FixWallGran(Fix):
         atoms_hit = contacts[0]   # an atom's history row is its own
         if not self.contacts:
             walls.wall_contacts(self.model, *contacts, atoms_hit, history, a.v, a.omega, a.f,
-                                a.torque, a.radius, a.rmass, self.dt, history_update)
+                                a.torque, a.radius, self.contact_masses(), self.dt,
+                                history_update)
             return
         peratom = self.compute_peratom()
         peratom[:] = 0.0
         atoms, dels, rwalls, vwalls = contacts
         walls.recorded_wall_contacts(self.model, atoms, dels, np.empty(0), rwalls, vwalls,
                                      atoms_hit, history, a.x, a.v, a.omega, a.f, a.torque,
-                                     a.radius, a.rmass, self.dt, history_update, peratom)
+                                     a.radius, self.contact_masses(), self.dt, history_update,
+                                     peratom)
 
     def compute_peratom(self) -> np.ndarray:
         a = self.system.atoms

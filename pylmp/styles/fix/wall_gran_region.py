@@ -190,7 +190,8 @@ class FixWallGranRegion(FixWallGran):
             slots = np.zeros(len(found), np.int64)
         walls.recorded_wall_contacts(self.model, atoms, found.delta, found.r, found.radius,
                                      vwalls, slots, history, x, a.v, a.omega, a.f, a.torque,
-                                     a.radius, a.rmass, self.dt, history_update, peratom)
+                                     a.radius, self.contact_masses(), self.dt, history_update,
+                                     peratom)
 
     # restart files: the region's motion (global) and each atom's contact slots (per atom),
     # in LAMMPS's layout: [size, ncontact, (iwall, 3 history values) per slot]

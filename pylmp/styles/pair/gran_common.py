@@ -11,6 +11,7 @@ from ...engine import contact, law
 from ...engine import neighbor_kernels as neigh_engine
 from ...errors import LammpsError
 from ...numeric import bounds, inumeric, numeric
+from .. import rigid_masses
 from ..base import Pair
 
 
@@ -44,6 +45,7 @@ class GranularPair(Pair):
         self.setflag: np.ndarray | None = None
         self.cutsq = np.zeros((1, 1))
         self.freeze_bit = 0
+        self.fix_rigid = None
         self.dt = self.system.dt
         self.settings(args)
         self.virial = np.zeros(6)   # xx yy zz xy xz yz of the last compute
@@ -168,6 +170,7 @@ class GranularPair(Pair):
         self.dt = system.dt
         freeze = next((f for f in system.fixes if f.style_name.startswith("freeze")), None)
         self.freeze_bit = freeze.groupbit if freeze is not None else 0
+        self.fix_rigid = rigid_masses.find_rigid_fix(system)
 
         # every fix pour, then every fix deposit: a later one's non-zero radius wins
         inserters = ([f for f in system.fixes if f.style_name.startswith("pour")]
@@ -226,10 +229,17 @@ class GranularPair(Pair):
         """The style's force kernel; ``tally``: sum the pair virial into self.virial, and
         the per-atom virial into self.vatom if there is one."""
         contact.pair_forces(self.model, nlist.xall, nlist.vall, nlist.omegaall, nlist.radius,
-                            nlist.rmass, nlist.mask, nlist.nlocal, nlist.first, nlist.jlist,
-                            self.shear, self.touch, fall, tall, self.dt, self.freeze_bit,
-                            nlist.newton, shearupdate, self.virial, tally, self.vatom,
-                            *self.contact_work.arrays(nlist.npairs))
+                            self.contact_masses(nlist), nlist.mask, nlist.nlocal, nlist.first,
+                            nlist.jlist, self.shear, self.touch, fall, tall, self.dt,
+                            self.freeze_bit, nlist.newton, shearupdate, self.virial, tally,
+                            self.vatom, *self.contact_work.arrays(nlist.npairs))
+
+    def contact_masses(self, nlist):
+        """The list's masses for the effective mass: a rigid body's atoms count with their
+        body's mass (mass_rigid)."""
+        if self.fix_rigid is None:
+            return nlist.rmass
+        return rigid_masses.list_masses(self.fix_rigid, nlist, neigh_engine.owners)
 
     def sync_history(self, nlist) -> None:
         """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
@@ -272,8 +282,8 @@ class GranularPair(Pair):
         fforce = np.zeros(len(pi))
         svector = np.zeros((len(pi), self.single_extra))
         contact.pair_single(self.model, nlist.xall, nlist.vall, nlist.omegaall, nlist.radius,
-                            nlist.rmass, nlist.mask, pi, pj, rsq, shears, fforce, svector,
-                            self.freeze_bit)
+                            self.contact_masses(nlist), nlist.mask, pi, pj, rsq, shears,
+                            fforce, svector, self.freeze_bit)
         return fforce, svector
 
     def pair_shears(self, nlist, pi, pj) -> np.ndarray:

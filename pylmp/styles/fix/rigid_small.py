@@ -1,0 +1,769 @@
+"""fix rigid/small: constrain clusters of atoms to move as rigid bodies, one body per molecule
+ID (src/RIGID/fix_rigid_small.cpp), integrated with LAMMPS's Richardson quaternion scheme.
+
+``fix ID group rigid/small molecule [keyword values ...]``; keywords ``langevin Tstart Tstop
+Tperiod seed``, ``infile file``, ``reinit yes/no``, ``mol template-ID`` (bodies fix pour or
+deposit will insert, see ``set_molecule``), ``gravity fix-ID`` (gravity on each centre of mass,
+for a ``fix gravity ... disable``). The thermostat/barostat keywords (temp, iso, aniso, x, y,
+z, couple, dilate, tparam, pchain) belong to the rigid/n?t/small styles: LAMMPS's errors for
+rigid/small. Bodystyle ``custom`` exists in LAMMPS but is not modelled.
+
+Each step follows LAMMPS: initial_integrate (half kick, drift, Richardson rotation, then every
+body atom placed by set_xv), post_force (Langevin forces of the bodies), final_integrate (sum
+of the atoms' forces and torques about the centres of mass, thermostat and gravity forces,
+second half kick, set_v). Bodies are set up from their atoms at each run's setup
+(setup_pre_neighbor: mass, centre of mass with image flags unwrapped, inertia tensor
+diagonalised by MathEigen::jacobi3, body-frame displacements; then velocities and angular
+momenta) unless ``reinit no`` or ``infile``. Spheres in a body (radius > 0) are LAMMPS's
+extended particles: their own inertia and spin count and they take the body's omega.
+
+The body masses reach the granular pair styles and walls through ``body_mass_per_atom``
+(LAMMPS's extract("body") and extract("masstotal")); ``dof`` is what temperature computes
+remove; the constraint forces' virial goes to compute pressure (fix_modify virial).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from ...domain import remap_coords
+from ...engine import rigid_math
+from ...engine import rigid_small as kernels
+from ...engine.random_mars import RanMars
+from ...engine.rigid_math import TOLERANCE
+from ...errors import LammpsError
+from ...formatting import fmt_general
+from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, PRE_NEIGHBOR
+from ...numeric import inumeric, logical, numeric
+from ...registry import style
+from ..base import Fix
+from .nve import FTM2V
+
+BIG = 1.0e20
+
+# the keywords of the thermostatted/barostatted variants, with their value counts and the
+# styles that take them (FixRigidSmall's constructor)
+_NH_KEYWORDS = {
+    "temp": (3, "^rigid/n.t/small"), "iso": (3, "^rigid/np./small"),
+    "aniso": (3, "^rigid/np./small"), "x": (3, "^rigid/np./small"),
+    "y": (3, "^rigid/np./small"), "z": (3, "^rigid/np./small"),
+    "tparam": (3, "^rigid/n.t/small"), "pchain": (1, "^rigid/np./small"),
+}
+
+
+class Bodies:
+    """The per-body arrays of one rigid fix, rows 0..n-1 in LAMMPS's body order (owning atoms'
+    order at creation, inserted bodies appended)."""
+
+    VECTORS = ("xcm", "vcm", "fcm", "torque", "angmom", "omega", "inertia", "ex", "ey", "ez")
+
+    def __init__(self, n: int = 0):
+        self.n = n
+        self.mass = np.zeros(n)
+        for name in self.VECTORS:
+            setattr(self, name, np.zeros((n, 3)))
+        self.quat = np.zeros((n, 4))
+        self.conjqm = np.zeros((n, 4))
+        self.image = np.zeros((n, 3), np.int32)
+
+    def names(self):
+        return ("mass", *self.VECTORS, "quat", "conjqm", "image")
+
+    def append(self, count: int) -> int:
+        """Room for ``count`` more bodies (zeroed); returns the first new row."""
+        first = self.n
+        for name in self.names():
+            old = getattr(self, name)
+            new = np.zeros((first + count,) + old.shape[1:], old.dtype)
+            new[:first] = old
+            setattr(self, name, new)
+        self.n += count
+        return first
+
+    def remove(self, rows) -> np.ndarray:
+        """Delete bodies as FixRigidSmall::copy_arrays does, the last body moving into each
+        freed row; returns the old row -> new row map (-1: deleted)."""
+        where = np.arange(self.n)
+        alive = np.ones(self.n, bool)
+        for row in sorted(rows):
+            slot = int(np.flatnonzero(where == row)[0]) if row in where else -1
+            if slot < 0:
+                continue
+            last = self.n - 1
+            for name in self.names():
+                arr = getattr(self, name)
+                arr[slot] = arr[last]
+            where[slot] = where[last]
+            self.n -= 1
+        for name in self.names():
+            setattr(self, name, getattr(self, name)[: self.n].copy())
+        remap = np.full(len(alive), -1, np.int64)
+        remap[where[: self.n]] = np.arange(self.n)
+        return remap
+
+
+@style("fix", "rigid/small")
+class FixRigidSmall(Fix):
+    hooks = (INITIAL_INTEGRATE, PRE_NEIGHBOR, POST_FORCE, FINAL_INTEGRATE)
+    time_integrate = True
+    scalar_flag = True
+    extscalar = False
+    rigid_flag = True
+    virial_global_flag = True
+    stores_per_atom = True
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        name = self.style_name
+        system = self.system
+        self.thermo_virial = True
+        self.virial = np.zeros(6)
+        if len(args) < 1:
+            raise LammpsError(f"Illegal fix {name} command: missing argument(s)")
+        self.lmp.out.message(f"Fix {name} setup ...")
+        atoms = system.atoms
+        if args[0] == "molecule":
+            if atoms.extra.get("molecule") is None:
+                raise LammpsError(f"Fix {name} requires atom attribute molecule")
+        elif args[0] == "custom":
+            if len(args) < 2:
+                raise LammpsError("Illegal fix rigid/small command")
+            raise LammpsError(f"Fix {name} custom exists in LAMMPS but is not modelled by "
+                              "pylmp")
+        else:
+            raise LammpsError(f"Unknown fix {name} keyword {args[0]}")
+        if not getattr(system, "atom_map", True):
+            raise LammpsError(f"Fix {name} requires an atom map, see atom_modify")
+
+        self.langflag = False
+        self.infile = None
+        self.reinitflag = True
+        self.onemols = None
+        self.id_gravity = None
+        self.earlyflag = False
+        self._options(args[1:])
+
+        if self.onemols is not None:
+            for template in self.onemols:
+                if not getattr(template, "xflag", True):
+                    raise LammpsError(f"Fix {name} molecule must have coordinates")
+                if not getattr(template, "typeflag", True):
+                    raise LammpsError(f"Fix {name} molecule must have atom types")
+                for step in ("compute_center", "compute_mass", "compute_com",
+                             "compute_inertia"):
+                    getattr(template, step, lambda: None)()
+
+        # per-atom state, kept with the atoms: the owning atom's ID (0: in no body), the
+        # body row + 1 of an owning atom, the image relative to the body, the body-frame
+        # offset, whether the atom is an extended (finite-size) particle of its body
+        self.col_bodytag = atoms.extra_name(f"{fix_id}:bodytag")
+        self.col_bodyown = atoms.extra_name(f"{fix_id}:bodyown")
+        self.col_xcmimage = atoms.extra_name(f"{fix_id}:xcmimage")
+        self.col_displace = atoms.extra_name(f"{fix_id}:displace")
+        self.col_sphere = atoms.extra_name(f"{fix_id}:sphere")
+        atoms.add_extra(self.col_bodytag, np.int64)
+        atoms.add_extra(self.col_bodyown, np.int64)
+        atoms.add_extra(self.col_xcmimage, np.int32, 3)
+        atoms.add_extra(self.col_displace, np.float64, 3)
+        atoms.add_extra(self.col_sphere, np.bool_)
+
+        start = time.perf_counter()
+        self.maxextent = self.create_bodies()
+        self.lmp.out.message(f"  create bodies CPU = {time.perf_counter() - start:.3f} seconds")
+        bodytag = self.bodytag
+        owners = np.flatnonzero(bodytag == atoms.id)
+        self.bodies = Bodies(len(owners))
+        self.bodyown[:] = 0
+        self.bodyown[owners] = np.arange(1, len(owners) + 1)
+        self.nbody = len(owners)
+        self.atom2body = np.full(atoms.n, -1, np.int64)
+        self.extended = False
+        self.nlinear = 0
+        self.setupflag = False
+        self.langextra = np.zeros((0, 6))
+        self.random = RanMars(self.seed) if self.langflag else None
+        natoms = int(np.count_nonzero(bodytag > 0))
+        self.lmp.out.message(f"  {self.nbody} rigid bodies with {natoms} atoms\n"
+                             f"  {fmt_general(self.maxextent, 8)} = max distance from body "
+                             "owner to body atom")
+        if not self.langflag:
+            self.hooks = (INITIAL_INTEGRATE, PRE_NEIGHBOR, FINAL_INTEGRATE)
+
+    # -- arguments --------------------------------------------------------------------------
+    def _options(self, words: list[str]) -> None:
+        name = self.style_name
+        i = 0
+        while i < len(words):
+            key = words[i]
+            if key == "langevin":
+                if i + 5 > len(words):
+                    raise LammpsError(f"Illegal fix {name} command")
+                if name not in ("rigid/small", "rigid/nve/small", "rigid/nph/small"):
+                    raise LammpsError(f"Illegal fix {name} command")
+                self.langflag = True
+                self.t_start = numeric(words[i + 1])
+                self.t_stop = numeric(words[i + 2])
+                self.t_period = numeric(words[i + 3])
+                self.seed = inumeric(words[i + 4])
+                if self.t_period <= 0.0:
+                    raise LammpsError(f"Fix {name} langevin period must be > 0.0")
+                if self.seed <= 0:
+                    raise LammpsError(f"Illegal fix {name} command")
+                i += 5
+            elif key == "infile":
+                if i + 2 > len(words):
+                    raise LammpsError(f"Illegal fix {name} infile command")
+                self.infile = words[i + 1]
+                self.reinitflag = False
+                i += 2
+            elif key == "reinit":
+                if i + 2 > len(words):
+                    raise LammpsError(f"Illegal fix {name} reinit command")
+                self.reinitflag = logical(words[i + 1])
+                i += 2
+            elif key == "mol":
+                if i + 2 > len(words):
+                    raise LammpsError(f"Illegal fix {name} mol command")
+                templates = getattr(self.system, "molecules", {})
+                template = templates.get(words[i + 1])
+                if template is None:
+                    raise LammpsError(f"Molecule template ID {words[i + 1]} for fix {name} "
+                                      "does not exist")
+                # a template file may hold several molecules (Molecule::nset)
+                self.onemols = list(template) if isinstance(template, (list, tuple)) \
+                    else [template]
+                i += 2
+            elif key in _NH_KEYWORDS:
+                count, pattern = _NH_KEYWORDS[key]
+                if i + 1 + count > len(words):
+                    raise LammpsError(f"Illegal fix {name} {key} command")
+                suffix = " command" if key != "temp" else ""
+                raise LammpsError(f"Illegal fix {name} {key}{suffix}")
+            elif key == "couple":
+                if i + 2 > len(words):
+                    raise LammpsError(f"Illegal fix {name} couple command")
+                if words[i + 1] not in ("xyz", "xy", "yz", "xz", "none"):
+                    raise LammpsError(f"Illegal fix {name} couple command")
+                i += 2   # taken, and without effect, by rigid/small
+            elif key == "dilate":
+                if i + 2 > len(words):
+                    raise LammpsError(f"Illegal fix {name} dilate command")
+                if words[i + 1] != "all" and self.system.groups.find(words[i + 1]) < 0:
+                    raise LammpsError(f"Fix {name} dilate group ID {words[i + 1]} does not "
+                                      "exist")
+                i += 2
+            elif key == "gravity":
+                if i + 2 > len(words):
+                    raise LammpsError(f"Illegal fix {name} gravity command")
+                self.id_gravity = words[i + 1]
+                i += 2
+            else:
+                raise LammpsError(f"Unknown fix {name} keyword {key}")
+
+    def modify_param(self, words: list[str]) -> int:
+        if words[0] != "bodyforces":
+            return 0
+        if len(words) < 2:
+            raise LammpsError("Illegal fix_modify command")
+        if words[1] not in ("early", "late"):
+            raise LammpsError("Illegal fix_modify command")
+        self.earlyflag = words[1] == "early"
+        hooks = [INITIAL_INTEGRATE, PRE_NEIGHBOR]
+        if self.earlyflag or self.langflag:
+            hooks.append(POST_FORCE)
+        self.hooks = (*hooks, FINAL_INTEGRATE)
+        return 2
+
+    # -- per-atom columns ---------------------------------------------------------------------
+    def _column(self, name):
+        atoms = self.system.atoms
+        return atoms.extra[name][: atoms.n]
+
+    @property
+    def bodytag(self):
+        return self._column(self.col_bodytag)
+
+    @property
+    def bodyown(self):
+        return self._column(self.col_bodyown)
+
+    @property
+    def xcmimage(self):
+        return self._column(self.col_xcmimage)
+
+    @property
+    def displace(self):
+        return self._column(self.col_displace)
+
+    @property
+    def sphere(self):
+        return self._column(self.col_sphere)
+
+    def unfix(self) -> None:
+        extra = self.system.atoms.extra
+        for col in (self.col_bodytag, self.col_bodyown, self.col_xcmimage, self.col_displace,
+                    self.col_sphere):
+            extra.pop(col, None)
+
+    # -- bodies from molecule IDs -------------------------------------------------------------
+    def create_bodies(self) -> float:
+        """FixRigidSmall::create_bodies: each molecule ID of the group's atoms is a body, owned
+        by its atom nearest the centre of its unwrapped bounding box (ties: the smaller ID);
+        returns the largest owner-to-atom distance (with the templates' extents)."""
+        system = self.system
+        atoms = system.atoms
+        bodytag = self.bodytag
+        bodytag[:] = 0
+        ingroup = np.flatnonzero(atoms.mask & self.groupbit)
+        rsqfar = 0.0
+        if len(ingroup):
+            molecule = atoms.extra["molecule"][: atoms.n][ingroup]
+            unwrap = atoms.x[ingroup] + atoms.image[ingroup] * system.box.prd
+            ids = atoms.id[ingroup]
+            keys, body = np.unique(molecule, return_inverse=True)
+            nb = len(keys)
+            lo = np.full((nb, 3), BIG)
+            hi = np.full((nb, 3), -BIG)
+            np.minimum.at(lo, body, unwrap)
+            np.maximum.at(hi, body, unwrap)
+            if np.any(np.all(lo == hi, axis=1)):
+                raise LammpsError("One or more rigid bodies are a single particle")
+            ctr = 0.5 * (lo + hi)
+            d = unwrap - ctr[body]
+            rsq = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2]
+            order = np.lexsort((ids, rsq, body))   # per body: nearest first, then smaller ID
+            first = order[np.r_[True, body[order][1:] != body[order][:-1]]]
+            close = np.empty(nb, np.int64)
+            close[body[first]] = first
+            bodytag[ingroup] = ids[close[body]]
+            d = unwrap - unwrap[close[body]]
+            rsq = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2]
+            rsqfar = float(rsq.max())
+        maxextent = math.sqrt(rsqfar)
+        for template in self.onemols or ():
+            maxextent = max(maxextent, template.maxextent)
+        return maxextent
+
+    # -- run setup ----------------------------------------------------------------------------
+    def init(self) -> None:
+        system = self.system
+        name = self.style_name
+        if sum(1 for fix in system.fixes if getattr(fix, "rigid_flag", False)) > 1:
+            self.lmp.out.warning("More than one fix rigid")
+        if self.earlyflag:
+            rigid_seen = False
+            for fix in system.fixes:
+                if getattr(fix, "rigid_flag", False):
+                    rigid_seen = True
+                elif rigid_seen and POST_FORCE in type(fix).hooks:
+                    self.lmp.out.warning(f"Fix {fix.style_name} with ID {fix.id} alters "
+                                         f"forces after fix {name}")
+        if (self.infile or self.onemols) and not self.id_gravity:
+            if any(fix.style_name.startswith("gravity") for fix in system.fixes):
+                self.lmp.out.warning("Gravity may not be correctly applied to rigid bodies "
+                                     "if they consist of overlapped particles")
+        box_fix = False
+        for fix in system.fixes:
+            if box_fix and fix.style_name.startswith("rigid"):
+                raise LammpsError("Rigid fixes must come before any box changing fix")
+            if fix.box_change:
+                box_fix = True
+        self.gravity_fix = None
+        if self.id_gravity:
+            gravity = system.find_fix(self.id_gravity)
+            if gravity is None:
+                raise LammpsError(f"Fix {name} cannot find fix gravity ID {self.id_gravity}")
+            if not gravity.style_name.startswith("gravity"):
+                raise LammpsError(f"Fix {name} gravity fix ID {self.id_gravity} is not a "
+                                  "gravity fix style")
+            self.gravity_fix = gravity
+        self.dtv = system.dt
+        self.dtf = 0.5 * system.dt * FTM2V
+        self.dtq = 0.5 * system.dt
+        self.evflag = any(getattr(c, "style_name", "") == "pressure"
+                          for c in system.computes.values())
+
+    def setup_pre_neighbor(self) -> None:
+        """Bodies set up from their atoms at the first run, and at each later one unless
+        ``reinit no`` (or an infile)."""
+        if self.reinitflag or not self.setupflag:
+            self.setup_bodies_static()
+        else:
+            self.pre_neighbor()
+        if (self.reinitflag or not self.setupflag) and not self.infile:
+            self.setup_bodies_dynamic()
+        self.setupflag = True
+
+    def setup_bodies_static(self) -> None:
+        system = self.system
+        atoms = system.atoms
+        b = self.bodies
+        prd = system.box.prd
+        bodytag = self.bodytag
+        sphere = self.sphere
+        extended = bool(np.any((bodytag != 0) & (atoms.radius > 0.0)))
+        if self.onemols is not None:
+            flags = {bool(getattr(m, "radiusflag", False)) for m in self.onemols}
+            if len(flags) > 1:
+                raise LammpsError("Inconsistent use of finite-size particles by molecule "
+                                  "template molecules")
+            extended = extended or flags.pop()
+        self.extended = extended
+        sphere[:] = extended & (bodytag != 0) & (atoms.radius > 0.0)
+        self.xcmimage[:] = atoms.image
+        self.reset_atom2body()
+        kernels.mass_and_com(atoms.x, self.xcmimage, prd, atoms.rmass, self.atom2body,
+                             b.mass, b.xcm)
+        b.vcm[:] = 0.0
+        b.angmom[:] = 0.0
+        b.image[:] = 0
+        inbody = np.zeros(b.n, bool)
+        file_tensor = None
+        if self.infile:
+            self.setup_bodies_dynamic()
+            file_tensor = self.read_infile(inbody)
+        self.pre_neighbor()
+        itensor = np.zeros((b.n, 6))
+        kernels.space_inertia(atoms.x, self.xcmimage, prd, atoms.rmass, atoms.radius, sphere,
+                              self.atom2body, b.xcm, itensor)
+        if file_tensor is not None:
+            itensor[inbody] = file_tensor[inbody]
+        failures = kernels.principal_frames(itensor, b.inertia, b.ex, b.ey, b.ez, b.quat,
+                                            np.zeros(b.n, np.bool_))
+        if failures:
+            raise LammpsError("Insufficient jacobi rotations for rigid body")
+        kernels.body_displacements(atoms.x, self.xcmimage, prd, self.atom2body, b.xcm, b.ex,
+                                   b.ey, b.ez, self.displace)
+        kernels.body_frame_inertia(self.displace, atoms.rmass, atoms.radius, sphere,
+                                   self.atom2body, itensor)
+        self._check_moments(itensor, inbody)
+
+    def _check_moments(self, itensor, inbody) -> None:
+        """The body-frame tensor must give the principal moments and no products of inertia
+        (relative TOLERANCE), bodies read from an infile excepted."""
+        inertia = self.bodies.inertia
+        check = ~inbody
+        with np.errstate(divide="ignore", invalid="ignore"):
+            zero = inertia == 0.0
+            bad_zero = zero & (np.abs(itensor[:, :3]) > TOLERANCE)
+            bad_diag = ~zero & (np.abs((itensor[:, :3] - inertia) / inertia) > TOLERANCE)
+            norm = (inertia[:, 0] + inertia[:, 1] + inertia[:, 2]) / 3.0
+            bad_off = np.abs(itensor[:, 3:] / norm[:, None]) > TOLERANCE
+        bad = bad_zero.any(axis=1) | bad_diag.any(axis=1) | bad_off.any(axis=1)
+        if np.any(bad & check):
+            raise LammpsError("Fix rigid: Bad principal moments")
+
+    def setup_bodies_dynamic(self) -> None:
+        atoms = self.system.atoms
+        b = self.bodies
+        kernels.momenta(atoms.x, atoms.v, atoms.omega, self.xcmimage, self.system.box.prd,
+                        atoms.rmass, atoms.radius, self.sphere, self.atom2body, b.mass, b.xcm,
+                        b.vcm, b.angmom, np.zeros(b.n, np.bool_))
+
+    def setup(self) -> None:
+        system = self.system
+        cutghost = max(self.lmp.neighbor.cutneighmax, system.comm_cutoff or 0.0)
+        if self.maxextent > cutghost:
+            raise LammpsError(f"Rigid body extent {fmt_general(self.maxextent, 6)} > ghost "
+                              "atom cutoff - use comm_modify cutoff")
+        atoms = system.atoms
+        b = self.bodies
+        kernels.forces_and_torques(atoms.x, atoms.f, atoms.torque, self.xcmimage,
+                                   system.box.prd, self.sphere, self.atom2body, b.xcm, b.fcm,
+                                   b.torque)
+        if system.dimension == 2:
+            self.enforce2d()
+        self.virial[:] = 0.0
+        kernels.angular_velocities(b.angmom, b.ex, b.ey, b.ez, b.inertia, b.omega)
+        self.set_v()
+        self.virial *= 2.0
+
+    # -- steps ----------------------------------------------------------------------------------
+    def initial_integrate(self) -> None:
+        b = self.bodies
+        kernels.initial_integrate(b.mass, b.xcm, b.vcm, b.fcm, b.angmom, b.torque, b.omega,
+                                  b.inertia, b.quat, b.ex, b.ey, b.ez, self.dtv, self.dtf,
+                                  self.dtq)
+        self.virial[:] = 0.0
+        atoms = self.system.atoms
+        kernels.set_xv(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
+                       self.system.box.prd, self.sphere, self.atom2body, self.displace, b.xcm,
+                       b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial)
+
+    def post_force(self) -> None:
+        if self.langflag:
+            self.apply_langevin_thermostat()
+        if self.earlyflag:
+            self.compute_forces_and_torques()
+
+    def final_integrate(self) -> None:
+        if not self.earlyflag:
+            self.compute_forces_and_torques()
+        b = self.bodies
+        kernels.final_integrate(b.mass, b.vcm, b.fcm, b.angmom, b.torque, b.omega, b.inertia,
+                                b.ex, b.ey, b.ez, self.dtf)
+        self.set_v()
+
+    def compute_forces_and_torques(self) -> None:
+        system = self.system
+        atoms = system.atoms
+        b = self.bodies
+        kernels.forces_and_torques(atoms.x, atoms.f, atoms.torque, self.xcmimage,
+                                   system.box.prd, self.sphere, self.atom2body, b.xcm, b.fcm,
+                                   b.torque)
+        if system.dimension == 2:
+            self.enforce2d()
+        gravity = self.gravity_fix
+        gvec = (np.array([gravity.xacc, gravity.yacc, gravity.zacc]) if gravity is not None
+                else np.zeros(3))
+        langextra = self.langextra if self.langflag else np.zeros((b.n, 6))
+        kernels.add_body_forces(b.mass, b.fcm, b.torque, langextra, gvec, self.langflag,
+                                gravity is not None)
+
+    def set_v(self) -> None:
+        atoms = self.system.atoms
+        b = self.bodies
+        kernels.set_v(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
+                      self.system.box.prd, self.sphere, self.atom2body, self.displace, b.vcm,
+                      b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial)
+
+    def apply_langevin_thermostat(self) -> None:
+        """Random and drag forces on each body's centre of mass and torques about its principal
+        axes (in the body frame), 6 uniform numbers per body in body order."""
+        system = self.system
+        run = system.run_state
+        delta = (system.ntimestep - run.begin) / (run.end - run.begin)
+        t_target = self.t_start + delta * (self.t_stop - self.t_start)
+        tsqrt = math.sqrt(t_target)
+        units = system.units
+        boltz, mvv2e, dt = units.boltz, units.mvv2e, system.dt
+        b = self.bodies
+        extra = np.zeros((b.n, 6))
+        uniforms = np.asarray(self.random.uniform_many(6 * b.n)).reshape(b.n, 6)
+        root = math.sqrt(24.0 * boltz / self.t_period / dt / mvv2e)
+        for ib in range(b.n):
+            mass = b.mass[ib]
+            gamma1 = -mass / self.t_period / FTM2V
+            gamma2 = math.sqrt(mass) * tsqrt * root / FTM2V
+            for k in range(3):
+                extra[ib, k] = gamma1 * b.vcm[ib, k] + gamma2 * (uniforms[ib, k] - 0.5)
+            gamma1 = -1.0 / self.t_period / FTM2V
+            gamma2 = tsqrt * root / FTM2V
+            ex, ey, ez, w, inertia = b.ex[ib], b.ey[ib], b.ez[ib], b.omega[ib], b.inertia[ib]
+            wbody = (ex[0] * w[0] + ex[1] * w[1] + ex[2] * w[2],
+                     ey[0] * w[0] + ey[1] * w[1] + ey[2] * w[2],
+                     ez[0] * w[0] + ez[1] * w[1] + ez[2] * w[2])
+            tbody = [inertia[k] * gamma1 * wbody[k]
+                     + math.sqrt(inertia[k]) * gamma2 * (uniforms[ib, 3 + k] - 0.5)
+                     for k in range(3)]
+            for k in range(3):
+                extra[ib, 3 + k] = ex[k] * tbody[0] + ey[k] * tbody[1] + ez[k] * tbody[2]
+            if system.dimension == 2:
+                extra[ib, 2] = extra[ib, 3] = extra[ib, 4] = 0.0
+        self.langextra = extra
+
+    def enforce2d(self) -> None:
+        """Called by fix enforce2d (and for 2d forces here): zero the body values a 2d model
+        has no room for."""
+        b = self.bodies
+        b.xcm[:, 2] = 0.0
+        b.vcm[:, 2] = 0.0
+        b.fcm[:, 2] = 0.0
+        b.torque[:, 0] = 0.0
+        b.torque[:, 1] = 0.0
+        b.angmom[:, 0] = 0.0
+        b.angmom[:, 1] = 0.0
+        b.omega[:, 0] = 0.0
+        b.omega[:, 1] = 0.0
+        if self.langflag and len(self.langextra):
+            self.langextra[:, 2] = 0.0
+            self.langextra[:, 3] = 0.0
+            self.langextra[:, 4] = 0.0
+
+    # -- neighbor steps -------------------------------------------------------------------------
+    def pre_neighbor(self) -> None:
+        """Each centre of mass back into the periodic box (its body image flags counting the
+        crossings), atom2body again, the atoms' images relative to their bodies'."""
+        b = self.bodies
+        remap_coords(b.xcm, b.image, self.system.box)
+        self.reset_atom2body()
+        self.image_shift()
+
+    def reset_atom2body(self) -> None:
+        atoms = self.system.atoms
+        bodytag = self.bodytag
+        bodyown = self.bodyown
+        self._drop_orphaned_bodies()
+        self.atom2body = np.full(atoms.n, -1, np.int64)
+        members = np.flatnonzero(bodytag)
+        if not len(members):
+            return
+        ids = atoms.id
+        row_of_id = np.full(max(int(ids.max()), int(bodytag.max())) + 1, -1, np.int64)
+        row_of_id[ids] = np.arange(atoms.n)
+        owner = row_of_id[bodytag[members]]
+        missing = owner < 0
+        if missing.any():
+            i = members[np.flatnonzero(missing)[0]]
+            raise LammpsError(f"Rigid body atoms {ids[i]} {bodytag[i]} missing on proc 0 at "
+                              f"step {self.system.ntimestep}")
+        self.atom2body[members] = bodyown[owner] - 1
+
+    def _drop_orphaned_bodies(self) -> None:
+        """Bodies whose owning atom was deleted go, as copy_arrays deletes them."""
+        b = self.bodies
+        owned = self.bodyown
+        present = np.zeros(b.n, bool)
+        present[owned[owned > 0] - 1] = True
+        if present.all():
+            return
+        remap = b.remove(np.flatnonzero(~present))
+        rows = owned > 0
+        owned[rows] = remap[owned[rows] - 1] + 1
+        if self.langflag and len(self.langextra):
+            self.langextra = self.langextra[np.argsort(remap)[-b.n:]] if b.n else \
+                np.zeros((0, 6))
+
+    def image_shift(self) -> None:
+        members = self.atom2body >= 0
+        atoms = self.system.atoms
+        self.xcmimage[members] = (atoms.image[members]
+                                  - self.bodies.image[self.atom2body[members]])
+
+    # -- what others ask of the bodies ------------------------------------------------------------
+    def body_mass_per_atom(self) -> np.ndarray:
+        """Each atom's body mass, 0 for atoms in no body (the pair styles' and walls'
+        mass_rigid from extract("body") and extract("masstotal"))."""
+        out = np.zeros(self.system.atoms.n)
+        members = self.atom2body >= 0
+        out[members] = self.bodies.mass[self.atom2body[members]]
+        return out
+
+    def dof(self, groupbit: int) -> int:
+        """Degrees of freedom the bodies remove from a temperature group (FixRigidSmall::dof):
+        a body wholly in the group keeps 6 (5 if linear; 3 in 2d)."""
+        if not self.setupflag:
+            self.lmp.out.warning("Cannot count rigid body degrees-of-freedom before bodies "
+                                 "are fully initialized")
+            return 0
+        atoms = self.system.atoms
+        b = self.bodies
+        members = np.flatnonzero(self.atom2body >= 0)
+        body = self.atom2body[members]
+        ingroup = (atoms.mask[members] & groupbit) != 0
+        finite = self.extended & self.sphere[members]
+        points = np.bincount(body[ingroup & ~finite], minlength=b.n)
+        spheres = np.bincount(body[ingroup & finite], minlength=b.n)
+        total = np.bincount(body, minlength=b.n)
+        counted = points + spheres
+        if np.any((counted > 0) & (counted != total)):
+            self.lmp.out.warning("Computing temperature of portions of rigid bodies")
+        whole = counted == total
+        self.nlinear = 0
+        if self.system.dimension == 3:
+            n = int(np.sum(3 * points[whole] + 6 * spheres[whole] - 6))
+            linear = whole & np.any(b.inertia == 0.0, axis=1)
+            self.nlinear = int(np.count_nonzero(linear))
+            n += self.nlinear
+        else:
+            n = int(np.sum(2 * points[whole] + 3 * spheres[whole] - 3))
+        return n
+
+    def compute_scalar(self) -> float:
+        """The bodies' temperature from their translational and rotational energy."""
+        b = self.bodies
+        t = kernels.body_temperature_sum(b.mass, b.vcm, b.angmom, b.inertia, b.quat)
+        units = self.system.units
+        tfactor = units.mvv2e / ((6.0 * self.nbody - self.nlinear) * units.boltz)
+        return t * tfactor
+
+    # -- bodies inserted by fix pour / deposit ----------------------------------------------------
+    def set_molecule(self, nlocalprev: int, tagprev: int, imol: int, xgeom, vcm,
+                     quat) -> None:
+        """FixRigidSmall::set_molecule: the atoms fix pour (or deposit) just added, rows
+        nlocalprev..n-1 with IDs tagprev+1.., make one new body of template ``imol`` (of the
+        ``mol`` keyword's template), its geometric centre at ``xgeom`` rotated by ``quat``
+        from the template, moving at ``vcm``. The template supplies (as LAMMPS's Molecule):
+        comatom (1-based index of the atom nearest the COM, the owner), dxbody (per-atom
+        body-frame offsets), masstotal, com, center, inertia, quat, radiusflag."""
+        self.nbody += 1
+        atoms = self.system.atoms
+        if nlocalprev == atoms.n:
+            return
+        template = self.onemols[imol]
+        rows = np.arange(nlocalprev, atoms.n)
+        index = atoms.id[rows] - tagprev - 1
+        self.bodytag[rows] = tagprev + template.comatom
+        self.displace[rows] = np.asarray(template.dxbody, dtype=np.float64)[index]
+        if self.extended:
+            self.sphere[rows] = bool(template.radiusflag)
+        owner = rows[atoms.id[rows] - tagprev == template.comatom]
+        b = self.bodies
+        quat = np.asarray(quat, dtype=np.float64)
+        rot = np.empty((3, 3))
+        rigid_math.quat_to_mat(quat, rot)
+        ctr2com = np.asarray(template.com, float) - np.asarray(template.center, float)
+        rotated = np.array([rot[k, 0] * ctr2com[0] + rot[k, 1] * ctr2com[1]
+                            + rot[k, 2] * ctr2com[2] for k in range(3)])
+        for row in owner:
+            ib = b.append(1)
+            self.bodyown[row] = ib + 1
+            b.mass[ib] = template.masstotal
+            b.xcm[ib] = rotated + np.asarray(xgeom, float)
+            b.vcm[ib] = vcm
+            b.inertia[ib] = template.inertia
+            rigid_math.quatquat(quat, np.asarray(template.quat, float), b.quat[ib])
+            rigid_math.q_to_exyz(b.quat[ib], b.ex[ib], b.ey[ib], b.ez[ib])
+            b.angmom[ib] = 0.0
+            b.omega[ib] = 0.0
+            b.conjqm[ib] = 0.0
+            b.image[ib] = 0
+
+    # -- infile ---------------------------------------------------------------------------------
+    def read_infile(self, inbody: np.ndarray) -> np.ndarray:
+        """FixRigidSmall::readfile: lines ``mol-ID mass xcm ycm zcm ixx iyy izz ixy ixz iyz
+        vxcm vycm vzcm lx ly lz ixcm iycm izcm`` overwrite the bodies they name; returns the
+        file's inertia tensors (Voigt order) by body row."""
+        name = self.style_name
+        b = self.bodies
+        atoms = self.system.atoms
+        molecule = atoms.extra["molecule"][: atoms.n]
+        row_of_mol = {int(molecule[i]): int(self.bodyown[i]) - 1
+                      for i in np.flatnonzero(self.bodyown)}
+        maxmol = int(molecule[(atoms.mask & self.groupbit) != 0].max(initial=-1))
+        tensor = np.zeros((b.n, 6))
+        try:
+            with open(self.infile) as handle:
+                lines = [line.split("#", 1)[0].strip() for line in handle]
+        except OSError as err:
+            raise LammpsError(f"Cannot open fix {name} file {self.infile}: "
+                              f"{err.strerror}") from None
+        lines = [line for line in lines if line]
+        if not lines:
+            raise LammpsError(f"Unexpected end of fix {name} file")
+        nlines = inumeric(lines[0].split()[0])
+        body_lines = lines[1:]
+        if len(body_lines) < nlines:
+            raise LammpsError(f"Unexpected end of fix {name} file")
+        for line in body_lines[:nlines]:
+            values = line.split()
+            if len(values) != 20:
+                raise LammpsError(f"Incorrect rigid body format in fix {name} file")
+            mol = inumeric(values[0])
+            if mol <= 0 or mol > maxmol:
+                raise LammpsError(f"Invalid rigid body molecule ID {mol} in fix {name} file")
+            row = row_of_mol.get(mol)
+            if row is None:
+                continue
+            inbody[row] = True
+            num = [numeric(v) for v in values[1:17]]
+            b.mass[row] = num[0]
+            b.xcm[row] = num[1:4]
+            tensor[row] = (num[4], num[5], num[6], num[9], num[8], num[7])
+            b.vcm[row] = num[10:13]
+            b.angmom[row] = num[13:16]
+            b.image[row] = [inumeric(v) for v in values[17:20]]
+        return tensor
