@@ -28,6 +28,7 @@ from .insertion import (
     WARMUP_DRAWS,
     add_template_atoms,
     c_div,
+    check_template,
     find_template,
     minimum_image,
     molecule_ids,
@@ -325,7 +326,7 @@ class FixDeposit(Fix):
                 raise LammpsError("Fix deposit molecule must have atom types")
             if self.ntype + mol.ntypes <= 0 or self.ntype + mol.ntypes > system.atoms.ntypes:
                 raise LammpsError("Invalid atom type in fix deposit mol command")
-            mol.check_attributes()
+            check_template(self.system, self.lmp.out, mol)
             # fix deposit places a molecule by its geometric center
             mol.compute_center()
 

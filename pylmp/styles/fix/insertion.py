@@ -10,6 +10,7 @@ import numpy as np
 
 from ...domain import remap_coords
 from ...engine.jit import kernel
+from ...errors import LammpsError
 
 MY_2PI = 2.0 * math.pi
 MY_PI = math.pi
@@ -76,6 +77,17 @@ def find_template(system, name: str):
     """Atom::find_molecule: the template set of that ID (a list, one per molecule in the
     file), or None."""
     return getattr(system, "molecules", {}).get(name)
+
+
+def check_template(system, out, mol) -> None:
+    """Molecule::check_attributes for atom_style sphere: a warning for per-atom values the
+    atoms cannot hold (charges without fix property/atom q), an error for bond, angle,
+    dihedral or improper types (the style has none)."""
+    if mol.qflag and system.atoms.optional("q") is None:
+        out.warning("Molecule attributes do not match system attributes")
+    if (mol.nbondtypes > 0 or mol.nangletypes > 0 or mol.ndihedraltypes > 0
+            or mol.nimpropertypes > 0):
+        raise LammpsError("Molecule topology type exceeds system topology type")
 
 
 def same_templates(a, b) -> bool:

@@ -28,6 +28,7 @@ from ..base import Fix
 from .insertion import (
     MY_2PI,
     add_template_atoms,
+    check_template,
     find_template,
     molecule_ids,
     owned,
@@ -186,7 +187,7 @@ class FixPour(Fix):
                 raise LammpsError("Fix pour molecule must have atom types")
             if self.ntype + mol.ntypes <= 0 or self.ntype + mol.ntypes > system.atoms.ntypes:
                 raise LammpsError("Invalid atom type in fix pour mol command")
-            mol.check_attributes()
+            check_template(self.system, self.lmp.out, mol)
             # fix pour places a molecule by its geometric centre
             mol.compute_center()
         if self.rigid_id is not None and not self.templates:
