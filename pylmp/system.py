@@ -326,6 +326,7 @@ class System:
         self.groups = Groups()
         self.mass_by_type: np.ndarray | None = None
         self.regions: dict[str, object] = {}
+        self.molecules: dict[str, list] = {}   # molecule template sets (pylmp.molecule)
         self.lattice = None
         self.pair = None
         self.fixes: list = []          # in input order: hooks run in this order
