@@ -132,6 +132,39 @@ def exchange(system: System) -> None:
         atoms.permute(np.concatenate([order[:n], np.flatnonzero(out)]))
         system.natoms_lost += atoms.n - n
         atoms.n = n
+    if atoms.first_group is not None:
+        first_reorder(system)
+
+
+def check_first_group(system: System) -> None:
+    name = system.atoms.first_group
+    if name is not None and system.groups.find(name) < 0:
+        raise LammpsError(f"Could not find atom_modify first group ID {name}")
+
+
+def first_reorder(system: System) -> None:
+    """Atom::first_reorder: each atom of the first group found past the front block swaps
+    places with the first atom not in the group."""
+    atoms = system.atoms
+    inside = (atoms.mask & system.groups.bit(atoms.first_group)) != 0
+    atoms.permute(_first_order(inside))
+
+
+@kernel
+def _first_order(inside):
+    n = inside.shape[0]
+    order = np.arange(n)
+    member = inside.copy()
+    nfirst = 0
+    while nfirst < n and member[nfirst]:
+        nfirst += 1
+    for i in range(n):
+        if member[i] and i > nfirst:
+            order[i], order[nfirst] = order[nfirst], order[i]
+            member[i], member[nfirst] = member[nfirst], member[i]
+            while nfirst < n and member[nfirst]:
+                nfirst += 1
+    return order
 
 
 @kernel

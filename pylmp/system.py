@@ -140,6 +140,8 @@ class Atoms:
         self.sortfreq = 1000
         self.sort_binsize = 0.0
         self.nextsort = 0
+        # atom_modify first: the group kept at the front (Atom::firstgroupname), or None
+        self.first_group: str | None = None
 
     def reserve(self, capacity: int) -> None:
         if capacity <= self._cap:
@@ -298,6 +300,7 @@ class NeighborSettings:
     once: bool = False
     exclude_types: list = field(default_factory=list)   # (itype, jtype) pairs
     exclude_groups: list = field(default_factory=list)  # (bit_a, bit_b) pairs
+    exclude_molecules: list = field(default_factory=list)  # (group bit, intra) rules
     one: int = 2000
     page: int = 100000
     binsize: float = 0.0   # neigh_modify binsize; 0: half the neighbor cutoff

@@ -53,6 +53,7 @@ def init(lmp) -> None:
         region.init()
     if system.pair is not None:
         system.pair.init()
+    domain.check_first_group(system)   # Atom::init
     fixstate.init_done(lmp)   # Modify::init: restart file fix info not taken is reported
     for fix in system.fixes:
         fix.init()

@@ -58,12 +58,21 @@ def atom_modify(lmp, args: list[str]) -> None:
         words.choice(("array", "hash", "yes"), "Illegal atom_modify map command argument {word}")
 
     def read_first(words: Words) -> None:
-        raise LammpsError("Atom_modify first exists in LAMMPS but is not modelled by pylmp")
+        """The group kept first among the atoms (Atom::first_reorder at each exchange);
+        it turns sorting off."""
+        name = words.word("atom_modify first")
+        if name == "all":
+            system.atoms.first_group = None
+        else:
+            system.atoms.first_group = name
+            system.atoms.sortfreq = 0
 
     def read_sort(words: Words) -> None:
         words.need(2, "atom_modify sort")
         freq = words.int()
         binsize = words.float()
+        if freq > 0 and system.atoms.first_group is not None:
+            raise LammpsError("Atom_modify sort and first options cannot be used together")
         if freq < 0:
             raise LammpsError(f"Illegal atom_modify sort frequency {freq}")
         if binsize < 0.0:

@@ -39,8 +39,13 @@ def runs(tmp_path_factory):
     return run
 
 
+# decks whose thermo test_clump_examples.py compares (LAMMPS's own rank-to-rank agreement
+# sets how far they must agree digit for digit)
+CLUMP_DECKS = ("in.pour.2d.molecule", "in.rigid.gravity")
+
+
 def test_every_deck_is_covered():
-    assert sorted(p.name for p in INPUTS.glob("in.*")) == sorted(SHORT)
+    assert sorted(p.name for p in INPUTS.glob("in.*")) == sorted([*SHORT, *CLUMP_DECKS])
 
 
 @pytest.mark.lammps
