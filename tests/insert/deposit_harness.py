@@ -19,12 +19,15 @@ def dump_lines(every: int, name: str = "ins.dump", columns: str = DUMP_COLUMNS) 
 
 
 def notes(text: str) -> list[str]:
-    """The warnings and thermo rows of a run's printed text (no timings, no source places)."""
+    """The warnings, fix pour's schedule line and the thermo rows of a run's printed text (no
+    timings, no source places)."""
     out = []
     rows = False
     for line in text.splitlines():
         if line.startswith("WARNING"):
             out.append(line.rsplit(" (", 1)[0])
+        elif line.startswith("Particle insertion"):
+            out.append(line)
         elif line.lstrip().startswith("Step"):
             rows = True
             out.append(line.split())
