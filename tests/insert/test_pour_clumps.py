@@ -61,6 +61,15 @@ CASES = {
         HEAD_3D + ["region slab block 3 17 3 17 12 26 units box",
                    "fix ins all deposit 10 0 50 42 region slab mol clump orient 0 1 1 "
                    "local 1.0 2.0 3.0 near 2.5 target 10 10 0 vz -1 -1 units box"], [500]),
+    "3d rate dens ignored": (HEAD_3D + ["region slab block 2 18 2 18 10 16 units box",
+                                        "fix ins all pour 40 0 4242 region slab mol clump "
+                                        "vol 0.1 40 rate 0.8 dens 2 3"], [3000]),
+    "deposit id next var rate": (
+        HEAD_3D + ["create_atoms 1 single 10 10 1 units box", "set atom 1 mol 7",
+                   "region slab block 3 17 3 17 12 20 units box",
+                   "variable xx internal 0", "variable keep equal v_xx>8",
+                   "fix ins all deposit 8 0 30 99 region slab mol mix id next var keep "
+                   "set x xx near 2.5 rate 0.5 vx -0.2 0.2 units box"], [240]),
     "deposit 2d": (HEAD_2D + ["region slab block 5 95 20 40 -0.5 0.5 units box",
                               "fix ins all deposit 20 0 25 77 region slab mol object near 3.5 "
                               "vy -1 -0.5 units box"], [500]),
