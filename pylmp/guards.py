@@ -240,11 +240,6 @@ class RunGuard(RunExtra):
             if any((mc & g1 and ma & g2) or (mc & g2 and ma & g1)
                    for g1, g2 in settings.exclude_groups):
                 continue
-            molecule = atoms.molecule
-            if molecule is not None and any(
-                    mc & bit and ma & bit and (molecule[c] == molecule[a]) == intra
-                    for bit, intra in settings.exclude_molecules):
-                continue
             return int(c), int(a)
         return None
 

@@ -15,7 +15,6 @@ from . import domain
 from .comm import warn_zero_comm_cutoff
 from .engine import neighbor_kernels as engine
 from .engine import neighbor_multi
-from .engine.molecule_exclusion import drop_molecule_pairs
 from .errors import LammpsError
 
 CUT2BIN_RATIO = 100
@@ -84,12 +83,6 @@ class NeighList:
         self.type = atoms.type[rows].copy()
         self.mask = atoms.mask[rows].copy()
         # IDs as int32, LAMMPS's tagint, where they fit
-        rules = system.neighbor.exclude_molecules
-        self.molecule_rules = None
-        if rules and atoms.molecule is not None:
-            self.molecule = atoms.molecule[rows].copy()
-            self.molecule_rules = (np.array([b for b, _ in rules], np.int32),
-                                   np.array([intra for _, intra in rules], np.bool_))
         self.tag = atoms.id[rows].astype(np.int32 if n == 0 or atoms.max_id() <= MAXSMALLINT
                                          else np.int64)
         nall = n + self.nghost
@@ -126,18 +119,9 @@ class NeighList:
                 xall, self.radius, self.type, self.mask, self.nlocal, self.skin, self.newton,
                 self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.cutneighmax,
                 self.cutghost, self.binsize, self.size_hint)
-        first, jlist, touching = self.drop_excluded_molecules(first, jlist, touching)
         if self.nlocal and int(np.diff(first).max()) > self.one:
             raise LammpsError("Neighbor list overflow, boost neigh_modify one")
         return first, jlist, touching
-
-    def drop_excluded_molecules(self, first, jlist, touching):
-        """The pairs neigh_modify exclude molecule/intra|inter leaves in a list."""
-        if self.molecule_rules is None:
-            return first, jlist, touching
-        bits, intra = self.molecule_rules
-        return drop_molecule_pairs(first, jlist, touching, self.molecule, self.mask, bits,
-                                   intra)
 
     @property
     def npairs(self) -> int:

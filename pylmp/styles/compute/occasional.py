@@ -57,11 +57,10 @@ class HalfList:
             first, jlist, _ = nlist.pairs(nlist.xall)
             return first, jlist
         ex_type, ex1, ex2 = nlist.exclusions
-        first, jlist, touching = neigh_engine.build_half_size(
+        first, jlist, _ = neigh_engine.build_half_size(
             nlist.xbuild, nlist.radius, nlist.type, nlist.mask, nlist.nlocal, math.inf,
             nlist.newton, nlist.dimension, ex_type, ex1, ex2, nlist.boxlo, nlist.boxhi,
             nlist.cutneighmax, nlist.cutghost, nlist.binsize, 0)
-        first, jlist, _ = nlist.drop_excluded_molecules(first, jlist, touching)
         return local_lists.within_size_cutoff(first, jlist, nlist.xall, nlist.radius,
                                                nlist.nlocal, nlist.skin)
 
@@ -81,12 +80,9 @@ class FullList:
             cut = np.sqrt(pair.cutsq)
             cutneigh = np.where(cut > 0.0, cut + skin, 0.0)
             ex_type, ex1, ex2 = nlist.exclusions
-            first, jlist = local_lists.build_full(
+            self._list = local_lists.build_full(
                 nlist.xall, nlist.type, nlist.mask, nlist.nlocal, cutneigh * cutneigh,
                 float(cutneigh.max()) if cutneigh.size else 0.0, ex_type, ex1, ex2)
-            first, jlist, _ = nlist.drop_excluded_molecules(first, jlist,
-                                                            np.zeros(0, np.bool_))
-            self._list = (first, jlist)
             self._built_on = nlist
         return self._list
 
