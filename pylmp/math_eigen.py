@@ -189,3 +189,40 @@ def transpose_matvec(ex, ey, ez, v) -> list:
     return [ex[0] * v[0] + ex[1] * v[1] + ex[2] * v[2],
             ey[0] * v[0] + ey[1] * v[1] + ey[2] * v[2],
             ez[0] * v[0] + ez[1] * v[1] + ez[2] * v[2]]
+
+
+def norm3(v) -> list:
+    """MathExtra::norm3."""
+    scale = 1.0 / math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    return [v[0] * scale, v[1] * scale, v[2] * scale]
+
+
+def axisangle_to_quat(v, angle: float) -> list:
+    """MathExtra::axisangle_to_quat: rotation by ``angle`` about unit vector ``v``."""
+    halfa = 0.5 * angle
+    sina = math.sin(halfa)
+    return [math.cos(halfa), v[0] * sina, v[1] * sina, v[2] * sina]
+
+
+def quat_to_mat(q) -> list:
+    """MathExtra::quat_to_mat: the rotation matrix (rows) of unit quaternion q."""
+    w2 = q[0] * q[0]
+    i2 = q[1] * q[1]
+    j2 = q[2] * q[2]
+    k2 = q[3] * q[3]
+    twoij = 2.0 * q[1] * q[2]
+    twoik = 2.0 * q[1] * q[3]
+    twojk = 2.0 * q[2] * q[3]
+    twoiw = 2.0 * q[1] * q[0]
+    twojw = 2.0 * q[2] * q[0]
+    twokw = 2.0 * q[3] * q[0]
+    return [[w2 + i2 - j2 - k2, twoij - twokw, twojw + twoik],
+            [twoij + twokw, w2 - i2 + j2 - k2, twojk - twoiw],
+            [twoik - twojw, twojk + twoiw, w2 - i2 - j2 + k2]]
+
+
+def matvec(m, v) -> list:
+    """MathExtra::matvec: m v."""
+    return [m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
+            m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
+            m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]]

@@ -34,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import LammpsError
+from .errors import LammpsError, more_info
 from .formatting import fmt
 from .math_eigen import exyz_to_q, jacobi3, transpose_matvec
 from .numeric import inumeric
@@ -562,6 +562,13 @@ class MoleculeTemplate:
         self.ex, self.ey, self.ez = ex, ey, ez
         self.quat = exyz_to_q(ex, ey, ez)
         self.dxbody = np.array([transpose_matvec(ex, ey, ez, d) for d in dxcom])
+
+    def check_attributes(self, lmp) -> None:
+        """Molecule::check_attributes: warn about per-atom values the atoms cannot hold (atom
+        style sphere has radius and rmass; charges need fix property/atom q)."""
+        if self.qflag and not self.system.atoms.has("q"):
+            lmp.out.warning("Molecule attributes do not match system attributes"
+                            + more_info(26))
 
     # -- what LAMMPS prints --------------------------------------------------------------------
 

@@ -8,12 +8,16 @@ import time
 
 import numpy as np
 
+from .. import domain
 from ..arguments import Words, missing, options, value
 from ..engine import random_streams
+from ..engine.random_mars import RanMars
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
 from ..formatting import fmt
 from ..lattice import current_lattice
+from ..math_eigen import axisangle_to_quat, matvec, norm3, quat_to_mat
+from ..molecule import find_molecule
 from ..registry import command
 from .box import box_message
 from .region import find_region
@@ -24,7 +28,8 @@ DEFAULT_MAXTRY = 1000
 # AtomVecSphere::create_atom_post: diameter 1, density 1
 SPHERE_RADIUS = 0.5
 SPHERE_MASS = 4.0 * math.pi / 3.0 * 0.5 * 0.5 * 0.5
-UNMODELLED_KEYWORDS = ("mol", "var", "set", "rotate", "ratio", "subset", "meshmode", "radscale")
+UNMODELLED_KEYWORDS = ("var", "set", "ratio", "subset", "meshmode", "radscale")
+MY_2PI = 6.28318530717958647692
 
 
 def append_atoms(system, types, x) -> slice:
@@ -107,7 +112,8 @@ def create_atoms(lmp, args: list[str]) -> None:
     elif style != "box":
         raise LammpsError(f"Unknown create_atoms command option {style}")
 
-    settings = {"scale": True, "remap": False, "overlap": None, "maxtry": DEFAULT_MAXTRY}
+    settings = {"scale": True, "remap": False, "overlap": None, "maxtry": DEFAULT_MAXTRY,
+                "mol": None, "quat": None}
     basistype = [ntype] * lattice.nbasis
 
     def read_basis(words: Words) -> None:
@@ -137,13 +143,34 @@ def create_atoms(lmp, args: list[str]) -> None:
             settings[key] = number
         return handler
 
+    def read_mol(words: Words) -> None:
+        words.need(2, "create_atoms mol")
+        name = words.word()
+        templates = find_molecule(system, name)
+        if templates is None:
+            raise LammpsError(f"Molecule template ID {name} for create_atoms does not exist")
+        if templates[0].nset > 1:
+            lmp.out.warning("Molecule template for create_atoms has multiple molecules")
+        settings["mol"] = (templates[0], words.int())
+
+    def read_rotate(words: Words) -> None:
+        words.need(4, "create_atoms rotate")
+        theta = words.float() / 180.0 * math.pi
+        axis = [words.float() for _ in range(3)]
+        if axis == [0.0, 0.0, 0.0]:
+            raise LammpsError("Illegal create_atoms rotate arguments")
+        if system.dimension == 2 and (axis[0] != 0.0 or axis[1] != 0.0):
+            raise LammpsError("Invalid create_atoms rotation vector for 2d model")
+        settings["quat"] = axisangle_to_quat(norm3(axis), theta)
+
     def unknown(key: str) -> LammpsError:
         if key in UNMODELLED_KEYWORDS:
             return LammpsError(
                 f"Create_atoms keyword {key} exists in LAMMPS but is not modelled by pylmp")
         return LammpsError(f"Illegal create_atoms command option {key}")
 
-    options(words, {"basis": read_basis, "units": read_units,
+    options(words, {"basis": read_basis, "units": read_units, "mol": read_mol,
+                    "rotate": read_rotate,
                     "remap": value(settings, "remap", Words.logical, "create_atoms remap"),
                     "overlap": random_only(
                         "overlap", Words.float,
@@ -155,8 +182,22 @@ def create_atoms(lmp, args: list[str]) -> None:
     scaleflag, remapflag = settings["scale"], settings["remap"]
     overlap, maxtry = settings["overlap"], settings["maxtry"]
 
-    if ntype <= 0 or ntype > system.atoms.ntypes:
-        raise LammpsError("Invalid atom type in create_atoms command")
+    inserter = None
+    if settings["mol"] is None:
+        if ntype <= 0 or ntype > system.atoms.ntypes:
+            raise LammpsError("Invalid atom type in create_atoms command")
+    else:
+        template, molseed = settings["mol"]
+        if not template.xflag:
+            raise LammpsError("Create_atoms molecule must have coordinates")
+        if not template.typeflag:
+            raise LammpsError("Create_atoms molecule must have atom types")
+        if ntype + template.ntypes <= 0 or ntype + template.ntypes > system.atoms.ntypes:
+            raise LammpsError("Invalid atom type in create_atoms mol command")
+        template.check_attributes(lmp)
+        template.compute_center()
+        inserter = MoleculeInserter(system, template, ntype, RanMars(molseed),
+                                    settings["quat"])
     if style in ("box", "region"):
         if lattice.nbasis == 0:
             raise LammpsError("Cannot create atoms with undefined lattice")
@@ -170,26 +211,104 @@ def create_atoms(lmp, args: list[str]) -> None:
     start = time.perf_counter()
     natoms_before = system.atoms.n
     if style == "single":
-        add_single(system, ntype, xone, remapflag)
+        add_single(system, ntype, xone, remapflag, inserter)
     elif style == "random":
-        add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry)
+        add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry, inserter)
     else:
-        add_lattice(system, lattice, basistype, region)
+        add_lattice(system, lattice, basistype, region, inserter)
+    if inserter is not None:
+        inserter.finish()
     lmp.out.message(f"Created {system.atoms.n - natoms_before} atoms")
     units = "lattice" if scaleflag else "box"
     lmp.out.message(box_message(f"  using {units} units in ", system))
     lmp.out.message(f"  create_atoms CPU = {time.perf_counter() - start:.3f} seconds")
 
 
-def add_single(system, ntype: int, xone, remapflag: bool) -> None:
+class MoleculeInserter:
+    """create_atoms ... mol ID seed: whole molecules centred on the chosen points
+    (CreateAtoms::add_molecule), each turned by a random rotation from its RanMars stream
+    (3d: a random axis from three draws, then an angle; 2d: about z, one draw) or by the
+    rotate keyword's; their molecule IDs follow the largest existing one, as LAMMPS sets them
+    after creating all."""
+
+    def __init__(self, system, template, ntype: int, ranmol: RanMars, quat):
+        self.system = system
+        self.template = template
+        self.ntype = ntype
+        self.ranmol = ranmol
+        self.quat = quat
+        self.first = system.atoms.n
+        self.centers: list = []
+        self.positions: list[np.ndarray] = []
+        self.dx = template.dx.tolist()
+
+    def add(self, center) -> None:
+        """One molecule at center."""
+        self.keep(self.turned(center))
+
+    def keep(self, xnew: np.ndarray) -> None:
+        self.positions.append(xnew)
+
+    def turned(self, center) -> np.ndarray:
+        """The coordinates of a molecule at center in its next orientation."""
+        quat = self.quat
+        if quat is None:
+            if self.system.dimension == 3:
+                r = norm3([self.ranmol.uniform() - 0.5, self.ranmol.uniform() - 0.5,
+                           self.ranmol.uniform() - 0.5])
+            else:
+                r = [0.0, 0.0, 1.0]
+            quat = axisangle_to_quat(r, self.ranmol.uniform() * MY_2PI)
+        rot = quat_to_mat(quat)
+        c = [float(v) for v in center]
+        return np.array([[a + b for a, b in zip(matvec(rot, d), c)] for d in self.dx])
+
+    def finish(self) -> None:
+        """The atoms of the molecules added, IDs, attributes and molecule IDs; then every
+        atom remapped into periodic dimensions and the box shrink-wrapped."""
+        system = self.system
+        atoms = system.atoms
+        template = self.template
+        if self.positions:
+            n = template.natoms
+            count = len(self.positions)
+            types = np.tile(template.type + self.ntype, count)
+            rows = add_sphere_atoms(system, types, np.concatenate(self.positions))
+            # Atom::add_molecule_atom
+            if template.qflag and atoms.has("q"):
+                atoms.optional("q")[rows] = np.tile(template.q, count)
+            if template.radiusflag:
+                atoms.radius[rows] = np.tile(template.radius, count)
+            if template.rmassflag:
+                atoms.rmass[rows] = np.tile(template.rmass, count)
+            else:
+                r = atoms.radius[rows]
+                atoms.rmass[rows] = 4.0 * math.pi / 3.0 * r * r * r
+            molecule = atoms.molecule
+            if molecule is not None:
+                previous = molecule[: self.first]
+                moloffset = int(previous.max()) if len(previous) else 0
+                step = template.nmolecules if template.moleculeflag else 1
+                base = moloffset + step * np.repeat(np.arange(count, dtype=np.int64), n)
+                per_atom = template.molecule if template.moleculeflag else \
+                    np.ones(n, dtype=np.int64)
+                molecule[rows] = base + np.tile(per_atom, count)
+        domain.remap_coords(atoms.x, atoms.image, system.box)
+        domain.reset_box(system)
+
+
+def add_single(system, ntype: int, xone, remapflag: bool, inserter=None) -> None:
     box = system.box
     if remapflag:
         xone = remap(box, xone)[0]
     if all(box.lo[d] <= xone[d] < box.hi[d] for d in range(3)):
-        add_sphere_atoms(system, [ntype], np.array([xone]))
+        if inserter is not None:
+            inserter.add(xone)
+        else:
+            add_sphere_atoms(system, [ntype], np.array([xone]))
 
 
-def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry) -> None:
+def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry, inserter=None) -> None:
     """CreateAtoms::add_random: up to ``maxtry`` candidate points per atom, each three draws
     of one RanPark stream, accepted if the region holds it and no atom lies within the
     overlap distance. Candidates are drawn and region-tested in chunks (numpy), the
@@ -210,6 +329,10 @@ def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry) -> None:
         hi = [min(hi[d], float(rhi[d])) for d in range(3)]
     if any(lo[d] > hi[d] for d in range(3)):
         raise LammpsError("No overlap of box and region for create_atoms")
+    if inserter is not None:
+        _add_random_molecules(lmp, inserter, nrandom, state, lo, hi, zmid, region, overlap,
+                              maxtry)
+        return
     odistsq = overlap * overlap if overlap is not None else -1.0
     # overlap is checked against the atoms that existed and those placed so far
     first_new = system.atoms.n
@@ -240,7 +363,63 @@ def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry) -> None:
         add_sphere_atoms(system, np.full(len(new), ntype), new)
 
 
-def add_lattice(system, lattice, basistype, region) -> None:
+def _add_random_molecules(lmp, inserter, nrandom, state, lo, hi, zmid, region, overlap,
+                          maxtry) -> None:
+    """CreateAtoms::add_random with mol: each candidate centre the region accepts gets its
+    random orientation at once, and with overlap every atom of the turned molecule is tested
+    against every atom so far (those of the molecules just placed included) at the overlap
+    distance; a rejected candidate has used its orientation's draws. So the molecules are
+    placed one at a time."""
+    system = lmp.system
+    box = system.box
+    periodic = np.array([b[0] == "p" for b in box.boundary])
+    prd = np.asarray(box.hi - box.lo, dtype=np.float64)
+    half = 0.5 * prd
+    placed = [system.atoms.x.copy()]
+    odistsq = None if overlap is None else overlap * overlap
+    lo_arr, hi_arr = np.array(lo), np.array(hi)
+    candidates = np.empty((0, 3))
+    matched = np.empty(0, dtype=bool)
+    used = 0
+    ninsert = 0
+    for _ in range(nrandom):
+        for _ntry in range(maxtry):
+            if used == len(candidates):
+                candidates = random_streams.uniform_points(state, 4096, lo_arr, hi_arr)
+                if system.dimension == 2:
+                    candidates[:, 2] = zmid
+                matched = region.match_points(candidates) if region is not None else \
+                    np.ones(len(candidates), dtype=bool)
+                used = 0
+            xone = candidates[used]
+            ok = bool(matched[used])
+            used += 1
+            if not ok:
+                continue
+            xmol = inserter.turned(xone)
+            if odistsq is not None:
+                x = np.concatenate(placed)
+                for xi in xmol:
+                    delta = xi - x
+                    wrap = periodic & (np.abs(delta) > half)
+                    delta = np.where(wrap & (delta < 0.0), delta + prd,
+                                     np.where(wrap, delta - prd, delta))
+                    dsq = delta[:, 0] * delta[:, 0] + delta[:, 1] * delta[:, 1] + \
+                        delta[:, 2] * delta[:, 2]
+                    if (dsq < odistsq).any():
+                        ok = False
+                        break
+            if ok:
+                ninsert += 1
+                if all(box.lo[d] <= xone[d] < box.hi[d] for d in range(3)):
+                    inserter.keep(xmol)
+                    placed.append(xmol)
+                break
+    if ninsert < nrandom:
+        lmp.out.warning(f"Only inserted {ninsert} particles out of {nrandom}")
+
+
+def add_lattice(system, lattice, basistype, region, inserter=None) -> None:
     box = system.box
     bboxlo = [float(v) for v in box.lo]
     bboxhi = [float(v) for v in box.hi]
@@ -290,7 +469,10 @@ def add_lattice(system, lattice, basistype, region) -> None:
         if keep.any():
             chunks_x.append(x[keep])
             chunks_t.append(types[keep])
-    if chunks_x:
+    if chunks_x and inserter is not None:
+        for point in np.concatenate(chunks_x):
+            inserter.add(point)
+    elif chunks_x:
         add_sphere_atoms(system, np.concatenate(chunks_t), np.concatenate(chunks_x))
 
 
