@@ -240,6 +240,8 @@ class RunGuard(RunExtra):
             if any((mc & g1 and ma & g2) or (mc & g2 and ma & g1)
                    for g1, g2 in settings.exclude_groups):
                 continue
+            if settings.exclude_molecules and _molecule_excluded(system, c, a, mc, ma):
+                continue
             return int(c), int(a)
         return None
 
@@ -409,3 +411,11 @@ def flush_outputs(lmp) -> None:
     out = getattr(lmp, "out", None)
     if out is not None:
         out.flush()
+
+
+def _molecule_excluded(system, c: int, a: int, mc: int, ma: int) -> bool:
+    """Whether neigh_modify exclude molecule/* removes the pair of owned atoms c, a."""
+    molecule = system.atoms.molecule
+    same = molecule is not None and molecule[c] == molecule[a]
+    return any(mc & (1 << index) and ma & (1 << index) and same == intra
+               for index, intra in system.neighbor.exclude_molecules)

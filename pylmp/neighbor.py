@@ -21,6 +21,20 @@ CUT2BIN_RATIO = 100
 MAXSMALLINT = 0x7FFFFFFF
 
 
+def molecule_rows(system, rows, nlocal: int) -> np.ndarray:
+    """Each row's molecule ID (owned atoms, then ghosts): a ghost has its owner's when fix
+    property/atom communicates it (ghost yes), else 0, the value LAMMPS's unfilled ghost
+    slots start with."""
+    molecule = system.atoms.molecule
+    if molecule is None:
+        raise LammpsError("Neigh_modify exclude molecule requires atom attribute molecule")
+    values = molecule[rows].copy()
+    if not any(getattr(fix, "border", False) and getattr(fix, "has_value", lambda k: False)("mol")
+               for fix in system.fixes):
+        values[nlocal:] = 0
+    return values
+
+
 class NeighList:
     """One build: owned + ghost atoms (ghosts as LAMMPS's borders makes them) and the half
     list of pairs (i owned, j owned or ghost) within radi + radj + skin."""
@@ -43,6 +57,8 @@ class NeighList:
         self.nsq = system.neighbor.style == "nsq"
         self.one = system.neighbor.one
         self.exclusions = exclusions
+        # neigh_modify exclude molecule/*: (group bits, intra flags) and every row's molecule
+        self.exclude_molecule = lmp.neighbor.exclude_molecule
         self.size_hint = size_hint
         maxneed = np.zeros(3, np.int64)
         prd = box.prd
@@ -82,6 +98,8 @@ class NeighList:
         self.rmass = atoms.rmass[rows].copy()
         self.type = atoms.type[rows].copy()
         self.mask = atoms.mask[rows].copy()
+        if self.exclude_molecule is not None:
+            self.molecule = molecule_rows(system, rows, n)
         # IDs as int32, LAMMPS's tagint, where they fit
         self.tag = atoms.id[rows].astype(np.int32 if n == 0 or atoms.max_id() <= MAXSMALLINT
                                          else np.int64)
@@ -119,9 +137,20 @@ class NeighList:
                 xall, self.radius, self.type, self.mask, self.nlocal, self.skin, self.newton,
                 self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.cutneighmax,
                 self.cutghost, self.binsize, self.size_hint)
+        if self.exclude_molecule is not None:
+            first, jlist, touching = self.drop_molecule_pairs(first, jlist, touching)
         if self.nlocal and int(np.diff(first).max()) > self.one:
             raise LammpsError("Neighbor list overflow, boost neigh_modify one")
         return first, jlist, touching
+
+    def drop_molecule_pairs(self, first, jlist, touching=None):
+        """A list built for these rows without the molecule-excluded pairs."""
+        bits, intra = self.exclude_molecule
+        empty = np.empty(0, np.bool_)
+        first, jlist, kept_touching = engine.drop_molecule_pairs(
+            first, jlist, empty if touching is None else touching, self.mask, self.molecule,
+            bits, intra)
+        return first, jlist, kept_touching
 
     @property
     def npairs(self) -> int:
@@ -294,6 +323,7 @@ class Neighbor:
         self.reneighbor_fixes: list = []
         self.exclusions = (np.zeros((0, 0), np.bool_), np.zeros(0, np.int32),
                            np.zeros(0, np.int32))
+        self.exclude_molecule = None
         self.requests: list[ListRequest] = []
         self.collections: Collections | None = None
         self.cutneighmin = 0.0
@@ -348,6 +378,7 @@ class Neighbor:
 
         self.reneighbor_fixes = [f for f in system.fixes if f.force_reneighbor]
         self.exclusions = self._exclusions(ntypes)
+        self.exclude_molecule = self._molecule_exclusions()
         self.requests = self._requests()
         report = (s.style, s.page, s.one, tuple(self.requests))
         if self.requests and not self._same_report(report):
@@ -367,6 +398,16 @@ class Neighbor:
         ex1 = np.array([a for a, _ in s.exclude_groups], np.int32)
         ex2 = np.array([b for _, b in s.exclude_groups], np.int32)
         return ex_type, ex1, ex2
+
+    def _molecule_exclusions(self):
+        """(group bits, intra flags) of the molecule exclusions, None without any: the build
+        then filters its pairs (nothing else changes when a deck has none)."""
+        s = self.settings
+        if not s.exclude_molecules:
+            return None
+        bits = np.array([1 << index for index, _ in s.exclude_molecules], np.int32)
+        intra = np.array([flag for _, flag in s.exclude_molecules], np.bool_)
+        return bits, intra
 
     def _requests(self) -> list[ListRequest]:
         """The lists asked for, in LAMMPS's order: the pair's, then the computes'."""

@@ -37,8 +37,9 @@ def neighbor(lmp, args: list[str]) -> None:
 @command("neigh_modify")
 def neigh_modify(lmp, args: list[str]) -> None:
     """every N, delay N, check yes/no, once yes/no, page N, one N, binsize X,
-    exclude type I J | group G1 G2 | none, collection/type N types1 ... typesN,
-    collection/interval N cut1 ... cutN (src/neighbor.cpp Neighbor::modify_params)."""
+    exclude type I J | group G1 G2 | molecule/intra G | molecule/inter G | none,
+    collection/type N types1 ... typesN, collection/interval N cut1 ... cutN
+    (src/neighbor.cpp Neighbor::modify_params)."""
     system = lmp.system
     s = system.neighbor
 
@@ -155,9 +156,16 @@ def _exclude(lmp, words: Words) -> None:
         s.exclude_groups.append(tuple(system.groups.bit(name) for name in names))
     elif kind in ("molecule/inter", "molecule/intra"):
         words.need(1, "neigh_modify exclude molecule")
-        raise LammpsError("Neigh_modify exclude molecule requires atom attribute molecule")
+        if system.atoms.molecule is None:
+            raise LammpsError("Neigh_modify exclude molecule requires atom attribute molecule")
+        name = words.word()
+        index = system.groups.find(name)
+        if index < 0:
+            raise LammpsError(f"Invalid exclude keyword:group {name} not found")
+        s.exclude_molecules.append((index, kind == "molecule/intra"))
     elif kind == "none":
         s.exclude_types.clear()
         s.exclude_groups.clear()
+        s.exclude_molecules.clear()
     else:
         raise LammpsError(f"Unknown neigh_modify exclude keyword: {kind}")

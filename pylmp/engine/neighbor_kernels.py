@@ -155,6 +155,32 @@ def _excluded(ti, tj, mi, mj, ex_type, ex1, ex2):
     return False
 
 
+@kernel
+def molecule_pairs_kept(first, jlist, mask, molecule, bits, intra):
+    """Neighbor::exclusion's molecule part over a built list: False for a pair (i, j) both in
+    an exclusion's group and in the same molecule (molecule/intra) or in different ones
+    (molecule/inter)."""
+    keep = np.ones(jlist.shape[0], np.bool_)
+    for i in range(first.shape[0] - 1):
+        for k in range(first[i], first[i + 1]):
+            j = jlist[k]
+            for m in range(bits.shape[0]):
+                if (mask[i] & bits[m]) and (mask[j] & bits[m]) and \
+                        (molecule[i] == molecule[j]) == intra[m]:
+                    keep[k] = False
+                    break
+    return keep
+
+
+def drop_molecule_pairs(first, jlist, touching, mask, molecule, bits, intra):
+    """The list without the pairs the molecule exclusions remove, rows in their order
+    (``touching`` may be empty for lists without it)."""
+    keep = molecule_pairs_kept(first, jlist, mask, molecule, bits, intra)
+    kept = np.concatenate([np.zeros(1, np.int64), np.cumsum(keep)])
+    new_first = kept[first].astype(first.dtype)
+    return new_first, jlist[keep], touching[keep] if touching.shape[0] else touching
+
+
 BIN_SMALL = 1.0e-6   # round-off margin of the ghost bin range (nbin_standard.cpp)
 
 

@@ -61,6 +61,8 @@ class HalfList:
             nlist.xbuild, nlist.radius, nlist.type, nlist.mask, nlist.nlocal, math.inf,
             nlist.newton, nlist.dimension, ex_type, ex1, ex2, nlist.boxlo, nlist.boxhi,
             nlist.cutneighmax, nlist.cutghost, nlist.binsize, 0)
+        if nlist.exclude_molecule is not None:
+            first, jlist, _ = nlist.drop_molecule_pairs(first, jlist)
         return local_lists.within_size_cutoff(first, jlist, nlist.xall, nlist.radius,
                                                nlist.nlocal, nlist.skin)
 
@@ -83,6 +85,8 @@ class FullList:
             self._list = local_lists.build_full(
                 nlist.xall, nlist.type, nlist.mask, nlist.nlocal, cutneigh * cutneigh,
                 float(cutneigh.max()) if cutneigh.size else 0.0, ex_type, ex1, ex2)
+            if nlist.exclude_molecule is not None:
+                self._list = nlist.drop_molecule_pairs(*self._list)[:2]
             self._built_on = nlist
         return self._list
 

@@ -129,6 +129,10 @@ class FixPropertyAtom(Fix):
             else:
                 atoms.add_custom(v.name, v.kind == "d", v.cols)
 
+    def has_value(self, kind: str) -> bool:
+        """Whether this fix holds the attribute ``kind`` ('mol', 'q', ...)."""
+        return any(v.kind == kind for v in self.values)
+
     def _check_id(self) -> None:
         if self.id in DATA_SECTIONS:
             raise LammpsError(
