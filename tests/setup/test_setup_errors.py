@@ -405,7 +405,6 @@ UNMODELLED = {
     "units real": "units real",
     "atom_style atomic": "atom_style atomic",
     "no atom_style": "region b block 0 4 0 4 0 4\ncreate_box 1 b",
-    "atom_modify first": "atom_modify first g",
     "atom_modify id no": "atom_modify id no",
     "comm_modify group": A2 + "group g type 1\ncomm_modify group g",
     "region ellipsoid": "region r ellipsoid 0 0 0 1 2 3",
