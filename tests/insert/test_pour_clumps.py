@@ -138,6 +138,7 @@ BAD_POUR = [
     "fix ins all pour 10 2 4767548 region slab mol object",
     "fix ins all pour 10 -1 4767548 region slab mol object",
     f"fix 3 all nve/sphere\n{POUR} mol object rigid 3\nrun 1",
+    f"fix 3 all nve/sphere\n{POUR} mol object shake 3\nrun 1",
     f"{POUR} mol object vol 0.0001 10\nrun 1",
 ]
 DEPOSIT = "fix ins all deposit 10 0 100 4767548 region slab"
@@ -150,6 +151,7 @@ BAD_DEPOSIT = [
     f"{DEPOSIT} mol object rigid 3 shake 4",
     "fix ins all deposit 10 2 100 4767548 region slab mol object",
     f"fix 3 all nve/sphere\n{DEPOSIT} mol object rigid 3\nrun 1",
+    f"fix 3 all nve/sphere\n{DEPOSIT} mol object shake 3\nrun 1",
     f"{DEPOSIT} mol object orient 1 0 0",
 ]
 

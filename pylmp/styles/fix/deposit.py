@@ -374,8 +374,12 @@ class FixDeposit(Fix):
                 raise LammpsError("Fix deposit and rigid fix are not using the same molecule "
                                   "template ID")
         if self.shake_id is not None:
-            if system.find_fix(self.shake_id) is None:
+            fixshake = system.find_fix(self.shake_id)
+            if fixshake is None:
                 raise LammpsError(f"Fix deposit shake fix ID {self.shake_id} does not exist")
+            if not same_templates(getattr(fixshake, "onemols", None), self.templates):
+                raise LammpsError("Fix deposit and fix shake are not using the same molecule "
+                                  "template ID")
             raise LammpsError("Fix deposit shake exists in LAMMPS but is not modelled by pylmp "
                               "(pylmp has no fix shake)")
         # inserted atoms closer than the sum of radii would overlap: LAMMPS warns

@@ -413,8 +413,11 @@ class FixPour(Fix):
                 raise LammpsError("Fix pour and fix rigid/small not using same molecule "
                                   "template ID")
         if self.shake_id is not None:
-            if system.find_fix(self.shake_id) is None:
+            fixshake = system.find_fix(self.shake_id)
+            if fixshake is None:
                 raise LammpsError(f"Fix pour shake fix {self.shake_id} does not exist")
+            if not same_templates(getattr(fixshake, "onemols", None), self.templates):
+                raise LammpsError("Fix pour and fix shake not using same molecule template ID")
             raise LammpsError("Fix pour shake exists in LAMMPS but is not modelled by pylmp "
                               "(pylmp has no fix shake)")
 
