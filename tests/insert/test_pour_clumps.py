@@ -83,6 +83,19 @@ def test_clump_insertions_match_lammps(name, tmp_path):
     assert_same_insertions("\n".join(deck) + "\n", tmp_path, files=FILES)
 
 
+def test_pair_cutoffs_cover_the_template_radii(inprocess):
+    """fix pour's and fix deposit's radius of each type to come (the gran pair's cutoffs):
+    the largest radius among the templates' atoms of that type (types offset by the fix's)."""
+    run = inprocess(HEAD_3D + ["region slab block 2 18 2 18 15 28 units box",
+                               "fix ins all pour 200 0 8812 region slab mol mix",
+                               "fix dep all deposit 5 1 10 3 region slab mol mix"],
+                    files=FILES)
+    assert run.error is None
+    pour, deposit = run.system.fixes[-2:]
+    assert [pour.max_insert_radius(t) for t in (1, 2, 3)] == [0.6, 0.3, 0.0]
+    assert [deposit.max_insert_radius(t) for t in (1, 2, 3)] == [0.0, 0.6, 0.3]
+
+
 RIGID_2D = HEAD_2D + [
     "comm_modify vel yes cutoff 2.5",
     "neighbor 0.2 bin", "neigh_modify delay 0",

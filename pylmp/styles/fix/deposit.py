@@ -35,6 +35,7 @@ from .insertion import (
     owned,
     place_template,
     same_templates,
+    template_radius,
 )
 
 MOLFRAC_EPSILON = 1.0e6   # LAMMPS's tolerance of the molfrac sum (sic: any sum passes)
@@ -383,8 +384,7 @@ class FixDeposit(Fix):
             raise LammpsError("Fix deposit shake exists in LAMMPS but is not modelled by pylmp "
                               "(pylmp has no fix shake)")
         # inserted atoms closer than the sum of radii would overlap: LAMMPS warns
-        maxradall = float(system.atoms.radius.max()) if system.atoms.n else 0.0
-        maxradall = max(maxradall, 0.0)
+        maxradall = float(system.atoms.radius.max(initial=0.0))
         if self.mode == MOLECULE:
             maxradinsert = 0.0
             for mol in self.templates:
@@ -411,14 +411,7 @@ class FixDeposit(Fix):
         where a template gives no diameters, as AtomVecSphere::create_atom)."""
         if self.mode == ATOM:
             return 0.5 if itype == self.ntype else 0.0
-        radius = 0.0
-        for mol in self.templates:
-            if itype > self.ntype + mol.ntypes:
-                continue
-            for m in range(mol.natoms):
-                if mol.type[m] + self.ntype == itype:
-                    radius = max(radius, float(mol.radius[m]) if mol.radiusflag else 0.5)
-        return radius
+        return template_radius(self.templates, self.ntype, itype)
 
     # -- restart (FixDeposit::write_restart / restart) ----------------------------------------
     def restart_global_state(self) -> bytes:

@@ -90,6 +90,20 @@ def check_template(system, out, mol) -> None:
         raise LammpsError("Molecule topology type exceeds system topology type")
 
 
+def template_radius(templates, ntype: int, itype: int) -> float:
+    """The largest radius of the type-itype atoms the templates (types offset by ntype) will
+    add, 0.5 for a template without diameters (fix pour's and fix deposit's
+    extract("radius"))."""
+    radius = 0.0
+    for mol in templates:
+        if itype > ntype + mol.ntypes:
+            continue
+        for m in range(mol.natoms):
+            if mol.type[m] + ntype == itype:
+                radius = max(radius, float(mol.radius[m]) if mol.radiusflag else 0.5)
+    return radius
+
+
 def same_templates(a, b) -> bool:
     """Two fixes use the same molecule template ID (LAMMPS compares the pointers to the
     first molecule of the set)."""

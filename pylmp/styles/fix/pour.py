@@ -30,10 +30,12 @@ from .insertion import (
     add_template_atoms,
     check_template,
     find_template,
+    minimum_image,
     molecule_ids,
     owned,
     place_template,
     same_templates,
+    template_radius,
 )
 
 EPSILON = 0.001         # tolerance of the gravity direction check and the molfrac sum
@@ -59,26 +61,13 @@ def _c_div(a: int, b: int) -> int:
 
 
 @kernel
-def _minimum_image(d, prd, periodic):
-    """Domain::minimum_image for one orthogonal component."""
-    if periodic:
-        half = 0.5 * prd
-        while abs(d) > half:
-            if d < 0.0:
-                d += prd
-            else:
-                d -= prd
-    return d
-
-
-@kernel
 def _overlaps(cx, cy, cz, crad, xnear, nnear, prd, periodic):
     """True if the candidate sphere touches any of the first nnear spheres of xnear (x, y, z,
     radius rows), distances by minimum image, as FixPour::pre_exchange tests them."""
     for i in range(nnear):
-        delx = _minimum_image(cx - xnear[i, 0], prd[0], periodic[0])
-        dely = _minimum_image(cy - xnear[i, 1], prd[1], periodic[1])
-        delz = _minimum_image(cz - xnear[i, 2], prd[2], periodic[2])
+        delx = minimum_image(cx - xnear[i, 0], prd[0], periodic[0])
+        dely = minimum_image(cy - xnear[i, 1], prd[1], periodic[1])
+        delz = minimum_image(cz - xnear[i, 2], prd[2], periodic[2])
         rsq = delx * delx + dely * dely + delz * delz
         radsum = crad + xnear[i, 3]
         if rsq <= radsum * radsum:
@@ -133,8 +122,8 @@ def _near_mask(x, radius, radius_max, dimension, cylinder, xlo, xhi, ylo, yhi, x
                             boxhi[2], prd[2], periodic[2]):
                     continue
             else:
-                delx = _minimum_image(x[i, 0] - xc, prd[0], periodic[0])
-                dely = _minimum_image(x[i, 1] - yc, prd[1], periodic[1])
+                delx = minimum_image(x[i, 0] - xc, prd[0], periodic[0])
+                dely = minimum_image(x[i, 1] - yc, prd[1], periodic[1])
                 rsq = delx * delx + dely * dely
                 r = rc + delta
                 if rsq > r * r:
@@ -495,14 +484,7 @@ class FixPour(Fix):
         where a template gives no diameters)."""
         if not self.templates:
             return self.radius_max if itype == self.ntype else 0.0
-        radius = 0.0
-        for mol in self.templates:
-            if itype > self.ntype + mol.ntypes:
-                continue
-            for m in range(mol.natoms):
-                if mol.type[m] + self.ntype == itype:
-                    radius = max(radius, float(mol.radius[m]) if mol.radiusflag else 0.5)
-        return radius
+        return template_radius(self.templates, self.ntype, itype)
 
     def compute_scalar(self) -> float:
         return float(self.ninserted)
