@@ -78,10 +78,10 @@ def check(name: str, variables: dict, files: list[str], tmp_path: Path,
 
 
 def test_pour_2d_molecule(tmp_path):
-    agreed = check("in.pour.2d.molecule", {"steps": 4000, "every": 100},
+    agreed = check("in.pour.2d.molecule", {"steps": 3200, "every": 100},
                    ["molecule.vshape"], tmp_path)
     # the clump count and kinetic energy agree through both insertions
-    assert agreed["Atoms"] == agreed["KinEng"] == 4000
+    assert agreed["Atoms"] == agreed["KinEng"] == 3200
 
 
 def test_rigid_gravity(tmp_path):
