@@ -24,8 +24,8 @@ def fix(lmp, args: list[str]) -> None:
         raise missing("fix")
     fix_id, group, style_name = args[0], args[1], args[2]
     system = lmp.system
-    if not system.box.defined and strip_suffix(style_name) not in _BEFORE_BOX:
-        raise LammpsError(f"Fix {style_name} command before simulation box is defined")
+    if strip_suffix(style_name) not in _BEFORE_BOX:
+        system.require_box(f"Fix {style_name}")
     if system.groups.find(group) < 0:
         raise LammpsError(f"Could not find fix group ID {group}")
     old = system.find_fix(fix_id)

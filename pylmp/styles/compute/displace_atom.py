@@ -81,14 +81,28 @@ class OriginalPositions(Fix):
         self.system.atoms.extra.pop(self.column, None)
         self.system.atoms.extra.pop(self.known_column, None)
 
+    @classmethod
+    def add_for(cls, compute) -> OriginalPositions:
+        """Modify::add_fix of the compute's store (restored from a restart file if it holds
+        one under this ID)."""
+        store = cls(compute.lmp, f"{compute.id}_COMPUTE_STORE", compute.group)
+        compute.system.fixes.append(store)
+        fixstate.fix_added(compute.lmp, store)
+        return store
+
+    def remove(self) -> None:
+        """uncompute: the compute deletes its store."""
+        if self in self.system.fixes:
+            self.unfix()
+            self.system.fixes.remove(self)
+
 
 @style("compute", "displace/atom")
 class ComputeDisplaceAtom(LammpsCompute):
     peratom_flag = True
     size_peratom_cols = 4
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         self.refresh_var: str | None = None
         iarg = 0
         while iarg < len(args):
@@ -100,15 +114,13 @@ class ComputeDisplaceAtom(LammpsCompute):
             else:
                 raise LammpsError("Illegal compute displace/atom command")
         if self.refresh_var is not None:
-            if not values.variable_exists(lmp, self.refresh_var):
+            if not values.variable_exists(self.lmp, self.refresh_var):
                 raise LammpsError("Variable name for compute displace/atom does not exist")
-            if not values.variable_is_atom_style(lmp, self.refresh_var):
+            if not values.variable_is_atom_style(self.lmp, self.refresh_var):
                 raise LammpsError("Compute displace/atom variable is not atom-style variable")
         # Modify::add_fix, then the positions unless the restart file gave them
         system = self.system
-        self.store = OriginalPositions(lmp, f"{compute_id}_COMPUTE_STORE", group)
-        system.fixes.append(self.store)
-        fixstate.fix_added(lmp, self.store)
+        self.store = OriginalPositions.add_for(self)
         if not self.store.restored:
             original, _ = self.store.arrays()
             inside = (system.atoms.mask & self.groupbit) != 0
@@ -125,9 +137,7 @@ class ComputeDisplaceAtom(LammpsCompute):
 
     def release(self) -> None:
         """uncompute: the compute deletes its fix (~ComputeDisplaceAtom)."""
-        if self.store in self.system.fixes:
-            self.store.unfix()
-            self.system.fixes.remove(self.store)
+        self.store.remove()
 
     def init(self) -> None:
         super().init()

@@ -14,6 +14,7 @@ from ...errors import LammpsError
 from ...output import values as variable_values
 from ...output.expand import expand_args
 from ...registry import style
+from ..peratom_source import check_peratom_columns
 from .common import LammpsCompute
 
 BIG = 1.0e20
@@ -35,17 +36,16 @@ class ComputeReduceChunk(LammpsCompute):
     size_vector_variable = True
     size_array_rows_variable = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if len(args) < 3:
             raise LammpsError("Illegal compute reduce/chunk command: missing argument(s)")
         self.idchunk = args[0]
-        chunk_compute(lmp, self.idchunk, "compute reduce/chunk")
+        chunk_compute(self.lmp, self.idchunk, "compute reduce/chunk")
         if args[1] not in _INIT:
             raise LammpsError(f"Unknown compute reduce/chunk mode: {args[1]}")
         self.mode = args[1]
         self.inputs = []
-        for word in expand_args(lmp, args[2:], peratom=True):
+        for word in expand_args(self.lmp, args[2:], peratom=True):
             m = _REFERENCE.match(word)
             if m is None:
                 raise LammpsError(f"Illegal compute reduce/chunk argument: {word}")
@@ -72,19 +72,7 @@ class ComputeReduceChunk(LammpsCompute):
                 if source is None:
                     raise LammpsError(f"{what.capitalize()} ID {name} for compute "
                                       "reduce/chunk does not exist")
-                if not getattr(source, "peratom_flag", False):
-                    raise LammpsError(f"Compute reduce/chunk {what} {name} does not "
-                                      "calculate per-atom values")
-                cols = getattr(source, "size_peratom_cols", 0)
-                if index == 0 and cols != 0:
-                    raise LammpsError(f"Compute reduce/chunk {what} {name} does not "
-                                      "calculate a per-atom vector")
-                if index and cols == 0:
-                    raise LammpsError(f"Compute reduce/chunk {what} {name} does not "
-                                      "calculate a per-atom array")
-                if index and index > cols:
-                    raise LammpsError(f"Compute reduce/chunk {what} {name} array is "
-                                      "accessed out-of-range")
+                check_peratom_columns(source, "Compute reduce/chunk", what, name, index)
             else:
                 if not variable_values.variable_exists(self.lmp, name):
                     raise LammpsError(f"Variable name {name} for compute reduce/chunk does "
