@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...engine import region_kernels as rk
 from ...errors import LammpsError
 from ...formatting import fmt
 from ...registry import style
@@ -37,6 +38,7 @@ CORNERS = (
 class BlockRegion(GeometricRegion):
     nargs = 6
     cmax = 6
+    kernel_style = rk.BLOCK
 
     def __init__(self, lmp, region_id, args):
         super().__init__(lmp, region_id, args)
@@ -61,6 +63,11 @@ class BlockRegion(GeometricRegion):
         bounds = (self.lo, self.hi)
         self.corners = np.array([[[bounds[c[d]][d] for d in range(3)] for c in face]
                                  for face in CORNERS])
+
+    def kernel_shape(self, ints, floats):
+        floats[rk.BLOCK_LO:rk.BLOCK_LO + 3] = self.lo
+        floats[rk.BLOCK_HI:rk.BLOCK_HI + 3] = self.hi
+        floats[rk.BLOCK_CORNERS:rk.BLOCK_CORNERS + 72] = self.corners.ravel()
 
     def contains(self, x):
         return ((x[:, 0] >= self.xlo) & (x[:, 0] <= self.xhi) & (x[:, 1] >= self.ylo)

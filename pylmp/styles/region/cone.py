@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...engine import region_kernels as rk
 from ...errors import LammpsError
 from ...registry import style
 from .contacts import (
@@ -27,6 +28,7 @@ class ConeRegion(GeometricRegion):
     nargs = 7
     cmax = 3
     max_open_face = 3
+    kernel_style = rk.CONE
 
     def __init__(self, lmp, region_id, args):
         super().__init__(lmp, region_id, args)
@@ -58,6 +60,13 @@ class ConeRegion(GeometricRegion):
 
     def derive(self):
         self.maxradius = max(self.radiuslo, self.radiushi)
+
+    def kernel_shape(self, ints, floats):
+        ints[rk.AXIS:rk.AXIS + 3] = self.dims
+        # LAMMPS's y-axis cone puts the end caps' delta in z (see surface_interior)
+        ints[rk.CAP_DIM] = 2 if self.axis == "y" else self.dims[0]
+        floats[rk.PARAMS:rk.PARAMS + 7] = (self.c1, self.c2, self.radiuslo, self.radiushi,
+                                           self.lo, self.hi, self.maxradius)
 
     def _radius_at(self, z):
         return self.radiuslo + (z - self.lo) * (self.radiushi - self.radiuslo) / (self.hi - self.lo)

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...engine import region_kernels as rk
 from ...errors import LammpsError
 from ...formatting import fmt
 from ...registry import style
@@ -33,6 +34,7 @@ class CylinderRegion(GeometricRegion):
     nargs = 6
     cmax = 3
     max_open_face = 3
+    kernel_style = rk.CYLINDER
 
     def __init__(self, lmp, region_id, args):
         super().__init__(lmp, region_id, args)
@@ -55,6 +57,10 @@ class CylinderRegion(GeometricRegion):
     def check_shape(self):
         if self.radius < 0.0:
             raise LammpsError(BAD_VALUE)
+
+    def kernel_shape(self, ints, floats):
+        ints[rk.AXIS:rk.AXIS + 3] = self.dims
+        floats[rk.PARAMS:rk.PARAMS + 5] = (self.c1, self.c2, self.radius, self.lo, self.hi)
 
     def _radial(self, x):
         a, d1, d2 = self.dims

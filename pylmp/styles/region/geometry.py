@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from ...arguments import Words, missing
+from ...engine import region_kernels as rk
 from ...errors import LammpsError
 from ...lattice import current_lattice
 from ...numeric import inumeric, numeric
@@ -46,6 +47,8 @@ class GeometricRegion(Region):
         self.prev = np.zeros(5)
         self.vel_timestep = -1
         self._matched_step = None
+        self._kernel_key = None
+        self._kernel_rows = None
         self.extent_lo = np.zeros(3)
         self.extent_hi = np.zeros(3)
         self.options(args[self.nargs:])
@@ -284,6 +287,9 @@ class GeometricRegion(Region):
         cutoff = np.asarray(cutoff, dtype=np.float64)
         if interior is None:
             interior = self.interior
+        program = self.kernel_program()
+        if program is not None:
+            return compiled_surface(program, x, cutoff, interior)
         near = self.inverse_transform(x) if self.dynamic else x
         if not self.openflag:
             found = (self.surface_interior(near, cutoff) if interior
@@ -296,6 +302,50 @@ class GeometricRegion(Region):
             contact_point = self.forward_transform(near[found.atom] - found.delta)
             found.delta = x[found.atom] - contact_point
         return found
+
+    # -- the compiled queries (pylmp.engine.region_kernels) ----------------------------------
+    kernel_style: int | None = None    # the style's code there; None: not compiled
+
+    def kernel_shape(self, ints: np.ndarray, floats: np.ndarray) -> None:
+        """A style's shape into its kernel row (region_kernels' PARAMS onwards)."""
+        raise NotImplementedError
+
+    def kernel_rows(self) -> tuple[np.ndarray, np.ndarray]:
+        """This region's (1, NI) ints and (1, NF) floats, rebuilt when its motion or shape
+        values have changed."""
+        key = (self.dx, self.dy, self.dz, self.theta,
+               *(getattr(self, attr) for attr, _, _ in self._shape_vars))
+        if key != self._kernel_key:
+            ints = np.zeros((1, rk.NI), np.int64)
+            floats = np.zeros((1, rk.NF))
+            row_i, row_f = ints[0], floats[0]
+            row_i[rk.STYLE] = self.kernel_style
+            row_i[rk.INTERIOR] = self.interior
+            row_i[rk.OPENFLAG] = self.openflag
+            row_i[rk.OPEN:rk.OPEN + 6] = self.open_faces
+            row_i[rk.MOVE] = self.moveflag
+            row_i[rk.ROTATE] = self.rotateflag
+            row_i[rk.CMAX] = self.cmax
+            row_f[rk.DISP:rk.DISP + 3] = (self.dx, self.dy, self.dz)
+            if self.rotateflag:
+                row_f[rk.SIN_FWD] = math.sin(self.theta)
+                row_f[rk.COS_FWD] = math.cos(self.theta)
+                row_f[rk.SIN_INV] = math.sin(-self.theta)
+                row_f[rk.COS_INV] = math.cos(-self.theta)
+                row_f[rk.POINT:rk.POINT + 3] = self.point
+                row_f[rk.RUNIT:rk.RUNIT + 3] = self.runit
+            self.kernel_shape(row_i, row_f)
+            self._kernel_rows = (ints, floats)
+            self._kernel_key = key
+        return self._kernel_rows
+
+    def kernel_program(self):
+        """(kind, interior, openflag, ints, floats, capacity) for the region_kernels queries,
+        or None when this region is not compiled (a union/intersect of unions/intersects)."""
+        if self.kernel_style is None:
+            return None
+        ints, floats = self.kernel_rows()
+        return rk.PRIMITIVE, self.interior, self.openflag, ints, floats, 16
 
     # -- wall velocity (Region::set_velocity / velocity_contact) -----------------------------
     def set_velocity(self) -> None:
@@ -344,3 +394,14 @@ class GeometricRegion(Region):
             points = contact_points[shaped] if self.rotateflag else np.zeros((shaped.sum(), 3))
             vwall[shaped] += self.velocity_contact_shape(points)
         return vwall
+
+
+def compiled_surface(program, x: np.ndarray, cutoff: np.ndarray, interior: bool) -> Contacts:
+    """Region::surface of every row of x through region_kernels (cutoff scalar or (n,))."""
+    kind, _, openflag, ints, floats, capacity = program
+    n = len(x)
+    cutoff = np.ascontiguousarray(np.broadcast_to(cutoff, (n,)))
+    _, _, point, r, delta, radius, iwall, varflag = rk.surface_contacts(
+        kind, interior, openflag, ints, floats, np.ascontiguousarray(x), cutoff, np.arange(n),
+        False, capacity)
+    return Contacts(point, r, delta, radius, iwall, varflag)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 
+from ...engine import region_kernels as rk
 from ...errors import LammpsError
 from ...formatting import fmt
 from ...registry import style
@@ -16,6 +17,7 @@ from .geometry import GeometricRegion
 @style("region", "plane")
 class PlaneRegion(GeometricRegion):
     nargs = 6
+    kernel_style = rk.PLANE
 
     def __init__(self, lmp, region_id, args):
         super().__init__(lmp, region_id, args)
@@ -38,6 +40,9 @@ class PlaneRegion(GeometricRegion):
         length = math.sqrt(self.nx * self.nx + self.ny * self.ny + self.nz * self.nz)
         self.normal = [self.nx / length, self.ny / length, self.nz / length] if length else \
             [self.nx, self.ny, self.nz]
+
+    def kernel_shape(self, ints, floats):
+        floats[rk.PARAMS:rk.PARAMS + 6] = (self.xp, self.yp, self.zp, *self.normal)
 
     def _dot(self, x):
         n = self.normal

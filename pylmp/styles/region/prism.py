@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...engine import region_kernels as rk
 from ...errors import LammpsError
 from ...formatting import fmt
 from ...registry import style
@@ -44,6 +45,7 @@ def _dot_rows(a, b):
 class PrismRegion(GeometricRegion):
     nargs = 9
     cmax = 6
+    kernel_style = rk.PRISM
 
     def __init__(self, lmp, region_id, args):
         super().__init__(lmp, region_id, args)
@@ -94,6 +96,12 @@ class PrismRegion(GeometricRegion):
         with np.errstate(divide="ignore", invalid="ignore"):
             self.face = np.array([f / np.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
                                   for f in faces])
+
+    def kernel_shape(self, ints, floats):
+        floats[rk.PRISM_LO:rk.PRISM_LO + 3] = (self.xlo, self.ylo, self.zlo)
+        floats[rk.PRISM_HINV:rk.PRISM_HINV + 6] = self.hinv
+        floats[rk.PRISM_CORNERS:rk.PRISM_CORNERS + 24] = self.corners.ravel()
+        floats[rk.PRISM_FACE:rk.PRISM_FACE + 18] = self.face.ravel()
 
     def contains(self, x):
         i00, i01, i02, i11, i12, i22 = self.hinv

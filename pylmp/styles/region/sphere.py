@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...engine import region_kernels as rk
 from ...errors import LammpsError
 from ...formatting import fmt
 from ...registry import style
@@ -15,6 +16,7 @@ from .geometry import BAD_VALUE, GeometricRegion
 @style("region", "sphere")
 class SphereRegion(GeometricRegion):
     nargs = 4
+    kernel_style = rk.SPHERE
 
     def __init__(self, lmp, region_id, args):
         super().__init__(lmp, region_id, args)
@@ -34,6 +36,9 @@ class SphereRegion(GeometricRegion):
     def check_shape(self):
         if self.radius < 0.0:
             raise LammpsError(BAD_VALUE)
+
+    def kernel_shape(self, ints, floats):
+        floats[rk.PARAMS:rk.PARAMS + 4] = (self.xc, self.yc, self.zc, self.radius)
 
     def _offsets(self, x):
         dx = x[:, 0] - self.xc

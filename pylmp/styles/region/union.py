@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...arguments import missing
+from ...engine import region_kernels as rk
 from ...errors import LammpsError
 from ...numeric import inumeric
 from ...registry import style
@@ -74,6 +75,21 @@ class CombinedRegion(GeometricRegion):
         for region in self.regions:
             region.set_velocity()
 
+    def kernel_program(self):
+        """The sub-regions' rows, combined; None when a sub-region is itself combined."""
+        rows = []
+        for region in self.regions:
+            if region.kernel_style is None:
+                return None
+            rows.append(region.kernel_rows())
+        key = tuple((region, region._kernel_key) for region in self.regions)
+        if key != self._kernel_key:
+            self._kernel_rows = (np.concatenate([ints for ints, _ in rows]),
+                                 np.concatenate([floats for _, floats in rows]))
+            self._kernel_key = key
+        ints, floats = self._kernel_rows
+        return self.kernel_kind, self.interior, self.openflag, ints, floats, 16 * len(rows)
+
     def velocity_contact(self, x, contacts):
         # LAMMPS's union/intersect never move themselves: their walls have no velocity
         return np.zeros((len(contacts), 3))
@@ -105,6 +121,8 @@ class CombinedRegion(GeometricRegion):
 
 @style("region", "union")
 class UnionRegion(CombinedRegion):
+    kernel_kind = rk.UNION
+
     def combined_extent(self):
         lo, hi = np.full(3, BIG), np.full(3, -BIG)
         for region in self.regions:
@@ -127,6 +145,8 @@ class UnionRegion(CombinedRegion):
 
 @style("region", "intersect")
 class IntersectRegion(CombinedRegion):
+    kernel_kind = rk.INTERSECT
+
     def combined_extent(self):
         lo, hi = np.full(3, -BIG), np.full(3, BIG)
         for region in self.regions:

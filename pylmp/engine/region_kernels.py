@@ -1,0 +1,896 @@
+"""Compiled region queries: Region::match and Region::surface for many points at once
+(src/region.cpp; src/region_block.cpp, region_sphere.cpp, region_cylinder.cpp,
+region_cone.cpp, region_plane.cpp, region_prism.cpp surface_interior / surface_exterior /
+inside; region_union.cpp, region_intersect.cpp), with the arithmetic of the numpy versions in
+pylmp/styles/region/ (each style's ``surface_interior`` / ``surface_exterior``), which are
+LAMMPS's: the same operations in the same order, so the contacts are bit-identical.
+
+A region is a *program*: ``kind`` (PRIMITIVE, UNION or INTERSECT), the combination's own side
+and open flag, and one row per primitive region in ``ints`` (n, NI) and ``floats`` (n, NF):
+
+  ints   STYLE, INTERIOR, OPENFLAG, OPEN..OPEN+5 (open faces, the style's internal order),
+         MOVE, ROTATE, AXIS, DIM1, DIM2 (cylinder/cone: the axis and transverse dims),
+         CAP_DIM (cone: the end caps' delta component), CMAX (iwall offset of the next one)
+  floats DISP (dx, dy, dz), SIN_FWD, COS_FWD, SIN_INV, COS_INV (sin/cos of theta, -theta),
+         POINT (3), RUNIT (3), then the style's shape from PARAMS (see each style's
+         ``kernel_row`` in pylmp/styles/region/)
+
+A point's contacts come out in LAMMPS's order: per sub-region, interior before exterior for
+open regions, face by face.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .jit import ieee_kernel
+
+PRIMITIVE, UNION, INTERSECT = 0, 1, 2
+BLOCK, SPHERE, CYLINDER, CONE, PLANE, PRISM = range(6)
+
+# ints columns
+STYLE, INTERIOR, OPENFLAG, OPEN, MOVE, ROTATE, AXIS, DIM1, DIM2, CAP_DIM, CMAX = (
+    0, 1, 2, 3, 9, 10, 11, 12, 13, 14, 15)
+NI = 16
+# floats columns
+DISP, SIN_FWD, COS_FWD, SIN_INV, COS_INV, POINT, RUNIT, PARAMS = 0, 3, 4, 5, 6, 7, 10, 16
+NF = PARAMS + 80
+
+BIG_DSQ = 1.0e20
+# block: lo (3), hi (3), then per face 4 corners (12 values each)
+BLOCK_LO, BLOCK_HI, BLOCK_CORNERS = PARAMS, PARAMS + 3, PARAMS + 6
+# prism: xlo ylo zlo, hinv (6), corners (8 x 3), face normals (6 x 3)
+PRISM_LO, PRISM_HINV, PRISM_CORNERS, PRISM_FACE = PARAMS, PARAMS + 3, PARAMS + 9, PARAMS + 33
+# the three corners of the two triangles of each prism face (pylmp/styles/region/prism.py)
+PRISM_TRIANGLES = np.array([(0, 1, 3), (0, 3, 2), (4, 7, 5), (4, 6, 7), (0, 4, 5), (0, 5, 1),
+                            (2, 7, 6), (2, 3, 7), (2, 6, 4), (2, 4, 0), (1, 5, 7), (1, 7, 3)],
+                           dtype=np.int64)
+
+
+# -- one contact into the point's buffer ------------------------------------------------------
+@ieee_kernel
+def _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, r, dx, dy, dz, rad, iwall, varflag):
+    buf_r[m] = r
+    buf_d[m, 0] = dx
+    buf_d[m, 1] = dy
+    buf_d[m, 2] = dz
+    buf_rad[m] = rad
+    buf_iw[m] = iwall
+    buf_vf[m] = varflag
+    return m + 1
+
+
+@ieee_kernel
+def _on_segment(a0, a1, a2, b0, b1, b2, c0, c1, c2):
+    """Region::point_on_line_segment (contacts.point_on_segment)."""
+    ba0 = b0 - a0
+    ba1 = b1 - a1
+    ba2 = b2 - a2
+    ca0 = c0 - a0
+    ca1 = c1 - a1
+    ca2 = c2 - a2
+    t = (ca0 * ba0 + ca1 * ba1 + ca2 * ba2) / (ba0 * ba0 + ba1 * ba1 + ba2 * ba2)
+    if t <= 0.0:
+        return a0, a1, a2
+    if t >= 1.0:
+        return b0, b1, b2
+    return a0 + t * ba0, a1 + t * ba1, a2 + t * ba2
+
+
+@ieee_kernel
+def _closest(p, q0, q1, q2, nearest, dsq):
+    """contacts.closest: take q where it is not farther than dsq[0] (NaN replaces)."""
+    d0 = p[0] - q0
+    d1 = p[1] - q1
+    d2 = p[2] - q2
+    rsq = d0 * d0 + d1 * d1 + d2 * d2
+    if not (rsq >= dsq[0]):
+        nearest[0] = q0
+        nearest[1] = q1
+        nearest[2] = q2
+        dsq[0] = rsq
+
+
+@ieee_kernel
+def _point_contact(p, n0, n1, n2, cutoff, rad, varflag, buf_r, buf_d, buf_rad, buf_iw,
+                   buf_vf, m):
+    """contacts.point_contact: delta = p - nearest, kept when |delta| < cutoff."""
+    dx = p[0] - n0
+    dy = p[1] - n1
+    dz = p[2] - n2
+    r = math.sqrt(dx * dx + dy * dy + dz * dz)
+    if r < cutoff:
+        return _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, r, dx, dy, dz, rad, 0, varflag)
+    return m
+
+
+# -- motion (Region::rotate, forward_transform, inverse_transform) ----------------------------
+@ieee_kernel
+def _rotate(F, k, sine, cosine, x0, x1, x2):
+    p0 = F[k, POINT]
+    p1 = F[k, POINT + 1]
+    p2 = F[k, POINT + 2]
+    u0 = F[k, RUNIT]
+    u1 = F[k, RUNIT + 1]
+    u2 = F[k, RUNIT + 2]
+    d0 = x0 - p0
+    d1 = x1 - p1
+    d2 = x2 - p2
+    dot = d0 * u0 + d1 * u1 + d2 * u2
+    c0 = dot * u0
+    c1 = dot * u1
+    c2 = dot * u2
+    a0 = d0 - c0
+    a1 = d1 - c1
+    a2 = d2 - c2
+    b0 = u1 * a2 - u2 * a1
+    b1 = u2 * a0 - u0 * a2
+    b2 = u0 * a1 - u1 * a0
+    return (p0 + c0 + (a0 * cosine + b0 * sine), p1 + c1 + (a1 * cosine + b1 * sine),
+            p2 + c2 + (a2 * cosine + b2 * sine))
+
+
+@ieee_kernel
+def _inverse(I, F, k, x0, x1, x2):
+    if I[k, MOVE]:
+        x0 = x0 - F[k, DISP]
+        x1 = x1 - F[k, DISP + 1]
+        x2 = x2 - F[k, DISP + 2]
+    if I[k, ROTATE]:
+        x0, x1, x2 = _rotate(F, k, F[k, SIN_INV], F[k, COS_INV], x0, x1, x2)
+    return x0, x1, x2
+
+
+@ieee_kernel
+def _forward(I, F, k, x0, x1, x2):
+    if I[k, ROTATE]:
+        x0, x1, x2 = _rotate(F, k, F[k, SIN_FWD], F[k, COS_FWD], x0, x1, x2)
+    if I[k, MOVE]:
+        x0 = x0 + F[k, DISP]
+        x1 = x1 + F[k, DISP + 1]
+        x2 = x2 + F[k, DISP + 2]
+    return x0, x1, x2
+
+
+# -- inside tests (the styles' contains) -------------------------------------------------------
+@ieee_kernel
+def _cone_radius_at(F, k, z):
+    lo = F[k, PARAMS + 4]
+    hi = F[k, PARAMS + 5]
+    rlo = F[k, PARAMS + 2]
+    rhi = F[k, PARAMS + 3]
+    return rlo + (z - lo) * (rhi - rlo) / (hi - lo)
+
+
+@ieee_kernel
+def _contains(I, F, k, x0, x1, x2):
+    style = I[k, STYLE]
+    if style == BLOCK:
+        return (x0 >= F[k, BLOCK_LO] and x0 <= F[k, BLOCK_HI]
+                and x1 >= F[k, BLOCK_LO + 1] and x1 <= F[k, BLOCK_HI + 1]
+                and x2 >= F[k, BLOCK_LO + 2] and x2 <= F[k, BLOCK_HI + 2])
+    if style == SPHERE:
+        dx = x0 - F[k, PARAMS]
+        dy = x1 - F[k, PARAMS + 1]
+        dz = x2 - F[k, PARAMS + 2]
+        return math.sqrt(dx * dx + dy * dy + dz * dz) <= F[k, PARAMS + 3]
+    if style == CYLINDER or style == CONE:
+        p = (x0, x1, x2)
+        z = p[I[k, AXIS]]
+        del1 = p[I[k, DIM1]] - F[k, PARAMS]
+        del2 = p[I[k, DIM2]] - F[k, PARAMS + 1]
+        r = math.sqrt(del1 * del1 + del2 * del2)
+        if style == CYLINDER:
+            return r <= F[k, PARAMS + 2] and z >= F[k, PARAMS + 3] and z <= F[k, PARAMS + 4]
+        return (r <= _cone_radius_at(F, k, z) and z >= F[k, PARAMS + 4]
+                and z <= F[k, PARAMS + 5])
+    if style == PLANE:
+        return ((x0 - F[k, PARAMS]) * F[k, PARAMS + 3] + (x1 - F[k, PARAMS + 1]) * F[k, PARAMS + 4]
+                + (x2 - F[k, PARAMS + 2]) * F[k, PARAMS + 5]) >= 0.0
+    # prism
+    dx = x0 - F[k, PRISM_LO]
+    dy = x1 - F[k, PRISM_LO + 1]
+    dz = x2 - F[k, PRISM_LO + 2]
+    h = PRISM_HINV
+    a = F[k, h] * dx + F[k, h + 1] * dy + F[k, h + 2] * dz
+    b = F[k, h + 3] * dy + F[k, h + 4] * dz
+    c = F[k, h + 5] * dz
+    return a >= 0.0 and a <= 1.0 and b >= 0.0 and b <= 1.0 and c >= 0.0 and c <= 1.0
+
+
+@ieee_kernel
+def _match(I, F, k, x0, x1, x2):
+    """Region::match of primitive k (GeometricRegion.match_points)."""
+    if I[k, MOVE] or I[k, ROTATE]:
+        x0, x1, x2 = _inverse(I, F, k, x0, x1, x2)
+    if I[k, OPENFLAG]:
+        return True
+    raw = _contains(I, F, k, x0, x1, x2)
+    return raw if I[k, INTERIOR] else not raw
+
+
+# -- block ---------------------------------------------------------------------------------------
+@ieee_kernel
+def _block_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m):
+    if not _contains(I, F, k, p[0], p[1], p[2]):
+        return m
+    for face in range(6):
+        if I[k, OPEN + face]:
+            continue
+        d = face // 2
+        if face % 2 == 0:
+            delta = p[d] - F[k, BLOCK_LO + d]
+            comp = delta
+        else:
+            delta = F[k, BLOCK_HI + d] - p[d]
+            comp = -delta
+        if delta < cutoff:
+            c0 = comp if d == 0 else 0.0
+            c1 = comp if d == 1 else 0.0
+            c2 = comp if d == 2 else 0.0
+            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, c0, c1, c2, 0.0, face,
+                     False)
+    return m
+
+
+@ieee_kernel
+def _block_face_closest(F, k, face, p, point):
+    """RegBlock::find_closest_point on one face: the squared distance; the point in ``point``."""
+    base = BLOCK_CORNERS + 12 * face
+    nd = face // 2
+    sign = -1.0 if face % 2 == 0 else 1.0
+    n0 = sign if nd == 0 else 0.0
+    n1 = sign if nd == 1 else 0.0
+    n2 = sign if nd == 2 else 0.0
+    xr0 = p[0] - F[k, base]
+    xr1 = p[1] - F[k, base + 1]
+    xr2 = p[2] - F[k, base + 2]
+    dot = xr0 * n0 + xr1 * n1 + xr2 * n2
+    proj = (xr0 - dot * n0, xr1 - dot * n1, xr2 - dot * n2)
+    a = 1 if nd == 0 else 0
+    b = 1 if nd == 2 else 2
+    size_a = F[k, BLOCK_HI + a] - F[k, BLOCK_LO + a]
+    size_b = F[k, BLOCK_HI + b] - F[k, BLOCK_LO + b]
+    on_face = proj[a] > 0 and proj[a] < size_a and proj[b] > 0 and proj[b] < size_b
+    dsq = dot * dot if on_face else BIG_DSQ
+    point[0] = proj[0] + F[k, base]
+    point[1] = proj[1] + F[k, base + 1]
+    point[2] = proj[2] + F[k, base + 2]
+    if on_face:
+        return dsq
+    for e in range(4):
+        c = base + 3 * e
+        n = base + 3 * ((e + 1) % 4)
+        q0, q1, q2 = _on_segment(F[k, c], F[k, c + 1], F[k, c + 2], F[k, n], F[k, n + 1],
+                                 F[k, n + 2], p[0], p[1], p[2])
+        e0 = q0 - p[0]
+        e1 = q1 - p[1]
+        e2 = q2 - p[2]
+        d2 = e0 * e0 + e1 * e1 + e2 * e2
+        if d2 < dsq:
+            point[0] = q0
+            point[1] = q1
+            point[2] = q2
+            dsq = d2
+    return dsq
+
+
+@ieee_kernel
+def _block_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+    far = False
+    strictly_in = True
+    for d in range(3):
+        lo = F[k, BLOCK_LO + d]
+        hi = F[k, BLOCK_HI + d]
+        if p[d] <= lo - cutoff or p[d] >= hi + cutoff:
+            far = True
+        if not (p[d] > lo and p[d] < hi):
+            strictly_in = False
+    if far or strictly_in:
+        return m
+    nearest = scratch[0:3]
+    if not I[k, OPENFLAG]:
+        for d in range(3):
+            # np.clip
+            v = p[d]
+            lo = F[k, BLOCK_LO + d]
+            hi = F[k, BLOCK_HI + d]
+            v = v if v >= lo else lo
+            nearest[d] = v if v <= hi else hi
+    else:
+        point = scratch[3:6]
+        nearest[0] = 0.0
+        nearest[1] = 0.0
+        nearest[2] = 0.0
+        mindist = BIG_DSQ
+        for face in range(6):
+            if I[k, OPEN + face]:
+                continue
+            dsq = _block_face_closest(F, k, face, p, point)
+            if dsq < mindist:
+                nearest[0] = point[0]
+                nearest[1] = point[1]
+                nearest[2] = point[2]
+                mindist = dsq
+    return _point_contact(p, nearest[0], nearest[1], nearest[2], cutoff, 0.0, False, buf_r,
+                          buf_d, buf_rad, buf_iw, buf_vf, m)
+
+
+# -- sphere --------------------------------------------------------------------------------------
+@ieee_kernel
+def _sphere(F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m):
+    dx = p[0] - F[k, PARAMS]
+    dy = p[1] - F[k, PARAMS + 1]
+    dz = p[2] - F[k, PARAMS + 2]
+    radius = F[k, PARAMS + 3]
+    r = math.sqrt(dx * dx + dy * dy + dz * dz)
+    if interior:
+        delta = radius - r
+        keep = not (r > radius or r == 0.0) and delta < cutoff
+        rad = -radius
+    else:
+        delta = r - radius
+        keep = not (r < radius) and delta < cutoff
+        rad = radius
+    if not keep:
+        return m
+    scale = 1.0 - radius / r
+    return _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, dx * scale, dy * scale,
+                dz * scale, rad, 0, True)
+
+
+# -- cylinder ------------------------------------------------------------------------------------
+@ieee_kernel
+def _vector(a, d1, d2, along, c1, c2):
+    """Components (x, y, z) from an axial and two transverse parts."""
+    v0 = along if a == 0 else (c1 if d1 == 0 else c2)
+    v1 = along if a == 1 else (c1 if d1 == 1 else c2)
+    v2 = along if a == 2 else (c1 if d1 == 2 else c2)
+    return v0, v1, v2
+
+
+@ieee_kernel
+def _cylinder_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m):
+    a = I[k, AXIS]
+    d1 = I[k, DIM1]
+    d2 = I[k, DIM2]
+    radius = F[k, PARAMS + 2]
+    lo = F[k, PARAMS + 3]
+    hi = F[k, PARAMS + 4]
+    z = p[a]
+    del1 = p[d1] - F[k, PARAMS]
+    del2 = p[d2] - F[k, PARAMS + 1]
+    r = math.sqrt(del1 * del1 + del2 * del2)
+    if r > radius or z < lo or z > hi:
+        return m
+    if not I[k, OPEN + 2]:
+        delta = radius - r
+        if delta < cutoff and r > 0.0:
+            scale = 1.0 - radius / r
+            v0, v1, v2 = _vector(a, d1, d2, 0.0, del1 * scale, del2 * scale)
+            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, v0, v1, v2,
+                     -2.0 * radius, 2, True)
+    if not I[k, OPEN]:
+        delta = z - lo
+        if delta < cutoff:
+            v0, v1, v2 = _vector(a, d1, d2, delta, 0.0, 0.0)
+            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, v0, v1, v2, 0.0, 0,
+                     False)
+    if not I[k, OPEN + 1]:
+        delta = hi - z
+        if delta < cutoff:
+            v0, v1, v2 = _vector(a, d1, d2, -delta, 0.0, 0.0)
+            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, v0, v1, v2, 0.0, 1,
+                     False)
+    return m
+
+
+@ieee_kernel
+def _cylinder_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+    a = I[k, AXIS]
+    d1 = I[k, DIM1]
+    d2 = I[k, DIM2]
+    c1 = F[k, PARAMS]
+    c2 = F[k, PARAMS + 1]
+    R = F[k, PARAMS + 2]
+    lo = F[k, PARAMS + 3]
+    hi = F[k, PARAMS + 4]
+    z = p[a]
+    del1 = p[d1] - c1
+    del2 = p[d2] - c2
+    r = math.sqrt(del1 * del1 + del2 * del2)
+    if r >= R + cutoff or z <= lo - cutoff or z >= hi + cutoff:
+        return m
+    if r < R and z > lo and z < hi:
+        return m
+    rim1 = c1 + del1 * R / r
+    rim2 = c2 + del2 * R / r
+    nearest = scratch[0:3]
+    nearest[0] = np.nan        # no closed face found: no contact
+    nearest[1] = np.nan
+    nearest[2] = np.nan
+    zc = z if z >= lo else lo
+    zc = zc if zc <= hi else hi
+    if not I[k, OPENFLAG]:
+        nearest[d1] = rim1 if r > R else p[d1]
+        nearest[d2] = rim2 if r > R else p[d2]
+        nearest[a] = zc
+    else:
+        dr = r - R
+        dr2 = dr * dr
+        best = BIG_DSQ
+        inner = r < R
+        if not I[k, OPEN + 2]:
+            dz = lo - z if z < lo else (z - hi if z > hi else 0.0)
+            best = dr2 + dz * dz
+            nearest[a] = zc
+            nearest[d1] = rim1
+            nearest[d2] = rim2
+        for face in range(2):
+            if I[k, OPEN + face]:
+                continue
+            cap = lo if face == 0 else hi
+            dz = cap - z
+            dsq = dz * dz if inner else dr2 + dz * dz
+            better = dsq < best
+            if I[k, OPEN + 2]:
+                # LAMMPS takes a cap's rim point from the (open) side: observed, no contact
+                better = better and inner
+            if better:
+                nearest[a] = cap
+                nearest[d1] = p[d1] if inner else rim1
+                nearest[d2] = p[d2] if inner else rim2
+                best = dsq
+    curved = r > R and not I[k, OPENFLAG]
+    return _point_contact(p, nearest[0], nearest[1], nearest[2], cutoff,
+                          2.0 * R if curved else 0.0, curved, buf_r, buf_d, buf_rad, buf_iw,
+                          buf_vf, m)
+
+
+# -- cone ----------------------------------------------------------------------------------------
+@ieee_kernel
+def _ring_point(I, F, k, del1, del2, r, radius, z):
+    """The point at ``radius`` from the axis in the half-plane of (del1, del2), axial z."""
+    return _vector(I[k, AXIS], I[k, DIM1], I[k, DIM2], z, F[k, PARAMS] + del1 * radius / r,
+                   F[k, PARAMS + 1] + del2 * radius / r)
+
+
+@ieee_kernel
+def _cone_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m):
+    a = I[k, AXIS]
+    lo = F[k, PARAMS + 4]
+    hi = F[k, PARAMS + 5]
+    z = p[a]
+    del1 = p[I[k, DIM1]] - F[k, PARAMS]
+    del2 = p[I[k, DIM2]] - F[k, PARAMS + 1]
+    r = math.sqrt(del1 * del1 + del2 * del2)
+    if r > _cone_radius_at(F, k, z) or z < lo or z > hi:
+        return m
+    if not I[k, OPEN + 2] and r > 0.0:
+        l0, l1, l2 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 2], lo)
+        h0, h1, h2 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 3], hi)
+        s0, s1, s2 = _on_segment(l0, l1, l2, h0, h1, h2, p[0], p[1], p[2])
+        dx = p[0] - s0
+        dy = p[1] - s1
+        dz = p[2] - s2
+        delta = math.sqrt(dx * dx + dy * dy + dz * dz)
+        if delta < cutoff:
+            s = (s0, s1, s2)
+            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, dx, dy, dz,
+                     -2.0 * _cone_radius_at(F, k, s[a]), 2, False)
+    # LAMMPS's y-axis cone puts the end caps' delta in z (region_cone.cpp); kept for parity
+    cap_dim = I[k, CAP_DIM]
+    for face in range(2):
+        if I[k, OPEN + face]:
+            continue
+        if face == 0:
+            delta = z - lo
+            comp = delta
+        else:
+            delta = hi - z
+            comp = -1.0 * delta
+        if delta < cutoff:
+            c0 = comp if cap_dim == 0 else 0.0
+            c1 = comp if cap_dim == 1 else 0.0
+            c2 = comp if cap_dim == 2 else 0.0
+            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, c0, c1, c2, 0.0, face,
+                     False)
+    return m
+
+
+@ieee_kernel
+def _cone_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+    a = I[k, AXIS]
+    d1 = I[k, DIM1]
+    d2 = I[k, DIM2]
+    lo = F[k, PARAMS + 4]
+    hi = F[k, PARAMS + 5]
+    z = p[a]
+    del1 = p[d1] - F[k, PARAMS]
+    del2 = p[d2] - F[k, PARAMS + 1]
+    r = math.sqrt(del1 * del1 + del2 * del2)
+    if r >= F[k, PARAMS + 6] + cutoff or z <= lo - cutoff or z >= hi + cutoff:
+        return m
+    if r < _cone_radius_at(F, k, z) and z > lo and z < hi:
+        return m
+    c10, c11, c12 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 2], lo)
+    c20, c21, c22 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 3], hi)
+    axis_lo = scratch[6:9]
+    axis_hi = scratch[9:12]
+    axis_lo[a] = lo
+    axis_lo[d1] = F[k, PARAMS]
+    axis_lo[d2] = F[k, PARAMS + 1]
+    axis_hi[a] = hi
+    axis_hi[d1] = F[k, PARAMS]
+    axis_hi[d2] = F[k, PARAMS + 1]
+    nearest = scratch[0:3]
+    nearest[0] = 0.0
+    nearest[1] = 0.0
+    nearest[2] = 0.0
+    dsq = scratch[3:4]
+    dsq[0] = BIG_DSQ
+    # LAMMPS's curvature: -2 R at the side's nearest point, 0 when an end cap is nearer
+    crad = 0.0
+    if not I[k, OPEN + 2]:
+        q0, q1, q2 = _on_segment(c10, c11, c12, c20, c21, c22, p[0], p[1], p[2])
+        _closest(p, q0, q1, q2, nearest, dsq)
+        crad = -2.0 * _cone_radius_at(F, k, nearest[a])
+    if not I[k, OPEN]:
+        before = dsq[0]
+        q0, q1, q2 = _on_segment(c10, c11, c12, axis_lo[0], axis_lo[1], axis_lo[2], p[0], p[1],
+                                 p[2])
+        _closest(p, q0, q1, q2, nearest, dsq)
+        if dsq[0] < before:
+            crad = 0.0
+    if not I[k, OPEN + 1]:
+        before = dsq[0]
+        q0, q1, q2 = _on_segment(c20, c21, c22, axis_hi[0], axis_hi[1], axis_hi[2], p[0], p[1],
+                                 p[2])
+        _closest(p, q0, q1, q2, nearest, dsq)
+        if dsq[0] < before:
+            crad = 0.0
+    return _point_contact(p, nearest[0], nearest[1], nearest[2], cutoff, crad, False, buf_r,
+                          buf_d, buf_rad, buf_iw, buf_vf, m)
+
+
+# -- plane ---------------------------------------------------------------------------------------
+@ieee_kernel
+def _plane(F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m):
+    n0 = F[k, PARAMS + 3]
+    n1 = F[k, PARAMS + 4]
+    n2 = F[k, PARAMS + 5]
+    dot = ((p[0] - F[k, PARAMS]) * n0 + (p[1] - F[k, PARAMS + 1]) * n1
+           + (p[2] - F[k, PARAMS + 2]) * n2)
+    if not interior:
+        # the numpy form: dot negated, delta -dot * n (the same sign as the plane's side)
+        dot = -dot
+        if dot < cutoff and dot >= 0.0:
+            return _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, dot, -dot * n0, -dot * n1,
+                        -dot * n2, 0.0, 0, False)
+        return m
+    if dot < cutoff and dot >= 0.0:
+        return _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, dot, dot * n0, dot * n1,
+                    dot * n2, 0.0, 0, False)
+    return m
+
+
+# -- prism ---------------------------------------------------------------------------------------
+@ieee_kernel
+def _prism_face_dot(F, k, i, p):
+    """Signed distance of p to face plane i, positive inside."""
+    corner = PRISM_CORNERS + (21 if i % 2 else 0)      # chi = corner 7, clo = corner 0
+    f = PRISM_FACE + 3 * i
+    return ((p[0] - F[k, corner]) * F[k, f] + (p[1] - F[k, corner + 1]) * F[k, f + 1]
+            + (p[2] - F[k, corner + 2]) * F[k, f + 2])
+
+
+@ieee_kernel
+def _prism_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+    dots = scratch[0:6]
+    for i in range(6):
+        dots[i] = _prism_face_dot(F, k, i, p)
+        if dots[i] < 0.0:
+            return m
+    for i in range(6):
+        if I[k, OPEN + i]:
+            continue
+        dot = dots[i]
+        if dot < cutoff:
+            f = PRISM_FACE + 3 * i
+            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, dot, dot * F[k, f],
+                     dot * F[k, f + 1], dot * F[k, f + 2], 0.0, i, False)
+    return m
+
+
+@ieee_kernel
+def _inside_tri(F, k, x0, x1, x2, tri, norm):
+    ok = True
+    for e in range(3):
+        pv = PRISM_CORNERS + 3 * tri[e]
+        qv = PRISM_CORNERS + 3 * tri[(e + 1) % 3]
+        e0 = F[k, qv] - F[k, pv]
+        e1 = F[k, qv + 1] - F[k, pv + 1]
+        e2 = F[k, qv + 2] - F[k, pv + 2]
+        p0 = x0 - F[k, pv]
+        p1 = x1 - F[k, pv + 1]
+        p2 = x2 - F[k, pv + 2]
+        cr0 = e1 * p2 - e2 * p1
+        cr1 = e2 * p0 - e0 * p2
+        cr2 = e0 * p1 - e1 * p0
+        if cr0 * F[k, norm] + cr1 * F[k, norm + 1] + cr2 * F[k, norm + 2] < 0.0:
+            ok = False
+    return ok
+
+
+@ieee_kernel
+def _prism_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+    far = False
+    strictly_in = True
+    for i in range(6):
+        dot = _prism_face_dot(F, k, i, p)
+        if dot <= -cutoff:
+            far = True
+        if not (dot > 0.0):
+            strictly_in = False
+    if far or strictly_in:
+        return m
+    nearest = scratch[0:3]
+    nearest[0] = 0.0
+    nearest[1] = 0.0
+    nearest[2] = 0.0
+    dsq = scratch[3:4]
+    dsq[0] = BIG_DSQ
+    for itri in range(12):
+        iface = itri // 2
+        if I[k, OPEN + iface]:
+            continue
+        tri = PRISM_TRIANGLES[itri]
+        norm = PRISM_FACE + 3 * iface
+        ci = PRISM_CORNERS + 3 * tri[0]
+        dot = ((p[0] - F[k, ci]) * F[k, norm] + (p[1] - F[k, ci + 1]) * F[k, norm + 1]
+               + (p[2] - F[k, ci + 2]) * F[k, norm + 2])
+        x0 = p[0] - dot * F[k, norm]
+        x1 = p[1] - dot * F[k, norm + 1]
+        x2 = p[2] - dot * F[k, norm + 2]
+        if _inside_tri(F, k, x0, x1, x2, tri, norm):
+            _closest(p, x0, x1, x2, nearest, dsq)
+        else:
+            for e in range(3):
+                u = PRISM_CORNERS + 3 * tri[0 if e != 1 else 1]
+                v = PRISM_CORNERS + 3 * tri[1 if e == 0 else 2]
+                q0, q1, q2 = _on_segment(F[k, u], F[k, u + 1], F[k, u + 2], F[k, v],
+                                         F[k, v + 1], F[k, v + 2], x0, x1, x2)
+                _closest(p, q0, q1, q2, nearest, dsq)
+    return _point_contact(p, nearest[0], nearest[1], nearest[2], cutoff, 0.0, False, buf_r,
+                          buf_d, buf_rad, buf_iw, buf_vf, m)
+
+
+# -- Region::surface of one primitive ------------------------------------------------------------
+@ieee_kernel
+def _side(I, F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+    style = I[k, STYLE]
+    if style == SPHERE:
+        return _sphere(F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m)
+    if style == PLANE:
+        return _plane(F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m)
+    if interior:
+        if style == BLOCK:
+            return _block_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf,
+                                   m)
+        if style == CYLINDER:
+            return _cylinder_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw,
+                                      buf_vf, m)
+        if style == CONE:
+            return _cone_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m)
+        return _prism_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
+                               scratch)
+    if style == BLOCK:
+        return _block_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
+                               scratch)
+    if style == CYLINDER:
+        return _cylinder_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
+                                  scratch)
+    if style == CONE:
+        return _cone_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
+                              scratch)
+    return _prism_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
+                           scratch)
+
+
+@ieee_kernel
+def _surface(I, F, k, x0, x1, x2, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
+             scratch):
+    """GeometricRegion.surface of primitive k: its motion, open faces and side."""
+    p = scratch[12:15]
+    if I[k, MOVE] or I[k, ROTATE]:
+        p[0], p[1], p[2] = _inverse(I, F, k, x0, x1, x2)
+    else:
+        p[0] = x0
+        p[1] = x1
+        p[2] = x2
+    first = m
+    if not I[k, OPENFLAG]:
+        m = _side(I, F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
+                  scratch)
+    else:
+        m = _side(I, F, k, p, cutoff, True, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch)
+        m = _side(I, F, k, p, cutoff, False, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch)
+    if I[k, ROTATE]:
+        for c in range(first, m):
+            q0, q1, q2 = _forward(I, F, k, p[0] - buf_d[c, 0], p[1] - buf_d[c, 1],
+                                  p[2] - buf_d[c, 2])
+            buf_d[c, 0] = x0 - q0
+            buf_d[c, 1] = x1 - q1
+            buf_d[c, 2] = x2 - q2
+    return m
+
+
+@ieee_kernel
+def _combined(kind, I, F, x0, x1, x2, cutoff, flip, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
+              scratch):
+    """union/intersect surface_interior (flip False) or surface_exterior (flip True): each
+    sub-region's contacts, kept by where the contact point lies in the others."""
+    offset = 0
+    for i in range(I.shape[0]):
+        side = (not I[i, INTERIOR]) if flip else (I[i, INTERIOR] != 0)
+        start = m
+        end = _surface(I, F, i, x0, x1, x2, cutoff, side, buf_r, buf_d, buf_rad, buf_iw,
+                       buf_vf, m, scratch)
+        for c in range(start, end):
+            xs0 = x0 - buf_d[c, 0]
+            xs1 = x1 - buf_d[c, 1]
+            xs2 = x2 - buf_d[c, 2]
+            keep = True
+            for j in range(I.shape[0]):
+                if j == i:
+                    continue
+                inside = _match(I, F, j, xs0, xs1, xs2)
+                if kind == UNION and not flip:
+                    if inside and not I[j, OPENFLAG]:
+                        keep = False
+                elif not inside:
+                    keep = False
+                if not keep:
+                    break
+            if keep:
+                buf_r[m] = buf_r[c]
+                buf_d[m, 0] = buf_d[c, 0]
+                buf_d[m, 1] = buf_d[c, 1]
+                buf_d[m, 2] = buf_d[c, 2]
+                buf_rad[m] = buf_rad[c]
+                buf_iw[m] = buf_iw[c] + offset
+                buf_vf[m] = buf_vf[c]
+                m += 1
+        offset += I[i, CMAX]
+    return m
+
+
+@ieee_kernel
+def _top_match(kind, interior, openflag, I, F, x0, x1, x2):
+    if kind == PRIMITIVE:
+        return _match(I, F, 0, x0, x1, x2)
+    if openflag:
+        return True
+    raw = kind == INTERSECT
+    for j in range(I.shape[0]):
+        inside = _match(I, F, j, x0, x1, x2)
+        if kind == UNION and inside:
+            raw = True
+            break
+        if kind == INTERSECT and not inside:
+            raw = False
+            break
+    return raw if interior else not raw
+
+
+@ieee_kernel
+def _top_surface(kind, interior, openflag, I, F, x0, x1, x2, cutoff, buf_r, buf_d, buf_rad,
+                 buf_iw, buf_vf, scratch):
+    if kind == PRIMITIVE:
+        return _surface(I, F, 0, x0, x1, x2, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw,
+                        buf_vf, 0, scratch)
+    if not openflag:
+        return _combined(kind, I, F, x0, x1, x2, cutoff, not interior, buf_r, buf_d, buf_rad,
+                         buf_iw, buf_vf, 0, scratch)
+    m = _combined(kind, I, F, x0, x1, x2, cutoff, False, buf_r, buf_d, buf_rad, buf_iw, buf_vf,
+                  0, scratch)
+    return _combined(kind, I, F, x0, x1, x2, cutoff, True, buf_r, buf_d, buf_rad, buf_iw,
+                     buf_vf, m, scratch)
+
+
+@ieee_kernel
+def match_points(kind, interior, openflag, I, F, x):
+    """Region::match for every row of x (n, 3): (n,) bool."""
+    out = np.empty(x.shape[0], np.bool_)
+    for i in range(x.shape[0]):
+        out[i] = _top_match(kind, interior, openflag, I, F, x[i, 0], x[i, 1], x[i, 2])
+    return out
+
+
+@ieee_kernel
+def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_match, capacity):
+    """Region::surface for the points x[rows[q]] with cutoff[rows[q]]; with check_match, only
+    the points the region matches (fix wall/gran/region's test). Returns (matched, counts,
+    point, r, delta, radius, iwall, varflag): the rows matched (all rows without check_match)
+    and their contact counts; per contact, its index into ``matched`` and LAMMPS's values.
+    capacity is the most contacts one point can have."""
+    nrows = rows.shape[0]
+    matched = np.empty(nrows, np.int64)
+    counts = np.zeros(nrows, np.int64)
+    size = nrows + 16
+    point = np.empty(size, np.int64)
+    r = np.empty(size)
+    delta = np.empty((size, 3))
+    radius = np.empty(size)
+    iwall = np.empty(size, np.int64)
+    varflag = np.empty(size, np.bool_)
+    buf_r = np.empty(capacity)
+    buf_d = np.empty((capacity, 3))
+    buf_rad = np.empty(capacity)
+    buf_iw = np.empty(capacity, np.int64)
+    buf_vf = np.empty(capacity, np.bool_)
+    scratch = np.empty(16)
+    nmatched = 0
+    total = 0
+    for q in range(nrows):
+        i = rows[q]
+        x0 = x[i, 0]
+        x1 = x[i, 1]
+        x2 = x[i, 2]
+        if check_match and not _top_match(kind, interior, openflag, I, F, x0, x1, x2):
+            continue
+        nc = _top_surface(kind, interior, openflag, I, F, x0, x1, x2, cutoff[i], buf_r, buf_d,
+                          buf_rad, buf_iw, buf_vf, scratch)
+        if total + nc > size:
+            size = 2 * (total + nc)
+            point = _grown_int(point, size, total)
+            r = _grown(r, size, total)
+            delta = _grown3(delta, size, total)
+            radius = _grown(radius, size, total)
+            iwall = _grown_int(iwall, size, total)
+            varflag = _grown_bool(varflag, size, total)
+        for c in range(nc):
+            point[total] = nmatched
+            r[total] = buf_r[c]
+            delta[total, 0] = buf_d[c, 0]
+            delta[total, 1] = buf_d[c, 1]
+            delta[total, 2] = buf_d[c, 2]
+            radius[total] = buf_rad[c]
+            iwall[total] = buf_iw[c]
+            varflag[total] = buf_vf[c]
+            total += 1
+        matched[nmatched] = i
+        counts[nmatched] = nc
+        nmatched += 1
+    return (matched[:nmatched], counts[:nmatched], point[:total], r[:total], delta[:total],
+            radius[:total], iwall[:total], varflag[:total])
+
+
+@ieee_kernel
+def _grown(a, size, used):
+    out = np.empty(size)
+    out[:used] = a[:used]
+    return out
+
+
+@ieee_kernel
+def _grown_int(a, size, used):
+    out = np.empty(size, np.int64)
+    out[:used] = a[:used]
+    return out
+
+
+@ieee_kernel
+def _grown_bool(a, size, used):
+    out = np.empty(size, np.bool_)
+    out[:used] = a[:used]
+    return out
+
+
+@ieee_kernel
+def _grown3(a, size, used):
+    out = np.empty((size, 3))
+    out[:used] = a[:used]
+    return out
