@@ -49,16 +49,20 @@ PRISM_TRIANGLES = np.array([(0, 1, 3), (0, 3, 2), (4, 7, 5), (4, 6, 7), (0, 4, 5
                            dtype=np.int64)
 
 
-# -- one contact into the point's buffer ------------------------------------------------------
+# a point's contacts, one row each: LAMMPS's r, delx/dely/delz, radius, iwall, varflag
+B_R, B_DX, B_DY, B_DZ, B_RAD, B_IWALL, B_VARFLAG = range(7)
+NB = 7
+
+
 @ieee_kernel
-def _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, r, dx, dy, dz, rad, iwall, varflag):
-    buf_r[m] = r
-    buf_d[m, 0] = dx
-    buf_d[m, 1] = dy
-    buf_d[m, 2] = dz
-    buf_rad[m] = rad
-    buf_iw[m] = iwall
-    buf_vf[m] = varflag
+def _add(buf, m, r, dx, dy, dz, rad, iwall, varflag):
+    buf[m, B_R] = r
+    buf[m, B_DX] = dx
+    buf[m, B_DY] = dy
+    buf[m, B_DZ] = dz
+    buf[m, B_RAD] = rad
+    buf[m, B_IWALL] = iwall
+    buf[m, B_VARFLAG] = 1.0 if varflag else 0.0
     return m + 1
 
 
@@ -80,30 +84,46 @@ def _on_segment(a0, a1, a2, b0, b1, b2, c0, c1, c2):
 
 
 @ieee_kernel
-def _closest(p, q0, q1, q2, nearest, dsq):
-    """contacts.closest: take q where it is not farther than dsq[0] (NaN replaces)."""
-    d0 = p[0] - q0
-    d1 = p[1] - q1
-    d2 = p[2] - q2
+def _closest(p0, p1, p2, q0, q1, q2, n0, n1, n2, dsq):
+    """contacts.closest: q replaces the nearest point (n, dsq) unless it is farther (NaN
+    replaces)."""
+    d0 = p0 - q0
+    d1 = p1 - q1
+    d2 = p2 - q2
     rsq = d0 * d0 + d1 * d1 + d2 * d2
-    if not (rsq >= dsq[0]):
-        nearest[0] = q0
-        nearest[1] = q1
-        nearest[2] = q2
-        dsq[0] = rsq
+    if not (rsq >= dsq):
+        return q0, q1, q2, rsq
+    return n0, n1, n2, dsq
 
 
 @ieee_kernel
-def _point_contact(p, n0, n1, n2, cutoff, rad, varflag, buf_r, buf_d, buf_rad, buf_iw,
-                   buf_vf, m):
+def _point_contact(p0, p1, p2, n0, n1, n2, cutoff, rad, varflag, buf, m):
     """contacts.point_contact: delta = p - nearest, kept when |delta| < cutoff."""
-    dx = p[0] - n0
-    dy = p[1] - n1
-    dz = p[2] - n2
+    dx = p0 - n0
+    dy = p1 - n1
+    dz = p2 - n2
     r = math.sqrt(dx * dx + dy * dy + dz * dz)
     if r < cutoff:
-        return _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, r, dx, dy, dz, rad, 0, varflag)
+        return _add(buf, m, r, dx, dy, dz, rad, 0, varflag)
     return m
+
+
+@ieee_kernel
+def _vector(a, d1, d2, along, c1, c2):
+    """Components (x, y, z) from an axial and two transverse parts."""
+    v0 = along if a == 0 else (c1 if d1 == 0 else c2)
+    v1 = along if a == 1 else (c1 if d1 == 1 else c2)
+    v2 = along if a == 2 else (c1 if d1 == 2 else c2)
+    return v0, v1, v2
+
+
+@ieee_kernel
+def _component(d, v0, v1, v2):
+    if d == 0:
+        return v0
+    if d == 1:
+        return v1
+    return v2
 
 
 # -- motion (Region::rotate, forward_transform, inverse_transform) ----------------------------
@@ -165,39 +185,111 @@ def _cone_radius_at(F, k, z):
 
 
 @ieee_kernel
-def _contains(I, F, k, x0, x1, x2):
-    style = I[k, STYLE]
+def _axial(I, F, k, x0, x1, x2):
+    """Cylinder and cone: the axial coordinate, the offsets from the axis, their length."""
+    z = _component(I[k, AXIS], x0, x1, x2)
+    del1 = _component(I[k, DIM1], x0, x1, x2) - F[k, PARAMS]
+    del2 = _component(I[k, DIM2], x0, x1, x2) - F[k, PARAMS + 1]
+    return z, del1, del2, math.sqrt(del1 * del1 + del2 * del2)
+
+
+@ieee_kernel
+def _contains_row(style, a, d1, d2, v0, v1, v2, v3, v4, v5, v6, v7, v8, x0, x1, x2):
+    """The style's inside test, its shape values v0..v8 (PARAMS onwards) given as scalars:
+    no array arguments, so the per-point tests cost no reference counting."""
     if style == BLOCK:
-        return (x0 >= F[k, BLOCK_LO] and x0 <= F[k, BLOCK_HI]
-                and x1 >= F[k, BLOCK_LO + 1] and x1 <= F[k, BLOCK_HI + 1]
-                and x2 >= F[k, BLOCK_LO + 2] and x2 <= F[k, BLOCK_HI + 2])
+        return x0 >= v0 and x0 <= v3 and x1 >= v1 and x1 <= v4 and x2 >= v2 and x2 <= v5
     if style == SPHERE:
-        dx = x0 - F[k, PARAMS]
-        dy = x1 - F[k, PARAMS + 1]
-        dz = x2 - F[k, PARAMS + 2]
-        return math.sqrt(dx * dx + dy * dy + dz * dz) <= F[k, PARAMS + 3]
+        dx = x0 - v0
+        dy = x1 - v1
+        dz = x2 - v2
+        return math.sqrt(dx * dx + dy * dy + dz * dz) <= v3
     if style == CYLINDER or style == CONE:
-        p = (x0, x1, x2)
-        z = p[I[k, AXIS]]
-        del1 = p[I[k, DIM1]] - F[k, PARAMS]
-        del2 = p[I[k, DIM2]] - F[k, PARAMS + 1]
+        z = _component(a, x0, x1, x2)
+        del1 = _component(d1, x0, x1, x2) - v0
+        del2 = _component(d2, x0, x1, x2) - v1
         r = math.sqrt(del1 * del1 + del2 * del2)
         if style == CYLINDER:
-            return r <= F[k, PARAMS + 2] and z >= F[k, PARAMS + 3] and z <= F[k, PARAMS + 4]
-        return (r <= _cone_radius_at(F, k, z) and z >= F[k, PARAMS + 4]
-                and z <= F[k, PARAMS + 5])
+            return r <= v2 and z >= v3 and z <= v4
+        return r <= v2 + (z - v4) * (v3 - v2) / (v5 - v4) and z >= v4 and z <= v5
     if style == PLANE:
-        return ((x0 - F[k, PARAMS]) * F[k, PARAMS + 3] + (x1 - F[k, PARAMS + 1]) * F[k, PARAMS + 4]
-                + (x2 - F[k, PARAMS + 2]) * F[k, PARAMS + 5]) >= 0.0
-    # prism
-    dx = x0 - F[k, PRISM_LO]
-    dy = x1 - F[k, PRISM_LO + 1]
-    dz = x2 - F[k, PRISM_LO + 2]
-    h = PRISM_HINV
-    a = F[k, h] * dx + F[k, h + 1] * dy + F[k, h + 2] * dz
-    b = F[k, h + 3] * dy + F[k, h + 4] * dz
-    c = F[k, h + 5] * dz
+        return (x0 - v0) * v3 + (x1 - v1) * v4 + (x2 - v2) * v5 >= 0.0
+    # prism: lo (v0..v2), hinv (v3..v8)
+    dx = x0 - v0
+    dy = x1 - v1
+    dz = x2 - v2
+    a = v3 * dx + v4 * dy + v5 * dz
+    b = v6 * dy + v7 * dz
+    c = v8 * dz
     return a >= 0.0 and a <= 1.0 and b >= 0.0 and b <= 1.0 and c >= 0.0 and c <= 1.0
+
+
+@ieee_kernel
+def _near_row(style, a, d1, d2, v0, v1, v2, v3, v4, v5, v6, v7, v8, x0, x1, x2, cutoff):
+    """False only where the primitive, on either side, has no contact with the point (the
+    styles' own early-outs, or a lower bound on the distance with a margin): the costly
+    nearest-point searches then run for the few points near a surface. Scalars only, as
+    _contains_row."""
+    if style == BLOCK:
+        outside = False
+        strictly_in = True
+        deep = True
+        for d in range(3):
+            lo = _component(d, v0, v1, v2)
+            hi = _component(d, v3, v4, v5)
+            v = _component(d, x0, x1, x2)
+            if v <= lo - cutoff or v >= hi + cutoff:
+                outside = True
+            if not (v > lo and v < hi):
+                strictly_in = False
+            if not (v - lo >= cutoff and hi - v >= cutoff):
+                deep = False
+        return not outside and not (strictly_in and deep)
+    if style == CYLINDER or style == CONE:
+        z = _component(a, x0, x1, x2)
+        del1 = _component(d1, x0, x1, x2) - v0
+        del2 = _component(d2, x0, x1, x2) - v1
+        r = math.sqrt(del1 * del1 + del2 * del2)
+        if style == CYLINDER:
+            radius = v2
+            rmax = v2
+            lo = v3
+            hi = v4
+        else:
+            radius = v2 + (z - v4) * (v3 - v2) / (v5 - v4)
+            rmax = v6
+            lo = v4
+            hi = v5
+        if r >= rmax + cutoff or z <= lo - cutoff or z >= hi + cutoff:
+            return False
+        # a contact's distance is at least the distance to a cap's plane or, for the side,
+        # to its line in the point's half-plane; the margin covers their rounding
+        margin = cutoff * (1.0 + 1e-9) + 1e-9 * (rmax + abs(z) + abs(v0) + abs(v1))
+        if abs(z - lo) < margin or abs(z - hi) < margin:
+            return True
+        gap = abs(radius - r)
+        if style == CONE:
+            gap *= v7
+        return gap < margin
+    return True
+
+
+@ieee_kernel
+def _contains(I, F, k, x0, x1, x2):
+    return _contains_row(I[k, STYLE], I[k, AXIS], I[k, DIM1], I[k, DIM2], F[k, PARAMS],
+                         F[k, PARAMS + 1], F[k, PARAMS + 2], F[k, PARAMS + 3], F[k, PARAMS + 4],
+                         F[k, PARAMS + 5], F[k, PARAMS + 6], F[k, PARAMS + 7], F[k, PARAMS + 8],
+                         x0, x1, x2)
+
+
+@ieee_kernel
+def _near(I, F, k, x0, x1, x2, cutoff):
+    if I[k, MOVE] or I[k, ROTATE]:
+        x0, x1, x2 = _inverse(I, F, k, x0, x1, x2)
+    return _near_row(I[k, STYLE], I[k, AXIS], I[k, DIM1], I[k, DIM2], F[k, PARAMS],
+                     F[k, PARAMS + 1], F[k, PARAMS + 2], F[k, PARAMS + 3], F[k, PARAMS + 4],
+                     F[k, PARAMS + 5], F[k, PARAMS + 6], F[k, PARAMS + 7], F[k, PARAMS + 8],
+                     x0, x1, x2, cutoff)
 
 
 @ieee_kernel
@@ -213,117 +305,117 @@ def _match(I, F, k, x0, x1, x2):
 
 # -- block ---------------------------------------------------------------------------------------
 @ieee_kernel
-def _block_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m):
-    if not _contains(I, F, k, p[0], p[1], p[2]):
+def _block_interior(I, F, k, p0, p1, p2, cutoff, buf, m):
+    if not _contains(I, F, k, p0, p1, p2):
         return m
     for face in range(6):
         if I[k, OPEN + face]:
             continue
         d = face // 2
         if face % 2 == 0:
-            delta = p[d] - F[k, BLOCK_LO + d]
+            delta = _component(d, p0, p1, p2) - F[k, BLOCK_LO + d]
             comp = delta
         else:
-            delta = F[k, BLOCK_HI + d] - p[d]
+            delta = F[k, BLOCK_HI + d] - _component(d, p0, p1, p2)
             comp = -delta
         if delta < cutoff:
             c0 = comp if d == 0 else 0.0
             c1 = comp if d == 1 else 0.0
             c2 = comp if d == 2 else 0.0
-            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, c0, c1, c2, 0.0, face,
-                     False)
+            m = _add(buf, m, delta, c0, c1, c2, 0.0, face, False)
     return m
 
 
 @ieee_kernel
-def _block_face_closest(F, k, face, p, point):
-    """RegBlock::find_closest_point on one face: the squared distance; the point in ``point``."""
+def _block_face_closest(F, k, face, p0, p1, p2):
+    """RegBlock::find_closest_point on one face: (squared distance, point)."""
     base = BLOCK_CORNERS + 12 * face
     nd = face // 2
     sign = -1.0 if face % 2 == 0 else 1.0
     n0 = sign if nd == 0 else 0.0
     n1 = sign if nd == 1 else 0.0
     n2 = sign if nd == 2 else 0.0
-    xr0 = p[0] - F[k, base]
-    xr1 = p[1] - F[k, base + 1]
-    xr2 = p[2] - F[k, base + 2]
+    xr0 = p0 - F[k, base]
+    xr1 = p1 - F[k, base + 1]
+    xr2 = p2 - F[k, base + 2]
     dot = xr0 * n0 + xr1 * n1 + xr2 * n2
-    proj = (xr0 - dot * n0, xr1 - dot * n1, xr2 - dot * n2)
+    j0 = xr0 - dot * n0
+    j1 = xr1 - dot * n1
+    j2 = xr2 - dot * n2
     a = 1 if nd == 0 else 0
     b = 1 if nd == 2 else 2
+    ja = _component(a, j0, j1, j2)
+    jb = _component(b, j0, j1, j2)
     size_a = F[k, BLOCK_HI + a] - F[k, BLOCK_LO + a]
     size_b = F[k, BLOCK_HI + b] - F[k, BLOCK_LO + b]
-    on_face = proj[a] > 0 and proj[a] < size_a and proj[b] > 0 and proj[b] < size_b
-    dsq = dot * dot if on_face else BIG_DSQ
-    point[0] = proj[0] + F[k, base]
-    point[1] = proj[1] + F[k, base + 1]
-    point[2] = proj[2] + F[k, base + 2]
-    if on_face:
-        return dsq
+    q0 = j0 + F[k, base]
+    q1 = j1 + F[k, base + 1]
+    q2 = j2 + F[k, base + 2]
+    if ja > 0 and ja < size_a and jb > 0 and jb < size_b:
+        return dot * dot, q0, q1, q2
+    dsq = BIG_DSQ
     for e in range(4):
         c = base + 3 * e
         n = base + 3 * ((e + 1) % 4)
-        q0, q1, q2 = _on_segment(F[k, c], F[k, c + 1], F[k, c + 2], F[k, n], F[k, n + 1],
-                                 F[k, n + 2], p[0], p[1], p[2])
-        e0 = q0 - p[0]
-        e1 = q1 - p[1]
-        e2 = q2 - p[2]
+        s0, s1, s2 = _on_segment(F[k, c], F[k, c + 1], F[k, c + 2], F[k, n], F[k, n + 1],
+                                 F[k, n + 2], p0, p1, p2)
+        e0 = s0 - p0
+        e1 = s1 - p1
+        e2 = s2 - p2
         d2 = e0 * e0 + e1 * e1 + e2 * e2
         if d2 < dsq:
-            point[0] = q0
-            point[1] = q1
-            point[2] = q2
+            q0 = s0
+            q1 = s1
+            q2 = s2
             dsq = d2
-    return dsq
+    return dsq, q0, q1, q2
 
 
 @ieee_kernel
-def _block_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+def _block_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
     far = False
     strictly_in = True
     for d in range(3):
         lo = F[k, BLOCK_LO + d]
         hi = F[k, BLOCK_HI + d]
-        if p[d] <= lo - cutoff or p[d] >= hi + cutoff:
+        v = _component(d, p0, p1, p2)
+        if v <= lo - cutoff or v >= hi + cutoff:
             far = True
-        if not (p[d] > lo and p[d] < hi):
+        if not (v > lo and v < hi):
             strictly_in = False
     if far or strictly_in:
         return m
-    nearest = scratch[0:3]
     if not I[k, OPENFLAG]:
-        for d in range(3):
-            # np.clip
-            v = p[d]
-            lo = F[k, BLOCK_LO + d]
-            hi = F[k, BLOCK_HI + d]
-            v = v if v >= lo else lo
-            nearest[d] = v if v <= hi else hi
+        # np.clip
+        n0 = p0 if p0 >= F[k, BLOCK_LO] else F[k, BLOCK_LO]
+        n0 = n0 if n0 <= F[k, BLOCK_HI] else F[k, BLOCK_HI]
+        n1 = p1 if p1 >= F[k, BLOCK_LO + 1] else F[k, BLOCK_LO + 1]
+        n1 = n1 if n1 <= F[k, BLOCK_HI + 1] else F[k, BLOCK_HI + 1]
+        n2 = p2 if p2 >= F[k, BLOCK_LO + 2] else F[k, BLOCK_LO + 2]
+        n2 = n2 if n2 <= F[k, BLOCK_HI + 2] else F[k, BLOCK_HI + 2]
     else:
-        point = scratch[3:6]
-        nearest[0] = 0.0
-        nearest[1] = 0.0
-        nearest[2] = 0.0
+        n0 = 0.0
+        n1 = 0.0
+        n2 = 0.0
         mindist = BIG_DSQ
         for face in range(6):
             if I[k, OPEN + face]:
                 continue
-            dsq = _block_face_closest(F, k, face, p, point)
+            dsq, q0, q1, q2 = _block_face_closest(F, k, face, p0, p1, p2)
             if dsq < mindist:
-                nearest[0] = point[0]
-                nearest[1] = point[1]
-                nearest[2] = point[2]
+                n0 = q0
+                n1 = q1
+                n2 = q2
                 mindist = dsq
-    return _point_contact(p, nearest[0], nearest[1], nearest[2], cutoff, 0.0, False, buf_r,
-                          buf_d, buf_rad, buf_iw, buf_vf, m)
+    return _point_contact(p0, p1, p2, n0, n1, n2, cutoff, 0.0, False, buf, m)
 
 
 # -- sphere --------------------------------------------------------------------------------------
 @ieee_kernel
-def _sphere(F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m):
-    dx = p[0] - F[k, PARAMS]
-    dy = p[1] - F[k, PARAMS + 1]
-    dz = p[2] - F[k, PARAMS + 2]
+def _sphere(F, k, p0, p1, p2, cutoff, interior, buf, m):
+    dx = p0 - F[k, PARAMS]
+    dy = p1 - F[k, PARAMS + 1]
+    dz = p2 - F[k, PARAMS + 2]
     radius = F[k, PARAMS + 3]
     r = math.sqrt(dx * dx + dy * dy + dz * dz)
     if interior:
@@ -337,32 +429,19 @@ def _sphere(F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m)
     if not keep:
         return m
     scale = 1.0 - radius / r
-    return _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, dx * scale, dy * scale,
-                dz * scale, rad, 0, True)
+    return _add(buf, m, delta, dx * scale, dy * scale, dz * scale, rad, 0, True)
 
 
 # -- cylinder ------------------------------------------------------------------------------------
 @ieee_kernel
-def _vector(a, d1, d2, along, c1, c2):
-    """Components (x, y, z) from an axial and two transverse parts."""
-    v0 = along if a == 0 else (c1 if d1 == 0 else c2)
-    v1 = along if a == 1 else (c1 if d1 == 1 else c2)
-    v2 = along if a == 2 else (c1 if d1 == 2 else c2)
-    return v0, v1, v2
-
-
-@ieee_kernel
-def _cylinder_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m):
+def _cylinder_interior(I, F, k, p0, p1, p2, cutoff, buf, m):
     a = I[k, AXIS]
     d1 = I[k, DIM1]
     d2 = I[k, DIM2]
     radius = F[k, PARAMS + 2]
     lo = F[k, PARAMS + 3]
     hi = F[k, PARAMS + 4]
-    z = p[a]
-    del1 = p[d1] - F[k, PARAMS]
-    del2 = p[d2] - F[k, PARAMS + 1]
-    r = math.sqrt(del1 * del1 + del2 * del2)
+    z, del1, del2, r = _axial(I, F, k, p0, p1, p2)
     if r > radius or z < lo or z > hi:
         return m
     if not I[k, OPEN + 2]:
@@ -370,25 +449,22 @@ def _cylinder_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf
         if delta < cutoff and r > 0.0:
             scale = 1.0 - radius / r
             v0, v1, v2 = _vector(a, d1, d2, 0.0, del1 * scale, del2 * scale)
-            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, v0, v1, v2,
-                     -2.0 * radius, 2, True)
+            m = _add(buf, m, delta, v0, v1, v2, -2.0 * radius, 2, True)
     if not I[k, OPEN]:
         delta = z - lo
         if delta < cutoff:
             v0, v1, v2 = _vector(a, d1, d2, delta, 0.0, 0.0)
-            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, v0, v1, v2, 0.0, 0,
-                     False)
+            m = _add(buf, m, delta, v0, v1, v2, 0.0, 0, False)
     if not I[k, OPEN + 1]:
         delta = hi - z
         if delta < cutoff:
             v0, v1, v2 = _vector(a, d1, d2, -delta, 0.0, 0.0)
-            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, v0, v1, v2, 0.0, 1,
-                     False)
+            m = _add(buf, m, delta, v0, v1, v2, 0.0, 1, False)
     return m
 
 
 @ieee_kernel
-def _cylinder_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+def _cylinder_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
     a = I[k, AXIS]
     d1 = I[k, DIM1]
     d2 = I[k, DIM2]
@@ -397,26 +473,25 @@ def _cylinder_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf
     R = F[k, PARAMS + 2]
     lo = F[k, PARAMS + 3]
     hi = F[k, PARAMS + 4]
-    z = p[a]
-    del1 = p[d1] - c1
-    del2 = p[d2] - c2
-    r = math.sqrt(del1 * del1 + del2 * del2)
+    z, del1, del2, r = _axial(I, F, k, p0, p1, p2)
     if r >= R + cutoff or z <= lo - cutoff or z >= hi + cutoff:
         return m
     if r < R and z > lo and z < hi:
         return m
+    x1 = _component(d1, p0, p1, p2)
+    x2 = _component(d2, p0, p1, p2)
     rim1 = c1 + del1 * R / r
     rim2 = c2 + del2 * R / r
-    nearest = scratch[0:3]
-    nearest[0] = np.nan        # no closed face found: no contact
-    nearest[1] = np.nan
-    nearest[2] = np.nan
+    # the nearest point as (axial, transverse 1, transverse 2); NaN: no closed face, no contact
+    na = np.nan
+    n1 = np.nan
+    n2 = np.nan
     zc = z if z >= lo else lo
     zc = zc if zc <= hi else hi
     if not I[k, OPENFLAG]:
-        nearest[d1] = rim1 if r > R else p[d1]
-        nearest[d2] = rim2 if r > R else p[d2]
-        nearest[a] = zc
+        n1 = rim1 if r > R else x1
+        n2 = rim2 if r > R else x2
+        na = zc
     else:
         dr = r - R
         dr2 = dr * dr
@@ -425,9 +500,9 @@ def _cylinder_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf
         if not I[k, OPEN + 2]:
             dz = lo - z if z < lo else (z - hi if z > hi else 0.0)
             best = dr2 + dz * dz
-            nearest[a] = zc
-            nearest[d1] = rim1
-            nearest[d2] = rim2
+            na = zc
+            n1 = rim1
+            n2 = rim2
         for face in range(2):
             if I[k, OPEN + face]:
                 continue
@@ -439,14 +514,14 @@ def _cylinder_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf
                 # LAMMPS takes a cap's rim point from the (open) side: observed, no contact
                 better = better and inner
             if better:
-                nearest[a] = cap
-                nearest[d1] = p[d1] if inner else rim1
-                nearest[d2] = p[d2] if inner else rim2
+                na = cap
+                n1 = x1 if inner else rim1
+                n2 = x2 if inner else rim2
                 best = dsq
     curved = r > R and not I[k, OPENFLAG]
-    return _point_contact(p, nearest[0], nearest[1], nearest[2], cutoff,
-                          2.0 * R if curved else 0.0, curved, buf_r, buf_d, buf_rad, buf_iw,
-                          buf_vf, m)
+    q0, q1, q2 = _vector(a, d1, d2, na, n1, n2)
+    return _point_contact(p0, p1, p2, q0, q1, q2, cutoff, 2.0 * R if curved else 0.0, curved,
+                          buf, m)
 
 
 # -- cone ----------------------------------------------------------------------------------------
@@ -458,28 +533,23 @@ def _ring_point(I, F, k, del1, del2, r, radius, z):
 
 
 @ieee_kernel
-def _cone_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m):
-    a = I[k, AXIS]
+def _cone_interior(I, F, k, p0, p1, p2, cutoff, buf, m):
     lo = F[k, PARAMS + 4]
     hi = F[k, PARAMS + 5]
-    z = p[a]
-    del1 = p[I[k, DIM1]] - F[k, PARAMS]
-    del2 = p[I[k, DIM2]] - F[k, PARAMS + 1]
-    r = math.sqrt(del1 * del1 + del2 * del2)
+    z, del1, del2, r = _axial(I, F, k, p0, p1, p2)
     if r > _cone_radius_at(F, k, z) or z < lo or z > hi:
         return m
     if not I[k, OPEN + 2] and r > 0.0:
         l0, l1, l2 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 2], lo)
         h0, h1, h2 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 3], hi)
-        s0, s1, s2 = _on_segment(l0, l1, l2, h0, h1, h2, p[0], p[1], p[2])
-        dx = p[0] - s0
-        dy = p[1] - s1
-        dz = p[2] - s2
+        s0, s1, s2 = _on_segment(l0, l1, l2, h0, h1, h2, p0, p1, p2)
+        dx = p0 - s0
+        dy = p1 - s1
+        dz = p2 - s2
         delta = math.sqrt(dx * dx + dy * dy + dz * dz)
         if delta < cutoff:
-            s = (s0, s1, s2)
-            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, dx, dy, dz,
-                     -2.0 * _cone_radius_at(F, k, s[a]), 2, False)
+            sa = _component(I[k, AXIS], s0, s1, s2)
+            m = _add(buf, m, delta, dx, dy, dz, -2.0 * _cone_radius_at(F, k, sa), 2, False)
     # LAMMPS's y-axis cone puts the end caps' delta in z (region_cone.cpp); kept for parity
     cap_dim = I[k, CAP_DIM]
     for face in range(2):
@@ -495,253 +565,224 @@ def _cone_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m)
             c0 = comp if cap_dim == 0 else 0.0
             c1 = comp if cap_dim == 1 else 0.0
             c2 = comp if cap_dim == 2 else 0.0
-            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, delta, c0, c1, c2, 0.0, face,
-                     False)
+            m = _add(buf, m, delta, c0, c1, c2, 0.0, face, False)
     return m
 
 
 @ieee_kernel
-def _cone_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+def _cone_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
     a = I[k, AXIS]
     d1 = I[k, DIM1]
     d2 = I[k, DIM2]
     lo = F[k, PARAMS + 4]
     hi = F[k, PARAMS + 5]
-    z = p[a]
-    del1 = p[d1] - F[k, PARAMS]
-    del2 = p[d2] - F[k, PARAMS + 1]
-    r = math.sqrt(del1 * del1 + del2 * del2)
+    z, del1, del2, r = _axial(I, F, k, p0, p1, p2)
     if r >= F[k, PARAMS + 6] + cutoff or z <= lo - cutoff or z >= hi + cutoff:
         return m
     if r < _cone_radius_at(F, k, z) and z > lo and z < hi:
         return m
     c10, c11, c12 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 2], lo)
     c20, c21, c22 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 3], hi)
-    axis_lo = scratch[6:9]
-    axis_hi = scratch[9:12]
-    axis_lo[a] = lo
-    axis_lo[d1] = F[k, PARAMS]
-    axis_lo[d2] = F[k, PARAMS + 1]
-    axis_hi[a] = hi
-    axis_hi[d1] = F[k, PARAMS]
-    axis_hi[d2] = F[k, PARAMS + 1]
-    nearest = scratch[0:3]
-    nearest[0] = 0.0
-    nearest[1] = 0.0
-    nearest[2] = 0.0
-    dsq = scratch[3:4]
-    dsq[0] = BIG_DSQ
+    l0, l1, l2 = _vector(a, d1, d2, lo, F[k, PARAMS], F[k, PARAMS + 1])
+    h0, h1, h2 = _vector(a, d1, d2, hi, F[k, PARAMS], F[k, PARAMS + 1])
+    n0 = 0.0
+    n1 = 0.0
+    n2 = 0.0
+    dsq = BIG_DSQ
     # LAMMPS's curvature: -2 R at the side's nearest point, 0 when an end cap is nearer
     crad = 0.0
     if not I[k, OPEN + 2]:
-        q0, q1, q2 = _on_segment(c10, c11, c12, c20, c21, c22, p[0], p[1], p[2])
-        _closest(p, q0, q1, q2, nearest, dsq)
-        crad = -2.0 * _cone_radius_at(F, k, nearest[a])
+        q0, q1, q2 = _on_segment(c10, c11, c12, c20, c21, c22, p0, p1, p2)
+        n0, n1, n2, dsq = _closest(p0, p1, p2, q0, q1, q2, n0, n1, n2, dsq)
+        crad = -2.0 * _cone_radius_at(F, k, _component(a, n0, n1, n2))
     if not I[k, OPEN]:
-        before = dsq[0]
-        q0, q1, q2 = _on_segment(c10, c11, c12, axis_lo[0], axis_lo[1], axis_lo[2], p[0], p[1],
-                                 p[2])
-        _closest(p, q0, q1, q2, nearest, dsq)
-        if dsq[0] < before:
+        before = dsq
+        q0, q1, q2 = _on_segment(c10, c11, c12, l0, l1, l2, p0, p1, p2)
+        n0, n1, n2, dsq = _closest(p0, p1, p2, q0, q1, q2, n0, n1, n2, dsq)
+        if dsq < before:
             crad = 0.0
     if not I[k, OPEN + 1]:
-        before = dsq[0]
-        q0, q1, q2 = _on_segment(c20, c21, c22, axis_hi[0], axis_hi[1], axis_hi[2], p[0], p[1],
-                                 p[2])
-        _closest(p, q0, q1, q2, nearest, dsq)
-        if dsq[0] < before:
+        before = dsq
+        q0, q1, q2 = _on_segment(c20, c21, c22, h0, h1, h2, p0, p1, p2)
+        n0, n1, n2, dsq = _closest(p0, p1, p2, q0, q1, q2, n0, n1, n2, dsq)
+        if dsq < before:
             crad = 0.0
-    return _point_contact(p, nearest[0], nearest[1], nearest[2], cutoff, crad, False, buf_r,
-                          buf_d, buf_rad, buf_iw, buf_vf, m)
+    return _point_contact(p0, p1, p2, n0, n1, n2, cutoff, crad, False, buf, m)
 
 
 # -- plane ---------------------------------------------------------------------------------------
 @ieee_kernel
-def _plane(F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m):
+def _plane(F, k, p0, p1, p2, cutoff, interior, buf, m):
     n0 = F[k, PARAMS + 3]
     n1 = F[k, PARAMS + 4]
     n2 = F[k, PARAMS + 5]
-    dot = ((p[0] - F[k, PARAMS]) * n0 + (p[1] - F[k, PARAMS + 1]) * n1
-           + (p[2] - F[k, PARAMS + 2]) * n2)
+    dot = ((p0 - F[k, PARAMS]) * n0 + (p1 - F[k, PARAMS + 1]) * n1
+           + (p2 - F[k, PARAMS + 2]) * n2)
     if not interior:
         # the numpy form: dot negated, delta -dot * n (the same sign as the plane's side)
         dot = -dot
         if dot < cutoff and dot >= 0.0:
-            return _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, dot, -dot * n0, -dot * n1,
-                        -dot * n2, 0.0, 0, False)
+            return _add(buf, m, dot, -dot * n0, -dot * n1, -dot * n2, 0.0, 0, False)
         return m
     if dot < cutoff and dot >= 0.0:
-        return _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, dot, dot * n0, dot * n1,
-                    dot * n2, 0.0, 0, False)
+        return _add(buf, m, dot, dot * n0, dot * n1, dot * n2, 0.0, 0, False)
     return m
 
 
 # -- prism ---------------------------------------------------------------------------------------
 @ieee_kernel
-def _prism_face_dot(F, k, i, p):
+def _prism_face_dot(F, k, i, p0, p1, p2):
     """Signed distance of p to face plane i, positive inside."""
     corner = PRISM_CORNERS + (21 if i % 2 else 0)      # chi = corner 7, clo = corner 0
     f = PRISM_FACE + 3 * i
-    return ((p[0] - F[k, corner]) * F[k, f] + (p[1] - F[k, corner + 1]) * F[k, f + 1]
-            + (p[2] - F[k, corner + 2]) * F[k, f + 2])
+    return ((p0 - F[k, corner]) * F[k, f] + (p1 - F[k, corner + 1]) * F[k, f + 1]
+            + (p2 - F[k, corner + 2]) * F[k, f + 2])
 
 
 @ieee_kernel
-def _prism_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
-    dots = scratch[0:6]
+def _prism_interior(I, F, k, p0, p1, p2, cutoff, buf, m):
     for i in range(6):
-        dots[i] = _prism_face_dot(F, k, i, p)
-        if dots[i] < 0.0:
+        if _prism_face_dot(F, k, i, p0, p1, p2) < 0.0:
             return m
     for i in range(6):
         if I[k, OPEN + i]:
             continue
-        dot = dots[i]
+        dot = _prism_face_dot(F, k, i, p0, p1, p2)
         if dot < cutoff:
             f = PRISM_FACE + 3 * i
-            m = _add(buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, dot, dot * F[k, f],
-                     dot * F[k, f + 1], dot * F[k, f + 2], 0.0, i, False)
+            m = _add(buf, m, dot, dot * F[k, f], dot * F[k, f + 1], dot * F[k, f + 2], 0.0, i,
+                     False)
     return m
 
 
 @ieee_kernel
-def _inside_tri(F, k, x0, x1, x2, tri, norm):
+def _inside_tri(F, k, x0, x1, x2, t0, t1, t2, norm):
     ok = True
     for e in range(3):
-        pv = PRISM_CORNERS + 3 * tri[e]
-        qv = PRISM_CORNERS + 3 * tri[(e + 1) % 3]
+        pv = PRISM_CORNERS + 3 * (t0 if e == 0 else (t1 if e == 1 else t2))
+        qv = PRISM_CORNERS + 3 * (t1 if e == 0 else (t2 if e == 1 else t0))
         e0 = F[k, qv] - F[k, pv]
         e1 = F[k, qv + 1] - F[k, pv + 1]
         e2 = F[k, qv + 2] - F[k, pv + 2]
-        p0 = x0 - F[k, pv]
-        p1 = x1 - F[k, pv + 1]
-        p2 = x2 - F[k, pv + 2]
-        cr0 = e1 * p2 - e2 * p1
-        cr1 = e2 * p0 - e0 * p2
-        cr2 = e0 * p1 - e1 * p0
+        v0 = x0 - F[k, pv]
+        v1 = x1 - F[k, pv + 1]
+        v2 = x2 - F[k, pv + 2]
+        cr0 = e1 * v2 - e2 * v1
+        cr1 = e2 * v0 - e0 * v2
+        cr2 = e0 * v1 - e1 * v0
         if cr0 * F[k, norm] + cr1 * F[k, norm + 1] + cr2 * F[k, norm + 2] < 0.0:
             ok = False
     return ok
 
 
 @ieee_kernel
-def _prism_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+def _prism_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
     far = False
     strictly_in = True
     for i in range(6):
-        dot = _prism_face_dot(F, k, i, p)
+        dot = _prism_face_dot(F, k, i, p0, p1, p2)
         if dot <= -cutoff:
             far = True
         if not (dot > 0.0):
             strictly_in = False
     if far or strictly_in:
         return m
-    nearest = scratch[0:3]
-    nearest[0] = 0.0
-    nearest[1] = 0.0
-    nearest[2] = 0.0
-    dsq = scratch[3:4]
-    dsq[0] = BIG_DSQ
+    n0 = 0.0
+    n1 = 0.0
+    n2 = 0.0
+    dsq = BIG_DSQ
     for itri in range(12):
         iface = itri // 2
         if I[k, OPEN + iface]:
             continue
-        tri = PRISM_TRIANGLES[itri]
+        t0 = PRISM_TRIANGLES[itri, 0]
+        t1 = PRISM_TRIANGLES[itri, 1]
+        t2 = PRISM_TRIANGLES[itri, 2]
         norm = PRISM_FACE + 3 * iface
-        ci = PRISM_CORNERS + 3 * tri[0]
-        dot = ((p[0] - F[k, ci]) * F[k, norm] + (p[1] - F[k, ci + 1]) * F[k, norm + 1]
-               + (p[2] - F[k, ci + 2]) * F[k, norm + 2])
-        x0 = p[0] - dot * F[k, norm]
-        x1 = p[1] - dot * F[k, norm + 1]
-        x2 = p[2] - dot * F[k, norm + 2]
-        if _inside_tri(F, k, x0, x1, x2, tri, norm):
-            _closest(p, x0, x1, x2, nearest, dsq)
+        ci = PRISM_CORNERS + 3 * t0
+        dot = ((p0 - F[k, ci]) * F[k, norm] + (p1 - F[k, ci + 1]) * F[k, norm + 1]
+               + (p2 - F[k, ci + 2]) * F[k, norm + 2])
+        x0 = p0 - dot * F[k, norm]
+        x1 = p1 - dot * F[k, norm + 1]
+        x2 = p2 - dot * F[k, norm + 2]
+        if _inside_tri(F, k, x0, x1, x2, t0, t1, t2, norm):
+            n0, n1, n2, dsq = _closest(p0, p1, p2, x0, x1, x2, n0, n1, n2, dsq)
         else:
             for e in range(3):
-                u = PRISM_CORNERS + 3 * tri[0 if e != 1 else 1]
-                v = PRISM_CORNERS + 3 * tri[1 if e == 0 else 2]
+                u = PRISM_CORNERS + 3 * (t1 if e == 1 else t0)
+                v = PRISM_CORNERS + 3 * (t1 if e == 0 else t2)
                 q0, q1, q2 = _on_segment(F[k, u], F[k, u + 1], F[k, u + 2], F[k, v],
                                          F[k, v + 1], F[k, v + 2], x0, x1, x2)
-                _closest(p, q0, q1, q2, nearest, dsq)
-    return _point_contact(p, nearest[0], nearest[1], nearest[2], cutoff, 0.0, False, buf_r,
-                          buf_d, buf_rad, buf_iw, buf_vf, m)
+                n0, n1, n2, dsq = _closest(p0, p1, p2, q0, q1, q2, n0, n1, n2, dsq)
+    return _point_contact(p0, p1, p2, n0, n1, n2, cutoff, 0.0, False, buf, m)
 
 
 # -- Region::surface of one primitive ------------------------------------------------------------
 @ieee_kernel
-def _side(I, F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch):
+def _side(I, F, k, p0, p1, p2, cutoff, interior, buf, m):
     style = I[k, STYLE]
     if style == SPHERE:
-        return _sphere(F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m)
+        return _sphere(F, k, p0, p1, p2, cutoff, interior, buf, m)
     if style == PLANE:
-        return _plane(F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m)
+        return _plane(F, k, p0, p1, p2, cutoff, interior, buf, m)
     if interior:
         if style == BLOCK:
-            return _block_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf,
-                                   m)
+            return _block_interior(I, F, k, p0, p1, p2, cutoff, buf, m)
         if style == CYLINDER:
-            return _cylinder_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw,
-                                      buf_vf, m)
+            return _cylinder_interior(I, F, k, p0, p1, p2, cutoff, buf, m)
         if style == CONE:
-            return _cone_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m)
-        return _prism_interior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
-                               scratch)
+            return _cone_interior(I, F, k, p0, p1, p2, cutoff, buf, m)
+        return _prism_interior(I, F, k, p0, p1, p2, cutoff, buf, m)
     if style == BLOCK:
-        return _block_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
-                               scratch)
+        return _block_exterior(I, F, k, p0, p1, p2, cutoff, buf, m)
     if style == CYLINDER:
-        return _cylinder_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
-                                  scratch)
+        return _cylinder_exterior(I, F, k, p0, p1, p2, cutoff, buf, m)
     if style == CONE:
-        return _cone_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
-                              scratch)
-    return _prism_exterior(I, F, k, p, cutoff, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
-                           scratch)
+        return _cone_exterior(I, F, k, p0, p1, p2, cutoff, buf, m)
+    return _prism_exterior(I, F, k, p0, p1, p2, cutoff, buf, m)
 
 
 @ieee_kernel
-def _surface(I, F, k, x0, x1, x2, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
-             scratch):
+def _surface(I, F, k, x0, x1, x2, cutoff, interior, buf, m):
     """GeometricRegion.surface of primitive k: its motion, open faces and side."""
-    p = scratch[12:15]
     if I[k, MOVE] or I[k, ROTATE]:
-        p[0], p[1], p[2] = _inverse(I, F, k, x0, x1, x2)
+        p0, p1, p2 = _inverse(I, F, k, x0, x1, x2)
     else:
-        p[0] = x0
-        p[1] = x1
-        p[2] = x2
+        p0 = x0
+        p1 = x1
+        p2 = x2
     first = m
     if not I[k, OPENFLAG]:
-        m = _side(I, F, k, p, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
-                  scratch)
+        m = _side(I, F, k, p0, p1, p2, cutoff, interior, buf, m)
     else:
-        m = _side(I, F, k, p, cutoff, True, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch)
-        m = _side(I, F, k, p, cutoff, False, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m, scratch)
+        m = _side(I, F, k, p0, p1, p2, cutoff, True, buf, m)
+        m = _side(I, F, k, p0, p1, p2, cutoff, False, buf, m)
     if I[k, ROTATE]:
         for c in range(first, m):
-            q0, q1, q2 = _forward(I, F, k, p[0] - buf_d[c, 0], p[1] - buf_d[c, 1],
-                                  p[2] - buf_d[c, 2])
-            buf_d[c, 0] = x0 - q0
-            buf_d[c, 1] = x1 - q1
-            buf_d[c, 2] = x2 - q2
+            q0, q1, q2 = _forward(I, F, k, p0 - buf[c, B_DX], p1 - buf[c, B_DY],
+                                  p2 - buf[c, B_DZ])
+            buf[c, B_DX] = x0 - q0
+            buf[c, B_DY] = x1 - q1
+            buf[c, B_DZ] = x2 - q2
     return m
 
 
 @ieee_kernel
-def _combined(kind, I, F, x0, x1, x2, cutoff, flip, buf_r, buf_d, buf_rad, buf_iw, buf_vf, m,
-              scratch):
+def _combined(kind, I, F, x0, x1, x2, cutoff, flip, buf, m):
     """union/intersect surface_interior (flip False) or surface_exterior (flip True): each
     sub-region's contacts, kept by where the contact point lies in the others."""
     offset = 0
     for i in range(I.shape[0]):
+        if not _near(I, F, i, x0, x1, x2, cutoff):
+            offset += I[i, CMAX]
+            continue
         side = (not I[i, INTERIOR]) if flip else (I[i, INTERIOR] != 0)
         start = m
-        end = _surface(I, F, i, x0, x1, x2, cutoff, side, buf_r, buf_d, buf_rad, buf_iw,
-                       buf_vf, m, scratch)
+        end = _surface(I, F, i, x0, x1, x2, cutoff, side, buf, m)
         for c in range(start, end):
-            xs0 = x0 - buf_d[c, 0]
-            xs1 = x1 - buf_d[c, 1]
-            xs2 = x2 - buf_d[c, 2]
+            xs0 = x0 - buf[c, B_DX]
+            xs1 = x1 - buf[c, B_DY]
+            xs2 = x2 - buf[c, B_DZ]
             keep = True
             for j in range(I.shape[0]):
                 if j == i:
@@ -755,13 +796,9 @@ def _combined(kind, I, F, x0, x1, x2, cutoff, flip, buf_r, buf_d, buf_rad, buf_i
                 if not keep:
                     break
             if keep:
-                buf_r[m] = buf_r[c]
-                buf_d[m, 0] = buf_d[c, 0]
-                buf_d[m, 1] = buf_d[c, 1]
-                buf_d[m, 2] = buf_d[c, 2]
-                buf_rad[m] = buf_rad[c]
-                buf_iw[m] = buf_iw[c] + offset
-                buf_vf[m] = buf_vf[c]
+                for col in range(NB):
+                    buf[m, col] = buf[c, col]
+                buf[m, B_IWALL] += offset
                 m += 1
         offset += I[i, CMAX]
     return m
@@ -786,18 +823,15 @@ def _top_match(kind, interior, openflag, I, F, x0, x1, x2):
 
 
 @ieee_kernel
-def _top_surface(kind, interior, openflag, I, F, x0, x1, x2, cutoff, buf_r, buf_d, buf_rad,
-                 buf_iw, buf_vf, scratch):
+def _top_surface(kind, interior, openflag, I, F, x0, x1, x2, cutoff, buf):
     if kind == PRIMITIVE:
-        return _surface(I, F, 0, x0, x1, x2, cutoff, interior, buf_r, buf_d, buf_rad, buf_iw,
-                        buf_vf, 0, scratch)
+        if not _near(I, F, 0, x0, x1, x2, cutoff):
+            return 0
+        return _surface(I, F, 0, x0, x1, x2, cutoff, interior, buf, 0)
     if not openflag:
-        return _combined(kind, I, F, x0, x1, x2, cutoff, not interior, buf_r, buf_d, buf_rad,
-                         buf_iw, buf_vf, 0, scratch)
-    m = _combined(kind, I, F, x0, x1, x2, cutoff, False, buf_r, buf_d, buf_rad, buf_iw, buf_vf,
-                  0, scratch)
-    return _combined(kind, I, F, x0, x1, x2, cutoff, True, buf_r, buf_d, buf_rad, buf_iw,
-                     buf_vf, m, scratch)
+        return _combined(kind, I, F, x0, x1, x2, cutoff, not interior, buf, 0)
+    m = _combined(kind, I, F, x0, x1, x2, cutoff, False, buf, 0)
+    return _combined(kind, I, F, x0, x1, x2, cutoff, True, buf, m)
 
 
 @ieee_kernel
@@ -826,12 +860,8 @@ def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_matc
     radius = np.empty(size)
     iwall = np.empty(size, np.int64)
     varflag = np.empty(size, np.bool_)
-    buf_r = np.empty(capacity)
-    buf_d = np.empty((capacity, 3))
-    buf_rad = np.empty(capacity)
-    buf_iw = np.empty(capacity, np.int64)
-    buf_vf = np.empty(capacity, np.bool_)
-    scratch = np.empty(16)
+    buf = np.empty((capacity, NB))
+    nprim = I.shape[0]
     nmatched = 0
     total = 0
     for q in range(nrows):
@@ -839,10 +869,56 @@ def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_matc
         x0 = x[i, 0]
         x1 = x[i, 1]
         x2 = x[i, 2]
-        if check_match and not _top_match(kind, interior, openflag, I, F, x0, x1, x2):
-            continue
-        nc = _top_surface(kind, interior, openflag, I, F, x0, x1, x2, cutoff[i], buf_r, buf_d,
-                          buf_rad, buf_iw, buf_vf, scratch)
+        # the match (_top_match) and the near test (_near) of each primitive, written out
+        # here: a call with array arguments costs more than the tests. Most points are far
+        # from every surface; only the near ones enter the (large) surface code
+        near = False
+        inside_all = True
+        inside_any = False
+        for k in range(nprim):
+            y0 = x0
+            y1 = x1
+            y2 = x2
+            if I[k, MOVE] or I[k, ROTATE]:
+                y0, y1, y2 = _inverse(I, F, k, x0, x1, x2)
+            style = I[k, STYLE]
+            a = I[k, AXIS]
+            d1 = I[k, DIM1]
+            d2 = I[k, DIM2]
+            v0 = F[k, PARAMS]
+            v1 = F[k, PARAMS + 1]
+            v2 = F[k, PARAMS + 2]
+            v3 = F[k, PARAMS + 3]
+            v4 = F[k, PARAMS + 4]
+            v5 = F[k, PARAMS + 5]
+            v6 = F[k, PARAMS + 6]
+            v7 = F[k, PARAMS + 7]
+            v8 = F[k, PARAMS + 8]
+            if check_match:
+                if I[k, OPENFLAG]:
+                    inside = True
+                else:
+                    inside = _contains_row(style, a, d1, d2, v0, v1, v2, v3, v4, v5, v6, v7,
+                                           v8, y0, y1, y2)
+                    if not I[k, INTERIOR]:
+                        inside = not inside
+                inside_all = inside_all and inside
+                inside_any = inside_any or inside
+            if not near:
+                near = _near_row(style, a, d1, d2, v0, v1, v2, v3, v4, v5, v6, v7, v8, y0, y1,
+                                 y2, cutoff[i])
+        if check_match:
+            if kind == PRIMITIVE:
+                matched_now = inside_any
+            elif openflag:
+                matched_now = True
+            else:
+                raw = inside_any if kind == UNION else inside_all
+                matched_now = raw if interior else not raw
+            if not matched_now:
+                continue
+        nc = _top_surface(kind, interior, openflag, I, F, x0, x1, x2, cutoff[i], buf) \
+            if near else 0
         if total + nc > size:
             size = 2 * (total + nc)
             point = _grown_int(point, size, total)
@@ -853,13 +929,13 @@ def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_matc
             varflag = _grown_bool(varflag, size, total)
         for c in range(nc):
             point[total] = nmatched
-            r[total] = buf_r[c]
-            delta[total, 0] = buf_d[c, 0]
-            delta[total, 1] = buf_d[c, 1]
-            delta[total, 2] = buf_d[c, 2]
-            radius[total] = buf_rad[c]
-            iwall[total] = buf_iw[c]
-            varflag[total] = buf_vf[c]
+            r[total] = buf[c, B_R]
+            delta[total, 0] = buf[c, B_DX]
+            delta[total, 1] = buf[c, B_DY]
+            delta[total, 2] = buf[c, B_DZ]
+            radius[total] = buf[c, B_RAD]
+            iwall[total] = np.int64(buf[c, B_IWALL])
+            varflag[total] = buf[c, B_VARFLAG] != 0.0
             total += 1
         matched[nmatched] = i
         counts[nmatched] = nc

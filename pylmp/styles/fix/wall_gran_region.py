@@ -22,10 +22,11 @@ import struct
 
 import numpy as np
 
-from ...engine import walls
+from ...engine import region_kernels, walls
 from ...errors import LammpsError
 from ...registry import style
 from ...restart.format import as_ubuf, from_ubuf
+from ..region.contacts import Contacts
 from .wall_gran import CONTACT_COLS, REGION, FixWallGran
 
 PREV_SIZE = 5      # Region::size_restart: the motion values a restart keeps
@@ -167,11 +168,21 @@ class FixWallGranRegion(FixWallGran):
         peratom[:] = 0.0
         candidates = np.flatnonzero(a.mask[:n] & self.groupbit)
         x = a.x
-        rows = candidates[region.match_points(x[candidates])] if len(candidates) else candidates
+        program = region.kernel_program()
+        if program is not None:
+            # match and surface in one compiled pass (pylmp.engine.region_kernels)
+            kind, interior, openflag, ints, floats, capacity = program
+            rows, counts, point, r, delta, radius, iwall, varflag = \
+                region_kernels.surface_contacts(kind, interior, openflag, ints, floats, x,
+                                                a.radius, candidates, True, capacity)
+            found = Contacts(point, r, delta, radius, iwall, varflag)
+        else:
+            rows = candidates[region.match_points(x[candidates])] if len(candidates) \
+                else candidates
+            found = region.surface(x[rows], a.radius[rows])
+            counts = found.count(len(rows))
         if not len(rows):
             return
-        found = region.surface(x[rows], a.radius[rows])
-        counts = found.count(len(rows))
         if counts.max(initial=0) > self.tmax:
             raise LammpsError("Too many wallgran/region contacts for one particle")
         atoms = rows[found.atom]

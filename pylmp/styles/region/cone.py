@@ -4,6 +4,8 @@ may be INF or EDGE. Faces (open, iwall): 1/0 = lo cap, 2/1 = hi cap, 3/2 = side.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ...engine import region_kernels as rk
@@ -65,8 +67,10 @@ class ConeRegion(GeometricRegion):
         ints[rk.AXIS:rk.AXIS + 3] = self.dims
         # LAMMPS's y-axis cone puts the end caps' delta in z (see surface_interior)
         ints[rk.CAP_DIM] = 2 if self.axis == "y" else self.dims[0]
-        floats[rk.PARAMS:rk.PARAMS + 7] = (self.c1, self.c2, self.radiuslo, self.radiushi,
-                                           self.lo, self.hi, self.maxradius)
+        length, rise = self.hi - self.lo, self.radiushi - self.radiuslo
+        floats[rk.PARAMS:rk.PARAMS + 8] = (self.c1, self.c2, self.radiuslo, self.radiushi,
+                                           self.lo, self.hi, self.maxradius,
+                                           length / math.sqrt(length * length + rise * rise))
 
     def _radius_at(self, z):
         return self.radiuslo + (z - self.lo) * (self.radiushi - self.radiuslo) / (self.hi - self.lo)
