@@ -844,34 +844,23 @@ def match_points(kind, interior, openflag, I, F, x):
 
 
 @ieee_kernel
-def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_match, capacity):
-    """Region::surface for the points x[rows[q]] with cutoff[rows[q]]; with check_match, only
-    the points the region matches (fix wall/gran/region's test). Returns (matched, counts,
-    point, r, delta, radius, iwall, varflag): the rows matched (all rows without check_match)
-    and their contact counts; per contact, its index into ``matched`` and LAMMPS's values.
-    capacity is the most contacts one point can have."""
+def _near_points(kind, interior, openflag, I, F, x, cutoff, rows, check_match):
+    """The first pass of surface_contacts: the rows the region matches (all rows without
+    check_match) and whether each can have a contact. The match (_top_match) and the near
+    test (_near) of each primitive are written out here, with scalar arguments only: a call
+    with array arguments costs more than the tests, and most points are far from every
+    surface."""
     nrows = rows.shape[0]
     matched = np.empty(nrows, np.int64)
-    counts = np.zeros(nrows, np.int64)
-    size = nrows + 16
-    point = np.empty(size, np.int64)
-    r = np.empty(size)
-    delta = np.empty((size, 3))
-    radius = np.empty(size)
-    iwall = np.empty(size, np.int64)
-    varflag = np.empty(size, np.bool_)
-    buf = np.empty((capacity, NB))
+    near_rows = np.empty(nrows, np.int64)
     nprim = I.shape[0]
     nmatched = 0
-    total = 0
+    nnear = 0
     for q in range(nrows):
         i = rows[q]
         x0 = x[i, 0]
         x1 = x[i, 1]
         x2 = x[i, 2]
-        # the match (_top_match) and the near test (_near) of each primitive, written out
-        # here: a call with array arguments costs more than the tests. Most points are far
-        # from every surface; only the near ones enter the (large) surface code
         near = False
         inside_all = True
         inside_any = False
@@ -917,8 +906,38 @@ def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_matc
                 matched_now = raw if interior else not raw
             if not matched_now:
                 continue
-        nc = _top_surface(kind, interior, openflag, I, F, x0, x1, x2, cutoff[i], buf) \
-            if near else 0
+        if near:
+            near_rows[nnear] = nmatched
+            nnear += 1
+        matched[nmatched] = i
+        nmatched += 1
+    return matched[:nmatched], near_rows[:nnear]
+
+
+@ieee_kernel
+def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_match, capacity):
+    """Region::surface for the points x[rows[q]] with cutoff[rows[q]]; with check_match, only
+    the points the region matches (fix wall/gran/region's test). Returns (matched, counts,
+    point, r, delta, radius, iwall, varflag): the rows matched (all rows without check_match)
+    and their contact counts; per contact, its index into ``matched`` and LAMMPS's values.
+    capacity is the most contacts one point can have."""
+    matched, near_rows = _near_points(kind, interior, openflag, I, F, x, cutoff, rows,
+                                      check_match)
+    counts = np.zeros(matched.shape[0], np.int64)
+    size = near_rows.shape[0] + 16
+    point = np.empty(size, np.int64)
+    r = np.empty(size)
+    delta = np.empty((size, 3))
+    radius = np.empty(size)
+    iwall = np.empty(size, np.int64)
+    varflag = np.empty(size, np.bool_)
+    buf = np.empty((capacity, NB))
+    total = 0
+    for q in range(near_rows.shape[0]):
+        j = near_rows[q]
+        i = matched[j]
+        nc = _top_surface(kind, interior, openflag, I, F, x[i, 0], x[i, 1], x[i, 2], cutoff[i],
+                          buf)
         if total + nc > size:
             size = 2 * (total + nc)
             point = _grown_int(point, size, total)
@@ -928,7 +947,7 @@ def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_matc
             iwall = _grown_int(iwall, size, total)
             varflag = _grown_bool(varflag, size, total)
         for c in range(nc):
-            point[total] = nmatched
+            point[total] = j
             r[total] = buf[c, B_R]
             delta[total, 0] = buf[c, B_DX]
             delta[total, 1] = buf[c, B_DY]
@@ -937,11 +956,9 @@ def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_matc
             iwall[total] = np.int64(buf[c, B_IWALL])
             varflag[total] = buf[c, B_VARFLAG] != 0.0
             total += 1
-        matched[nmatched] = i
-        counts[nmatched] = nc
-        nmatched += 1
-    return (matched[:nmatched], counts[:nmatched], point[:total], r[:total], delta[:total],
-            radius[:total], iwall[:total], varflag[:total])
+        counts[j] = nc
+    return (matched, counts, point[:total], r[:total], delta[:total], radius[:total],
+            iwall[:total], varflag[:total])
 
 
 @ieee_kernel
