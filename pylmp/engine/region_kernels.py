@@ -6,14 +6,14 @@ pylmp/styles/region/ (each style's ``surface_interior`` / ``surface_exterior``),
 LAMMPS's: the same operations in the same order, so the contacts are bit-identical.
 
 A region is a *program*: ``kind`` (PRIMITIVE, UNION or INTERSECT), the combination's own side
-and open flag, and one row per primitive region in ``ints`` (n, NI) and ``floats`` (n, NF):
+and open flag, and one row per primitive region in ``flags`` (n, NI) and ``F`` (n, NF):
 
-  ints   STYLE, INTERIOR, OPENFLAG, OPEN..OPEN+5 (open faces, the style's internal order),
+  flags  STYLE, INTERIOR, OPENFLAG, OPEN..OPEN+5 (open faces, the style's internal order),
          MOVE, ROTATE, AXIS, DIM1, DIM2 (cylinder/cone: the axis and transverse dims),
          CAP_DIM (cone: the end caps' delta component), CMAX (iwall offset of the next one)
-  floats DISP (dx, dy, dz), SIN_FWD, COS_FWD, SIN_INV, COS_INV (sin/cos of theta, -theta),
+  F      DISP (dx, dy, dz), SIN_FWD, COS_FWD, SIN_INV, COS_INV (sin/cos of theta, -theta),
          POINT (3), RUNIT (3), then the style's shape from PARAMS (see each style's
-         ``kernel_row`` in pylmp/styles/region/)
+         ``kernel_shape`` in pylmp/styles/region/)
 
 A point's contacts come out in LAMMPS's order: per sub-region, interior before exterior for
 open regions, face by face.
@@ -153,21 +153,21 @@ def _rotate(F, k, sine, cosine, x0, x1, x2):
 
 
 @ieee_kernel
-def _inverse(I, F, k, x0, x1, x2):
-    if I[k, MOVE]:
+def _inverse(flags, F, k, x0, x1, x2):
+    if flags[k, MOVE]:
         x0 = x0 - F[k, DISP]
         x1 = x1 - F[k, DISP + 1]
         x2 = x2 - F[k, DISP + 2]
-    if I[k, ROTATE]:
+    if flags[k, ROTATE]:
         x0, x1, x2 = _rotate(F, k, F[k, SIN_INV], F[k, COS_INV], x0, x1, x2)
     return x0, x1, x2
 
 
 @ieee_kernel
-def _forward(I, F, k, x0, x1, x2):
-    if I[k, ROTATE]:
+def _forward(flags, F, k, x0, x1, x2):
+    if flags[k, ROTATE]:
         x0, x1, x2 = _rotate(F, k, F[k, SIN_FWD], F[k, COS_FWD], x0, x1, x2)
-    if I[k, MOVE]:
+    if flags[k, MOVE]:
         x0 = x0 + F[k, DISP]
         x1 = x1 + F[k, DISP + 1]
         x2 = x2 + F[k, DISP + 2]
@@ -185,11 +185,11 @@ def _cone_radius_at(F, k, z):
 
 
 @ieee_kernel
-def _axial(I, F, k, x0, x1, x2):
+def _axial(flags, F, k, x0, x1, x2):
     """Cylinder and cone: the axial coordinate, the offsets from the axis, their length."""
-    z = _component(I[k, AXIS], x0, x1, x2)
-    del1 = _component(I[k, DIM1], x0, x1, x2) - F[k, PARAMS]
-    del2 = _component(I[k, DIM2], x0, x1, x2) - F[k, PARAMS + 1]
+    z = _component(flags[k, AXIS], x0, x1, x2)
+    del1 = _component(flags[k, DIM1], x0, x1, x2) - F[k, PARAMS]
+    del2 = _component(flags[k, DIM2], x0, x1, x2) - F[k, PARAMS + 1]
     return z, del1, del2, math.sqrt(del1 * del1 + del2 * del2)
 
 
@@ -275,41 +275,41 @@ def _near_row(style, a, d1, d2, v0, v1, v2, v3, v4, v5, v6, v7, v8, x0, x1, x2, 
 
 
 @ieee_kernel
-def _contains(I, F, k, x0, x1, x2):
-    return _contains_row(I[k, STYLE], I[k, AXIS], I[k, DIM1], I[k, DIM2], F[k, PARAMS],
-                         F[k, PARAMS + 1], F[k, PARAMS + 2], F[k, PARAMS + 3], F[k, PARAMS + 4],
-                         F[k, PARAMS + 5], F[k, PARAMS + 6], F[k, PARAMS + 7], F[k, PARAMS + 8],
-                         x0, x1, x2)
+def _contains(flags, F, k, x0, x1, x2):
+    return _contains_row(flags[k, STYLE], flags[k, AXIS], flags[k, DIM1], flags[k, DIM2],
+                         F[k, PARAMS], F[k, PARAMS + 1], F[k, PARAMS + 2], F[k, PARAMS + 3],
+                         F[k, PARAMS + 4], F[k, PARAMS + 5], F[k, PARAMS + 6], F[k, PARAMS + 7],
+                         F[k, PARAMS + 8], x0, x1, x2)
 
 
 @ieee_kernel
-def _near(I, F, k, x0, x1, x2, cutoff):
-    if I[k, MOVE] or I[k, ROTATE]:
-        x0, x1, x2 = _inverse(I, F, k, x0, x1, x2)
-    return _near_row(I[k, STYLE], I[k, AXIS], I[k, DIM1], I[k, DIM2], F[k, PARAMS],
+def _near(flags, F, k, x0, x1, x2, cutoff):
+    if flags[k, MOVE] or flags[k, ROTATE]:
+        x0, x1, x2 = _inverse(flags, F, k, x0, x1, x2)
+    return _near_row(flags[k, STYLE], flags[k, AXIS], flags[k, DIM1], flags[k, DIM2], F[k, PARAMS],
                      F[k, PARAMS + 1], F[k, PARAMS + 2], F[k, PARAMS + 3], F[k, PARAMS + 4],
                      F[k, PARAMS + 5], F[k, PARAMS + 6], F[k, PARAMS + 7], F[k, PARAMS + 8],
                      x0, x1, x2, cutoff)
 
 
 @ieee_kernel
-def _match(I, F, k, x0, x1, x2):
+def _match(flags, F, k, x0, x1, x2):
     """Region::match of primitive k (GeometricRegion.match_points)."""
-    if I[k, MOVE] or I[k, ROTATE]:
-        x0, x1, x2 = _inverse(I, F, k, x0, x1, x2)
-    if I[k, OPENFLAG]:
+    if flags[k, MOVE] or flags[k, ROTATE]:
+        x0, x1, x2 = _inverse(flags, F, k, x0, x1, x2)
+    if flags[k, OPENFLAG]:
         return True
-    raw = _contains(I, F, k, x0, x1, x2)
-    return raw if I[k, INTERIOR] else not raw
+    raw = _contains(flags, F, k, x0, x1, x2)
+    return raw if flags[k, INTERIOR] else not raw
 
 
 # -- block ---------------------------------------------------------------------------------------
 @ieee_kernel
-def _block_interior(I, F, k, p0, p1, p2, cutoff, buf, m):
-    if not _contains(I, F, k, p0, p1, p2):
+def _block_interior(flags, F, k, p0, p1, p2, cutoff, buf, m):
+    if not _contains(flags, F, k, p0, p1, p2):
         return m
     for face in range(6):
-        if I[k, OPEN + face]:
+        if flags[k, OPEN + face]:
             continue
         d = face // 2
         if face % 2 == 0:
@@ -372,7 +372,7 @@ def _block_face_closest(F, k, face, p0, p1, p2):
 
 
 @ieee_kernel
-def _block_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
+def _block_exterior(flags, F, k, p0, p1, p2, cutoff, buf, m):
     far = False
     strictly_in = True
     for d in range(3):
@@ -385,7 +385,7 @@ def _block_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
             strictly_in = False
     if far or strictly_in:
         return m
-    if not I[k, OPENFLAG]:
+    if not flags[k, OPENFLAG]:
         # np.clip
         n0 = p0 if p0 >= F[k, BLOCK_LO] else F[k, BLOCK_LO]
         n0 = n0 if n0 <= F[k, BLOCK_HI] else F[k, BLOCK_HI]
@@ -399,7 +399,7 @@ def _block_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
         n2 = 0.0
         mindist = BIG_DSQ
         for face in range(6):
-            if I[k, OPEN + face]:
+            if flags[k, OPEN + face]:
                 continue
             dsq, q0, q1, q2 = _block_face_closest(F, k, face, p0, p1, p2)
             if dsq < mindist:
@@ -434,28 +434,28 @@ def _sphere(F, k, p0, p1, p2, cutoff, interior, buf, m):
 
 # -- cylinder ------------------------------------------------------------------------------------
 @ieee_kernel
-def _cylinder_interior(I, F, k, p0, p1, p2, cutoff, buf, m):
-    a = I[k, AXIS]
-    d1 = I[k, DIM1]
-    d2 = I[k, DIM2]
+def _cylinder_interior(flags, F, k, p0, p1, p2, cutoff, buf, m):
+    a = flags[k, AXIS]
+    d1 = flags[k, DIM1]
+    d2 = flags[k, DIM2]
     radius = F[k, PARAMS + 2]
     lo = F[k, PARAMS + 3]
     hi = F[k, PARAMS + 4]
-    z, del1, del2, r = _axial(I, F, k, p0, p1, p2)
+    z, del1, del2, r = _axial(flags, F, k, p0, p1, p2)
     if r > radius or z < lo or z > hi:
         return m
-    if not I[k, OPEN + 2]:
+    if not flags[k, OPEN + 2]:
         delta = radius - r
         if delta < cutoff and r > 0.0:
             scale = 1.0 - radius / r
             v0, v1, v2 = _vector(a, d1, d2, 0.0, del1 * scale, del2 * scale)
             m = _add(buf, m, delta, v0, v1, v2, -2.0 * radius, 2, True)
-    if not I[k, OPEN]:
+    if not flags[k, OPEN]:
         delta = z - lo
         if delta < cutoff:
             v0, v1, v2 = _vector(a, d1, d2, delta, 0.0, 0.0)
             m = _add(buf, m, delta, v0, v1, v2, 0.0, 0, False)
-    if not I[k, OPEN + 1]:
+    if not flags[k, OPEN + 1]:
         delta = hi - z
         if delta < cutoff:
             v0, v1, v2 = _vector(a, d1, d2, -delta, 0.0, 0.0)
@@ -464,16 +464,16 @@ def _cylinder_interior(I, F, k, p0, p1, p2, cutoff, buf, m):
 
 
 @ieee_kernel
-def _cylinder_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
-    a = I[k, AXIS]
-    d1 = I[k, DIM1]
-    d2 = I[k, DIM2]
+def _cylinder_exterior(flags, F, k, p0, p1, p2, cutoff, buf, m):
+    a = flags[k, AXIS]
+    d1 = flags[k, DIM1]
+    d2 = flags[k, DIM2]
     c1 = F[k, PARAMS]
     c2 = F[k, PARAMS + 1]
     R = F[k, PARAMS + 2]
     lo = F[k, PARAMS + 3]
     hi = F[k, PARAMS + 4]
-    z, del1, del2, r = _axial(I, F, k, p0, p1, p2)
+    z, del1, del2, r = _axial(flags, F, k, p0, p1, p2)
     if r >= R + cutoff or z <= lo - cutoff or z >= hi + cutoff:
         return m
     if r < R and z > lo and z < hi:
@@ -488,7 +488,7 @@ def _cylinder_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
     n2 = np.nan
     zc = z if z >= lo else lo
     zc = zc if zc <= hi else hi
-    if not I[k, OPENFLAG]:
+    if not flags[k, OPENFLAG]:
         n1 = rim1 if r > R else x1
         n2 = rim2 if r > R else x2
         na = zc
@@ -497,20 +497,20 @@ def _cylinder_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
         dr2 = dr * dr
         best = BIG_DSQ
         inner = r < R
-        if not I[k, OPEN + 2]:
+        if not flags[k, OPEN + 2]:
             dz = lo - z if z < lo else (z - hi if z > hi else 0.0)
             best = dr2 + dz * dz
             na = zc
             n1 = rim1
             n2 = rim2
         for face in range(2):
-            if I[k, OPEN + face]:
+            if flags[k, OPEN + face]:
                 continue
             cap = lo if face == 0 else hi
             dz = cap - z
             dsq = dz * dz if inner else dr2 + dz * dz
             better = dsq < best
-            if I[k, OPEN + 2]:
+            if flags[k, OPEN + 2]:
                 # LAMMPS takes a cap's rim point from the (open) side: observed, no contact
                 better = better and inner
             if better:
@@ -518,7 +518,7 @@ def _cylinder_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
                 n1 = x1 if inner else rim1
                 n2 = x2 if inner else rim2
                 best = dsq
-    curved = r > R and not I[k, OPENFLAG]
+    curved = r > R and not flags[k, OPENFLAG]
     q0, q1, q2 = _vector(a, d1, d2, na, n1, n2)
     return _point_contact(p0, p1, p2, q0, q1, q2, cutoff, 2.0 * R if curved else 0.0, curved,
                           buf, m)
@@ -526,34 +526,34 @@ def _cylinder_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
 
 # -- cone ----------------------------------------------------------------------------------------
 @ieee_kernel
-def _ring_point(I, F, k, del1, del2, r, radius, z):
+def _ring_point(flags, F, k, del1, del2, r, radius, z):
     """The point at ``radius`` from the axis in the half-plane of (del1, del2), axial z."""
-    return _vector(I[k, AXIS], I[k, DIM1], I[k, DIM2], z, F[k, PARAMS] + del1 * radius / r,
-                   F[k, PARAMS + 1] + del2 * radius / r)
+    return _vector(flags[k, AXIS], flags[k, DIM1], flags[k, DIM2], z,
+                   F[k, PARAMS] + del1 * radius / r, F[k, PARAMS + 1] + del2 * radius / r)
 
 
 @ieee_kernel
-def _cone_interior(I, F, k, p0, p1, p2, cutoff, buf, m):
+def _cone_interior(flags, F, k, p0, p1, p2, cutoff, buf, m):
     lo = F[k, PARAMS + 4]
     hi = F[k, PARAMS + 5]
-    z, del1, del2, r = _axial(I, F, k, p0, p1, p2)
+    z, del1, del2, r = _axial(flags, F, k, p0, p1, p2)
     if r > _cone_radius_at(F, k, z) or z < lo or z > hi:
         return m
-    if not I[k, OPEN + 2] and r > 0.0:
-        l0, l1, l2 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 2], lo)
-        h0, h1, h2 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 3], hi)
+    if not flags[k, OPEN + 2] and r > 0.0:
+        l0, l1, l2 = _ring_point(flags, F, k, del1, del2, r, F[k, PARAMS + 2], lo)
+        h0, h1, h2 = _ring_point(flags, F, k, del1, del2, r, F[k, PARAMS + 3], hi)
         s0, s1, s2 = _on_segment(l0, l1, l2, h0, h1, h2, p0, p1, p2)
         dx = p0 - s0
         dy = p1 - s1
         dz = p2 - s2
         delta = math.sqrt(dx * dx + dy * dy + dz * dz)
         if delta < cutoff:
-            sa = _component(I[k, AXIS], s0, s1, s2)
+            sa = _component(flags[k, AXIS], s0, s1, s2)
             m = _add(buf, m, delta, dx, dy, dz, -2.0 * _cone_radius_at(F, k, sa), 2, False)
     # LAMMPS's y-axis cone puts the end caps' delta in z (region_cone.cpp); kept for parity
-    cap_dim = I[k, CAP_DIM]
+    cap_dim = flags[k, CAP_DIM]
     for face in range(2):
-        if I[k, OPEN + face]:
+        if flags[k, OPEN + face]:
             continue
         if face == 0:
             delta = z - lo
@@ -570,19 +570,19 @@ def _cone_interior(I, F, k, p0, p1, p2, cutoff, buf, m):
 
 
 @ieee_kernel
-def _cone_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
-    a = I[k, AXIS]
-    d1 = I[k, DIM1]
-    d2 = I[k, DIM2]
+def _cone_exterior(flags, F, k, p0, p1, p2, cutoff, buf, m):
+    a = flags[k, AXIS]
+    d1 = flags[k, DIM1]
+    d2 = flags[k, DIM2]
     lo = F[k, PARAMS + 4]
     hi = F[k, PARAMS + 5]
-    z, del1, del2, r = _axial(I, F, k, p0, p1, p2)
+    z, del1, del2, r = _axial(flags, F, k, p0, p1, p2)
     if r >= F[k, PARAMS + 6] + cutoff or z <= lo - cutoff or z >= hi + cutoff:
         return m
     if r < _cone_radius_at(F, k, z) and z > lo and z < hi:
         return m
-    c10, c11, c12 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 2], lo)
-    c20, c21, c22 = _ring_point(I, F, k, del1, del2, r, F[k, PARAMS + 3], hi)
+    c10, c11, c12 = _ring_point(flags, F, k, del1, del2, r, F[k, PARAMS + 2], lo)
+    c20, c21, c22 = _ring_point(flags, F, k, del1, del2, r, F[k, PARAMS + 3], hi)
     l0, l1, l2 = _vector(a, d1, d2, lo, F[k, PARAMS], F[k, PARAMS + 1])
     h0, h1, h2 = _vector(a, d1, d2, hi, F[k, PARAMS], F[k, PARAMS + 1])
     n0 = 0.0
@@ -591,17 +591,17 @@ def _cone_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
     dsq = BIG_DSQ
     # LAMMPS's curvature: -2 R at the side's nearest point, 0 when an end cap is nearer
     crad = 0.0
-    if not I[k, OPEN + 2]:
+    if not flags[k, OPEN + 2]:
         q0, q1, q2 = _on_segment(c10, c11, c12, c20, c21, c22, p0, p1, p2)
         n0, n1, n2, dsq = _closest(p0, p1, p2, q0, q1, q2, n0, n1, n2, dsq)
         crad = -2.0 * _cone_radius_at(F, k, _component(a, n0, n1, n2))
-    if not I[k, OPEN]:
+    if not flags[k, OPEN]:
         before = dsq
         q0, q1, q2 = _on_segment(c10, c11, c12, l0, l1, l2, p0, p1, p2)
         n0, n1, n2, dsq = _closest(p0, p1, p2, q0, q1, q2, n0, n1, n2, dsq)
         if dsq < before:
             crad = 0.0
-    if not I[k, OPEN + 1]:
+    if not flags[k, OPEN + 1]:
         before = dsq
         q0, q1, q2 = _on_segment(c20, c21, c22, h0, h1, h2, p0, p1, p2)
         n0, n1, n2, dsq = _closest(p0, p1, p2, q0, q1, q2, n0, n1, n2, dsq)
@@ -640,12 +640,12 @@ def _prism_face_dot(F, k, i, p0, p1, p2):
 
 
 @ieee_kernel
-def _prism_interior(I, F, k, p0, p1, p2, cutoff, buf, m):
+def _prism_interior(flags, F, k, p0, p1, p2, cutoff, buf, m):
     for i in range(6):
         if _prism_face_dot(F, k, i, p0, p1, p2) < 0.0:
             return m
     for i in range(6):
-        if I[k, OPEN + i]:
+        if flags[k, OPEN + i]:
             continue
         dot = _prism_face_dot(F, k, i, p0, p1, p2)
         if dot < cutoff:
@@ -676,7 +676,7 @@ def _inside_tri(F, k, x0, x1, x2, t0, t1, t2, norm):
 
 
 @ieee_kernel
-def _prism_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
+def _prism_exterior(flags, F, k, p0, p1, p2, cutoff, buf, m):
     far = False
     strictly_in = True
     for i in range(6):
@@ -693,7 +693,7 @@ def _prism_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
     dsq = BIG_DSQ
     for itri in range(12):
         iface = itri // 2
-        if I[k, OPEN + iface]:
+        if flags[k, OPEN + iface]:
             continue
         t0 = PRISM_TRIANGLES[itri, 0]
         t1 = PRISM_TRIANGLES[itri, 1]
@@ -719,47 +719,47 @@ def _prism_exterior(I, F, k, p0, p1, p2, cutoff, buf, m):
 
 # -- Region::surface of one primitive ------------------------------------------------------------
 @ieee_kernel
-def _side(I, F, k, p0, p1, p2, cutoff, interior, buf, m):
-    style = I[k, STYLE]
+def _side(flags, F, k, p0, p1, p2, cutoff, interior, buf, m):
+    style = flags[k, STYLE]
     if style == SPHERE:
         return _sphere(F, k, p0, p1, p2, cutoff, interior, buf, m)
     if style == PLANE:
         return _plane(F, k, p0, p1, p2, cutoff, interior, buf, m)
     if interior:
         if style == BLOCK:
-            return _block_interior(I, F, k, p0, p1, p2, cutoff, buf, m)
+            return _block_interior(flags, F, k, p0, p1, p2, cutoff, buf, m)
         if style == CYLINDER:
-            return _cylinder_interior(I, F, k, p0, p1, p2, cutoff, buf, m)
+            return _cylinder_interior(flags, F, k, p0, p1, p2, cutoff, buf, m)
         if style == CONE:
-            return _cone_interior(I, F, k, p0, p1, p2, cutoff, buf, m)
-        return _prism_interior(I, F, k, p0, p1, p2, cutoff, buf, m)
+            return _cone_interior(flags, F, k, p0, p1, p2, cutoff, buf, m)
+        return _prism_interior(flags, F, k, p0, p1, p2, cutoff, buf, m)
     if style == BLOCK:
-        return _block_exterior(I, F, k, p0, p1, p2, cutoff, buf, m)
+        return _block_exterior(flags, F, k, p0, p1, p2, cutoff, buf, m)
     if style == CYLINDER:
-        return _cylinder_exterior(I, F, k, p0, p1, p2, cutoff, buf, m)
+        return _cylinder_exterior(flags, F, k, p0, p1, p2, cutoff, buf, m)
     if style == CONE:
-        return _cone_exterior(I, F, k, p0, p1, p2, cutoff, buf, m)
-    return _prism_exterior(I, F, k, p0, p1, p2, cutoff, buf, m)
+        return _cone_exterior(flags, F, k, p0, p1, p2, cutoff, buf, m)
+    return _prism_exterior(flags, F, k, p0, p1, p2, cutoff, buf, m)
 
 
 @ieee_kernel
-def _surface(I, F, k, x0, x1, x2, cutoff, interior, buf, m):
+def _surface(flags, F, k, x0, x1, x2, cutoff, interior, buf, m):
     """GeometricRegion.surface of primitive k: its motion, open faces and side."""
-    if I[k, MOVE] or I[k, ROTATE]:
-        p0, p1, p2 = _inverse(I, F, k, x0, x1, x2)
+    if flags[k, MOVE] or flags[k, ROTATE]:
+        p0, p1, p2 = _inverse(flags, F, k, x0, x1, x2)
     else:
         p0 = x0
         p1 = x1
         p2 = x2
     first = m
-    if not I[k, OPENFLAG]:
-        m = _side(I, F, k, p0, p1, p2, cutoff, interior, buf, m)
+    if not flags[k, OPENFLAG]:
+        m = _side(flags, F, k, p0, p1, p2, cutoff, interior, buf, m)
     else:
-        m = _side(I, F, k, p0, p1, p2, cutoff, True, buf, m)
-        m = _side(I, F, k, p0, p1, p2, cutoff, False, buf, m)
-    if I[k, ROTATE]:
+        m = _side(flags, F, k, p0, p1, p2, cutoff, True, buf, m)
+        m = _side(flags, F, k, p0, p1, p2, cutoff, False, buf, m)
+    if flags[k, ROTATE]:
         for c in range(first, m):
-            q0, q1, q2 = _forward(I, F, k, p0 - buf[c, B_DX], p1 - buf[c, B_DY],
+            q0, q1, q2 = _forward(flags, F, k, p0 - buf[c, B_DX], p1 - buf[c, B_DY],
                                   p2 - buf[c, B_DZ])
             buf[c, B_DX] = x0 - q0
             buf[c, B_DY] = x1 - q1
@@ -768,28 +768,28 @@ def _surface(I, F, k, x0, x1, x2, cutoff, interior, buf, m):
 
 
 @ieee_kernel
-def _combined(kind, I, F, x0, x1, x2, cutoff, flip, buf, m):
+def _combined(kind, flags, F, x0, x1, x2, cutoff, flip, buf, m):
     """union/intersect surface_interior (flip False) or surface_exterior (flip True): each
     sub-region's contacts, kept by where the contact point lies in the others."""
     offset = 0
-    for i in range(I.shape[0]):
-        if not _near(I, F, i, x0, x1, x2, cutoff):
-            offset += I[i, CMAX]
+    for i in range(flags.shape[0]):
+        if not _near(flags, F, i, x0, x1, x2, cutoff):
+            offset += flags[i, CMAX]
             continue
-        side = (not I[i, INTERIOR]) if flip else (I[i, INTERIOR] != 0)
+        side = (not flags[i, INTERIOR]) if flip else (flags[i, INTERIOR] != 0)
         start = m
-        end = _surface(I, F, i, x0, x1, x2, cutoff, side, buf, m)
+        end = _surface(flags, F, i, x0, x1, x2, cutoff, side, buf, m)
         for c in range(start, end):
             xs0 = x0 - buf[c, B_DX]
             xs1 = x1 - buf[c, B_DY]
             xs2 = x2 - buf[c, B_DZ]
             keep = True
-            for j in range(I.shape[0]):
+            for j in range(flags.shape[0]):
                 if j == i:
                     continue
-                inside = _match(I, F, j, xs0, xs1, xs2)
+                inside = _match(flags, F, j, xs0, xs1, xs2)
                 if kind == UNION and not flip:
-                    if inside and not I[j, OPENFLAG]:
+                    if inside and not flags[j, OPENFLAG]:
                         keep = False
                 elif not inside:
                     keep = False
@@ -800,19 +800,19 @@ def _combined(kind, I, F, x0, x1, x2, cutoff, flip, buf, m):
                     buf[m, col] = buf[c, col]
                 buf[m, B_IWALL] += offset
                 m += 1
-        offset += I[i, CMAX]
+        offset += flags[i, CMAX]
     return m
 
 
 @ieee_kernel
-def _top_match(kind, interior, openflag, I, F, x0, x1, x2):
+def _top_match(kind, interior, openflag, flags, F, x0, x1, x2):
     if kind == PRIMITIVE:
-        return _match(I, F, 0, x0, x1, x2)
+        return _match(flags, F, 0, x0, x1, x2)
     if openflag:
         return True
     raw = kind == INTERSECT
-    for j in range(I.shape[0]):
-        inside = _match(I, F, j, x0, x1, x2)
+    for j in range(flags.shape[0]):
+        inside = _match(flags, F, j, x0, x1, x2)
         if kind == UNION and inside:
             raw = True
             break
@@ -823,28 +823,28 @@ def _top_match(kind, interior, openflag, I, F, x0, x1, x2):
 
 
 @ieee_kernel
-def _top_surface(kind, interior, openflag, I, F, x0, x1, x2, cutoff, buf):
+def _top_surface(kind, interior, openflag, flags, F, x0, x1, x2, cutoff, buf):
     if kind == PRIMITIVE:
-        if not _near(I, F, 0, x0, x1, x2, cutoff):
+        if not _near(flags, F, 0, x0, x1, x2, cutoff):
             return 0
-        return _surface(I, F, 0, x0, x1, x2, cutoff, interior, buf, 0)
+        return _surface(flags, F, 0, x0, x1, x2, cutoff, interior, buf, 0)
     if not openflag:
-        return _combined(kind, I, F, x0, x1, x2, cutoff, not interior, buf, 0)
-    m = _combined(kind, I, F, x0, x1, x2, cutoff, False, buf, 0)
-    return _combined(kind, I, F, x0, x1, x2, cutoff, True, buf, m)
+        return _combined(kind, flags, F, x0, x1, x2, cutoff, not interior, buf, 0)
+    m = _combined(kind, flags, F, x0, x1, x2, cutoff, False, buf, 0)
+    return _combined(kind, flags, F, x0, x1, x2, cutoff, True, buf, m)
 
 
 @ieee_kernel
-def match_points(kind, interior, openflag, I, F, x):
+def match_points(kind, interior, openflag, flags, F, x):
     """Region::match for every row of x (n, 3): (n,) bool."""
     out = np.empty(x.shape[0], np.bool_)
     for i in range(x.shape[0]):
-        out[i] = _top_match(kind, interior, openflag, I, F, x[i, 0], x[i, 1], x[i, 2])
+        out[i] = _top_match(kind, interior, openflag, flags, F, x[i, 0], x[i, 1], x[i, 2])
     return out
 
 
 @ieee_kernel
-def _near_points(kind, interior, openflag, I, F, x, cutoff, rows, check_match):
+def _near_points(kind, interior, openflag, flags, F, x, cutoff, rows, check_match):
     """The first pass of surface_contacts: the rows the region matches (all rows without
     check_match) and whether each can have a contact. The match (_top_match) and the near
     test (_near) of each primitive are written out here, with scalar arguments only: a call
@@ -853,7 +853,7 @@ def _near_points(kind, interior, openflag, I, F, x, cutoff, rows, check_match):
     nrows = rows.shape[0]
     matched = np.empty(nrows, np.int64)
     near_rows = np.empty(nrows, np.int64)
-    nprim = I.shape[0]
+    nprim = flags.shape[0]
     nmatched = 0
     nnear = 0
     for q in range(nrows):
@@ -868,12 +868,12 @@ def _near_points(kind, interior, openflag, I, F, x, cutoff, rows, check_match):
             y0 = x0
             y1 = x1
             y2 = x2
-            if I[k, MOVE] or I[k, ROTATE]:
-                y0, y1, y2 = _inverse(I, F, k, x0, x1, x2)
-            style = I[k, STYLE]
-            a = I[k, AXIS]
-            d1 = I[k, DIM1]
-            d2 = I[k, DIM2]
+            if flags[k, MOVE] or flags[k, ROTATE]:
+                y0, y1, y2 = _inverse(flags, F, k, x0, x1, x2)
+            style = flags[k, STYLE]
+            a = flags[k, AXIS]
+            d1 = flags[k, DIM1]
+            d2 = flags[k, DIM2]
             v0 = F[k, PARAMS]
             v1 = F[k, PARAMS + 1]
             v2 = F[k, PARAMS + 2]
@@ -884,12 +884,12 @@ def _near_points(kind, interior, openflag, I, F, x, cutoff, rows, check_match):
             v7 = F[k, PARAMS + 7]
             v8 = F[k, PARAMS + 8]
             if check_match:
-                if I[k, OPENFLAG]:
+                if flags[k, OPENFLAG]:
                     inside = True
                 else:
                     inside = _contains_row(style, a, d1, d2, v0, v1, v2, v3, v4, v5, v6, v7,
                                            v8, y0, y1, y2)
-                    if not I[k, INTERIOR]:
+                    if not flags[k, INTERIOR]:
                         inside = not inside
                 inside_all = inside_all and inside
                 inside_any = inside_any or inside
@@ -915,13 +915,13 @@ def _near_points(kind, interior, openflag, I, F, x, cutoff, rows, check_match):
 
 
 @ieee_kernel
-def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_match, capacity):
+def surface_contacts(kind, interior, openflag, flags, F, x, cutoff, rows, check_match, capacity):
     """Region::surface for the points x[rows[q]] with cutoff[rows[q]]; with check_match, only
     the points the region matches (fix wall/gran/region's test). Returns (matched, counts,
     point, r, delta, radius, iwall, varflag): the rows matched (all rows without check_match)
     and their contact counts; per contact, its index into ``matched`` and LAMMPS's values.
     capacity is the most contacts one point can have."""
-    matched, near_rows = _near_points(kind, interior, openflag, I, F, x, cutoff, rows,
+    matched, near_rows = _near_points(kind, interior, openflag, flags, F, x, cutoff, rows,
                                       check_match)
     counts = np.zeros(matched.shape[0], np.int64)
     size = near_rows.shape[0] + 16
@@ -936,7 +936,7 @@ def surface_contacts(kind, interior, openflag, I, F, x, cutoff, rows, check_matc
     for q in range(near_rows.shape[0]):
         j = near_rows[q]
         i = matched[j]
-        nc = _top_surface(kind, interior, openflag, I, F, x[i, 0], x[i, 1], x[i, 2], cutoff[i],
+        nc = _top_surface(kind, interior, openflag, flags, F, x[i, 0], x[i, 1], x[i, 2], cutoff[i],
                           buf)
         if total + nc > size:
             size = 2 * (total + nc)
