@@ -29,8 +29,11 @@ def molecule_rows(system, rows, nlocal: int) -> np.ndarray:
     if molecule is None:
         raise LammpsError("Neigh_modify exclude molecule requires atom attribute molecule")
     values = molecule[rows].copy()
-    if not any(getattr(fix, "border", False) and getattr(fix, "has_value", lambda k: False)("mol")
-               for fix in system.fixes):
+    in_atom_style = any(s in ("bond", "angle", "molecular", "full")
+                        for s in system.atom_hybrid or ())
+    if not in_atom_style and not any(
+            getattr(fix, "border", False) and getattr(fix, "has_value", lambda k: False)("mol")
+            for fix in system.fixes):
         values[nlocal:] = 0
     return values
 

@@ -316,6 +316,8 @@ class System:
         self.units = Units.of("lj")
         self.dimension = 3
         self.atom_style: str | None = None
+        # atom_style hybrid: its sub-styles in order (pylmp.commands.atom_style), else None
+        self.atom_hybrid: list[str] | None = None
         self.newton_pair = True
         self.newton_bond = True
         self.comm_vel = False

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from ..arguments import Words, missing, options
 from ..errors import LammpsError
 from ..formatting import fmt
 from ..lammps_names import LAMMPS_STYLES
-from ..numeric import logical
+from ..numeric import bounds, logical, numeric
 from ..registry import command
 
 
@@ -18,6 +20,9 @@ def atom_style(lmp, args: list[str]) -> None:
     if system.box.defined:
         raise LammpsError("Atom_style command after simulation box is defined")
     name = args[0]
+    if name == "hybrid":
+        _hybrid(lmp, args[1:])
+        return
     if name != "sphere":
         if name in LAMMPS_STYLES["atom"]:
             raise LammpsError(
@@ -31,6 +36,77 @@ def atom_style(lmp, args: list[str]) -> None:
     if len(args) == 2:
         logical(args[1])
     system.atom_style = "sphere"
+    system.atom_hybrid = None
+
+
+# the sub-styles a granular hybrid may add to sphere, and the per-atom values they bring, in
+# their data-file columns after id, type and x (AtomVec*::fields_data_atom)
+HYBRID_SUBSTYLES = {"bond": ("molecule",), "angle": ("molecule",),
+                    "molecular": ("molecule",), "full": ("molecule", "q"), "charge": ("q",)}
+
+
+def _hybrid(lmp, words: list[str]) -> None:
+    """atom_style hybrid sphere [0|1] sub ... (src/atom_vec_hybrid.cpp): sphere with the
+    molecule IDs (bond, angle, molecular, full) and charges (charge, full) of the sub-styles
+    a granular deck uses; the atoms stay spheres for every other purpose. Topology (bonds
+    and the rest) exists in LAMMPS but is not modelled."""
+    system = lmp.system
+    styles: list[str] = []
+    i = 0
+    while i < len(words):
+        word = words[i]
+        i += 1
+        if word == "hybrid":
+            raise LammpsError("Atom style hybrid cannot have hybrid as an argument")
+        if word in styles:
+            raise LammpsError("Atom style hybrid cannot use same atom style twice")
+        if word not in LAMMPS_STYLES["atom"]:
+            raise LammpsError(f"Unrecognized atom style '{word}'")
+        styles.append(word)
+        if word == "sphere":
+            # the words up to the next style name are sphere's (its radvary flag)
+            own = []
+            while i < len(words) and words[i] not in LAMMPS_STYLES["atom"]:
+                own.append(words[i])
+                i += 1
+            if len(own) > 1:
+                raise LammpsError("Illegal atom_style sphere command")
+            if own:
+                logical(own[0])
+    if "sphere" not in styles or any(s != "sphere" and s not in HYBRID_SUBSTYLES
+                                     for s in styles):
+        raise LammpsError(f"Atom style hybrid {' '.join(styles)} exists in LAMMPS but is not "
+                          "modelled by pylmp (pylmp models hybrid sphere with bond, angle, "
+                          "molecular, full or charge)")
+    if len(styles) > 1:
+        lmp.out.warning("Atom style hybrid defines both, per-type and per-atom masses; both "
+                        "must be set, but only per-atom masses will be used")
+    system.atom_style = "sphere"
+    system.atom_hybrid = styles
+    for style_name in styles:
+        for column in HYBRID_SUBSTYLES.get(style_name, ()):
+            if not system.atoms.has(column):
+                system.atoms.add_optional(column)
+
+
+def style_label(system) -> str:
+    """The atom style as LAMMPS names it in messages (Atom::get_style)."""
+    if getattr(system, "atom_hybrid", None):
+        return "hybrid " + " ".join(system.atom_hybrid)
+    return system.atom_style or "atomic"
+
+
+def hybrid_columns(system) -> list[tuple[str, str]]:
+    """The Atoms-section values after id, type, x, y, z of a hybrid style, in order:
+    (name, kind) with name diameter, density, molecule or q."""
+    columns = []
+    for style_name in system.atom_hybrid:
+        if style_name == "sphere":
+            columns += [("diameter", "float"), ("density", "float")]
+        for column in HYBRID_SUBSTYLES.get(style_name, ()):
+            if all(c[0] != column for c in columns):
+                columns.append((column, "int" if column == "molecule" else "float"))
+    return columns
 
 
 @command("atom_modify")
@@ -83,5 +159,23 @@ def mass(lmp, args: list[str]) -> None:
     system = lmp.system
     if not system.box.defined:
         raise LammpsError("Mass command before simulation box is defined")
-    # atom_style sphere keeps a mass per atom (rmass); LAMMPS refuses per-type masses for it
-    raise LammpsError("Cannot set per-type atom mass for atom style sphere")
+    if not getattr(system, "atom_hybrid", None) or len(system.atom_hybrid) < 2:
+        # atom_style sphere keeps a mass per atom (rmass); LAMMPS refuses per-type masses
+        style = "hybrid" if getattr(system, "atom_hybrid", None) else system.atom_style
+        raise LammpsError(f"Cannot set per-type atom mass for atom style {style}")
+    lo, hi = bounds(args[0], 1, system.atoms.ntypes)
+    mass_one = numeric(args[1])
+    if mass_one <= 0.0:
+        raise LammpsError(f"Invalid atom mass value {fmt(mass_one)} for type {lo}")
+    set_type_masses(system, lo, hi, mass_one)
+
+
+def set_type_masses(system, lo: int, hi: int, mass_one: float) -> None:
+    """Atom::set_mass: a hybrid with a sub-style of per-type masses stores them (LAMMPS uses
+    only the per-atom ones, rmass, for dynamics)."""
+    ntypes = system.atoms.ntypes
+    if system.mass_by_type is None or len(system.mass_by_type) != ntypes + 1:
+        system.mass_by_type = np.zeros(ntypes + 1)
+        system.mass_set = np.zeros(ntypes + 1, dtype=bool)
+    system.mass_by_type[lo: hi + 1] = mass_one
+    system.mass_set[lo: hi + 1] = True

@@ -191,7 +191,7 @@ def read_data(lmp, args: list[str]) -> None:
     if add is None:
         system.ntimestep = 0
     lmp.out.message("Reading data file ...")
-    header = _header(reader)
+    header = _header(reader, _topology_allowed(system))
     lo, hi = header["lo"], header["hi"]
     if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
         raise LammpsError("Read_data zlo/zhi for 2d simulation must straddle 0.0")
@@ -219,7 +219,9 @@ def read_data(lmp, args: list[str]) -> None:
             # FixPropertyAtom::read_data_skip_lines: one line per atom of this file
             fix_sections[section].read_data_section(section, reader.take(natoms), id_offset)
         elif section == "Masses":
-            raise LammpsError("Cannot set mass for atom style sphere")
+            if not system.atom_hybrid or len(system.atom_hybrid) < 2:
+                raise LammpsError("Cannot set mass for atom style sphere")
+            _masses(lmp, reader.take(header["ntypes"]), toffset)
         elif section in ("Pair Coeffs", "PairIJ Coeffs"):
             # as many lines as the file's own atom types (ReadData::ntypes)
             nfile = header["ntypes"]
@@ -264,7 +266,12 @@ def _grow_box(lmp, lo, hi, shift) -> None:
     domain.set_initial_box(system)
 
 
-def _header(reader: _Reader) -> dict:
+def _topology_allowed(system) -> bool:
+    """A hybrid with a molecular sub-style takes bonds and the rest in LAMMPS."""
+    return any(s in ("bond", "angle", "molecular", "full") for s in system.atom_hybrid or ())
+
+
+def _header(reader: _Reader, topology_allowed: bool = False) -> dict:
     """ReadData::header: counts and box bounds up to the first section keyword."""
     if reader.next() is None:
         raise LammpsError("Unexpected end of data file")
@@ -308,6 +315,9 @@ def _header(reader: _Reader) -> dict:
         raise LammpsError(f"Unknown identifier in data file: {section[0]}")
     for kind in TOPOLOGY:
         if counts.get(kind) or counts.get(kind[:-1] + " types"):
+            if topology_allowed:
+                raise LammpsError(f"Data files with {kind} exist in LAMMPS but are not "
+                                  "modelled by pylmp")
             raise LammpsError(f"No {kind} allowed with this atom style")
     info["natoms"] = counts.get("atoms", 0)
     info["ntypes"] = counts.get("atom types", 0)
@@ -344,11 +354,37 @@ def _table_values(lines: list[str], nwords: int, int_columns: tuple[int, ...]):
     return ints, floats
 
 
+def _masses(lmp, lines: list[str], toffset: int) -> None:
+    """ReadData::mass for a hybrid with per-type masses: ``type mass`` lines."""
+    from .atom_style import set_type_masses
+
+    system = lmp.system
+    lmp.out.message("  reading masses ...")
+    for line in lines:
+        words = line.split("#", 1)[0].split()
+        if len(words) != 2:
+            raise LammpsError(f"Invalid format in Masses section of data file: {line.strip()}")
+        itype = inumeric(words[0]) + toffset
+        mass_one = numeric(words[1])
+        if itype < 1 or itype > system.atoms.ntypes:
+            raise LammpsError(f"Invalid type {itype} in Masses section of data file: "
+                              f"{line.strip()}")
+        if mass_one <= 0.0:
+            raise LammpsError(f"Invalid mass value {fmt(mass_one)} in Masses section of data "
+                              f"file: {line.strip()}")
+        set_type_masses(system, itype, itype, mass_one)
+
+
 def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int = 0,
            shift=None) -> None:
     """Atom::data_atoms + AtomVecSphere::data_atom_post: id type diameter density x y z
     [ix iy iz]; coordinates moved by read_data's shift, then wrapped into periodic dimensions
-    with their image flags; IDs and types offset as read_data add and offset ask."""
+    with their image flags; IDs and types offset as read_data add and offset ask. A hybrid
+    style's lines (id type x y z, then its sub-styles' values) are read as sphere lines plus
+    the molecule IDs and charges they carry."""
+    if lmp.system.atom_hybrid:
+        _hybrid_atoms(lmp, lines, natoms, id_offset, toffset, shift)
+        return
     if natoms and _atoms_table(lmp, lines, natoms, id_offset, toffset, shift):
         return
     system = lmp.system
@@ -429,6 +465,56 @@ def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int 
     # may repeat IDs without reaching that)
     if atoms.max_id() < atoms.n:
         raise LammpsError("Duplicate atom IDs exist")
+
+
+def _hybrid_atoms(lmp, lines, natoms, id_offset, toffset, shift) -> None:
+    from .atom_style import hybrid_columns
+
+    system = lmp.system
+    columns = hybrid_columns(system)
+    names = [name for name, _ in columns]
+    nvalues = 5 + len(columns)
+    sphere_lines = []
+    extras = []
+    for line in lines:
+        words = line.split("#", 1)[0].split()
+        if not words:
+            continue
+        if len(words) not in (nvalues, nvalues + 3):
+            raise LammpsError(f"Incorrect format in Atoms section of data file: {line.strip()}")
+        values = dict(zip(names, words[5:nvalues]))
+        sphere_lines.append(" ".join(words[:2] + [values["diameter"], values["density"]]
+                                     + words[2:5] + words[nvalues:]))
+        extras.append((inumeric(words[0]) + id_offset, values))
+    atoms = system.atoms
+    first = atoms.n
+    _atoms(_SphereView(lmp), sphere_lines, natoms, id_offset, toffset, shift)
+    row_of = {int(t): first + i for i, t in enumerate(atoms.id[first:])}
+    for atom_id, values in extras:
+        row = row_of.get(atom_id)
+        if row is None:
+            continue
+        if "molecule" in values:
+            atoms.molecule[row] = inumeric(values["molecule"])
+        if "q" in values:
+            atoms.optional("q")[row] = numeric(values["q"])
+
+
+class _SphereView:
+    """The interpreter as _atoms sees it for a hybrid's lines rewritten in sphere order."""
+
+    def __init__(self, lmp):
+        self._lmp = lmp
+        self.system = _SystemView(lmp.system)
+        self.out = lmp.out
+
+
+class _SystemView:
+    def __init__(self, system):
+        self._system = system
+
+    def __getattr__(self, name):
+        return None if name == "atom_hybrid" else getattr(self._system, name)
 
 
 def _atoms_table(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int = 0,
@@ -616,18 +702,28 @@ def data_file_text(system, fixes: bool = True) -> str:
            "", f"{atoms.n} atoms", f"{atoms.ntypes} atom types", ""]
     for d, axis in enumerate("xyz"):
         out.append(f"{fmt(box.lo[d])} {fmt(box.hi[d])} {axis}lo {axis}hi")
+    hybrid = system.atom_hybrid
+    if hybrid and len(hybrid) > 1:
+        # per-type masses, 0 where never set (LAMMPS writes them so, and cannot read them back)
+        masses = system.mass_by_type
+        out += ["", "Masses", ""] + [
+            f"{t} {fmt_general(masses[t], 16) if masses is not None and len(masses) > t else 0}"
+            for t in range(1, atoms.ntypes + 1)]
     if atoms.n:
         radius, rmass = atoms.radius, atoms.rmass
         with np.errstate(divide="ignore", invalid="ignore"):
             density = np.where(radius != 0.0,
                                rmass / (FOUR_THIRDS_PI * radius * radius * radius), rmass)
         # AtomVec::write_data: per-atom scalars as {:.16}, vectors as {}
-        out += ["", "Atoms # sphere", "",
-                _table("%d %d %.16g %.16g %r %r %r %d %d %d",
-                       [atoms.id, atoms.type, 2.0 * radius, density, atoms.x[:, 0],
-                        atoms.x[:, 1], atoms.x[:, 2], atoms.image[:, 0], atoms.image[:, 1],
-                        atoms.image[:, 2]]),
-                "", "Velocities", "",
+        if hybrid:
+            out += ["", "Atoms # hybrid", "", _hybrid_table(system, density)]
+        else:
+            out += ["", "Atoms # sphere", "",
+                    _table("%d %d %.16g %.16g %r %r %r %d %d %d",
+                           [atoms.id, atoms.type, 2.0 * radius, density, atoms.x[:, 0],
+                            atoms.x[:, 1], atoms.x[:, 2], atoms.image[:, 0],
+                            atoms.image[:, 1], atoms.image[:, 2]])]
+        out += ["", "Velocities", "",
                 _table("%d %r %r %r %r %r %r",
                        [atoms.id, atoms.v[:, 0], atoms.v[:, 1], atoms.v[:, 2],
                         atoms.omega[:, 0], atoms.omega[:, 1], atoms.omega[:, 2]])]
@@ -638,6 +734,23 @@ def data_file_text(system, fixes: bool = True) -> str:
                 if atoms.n:
                     out.append(fix.data_section_text())
     return "\n".join(out) + "\n"
+
+
+def _hybrid_table(system, density) -> str:
+    """AtomVecHybrid::write_data: id type x y z, then each sub-style's values in order."""
+    from .atom_style import hybrid_columns
+
+    atoms = system.atoms
+    specs = ["%d", "%d", "%r", "%r", "%r"]
+    columns = [atoms.id, atoms.type, atoms.x[:, 0], atoms.x[:, 1], atoms.x[:, 2]]
+    values = {"diameter": 2.0 * atoms.radius, "density": density,
+              "molecule": atoms.molecule, "q": atoms.optional("q")}
+    for name, kind in hybrid_columns(system):
+        specs.append("%d" if kind == "int" else "%.16g")
+        columns.append(values[name])
+    specs += ["%d", "%d", "%d"]
+    columns += [atoms.image[:, 0], atoms.image[:, 1], atoms.image[:, 2]]
+    return _table(" ".join(specs), columns)
 
 
 _INTEGRAL_REPR = re.compile(r"\.0(?=[ \n]|$)")

@@ -1,5 +1,6 @@
-"""delete_atoms group|region ID [compress yes|no]: remove atoms, filling each hole with the
-last atom as LAMMPS does, then (compress yes) renumber IDs 1..N in storage order."""
+"""delete_atoms group|region ID [compress yes|no] [mol yes|no]: remove atoms (with mol yes,
+their whole molecules), filling each hole with the last atom as LAMMPS does, then (compress
+yes) renumber IDs 1..N in storage order."""
 
 from __future__ import annotations
 
@@ -50,7 +51,9 @@ def delete_atoms(lmp, args: list[str]) -> None:
             elif key in ("bond", "condense") and value:
                 raise LammpsError(f"Cannot use delete_atoms {key} yes for non-molecular systems")
             elif key == "mol" and value:
-                raise LammpsError("Delete_atoms mol yes requires atom attribute molecule")
+                if atoms.molecule is None:
+                    raise LammpsError("Delete_atoms mol yes requires atom attribute molecule")
+                settings["mol"] = True
         return read
 
     options(Words(args, "delete_atoms", pos=i),
@@ -58,7 +61,13 @@ def delete_atoms(lmp, args: list[str]) -> None:
             "Unknown delete_atoms option: {word}")
     compress = settings["compress"]
     natoms_before = atoms.n
-    remove_atoms(atoms, doomed())
+    flags = doomed()
+    if settings.get("mol"):
+        # DeleteAtoms::delete_molecule: the whole molecule of any atom deleted (ID 0: none)
+        molecule = atoms.molecule
+        hit = np.unique(molecule[flags & (molecule != 0)])
+        flags = flags | ((molecule != 0) & np.isin(molecule, hit))
+    remove_atoms(atoms, flags)
     if compress:
         atoms.id[:] = np.arange(1, atoms.n + 1)
     lmp.out.message(f"Deleted {natoms_before - atoms.n} atoms, new total = {atoms.n}")

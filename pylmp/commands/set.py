@@ -16,6 +16,7 @@ from ..errors import LammpsError
 from ..formatting import fmt
 from ..numeric import bounds, inumeric, numeric
 from ..registry import command
+from .atom_style import style_label
 from .region import find_region
 
 MAXTAGINT = 2**31 - 1
@@ -54,7 +55,7 @@ def set_command(lmp, args: list[str]) -> None:
     def other(words: Words) -> None:
         key = words.word()
         if not re.match(r"^[id]2?_", key):
-            raise _unknown_keyword(key)
+            raise _unknown_keyword(key, style_label(system))
         keyword(key, _custom)(words)
 
     options_or(Words(args, "set", pos=2),
@@ -287,7 +288,7 @@ def _optional(column: str, check=None):
             if key == "temperature":
                 raise LammpsError("Cannot set this attribute for this atom style")
             raise LammpsError(f"Cannot set attribute {key} for atom style "
-                              f"{lmp.system.atom_style}")
+                              f"{style_label(lmp.system)}")
         word = words.word(f"set {key}")
         value = _value(lmp, word) if word.startswith("v_") else (
             inumeric(word) if column == "molecule" else numeric(word))
@@ -361,9 +362,9 @@ _READERS: dict[str, Reader] = {
 }
 
 
-def _unknown_keyword(key: str) -> LammpsError:
+def _unknown_keyword(key: str, style: str = "sphere") -> LammpsError:
     if key in ("type/ratio", "type/subset"):
         return LammpsError(f"Set keyword {key} exists in LAMMPS but is not modelled by pylmp")
     if key in NOT_IN_SPHERE:
-        return LammpsError(f"Cannot set attribute {key} for atom style sphere")
+        return LammpsError(f"Cannot set attribute {key} for atom style {style}")
     return LammpsError(f"Unrecognized set or fix set command keyword {key}")

@@ -103,6 +103,9 @@ def header(w: RestartWriter, system) -> None:
         minbound.append(float(box.minlo[d]) if box.boundary[d][0] == "m" else 0.0)
         minbound.append(float(box.minhi[d]) if box.boundary[d][1] == "m" else 0.0)
     w.flag_double_vec(BOUNDMIN, minbound)
+    if system.atom_hybrid:
+        raise LammpsError("Restart files of atom style hybrid exist in LAMMPS but are not "
+                          "modelled by pylmp")
     w.flag_string(ATOM_STYLE, system.atom_style)
     w.int(0)   # no atom_style arguments for sphere
     w.flag_bigint(NATOMS, system.atoms.n)

@@ -1,7 +1,8 @@
 """create_atoms ... mol ID seed against LAMMPS: single (with rotate), random (region,
 overlap, maxtry), region and box lattices, in 3d and 2d, periodic and shrink-wrapped: atom IDs,
 types, molecule IDs, positions, image flags, radii and masses byte-identical in dumps and data
-files; and the ERROR texts of bad uses."""
+files; delete_atoms mol yes taking whole molecules; compute chunk/atom molecule; and the
+ERROR texts of bad uses."""
 
 from __future__ import annotations
 
@@ -74,6 +75,8 @@ region r block 0 8 0 8 6 10 units box
 create_atoms 1 region r mol t 4242
 create_atoms 0 random 40 55 NULL mol v 8 overlap 0.3 maxtry 20
 create_atoms 0 random 3 56 NULL mol t 9 units box
+region cut block 0 2 0 10 0 10 units box
+delete_atoms region cut mol yes compress no
 """
 SCENE_2D = """units lj
 dimension 2
@@ -98,7 +101,7 @@ def _compare(tmp_path, deck):
     data = [(r.workdir / "c.data").read_text().splitlines()[1:] for r in (ref, cand)]
     assert data[0] == data[1]
     created = [[re.sub(r" \(\S+:\d+\)$", "", line) for line in r.stdout.splitlines()
-                if line.startswith(("Created", "WARNING: Only"))] for r in (ref, cand)]
+                if line.startswith(("Created", "Deleted", "WARNING: Only"))] for r in (ref, cand)]
     assert created[0] == created[1]
 
 
@@ -147,3 +150,28 @@ def test_error_texts(tmp_path):
     got = [pylmp_error(deck, roots[1] / str(k)) for k, deck in enumerate(ERROR_DECKS)]
     assert [e and e.splitlines()[0] for e in expected] == got
     assert all(e is not None for e in expected)
+
+
+CHUNKS = """units lj
+atom_style sphere
+fix prop all property/atom mol ghost yes
+region box block 0 10 0 10 0 10 units box
+create_box 3 box
+molecule d molecule.data
+create_atoms 0 random 8 321 NULL mol d 777 units box
+create_atoms 1 single 5 5 5 units box
+region half block 0 5 0 10 0 10 units box
+compute c all chunk/atom molecule
+compute c2 all chunk/atom molecule region half compress yes
+fix a all ave/chunk 1 1 1 c density/number mass vx file mol.chunk
+fix b all ave/chunk 1 1 1 c2 mass vx file mol2.chunk
+run 0
+"""
+
+
+def test_chunks_by_molecule(tmp_path):
+    """compute chunk/atom molecule over the created molecules: fix ave/chunk files
+    identical."""
+    ref, cand = run_both(CHUNKS, tmp_path, files=FILES)
+    for name in ("mol.chunk", "mol2.chunk"):
+        assert (cand.workdir / name).read_text() == (ref.workdir / name).read_text()

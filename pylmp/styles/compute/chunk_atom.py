@@ -1,8 +1,8 @@
 """compute ID group chunk/atom style args keyword value ... (src/compute_chunk_atom.cpp):
 a chunk ID from 1 to Nchunk for each atom, 0 for an atom in no chunk.
 
-Styles bin/1d, bin/2d, bin/3d, bin/sphere, bin/cylinder, type, molecule (which atom_style sphere
-cannot have), c_ID, c_ID[i], f_ID, f_ID[i], v_name; keywords region, nchunk, limit, ids,
+Styles bin/1d, bin/2d, bin/3d, bin/sphere, bin/cylinder, type, molecule (with fix property/atom
+mol or a hybrid style), c_ID, c_ID[i], f_ID, f_ID[i], v_name; keywords region, nchunk, limit, ids,
 compress, discard, bound, units, pbc. Bin bounds, bin indices and bin volumes follow LAMMPS's
 arithmetic (bin index = static_cast<int>((x - offset) * invdelta), one less below the offset),
 vectorised over the atoms. Fix ave/chunk drives it through setup_chunks() and compute_ichunk()
@@ -173,12 +173,14 @@ class ComputeChunkAtom(LammpsCompute):
                 self.nchunkflag = "once" if self.scaleflag == "reduced" else "every"
             if self.which == "type":
                 self.nchunkflag = "once"
+            if self.which == "molecule":
+                self.nchunkflag = "every" if self.region_id is not None else "once"
             if self.compress:
                 self.nchunkflag = "every"
         if not discard_set:
             self.discard = "mixed" if self.binflag else "yes"
 
-        if self.which == "molecule":
+        if self.which == "molecule" and self.system.atoms.molecule is None:
             raise LammpsError("Compute chunk/atom molecule for non-molecular system")
         if not self.binflag and self.discard == "mixed":
             raise LammpsError("Compute chunk/atom without bins cannot use discard mixed")
@@ -476,6 +478,8 @@ class ComputeChunkAtom(LammpsCompute):
             return
         if self.which == "type":
             values = atoms.type[:n].astype(np.int64)
+        elif self.which == "molecule":
+            values = atoms.molecule.copy()
         elif self.which == "c":
             data = np.asarray(system.computes[self.cfvid].compute_peratom(), dtype=np.float64)
             values = _trunc_int(data if not self.argindex else data[:, self.argindex - 1])
