@@ -132,6 +132,36 @@ def exchange(system: System) -> None:
         atoms.permute(np.concatenate([order[:n], np.flatnonzero(out)]))
         system.natoms_lost += atoms.n - n
         atoms.n = n
+    if atoms.firstgroup is not None:
+        first_reorder(system)
+
+
+def first_reorder(system: System) -> None:
+    """Atom::first_reorder: each atom of the first group found behind the first atom outside
+    it swaps places with that atom."""
+    atoms = system.atoms
+    bit = system.groups.bit(atoms.firstgroup)
+    inside = (atoms.mask & bit) != 0
+    order = _first_order(inside)
+    if (order != np.arange(atoms.n)).any():
+        atoms.permute(order)
+
+
+@kernel
+def _first_order(inside):
+    order = np.arange(inside.shape[0])
+    flags = inside.copy()
+    n = inside.shape[0]
+    nfirst = 0
+    while nfirst < n and flags[nfirst]:
+        nfirst += 1
+    for i in range(n):
+        if flags[i] and i > nfirst:
+            order[i], order[nfirst] = order[nfirst], order[i]
+            flags[i], flags[nfirst] = flags[nfirst], flags[i]
+            while nfirst < n and flags[nfirst]:
+                nfirst += 1
+    return order
 
 
 @kernel

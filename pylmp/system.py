@@ -140,6 +140,7 @@ class Atoms:
         self.sortfreq = 1000
         self.sort_binsize = 0.0
         self.nextsort = 0
+        self.firstgroup: str | None = None   # atom_modify first
 
     def reserve(self, capacity: int) -> None:
         if capacity <= self._cap:

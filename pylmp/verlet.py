@@ -53,6 +53,9 @@ def init(lmp) -> None:
         region.init()
     if system.pair is not None:
         system.pair.init()
+    first = system.atoms.firstgroup   # Atom::init
+    if first is not None and system.groups.find(first) < 0:
+        raise LammpsError(f"Could not find atom_modify first group ID {first}")
     fixstate.init_done(lmp)   # Modify::init: restart file fix info not taken is reported
     for fix in system.fixes:
         fix.init()

@@ -113,7 +113,9 @@ def hybrid_columns(system) -> list[tuple[str, str]]:
 def atom_modify(lmp, args: list[str]) -> None:
     """id yes (atoms always carry IDs here), map array|hash|yes (pylmp looks IDs up by
     dictionary, which behaves as any map), sort Nfreq binsize (atoms.sortfreq and
-    atoms.sort_binsize: the run reorders atoms spatially every Nfreq steps, as LAMMPS)."""
+    atoms.sort_binsize: the run reorders atoms spatially every Nfreq steps, as LAMMPS),
+    first group (atoms.firstgroup: every exchange moves the group's atoms to the front,
+    Atom::first_reorder; it turns sorting off)."""
     if not args:
         raise missing("atom_modify")
     system = lmp.system
@@ -134,7 +136,12 @@ def atom_modify(lmp, args: list[str]) -> None:
         words.choice(("array", "hash", "yes"), "Illegal atom_modify map command argument {word}")
 
     def read_first(words: Words) -> None:
-        raise LammpsError("Atom_modify first exists in LAMMPS but is not modelled by pylmp")
+        name = words.word("atom_modify first")
+        if name == "all":
+            system.atoms.firstgroup = None
+        else:
+            system.atoms.firstgroup = name
+            system.atoms.sortfreq = 0
 
     def read_sort(words: Words) -> None:
         words.need(2, "atom_modify sort")
@@ -150,6 +157,8 @@ def atom_modify(lmp, args: list[str]) -> None:
     options(Words(args, "atom_modify"),
             {"id": read_id, "map": read_map, "first": read_first, "sort": read_sort},
             "Illegal atom_modify command argument: {word}")
+    if system.atoms.firstgroup is not None and system.atoms.sortfreq > 0:
+        raise LammpsError("Atom_modify sort and first options cannot be used together")
 
 
 @command("mass")

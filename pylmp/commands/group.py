@@ -42,6 +42,8 @@ def group(lmp, args: list[str]) -> None:
             if compute.group == name:
                 raise LammpsError(
                     f"Cannot delete group {name} currently used by compute ID {compute.id}")
+        if atoms.firstgroup == name:
+            raise LammpsError(f"Cannot delete group {name} currently used by atom_modify first")
         groups.delete(name, atoms)
         return
     if style == "clear":
