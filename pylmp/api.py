@@ -95,8 +95,9 @@ class lammps:  # noqa: N801 - the lammps module's class name
         return int(self.lmp.system.atoms.n)
 
     def extract_atom(self, name: str, *_ignored):
-        """A per-atom column (x, v, f, id, type, mask, image, radius, rmass, omega, torque)
-        as a numpy array, or None for a property pylmp's atoms do not have."""
+        """A per-atom column (x, v, f, id, type, mask, image, radius, rmass, omega, torque;
+        molecule, q, temperature, heatflow and i_/d_/i2_/d2_ names once fix property/atom
+        adds them) as a numpy array, or None for a property pylmp's atoms do not have."""
         atoms = self.lmp.system.atoms
         if name == "mass":
             return self.lmp.system.mass_by_type
@@ -104,6 +105,9 @@ class lammps:  # noqa: N801 - the lammps module's class name
             return packed_image(atoms.image)
         if name in atoms.extra:
             return atoms.extra[name][: atoms.n]
+        for prefix in ("i2_", "d2_", "i_", "d_"):   # fix property/atom custom properties
+            if name.startswith(prefix) and name[len(prefix):] in atoms.custom:
+                return atoms.custom_column(name[len(prefix):])
         try:
             return getattr(atoms, name)
         except AttributeError:
