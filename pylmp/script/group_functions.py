@@ -92,6 +92,10 @@ def atom_value(system, word: str, atom_id: int) -> float:
     row = rows[0]
     if word == "mass":
         return float(_masses(system)[row])
+    if word in ("mol", "q"):
+        values = atoms.optional("molecule" if word == "mol" else "q")
+        if values is not None:
+            return float(values[row])
     if word not in _COLUMNS:
         raise FormulaError(f"Variable uses atom property {word} that isn't allocated")
     column, dim = _COLUMNS[word]

@@ -596,7 +596,10 @@ class Variables:
         atoms = self.lmp.system.atoms
         n = atoms.n
         if word in ("mol", "q"):
-            raise LammpsError(f"Variable uses atom property '{word}' that isn't allocated")
+            values = atoms.optional("molecule" if word == "mol" else "q")
+            if values is None:
+                raise LammpsError(f"Variable uses atom property '{word}' that isn't allocated")
+            return values.astype(np.float64)
         if word == "id":
             return atoms.id[:n].astype(np.float64)
         if word == "type":

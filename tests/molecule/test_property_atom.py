@@ -204,3 +204,33 @@ def test_error_texts(tmp_path):
     got = [pylmp_error(deck, roots[1] / str(k)) for k, deck in enumerate(decks)]
     assert all(e is not None for e in expected)
     assert [e.splitlines()[0] for e in expected] == got
+
+
+VARIABLES = """units lj
+atom_style sphere
+atom_modify map array
+fix prop all property/atom mol q ghost yes
+region box block 0 10 0 10 0 10 units box
+create_box 3 box
+molecule d molecule.data
+create_atoms 0 random 4 321 NULL mol d 777 units box
+set atom 3 charge 0.25
+variable m atom mol%3+q*2
+variable one equal mol[7]+q[3]
+variable g atom mol==2
+group two variable g
+compute s all reduce sum v_m
+thermo_style custom step c_s v_one
+dump d all custom 1 v.dump id v_m
+dump_modify d sort id
+run 0
+"""
+
+
+def test_mol_and_q_in_variables(tmp_path):
+    """mol and q in atom-style formulas and as mol[ID], q[ID]: thermo and dump identical."""
+    template = Path(__file__).parent / "templates" / "molecule.data"
+    ref, cand = run_both(VARIABLES, tmp_path, files=[template])
+    assert cand.thermo() == ref.thermo()
+    assert (cand.workdir / "v.dump").read_text() == (ref.workdir / "v.dump").read_text()
+    assert "5 atoms in group two" in cand.stdout
