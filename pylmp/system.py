@@ -352,6 +352,12 @@ class System:
         self.vlist_atom: list = []
         self.vflag_atom = -1
 
+    def atom_style_label(self) -> str:
+        """The atom style as LAMMPS names it in messages (Atom::get_style)."""
+        if self.atom_hybrid:
+            return "hybrid " + " ".join(self.atom_hybrid)
+        return self.atom_style or "atomic"
+
     @property
     def skin(self) -> float:
         s = self.neighbor.skin

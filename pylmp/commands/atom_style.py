@@ -89,13 +89,6 @@ def _hybrid(lmp, words: list[str]) -> None:
                 system.atoms.add_optional(column)
 
 
-def style_label(system) -> str:
-    """The atom style as LAMMPS names it in messages (Atom::get_style)."""
-    if getattr(system, "atom_hybrid", None):
-        return "hybrid " + " ".join(system.atom_hybrid)
-    return system.atom_style or "atomic"
-
-
 def hybrid_columns(system) -> list[tuple[str, str]]:
     """The Atoms-section values after id, type, x, y, z of a hybrid style, in order:
     (name, kind) with name diameter, density, molecule or q."""

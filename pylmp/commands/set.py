@@ -16,7 +16,6 @@ from ..errors import LammpsError
 from ..formatting import fmt
 from ..numeric import bounds, inumeric, numeric
 from ..registry import command
-from .atom_style import style_label
 from .region import find_region
 
 MAXTAGINT = 2**31 - 1
@@ -55,7 +54,7 @@ def set_command(lmp, args: list[str]) -> None:
     def other(words: Words) -> None:
         key = words.word()
         if not re.match(r"^[id]2?_", key):
-            raise _unknown_keyword(key, style_label(system))
+            raise _unknown_keyword(key, system.atom_style_label())
         keyword(key, _custom)(words)
 
     options_or(Words(args, "set", pos=2),
@@ -288,7 +287,7 @@ def _optional(column: str, check=None):
             if key == "temperature":
                 raise LammpsError("Cannot set this attribute for this atom style")
             raise LammpsError(f"Cannot set attribute {key} for atom style "
-                              f"{style_label(lmp.system)}")
+                              f"{lmp.system.atom_style_label()}")
         word = words.word(f"set {key}")
         value = _value(lmp, word) if word.startswith("v_") else (
             inumeric(word) if column == "molecule" else numeric(word))

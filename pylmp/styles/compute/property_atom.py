@@ -6,7 +6,6 @@ from __future__ import annotations
 import numpy as np
 
 from ...arguments import missing
-from ...commands.atom_style import style_label
 from ...errors import LammpsError
 from ...output.peratom import (
     OTHER_STYLE_ATTRIBUTES,
@@ -39,7 +38,7 @@ class ComputePropertyAtom(LammpsCompute):
             if name in OTHER_STYLE_ATTRIBUTES:
                 raise LammpsError(f"Compute property/atom {name} is not available")
             raise LammpsError(f"Invalid keyword {name} for atom style "
-                              f"{style_label(self.system)} in compute property/atom command ")
+                              f"{self.system.atom_style_label()} in compute property/atom command ")
         self.names = list(args)
         self.size_peratom_cols = 0 if len(args) == 1 else len(args)
 
