@@ -105,14 +105,18 @@ fix pm all property/atom mol ghost yes
 read_data m.data fix pm NULL Molecules
 set mol 12 mol 4
 write_data m2.data
+fix pm all property/atom mol ghost yes
+write_data m3.data
 """
 
 
 def test_molecules_section(tmp_path):
     ref, cand = run_both(MOLECULES_ONLY, tmp_path)
-    for name in ("m.data", "m2.data"):
+    for name in ("m.data", "m2.data", "m3.data"):
         _same_file(ref.workdir, cand.workdir, name)
     assert "\nMolecules\n\n1 0\n2 4\n" in (cand.workdir / "m2.data").read_text()
+    # a fix redefined under its ID starts from zeros, as LAMMPS deletes the old one first
+    assert "\nMolecules\n\n1 0\n2 0\n" in (cand.workdir / "m3.data").read_text()
 
 
 BASE = """

@@ -70,6 +70,11 @@ class FixPropertyAtom(Fix):
         super().__init__(lmp, fix_id, group, args)
         if not args:
             raise LammpsError("Illegal fix property/atom command")
+        self.released = False
+        old = self.system.find_fix(fix_id)
+        if isinstance(old, FixPropertyAtom):
+            # Modify::add_fix deletes the fix an ID names before building its replacement
+            old.unfix()
         atoms = self.system.atoms
         self.values: list[Value] = []
         i = 0
@@ -147,6 +152,9 @@ class FixPropertyAtom(Fix):
             raise LammpsError("Atom style was redefined after using fix property/atom")
 
     def unfix(self) -> None:
+        if self.released:
+            return
+        self.released = True
         atoms = self.system.atoms
         for v in self.values:
             if v.kind in _ATTRIBUTES:
