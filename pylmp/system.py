@@ -318,6 +318,8 @@ class System:
         self.units = Units.of("lj")
         self.dimension = 3
         self.atom_style: str | None = None
+        # atom_style hybrid: its sub-styles in order (pylmp.commands.atom_style), else None
+        self.atom_hybrid: list[str] | None = None
         self.newton_pair = True
         self.newton_bond = True
         self.comm_vel = False
@@ -350,6 +352,12 @@ class System:
         # it was tallied on (update->vflag_atom)
         self.vlist_atom: list = []
         self.vflag_atom = -1
+
+    def atom_style_label(self) -> str:
+        """The atom style as LAMMPS names it in messages (Atom::get_style)."""
+        if self.atom_hybrid:
+            return "hybrid " + " ".join(self.atom_hybrid)
+        return self.atom_style or "atomic"
 
     @property
     def skin(self) -> float:

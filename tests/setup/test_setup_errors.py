@@ -270,6 +270,8 @@ SAME = {
     'grp_range': A2 + 'group g id 1:x',
     'grp_range_d': A2 + 'group g id 1:5:0',
     'grp_mol': A2 + 'group g molecule 1',
+    'create_atoms_mol': A1 + 'create_atoms 1 single 1 1 1 mol foo 5',
+    'atom_modify_first': A2 + 'group g type 1\natom_modify first g\nprint ok',
     'grp_cmp': A2 + 'group g type > 1\ngroup h id <> 1 2\nprint ok',
     'grp_cmp_bad': A2 + 'group g type > 1 2',
     'grp_var': A2 + 'group g variable foo',
