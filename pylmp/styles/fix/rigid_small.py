@@ -476,6 +476,7 @@ class FixRigidSmall(Fix):
                                    b.torque)
         if system.dimension == 2:
             self.enforce2d()
+        self._add_body_forces(langevin=False)
         self.virial[:] = 0.0
         kernels.angular_velocities(b.angmom, b.ex, b.ey, b.ez, b.inertia, b.omega)
         self.set_v()
@@ -516,11 +517,17 @@ class FixRigidSmall(Fix):
                                    b.torque)
         if system.dimension == 2:
             self.enforce2d()
+        self._add_body_forces(self.langflag)
+
+    def _add_body_forces(self, langevin: bool) -> None:
+        """The thermostat's forces (from post_force) and the gravity keyword's mass * g on each
+        body (setup adds gravity alone, as LAMMPS's does)."""
+        b = self.bodies
         gravity = self.gravity_fix
         gvec = (np.array([gravity.xacc, gravity.yacc, gravity.zacc]) if gravity is not None
                 else np.zeros(3))
-        langextra = self.langextra if self.langflag else np.zeros((b.n, 6))
-        kernels.add_body_forces(b.mass, b.fcm, b.torque, langextra, gvec, self.langflag,
+        langextra = self.langextra if langevin else np.zeros((b.n, 6))
+        kernels.add_body_forces(b.mass, b.fcm, b.torque, langextra, gvec, langevin,
                                 gravity is not None)
 
     def set_v(self) -> None:
