@@ -1,0 +1,126 @@
+"""fix rigid/small against LAMMPS: clumps of overlapping spheres (bodystyle molecule) falling
+onto fix wall/gran, colliding with each other through pair gran/hooke/history and crossing a
+periodic boundary; per-atom x, v, omega, f, the bodies' centres of mass, velocities,
+angular momenta and orientations, thermo with the degrees of freedom the bodies remove, the
+printed lines and the ERROR texts."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from rigid_harness import CLUMPS, clump_deck, compare_dumps, dump_frames, run_both
+
+pytestmark = pytest.mark.lammps
+
+WALL = "fix w all wall/gran hooke/history 2e5 NULL 50 NULL 0.5 1 zplane 0.0 NULL"
+
+
+def fixes(gravity: str = "", rigid: str = "") -> str:
+    return f"""fix g all gravity 9.81 vector 0 0 -1 {gravity}
+fix r clumps rigid/small molecule {rigid}
+fix n free nve/sphere
+{WALL}
+thermo 200
+thermo_style custom step atoms
+"""
+
+
+@pytest.mark.parametrize("gravity, rigid", [
+    ("", ""),                                                   # gravity on every atom
+    ("disable", "gravity g"),                                   # gravity on the COM only
+    ("disable", "gravity g langevin 1e20 3e20 0.05 4321"),      # thermostat, ramped
+], ids=["atom-gravity", "gravity-keyword", "langevin"])
+def test_clumps_fall_collide_and_cross_bit_identical(tmp_path, gravity, rigid):
+    lammps, ours = run_both(clump_deck(fixes(gravity, rigid), 800), tmp_path)
+    error, step, column = compare_dumps(lammps, ours)
+    assert error == 0.0, (error, step, column)
+    if "langevin" in rigid:
+        return
+    # the scene does what it is for: clump 1 ends straddling the periodic x boundary, the
+    # clumps rest on the floor, clump 3 (atoms 8, 9) has hit clump 2 (atoms 4-7)
+    frames = dump_frames(lammps.workdir / "dump.atoms")
+    last = frames[800]
+    assert last[:3, 1].max() - last[:3, 1].min() > 5.0
+    assert last[:9, 3].min() < 0.5
+    radius = np.array([atom[3] for atom in CLUMPS]) / 2
+    gaps = [np.linalg.norm(frame[7:9, None, 1:4] - frame[None, 3:7, 1:4], axis=2)
+            - (radius[7:9, None] + radius[None, 3:7]) for frame in frames.values()]
+    assert min(gap.min() for gap in gaps) < 0.0
+    fix = ours.system.find_fix("r")
+    assert np.any(fix.bodies.image != 0)
+
+
+def test_bodies_match_compute_rigid_local(tmp_path):
+    """Centre of mass, velocity, angular momentum, quaternion and principal moments of every
+    body against LAMMPS's compute rigid/local, after 400 steps."""
+    columns = ("mol mass x y z vx vy vz angmomx angmomy angmomz quatw quati quatj quatk "
+               "inertiax inertiay inertiaz")
+    body = fixes() + (f"compute rl clumps rigid/local r {columns}\n"
+                      "dump b all local 400 bodies.dump c_rl[*]\n"
+                      "dump_modify b format float %.17g\n")
+    lammps, ours = run_both(clump_deck(body, 400), tmp_path,
+                            lammps_only=("compute rl", "dump b", "dump_modify b"))
+    text = (lammps.workdir / "bodies.dump").read_text().split("ITEM: ENTRIES")[-1]
+    rows = np.array([[float(v) for v in line.split()] for line in text.splitlines()[1:]])
+    rows = rows[np.argsort(rows[:, 0])]
+    fix = ours.system.find_fix("r")
+    b = fix.bodies
+    atoms = ours.system.atoms
+    mol_of_body = {int(fix.bodyown[i]) - 1: int(atoms.molecule[i])
+                   for i in np.flatnonzero(fix.bodyown)}
+    order = np.argsort([mol_of_body[k] for k in range(b.n)])
+    ours_rows = np.column_stack([
+        [mol_of_body[k] for k in range(b.n)], b.mass, b.xcm, b.vcm, b.angmom, b.quat,
+        b.inertia])[order]
+    scale = np.maximum(np.abs(rows).max(axis=0), 1e-300)
+    assert np.max(np.abs(ours_rows - rows) / scale) <= 1e-10
+    # the positions LAMMPS's bodies give agree to the last bit (test above); the body data
+    # are bit-identical too where LAMMPS's jacobi3 and pylmp's agree (all but quaternions)
+    assert np.array_equal(ours_rows[:, :11], rows[:, :11])
+
+
+def test_thermo_counts_rigid_degrees_of_freedom(tmp_path):
+    """compute temp/sphere over all atoms (6 dof per body kept), compute temp over the free
+    sphere, the fix's own body temperature, with dynamic/dof as in.pour.2d.molecule."""
+    body = fixes().replace("thermo_style custom step atoms", "") + """compute ts all temp/sphere
+compute tf free temp
+compute te all erotate/sphere
+compute_modify ts dynamic/dof yes
+thermo_style custom step atoms temp ke c_ts c_tf f_r c_te
+thermo_modify temp ts format float %.15g
+"""
+    lammps, ours = run_both(clump_deck(body, 400), tmp_path)
+    lines_l = [line for line in lammps.stdout.splitlines() if line[:8].strip().isdigit()]
+    lines_p = [line for line in ours.screen.splitlines() if line[:8].strip().isdigit()]
+    assert lines_l and lines_p == lines_l
+    fix = ours.system.find_fix("r")
+    assert fix.dof(1) == (3 * 6 - 6) + (4 * 6 - 6) + (2 * 6 - 6)
+
+
+def test_printed_lines(tmp_path):
+    deck = clump_deck(fixes(), 0)
+    lammps, ours = run_both(deck, tmp_path)
+    wanted = [line for line in lammps.stdout.splitlines()
+              if "rigid bodies with" in line or "max distance from body owner" in line
+              or line.startswith("Fix rigid/small setup")]
+    assert len(wanted) == 3
+    got = [line for line in ours.screen.splitlines() if line in wanted]
+    assert got == wanted
+    assert any(line.startswith("  create bodies CPU = ") and line.endswith(" seconds")
+               for line in ours.screen.splitlines())
+
+
+def test_body_masses_reach_the_contacts(tmp_path):
+    """The same scene with the clump spheres as plain nve/sphere grains gives other contact
+    forces: the effective mass of a body atom is its body's mass (pair and wall)."""
+    deck = clump_deck(fixes(), 0)
+    ours = run_both(deck, tmp_path)[1]
+    fix = ours.system.find_fix("r")
+    masses = fix.body_mass_per_atom()
+    atoms = ours.system.atoms
+    for mol in (1, 2, 3):
+        rows = atoms.molecule == mol
+        assert np.all(masses[rows] == masses[rows][0])
+        assert masses[rows][0] == pytest.approx(atoms.rmass[rows].sum(), rel=1e-15)
+    assert masses[atoms.molecule == 0] == 0.0
+    assert len(CLUMPS) == atoms.n
