@@ -5,8 +5,9 @@ ID (src/RIGID/fix_rigid_small.cpp), integrated with LAMMPS's Richardson quaterni
 Tperiod seed``, ``infile file``, ``reinit yes/no``, ``mol template-ID`` (bodies fix pour or
 deposit will insert, see ``set_molecule``), ``gravity fix-ID`` (gravity on each centre of mass,
 for a ``fix gravity ... disable``). The thermostat/barostat keywords (temp, iso, aniso, x, y,
-z, couple, dilate, tparam, pchain) belong to the rigid/n?t/small styles: LAMMPS's errors for
-rigid/small. Bodystyle ``custom`` exists in LAMMPS but is not modelled.
+z, tparam, pchain) belong to the rigid/n?t/small styles: LAMMPS's errors for rigid/small;
+couple and dilate are read and have no effect, as in LAMMPS. ``custom i_name|v_name`` makes
+the bodies from an integer property/atom vector or an atom-style variable instead.
 
 Each step follows LAMMPS: initial_integrate (half kick, drift, Richardson rotation, then every
 body atom placed by set_xv), post_force (Langevin forces of the bodies), final_integrate (sum
@@ -25,6 +26,7 @@ remove; the constraint forces' virial goes to compute pressure (fix_modify viria
 from __future__ import annotations
 
 import math
+import re
 import time
 
 import numpy as np
@@ -125,16 +127,7 @@ class FixRigidSmall(Fix):
             raise LammpsError(f"Illegal fix {name} command: missing argument(s)")
         self.lmp.out.message(f"Fix {name} setup ...")
         atoms = system.atoms
-        if args[0] == "molecule":
-            if atoms.extra.get("molecule") is None:
-                raise LammpsError(f"Fix {name} requires atom attribute molecule")
-        elif args[0] == "custom":
-            if len(args) < 2:
-                raise LammpsError("Illegal fix rigid/small command")
-            raise LammpsError(f"Fix {name} custom exists in LAMMPS but is not modelled by "
-                              "pylmp")
-        else:
-            raise LammpsError(f"Unknown fix {name} keyword {args[0]}")
+        self.body_ids = self._body_ids(args)
         if not getattr(system, "atom_map", True):
             raise LammpsError(f"Fix {name} requires an atom map, see atom_modify")
 
@@ -144,7 +137,8 @@ class FixRigidSmall(Fix):
         self.onemols = None
         self.id_gravity = None
         self.earlyflag = False
-        self._options(args[1:])
+        self.nh_settings: dict[str, list[str]] = {}
+        self._options(args[2 if args[0] == "custom" else 1:])
 
         if self.onemols is not None:
             for template in self.onemols:
@@ -193,6 +187,47 @@ class FixRigidSmall(Fix):
             self.hooks = (INITIAL_INTEGRATE, PRE_NEIGHBOR, FINAL_INTEGRATE)
 
     # -- arguments --------------------------------------------------------------------------
+    def _body_ids(self, args: list[str]) -> np.ndarray:
+        """Each atom's body ID: its molecule ID (bodystyle molecule), or for ``custom`` an
+        integer property/atom vector i_name or atom-style variable v_name, shifted so the
+        group's smallest value is 1 (atoms outside the group 0)."""
+        name = self.style_name
+        atoms = self.system.atoms
+        if args[0] == "molecule":
+            if atoms.molecule is None:
+                raise LammpsError(f"Fix {name} requires atom attribute molecule")
+            return atoms.molecule.copy()
+        if args[0] != "custom":
+            raise LammpsError(f"Unknown fix {name} keyword {args[0]}")
+        if len(args) < 2:
+            raise LammpsError("Illegal fix rigid/small command")
+        source = args[1]
+        if source.startswith("i_"):
+            spec = atoms.custom.get(source[2:])
+            if spec is None:
+                raise LammpsError(f"Fix {name} custom requires previously defined "
+                                  "property/atom")
+            if spec[0] or spec[1]:
+                raise LammpsError(f"Fix {name} custom requires integer-valued property/atom "
+                                  "vector")
+            values = atoms.custom_column(source[2:]).astype(np.int64)
+        elif source.startswith("v_"):
+            variables = self.lmp.variables
+            var = source[2:]
+            if not variables.exists(var):
+                raise LammpsError(f"Variable {var} for fix {name} custom does not exist")
+            if not variables.is_atom_style(var):
+                raise LammpsError(f"Fix {name} custom variable {var} is not atom-style "
+                                  "variable")
+            values = np.trunc(variables.compute_atom(var, 1)).astype(np.int64)
+        else:
+            raise LammpsError(f"Unsupported fix {name} custom property")
+        ingroup = (atoms.mask & self.groupbit) != 0
+        ids = np.zeros(atoms.n, np.int64)
+        if ingroup.any():
+            ids[ingroup] = values[ingroup] - values[ingroup].min() + 1
+        return ids
+
     def _options(self, words: list[str]) -> None:
         name = self.style_name
         i = 0
@@ -239,9 +274,15 @@ class FixRigidSmall(Fix):
             elif key in _NH_KEYWORDS:
                 count, pattern = _NH_KEYWORDS[key]
                 if i + 1 + count > len(words):
-                    raise LammpsError(f"Illegal fix {name} {key} command")
-                suffix = " command" if key != "temp" else ""
-                raise LammpsError(f"Illegal fix {name} {key}{suffix}")
+                    # LAMMPS's own spelling for a short aniso
+                    spelled = "ansio" if key == "aniso" else key
+                    raise LammpsError(f"Illegal fix {name} {spelled} command")
+                if not re.match(pattern, name):
+                    suffix = " command" if key != "temp" else ""
+                    raise LammpsError(f"Illegal fix {name} {key}{suffix}")
+                # a thermostatted/barostatted variant's settings, for its own use
+                self.nh_settings[key] = words[i + 1:i + 1 + count]
+                i += 1 + count
             elif key == "couple":
                 if i + 2 > len(words):
                     raise LammpsError(f"Illegal fix {name} couple command")
@@ -320,7 +361,7 @@ class FixRigidSmall(Fix):
         ingroup = np.flatnonzero(atoms.mask & self.groupbit)
         rsqfar = 0.0
         if len(ingroup):
-            molecule = atoms.extra["molecule"][: atoms.n][ingroup]
+            molecule = self.body_ids[ingroup]
             unwrap = atoms.x[ingroup] + atoms.image[ingroup] * system.box.prd
             ids = atoms.id[ingroup]
             keys, body = np.unique(molecule, return_inverse=True)
