@@ -74,9 +74,7 @@ def test_bodies_match_compute_rigid_local(tmp_path):
         b.inertia])[order]
     scale = np.maximum(np.abs(rows).max(axis=0), 1e-300)
     assert np.max(np.abs(ours_rows - rows) / scale) <= 1e-10
-    # the positions LAMMPS's bodies give agree to the last bit (test above); the body data
-    # are bit-identical too where LAMMPS's jacobi3 and pylmp's agree (all but quaternions)
-    assert np.array_equal(ours_rows[:, :11], rows[:, :11])
+    assert np.array_equal(ours_rows, rows), ours_rows - rows   # to the last bit, in fact
 
 
 def test_thermo_counts_rigid_degrees_of_freedom(tmp_path):
