@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from rigid_harness import CLUMPS, clump_deck, compare_dumps, dump_frames, run_both
+from error_decks import lammps_errors, pylmp_error
+from rigid_harness import CLUMPS, DUMP_COLUMNS, clump_deck, compare_dumps, dump_frames, run_both
 
 pytestmark = pytest.mark.lammps
 
@@ -122,3 +123,58 @@ def test_body_masses_reach_the_contacts(tmp_path):
         assert masses[rows][0] == pytest.approx(atoms.rmass[rows].sum(), rel=1e-15)
     assert masses[atoms.molecule == 0] == 0.0
     assert len(CLUMPS) == atoms.n
+
+
+def vshape_deck(nsteps: int, cutoff: float = 3.5) -> str:
+    """in.pour.2d.molecule's physics (2d Hertzian, walls, enforce2d, temp/sphere with
+    dynamic/dof) on four V-shaped 5-sphere clumps made with create_atoms and set mol."""
+    vshape = [(-2, 1), (-1, 0), (0, -1), (1, 0), (2, 1)]
+    lines = ["dimension 2", "atom_style sphere", "atom_modify map array",
+             "boundary f fm p", "newton off", f"comm_modify vel yes cutoff {cutoff}",
+             "fix prop all property/atom mol ghost yes",
+             "region reg block 0 30 0 20 -0.5 0.5 units box", "create_box 1 reg",
+             "neighbor 0.2 bin", "neigh_modify delay 0"]
+    centres = [(6.0, 4.0, 0.0), (12.0, 6.5, 0.6), (18.5, 3.0, -0.4), (24.0, 7.0, 2.0)]
+    atom = 0
+    for mol, (cx, cy, angle) in enumerate(centres, 1):
+        c, s = np.cos(angle), np.sin(angle)
+        for dx, dy in vshape:
+            atom += 1
+            x, y = cx + c * dx - s * dy, cy + s * dx + c * dy
+            lines += [f"create_atoms 1 single {x:.15g} {y:.15g} 0 units box",
+                      f"set atom {atom} mol {mol}"]
+    lines += [
+        "velocity all set 0.5 -1.0 0 units box",
+        "pair_style gran/hertz/history 4000.0 NULL 100.0 NULL 0.5 0",
+        "pair_coeff * *", "timestep 0.001",
+        "fix 2 all gravity 1.0 spherical 0.0 -180.0",
+        "fix xwalls all wall/gran hertz/history 4000.0 NULL 100.0 NULL 0 1 xplane 0 30",
+        "fix ywalls all wall/gran hertz/history 4000.0 NULL 100.0 NULL 0 1 yplane 0 NULL",
+        "fix 3 all rigid/small molecule",
+        "fix 4 all enforce2d",
+        "compute 1 all erotate/sphere", "compute Tsphere all temp/sphere",
+        "thermo_style custom step atoms ke c_1 vol f_3",
+        "thermo_modify lost ignore norm no temp Tsphere format float %.15g",
+        "compute_modify Tsphere dynamic/dof yes", "thermo 250",
+        f"dump d all custom 250 dump.atoms {DUMP_COLUMNS}",
+        "dump_modify d format float %.17g",
+        f"run {nsteps}"]
+    return "\n".join(lines) + "\n"
+
+
+def test_two_d_vshapes_with_enforce2d(tmp_path):
+    lammps, ours = run_both(vshape_deck(1500), tmp_path)
+    error, step, column = compare_dumps(lammps, ours)
+    assert error == 0.0, (error, step, column)
+    rows_l = [line for line in lammps.stdout.splitlines() if line[:10].strip().isdigit()]
+    rows_p = [line for line in ours.screen.splitlines() if line[:10].strip().isdigit()]
+    assert rows_l and rows_p == rows_l
+    last = dump_frames(lammps.workdir / "dump.atoms")[1500]
+    assert last[:, 2].min() < 1.0     # the clumps have landed on the floor
+
+
+def test_body_extent_beyond_ghost_cutoff(tmp_path):
+    deck = vshape_deck(10, cutoff=2.5)
+    want = lammps_errors([deck], tmp_path / "lammps")[0]
+    assert want.startswith("Rigid body extent 3.16")
+    assert pylmp_error(deck, tmp_path / "pylmp") == want

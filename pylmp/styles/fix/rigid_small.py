@@ -37,7 +37,7 @@ from ...engine import rigid_small as kernels
 from ...engine.random_mars import RanMars
 from ...engine.rigid_math import TOLERANCE
 from ...errors import LammpsError
-from ...formatting import fmt_general
+from ...formatting import fmt, fmt_general
 from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, PRE_NEIGHBOR
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
@@ -116,6 +116,7 @@ class FixRigidSmall(Fix):
     rigid_flag = True
     virial_global_flag = True
     stores_per_atom = True
+    enforce2d_flag = True
 
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
@@ -508,7 +509,7 @@ class FixRigidSmall(Fix):
         system = self.system
         cutghost = max(self.lmp.neighbor.cutneighmax, system.comm_cutoff or 0.0)
         if self.maxextent > cutghost:
-            raise LammpsError(f"Rigid body extent {fmt_general(self.maxextent, 6)} > ghost "
+            raise LammpsError(f"Rigid body extent {fmt(self.maxextent)} > ghost "
                               "atom cutoff - use comm_modify cutoff")
         atoms = system.atoms
         b = self.bodies
