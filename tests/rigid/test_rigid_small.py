@@ -11,6 +11,8 @@ import pytest
 from error_decks import lammps_errors, pylmp_error
 from rigid_harness import CLUMPS, DUMP_COLUMNS, clump_deck, compare_dumps, dump_frames, run_both
 
+from pylmp.compare.engines import thermo_tables
+
 pytestmark = pytest.mark.lammps
 
 WALL = "fix w all wall/gran hooke/history 2e5 NULL 50 NULL 0.5 1 zplane 0.0 NULL"
@@ -89,11 +91,25 @@ thermo_style custom step atoms temp ke c_ts c_tf f_r c_te
 thermo_modify temp ts format float %.15g
 """
     lammps, ours = run_both(clump_deck(body, 400), tmp_path)
-    lines_l = [line for line in lammps.stdout.splitlines() if line[:8].strip().isdigit()]
-    lines_p = [line for line in ours.screen.splitlines() if line[:8].strip().isdigit()]
-    assert lines_l and lines_p == lines_l
+    rows = thermo_tables(lammps.stdout)
+    assert len(rows) == 3 and thermo_tables(ours.screen) == rows
     fix = ours.system.find_fix("r")
     assert fix.dof(1) == (3 * 6 - 6) + (4 * 6 - 6) + (2 * 6 - 6)
+
+
+def test_pressure_with_the_constraint_virial(tmp_path):
+    """compute pressure (kinetic part from temp/sphere) with the pair, wall and rigid-body
+    constraint virials, scalar and tensor, every printed digit."""
+    body = fixes().replace("thermo_style custom step atoms", "") + """compute ts all temp/sphere
+compute p all pressure ts
+thermo_style custom step c_p c_p[1] c_p[2] c_p[3] c_p[4] c_p[5] c_p[6]
+thermo_modify format float %.15g
+thermo 50
+"""
+    lammps, ours = run_both(clump_deck(body, 400), tmp_path)
+    rows = thermo_tables(lammps.stdout)
+    assert len(rows) == 9 and thermo_tables(ours.screen) == rows
+    assert np.any(ours.system.find_fix("r").virial != 0.0)
 
 
 def test_printed_lines(tmp_path):
@@ -166,9 +182,8 @@ def test_two_d_vshapes_with_enforce2d(tmp_path):
     lammps, ours = run_both(vshape_deck(1500), tmp_path)
     error, step, column = compare_dumps(lammps, ours)
     assert error == 0.0, (error, step, column)
-    rows_l = [line for line in lammps.stdout.splitlines() if line[:10].strip().isdigit()]
-    rows_p = [line for line in ours.screen.splitlines() if line[:10].strip().isdigit()]
-    assert rows_l and rows_p == rows_l
+    rows = thermo_tables(lammps.stdout)
+    assert len(rows) == 7 and thermo_tables(ours.screen) == rows
     last = dump_frames(lammps.workdir / "dump.atoms")[1500]
     assert last[:, 2].min() < 1.0     # the clumps have landed on the floor
 

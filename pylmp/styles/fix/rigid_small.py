@@ -115,6 +115,7 @@ class FixRigidSmall(Fix):
     extscalar = False
     rigid_flag = True
     virial_global_flag = True
+    virial_modelled = True     # fix_modify virial yes/no sets thermo_virial
     stores_per_atom = True
     enforce2d_flag = True
 
