@@ -193,3 +193,29 @@ def test_body_extent_beyond_ghost_cutoff(tmp_path):
     want = lammps_errors([deck], tmp_path / "lammps")[0]
     assert want.startswith("Rigid body extent 3.16")
     assert pylmp_error(deck, tmp_path / "pylmp") == want
+
+
+INFILE = """# mol mass xcm ycm zcm ixx iyy izz ixy ixz iyz vx vy vz lx ly lz ix iy iz
+2
+2 4000.0 4.2 5.4 1.3 900.0 800.0 700.0 10.0 -20.0 5.0 -2.0 0.5 -1.0 100.0 -50.0 30.0 0 0 0
+3   2600.0 6.6 5.2 1.25  300.0 1000.0 1000.0 0.0 0.0 0.0 -4.0 0.2 -0.5 0.0 0.0 0.0 0 0 0
+"""
+
+
+@pytest.mark.parametrize("rigid, files", [
+    ("reinit no", {}), ("", {}), ("infile bodies.txt", {"bodies.txt": INFILE}),
+], ids=["reinit-no", "reinit-yes", "infile"])
+def test_second_run_reinit_and_infile(tmp_path, rigid, files):
+    """Two runs: the bodies set up again from their atoms at the second (reinit yes), kept
+    (reinit no), or read from a file once (infile: mass, centre of mass, inertia tensor,
+    velocity, angular momentum and image flags of two of the three bodies)."""
+    deck = clump_deck(fixes(rigid=rigid), 200, every=50)
+    deck = deck.replace("run 200\n", "run 200\nrun 200\n")
+    lammps, ours = run_both(deck, tmp_path, files)
+    error, step, column = compare_dumps(lammps, ours)
+    assert error == 0.0, (error, step, column)
+    for text in ("Reading rigid body data", "WARNING: Gravity may not"):
+        wanted = [line.split(" (src")[0] for line in lammps.stdout.splitlines()
+                  if line.startswith(text)]
+        assert [line.split(" (")[0] for line in ours.screen.splitlines()
+                if line.startswith(text)] == wanted

@@ -795,6 +795,8 @@ class FixRigidSmall(Fix):
         if not lines:
             raise LammpsError(f"Unexpected end of fix {name} file")
         nlines = inumeric(lines[0].split()[0])
+        self.lmp.out.message(f"Reading rigid body data for {nlines} bodies from file "
+                             f"{self.infile}")
         body_lines = lines[1:]
         if len(body_lines) < nlines:
             raise LammpsError(f"Unexpected end of fix {name} file")
