@@ -6,10 +6,20 @@ printed lines and the ERROR texts."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from error_decks import lammps_errors, pylmp_error
-from rigid_harness import CLUMPS, DUMP_COLUMNS, clump_deck, compare_dumps, dump_frames, run_both
+from rigid_harness import (
+    CLUMPS,
+    DUMP_COLUMNS,
+    HEAD,
+    clump_deck,
+    compare_dumps,
+    dump_frames,
+    run_both,
+)
 
 from pylmp.compare.engines import thermo_tables
 
@@ -219,3 +229,27 @@ def test_second_run_reinit_and_infile(tmp_path, rigid, files):
                   if line.startswith(text)]
         assert [line.split(" (")[0] for line in ours.screen.splitlines()
                 if line.startswith(text)] == wanted
+
+
+def test_template_extent_and_gravity_warning(tmp_path):
+    """With ``mol``, the template's extent counts in the printed maximum, and fix gravity
+    without the gravity keyword is warned about (in.rigid.gravity's template, no pour)."""
+    template = Path(__file__).parents[1] / "molecule" / "templates" / "molecule.data"
+    deck = HEAD + f"""comm_modify cutoff 3
+pair_style gran/hooke/history 4e5 NULL 1e2 NULL 0.5 0
+pair_coeff * *
+molecule mymol {template.name}
+fix g all gravity 9.8 vector 0 0 -1
+fix r all rigid/small molecule mol mymol
+thermo_style custom step atoms
+run 0
+"""
+    lammps, ours = run_both(deck, tmp_path, {template.name: template.read_text()})
+
+    def wanted(text, cut):
+        return [line.split(cut)[0] for line in text.splitlines()
+                if "rigid bodies with" in line or "max distance" in line
+                or line.startswith("WARNING: Gravity")]
+
+    assert len(wanted(lammps.stdout, " (src")) == 3
+    assert wanted(ours.screen, " (") == wanted(lammps.stdout, " (src")
