@@ -240,6 +240,11 @@ class RunGuard(RunExtra):
             if any((mc & g1 and ma & g2) or (mc & g2 and ma & g1)
                    for g1, g2 in settings.exclude_groups):
                 continue
+            if settings.exclude_molecules and atoms.molecule is not None:
+                same = atoms.molecule[c] == atoms.molecule[a]
+                if any(mc & bit and ma & bit and same == intra
+                       for bit, intra in settings.exclude_molecules):
+                    continue
             return int(c), int(a)
         return None
 

@@ -82,6 +82,10 @@ class NeighList:
         self.rmass = atoms.rmass[rows].copy()
         self.type = atoms.type[rows].copy()
         self.mask = atoms.mask[rows].copy()
+        # neigh_modify exclude molecule/intra|inter: the rows' molecule IDs
+        self.molecule_exclusions = system.neighbor.exclude_molecules
+        self.molecule = (atoms.molecule[rows].copy() if self.molecule_exclusions
+                         and atoms.molecule is not None else None)
         # IDs as int32, LAMMPS's tagint, where they fit
         self.tag = atoms.id[rows].astype(np.int32 if n == 0 or atoms.max_id() <= MAXSMALLINT
                                          else np.int64)
@@ -119,9 +123,28 @@ class NeighList:
                 xall, self.radius, self.type, self.mask, self.nlocal, self.skin, self.newton,
                 self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.cutneighmax,
                 self.cutghost, self.binsize, self.size_hint)
+        if self.molecule is not None:
+            first, jlist, touching = self._without_molecule_pairs(first, jlist, touching)
         if self.nlocal and int(np.diff(first).max()) > self.one:
             raise LammpsError("Neighbor list overflow, boost neigh_modify one")
         return first, jlist, touching
+
+    def _without_molecule_pairs(self, first, jlist, touching):
+        """Neighbor::exclusion's molecule tests: drop the pairs of two atoms of the group in
+        the same molecule (intra) or in different ones (inter), keeping the order of the rest
+        as LAMMPS's build skips them."""
+        n = self.nlocal
+        owner = np.repeat(np.arange(n), np.diff(first))
+        drop = np.zeros(len(jlist), bool)
+        for bit, intra in self.molecule_exclusions:
+            both = ((self.mask[owner] & bit) != 0) & ((self.mask[jlist] & bit) != 0)
+            same = self.molecule[owner] == self.molecule[jlist]
+            drop |= both & (same if intra else ~same)
+        keep = ~drop
+        counts = np.bincount(owner[keep], minlength=n)
+        new_first = np.zeros(n + 1, first.dtype)
+        new_first[1:] = np.cumsum(counts)
+        return new_first, jlist[keep], touching[keep]
 
     @property
     def npairs(self) -> int:

@@ -298,6 +298,7 @@ class NeighborSettings:
     once: bool = False
     exclude_types: list = field(default_factory=list)   # (itype, jtype) pairs
     exclude_groups: list = field(default_factory=list)  # (bit_a, bit_b) pairs
+    exclude_molecules: list = field(default_factory=list)  # (group bit, intra) pairs
     one: int = 2000
     page: int = 100000
     binsize: float = 0.0   # neigh_modify binsize; 0: half the neighbor cutoff

@@ -155,9 +155,15 @@ def _exclude(lmp, words: Words) -> None:
         s.exclude_groups.append(tuple(system.groups.bit(name) for name in names))
     elif kind in ("molecule/inter", "molecule/intra"):
         words.need(1, "neigh_modify exclude molecule")
-        raise LammpsError("Neigh_modify exclude molecule requires atom attribute molecule")
+        if system.atoms.molecule is None:
+            raise LammpsError("Neigh_modify exclude molecule requires atom attribute molecule")
+        name = words.word()
+        if system.groups.find(name) < 0:
+            raise LammpsError(f"Invalid exclude keyword:group {name} not found")
+        s.exclude_molecules.append((system.groups.bit(name), kind == "molecule/intra"))
     elif kind == "none":
         s.exclude_types.clear()
         s.exclude_groups.clear()
+        s.exclude_molecules.clear()
     else:
         raise LammpsError(f"Unknown neigh_modify exclude keyword: {kind}")

@@ -22,14 +22,16 @@ from rigid_harness import (
 )
 
 from pylmp.compare.engines import thermo_tables
+from pylmp.engine.neighbor_kernels import owners
 
 pytestmark = pytest.mark.lammps
 
 WALL = "fix w all wall/gran hooke/history 2e5 NULL 50 NULL 0.5 1 zplane 0.0 NULL"
 
 
-def fixes(gravity: str = "", rigid: str = "") -> str:
-    return f"""fix g all gravity 9.81 vector 0 0 -1 {gravity}
+def fixes(gravity: str = "", rigid: str = "", neigh: str = "") -> str:
+    return f"""{neigh}
+fix g all gravity 9.81 vector 0 0 -1 {gravity}
 fix r clumps rigid/small molecule {rigid}
 fix n free nve/sphere
 {WALL}
@@ -38,13 +40,17 @@ thermo_style custom step atoms
 """
 
 
-@pytest.mark.parametrize("gravity, rigid", [
-    ("", ""),                                                   # gravity on every atom
-    ("disable", "gravity g"),                                   # gravity on the COM only
-    ("disable", "gravity g langevin 1e20 3e20 0.05 4321"),      # thermostat, ramped
-], ids=["atom-gravity", "gravity-keyword", "langevin"])
-def test_clumps_fall_collide_and_cross_bit_identical(tmp_path, gravity, rigid):
-    lammps, ours = run_both(clump_deck(fixes(gravity, rigid), 800), tmp_path)
+INTRA = "neigh_modify exclude molecule/intra clumps"
+
+
+@pytest.mark.parametrize("gravity, rigid, neigh", [
+    ("", "", ""),                                              # gravity on every atom
+    ("disable", "gravity g", ""),                              # gravity on the COM only
+    ("disable", "gravity g", INTRA),                           # no contacts within a body
+    ("disable", "gravity g langevin 1e20 3e20 0.05 4321", ""),  # thermostat, ramped
+], ids=["atom-gravity", "gravity-keyword", "exclude-intra", "langevin"])
+def test_clumps_fall_collide_and_cross_bit_identical(tmp_path, gravity, rigid, neigh):
+    lammps, ours = run_both(clump_deck(fixes(gravity, rigid, neigh), 800), tmp_path)
     error, step, column = compare_dumps(lammps, ours)
     assert error == 0.0, (error, step, column)
     if "langevin" in rigid:
@@ -61,6 +67,14 @@ def test_clumps_fall_collide_and_cross_bit_identical(tmp_path, gravity, rigid):
     assert min(gap.min() for gap in gaps) < 0.0
     fix = ours.system.find_fix("r")
     assert np.any(fix.bodies.image != 0)
+    # the pair list holds contacts within the bodies unless they are excluded
+    nlist = ours.lmp.neighbor.list
+    n = nlist.nlocal
+    rows = np.concatenate([np.arange(n), owners(nlist.src, n)])
+    mol = ours.system.atoms.molecule[rows]
+    i = np.repeat(np.arange(n), np.diff(nlist.first))
+    intra = (mol[i] == mol[nlist.jlist]) & (mol[i] > 0)
+    assert intra.any() != bool(neigh)
 
 
 def test_bodies_match_compute_rigid_local(tmp_path):

@@ -64,6 +64,8 @@ BAD = [
     "fix r all rigid/small molecule force * off off off",
     "fix r all rigid/small molecule infile nofile.txt",
     "set atom 4 mol 3\nfix r all rigid/small molecule",
+    "neigh_modify exclude molecule/intra",
+    "neigh_modify exclude molecule/intra nope",
 ]
 
 
@@ -78,6 +80,10 @@ def test_error_texts(tmp_path):
 def test_no_molecule_attribute(tmp_path):
     deck = HEAD.replace("fix prop all property/atom mol ghost yes\n", "").replace(
         "set atom 1*2 mol 1\nset atom 3*4 mol 2\n", "") + "fix r all rigid/small molecule\n"
-    want = lammps_errors([deck], tmp_path / "lammps")[0]
-    assert want == "Fix rigid/small requires atom attribute molecule"
-    assert pylmp_error(deck, tmp_path / "pylmp") == want
+    decks = [deck, deck.replace("fix r all rigid/small molecule",
+                                "neigh_modify exclude molecule/inter all")]
+    wants = lammps_errors(decks, tmp_path / "lammps")
+    assert wants == ["Fix rigid/small requires atom attribute molecule",
+                     "Neigh_modify exclude molecule requires atom attribute molecule"]
+    for k, (one, want) in enumerate(zip(decks, wants)):
+        assert pylmp_error(one, tmp_path / f"pylmp{k}") == want
