@@ -267,3 +267,18 @@ run 0
 
     assert len(wanted(lammps.stdout, " (src")) == 3
     assert wanted(ours.screen, " (") == wanted(lammps.stdout, " (src")
+
+
+def test_deleted_clump_between_runs(tmp_path):
+    """delete_atoms removes clump 3 (its owning atom with it) between two runs: its body is
+    gone, the others go on as in LAMMPS."""
+    deck = clump_deck(fixes(), 200, every=50)
+    deck = deck.replace("run 200\n", "run 200\ndelete_atoms group fast compress no\nrun 200\n")
+    lammps, ours = run_both(deck, tmp_path)
+    frames_l = dump_frames(lammps.workdir / "dump.atoms")
+    frames_p = dump_frames(ours.workdir / "dump.atoms")
+    assert frames_l[400].shape[0] == 8
+    error, step, column = compare_dumps(lammps, ours)
+    assert error == 0.0, (error, step, column)
+    assert ours.system.find_fix("r").bodies.n == 2
+    assert frames_p.keys() == frames_l.keys()

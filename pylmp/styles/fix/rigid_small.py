@@ -88,22 +88,19 @@ class Bodies:
     def remove(self, rows) -> np.ndarray:
         """Delete bodies as FixRigidSmall::copy_arrays does, the last body moving into each
         freed row; returns the old row -> new row map (-1: deleted)."""
-        where = np.arange(self.n)
-        alive = np.ones(self.n, bool)
+        original = np.arange(self.n)    # the old row each row now holds
         for row in sorted(rows):
-            slot = int(np.flatnonzero(where == row)[0]) if row in where else -1
-            if slot < 0:
-                continue
+            slot = int(np.flatnonzero(original[: self.n] == row)[0])
             last = self.n - 1
             for name in self.names():
                 arr = getattr(self, name)
                 arr[slot] = arr[last]
-            where[slot] = where[last]
+            original[slot] = original[last]
             self.n -= 1
         for name in self.names():
             setattr(self, name, getattr(self, name)[: self.n].copy())
-        remap = np.full(len(alive), -1, np.int64)
-        remap[where[: self.n]] = np.arange(self.n)
+        remap = np.full(len(original), -1, np.int64)
+        remap[original[: self.n]] = np.arange(self.n)
         return remap
 
 
@@ -673,9 +670,8 @@ class FixRigidSmall(Fix):
         remap = b.remove(np.flatnonzero(~present))
         rows = owned > 0
         owned[rows] = remap[owned[rows] - 1] + 1
-        if self.langflag and len(self.langextra):
-            self.langextra = self.langextra[np.argsort(remap)[-b.n:]] if b.n else \
-                np.zeros((0, 6))
+        # the thermostat's forces are drawn again at this step's post_force
+        self.langextra = np.zeros((b.n, 6))
 
     def image_shift(self) -> None:
         members = self.atom2body >= 0
