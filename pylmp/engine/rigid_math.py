@@ -206,16 +206,21 @@ def omega_to_angmom(w, ex, ey, ez, idiag, m):
 def mq_to_omega(m, q, moments, w):
     """Space-frame omega from angular momentum m and quaternion q (MathExtra::mq_to_omega:
     through the rotation matrix of q rather than stored axes)."""
-    w2 = q[0] * q[0]
-    i2 = q[1] * q[1]
-    j2 = q[2] * q[2]
-    k2 = q[3] * q[3]
-    twoij = 2.0 * q[1] * q[2]
-    twoik = 2.0 * q[1] * q[3]
-    twojk = 2.0 * q[2] * q[3]
-    twoiw = 2.0 * q[1] * q[0]
-    twojw = 2.0 * q[2] * q[0]
-    twokw = 2.0 * q[3] * q[0]
+    _mq_to_omega4(m, q[0], q[1], q[2], q[3], moments, w)
+
+
+@ieee_kernel
+def _mq_to_omega4(m, qw, qi, qj, qk, moments, w):
+    w2 = qw * qw
+    i2 = qi * qi
+    j2 = qj * qj
+    k2 = qk * qk
+    twoij = 2.0 * qi * qj
+    twoik = 2.0 * qi * qk
+    twojk = 2.0 * qj * qk
+    twoiw = 2.0 * qi * qw
+    twojw = 2.0 * qj * qw
+    twokw = 2.0 * qk * qw
     r00 = w2 + i2 - j2 - k2
     r01 = twoij - twokw
     r02 = twojw + twoik
@@ -246,41 +251,40 @@ def mq_to_omega(m, q, moments, w):
 
 
 @ieee_kernel
+def _normalized(a, b, c, d):
+    norm = 1.0 / math.sqrt(a * a + b * b + c * c + d * d)
+    return a * norm, b * norm, c * norm, d * norm
+
+
+@ieee_kernel
+def _wq(w, q0, q1, q2, q3):
+    """vecquat(w, q) as four scalars."""
+    return (-w[0] * q1 - w[1] * q2 - w[2] * q3,
+            q0 * w[0] + w[1] * q3 - w[2] * q2,
+            q0 * w[1] + w[2] * q1 - w[0] * q3,
+            q0 * w[2] + w[0] * q2 - w[1] * q1)
+
+
+@ieee_kernel
 def richardson(q, m, w, moments, dtq):
     """Advance the quaternion q a full step dt = 2 dtq from dq/dt = w q / 2 by Richardson
     extrapolation of one full and two half steps; w is returned as the omega of the midpoint
-    (MathExtra::richardson)."""
-    wq = np.empty(4)
-    vecquat(w, q, wq)
-
-    qfull = np.empty(4)
-    qfull[0] = q[0] + dtq * wq[0]
-    qfull[1] = q[1] + dtq * wq[1]
-    qfull[2] = q[2] + dtq * wq[2]
-    qfull[3] = q[3] + dtq * wq[3]
-    qnormalize(qfull)
-
-    qhalf = np.empty(4)
-    qhalf[0] = q[0] + 0.5 * dtq * wq[0]
-    qhalf[1] = q[1] + 0.5 * dtq * wq[1]
-    qhalf[2] = q[2] + 0.5 * dtq * wq[2]
-    qhalf[3] = q[3] + 0.5 * dtq * wq[3]
-    qnormalize(qhalf)
-
-    mq_to_omega(m, qhalf, moments, w)
-    vecquat(w, qhalf, wq)
-
-    qhalf[0] += 0.5 * dtq * wq[0]
-    qhalf[1] += 0.5 * dtq * wq[1]
-    qhalf[2] += 0.5 * dtq * wq[2]
-    qhalf[3] += 0.5 * dtq * wq[3]
-    qnormalize(qhalf)
-
-    q[0] = 2.0 * qhalf[0] - qfull[0]
-    q[1] = 2.0 * qhalf[1] - qfull[1]
-    q[2] = 2.0 * qhalf[2] - qfull[2]
-    q[3] = 2.0 * qhalf[3] - qfull[3]
-    qnormalize(q)
+    (MathExtra::richardson, its temporaries as scalars)."""
+    wq0, wq1, wq2, wq3 = _wq(w, q[0], q[1], q[2], q[3])
+    f0, f1, f2, f3 = _normalized(q[0] + dtq * wq0, q[1] + dtq * wq1, q[2] + dtq * wq2,
+                                 q[3] + dtq * wq3)
+    half = 0.5 * dtq
+    h0, h1, h2, h3 = _normalized(q[0] + half * wq0, q[1] + half * wq1, q[2] + half * wq2,
+                                 q[3] + half * wq3)
+    _mq_to_omega4(m, h0, h1, h2, h3, moments, w)
+    wq0, wq1, wq2, wq3 = _wq(w, h0, h1, h2, h3)
+    h0, h1, h2, h3 = _normalized(h0 + half * wq0, h1 + half * wq1, h2 + half * wq2,
+                                 h3 + half * wq3)
+    q0, q1, q2, q3 = _normalized(2.0 * h0 - f0, 2.0 * h1 - f1, 2.0 * h2 - f2, 2.0 * h3 - f3)
+    q[0] = q0
+    q[1] = q1
+    q[2] = q2
+    q[3] = q3
 
 
 # --- MathEigen::Jacobi for n = 3 -----------------------------------------------------------
