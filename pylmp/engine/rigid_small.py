@@ -395,3 +395,14 @@ def body_temperature_sum(mass, vcm, angmom, inertia, quat):
         wb2 = 0.0 if inr[2] == 0.0 else wb2 / inr[2]
         t += inr[0] * wb0 * wb0 + inr[1] * wb1 * wb1 + inr[2] * wb2 * wb2
     return t
+
+
+@ieee_kernel
+def image_shift(image, atom2body, body_image, xcmimage):
+    """Each body atom's image relative to its body's (FixRigidSmall::image_shift)."""
+    for i in range(image.shape[0]):
+        b = atom2body[i]
+        if b < 0:
+            continue
+        for k in range(3):
+            xcmimage[i, k] = image[i, k] - body_image[b, k]

@@ -674,10 +674,8 @@ class FixRigidSmall(Fix):
         self.langextra = np.zeros((b.n, 6))
 
     def image_shift(self) -> None:
-        members = self.atom2body >= 0
-        atoms = self.system.atoms
-        self.xcmimage[members] = (atoms.image[members]
-                                  - self.bodies.image[self.atom2body[members]])
+        kernels.image_shift(self.system.atoms.image, self.atom2body, self.bodies.image,
+                            self.xcmimage)
 
     # -- what others ask of the bodies ------------------------------------------------------------
     def body_mass_per_atom(self) -> np.ndarray:
