@@ -121,6 +121,20 @@ thermo_modify temp ts format float %.15g
     assert fix.dof(1) == (3 * 6 - 6) + (4 * 6 - 6) + (2 * 6 - 6)
 
 
+def test_bodyforces_early(tmp_path):
+    """fix_modify bodyforces early: the bodies' forces summed at the rigid fix's post_force,
+    before fix wall/gran adds its own (LAMMPS warns of that)."""
+    body = fixes().replace(WALL, WALL + "\nfix_modify r bodyforces early")
+    lammps, ours = run_both(clump_deck(body, 400), tmp_path)
+    error, step, column = compare_dumps(lammps, ours)
+    assert error == 0.0, (error, step, column)
+    want = [line.split(" (src")[0] for line in lammps.stdout.splitlines()
+            if line.startswith("WARNING: Fix wall/gran")]
+    assert len(want) == 1
+    assert [line.split(" (")[0] for line in ours.screen.splitlines()
+            if line.startswith("WARNING: Fix wall/gran")] == want
+
+
 def test_pressure_with_the_constraint_virial(tmp_path):
     """compute pressure (kinetic part from temp/sphere) with the pair, wall and rigid-body
     constraint virials, scalar and tensor, every printed digit."""
