@@ -659,6 +659,12 @@ class FixRigidSmall(Fix):
                               f"step {self.system.ntimestep}")
         self.atom2body[members] = bodyown[owner] - 1
 
+    def _refresh_atom2body(self) -> None:
+        """atom2body again if atoms were added or deleted since the last neighbor step (a
+        command between runs asking for degrees of freedom or masses)."""
+        if len(self.atom2body) != self.system.atoms.n:
+            self.reset_atom2body()
+
     def _drop_orphaned_bodies(self) -> None:
         """Bodies whose owning atom was deleted go, as copy_arrays deletes them."""
         b = self.bodies
@@ -681,6 +687,7 @@ class FixRigidSmall(Fix):
     def body_mass_per_atom(self) -> np.ndarray:
         """Each atom's body mass, 0 for atoms in no body (the pair styles' and walls'
         mass_rigid from extract("body") and extract("masstotal"))."""
+        self._refresh_atom2body()
         out = np.zeros(self.system.atoms.n)
         members = self.atom2body >= 0
         out[members] = self.bodies.mass[self.atom2body[members]]
@@ -693,6 +700,7 @@ class FixRigidSmall(Fix):
             self.lmp.out.warning("Cannot count rigid body degrees-of-freedom before bodies "
                                  "are fully initialized")
             return 0
+        self._refresh_atom2body()
         atoms = self.system.atoms
         b = self.bodies
         members = np.flatnonzero(self.atom2body >= 0)
