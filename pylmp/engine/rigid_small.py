@@ -268,22 +268,36 @@ def angular_velocities(angmom, ex, ey, ez, inertia, omega):
 
 
 @ieee_kernel
-def _tally(virial, x0, x1, x2, fc0, fc1, fc2):
-    """Fix::v_tally of one atom's half share (fraction 1) of x . f_constraint."""
-    virial[0] += 1.0 * (0.5 * x0 * fc0)
-    virial[1] += 1.0 * (0.5 * x1 * fc1)
-    virial[2] += 1.0 * (0.5 * x2 * fc2)
-    virial[3] += 1.0 * (0.5 * x0 * fc1)
-    virial[4] += 1.0 * (0.5 * x0 * fc2)
-    virial[5] += 1.0 * (0.5 * x1 * fc2)
+def _tally(virial, vatom, i, x0, x1, x2, fc0, fc1, fc2):
+    """Fix::v_tally of one atom's half share (fraction 1) of x . f_constraint, into the
+    global virial and, if ``vatom`` has rows, the atom's."""
+    vr0 = 0.5 * x0 * fc0
+    vr1 = 0.5 * x1 * fc1
+    vr2 = 0.5 * x2 * fc2
+    vr3 = 0.5 * x0 * fc1
+    vr4 = 0.5 * x0 * fc2
+    vr5 = 0.5 * x1 * fc2
+    virial[0] += 1.0 * vr0
+    virial[1] += 1.0 * vr1
+    virial[2] += 1.0 * vr2
+    virial[3] += 1.0 * vr3
+    virial[4] += 1.0 * vr4
+    virial[5] += 1.0 * vr5
+    if vatom.shape[0] > 0:
+        vatom[i, 0] += vr0
+        vatom[i, 1] += vr1
+        vatom[i, 2] += vr2
+        vatom[i, 3] += vr3
+        vatom[i, 4] += vr4
+        vatom[i, 5] += vr5
 
 
 @ieee_kernel
 def set_xv(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displace, xcm, vcm,
-           omega, ex, ey, ez, dtf, evflag, virial):
+           omega, ex, ey, ez, dtf, evflag, virial, vatom):
     """Atoms placed and moved with their bodies: x = P displace + xcm (mapped back into the
     periodic box by xcmimage), v = vcm + omega x (x - xcm); spheres take the body's omega.
-    With ``evflag`` the constraint forces' virial is added to ``virial``."""
+    With ``evflag`` the constraint forces' virial is added to ``virial`` (and ``vatom``)."""
     d = np.empty(3)
     for i in range(x.shape[0]):
         b = atom2body[i]
@@ -314,13 +328,13 @@ def set_xv(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displac
             fc0 = massone * (v[i, 0] - v0) / dtf - f[i, 0]
             fc1 = massone * (v[i, 1] - v1) / dtf - f[i, 1]
             fc2 = massone * (v[i, 2] - v2) / dtf - f[i, 2]
-            _tally(virial, x0, x1, x2, fc0, fc1, fc2)
+            _tally(virial, vatom, i, x0, x1, x2, fc0, fc1, fc2)
     _sphere_spin(omega_atom, sphere, atom2body, omega)
 
 
 @ieee_kernel
 def set_v(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displace, vcm,
-          omega, ex, ey, ez, dtf, evflag, virial):
+          omega, ex, ey, ez, dtf, evflag, virial, vatom):
     """Atom velocities from their bodies' (v = vcm + omega x P displace); spheres take the
     body's omega. With ``evflag`` the constraint forces' virial is added to ``virial``."""
     delta = np.empty(3)
@@ -343,7 +357,7 @@ def set_v(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displace
             x0 = x[i, 0] + xcmimage[i, 0] * prd[0]
             x1 = x[i, 1] + xcmimage[i, 1] * prd[1]
             x2 = x[i, 2] + xcmimage[i, 2] * prd[2]
-            _tally(virial, x0, x1, x2, fc0, fc1, fc2)
+            _tally(virial, vatom, i, x0, x1, x2, fc0, fc1, fc2)
     _sphere_spin(omega_atom, sphere, atom2body, omega)
 
 

@@ -150,6 +150,19 @@ thermo 50
     assert np.any(ours.system.find_fix("r").virial != 0.0)
 
 
+def test_stress_atom_with_the_constraint_virial(tmp_path):
+    """compute stress/atom (pair, wall and rigid-body virial per atom), summed."""
+    body = fixes().replace("thermo_style custom step atoms", "") + """compute s all stress/atom NULL virial
+compute sum all reduce sum c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6]
+thermo_style custom step c_sum[1] c_sum[2] c_sum[3] c_sum[4] c_sum[5] c_sum[6]
+thermo_modify format float %.15g
+thermo 100
+"""
+    lammps, ours = run_both(clump_deck(body, 300), tmp_path)
+    rows = thermo_tables(lammps.stdout)
+    assert len(rows) == 4 and thermo_tables(ours.screen) == rows
+
+
 def test_printed_lines(tmp_path):
     deck = clump_deck(fixes(), 0)
     lammps, ours = run_both(deck, tmp_path)

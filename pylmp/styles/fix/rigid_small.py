@@ -112,6 +112,7 @@ class FixRigidSmall(Fix):
     extscalar = False
     rigid_flag = True
     virial_global_flag = True
+    virial_peratom_flag = True
     virial_modelled = True     # fix_modify virial yes/no sets thermo_virial
     stores_per_atom = True
     enforce2d_flag = True
@@ -423,8 +424,10 @@ class FixRigidSmall(Fix):
         self.dtv = system.dt
         self.dtf = 0.5 * system.dt * FTM2V
         self.dtq = 0.5 * system.dt
-        self.evflag = any(getattr(c, "style_name", "") == "pressure"
-                          for c in system.computes.values())
+        styles = {getattr(c, "style_name", "") for c in system.computes.values()}
+        self.evflag = "pressure" in styles or "stress/atom" in styles
+        self.peratom_virial = "stress/atom" in styles
+        self.vatom = None
 
     def setup_pre_neighbor(self) -> None:
         """Bodies set up from their atoms at the first run, and at each later one unless
@@ -517,10 +520,27 @@ class FixRigidSmall(Fix):
         if system.dimension == 2:
             self.enforce2d()
         self._add_body_forces(langevin=False)
-        self.virial[:] = 0.0
+        self._clear_virial()
         kernels.angular_velocities(b.angmom, b.ex, b.ey, b.ez, b.inertia, b.omega)
         self.set_v()
         self.virial *= 2.0
+        if self.vatom is not None:
+            self.vatom *= 2.0
+
+    def _clear_virial(self) -> None:
+        """Fix::v_init: the virial zeroed where it is tallied (each step, for the computes
+        that may ask), the per-atom one as long as the atoms."""
+        self.virial[:] = 0.0
+        if self.peratom_virial:
+            self.vatom = np.zeros((self.system.atoms.n, 6))
+
+    def _vatom(self) -> np.ndarray:
+        if self.vatom is None:
+            return np.zeros((0, 6))
+        n = self.system.atoms.n
+        if len(self.vatom) < n:    # atoms inserted since the step began
+            self.vatom = np.concatenate([self.vatom, np.zeros((n - len(self.vatom), 6))])
+        return self.vatom
 
     # -- steps ----------------------------------------------------------------------------------
     def initial_integrate(self) -> None:
@@ -528,11 +548,12 @@ class FixRigidSmall(Fix):
         kernels.initial_integrate(b.mass, b.xcm, b.vcm, b.fcm, b.angmom, b.torque, b.omega,
                                   b.inertia, b.quat, b.ex, b.ey, b.ez, self.dtv, self.dtf,
                                   self.dtq)
-        self.virial[:] = 0.0
+        self._clear_virial()
         atoms = self.system.atoms
         kernels.set_xv(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
                        self.system.box.prd, self.sphere, self.atom2body, self.displace, b.xcm,
-                       b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial)
+                       b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial,
+                       self._vatom())
 
     def post_force(self) -> None:
         if self.langflag:
@@ -575,7 +596,8 @@ class FixRigidSmall(Fix):
         b = self.bodies
         kernels.set_v(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
                       self.system.box.prd, self.sphere, self.atom2body, self.displace, b.vcm,
-                      b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial)
+                      b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial,
+                      self._vatom())
 
     def apply_langevin_thermostat(self) -> None:
         """Random and drag forces on each body's centre of mass and torques about its principal
