@@ -294,7 +294,15 @@ def _tally(virial, vatom, i, x0, x1, x2, fc0, fc1, fc2):
 
 @ieee_kernel
 def set_xv(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displace, xcm, vcm,
-           omega, ex, ey, ez, dtf, evflag, virial, vatom):
+           omega, ex, ey, ez, dtf, evflag, virial):
+    """set_xv_tally without a per-atom virial."""
+    set_xv_tally(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displace, xcm,
+                 vcm, omega, ex, ey, ez, dtf, evflag, virial, np.zeros((0, 6)))
+
+
+@ieee_kernel
+def set_xv_tally(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displace, xcm,
+                 vcm, omega, ex, ey, ez, dtf, evflag, virial, vatom):
     """Atoms placed and moved with their bodies: x = P displace + xcm (mapped back into the
     periodic box by xcmimage), v = vcm + omega x (x - xcm); spheres take the body's omega.
     With ``evflag`` the constraint forces' virial is added to ``virial`` (and ``vatom``)."""
@@ -334,7 +342,15 @@ def set_xv(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displac
 
 @ieee_kernel
 def set_v(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displace, vcm,
-          omega, ex, ey, ez, dtf, evflag, virial, vatom):
+          omega, ex, ey, ez, dtf, evflag, virial):
+    """set_v_tally without a per-atom virial."""
+    set_v_tally(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displace, vcm,
+                omega, ex, ey, ez, dtf, evflag, virial, np.zeros((0, 6)))
+
+
+@ieee_kernel
+def set_v_tally(x, v, f, omega_atom, rmass, xcmimage, prd, sphere, atom2body, displace, vcm,
+                omega, ex, ey, ez, dtf, evflag, virial, vatom):
     """Atom velocities from their bodies' (v = vcm + omega x P displace); spheres take the
     body's omega. With ``evflag`` the constraint forces' virial is added to ``virial``."""
     delta = np.empty(3)

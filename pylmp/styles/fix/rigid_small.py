@@ -520,14 +520,14 @@ class FixRigidSmall(Fix):
         if system.dimension == 2:
             self.enforce2d()
         self._add_body_forces(langevin=False)
-        self._clear_virial()
+        self.v_init()
         kernels.angular_velocities(b.angmom, b.ex, b.ey, b.ez, b.inertia, b.omega)
         self.set_v()
         self.virial *= 2.0
         if self.vatom is not None:
             self.vatom *= 2.0
 
-    def _clear_virial(self) -> None:
+    def v_init(self) -> None:
         """Fix::v_init: the virial zeroed where it is tallied (each step, for the computes
         that may ask), the per-atom one as long as the atoms."""
         self.virial[:] = 0.0
@@ -548,12 +548,8 @@ class FixRigidSmall(Fix):
         kernels.initial_integrate(b.mass, b.xcm, b.vcm, b.fcm, b.angmom, b.torque, b.omega,
                                   b.inertia, b.quat, b.ex, b.ey, b.ez, self.dtv, self.dtf,
                                   self.dtq)
-        self._clear_virial()
-        atoms = self.system.atoms
-        kernels.set_xv(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
-                       self.system.box.prd, self.sphere, self.atom2body, self.displace, b.xcm,
-                       b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial,
-                       self._vatom())
+        self.v_init()
+        self.set_xv()
 
     def post_force(self) -> None:
         if self.langflag:
@@ -591,13 +587,24 @@ class FixRigidSmall(Fix):
         kernels.add_body_forces(b.mass, b.fcm, b.torque, langextra, gvec, langevin,
                                 gravity is not None)
 
-    def set_v(self) -> None:
+    def set_xv(self) -> None:
+        """Atoms placed and moved with their bodies (after the bodies' initial_integrate and
+        v_init), the constraint virial tallied."""
         atoms = self.system.atoms
         b = self.bodies
-        kernels.set_v(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
-                      self.system.box.prd, self.sphere, self.atom2body, self.displace, b.vcm,
-                      b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial,
-                      self._vatom())
+        kernels.set_xv_tally(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass,
+                             self.xcmimage, self.system.box.prd, self.sphere, self.atom2body,
+                             self.displace, b.xcm, b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf,
+                             self.evflag, self.virial, self._vatom())
+
+    def set_v(self) -> None:
+        """Atom velocities from their bodies', the constraint virial tallied."""
+        atoms = self.system.atoms
+        b = self.bodies
+        kernels.set_v_tally(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
+                            self.system.box.prd, self.sphere, self.atom2body, self.displace,
+                            b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag,
+                            self.virial, self._vatom())
 
     def apply_langevin_thermostat(self) -> None:
         """Random and drag forces on each body's centre of mass and torques about its principal
