@@ -37,8 +37,9 @@ def neighbor(lmp, args: list[str]) -> None:
 @command("neigh_modify")
 def neigh_modify(lmp, args: list[str]) -> None:
     """every N, delay N, check yes/no, once yes/no, page N, one N, binsize X,
-    exclude type I J | group G1 G2 | none, collection/type N types1 ... typesN,
-    collection/interval N cut1 ... cutN (src/neighbor.cpp Neighbor::modify_params)."""
+    exclude type I J | group G1 G2 | molecule/intra G | molecule/inter G | none,
+    collection/type N types1 ... typesN, collection/interval N cut1 ... cutN
+    (src/neighbor.cpp Neighbor::modify_params)."""
     system = lmp.system
     s = system.neighbor
 
@@ -158,9 +159,10 @@ def _exclude(lmp, words: Words) -> None:
         if system.atoms.molecule is None:
             raise LammpsError("Neigh_modify exclude molecule requires atom attribute molecule")
         name = words.word()
-        if system.groups.find(name) < 0:
+        index = system.groups.find(name)
+        if index < 0:
             raise LammpsError(f"Invalid exclude keyword:group {name} not found")
-        s.exclude_molecules.append((system.groups.bit(name), kind == "molecule/intra"))
+        s.exclude_molecules.append((index, kind == "molecule/intra"))
     elif kind == "none":
         s.exclude_types.clear()
         s.exclude_groups.clear()
