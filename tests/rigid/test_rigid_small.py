@@ -262,9 +262,15 @@ def test_second_run_reinit_and_infile(tmp_path, rigid, files):
     velocity, angular momentum and image flags of two of the three bodies)."""
     deck = clump_deck(fixes(rigid=rigid), 200, every=50)
     deck = deck.replace("run 200\n", "run 200\nrun 200\n")
+    deck = deck.replace("run 200\nrun 200\n", "run 200\nrun 200\nwrite_restart end.restart\n")
     lammps, ours = run_both(deck, tmp_path, files)
     error, step, column = compare_dumps(lammps, ours)
     assert error == 0.0, (error, step, column)
+    # with an infile LAMMPS writes the bodies beside the restart file, in the infile format
+    rigid = lammps.workdir / "end.restart.rigid"
+    assert rigid.exists() == bool(files)
+    if files:
+        assert (ours.workdir / "end.restart.rigid").read_text() == rigid.read_text()
     for text in ("Reading rigid body data", "WARNING: Gravity may not"):
         wanted = [line.split(" (src")[0] for line in lammps.stdout.splitlines()
                   if line.startswith(text)]

@@ -37,7 +37,7 @@ from ...engine import rigid_small as kernels
 from ...engine.random_mars import RanMars
 from ...engine.rigid_math import TOLERANCE
 from ...errors import LammpsError
-from ...formatting import fmt, fmt_general
+from ...formatting import c_format, fmt, fmt_general
 from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, PRE_NEIGHBOR
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
@@ -802,6 +802,49 @@ class FixRigidSmall(Fix):
             b.omega[ib] = 0.0
             b.conjqm[ib] = 0.0
             b.image[ib] = 0
+
+    # -- restart -------------------------------------------------------------------------------
+    @property
+    def restart_file(self) -> bool:
+        """LAMMPS writes a body file beside each restart file when the bodies came from an
+        infile or a template (Fix::restart_file)."""
+        return bool(self.infile or self.onemols)
+
+    def write_restart_file(self, path: str) -> None:
+        """FixRigidSmall::write_restart_file: ``path.rigid`` in the infile format, the space-
+        frame inertia tensor rebuilt from the principal moments and axes."""
+        if not self.setupflag:
+            return
+        b = self.bodies
+        atoms = self.system.atoms
+        molecule = atoms.molecule
+        mol_of_body = np.zeros(b.n, np.int64)
+        owners = np.flatnonzero(self.bodyown)
+        mol_of_body[self.bodyown[owners] - 1] = molecule[owners]
+        row = c_format("%d %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e "
+                       "%-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %d "
+                       "%d %d\n")
+        lines = [f"# fix rigid mass, COM, inertia tensor info for {self.nbody} bodies on "
+                 f"timestep {self.system.ntimestep}\n\n", f"{self.nbody}\n"]
+        for k in range(b.n):
+            p = np.column_stack([b.ex[k], b.ey[k], b.ez[k]])
+            pdiag = p * b.inertia[k]
+            ispace = np.empty((3, 3))
+            for i in range(3):
+                for j in range(3):
+                    ispace[i, j] = (pdiag[i, 0] * p[j, 0] + pdiag[i, 1] * p[j, 1]
+                                    + pdiag[i, 2] * p[j, 2])
+            lines.append(row(int(mol_of_body[k]), b.mass[k], *b.xcm[k], ispace[0, 0],
+                             ispace[1, 1], ispace[2, 2], ispace[0, 1], ispace[0, 2],
+                             ispace[1, 2], *b.vcm[k], *b.angmom[k], *(int(v) for v in
+                                                                       b.image[k])))
+        target = f"{path}.rigid"
+        try:
+            with open(target, "w") as handle:
+                handle.write("".join(lines))
+        except OSError as err:
+            raise LammpsError(f"Cannot open fix rigid restart file {target}: "
+                              f"{err.strerror}") from None
 
     # -- infile ---------------------------------------------------------------------------------
     def read_infile(self, inbody: np.ndarray) -> np.ndarray:
