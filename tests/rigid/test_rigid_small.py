@@ -279,8 +279,9 @@ def test_second_run_reinit_and_infile(tmp_path, rigid, files):
 
 
 def test_template_extent_and_gravity_warning(tmp_path):
-    """With ``mol``, the template's extent counts in the printed maximum, and fix gravity
-    without the gravity keyword is warned about (in.rigid.gravity's template, no pour)."""
+    """With ``mol``, the template's extent counts in the printed maximum, fix gravity
+    without the gravity keyword is warned about (in.rigid.gravity's template, no pour), and
+    the temperature of no bodies is C++'s 0 * inf."""
     template = Path(__file__).parents[1] / "molecule" / "templates" / "molecule.data"
     deck = HEAD + f"""comm_modify cutoff 3
 pair_style gran/hooke/history 4e5 NULL 1e2 NULL 0.5 0
@@ -288,10 +289,12 @@ pair_coeff * *
 molecule mymol {template.name}
 fix g all gravity 9.8 vector 0 0 -1
 fix r all rigid/small molecule mol mymol
-thermo_style custom step atoms
-run 0
+thermo_style custom step atoms f_r
+run 2
 """
     lammps, ours = run_both(deck, tmp_path, {template.name: template.read_text()})
+    rows = thermo_tables(lammps.stdout)    # no bodies yet: the fix's temperature is -nan
+    assert rows[0]["f_r"] == "-nan" and thermo_tables(ours.screen) == rows
 
     def wanted(text, cut):
         return [line.split(cut)[0] for line in text.splitlines()

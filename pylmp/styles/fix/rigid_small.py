@@ -758,8 +758,11 @@ class FixRigidSmall(Fix):
         b = self.bodies
         t = kernels.body_temperature_sum(b.mass, b.vcm, b.angmom, b.inertia, b.quat)
         units = self.system.units
-        tfactor = units.mvv2e / ((6.0 * self.nbody - self.nlinear) * units.boltz)
-        return t * tfactor
+        with np.errstate(divide="ignore", invalid="ignore"):
+            # no bodies yet (a pour to come): C++'s 0 * inf, a NaN
+            tfactor = np.float64(units.mvv2e) / np.float64((6.0 * self.nbody - self.nlinear)
+                                                           * units.boltz)
+            return float(np.float64(t) * tfactor)
 
     # -- bodies inserted by fix pour / deposit ----------------------------------------------------
     def set_molecule(self, nlocalprev: int, tagprev: int, imol: int, xgeom, vcm,
