@@ -29,10 +29,15 @@ pytestmark = pytest.mark.lammps
 WALL = "fix w all wall/gran hooke/history 2e5 NULL 50 NULL 0.5 1 zplane 0.0 NULL"
 
 
-def fixes(gravity: str = "", rigid: str = "", neigh: str = "") -> str:
+def fixes(gravity: str = "", rigid: str = "", neigh: str = "",
+          bodystyle: str = "molecule") -> str:
     return f"""{neigh}
+fix pb all property/atom i_body
+set atom 1*3 i_body 30
+set atom 4*7 i_body 10
+set atom 8*10 i_body 20
 fix g all gravity 9.81 vector 0 0 -1 {gravity}
-fix r clumps rigid/small molecule {rigid}
+fix r clumps rigid/small {bodystyle} {rigid}
 fix n free nve/sphere
 {WALL}
 thermo 200
@@ -43,14 +48,17 @@ thermo_style custom step atoms
 INTRA = "neigh_modify exclude molecule/intra clumps"
 
 
-@pytest.mark.parametrize("gravity, rigid, neigh", [
-    ("", "", ""),                                              # gravity on every atom
-    ("disable", "gravity g", ""),                              # gravity on the COM only
-    ("disable", "gravity g", INTRA),                           # no contacts within a body
-    ("disable", "gravity g langevin 1e20 3e20 0.05 4321", ""),  # thermostat, ramped
-], ids=["atom-gravity", "gravity-keyword", "exclude-intra", "langevin"])
-def test_clumps_fall_collide_and_cross_bit_identical(tmp_path, gravity, rigid, neigh):
-    lammps, ours = run_both(clump_deck(fixes(gravity, rigid, neigh), 800), tmp_path)
+@pytest.mark.parametrize("gravity, rigid, neigh, bodystyle", [
+    ("", "", "", "molecule"),                                  # gravity on every atom
+    ("disable", "gravity g", "", "molecule"),                  # gravity on the COM only
+    ("disable", "gravity g", INTRA, "molecule"),               # no contacts within a body
+    ("disable", "gravity g", "", "custom i_body"),             # bodies from a property
+    ("disable", "gravity g langevin 1e20 3e20 0.05 4321", "", "molecule"),  # thermostat
+], ids=["atom-gravity", "gravity-keyword", "exclude-intra", "custom-i", "langevin"])
+def test_clumps_fall_collide_and_cross_bit_identical(tmp_path, gravity, rigid, neigh,
+                                                     bodystyle):
+    deck = clump_deck(fixes(gravity, rigid, neigh, bodystyle), 800)
+    lammps, ours = run_both(deck, tmp_path)
     error, step, column = compare_dumps(lammps, ours)
     assert error == 0.0, (error, step, column)
     if "langevin" in rigid:

@@ -26,6 +26,7 @@ comm_modify vel yes
 fix g all gravity 9.8 vector 0 0 -1
 variable ev equal 1.0
 variable av atom mol
+variable pairs atom floor((id+1)/2)
 thermo_style custom step
 """
 
@@ -64,6 +65,7 @@ BAD = [
     "fix r all rigid/small molecule force * off off off",
     "fix r all rigid/small molecule infile nofile.txt",
     "set atom 4 mol 3\nfix r all rigid/small molecule",
+    "group few id 1 2\nfix r few rigid/small custom v_pairs",
     "neigh_modify exclude molecule/intra",
     "neigh_modify exclude molecule/intra nope",
 ]

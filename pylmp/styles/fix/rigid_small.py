@@ -226,6 +226,10 @@ class FixRigidSmall(Fix):
         ids = np.zeros(atoms.n, np.int64)
         if ingroup.any():
             ids[ingroup] = values[ingroup] - values[ingroup].min() + 1
+        if source.startswith("v_") and not ingroup.all():
+            # LAMMPS 22 Jul 2025 zeroes the first atom's ID, not the outsider's, for an atom
+            # outside the group (bodyID[0] = 0)
+            ids[0] = 0
         return ids
 
     def _options(self, words: list[str]) -> None:
