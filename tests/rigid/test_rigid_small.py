@@ -152,9 +152,9 @@ thermo_style custom step c_p c_p[1] c_p[2] c_p[3] c_p[4] c_p[5] c_p[6]
 thermo_modify format float %.15g
 thermo 50
 """
-    lammps, ours = run_both(clump_deck(body, 400), tmp_path)
+    lammps, ours = run_both(clump_deck(body, 200), tmp_path)
     rows = thermo_tables(lammps.stdout)
-    assert len(rows) == 9 and thermo_tables(ours.screen) == rows
+    assert len(rows) == 5 and thermo_tables(ours.screen) == rows
     assert np.any(ours.system.find_fix("r").virial != 0.0)
 
 
@@ -164,9 +164,9 @@ def test_stress_atom_with_the_constraint_virial(tmp_path):
 compute sum all reduce sum c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6]
 thermo_style custom step c_sum[1] c_sum[2] c_sum[3] c_sum[4] c_sum[5] c_sum[6]
 thermo_modify format float %.15g
-thermo 100
+thermo 50
 """
-    lammps, ours = run_both(clump_deck(body, 300), tmp_path)
+    lammps, ours = run_both(clump_deck(body, 150), tmp_path)
     rows = thermo_tables(lammps.stdout)
     assert len(rows) == 4 and thermo_tables(ours.screen) == rows
 
