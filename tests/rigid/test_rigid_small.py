@@ -129,6 +129,18 @@ thermo_modify temp ts format float %.15g
     assert fix.dof(1) == (3 * 6 - 6) + (4 * 6 - 6) + (2 * 6 - 6)
 
 
+def test_region_wall_uses_body_masses(tmp_path):
+    """fix wall/gran/region (a cylinder with a floor) instead of the plane wall."""
+    region = ("region c cylinder z 5 5 7 0 20 side in units box\n"
+              "fix w all wall/gran/region hooke/history 2e5 NULL 50 NULL 0.5 1 region c")
+    lammps, ours = run_both(clump_deck(fixes().replace(WALL, region), 400), tmp_path)
+    error, step, column = compare_dumps(lammps, ours)
+    assert error == 0.0, (error, step, column)
+    last = dump_frames(lammps.workdir / "dump.atoms")[400]
+    radius = np.array([atom[3] for atom in CLUMPS]) / 2
+    assert np.min(last[:9, 3] - radius[:9]) < 0.0     # a clump presses on the floor
+
+
 def test_bodyforces_early(tmp_path):
     """fix_modify bodyforces early: the bodies' forces summed at the rigid fix's post_force,
     before fix wall/gran adds its own (LAMMPS warns of that)."""
