@@ -89,3 +89,11 @@ def test_no_molecule_attribute(tmp_path):
                      "Neigh_modify exclude molecule requires atom attribute molecule"]
     for k, (one, want) in enumerate(zip(decks, wants)):
         assert pylmp_error(one, tmp_path / f"pylmp{k}") == want
+
+
+def test_accurate_run_style_refused(tmp_path):
+    """pylmp's own run_style pylmp/accurate re-integrates contacts grain by grain, which a
+    rigid body's constraint does not allow."""
+    deck = HEAD + "fix r all rigid/small molecule\nrun_style pylmp/accurate\nrun 0\n"
+    assert pylmp_error(deck, tmp_path) == ("Fix rigid/small with run_style pylmp/accurate is "
+                                           "not modelled by pylmp (run_style verlet is)")

@@ -425,6 +425,11 @@ class FixRigidSmall(Fix):
                 raise LammpsError(f"Fix {name} gravity fix ID {self.id_gravity} is not a "
                                   "gravity fix style")
             self.gravity_fix = gravity
+        run_style = system.run_style.style_name
+        if run_style != "verlet":
+            # its contact re-integration moves grains one by one, past the bodies' constraint
+            raise LammpsError(f"Fix {name} with run_style {run_style} is not modelled by "
+                              "pylmp (run_style verlet is)")
         self.dtv = system.dt
         self.dtf = 0.5 * system.dt * FTM2V
         self.dtq = 0.5 * system.dt
