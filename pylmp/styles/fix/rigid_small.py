@@ -425,6 +425,10 @@ class FixRigidSmall(Fix):
                 raise LammpsError(f"Fix {name} gravity fix ID {self.id_gravity} is not a "
                                   "gravity fix style")
             self.gravity_fix = gravity
+        if getattr(system.box, "triclinic", False):
+            # the bodies unwrap and place their atoms with the orthogonal box's periods
+            raise LammpsError(f"Fix {name} in a triclinic box exists in LAMMPS but is not "
+                              "modelled by pylmp")
         run_style = system.run_style.style_name
         if run_style != "verlet":
             # its contact re-integration moves grains one by one, past the bodies' constraint
