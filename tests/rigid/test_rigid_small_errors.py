@@ -66,6 +66,7 @@ BAD = [
     "fix r all rigid/small molecule infile nofile.txt",
     "set atom 4 mol 3\nfix r all rigid/small molecule",
     "group few id 1 2\nfix r few rigid/small custom v_pairs",
+    "fix r all rigid/small molecule\nthermo_style one",   # 4 spheres, 2 bodies: 3 dof - 6
     "neigh_modify exclude molecule/intra",
     "neigh_modify exclude molecule/intra nope",
 ]
