@@ -20,7 +20,10 @@ extended particles: their own inertia and spin count and they take the body's om
 
 The body masses reach the granular pair styles and walls through ``body_mass_per_atom``
 (LAMMPS's extract("body") and extract("masstotal")); ``dof`` is what temperature computes
-remove; the constraint forces' virial goes to compute pressure (fix_modify virial).
+remove; the constraint forces' virial goes to compute pressure and, per atom, to compute
+stress/atom (fix_modify virial); with ``infile`` or ``mol`` write_restart also writes the
+bodies to ``file.rigid`` in the infile format. ``fix_modify bodyforces early|late`` as in
+LAMMPS. Not modelled (refused): triclinic boxes, run_style pylmp/accurate.
 """
 
 from __future__ import annotations
