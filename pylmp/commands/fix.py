@@ -79,8 +79,10 @@ def modify_params(fix, words: list[str]) -> None:
         thermo_virial = words.logical("fix_modify virial")
         if thermo_virial and not getattr(fix, "virial_global_flag", False):
             raise _unsupported(fix, "virial")
-        if thermo_virial:
-            # no fix adds to the pressure in pylmp
+        if getattr(fix, "virial_modelled", False):
+            fix.thermo_virial = thermo_virial
+        elif thermo_virial:
+            # no other fix adds to the pressure in pylmp
             raise LammpsError("fix_modify virial yes exists in LAMMPS but is not modelled by pylmp")
 
     def read_respa(words: Words) -> None:

@@ -1,0 +1,707 @@
+"""fix rigid: constrain clumps of atoms to move as rigid bodies (src/RIGID/fix_rigid.cpp).
+
+``fix ID group rigid bodystyle args keyword values ...``: bodystyle ``single`` (the whole group
+is one body), ``molecule`` (one body per molecule ID), ``custom`` (one per value of an integer
+property ``i_name`` or an atom-style variable ``v_name``), ``group N g1 ... gN``. Keywords:
+``force M xflag yflag zflag`` and ``torque M ...`` (per body range M, on/off), ``langevin Tstart
+Tstop Tperiod seed``, ``infile file``, ``reinit yes/no``, ``gravity fixID``; ``couple`` and
+``dilate`` are read as LAMMPS reads them (they only act in the barostatted styles); ``temp``,
+``iso``, ``aniso``, ``x``, ``y``, ``z``, ``tparam``, ``pchain`` belong to the thermostat and
+barostat styles (rigid/nvt, rigid/npt, rigid/nph), which pylmp does not model.
+
+Each body is integrated by velocity-Verlet on its center of mass and Richardson iteration of
+its quaternion (this class); fix rigid/nve (pylmp/styles/fix/rigid_nve.py) swaps in the
+symplectic NO_SQUISH step. Bodies are set up at the first run (every run with ``reinit yes``):
+mass, center, principal moments and axes, each atom's displacement in the body frame, then the
+center's velocity and the angular momentum from the atoms. After each step the atoms' x, v and
+(spheres) omega follow their body. Outputs: the scalar is the bodies' temperature, the array
+f_ID[i][j] has 15 columns per body (xcm, vcm, fcm, torque, image flags); the constraint virial
+enters the pressure (fix_modify virial, on by default); the degrees of freedom the bodies
+remove are subtracted from temperature computes. ``extract("body")`` and
+``extract("masstotal")`` give each atom's body (-1: none) and the bodies' masses, which the
+granular pair styles and walls use for the effective mass of contacts (as LAMMPS's do).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ... import domain
+from ...arguments import Words, missing
+from ...engine import rigid_atoms, rigid_bodies
+from ...engine.random_mars import RanMars
+from ...engine.rigid_math import EPSILON, TOLERANCE, exyz_to_q, jacobi3
+from ...errors import LammpsError
+from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, PRE_NEIGHBOR
+from ...numeric import inumeric, logical, numeric
+from ...registry import style
+from ..base import Fix
+from .nve import FTM2V
+
+ATTRIBUTE_PERBODY = 20   # words per body line of an infile
+LANGEVIN_STYLES = ("rigid", "rigid/nve")
+
+
+@style("fix", "rigid")
+class FixRigid(Fix):
+    hooks = (INITIAL_INTEGRATE, PRE_NEIGHBOR, POST_FORCE, FINAL_INTEGRATE)
+    time_integrate = True
+    rigid_flag = True
+    scalar_flag = True
+    extscalar = False
+    array_flag = True
+    size_array_cols = 15
+    extarray = False
+    virial_global_flag = True
+    virial_modelled = True
+    stores_per_atom = True
+
+    def __init__(self, lmp, fix_id, group, args):
+        super().__init__(lmp, fix_id, group, args)
+        self.thermo_virial = True
+        system = self.system
+        atoms = system.atoms
+        self.dimension = system.dimension
+        self._body_column = atoms.extra_name(f"{fix_id}:body")
+        self._image_column = atoms.extra_name(f"{fix_id}:xcmimage")
+        self._displace_column = atoms.extra_name(f"{fix_id}:displace")
+        atoms.add_extra(self._body_column, np.int32)
+        atoms.add_extra(self._image_column, np.int32, 3)
+        atoms.add_extra(self._displace_column, np.float64, 3)
+
+        words = Words(args, f"fix {self.style_name}")
+        if not words:
+            raise missing(f"fix {self.style_name}")
+        self.body2mol = None
+        self.mol2body = None
+        self.maxmol = 0
+        body = self._read_bodystyle(words)
+        self.nbody = nbody = int(body.max()) + 1 if body.size and body.max() >= 0 else 0
+        if self.rstyle == "group":
+            self.nbody = nbody = self._ngroups
+        if nbody == 0:
+            raise LammpsError("No rigid bodies defined")
+        self.body1[:] = body + 1
+
+        self.masstotal = np.zeros(nbody)
+        self.xcm = np.zeros((nbody, 3))
+        self.vcm = np.zeros((nbody, 3))
+        self.fcm = np.zeros((nbody, 3))
+        self.inertia = np.zeros((nbody, 3))
+        self.ex = np.zeros((nbody, 3))
+        self.ey = np.zeros((nbody, 3))
+        self.ez = np.zeros((nbody, 3))
+        self.angmom = np.zeros((nbody, 3))
+        self.omega = np.zeros((nbody, 3))
+        self.torque = np.zeros((nbody, 3))
+        self.quat = np.zeros((nbody, 4))
+        self.imagebody = np.zeros((nbody, 3), dtype=np.int32)
+        self.langextra = np.zeros((nbody, 6))
+        self.fflag = np.ones((nbody, 3))
+        self.tflag = np.ones((nbody, 3))
+        if self.dimension == 2:
+            self.fflag[:, 2] = 0.0
+            self.tflag[:, 0] = self.tflag[:, 1] = 0.0
+        self.size_array_rows = nbody
+        self.virial = np.zeros(6)
+        self.nlinear = 0
+        self.extended = False
+        self.sphere = np.zeros(0, dtype=np.bool_)
+
+        self.langflag = False
+        self.reinitflag = True
+        self.inpfile: str | None = None
+        self.id_gravity: str | None = None
+        self.gravity_fix = None
+        self.random = None
+        self.earlyflag = False
+        self.setupflag = False
+        self.t_target = 0.0
+        self.tfactor = 0.0
+        self._read_keywords(words)
+
+        self.nrigid = np.bincount(body[body >= 0], minlength=nbody)
+        if np.any(self.nrigid <= 1):
+            raise LammpsError("One or zero atoms in rigid body")
+        lmp.out.message(f"  {nbody} rigid bodies with {int(self.nrigid.sum())} atoms")
+
+    # -- per-atom columns (fresh views: the atoms may have grown or moved) ---------------------
+    @property
+    def body1(self) -> np.ndarray:
+        return self.system.atoms.extra[self._body_column][: self.system.atoms.n]
+
+    @property
+    def xcmimage(self) -> np.ndarray:
+        return self.system.atoms.extra[self._image_column][: self.system.atoms.n]
+
+    @property
+    def displace(self) -> np.ndarray:
+        return self.system.atoms.extra[self._displace_column][: self.system.atoms.n]
+
+    def extract(self, name: str):
+        """FixRigid::extract: each atom's body index (-1: none) and the bodies' masses, once
+        the bodies are set up (None before, as LAMMPS's null pointer)."""
+        if name == "body":
+            return self.body1.astype(np.int64) - 1 if self.setupflag else None
+        if name == "masstotal":
+            return self.masstotal if self.setupflag else None
+        if name == "t_target":
+            return self.t_target
+        return None
+
+    def unfix(self) -> None:
+        extra = self.system.atoms.extra
+        for name in (self._body_column, self._image_column, self._displace_column):
+            extra.pop(name, None)
+
+    # -- arguments ------------------------------------------------------------------------------
+    def _read_bodystyle(self, words: Words) -> np.ndarray:
+        """Each atom's body index (-1: in no body) by the bodystyle."""
+        system = self.system
+        atoms = system.atoms
+        ingroup = (atoms.mask & self.groupbit) != 0
+        bodystyle = words.word()
+        self.rstyle = bodystyle
+        if bodystyle == "single":
+            return np.where(ingroup, 0, -1)
+        if bodystyle in ("molecule", "custom"):
+            molecule = self._molecule_values(words, ingroup, bodystyle == "custom")
+            self.rstyle = "molecule"
+            return self._bodies_of_molecules(molecule, ingroup)
+        if bodystyle == "group":
+            words.need(1, f"fix {self.style_name} group")
+            ngroups = inumeric(words.word())
+            if ngroups <= 0:
+                raise LammpsError(f"Illegal fix {self.style_name} number of groups {ngroups}")
+            words.need(ngroups, f"fix {self.style_name} group")
+            names = words.take(ngroups)
+            bits = []
+            for name in names:
+                index = system.groups.find(name)
+                if index < 0:
+                    raise LammpsError(f"Could not find fix {self.style_name} group ID {name}")
+                bits.append(1 << index)
+            body = np.full(atoms.n, -1, dtype=np.int64)
+            multiple = False
+            for ibody, bit in enumerate(bits):
+                member = ingroup & ((atoms.mask & bit) != 0)
+                multiple |= bool(np.any(member & (body >= 0)))
+                body[member] = ibody
+            if multiple:
+                raise LammpsError("One or more atoms belong to multiple rigid bodies")
+            self._ngroups = ngroups
+            return body
+        raise LammpsError(f"Unknown fix {self.style_name} mode {bodystyle}")
+
+    def _molecule_values(self, words: Words, ingroup: np.ndarray, custom: bool) -> np.ndarray:
+        """The molecule ID of each atom (bodystyle molecule), or the custom property or
+        atom-style variable shifted to start at 1 in the group (bodystyle custom)."""
+        atoms = self.system.atoms
+        if not custom:
+            molecule = getattr(atoms, "molecule", None)
+            if molecule is None:
+                raise LammpsError(
+                    f"Fix {self.style_name} molecule requires atom attribute molecule")
+            return np.asarray(molecule, dtype=np.int64)
+        words.need(1, f"fix {self.style_name} custom")
+        name = words.word()
+        if name.startswith("i_"):
+            raise LammpsError(f"Fix {self.style_name} custom requires previously defined "
+                              "property/atom")
+        if name.startswith("v_"):
+            variables = self.lmp.variables
+            if not variables.exists(name[2:]):
+                raise LammpsError(f"Variable {name[2:]} for fix {self.style_name} custom does "
+                                  "not exist")
+            if not variables.is_atom_style(name[2:]):
+                raise LammpsError(f"Fix {self.style_name} custom variable {name[2:]} is not "
+                                  "atom-style variable")
+            values = np.asarray(variables.compute_atom(name[2:], 0), dtype=np.float64)
+            as_int = np.trunc(values).astype(np.int64)
+            minval = int(as_int[ingroup].min()) if np.any(ingroup) else 2**31 - 1
+            return np.where(ingroup, as_int - minval + 1, 0)
+        raise LammpsError(f"Unsupported fix {self.style_name} custom property: {name}")
+
+    def _bodies_of_molecules(self, molecule: np.ndarray, ingroup: np.ndarray) -> np.ndarray:
+        """One body per molecule ID present in the group, numbered by increasing ID."""
+        maxmol = int(molecule[ingroup].max()) if np.any(ingroup) else -1
+        if maxmol + 1 > 2**31 - 1:
+            raise LammpsError(f"Too many molecules for fix {self.style_name}")
+        self.maxmol = maxmol
+        counts = np.bincount(molecule[ingroup], minlength=maxmol + 1)
+        mol2body = np.full(maxmol + 1, -1, dtype=np.int64)
+        present = np.flatnonzero(counts)
+        mol2body[present] = np.arange(len(present))
+        self.mol2body = mol2body
+        self.body2mol = present
+        return np.where(ingroup, mol2body[np.where(ingroup, molecule, 0)], -1)
+
+    def _read_keywords(self, words: Words) -> None:
+        name = self.style_name
+        illegal = LammpsError(f"Illegal fix {name} command")
+        while words:
+            key = words.word()
+            if key in ("force", "torque"):
+                if len(words) < 4:
+                    if key == "force":
+                        raise missing(f"fix {name} force")
+                    raise illegal
+                lo, hi = words.bounds(1, self.nbody)
+                flags = []
+                for _ in range(3):
+                    word = words.word()
+                    if word not in ("on", "off"):
+                        raise illegal
+                    flags.append(1.0 if word == "on" else 0.0)
+                if key == "force" and self.dimension == 2 and flags[2] == 1.0:
+                    raise LammpsError("Fix rigid z force cannot be on for 2d simulation")
+                if key == "torque" and self.dimension == 2 and (flags[0] == 1.0
+                                                                 or flags[1] == 1.0):
+                    raise LammpsError("Fix rigid xy torque cannot be on for 2d simulation")
+                target = self.fflag if key == "force" else self.tflag
+                target[lo - 1:hi] = flags
+            elif key == "langevin":
+                if len(words) < 4:
+                    raise illegal
+                if name not in LANGEVIN_STYLES:
+                    raise illegal
+                self.langflag = True
+                self.t_start = numeric(words.word())
+                self.t_stop = numeric(words.word())
+                self.t_period = numeric(words.word())
+                seed = inumeric(words.word())
+                if self.t_period <= 0.0:
+                    raise LammpsError("Fix rigid langevin period must be > 0.0")
+                if seed <= 0:
+                    raise illegal
+                self.random = RanMars(seed)
+            elif key in ("temp", "iso", "aniso", "x", "y", "z"):
+                if len(words) < 3:
+                    raise illegal
+                raise illegal   # only the thermostat and barostat styles take these
+            elif key == "couple":
+                words.need(1, f"fix {name} couple")
+                coupling = words.word()
+                if coupling not in ("xyz", "xy", "yz", "xz", "none"):
+                    raise LammpsError(f"Unknown fix {name} couple option ")
+            elif key == "dilate":
+                words.need(1, f"fix {name} dilate")
+                dilate = words.word()
+                if dilate != "all" and self.system.groups.find(dilate) < 0:
+                    raise LammpsError(f"Fix {name} dilate group ID {dilate} does not exist")
+            elif key in ("tparam", "pchain"):
+                count = 3 if key == "tparam" else 1
+                words.need(count, f"fix {name} {key}")
+                raise LammpsError(f"Illegal fix {name} command option {key}")
+            elif key == "infile":
+                words.need(1, f"fix {name} infile")
+                self.inpfile = words.word()
+                self.reinitflag = False
+            elif key == "reinit":
+                words.need(1, f"fix {name} reinit")
+                self.reinitflag = logical(words.word())
+            elif key == "gravity":
+                words.need(1, f"fix {name} gravity")
+                self.id_gravity = words.word()
+            else:
+                raise illegal
+
+    def modify_param(self, words: list[str]) -> int:
+        if words[0] != "bodyforces":
+            return 0
+        if len(words) < 2 or words[1] not in ("early", "late"):
+            raise LammpsError("Illegal fix_modify command")
+        self.earlyflag = words[1] == "early"
+        return 2
+
+    # -- run setup ------------------------------------------------------------------------------
+    def init(self) -> None:
+        system = self.system
+        out = self.lmp.out
+        fixes = system.fixes
+        if sum(1 for fix in fixes if getattr(fix, "rigid_flag", False)) > 1:
+            out.warning("More than one fix rigid")
+        if self.earlyflag:
+            after = False
+            for fix in fixes:
+                if getattr(fix, "rigid_flag", False):
+                    after = True
+                elif after and POST_FORCE in fix.hooks:
+                    out.warning(f"Fix {fix.style_name} with ID {fix.id} alters forces after "
+                                "fix rigid")
+        if self.inpfile and not self.id_gravity:
+            if any(fix.style_name.startswith("gravity") for fix in fixes):
+                out.warning("Gravity may not be correctly applied to rigid bodies if they "
+                            "consist of overlapped particles")
+        boxflag = False
+        for fix in fixes:
+            if boxflag and fix.style_name.startswith("rigid"):
+                raise LammpsError("Rigid fixes must come before any box changing fix")
+            if fix.box_change:
+                boxflag = True
+        if self.id_gravity:
+            gravity = system.find_fix(self.id_gravity)
+            if gravity is None:
+                raise LammpsError(f"Fix rigid cannot find fix gravity ID {self.id_gravity}")
+            if not gravity.style_name.startswith("gravity"):
+                raise LammpsError(f"Fix rigid gravity fix ID {self.id_gravity} is not a "
+                                  "gravity fix style")
+            self.gravity_fix = gravity
+        dt = system.dt
+        self.dtv = dt
+        self.dtf = 0.5 * dt * FTM2V
+        self.dtq = 0.5 * dt
+        if self.reinitflag or not self.setupflag:
+            self.setup_bodies_static()
+            if not self.inpfile:
+                self.setup_bodies_dynamic()
+            self.setupflag = True
+        ndof = 0.0
+        for b in range(self.nbody):
+            ndof += self.fflag[b, 0] + self.fflag[b, 1] + self.fflag[b, 2]
+            ndof += self.tflag[b, 0] + self.tflag[b, 1] + self.tflag[b, 2]
+        ndof -= self.nlinear
+        units = system.units
+        self.tfactor = units.mvv2e / (ndof * units.boltz) if ndof > 0.0 else 0.0
+
+    def _geometry(self):
+        box = self.system.box
+        return box.prd.astype(np.float64), box.periodic.astype(np.bool_)
+
+    def setup_bodies_static(self) -> None:
+        """Mass, center, principal moments and axes, quaternion, each atom's displacement in
+        the body frame; the bodies' image flags reset (FixRigid::setup_bodies_static)."""
+        atoms = self.system.atoms
+        nbody = self.nbody
+        body1 = self.body1
+        inbody = body1 > 0
+        self.sphere = inbody & (atoms.radius > 0.0)
+        self.extended = bool(np.any(self.sphere))
+        xcmimage = self.xcmimage
+        xcmimage[:] = np.where(inbody[:, None], atoms.image, 0)
+        prd, periodic = self._geometry()
+        sums, bad = rigid_atoms.mass_centers(atoms.x, atoms.rmass, body1, xcmimage, prd,
+                                             periodic, nbody)
+        if bad >= 0:
+            raise LammpsError("Fix rigid atom has non-zero image flag in a non-periodic "
+                              "dimension")
+        self.masstotal[:] = sums[:, 3]
+        for k in range(3):
+            self.xcm[:, k] = sums[:, k] / self.masstotal
+        self.vcm[:] = 0.0
+        self.angmom[:] = 0.0
+        self.imagebody[:] = 0
+        from_file = np.zeros(nbody, dtype=np.bool_)
+        if self.inpfile:
+            self.setup_bodies_dynamic()
+            records = self._read_infile(from_file)
+            for b, record in records.items():
+                self.masstotal[b] = record[0]
+                self.xcm[b] = record[1:4]
+                self.vcm[b] = record[10:13]
+                self.angmom[b] = record[13:16]
+                self.imagebody[b] = [int(w) for w in record[16:19]]
+        self.pre_neighbor()
+        tensors = rigid_atoms.inertia_tensors(atoms.x, atoms.rmass, atoms.radius, body1,
+                                              self.sphere, xcmimage, self.xcm, prd,
+                                              self.extended, nbody)
+        if self.inpfile:
+            for b, record in records.items():
+                # file order ixx iyy izz ixy ixz iyz; the tensor's xx yy zz yz xz xy
+                tensors[b, 0:3] = record[4:7]
+                tensors[b, 5] = record[7]
+                tensors[b, 4] = record[8]
+                tensors[b, 3] = record[9]
+        for b in range(nbody):
+            self._principal_axes(b, tensors[b])
+        rigid_atoms.displacements(atoms.x, body1, xcmimage, self.xcm, self.ex, self.ey,
+                                  self.ez, prd, self.displace)
+        check = rigid_atoms.principal_check_sums(atoms.rmass, atoms.radius, body1,
+                                                 self.sphere, self.displace, self.extended,
+                                                 nbody)
+        for b in range(nbody):
+            if not from_file[b]:
+                self._check_principal(b, check[b])
+
+    def _principal_axes(self, b: int, tensor6: np.ndarray) -> None:
+        tensor = np.empty((3, 3))
+        tensor[0, 0] = tensor6[0]
+        tensor[1, 1] = tensor6[1]
+        tensor[2, 2] = tensor6[2]
+        tensor[1, 2] = tensor[2, 1] = tensor6[3]
+        tensor[0, 2] = tensor[2, 0] = tensor6[4]
+        tensor[0, 1] = tensor[1, 0] = tensor6[5]
+        inertia = self.inertia[b]
+        evectors = np.empty((3, 3))
+        if jacobi3(tensor, inertia, evectors):
+            raise LammpsError("Insufficient Jacobi rotations for rigid body")
+        ex, ey, ez = self.ex[b], self.ey[b], self.ez[b]
+        ex[:] = evectors[:, 0]
+        ey[:] = evectors[:, 1]
+        ez[:] = evectors[:, 2]
+        # 2d: the axis along z goes last, so the quaternion stays a rotation about z
+        if self.dimension == 2 and (abs(ez[0]) > EPSILON or abs(ez[1]) > EPSILON):
+            inertia[1], inertia[2] = inertia[2], inertia[1]
+            swap = ey.copy()
+            ey[:] = ez
+            ez[:] = swap
+        biggest = max(max(inertia[0], inertia[1]), inertia[2])
+        for k in range(3):
+            if inertia[k] < EPSILON * biggest:
+                inertia[k] = 0.0
+        cross = (ex[1] * ey[2] - ex[2] * ey[1], ex[2] * ey[0] - ex[0] * ey[2],
+                 ex[0] * ey[1] - ex[1] * ey[0])
+        if cross[0] * ez[0] + cross[1] * ez[1] + cross[2] * ez[2] < 0.0:
+            ez[:] = -ez
+        exyz_to_q(ex, ey, ez, self.quat[b])
+
+    def _check_principal(self, b: int, recomputed: np.ndarray) -> None:
+        inertia = self.inertia[b]
+        for k in range(3):
+            if inertia[k] == 0.0:
+                bad = abs(recomputed[k]) > TOLERANCE
+            else:
+                bad = abs((recomputed[k] - inertia[k]) / inertia[k]) > TOLERANCE
+            if bad:
+                raise LammpsError("Fix rigid: Bad principal moments")
+        norm = (inertia[0] + inertia[1] + inertia[2]) / 3.0
+        if (abs(recomputed[3] / norm) > TOLERANCE or abs(recomputed[4] / norm) > TOLERANCE
+                or abs(recomputed[5] / norm) > TOLERANCE):
+            raise LammpsError("Fix rigid: Bad principal moments")
+
+    def setup_bodies_dynamic(self) -> None:
+        """vcm and angmom of each body from its atoms (FixRigid::setup_bodies_dynamic)."""
+        atoms = self.system.atoms
+        prd, _ = self._geometry()
+        sums = rigid_atoms.momenta(atoms.x, atoms.v, atoms.rmass, atoms.radius, atoms.omega,
+                                   self.body1, self.sphere, self.xcmimage, self.xcm, prd,
+                                   self.extended, self.nbody)
+        for k in range(3):
+            self.vcm[:, k] = sums[:, k] / self.masstotal
+        self.angmom[:] = sums[:, 3:6]
+
+    def _read_infile(self, from_file: np.ndarray) -> dict[int, list[float]]:
+        """The body lines of the infile (FixRigid::readfile): a count line, then per body
+        ID mass xcm ycm zcm ixx iyy izz ixy ixz iyz vxcm vycm vzcm lx ly lz ix iy iz; the
+        values after the ID by body index (the ID is the molecule ID for bodystyle molecule,
+        else the body's number from 1)."""
+        try:
+            with open(self.inpfile) as stream:
+                lines = stream.read().splitlines()
+        except OSError as exc:
+            raise LammpsError(f"Cannot open fix rigid infile {self.inpfile}: "
+                              f"{exc.strerror}") from None
+        pos = 0
+        while True:
+            if pos >= len(lines):
+                raise LammpsError("Unexpected end of fix rigid infile")
+            text = lines[pos].strip()
+            pos += 1
+            if text and not text.startswith("#"):
+                break
+        nlines = inumeric(text)
+        self.lmp.out.message(f"Reading rigid body data for {nlines} bodies from file "
+                             f"{self.inpfile}")
+        if nlines < 0:
+            raise LammpsError("Fix rigid infile has incorrect format")
+        records: dict[int, list[float]] = {}
+        body_lines = lines[pos:pos + nlines]
+        if len(body_lines) < nlines:
+            raise LammpsError("Unexpected end of fix rigid infile")
+        if nlines and len(body_lines[0].split("#")[0].split()) != ATTRIBUTE_PERBODY:
+            raise LammpsError("Incorrect rigid body format in fix rigid file")
+        for line in body_lines:
+            values = line.split("#")[0].split()
+            try:
+                ident = int(values[0])
+            except (ValueError, IndexError):
+                raise LammpsError(f"Invalid fix rigid infile: Not a valid integer number: "
+                                  f"'{values[0] if values else ''}'") from None
+            if self.rstyle == "molecule":
+                if ident <= 0 or ident > self.maxmol:
+                    raise LammpsError(f"Invalid fix rigid infile: invalid rigid molecule ID "
+                                      f"{ident}")
+                index = int(self.mol2body[ident])
+            else:
+                index = ident - 1
+            if index < 0 or index >= self.nbody:
+                raise LammpsError(f"Invalid fix rigid infile: invalid_rigid body ID "
+                                  f"{index + 1}")
+            from_file[index] = True
+            records[index] = [numeric(w) for w in values[1:16]] + values[16:19]
+        return records
+
+    def setup_pre_neighbor(self) -> None:
+        self.pre_neighbor()
+
+    def setup(self) -> None:
+        """Initial fcm and torque (no gravity, no Langevin term), omega from angmom, the
+        atoms' velocities set from their bodies; the virial twice set_v's share
+        (FixRigid::setup)."""
+        sums = self._atom_sums()
+        self.fcm[:] = sums[:, 0:3]
+        self.torque[:] = sums[:, 3:6]
+        if self.dimension == 2:
+            self.enforce2d()
+        self.langextra[:] = 0.0
+        self.virial[:] = 0.0
+        rigid_bodies.omegas(self.angmom, self.ex, self.ey, self.ez, self.inertia, self.omega)
+        self.set_v()
+        self.virial *= 2.0
+
+    def _atom_sums(self) -> np.ndarray:
+        atoms = self.system.atoms
+        prd, _ = self._geometry()
+        return rigid_atoms.forces_torques(atoms.x, atoms.f, atoms.torque, self.body1,
+                                          self.sphere, self.xcmimage, self.xcm, prd,
+                                          self.extended, self.nbody)
+
+    # -- steps ----------------------------------------------------------------------------------
+    def initial_integrate(self) -> None:
+        rigid_bodies.verlet_initial(self.masstotal, self.xcm, self.vcm, self.fcm, self.angmom,
+                                    self.omega, self.torque, self.quat, self.ex, self.ey,
+                                    self.ez, self.inertia, self.fflag, self.tflag, self.dtv,
+                                    self.dtf, self.dtq)
+        self.virial[:] = 0.0
+        self.set_xv()
+
+    def post_force(self) -> None:
+        if self.langflag:
+            self.apply_langevin_thermostat()
+        if self.earlyflag:
+            self.compute_forces_and_torques()
+
+    def final_integrate(self) -> None:
+        if not self.earlyflag:
+            self.compute_forces_and_torques()
+        if self.dimension == 2:
+            self.enforce2d()
+        rigid_bodies.verlet_final(self.masstotal, self.vcm, self.fcm, self.angmom, self.omega,
+                                  self.torque, self.ex, self.ey, self.ez, self.inertia,
+                                  self.fflag, self.tflag, self.dtf)
+        self.set_v()
+
+    def pre_neighbor(self) -> None:
+        """xcm back into the periodic box, the bodies' image flags counting the wraps, the
+        atoms' xcmimage relative to them (FixRigid::pre_neighbor, image_shift)."""
+        domain.remap_coords(self.xcm, self.imagebody, self.system.box)
+        atoms = self.system.atoms
+        rigid_atoms.image_shift(atoms.image, self.imagebody, self.body1, self.xcmimage)
+
+    def compute_forces_and_torques(self) -> None:
+        sums = self._atom_sums()
+        self.fcm[:] = sums[:, 0:3] + self.fflag * self.langextra[:, 0:3]
+        self.torque[:] = sums[:, 3:6] + self.tflag * self.langextra[:, 3:6]
+        if self.gravity_fix is not None:
+            gravity = self.gravity_fix
+            gvec = (gravity.xacc, gravity.yacc, gravity.zacc)
+            for k in range(3):
+                self.fcm[:, k] += gvec[k] * self.masstotal
+
+    def enforce2d(self) -> None:
+        """Zero the out-of-plane body values (FixRigid::enforce2d)."""
+        self.xcm[:, 2] = 0.0
+        self.vcm[:, 2] = 0.0
+        self.fcm[:, 2] = 0.0
+        self.torque[:, 0:2] = 0.0
+        self.angmom[:, 0:2] = 0.0
+        self.omega[:, 0:2] = 0.0
+
+    def apply_langevin_thermostat(self) -> None:
+        """Langevin force and torque on each body's 6 degrees of freedom, kept in langextra
+        and added to fcm and torque when they are next summed; the torque's drag and noise
+        act in the body frame (FixRigid::apply_langevin_thermostat)."""
+        system = self.system
+        run = system.run_state
+        delta = float(system.ntimestep - run.begin)
+        if delta != 0.0:
+            delta /= run.end - run.begin
+        self.t_target = self.t_start + delta * (self.t_stop - self.t_start)
+        tsqrt = math.sqrt(self.t_target)
+        units = system.units
+        dt = system.dt
+        noise = math.sqrt(24.0 * units.boltz / self.t_period / dt / units.mvv2e)
+        uniform = self.random.uniform
+        for b in range(self.nbody):
+            gamma1 = -self.masstotal[b] / self.t_period / FTM2V
+            gamma2 = math.sqrt(self.masstotal[b]) * tsqrt * noise / FTM2V
+            for k in range(3):
+                self.langextra[b, k] = gamma1 * self.vcm[b, k] + gamma2 * (uniform() - 0.5)
+            gamma1 = -1.0 / self.t_period / FTM2V
+            gamma2 = tsqrt * noise / FTM2V
+            ex, ey, ez = self.ex[b], self.ey[b], self.ez[b]
+            w = self.omega[b]
+            wbody = (ex[0] * w[0] + ex[1] * w[1] + ex[2] * w[2],
+                     ey[0] * w[0] + ey[1] * w[1] + ey[2] * w[2],
+                     ez[0] * w[0] + ez[1] * w[1] + ez[2] * w[2])
+            inertia = self.inertia[b]
+            tbody = [inertia[k] * gamma1 * wbody[k]
+                     + math.sqrt(inertia[k]) * gamma2 * (uniform() - 0.5) for k in range(3)]
+            for k in range(3):
+                self.langextra[b, 3 + k] = ex[k] * tbody[0] + ey[k] * tbody[1] + ez[k] * tbody[2]
+
+    def set_xv(self) -> None:
+        atoms = self.system.atoms
+        prd, _ = self._geometry()
+        rigid_atoms.set_xv(atoms.x, atoms.v, atoms.f, atoms.rmass, atoms.omega, self.body1,
+                           self.sphere, self.xcmimage, self.displace, self.xcm, self.vcm,
+                           self.omega, self.ex, self.ey, self.ez, prd, self.dtf,
+                           self.dimension == 2, self.extended, self.virial)
+
+    def set_v(self) -> None:
+        atoms = self.system.atoms
+        prd, _ = self._geometry()
+        rigid_atoms.set_v(atoms.x, atoms.v, atoms.f, atoms.rmass, atoms.omega, self.body1,
+                          self.sphere, self.xcmimage, self.displace, self.vcm, self.omega,
+                          self.ex, self.ey, self.ez, prd, self.dtf, self.dimension == 2,
+                          self.extended, self.virial)
+
+    # -- outputs --------------------------------------------------------------------------------
+    def dof(self, tgroupbit: int) -> int:
+        """Degrees of freedom the bodies wholly in the temperature group remove: a 3d body
+        of N point and M finite-size atoms keeps 6 of its 3N + 6M (5 if linear), a 2d body 3
+        of 2N + 3M (FixRigid::dof)."""
+        if not self.setupflag:
+            self.lmp.out.warning("Cannot count rigid body degrees-of-freedom before bodies "
+                                 "are fully initialized")
+            return 0
+        atoms = self.system.atoms
+        body = self.body1.astype(np.int64) - 1
+        counted = (body >= 0) & ((atoms.mask & tgroupbit) != 0)
+        finite = counted & self.sphere
+        point = counted & ~self.sphere
+        mall = np.bincount(body[finite], minlength=self.nbody)
+        nall = np.bincount(body[point], minlength=self.nbody)
+        total = nall + mall
+        if np.any((total > 0) & (total != self.nrigid)):
+            self.lmp.out.warning("Computing temperature of portions of rigid bodies")
+        n = 0
+        self.nlinear = 0
+        whole = total == self.nrigid
+        for b in np.flatnonzero(whole):
+            if self.dimension == 3:
+                n += 3 * int(nall[b]) + 6 * int(mall[b]) - 6
+                if np.any(self.inertia[b] == 0.0):
+                    n += 1
+                    self.nlinear += 1
+            else:
+                n += 2 * int(nall[b]) + 3 * int(mall[b]) - 3
+        return n
+
+    def compute_scalar(self) -> float:
+        t = rigid_bodies.body_temperature_sum(self.masstotal, self.vcm, self.angmom, self.quat,
+                                              self.inertia, self.fflag, self.tflag)
+        return t * self.tfactor
+
+    def compute_array(self, i: int, j: int) -> float:
+        if j < 3:
+            return float(self.xcm[i, j])
+        if j < 6:
+            return float(self.vcm[i, j - 3])
+        if j < 9:
+            return float(self.fcm[i, j - 6])
+        if j < 12:
+            return float(self.torque[i, j - 9])
+        return float(self.imagebody[i, j - 12])
