@@ -57,11 +57,14 @@ class Deck:
     box: tuple[float, float, float] = (10.0, 10.0, 10.0)
     boundary: str = "p p f"
     thermo: tuple[str, ...] = ("c_ts", "ke", "press", "f_r")
+    body_thermo: bool = True                          # f_r[i][j] of every body in thermo
     before: list[str] = field(default_factory=list)   # lines before the rigid fix
     after: list[str] = field(default_factory=list)    # lines after it, before the run
     run: list[str] | None = None                      # default: run nsteps
 
     def body_columns(self) -> tuple[str, ...]:
+        if not self.body_thermo:
+            return ()
         cols = []
         for b in range(1, len(self.clumps) + 1):
             cols += [f"f_r[{b}][{j}]" for j in range(1, 13)]

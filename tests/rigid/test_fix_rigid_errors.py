@@ -1,0 +1,67 @@
+"""fix rigid and rigid/nve refuse bad arguments with LAMMPS's ERROR texts
+(src/RIGID/fix_rigid.cpp)."""
+
+from __future__ import annotations
+
+import pytest
+from error_decks import lammps_errors, pylmp_error
+from fix_rigid_harness import Deck
+
+pytestmark = pytest.mark.lammps
+
+BAD = [
+    "rigid",
+    "rigid bogus",
+    "rigid group 0",
+    "rigid group 2 c1",
+    "rigid group 1 nosuch",
+    "rigid group 2 c1 c1",
+    "rigid group 2 c1 nobody",
+    "rigid molecule",
+    "rigid custom",
+    "rigid custom v_nosuch",
+    "rigid custom v_onevalue",
+    "rigid custom i_flag",
+    "rigid custom xyz",
+    "rigid single bogus",
+    "rigid single force 1 on on",
+    "rigid single force 1 on on maybe",
+    "rigid single force 2 on on on",
+    "rigid single force 0 on on on",
+    "rigid single torque 1 on on",
+    "rigid single torque 1 off on yes",
+    "rigid single langevin 1 1 0 5",
+    "rigid single langevin 1 1 1 -5",
+    "rigid single langevin 1 1 1",
+    "rigid single temp 1 1 1",
+    "rigid single temp 1 1",
+    "rigid single iso 0 0 1",
+    "rigid single aniso 0 0 1",
+    "rigid single x 0 0 1",
+    "rigid single tparam 1 1 1",
+    "rigid single pchain 1",
+    "rigid single couple foo",
+    "rigid single couple",
+    "rigid single dilate nosuch",
+    "rigid single reinit maybe",
+    "rigid single reinit",
+    "rigid single infile",
+    "rigid single infile nosuch.rigid",
+    "rigid single gravity",
+    "rigid single gravity nosuch",
+    "rigid single gravity w",
+    "rigid/nve single temp 1 1 1",
+    "rigid/nve group 2 c1 c4",
+    "rigid/nve single langevin 1 1 0 5",
+]
+
+
+def test_bad_arguments(tmp_path):
+    decks = [Deck(fix=fix, pair=False, nsteps=0, body_thermo=False, thermo=("c_ts",),
+                  before=["group nobody empty", "group c4 id 4",
+                          "variable onevalue atom 1.0"]).text() for fix in BAD]
+    expected = lammps_errors(decks, tmp_path / "lammps")
+    got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
+    assert None not in expected, [fix for fix, e in zip(BAD, expected) if e is None]
+    mismatched = [(fix, e, g) for fix, e, g in zip(BAD, expected, got) if e != g]
+    assert not mismatched, mismatched
