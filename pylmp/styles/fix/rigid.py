@@ -218,7 +218,7 @@ class FixRigid(Fix):
             if not variables.is_atom_style(name[2:]):
                 raise LammpsError(f"Fix {self.style_name} custom variable {name[2:]} is not "
                                   "atom-style variable")
-            values = np.asarray(variables.compute_atom(name[2:], 0), dtype=np.float64)
+            values = np.asarray(variables.compute_atom(name[2:], 1), dtype=np.float64)
             as_int = np.trunc(values).astype(np.int64)
             minval = int(as_int[ingroup].min()) if np.any(ingroup) else 2**31 - 1
             return np.where(ingroup, as_int - minval + 1, 0)
@@ -537,12 +537,13 @@ class FixRigid(Fix):
         self.pre_neighbor()
 
     def setup(self) -> None:
-        """Initial fcm and torque (no gravity, no Langevin term), omega from angmom, the
+        """Initial fcm and torque (no Langevin term), omega from angmom, the
         atoms' velocities set from their bodies; the virial twice set_v's share
         (FixRigid::setup)."""
         sums = self._atom_sums()
         self.fcm[:] = sums[:, 0:3]
         self.torque[:] = sums[:, 3:6]
+        self._add_gravity()
         if self.dimension == 2:
             self.enforce2d()
         self.langextra[:] = 0.0
@@ -594,6 +595,11 @@ class FixRigid(Fix):
         sums = self._atom_sums()
         self.fcm[:] = sums[:, 0:3] + self.fflag * self.langextra[:, 0:3]
         self.torque[:] = sums[:, 3:6] + self.tflag * self.langextra[:, 3:6]
+        self._add_gravity()
+
+    def _add_gravity(self) -> None:
+        """The gravity keyword: the gravity fix's acceleration times each body's mass on its
+        center (in setup too, as LAMMPS 22 Jul 2025 does)."""
         if self.gravity_fix is not None:
             gravity = self.gravity_fix
             gvec = (gravity.xacc, gravity.yacc, gravity.zacc)
