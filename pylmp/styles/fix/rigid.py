@@ -151,6 +151,12 @@ class FixRigid(Fix):
             return self.t_target
         return None
 
+    def body_mass_per_atom(self) -> np.ndarray:
+        """Each atom's body mass, 0 for atoms in no body: the mass_rigid the granular pair
+        styles and walls take from extract("body") and extract("masstotal")."""
+        body = self.body1.astype(np.int64) - 1
+        return np.where(body >= 0, self.masstotal[np.maximum(body, 0)], 0.0)
+
     def unfix(self) -> None:
         extra = self.system.atoms.extra
         for name in (self._body_column, self._image_column, self._displace_column):
