@@ -58,6 +58,7 @@ class Deck:
     boundary: str = "p p f"
     thermo: tuple[str, ...] = ("c_ts", "ke", "press", "f_r")
     body_thermo: bool = True                          # f_r[i][j] of every body in thermo
+    thermo_temp: str | None = "ts"                    # thermo_modify temp (None: LAMMPS's)
     before: list[str] = field(default_factory=list)   # lines before the rigid fix
     after: list[str] = field(default_factory=list)    # lines after it, before the run
     run: list[str] | None = None                      # default: run nsteps
@@ -104,7 +105,9 @@ class Deck:
         lines += self.after
         lines += ["compute ts all temp/sphere",
                   "thermo_style custom step " + " ".join(self.thermo + self.body_columns()),
-                  "thermo_modify temp ts norm no format float %.17g", f"thermo {self.every}",
+                  ("thermo_modify norm no format float %.17g"
+                   + (f" temp {self.thermo_temp}" if self.thermo_temp else "")),
+                  f"thermo {self.every}",
                   f"dump d all custom {self.every} clumps.dump {DUMP_COLUMNS}",
                   "dump_modify d format float %.17g sort id"]
         lines += self.run if self.run is not None else [f"run {self.nsteps}"]
@@ -182,3 +185,17 @@ def pylmp_error(deck: str, tmp_path: Path, files: dict[str, str] | None = None) 
     ours = run_deck(deck, tmp_path / "pylmp_error", files)
     assert ours.error is not None, "pylmp accepted the deck"
     return ours.error
+
+
+# three clumps thrown at each other just above the wall
+COLLIDING = (
+    Clump((2.0, 3.0, 1.0), [((0.0, 0.0, 0.0), 1.0, 1.0), ((0.8, 0.0, 0.0), 1.0, 1.0),
+                             ((0.4, 0.7, 0.3), 0.8, 2.0)], v=(1.0, 0.1, -0.5),
+          spin=(0.0, 0.0, 2.0)),
+    Clump((4.6, 3.2, 1.3), [((0.0, 0.0, 0.0), 1.2, 2.0), ((0.9, 0.1, 0.0), 1.2, 1.0),
+                             ((0.5, 0.5, 0.8), 1.0, 1.0), ((-0.5, 0.4, 0.5), 0.8, 1.5)],
+          v=(-1.0, 0.0, -0.3)),
+    Clump((3.2, 2.6, 3.2), [((0.0, 0.0, 0.0), 0.9, 1.0), ((0.7, 0.0, 0.0), 0.9, 1.0),
+                             ((1.4, 0.1, 0.0), 0.9, 1.0), ((0.7, 0.7, 0.0), 0.9, 1.0),
+                             ((0.7, 0.3, 0.7), 0.9, 3.0)], v=(0.0, 0.2, -1.5)),
+)

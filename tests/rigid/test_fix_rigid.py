@@ -3,8 +3,11 @@ granular pair style and a wall, per-atom x, v, omega, f and the bodies' f_ID val
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
-from fix_rigid_harness import Clump, Deck, run_both, worst_dump_error, worst_thermo_error
+from fix_rigid_harness import (CLUMPS, COLLIDING, Clump, Deck, run_both, worst_dump_error,
+                               worst_thermo_error)
+from shared_harness import run_deck
 
 pytestmark = pytest.mark.lammps
 
@@ -22,14 +25,27 @@ def test_group_bodies_fall(tmp_path):
     assert_same(run_both(Deck().text(), tmp_path))
 
 
+@pytest.mark.parametrize("style", ["rigid", "rigid/nve"])
+def test_colliding_bodies(style, tmp_path):
+    """Three clumps thrown at each other and onto the wall: body-body and body-wall
+    contacts with the bodies' masses in the effective mass, 500 steps."""
+    deck = Deck(fix=f"{style} group 3 c1 c2 c3", clumps=COLLIDING, box=(7.0, 7.0, 8.0),
+                nsteps=500, every=25)
+    both = run_both(deck.text(), tmp_path)
+    fx = both.lammps_frames[-1].columns.index("fx")
+    touching = sum(bool(abs(frame.data[:, fx]).max() > 0.0) for frame in both.lammps_frames)
+    assert touching > len(both.lammps_frames) // 2   # gravity alone has no x force
+    assert_same(both)
+
+
 FREE = (Clump((9.5, 5.0, 5.0), [((0.0, 0.0, 0.0), 1.0, 1.0), ((0.8, 0.1, 0.0), 1.0, 1.0),
                                  ((0.3, 0.7, 0.4), 0.8, 2.0)], v=(2.0, -0.3, 0.2),
               spin=(3.0, -1.0, 2.0)),)
 
 
-def free_deck(style: str, **kw) -> Deck:
+def free_deck(style: str, keywords: str = "", **kw) -> Deck:
     """One tumbling body crossing the periodic x boundary, no forces."""
-    return Deck(fix=f"{style} single", clumps=FREE, pair=False, wall=False, gravity=None,
+    return Deck(fix=f"{style} single {keywords}", clumps=FREE, pair=False, wall=False, gravity=None,
                 boundary="p p p", nsteps=500, every=100, **kw)
 
 
@@ -65,3 +81,84 @@ SCENES = {
 @pytest.mark.parametrize("name", list(SCENES))
 def test_scene(name, tmp_path):
     assert_same(run_both(SCENES[name].text(), tmp_path))
+
+
+POINTS = tuple(Clump(c.center, [(o, 0.0, d) for o, _, d in c.spheres], v=c.v) for c in CLUMPS)
+
+
+def test_point_particle_bodies_temperature(tmp_path):
+    """Bodies of point particles: compute temp's degrees of freedom without the ones the
+    bodies remove (3N - 6 each), the pressure with the constraint virial."""
+    deck = Deck(clumps=POINTS, pair=False, wall=False, thermo_temp=None,
+                thermo=("temp", "ke", "press", "pxy", "f_r"), nsteps=200, every=20)
+    assert_same(run_both(deck.text(), tmp_path))
+
+
+def test_printed_lines(tmp_path):
+    """The bodies line and the warning for a temperature group holding part of a body, as
+    LAMMPS prints them."""
+    deck = Deck(nsteps=10, every=10, pair=False, before=["group part id 1 2 5:12"],
+                after=["compute tp part temp/sphere",
+                       "variable t equal c_tp"], thermo=("temp", "v_t"))
+    both = run_both(deck.text(), tmp_path)
+
+    def notes(text):
+        return [line.rsplit(" (", 1)[0] if line.startswith("WARNING") else line
+                for line in text.splitlines() if "rigid" in line]
+
+    assert notes(both.pylmp_run.screen) == notes(both.lammps_text)
+    assert any("portions of rigid bodies" in line for line in notes(both.lammps_text))
+
+
+def test_free_body_conserves_momenta_and_energy(tmp_path):
+    """No force, no torque: the angular momentum stays what the atoms gave it (exactly for
+    rigid, to round-off for rigid/nve, which carries the quaternion momentum), the
+    kinetic energy 1/2 M v^2 + 1/2 w.L to 1e-9 (rigid) and 1e-7 (rigid/nve) over 500
+    steps."""
+    for style in ("rigid", "rigid/nve"):
+        # reinit no: the second run keeps the bodies' state rather than recomputing it
+        deck = free_deck(style, "reinit no", run=["run 0", "run 500"]).text()
+        run = run_deck(deck, tmp_path / style.replace("/", "_"))
+        assert run.error is None, run.error
+        fix = run.system.find_fix("r")
+        atoms = run.atoms
+        m = atoms.rmass
+        r = atoms.x - fix.xcm[0]
+        # L about the center from the atoms' motion and the spheres' spin, at the end
+        spin = 0.4 * (m * atoms.radius ** 2)[:, None] * atoms.omega
+        atoms_l = (np.cross(r, m[:, None] * atoms.v).sum(axis=0) + spin.sum(axis=0))
+        first = free_deck(style, "reinit no", run=["run 0"]).text()
+        start = run_deck(first, tmp_path / (style.replace("/", "_") + "0")).system.find_fix("r")
+        if style == "rigid":
+            np.testing.assert_array_equal(fix.angmom, start.angmom)
+        else:   # rigid/nve carries the conjugate quaternion momentum, angmom follows from it
+            np.testing.assert_allclose(fix.angmom, start.angmom, rtol=1e-12)
+        np.testing.assert_allclose(atoms_l, start.angmom[0], rtol=1e-9, atol=1e-12)
+        np.testing.assert_array_equal(fix.vcm, start.vcm)
+
+        def energy(f):
+            return (0.5 * f.masstotal[0] * (f.vcm[0] @ f.vcm[0])
+                    + 0.5 * (f.omega[0] @ f.angmom[0]))
+
+        # Richardson's error is below 1e-9 here; NO_SQUISH's oscillates, bounded, near 1e-8
+        tolerance = 1e-9 if style == "rigid" else 1e-7
+        assert abs(energy(fix) - energy(start)) <= tolerance * energy(start)
+
+
+def test_body_under_gravity_follows_the_parabola(tmp_path):
+    """Gravity alone: the center falls as x0 + v0 t + g t^2 / 2 and its velocity is
+    v0 + g t (velocity Verlet is exact for a constant force, up to round-off)."""
+    g = np.array([0.4, -0.2, -1.0]) * 2.0 / np.linalg.norm([0.4, -0.2, -1.0])
+    deck = Deck(fix="rigid/nve single", clumps=FREE, pair=False, wall=False, boundary="p p p",
+                gravity="fix g all gravity 2.0 vector 0.4 -0.2 -1.0", nsteps=400, every=400,
+                box=(10.0, 10.0, 200.0), run=["run 0", "run 400"])
+    run = run_deck(deck.text(), tmp_path)
+    assert run.error is None, run.error
+    fix = run.system.find_fix("r")
+    first = Deck(**{**deck.__dict__, "run": ["run 0"]})
+    start = run_deck(first.text(), tmp_path / "start").system.find_fix("r")
+    t = 400 * 0.005
+    unwrapped = fix.xcm[0] + fix.imagebody[0] * 10.0 * np.array([1.0, 1.0, 20.0])
+    np.testing.assert_allclose(unwrapped, start.xcm[0] + start.vcm[0] * t + 0.5 * g * t * t,
+                               rtol=1e-12)
+    np.testing.assert_allclose(fix.vcm[0], start.vcm[0] + g * t, rtol=1e-12, atol=1e-12)
