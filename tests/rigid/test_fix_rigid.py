@@ -162,3 +162,37 @@ def test_body_under_gravity_follows_the_parabola(tmp_path):
     np.testing.assert_allclose(unwrapped, start.xcm[0] + start.vcm[0] * t + 0.5 * g * t * t,
                                rtol=1e-12)
     np.testing.assert_allclose(fix.vcm[0], start.vcm[0] + g * t, rtol=1e-12, atol=1e-12)
+
+
+MOLECULES = ["fix prop all property/atom mol ghost yes", "set group c1 mol 7",
+             "set group c2 mol 2", "set group c3 mol 11"]
+
+
+@pytest.mark.parametrize("style", ["rigid", "rigid/nve"])
+def test_molecule_bodies(style, tmp_path):
+    """bodystyle molecule: one body per molecule ID (7, 2, 11: bodies in ID order)."""
+    deck = Deck(fix=f"{style} molecule", clumps=COLLIDING, box=(7.0, 7.0, 8.0), nsteps=300,
+                every=30, before=MOLECULES)
+    assert_same(run_both(deck.text(), tmp_path))
+
+
+# mass, center, inertia tensor (xx yy zz xy xz yz), vcm, angular momentum, image flags of two
+# of the three bodies; the third is computed from its atoms
+INFILE = """# two bodies
+2
+{first} 3.5 2.4 3.2 1.3  0.9 1.1 1.4 0.05 -0.02 0.01  0.5 0.1 -0.4  0.2 0.0 -0.3  0 0 0
+{second} 7.0 3.2 3.0 3.6  2.0 2.5 1.5 0.0 0.1 0.0  0.0 0.1 -1.0  0.0 0.5 0.0  0 0 0
+"""
+
+
+@pytest.mark.parametrize("bodystyle, ids", [("group 3 c1 c2 c3", (1, 3)),
+                                             ("molecule", (7, 11))])
+def test_infile(bodystyle, ids, tmp_path):
+    """infile: the listed bodies take mass, center, inertia, velocity and angular momentum
+    from the file (IDs are body numbers, or molecule IDs for bodystyle molecule)."""
+    deck = Deck(fix=f"rigid {bodystyle} infile bodies.txt", clumps=COLLIDING,
+                box=(7.0, 7.0, 8.0), nsteps=200, every=20, before=MOLECULES)
+    files = {"bodies.txt": INFILE.format(first=ids[0], second=ids[1])}
+    both = run_both(deck.text(), tmp_path, files)
+    assert_same(both)
+    assert "Reading rigid body data for 2 bodies from file bodies.txt" in both.pylmp_run.screen

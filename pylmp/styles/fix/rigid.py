@@ -536,7 +536,7 @@ class FixRigid(Fix):
                 raise LammpsError(f"Invalid fix rigid infile: invalid_rigid body ID "
                                   f"{index + 1}")
             from_file[index] = True
-            records[index] = [numeric(w) for w in values[1:16]] + values[16:19]
+            records[index] = [numeric(w) for w in values[1:17]] + values[17:20]
         return records
 
     def setup_pre_neighbor(self) -> None:
