@@ -73,7 +73,8 @@ class Deck:
 
     def text(self) -> str:
         lx, ly, lz = self.box
-        lines = ["units lj", "atom_style sphere", f"boundary {self.boundary}",
+        lines = ["units lj", "atom_style sphere", "atom_modify map array",
+                 f"boundary {self.boundary}",
                  f"region box block 0 {lx} 0 {ly} 0 {lz}", "create_box 1 box",
                  "comm_modify vel yes", "atom_modify sort 0 0"]
         first = 1
