@@ -17,8 +17,14 @@ import math
 import numpy as np
 
 from .jit import ieee_kernel
-from .rigid_math import (angmom_to_omega, body_from_space, q_to_exyz, quat_to_mat, quatvec,
-                         richardson)
+from .rigid_math import (
+    angmom_to_omega,
+    body_from_space,
+    q_to_exyz,
+    quat_to_mat,
+    quatvec,
+    richardson,
+)
 
 
 @ieee_kernel

@@ -5,8 +5,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from fix_rigid_harness import (CLUMPS, COLLIDING, Clump, Deck, run_both, worst_dump_error,
-                               worst_thermo_error)
+from fix_rigid_harness import (
+    CLUMPS,
+    COLLIDING,
+    Clump,
+    Deck,
+    run_both,
+    worst_dump_error,
+    worst_thermo_error,
+)
 from shared_harness import run_deck
 
 pytestmark = pytest.mark.lammps
