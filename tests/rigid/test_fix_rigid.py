@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from error_decks import lammps_errors, pylmp_error
 from fix_rigid_harness import (
     CLUMPS,
     COLLIDING,
@@ -203,3 +204,60 @@ def test_infile(bodystyle, ids, tmp_path):
     both = run_both(deck.text(), tmp_path, files)
     assert_same(both)
     assert "Reading rigid body data for 2 bodies from file bodies.txt" in both.pylmp_run.screen
+
+
+TWO_D = """units lj
+atom_style sphere
+atom_modify map array
+dimension 2
+boundary p f p
+region box block 0 10 0 10 -0.5 0.5
+create_box 1 box
+comm_modify vel yes
+create_atoms 1 single 2 2 0 units box
+create_atoms 1 single 2.8 2.1 0 units box
+create_atoms 1 single 2.4 2.7 0 units box
+create_atoms 1 single 5 1.5 0 units box
+create_atoms 1 single 5.9 1.5 0 units box
+create_atoms 1 single 5.45 2.2 0 units box
+create_atoms 1 single 5.45 0.9 0 units box
+set atom 1*3 diameter 1.0
+set atom 4*7 diameter 1.1
+set atom 5 density 2.0
+group c1 id 1:3
+group c2 id 4:7
+velocity c1 set 0.8 -0.5 0
+velocity c2 set -0.6 -0.2 0
+set atom 1 omega 0 0 2
+pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 1
+pair_coeff * *
+neigh_modify exclude group c1 c1 exclude group c2 c2
+fix g all gravity 1.0 vector 0 -1 0
+fix r all STYLE group 2 c1 c2
+fix w all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 1 yplane 0.0 NULL
+fix e all enforce2d
+compute ts all temp/sphere
+thermo_style custom step c_ts ke press f_r[1][1] f_r[1][2] f_r[2][4] f_r[2][12]
+thermo_modify temp ts format float %.17g
+thermo 50
+dump d all custom 20 clumps.dump id x y z vx vy vz omegax omegay omegaz fx fy fz
+dump_modify d format float %.17g sort id
+run 400
+"""
+
+
+@pytest.mark.parametrize("style", ["rigid", "rigid/nve"])
+def test_2d_bodies(style, tmp_path):
+    """2d: bodies keep to the plane (no z force, only z torque), with fix enforce2d, contacts
+    with each other and with a wall."""
+    assert_same(run_both(TWO_D.replace("STYLE", style), tmp_path))
+
+
+def test_2d_errors(tmp_path):
+    fixes = ["rigid group 2 c1 c2 force 1 on on on", "rigid group 2 c1 c2 torque * on off on",
+             "rigid/nve group 2 c1 c2 torque 2 off on off"]
+    decks = [TWO_D.replace("STYLE group 2 c1 c2", fix) for fix in fixes]
+    expected = lammps_errors(decks, tmp_path / "lammps")
+    assert None not in expected
+    got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
+    assert got == expected
