@@ -304,3 +304,7 @@ def write(lmp, path: str) -> None:
         write_atomic(path.replace("%", "0", 1), perproc, "restart file")
     else:
         write_atomic(path, main, "restart file")
+    # fixes that keep their own restart file beside it (fix rigid infile: path.rigid)
+    for fix in system.fixes:
+        if getattr(fix, "restart_file", False):
+            fix.write_restart_file(path)

@@ -261,3 +261,23 @@ def test_2d_errors(tmp_path):
     assert None not in expected
     got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
     assert got == expected
+
+
+@pytest.mark.parametrize("bodystyle, ids", [("group 3 c1 c2 c3", (1, 3)),
+                                             ("molecule", (7, 11))])
+def test_restart_writes_the_bodies(bodystyle, ids, tmp_path):
+    """With infile, write_restart writes FILE.rigid: the bodies in the infile format, their
+    inertia tensor from the principal moments and axes (byte-identical to LAMMPS's); an
+    infile of 0 bodies is read as none."""
+    deck = Deck(fix=f"rigid {bodystyle} infile bodies.txt", clumps=COLLIDING,
+                box=(7.0, 7.0, 8.0), nsteps=100, every=50, before=MOLECULES,
+                run=["run 100", "write_restart state.restart", "unfix r", "fix r all rigid/nve "
+                     f"{bodystyle} infile empty.txt", "run 50",
+                     "write_restart later.restart"])
+    files = {"bodies.txt": INFILE.format(first=ids[0], second=ids[1]),
+             "empty.txt": "# no bodies\n0\n"}
+    both = run_both(deck.text(), tmp_path, files)
+    assert_same(both)
+    for name in ("state.restart.rigid", "later.restart.rigid"):
+        text = (tmp_path / "lammps" / name).read_text()
+        assert (tmp_path / "pylmp" / name).read_text() == text

@@ -57,6 +57,7 @@ class FixRigid(Fix):
     virial_global_flag = True
     virial_modelled = True
     stores_per_atom = True
+    restart_file = False   # infile: write_restart writes the bodies to FILE.rigid too
 
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
@@ -304,6 +305,7 @@ class FixRigid(Fix):
             elif key == "infile":
                 words.need(1, f"fix {name} infile")
                 self.inpfile = words.word()
+                self.restart_file = True
                 self.reinitflag = False
             elif key == "reinit":
                 words.need(1, f"fix {name} reinit")
@@ -538,6 +540,34 @@ class FixRigid(Fix):
             from_file[index] = True
             records[index] = [numeric(w) for w in values[1:17]] + values[17:20]
         return records
+
+    def write_restart_file(self, path: str) -> None:
+        """path.rigid: the bodies in the infile format (FixRigid::write_restart_file), the
+        space-frame inertia tensor P diag(I) P^T from the principal moments and axes, so a
+        later run can read it back with infile."""
+        lines = [f"# fix rigid mass, COM, inertia tensor info for {self.nbody} bodies on "
+                 f"timestep {self.system.ntimestep}", "", str(self.nbody)]
+        for b in range(self.nbody):
+            ident = int(self.body2mol[b]) if self.rstyle == "molecule" else b + 1
+            p = np.stack([self.ex[b], self.ey[b], self.ez[b]], axis=1)
+            pdiag = p * self.inertia[b]
+            ispace = np.empty((3, 3))
+            for i in range(3):
+                for j in range(3):
+                    ispace[i, j] = (pdiag[i, 0] * p[j, 0] + pdiag[i, 1] * p[j, 1]
+                                    + pdiag[i, 2] * p[j, 2])
+            values = [self.masstotal[b], *self.xcm[b], ispace[0, 0], ispace[1, 1],
+                      ispace[2, 2], ispace[0, 1], ispace[0, 2], ispace[1, 2], *self.vcm[b],
+                      *self.angmom[b]]
+            image = " ".join(str(int(k)) for k in self.imagebody[b])
+            lines.append(f"{ident} " + " ".join("%-1.16e" % v for v in values) + f" {image}")
+        target = f"{path}.rigid"
+        try:
+            with open(target, "w") as stream:
+                stream.write("\n".join(lines) + "\n")
+        except OSError as exc:
+            raise LammpsError(f"Cannot open fix rigid restart file {target}: "
+                              f"{exc.strerror}") from None
 
     def setup_pre_neighbor(self) -> None:
         self.pre_neighbor()
