@@ -76,6 +76,9 @@ SCENES = {
                          nsteps=250),
     "bodyforces_early": Deck(fix="rigid group 3 c1 c2 c3", after=[
         "fix_modify r bodyforces early"], nsteps=250),
+    # the constraint virial left out of the pressure
+    "virial_no": Deck(fix="rigid/nve group 3 c1 c2 c3", after=["fix_modify r virial no"],
+                      thermo=("temp", "press", "pxx", "pyz"), nsteps=100),
     "custom_variable": Deck(fix="rigid custom v_clump", before=[
         "variable clump atom 1+(id>=4)+(id>=8)"], nsteps=250),
     # a second run with reinit no keeps the bodies; new velocities are not seen

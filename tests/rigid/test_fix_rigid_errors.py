@@ -65,3 +65,16 @@ def test_bad_arguments(tmp_path):
     assert None not in expected, [fix for fix, e in zip(BAD, expected) if e is None]
     mismatched = [(fix, e, g) for fix, e, g in zip(BAD, expected, got) if e != g]
     assert not mismatched, mismatched
+
+
+MODIFY = ["fix_modify r energy yes", "fix_modify r bodyforces", "fix_modify r bodyforces soon",
+          "fix_modify r bogus 1"]
+
+
+def test_bad_fix_modify(tmp_path):
+    decks = [Deck(pair=False, nsteps=0, body_thermo=False, thermo=("c_ts",),
+                  after=[line]).text() for line in MODIFY]
+    expected = lammps_errors(decks, tmp_path / "lammps")
+    assert None not in expected
+    got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
+    assert list(zip(MODIFY, got)) == list(zip(MODIFY, expected))
