@@ -284,3 +284,48 @@ def test_restart_writes_the_bodies(bodystyle, ids, tmp_path):
     for name in ("state.restart.rigid", "later.restart.rigid"):
         text = (tmp_path / "lammps" / name).read_text()
         assert (tmp_path / "pylmp" / name).read_text() == text
+
+
+BLOCK = """units lj
+atom_style sphere
+atom_modify map array
+boundary p p f
+comm_modify vel yes
+lattice sc 1.0 origin 0.5 0.5 0.5
+region box block 0 6 0 6 0 12
+create_box 1 box
+region bedreg block 0 6 0 6 0 3
+region blockreg block 1.1 4.1 1.1 4.1 5 8
+create_atoms 1 region bedreg
+create_atoms 1 region blockreg
+set group all diameter 0.95
+group block region blockreg
+group bed region bedreg
+set group block density 3.0
+velocity bed create 0.3 4928 loop geom
+velocity block set 0.1 0.0 -1.0
+set group block omega 0 0.5 0
+pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 1
+pair_coeff * *
+neigh_modify exclude group block block
+fix g all gravity 1.0 vector 0 0 -1
+fix n bed nve/sphere
+fix r block STYLE single
+fix w all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 1 zplane 0.0 NULL
+compute ts all temp/sphere
+thermo_style custom step c_ts ke press f_r[1][3] f_r[1][6] f_r[1][9] f_r[1][10]
+thermo_modify temp ts norm no format float %.17g
+thermo 50
+dump d all custom 50 clumps.dump id x y z vx vy vz omegax omegay omegaz fx fy fz
+dump_modify d format float %.17g sort id
+run 400
+"""
+
+
+@pytest.mark.parametrize("style", ["rigid", "rigid/nve"])
+def test_block_falls_into_a_bed(style, tmp_path):
+    """A 3x3x3 block of spheres as one body dropped onto a bed of free grains (fix
+    nve/sphere): contacts between the body and grains moving on their own."""
+    both = run_both(BLOCK.replace("STYLE", style), tmp_path)
+    assert float(both.lammps_thermo[-1]["f_r[1][3]"]) < 4.0   # it came to rest in the bed
+    assert_same(both)
