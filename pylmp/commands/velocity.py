@@ -16,6 +16,7 @@ from ..group_motion import group_inertia, group_omega, group_vcm, ordered_sum, u
 from ..lattice import current_lattice
 from ..numeric import inumeric, numeric
 from ..registry import command, lookup_style
+from ..styles.fix.rigid import rigid_group_overlap
 
 WARMUP = 100
 MAXSMALLINT = 0x7FFFFFFF
@@ -45,6 +46,9 @@ def velocity(lmp, args: list[str]) -> None:
     group = args[0]
     if system.groups.find(group) < 0:
         raise LammpsError(f"Could not find velocity group ID {group}")
+    if rigid_group_overlap(system, system.groups.bit(group)):
+        lmp.out.warning("Changing velocities of atoms in rigid bodies. This has no effect "
+                        "unless rigid bodies are rebuild")
     style = args[1]
     nstyle = {"create": 2, "set": 3, "scale": 1, "ramp": 6, "zero": 1}
     if style not in nstyle:

@@ -106,11 +106,12 @@ def test_point_particle_bodies_temperature(tmp_path):
 
 
 def test_printed_lines(tmp_path):
-    """The bodies line and the warning for a temperature group holding part of a body, as
-    LAMMPS prints them."""
+    """The bodies line, the warning for a temperature group holding part of a body, the
+    velocity command's for atoms in bodies once they are set up, as LAMMPS prints them."""
     deck = Deck(nsteps=10, every=10, pair=False, before=["group part id 1 2 5:12"],
-                after=["compute tp part temp/sphere",
-                       "variable t equal c_tp"], thermo=("temp", "v_t"))
+                after=["compute tp part temp/sphere", "velocity c2 set 0 0 0",
+                       "variable t equal c_tp"], thermo=("temp", "v_t"),
+                run=["run 10", "velocity c3 set 0 0 0", "velocity c1 set 0 0 0", "run 10"])
     both = run_both(deck.text(), tmp_path)
 
     def notes(text):
@@ -119,6 +120,7 @@ def test_printed_lines(tmp_path):
 
     assert notes(both.pylmp_run.screen) == notes(both.lammps_text)
     assert any("portions of rigid bodies" in line for line in notes(both.lammps_text))
+    assert sum("Changing velocities" in line for line in notes(both.lammps_text)) == 2
 
 
 def test_free_body_conserves_momenta_and_energy(tmp_path):

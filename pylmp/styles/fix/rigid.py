@@ -44,6 +44,26 @@ ATTRIBUTE_PERBODY = 20   # words per body line of an infile
 LANGEVIN_STYLES = ("rigid", "rigid/nve")
 
 
+def rigid_group_overlap(system, groupbit: int) -> bool:
+    """Whether an atom of the group is in a body of a rigid fix (Modify::
+    check_rigid_group_overlap): a rigid fix whose bodies are not set up yet ends the search,
+    as LAMMPS's null extract("body") does."""
+    mask = system.atoms.mask
+    for fix in system.fixes:
+        if not fix.style_name.startswith("rigid"):
+            continue
+        if hasattr(fix, "extract"):
+            body = fix.extract("body")
+        else:
+            body = fix.atom2body if getattr(fix, "setupflag", False) else None
+        if body is None:
+            break
+        n = min(len(body), len(mask))
+        if np.any(((mask[:n] & groupbit) != 0) & (np.asarray(body[:n]) >= 0)):
+            return True
+    return False
+
+
 @style("fix", "rigid")
 class FixRigid(Fix):
     hooks = (INITIAL_INTEGRATE, PRE_NEIGHBOR, POST_FORCE, FINAL_INTEGRATE)
