@@ -81,6 +81,9 @@ SCENES = {
                       thermo=("temp", "press", "pxx", "pyz"), nsteps=100),
     "custom_variable": Deck(fix="rigid custom v_clump", before=[
         "variable clump atom 1+(id>=4)+(id>=8)"], nsteps=250),
+    "custom_property": Deck(fix="rigid/nve custom i_clump", before=[
+        "fix tags all property/atom i_clump", "set group c1 i_clump -4",
+        "set group c2 i_clump 9", "set group c3 i_clump 2"], nsteps=250),
     # a second run with reinit no keeps the bodies; new velocities are not seen
     "reinit_no": Deck(fix="rigid group 3 c1 c2 c3 reinit no", nsteps=100, run=[
         "run 100", "velocity c1 set 0 0 0", "run 100"]),

@@ -22,6 +22,7 @@ BAD = [
     "rigid custom v_nosuch",
     "rigid custom v_onevalue",
     "rigid custom i_flag",
+    "rigid custom i_real",
     "rigid custom xyz",
     "rigid single bogus",
     "rigid single force 1 on on",
@@ -59,7 +60,9 @@ BAD = [
 def test_bad_arguments(tmp_path):
     decks = [Deck(fix=fix, pair=False, nsteps=0, body_thermo=False, thermo=("c_ts",),
                   before=["group nobody empty", "group c4 id 4",
-                          "variable onevalue atom 1.0"]).text() for fix in BAD]
+                          "variable onevalue atom 1.0",
+                          "fix props all property/atom d_real i2_pair 2"]).text()
+             for fix in BAD]
     expected = lammps_errors(decks, tmp_path / "lammps")
     got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
     assert None not in expected, [fix for fix, e in zip(BAD, expected) if e is None]

@@ -235,8 +235,17 @@ class FixRigid(Fix):
         words.need(1, f"fix {self.style_name} custom")
         name = words.word()
         if name.startswith("i_"):
-            raise LammpsError(f"Fix {self.style_name} custom requires previously defined "
-                              "property/atom")
+            found = atoms.custom.get(name[2:])
+            if found is None:
+                raise LammpsError(f"Fix {self.style_name} custom requires previously defined "
+                                  "property/atom")
+            is_double, cols = found
+            if is_double or cols:
+                raise LammpsError(f"Fix {self.style_name} custom requires integer-valued "
+                                  "property/atom vector")
+            values = np.asarray(atoms.custom_column(name[2:]), dtype=np.int64)
+            minval = int(values[ingroup].min()) if np.any(ingroup) else 2**31 - 1
+            return np.where(ingroup, values - minval + 1, 0)
         if name.startswith("v_"):
             variables = self.lmp.variables
             if not variables.exists(name[2:]):
