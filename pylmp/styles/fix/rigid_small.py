@@ -5,8 +5,9 @@ ID (src/RIGID/fix_rigid_small.cpp), integrated with LAMMPS's Richardson quaterni
 Tperiod seed``, ``infile file``, ``reinit yes/no``, ``mol template-ID`` (bodies fix pour or
 deposit will insert, see ``set_molecule``), ``gravity fix-ID`` (gravity on each centre of mass,
 for a ``fix gravity ... disable``). The thermostat/barostat keywords (temp, iso, aniso, x, y,
-z, couple, dilate, tparam, pchain) belong to the rigid/n?t/small styles: LAMMPS's errors for
-rigid/small. Bodystyle ``custom`` exists in LAMMPS but is not modelled.
+z, tparam, pchain) belong to the rigid/n?t/small styles: LAMMPS's errors for rigid/small;
+couple and dilate are read and have no effect, as in LAMMPS. ``custom i_name|v_name`` makes
+the bodies from an integer property/atom vector or an atom-style variable instead.
 
 Each step follows LAMMPS: initial_integrate (half kick, drift, Richardson rotation, then every
 body atom placed by set_xv), post_force (Langevin forces of the bodies), final_integrate (sum
@@ -25,6 +26,7 @@ remove; the constraint forces' virial goes to compute pressure (fix_modify viria
 from __future__ import annotations
 
 import math
+import re
 import time
 
 import numpy as np
@@ -35,7 +37,7 @@ from ...engine import rigid_small as kernels
 from ...engine.random_mars import RanMars
 from ...engine.rigid_math import TOLERANCE
 from ...errors import LammpsError
-from ...formatting import fmt_general
+from ...formatting import fmt, fmt_general
 from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, PRE_NEIGHBOR
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
@@ -86,22 +88,19 @@ class Bodies:
     def remove(self, rows) -> np.ndarray:
         """Delete bodies as FixRigidSmall::copy_arrays does, the last body moving into each
         freed row; returns the old row -> new row map (-1: deleted)."""
-        where = np.arange(self.n)
-        alive = np.ones(self.n, bool)
+        original = np.arange(self.n)    # the old row each row now holds
         for row in sorted(rows):
-            slot = int(np.flatnonzero(where == row)[0]) if row in where else -1
-            if slot < 0:
-                continue
+            slot = int(np.flatnonzero(original[: self.n] == row)[0])
             last = self.n - 1
             for name in self.names():
                 arr = getattr(self, name)
                 arr[slot] = arr[last]
-            where[slot] = where[last]
+            original[slot] = original[last]
             self.n -= 1
         for name in self.names():
             setattr(self, name, getattr(self, name)[: self.n].copy())
-        remap = np.full(len(alive), -1, np.int64)
-        remap[where[: self.n]] = np.arange(self.n)
+        remap = np.full(len(original), -1, np.int64)
+        remap[original[: self.n]] = np.arange(self.n)
         return remap
 
 
@@ -113,7 +112,9 @@ class FixRigidSmall(Fix):
     extscalar = False
     rigid_flag = True
     virial_global_flag = True
+    virial_modelled = True     # fix_modify virial yes/no sets thermo_virial
     stores_per_atom = True
+    enforce2d_flag = True
 
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
@@ -125,16 +126,7 @@ class FixRigidSmall(Fix):
             raise LammpsError(f"Illegal fix {name} command: missing argument(s)")
         self.lmp.out.message(f"Fix {name} setup ...")
         atoms = system.atoms
-        if args[0] == "molecule":
-            if atoms.extra.get("molecule") is None:
-                raise LammpsError(f"Fix {name} requires atom attribute molecule")
-        elif args[0] == "custom":
-            if len(args) < 2:
-                raise LammpsError("Illegal fix rigid/small command")
-            raise LammpsError(f"Fix {name} custom exists in LAMMPS but is not modelled by "
-                              "pylmp")
-        else:
-            raise LammpsError(f"Unknown fix {name} keyword {args[0]}")
+        self.body_ids = self._body_ids(args)
         if not getattr(system, "atom_map", True):
             raise LammpsError(f"Fix {name} requires an atom map, see atom_modify")
 
@@ -144,7 +136,8 @@ class FixRigidSmall(Fix):
         self.onemols = None
         self.id_gravity = None
         self.earlyflag = False
-        self._options(args[1:])
+        self.nh_settings: dict[str, list[str]] = {}
+        self._options(args[2 if args[0] == "custom" else 1:])
 
         if self.onemols is not None:
             for template in self.onemols:
@@ -193,6 +186,47 @@ class FixRigidSmall(Fix):
             self.hooks = (INITIAL_INTEGRATE, PRE_NEIGHBOR, FINAL_INTEGRATE)
 
     # -- arguments --------------------------------------------------------------------------
+    def _body_ids(self, args: list[str]) -> np.ndarray:
+        """Each atom's body ID: its molecule ID (bodystyle molecule), or for ``custom`` an
+        integer property/atom vector i_name or atom-style variable v_name, shifted so the
+        group's smallest value is 1 (atoms outside the group 0)."""
+        name = self.style_name
+        atoms = self.system.atoms
+        if args[0] == "molecule":
+            if atoms.molecule is None:
+                raise LammpsError(f"Fix {name} requires atom attribute molecule")
+            return atoms.molecule.copy()
+        if args[0] != "custom":
+            raise LammpsError(f"Unknown fix {name} keyword {args[0]}")
+        if len(args) < 2:
+            raise LammpsError("Illegal fix rigid/small command")
+        source = args[1]
+        if source.startswith("i_"):
+            spec = atoms.custom.get(source[2:])
+            if spec is None:
+                raise LammpsError(f"Fix {name} custom requires previously defined "
+                                  "property/atom")
+            if spec[0] or spec[1]:
+                raise LammpsError(f"Fix {name} custom requires integer-valued property/atom "
+                                  "vector")
+            values = atoms.custom_column(source[2:]).astype(np.int64)
+        elif source.startswith("v_"):
+            variables = self.lmp.variables
+            var = source[2:]
+            if not variables.exists(var):
+                raise LammpsError(f"Variable {var} for fix {name} custom does not exist")
+            if not variables.is_atom_style(var):
+                raise LammpsError(f"Fix {name} custom variable {var} is not atom-style "
+                                  "variable")
+            values = np.trunc(variables.compute_atom(var, 1)).astype(np.int64)
+        else:
+            raise LammpsError(f"Unsupported fix {name} custom property")
+        ingroup = (atoms.mask & self.groupbit) != 0
+        ids = np.zeros(atoms.n, np.int64)
+        if ingroup.any():
+            ids[ingroup] = values[ingroup] - values[ingroup].min() + 1
+        return ids
+
     def _options(self, words: list[str]) -> None:
         name = self.style_name
         i = 0
@@ -239,9 +273,15 @@ class FixRigidSmall(Fix):
             elif key in _NH_KEYWORDS:
                 count, pattern = _NH_KEYWORDS[key]
                 if i + 1 + count > len(words):
-                    raise LammpsError(f"Illegal fix {name} {key} command")
-                suffix = " command" if key != "temp" else ""
-                raise LammpsError(f"Illegal fix {name} {key}{suffix}")
+                    # LAMMPS's own spelling for a short aniso
+                    spelled = "ansio" if key == "aniso" else key
+                    raise LammpsError(f"Illegal fix {name} {spelled} command")
+                if not re.match(pattern, name):
+                    suffix = " command" if key != "temp" else ""
+                    raise LammpsError(f"Illegal fix {name} {key}{suffix}")
+                # a thermostatted/barostatted variant's settings, for its own use
+                self.nh_settings[key] = words[i + 1:i + 1 + count]
+                i += 1 + count
             elif key == "couple":
                 if i + 2 > len(words):
                     raise LammpsError(f"Illegal fix {name} couple command")
@@ -320,7 +360,7 @@ class FixRigidSmall(Fix):
         ingroup = np.flatnonzero(atoms.mask & self.groupbit)
         rsqfar = 0.0
         if len(ingroup):
-            molecule = atoms.extra["molecule"][: atoms.n][ingroup]
+            molecule = self.body_ids[ingroup]
             unwrap = atoms.x[ingroup] + atoms.image[ingroup] * system.box.prd
             ids = atoms.id[ingroup]
             keys, body = np.unique(molecule, return_inverse=True)
@@ -467,7 +507,7 @@ class FixRigidSmall(Fix):
         system = self.system
         cutghost = max(self.lmp.neighbor.cutneighmax, system.comm_cutoff or 0.0)
         if self.maxextent > cutghost:
-            raise LammpsError(f"Rigid body extent {fmt_general(self.maxextent, 6)} > ghost "
+            raise LammpsError(f"Rigid body extent {fmt(self.maxextent)} > ghost "
                               "atom cutoff - use comm_modify cutoff")
         atoms = system.atoms
         b = self.bodies
@@ -476,6 +516,7 @@ class FixRigidSmall(Fix):
                                    b.torque)
         if system.dimension == 2:
             self.enforce2d()
+        self._add_body_forces(langevin=False)
         self.virial[:] = 0.0
         kernels.angular_velocities(b.angmom, b.ex, b.ey, b.ez, b.inertia, b.omega)
         self.set_v()
@@ -516,11 +557,17 @@ class FixRigidSmall(Fix):
                                    b.torque)
         if system.dimension == 2:
             self.enforce2d()
+        self._add_body_forces(self.langflag)
+
+    def _add_body_forces(self, langevin: bool) -> None:
+        """The thermostat's forces (from post_force) and the gravity keyword's mass * g on each
+        body (setup adds gravity alone, as LAMMPS's does)."""
+        b = self.bodies
         gravity = self.gravity_fix
         gvec = (np.array([gravity.xacc, gravity.yacc, gravity.zacc]) if gravity is not None
                 else np.zeros(3))
-        langextra = self.langextra if self.langflag else np.zeros((b.n, 6))
-        kernels.add_body_forces(b.mass, b.fcm, b.torque, langextra, gvec, self.langflag,
+        langextra = self.langextra if langevin else np.zeros((b.n, 6))
+        kernels.add_body_forces(b.mass, b.fcm, b.torque, langextra, gvec, langevin,
                                 gravity is not None)
 
     def set_v(self) -> None:
@@ -623,9 +670,8 @@ class FixRigidSmall(Fix):
         remap = b.remove(np.flatnonzero(~present))
         rows = owned > 0
         owned[rows] = remap[owned[rows] - 1] + 1
-        if self.langflag and len(self.langextra):
-            self.langextra = self.langextra[np.argsort(remap)[-b.n:]] if b.n else \
-                np.zeros((0, 6))
+        # the thermostat's forces are drawn again at this step's post_force
+        self.langextra = np.zeros((b.n, 6))
 
     def image_shift(self) -> None:
         members = self.atom2body >= 0
@@ -745,6 +791,8 @@ class FixRigidSmall(Fix):
         if not lines:
             raise LammpsError(f"Unexpected end of fix {name} file")
         nlines = inumeric(lines[0].split()[0])
+        self.lmp.out.message(f"Reading rigid body data for {nlines} bodies from file "
+                             f"{self.infile}")
         body_lines = lines[1:]
         if len(body_lines) < nlines:
             raise LammpsError(f"Unexpected end of fix {name} file")
