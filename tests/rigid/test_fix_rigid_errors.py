@@ -81,3 +81,15 @@ def test_bad_fix_modify(tmp_path):
     assert None not in expected
     got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
     assert list(zip(MODIFY, got)) == list(zip(MODIFY, expected))
+
+
+def test_bodies_of_spheres_leave_compute_temp_negative_dof(tmp_path):
+    """compute temp counts 3 per atom; bodies of spheres remove 6 per sphere but 6: LAMMPS's
+    error for the negative count (temp/sphere is the temperature for such bodies)."""
+    decks = [Deck(fix=fix, pair=False, nsteps=0, body_thermo=False, thermo=("temp",),
+                  thermo_temp=None).text() for fix in ("rigid group 3 c1 c2 c3",
+                                                       "rigid/nve single")]
+    expected = lammps_errors(decks, tmp_path / "lammps")
+    assert expected == ["Temperature compute degrees of freedom < 0"] * 2
+    got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
+    assert got == expected
