@@ -22,7 +22,15 @@ pytestmark = pytest.mark.lammps
 TOL = 1e-10
 
 
+def rigid_lines(text: str) -> list[str]:
+    """The printed lines about rigid bodies, warnings without the place they name."""
+    return [line.rsplit(" (", 1)[0] if line.startswith("WARNING") else line
+            for line in text.splitlines() if "rigid" in line]
+
+
 def assert_same(both):
+    """Dumps and thermo within TOL scaled; the lines about rigid bodies as LAMMPS's."""
+    assert rigid_lines(both.pylmp_run.screen) == rigid_lines(both.lammps_text)
     err, step, col = worst_dump_error(both)
     assert err <= TOL, f"dump: scaled error {err:.3g} at step {step} in {col}"
     err, col = worst_thermo_error(both)
@@ -116,14 +124,10 @@ def test_printed_lines(tmp_path):
                        "variable t equal c_tp"], thermo=("temp", "v_t"),
                 run=["run 10", "velocity c3 set 0 0 0", "velocity c1 set 0 0 0", "run 10"])
     both = run_both(deck.text(), tmp_path)
-
-    def notes(text):
-        return [line.rsplit(" (", 1)[0] if line.startswith("WARNING") else line
-                for line in text.splitlines() if "rigid" in line]
-
-    assert notes(both.pylmp_run.screen) == notes(both.lammps_text)
-    assert any("portions of rigid bodies" in line for line in notes(both.lammps_text))
-    assert sum("Changing velocities" in line for line in notes(both.lammps_text)) == 2
+    assert rigid_lines(both.pylmp_run.screen) == rigid_lines(both.lammps_text)
+    notes = rigid_lines(both.lammps_text)
+    assert any("portions of rigid bodies" in line for line in notes)
+    assert sum("Changing velocities" in line for line in notes) == 2
 
 
 def test_free_body_conserves_momenta_and_energy(tmp_path):
