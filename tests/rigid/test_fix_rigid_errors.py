@@ -93,3 +93,31 @@ def test_bodies_of_spheres_leave_compute_temp_negative_dof(tmp_path):
     assert expected == ["Temperature compute degrees of freedom < 0"] * 2
     got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
     assert got == expected
+
+
+INFILES = {
+    "short_line": "1\n1 3.5 2.4 3.2 1.3 0.9 1.1 1.4 0.05 -0.02 0.01 0.5 0.1 -0.4 0.2 0.0 -0.3 0 0\n",
+    "bad_id": "1\n5 3.5 2.4 3.2 1.3 0.9 1.1 1.4 0.05 -0.02 0.01 0.5 0.1 -0.4 0.2 0.0 -0.3 0 0 0\n",
+    "bad_mol": "1\n3 3.5 2.4 3.2 1.3 0.9 1.1 1.4 0.05 -0.02 0.01 0.5 0.1 -0.4 0.2 0.0 -0.3 0 0 0\n",
+    "negative": "# bodies\n-2\n",
+    "truncated": "2\n1 3.5 2.4 3.2 1.3 0.9 1.1 1.4 0.05 -0.02 0.01 0.5 0.1 -0.4 0.2 0.0 -0.3 0 0 0\n",
+    "no_count": "# nothing\n\n",
+}
+
+
+def test_bad_infiles(tmp_path):
+    """The infile's format errors (FixRigid::readfile): the files given by absolute path."""
+    cases = []
+    for name, text in INFILES.items():
+        path = tmp_path / f"{name}.txt"
+        path.write_text(text)
+        style = "molecule" if name == "bad_mol" else "group 3 c1 c2 c3"
+        cases.append(f"rigid {style} infile {path}")
+    decks = [Deck(fix=fix, pair=False, nsteps=0, body_thermo=False, thermo=("c_ts",),
+                  before=["fix prop all property/atom mol ghost yes", "set group c1 mol 2",
+                          "set group c2 mol 4", "set group c3 mol 6"]).text()
+             for fix in cases]
+    expected = lammps_errors(decks, tmp_path / "lammps")
+    assert None not in expected, list(zip(INFILES, expected))
+    got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
+    assert list(zip(INFILES, got)) == list(zip(INFILES, expected))
