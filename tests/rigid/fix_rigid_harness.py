@@ -59,6 +59,7 @@ class Deck:
     thermo: tuple[str, ...] = ("c_ts", "ke", "press", "f_r")
     body_thermo: bool = True                          # f_r[i][j] of every body in thermo
     thermo_temp: str | None = "ts"                    # thermo_modify temp (None: LAMMPS's)
+    exclude: str | None = None                        # neigh_modify exclude (None: by clump)
     before: list[str] = field(default_factory=list)   # lines before the rigid fix
     after: list[str] = field(default_factory=list)    # lines after it, before the run
     run: list[str] | None = None                      # default: run nsteps
@@ -94,11 +95,13 @@ class Deck:
         if self.pair:
             lines += ["pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 1",
                       "pair_coeff * *"]
-            exclude = " ".join(f"exclude group c{k} c{k}" for k in range(1, len(self.clumps) + 1))
-            lines.append(f"neigh_modify {exclude}")
         if self.gravity:
             lines.append(self.gravity)
         lines += self.before
+        if self.pair:
+            exclude = self.exclude or " ".join(f"exclude group c{k} c{k}"
+                                               for k in range(1, len(self.clumps) + 1))
+            lines.append(f"neigh_modify {exclude}")
         lines.append(f"fix r all {self.fix}")
         if self.wall:
             lines.append("fix w all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 1 "

@@ -190,9 +190,10 @@ MOLECULES = ["fix prop all property/atom mol ghost yes", "set group c1 mol 7",
 
 @pytest.mark.parametrize("style", ["rigid", "rigid/nve"])
 def test_molecule_bodies(style, tmp_path):
-    """bodystyle molecule: one body per molecule ID (7, 2, 11: bodies in ID order)."""
+    """bodystyle molecule: one body per molecule ID (7, 2, 11: bodies in ID order), no
+    contacts within a molecule (neigh_modify exclude molecule/intra)."""
     deck = Deck(fix=f"{style} molecule", clumps=COLLIDING, box=(7.0, 7.0, 8.0), nsteps=300,
-                every=30, before=MOLECULES)
+                every=30, before=MOLECULES, exclude="exclude molecule/intra all")
     assert_same(run_both(deck.text(), tmp_path))
 
 
