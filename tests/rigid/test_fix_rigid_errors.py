@@ -121,3 +121,12 @@ def test_bad_infiles(tmp_path):
     assert None not in expected, list(zip(INFILES, expected))
     got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
     assert list(zip(INFILES, got)) == list(zip(INFILES, expected))
+
+
+@pytest.mark.parametrize("style", ["rigid/nvt", "rigid/npt", "rigid/nph", "rigid/nvt/small",
+                                   "rigid/npt/small", "rigid/nph/small"])
+def test_thermostat_and_barostat_styles_are_not_modelled(style, tmp_path):
+    deck = Deck(fix=f"{style} single temp 1 1 1", pair=False, nsteps=0, body_thermo=False,
+                thermo=("c_ts",)).text()
+    assert pylmp_error(deck, tmp_path) == (f"Fix style {style} exists in LAMMPS but is not "
+                                           "modelled by pylmp")
