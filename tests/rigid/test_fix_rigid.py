@@ -298,7 +298,7 @@ def test_restart_writes_the_bodies(bodystyle, ids, tmp_path):
 
 BLOCK = """units lj
 atom_style sphere
-atom_modify map array
+atom_modify map array sort 100 1.0
 boundary p p f
 comm_modify vel yes
 lattice sc 1.0 origin 0.5 0.5 0.5
@@ -335,7 +335,8 @@ run 400
 @pytest.mark.parametrize("style", ["rigid", "rigid/nve"])
 def test_block_falls_into_a_bed(style, tmp_path):
     """A 3x3x3 block of spheres as one body dropped onto a bed of free grains (fix
-    nve/sphere): contacts between the body and grains moving on their own."""
+    nve/sphere): contacts between the body and grains moving on their own; the atoms sorted
+    every 100 steps, body and free atoms mixed."""
     both = run_both(BLOCK.replace("STYLE", style), tmp_path)
     assert float(both.lammps_thermo[-1]["f_r[1][3]"]) < 4.0   # it came to rest in the bed
     assert_same(both)

@@ -85,13 +85,6 @@ class FixRigid(Fix):
         system = self.system
         atoms = system.atoms
         self.dimension = system.dimension
-        self._body_column = atoms.extra_name(f"{fix_id}:body")
-        self._image_column = atoms.extra_name(f"{fix_id}:xcmimage")
-        self._displace_column = atoms.extra_name(f"{fix_id}:displace")
-        atoms.add_extra(self._body_column, np.int32)
-        atoms.add_extra(self._image_column, np.int32, 3)
-        atoms.add_extra(self._displace_column, np.float64, 3)
-
         words = Words(args, f"fix {self.style_name}")
         if not words:
             raise missing(f"fix {self.style_name}")
@@ -104,7 +97,6 @@ class FixRigid(Fix):
             self.nbody = nbody = self._ngroups
         if nbody == 0:
             raise LammpsError("No rigid bodies defined")
-        self.body1[:] = body + 1
 
         self.masstotal = np.zeros(nbody)
         self.xcm = np.zeros((nbody, 3))
@@ -129,7 +121,6 @@ class FixRigid(Fix):
         self.virial = np.zeros(6)
         self.nlinear = 0
         self.extended = False
-        self.sphere = np.zeros(0, dtype=np.bool_)
 
         self.langflag = False
         self.reinitflag = True
@@ -146,20 +137,37 @@ class FixRigid(Fix):
         self.nrigid = np.bincount(body[body >= 0], minlength=nbody)
         if np.any(self.nrigid <= 1):
             raise LammpsError("One or zero atoms in rigid body")
+        # per-atom state, kept with the atoms (sorted, grown and deleted with them)
+        self._columns = {name: atoms.extra_name(f"{fix_id}:{name}")
+                         for name in ("body", "xcmimage", "displace", "sphere")}
+        atoms.add_extra(self._columns["body"], np.int32)
+        atoms.add_extra(self._columns["xcmimage"], np.int32, 3)
+        atoms.add_extra(self._columns["displace"], np.float64, 3)
+        atoms.add_extra(self._columns["sphere"], np.bool_)
+        self.body1[:] = body + 1
         lmp.out.message(f"  {nbody} rigid bodies with {int(self.nrigid.sum())} atoms")
 
     # -- per-atom columns (fresh views: the atoms may have grown or moved) ---------------------
+    def _column(self, name: str) -> np.ndarray:
+        atoms = self.system.atoms
+        return atoms.extra[self._columns[name]][: atoms.n]
+
     @property
     def body1(self) -> np.ndarray:
-        return self.system.atoms.extra[self._body_column][: self.system.atoms.n]
+        return self._column("body")
 
     @property
     def xcmimage(self) -> np.ndarray:
-        return self.system.atoms.extra[self._image_column][: self.system.atoms.n]
+        return self._column("xcmimage")
 
     @property
     def displace(self) -> np.ndarray:
-        return self.system.atoms.extra[self._displace_column][: self.system.atoms.n]
+        return self._column("displace")
+
+    @property
+    def sphere(self) -> np.ndarray:
+        """Finite-size atoms of the bodies (LAMMPS's eflags SPHERE), set at body setup."""
+        return self._column("sphere")
 
     def extract(self, name: str):
         """FixRigid::extract: each atom's body index (-1: none) and the bodies' masses, once
@@ -180,7 +188,7 @@ class FixRigid(Fix):
 
     def unfix(self) -> None:
         extra = self.system.atoms.extra
-        for name in (self._body_column, self._image_column, self._displace_column):
+        for name in self._columns.values():
             extra.pop(name, None)
 
     # -- arguments ------------------------------------------------------------------------------
@@ -414,7 +422,7 @@ class FixRigid(Fix):
         nbody = self.nbody
         body1 = self.body1
         inbody = body1 > 0
-        self.sphere = inbody & (atoms.radius > 0.0)
+        self.sphere[:] = inbody & (atoms.radius > 0.0)
         self.extended = bool(np.any(self.sphere))
         xcmimage = self.xcmimage
         xcmimage[:] = np.where(inbody[:, None], atoms.image, 0)
