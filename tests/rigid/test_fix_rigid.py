@@ -92,6 +92,9 @@ SCENES = {
     "custom_property": Deck(fix="rigid/nve custom i_clump", before=[
         "fix tags all property/atom i_clump", "set group c1 i_clump -4",
         "set group c2 i_clump 9", "set group c3 i_clump 2"], nsteps=250),
+    # the box stretched under the bodies, their centers remapped with it
+    "deform": Deck(fix="rigid group 3 c1 c2 c3", boundary="p p f", nsteps=200,
+                   after=["fix d all deform 10 x erate 0.05 y trate -0.02 remap x"]),
     # a second run with reinit no keeps the bodies; new velocities are not seen
     "reinit_no": Deck(fix="rigid group 3 c1 c2 c3 reinit no", nsteps=100, run=[
         "run 100", "velocity c1 set 0 0 0", "run 100"]),

@@ -130,3 +130,13 @@ def test_thermostat_and_barostat_styles_are_not_modelled(style, tmp_path):
                 thermo=("c_ts",)).text()
     assert pylmp_error(deck, tmp_path) == (f"Fix style {style} exists in LAMMPS but is not "
                                            "modelled by pylmp")
+
+
+def test_rigid_fix_after_a_box_changing_fix(tmp_path):
+    decks = [Deck(fix=fix, pair=False, nsteps=0, body_thermo=False, thermo=("temp",),
+                  before=["fix d all deform 10 x erate 0.01 remap x"]).text()
+             for fix in ("rigid single", "rigid/nve group 3 c1 c2 c3")]
+    expected = lammps_errors(decks, tmp_path / "lammps")
+    assert expected == ["Rigid fixes must come before any box changing fix"] * 2
+    got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
+    assert got == expected

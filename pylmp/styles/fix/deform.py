@@ -221,14 +221,21 @@ class FixDeform(Fix):
         box = system.box
         atoms = system.atoms
         rows = (atoms.mask & self.groupbit) != 0 if self.remap == "x" else None
+        # rigid bodies' centers are remapped with the atoms (FixRigid::deform)
+        rigid = [f for f in system.fixes if getattr(f, "rigid_flag", False)
+                 and hasattr(f, "deform")] if rows is not None else []
         if rows is not None:
             lamda = domain.x2lamda(atoms.x[rows], box.lo, box.prd)
+            for fix in rigid:
+                fix.deform(0)
         for d, s in enumerate(self.set):
             if s.style:
                 box.lo[d] = s.lo_target
                 box.hi[d] = s.hi_target
         if rows is not None:
             atoms.x[rows] = domain.lamda2x(lamda, box.lo, box.prd)
+            for fix in rigid:
+                fix.deform(1)
 
     def _set_strain(self) -> None:
         system = self.system

@@ -679,6 +679,15 @@ class FixRigid(Fix):
             for k in range(3):
                 self.fcm[:, k] += gvec[k] * self.masstotal
 
+    def deform(self, flag: int) -> None:
+        """The bodies' centers to box fractions (0) or back (1) around a box change by fix
+        deform remap x (FixRigid::deform)."""
+        box = self.system.box
+        if flag == 0:
+            self.xcm[:] = domain.x2lamda(self.xcm, box.lo, box.prd)
+        else:
+            self.xcm[:] = domain.lamda2x(self.xcm, box.lo, box.prd)
+
     def enforce2d(self) -> None:
         """Zero the out-of-plane body values (FixRigid::enforce2d)."""
         self.xcm[:, 2] = 0.0
