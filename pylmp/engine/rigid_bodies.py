@@ -212,3 +212,32 @@ def body_temperature_sum(masstotal, vcm, angmom, quat, inertia, fflag, tflag):
         t += (tflag[b, 0] * inertia[b, 0] * w0 * w0 + tflag[b, 1] * inertia[b, 1] * w1 * w1
               + tflag[b, 2] * inertia[b, 2] * w2 * w2)
     return t
+
+
+@ieee_kernel
+def translational_energy(masstotal, vcm):
+    """Sum of 1/2 M vcm^2 over the bodies (FixRigid::extract_ke)."""
+    ke = 0.0
+    for b in range(masstotal.shape[0]):
+        ke += masstotal[b] * (vcm[b, 0] * vcm[b, 0] + vcm[b, 1] * vcm[b, 1]
+                              + vcm[b, 2] * vcm[b, 2])
+    return 0.5 * ke
+
+
+@ieee_kernel
+def rotational_energy(angmom, quat, inertia):
+    """Sum of 1/2 I wbody^2 over the bodies, wbody the body-frame spin from angmom through
+    quat's rotation matrix (FixRigid::extract_erotational)."""
+    erotate = 0.0
+    rot = np.empty((3, 3))
+    for b in range(angmom.shape[0]):
+        quat_to_mat(quat[b], rot)
+        w0 = rot[0, 0] * angmom[b, 0] + rot[1, 0] * angmom[b, 1] + rot[2, 0] * angmom[b, 2]
+        w1 = rot[0, 1] * angmom[b, 0] + rot[1, 1] * angmom[b, 1] + rot[2, 1] * angmom[b, 2]
+        w2 = rot[0, 2] * angmom[b, 0] + rot[1, 2] * angmom[b, 1] + rot[2, 2] * angmom[b, 2]
+        w0 = 0.0 if inertia[b, 0] == 0.0 else w0 / inertia[b, 0]
+        w1 = 0.0 if inertia[b, 1] == 0.0 else w1 / inertia[b, 1]
+        w2 = 0.0 if inertia[b, 2] == 0.0 else w2 / inertia[b, 2]
+        erotate += (inertia[b, 0] * w0 * w0 + inertia[b, 1] * w1 * w1
+                    + inertia[b, 2] * w2 * w2)
+    return 0.5 * erotate

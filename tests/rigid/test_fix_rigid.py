@@ -84,6 +84,11 @@ SCENES = {
                          nsteps=250),
     "bodyforces_early": Deck(fix="rigid group 3 c1 c2 c3", after=[
         "fix_modify r bodyforces early"], nsteps=250),
+    # the bodies' kinetic energies (compute ke/rigid, erotate/rigid)
+    "body_energies": Deck(fix="rigid/nve group 3 c1 c2 c3", thermo=(
+        "temp", "c_kr", "c_er", "v_kr"), nsteps=250, after=[
+        "compute kr all ke/rigid r", "compute er c1 erotate/rigid r",
+        "variable kr equal c_kr/2"]),
     # the constraint virial left out of the pressure
     "virial_no": Deck(fix="rigid/nve group 3 c1 c2 c3", after=["fix_modify r virial no"],
                       thermo=("temp", "press", "pxx", "pyz"), nsteps=100),

@@ -140,3 +140,18 @@ def test_rigid_fix_after_a_box_changing_fix(tmp_path):
     assert expected == ["Rigid fixes must come before any box changing fix"] * 2
     got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
     assert got == expected
+
+
+ENERGY_COMPUTES = ["compute k all ke/rigid", "compute k all ke/rigid r extra",
+                   "compute k all ke/rigid nosuch", "compute k all ke/rigid g",
+                   "compute k all erotate/rigid", "compute k all erotate/rigid nosuch",
+                   "compute k all erotate/rigid g"]
+
+
+def test_bad_body_energy_computes(tmp_path):
+    decks = [Deck(pair=False, nsteps=0, body_thermo=False, thermo=("temp", "c_k"),
+                  after=[line]).text() for line in ENERGY_COMPUTES]
+    expected = lammps_errors(decks, tmp_path / "lammps")
+    assert None not in expected
+    got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
+    assert list(zip(ENERGY_COMPUTES, got)) == list(zip(ENERGY_COMPUTES, expected))

@@ -21,7 +21,12 @@ def small_deck(fix: str, **kw) -> Deck:
 
 @pytest.mark.parametrize("keywords", ["", "langevin 0.8 0.8 1.5 771"])
 def test_colliding_molecule_bodies(keywords, tmp_path):
-    both = run_both(small_deck(f"rigid/nve/small molecule {keywords}").text(), tmp_path)
+    """Also the bodies' kinetic energies (compute ke/rigid, erotate/rigid) of rigid/small
+    bodies."""
+    deck = small_deck(f"rigid/nve/small molecule {keywords}",
+                      thermo=("c_ts", "ke", "press", "c_kr", "c_er"),
+                      after=["compute kr all ke/rigid r", "compute er all erotate/rigid r"])
+    both = run_both(deck.text(), tmp_path)
     assert_same(both)
     lines = [ln for ln in both.lammps_text.splitlines() if "rigid bodies with" in ln]
     assert lines and all(ln in both.pylmp_run.screen for ln in lines)
