@@ -155,3 +155,15 @@ def test_bad_body_energy_computes(tmp_path):
     assert None not in expected
     got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
     assert list(zip(ENERGY_COMPUTES, got)) == list(zip(ENERGY_COMPUTES, expected))
+
+
+@pytest.mark.parametrize("style", ["rigid single", "rigid/nve/small molecule"])
+def test_accurate_run_style_refuses_rigid_bodies(style, tmp_path):
+    """pylmp's own run_style pylmp/accurate re-integrates contacts grain by grain, which
+    would pull a body apart: it stops instead."""
+    deck = Deck(fix=style, nsteps=10, body_thermo=False, thermo=("temp",),
+                before=["fix prop all property/atom mol ghost yes", "set group all mol 1",
+                        "run_style pylmp/accurate"]).text()
+    fix = style.split()[0]
+    assert pylmp_error(deck, tmp_path) == (f"run_style pylmp/accurate does not support rigid "
+                                           f"bodies (fix r {fix}); use run_style verlet")
