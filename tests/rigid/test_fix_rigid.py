@@ -67,7 +67,11 @@ def free_deck(style: str, keywords: str = "", **kw) -> Deck:
 
 @pytest.mark.parametrize("style", ["rigid", "rigid/nve"])
 def test_free_body(style, tmp_path):
-    assert_same(run_both(free_deck(style).text(), tmp_path))
+    """Three runs: the bodies set up again (reinit yes) after crossing the boundary, with
+    image flags."""
+    deck = free_deck(style, run=["run 130", "run 200", "run 170"])
+    deck.every = 10
+    assert_same(run_both(deck.text(), tmp_path))
 
 
 SCENES = {
