@@ -32,6 +32,7 @@ class Options:
         self.bias = False
         self.loop = "all"
         self.scale = True
+        self.rigid = None   # rigid keyword: the rigid fix whose bodies zero linear/angular zero
 
 
 @command("velocity")
@@ -111,10 +112,10 @@ def _options(lmp, words: list[str] | None) -> Options:
 
     def read_rigid(words: Words) -> None:
         value = words.word("velocity rigid")
-        if lmp.system.find_fix(value) is None:
+        fix = lmp.system.find_fix(value)
+        if fix is None:
             raise LammpsError(f"Fix ID {value} for velocity does not exist")
-        raise LammpsError("Velocity keyword rigid exists in LAMMPS but is not modelled by "
-                          "pylmp (no rigid-body fixes)")
+        opts.rigid = fix
 
     def read_units(words: Words) -> None:
         units = words.choice(("box", "lattice"), "Unknown velocity units argument: {word}",
@@ -275,12 +276,26 @@ class Velocity:
             atoms.v[rows, v_dim] = vramp
 
     def zero(self, which: str) -> None:
-        if which == "linear":
-            self.zero_momentum()
-        elif which == "angular":
-            self.zero_rotation()
-        else:
+        if which not in ("linear", "angular"):
             raise LammpsError("Illegal velocity command")
+        fix = self.opts.rigid
+        if fix is None:
+            if which == "linear":
+                self.zero_momentum()
+            else:
+                self.zero_rotation()
+            return
+        # rigid keyword: the fix zeroes its bodies' vcm or angular momentum, then sets the
+        # atoms' velocities from them (Velocity::zero)
+        if not fix.style_name.startswith("rigid"):
+            raise LammpsError("Velocity rigid used with non-rigid fix-ID")
+        method = getattr(fix, "zero_momentum" if which == "linear" else "zero_rotation", None)
+        if method is None:
+            raise LammpsError(f"Velocity rigid with fix {fix.style_name} exists in LAMMPS but "
+                              "is not modelled by pylmp")
+        if fix.style_name.startswith("rigid/small"):
+            fix.setup_pre_neighbor()
+        method()
 
     def rescale(self, t_old: float, t_new: float) -> None:
         if t_old == 0.0:

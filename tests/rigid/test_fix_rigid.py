@@ -104,6 +104,10 @@ SCENES = {
     # the box stretched under the bodies, their centers remapped with it
     "deform": Deck(fix="rigid group 3 c1 c2 c3", boundary="p p f", nsteps=200,
                    after=["fix d all deform 10 x erate 0.05 y trate -0.02 remap x"]),
+    # velocity zero through the fix: the bodies' vcm, then their rotation
+    "velocity_zero_rigid": Deck(fix="rigid/nve group 3 c1 c2 c3 reinit no", nsteps=100, run=[
+        "run 100", "velocity all zero linear rigid r", "run 50",
+        "velocity c2 zero angular rigid r", "run 50"]),
     # a second run with reinit no keeps the bodies; new velocities are not seen
     "reinit_no": Deck(fix="rigid group 3 c1 c2 c3 reinit no", nsteps=100, run=[
         "run 100", "velocity c1 set 0 0 0", "run 100"]),

@@ -70,7 +70,8 @@ def test_bad_arguments(tmp_path):
     assert not mismatched, mismatched
 
 
-MODIFY = ["fix_modify r energy yes", "fix_modify r bodyforces", "fix_modify r bodyforces soon",
+MODIFY = ["velocity all zero linear rigid g", "velocity all zero angular rigid nosuch",
+          "fix_modify r energy yes", "fix_modify r bodyforces", "fix_modify r bodyforces soon",
           "fix_modify r bogus 1"]
 
 

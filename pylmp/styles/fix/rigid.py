@@ -746,6 +746,24 @@ class FixRigid(Fix):
                           self.ex, self.ey, self.ez, prd, self.dtf, self.dimension == 2,
                           self.extended, self.virial)
 
+    def zero_momentum(self) -> None:
+        """velocity ... zero linear rigid ID: every body's vcm zeroed, the atoms' velocities
+        set from the bodies (FixRigid::zero_momentum; no virial)."""
+        self.vcm[:] = 0.0
+        self._set_v_without_virial()
+
+    def zero_rotation(self) -> None:
+        """velocity ... zero angular rigid ID: every body's angular momentum and omega
+        zeroed, the atoms' velocities set from the bodies (FixRigid::zero_rotation)."""
+        self.angmom[:] = 0.0
+        self.omega[:] = 0.0
+        self._set_v_without_virial()
+
+    def _set_v_without_virial(self) -> None:
+        saved = self.virial.copy()
+        self.set_v()
+        self.virial[:] = saved
+
     # -- outputs --------------------------------------------------------------------------------
     def dof(self, tgroupbit: int) -> int:
         """Degrees of freedom the bodies wholly in the temperature group remove: a 3d body
