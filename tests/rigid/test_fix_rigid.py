@@ -356,3 +356,22 @@ def test_block_falls_into_a_bed(style, tmp_path):
     both = run_both(BLOCK.replace("STYLE", style), tmp_path)
     assert float(both.lammps_thermo[-1]["f_r[1][3]"]) < 4.0   # it came to rest in the bed
     assert_same(both)
+
+
+POUR_ONTO_BLOCK = (BLOCK.replace("run 400", "run 600")
+                   .replace("fix n bed nve/sphere", "\n".join([
+                       "region pourreg block 0.5 5.5 0.5 5.5 9 11.5 units box",
+                       "group new empty",
+                       "fix p new pour 40 1 4767 region pourreg diam one 0.9 vel -0.1 0.1 "
+                       "-0.1 0.1 -0.5",
+                       "fix n2 new nve/sphere", "fix n bed nve/sphere"]))
+                   .replace("compute ts all temp/sphere",
+                            "compute ts all temp/sphere\ncompute_modify ts dynamic/dof yes")
+                   .replace("dump d all custom 50", "dump d all custom 100"))
+
+
+def test_grains_poured_onto_a_falling_block(tmp_path):
+    """fix pour adds free grains while a body falls: the new atoms belong to no body."""
+    both = run_both(POUR_ONTO_BLOCK.replace("STYLE", "rigid"), tmp_path)
+    assert len(both.lammps_frames[-1].data) == 135 + 40
+    assert_same(both)
