@@ -154,13 +154,18 @@ def worst_dump_error(both: Both) -> tuple[float, int, str]:
     """Max over frames, atoms and columns of |pylmp - LAMMPS| / (the column's largest
     |LAMMPS value| over the run; 1 where it is all zero), with the step and column."""
     assert [f.step for f in both.lammps_frames] == [f.step for f in both.pylmp_frames]
-    ref = np.stack([f.data for f in both.lammps_frames])
-    ours = np.stack([f.data for f in both.pylmp_frames])
-    scale = np.abs(ref).max(axis=(0, 1))
+    for ref, ours in zip(both.lammps_frames, both.pylmp_frames):
+        assert ref.data.shape == ours.data.shape, f"step {ref.step}: atom counts differ"
+    # frames may hold different numbers of atoms (atoms inserted during the run)
+    scale = np.max([np.abs(f.data).max(axis=0) for f in both.lammps_frames], axis=0)
     scale[scale == 0.0] = 1.0
-    err = np.abs(ours - ref) / scale
-    k = np.unravel_index(int(np.argmax(err)), err.shape)
-    return float(err.max()), both.lammps_frames[k[0]].step, both.lammps_frames[0].columns[k[2]]
+    worst = (0.0, both.lammps_frames[0].step, both.lammps_frames[0].columns[0])
+    for ref, ours in zip(both.lammps_frames, both.pylmp_frames):
+        err = np.abs(ours.data - ref.data) / scale
+        if err.size and err.max() > worst[0]:
+            k = np.unravel_index(int(np.argmax(err)), err.shape)
+            worst = (float(err.max()), ref.step, ref.columns[k[1]])
+    return worst
 
 
 def worst_thermo_error(both: Both) -> tuple[float, str]:
