@@ -21,6 +21,23 @@ CUT2BIN_RATIO = 100
 MAXSMALLINT = 0x7FFFFFFF
 
 
+def molecule_rows(system, rows, nlocal: int) -> np.ndarray:
+    """Each row's molecule ID (owned atoms, then ghosts): a ghost has its owner's when fix
+    property/atom communicates it (ghost yes), else 0, the value LAMMPS's unfilled ghost
+    slots start with."""
+    molecule = system.atoms.molecule
+    if molecule is None:
+        raise LammpsError("Neigh_modify exclude molecule requires atom attribute molecule")
+    values = molecule[rows].copy()
+    in_atom_style = any(s in ("bond", "angle", "molecular", "full")
+                        for s in system.atom_hybrid or ())
+    if not in_atom_style and not any(
+            getattr(fix, "border", False) and getattr(fix, "has_value", lambda k: False)("mol")
+            for fix in system.fixes):
+        values[nlocal:] = 0
+    return values
+
+
 class NeighList:
     """One build: owned + ghost atoms (ghosts as LAMMPS's borders makes them) and the half
     list of pairs (i owned, j owned or ghost) within radi + radj + skin."""
@@ -43,6 +60,8 @@ class NeighList:
         self.nsq = system.neighbor.style == "nsq"
         self.one = system.neighbor.one
         self.exclusions = exclusions
+        # neigh_modify exclude molecule/*: (group bits, intra flags) and every row's molecule
+        self.exclude_molecule = lmp.neighbor.exclude_molecule
         self.size_hint = size_hint
         maxneed = np.zeros(3, np.int64)
         prd = box.prd
@@ -82,10 +101,8 @@ class NeighList:
         self.rmass = atoms.rmass[rows].copy()
         self.type = atoms.type[rows].copy()
         self.mask = atoms.mask[rows].copy()
-        # neigh_modify exclude molecule/intra|inter: the rows' molecule IDs
-        self.molecule_exclusions = system.neighbor.exclude_molecules
-        self.molecule = (atoms.molecule[rows].copy() if self.molecule_exclusions
-                         and atoms.molecule is not None else None)
+        if self.exclude_molecule is not None:
+            self.molecule = molecule_rows(system, rows, n)
         # IDs as int32, LAMMPS's tagint, where they fit
         self.tag = atoms.id[rows].astype(np.int32 if n == 0 or atoms.max_id() <= MAXSMALLINT
                                          else np.int64)
@@ -123,28 +140,20 @@ class NeighList:
                 xall, self.radius, self.type, self.mask, self.nlocal, self.skin, self.newton,
                 self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.cutneighmax,
                 self.cutghost, self.binsize, self.size_hint)
-        if self.molecule is not None:
-            first, jlist, touching = self._without_molecule_pairs(first, jlist, touching)
+        if self.exclude_molecule is not None:
+            first, jlist, touching = self.drop_molecule_pairs(first, jlist, touching)
         if self.nlocal and int(np.diff(first).max()) > self.one:
             raise LammpsError("Neighbor list overflow, boost neigh_modify one")
         return first, jlist, touching
 
-    def _without_molecule_pairs(self, first, jlist, touching):
-        """Neighbor::exclusion's molecule tests: drop the pairs of two atoms of the group in
-        the same molecule (intra) or in different ones (inter), keeping the order of the rest
-        as LAMMPS's build skips them."""
-        n = self.nlocal
-        owner = np.repeat(np.arange(n), np.diff(first))
-        drop = np.zeros(len(jlist), bool)
-        for bit, intra in self.molecule_exclusions:
-            both = ((self.mask[owner] & bit) != 0) & ((self.mask[jlist] & bit) != 0)
-            same = self.molecule[owner] == self.molecule[jlist]
-            drop |= both & (same if intra else ~same)
-        keep = ~drop
-        counts = np.bincount(owner[keep], minlength=n)
-        new_first = np.zeros(n + 1, first.dtype)
-        new_first[1:] = np.cumsum(counts)
-        return new_first, jlist[keep], touching[keep]
+    def drop_molecule_pairs(self, first, jlist, touching=None):
+        """A list built for these rows without the molecule-excluded pairs."""
+        bits, intra = self.exclude_molecule
+        empty = np.empty(0, np.bool_)
+        first, jlist, kept_touching = engine.drop_molecule_pairs(
+            first, jlist, empty if touching is None else touching, self.mask, self.molecule,
+            bits, intra)
+        return first, jlist, kept_touching
 
     @property
     def npairs(self) -> int:
@@ -317,6 +326,7 @@ class Neighbor:
         self.reneighbor_fixes: list = []
         self.exclusions = (np.zeros((0, 0), np.bool_), np.zeros(0, np.int32),
                            np.zeros(0, np.int32))
+        self.exclude_molecule = None
         self.requests: list[ListRequest] = []
         self.collections: Collections | None = None
         self.cutneighmin = 0.0
@@ -371,6 +381,7 @@ class Neighbor:
 
         self.reneighbor_fixes = [f for f in system.fixes if f.force_reneighbor]
         self.exclusions = self._exclusions(ntypes)
+        self.exclude_molecule = self._molecule_exclusions()
         self.requests = self._requests()
         report = (s.style, s.page, s.one, tuple(self.requests))
         if self.requests and not self._same_report(report):
@@ -390,6 +401,16 @@ class Neighbor:
         ex1 = np.array([a for a, _ in s.exclude_groups], np.int32)
         ex2 = np.array([b for _, b in s.exclude_groups], np.int32)
         return ex_type, ex1, ex2
+
+    def _molecule_exclusions(self):
+        """(group bits, intra flags) of the molecule exclusions, None without any: the build
+        then filters its pairs (nothing else changes when a deck has none)."""
+        s = self.settings
+        if not s.exclude_molecules:
+            return None
+        bits = np.array([1 << index for index, _ in s.exclude_molecules], np.int32)
+        intra = np.array([flag for _, flag in s.exclude_molecules], np.bool_)
+        return bits, intra
 
     def _requests(self) -> list[ListRequest]:
         """The lists asked for, in LAMMPS's order: the pair's, then the computes'."""

@@ -140,6 +140,7 @@ class Atoms:
         self.sortfreq = 1000
         self.sort_binsize = 0.0
         self.nextsort = 0
+        self.firstgroup: str | None = None   # atom_modify first
 
     def reserve(self, capacity: int) -> None:
         if capacity <= self._cap:
@@ -298,7 +299,8 @@ class NeighborSettings:
     once: bool = False
     exclude_types: list = field(default_factory=list)   # (itype, jtype) pairs
     exclude_groups: list = field(default_factory=list)  # (bit_a, bit_b) pairs
-    exclude_molecules: list = field(default_factory=list)  # (group bit, intra) pairs
+    # molecule/intra (True) or molecule/inter (False) exclusions: (group index, intra)
+    exclude_molecules: list = field(default_factory=list)
     one: int = 2000
     page: int = 100000
     binsize: float = 0.0   # neigh_modify binsize; 0: half the neighbor cutoff
@@ -315,6 +317,8 @@ class System:
         self.units = Units.of("lj")
         self.dimension = 3
         self.atom_style: str | None = None
+        # atom_style hybrid: its sub-styles in order (pylmp.commands.atom_style), else None
+        self.atom_hybrid: list[str] | None = None
         self.newton_pair = True
         self.newton_bond = True
         self.comm_vel = False

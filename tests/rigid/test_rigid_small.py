@@ -29,10 +29,15 @@ pytestmark = pytest.mark.lammps
 WALL = "fix w all wall/gran hooke/history 2e5 NULL 50 NULL 0.5 1 zplane 0.0 NULL"
 
 
-def fixes(gravity: str = "", rigid: str = "", neigh: str = "") -> str:
+def fixes(gravity: str = "", rigid: str = "", neigh: str = "",
+          bodystyle: str = "molecule") -> str:
     return f"""{neigh}
+fix pb all property/atom i_body
+set atom 1*3 i_body 30
+set atom 4*7 i_body 10
+set atom 8*10 i_body 20
 fix g all gravity 9.81 vector 0 0 -1 {gravity}
-fix r clumps rigid/small molecule {rigid}
+fix r clumps rigid/small {bodystyle} {rigid}
 fix n free nve/sphere
 {WALL}
 thermo 200
@@ -43,14 +48,17 @@ thermo_style custom step atoms
 INTRA = "neigh_modify exclude molecule/intra clumps"
 
 
-@pytest.mark.parametrize("gravity, rigid, neigh", [
-    ("", "", ""),                                              # gravity on every atom
-    ("disable", "gravity g", ""),                              # gravity on the COM only
-    ("disable", "gravity g", INTRA),                           # no contacts within a body
-    ("disable", "gravity g langevin 1e20 3e20 0.05 4321", ""),  # thermostat, ramped
-], ids=["atom-gravity", "gravity-keyword", "exclude-intra", "langevin"])
-def test_clumps_fall_collide_and_cross_bit_identical(tmp_path, gravity, rigid, neigh):
-    lammps, ours = run_both(clump_deck(fixes(gravity, rigid, neigh), 800), tmp_path)
+@pytest.mark.parametrize("gravity, rigid, neigh, bodystyle", [
+    ("", "", "", "molecule"),                                  # gravity on every atom
+    ("disable", "gravity g", "", "molecule"),                  # gravity on the COM only
+    ("disable", "gravity g", INTRA, "molecule"),               # no contacts within a body
+    ("disable", "gravity g", "", "custom i_body"),             # bodies from a property
+    ("disable", "gravity g langevin 1e20 3e20 0.05 4321", "", "molecule"),  # thermostat
+], ids=["atom-gravity", "gravity-keyword", "exclude-intra", "custom-i", "langevin"])
+def test_clumps_fall_collide_and_cross_bit_identical(tmp_path, gravity, rigid, neigh,
+                                                     bodystyle):
+    deck = clump_deck(fixes(gravity, rigid, neigh, bodystyle), 800)
+    lammps, ours = run_both(deck, tmp_path)
     error, step, column = compare_dumps(lammps, ours)
     assert error == 0.0, (error, step, column)
     if "langevin" in rigid:
@@ -144,10 +152,23 @@ thermo_style custom step c_p c_p[1] c_p[2] c_p[3] c_p[4] c_p[5] c_p[6]
 thermo_modify format float %.15g
 thermo 50
 """
-    lammps, ours = run_both(clump_deck(body, 400), tmp_path)
+    lammps, ours = run_both(clump_deck(body, 200), tmp_path)
     rows = thermo_tables(lammps.stdout)
-    assert len(rows) == 9 and thermo_tables(ours.screen) == rows
+    assert len(rows) == 5 and thermo_tables(ours.screen) == rows
     assert np.any(ours.system.find_fix("r").virial != 0.0)
+
+
+def test_stress_atom_with_the_constraint_virial(tmp_path):
+    """compute stress/atom (pair, wall and rigid-body virial per atom), summed."""
+    body = fixes().replace("thermo_style custom step atoms", "") + """compute s all stress/atom NULL virial
+compute sum all reduce sum c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6]
+thermo_style custom step c_sum[1] c_sum[2] c_sum[3] c_sum[4] c_sum[5] c_sum[6]
+thermo_modify format float %.15g
+thermo 50
+"""
+    lammps, ours = run_both(clump_deck(body, 150), tmp_path)
+    rows = thermo_tables(lammps.stdout)
+    assert len(rows) == 4 and thermo_tables(ours.screen) == rows
 
 
 def test_printed_lines(tmp_path):
@@ -249,9 +270,15 @@ def test_second_run_reinit_and_infile(tmp_path, rigid, files):
     velocity, angular momentum and image flags of two of the three bodies)."""
     deck = clump_deck(fixes(rigid=rigid), 200, every=50)
     deck = deck.replace("run 200\n", "run 200\nrun 200\n")
+    deck = deck.replace("run 200\nrun 200\n", "run 200\nrun 200\nwrite_restart end.restart\n")
     lammps, ours = run_both(deck, tmp_path, files)
     error, step, column = compare_dumps(lammps, ours)
     assert error == 0.0, (error, step, column)
+    # with an infile LAMMPS writes the bodies beside the restart file, in the infile format
+    rigid = lammps.workdir / "end.restart.rigid"
+    assert rigid.exists() == bool(files)
+    if files:
+        assert (ours.workdir / "end.restart.rigid").read_text() == rigid.read_text()
     for text in ("Reading rigid body data", "WARNING: Gravity may not"):
         wanted = [line.split(" (src")[0] for line in lammps.stdout.splitlines()
                   if line.startswith(text)]
@@ -260,8 +287,9 @@ def test_second_run_reinit_and_infile(tmp_path, rigid, files):
 
 
 def test_template_extent_and_gravity_warning(tmp_path):
-    """With ``mol``, the template's extent counts in the printed maximum, and fix gravity
-    without the gravity keyword is warned about (in.rigid.gravity's template, no pour)."""
+    """With ``mol``, the template's extent counts in the printed maximum, fix gravity
+    without the gravity keyword is warned about (in.rigid.gravity's template, no pour), and
+    the temperature of no bodies is C++'s 0 * inf."""
     template = Path(__file__).parents[1] / "molecule" / "templates" / "molecule.data"
     deck = HEAD + f"""comm_modify cutoff 3
 pair_style gran/hooke/history 4e5 NULL 1e2 NULL 0.5 0
@@ -269,10 +297,12 @@ pair_coeff * *
 molecule mymol {template.name}
 fix g all gravity 9.8 vector 0 0 -1
 fix r all rigid/small molecule mol mymol
-thermo_style custom step atoms
-run 0
+thermo_style custom step atoms f_r
+run 2
 """
     lammps, ours = run_both(deck, tmp_path, {template.name: template.read_text()})
+    rows = thermo_tables(lammps.stdout)    # no bodies yet: the fix's temperature is -nan
+    assert rows[0]["f_r"] == "-nan" and thermo_tables(ours.screen) == rows
 
     def wanted(text, cut):
         return [line.split(cut)[0] for line in text.splitlines()

@@ -37,7 +37,7 @@ from ...engine import rigid_small as kernels
 from ...engine.random_mars import RanMars
 from ...engine.rigid_math import TOLERANCE
 from ...errors import LammpsError
-from ...formatting import fmt, fmt_general
+from ...formatting import c_format, fmt, fmt_general
 from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, PRE_NEIGHBOR
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
@@ -112,6 +112,7 @@ class FixRigidSmall(Fix):
     extscalar = False
     rigid_flag = True
     virial_global_flag = True
+    virial_peratom_flag = True
     virial_modelled = True     # fix_modify virial yes/no sets thermo_virial
     stores_per_atom = True
     enforce2d_flag = True
@@ -225,6 +226,10 @@ class FixRigidSmall(Fix):
         ids = np.zeros(atoms.n, np.int64)
         if ingroup.any():
             ids[ingroup] = values[ingroup] - values[ingroup].min() + 1
+        if source.startswith("v_") and not ingroup.all():
+            # LAMMPS 22 Jul 2025 zeroes the first atom's ID, not the outsider's, for an atom
+            # outside the group (bodyID[0] = 0)
+            ids[0] = 0
         return ids
 
     def _options(self, words: list[str]) -> None:
@@ -423,8 +428,10 @@ class FixRigidSmall(Fix):
         self.dtv = system.dt
         self.dtf = 0.5 * system.dt * FTM2V
         self.dtq = 0.5 * system.dt
-        self.evflag = any(getattr(c, "style_name", "") == "pressure"
-                          for c in system.computes.values())
+        styles = {getattr(c, "style_name", "") for c in system.computes.values()}
+        self.evflag = "pressure" in styles or "stress/atom" in styles
+        self.peratom_virial = "stress/atom" in styles
+        self.vatom = None
 
     def setup_pre_neighbor(self) -> None:
         """Bodies set up from their atoms at the first run, and at each later one unless
@@ -517,10 +524,27 @@ class FixRigidSmall(Fix):
         if system.dimension == 2:
             self.enforce2d()
         self._add_body_forces(langevin=False)
-        self.virial[:] = 0.0
+        self.v_init()
         kernels.angular_velocities(b.angmom, b.ex, b.ey, b.ez, b.inertia, b.omega)
         self.set_v()
         self.virial *= 2.0
+        if self.vatom is not None:
+            self.vatom *= 2.0
+
+    def v_init(self) -> None:
+        """Fix::v_init: the virial zeroed where it is tallied (each step, for the computes
+        that may ask), the per-atom one as long as the atoms."""
+        self.virial[:] = 0.0
+        if self.peratom_virial:
+            self.vatom = np.zeros((self.system.atoms.n, 6))
+
+    def _vatom(self) -> np.ndarray:
+        if self.vatom is None:
+            return np.zeros((0, 6))
+        n = self.system.atoms.n
+        if len(self.vatom) < n:    # atoms inserted since the step began
+            self.vatom = np.concatenate([self.vatom, np.zeros((n - len(self.vatom), 6))])
+        return self.vatom
 
     # -- steps ----------------------------------------------------------------------------------
     def initial_integrate(self) -> None:
@@ -528,11 +552,8 @@ class FixRigidSmall(Fix):
         kernels.initial_integrate(b.mass, b.xcm, b.vcm, b.fcm, b.angmom, b.torque, b.omega,
                                   b.inertia, b.quat, b.ex, b.ey, b.ez, self.dtv, self.dtf,
                                   self.dtq)
-        self.virial[:] = 0.0
-        atoms = self.system.atoms
-        kernels.set_xv(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
-                       self.system.box.prd, self.sphere, self.atom2body, self.displace, b.xcm,
-                       b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial)
+        self.v_init()
+        self.set_xv()
 
     def post_force(self) -> None:
         if self.langflag:
@@ -570,12 +591,24 @@ class FixRigidSmall(Fix):
         kernels.add_body_forces(b.mass, b.fcm, b.torque, langextra, gvec, langevin,
                                 gravity is not None)
 
-    def set_v(self) -> None:
+    def set_xv(self) -> None:
+        """Atoms placed and moved with their bodies (after the bodies' initial_integrate and
+        v_init), the constraint virial tallied."""
         atoms = self.system.atoms
         b = self.bodies
-        kernels.set_v(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
-                      self.system.box.prd, self.sphere, self.atom2body, self.displace, b.vcm,
-                      b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial)
+        kernels.set_xv_tally(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass,
+                             self.xcmimage, self.system.box.prd, self.sphere, self.atom2body,
+                             self.displace, b.xcm, b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf,
+                             self.evflag, self.virial, self._vatom())
+
+    def set_v(self) -> None:
+        """Atom velocities from their bodies', the constraint virial tallied."""
+        atoms = self.system.atoms
+        b = self.bodies
+        kernels.set_v_tally(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
+                            self.system.box.prd, self.sphere, self.atom2body, self.displace,
+                            b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag,
+                            self.virial, self._vatom())
 
     def apply_langevin_thermostat(self) -> None:
         """Random and drag forces on each body's centre of mass and torques about its principal
@@ -729,8 +762,11 @@ class FixRigidSmall(Fix):
         b = self.bodies
         t = kernels.body_temperature_sum(b.mass, b.vcm, b.angmom, b.inertia, b.quat)
         units = self.system.units
-        tfactor = units.mvv2e / ((6.0 * self.nbody - self.nlinear) * units.boltz)
-        return t * tfactor
+        with np.errstate(divide="ignore", invalid="ignore"):
+            # no bodies yet (a pour to come): C++'s 0 * inf, a NaN
+            tfactor = np.float64(units.mvv2e) / np.float64((6.0 * self.nbody - self.nlinear)
+                                                           * units.boltz)
+            return float(np.float64(t) * tfactor)
 
     # -- bodies inserted by fix pour / deposit ----------------------------------------------------
     def set_molecule(self, nlocalprev: int, tagprev: int, imol: int, xgeom, vcm,
@@ -773,6 +809,49 @@ class FixRigidSmall(Fix):
             b.omega[ib] = 0.0
             b.conjqm[ib] = 0.0
             b.image[ib] = 0
+
+    # -- restart -------------------------------------------------------------------------------
+    @property
+    def restart_file(self) -> bool:
+        """LAMMPS writes a body file beside each restart file when the bodies came from an
+        infile or a template (Fix::restart_file)."""
+        return bool(self.infile or self.onemols)
+
+    def write_restart_file(self, path: str) -> None:
+        """FixRigidSmall::write_restart_file: ``path.rigid`` in the infile format, the space-
+        frame inertia tensor rebuilt from the principal moments and axes."""
+        if not self.setupflag:
+            return
+        b = self.bodies
+        atoms = self.system.atoms
+        molecule = atoms.molecule
+        mol_of_body = np.zeros(b.n, np.int64)
+        owners = np.flatnonzero(self.bodyown)
+        mol_of_body[self.bodyown[owners] - 1] = molecule[owners]
+        row = c_format("%d %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e "
+                       "%-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %d "
+                       "%d %d\n")
+        lines = [f"# fix rigid mass, COM, inertia tensor info for {self.nbody} bodies on "
+                 f"timestep {self.system.ntimestep}\n\n", f"{self.nbody}\n"]
+        for k in range(b.n):
+            p = np.column_stack([b.ex[k], b.ey[k], b.ez[k]])
+            pdiag = p * b.inertia[k]
+            ispace = np.empty((3, 3))
+            for i in range(3):
+                for j in range(3):
+                    ispace[i, j] = (pdiag[i, 0] * p[j, 0] + pdiag[i, 1] * p[j, 1]
+                                    + pdiag[i, 2] * p[j, 2])
+            lines.append(row(int(mol_of_body[k]), b.mass[k], *b.xcm[k], ispace[0, 0],
+                             ispace[1, 1], ispace[2, 2], ispace[0, 1], ispace[0, 2],
+                             ispace[1, 2], *b.vcm[k], *b.angmom[k], *(int(v) for v in
+                                                                       b.image[k])))
+        target = f"{path}.rigid"
+        try:
+            with open(target, "w") as handle:
+                handle.write("".join(lines))
+        except OSError as err:
+            raise LammpsError(f"Cannot open fix rigid restart file {target}: "
+                              f"{err.strerror}") from None
 
     # -- infile ---------------------------------------------------------------------------------
     def read_infile(self, inbody: np.ndarray) -> np.ndarray:
