@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 from error_decks import lammps_errors, pylmp_error
 from fix_rigid_harness import COLLIDING, Deck, run_both
-from test_fix_rigid import FREE, MOLECULES, assert_same
+from test_fix_rigid import FREE, MOLECULES, assert_same, rigid_lines
 
 pytestmark = pytest.mark.lammps
 
@@ -50,3 +50,12 @@ def test_bad_arguments(tmp_path):
     assert None not in expected
     got = [pylmp_error(deck, tmp_path / "pylmp" / str(k)) for k, deck in enumerate(decks)]
     assert [(f, g) for f, g in zip(BAD, got)] == [(f, e) for f, e in zip(BAD, expected)]
+
+
+def test_velocity_warning_once_bodies_are_set_up(tmp_path):
+    """The velocity command warns about atoms in bodies only after the bodies' first setup."""
+    deck = small_deck("rigid/nve/small molecule", nsteps=20, every=10, run=[
+        "velocity c1 set 0 0 0", "run 10", "velocity c1 set 0 0 0", "run 10"])
+    both = run_both(deck.text(), tmp_path)
+    assert_same(both)
+    assert sum("Changing velocities" in line for line in rigid_lines(both.lammps_text)) == 1
