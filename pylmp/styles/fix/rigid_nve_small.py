@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...engine import rigid_bodies, rigid_small
+from ...engine import rigid_bodies
 from ...registry import style
 from .rigid_small import FixRigidSmall
 
@@ -33,12 +33,8 @@ class FixRigidNVESmall(FixRigidSmall):
         rigid_bodies.nve_initial(b.mass, b.xcm, b.vcm, b.fcm, b.angmom, b.omega, b.torque,
                                  b.quat, b.conjqm, b.ex, b.ey, b.ez, b.inertia, ones, ones,
                                  self.dtv, self.dtf, self.dtq)
-        self.virial[:] = 0.0
-        atoms = self.system.atoms
-        rigid_small.set_xv(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
-                           self.system.box.prd, self.sphere, self.atom2body, self.displace,
-                           b.xcm, b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag,
-                           self.virial)
+        self.v_init()
+        self.set_xv()
 
     def final_integrate(self) -> None:
         if not self.earlyflag:
