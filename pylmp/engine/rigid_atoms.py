@@ -201,11 +201,12 @@ def forces_torques(x, f, torque, body1, sphere, xcmimage, xcm, prd, extended, nb
 
 @ieee_kernel
 def set_xv(x, v, f, rmass, omega_atom, body1, sphere, xcmimage, displace, xcm, vcm, omega,
-           ex, ey, ez, prd, dtf, two_d, extended, virial):
+           ex, ey, ez, prd, dtf, two_d, extended, virial, vatom):
     """x = Q displace + Xcm mapped back into the box, v = Vcm + W x (x - Xcm)
     (FixRigid::set_xv); spheres take the body's omega. ``virial`` (6) gains half the
     constraint virial of the step: the unwrapped old position times the implied constraint
-    force m (v_new - v_old) / dtf - f."""
+    force m (v_new - v_old) / dtf - f; ``vatom`` (n, 6), unless it has no rows, each atom's
+    share."""
     for i in range(x.shape[0]):
         b = body1[i] - 1
         if b < 0:
@@ -234,14 +235,14 @@ def set_xv(x, v, f, rmass, omega_atom, body1, sphere, xcmimage, displace, xcm, v
         x[i, 0] = p0 + (xcm[b, 0] - xbox * prd[0])
         x[i, 1] = p1 + (xcm[b, 1] - ybox * prd[1])
         x[i, 2] = p2 + (xcm[b, 2] - zbox * prd[2])
-        _tally(virial, rmass[i], v, f, i, v0, v1, v2, x0, x1, x2, dtf)
+        _tally(virial, vatom, rmass[i], v, f, i, v0, v1, v2, x0, x1, x2, dtf)
     if extended:
         _spin(omega_atom, body1, sphere, omega)
 
 
 @ieee_kernel
 def set_v(x, v, f, rmass, omega_atom, body1, sphere, xcmimage, displace, vcm, omega,
-          ex, ey, ez, prd, dtf, two_d, extended, virial):
+          ex, ey, ez, prd, dtf, two_d, extended, virial, vatom):
     """v = Vcm + W x (x - Xcm) (FixRigid::set_v); spheres take the body's omega; ``virial``
     gains the other half of the step's constraint virial, at the new unwrapped positions."""
     for i in range(x.shape[0]):
@@ -265,22 +266,24 @@ def set_v(x, v, f, rmass, omega_atom, body1, sphere, xcmimage, displace, vcm, om
         x0 = x[i, 0] + xcmimage[i, 0] * prd[0]
         x1 = x[i, 1] + xcmimage[i, 1] * prd[1]
         x2 = x[i, 2] + xcmimage[i, 2] * prd[2]
-        _tally(virial, rmass[i], v, f, i, v0, v1, v2, x0, x1, x2, dtf)
+        _tally(virial, vatom, rmass[i], v, f, i, v0, v1, v2, x0, x1, x2, dtf)
     if extended:
         _spin(omega_atom, body1, sphere, omega)
 
 
 @ieee_kernel
-def _tally(virial, massone, v, f, i, v0, v1, v2, x0, x1, x2, dtf):
+def _tally(virial, vatom, massone, v, f, i, v0, v1, v2, x0, x1, x2, dtf):
+    """Fix::v_tally of atom i's half share (fraction 1) of x . f_constraint."""
     fc0 = massone * (v[i, 0] - v0) / dtf - f[i, 0]
     fc1 = massone * (v[i, 1] - v1) / dtf - f[i, 1]
     fc2 = massone * (v[i, 2] - v2) / dtf - f[i, 2]
-    virial[0] += 0.5 * x0 * fc0
-    virial[1] += 0.5 * x1 * fc1
-    virial[2] += 0.5 * x2 * fc2
-    virial[3] += 0.5 * x0 * fc1
-    virial[4] += 0.5 * x0 * fc2
-    virial[5] += 0.5 * x1 * fc2
+    vr = (0.5 * x0 * fc0, 0.5 * x1 * fc1, 0.5 * x2 * fc2, 0.5 * x0 * fc1, 0.5 * x0 * fc2,
+          0.5 * x1 * fc2)
+    for k in range(6):
+        virial[k] += vr[k]
+    if vatom.shape[0] > 0:
+        for k in range(6):
+            vatom[i, k] += vr[k]
 
 
 @ieee_kernel

@@ -93,6 +93,13 @@ SCENES = {
         "temp", "c_kr", "c_er", "v_kr"), nsteps=250, after=[
         "compute kr all ke/rigid r", "compute er c1 erotate/rigid r",
         "variable kr equal c_kr/2"]),
+    # the constraint virial per atom (compute stress/atom), bodies in contact
+    "stress_atom": Deck(fix="rigid group 3 c1 c2 c3", clumps=COLLIDING, box=(7.0, 7.0, 8.0),
+                        nsteps=200, every=20, thermo=("temp", "press", "c_rs[1]", "c_rs[2]",
+                                                      "c_rs[3]", "c_rs[4]", "c_rs[6]"),
+                        after=["compute s all stress/atom NULL virial",
+                               "compute rs all reduce sum c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] "
+                               "c_s[6]"]),
     # the constraint virial left out of the pressure
     "virial_no": Deck(fix="rigid/nve group 3 c1 c2 c3", after=["fix_modify r virial no"],
                       thermo=("temp", "press", "pxx", "pyz"), nsteps=100),

@@ -75,6 +75,7 @@ class FixRigid(Fix):
     size_array_cols = 15
     extarray = False
     virial_global_flag = True
+    virial_peratom_flag = True
     virial_modelled = True
     stores_per_atom = True
     restart_file = False   # infile: write_restart writes the bodies to FILE.rigid too
@@ -394,6 +395,11 @@ class FixRigid(Fix):
                 raise LammpsError(f"Fix rigid gravity fix ID {self.id_gravity} is not a "
                                   "gravity fix style")
             self.gravity_fix = gravity
+        # the per-atom constraint virial, kept with the atoms, when compute stress/atom asks
+        if any(getattr(c, "style_name", "") == "stress/atom" for c in system.computes.values()):
+            if "vatom" not in self._columns:
+                self._columns["vatom"] = system.atoms.extra_name(f"{self.id}:vatom")
+                system.atoms.add_extra(self._columns["vatom"], np.float64, 6)
         dt = system.dt
         self.dtv = dt
         self.dtf = 0.5 * dt * FTM2V
@@ -620,10 +626,12 @@ class FixRigid(Fix):
         if self.dimension == 2:
             self.enforce2d()
         self.langextra[:] = 0.0
-        self.virial[:] = 0.0
+        self.v_init()
         rigid_bodies.omegas(self.angmom, self.ex, self.ey, self.ez, self.inertia, self.omega)
         self.set_v()
         self.virial *= 2.0
+        if self.vatom is not None:
+            self.vatom[:] *= 2.0
 
     def _atom_sums(self) -> np.ndarray:
         atoms = self.system.atoms
@@ -638,7 +646,7 @@ class FixRigid(Fix):
                                     self.omega, self.torque, self.quat, self.ex, self.ey,
                                     self.ez, self.inertia, self.fflag, self.tflag, self.dtv,
                                     self.dtf, self.dtq)
-        self.virial[:] = 0.0
+        self.v_init()
         self.set_xv()
 
     def post_force(self) -> None:
@@ -678,6 +686,21 @@ class FixRigid(Fix):
             gvec = (gravity.xacc, gravity.yacc, gravity.zacc)
             for k in range(3):
                 self.fcm[:, k] += gvec[k] * self.masstotal
+
+    @property
+    def vatom(self) -> np.ndarray | None:
+        """Each atom's share of the constraint virial (None unless compute stress/atom)."""
+        return self._column("vatom") if "vatom" in self._columns else None
+
+    def _vatom_rows(self) -> np.ndarray:
+        vatom = self.vatom
+        return np.zeros((0, 6)) if vatom is None else vatom
+
+    def v_init(self) -> None:
+        """Fix::v_init: the step's virial, global and per atom, starts from zero."""
+        self.virial[:] = 0.0
+        if self.vatom is not None:
+            self.vatom[:] = 0.0
 
     def deform(self, flag: int) -> None:
         """The bodies' centers to box fractions (0) or back (1) around a box change by fix
@@ -736,7 +759,8 @@ class FixRigid(Fix):
         rigid_atoms.set_xv(atoms.x, atoms.v, atoms.f, atoms.rmass, atoms.omega, self.body1,
                            self.sphere, self.xcmimage, self.displace, self.xcm, self.vcm,
                            self.omega, self.ex, self.ey, self.ez, prd, self.dtf,
-                           self.dimension == 2, self.extended, self.virial)
+                           self.dimension == 2, self.extended, self.virial,
+                           self._vatom_rows())
 
     def set_v(self) -> None:
         atoms = self.system.atoms
@@ -744,7 +768,7 @@ class FixRigid(Fix):
         rigid_atoms.set_v(atoms.x, atoms.v, atoms.f, atoms.rmass, atoms.omega, self.body1,
                           self.sphere, self.xcmimage, self.displace, self.vcm, self.omega,
                           self.ex, self.ey, self.ez, prd, self.dtf, self.dimension == 2,
-                          self.extended, self.virial)
+                          self.extended, self.virial, self._vatom_rows())
 
     def zero_momentum(self) -> None:
         """velocity ... zero linear rigid ID: every body's vcm zeroed, the atoms' velocities
@@ -761,8 +785,11 @@ class FixRigid(Fix):
 
     def _set_v_without_virial(self) -> None:
         saved = self.virial.copy()
+        saved_atoms = None if self.vatom is None else self.vatom.copy()
         self.set_v()
         self.virial[:] = saved
+        if saved_atoms is not None:
+            self.vatom[:] = saved_atoms
 
     # -- outputs --------------------------------------------------------------------------------
     def dof(self, tgroupbit: int) -> int:

@@ -33,7 +33,7 @@ class FixRigidNVE(FixRigid):
                                  self.omega, self.torque, self.quat, self.conjqm, self.ex,
                                  self.ey, self.ez, self.inertia, self.fflag, self.tflag,
                                  self.dtv, self.dtf, self.dtq)
-        self.virial[:] = 0.0
+        self.v_init()
         self.set_xv()
 
     def final_integrate(self) -> None:
