@@ -66,6 +66,7 @@ BAD = [
     "fix r all rigid/small molecule infile nofile.txt",
     "set atom 4 mol 3\nfix r all rigid/small molecule",
     "group few id 1 2\nfix r few rigid/small custom v_pairs",
+    "fix r all rigid/small molecule\nthermo_style one",   # 4 spheres, 2 bodies: 3 dof - 6
     "neigh_modify exclude molecule/intra",
     "neigh_modify exclude molecule/intra nope",
 ]
@@ -89,3 +90,11 @@ def test_no_molecule_attribute(tmp_path):
                      "Neigh_modify exclude molecule requires atom attribute molecule"]
     for k, (one, want) in enumerate(zip(decks, wants)):
         assert pylmp_error(one, tmp_path / f"pylmp{k}") == want
+
+
+def test_accurate_run_style_refused(tmp_path):
+    """pylmp's own run_style pylmp/accurate re-integrates contacts grain by grain, which a
+    rigid body's constraint does not allow."""
+    deck = HEAD + "fix r all rigid/small molecule\nrun_style pylmp/accurate\nrun 0\n"
+    assert pylmp_error(deck, tmp_path) == ("Fix rigid/small with run_style pylmp/accurate is "
+                                           "not modelled by pylmp (run_style verlet is)")

@@ -20,7 +20,10 @@ extended particles: their own inertia and spin count and they take the body's om
 
 The body masses reach the granular pair styles and walls through ``body_mass_per_atom``
 (LAMMPS's extract("body") and extract("masstotal")); ``dof`` is what temperature computes
-remove; the constraint forces' virial goes to compute pressure (fix_modify virial).
+remove; the constraint forces' virial goes to compute pressure and, per atom, to compute
+stress/atom (fix_modify virial); with ``infile`` or ``mol`` write_restart also writes the
+bodies to ``file.rigid`` in the infile format. ``fix_modify bodyforces early|late`` as in
+LAMMPS. Not modelled (refused): triclinic boxes, run_style pylmp/accurate.
 """
 
 from __future__ import annotations
@@ -425,6 +428,15 @@ class FixRigidSmall(Fix):
                 raise LammpsError(f"Fix {name} gravity fix ID {self.id_gravity} is not a "
                                   "gravity fix style")
             self.gravity_fix = gravity
+        if getattr(system.box, "triclinic", False):
+            # the bodies unwrap and place their atoms with the orthogonal box's periods
+            raise LammpsError(f"Fix {name} in a triclinic box exists in LAMMPS but is not "
+                              "modelled by pylmp")
+        run_style = system.run_style.style_name
+        if run_style != "verlet":
+            # its contact re-integration moves grains one by one, past the bodies' constraint
+            raise LammpsError(f"Fix {name} with run_style {run_style} is not modelled by "
+                              "pylmp (run_style verlet is)")
         self.dtv = system.dt
         self.dtf = 0.5 * system.dt * FTM2V
         self.dtq = 0.5 * system.dt
