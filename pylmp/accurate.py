@@ -45,7 +45,6 @@ import numpy as np
 from .engine import law, walls
 from .engine import neighbor_kernels as neigh_engine
 from .engine.jit import kernel
-from .errors import LammpsError
 from .hooks import (
     FINAL_INTEGRATE,
     INITIAL_INTEGRATE,
@@ -370,10 +369,6 @@ class AccurateStepper(RunExtra):
         self.integrate_bits = 0
         self.freeze_bit = 0
         for fix in system.fixes:
-            if getattr(fix, "rigid_flag", False):
-                # the contact re-integration moves grains one by one: a body would come apart
-                raise LammpsError(f"run_style pylmp/accurate does not support rigid bodies "
-                                  f"(fix {fix.id} {fix.style_name}); use run_style verlet")
             if fix.time_integrate:
                 self.integrate_bits |= fix.groupbit
             if fix.style_name == "freeze":

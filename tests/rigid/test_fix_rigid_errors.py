@@ -158,7 +158,8 @@ def test_bad_body_energy_computes(tmp_path):
     assert list(zip(ENERGY_COMPUTES, got)) == list(zip(ENERGY_COMPUTES, expected))
 
 
-@pytest.mark.parametrize("style", ["rigid single", "rigid/nve/small molecule"])
+@pytest.mark.parametrize("style", ["rigid single", "rigid/nve group 3 c1 c2 c3",
+                                   "rigid/nve/small molecule"])
 def test_accurate_run_style_refuses_rigid_bodies(style, tmp_path):
     """pylmp's own run_style pylmp/accurate re-integrates contacts grain by grain, which
     would pull a body apart: it stops instead."""
@@ -166,5 +167,5 @@ def test_accurate_run_style_refuses_rigid_bodies(style, tmp_path):
                 before=["fix prop all property/atom mol ghost yes", "set group all mol 1",
                         "run_style pylmp/accurate"]).text()
     fix = style.split()[0]
-    assert pylmp_error(deck, tmp_path) == (f"run_style pylmp/accurate does not support rigid "
-                                           f"bodies (fix r {fix}); use run_style verlet")
+    assert pylmp_error(deck, tmp_path) == (f"Fix {fix} with run_style pylmp/accurate is not "
+                                           "modelled by pylmp (run_style verlet is)")

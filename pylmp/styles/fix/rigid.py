@@ -367,6 +367,17 @@ class FixRigid(Fix):
         system = self.system
         out = self.lmp.out
         fixes = system.fixes
+        name = self.style_name
+        if getattr(system.box, "triclinic", False):
+            # the bodies unwrap and place their atoms with the orthogonal box's periods
+            raise LammpsError(f"Fix {name} in a triclinic box exists in LAMMPS but is not "
+                              "modelled by pylmp")
+        run_style = system.run_style.style_name
+        if run_style != "verlet":
+            # pylmp/accurate's contact re-integration moves grains one by one: a body would
+            # come apart
+            raise LammpsError(f"Fix {name} with run_style {run_style} is not modelled by "
+                              "pylmp (run_style verlet is)")
         if sum(1 for fix in fixes if getattr(fix, "rigid_flag", False)) > 1:
             out.warning("More than one fix rigid")
         if self.earlyflag:
