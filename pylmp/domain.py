@@ -4,6 +4,8 @@ of atoms (Atom::sort) that fixes the order pair forces are summed in."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .engine.jit import kernel
@@ -36,20 +38,32 @@ def set_initial_box(system: System, expand: bool = True) -> None:
 
 
 def pbc(system: System) -> None:
-    """Wrap periodic coordinates into [lo, hi) and count the crossings in image flags."""
+    """Wrap periodic coordinates into [lo, hi) and count the crossings in image flags. A
+    triclinic box wraps in lamda coordinates (Domain::pbc with boxlo/hi_lamda 0 and 1): inside
+    the Verlet loop the atoms are in lamda coordinates already (``box.in_lamda``); anywhere
+    else they go there and back, as LAMMPS's callers convert around pbc()."""
+    box = system.box
+    if box.triclinic and not box.in_lamda:
+        to_lamda(system)
+        pbc(system)
+        from_lamda(system)
+        box.lamda_owned = None
+        return
     atoms = system.atoms
     if atoms.n == 0:
         return
     x = atoms.x
     if not np.isfinite(x).all():
         raise LammpsError("Non-numeric atom coords - simulation unstable")
-    box = system.box
     deforming = (atoms.mask & box.deform_groupbit) != 0 if box.deform_vremap else None
     for d in range(3):
         if box.boundary[d][0] != "p":
             continue
-        lo, hi = box.lo[d], box.hi[d]
-        prd = hi - lo
+        if box.triclinic:
+            lo, hi, prd = 0.0, 1.0, 1.0
+        else:
+            lo, hi = box.lo[d], box.hi[d]
+            prd = hi - lo
         below = x[:, d] < lo
         if below.any():
             x[below, d] += prd
@@ -96,6 +110,9 @@ def reset_box(system: System) -> None:
     if atoms.n == 0 or not shrink_wrapped(system):
         return
     box = system.box
+    if box.triclinic:
+        _reset_box_triclinic(system)
+        return
     x = atoms.x
     small = getattr(box, "small", SMALL * (box.hi - box.lo))
     for d in range(3):
@@ -115,17 +132,64 @@ def reset_box(system: System) -> None:
             raise LammpsError("Illegal simulation box")
 
 
+def _reset_box_triclinic(system: System) -> None:
+    """Domain::reset_box for a triclinic box: the atoms' extent in lamda coordinates, each
+    shrink-wrapped side set from that extent converted to box coordinates along its own axis;
+    the tilts stay. The atoms (in lamda coordinates if inside the Verlet loop) go to box
+    coordinates and back into the new box's lamda coordinates, wrapped again."""
+    box = system.box
+    atoms = system.atoms
+    inside = box.in_lamda
+    if not inside:
+        to_lamda(system)
+    lamda = atoms.x
+    small = getattr(box, "small", SMALL * (box.hi - box.lo))
+    extent_lo = lamda.min(axis=0)
+    extent_hi = lamda.max(axis=0)
+    from_lamda(system)
+    for d in range(3):
+        lo_kind, hi_kind = box.boundary[d]
+        if lo_kind == "p":
+            continue
+        point = np.zeros((2, 3))
+        point[0, d] = extent_lo[d]
+        point[1, d] = extent_hi[d]
+        lo, hi = lamda2x_box(point, box)[:, d]
+        if lo_kind == "s":
+            box.lo[d] = lo - small[d]
+        elif lo_kind == "m":
+            box.lo[d] = min(lo - small[d], box.minlo[d])
+        if hi_kind == "s":
+            box.hi[d] = hi + small[d]
+        elif hi_kind == "m":
+            box.hi[d] = max(hi + small[d], box.minhi[d])
+        if box.lo[d] > box.hi[d]:
+            raise LammpsError("Illegal simulation box")
+    to_lamda(system)
+    pbc(system)
+    if not inside:
+        from_lamda(system)
+        box.lamda_owned = None
+
+
 def exchange(system: System) -> None:
     """Delete atoms outside the box, as LAMMPS does on one rank: past a non-periodic side, or
     still outside a periodic dimension after one wrap (moved more than a box length). Each
     removed atom's slot is filled by the last atom, dimension by dimension."""
     atoms = system.atoms
     box = system.box
+    if box.triclinic and not box.in_lamda:
+        to_lamda(system)
+        exchange(system)
+        from_lamda(system)
+        box.lamda_owned = None
+        return
+    lo, hi = (np.zeros(3), np.ones(3)) if box.triclinic else (box.lo, box.hi)
     for d in range(3):
         if atoms.n == 0:
             break
         xd = atoms.x[:, d]
-        out = (xd < box.lo[d]) | (xd >= box.hi[d])
+        out = (xd < lo[d]) | (xd >= hi[d])
         if not out.any():
             continue
         order, n = _exchange_order(out)
@@ -156,8 +220,9 @@ class SortBins:
 
     def __init__(self, system: System, binsize: float):
         box = system.box
-        self.lo = box.lo.copy()
-        extent = box.hi - box.lo
+        # triclinic: the bins span the tilted box's bounding box (Atom::setup_sort_bins)
+        self.lo = box.bound_lo
+        extent = box.bound_hi - self.lo
         bininv = 1.0 / binsize
         counts = [int(extent[d] * bininv) for d in range(3)]
         if system.dimension == 2:
@@ -192,8 +257,14 @@ def sort_atoms(system: System, cutneighmax: float) -> None:
     bins = SortBins(system, sort_binsize(system, cutneighmax))
     if bins.nbins == 1 or atoms.n == 0:
         return
+    # a triclinic box bins box coordinates: from lamda and back, as Atom::sort converts
+    lamda = system.box.in_lamda
+    if lamda:
+        atoms.x[:] = lamda2x_box(atoms.x, system.box)
     order = _sort_order(atoms.x, bins.lo, bins.bininv, bins.counts)
     atoms.permute(order)
+    if lamda:
+        atoms.x[:] = x2lamda_box(atoms.x, system.box)
 
 
 @kernel
@@ -216,7 +287,13 @@ def remap_all(system: System) -> None:
 
 def remap_coords(x: np.ndarray, image: np.ndarray, box) -> None:
     """Domain::remap of each row of x (n, 3) in place: periodic coordinates wrapped into
-    [lo, hi) one period at a time, however far they are, the crossings counted in ``image``."""
+    [lo, hi) one period at a time, however far they are, the crossings counted in ``image``.
+    A triclinic box wraps lamda coordinates in [0, 1) and converts every row back."""
+    if box.triclinic:
+        lamda = x2lamda_box(x, box)
+        _remap(lamda, image, np.zeros(3), np.ones(3), box.periodic.astype(np.bool_))
+        x[:] = lamda2x_box(lamda, box)
+        return
     _remap(x, image, box.lo.copy(), box.hi.copy(), box.periodic.astype(np.bool_))
 
 
@@ -254,3 +331,85 @@ def lamda2x(lamda: np.ndarray, lo: np.ndarray, prd: np.ndarray) -> np.ndarray:
     x[:, 1] = prd[1] * lamda[:, 1] + 0.0 * lamda[:, 2] + lo[1]
     x[:, 2] = prd[2] * lamda[:, 2] + lo[2]
     return x
+
+
+def x2lamda_box(x: np.ndarray, box) -> np.ndarray:
+    """Domain::x2lamda of rows of x for a triclinic box (h_inv as set_global_box sets it)."""
+    h_inv = box.h_inv
+    delta = x - box.lo
+    lamda = np.empty_like(delta)
+    lamda[:, 0] = h_inv[0] * delta[:, 0] + h_inv[5] * delta[:, 1] + h_inv[4] * delta[:, 2]
+    lamda[:, 1] = h_inv[1] * delta[:, 1] + h_inv[3] * delta[:, 2]
+    lamda[:, 2] = h_inv[2] * delta[:, 2]
+    return lamda
+
+
+def lamda2x_box(lamda: np.ndarray, box) -> np.ndarray:
+    """Domain::lamda2x of rows of lamda for a triclinic box."""
+    h = box.h
+    lo = box.lo
+    x = np.empty_like(lamda)
+    x[:, 0] = h[0] * lamda[:, 0] + h[5] * lamda[:, 1] + h[4] * lamda[:, 2] + lo[0]
+    x[:, 1] = h[1] * lamda[:, 1] + h[3] * lamda[:, 2] + lo[1]
+    x[:, 2] = h[2] * lamda[:, 2] + lo[2]
+    return x
+
+
+def to_lamda(system: System) -> None:
+    """Domain::x2lamda(nlocal) of a triclinic box: the owned atoms into lamda coordinates
+    (where pbc, reset_box, exchange, sort and borders work on them)."""
+    box = system.box
+    atoms = system.atoms
+    if atoms.n:
+        atoms.x[:] = x2lamda_box(atoms.x, box)
+    box.in_lamda = True
+
+
+def from_lamda(system: System) -> None:
+    """Domain::lamda2x(nlocal): back to box coordinates. The lamda coordinates are kept for
+    the ghosts that the next neighbor build makes (CommBrick::borders works in lamda
+    coordinates before LAMMPS converts owned and ghost atoms back)."""
+    box = system.box
+    atoms = system.atoms
+    box.lamda_owned = atoms.x.copy()
+    if atoms.n:
+        atoms.x[:] = lamda2x_box(box.lamda_owned, box)
+    box.in_lamda = False
+
+
+def lamda_of_owned(system: System) -> np.ndarray:
+    """The owned atoms' lamda coordinates for borders: those from_lamda kept if the atoms
+    have not changed since, else converted now."""
+    box = system.box
+    atoms = system.atoms
+    lamda = box.lamda_owned
+    box.lamda_owned = None
+    if lamda is not None and lamda.shape == atoms.x.shape:
+        return lamda
+    return x2lamda_box(atoms.x, box)
+
+
+def box_corners(box) -> np.ndarray:
+    """Domain::box_corners: the 8 corners of the box in LAMMPS's order."""
+    lamda = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [0, 0, 1], [1, 0, 1],
+                      [0, 1, 1], [1, 1, 1]], dtype=np.float64)
+    return lamda2x_box(lamda, box)
+
+
+def bbox(box, lo, hi) -> tuple[np.ndarray, np.ndarray]:
+    """Domain::bbox: the bounding box in box coordinates of the lamda box lo..hi."""
+    corners = np.array([[lo[0], lo[1], lo[2]], [hi[0], lo[1], lo[2]], [lo[0], hi[1], lo[2]],
+                        [hi[0], hi[1], lo[2]], [lo[0], lo[1], hi[2]], [hi[0], lo[1], hi[2]],
+                        [lo[0], hi[1], hi[2]], [hi[0], hi[1], hi[2]]])
+    x = lamda2x_box(corners, box)
+    return x.min(axis=0), x.max(axis=0)
+
+
+def cutghost_lamda(box, cut: float) -> np.ndarray:
+    """CommBrick::setup for a triclinic box: the ghost cutoff per dimension in lamda units
+    (cut times the lengths of h_inv's rows)."""
+    h_inv = box.h_inv
+    length0 = math.sqrt(h_inv[0] * h_inv[0] + h_inv[5] * h_inv[5] + h_inv[4] * h_inv[4])
+    length1 = math.sqrt(h_inv[1] * h_inv[1] + h_inv[3] * h_inv[3])
+    length2 = h_inv[2]
+    return np.array([cut * length0, cut * length1, cut * length2])

@@ -37,8 +37,9 @@ class NeighList:
         self.cutneighmax = cutneighmax
         self.cutghost = cutghost
         # the bins are laid over the box as it is at this build (NBinStandard::setup_bins)
-        self.boxlo = box.lo.copy()
-        self.boxhi = box.hi.copy()
+        self.triclinic = box.triclinic
+        self.boxlo = box.bound_lo
+        self.boxhi = box.bound_hi
         self.binsize = system.neighbor.binsize
         self.nsq = system.neighbor.style == "nsq"
         self.one = system.neighbor.one
@@ -46,9 +47,22 @@ class NeighList:
         self.size_hint = size_hint
         maxneed = np.zeros(3, np.int64)
         prd = box.prd
-        for d in range(system.dimension):
-            if box.boundary[d][0] == "p":
-                maxneed[d] = int(cutghost / prd[d]) + 1
+        if self.triclinic:
+            # CommBrick::setup: the ghost cutoff in lamda units per dimension
+            cutlamda = domain.cutghost_lamda(box, cutghost)
+            for d in range(system.dimension):
+                if box.boundary[d][0] == "p":
+                    maxneed[d] = int(cutlamda[d]) + 1
+            self.bsublo, self.bsubhi = domain.bbox(box, -cutlamda, 1.0 + cutlamda)
+        else:
+            for d in range(system.dimension):
+                if box.boundary[d][0] == "p":
+                    maxneed[d] = int(cutghost / prd[d]) + 1
+            self.bsublo = box.lo - cutghost
+            self.bsubhi = box.hi + cutghost
+        # NPairBin's newton/tri variant (newton off lists are the same in either box)
+        self.tri = self.triclinic and newton
+        self.delta = 0.01 * system.units.angstrom
         self.multi = system.neighbor.style == "multi"
         self.multi_old = system.neighbor.style == "multi/old"
         self.cutneighmin = lmp.neighbor.cutneighmin
@@ -60,9 +74,17 @@ class NeighList:
             self.xall, self.src, self.swapdim, self.shift = neighbor_multi.borders_multi(
                 atoms.x, n, box.lo, box.hi, prd, collections.cutghost[own_collection],
                 maxneed)
+        elif self.triclinic:
+            lamda = domain.lamda_of_owned(system)
+            xlamda, self.src, self.swapdim, shift = engine.borders(
+                lamda, n, np.zeros(3), np.ones(3), np.ones(3), cutlamda, maxneed)
+            # CommBrick::borders, then Domain::lamda2x of owned and ghost atoms
+            self.xall = domain.lamda2x_box(xlamda, box)
+            atoms.x[:] = self.xall[:n]
+            self.shift = np.sign(shift)
         else:
             self.xall, self.src, self.swapdim, self.shift = engine.borders(
-                atoms.x, n, box.lo, box.hi, prd, cutghost, maxneed)
+                atoms.x, n, box.lo, box.hi, prd, np.full(3, cutghost), maxneed)
         self.nghost = len(self.src)
         # the positions the bins were laid with: occasional lists built later search these
         # bins (LAMMPS bins atoms only at a rebuild) while measuring current distances
@@ -71,7 +93,10 @@ class NeighList:
         # (forward_comm's pbc * prd), so each ghost keeps the direction of its shift
         self.box = box
         self.deforming = any(fix.box_change for fix in system.fixes)
-        self.direction = np.sign(self.shift) if self.deforming else None
+        self.direction = np.sign(self.shift) if self.deforming or self.triclinic else None
+        if self.triclinic:
+            self.pbc_flags = self._pbc_flags()
+            self.shift = self._triclinic_shifts()
         self.vremap = self.deforming and box.deform_vremap
         owner = engine.owners(self.src, n)
         rows = np.concatenate([np.arange(n), owner])
@@ -115,13 +140,42 @@ class NeighList:
                 xall, self.radius, self.type, self.tag, self.mask, self.nlocal, self.skin,
                 self.newton, ex_type, ex1, ex2, self.size_hint)
         else:
-            first, jlist, touching = engine.build_half_size(
-                xall, self.radius, self.type, self.mask, self.nlocal, self.skin, self.newton,
-                self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.cutneighmax,
-                self.cutghost, self.binsize, self.size_hint)
+            first, jlist, touching = self.binned_pairs(xall, self.skin, self.size_hint)
         if self.nlocal and int(np.diff(first).max()) > self.one:
             raise LammpsError("Neighbor list overflow, boost neigh_modify one")
         return first, jlist, touching
+
+    def binned_pairs(self, xall, skin: float, size_hint: int = 0):
+        """The binned half list for coordinates xall within radi + radj + skin."""
+        ex_type, ex1, ex2 = self.exclusions
+        return engine.build_half_size(
+            xall, self.radius, self.type, self.mask, self.nlocal, skin, self.newton,
+            self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.bsublo,
+            self.bsubhi, self.cutneighmax, self.binsize, size_hint, self.tri, self.tag,
+            self.delta)
+
+    def _pbc_flags(self) -> np.ndarray:
+        """CommBrick::setup's pbc flags of each ghost's swap (x y z yz xz xy): a triclinic
+        swap in y also flags xy, one in z flags yz and xz."""
+        flags = np.zeros((len(self.src), 6))
+        rows = np.arange(len(self.src))
+        flags[rows, self.swapdim] = self.direction
+        if self.triclinic:
+            flags[:, 5] += np.where(self.swapdim == 1, self.direction, 0.0)
+            flags[:, 3] += np.where(self.swapdim == 2, self.direction, 0.0)
+            flags[:, 4] += np.where(self.swapdim == 2, self.direction, 0.0)
+        return flags
+
+    def _triclinic_shifts(self) -> np.ndarray:
+        """Each ghost's shift from its source in the current box (AtomVec::pack_comm:
+        pbc0 xprd + pbc5 xy + pbc4 xz, pbc1 yprd + pbc3 yz, pbc2 zprd)."""
+        h = self.box.h
+        p = self.pbc_flags
+        shift = np.empty((len(self.src), 3))
+        shift[:, 0] = p[:, 0] * h[0] + p[:, 5] * h[5] + p[:, 4] * h[4]
+        shift[:, 1] = p[:, 1] * h[1] + p[:, 3] * h[3]
+        shift[:, 2] = p[:, 2] * h[2]
+        return shift
 
     @property
     def npairs(self) -> int:
@@ -143,6 +197,18 @@ class NeighList:
             raise LammpsError(
                 f"Internal error: {atoms.n} atoms but the neighbor list was built for "
                 f"{self.nlocal}; atoms may only be added or removed before a rebuild")
+        if self.triclinic:
+            if self.deforming:
+                self.shift = self._triclinic_shifts()
+            if self.vremap:
+                dv, moving = self._deform_velocity_shift()
+                engine.forward_tri_deforming(self.xall, self.vall, self.omegaall, atoms.x,
+                                             atoms.v, atoms.omega, self.nlocal, self.src,
+                                             self.shift, dv, moving)
+                return
+            engine.forward_tri(self.xall, self.vall, self.omegaall, atoms.x, atoms.v,
+                               atoms.omega, self.nlocal, self.src, self.shift)
+            return
         if self.deforming:
             self.shift = self.direction * self.box.prd[self.swapdim]
         if self.vremap:
@@ -161,8 +227,7 @@ class NeighList:
         the deforming group."""
         box = self.box
         rate = box.h_rate
-        pbc = np.zeros((len(self.src), 6))
-        pbc[np.arange(len(self.src)), self.swapdim] = self.direction
+        pbc = self.pbc_flags if self.triclinic else self._pbc_flags()
         dv = np.empty((len(self.src), 3))
         dv[:, 0] = pbc[:, 0] * rate[0] + pbc[:, 5] * rate[5] + pbc[:, 4] * rate[4]
         dv[:, 1] = pbc[:, 1] * rate[1] + pbc[:, 3] * rate[3]
@@ -415,8 +480,9 @@ class Neighbor:
         s = self.settings
         newton = system.newton_pair
         omp = system.pair is not None and system.pair.name_given.endswith("/omp")
-        bbox = system.box.hi - system.box.lo
+        bbox = system.box.bound_hi - system.box.bound_lo
         binsize = self.binsize()
+        tri = "/tri" if system.box.triclinic and newton else ""
         copies = self._copy_sources()
         nperpetual = sum(1 for r in self.requests if not r.occasional)
         lines = [
@@ -479,8 +545,8 @@ class Neighbor:
                 stencil = f"{'half' if newton else 'full'}/multi/{system.dimension}d"
                 binning = "multi"
             else:
-                build = f"half/{'size/' if req.size else ''}bin/atomonly/{newton_word}"
-                stencil = f"{'half' if newton else 'full'}/bin/{system.dimension}d"
+                build = f"half/{'size/' if req.size else ''}bin/atomonly/{newton_word}{tri}"
+                stencil = f"{'half' if newton else 'full'}/bin/{system.dimension}d{tri}"
                 binning = "standard"
             if omp and build != "copy":
                 build += "/omp"
@@ -538,7 +604,7 @@ class Neighbor:
         if s.style == "nsq":
             return
         system = self.lmp.system
-        bbox = system.box.hi - system.box.lo
+        bbox = system.box.bound_hi - system.box.bound_lo
         for binsize in self._bin_sizes():
             binsizeinv = 1.0 / binsize
             if any(b * binsizeinv > MAXSMALLINT for b in bbox):
@@ -591,8 +657,11 @@ class Neighbor:
         s = self.settings
         if self.boxcheck:
             box = self.lmp.system.box
-            delta1 = float(np.sqrt(np.sum((box.lo - self.boxlo_hold) ** 2)))
-            delta2 = float(np.sqrt(np.sum((box.hi - self.boxhi_hold) ** 2)))
+            if box.triclinic:
+                delta1, delta2 = self._corner_motion(box)
+            else:
+                delta1 = float(np.sqrt(np.sum((box.lo - self.boxlo_hold) ** 2)))
+                delta2 = float(np.sqrt(np.sum((box.hi - self.boxhi_hold) ** 2)))
             delta = 0.5 * (self.skin - (delta1 + delta2))
             if delta < 0.0:
                 delta = 0.0
@@ -604,6 +673,20 @@ class Neighbor:
         if flag and self.ago == max(s.every, s.delay):
             self.ndanger += 1
         return bool(flag)
+
+    def _corner_motion(self, box) -> tuple[float, float]:
+        """Neighbor::check_distance for a triclinic box: the largest and (as LAMMPS's
+        if/else-if finds it) second largest motion of the box corners since the build."""
+        corners = domain.box_corners(box)
+        delta1 = delta2 = 0.0
+        for k in range(8):
+            d = corners[k] - self.corners_hold[k]
+            delta = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+            if delta > delta1:
+                delta1 = delta
+            elif delta > delta2:
+                delta2 = delta
+        return delta1, delta2
 
     def build(self) -> None:
         """Neighbor::build (with CommBrick::borders before it): ghosts and the half list."""
@@ -619,6 +702,8 @@ class Neighbor:
                 self.xhold = atoms.x.copy()
             self.boxlo_hold = system.box.lo.copy()
             self.boxhi_hold = system.box.hi.copy()
+            if system.box.triclinic:
+                self.corners_hold = domain.box_corners(system.box)
         pair = system.pair
         # buffers sized a little above the last list's pair count: one pass of the search
         hint = int(1.25 * self.list.npairs) if self.list is not None else 0

@@ -25,6 +25,7 @@ class Units:
     dt: float          # default timestep
     skin: float        # default neighbor skin
     lattice_scaled: bool  # lj: lattice constants are reduced densities
+    angstrom: float = 1.0  # Force::angstrom
 
     @staticmethod
     def of(style: str) -> "Units":
@@ -40,17 +41,25 @@ class Units:
 
 _UNITS = {
     "lj": Units("lj", 1.0, 1.0, 1.0, 0.005, 0.3, True),
-    "si": Units("si", 1.3806504e-23, 1.0, 1.0, 1.0e-8, 0.001, False),
-    "cgs": Units("cgs", 1.3806504e-16, 1.0, 1.0, 1.0e-8, 0.1, False),
+    "si": Units("si", 1.3806504e-23, 1.0, 1.0, 1.0e-8, 0.001, False, 1.0e-10),
+    "cgs": Units("cgs", 1.3806504e-16, 1.0, 1.0, 1.0e-8, 0.1, False, 1.0e-8),
 }
 
 
 class Box:
-    """An orthogonal simulation box with per-dimension, per-side boundary kinds
-    ('p' periodic, 'f' fixed, 's' shrink-wrapped, 'm' shrink-wrapped with a minimum)."""
+    """The simulation box with per-dimension, per-side boundary kinds ('p' periodic, 'f'
+    fixed, 's' shrink-wrapped, 'm' shrink-wrapped with a minimum): orthogonal, or triclinic
+    with tilt factors xy, xz, yz (src/domain.cpp: the edge vectors are (xprd, 0, 0),
+    (xy, yprd, 0), (xz, yz, zprd))."""
 
     def __init__(self):
         self.defined = False
+        self.triclinic = False
+        self.tilt = np.zeros(3)   # xy, xz, yz
+        # triclinic: the owned atoms are in lamda coordinates (inside the reneighboring
+        # part of a step), and the lamda coordinates borders will use (pylmp.domain)
+        self.in_lamda = False
+        self.lamda_owned = None
         self.boundary = [["p", "p"], ["p", "p"], ["p", "p"]]
         self.lo = np.zeros(3)
         self.hi = np.ones(3)
@@ -73,6 +82,57 @@ class Box:
     @property
     def prd(self) -> np.ndarray:
         return self.hi - self.lo
+
+    @property
+    def xy(self) -> float:
+        return float(self.tilt[0])
+
+    @property
+    def xz(self) -> float:
+        return float(self.tilt[1])
+
+    @property
+    def yz(self) -> float:
+        return float(self.tilt[2])
+
+    @property
+    def h(self) -> np.ndarray:
+        """Domain::h: xprd, yprd, zprd, yz, xz, xy (tilts 0 for an orthogonal box)."""
+        p = self.hi - self.lo
+        if not self.triclinic:
+            return np.array([p[0], p[1], p[2], 0.0, 0.0, 0.0])
+        return np.array([p[0], p[1], p[2], self.tilt[2], self.tilt[1], self.tilt[0]])
+
+    @property
+    def h_inv(self) -> np.ndarray:
+        """Domain::h_inv, as Domain::set_global_box computes it."""
+        h = self.h
+        inv = np.array([1.0 / h[0], 1.0 / h[1], 1.0 / h[2], 0.0, 0.0, 0.0])
+        if self.triclinic:
+            inv[3] = -h[3] / (h[1] * h[2])
+            inv[4] = (h[3] * h[5] - h[1] * h[4]) / (h[0] * h[1] * h[2])
+            inv[5] = -h[5] / (h[0] * h[1])
+        return inv
+
+    @property
+    def bound_lo(self) -> np.ndarray:
+        """Domain::boxlo_bound: the lower corner of the tilted box's bounding box."""
+        if not self.triclinic:
+            return self.lo.copy()
+        xy, xz, yz = (float(t) for t in self.tilt)
+        x = min(self.lo[0], self.lo[0] + xy)
+        x = min(x, x + xz)
+        return np.array([x, min(self.lo[1], self.lo[1] + yz), self.lo[2]])
+
+    @property
+    def bound_hi(self) -> np.ndarray:
+        """Domain::boxhi_bound."""
+        if not self.triclinic:
+            return self.hi.copy()
+        xy, xz, yz = (float(t) for t in self.tilt)
+        x = max(self.hi[0], self.hi[0] + xy)
+        x = max(x, x + xz)
+        return np.array([x, max(self.hi[1], self.hi[1] + yz), self.hi[2]])
 
     def set_bounds(self, lo, hi) -> None:
         self.lo = np.asarray(lo, dtype=np.float64).copy()

@@ -74,12 +74,17 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     cutneighmax = getattr(lmp.neighbor, "cutneighmax", 0.0)
     domain.setup_sort(lmp, cutneighmax)
     plan.call(SETUP_PRE_EXCHANGE)
+    triclinic = system.box.triclinic
+    if triclinic:
+        domain.to_lamda(system)
     domain.pbc(system)
     domain.reset_box(system)
     lmp.neighbor.setup_bins()
     domain.exchange(system)
     if system.atoms.sortfreq > 0:
         domain.sort_atoms(system, cutneighmax)
+    if triclinic:
+        domain.from_lamda(system)
     plan.call(SETUP_PRE_NEIGHBOR)
     lmp.neighbor.build()
     lmp.neighbor.ncalls = 0
@@ -131,6 +136,9 @@ def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
     stamp("Modify")
     if neighbor.decide():
         plan.call(PRE_EXCHANGE)
+        triclinic = system.box.triclinic
+        if triclinic:
+            domain.to_lamda(system)
         domain.pbc(system)
         if box_change:
             domain.reset_box(system)
@@ -138,6 +146,8 @@ def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
         domain.exchange(system)
         if atoms.sortfreq > 0 and system.ntimestep >= atoms.nextsort:
             domain.sort_atoms(system, neighbor.cutneighmax)
+        if triclinic:
+            domain.from_lamda(system)
         stamp("Comm")
         plan.call(PRE_NEIGHBOR)
         neighbor.build()

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from .. import domain
 from ..arguments import Words, missing, options
 from ..errors import LammpsError
@@ -15,9 +17,14 @@ BOUNDARY_KINDS = ("p", "f", "s", "m")
 
 
 def box_message(prefix: str, system) -> str:
-    """Domain::print_box: ``<prefix>orthogonal box = (lo) to (hi)``."""
-    lo = " ".join(fmt8(v) for v in system.box.lo)
-    hi = " ".join(fmt8(v) for v in system.box.hi)
+    """Domain::print_box: ``<prefix>orthogonal box = (lo) to (hi)``, or for a triclinic box
+    ``<prefix>triclinic box = (lo) to (hi) with tilt (xy xz yz)``."""
+    box = system.box
+    lo = " ".join(fmt8(v) for v in box.lo)
+    hi = " ".join(fmt8(v) for v in box.hi)
+    if box.triclinic:
+        tilt = " ".join(fmt8(v) for v in box.tilt)
+        return f"{prefix}triclinic box = ({lo}) to ({hi}) with tilt ({tilt})"
     return f"{prefix}orthogonal box = ({lo}) to ({hi})"
 
 
@@ -37,17 +44,38 @@ def check_2d_periodic_z(system) -> None:
         raise LammpsError("Cannot run 2d simulation with nonperiodic Z dimension")
 
 
-def define_box(lmp, lo, hi, ntypes: int, prefix: str) -> None:
-    """Set the box bounds and the number of atom types, print the box, then
-    Domain::set_initial_box (which widens 's' sides by the shrink margin), as create_box and
-    read_data do."""
+def define_box(lmp, lo, hi, ntypes: int, prefix: str, tilt=None) -> None:
+    """Set the box bounds (and with ``tilt`` (xy, xz, yz) make it triclinic) and the number
+    of atom types, print the box, then Domain::set_initial_box (which widens 's' sides by the
+    shrink margin), as create_box and read_data do."""
     system = lmp.system
     system.box.set_bounds(lo, hi)
+    if tilt is not None:
+        system.box.triclinic = True
+        system.box.tilt = np.array(tilt, dtype=np.float64)
     system.atoms.ntypes = ntypes
     lmp.out.message(box_message(prefix, system))
     if any(lo[d] >= hi[d] for d in range(3)):
         raise LammpsError("Box bounds are invalid or missing")
+    check_tilt(lmp)
     domain.set_initial_box(system)
+
+
+def check_tilt(lmp) -> None:
+    """Domain::set_initial_box's tilt checks: no z tilt in 2d; a warning for a skew beyond
+    half the box length of the tilt's second dimension (22 Jul 2025 has no error for it)."""
+    system = lmp.system
+    box = system.box
+    if not box.triclinic:
+        return
+    xy, xz, yz = (float(t) for t in box.tilt)
+    if system.dimension == 2 and (xz != 0.0 or yz != 0.0):
+        raise LammpsError("Cannot skew triclinic box in z for 2d simulation")
+    periodic = box.periodic
+    prd = box.hi - box.lo
+    if ((abs(xy / prd[1]) > 0.5 and periodic[1]) or (abs(xz / prd[2]) > 0.5 and periodic[2])
+            or (abs(yz / prd[2]) > 0.5 and periodic[2])):
+        lmp.out.warning("Triclinic box skew is large. LAMMPS will run inefficiently.")
 
 
 @command("units")
@@ -135,6 +163,10 @@ def create_box(lmp, args: list[str]) -> None:
     if not getattr(region, "bboxflag", False):
         raise LammpsError("Create_box region does not support a bounding box")
     lo, hi = region.extent()
+    tilt = None
+    if region.style_name == "prism":
+        # a triclinic box from the prism's own bounds and tilts
+        lo, hi, tilt = region.box_parameters()
     if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
         raise LammpsError("Create_box region zlo/zhi for 2d simulation must straddle 0.0")
     ntypes = inumeric(args[0])
@@ -151,5 +183,5 @@ def create_box(lmp, args: list[str]) -> None:
             {key: topology(key) for key in (*TOPOLOGY_KEYWORDS, "extra/special/per/atom")},
             "Unknown create_box keyword: {word}")
     require_sphere(system, "Create_box")
-    define_box(lmp, lo, hi, ntypes, "Created ")
+    define_box(lmp, lo, hi, ntypes, "Created ", tilt)
     lmp.out.message(PROCESSOR_GRID)

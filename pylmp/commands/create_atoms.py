@@ -9,6 +9,7 @@ import time
 import numpy as np
 
 from ..arguments import Words, missing, options, value
+from .. import domain
 from ..engine import random_streams
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
@@ -183,6 +184,15 @@ def create_atoms(lmp, args: list[str]) -> None:
 
 def add_single(system, ntype: int, xone, remapflag: bool) -> None:
     box = system.box
+    if box.triclinic:
+        # in lamda coordinates (remap wraps them there and converts back)
+        x = np.array([xone], dtype=np.float64)
+        if remapflag:
+            domain.remap_coords(x, np.zeros((1, 3), np.int32), box)
+        lamda = domain.x2lamda_box(x, box)[0]
+        if all(0.0 <= lamda[d] < 1.0 for d in range(3)):
+            add_sphere_atoms(system, [ntype], x)
+        return
     if remapflag:
         xone = remap(box, xone)[0]
     if all(box.lo[d] <= xone[d] < box.hi[d] for d in range(3)):
@@ -199,8 +209,9 @@ def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry) -> None:
     RanPark(seed)   # LAMMPS's seed check
     state = np.array([float(seed), 0.0, 0.0])
     random_streams.stream_triples(state, 0, False, 30)   # warm-up against consecutive seeds
-    lo = [float(v) for v in box.lo]
-    hi = [float(v) for v in box.hi]
+    # a triclinic box draws in its bounding box and keeps what lies inside the box
+    lo = [float(v) for v in box.bound_lo]
+    hi = [float(v) for v in box.bound_hi]
     zmid = lo[2] + 0.5 * (hi[2] - lo[2])
     if region is not None:
         region.prematch()   # this command's values of the region's variables
@@ -229,9 +240,12 @@ def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry) -> None:
             candidates[:, 2] = zmid
         matched = region.match_points(candidates) if region is not None else \
             np.ones(chunk, dtype=bool)
+        if box.triclinic:
+            lamda = domain.x2lamda_box(candidates, box)
+            matched &= ((lamda >= 0.0) & (lamda < 1.0)).all(axis=1)
         nplaced = random_streams.place_random(
             candidates, matched, progress, placed, nplaced, sublo, subhi, periodic, prd,
-            odistsq, maxtry, nrandom)
+            odistsq, maxtry, nrandom, box.triclinic, box.h)
     ninsert = int(progress[2])
     if ninsert < nrandom:
         lmp.out.warning(f"Only inserted {ninsert} particles out of {nrandom}")
@@ -242,8 +256,13 @@ def add_random(lmp, ntype, nrandom, seed, region, overlap, maxtry) -> None:
 
 def add_lattice(system, lattice, basistype, region) -> None:
     box = system.box
-    bboxlo = [float(v) for v in box.lo]
-    bboxhi = [float(v) for v in box.hi]
+    if box.triclinic:
+        lo, hi = domain.bbox(box, np.zeros(3), np.ones(3))
+        bboxlo = [float(v) for v in lo]
+        bboxhi = [float(v) for v in hi]
+    else:
+        bboxlo = [float(v) for v in box.lo]
+        bboxhi = [float(v) for v in box.hi]
     if region is not None and getattr(region, "bboxflag", False):
         rlo, rhi = region.extent()
         for d in range(3):
@@ -263,11 +282,12 @@ def add_lattice(system, lattice, basistype, region) -> None:
 
     # insertion box: in periodic dims shifted inward by EPSILON so that of two images "on"
     # the boundary exactly one is created
-    sublo = [float(v) for v in box.lo]
-    subhi = [float(v) for v in box.hi]
+    # (a triclinic box tests lamda coordinates, EPSILON itself the margin)
+    sublo = [0.0] * 3 if box.triclinic else [float(v) for v in box.lo]
+    subhi = [1.0] * 3 if box.triclinic else [float(v) for v in box.hi]
     for d in range(3):
         if box.boundary[d][0] == "p":
-            eps = float(box.hi[d] - box.lo[d]) * EPSILON
+            eps = EPSILON if box.triclinic else float(box.hi[d] - box.lo[d]) * EPSILON
             sublo[d] -= eps
             subhi[d] -= 2.0 * eps
 
@@ -285,8 +305,9 @@ def add_lattice(system, lattice, basistype, region) -> None:
         keep = np.ones(len(x), dtype=bool)
         if region is not None:
             keep &= region.inside(x)
+        coord = domain.x2lamda_box(x, box) if box.triclinic else x
         for d in range(3):
-            keep &= (x[:, d] >= sublo[d]) & (x[:, d] < subhi[d])
+            keep &= (coord[:, d] >= sublo[d]) & (coord[:, d] < subhi[d])
         if keep.any():
             chunks_x.append(x[keep])
             chunks_t.append(types[keep])

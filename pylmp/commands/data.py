@@ -186,7 +186,7 @@ def read_data(lmp, args: list[str]) -> None:
     if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
         raise LammpsError("Read_data zlo/zhi for 2d simulation must straddle 0.0")
     if add is None:
-        define_box(lmp, lo, hi, header["ntypes"] + extra_types, "  ")
+        define_box(lmp, lo, hi, header["ntypes"] + extra_types, "  ", header.get("tilt"))
     else:
         _grow_box(lmp, lo, hi, shift or [0.0, 0.0, 0.0])
     lmp.out.message(PROCESSOR_GRID)
@@ -280,8 +280,7 @@ def _header(reader: _Reader) -> dict:
             info["lo"][d] = numeric(words[0])
             info["hi"][d] = numeric(words[1])
         elif re.match(rf"^\s*{FLOAT}\s+{FLOAT}\s+{FLOAT}\s+xy\s+xz\s+yz\s", padded):
-            raise LammpsError(
-                "Triclinic box (xy xz yz) exists in LAMMPS but is not modelled by pylmp")
+            info["tilt"] = [numeric(w) for w in words[:3]]
         elif re.search(r"extra (bond|angle|dihedral|improper|special) per atom", text):
             pass   # reserves room for topology, which atom style sphere never stores
         else:
@@ -357,6 +356,7 @@ def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int 
             eps = float(box.hi[d] - box.lo[d]) * EPSILON
             sublo[d] -= eps
             subhi[d] += eps
+    eps_tri = [EPSILON if periodic[d] else 0.0 for d in range(3)]
     reset_image = [False, False, False]
     rows = []
     for number, line in enumerate(lines, start=1):
@@ -377,9 +377,17 @@ def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int 
         x = [numeric(w) for w in values[4:7]]
         if shift is not None:
             x = [x[d] + shift[d] for d in range(3)]
-        x, image = remap(box, x, image)
-        if not all(sublo[d] <= x[d] < subhi[d] for d in range(3)):
-            continue
+        if box.triclinic:
+            xrow, irow = np.array([x]), np.array([image], np.int32)
+            domain.remap_coords(xrow, irow, box)
+            x, image = list(xrow[0]), [int(v) for v in irow[0]]
+            lamda = domain.x2lamda_box(xrow, box)[0]
+            if not all(-eps_tri[d] <= lamda[d] < 1.0 + eps_tri[d] for d in range(3)):
+                continue
+        else:
+            x, image = remap(box, x, image)
+            if not all(sublo[d] <= x[d] < subhi[d] for d in range(3)):
+                continue
         atom_id = inumeric(values[0])
         if atom_id <= 0:
             raise LammpsError(f"Invalid atom ID {atom_id} in line {number} of {location}")
@@ -446,12 +454,14 @@ def _atoms_table(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset
         x += np.asarray(shift)
     domain.remap_coords(x, image, box)
     keep = np.ones(len(lines), dtype=bool)
+    # a triclinic box tests lamda coordinates with EPSILON itself as the margin
+    coord = domain.x2lamda_box(x, box) if box.triclinic else x
     for d in range(3):
-        lo, hi = float(box.lo[d]), float(box.hi[d])
+        lo, hi = (0.0, 1.0) if box.triclinic else (float(box.lo[d]), float(box.hi[d]))
         if periodic[d]:
-            eps = (hi - lo) * EPSILON
+            eps = EPSILON if box.triclinic else (hi - lo) * EPSILON
             lo, hi = lo - eps, hi + eps
-        keep &= (x[:, d] >= lo) & (x[:, d] < hi)
+        keep &= (coord[:, d] >= lo) & (coord[:, d] < hi)
     ids, types = ints[keep, 0], ints[keep, 1] + toffset
     radius = 0.5 * floats[keep, 0]
     density = floats[keep, 1]
@@ -596,6 +606,8 @@ def data_file_text(system) -> str:
            "", f"{atoms.n} atoms", f"{atoms.ntypes} atom types", ""]
     for d, axis in enumerate("xyz"):
         out.append(f"{fmt(box.lo[d])} {fmt(box.hi[d])} {axis}lo {axis}hi")
+    if box.triclinic:
+        out.append(f"{fmt(box.tilt[0])} {fmt(box.tilt[1])} {fmt(box.tilt[2])} xy xz yz")
     if atoms.n:
         radius, rmass = atoms.radius, atoms.rmass
         with np.errstate(divide="ignore", invalid="ignore"):

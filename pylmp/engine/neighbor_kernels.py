@@ -44,7 +44,9 @@ def _grow1(a, n):
 def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
     """Ghost atoms of the first nlocal rows of x.
 
-    maxneed[d] = swaps per direction in dimension d (0 for non-periodic dims and z in 2d).
+    maxneed[d] = swaps per direction in dimension d (0 for non-periodic dims and z in 2d);
+    cutghost[d] the ghost cutoff in dimension d (all equal for an orthogonal box; a triclinic
+    box makes its ghosts in lamda coordinates, lo 0, hi 1, prd 1, with cutoffs per dimension).
     Returns (xall, src, swapdim, shift): xall holds owned then ghost coordinates; ghost g
     (row nlocal + g) is row src[g] (owned or an earlier ghost) shifted by shift[g] along
     swapdim[g]."""
@@ -63,10 +65,10 @@ def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
                 nfirst = nlast
                 nlast = n
                 slablo = -BIG if ineed < 2 else 0.5 * (lo[dim] + hi[dim])
-                slabhi = lo[dim] + cutghost
+                slabhi = lo[dim] + cutghost[dim]
                 sign = 1
             else:
-                slablo = hi[dim] - cutghost
+                slablo = hi[dim] - cutghost[dim]
                 slabhi = BIG if ineed < 2 else 0.5 * (lo[dim] + hi[dim])
                 sign = -1
             dx = sign * prd[dim]
@@ -116,6 +118,36 @@ def forward(xall, vall, omegaall, x, v, omega, nlocal, src, swapdim, shift):
             xall[k, d] = xall[s, d] + (shift[g] if d == dim else 0.0)
             vall[k, d] = vall[s, d]
             omegaall[k, d] = omegaall[s, d]
+
+
+@kernel
+def forward_tri(xall, vall, omegaall, x, v, omega, nlocal, src, shift):
+    """forward for a triclinic box: ghost g is its source shifted by the vector shift[g]
+    (AtomVec::pack_comm: pbc * (xprd + xy + xz, yprd + yz, zprd) by the swap's pbc flags)."""
+    for i in range(nlocal):
+        for d in range(3):
+            xall[i, d] = x[i, d]
+            vall[i, d] = v[i, d]
+            omegaall[i, d] = omega[i, d]
+    for g in range(src.shape[0]):
+        k = nlocal + g
+        s = src[g]
+        for d in range(3):
+            xall[k, d] = xall[s, d] + shift[g, d]
+            vall[k, d] = vall[s, d]
+            omegaall[k, d] = omegaall[s, d]
+
+
+@kernel
+def forward_tri_deforming(xall, vall, omegaall, x, v, omega, nlocal, src, shift, dv, moving):
+    """forward_tri with fix deform remap v (as forward_deforming)."""
+    forward_tri(xall, vall, omegaall, x, v, omega, nlocal, src, shift)
+    for g in range(src.shape[0]):
+        if moving[g]:
+            k = nlocal + g
+            s = src[g]
+            for d in range(3):
+                vall[k, d] = vall[s, d] + dv[g, d]
 
 
 @kernel
@@ -179,7 +211,7 @@ def _bin_distance(i, binsize):
 
 @kernel
 def _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1, ex2,
-               binhead, bins, atom2bin, stencil, first, jlist, touching):
+               binhead, bins, atom2bin, stencil, first, jlist, touching, tri, tags, delta):
     """The pair search of build_half_size into fixed buffers: returns the number of pairs
     (more than the buffers hold means: scan again with buffers that large)."""
     cap = jlist.shape[0]
@@ -195,12 +227,18 @@ def _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type
         ibin = atom2bin[i]
         for s in range(stencil.shape[0]):
             j = binhead[ibin + stencil[s]]
-            if newton and s == 0:
+            if newton and s == 0 and not tri:
                 j = bins[i]
             while j >= 0:
                 jnext = bins[j]
                 if not newton:
                     if j <= i:
+                        j = jnext
+                        continue
+                elif tri:
+                    # NPairBin newton/tri: a full stencil; j after i, and a ghost j by the
+                    # tag parity rule (an image of i itself: above, then right, beyond delta)
+                    if j <= i or (j >= nlocal and _tri_skip(xall, i, j, tags, delta)):
                         j = jnext
                         continue
                 elif s == 0 and j >= nlocal:
@@ -229,13 +267,33 @@ def _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type
 
 
 @kernel
+def _tri_skip(xall, i, j, tags, delta):
+    itag = tags[i]
+    jtag = tags[j]
+    if itag > jtag:
+        return (itag + jtag) % 2 == 0
+    if itag < jtag:
+        return (itag + jtag) % 2 == 1
+    if abs(xall[j, 2] - xall[i, 2]) > delta:
+        return xall[j, 2] < xall[i, 2]
+    if abs(xall[j, 1] - xall[i, 1]) > delta:
+        return xall[j, 1] < xall[i, 1]
+    return xall[j, 0] < xall[i, 0]
+
+
+@kernel
 def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, ex_type, ex1,
-                    ex2, boxlo, boxhi, cutneighmax, cutghost, binsize_user, size_hint):
+                    ex2, boxlo, boxhi, bsublo, bsubhi, cutneighmax, binsize_user, size_hint,
+                    tri, tags, delta):
     """Half list of all pairs within radi + radj + skin, i owned, j owned or ghost, in the
     order LAMMPS's half/size/bin/newtoff (or /newton) lists them: NBinStandard's bins of half
     the neighbor cutoff over the box, atoms binned in reverse so each bin lists them in index
     order, ghosts last; the full (newton off) or upper-half (newton on) stencil.
 
+    boxlo, boxhi: the bins' frame (a triclinic box's bounding box); bsublo, bsubhi: the
+    bounding box of the box and its ghosts (NBinStandard::setup_bins' bsubbox).
+    tri: a triclinic box with newton on (NPairBin's newton/tri rule and NStencilBin's full
+    stencil; tags are atom IDs, delta 0.01 Angstrom in the unit style).
     size_hint: the expected number of pairs (the buffers are sized for it).
     Returns (first, jlist, touching): the neighbors of i are jlist[first[i]:first[i+1]];
     touching[k] is rsq < radsum^2 at build time."""
@@ -266,11 +324,11 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
         binsize[d] = bbox[d] / nbin[d]
         bininv[d] = 1.0 / binsize[d]
         if d < dimension:
-            coord = (boxlo[d] - cutghost) - BIN_SMALL * bbox[d]
+            coord = bsublo[d] - BIN_SMALL * bbox[d]
             lo = int((coord - boxlo[d]) * bininv[d])
             if coord < boxlo[d]:
                 lo -= 1
-            coord = (boxhi[d] + cutghost) + BIN_SMALL * bbox[d]
+            coord = bsubhi[d] + BIN_SMALL * bbox[d]
             hi = int((coord - boxlo[d]) * bininv[d])
             mbinlo[d] = lo - 1
             mbin[d] = (hi + 1) - mbinlo[d] + 1
@@ -296,15 +354,16 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
     cutneighmaxsq = cutneighmax * cutneighmax
     stencil = np.empty((2 * sx[0] + 1) * (2 * sx[1] + 1) * (2 * sx[2] + 1) + 1, np.int64)
     nstencil = 0
-    if newton:
+    half = newton and not tri
+    if half:
         stencil[0] = 0
         nstencil = 1
-    zmin = 0 if (newton and dimension == 3) else -sx[2]
-    ymin = 0 if (newton and dimension == 2) else -sx[1]
+    zmin = 0 if (half and dimension == 3) else -sx[2]
+    ymin = 0 if (half and dimension == 2) else -sx[1]
     for k in range(zmin, sx[2] + 1):
         for j in range(ymin, sx[1] + 1):
             for i in range(-sx[0], sx[0] + 1):
-                if newton:
+                if half:
                     if dimension == 3 and not (k > 0 or j > 0 or (j == 0 and i > 0)):
                         continue
                     if dimension == 2 and not (j > 0 or (j == 0 and i > 0)):
@@ -321,7 +380,8 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
         jlist = np.empty(cap, np.int32)
         touching = np.empty(cap, np.bool_)
         n = _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1,
-                       ex2, binhead, bins, atom2bin, stencil[:nstencil], first, jlist, touching)
+                       ex2, binhead, bins, atom2bin, stencil[:nstencil], first, jlist, touching,
+                       tri, tags, delta)
         if n <= cap:
             return first, jlist[:n].copy(), touching[:n].copy()
         cap = n

@@ -144,22 +144,59 @@ def uniform_points(state, n, lo, hi):
 
 
 @kernel
+def _tri_distsq(candidates, c, placed, j, periodic, h):
+    """Domain::minimum_image for a triclinic box (z, then y, then x; h[0:6] as Domain::h)."""
+    dx = candidates[c, 0] - placed[j, 0]
+    dy = candidates[c, 1] - placed[j, 1]
+    dz = candidates[c, 2] - placed[j, 2]
+    if periodic[2] and abs(dz) > 0.5 * h[2]:
+        if dz < 0.0:
+            dz += h[2]
+            dy += h[3]
+            dx += h[4]
+        else:
+            dz -= h[2]
+            dy -= h[3]
+            dx -= h[4]
+    if periodic[1] and abs(dy) > 0.5 * h[1]:
+        if dy < 0.0:
+            dy += h[1]
+            dx += h[5]
+        else:
+            dy -= h[1]
+            dx -= h[5]
+    if periodic[0] and abs(dx) > 0.5 * h[0]:
+        if dx < 0.0:
+            dx += h[0]
+        else:
+            dx -= h[0]
+    return dx * dx + dy * dy + dz * dz
+
+
+@kernel
 def place_random(candidates, matched, progress, placed, nplaced, sublo, subhi, periodic, prd,
-                 odistsq, maxtry, nrandom):
+                 odistsq, maxtry, nrandom, tri, h):
     """create_atoms random's acceptance walk over one chunk of candidate points.
 
     progress = [atoms done, attempts at the current atom, atoms inserted]; ``placed`` holds
     the existing atoms' coordinates, then those kept so far, ``nplaced`` rows
     in all. A candidate is accepted if the region matched it and (odistsq >= 0) no placed atom
     is nearer than the overlap distance (minimum image); an accepted point is kept only if it
-    lies inside the box. Returns the new nplaced; stops when the chunk or the atoms run out."""
+    lies inside the box. Returns the new nplaced; stops when the chunk or the atoms run out.
+    tri: a triclinic box (h as Domain's): the minimum image adds the tilts; its candidates
+    outside the box were not matched (a retry, as CreateAtoms::add_random does)."""
     done, attempt, ninsert = progress[0], progress[1], progress[2]
     for c in range(candidates.shape[0]):
         if done >= nrandom:
             break
         attempt += 1
         ok = matched[c]
-        if ok and odistsq >= 0.0:
+        if ok and odistsq >= 0.0 and tri:
+            for j in range(nplaced):
+                if _tri_distsq(candidates, c, placed, j, periodic, h) < odistsq:
+                    ok = False
+                    break
+        elif ok and odistsq >= 0.0:
             for j in range(nplaced):
                 dsq = 0.0
                 for d in range(3):
@@ -176,9 +213,10 @@ def place_random(candidates, matched, progress, placed, nplaced, sublo, subhi, p
         if ok:
             ninsert += 1
             inside = True
-            for d in range(3):
-                if not (sublo[d] <= candidates[c, d] < subhi[d]):
-                    inside = False
+            if not tri:   # a triclinic candidate was matched inside the box already
+                for d in range(3):
+                    if not (sublo[d] <= candidates[c, d] < subhi[d]):
+                        inside = False
             if inside:
                 for d in range(3):
                     placed[nplaced, d] = candidates[c, d]

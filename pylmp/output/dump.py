@@ -283,10 +283,17 @@ class Dump:
             text += f"ITEM: UNITS\n{system.units.style}\n"
         if self.time_flag:
             text += f"ITEM: TIME\n{fmt_general(system.time, 16)}\n"
-        text += (f"ITEM: TIMESTEP\n{system.ntimestep}\nITEM: NUMBER OF ATOMS\n{ndump}\n"
-                 f"ITEM: BOX BOUNDS {self.boundary_string()}\n")
-        for d in range(3):
-            text += printf("%-1.16e %-1.16e\n", box.lo[d], box.hi[d])
+        text += f"ITEM: TIMESTEP\n{system.ntimestep}\nITEM: NUMBER OF ATOMS\n{ndump}\n"
+        if box.triclinic:
+            # Dump::header_item_triclinic: the bounding box and the tilts
+            text += f"ITEM: BOX BOUNDS xy xz yz {self.boundary_string()}\n"
+            lo, hi = box.bound_lo, box.bound_hi
+            for d in range(3):
+                text += printf("%-1.16e %-1.16e %-1.16e\n", lo[d], hi[d], box.tilt[d])
+        else:
+            text += f"ITEM: BOX BOUNDS {self.boundary_string()}\n"
+            for d in range(3):
+                text += printf("%-1.16e %-1.16e\n", box.lo[d], box.hi[d])
         names = [self.colnames.get(i, word) for i, word in enumerate(self.column_words())]
         return text + f"ITEM: ATOMS {' '.join(names)}\n"
 

@@ -17,9 +17,25 @@ def _x(d):
     return lambda system: system.atoms.x[:, d].copy()
 
 
+def _scaled_triclinic(system, d):
+    """DumpCustom::pack_xs/ys/zs_triclinic: row d of h_inv times x - boxlo."""
+    box = system.box
+    h_inv = box.h_inv
+    x = system.atoms.x
+    lo = box.lo
+    if d == 0:
+        return (h_inv[0] * (x[:, 0] - lo[0]) + h_inv[5] * (x[:, 1] - lo[1])
+                + h_inv[4] * (x[:, 2] - lo[2]))
+    if d == 1:
+        return h_inv[1] * (x[:, 1] - lo[1]) + h_inv[3] * (x[:, 2] - lo[2])
+    return h_inv[2] * (x[:, 2] - lo[2])
+
+
 def _scaled(d):
     def value(system):
         box = system.box
+        if box.triclinic:
+            return _scaled_triclinic(system, d)
         inv = 1.0 / (box.hi[d] - box.lo[d])
         return (system.atoms.x[:, d] - box.lo[d]) * inv
     return value
@@ -28,16 +44,28 @@ def _scaled(d):
 def _unwrapped(d):
     def value(system):
         box = system.box
+        image = system.atoms.image.astype(np.float64)
+        if box.triclinic:
+            # DumpCustom::pack_xu/yu/zu_triclinic: x + h * image
+            h = box.h
+            x = system.atoms.x[:, d]
+            if d == 0:
+                return x + h[0] * image[:, 0] + h[5] * image[:, 1] + h[4] * image[:, 2]
+            if d == 1:
+                return x + h[1] * image[:, 1] + h[3] * image[:, 2]
+            return x + h[2] * image[:, 2]
         prd = box.hi[d] - box.lo[d]
-        return system.atoms.x[:, d] + system.atoms.image[:, d].astype(np.float64) * prd
+        return system.atoms.x[:, d] + image[:, d] * prd
     return value
 
 
 def _scaled_unwrapped(d):
     def value(system):
         box = system.box
-        inv = 1.0 / (box.hi[d] - box.lo[d])
         field = (system.atoms.image[:, d] + IMGMAX).astype(np.float64)
+        if box.triclinic:
+            return (_scaled_triclinic(system, d) + field) - IMGMAX
+        inv = 1.0 / (box.hi[d] - box.lo[d])
         return ((system.atoms.x[:, d] - box.lo[d]) * inv + field) - IMGMAX
     return value
 

@@ -103,17 +103,17 @@ KEYWORDS = {
     "yhi": ("Yhi", FLOAT, "yhi", ()),
     "zlo": ("Zlo", FLOAT, "zlo", ()),
     "zhi": ("Zhi", FLOAT, "zhi", ()),
-    "xy": ("Xy", FLOAT, "zero", ()),
-    "xz": ("Xz", FLOAT, "zero", ()),
-    "yz": ("Yz", FLOAT, "zero", ()),
+    "xy": ("Xy", FLOAT, "xy", ()),
+    "xz": ("Xz", FLOAT, "xz", ()),
+    "yz": ("Yz", FLOAT, "yz", ()),
     "avecx": ("Avecx", FLOAT, "lx", ()),
     "avecy": ("Avecy", FLOAT, "zero", ()),
     "avecz": ("Avecz", FLOAT, "zero", ()),
-    "bvecx": ("Bvecx", FLOAT, "zero", ()),
+    "bvecx": ("Bvecx", FLOAT, "xy", ()),
     "bvecy": ("Bvecy", FLOAT, "ly", ()),
     "bvecz": ("Bvecz", FLOAT, "zero", ()),
-    "cvecx": ("Cvecx", FLOAT, "zero", ()),
-    "cvecy": ("Cvecy", FLOAT, "zero", ()),
+    "cvecx": ("Cvecx", FLOAT, "xz", ()),
+    "cvecy": ("Cvecy", FLOAT, "yz", ()),
     "cvecz": ("Cvecz", FLOAT, "lz", ()),
     "xlat": ("Xlat", FLOAT, "xlat", ()),
     "ylat": ("Ylat", FLOAT, "ylat", ()),
@@ -133,11 +133,11 @@ KEYWORDS = {
     "nbuild": ("Nbuild", BIGINT, "nbuild", ()),
     "ndanger": ("Ndanger", BIGINT, "ndanger", ()),
     "cella": ("Cella", FLOAT, "lx", ()),
-    "cellb": ("Cellb", FLOAT, "ly", ()),
-    "cellc": ("Cellc", FLOAT, "lz", ()),
-    "cellalpha": ("CellAlpha", FLOAT, "right_angle", ()),
-    "cellbeta": ("CellBeta", FLOAT, "right_angle", ()),
-    "cellgamma": ("CellGamma", FLOAT, "right_angle", ()),
+    "cellb": ("Cellb", FLOAT, "cellb", ()),
+    "cellc": ("Cellc", FLOAT, "cellc", ()),
+    "cellalpha": ("CellAlpha", FLOAT, "cellalpha", ()),
+    "cellbeta": ("CellBeta", FLOAT, "cellbeta", ()),
+    "cellgamma": ("CellGamma", FLOAT, "cellgamma", ()),
 }
 
 # keywords a variable may not read between runs (Thermo::evaluate_keyword)
@@ -837,8 +837,58 @@ class Thermo:
     def _ndanger(self, _=None):
         return int(getattr(self.lmp.neighbor, "ndanger", 0))
 
-    def _right_angle(self, _=None):
-        return 90.0
+    def _tilt(self, k: int) -> float:
+        box = self.lmp.system.box
+        return float(box.tilt[k]) if box.triclinic else 0.0
+
+    def _xy(self, _=None):
+        return self._tilt(0)
+
+    def _xz(self, _=None):
+        return self._tilt(1)
+
+    def _yz(self, _=None):
+        return self._tilt(2)
+
+    # Thermo::compute_cellb ... compute_cellgamma: the cell edges and angles of h
+    def _cellb(self, _=None):
+        box = self.lmp.system.box
+        if not box.triclinic:
+            return self._ly()
+        h = box.h
+        return math.sqrt(h[1] * h[1] + h[5] * h[5])
+
+    def _cellc(self, _=None):
+        box = self.lmp.system.box
+        if not box.triclinic:
+            return self._lz()
+        h = box.h
+        return math.sqrt(h[2] * h[2] + h[3] * h[3] + h[4] * h[4])
+
+    def _cellalpha(self, _=None):
+        box = self.lmp.system.box
+        if not box.triclinic:
+            return 90.0
+        h = box.h
+        cosalpha = (h[5] * h[4] + h[1] * h[3]) / math.sqrt(
+            (h[1] * h[1] + h[5] * h[5]) * (h[2] * h[2] + h[3] * h[3] + h[4] * h[4]))
+        return math.acos(cosalpha) * 180.0 / math.pi
+
+    def _cellbeta(self, _=None):
+        box = self.lmp.system.box
+        if not box.triclinic:
+            return 90.0
+        h = box.h
+        cosbeta = h[4] / math.sqrt(h[2] * h[2] + h[3] * h[3] + h[4] * h[4])
+        return math.acos(cosbeta) * 180.0 / math.pi
+
+    def _cellgamma(self, _=None):
+        box = self.lmp.system.box
+        if not box.triclinic:
+            return 90.0
+        h = box.h
+        cosgamma = h[5] / math.sqrt(h[1] * h[1] + h[5] * h[5])
+        return math.acos(cosgamma) * 180.0 / math.pi
 
     # -- thermo keywords in variables (Thermo::evaluate_keyword) ------------------------------
     def evaluate_keyword(self, word: str) -> float:

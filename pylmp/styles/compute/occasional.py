@@ -56,11 +56,7 @@ class HalfList:
         if nlist.nsq:   # no bins: the order is the atoms' own
             first, jlist, _ = nlist.pairs(nlist.xall)
             return first, jlist
-        ex_type, ex1, ex2 = nlist.exclusions
-        first, jlist, _ = neigh_engine.build_half_size(
-            nlist.xbuild, nlist.radius, nlist.type, nlist.mask, nlist.nlocal, math.inf,
-            nlist.newton, nlist.dimension, ex_type, ex1, ex2, nlist.boxlo, nlist.boxhi,
-            nlist.cutneighmax, nlist.cutghost, nlist.binsize, 0)
+        first, jlist, _ = nlist.binned_pairs(nlist.xbuild, math.inf)
         return local_lists.within_size_cutoff(first, jlist, nlist.xall, nlist.radius,
                                                nlist.nlocal, nlist.skin)
 

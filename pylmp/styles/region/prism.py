@@ -74,6 +74,12 @@ class PrismRegion(GeometricRegion):
         self.set_extent((xlo, min(self.ylo, self.ylo + self.yz), self.zlo),
                         (xhi, max(self.yhi, self.yhi + self.yz), self.zhi))
 
+    def box_parameters(self):
+        """create_box on a prism: its lower and upper bounds and its tilts (xy, xz, yz)."""
+        lo = np.array([self.xlo, self.ylo, self.zlo], dtype=np.float64)
+        hi = np.array([self.xhi, self.yhi, self.zhi], dtype=np.float64)
+        return lo, hi, (float(self.xy), float(self.xz), float(self.yz))
+
     def derive(self):
         # numpy scalars: a flat prism (rejected after this) divides to inf, not an exception
         h00, h01, h02 = np.float64(self.xhi - self.xlo), self.xy, self.xz
