@@ -8,8 +8,8 @@ import time
 
 import numpy as np
 
-from ..arguments import Words, missing, options, value
 from .. import domain
+from ..arguments import Words, missing, options, value
 from ..engine import random_streams
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
