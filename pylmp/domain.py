@@ -413,3 +413,17 @@ def cutghost_lamda(box, cut: float) -> np.ndarray:
     length1 = math.sqrt(h_inv[1] * h_inv[1] + h_inv[3] * h_inv[3])
     length2 = h_inv[2]
     return np.array([cut * length0, cut * length1, cut * length2])
+
+
+def lamda_rows(x: np.ndarray, box) -> np.ndarray:
+    """Domain::x2lamda of rows of x in either kind of box."""
+    if box.triclinic:
+        return x2lamda_box(x, box)
+    return x2lamda(x, box.lo, box.prd)
+
+
+def box_rows(lamda: np.ndarray, box) -> np.ndarray:
+    """Domain::lamda2x of rows of lamda in either kind of box."""
+    if box.triclinic:
+        return lamda2x_box(lamda, box)
+    return lamda2x(lamda, box.lo, box.prd)

@@ -34,7 +34,7 @@ class ComputeTempDeform(ComputeTemp):
         from an atom's velocity."""
         system = self.system
         box = system.box
-        lamda = domain.x2lamda(system.atoms.x, box.lo, box.prd)
+        lamda = domain.lamda_rows(system.atoms.x, box)
         rate, ratelo = box.h_rate, box.h_ratelo
         stream = np.empty_like(lamda)
         stream[:, 0] = (rate[0] * lamda[:, 0] + rate[5] * lamda[:, 1] + rate[4] * lamda[:, 2]

@@ -1,5 +1,5 @@
 """fix ID group deform N dim style args ... [remap x|v|none] [flip yes|no] [units box|lattice]
-(src/fix_deform.cpp, 22 Jul 2025), for orthogonal boxes.
+(src/fix_deform.cpp, 22 Jul 2025).
 
 Every N steps, at the end of the step, each deformed dimension gets its target size for the
 current step (final, delta, scale, vel and erate move linearly from the start to the stop
@@ -7,9 +7,11 @@ values over the run; trate, wiggle and variable are evaluated at the current tim
 keeps the volume the other dimensions change) and the group's atoms are remapped affinely
 with the box (remap x), left where they are (remap none), or get the box's rate added to
 their velocity when they (or their ghosts) cross a periodic boundary (remap v). The box rate
-(Domain::h_rate, h_ratelo) is what compute temp/deform subtracts. Tilt factors need a
-triclinic box, which pylmp does not model; the pressure styles belong to fix deform/pressure,
-which it does not model either.
+(Domain::h_rate, h_ratelo) is what compute temp/deform subtracts. The tilt factors xy, xz, yz
+of a triclinic box take final, delta, vel, erate, trate, wiggle and variable; with flip yes a
+tilt beyond half the box length flips the box (FixDeform::end_of_step decides, pre_exchange on
+the next step flips the tilts and the image flags and remaps the atoms). The pressure styles
+belong to fix deform/pressure, which pylmp does not model.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from dataclasses import dataclass
 from ... import domain
 from ...arguments import Words
 from ...errors import LammpsError
-from ...hooks import END_OF_STEP
+from ...hooks import END_OF_STEP, PRE_EXCHANGE
 from ...lattice import current_lattice
 from ...registry import style
 from ..base import Fix
@@ -29,6 +31,11 @@ MY_2PI = 2.0 * math.pi
 _STYLES = {"final": 2, "delta": 2, "scale": 1, "vel": 1, "erate": 1, "trate": 1,
            "volume": 0, "wiggle": 2, "variable": 2}
 _LENGTH_STYLES = ("final", "delta", "vel", "wiggle")   # values in distance units
+_TILT_STYLES = ("final", "delta", "vel", "erate", "trate", "wiggle", "variable")
+# set index of each keyword (FixDeform's set[]: x y z, then yz xz xy)
+_INDEX = {"x": 0, "y": 1, "z": 2, "yz": 3, "xz": 4, "xy": 5}
+# the tilt each tilt set holds (Box.tilt: xy xz yz)
+_TILT = {3: 2, 4: 1, 5: 0}
 
 
 @dataclass
@@ -51,11 +58,16 @@ class Setting:
     hi_stop: float = 0.0
     lo_target: float = 0.0
     hi_target: float = 0.0
+    tilt_initial: float = 0.0
+    tilt_start: float = 0.0
+    tilt_stop: float = 0.0
+    tilt_target: float = 0.0
+    tilt_flip: float = 0.0
 
 
 @style("fix", "deform")
 class FixDeform(Fix):
-    hooks = (END_OF_STEP,)
+    hooks = (PRE_EXCHANGE, END_OF_STEP)
     box_change = True
 
     def __init__(self, lmp, fix_id, group, args):
@@ -64,17 +76,20 @@ class FixDeform(Fix):
         self.nevery = words.int()
         if self.nevery <= 0:
             raise LammpsError("Fix deform Nevery must be > 0")
-        self.set = [Setting() for _ in range(3)]
-        while words and words.peek() in ("x", "y", "z", "xy", "xz", "yz"):
+        self.set = [Setting() for _ in range(6)]
+        box = self.system.box
+        while words and words.peek() in _INDEX:
             key = words.word()
-            if key in ("xy", "xz", "yz"):
+            tilt = key in ("xy", "xz", "yz")
+            if tilt and not box.triclinic:
                 raise LammpsError("Fix deform tilt factors require triclinic box")
             words.need(1)
             kind = words.word()
-            if kind not in _STYLES:
+            if kind not in _STYLES or (tilt and kind not in _TILT_STYLES):
                 raise LammpsError(f"Illegal fix deform command argument: {kind}")
-            values = tuple(words.take(_STYLES[kind], f"fix deform {kind}"))
-            setting = self.set["xyz".index(key)]
+            values = tuple(words.take(_STYLES[kind] if not tilt or kind in ("wiggle", "variable")
+                                      else 1, f"fix deform {kind}"))
+            setting = self.set[_INDEX[key]]
             setting.style = kind
             if kind == "variable":
                 for name in values:
@@ -86,6 +101,7 @@ class FixDeform(Fix):
             if kind == "wiggle" and setting.values[1] <= 0.0:
                 raise LammpsError("Illegal fix deform wiggle period, must be positive")
         self.remap = "x"
+        self.flipflag = True
         lattice_units = True
         while words:
             key = words.word()
@@ -99,31 +115,43 @@ class FixDeform(Fix):
                     raise LammpsError(f"Illegal fix deform units command: {value}")
                 lattice_units = value == "lattice"
             elif key == "flip":
-                words.logical("fix deform flip")   # flips happen to tilted boxes only
+                self.flipflag = words.logical("fix deform flip")
             else:
                 raise LammpsError(f"Unknown fix deform keyword: {key}")
-        box = self.system.box
-        for d, setting in enumerate(self.set):
+        for d, setting in enumerate(self.set[:3]):
             if setting.style and any(side in ("s", "m") for side in box.boundary[d]):
                 raise LammpsError("Cannot use fix deform on a shrink-wrapped boundary")
+        # a tilt's second dimension (z for yz and xz, y for xy) may not be shrink-wrapped
+        for i, second in ((3, 2), (4, 2), (5, 1)):
+            if self.set[i].style and any(side in ("s", "m") for side in box.boundary[second]):
+                raise LammpsError("Cannot use fix deform tilt on a shrink-wrapped 2nd dim")
         if lattice_units and any(s.style in _LENGTH_STYLES for s in self.set):
             spacing = current_lattice(self.system).spacings
+            # a tilt scales by its first dimension (y for yz, x for xz and xy)
+            scales = (spacing[0], spacing[1], spacing[2], spacing[1], spacing[0], spacing[0])
             for d, setting in enumerate(self.set):
                 if setting.style in ("final", "delta"):
-                    setting.values = tuple(v * spacing[d] for v in setting.values)
+                    setting.values = tuple(v * scales[d] for v in setting.values)
                 elif setting.style in ("vel", "wiggle"):
-                    setting.values = (setting.values[0] * spacing[d],) + setting.values[1:]
+                    setting.values = (setting.values[0] * scales[d],) + setting.values[1:]
         self._link_volumes()
         self.varflag = any(s.style == "variable" for s in self.set)
         prd = box.prd
-        for d, setting in enumerate(self.set):
+        for d, setting in enumerate(self.set[:3]):
             setting.lo_initial = float(box.lo[d])
             setting.hi_initial = float(box.hi[d])
             setting.vol_initial = float(prd[0] * prd[1] * prd[2])
+        for i in range(3, 6):
+            self.set[i].tilt_initial = float(box.tilt[_TILT[i]])
+        # flips force a reneighboring (the step after they are decided)
+        self.force_reneighbor = self.flipflag and any(s.style for s in self.set[3:])
+        self.next_reneighbor = -1
+        self.flip = False
+        self.flips = (0, 0, 0)   # flipxy, flipxz, flipyz
 
     def _link_volumes(self) -> None:
         """For each 'volume' dimension: which dimensions it follows, as LAMMPS links them."""
-        for i, setting in enumerate(self.set):
+        for i, setting in enumerate(self.set[:3]):
             if setting.style != "volume":
                 continue
             other1, other2 = (i + 1) % 3, (i + 2) % 3
@@ -159,19 +187,25 @@ class FixDeform(Fix):
                     raise LammpsError(f"Variable {name} for fix deform is invalid style")
         box = system.box
         prd = box.prd
-        for d, s in enumerate(self.set):
+        for d, s in enumerate(self.set[:3]):
             if run.first == run.begin:
                 s.lo_start, s.hi_start = float(box.lo[d]), float(box.hi[d])
                 s.vol_start = float(prd[0] * prd[1] * prd[2])
             else:
                 s.lo_start, s.hi_start, s.vol_start = s.lo_initial, s.hi_initial, s.vol_initial
             self._stop(s, delt)
+        for i in range(3, 6):
+            s = self.set[i]
+            s.tilt_start = float(box.tilt[_TILT[i]]) if run.first == run.begin \
+                else s.tilt_initial
+            self._tilt_stop(i, delt)
+        self._check_tilts()
         box.h_rate[:] = 0.0
         box.h_ratelo[:] = 0.0
         # Domain::init: remap v makes periodic crossings carry the box's velocity
         box.deform_vremap = self.remap == "v"
         box.deform_groupbit = self.groupbit if self.remap == "v" else 0
-        for d, s in enumerate(self.set):
+        for d, s in enumerate(self.set[:3]):
             if s.style in ("final", "delta", "scale", "vel", "erate"):
                 if delt != 0.0:
                     dlo_dt = (s.lo_stop - s.lo_start) / delt
@@ -180,11 +214,58 @@ class FixDeform(Fix):
                     dlo_dt = dhi_dt = 0.0
                 box.h_rate[d] = dhi_dt - dlo_dt
                 box.h_ratelo[d] = dlo_dt
+        for i in range(3, 6):
+            s = self.set[i]
+            if s.style in ("final", "delta", "vel", "erate"):
+                box.h_rate[i] = (s.tilt_stop - s.tilt_start) / delt if delt != 0.0 else 0.0
+
+    def _tilt_stop(self, i: int, delt: float) -> None:
+        """FixDeform::init: the tilt at the end of the run (erate: the rate times the
+        length of the tilt's second dimension at the end of the run)."""
+        s = self.set[i]
+        if s.style == "":
+            s.tilt_stop = float(self.system.box.tilt[_TILT[i]])
+        elif s.style == "final":
+            s.tilt_stop = s.values[0]
+        elif s.style == "delta":
+            s.tilt_stop = s.tilt_start + s.values[0]
+        elif s.style == "vel":
+            s.tilt_stop = s.tilt_start + delt * s.values[0]
+        elif s.style == "erate":
+            second = self.set[2] if i in (3, 4) else self.set[1]
+            s.tilt_stop = s.tilt_start + delt * s.values[0] * (second.hi_stop - second.lo_stop)
+        elif s.style == "trate":
+            s.tilt_stop = s.tilt_start * math.exp(s.values[0] * delt)
+        elif s.style == "wiggle":
+            s.tilt_stop = s.tilt_start + s.values[0] * math.sin(MY_2PI * delt / s.values[1])
+
+    def _check_tilts(self) -> None:
+        """FixDeform::init's tilt checks: trate needs a tilt to scale; with flips, yz may not
+        change so much that xy changes with it while xy deforms too."""
+        for s in self.set[3:]:
+            if s.style == "trate" and s.tilt_start == 0.0:
+                raise LammpsError("Cannot use fix deform trate on a box with zero tilt")
+        yz, xy, y = self.set[3], self.set[5], self.set[1]
+        if yz.style and xy.style and self.flipflag:
+            if yz.style == "wiggle":
+                amplitude = abs(yz.values[0])
+                lo, hi = yz.tilt_start - amplitude, yz.tilt_start + amplitude
+            else:
+                lo = hi = yz.tilt_stop
+            flag = lo / (y.hi_start - y.lo_start) < -0.5 or hi / (y.hi_start - y.lo_start) > 0.5
+            if y.style:
+                flag = flag or lo / (y.hi_stop - y.lo_stop) < -0.5 \
+                    or hi / (y.hi_stop - y.lo_stop) > 0.5
+            if flag:
+                raise LammpsError("Fix deform is changing yz too much with xy")
 
     @staticmethod
     def _stop(s: Setting, delt: float) -> None:
-        """The box bounds at the end of the run for the styles that move linearly to them."""
-        if s.style == "final":
+        """The box bounds at the end of the run for the styles that move linearly to them
+        (a dimension fix deform leaves ends where it starts)."""
+        if s.style == "":
+            s.lo_stop, s.hi_stop = s.lo_start, s.hi_start
+        elif s.style == "final":
             s.lo_stop, s.hi_stop = s.values
         elif s.style == "delta":
             s.lo_stop = s.lo_start + s.values[0]
@@ -219,16 +300,130 @@ class FixDeform(Fix):
         self._set_strain()
         self._set_volume()
         box = system.box
+        if box.triclinic:
+            self._set_tilts()
+            if self.flipflag:
+                self._decide_flip()
         atoms = system.atoms
         rows = (atoms.mask & self.groupbit) != 0 if self.remap == "x" else None
         if rows is not None:
-            lamda = domain.x2lamda(atoms.x[rows], box.lo, box.prd)
-        for d, s in enumerate(self.set):
+            lamda = domain.lamda_rows(atoms.x[rows], box)
+        for d, s in enumerate(self.set[:3]):
             if s.style:
                 box.lo[d] = s.lo_target
                 box.hi[d] = s.hi_target
+        for i in range(3, 6):
+            if self.set[i].style:
+                box.tilt[_TILT[i]] = self.set[i].tilt_target
         if rows is not None:
-            atoms.x[rows] = domain.lamda2x(lamda, box.lo, box.prd)
+            atoms.x[rows] = domain.box_rows(lamda, box)
+
+    def _set_tilts(self) -> None:
+        """FixDeform::end_of_step: each tilt's target for this step (and its rate for the
+        styles evaluated now)."""
+        system = self.system
+        run = system.run_state
+        box = system.box
+        delta = float(system.ntimestep - run.begin)
+        if delta != 0.0:
+            delta /= run.end - run.begin
+        h = box.h
+        for i in range(3, 6):
+            s = self.set[i]
+            delt = (system.ntimestep - run.begin) * system.dt
+            if s.style == "":
+                s.tilt_target = float(box.tilt[_TILT[i]])
+            elif s.style == "trate":
+                s.tilt_target = s.tilt_start * math.exp(s.values[0] * delt)
+                box.h_rate[i] = s.values[0] * h[i]
+            elif s.style == "wiggle":
+                amplitude, period = s.values
+                s.tilt_target = s.tilt_start + amplitude * math.sin(MY_2PI * delt / period)
+                box.h_rate[i] = MY_2PI / period * amplitude * math.cos(MY_2PI * delt / period)
+            elif s.style == "variable":
+                s.tilt_target = s.tilt_start + self.lmp.variables.evaluate(s.values[0])
+                box.h_rate[i] = self.lmp.variables.evaluate(s.values[1])
+            else:
+                s.tilt_target = s.tilt_start + delta * (s.tilt_stop - s.tilt_start)
+            # the target moves by whole box lengths to the image closest to the current
+            # tilt (so a flipped box keeps its flip)
+            first = 1 if i == 3 else 0
+            denom = self.set[first].hi_target - self.set[first].lo_target
+            current = h[i] / h[first]
+            while s.tilt_target / denom - current > 0.0:
+                s.tilt_target -= denom
+            while s.tilt_target / denom - current < 0.0:
+                s.tilt_target += denom
+            if abs(s.tilt_target / denom - 1.0 - current) < abs(s.tilt_target / denom - current):
+                s.tilt_target -= denom
+
+    def _decide_flip(self) -> None:
+        """FixDeform::end_of_step: a tilt beyond half its box length is flipped on the next
+        step (yz first, as it changes xz; not in a non-periodic dimension)."""
+        box = self.system.box
+        xprd = self.set[0].hi_target - self.set[0].lo_target
+        yprd = self.set[1].hi_target - self.set[1].lo_target
+        xprdinv = 1.0 / xprd
+        yprdinv = 1.0 / yprd
+        yz, xz, xy = self.set[3], self.set[4], self.set[5]
+        if not (yz.tilt_target * yprdinv < -0.5 or yz.tilt_target * yprdinv > 0.5
+                or xz.tilt_target * xprdinv < -0.5 or xz.tilt_target * xprdinv > 0.5
+                or xy.tilt_target * xprdinv < -0.5 or xy.tilt_target * xprdinv > 0.5):
+            return
+        for t in (yz, xz, xy):
+            t.tilt_flip = t.tilt_target
+        flipxy = flipxz = flipyz = 0
+        periodic = box.periodic
+        if periodic[1]:
+            if yz.tilt_flip * yprdinv < -0.5:
+                yz.tilt_flip += yprd
+                xz.tilt_flip += xy.tilt_flip
+                flipyz = 1
+            elif yz.tilt_flip * yprdinv > 0.5:
+                yz.tilt_flip -= yprd
+                xz.tilt_flip -= xy.tilt_flip
+                flipyz = -1
+        if periodic[0]:
+            if xz.tilt_flip * xprdinv < -0.5:
+                xz.tilt_flip += xprd
+                flipxz = 1
+            if xz.tilt_flip * xprdinv > 0.5:
+                xz.tilt_flip -= xprd
+                flipxz = -1
+            if xy.tilt_flip * xprdinv < -0.5:
+                xy.tilt_flip += xprd
+                flipxy = 1
+            if xy.tilt_flip * xprdinv > 0.5:
+                xy.tilt_flip -= xprd
+                flipxy = -1
+        self.flip = bool(flipxy or flipxz or flipyz)
+        self.flips = (flipxy, flipxz, flipyz)
+        if self.flip:
+            self.next_reneighbor = self.system.ntimestep + 1
+
+    def pre_exchange(self) -> None:
+        """FixDeform::pre_exchange: the flip decided last step. The tilts take their flipped
+        values, the image flags follow (Domain::image_flip), every atom is remapped into the
+        new box, then the atoms go to lamda coordinates and back (Irregular::migrate_atoms'
+        round trip)."""
+        if not self.flip:
+            return
+        system = self.system
+        box = system.box
+        for i in range(3, 6):
+            s = self.set[i]
+            s.tilt_target = s.tilt_flip
+            box.tilt[_TILT[i]] = s.tilt_flip
+        flipxy, flipxz, flipyz = self.flips
+        atoms = system.atoms
+        image = atoms.image
+        ybox = image[:, 1] - flipyz * image[:, 2]
+        image[:, 0] -= flipxy * ybox + flipxz * image[:, 2]
+        image[:, 1] = ybox
+        domain.remap_coords(atoms.x, atoms.image, box)
+        if atoms.n:
+            atoms.x[:] = domain.lamda2x_box(domain.x2lamda_box(atoms.x, box), box)
+        self.flip = False
 
     def _set_strain(self) -> None:
         system = self.system
@@ -237,7 +432,7 @@ class FixDeform(Fix):
         delta = float(system.ntimestep - run.begin)
         if delta != 0.0:
             delta /= run.end - run.begin
-        for d, s in enumerate(self.set):
+        for d, s in enumerate(self.set[:3]):
             if s.style == "":
                 s.lo_target, s.hi_target = float(box.lo[d]), float(box.hi[d])
             elif s.style == "trate":
@@ -268,7 +463,7 @@ class FixDeform(Fix):
     def _set_volume(self) -> None:
         box = self.system.box
         dt = self.system.dt
-        for i, s in enumerate(self.set):
+        for i, s in enumerate(self.set[:3]):
             if s.style != "volume":
                 continue
             d1 = self.set[s.dynamic1]
