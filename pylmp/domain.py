@@ -5,6 +5,7 @@ of atoms (Atom::sort) that fixes the order pair forces are summed in."""
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
 
 import numpy as np
 
@@ -427,3 +428,20 @@ def box_rows(lamda: np.ndarray, box) -> np.ndarray:
     if box.triclinic:
         return lamda2x_box(lamda, box)
     return lamda2x(lamda, box.lo, box.prd)
+
+
+@contextmanager
+def lamda_frame(system: System):
+    """A triclinic box's atoms in lamda coordinates for the commands in the block (pbc,
+    reset_box, exchange then work there), converted back once at its end, as LAMMPS's
+    commands convert around such a sequence; nothing for an orthogonal box."""
+    box = system.box
+    if not box.triclinic or box.in_lamda:
+        yield
+        return
+    to_lamda(system)
+    try:
+        yield
+    finally:
+        from_lamda(system)
+        box.lamda_owned = None

@@ -78,10 +78,11 @@ def balance(lmp, args: list[str]) -> None:
     worker.init_imbalance()
     from ..verlet import init
     init(lmp)
-    domain.pbc(system)
-    domain.reset_box(system)
-    warn_zero_comm_cutoff(lmp)
-    domain.exchange(system)
+    with domain.lamda_frame(system):
+        domain.pbc(system)
+        domain.reset_box(system)
+        warn_zero_comm_cutoff(lmp)
+        domain.exchange(system)
     worker.set_weights()
     imbinit, maxinit = worker.imbalance_factor()
     if imbinit < thresh:

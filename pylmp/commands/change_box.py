@@ -7,8 +7,10 @@ group's atoms affinely from the box saved last (at the start or by ``set``) to t
 through LAMMPS's lamda coordinates. After all operations: shrink-wrapping, every atom remapped
 into the periodic box, and atoms outside a fixed side dropped as LAMMPS's migration drops them
 (the next thermo reports them lost). Like LAMMPS, x/y/z values are in lattice units unless
-``units box`` (and a box without a lattice command has spacing 1). Tilt factors and the
-triclinic keyword need a triclinic box, which pylmp does not model.
+``units box`` (and a box without a lattice command has spacing 1). Tilt factors xy, xz, yz
+(final or delta; xy and xz scaled by the x spacing, yz by y) need a triclinic box; ``triclinic``
+and ``ortho`` switch the box kind (ortho only with zero tilts). A triclinic box is wrapped and
+remapped in lamda coordinates, as LAMMPS converts around each step.
 """
 
 from __future__ import annotations
@@ -63,36 +65,48 @@ def change_box(lmp, args: list[str]) -> None:
         scale = np.array(current_lattice(system).spacings, dtype=np.float64)
 
     box = system.box
-    domain.pbc(system)
-    domain.reset_box(system)
-    saved_lo, saved_prd = box.lo.copy(), box.prd.copy()
+    with domain.lamda_frame(system):
+        domain.pbc(system)
+        domain.reset_box(system)
+    saved = _box_state(box)
     for op in ops:
         if op.style == "xyz":
             _resize(lmp, op, scale)
         elif op.style == "tilt":
-            raise LammpsError("Cannot change box tilt factors for orthogonal box")
+            if not box.triclinic:
+                raise LammpsError("Cannot change box tilt factors for orthogonal box")
+            k = op.dim   # xy, xz, yz: box.tilt's order
+            factor = scale[1] if k == 2 else scale[0]
+            if op.flavor == "final":
+                box.tilt[k] = factor * op.values[0]
+            else:
+                box.tilt[k] += factor * op.values[0]
+            _initial_box(system)
+            lmp.out.message(box_message("  ", system))
         elif op.style == "boundary":
             _boundary(lmp, op.values)
         elif op.style in ("ortho", "triclinic"):
+            if op.style == "ortho" and box.triclinic and np.any(box.tilt != 0.0):
+                raise LammpsError("Cannot change box to orthogonal when tilt is non-zero")
             if system.dumps:
                 raise LammpsError("Cannot change box ortho/triclinic with dumps defined")
-            if op.style == "triclinic":
-                raise LammpsError("change_box triclinic exists in LAMMPS but is not modelled "
-                                  "by pylmp (triclinic boxes)")
+            box.triclinic = op.style == "triclinic"
             _initial_box(system)
             lmp.out.message(box_message("  ", system))
         elif op.style == "set":
-            saved_lo, saved_prd = box.lo.copy(), box.prd.copy()
+            saved = _box_state(box)
         else:
-            _remap_group(system, groupbit, saved_lo, saved_prd)
-            saved_lo, saved_prd = box.lo.copy(), box.prd.copy()
+            _remap_group(system, groupbit, saved)
+            saved = _box_state(box)
     if domain.shrink_wrapped(system):
-        domain.reset_box(system)
+        with domain.lamda_frame(system):
+            domain.reset_box(system)
     if all(op.style in ("ortho", "triclinic") for op in ops):
         return
     domain.remap_all(system)
-    domain.reset_box(system)
-    domain.exchange(system)
+    with domain.lamda_frame(system):
+        domain.reset_box(system)
+        domain.exchange(system)
 
 
 def _operations(system, words: Words) -> list[Operation]:
@@ -127,7 +141,8 @@ def _operations(system, words: Words) -> list[Operation]:
                 raise LammpsError("Cannot change_box in xz or yz for 2d simulation")
             if flavor not in ("final", "delta"):
                 raise LammpsError(f"Unknown change_box {key} argument: {flavor}")
-            ops.append(Operation("tilt", values=(words.float(f"change_box {key} {flavor}"),)))
+            ops.append(Operation("tilt", ("xy", "xz", "yz").index(key), flavor,
+                                 (words.float(f"change_box {key} {flavor}"),)))
         elif key == "boundary":
             words.word()
             ops.append(Operation("boundary", values=tuple(words.take(3, "change_box boundary"))))
@@ -142,11 +157,20 @@ def _operations(system, words: Words) -> list[Operation]:
 
 
 def _initial_box(system) -> None:
-    """Domain::set_initial_box, with its check of the bounds."""
+    """Domain::set_initial_box, with its check of the bounds (and for a triclinic box, of
+    the tilts)."""
     box = system.box
     if np.any(box.lo >= box.hi):
         raise LammpsError("Box bounds are invalid or missing")
+    if box.triclinic and system.dimension == 2 and (box.tilt[1] != 0.0 or box.tilt[2] != 0.0):
+        raise LammpsError("Cannot skew triclinic box in z for 2d simulation")
     domain.set_initial_box(system)
+
+
+def _box_state(box):
+    """ChangeBox::save_box_state: the box's origin and inverse (an orthogonal box by its
+    lengths, with LAMMPS's signed zero tilts)."""
+    return box.lo.copy(), box.prd.copy(), box.h_inv if box.triclinic else None
 
 
 def _resize(lmp, op: Operation, scale: np.ndarray) -> None:
@@ -199,10 +223,19 @@ def _boundary(lmp, words: tuple) -> None:
     _initial_box(system)
 
 
-def _remap_group(system, groupbit: int, saved_lo: np.ndarray, saved_prd: np.ndarray) -> None:
+def _remap_group(system, groupbit: int, saved) -> None:
     """The group's atoms from lamda coordinates of the saved box to the current box."""
     atoms = system.atoms
     rows = (atoms.mask & groupbit) != 0
     box = system.box
-    lamda = domain.x2lamda(atoms.x[rows], saved_lo, saved_prd)
-    atoms.x[rows] = domain.lamda2x(lamda, box.lo, box.prd)
+    saved_lo, saved_prd, saved_h_inv = saved
+    if saved_h_inv is None:
+        lamda = domain.x2lamda(atoms.x[rows], saved_lo, saved_prd)
+    else:
+        delta = atoms.x[rows] - saved_lo
+        h_inv = saved_h_inv
+        lamda = np.empty_like(delta)
+        lamda[:, 0] = h_inv[0] * delta[:, 0] + h_inv[5] * delta[:, 1] + h_inv[4] * delta[:, 2]
+        lamda[:, 1] = h_inv[1] * delta[:, 1] + h_inv[3] * delta[:, 2]
+        lamda[:, 2] = h_inv[2] * delta[:, 2]
+    atoms.x[rows] = domain.box_rows(lamda, box)

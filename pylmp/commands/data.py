@@ -589,11 +589,12 @@ def prepare_for_output(lmp, what: str = "data") -> None:
 
     system = lmp.system
     init(lmp)
-    domain.pbc(system)
-    domain.reset_box(system)
-    warn_zero_comm_cutoff(lmp)
-    natoms = system.atoms.n
-    domain.exchange(system)
+    with domain.lamda_frame(system):
+        domain.pbc(system)
+        domain.reset_box(system)
+        warn_zero_comm_cutoff(lmp)
+        natoms = system.atoms.n
+        domain.exchange(system)
     if system.atoms.n != natoms:
         raise LammpsError(f"Atom count is inconsistent, cannot write {what} file")
 

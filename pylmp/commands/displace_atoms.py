@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..arguments import Words, options
-from ..domain import remap_all
+from ..domain import lamda_frame, remap_all, reset_box
 from ..engine import random_streams
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
@@ -62,3 +62,6 @@ def displace_atoms(lmp, args: list[str]) -> None:
         for d in range(3):
             atoms.x[rows, d] += delta[d] * 2.0 * draws[:, d]
     remap_all(system)
+    # the migration after it (a triclinic box's atoms to lamda coordinates and back)
+    with lamda_frame(system):
+        reset_box(system)

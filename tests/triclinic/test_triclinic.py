@@ -1,0 +1,182 @@
+"""Triclinic boxes against LAMMPS (22 Jul 2025): create_box on a prism, read_data/write_data
+with tilts, the tilt and cell thermo keywords, triclinic dump headers and scaled/unwrapped
+columns, ghosts and newton/tri neighbor lists of a Hertzian pack in a tilted periodic box, and
+a sheared pack (fix deform xy erate, remap v, box flips, compute temp/deform); per atom within
+a scaled error of 1e-10 (LAMMPS's lamda round trips leave last-bit differences), thermo
+digits identical; LAMMPS's ERROR texts."""
+
+import numpy as np
+import pytest
+from error_decks import lammps_errors, pylmp_error
+
+pytestmark = pytest.mark.lammps
+
+TILTED = """units lj
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+region box prism 0 10 0 8 0 6 2.0 1.0 -1.5 units box
+create_box 1 box
+create_atoms 1 random 200 1234 NULL overlap 1.0 maxtry 100
+set type 1 diameter 1.0
+set type 1 density 1.0
+velocity all create 1.0 4928 loop geom
+pair_style gran/hertz/history 2000.0 NULL 50.0 NULL 0.5 0
+pair_coeff * *
+fix 1 all nve/sphere
+thermo_style custom step ke xy xz yz xlat cella cellb cellc cellalpha cellbeta cellgamma vol
+thermo 50
+dump 1 all custom 50 a.dump id x y z vx vy vz fx fy fz omegax omegay omegaz ix iy iz
+dump_modify 1 sort id format float %.17g
+dump 2 all custom 100 b.dump id xs ys zs xu yu zu xsu ysu zsu ix iy iz
+dump_modify 2 sort id
+run 100
+"""
+
+SHEARED = """units lj
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+region box prism 0 8 0 8 0 8 0 0 0 units box
+create_box 1 box
+create_atoms 1 random 150 5151 NULL units box overlap 1.0 maxtry 200
+velocity all create 1.0 4321 loop geom
+pair_style gran/hertz/history 2000 NULL 50 NULL 0.5 1
+pair_coeff * *
+fix 1 all nve/sphere
+timestep 0.001
+fix d all deform 1 {deform}
+compute td all temp/deform
+thermo_style custom step ke c_td c_td[4] xy xz yz cellgamma press
+thermo 50
+dump 1 all custom 100 a.dump id x y z vx vy vz ix iy iz
+dump_modify 1 sort id format float %.17g
+run 300
+"""
+
+
+def frames(path):
+    """Per snapshot: its header lines and the atom table."""
+    out = {}
+    for block in path.read_text().split("ITEM: TIMESTEP\n")[1:]:
+        lines = block.splitlines()
+        out[int(lines[0])] = (lines[:8], np.array([[float(v) for v in line.split()]
+                                                   for line in lines[9:]]))
+    return out
+
+
+def assert_dumps_agree(ref_path, got_path, int_columns, tolerance=1e-10):
+    ref, got = frames(ref_path), frames(got_path)
+    assert sorted(ref) == sorted(got)
+    for step in ref:
+        (ref_head, a), (got_head, b) = ref[step], got[step]
+        assert got_head == ref_head, step
+        assert (b[:, int_columns] == a[:, int_columns]).all(), step
+        scale = np.maximum(np.abs(a).max(axis=0), 1e-300)
+        assert (np.abs(b - a) / scale).max() <= tolerance, step
+
+
+def info_block(run):
+    text = run.stdout
+    block = text[text.index("Neighbor list info"):text.index("Setting up Verlet")]
+    # pylmp's own contact-time line follows the block
+    return "\n".join(ln for ln in block.splitlines() if not ln.startswith("Contact time"))
+
+
+def test_tilted_pack_as_lammps(lammps, pylmp):
+    """Ghosts through tilted faces, newton/tri lists, lamda wrapping, tilt thermo keywords
+    and the triclinic dump header, over 100 steps."""
+    ref, got = lammps(TILTED), pylmp(TILTED)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    assert "Created triclinic box = (0 0 0) to (10 8 6) with tilt (2 1 -1.5)" in got.stdout
+    assert info_block(got) == info_block(ref)
+    assert "half/size/bin/atomonly/newton/tri" in info_block(got)
+    assert got.thermo() == ref.thermo()
+    for key in ("Nghost:", "Neighs:", "Neighbor list builds"):
+        assert [ln for ln in got.stdout.splitlines() if ln.startswith(key)] == \
+            [ln for ln in ref.stdout.splitlines() if ln.startswith(key)]
+    assert_dumps_agree(ref.workdir / "a.dump", got.workdir / "a.dump", [0, 13, 14, 15])
+    assert (got.workdir / "b.dump").read_text() == (ref.workdir / "b.dump").read_text()
+
+
+@pytest.mark.parametrize("deform", [
+    "xy erate 2.0 remap v",                       # flips once at xy = 4 (half of x)
+    "xy erate 1.0 remap v flip no",
+    "xz vel 2.0 yz wiggle 1.0 0.15 remap x",
+    "xy final -2.5 y erate 0.3 remap v",
+])
+def test_sheared_pack_as_lammps(deform, lammps, pylmp):
+    """The acceptance check: a Hertzian pack sheared by fix deform, compute temp/deform."""
+    deck = SHEARED.format(deform=deform)
+    ref, got = lammps(deck), pylmp(deck)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    assert got.thermo() == ref.thermo()
+    assert [ln for ln in got.stdout.splitlines() if "builds" in ln] == \
+        [ln for ln in ref.stdout.splitlines() if "builds" in ln]
+    assert_dumps_agree(ref.workdir / "a.dump", got.workdir / "a.dump", [0, 7, 8, 9])
+
+
+def test_data_files_as_lammps(lammps, pylmp):
+    """write_data writes the tilt line; read_data reads it back (and wraps atoms through
+    tilted faces); a lattice filling the triclinic box."""
+    deck = """units lj
+atom_style sphere
+boundary p p p
+lattice sc 1.0
+region box prism 0 5 0 4 0 3 1.5 -0.5 0.7
+create_box 1 box
+create_atoms 1 box
+write_data one.data
+clear
+units lj
+atom_style sphere
+read_data one.data
+displace_atoms all move 0.3 3.9 2.8 units box
+write_data two.data
+"""
+    ref, got = lammps(deck), pylmp(deck)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    for name in ("one.data", "two.data"):
+        ours = (got.workdir / name).read_text().splitlines()[1:]
+        assert ours == (ref.workdir / name).read_text().splitlines()[1:]
+    assert "1.5 -0.5 0.7 xy xz yz" in (got.workdir / "one.data").read_text()
+
+
+SCENE = """units lj
+atom_style sphere
+boundary p p p
+region box prism 0 4 0 3 0 5 0.5 0 0
+create_box 1 box
+create_atoms 1 single 1 1 1
+fix 1 all nve/sphere
+"""
+ERRORS = [
+    SCENE + "fix d all deform 1 xy scale 1.0\n",
+    SCENE + "fix d all deform 1 xy volume\n",
+    SCENE + "fix d all deform 1 xy final\n",
+    SCENE + "fix d all deform 1 xz trate 0.1\nrun 1\n",
+    SCENE.replace("p p p", "p s p") + "fix d all deform 1 xy erate 0.1\n",
+    SCENE.replace("prism 0 4 0 3 0 5 0.5 0 0", "block 0 4 0 3 0 5")
+    + "fix d all deform 1 xy erate 0.1\n",
+    "units lj\natom_style sphere\ndimension 2\nregion box prism 0 4 0 3 -1 1 0.5 0.2 0\n"
+    "create_box 1 box\n",
+]
+
+
+@pytest.fixture(scope="module")
+def lammps_messages(tmp_path_factory):
+    return lammps_errors(ERRORS, tmp_path_factory.mktemp("lammps"))
+
+
+@pytest.mark.parametrize("k", range(len(ERRORS)))
+def test_errors_as_lammps(k, lammps_messages, tmp_path):
+    assert lammps_messages[k] is not None
+    assert pylmp_error(ERRORS[k], tmp_path) == lammps_messages[k]
+
+
+def test_large_skew_warns_as_lammps(lammps, pylmp):
+    deck = ("units lj\natom_style sphere\nregion box prism 0 10 0 8 0 6 4.5 0 0\n"
+            "create_box 1 box\n")
+    ref, got = lammps(deck), pylmp(deck)
+    warning = "WARNING: Triclinic box skew is large. LAMMPS will run inefficiently."
+    assert warning in ref.stdout and warning in got.stdout
