@@ -197,15 +197,13 @@ def header(lmp, r: RestartReader, revision: int) -> tuple[int, int]:
         elif flag in _INT_SKIP:
             r.int()
         elif flag == TRICLINIC:
-            if r.int():
-                raise LammpsError(
-                    "Triclinic box (xy xz yz) exists in LAMMPS but is not modelled by pylmp")
+            box.triclinic = bool(r.int())
         elif flag == BOXLO:
             lo = r.double_vec(r.int())
         elif flag == BOXHI:
             hi = r.double_vec(r.int())
         elif flag in (XY, XZ, YZ):
-            r.double()
+            box.tilt[(XY, XZ, YZ).index(flag)] = r.double()
         elif flag in (SPECIAL_LJ, SPECIAL_COUL):
             r.double_vec(r.int())
         elif flag == TIMESTEP:
@@ -354,7 +352,13 @@ def unpack_atoms(lmp, buf: np.ndarray, nextra: int, remap: bool) -> None:
         np.zeros((0, ATOM_VALUES))
     x = rows[:, 1:4].copy()
     image = unpack_image(from_ubuf(rows[:, 7]))
-    if remap:
+    if box.triclinic:
+        # ReadRestart: remapped in lamda coordinates, kept if inside the box there
+        if remap:
+            domain.remap_coords(x, image, box)
+        lamda = domain.x2lamda_box(x, box)
+        inside = np.all((lamda >= 0.0) & (lamda < 1.0), axis=1)
+    elif remap:
         for d in range(3):
             if box.boundary[d][0] != "p":
                 continue
@@ -368,7 +372,8 @@ def unpack_atoms(lmp, buf: np.ndarray, nextra: int, remap: bool) -> None:
                 x[above, d] -= prd
                 image[above, d] += 1
             x[:, d] = np.maximum(x[:, d], lo)
-    inside = np.all((x >= box.lo) & (x < box.hi), axis=1)
+    if not box.triclinic:
+        inside = np.all((x >= box.lo) & (x < box.hi), axis=1)
     atoms = system.atoms
     keep = np.flatnonzero(inside)
     new = atoms.add(len(keep))

@@ -111,11 +111,11 @@ def header(w: RestartWriter, system) -> None:
         w.flag_bigint(18 + 3 * kind, 0)
         w.flag_int(19 + 3 * kind, 0)
         w.flag_int(20 + 3 * kind, 0)
-    w.flag_int(TRICLINIC, 0)
+    w.flag_int(TRICLINIC, int(box.triclinic))
     w.flag_double_vec(BOXLO, box.lo)
     w.flag_double_vec(BOXHI, box.hi)
-    for flag in (XY, XZ, YZ):
-        w.flag_double(flag, 0.0)
+    for flag, tilt in zip((XY, XZ, YZ), box.tilt if box.triclinic else (0.0, 0.0, 0.0)):
+        w.flag_double(flag, float(tilt))
     w.flag_int(TRICLINIC_GENERAL, 0)
     w.flag_double_vec(SPECIAL_LJ, [0.0, 0.0, 0.0])
     w.flag_double_vec(SPECIAL_COUL, [0.0, 0.0, 0.0])

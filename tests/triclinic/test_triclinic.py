@@ -160,6 +160,8 @@ ERRORS = [
     + "fix d all deform 1 xy erate 0.1\n",
     "units lj\natom_style sphere\ndimension 2\nregion box prism 0 4 0 3 -1 1 0.5 0.2 0\n"
     "create_box 1 box\n",
+    SCENE + "change_box all ortho\n",
+    SCENE.replace("prism 0 4 0 3 0 5 0.5 0 0", "block 0 4 0 3 0 5") + "change_box all xy final 1\n",
 ]
 
 
@@ -180,3 +182,70 @@ def test_large_skew_warns_as_lammps(lammps, pylmp):
     ref, got = lammps(deck), pylmp(deck)
     warning = "WARNING: Triclinic box skew is large. LAMMPS will run inefficiently."
     assert warning in ref.stdout and warning in got.stdout
+
+
+def test_change_box_as_lammps(lammps, pylmp):
+    """change_box triclinic, tilts final/delta with remap and units, x scale with a tilt,
+    back to ortho with a boundary change: printed boxes and data files identical."""
+    deck = """units lj
+atom_style sphere
+boundary p p p
+lattice sc 1.0
+region box block 0 5 0 4 0 3
+create_box 1 box
+create_atoms 1 box
+change_box all triclinic
+change_box all xy final 1.5 xz delta -0.5 yz final 0.7 remap units box
+write_data one.data
+change_box all x scale 1.2 xy delta 0.3 remap
+change_box all boundary p f p yz final 0 xy final 0 xz final 0 ortho
+write_data two.data
+"""
+    ref, got = lammps(deck), pylmp(deck)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    boxes = [ln for ln in ref.stdout.splitlines() if " box = " in ln]
+    assert [ln for ln in got.stdout.splitlines() if " box = " in ln] == boxes
+    assert any("triclinic box" in ln for ln in boxes)
+    for name in ("one.data", "two.data"):
+        assert (got.workdir / name).read_text().splitlines()[1:] == \
+            (ref.workdir / name).read_text().splitlines()[1:]
+
+
+RESTART = """units lj
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+region box prism 0 8 0 8 0 8 1.0 0.5 -0.5 units box
+create_box 1 box
+create_atoms 1 random 150 5151 NULL units box overlap 1.0 maxtry 200
+velocity all create 1.0 4321 loop geom
+pair_style gran/hertz/history 2000 NULL 50 NULL 0.5 1
+pair_coeff * *
+fix 1 all nve/sphere
+timestep 0.001
+write_restart zero.restart
+run 50
+write_restart one.restart
+"""
+CONTINUE = """read_restart {path}
+comm_modify vel yes
+fix 1 all nve/sphere
+timestep 0.001
+dump 1 all custom 50 r.dump id x y z vx vy vz ix iy iz
+dump_modify 1 sort id format float %.17g
+run 50
+"""
+
+
+def test_restart_files_as_lammps(lammps, pylmp):
+    """A triclinic box in restart files: written byte-identical, and a run continued by pylmp
+    from LAMMPS's file agrees with LAMMPS's continuation."""
+    ref, got = lammps(RESTART), pylmp(RESTART)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    assert (got.workdir / "zero.restart").read_bytes() == \
+        (ref.workdir / "zero.restart").read_bytes()
+    deck = CONTINUE.format(path=ref.workdir / "one.restart")
+    ref2, got2 = lammps(deck), pylmp(deck)
+    assert ref2.returncode == got2.returncode == 0, got2.stdout[-800:]
+    assert "  triclinic box = (0 0 0) to (8 8 8) with tilt (1 0.5 -0.5)" in got2.stdout
+    assert_dumps_agree(ref2.workdir / "r.dump", got2.workdir / "r.dump", [0, 7, 8, 9])
