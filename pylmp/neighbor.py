@@ -97,6 +97,7 @@ class NeighList:
         if self.triclinic:
             self.pbc_flags = self._pbc_flags()
             self.shift = self._triclinic_shifts()
+            self.fresh = True   # the next forward keeps borders' ghost positions
         self.vremap = self.deforming and box.deform_vremap
         owner = engine.owners(self.src, n)
         rows = np.concatenate([np.arange(n), owner])
@@ -198,6 +199,16 @@ class NeighList:
                 f"Internal error: {atoms.n} atoms but the neighbor list was built for "
                 f"{self.nlocal}; atoms may only be added or removed before a rebuild")
         if self.triclinic:
+            if self.fresh:
+                # LAMMPS forwards nothing on a step that rebuilt: the ghosts are borders'
+                self.fresh = False
+                engine.forward_tri_velocities(self.xall, self.vall, self.omegaall, atoms.x,
+                                              atoms.v, atoms.omega, self.nlocal, self.src)
+                if self.vremap:
+                    dv, moving = self._deform_velocity_shift()
+                    engine.deform_ghost_velocities(self.vall, self.nlocal, self.src, dv,
+                                                    moving)
+                return
             if self.deforming:
                 self.shift = self._triclinic_shifts()
             if self.vremap:
@@ -411,6 +422,9 @@ class Neighbor:
             if system.comm_mode == "multi" and system.comm_cutoff_multi:
                 self.cutghost = max(self.cutghost, max(system.comm_cutoff_multi.values()))
 
+        if system.box.triclinic and s.style != "bin":
+            raise LammpsError(f"Neighbor style {s.style} in a triclinic box exists in LAMMPS "
+                              "but is not modelled by pylmp (neighbor bin is)")
         self.reneighbor_fixes = [f for f in system.fixes if f.force_reneighbor]
         self.exclusions = self._exclusions(ntypes)
         self.requests = self._requests()

@@ -139,9 +139,34 @@ def forward_tri(xall, vall, omegaall, x, v, omega, nlocal, src, shift):
 
 
 @kernel
+def forward_tri_velocities(xall, vall, omegaall, x, v, omega, nlocal, src):
+    """The first forward after a triclinic build: ghost positions stay as borders made them
+    (lamda2x of the shifted lamda coordinates, which can differ from x + shift in the last
+    bit); velocities come from the sources (AtomVec::pack_border_vel)."""
+    for i in range(nlocal):
+        for d in range(3):
+            xall[i, d] = x[i, d]
+            vall[i, d] = v[i, d]
+            omegaall[i, d] = omega[i, d]
+    for g in range(src.shape[0]):
+        k = nlocal + g
+        s = src[g]
+        for d in range(3):
+            vall[k, d] = vall[s, d]
+            omegaall[k, d] = omegaall[s, d]
+
+
+@kernel
 def forward_tri_deforming(xall, vall, omegaall, x, v, omega, nlocal, src, shift, dv, moving):
     """forward_tri with fix deform remap v (as forward_deforming)."""
     forward_tri(xall, vall, omegaall, x, v, omega, nlocal, src, shift)
+    deform_ghost_velocities(vall, nlocal, src, dv, moving)
+
+
+@kernel
+def deform_ghost_velocities(vall, nlocal, src, dv, moving):
+    """Ghosts of atoms in the deforming group (remap v): their source velocity plus the box
+    velocity difference across the boundary they were made through."""
     for g in range(src.shape[0]):
         if moving[g]:
             k = nlocal + g

@@ -417,13 +417,12 @@ UNMODELLED = {
     "delete_atoms random": A2 + "delete_atoms random fraction 0.5 yes all NULL 1234",
     "displace_atoms rotate": A2 + "displace_atoms all rotate 0 0 0 0 0 1 90",
     "displace_atoms ramp": A2 + "displace_atoms all ramp x 0 1 y 0 4",
-    "read_data triclinic": "atom_style sphere\nread_data tri.data",
 }
 
 
 @pytest.fixture(scope="module")
 def reference(tmp_path_factory):
-    files = {**DATA_FILES, "tri.data": defect("0 4 zlo zhi", "0 4 zlo zhi\n0 0 0 xy xz yz")}
+    files = dict(DATA_FILES)
     decks = {**SAME, **READ_DATA, **UNMODELLED}
     return files, lammps_runs(decks, tmp_path_factory.mktemp("errors"), files)
 

@@ -1,9 +1,9 @@
 """Triclinic boxes against LAMMPS (22 Jul 2025): create_box on a prism, read_data/write_data
 with tilts, the tilt and cell thermo keywords, triclinic dump headers and scaled/unwrapped
 columns, ghosts and newton/tri neighbor lists of a Hertzian pack in a tilted periodic box, and
-a sheared pack (fix deform xy erate, remap v, box flips, compute temp/deform); per atom within
-a scaled error of 1e-10 (LAMMPS's lamda round trips leave last-bit differences), thermo
-digits identical; LAMMPS's ERROR texts."""
+a sheared pack (fix deform xy erate, remap v, box flips, compute temp/deform); per atom
+bit-identical (every lamda round trip LAMMPS makes is made here too), thermo digits identical;
+LAMMPS's ERROR texts."""
 
 import numpy as np
 import pytest
@@ -65,7 +65,7 @@ def frames(path):
     return out
 
 
-def assert_dumps_agree(ref_path, got_path, int_columns, tolerance=1e-10):
+def assert_dumps_agree(ref_path, got_path, int_columns, tolerance=0.0):
     ref, got = frames(ref_path), frames(got_path)
     assert sorted(ref) == sorted(got)
     for step in ref:
