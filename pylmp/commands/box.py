@@ -185,3 +185,10 @@ def create_box(lmp, args: list[str]) -> None:
     require_sphere(system, "Create_box")
     define_box(lmp, lo, hi, ntypes, "Created ", tilt)
     lmp.out.message(PROCESSOR_GRID)
+
+
+@command("box")
+def box(lmp, args: list[str]) -> None:
+    """LAMMPS's Deprecated command: box (tilt large|small) was removed, tilts are always
+    allowed (large ones with a warning)."""
+    lmp.out.message("\nThe 'box' command has been removed and will be ignored\n")

@@ -161,6 +161,7 @@ ERRORS = [
     "units lj\natom_style sphere\ndimension 2\nregion box prism 0 4 0 3 -1 1 0.5 0.2 0\n"
     "create_box 1 box\n",
     SCENE + "change_box all ortho\n",
+    SCENE + "compute c all chunk/atom bin/1d x lower 0.5\n",
     SCENE.replace("prism 0 4 0 3 0 5 0.5 0 0", "block 0 4 0 3 0 5") + "change_box all xy final 1\n",
 ]
 
@@ -249,3 +250,22 @@ def test_restart_files_as_lammps(lammps, pylmp):
     assert ref2.returncode == got2.returncode == 0, got2.stdout[-800:]
     assert "  triclinic box = (0 0 0) to (8 8 8) with tilt (1 0.5 -0.5)" in got2.stdout
     assert_dumps_agree(ref2.workdir / "r.dump", got2.workdir / "r.dump", [0, 7, 8, 9])
+
+
+def test_removed_box_command_as_lammps(lammps, pylmp):
+    deck = "units lj\nbox tilt large\nprint done\n"
+    ref, got = lammps(deck), pylmp(deck)
+    assert ref.returncode == got.returncode == 0
+    message = "\nThe 'box' command has been removed and will be ignored\n\n"
+    assert message in ref.stdout and message in got.stdout
+
+
+@pytest.mark.parametrize("extra", [
+    "region r block 0 2 0 2 2 4\nfix g all gravity 1.0 vector 0 0 -1\n"
+    "fix p all pour 10 1 1234 region r diam one 1.0",
+    "dump i all image 10 a.*.ppm type type",
+    "neighbor 0.3 nsq",
+])
+def test_unmodelled_in_triclinic_say_so(extra, tmp_path):
+    message = pylmp_error(SCENE + extra + "\nrun 1\n", tmp_path)
+    assert message is not None and "exists in LAMMPS but is not modelled by pylmp" in message

@@ -15,7 +15,7 @@ import re
 
 import numpy as np
 
-from ...domain import box_changes, lamda2x, x2lamda
+from ...domain import box_changes, box_rows, lamda_rows
 from ...errors import LammpsError
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
@@ -182,6 +182,8 @@ class ComputeChunkAtom(LammpsCompute):
             raise LammpsError("Compute chunk/atom molecule for non-molecular system")
         if not self.binflag and self.discard == "mixed":
             raise LammpsError("Compute chunk/atom without bins cannot use discard mixed")
+        if self.binflag and system.box.triclinic and self.scaleflag != "reduced":
+            raise LammpsError("Compute chunk/atom for triclinic boxes requires units reduced")
         w = self.which
         bad = LammpsError(f"Illegal compute chunk/atom {w} command")
         if w in ("bin/1d", "bin/cylinder") and self.delta[0] <= 0.0:
@@ -646,14 +648,14 @@ class ComputeChunkAtom(LammpsCompute):
         the atoms themselves while it bins them."""
         if self.scaleflag == "reduced":
             box = self.system.box
-            self._lamda = x2lamda(self.system.atoms.x, box.lo, box.prd)
+            self._lamda = lamda_rows(self.system.atoms.x, box)
 
     def _from_lamda(self) -> None:
         """Back to box coordinates (Domain::lamda2x): LAMMPS's round trip can move an atom by
         a rounding, so pylmp's atoms take the same round trip."""
         if self.scaleflag == "reduced":
             box = self.system.box
-            self.system.atoms.x[:] = lamda2x(self._lamda, box.lo, box.prd)
+            self.system.atoms.x[:] = box_rows(self._lamda, box)
 
     def _layer(self, m: int, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Bin index along binning dimension m for the atoms of rows, and which of them the

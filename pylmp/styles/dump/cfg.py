@@ -38,6 +38,9 @@ class DumpCFG(DumpCustom):
         self.multifile_override = False   # write_dump writes one file without a "*"
 
     def init_style(self) -> None:
+        if self.system.box.triclinic:
+            raise LammpsError("Dump cfg of a triclinic box exists in LAMMPS but is not "
+                              "modelled by pylmp")
         if not self.multifile and not self.multifile_override:
             raise LammpsError("Dump cfg requires one snapshot per file")
         super().init_style()

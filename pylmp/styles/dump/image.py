@@ -362,6 +362,9 @@ class DumpImage(DumpCustom):
 
     # -- run setup --------------------------------------------------------------------------
     def init_style(self) -> None:
+        if self.system.box.triclinic:
+            raise LammpsError("Dump image of a triclinic box exists in LAMMPS but is not "
+                              "modelled by pylmp")
         if not self.multifile and not self.multifile_override:
             raise LammpsError("Dump image requires file name with '*' requesting one "
                               "snapshot per file")

@@ -145,6 +145,9 @@ class FixPour(Fix):
             raise LammpsError("Illegal fix pour command")
         if system.atom_style != "sphere":
             raise LammpsError("Fix pour requires atom attributes radius, rmass")
+        if system.box.triclinic:
+            raise LammpsError("Fix pour in a triclinic box exists in LAMMPS but is not "
+                              "modelled by pylmp")
         self.ninsert = inumeric(args[0])
         self.ntype = inumeric(args[1])
         self.seed = inumeric(args[2])
