@@ -445,3 +445,14 @@ def lamda_frame(system: System):
     finally:
         from_lamda(system)
         box.lamda_owned = None
+
+
+def unmap_triclinic(x: np.ndarray, image: np.ndarray, box) -> np.ndarray:
+    """Domain::unmap of rows of x in a triclinic box: x + h * image."""
+    h = box.h
+    im = image.astype(np.float64)
+    out = np.empty_like(x)
+    out[:, 0] = x[:, 0] + h[0] * im[:, 0] + h[5] * im[:, 1] + h[4] * im[:, 2]
+    out[:, 1] = x[:, 1] + h[1] * im[:, 1] + h[3] * im[:, 2]
+    out[:, 2] = x[:, 2] + h[2] * im[:, 2]
+    return out

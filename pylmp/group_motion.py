@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import domain
+
 # below this determinant an inertia tensor is inverted through its principal axes (group.cpp)
 EPSILON = 1.0e-6
 
@@ -19,8 +21,10 @@ def ordered_sum(values: np.ndarray) -> np.ndarray:
 def unmap(system, rows) -> np.ndarray:
     """Domain::unmap: coordinates with the periodic images they crossed added back."""
     box = system.box
-    prd = box.hi - box.lo
     atoms = system.atoms
+    if box.triclinic:
+        return domain.unmap_triclinic(atoms.x[rows], atoms.image[rows], box)
+    prd = box.hi - box.lo
     return atoms.x[rows] + atoms.image[rows] * prd
 
 

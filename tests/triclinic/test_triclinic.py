@@ -265,7 +265,22 @@ def test_removed_box_command_as_lammps(lammps, pylmp):
     "fix p all pour 10 1 1234 region r diam one 1.0",
     "dump i all image 10 a.*.ppm type type",
     "neighbor 0.3 nsq",
+    "fix m all move linear 1 0 0",
 ])
 def test_unmodelled_in_triclinic_say_so(extra, tmp_path):
     message = pylmp_error(SCENE + extra + "\nrun 1\n", tmp_path)
     assert message is not None and "exists in LAMMPS but is not modelled by pylmp" in message
+
+
+def test_displacement_and_momentum_as_lammps(lammps, pylmp):
+    """Unwrapped coordinates in a sheared triclinic box: compute displace/atom and velocity's
+    zero angular (Domain::unmap with the tilts)."""
+    deck = SHEARED.format(deform="xy erate 2.0 remap v").replace(
+        "compute td all temp/deform", "compute td all temp/deform\ncompute dsp all displace/atom"
+    ).replace("id x y z vx vy vz ix iy iz", "id x y z vx vy vz ix iy iz c_dsp[1] c_dsp[2] c_dsp[4]")
+    deck += "velocity all zero angular\nwrite_dump all custom v.dump id vx vy vz modify sort id " \
+            "format float %.17g\n"
+    ref, got = lammps(deck), pylmp(deck)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    assert_dumps_agree(ref.workdir / "a.dump", got.workdir / "a.dump", [0, 7, 8, 9])
+    assert (got.workdir / "v.dump").read_text() == (ref.workdir / "v.dump").read_text()

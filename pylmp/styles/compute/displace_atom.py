@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ... import domain
 from ...errors import LammpsError
 from ...hooks import PRE_NEIGHBOR
 from ...output import values
@@ -115,8 +116,10 @@ class ComputeDisplaceAtom(LammpsCompute):
             original[inside] = self._unwrapped()[inside]
 
     def _unwrapped(self) -> np.ndarray:
-        """Domain::unmap for an orthogonal box: x + image * prd."""
+        """Domain::unmap: x + image * prd (x + h * image in a triclinic box)."""
         atoms = self.system.atoms
+        if self.system.box.triclinic:
+            return domain.unmap_triclinic(atoms.x, atoms.image, self.system.box)
         prd = self.system.box.prd
         return atoms.x + atoms.image.astype(np.float64) * prd
 

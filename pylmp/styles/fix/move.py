@@ -119,6 +119,9 @@ class FixMove(Fix):
         # xoriginal follows the atoms through sorts and deletions; known marks the atoms whose
         # origin is set (atoms created later are zero-filled, so unknown until seen)
         atoms = system.atoms
+        if system.box.triclinic:
+            raise LammpsError("Fix move in a triclinic box exists in LAMMPS but is not "
+                              "modelled by pylmp")
         self.xorig_name = atoms.extra_name(f"fix move {fix_id} xoriginal")
         self.known_name = atoms.extra_name(f"fix move {fix_id} known")
         xorig = atoms.add_extra(self.xorig_name, np.float64, 3)
