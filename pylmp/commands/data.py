@@ -167,6 +167,9 @@ def read_data(lmp, args: list[str]) -> None:
             "Cannot use read_data without add keyword after simulation box is defined")
     if not system.box.defined and add is not None:
         raise LammpsError("Cannot use read_data add before simulation box is defined")
+    if add is not None and system.box.triclinic:
+        raise LammpsError("Read_data add to a triclinic box exists in LAMMPS but is not "
+                          "modelled by pylmp")
     if settings["toffset"] is not None and add is None:
         raise LammpsError("Cannot use read_data offset without add keyword")
     if shift is not None and add is None:
@@ -188,6 +191,9 @@ def read_data(lmp, args: list[str]) -> None:
     if add is None:
         define_box(lmp, lo, hi, header["ntypes"] + extra_types, "  ", header.get("tilt"))
     else:
+        if header.get("tilt") is not None:
+            raise LammpsError("Read_data add of a triclinic data file exists in LAMMPS but is "
+                              "not modelled by pylmp")
         _grow_box(lmp, lo, hi, shift or [0.0, 0.0, 0.0])
     lmp.out.message(PROCESSOR_GRID)
 

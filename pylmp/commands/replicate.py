@@ -36,6 +36,9 @@ def replicate(lmp, args: list[str]) -> None:
         raise LammpsError("Replicate command before simulation box is defined")
     if len(args) < 3 or len(args) > 4:
         raise LammpsError("Illegal replicate command")
+    if system.box.triclinic:
+        raise LammpsError("Replicate of a triclinic box exists in LAMMPS but is not modelled "
+                          "by pylmp")
     words = Words(args, "replicate")
     nx, ny, nz = words.int(), words.int(), words.int()
     if nx <= 0 or ny <= 0 or nz <= 0:

@@ -421,7 +421,8 @@ class Thermo:
         else:
             self.normvalue = system.units.style == "lj"
         self.active = list(self.fields)
-        if domain.shrink_wrapped(system) and self.style != "custom":
+        # Thermo::init: a box that may change (shrink-wrapping or a fix) shows its volume
+        if domain.box_changes(system) and self.style != "custom":
             self.active.append(Field("Volume", FLOAT, self._vol))
         self._build_formats()
         self.computes = []

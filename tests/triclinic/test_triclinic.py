@@ -83,14 +83,17 @@ def info_block(run):
     return "\n".join(ln for ln in block.splitlines() if not ln.startswith("Contact time"))
 
 
-def test_tilted_pack_as_lammps(lammps, pylmp):
-    """Ghosts through tilted faces, newton/tri lists, lamda wrapping, tilt thermo keywords
-    and the triclinic dump header, over 100 steps."""
-    ref, got = lammps(TILTED), pylmp(TILTED)
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_tilted_pack_as_lammps(newton, lammps, pylmp):
+    """Ghosts through tilted faces, newton/tri (or newtoff) lists, lamda wrapping, tilt
+    thermo keywords and the triclinic dump header, over 100 steps."""
+    deck = TILTED.replace("units lj\n", f"units lj\nnewton {newton}\n")
+    ref, got = lammps(deck), pylmp(deck)
     assert ref.returncode == got.returncode == 0, got.stdout[-800:]
     assert "Created triclinic box = (0 0 0) to (10 8 6) with tilt (2 1 -1.5)" in got.stdout
     assert info_block(got) == info_block(ref)
-    assert "half/size/bin/atomonly/newton/tri" in info_block(got)
+    assert ("half/size/bin/atomonly/newton/tri" if newton == "on"
+            else "half/size/bin/atomonly/newtoff") in info_block(got)
     assert got.thermo() == ref.thermo()
     for key in ("Nghost:", "Neighs:", "Neighbor list builds"):
         assert [ln for ln in got.stdout.splitlines() if ln.startswith(key)] == \
@@ -114,6 +117,36 @@ def test_sheared_pack_as_lammps(deform, lammps, pylmp):
     assert [ln for ln in got.stdout.splitlines() if "builds" in ln] == \
         [ln for ln in ref.stdout.splitlines() if "builds" in ln]
     assert_dumps_agree(ref.workdir / "a.dump", got.workdir / "a.dump", [0, 7, 8, 9])
+
+
+SHEARED_2D = """units lj
+atom_style sphere
+dimension 2
+boundary p p p
+comm_modify vel yes
+region box prism 0 12 0 10 -0.5 0.5 3.0 0 0 units box
+create_box 1 box
+create_atoms 1 random 80 777 NULL overlap 1.0 maxtry 100
+velocity all create 1.0 4928 loop geom
+pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0
+pair_coeff * *
+fix 1 all nve/sphere
+fix 2 all enforce2d
+fix d all deform 1 xy erate 1.0 remap v
+thermo 100
+dump 1 all custom 100 a.dump id x y z vx vy vz ix iy iz
+dump_modify 1 sort id format float %.17g
+run 300
+"""
+
+
+def test_sheared_2d_pack_as_lammps(lammps, pylmp):
+    """2d: half/bin/2d/tri stencils, an xy tilt that flips."""
+    ref, got = lammps(SHEARED_2D), pylmp(SHEARED_2D)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    assert "stencil: half/bin/2d/tri" in got.stdout
+    assert got.thermo() == ref.thermo()
+    assert (got.workdir / "a.dump").read_text() == (ref.workdir / "a.dump").read_text()
 
 
 def test_data_files_as_lammps(lammps, pylmp):
@@ -266,6 +299,7 @@ def test_removed_box_command_as_lammps(lammps, pylmp):
     "dump i all image 10 a.*.ppm type type",
     "neighbor 0.3 nsq",
     "fix m all move linear 1 0 0",
+    "replicate 2 1 1",
 ])
 def test_unmodelled_in_triclinic_say_so(extra, tmp_path):
     message = pylmp_error(SCENE + extra + "\nrun 1\n", tmp_path)
