@@ -51,7 +51,7 @@ thermo_style custom step ke c_td c_td[4] xy xz yz cellgamma press
 thermo 50
 dump 1 all custom 100 a.dump id x y z vx vy vz ix iy iz
 dump_modify 1 sort id format float %.17g
-run 300
+run 200
 """
 
 
@@ -103,7 +103,7 @@ def test_tilted_pack_as_lammps(newton, lammps, pylmp):
 
 
 @pytest.mark.parametrize("deform", [
-    "xy erate 2.0 remap v",                       # flips once at xy = 4 (half of x)
+    "xy erate 3.0 remap v",                       # flips once at xy = 4 (half of x)
     "xy erate 1.0 remap v flip no",
     "xz vel 2.0 yz wiggle 1.0 0.15 remap x",
     "xy final -2.5 y erate 0.3 remap v",
@@ -309,7 +309,7 @@ def test_unmodelled_in_triclinic_say_so(extra, tmp_path):
 def test_displacement_and_momentum_as_lammps(lammps, pylmp):
     """Unwrapped coordinates in a sheared triclinic box: compute displace/atom and velocity's
     zero angular (Domain::unmap with the tilts)."""
-    deck = SHEARED.format(deform="xy erate 2.0 remap v").replace(
+    deck = SHEARED.format(deform="xy erate 3.0 remap v").replace(
         "compute td all temp/deform", "compute td all temp/deform\ncompute dsp all displace/atom"
     ).replace("id x y z vx vy vz ix iy iz", "id x y z vx vy vz ix iy iz c_dsp[1] c_dsp[2] c_dsp[4]")
     deck += "velocity all zero angular\nwrite_dump all custom v.dump id vx vy vz modify sort id " \
