@@ -149,6 +149,17 @@ def test_sheared_2d_pack_as_lammps(lammps, pylmp):
     assert (got.workdir / "a.dump").read_text() == (ref.workdir / "a.dump").read_text()
 
 
+def test_tilt_styles_as_lammps(lammps, pylmp):
+    """trate (on a box tilted to start with), delta and variable tilts."""
+    deck = SHEARED.replace("prism 0 8 0 8 0 8 0 0 0", "prism 0 8 0 8 0 8 0.4 0 0").format(
+        deform="xy trate 0.8 yz delta 1.0 xz variable v_d v_r remap v").replace(
+        "fix d all", "variable d equal 0.002*step\nvariable r equal 2.0\nfix d all")
+    ref, got = lammps(deck), pylmp(deck)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    assert got.thermo() == ref.thermo()
+    assert (got.workdir / "a.dump").read_text() == (ref.workdir / "a.dump").read_text()
+
+
 def test_data_files_as_lammps(lammps, pylmp):
     """write_data writes the tilt line; read_data reads it back (and wraps atoms through
     tilted faces); a lattice filling the triclinic box."""
@@ -195,6 +206,7 @@ ERRORS = [
     "create_box 1 box\n",
     SCENE + "change_box all ortho\n",
     SCENE + "compute c all chunk/atom bin/1d x lower 0.5\n",
+    SCENE + "variable d equal 0.1\nfix d all deform 1 xy erate 0.1 yz variable v_d v_d\nrun 1\n",
     SCENE.replace("prism 0 4 0 3 0 5 0.5 0 0", "block 0 4 0 3 0 5") + "change_box all xy final 1\n",
 ]
 

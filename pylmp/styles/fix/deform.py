@@ -247,6 +247,8 @@ class FixDeform(Fix):
                 raise LammpsError("Cannot use fix deform trate on a box with zero tilt")
         yz, xy, y = self.set[3], self.set[5], self.set[1]
         if yz.style and xy.style and self.flipflag:
+            if yz.style == "variable":
+                raise LammpsError("Fix deform cannot use yz variable with xy")
             if yz.style == "wiggle":
                 amplitude = abs(yz.values[0])
                 lo, hi = yz.tilt_start - amplitude, yz.tilt_start + amplitude
