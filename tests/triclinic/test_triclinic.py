@@ -83,11 +83,14 @@ def info_block(run):
     return "\n".join(ln for ln in block.splitlines() if not ln.startswith("Contact time"))
 
 
-@pytest.mark.parametrize("newton", ["on", "off"])
-def test_tilted_pack_as_lammps(newton, lammps, pylmp):
-    """Ghosts through tilted faces, newton/tri (or newtoff) lists, lamda wrapping, tilt
-    thermo keywords and the triclinic dump header, over 100 steps."""
-    deck = TILTED.replace("units lj\n", f"units lj\nnewton {newton}\n")
+@pytest.mark.parametrize("newton, boundary", [("on", "p p p"), ("off", "p p p"),
+                                              ("on", "p p s")])
+def test_tilted_pack_as_lammps(newton, boundary, lammps, pylmp):
+    """Ghosts through tilted faces, newton/tri (or newtoff) lists, lamda wrapping (and
+    shrink-wrapping through lamda coordinates), tilt thermo keywords and the triclinic dump
+    header, over 100 steps."""
+    deck = TILTED.replace("units lj\n", f"units lj\nnewton {newton}\n").replace(
+        "boundary p p p", f"boundary {boundary}")
     ref, got = lammps(deck), pylmp(deck)
     assert ref.returncode == got.returncode == 0, got.stdout[-800:]
     assert "Created triclinic box = (0 0 0) to (10 8 6) with tilt (2 1 -1.5)" in got.stdout
