@@ -333,3 +333,28 @@ def test_displacement_and_momentum_as_lammps(lammps, pylmp):
     assert ref.returncode == got.returncode == 0, got.stdout[-800:]
     assert_dumps_agree(ref.workdir / "a.dump", got.workdir / "a.dump", [0, 7, 8, 9])
     assert (got.workdir / "v.dump").read_text() == (ref.workdir / "v.dump").read_text()
+
+
+def test_dump_cfg_and_atom_as_lammps(lammps, pylmp):
+    """dump cfg's cell matrix with the tilts and its scaled (and unwrapped scaled) columns;
+    dump atom's scaled coordinates and triclinic header."""
+    deck = """units lj
+atom_style sphere
+boundary p p p
+lattice sc 1.0
+region box prism 0 5 0 4 0 3 1.5 -0.5 0.7
+create_box 1 box
+create_atoms 1 box
+displace_atoms all move 0.2 0.3 0.4 units box
+dump 1 all cfg 10 a.*.cfg mass type xs ys zs id
+dump 2 all cfg 10 b.*.cfg mass type xsu ysu zsu
+dump 3 all atom 10 c.dump
+pair_style gran/hooke 2000.0 NULL 50.0 NULL 0.5 0
+pair_coeff * *
+comm_modify vel yes
+run 0
+"""
+    ref, got = lammps(deck), pylmp(deck)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    for name in ("a.0.cfg", "b.0.cfg", "c.dump"):
+        assert (got.workdir / name).read_text() == (ref.workdir / name).read_text(), name

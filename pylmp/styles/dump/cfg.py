@@ -38,9 +38,6 @@ class DumpCFG(DumpCustom):
         self.multifile_override = False   # write_dump writes one file without a "*"
 
     def init_style(self) -> None:
-        if self.system.box.triclinic:
-            raise LammpsError("Dump cfg of a triclinic box exists in LAMMPS but is not "
-                              "modelled by pylmp")
         if not self.multifile and not self.multifile_override:
             raise LammpsError("Dump cfg requires one snapshot per file")
         super().init_style()
@@ -49,15 +46,17 @@ class DumpCFG(DumpCustom):
         box = self.system.box
         prd = box.hi - box.lo
         scale = UNWRAPEXPAND if self.unwrap else 1.0
+        # the cell matrix's tilt rows (zero for an orthogonal box)
+        xy, xz, yz = (float(t) for t in box.tilt) if box.triclinic else (0.0, 0.0, 0.0)
         text = (f"Number of particles = {ndump}\n"
                 + printf("A = %g Angstrom (basic length-scale)\n", scale)
                 + printf("H0(1,1) = %g A\n", prd[0])
                 + "H0(1,2) = 0 A\nH0(1,3) = 0 A\n"
-                + printf("H0(2,1) = %g A\n", 0.0)
+                + printf("H0(2,1) = %g A\n", xy)
                 + printf("H0(2,2) = %g A\n", prd[1])
                 + "H0(2,3) = 0 A\n"
-                + printf("H0(3,1) = %g A\n", 0.0)
-                + printf("H0(3,2) = %g A\n", 0.0)
+                + printf("H0(3,1) = %g A\n", xz)
+                + printf("H0(3,2) = %g A\n", yz)
                 + printf("H0(3,3) = %g A\n", prd[2])
                 + ".NO_VELOCITY.\n"
                 + f"entry_count = {self.size_one - 2}\n")
