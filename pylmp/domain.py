@@ -1,6 +1,12 @@
 """Box bookkeeping between steps, in Domain/Comm/Atom's order: periodic wrap with image flags,
 shrink-wrapping, the removal of atoms that left a non-periodic boundary, and the spatial sort
-of atoms (Atom::sort) that fixes the order pair forces are summed in."""
+of atoms (Atom::sort) that fixes the order pair forces are summed in.
+
+A triclinic box does this work in lamda coordinates (src/domain.cpp x2lamda/lamda2x with
+h and h_inv): inside the Verlet loop the owned atoms go to lamda coordinates before pbc and
+come back after the sort (the ghosts borders makes use the lamda coordinates kept then);
+commands outside the loop convert around their sequence once (``lamda_frame``), so every
+position takes exactly the rounding LAMMPS's round trips give it."""
 
 from __future__ import annotations
 

@@ -358,3 +358,17 @@ run 0
     assert ref.returncode == got.returncode == 0, got.stdout[-800:]
     for name in ("a.0.cfg", "b.0.cfg", "c.dump"):
         assert (got.workdir / name).read_text() == (ref.workdir / name).read_text(), name
+
+
+def test_reduced_chunks_as_lammps(lammps, pylmp):
+    """compute chunk/atom bins in reduced units of a tilted box, fix ave/chunk."""
+    deck = SHEARED.replace("prism 0 8 0 8 0 8 0 0 0", "prism 0 8 0 8 0 8 2.0 1.0 0.5").format(
+        deform="xy erate 0.5 remap v").replace("run 200", """compute c all chunk/atom bin/2d x lower 0.25 y lower 0.5 units reduced
+fix a all ave/chunk 10 5 50 c density/number vx file ch.txt
+dump 2 all custom 50 c.dump id c_c
+dump_modify 2 sort id
+run 100""")
+    ref, got = lammps(deck), pylmp(deck)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    for name in ("ch.txt", "c.dump"):
+        assert (got.workdir / name).read_text() == (ref.workdir / name).read_text(), name
