@@ -311,7 +311,6 @@ def test_removed_box_command_as_lammps(lammps, pylmp):
 @pytest.mark.parametrize("extra", [
     "region r block 0 2 0 2 2 4\nfix g all gravity 1.0 vector 0 0 -1\n"
     "fix p all pour 10 1 1234 region r diam one 1.0",
-    "dump i all image 10 a.*.ppm type type",
     "neighbor 0.3 nsq",
     "fix m all move linear 1 0 0",
     "replicate 2 1 1",
@@ -372,3 +371,25 @@ run 100""")
     assert ref.returncode == got.returncode == 0, got.stdout[-800:]
     for name in ("ch.txt", "c.dump"):
         assert (got.workdir / name).read_text() == (ref.workdir / name).read_text(), name
+
+
+def test_dump_image_as_lammps(lammps, pylmp):
+    """dump image of a tilted box: framed by its bounding box, its edges and axes from the
+    box corners; the frame pixel-identical."""
+    deck = """units lj
+atom_style sphere
+boundary p p p
+lattice sc 1.0
+region box prism 0 5 0 4 0 3 1.5 -0.5 0.7
+create_box 1 box
+create_atoms 1 box
+set type 1 diameter 0.5
+dump 1 all image 10 a.*.ppm type diameter size 200 160 axes yes 0.8 0.03 view 60 30
+pair_style gran/hooke 2000.0 NULL 50.0 NULL 0.5 0
+pair_coeff * *
+comm_modify vel yes
+run 0
+"""
+    ref, got = lammps(deck), pylmp(deck)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    assert (got.workdir / "a.0.ppm").read_bytes() == (ref.workdir / "a.0.ppm").read_bytes()

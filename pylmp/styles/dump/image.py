@@ -18,6 +18,7 @@ import re
 
 import numpy as np
 
+from ... import domain
 from ...arguments import Words, option_count
 from ...errors import LammpsError
 from ...formatting import fmt
@@ -362,9 +363,6 @@ class DumpImage(DumpCustom):
 
     # -- run setup --------------------------------------------------------------------------
     def init_style(self) -> None:
-        if self.system.box.triclinic:
-            raise LammpsError("Dump image of a triclinic box exists in LAMMPS but is not "
-                              "modelled by pylmp")
         if not self.multifile and not self.multifile_override:
             raise LammpsError("Dump image requires file name with '*' requesting one "
                               "snapshot per file")
@@ -398,8 +396,9 @@ class DumpImage(DumpCustom):
         for d, key in enumerate(("cx", "cy", "cz")):
             if self.view_vars[key] is not None:
                 self.center[d] = values.equal_variable(self.lmp, self.view_vars[key])
-        self.image.center = [box.lo[d] + self.center[d] * (box.hi[d] - box.lo[d])
-                             for d in range(3)]
+        # a triclinic box is framed by its bounding box (Dump's boxxlo... = boxlo_bound)
+        lo, hi = box.bound_lo, box.bound_hi
+        self.image.center = [lo[d] + self.center[d] * (hi[d] - lo[d]) for d in range(3)]
 
     def _view_params(self) -> None:
         image = self.image
@@ -418,7 +417,7 @@ class DumpImage(DumpCustom):
             image.zoom = values.equal_variable(self.lmp, vars_["zoom"])
         if image.zoom <= 0.0:
             raise LammpsError("Invalid dump image zoom value")
-        image.view_params(self.system.box.lo, self.system.box.hi)
+        image.view_params(self.system.box.bound_lo, self.system.box.bound_hi)
 
     # -- one snapshot -----------------------------------------------------------------------
     def write(self) -> None:
@@ -456,14 +455,17 @@ class DumpImage(DumpCustom):
             image.draw_spheres(self.system.atoms.x[chosen], self._atom_colors(color_values),
                                self._atom_diameters(diam_values, types))
         box = self.system.box
-        lo, hi = box.lo, box.hi
+        lo, hi = box.bound_lo, box.bound_hi
         extent = min(hi[0] - lo[0], hi[1] - lo[1])
         largest = max(hi[0] - lo[0], hi[1] - lo[1])
         if self.system.dimension == 3:
             extent = min(extent, hi[2] - lo[2])
             largest = max(largest, hi[2] - lo[2])
-        corners = [[(lo, hi)[i & 1][0], (lo, hi)[(i >> 1) & 1][1], (lo, hi)[(i >> 2) & 1][2]]
-                   for i in range(8)]
+        if box.triclinic:   # Domain::box_corners
+            corners = [list(c) for c in domain.box_corners(box)]
+        else:
+            corners = [[(lo, hi)[i & 1][0], (lo, hi)[(i >> 1) & 1][1],
+                        (lo, hi)[(i >> 2) & 1][2]] for i in range(8)]
         if self.subboxflag:
             # one rank: its sub-domain is the whole box
             image.draw_box(corners, self.boxcolor, extent * self.subboxdiam)
@@ -471,7 +473,7 @@ class DumpImage(DumpCustom):
             image.draw_box(corners, self.boxcolor, extent * self.boxdiam)
         if self.axesflag:
             offset = largest * 0.1
-            origin = [lo[0] - offset, lo[1] - offset, lo[2] - offset]
+            origin = [corners[0][d] - offset for d in range(3)]
             ends = [list(corners[1]), list(corners[2]), list(corners[4])]
             diameter = extent * self.axesdiam
             for end, name in zip(ends, ("red", "green", "blue")):
