@@ -88,3 +88,94 @@ def add_force(x, f, image, prd, selected, values, separate_terms):
             for k in range(3):
                 f[i, k] += values[k]
     return out
+
+
+
+@ieee_kernel
+def sum_selected_force(f, selected):
+    """The selected atoms' summed force and their count (fix aveforce's foriginal)."""
+    total = np.zeros(4)
+    for i in range(f.shape[0]):
+        if selected[i]:
+            for k in range(3):
+                total[k] += f[i, k]
+            total[3] += 1.0
+    return total
+
+
+@ieee_kernel
+def set_mean_force(f, selected, total, extra, set_component):
+    """fix aveforce: each selected atom's chosen components set to the mean of ``total``
+    (sum_selected_force) plus ``extra``."""
+    ncount = int(total[3])
+    fave = np.empty(3)
+    for k in range(3):
+        fave[k] = total[k] / ncount + extra[k]
+    for i in range(f.shape[0]):
+        if selected[i]:
+            for k in range(3):
+                if set_component[k]:
+                    f[i, k] = fave[k]
+
+
+@ieee_kernel
+def reflect(x, v, selected, dim, upper, coord):
+    """fix wall/reflect: a selected atom beyond the wall at ``coord`` (below it, or above it
+    for an ``upper`` wall) is mirrored back through it, its velocity component reversed."""
+    for i in range(x.shape[0]):
+        if selected[i]:
+            if not upper:
+                if x[i, dim] < coord:
+                    x[i, dim] = coord + (coord - x[i, dim])
+                    v[i, dim] = -v[i, dim]
+            elif x[i, dim] > coord:
+                x[i, dim] = coord - (x[i, dim] - coord)
+                v[i, dim] = -v[i, dim]
+
+
+@ieee_kernel
+def tether_force(x, image, prd, f, selected, original, k, kper, use_kper, dims):
+    """fix spring/self: pull each selected atom back to its original unwrapped position with
+    stiffness ``k`` (or its own ``kper[i]``), only along ``dims`` (x, y, z flags); returns the
+    stored energy, k |d|^2 / 2 summed in atom order."""
+    energy = 0.0
+    d = np.empty(3)
+    for i in range(x.shape[0]):
+        if selected[i]:
+            ki = kper[i] if use_kper else k
+            for c in range(3):
+                d[c] = (x[i, c] + image[i, c] * prd[c]) - original[i, c]
+                if not dims[c]:
+                    d[c] = 0.0
+            for c in range(3):
+                f[i, c] -= ki * d[c]
+            energy += ki * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+    return 0.5 * energy
+
+
+@ieee_kernel
+def project_force(f, selected, direction, onto_line):
+    """fix lineforce (``onto_line``: keep only the force along the unit ``direction``) and
+    fix planeforce (remove that component, keeping the force in the plane normal to it)."""
+    for i in range(f.shape[0]):
+        if selected[i]:
+            dot = f[i, 0] * direction[0] + f[i, 1] * direction[1] + f[i, 2] * direction[2]
+            for k in range(3):
+                if onto_line:
+                    f[i, k] = dot * direction[k]
+                else:
+                    f[i, k] -= dot * direction[k]
+
+
+@ieee_kernel
+def mass_weighted_force(f, rmass, selected, force_per_mass, sign):
+    """f += sign * force_per_mass * m for the selected atoms (a force on a group's center of
+    mass shared out by mass, as fix spring shares its spring force)."""
+    for i in range(f.shape[0]):
+        if selected[i]:
+            m = rmass[i]
+            for k in range(3):
+                if sign > 0:
+                    f[i, k] += force_per_mass[k] * m
+                else:
+                    f[i, k] -= force_per_mass[k] * m

@@ -26,8 +26,34 @@ class Style:
         """Run setup: validate against the scene as it is now."""
 
 
-class Fix(Style):
+class GroupStyle(Style):
+    """A style acting on a group, with an ID: what fixes and computes share."""
+
+    def __init__(self, lmp, style_id: str, group: str, args: list[str]):
+        super().__init__(lmp)
+        self.id = style_id
+        self.group = group
+        self.groupbit = self.system.groups.bit(group)
+        self.args = args
+        self.settings(args)
+
+    def settings(self, args: list[str]) -> None:
+        """Read the style's own arguments (those after the style name), as LAMMPS's fix and
+        compute constructors do; called last in the constructor."""
+
+    def find_region(self, region_id: str):
+        """The region a keyword of this style names, with LAMMPS's message if it is gone."""
+        region = self.system.regions.get(region_id)
+        if region is None:
+            raise LammpsError(f"Region {region_id} for {self.family} {self.style_name} does "
+                              "not exist")
+        return region
+
+
+class Fix(GroupStyle):
     """fix ID group style args ... ; hooks run in input order within each hook."""
+
+    family = "fix"
 
     # The step hooks the fix joins (pylmp.hooks names, as LAMMPS's setmask): the plan calls
     # only these, and the setup hooks that go with them.
@@ -56,13 +82,6 @@ class Fix(Style):
     stores_per_atom = False
     # the fix changes the box during a run (LAMMPS's box_change flags)
     box_change = False
-
-    def __init__(self, lmp, fix_id: str, group: str, args: list[str]):
-        super().__init__(lmp)
-        self.id = fix_id
-        self.group = group
-        self.groupbit = self.system.groups.bit(group)
-        self.args = args
 
     def modify_param(self, words: list[str]) -> int:
         """A style's own fix_modify keyword at words[0]: the number of words it used, 0 if
@@ -107,8 +126,10 @@ class Fix(Style):
         """Release per-atom storage when the fix is deleted."""
 
 
-class Compute(Style):
+class Compute(GroupStyle):
     """compute ID group style args ... ; values are computed on demand."""
+
+    family = "compute"
 
     scalar_flag = False
     vector_flag = False
@@ -119,15 +140,12 @@ class Compute(Style):
     size_local_cols = 0
     extscalar = False
     extvector = False
+    array_flag = False      # a global array (c_ID[i][j])
+    size_array_rows = 0
+    size_array_cols = 0
+    extarray = False
     tempflag = False        # a temperature compute (thermo_temp and friends)
     initialized = False     # set by a run's init; formulas may not invoke it before
-
-    def __init__(self, lmp, compute_id: str, group: str, args: list[str]):
-        super().__init__(lmp)
-        self.id = compute_id
-        self.group = group
-        self.groupbit = self.system.groups.bit(group)
-        self.args = args
 
     def modify_param(self, words: list[str]) -> int:
         """A compute_modify keyword of this style's own at words[0]: the number of words it
@@ -145,6 +163,9 @@ class Compute(Style):
 
     def compute_peratom(self) -> np.ndarray:
         raise LammpsError(f"Compute {self.id} does not calculate per-atom values")
+
+    def compute_array(self) -> np.ndarray:
+        raise LammpsError(f"Compute {self.id} does not calculate an array")
 
     def compute_local(self) -> np.ndarray:
         raise LammpsError(f"Compute {self.id} does not calculate local values")
