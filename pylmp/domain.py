@@ -462,3 +462,15 @@ def unmap_triclinic(x: np.ndarray, image: np.ndarray, box) -> np.ndarray:
     out[:, 1] = x[:, 1] + h[1] * im[:, 1] + h[3] * im[:, 2]
     out[:, 2] = x[:, 2] + h[2] * im[:, 2]
     return out
+
+
+def unwrap_operands(system: System):
+    """(x, image as floats, prd) for the kernels that unwrap as x + image * prd: for a
+    triclinic box the coordinates come already unwrapped by Domain::unmap's tilted form and
+    the images are zero (adding 0.0 leaves every value as LAMMPS computes it)."""
+    atoms = system.atoms
+    box = system.box
+    if box.triclinic:
+        return (unmap_triclinic(atoms.x, atoms.image, box), np.zeros((atoms.n, 3)),
+                box.prd)
+    return atoms.x, atoms.image.astype(np.float64), box.prd

@@ -88,5 +88,5 @@ def group_center_of_mass(system, groupbit: int, masstotal: float) -> np.ndarray:
     """Group::xcm: the mass-weighted mean unwrapped position of the group's atoms."""
     a = system.atoms
     n = a.n
-    return sums.group_xcm(a.x[:n], a.image[:n].astype(np.float64), system.box.prd,
-                          a.rmass[:n], a.mask[:n], groupbit, masstotal)
+    x, image, prd = domain.unwrap_operands(system)
+    return sums.group_xcm(x, image, prd, a.rmass[:n], a.mask[:n], groupbit, masstotal)

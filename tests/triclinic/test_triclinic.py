@@ -393,3 +393,24 @@ run 0
     ref, got = lammps(deck), pylmp(deck)
     assert ref.returncode == got.returncode == 0, got.stdout[-800:]
     assert (got.workdir / "a.0.ppm").read_bytes() == (ref.workdir / "a.0.ppm").read_bytes()
+
+
+def test_unwrapped_analysis_as_lammps(lammps, pylmp):
+    """Unwrapped positions through flips (image flags remapped): compute msd, gyration and
+    com, fix spring/self and fix addforce energies, in a sheared triclinic box."""
+    deck = SHEARED.format(deform="xy erate 3.0 remap v").replace(
+        "compute td all temp/deform\n", """compute td all temp/deform
+compute m all msd
+compute g all gyration
+compute cm all com
+fix s all spring/self 0.5
+fix af all addforce 0.1 0.0 -0.1
+fix_modify s energy yes
+fix_modify af energy yes
+""").replace("thermo_style custom step ke c_td c_td[4] xy xz yz cellgamma press",
+             "thermo_style custom step ke pe c_m[4] c_g c_cm[1] c_cm[2] f_s f_af xy\n"
+             "thermo_modify format float %.15g")
+    ref, got = lammps(deck), pylmp(deck)
+    assert ref.returncode == got.returncode == 0, got.stdout[-800:]
+    assert got.thermo() == ref.thermo()
+    assert (got.workdir / "a.dump").read_text() == (ref.workdir / "a.dump").read_text()

@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from ... import domain
 from ...engine import sums
 from ...errors import LammpsError
 from ...group_motion import group_center_of_mass
@@ -39,8 +40,8 @@ class ComputeGyration(LammpsCompute):
         a = system.atoms
         n = a.n
         cm = group_center_of_mass(system, self.groupbit, self.masstotal)
-        return sums.gyration_sums(a.x[:n], a.image[:n].astype(np.float64), system.box.prd,
-                                  a.rmass[:n], a.mask[:n], self.groupbit, cm)
+        x, image, prd = domain.unwrap_operands(system)
+        return sums.gyration_sums(x, image, prd, a.rmass[:n], a.mask[:n], self.groupbit, cm)
 
     def compute_scalar(self) -> float:
         system = self.system

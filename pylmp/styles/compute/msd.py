@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ... import domain
 from ...arguments import Words, options
 from ...engine import sums
 from ...errors import LammpsError
@@ -44,8 +45,8 @@ class ComputeMSD(LammpsCompute):
             original, _ = self.store.arrays()
             inside = (a.mask[:n] & self.groupbit) != 0
             original[:] = 0.0
-            original[inside] = (a.x[:n] + a.image[:n].astype(np.float64)
-                                * system.box.prd)[inside]
+            x, image, prd = domain.unwrap_operands(system)
+            original[inside] = (x + image * prd)[inside]
             if self.comflag:
                 self.masstotal = sums.group_mass(a.rmass[:n], a.mask[:n], self.groupbit)
                 original[inside] -= group_center_of_mass(system, self.groupbit,
@@ -82,8 +83,8 @@ class ComputeMSD(LammpsCompute):
             self.naverage += 1
         a = system.atoms
         n = a.n
-        total = sums.msd_sums(a.x[:n], a.image[:n].astype(np.float64), system.box.prd,
-                              a.mask[:n], self.groupbit, cm, original,
+        x, image, prd = domain.unwrap_operands(system)
+        total = sums.msd_sums(x, image, prd, a.mask[:n], self.groupbit, cm, original,
                               self.naverage if self.avflag else 0)
         self.vector = total / self.nmsd if self.nmsd else total
         return self.vector

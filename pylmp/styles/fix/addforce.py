@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import virial_steps
+from ... import domain, virial_steps
 from ...arguments import Words, missing, options
 from ...engine.body_forces import add_force
 from ...errors import LammpsError
@@ -102,7 +102,8 @@ class FixAddForce(Fix):
         if self.atom_components:
             self._add_per_atom(selected)
             return
-        self.foriginal = add_force(a.x, a.f, a.image, system.box.prd, selected, self.values,
+        x, image, prd = domain.unwrap_operands(system)
+        self.foriginal = add_force(x, a.f, image, prd, selected, self.values,
                                    bool(self.variables))
 
     def _add_per_atom(self, selected) -> None:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import virial_steps
+from ... import domain, virial_steps
 from ...engine.body_forces import tether_force
 from ...errors import LammpsError
 from ...formatting import fmt
@@ -50,7 +50,8 @@ class FixSpringSelf(Fix):
         n = a.n
         inside = (a.mask[:n] & self.groupbit) != 0
         original[:] = 0.0
-        original[inside] = (a.x[:n] + a.image[:n] * system.box.prd)[inside]
+        x, image, prd = domain.unwrap_operands(system)
+        original[inside] = (x + image * prd)[inside]
         self.espring = 0.0
         self.kstyle = "constant"
 
@@ -91,7 +92,8 @@ class FixSpringSelf(Fix):
                                   dtype=np.float64)
             virial_steps.addstep_compute(system, system.ntimestep + 1)
         selected = (a.mask[:n] & self.groupbit) != 0
-        self.espring = tether_force(a.x[:n], a.image[:n], system.box.prd, a.f[:n], selected,
+        x, image, prd = domain.unwrap_operands(system)
+        self.espring = tether_force(x, image, prd, a.f[:n], selected,
                                     self._original(), self.k, kper, self.kstyle == "atom",
                                     self.dims)
 
