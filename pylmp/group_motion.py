@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import domain
 from .engine import sums
 
 # below this determinant an inertia tensor is inverted through its principal axes (group.cpp)
@@ -21,8 +22,10 @@ def ordered_sum(values: np.ndarray) -> np.ndarray:
 def unmap(system, rows) -> np.ndarray:
     """Domain::unmap: coordinates with the periodic images they crossed added back."""
     box = system.box
-    prd = box.hi - box.lo
     atoms = system.atoms
+    if box.triclinic:
+        return domain.unmap_triclinic(atoms.x[rows], atoms.image[rows], box)
+    prd = box.hi - box.lo
     return atoms.x[rows] + atoms.image[rows] * prd
 
 
@@ -85,8 +88,8 @@ def group_center_of_mass(system, groupbit: int, masstotal: float) -> np.ndarray:
     """Group::xcm: the mass-weighted mean unwrapped position of the group's atoms."""
     a = system.atoms
     n = a.n
-    return sums.group_xcm(a.x[:n], a.image[:n].astype(np.float64), system.box.prd,
-                          a.rmass[:n], a.mask[:n], groupbit, masstotal)
+    x, image, prd = domain.unwrap_operands(system)
+    return sums.group_xcm(x, image, prd, a.rmass[:n], a.mask[:n], groupbit, masstotal)
 
 
 def group_mass(system, groupbit: int) -> float:

@@ -61,11 +61,12 @@ def header(w: RestartWriter, system) -> None:
         w.flag_bigint(18 + 3 * kind, 0)
         w.flag_int(19 + 3 * kind, 0)
         w.flag_int(20 + 3 * kind, 0)
-    w.flag_int(Flag.TRICLINIC, 0)
+    w.flag_int(Flag.TRICLINIC, int(box.triclinic))
     w.flag_double_vec(Flag.BOXLO, box.lo)
     w.flag_double_vec(Flag.BOXHI, box.hi)
-    for flag in (Flag.XY, Flag.XZ, Flag.YZ):
-        w.flag_double(flag, 0.0)
+    tilts = box.tilt if box.triclinic else (0.0, 0.0, 0.0)
+    for flag, tilt in zip((Flag.XY, Flag.XZ, Flag.YZ), tilts):
+        w.flag_double(flag, float(tilt))
     w.flag_int(Flag.TRICLINIC_GENERAL, 0)
     w.flag_double_vec(Flag.SPECIAL_LJ, [0.0, 0.0, 0.0])
     w.flag_double_vec(Flag.SPECIAL_COUL, [0.0, 0.0, 0.0])
