@@ -191,3 +191,20 @@ def partial_mv2(v, mass, mask, groupbit, flags):
             out[5] += m * fx * fz * v[i, 0] * v[i, 2]
             out[6] += m * fy * fz * v[i, 1] * v[i, 2]
     return out
+
+
+@kernel
+def vacf_sums(v, original, mask, groupbit):
+    """ComputeVACF::compute_vector's sums over the group: vx*vx0, vy*vy0, vz*vz0 and their
+    total, with v0 each atom's stored velocity, in atom order."""
+    out = np.zeros(4)
+    for i in range(mask.shape[0]):
+        if mask[i] & groupbit:
+            vxsq = v[i, 0] * original[i, 0]
+            vysq = v[i, 1] * original[i, 1]
+            vzsq = v[i, 2] * original[i, 2]
+            out[0] += vxsq
+            out[1] += vysq
+            out[2] += vzsq
+            out[3] += vxsq + vysq + vzsq
+    return out

@@ -1,0 +1,73 @@
+"""compute ID group vacf: the group's velocity auto-correlation, a global vector (vx*vx0,
+vy*vy0, vz*vz0, total) averaged over the group's atoms, with v0 each atom's velocity when the
+compute was defined (src/compute_vacf.cpp, 22 Jul 2025). The original velocities live in a
+fix STORE/ATOM (ID ``<compute ID>_COMPUTE_STORE``), so restart files carry them; an atom
+created later takes its velocity as made."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...engine import sums
+from ...errors import LammpsError
+from ...registry import style
+from .common import LammpsCompute
+from .displace_atom import OriginalPositions
+
+
+class OriginalVelocities(OriginalPositions):
+    """The STORE/ATOM 3 0 0 1 of compute vacf: each atom's original velocity."""
+
+    def originate_new_atoms(self) -> None:
+        """ComputeVACF::set_arrays for the atoms created since the last look."""
+        original, known = self.arrays()
+        if known.all():
+            return
+        new = ~known
+        original[new] = self.system.atoms.v[: len(known)][new]
+        known[new] = True
+
+
+@style("compute", "vacf")
+class ComputeVACF(LammpsCompute):
+    vector_flag = True
+    size_vector = 4
+    extvector = False
+
+    def settings(self, args):
+        if args:
+            raise LammpsError("Compute vacf does not accept any arguments")
+        self.store = OriginalVelocities.add_for(self)
+        self.nvacf = 0
+        self.vector = np.zeros(4)
+        if not self.store.restored:
+            a = self.system.atoms
+            n = a.n
+            original, _ = self.store.arrays()
+            inside = (a.mask[:n] & self.groupbit) != 0
+            original[:] = 0.0
+            original[inside] = a.v[:n][inside]
+
+    def release(self) -> None:
+        """uncompute: the compute deletes its fix (~ComputeVACF)."""
+        self.store.remove()
+
+    def init(self) -> None:
+        super().init()
+        system = self.system
+        if system.find_fix(self.store.id) is not self.store:
+            raise LammpsError(f"Could not find compute vacf fix ID {self.store.id}")
+        a = system.atoms
+        self.nvacf = sums.count_group(a.mask[:a.n], self.groupbit)
+
+    def compute_vector(self) -> np.ndarray:
+        system = self.system
+        self.invoked_vector = system.ntimestep
+        original, known = self.store.arrays()
+        if not known.all():
+            self.store.originate_new_atoms()
+        a = system.atoms
+        n = a.n
+        total = sums.vacf_sums(a.v[:n], original, a.mask[:n], self.groupbit)
+        self.vector = total / self.nvacf if self.nvacf else total
+        return self.vector
