@@ -114,3 +114,29 @@ def test_recenter_lattice_units_deck(lammps, inprocess):
 def test_recenter_errors(commands, tmp_path):
     s = Scene([[5.0, 5.0, 5.0]], [[0, 0, 0]], [[0, 0, 0]], 1.0, 1.0)
     assert pylmp_error(s, commands) == lammps_error(tmp_path, s, commands)
+
+
+EMPTY_AND_ORDER = """units lj
+atom_style sphere
+region b block 0 10 0 10 0 10
+create_box 1 b
+create_atoms 1 single 1 1 1
+create_atoms 1 single 3 3 3
+group none empty
+{line}
+run 0
+"""
+
+
+@pytest.mark.lammps
+def test_recenter_empty_group_and_order_warning(lammps, inprocess):
+    empty = EMPTY_AND_ORDER.format(line="fix 1 none recenter 1 1 1")
+    ref = lammps(empty)
+    got = inprocess(empty)
+    expected = next(line for line in (ref.stdout + ref.stderr).splitlines() if "ERROR" in line)
+    assert got.error == expected.split("ERROR: ")[1].rsplit(" (", 1)[0]
+    order = EMPTY_AND_ORDER.format(line="fix 1 all recenter 1 1 1\nfix 2 all nve/sphere")
+    warning = "WARNING: Fix recenter should come after all other integration fixes"
+    assert warning in lammps(order).stdout
+    got = inprocess(order)
+    assert got.error is None and warning in got.screen
