@@ -90,3 +90,37 @@ def test_vacf_errors(tmp_path):
     theirs = lammps_errors([deck], tmp_path / "lammps")
     assert theirs[0] is not None
     assert pylmp_error(deck, tmp_path / "pylmp") == theirs[0]
+
+
+RESTART = DECK.split("region low")[0] + """compute va all vacf
+thermo_style custom step c_va[*]
+thermo_modify format float %.17g
+thermo 50
+run 100
+write_restart r.restart
+clear
+read_restart r.restart
+comm_modify vel yes
+pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0
+pair_coeff * *
+fix 1 all nve/sphere
+fix 2 all gravity 5.0 vector 0 0 -1
+fix zl all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 NULL
+compute va all vacf
+thermo_style custom step c_va[*]
+thermo_modify format float %.17g
+thermo 50
+run 100
+"""
+
+
+@pytest.mark.lammps
+def test_vacf_keeps_its_original_velocities_through_a_restart(tmp_path):
+    ref = lammps_runs({"t": RESTART}, tmp_path / "ref")["t"]
+    got = pylmp_run(RESTART, tmp_path / "pylmp")
+    assert ref.error is None and got.error is None, (ref.error, got.error)
+    theirs = _thermo(ref.lines)
+    assert len(theirs) == 6
+    # restored, not re-taken: after read_restart the correlation is not |v|^2 again
+    assert theirs[3].split()[1:] != theirs[0].split()[1:]
+    assert _thermo(got.lines) == theirs
