@@ -39,7 +39,7 @@ def test_oneway_matches_lammps(oneway, tmp_path):
     ref, _ = lammps_frames(scene, commands, STEPS, tmp_path)
     ours = pylmp_frames(scene, ref, commands, STEPS)
     worst, step, where = worst_scaled_error(ref, ours)
-    assert worst <= 1e-10, (worst, step, where)
+    assert worst == 0.0, (worst, step, where)
 
 
 def test_oneway_turns_the_selected_components():

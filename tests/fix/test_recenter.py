@@ -43,14 +43,13 @@ def test_recenter_matches_lammps(recenter, tmp_path):
                              thermo=("f_4", "f_4[1]", "f_4[2]", "f_4[3]"))
     ours = pylmp_frames(scene, ref, commands, STEPS)
     worst, step, where = worst_scaled_error(ref, ours)
-    assert worst <= 1e-10, (worst, step, where)
+    assert worst == 0.0, (worst, step, where)
     rows = run.thermo()
     assert len(rows) == STEPS + 1
     for row in rows[1:]:
         step = int(row["Step"])
         for key in ("f_4", "f_4[1]", "f_4[2]", "f_4[3]"):
-            assert math.isclose(float(row[key]), ours[step][key], rel_tol=1e-9,
-                                abs_tol=1e-12), (step, key)
+            assert float(row[key]) == ours[step][key], (step, key)
 
 
 def test_recenter_puts_the_centre_of_mass_on_the_target():
