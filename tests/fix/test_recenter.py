@@ -85,14 +85,22 @@ thermo_style custom step temp f_2 f_2[1] f_2[2] f_2[3]
 thermo_modify format float %.17g
 thermo 10
 run 40
+displace_atoms all move 0.3 0.0 0.2 units box
+run 20
 """
 
 
 def _thermo(text: str) -> list[str]:
-    lines = text.splitlines()
-    start = next(k for k, line in enumerate(lines) if line.lstrip().startswith("Step"))
-    stop = next(k for k, line in enumerate(lines) if line.startswith("Loop time"))
-    return lines[start:stop]
+    """Every run's thermo block (the second run re-takes INIT at its init)."""
+    rows, inside = [], False
+    for line in text.splitlines():
+        if line.lstrip().startswith("Step"):
+            inside = True
+        elif line.startswith("Loop time"):
+            inside = False
+        if inside:
+            rows.append(line)
+    return rows
 
 
 @pytest.mark.lammps
