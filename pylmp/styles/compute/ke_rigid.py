@@ -16,8 +16,7 @@ class _BodyEnergy(LammpsCompute):
     extscalar = True
     kind = "?"
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if len(args) != 1:
             raise LammpsError(f"Illegal compute {self.kind}/rigid command")
         self.rfix = args[0]

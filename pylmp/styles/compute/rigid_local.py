@@ -35,8 +35,7 @@ _OWNER = ("id", "mol")
 class ComputeRigidLocal(LammpsCompute):
     local_flag = True
 
-    def __init__(self, lmp, compute_id, group, args):
-        super().__init__(lmp, compute_id, group, args)
+    def settings(self, args):
         if len(args) < 2:
             raise LammpsError("Illegal compute rigid/local command")
         self.idrigid = args[0]

@@ -85,8 +85,7 @@ class FixDeposit(Fix):
     force_reneighbor = True
     time_depend = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         system = self.system
         if len(args) < 4:
             raise LammpsError(ILLEGAL)

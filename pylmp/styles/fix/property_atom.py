@@ -66,12 +66,11 @@ class Value:
 class FixPropertyAtom(Fix):
     stores_per_atom = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         if not args:
             raise LammpsError("Illegal fix property/atom command")
         self.released = False
-        old = self.system.find_fix(fix_id)
+        old = self.system.find_fix(self.id)
         if isinstance(old, FixPropertyAtom):
             # Modify::add_fix deletes the fix an ID names before building its replacement
             old.unfix()
@@ -125,7 +124,7 @@ class FixPropertyAtom(Fix):
                 self.write_data = logical(args[i + 1])
             i += 2
         if not self.border and any(v.kind in _ATTRIBUTES for v in self.values):
-            lmp.out.warning("Fix property/atom mol, charge, rmass, temperature, or heatflow "
+            self.lmp.out.warning("Fix property/atom mol, charge, rmass, temperature, or heatflow "
                             "w/out ghost communication")
         self.atom_style = self.system.atom_style
         for v in self.values:

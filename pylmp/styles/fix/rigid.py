@@ -80,8 +80,7 @@ class FixRigid(Fix):
     stores_per_atom = True
     restart_file = False   # infile: write_restart writes the bodies to FILE.rigid too
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         self.thermo_virial = True
         system = self.system
         atoms = system.atoms
@@ -139,14 +138,14 @@ class FixRigid(Fix):
         if np.any(self.nrigid <= 1):
             raise LammpsError("One or zero atoms in rigid body")
         # per-atom state, kept with the atoms (sorted, grown and deleted with them)
-        self._columns = {name: atoms.extra_name(f"{fix_id}:{name}")
+        self._columns = {name: atoms.extra_name(f"{self.id}:{name}")
                          for name in ("body", "xcmimage", "displace", "sphere")}
         atoms.add_extra(self._columns["body"], np.int32)
         atoms.add_extra(self._columns["xcmimage"], np.int32, 3)
         atoms.add_extra(self._columns["displace"], np.float64, 3)
         atoms.add_extra(self._columns["sphere"], np.bool_)
         self.body1[:] = body + 1
-        lmp.out.message(f"  {nbody} rigid bodies with {int(self.nrigid.sum())} atoms")
+        self.lmp.out.message(f"  {nbody} rigid bodies with {int(self.nrigid.sum())} atoms")
 
     # -- per-atom columns (fresh views: the atoms may have grown or moved) ---------------------
     def _column(self, name: str) -> np.ndarray:

@@ -19,8 +19,8 @@ from .rigid import FixRigid
 
 @style("fix", "rigid/nve")
 class FixRigidNVE(FixRigid):
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
+        super().settings(args)
         self.conjqm = np.zeros((self.nbody, 4))
 
     def setup(self) -> None:

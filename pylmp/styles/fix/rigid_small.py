@@ -120,8 +120,7 @@ class FixRigidSmall(Fix):
     stores_per_atom = True
     enforce2d_flag = True
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         name = self.style_name
         system = self.system
         self.thermo_virial = True
@@ -156,11 +155,11 @@ class FixRigidSmall(Fix):
         # per-atom state, kept with the atoms: the owning atom's ID (0: in no body), the
         # body row + 1 of an owning atom, the image relative to the body, the body-frame
         # offset, whether the atom is an extended (finite-size) particle of its body
-        self.col_bodytag = atoms.extra_name(f"{fix_id}:bodytag")
-        self.col_bodyown = atoms.extra_name(f"{fix_id}:bodyown")
-        self.col_xcmimage = atoms.extra_name(f"{fix_id}:xcmimage")
-        self.col_displace = atoms.extra_name(f"{fix_id}:displace")
-        self.col_sphere = atoms.extra_name(f"{fix_id}:sphere")
+        self.col_bodytag = atoms.extra_name(f"{self.id}:bodytag")
+        self.col_bodyown = atoms.extra_name(f"{self.id}:bodyown")
+        self.col_xcmimage = atoms.extra_name(f"{self.id}:xcmimage")
+        self.col_displace = atoms.extra_name(f"{self.id}:displace")
+        self.col_sphere = atoms.extra_name(f"{self.id}:sphere")
         atoms.add_extra(self.col_bodytag, np.int64)
         atoms.add_extra(self.col_bodyown, np.int64)
         atoms.add_extra(self.col_xcmimage, np.int32, 3)
