@@ -198,15 +198,26 @@ def sort_atoms(system: System, cutneighmax: float) -> None:
 
 @kernel
 def _sort_order(x, lo, bininv, counts):
+    """Atom::sort's order: atoms by bin, in index order within a bin (a counting sort: stable,
+    so the same order as a stable argsort of the bin indices)."""
     n = x.shape[0]
     ibin = np.empty(n, dtype=np.int64)
     for i in range(n):
-        cell = np.empty(3, dtype=np.int64)
-        for d in range(3):
-            c = int((x[i, d] - lo[d]) * bininv[d])
-            cell[d] = min(max(c, 0), counts[d] - 1)
-        ibin[i] = (cell[2] * counts[1] + cell[1]) * counts[0] + cell[0]
-    return np.argsort(ibin, kind="mergesort")
+        c0 = min(max(int((x[i, 0] - lo[0]) * bininv[0]), 0), counts[0] - 1)
+        c1 = min(max(int((x[i, 1] - lo[1]) * bininv[1]), 0), counts[1] - 1)
+        c2 = min(max(int((x[i, 2] - lo[2]) * bininv[2]), 0), counts[2] - 1)
+        ibin[i] = (c2 * counts[1] + c1) * counts[0] + c0
+    nbins = counts[0] * counts[1] * counts[2]
+    start = np.zeros(nbins + 1, dtype=np.int64)
+    for i in range(n):
+        start[ibin[i] + 1] += 1
+    for b in range(nbins):
+        start[b + 1] += start[b]
+    order = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        order[start[ibin[i]]] = i
+        start[ibin[i]] += 1
+    return order
 
 
 def remap_all(system: System) -> None:

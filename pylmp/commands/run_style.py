@@ -6,7 +6,7 @@ from __future__ import annotations
 from ..arguments import Words
 from ..errors import LammpsError
 from ..lammps_names import LAMMPS_STYLES
-from ..registry import STYLES, command, load_all
+from ..registry import command, find_style
 
 
 @command("run_style")
@@ -22,8 +22,7 @@ def run_style(lmp, args: list[str]) -> None:
 def style_class(name: str) -> type:
     """The registered run style ``name``, with LAMMPS's message for one nobody has (the exact
     name: LAMMPS's create_integrate adds no accelerator suffix unless -suffix asks)."""
-    load_all()
-    cls = STYLES.get("run_style", {}).get(name)
+    cls = find_style("run_style", name)
     if cls is not None:
         return cls
     if name in LAMMPS_STYLES["run_style"]:

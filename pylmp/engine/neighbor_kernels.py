@@ -29,14 +29,17 @@ BIG = 1.0e20
 @kernel
 def _grow2(a, n):
     b = np.empty((n, a.shape[1]), a.dtype)
-    b[: a.shape[0]] = a
+    for i in range(a.shape[0]):
+        for k in range(a.shape[1]):
+            b[i, k] = a[i, k]
     return b
 
 
 @kernel
 def _grow1(a, n):
     b = np.empty(n, a.dtype)
-    b[: a.shape[0]] = a
+    for i in range(a.shape[0]):
+        b[i] = a[i]
     return b
 
 
@@ -50,7 +53,9 @@ def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
     swapdim[g]."""
     cap = max(16, nlocal // 2)
     xall = np.empty((nlocal + cap, 3))
-    xall[:nlocal] = x[:nlocal]
+    for i in range(nlocal):
+        for d in range(3):
+            xall[i, d] = x[i, d]
     src = np.empty(cap, np.int64)
     swapdim = np.empty(cap, np.int8)
     shift = np.empty(cap)

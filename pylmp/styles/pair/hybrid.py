@@ -27,10 +27,9 @@ from ..base import Pair
 def _is_pair_style(word: str) -> bool:
     """force->pair_map: a word naming a pair style starts the next sub-style."""
     from ...lammps_names import LAMMPS_STYLES
-    from ...registry import STYLES, load_all, strip_suffix
+    from ...registry import strip_suffix, style_names
 
-    load_all()
-    names = LAMMPS_STYLES.get("pair", frozenset()) | set(STYLES.get("pair", {}))
+    names = LAMMPS_STYLES.get("pair", frozenset()) | style_names("pair")
     return word in names or strip_suffix(word) in names
 
 
