@@ -35,8 +35,8 @@ Options, as lmp's:
   -screen/-sc FILE|none  where screen output goes (default: the terminal)
   -echo/-e none|screen|log|both
                          echo commands (default: log)
-  -suffix/-sf STYLE      accepted; pylmp has one engine
-  -package/-pk ARGS      accepted; pylmp has one engine
+  -suffix/-sf STYLE      style suffix (pylmp has one engine); omp also runs package omp 0
+  -package/-pk ARGS      a package command before the deck (package omp N: N threads)
   -nocite/-nc            no citation notice
   -nonbuf/-nb            flush screen and log after every line
   -help/-h               this text and the commands and styles pylmp has
@@ -46,8 +46,9 @@ pylmp's own options:
   --engine pylmp|lammps  lammps: hand the same command line to LAMMPS (the lmp of the
                          lammps package), e.g. when a deck outgrows one core
   --np N                 with --engine lammps: run it as mpirun -np N lmp ...
-  --threads N            run the parallel kernels on N threads (default 1; the results
-                         are the same bits at any count)
+  --threads N            run the parallel kernels on N threads (default OMP_NUM_THREADS,
+                         else 1; the results are the same bits at any count; as
+                         -pk omp N, which overrides it)
   --version              print the version and exit
 """
 
@@ -65,7 +66,9 @@ class Options:
     help: bool = False
     version: bool = False
     convert: list[str] | None = None   # -restart2data/-restart2dump: the commands instead
-    threads: int = 1
+    threads: int | None = None         # None: pylmp.engine.jit's default
+    suffix: str | None = None
+    packages: list[list[str]] = field(default_factory=list)   # -pk: package commands
 
 
 def _invalid(arg: str) -> LammpsError:
@@ -106,13 +109,14 @@ def parse_args(argv: list[str]) -> Options:
             opts.echo = value(1)
             i += 2
         elif arg in ("-suffix", "-sf"):
-            value(1)
+            opts.suffix = value(1)
             i += 2
         elif arg in ("-package", "-pk"):
             value(1)
             j = i + 2
             while j < len(argv) and not argv[j].startswith("-"):
                 j += 1
+            opts.packages.append(argv[i + 1: j])
             i = j
         elif arg in ("-nocite", "-nc"):
             opts.nocite = True
@@ -183,11 +187,13 @@ def _open_file(path: str, what: str):
 
 
 def start(opts: Options):
-    """An interpreter with the outputs, -var variables and -echo setting of ``opts``."""
+    """An interpreter with the outputs, -var variables, -echo setting, thread count and
+    package commands of ``opts`` (-sf omp without -pk omp runs package omp 0, as LAMMPS's
+    post_create does)."""
     from .engine import jit
     from .interpreter import Interpreter
 
-    jit.use_threads(opts.threads)
+    jit.use_threads(jit.default_threads() if opts.threads is None else opts.threads)
     out = open_output(opts)
     lmp = Interpreter(output=out, allow_shell=opts.allow_shell)
     try:
@@ -195,6 +201,11 @@ def start(opts: Options):
             lmp.variables.set_index(name, values)
         if opts.echo is not None:
             lmp.execute(["echo", opts.echo], None)
+        packages = list(opts.packages)
+        if opts.suffix == "omp" and not any(p[:1] == ["omp"] for p in packages):
+            packages.insert(0, ["omp", "0"])
+        for words in packages:
+            lmp.one(" ".join(["package", *words]), None)   # echoed, as LAMMPS's input->one
     except LammpsError:
         out.close()
         raise

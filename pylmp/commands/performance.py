@@ -1,7 +1,9 @@
-"""Commands that only tune LAMMPS's parallel performance (package, comm_style, suffix, timer)
-and partition. pylmp runs one engine on one core, so they change nothing here; each is
-accepted with a one-line note so the deck runs unchanged. (processors and balance, which
-LAMMPS runs on one rank with their own messages, have their own modules.)"""
+"""Commands that tune LAMMPS's parallel performance (package, comm_style, suffix, timer) and
+partition. ``package omp N`` sets the thread count of pylmp's parallel kernels, as
+FixOMP's constructor (src/OPENMP/fix_omp.cpp) sets LAMMPS's; the other packages and the rest
+change nothing here and are accepted with a one-line note so the deck runs unchanged.
+(processors and balance, which LAMMPS runs on one rank with their own messages, have their
+own modules.)"""
 
 from __future__ import annotations
 
@@ -9,7 +11,7 @@ import re
 
 from ..arguments import missing
 from ..errors import LammpsError, Where
-from ..numeric import bounds
+from ..numeric import bounds, inumeric, logical
 from ..registry import command
 
 _AFTER_THREE_WORDS = re.compile(r"\s*\S+\s+\S+\s+\S+\s+(.*)", re.DOTALL)
@@ -23,9 +25,46 @@ def _note(lmp, name: str, args: list[str]) -> None:
                     "pylmp runs one engine on one core and goes on without it")
 
 
+_PACKAGES = ("gpu", "intel", "kokkos", "omp")
+
+
 @command("package")
 def package(lmp, args: list[str]) -> None:
-    _note(lmp, "package", args)
+    """Input::package (src/input.cpp): before the box, one of LAMMPS's accelerator packages."""
+    if lmp.system.box.defined:
+        raise LammpsError("Package command after simulation box is defined")
+    if not args:
+        raise missing("package")
+    if args[0] not in _PACKAGES:
+        raise LammpsError(f"Unknown package keyword: {args[0]}")
+    if args[0] == "omp":
+        _package_omp(lmp, args[1:])
+    else:
+        _note(lmp, "package", args)
+
+
+def _package_omp(lmp, args: list[str]) -> None:
+    """package omp N [neigh yes/no]: N threads (0: the count in use, LAMMPS's OpenMP default);
+    pylmp's neighbor build is serial either way, the message is LAMMPS's."""
+    from ..engine import jit
+
+    if not args:
+        raise LammpsError("Illegal package omp command")
+    nthreads = jit.threads() if args[0] == "0" else inumeric(args[0])
+    if nthreads < 1:
+        raise LammpsError("Illegal number of OpenMP threads requested")
+    threaded_neighbor = True
+    rest = args[1:]
+    while rest:
+        if rest[0] != "neigh" or len(rest) < 2:
+            raise LammpsError("Illegal package omp command")
+        threaded_neighbor = logical(rest[1])
+        rest = rest[2:]
+    if nthreads != jit.threads():
+        nthreads = jit.use_threads(nthreads)
+        lmp.out.message(f"set {nthreads} OpenMP thread(s) per MPI task")
+    mode = "multi-threaded" if threaded_neighbor else "serial"
+    lmp.out.message(f"using {mode} neighbor list subroutines")
 
 
 @command("comm_style")

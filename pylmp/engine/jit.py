@@ -18,7 +18,8 @@ whose value is only compared against NaN, never reported.
 independent (each writes only its own entries): compiled with parallel=True, whose parfors
 mark the arrays non-aliasing so LLVM vectorises the arithmetic (packed sqrt and division are
 IEEE-exact, no reassociation), with C++'s inf/NaN. Since no iteration reads another's result,
-the bits are the same at any thread count. The thread count is ``use_threads`` (default 1).
+the bits are the same at any thread count. The thread count is ``use_threads`` (default 1,
+or OMP_NUM_THREADS when set, as LAMMPS's default).
 The threading layer is OpenMP where numba finds it (on one thread the calling thread runs the
 loop: ~2 us a call), else numba's own workqueue (no runtime needed, but every call hands the
 loop to a worker thread: ~200 us a call on a loaded machine). Either gives the same bits.
@@ -26,6 +27,17 @@ loop to a worker thread: ~200 us a call on a loaded machine). Either gives the s
 numba keys a cached kernel by its own source file only, not by the files of the kernels it
 calls (pylmp.engine.law from contact.py, walls.py, accurate.py): pylmp's kernels are stamped
 with every source file of pylmp/engine as well, so editing the law recompiles its callers.
+
+numba itself (about a quarter of a second to import) is imported when a module first takes
+one of the decorators above from here, not before: the thread count can be set, and a deck
+that stops before any kernel is needed (an error in its first lines, ``pylmp -h``) runs,
+without it.
+
+Every kernel is compiled on its first call, for the argument types of that call, so a run
+compiles only the kernels its scene calls. Compile time is dominated by what a kernel pulls
+in: array slice assignment (``a[:n] = b``) compiles numba's shape-mismatch message (string
+formatting, about 4 s on a first run) and ``np.argsort(kind="mergesort")`` a sort (about 2
+s); kernels copy with loops and count-sort instead.
 """
 
 from __future__ import annotations
@@ -33,80 +45,123 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-import numba
-from llvmlite import ir as llvm_ir
-from numba.core import caching, cgutils, types
-from numba.extending import intrinsic
-
 # an idle OpenMP thread sleeps rather than spins: spinning takes the core from the work on
 # a shared machine (2 threads: 29 s instead of 6 s for a short in.pour on a loaded 2-core box)
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
-numba.config.THREADING_LAYER_PRIORITY = ["omp", "workqueue", "tbb"]
-numba.config.THREADING_LAYER = "default"
 
 _PACKAGE = Path(__file__).resolve().parent.parent
 _ENGINE = Path(__file__).resolve().parent
 
-
-class _EngineStampedLocator(caching.InTreeCacheLocator):
-    """numba's cache next to the source, stamped with pylmp/engine's sources too."""
-
-    @classmethod
-    def from_function(cls, py_func, py_file):
-        if not Path(py_file).resolve().is_relative_to(_PACKAGE):
-            return None
-        return super().from_function(py_func, py_file)
-
-    def get_source_stamp(self):
-        engine = tuple((path.name, os.stat(path).st_mtime, os.stat(path).st_size)
-                       for path in sorted(_ENGINE.glob("*.py")))
-        return super().get_source_stamp(), engine
+# the names that need numba, made on first access (module __getattr__)
+_NUMBA_NAMES = ("kernel", "ieee_kernel", "reduction_kernel", "dense_kernel", "prange", "sqrt",
+                "_EngineStampedLocator")
+_numba = None
+_threads = 1
 
 
-_locators = caching.CacheImpl._locator_classes
-if _EngineStampedLocator not in _locators:
-    _locators.insert(_locators.index(caching.InTreeCacheLocator), _EngineStampedLocator)
+def default_threads() -> int:
+    """LAMMPS's default: OMP_NUM_THREADS when it is set to a count, else 1."""
+    value = os.environ.get("OMP_NUM_THREADS", "").split(",")[0].strip()
+    return int(value) if value.isdigit() and int(value) > 0 else 1
 
-_COMMON = {"cache": True, "fastmath": False}
 
-kernel = numba.njit(error_model="python", **_COMMON)
-ieee_kernel = numba.njit(error_model="numpy", **_COMMON)
-reduction_kernel = numba.njit(cache=True, fastmath={"reassoc"})
-dense_kernel = numba.njit(parallel=True, error_model="numpy", **_COMMON)
-prange = numba.prange
+def pool_size() -> int:
+    """The most threads the parallel kernels can run on: numba's pool (NUMBA_NUM_THREADS, by
+    default the cores this process may use), read as numba reads it."""
+    if _numba is not None:
+        return _numba.config.NUMBA_NUM_THREADS
+    value = os.environ.get("NUMBA_NUM_THREADS", "")
+    if value.isdigit() and int(value) > 0:
+        return int(value)
+    return max(1, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
+               else os.cpu_count() or 1)
 
 
 def use_threads(nthreads: int) -> int:
-    """Run the parallel kernels on ``nthreads`` threads (at most numba's pool size); returns
-    the count in use."""
-    nthreads = max(1, min(int(nthreads), numba.config.NUMBA_NUM_THREADS))
-    numba.set_num_threads(nthreads)
-    return nthreads
-
-
-@intrinsic
-def sqrt(typingctx, x):
-    """math.sqrt as LLVM's sqrt intrinsic: the same correctly rounded IEEE square root, but
-    without math.sqrt's libm call (which may set errno, so LLVM cannot vectorise a loop
-    calling it unless it proves the argument non-negative)."""
-    if not isinstance(x, types.Float):
-        return None
-    sig = types.float64(types.float64)
-
-    def codegen(context, builder, signature, args):
-        double = llvm_ir.DoubleType()
-        fn = cgutils.get_or_insert_function(builder.module,
-                                            llvm_ir.FunctionType(double, [double]),
-                                            "llvm.sqrt.f64")
-        return builder.call(fn, [context.cast(builder, args[0], signature.args[0],
-                                              types.float64)])
-
-    return sig, codegen
+    """Run the parallel kernels on ``nthreads`` threads; returns the count in use. Before
+    numba is loaded any count is taken (its pool is made that large, as LAMMPS takes any
+    OpenMP count); after, at most pool_size()."""
+    global _threads
+    nthreads = max(1, int(nthreads))
+    if _numba is None and nthreads > pool_size():
+        os.environ["NUMBA_NUM_THREADS"] = str(nthreads)
+    _threads = min(nthreads, pool_size())
+    if _numba is not None:
+        _numba.set_num_threads(_threads)
+    return _threads
 
 
 def threads() -> int:
     """The thread count the parallel kernels run on."""
-    return numba.get_num_threads()
+    return _threads
 
 
-use_threads(1)
+def _load_numba() -> None:
+    """Import numba and make the decorators, the cache locator and the sqrt intrinsic."""
+    global _numba
+    import numba
+    from llvmlite import ir as llvm_ir
+    from numba.core import caching, cgutils, types
+    from numba.extending import intrinsic
+
+    numba.config.THREADING_LAYER_PRIORITY = ["omp", "workqueue", "tbb"]
+    numba.config.THREADING_LAYER = "default"
+
+    class _EngineStampedLocator(caching.InTreeCacheLocator):
+        """numba's cache next to the source, stamped with pylmp/engine's sources too."""
+
+        @classmethod
+        def from_function(cls, py_func, py_file):
+            if not Path(py_file).resolve().is_relative_to(_PACKAGE):
+                return None
+            return super().from_function(py_func, py_file)
+
+        def get_source_stamp(self):
+            engine = tuple((path.name, os.stat(path).st_mtime, os.stat(path).st_size)
+                           for path in sorted(_ENGINE.glob("*.py")))
+            return super().get_source_stamp(), engine
+
+    locators = caching.CacheImpl._locator_classes
+    if not any(c.__name__ == "_EngineStampedLocator" for c in locators):
+        locators.insert(locators.index(caching.InTreeCacheLocator), _EngineStampedLocator)
+
+    @intrinsic
+    def sqrt(typingctx, x):
+        """math.sqrt as LLVM's sqrt intrinsic: the same correctly rounded IEEE square root, but
+        without math.sqrt's libm call (which may set errno, so LLVM cannot vectorise a loop
+        calling it unless it proves the argument non-negative)."""
+        if not isinstance(x, types.Float):
+            return None
+        sig = types.float64(types.float64)
+
+        def codegen(context, builder, signature, args):
+            double = llvm_ir.DoubleType()
+            fn = cgutils.get_or_insert_function(builder.module,
+                                                llvm_ir.FunctionType(double, [double]),
+                                                "llvm.sqrt.f64")
+            return builder.call(fn, [context.cast(builder, args[0], signature.args[0],
+                                                  types.float64)])
+
+        return sig, codegen
+
+    common = {"cache": True, "fastmath": False}
+    globals().update(
+        kernel=numba.njit(error_model="python", **common),
+        ieee_kernel=numba.njit(error_model="numpy", **common),
+        reduction_kernel=numba.njit(cache=True, fastmath={"reassoc"}),
+        dense_kernel=numba.njit(parallel=True, error_model="numpy", **common),
+        prange=numba.prange,
+        sqrt=sqrt,
+        _EngineStampedLocator=_EngineStampedLocator)
+    _numba = numba
+    numba.set_num_threads(min(_threads, numba.config.NUMBA_NUM_THREADS))
+
+
+def __getattr__(name: str):
+    if name in _NUMBA_NAMES:
+        _load_numba()
+        return globals()[name]
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+use_threads(default_threads())

@@ -57,7 +57,8 @@ def end(lmp, run, full: bool) -> None:
     natoms = system.atoms.n
     time_loop = timer.wall
     cpu_loop = timer.cpu / time_loop * 100.0 if time_loop > 0.0 else 0.0
-    lines = [f"Loop time of {time_loop:.6g} on 1 procs for {run.nsteps} steps with "
+    # LAMMPS counts MPI tasks x OpenMP threads as procs
+    lines = [f"Loop time of {time_loop:.6g} on {jit.threads()} procs for {run.nsteps} steps with "
              f"{natoms} atoms", ""]
     units = system.units.style
     if full and run.nsteps > 0 and system.dt != 0.0 and units in _PERFORMANCE_UNITS:

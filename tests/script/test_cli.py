@@ -47,9 +47,12 @@ def test_screen_none_and_screen_file(tmp_path, monkeypatch, capsys):
 def test_var_with_several_values_and_echo(tmp_path, monkeypatch, capsys):
     deck = 'print "$a"\nnext a\nprint "$a ${b}"\n'
     status, out = _run(["-v", "a", "x", "y", "-var", "b", "7", "-e", "screen", "-nocite",
-                        "-sf", "omp", "-pk", "omp", "4"], tmp_path, monkeypatch, capsys, deck)
+                        "-sf", "omp", "-pk", "omp", "1"], tmp_path, monkeypatch, capsys, deck)
     assert status == 0
-    assert out.splitlines() == [BANNER, 'print "$a"', "x", "next a", 'print "$a ${b}"', "y 7",
+    # -pk runs (and echoes) its package command before the deck, as LAMMPS's post_create
+    assert out.splitlines() == [BANNER, "package omp 1",
+                                "using multi-threaded neighbor list subroutines", 'print "$a"',
+                                "x", "next a", 'print "$a ${b}"', "y 7",
                                 "Total wall time: 0:00:00"]
 
 

@@ -8,7 +8,7 @@ from script_harness import printed, run_pylmp
 
 
 @pytest.mark.parametrize("line", [
-    "package omp 4", "comm_style tiled", "suffix omp", "timer off",
+    "package gpu 1", "comm_style tiled", "suffix omp", "timer off",
 ])
 def test_accepted_with_a_note(line, tmp_path):
     name = line.split()[0]
