@@ -73,7 +73,8 @@ def main() -> None:
         "touching (test + list)": (lambda: contact._touching(
             model.history, nlist.xall, nlist.radius, nlist.rmass, nlist.nlocal, nlist.first,
             nlist.jlist, shear, touch, index), nlist.npairs),
-        "contact forces (dense)": (lambda: contact._contact_forces(
+        "contact forces (dense)": (lambda: (contact._contact_forces if jit.threads() > 1 else
+                                            contact._contact_forces_serial)(
             model, nlist.xall, nlist.vall, nlist.omegaall, nlist.radius, nlist.rmass, nlist.mask,
             pair.freeze_bit, shear, index, ncontacts, pair.dt, True, *rows), ncontacts),
         "scatter (list order)": (lambda: contact._scatter(
@@ -81,7 +82,7 @@ def main() -> None:
             fall, tall, shear, touch, pair.virial, True, None), ncontacts),
         "pair_forces (all three)": (lambda: contact.pair_forces(
             model, *lists, fall, tall, pair.dt, pair.freeze_bit, nlist.newton, True,
-            pair.virial, True, None, results, index), ncontacts),
+            pair.virial, True, None, results, index, jit.threaded()), ncontacts),
         "pair.compute (with copies)": (lambda: pair.compute(nlist), ncontacts),
     }
     print(f"{nlist.npairs} list entries, {ncontacts} contacts, {jit.threads()} thread(s)")

@@ -23,7 +23,7 @@ import math
 import numpy as np
 
 from . import law
-from .jit import dense_kernel, ieee_kernel, kernel, prange, sqrt
+from .jit import dense_kernel, ieee_kernel, kernel, prange, serial_variant, sqrt
 
 
 @kernel
@@ -232,6 +232,9 @@ def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit
         torj3[m] = radj * tor3
 
 
+_contact_forces_serial = serial_variant(_contact_forces)
+
+
 @kernel
 def _scatter(history, xall, results, index, n, nlocal, newton, fall, tall, shear, touch, virial,
              tally, vatom):
@@ -284,7 +287,7 @@ def _spring_divided_by_zero(results, n):
 @kernel
 def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first, jlist, shear,
                 touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally, vatom,
-                results, index):
+                results, index, threaded):
     """PairGranHooke::compute (model without history), PairGranHookeHistory::compute and
     PairGranHertzHistory::compute: the normal force plus tangential damping capped by Coulomb
     (hooke) or a tangential spring on the shear history (shear[k], touch[k] of list entry k;
@@ -292,14 +295,23 @@ def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first,
     setup, as LAMMPS's update->setupflag turns it off. With ``tally`` the pairs' virial is
     summed into ``virial`` (else LAMMPS uses f.r); ``vatom`` (rows as xall, or None: not
     compiled in) receives each pair's per-atom virial. ``results`` and ``index`` are the
-    contact arrays (ContactWork) with room for every list entry."""
+    contact arrays (ContactWork) with room for every list entry. ``threaded`` is
+    pylmp.engine.jit.threaded(): None runs the contact pass serially (the parallel variant is
+    then not compiled in)."""
     history = model.history
     n = _touching(history, xall, radius, rmass, nlocal, first, jlist, shear, touch, index)
-    _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, index, n,
-                    dt, shearupdate, results[FX], results[FY], results[FZ], results[TORI1],
-                    results[TORI2], results[TORI3], results[TORJ1], results[TORJ2],
-                    results[TORJ3], results[NEW_SHEAR0], results[NEW_SHEAR1],
-                    results[NEW_SHEAR2])
+    if threaded is None:
+        _contact_forces_serial(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit,
+                               shear, index, n, dt, shearupdate, results[FX], results[FY],
+                               results[FZ], results[TORI1], results[TORI2], results[TORI3],
+                               results[TORJ1], results[TORJ2], results[TORJ3],
+                               results[NEW_SHEAR0], results[NEW_SHEAR1], results[NEW_SHEAR2])
+    else:
+        _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear,
+                        index, n, dt, shearupdate, results[FX], results[FY], results[FZ],
+                        results[TORI1], results[TORI2], results[TORI3], results[TORJ1],
+                        results[TORJ2], results[TORJ3], results[NEW_SHEAR0],
+                        results[NEW_SHEAR1], results[NEW_SHEAR2])
     if history and model.kt == 0.0:
         _spring_divided_by_zero(results, n)
     _scatter(history, xall, results, index, n, nlocal, newton, fall, tall, shear, touch,

@@ -18,7 +18,12 @@ whose value is only compared against NaN, never reported.
 independent (each writes only its own entries): compiled with parallel=True, whose parfors
 mark the arrays non-aliasing so LLVM vectorises the arithmetic (packed sqrt and division are
 IEEE-exact, no reassociation), with C++'s inf/NaN. Since no iteration reads another's result,
-the bits are the same at any thread count. The thread count is ``use_threads`` (default 1,
+the bits are the same at any thread count. ``serial_variant(k)`` is the same loop compiled
+without parfors but with the arrays declared non-aliasing (numba's noalias flag, which
+parfors set for their own loop bodies): as fast on one thread, the same bits, and compiled in
+a seventh of the time. A kernel calling a dense kernel takes ``threaded()`` (None on one
+thread) and calls the serial variant ``if threaded is None``: numba prunes the other branch
+at compile time, so a one-thread run never compiles the parfor. The thread count is ``use_threads`` (default 1,
 or OMP_NUM_THREADS when set, as LAMMPS's default).
 The threading layer is OpenMP where numba finds it (on one thread the calling thread runs the
 loop: ~2 us a call), else numba's own workqueue (no runtime needed, but every call hands the
@@ -43,6 +48,7 @@ s); kernels copy with loops and count-sort instead.
 from __future__ import annotations
 
 import os
+import types as pytypes
 from pathlib import Path
 
 # an idle OpenMP thread sleeps rather than spins: spinning takes the core from the work on
@@ -53,8 +59,8 @@ _PACKAGE = Path(__file__).resolve().parent.parent
 _ENGINE = Path(__file__).resolve().parent
 
 # the names that need numba, made on first access (module __getattr__)
-_NUMBA_NAMES = ("kernel", "ieee_kernel", "reduction_kernel", "dense_kernel", "prange", "sqrt",
-                "_EngineStampedLocator")
+_NUMBA_NAMES = ("kernel", "ieee_kernel", "reduction_kernel", "dense_kernel", "serial_variant",
+                "prange", "sqrt", "_EngineStampedLocator")
 _numba = None
 _threads = 1
 
@@ -94,6 +100,11 @@ def use_threads(nthreads: int) -> int:
 def threads() -> int:
     """The thread count the parallel kernels run on."""
     return _threads
+
+
+def threaded() -> bool | None:
+    """The argument that picks a dense kernel's variant: None (serial) on one thread."""
+    return None if _threads == 1 else True
 
 
 def _load_numba() -> None:
@@ -144,12 +155,35 @@ def _load_numba() -> None:
 
         return sig, codegen
 
+    from numba.core.compiler import Compiler
+
+    class _NoAliasCompiler(Compiler):
+        """numba's compiler with every array argument declared non-aliasing."""
+
+        def __init__(self, typingctx, targetctx, library, args, return_type, flags, locals):
+            flags = flags.copy()
+            flags.noalias = True
+            super().__init__(typingctx, targetctx, library, args, return_type, flags, locals)
+
     common = {"cache": True, "fastmath": False}
+
+    def serial_variant(dense):
+        """The serial, non-aliasing twin of dense kernel ``dense`` (a copy of its function
+        under its own name, so the two have their own disk caches)."""
+        fn = dense.py_func
+        twin = pytypes.FunctionType(fn.__code__, fn.__globals__, fn.__name__ + "_serial",
+                                    fn.__defaults__, fn.__closure__)
+        twin.__qualname__ = fn.__qualname__ + "_serial"
+        twin.__module__ = fn.__module__
+        twin.__doc__ = fn.__doc__
+        return numba.njit(error_model="numpy", pipeline_class=_NoAliasCompiler, **common)(twin)
+
     globals().update(
         kernel=numba.njit(error_model="python", **common),
         ieee_kernel=numba.njit(error_model="numpy", **common),
         reduction_kernel=numba.njit(cache=True, fastmath={"reassoc"}),
         dense_kernel=numba.njit(parallel=True, error_model="numpy", **common),
+        serial_variant=serial_variant,
         prange=numba.prange,
         sqrt=sqrt,
         _EngineStampedLocator=_EngineStampedLocator)

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...engine import contact, law
+from ...engine import contact, jit, law
 from ...engine import neighbor_kernels as neigh_engine
 from ...errors import LammpsError
 from ...numeric import bounds, inumeric, numeric
@@ -229,7 +229,7 @@ class GranularPair(Pair):
                             nlist.rmass, nlist.mask, nlist.nlocal, nlist.first, nlist.jlist,
                             self.shear, self.touch, fall, tall, self.dt, self.freeze_bit,
                             nlist.newton, shearupdate, self.virial, tally, self.vatom,
-                            *self.contact_work.arrays(nlist.npairs))
+                            *self.contact_work.arrays(nlist.npairs), jit.threaded())
 
     def sync_history(self, nlist) -> None:
         """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
