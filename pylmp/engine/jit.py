@@ -165,7 +165,8 @@ def _load_numba() -> None:
             flags.noalias = True
             super().__init__(typingctx, targetctx, library, args, return_type, flags, locals)
 
-    common = {"cache": True, "fastmath": False}
+    # no C-function wrapper: no kernel is passed as a first-class function value
+    common = {"cache": True, "fastmath": False, "no_cfunc_wrapper": True}
 
     def serial_variant(dense):
         """The serial, non-aliasing twin of dense kernel ``dense`` (a copy of its function
@@ -181,7 +182,7 @@ def _load_numba() -> None:
     globals().update(
         kernel=numba.njit(error_model="python", **common),
         ieee_kernel=numba.njit(error_model="numpy", **common),
-        reduction_kernel=numba.njit(cache=True, fastmath={"reassoc"}),
+        reduction_kernel=numba.njit(cache=True, fastmath={"reassoc"}, no_cfunc_wrapper=True),
         dense_kernel=numba.njit(parallel=True, error_model="numpy", **common),
         serial_variant=serial_variant,
         prange=numba.prange,
