@@ -67,3 +67,19 @@ def test_help_still_lists_every_style():
     listed = set(shown.stdout.split())
     for table in (registry.COMMANDS, *registry.STYLES.values()):
         assert set(table) <= listed
+
+
+NO_KERNEL = """
+import sys
+from pylmp.api import lammps
+L = lammps(cmdargs=["-log", "none", "-screen", "none", "-pk", "omp", "1"])
+L.commands_string("atom_style sphere\\nvariable a equal 2*3\\nprint $a")
+print("numba" in sys.modules)
+"""
+
+
+def test_numba_is_imported_only_when_a_kernel_is_needed():
+    probe = subprocess.run([sys.executable, "-c", NO_KERNEL], cwd=REPO, capture_output=True,
+                           text=True)
+    assert probe.returncode == 0, probe.stderr[-3000:]
+    assert probe.stdout.split() == ["False"]
