@@ -14,13 +14,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
-import lark
 import numpy as np
 
 from ..errors import LammpsError
 from . import expression as ex
 from .expression import FormulaError
+
+if TYPE_CHECKING:
+    import lark
 
 AtomNode = Callable[[object, np.ndarray], object]
 
@@ -372,6 +375,8 @@ def compile_atom_formula(text: str) -> AtomNode:
         from .grammars import parser
 
         _PARSER = parser("expression.lark")
+    import lark
+
     try:
         tree = _PARSER.parse(text)
     except lark.exceptions.LarkError:

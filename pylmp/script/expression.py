@@ -10,12 +10,13 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Callable
-
-import lark
+from typing import TYPE_CHECKING, Callable
 
 from ..errors import LammpsError
 from .grammars import parser
+
+if TYPE_CHECKING:
+    import lark
 
 Node = Callable[["object"], float]
 
@@ -564,6 +565,8 @@ def _compile(text: str) -> Node:
         return lambda ev: value
     if _PARSER is None:
         _PARSER = parser("expression.lark")
+    import lark  # imported when a formula first needs parsing
+
     try:
         tree = _PARSER.parse(text)
     except lark.exceptions.LarkError:
@@ -573,6 +576,8 @@ def _compile(text: str) -> Node:
 
 def _id_arguments(arg_trees: list) -> list[str] | None:
     """The arguments of a call as plain words, for functions that take IDs (count(all))."""
+    import lark
+
     names = []
     for arg in arg_trees:
         if isinstance(arg, lark.Tree) and arg.data in ("name", "number"):

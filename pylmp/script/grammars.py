@@ -6,8 +6,6 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 
-import lark
-
 _SOURCE_DIR = Path(__file__).resolve().parents[2] / "grammar"
 
 
@@ -22,5 +20,8 @@ def grammar_text(name: str) -> str:
 
 
 @lru_cache(maxsize=None)
-def parser(name: str, **options) -> lark.Lark:
+def parser(name: str, **options):
+    """The LALR parser of grammar/<name> (lark is imported here, when a line needs it)."""
+    import lark
+
     return lark.Lark(grammar_text(name), parser="lalr", **options)

@@ -5,24 +5,28 @@ from __future__ import annotations
 
 import re
 
-import lark
-
 from ..errors import LammpsError
 from .grammars import parser
 
 
-class _Words(lark.Transformer):
-    def start(self, words):
-        return words
+def _words_transformer():
+    """The grammar's tree to words (made on first use: lines without quotes need no lark)."""
+    import lark
 
-    def triple(self, tokens):
-        return str(tokens[0])[3:-3]
+    class _Words(lark.Transformer):
+        def start(self, words):
+            return words
 
-    def quoted(self, tokens):
-        return str(tokens[0])[1:-1]
+        def triple(self, tokens):
+            return str(tokens[0])[3:-3]
 
-    def bare(self, tokens):
-        return str(tokens[0])
+        def quoted(self, tokens):
+            return str(tokens[0])[1:-1]
+
+        def bare(self, tokens):
+            return str(tokens[0])
+
+    return _Words()
 
 
 _PARSER = None
@@ -48,7 +52,9 @@ def split_words(text: str) -> list[str]:
 def _parse(text: str) -> list[str]:
     global _PARSER
     if _PARSER is None:
-        _PARSER = parser("script.lark", transformer=_Words())
+        _PARSER = parser("script.lark", transformer=_words_transformer())
+    import lark
+
     try:
         return _PARSER.parse(text)
     except lark.exceptions.UnexpectedToken:
