@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from .jit import kernel
-from .neighbor_kernels import _excluded
+from .neighbor_kernels import _excluded, _grow1
 
 
 @kernel
@@ -37,13 +37,18 @@ def build_full(xall, types, mask, nlocal, cutneighsq, cutmax, ex_type, ex1, ex2)
             b = int((xall[k, d] - lo[d]) / binsize[d])
             atom_bin[k, d] = min(max(b, 0), nbin[d] - 1)
         flat[k] = (atom_bin[k, 2] * nbin[1] + atom_bin[k, 1]) * nbin[0] + atom_bin[k, 0]
-    order = np.argsort(flat, kind="mergesort")
     nflat = nbin[0] * nbin[1] * nbin[2]
     start = np.zeros(nflat + 1, np.int64)
     for k in range(nall):
         start[flat[k] + 1] += 1
     for b in range(nflat):
         start[b + 1] += start[b]
+    # atoms by bin, in index order within a bin (a counting sort: a stable argsort's order)
+    order = np.empty(nall, np.int64)
+    fill = start[:nflat].copy()
+    for k in range(nall):
+        order[fill[flat[k]]] = k
+        fill[flat[k]] += 1
     cap = max(16 * nlocal, 64)
     jlist = np.empty(cap, np.int64)
     m = 0
@@ -68,9 +73,7 @@ def build_full(xall, types, mask, nlocal, cutneighsq, cutmax, ex_type, ex1, ex2)
                                                 ex1, ex2):
                             continue
                         if m == cap:
-                            grown = np.empty(2 * cap, np.int64)
-                            grown[:cap] = jlist
-                            jlist = grown
+                            jlist = _grow1(jlist, 2 * cap)
                             cap *= 2
                         jlist[m] = j
                         m += 1

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from .jit import kernel
-from .neighbor_kernels import BIN_SMALL, _bin_distance, _excluded
+from .neighbor_kernels import BIN_SMALL, _bin_distance, _excluded, _grow1, _grow2
 
 
 @kernel
@@ -244,9 +244,11 @@ def borders_multi(x, nlocal, lo, hi, prd, cutghost_row, maxneed):
     (cutghost_row[k]: that cutoff for owned row k; a ghost has its source's)."""
     cap = max(16, nlocal // 2)
     xall = np.empty((nlocal + cap, 3))
-    xall[:nlocal] = x[:nlocal]
     cutall = np.empty(nlocal + cap)
-    cutall[:nlocal] = cutghost_row[:nlocal]
+    for i in range(nlocal):
+        for d in range(3):
+            xall[i, d] = x[i, d]
+        cutall[i] = cutghost_row[i]
     src = np.empty(cap, np.int64)
     swapdim = np.empty(cap, np.int8)
     shift = np.empty(cap)
@@ -272,22 +274,13 @@ def borders_multi(x, nlocal, lo, hi, prd, cutghost_row, maxneed):
                 if xi >= slablo and xi <= slabhi:
                     g = n - nlocal
                     if g == src.shape[0]:
+                        # the buffers are full (n = nlocal + g rows): twice the room
                         newcap = 2 * src.shape[0]
-                        grown = np.empty((nlocal + newcap, 3))
-                        grown[:n] = xall[:n]
-                        xall = grown
-                        grown_cut = np.empty(nlocal + newcap)
-                        grown_cut[:n] = cutall[:n]
-                        cutall = grown_cut
-                        src2 = np.empty(newcap, np.int64)
-                        src2[:g] = src[:g]
-                        src = src2
-                        swap2 = np.empty(newcap, np.int8)
-                        swap2[:g] = swapdim[:g]
-                        swapdim = swap2
-                        shift2 = np.empty(newcap)
-                        shift2[:g] = shift[:g]
-                        shift = shift2
+                        xall = _grow2(xall, nlocal + newcap)
+                        cutall = _grow1(cutall, nlocal + newcap)
+                        src = _grow1(src, newcap)
+                        swapdim = _grow1(swapdim, newcap)
+                        shift = _grow1(shift, newcap)
                     for d in range(3):
                         xall[n, d] = xall[i, d] + (dx if d == dim else 0.0)
                     cutall[n] = cutall[i]
