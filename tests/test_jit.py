@@ -23,3 +23,21 @@ def test_kernels_are_stamped_with_the_law_they_call():
         assert isinstance(locator, jit._EngineStampedLocator)
         _, engine = locator.get_source_stamp()
         assert "law.py" in [name for name, _, _ in engine]
+
+
+def test_kernels_load_from_the_cache_without_numba_s_full_refresh():
+    for kernel in (contact.pair_forces, contact._contact_forces,
+                   contact._contact_forces_serial, walls.wall_contacts):
+        assert type(kernel._cache).__name__ == "_LightLoadCache"
+
+
+def test_one_thread_runs_the_serial_variant_of_the_dense_kernel():
+    assert contact._contact_forces.targetoptions.get("parallel")
+    assert not contact._contact_forces_serial.targetoptions.get("parallel", False)
+    before = jit.threads()
+    try:
+        assert jit.use_threads(1) == 1 and jit.threaded() is None
+        if jit.pool_size() > 1:
+            assert jit.use_threads(2) == 2 and jit.threaded() is True
+    finally:
+        jit.use_threads(before)

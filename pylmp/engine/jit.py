@@ -33,6 +33,11 @@ numba keys a cached kernel by its own source file only, not by the files of the 
 calls (pylmp.engine.law from contact.py, walls.py, accurate.py): pylmp's kernels are stamped
 with every source file of pylmp/engine as well, so editing the law recompiles its callers.
 
+A kernel found in the disk cache is loaded with numba's runtime initialised but without the
+context refresh numba does before every load (it imports and installs all of numba's
+implementation registries, which only compiling needs, and compiling refreshes for itself):
+a quarter of a warm ``run 0``.
+
 numba itself (about a quarter of a second to import) is imported when a module first takes
 one of the decorators above from here, not before: the thread count can be set, and a deck
 that stops before any kernel is needed (an error in its first lines, ``pylmp -h``) runs,
@@ -132,6 +137,19 @@ def _load_numba() -> None:
                            for path in sorted(_ENGINE.glob("*.py")))
             return super().get_source_stamp(), engine
 
+    from numba.core.runtime import rtsys
+
+    class _LightLoadCache(caching.FunctionCache):
+        """numba's disk cache of a kernel, loaded without the full context refresh numba does
+        first: that imports and installs every implementation registry numba has (about a
+        fifth of a second), which only compiling needs (compile_extra refreshes for itself);
+        loading needs only numba's runtime initialised."""
+
+        def load_overload(self, sig, target_context):
+            rtsys.initialize(target_context)
+            with self._guard_against_spurious_io_errors():
+                return self._load_overload(sig, target_context)
+
     locators = caching.CacheImpl._locator_classes
     if not any(c.__name__ == "_EngineStampedLocator" for c in locators):
         locators.insert(locators.index(caching.InTreeCacheLocator), _EngineStampedLocator)
@@ -168,6 +186,17 @@ def _load_numba() -> None:
     # no C-function wrapper: no kernel is passed as a first-class function value
     common = {"cache": True, "fastmath": False, "no_cfunc_wrapper": True}
 
+    def decorator(**options):
+        """numba.njit(**options), the kernel's disk cache a _LightLoadCache."""
+        jit = numba.njit(**options)
+
+        def decorate(fn):
+            dispatcher = jit(fn)
+            dispatcher._cache = _LightLoadCache(dispatcher.py_func)
+            return dispatcher
+
+        return decorate
+
     def serial_variant(dense):
         """The serial, non-aliasing twin of dense kernel ``dense`` (a copy of its function
         under its own name, so the two have their own disk caches)."""
@@ -177,13 +206,13 @@ def _load_numba() -> None:
         twin.__qualname__ = fn.__qualname__ + "_serial"
         twin.__module__ = fn.__module__
         twin.__doc__ = fn.__doc__
-        return numba.njit(error_model="numpy", pipeline_class=_NoAliasCompiler, **common)(twin)
+        return decorator(error_model="numpy", pipeline_class=_NoAliasCompiler, **common)(twin)
 
     globals().update(
-        kernel=numba.njit(error_model="python", **common),
-        ieee_kernel=numba.njit(error_model="numpy", **common),
-        reduction_kernel=numba.njit(cache=True, fastmath={"reassoc"}, no_cfunc_wrapper=True),
-        dense_kernel=numba.njit(parallel=True, error_model="numpy", **common),
+        kernel=decorator(error_model="python", **common),
+        ieee_kernel=decorator(error_model="numpy", **common),
+        reduction_kernel=decorator(cache=True, fastmath={"reassoc"}, no_cfunc_wrapper=True),
+        dense_kernel=decorator(parallel=True, error_model="numpy", **common),
         serial_variant=serial_variant,
         prange=numba.prange,
         sqrt=sqrt,
