@@ -5,6 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import domain
+from .engine import sums
+
 # below this determinant an inertia tensor is inverted through its principal axes (group.cpp)
 EPSILON = 1.0e-6
 
@@ -19,8 +22,10 @@ def ordered_sum(values: np.ndarray) -> np.ndarray:
 def unmap(system, rows) -> np.ndarray:
     """Domain::unmap: coordinates with the periodic images they crossed added back."""
     box = system.box
-    prd = box.hi - box.lo
     atoms = system.atoms
+    if box.triclinic:
+        return domain.unmap_triclinic(atoms.x[rows], atoms.image[rows], box)
+    prd = box.hi - box.lo
     return atoms.x[rows] + atoms.image[rows] * prd
 
 
@@ -77,3 +82,17 @@ def group_omega(angmom: np.ndarray, inertia: np.ndarray) -> np.ndarray:
             axis = evectors[:, k]
             w += (angmom @ axis) / idiag[k] * axis
     return w
+
+
+def group_center_of_mass(system, groupbit: int, masstotal: float) -> np.ndarray:
+    """Group::xcm: the mass-weighted mean unwrapped position of the group's atoms."""
+    a = system.atoms
+    n = a.n
+    x, image, prd = domain.unwrap_operands(system)
+    return sums.group_xcm(x, image, prd, a.rmass[:n], a.mask[:n], groupbit, masstotal)
+
+
+def group_mass(system, groupbit: int) -> float:
+    """Group::mass: the summed mass of the group's owned atoms, in atom order."""
+    a = system.atoms
+    return sums.group_mass(a.rmass[:a.n], a.mask[:a.n], groupbit)

@@ -25,6 +25,7 @@ class Units:
     dt: float          # default timestep
     skin: float        # default neighbor skin
     lattice_scaled: bool  # lj: lattice constants are reduced densities
+    angstrom: float = 1.0  # Force::angstrom
 
     @staticmethod
     def of(style: str) -> "Units":
@@ -40,17 +41,25 @@ class Units:
 
 _UNITS = {
     "lj": Units("lj", 1.0, 1.0, 1.0, 0.005, 0.3, True),
-    "si": Units("si", 1.3806504e-23, 1.0, 1.0, 1.0e-8, 0.001, False),
-    "cgs": Units("cgs", 1.3806504e-16, 1.0, 1.0, 1.0e-8, 0.1, False),
+    "si": Units("si", 1.3806504e-23, 1.0, 1.0, 1.0e-8, 0.001, False, 1.0e-10),
+    "cgs": Units("cgs", 1.3806504e-16, 1.0, 1.0, 1.0e-8, 0.1, False, 1.0e-8),
 }
 
 
 class Box:
-    """An orthogonal simulation box with per-dimension, per-side boundary kinds
-    ('p' periodic, 'f' fixed, 's' shrink-wrapped, 'm' shrink-wrapped with a minimum)."""
+    """The simulation box with per-dimension, per-side boundary kinds ('p' periodic, 'f'
+    fixed, 's' shrink-wrapped, 'm' shrink-wrapped with a minimum): orthogonal, or triclinic
+    with tilt factors xy, xz, yz (src/domain.cpp: the edge vectors are (xprd, 0, 0),
+    (xy, yprd, 0), (xz, yz, zprd))."""
 
     def __init__(self):
         self.defined = False
+        self.triclinic = False
+        self.tilt = np.zeros(3)   # xy, xz, yz
+        # triclinic: the owned atoms are in lamda coordinates (inside the reneighboring
+        # part of a step), and the lamda coordinates borders will use (pylmp.domain)
+        self.in_lamda = False
+        self.lamda_owned = None
         self.boundary = [["p", "p"], ["p", "p"], ["p", "p"]]
         self.lo = np.zeros(3)
         self.hi = np.ones(3)
@@ -73,6 +82,57 @@ class Box:
     @property
     def prd(self) -> np.ndarray:
         return self.hi - self.lo
+
+    @property
+    def xy(self) -> float:
+        return float(self.tilt[0])
+
+    @property
+    def xz(self) -> float:
+        return float(self.tilt[1])
+
+    @property
+    def yz(self) -> float:
+        return float(self.tilt[2])
+
+    @property
+    def h(self) -> np.ndarray:
+        """Domain::h: xprd, yprd, zprd, yz, xz, xy (tilts 0 for an orthogonal box)."""
+        p = self.hi - self.lo
+        if not self.triclinic:
+            return np.array([p[0], p[1], p[2], 0.0, 0.0, 0.0])
+        return np.array([p[0], p[1], p[2], self.tilt[2], self.tilt[1], self.tilt[0]])
+
+    @property
+    def h_inv(self) -> np.ndarray:
+        """Domain::h_inv, as Domain::set_global_box computes it."""
+        h = self.h
+        inv = np.array([1.0 / h[0], 1.0 / h[1], 1.0 / h[2], 0.0, 0.0, 0.0])
+        if self.triclinic:
+            inv[3] = -h[3] / (h[1] * h[2])
+            inv[4] = (h[3] * h[5] - h[1] * h[4]) / (h[0] * h[1] * h[2])
+            inv[5] = -h[5] / (h[0] * h[1])
+        return inv
+
+    @property
+    def bound_lo(self) -> np.ndarray:
+        """Domain::boxlo_bound: the lower corner of the tilted box's bounding box."""
+        if not self.triclinic:
+            return self.lo.copy()
+        xy, xz, yz = (float(t) for t in self.tilt)
+        x = min(self.lo[0], self.lo[0] + xy)
+        x = min(x, x + xz)
+        return np.array([x, min(self.lo[1], self.lo[1] + yz), self.lo[2]])
+
+    @property
+    def bound_hi(self) -> np.ndarray:
+        """Domain::boxhi_bound."""
+        if not self.triclinic:
+            return self.hi.copy()
+        xy, xz, yz = (float(t) for t in self.tilt)
+        x = max(self.hi[0], self.hi[0] + xy)
+        x = max(x, x + xz)
+        return np.array([x, max(self.hi[1], self.hi[1] + yz), self.hi[2]])
 
     def set_bounds(self, lo, hi) -> None:
         self.lo = np.asarray(lo, dtype=np.float64).copy()
@@ -102,11 +162,29 @@ ATOM_COLUMNS = {
 }
 
 
+# Optional per-atom properties of LAMMPS's Atom that atom_style sphere lacks and fix
+# property/atom (or a hybrid atom style) adds: name -> dtype. They live in ``Atoms.extra``
+# under these names, so they follow the atoms through sorting, insertion and deletion.
+OPTIONAL_COLUMNS = {
+    "molecule": np.int64,      # tagint molecule ID, 0 = none
+    "q": np.float64,
+    "temperature": np.float64,
+    "heatflow": np.float64,
+}
+CUSTOM_PREFIX = "custom:"      # Atoms.extra key of custom vector/array NAME
+
+
 class Atoms:
     """atom_style sphere as structure-of-arrays numpy columns with room to grow.
 
     ``atoms.x`` etc. are views of the first ``n`` rows; they are invalidated by ``grow``,
-    ``add`` and ``keep``, so kernels take them fresh each step."""
+    ``add`` and ``keep``, so kernels take them fresh each step.
+
+    Optional columns (OPTIONAL_COLUMNS: ``molecule``, ``q``, ...) exist once an owner
+    calls ``add_optional``; ``atoms.molecule`` is then the int64 view of the first ``n``
+    rows, else None. Custom properties (LAMMPS's i_/d_/i2_/d2_ names) are registered in
+    ``atoms.custom`` (name -> (is_double, cols), cols 0 for a vector) and read through
+    ``custom_column(name)``."""
 
     def __init__(self, capacity: int = 1024):
         self.n = 0
@@ -115,12 +193,15 @@ class Atoms:
         self._data: dict[str, np.ndarray] = {}
         self.extra: dict[str, np.ndarray] = {}  # fix-owned per-atom columns (grown in step)
         self.extra_count = 0   # columns named so far (extra_name)
+        self.custom: dict[str, tuple[bool, int]] = {}
         self.reserve(capacity)
         self.next_id_hint = 1
         # Atom::sort settings (atom_modify sort Nfreq binsize) and the next step to sort on
         self.sortfreq = 1000
         self.sort_binsize = 0.0
         self.nextsort = 0
+        # atom_modify first: the group kept at the front (Atom::firstgroupname), or None
+        self.first_group: str | None = None
 
     def reserve(self, capacity: int) -> None:
         if capacity <= self._cap:
@@ -180,6 +261,39 @@ class Atoms:
 
     def column(self, name: str) -> np.ndarray:
         return self._data[name][: self.n]
+
+    def has(self, name: str) -> bool:
+        """Whether optional column ``name`` (OPTIONAL_COLUMNS) exists."""
+        return name in self.extra
+
+    def add_optional(self, name: str) -> np.ndarray:
+        return self.add_extra(name, OPTIONAL_COLUMNS[name])
+
+    def remove_optional(self, name: str) -> None:
+        self.extra.pop(name, None)
+
+    @property
+    def molecule(self) -> np.ndarray | None:
+        """The molecule IDs (int64) of the owned atoms, None without a molecule attribute."""
+        column = self.extra.get("molecule")
+        return None if column is None else column[: self.n]
+
+    def optional(self, name: str) -> np.ndarray | None:
+        column = self.extra.get(name)
+        return None if column is None else column[: self.n]
+
+    def add_custom(self, name: str, is_double: bool, cols: int = 0) -> np.ndarray:
+        """A custom per-atom vector (cols 0) or array: int32 (i_) or float64 (d_)."""
+        self.custom[name] = (is_double, cols)
+        return self.add_extra(CUSTOM_PREFIX + name, np.float64 if is_double else np.int32,
+                              cols)
+
+    def remove_custom(self, name: str) -> None:
+        self.custom.pop(name, None)
+        self.extra.pop(CUSTOM_PREFIX + name, None)
+
+    def custom_column(self, name: str) -> np.ndarray:
+        return self.extra[CUSTOM_PREFIX + name][: self.n]
 
     def max_id(self) -> int:
         return int(self._data["id"][: self.n].max()) if self.n else 0
@@ -246,6 +360,8 @@ class NeighborSettings:
     once: bool = False
     exclude_types: list = field(default_factory=list)   # (itype, jtype) pairs
     exclude_groups: list = field(default_factory=list)  # (bit_a, bit_b) pairs
+    # molecule/intra (True) or molecule/inter (False) exclusions: (group index, intra)
+    exclude_molecules: list = field(default_factory=list)
     one: int = 2000
     page: int = 100000
     binsize: float = 0.0   # neigh_modify binsize; 0: half the neighbor cutoff
@@ -262,6 +378,8 @@ class System:
         self.units = Units.of("lj")
         self.dimension = 3
         self.atom_style: str | None = None
+        # atom_style hybrid: its sub-styles in order (pylmp.commands.atom_style), else None
+        self.atom_hybrid: list[str] | None = None
         self.newton_pair = True
         self.newton_bond = True
         self.comm_vel = False
@@ -274,6 +392,7 @@ class System:
         self.groups = Groups()
         self.mass_by_type: np.ndarray | None = None
         self.regions: dict[str, object] = {}
+        self.molecules: dict[str, list] = {}   # molecule template sets (pylmp.molecule)
         self.lattice = None
         self.pair = None
         self.fixes: list = []          # in input order: hooks run in this order
@@ -293,6 +412,12 @@ class System:
         # it was tallied on (update->vflag_atom)
         self.vlist_atom: list = []
         self.vflag_atom = -1
+
+    def atom_style_label(self) -> str:
+        """The atom style as LAMMPS names it in messages (Atom::get_style)."""
+        if self.atom_hybrid:
+            return "hybrid " + " ".join(self.atom_hybrid)
+        return self.atom_style or "atomic"
 
     @property
     def skin(self) -> float:

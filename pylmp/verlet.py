@@ -11,7 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from . import contact_time, domain, guards, virial_steps
-from .errors import LammpsError
 from .hooks import (
     END_OF_STEP,
     FINAL_INTEGRATE,
@@ -53,6 +52,7 @@ def init(lmp) -> None:
         region.init()
     if system.pair is not None:
         system.pair.init()
+    domain.check_first_group(system)   # Atom::init
     fixstate.init_done(lmp)   # Modify::init: restart file fix info not taken is reported
     for fix in system.fixes:
         fix.init()
@@ -74,12 +74,17 @@ def setup(lmp, run: RunState, plan: Plan) -> None:
     cutneighmax = getattr(lmp.neighbor, "cutneighmax", 0.0)
     domain.setup_sort(lmp, cutneighmax)
     plan.call(SETUP_PRE_EXCHANGE)
+    triclinic = system.box.triclinic
+    if triclinic:
+        domain.to_lamda(system)
     domain.pbc(system)
     domain.reset_box(system)
     lmp.neighbor.setup_bins()
     domain.exchange(system)
     if system.atoms.sortfreq > 0:
         domain.sort_atoms(system, cutneighmax)
+    if triclinic:
+        domain.from_lamda(system)
     plan.call(SETUP_PRE_NEIGHBOR)
     lmp.neighbor.build()
     lmp.neighbor.ncalls = 0
@@ -131,6 +136,9 @@ def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
     stamp("Modify")
     if neighbor.decide():
         plan.call(PRE_EXCHANGE)
+        triclinic = system.box.triclinic
+        if triclinic:
+            domain.to_lamda(system)
         domain.pbc(system)
         if box_change:
             domain.reset_box(system)
@@ -138,6 +146,8 @@ def step(lmp, plan: Plan, stamp, box_change: bool) -> None:
         domain.exchange(system)
         if atoms.sortfreq > 0 and system.ntimestep >= atoms.nextsort:
             domain.sort_atoms(system, neighbor.cutneighmax)
+        if triclinic:
+            domain.from_lamda(system)
         stamp("Comm")
         plan.call(PRE_NEIGHBOR)
         neighbor.build()
@@ -164,8 +174,7 @@ def run(lmp, nsteps: int, begin: int | None = None, end: int | None = None,
     """One ``run`` command: init, setup, loop, summary. With ``pre`` false (and not the first
     run) only the output is set up; with ``post`` false the summary is the loop time only."""
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Run command before simulation box is defined")
+    system.require_box("Run")
     first = system.ntimestep
     last = first + nsteps
     run_state = RunState(nsteps, first, last,

@@ -95,8 +95,6 @@ def _unknown_read_data_keyword(key: str) -> LammpsError:
             return LammpsError(f"No {plural} allowed with atom style sphere")
     if key == "extra/special/per/atom":
         return LammpsError("No bonded interactions allowed with atom style sphere")
-    if key == "fix":
-        return LammpsError(f"Read_data keyword {key} exists in LAMMPS but is not modelled by pylmp")
     return LammpsError(f"Unknown read_data keyword {key}")
 
 
@@ -116,6 +114,18 @@ def read_data(lmp, args: list[str]) -> None:
     start = time.perf_counter()
     settings = {"coeffs": True, "group_bit": 0, "extra_types": 0, "add": None,
                 "id_offset": 0, "toffset": None, "shift": None}
+    fix_sections: dict[str, object] = {}   # section name -> the fix that reads it
+
+    def read_fix(words: Words) -> None:
+        words.need(3, "read_data fix")
+        fix_id, _header_string, section = words.take(3)
+        target = system.find_fix(fix_id)
+        if target is None:
+            raise LammpsError(f"Fix ID {fix_id} for read_data does not exist")
+        if not hasattr(target, "read_data_section"):
+            raise LammpsError(f"Read_data fix {fix_id} of style {target.style_name} exists "
+                              "in LAMMPS but is not modelled by pylmp")
+        fix_sections[section] = target
 
     def read_nocoeff(words: Words) -> None:
         settings["coeffs"] = False
@@ -156,7 +166,7 @@ def read_data(lmp, args: list[str]) -> None:
 
     options(Words(args, "read_data", pos=1),
             {"nocoeff": read_nocoeff, "group": read_group, "extra/atom/types": read_extra_types,
-             "add": read_add, "offset": read_offset, "shift": read_shift},
+             "add": read_add, "offset": read_offset, "shift": read_shift, "fix": read_fix},
             _unknown_read_data_keyword)
     coeffs, group_bit, extra_types = (
         settings["coeffs"], settings["group_bit"], settings["extra_types"])
@@ -167,6 +177,9 @@ def read_data(lmp, args: list[str]) -> None:
             "Cannot use read_data without add keyword after simulation box is defined")
     if not system.box.defined and add is not None:
         raise LammpsError("Cannot use read_data add before simulation box is defined")
+    if add is not None and system.box.triclinic:
+        raise LammpsError("Read_data add to a triclinic box exists in LAMMPS but is not "
+                          "modelled by pylmp")
     if settings["toffset"] is not None and add is None:
         raise LammpsError("Cannot use read_data offset without add keyword")
     if shift is not None and add is None:
@@ -181,13 +194,16 @@ def read_data(lmp, args: list[str]) -> None:
     if add is None:
         system.ntimestep = 0
     lmp.out.message("Reading data file ...")
-    header = _header(reader)
+    header = _header(reader, _topology_allowed(system))
     lo, hi = header["lo"], header["hi"]
     if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
         raise LammpsError("Read_data zlo/zhi for 2d simulation must straddle 0.0")
     if add is None:
-        define_box(lmp, lo, hi, header["ntypes"] + extra_types, "  ")
+        define_box(lmp, lo, hi, header["ntypes"] + extra_types, "  ", header.get("tilt"))
     else:
+        if header.get("tilt") is not None:
+            raise LammpsError("Read_data add of a triclinic data file exists in LAMMPS but is "
+                              "not modelled by pylmp")
         _grow_box(lmp, lo, hi, shift or [0.0, 0.0, 0.0])
     lmp.out.message(PROCESSOR_GRID)
 
@@ -205,8 +221,13 @@ def read_data(lmp, args: list[str]) -> None:
                 raise LammpsError("Must read Atoms before Velocities")
             lmp.out.message("  reading velocities ...")
             _velocities(lmp, reader.take(natoms), natoms, id_offset)
+        elif section in fix_sections:
+            # FixPropertyAtom::read_data_skip_lines: one line per atom of this file
+            fix_sections[section].read_data_section(section, reader.take(natoms), id_offset)
         elif section == "Masses":
-            raise LammpsError("Cannot set mass for atom style sphere")
+            if not system.atom_hybrid or len(system.atom_hybrid) < 2:
+                raise LammpsError("Cannot set mass for atom style sphere")
+            _masses(lmp, reader.take(header["ntypes"]), toffset)
         elif section in ("Pair Coeffs", "PairIJ Coeffs"):
             # as many lines as the file's own atom types (ReadData::ntypes)
             nfile = header["ntypes"]
@@ -251,7 +272,12 @@ def _grow_box(lmp, lo, hi, shift) -> None:
     domain.set_initial_box(system)
 
 
-def _header(reader: _Reader) -> dict:
+def _topology_allowed(system) -> bool:
+    """A hybrid with a molecular sub-style takes bonds and the rest in LAMMPS."""
+    return any(s in ("bond", "angle", "molecular", "full") for s in system.atom_hybrid or ())
+
+
+def _header(reader: _Reader, topology_allowed: bool = False) -> dict:
     """ReadData::header: counts and box bounds up to the first section keyword."""
     if reader.next() is None:
         raise LammpsError("Unexpected end of data file")
@@ -280,8 +306,7 @@ def _header(reader: _Reader) -> dict:
             info["lo"][d] = numeric(words[0])
             info["hi"][d] = numeric(words[1])
         elif re.match(rf"^\s*{FLOAT}\s+{FLOAT}\s+{FLOAT}\s+xy\s+xz\s+yz\s", padded):
-            raise LammpsError(
-                "Triclinic box (xy xz yz) exists in LAMMPS but is not modelled by pylmp")
+            info["tilt"] = [numeric(w) for w in words[:3]]
         elif re.search(r"extra (bond|angle|dihedral|improper|special) per atom", text):
             pass   # reserves room for topology, which atom style sphere never stores
         else:
@@ -295,6 +320,9 @@ def _header(reader: _Reader) -> dict:
         raise LammpsError(f"Unknown identifier in data file: {section[0]}")
     for kind in TOPOLOGY:
         if counts.get(kind) or counts.get(kind[:-1] + " types"):
+            if topology_allowed:
+                raise LammpsError(f"Data files with {kind} exist in LAMMPS but are not "
+                                  "modelled by pylmp")
             raise LammpsError(f"No {kind} allowed with this atom style")
     info["natoms"] = counts.get("atoms", 0)
     info["ntypes"] = counts.get("atom types", 0)
@@ -331,11 +359,37 @@ def _table_values(lines: list[str], nwords: int, int_columns: tuple[int, ...]):
     return ints, floats
 
 
+def _masses(lmp, lines: list[str], toffset: int) -> None:
+    """ReadData::mass for a hybrid with per-type masses: ``type mass`` lines."""
+    from .atom_style import set_type_masses
+
+    system = lmp.system
+    lmp.out.message("  reading masses ...")
+    for line in lines:
+        words = line.split("#", 1)[0].split()
+        if len(words) != 2:
+            raise LammpsError(f"Invalid format in Masses section of data file: {line.strip()}")
+        itype = inumeric(words[0]) + toffset
+        mass_one = numeric(words[1])
+        if itype < 1 or itype > system.atoms.ntypes:
+            raise LammpsError(f"Invalid type {itype} in Masses section of data file: "
+                              f"{line.strip()}")
+        if mass_one <= 0.0:
+            raise LammpsError(f"Invalid mass value {fmt(mass_one)} in Masses section of data "
+                              f"file: {line.strip()}")
+        set_type_masses(system, itype, itype, mass_one)
+
+
 def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int = 0,
            shift=None) -> None:
     """Atom::data_atoms + AtomVecSphere::data_atom_post: id type diameter density x y z
     [ix iy iz]; coordinates moved by read_data's shift, then wrapped into periodic dimensions
-    with their image flags; IDs and types offset as read_data add and offset ask."""
+    with their image flags; IDs and types offset as read_data add and offset ask. A hybrid
+    style's lines (id type x y z, then its sub-styles' values) are read as sphere lines plus
+    the molecule IDs and charges they carry."""
+    if lmp.system.atom_hybrid:
+        _hybrid_atoms(lmp, lines, natoms, id_offset, toffset, shift)
+        return
     if natoms and _atoms_table(lmp, lines, natoms, id_offset, toffset, shift):
         return
     system = lmp.system
@@ -357,6 +411,7 @@ def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int 
             eps = float(box.hi[d] - box.lo[d]) * EPSILON
             sublo[d] -= eps
             subhi[d] += eps
+    eps_tri = [EPSILON if periodic[d] else 0.0 for d in range(3)]
     reset_image = [False, False, False]
     rows = []
     for number, line in enumerate(lines, start=1):
@@ -377,9 +432,17 @@ def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int 
         x = [numeric(w) for w in values[4:7]]
         if shift is not None:
             x = [x[d] + shift[d] for d in range(3)]
-        x, image = remap(box, x, image)
-        if not all(sublo[d] <= x[d] < subhi[d] for d in range(3)):
-            continue
+        if box.triclinic:
+            xrow, irow = np.array([x]), np.array([image], np.int32)
+            domain.remap_coords(xrow, irow, box)
+            x, image = list(xrow[0]), [int(v) for v in irow[0]]
+            lamda = domain.x2lamda_box(xrow, box)[0]
+            if not all(-eps_tri[d] <= lamda[d] < 1.0 + eps_tri[d] for d in range(3)):
+                continue
+        else:
+            x, image = remap(box, x, image)
+            if not all(sublo[d] <= x[d] < subhi[d] for d in range(3)):
+                continue
         atom_id = inumeric(values[0])
         if atom_id <= 0:
             raise LammpsError(f"Invalid atom ID {atom_id} in line {number} of {location}")
@@ -418,6 +481,56 @@ def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int 
         raise LammpsError("Duplicate atom IDs exist")
 
 
+def _hybrid_atoms(lmp, lines, natoms, id_offset, toffset, shift) -> None:
+    from .atom_style import hybrid_columns
+
+    system = lmp.system
+    columns = hybrid_columns(system)
+    names = [name for name, _ in columns]
+    nvalues = 5 + len(columns)
+    sphere_lines = []
+    extras = []
+    for line in lines:
+        words = line.split("#", 1)[0].split()
+        if not words:
+            continue
+        if len(words) not in (nvalues, nvalues + 3):
+            raise LammpsError(f"Incorrect format in Atoms section of data file: {line.strip()}")
+        values = dict(zip(names, words[5:nvalues]))
+        sphere_lines.append(" ".join(words[:2] + [values["diameter"], values["density"]]
+                                     + words[2:5] + words[nvalues:]))
+        extras.append((inumeric(words[0]) + id_offset, values))
+    atoms = system.atoms
+    first = atoms.n
+    _atoms(_SphereView(lmp), sphere_lines, natoms, id_offset, toffset, shift)
+    row_of = {int(t): first + i for i, t in enumerate(atoms.id[first:])}
+    for atom_id, values in extras:
+        row = row_of.get(atom_id)
+        if row is None:
+            continue
+        if "molecule" in values:
+            atoms.molecule[row] = inumeric(values["molecule"])
+        if "q" in values:
+            atoms.optional("q")[row] = numeric(values["q"])
+
+
+class _SphereView:
+    """The interpreter as _atoms sees it for a hybrid's lines rewritten in sphere order."""
+
+    def __init__(self, lmp):
+        self._lmp = lmp
+        self.system = _SystemView(lmp.system)
+        self.out = lmp.out
+
+
+class _SystemView:
+    def __init__(self, system):
+        self._system = system
+
+    def __getattr__(self, name):
+        return None if name == "atom_hybrid" else getattr(self._system, name)
+
+
 def _atoms_table(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int = 0,
                  shift=None) -> bool:
     """_atoms for a plain table, vectorised; False (nothing done) when the table is not plain
@@ -446,12 +559,14 @@ def _atoms_table(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset
         x += np.asarray(shift)
     domain.remap_coords(x, image, box)
     keep = np.ones(len(lines), dtype=bool)
+    # a triclinic box tests lamda coordinates with EPSILON itself as the margin
+    coord = domain.x2lamda_box(x, box) if box.triclinic else x
     for d in range(3):
-        lo, hi = float(box.lo[d]), float(box.hi[d])
+        lo, hi = (0.0, 1.0) if box.triclinic else (float(box.lo[d]), float(box.hi[d]))
         if periodic[d]:
-            eps = (hi - lo) * EPSILON
+            eps = EPSILON if box.triclinic else (hi - lo) * EPSILON
             lo, hi = lo - eps, hi + eps
-        keep &= (x[:, d] >= lo) & (x[:, d] < hi)
+        keep &= (coord[:, d] >= lo) & (coord[:, d] < hi)
     ids, types = ints[keep, 0], ints[keep, 1] + toffset
     radius = 0.5 * floats[keep, 0]
     density = floats[keep, 1]
@@ -550,14 +665,17 @@ def _pair_coeffs(lmp, section: str, lines: list[str], toffset: int = 0) -> None:
 @command("write_data")
 def write_data(lmp, args: list[str]) -> None:
     system = lmp.system
-    if not system.box.defined:
-        raise LammpsError("Write_data command before simulation box is defined")
+    system.require_box("Write_data")
     if not args:
         raise missing("write_data")
     noinit = False
+    fixes = True
     for key in args[1:]:
-        if key in ("nocoeff", "nofix", "nolabelmap"):
-            continue   # sphere data files carry no coefficients, fix sections or labels
+        if key == "nofix":
+            fixes = False
+            continue
+        if key in ("nocoeff", "nolabelmap"):
+            continue   # sphere data files carry no coefficients or labels
         if key == "noinit":
             noinit = True
             continue
@@ -569,7 +687,7 @@ def write_data(lmp, args: list[str]) -> None:
     if not noinit:
         lmp.out.message("System init for write_data ...")
         prepare_for_output(lmp)
-    write_atomic(path, data_file_text(system).encode(), "data file")
+    write_atomic(path, data_file_text(system, fixes).encode(), "data file")
 
 
 def prepare_for_output(lmp, what: str = "data") -> None:
@@ -579,16 +697,20 @@ def prepare_for_output(lmp, what: str = "data") -> None:
 
     system = lmp.system
     init(lmp)
-    domain.pbc(system)
-    domain.reset_box(system)
-    warn_zero_comm_cutoff(lmp)
-    natoms = system.atoms.n
-    domain.exchange(system)
+    with domain.lamda_frame(system):
+        domain.pbc(system)
+        domain.reset_box(system)
+        warn_zero_comm_cutoff(lmp)
+        natoms = system.atoms.n
+        domain.exchange(system)
     if system.atoms.n != natoms:
         raise LammpsError(f"Atom count is inconsistent, cannot write {what} file")
 
 
-def data_file_text(system) -> str:
+def data_file_text(system, fixes: bool = True) -> str:
+    """The data file write_data writes; ``fixes``: with the sections of fixes that write one
+    (fix property/atom, unless its writedata is no), after Velocities as LAMMPS orders
+    them."""
     atoms = system.atoms
     box = system.box
     out = [f"LAMMPS data file via write_data, version {LAMMPS_VERSION}, "
@@ -596,22 +718,57 @@ def data_file_text(system) -> str:
            "", f"{atoms.n} atoms", f"{atoms.ntypes} atom types", ""]
     for d, axis in enumerate("xyz"):
         out.append(f"{fmt(box.lo[d])} {fmt(box.hi[d])} {axis}lo {axis}hi")
+    if box.triclinic:
+        out.append(f"{fmt(box.tilt[0])} {fmt(box.tilt[1])} {fmt(box.tilt[2])} xy xz yz")
+    hybrid = system.atom_hybrid
+    if hybrid and len(hybrid) > 1:
+        # per-type masses, 0 where never set (LAMMPS writes them so, and cannot read them back)
+        masses = system.mass_by_type
+        out += ["", "Masses", ""] + [
+            f"{t} {fmt_general(masses[t], 16) if masses is not None and len(masses) > t else 0}"
+            for t in range(1, atoms.ntypes + 1)]
     if atoms.n:
         radius, rmass = atoms.radius, atoms.rmass
         with np.errstate(divide="ignore", invalid="ignore"):
             density = np.where(radius != 0.0,
                                rmass / (FOUR_THIRDS_PI * radius * radius * radius), rmass)
         # AtomVec::write_data: per-atom scalars as {:.16}, vectors as {}
-        out += ["", "Atoms # sphere", "",
-                _table("%d %d %.16g %.16g %r %r %r %d %d %d",
-                       [atoms.id, atoms.type, 2.0 * radius, density, atoms.x[:, 0],
-                        atoms.x[:, 1], atoms.x[:, 2], atoms.image[:, 0], atoms.image[:, 1],
-                        atoms.image[:, 2]]),
-                "", "Velocities", "",
+        if hybrid:
+            out += ["", "Atoms # hybrid", "", _hybrid_table(system, density)]
+        else:
+            out += ["", "Atoms # sphere", "",
+                    _table("%d %d %.16g %.16g %r %r %r %d %d %d",
+                           [atoms.id, atoms.type, 2.0 * radius, density, atoms.x[:, 0],
+                            atoms.x[:, 1], atoms.x[:, 2], atoms.image[:, 0],
+                            atoms.image[:, 1], atoms.image[:, 2]])]
+        out += ["", "Velocities", "",
                 _table("%d %r %r %r %r %r %r",
                        [atoms.id, atoms.v[:, 0], atoms.v[:, 1], atoms.v[:, 2],
                         atoms.omega[:, 0], atoms.omega[:, 1], atoms.omega[:, 2]])]
+    if fixes:
+        for fix in system.fixes:
+            if getattr(fix, "write_data", False) and hasattr(fix, "data_section_text"):
+                out += ["", fix.data_section_keyword(), ""]
+                if atoms.n:
+                    out.append(fix.data_section_text())
     return "\n".join(out) + "\n"
+
+
+def _hybrid_table(system, density) -> str:
+    """AtomVecHybrid::write_data: id type x y z, then each sub-style's values in order."""
+    from .atom_style import hybrid_columns
+
+    atoms = system.atoms
+    specs = ["%d", "%d", "%r", "%r", "%r"]
+    columns = [atoms.id, atoms.type, atoms.x[:, 0], atoms.x[:, 1], atoms.x[:, 2]]
+    values = {"diameter": 2.0 * atoms.radius, "density": density,
+              "molecule": atoms.molecule, "q": atoms.optional("q")}
+    for name, kind in hybrid_columns(system):
+        specs.append("%d" if kind == "int" else "%.16g")
+        columns.append(values[name])
+    specs += ["%d", "%d", "%d"]
+    columns += [atoms.image[:, 0], atoms.image[:, 1], atoms.image[:, 2]]
+    return _table(" ".join(specs), columns)
 
 
 _INTEGRAL_REPR = re.compile(r"\.0(?=[ \n]|$)")

@@ -27,6 +27,7 @@ class Dump:
     style_name = "?"
     clearstep = False
     binary = False   # styles that write bytes (dump image) open their files in binary mode
+    fields: tuple = ()   # the named columns of custom and local dumps (each has .word)
 
     def __init__(self, lmp, dump_id: str, group: str, every: int, filename: str,
                  args: list[str]):
@@ -198,9 +199,11 @@ class Dump:
             self.sort_flag, self.sortcol, self.sort_descend = True, abs(col), col < 0
 
     def colname_index(self, word: str) -> int:
-        """The 0-based column a colname argument names (a 1-based or negative index), or -1."""
+        """The 0-based column a colname argument names (a 1-based or negative index, or for
+        styles with named fields the field as written), or -1."""
         if not re.fullmatch(r"[+-]?\d+", word):
-            return -1
+            fields = [field.word for field in self.fields]
+            return fields.index(word) if word in fields else -1
         icol = int(word)
         if icol < 0:
             icol += self.colname_slots() + 1
@@ -283,10 +286,17 @@ class Dump:
             text += f"ITEM: UNITS\n{system.units.style}\n"
         if self.time_flag:
             text += f"ITEM: TIME\n{fmt_general(system.time, 16)}\n"
-        text += (f"ITEM: TIMESTEP\n{system.ntimestep}\nITEM: NUMBER OF ATOMS\n{ndump}\n"
-                 f"ITEM: BOX BOUNDS {self.boundary_string()}\n")
-        for d in range(3):
-            text += printf("%-1.16e %-1.16e\n", box.lo[d], box.hi[d])
+        text += f"ITEM: TIMESTEP\n{system.ntimestep}\nITEM: NUMBER OF ATOMS\n{ndump}\n"
+        if box.triclinic:
+            # Dump::header_item_triclinic: the bounding box and the tilts
+            text += f"ITEM: BOX BOUNDS xy xz yz {self.boundary_string()}\n"
+            lo, hi = box.bound_lo, box.bound_hi
+            for d in range(3):
+                text += printf("%-1.16e %-1.16e %-1.16e\n", lo[d], hi[d], box.tilt[d])
+        else:
+            text += f"ITEM: BOX BOUNDS {self.boundary_string()}\n"
+            for d in range(3):
+                text += printf("%-1.16e %-1.16e\n", box.lo[d], box.hi[d])
         names = [self.colnames.get(i, word) for i, word in enumerate(self.column_words())]
         return text + f"ITEM: ATOMS {' '.join(names)}\n"
 

@@ -3,6 +3,8 @@ LAMMPS's arithmetic (src/dump_custom.cpp and src/compute_property_atom.cpp pack 
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 # image flags are stored as offsets from IMGMAX in LAMMPS; the unwrapped scaled coordinate
@@ -17,9 +19,25 @@ def _x(d):
     return lambda system: system.atoms.x[:, d].copy()
 
 
+def _scaled_triclinic(system, d):
+    """DumpCustom::pack_xs/ys/zs_triclinic: row d of h_inv times x - boxlo."""
+    box = system.box
+    h_inv = box.h_inv
+    x = system.atoms.x
+    lo = box.lo
+    if d == 0:
+        return (h_inv[0] * (x[:, 0] - lo[0]) + h_inv[5] * (x[:, 1] - lo[1])
+                + h_inv[4] * (x[:, 2] - lo[2]))
+    if d == 1:
+        return h_inv[1] * (x[:, 1] - lo[1]) + h_inv[3] * (x[:, 2] - lo[2])
+    return h_inv[2] * (x[:, 2] - lo[2])
+
+
 def _scaled(d):
     def value(system):
         box = system.box
+        if box.triclinic:
+            return _scaled_triclinic(system, d)
         inv = 1.0 / (box.hi[d] - box.lo[d])
         return (system.atoms.x[:, d] - box.lo[d]) * inv
     return value
@@ -28,16 +46,28 @@ def _scaled(d):
 def _unwrapped(d):
     def value(system):
         box = system.box
+        image = system.atoms.image.astype(np.float64)
+        if box.triclinic:
+            # DumpCustom::pack_xu/yu/zu_triclinic: x + h * image
+            h = box.h
+            x = system.atoms.x[:, d]
+            if d == 0:
+                return x + h[0] * image[:, 0] + h[5] * image[:, 1] + h[4] * image[:, 2]
+            if d == 1:
+                return x + h[1] * image[:, 1] + h[3] * image[:, 2]
+            return x + h[2] * image[:, 2]
         prd = box.hi[d] - box.lo[d]
-        return system.atoms.x[:, d] + system.atoms.image[:, d].astype(np.float64) * prd
+        return system.atoms.x[:, d] + image[:, d] * prd
     return value
 
 
 def _scaled_unwrapped(d):
     def value(system):
         box = system.box
-        inv = 1.0 / (box.hi[d] - box.lo[d])
         field = (system.atoms.image[:, d] + IMGMAX).astype(np.float64)
+        if box.triclinic:
+            return (_scaled_triclinic(system, d) + field) - IMGMAX
+        inv = 1.0 / (box.hi[d] - box.lo[d])
         return ((system.atoms.x[:, d] - box.lo[d]) * inv + field) - IMGMAX
     return value
 
@@ -86,5 +116,42 @@ rho dpdTheta edpd/temp edpd/cv cc vfrac s0 espin eradius ervel erforce ervelforc
 """.split())
 
 
+# attributes that exist once fix property/atom adds their column: name -> Atoms column
+OPTIONAL_ATTRIBUTES = {"mol": "molecule", "q": "q", "temperature": "temperature",
+                       "heatflow": "heatflow"}
+_CUSTOM = re.compile(r"^([id])(2?)_([^\[\]]+)(?:\[(\d+)\])?$")
+
+
+def lookup(system, name: str, optional=tuple(OPTIONAL_ATTRIBUTES)):
+    """(kind, fn(system) -> per-atom array) of a named attribute, including those of the
+    ``optional`` ones the atoms have now (dump custom knows mol and q only); None if it is
+    neither."""
+    known = ATTRIBUTES.get(name)
+    if known is not None:
+        return known
+    column = OPTIONAL_ATTRIBUTES.get(name) if name in optional else None
+    if column is not None and system.atoms.has(column):
+        return (INT if name == "mol" else FLOAT,
+                lambda s: s.atoms.optional(column).copy())
+    return None
+
+
+def custom_reference(word: str):
+    """A custom property reference: (integer, array_prefix, name, index) for i_name,
+    d_name, i2_name[k], d2_name[k] (index 0 without brackets), else None."""
+    m = _CUSTOM.match(word)
+    if m is None:
+        return None
+    return m.group(1) == "i", m.group(2) == "2", m.group(3), int(m.group(4) or 0)
+
+
+def custom_attribute(name: str, index: int, integer: bool):
+    """(kind, fn) of custom vector ``name`` (index 0) or column ``index`` of an array."""
+    def value(system):
+        data = system.atoms.custom_column(name)
+        return (data[:, index - 1] if index else data).copy()
+    return (INT if integer else FLOAT), value
+
+
 def attribute(system, name: str) -> np.ndarray:
-    return ATTRIBUTES[name][1](system)
+    return lookup(system, name)[1](system)

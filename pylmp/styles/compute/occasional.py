@@ -56,11 +56,9 @@ class HalfList:
         if nlist.nsq:   # no bins: the order is the atoms' own
             first, jlist, _ = nlist.pairs(nlist.xall)
             return first, jlist
-        ex_type, ex1, ex2 = nlist.exclusions
-        first, jlist, _ = neigh_engine.build_half_size(
-            nlist.xbuild, nlist.radius, nlist.type, nlist.mask, nlist.nlocal, math.inf,
-            nlist.newton, nlist.dimension, ex_type, ex1, ex2, nlist.boxlo, nlist.boxhi,
-            nlist.cutneighmax, nlist.cutghost, nlist.binsize, 0)
+        first, jlist, _ = nlist.binned_pairs(nlist.xbuild, math.inf)
+        if nlist.exclude_molecule is not None:
+            first, jlist, _ = nlist.drop_molecule_pairs(first, jlist)
         return local_lists.within_size_cutoff(first, jlist, nlist.xall, nlist.radius,
                                                nlist.nlocal, nlist.skin)
 
@@ -83,6 +81,8 @@ class FullList:
             self._list = local_lists.build_full(
                 nlist.xall, nlist.type, nlist.mask, nlist.nlocal, cutneigh * cutneigh,
                 float(cutneigh.max()) if cutneigh.size else 0.0, ex_type, ex1, ex2)
+            if nlist.exclude_molecule is not None:
+                self._list = nlist.drop_molecule_pairs(*self._list)[:2]
             self._built_on = nlist
         return self._list
 

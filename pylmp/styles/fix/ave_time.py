@@ -23,6 +23,7 @@ from ...hooks import END_OF_STEP
 from ...output.expand import expand_args
 from ...registry import style
 from ..base import Fix
+from .ave_schedule import next_valid
 
 _VALUE = re.compile(r"^([cfv])_([^\[\]]+)((?:\[[^\]]*\])*)$")
 
@@ -31,11 +32,11 @@ class Value:
     """One input: kind 'c', 'f' or 'v', its ID, the 1-based index (0: none) and whether it is
     averaged (``off`` keeps the latest sample)."""
 
-    def __init__(self, word: str):
+    def __init__(self, word: str, style: str = "fix ave/time"):
         m = _VALUE.match(word)
         indices = re.findall(r"\[([^\]]*)\]", m.group(3)) if m else []
         if m is None or len(indices) > 1 or (indices and not indices[0].isdigit()):
-            raise LammpsError(f"Invalid fix ave/time argument: {word}")
+            raise LammpsError(f"Invalid {style} argument: {word}")
         self.word = word
         self.kind = m.group(1)
         self.id = m.group(2)
@@ -46,8 +47,7 @@ class Value:
 @style("fix", "ave/time")
 class FixAveTime(Fix):
     hooks = (END_OF_STEP,)
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
         words = Words(args, "fix ave/time")
         words.need(4)
         self.nevery, self.nrepeat, self.nfreq = words.int(), words.int(), words.int()
@@ -74,8 +74,8 @@ class FixAveTime(Fix):
             "title1": self._title(0), "title2": self._title(1), "title3": self._title(2),
         }, "Unknown fix ave/time keyword {word}")
 
-        expanded = (expand_args(lmp, value_words, peratom=False) if self.mode == "scalar"
-                    else value_words)
+        expanded = (expand_args(self.lmp, value_words, peratom=False) if self.mode == "scalar"
+                    else expand_args(self.lmp, value_words, peratom=False, array=True))
         self.values = [Value(w) for w in expanded]
         for column in self.off:
             if column < 1 or column > len(self.values):
@@ -87,11 +87,7 @@ class FixAveTime(Fix):
         self.nrows = self._column_length() if self.mode == "vector" else len(self.values)
         self._declare_outputs()
         self._write_header()
-
-        shape = (len(self.values),) if self.mode == "scalar" else (self.nrows, len(self.values))
-        self.sample = np.zeros(shape)
-        self.total = np.zeros(shape)
-        self.window = np.zeros((self.nwindow,) + shape) if self.ave == "window" else None
+        self._allocate()
         self.irepeat = 0
         self.iwindow = 0
         self.window_full = False
@@ -193,16 +189,53 @@ class FixAveTime(Fix):
         else:
             if value.index == 0 and not source.vector_flag:
                 raise LammpsError(f"Fix ave/time {what} {value.id} does not calculate a vector")
-            if value.index:   # no compute or fix of pylmp's makes a global array
+            if value.index and not source.array_flag:
                 raise LammpsError(f"Fix ave/time {what} {value.id} does not calculate an array")
+            if value.index and value.index > source.size_array_cols:
+                raise LammpsError(
+                    f"Fix ave/time {what} {value.id} array is accessed out-of-range")
         if value.kind == "f" and self.nevery % getattr(source, "global_freq", 1):
             raise LammpsError(
                 f"Fix {value.id} for fix ave/time not computed at compatible time")
 
+    def _allocate(self) -> None:
+        shape = (len(self.values),) if self.mode == "scalar" else (self.nrows, len(self.values))
+        self.sample = np.zeros(shape)
+        self.total = np.zeros(shape)
+        self.window = np.zeros((self.nwindow,) + shape) if self.ave == "window" else None
+
+    def _variable_length(self) -> bool:
+        """An input whose length the run may change (a per-chunk compute)."""
+        return self.mode == "vector" and any(
+            getattr(self._source(v), "size_array_rows_variable" if v.index
+                    else "size_vector_variable", False) for v in self.values if v.kind == "c")
+
+    def _resize(self) -> None:
+        """column_length(1): a per-chunk compute's current row count, taken by invoking it
+        (LAMMPS locks the chunk count); the averages restart when it changes."""
+        lengths = set()
+        for v in self.values:
+            source = self._source(v)
+            if v.kind == "c":
+                lengths.add(len(source.compute_array() if v.index else source.compute_vector()))
+            else:
+                lengths.add(source.size_array_rows if v.index else source.size_vector)
+        if len(lengths) > 1:
+            raise LammpsError("Fix ave/time columns have inconsistent lengths")
+        nrows = lengths.pop()
+        if nrows != self.nrows:
+            self.nrows = nrows
+            self._declare_outputs()
+            self._allocate()
+            self.norm = 0
+            self.iwindow = 0
+            self.window_full = False
+
     def _column_length(self) -> int:
         length = 0
         for value in self.values:
-            size = self._source(value).size_vector
+            source = self._source(value)
+            size = source.size_array_rows if value.index else source.size_vector
             if length == 0:
                 length = size
             elif size != length:
@@ -216,6 +249,8 @@ class FixAveTime(Fix):
             if value.kind == "v":
                 return False
             source = self._source(value)
+            if self.mode == "vector" and value.index:
+                return bool(source.extarray)
             return bool(source.extscalar if value.index == 0 and self.mode == "scalar"
                         else source.extvector)
 
@@ -265,17 +300,8 @@ class FixAveTime(Fix):
         """The next step that samples: the first of the Nrepeat samples ending on the next
         multiple of Nfreq at or after ``start`` (this step itself if it is a multiple and
         Nrepeat is 1)."""
-        step = self.system.ntimestep
-        nvalid = (step // self.nfreq) * self.nfreq + self.nfreq
-        while nvalid < self.startstep:
-            nvalid += self.nfreq
-        if nvalid - self.nfreq == step and self.nrepeat == 1:
-            nvalid = step
-        else:
-            nvalid -= (self.nrepeat - 1) * self.nevery
-        if nvalid < step:
-            nvalid += self.nfreq
-        return nvalid
+        return next_valid(self.system.ntimestep, self.nevery, self.nrepeat, self.nfreq,
+                          self.startstep)
 
     def init(self) -> None:
         for value in self.values:
@@ -292,9 +318,11 @@ class FixAveTime(Fix):
         step = self.system.ntimestep
         if step != self.nvalid:
             return
-        if self.irepeat == 0:
-            self.sample[...] = 0.0
         virial_steps.clearstep_compute(self.system)   # the values may invoke computes
+        if self.irepeat == 0:
+            if self._variable_length():
+                self._resize()
+            self.sample[...] = 0.0
         for j, value in enumerate(self.values):
             column = self._read(value)
             if self.mode == "scalar":
@@ -319,8 +347,13 @@ class FixAveTime(Fix):
         if value.kind == "v":
             return float(self.lmp.variables.evaluate(value.id))
         if self.mode == "vector":
+            column = value.index - 1
             if value.kind == "c":
-                return np.asarray(source.compute_vector(), dtype=np.float64)[: self.nrows]
+                data = source.compute_array()[:, column] if value.index else \
+                    source.compute_vector()
+                return np.asarray(data, dtype=np.float64)[: self.nrows]
+            if value.index:
+                return np.array([source.compute_array(i, column) for i in range(self.nrows)])
             return np.array([source.compute_vector(i) for i in range(self.nrows)])
         if value.kind == "c":
             if value.index == 0:

@@ -22,10 +22,11 @@ import struct
 
 import numpy as np
 
-from ...engine import walls
+from ...engine import region_kernels, walls
 from ...errors import LammpsError
 from ...registry import style
 from ...restart.format import as_ubuf, from_ubuf
+from ..region.contacts import Contacts
 from .wall_gran import CONTACT_COLS, REGION, FixWallGran
 
 PREV_SIZE = 5      # Region::size_restart: the motion values a restart keeps
@@ -97,8 +98,8 @@ def region_restart_read(region, data: bytes, n: int) -> int:
 class FixWallGranRegion(FixWallGran):
     """fix wall/gran with the region wall style; see the module docstring."""
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
+        super().settings(args)
         if self.wallstyle != REGION:
             # LAMMPS finds no region ID and fails tearing the half-built fix down
             raise LammpsError("Trying to delete non-existent Atom::grow() callback")
@@ -107,7 +108,7 @@ class FixWallGranRegion(FixWallGran):
             raise LammpsError(f"Region {self.idregion} for fix wall/gran/region does not exist")
         self.region = region
         self.motion_reset = False
-        self.column_tag = self.system.atoms.extra_name(f"wall/gran/region {fix_id}")
+        self.column_tag = self.system.atoms.extra_name(f"wall/gran/region {self.id}")
         self._size_slots(region_tmax(region))
 
     def _allocate_history(self) -> None:
@@ -167,11 +168,21 @@ class FixWallGranRegion(FixWallGran):
         peratom[:] = 0.0
         candidates = np.flatnonzero(a.mask[:n] & self.groupbit)
         x = a.x
-        rows = candidates[region.match_points(x[candidates])] if len(candidates) else candidates
+        program = region.kernel_program()
+        if program is not None:
+            # match and surface in one compiled pass (pylmp.engine.region_kernels)
+            kind, interior, openflag, ints, floats, capacity = program
+            rows, counts, point, r, delta, radius, iwall, varflag = \
+                region_kernels.surface_contacts(kind, interior, openflag, ints, floats, x,
+                                                a.radius, candidates, True, capacity)
+            found = Contacts(point, r, delta, radius, iwall, varflag)
+        else:
+            rows = candidates[region.match_points(x[candidates])] if len(candidates) \
+                else candidates
+            found = region.surface(x[rows], a.radius[rows])
+            counts = found.count(len(rows))
         if not len(rows):
             return
-        found = region.surface(x[rows], a.radius[rows])
-        counts = found.count(len(rows))
         if counts.max(initial=0) > self.tmax:
             raise LammpsError("Too many wallgran/region contacts for one particle")
         atoms = rows[found.atom]
@@ -190,7 +201,8 @@ class FixWallGranRegion(FixWallGran):
             slots = np.zeros(len(found), np.int64)
         walls.recorded_wall_contacts(self.model, atoms, found.delta, found.r, found.radius,
                                      vwalls, slots, history, x, a.v, a.omega, a.f, a.torque,
-                                     a.radius, a.rmass, self.dt, history_update, peratom)
+                                     a.radius, self.contact_masses(), self.dt, history_update,
+                                     peratom)
 
     # restart files: the region's motion (global) and each atom's contact slots (per atom),
     # in LAMMPS's layout: [size, ncontact, (iwall, 3 history values) per slot]

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...engine import region_kernels as rk
 from ...errors import LammpsError
 from ...formatting import fmt
 from ...registry import style
@@ -44,6 +45,7 @@ def _dot_rows(a, b):
 class PrismRegion(GeometricRegion):
     nargs = 9
     cmax = 6
+    kernel_style = rk.PRISM
 
     def __init__(self, lmp, region_id, args):
         super().__init__(lmp, region_id, args)
@@ -74,6 +76,12 @@ class PrismRegion(GeometricRegion):
         self.set_extent((xlo, min(self.ylo, self.ylo + self.yz), self.zlo),
                         (xhi, max(self.yhi, self.yhi + self.yz), self.zhi))
 
+    def box_parameters(self):
+        """create_box on a prism: its lower and upper bounds and its tilts (xy, xz, yz)."""
+        lo = np.array([self.xlo, self.ylo, self.zlo], dtype=np.float64)
+        hi = np.array([self.xhi, self.yhi, self.zhi], dtype=np.float64)
+        return lo, hi, (float(self.xy), float(self.xz), float(self.yz))
+
     def derive(self):
         # numpy scalars: a flat prism (rejected after this) divides to inf, not an exception
         h00, h01, h02 = np.float64(self.xhi - self.xlo), self.xy, self.xz
@@ -94,6 +102,12 @@ class PrismRegion(GeometricRegion):
         with np.errstate(divide="ignore", invalid="ignore"):
             self.face = np.array([f / np.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
                                   for f in faces])
+
+    def kernel_shape(self, ints, floats):
+        floats[rk.PRISM_LO:rk.PRISM_LO + 3] = (self.xlo, self.ylo, self.zlo)
+        floats[rk.PRISM_HINV:rk.PRISM_HINV + 6] = self.hinv
+        floats[rk.PRISM_CORNERS:rk.PRISM_CORNERS + 24] = self.corners.ravel()
+        floats[rk.PRISM_FACE:rk.PRISM_FACE + 18] = self.face.ravel()
 
     def contains(self, x):
         i00, i01, i02, i11, i12, i22 = self.hinv
