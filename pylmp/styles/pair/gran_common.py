@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...engine import contact, law
+from ...engine import contact, jit, law
 from ...engine import neighbor_kernels as neigh_engine
 from ...errors import LammpsError
 from ...numeric import bounds, inumeric, numeric
@@ -232,7 +232,8 @@ class GranularPair(Pair):
                             self.contact_masses(nlist), nlist.mask, nlist.nlocal, nlist.first,
                             nlist.jlist, self.shear, self.touch, fall, tall, self.dt,
                             self.freeze_bit, nlist.newton, shearupdate, self.virial, tally,
-                            self.vatom, *self.contact_work.arrays(nlist.npairs))
+                            self.vatom, *self.contact_work.arrays(nlist.npairs),
+                            jit.threaded())
 
     def contact_masses(self, nlist):
         """The list's masses for the effective mass: a rigid body's atoms count with their
