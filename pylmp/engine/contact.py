@@ -91,69 +91,134 @@ def virial_fdotr(xall, fall, virial):
         virial[5] += fall[i, 2] * xall[i, 1]
 
 
-# The pair kernel runs in three passes so that the contact arithmetic, the bulk of the work,
-# runs in a loop LLVM vectorises: (1) _touching tests each list entry's distance and lists the
-# touching pairs (atom rows and list entry); (2) _contact_forces gathers each listed pair's
-# values and applies the law (independent iterations: pylmp.engine.jit.dense_kernel); (3)
-# _scatter adds the forces to the atoms in list order, the order LAMMPS's loop adds them in,
-# so every sum is LAMMPS's to the last bit. Pass 2 recomputes the separation from the
-# positions with pass 1's expressions (the same bits).
-# rows of ``results``: pass 2's
+# The pair kernel runs in passes so that the work of each runs in a loop shaped for it:
+# (1) _separations tests every list entry's distance in a dense loop LLVM vectorises (the
+# entries' rows i come from ``irow``, made once per list); (2) _compact lists the touching
+# entries, atom by atom, and forgets the history of the others; (3) _contact_forces gathers
+# each listed pair's values and applies the law (independent iterations:
+# pylmp.engine.jit.dense_kernel); (4) _scatter adds the forces to the atoms in list order, the
+# order LAMMPS's loop adds them in, holding atom i's sums in registers over its contacts as
+# LAMMPS's fxtmp does (the same additions in the same order: the same bits); (5) only when the
+# virial is tallied, _tally_pass sums it in list order. Pass 3 recomputes the separation from
+# the positions with pass 1's expressions (the same bits).
+# rows of ``results``: pass 3's
 FX, FY, FZ, TORI1, TORI2, TORI3, TORJ1, TORJ2, TORJ3, NEW_SHEAR0, NEW_SHEAR1, NEW_SHEAR2 = (
     range(12))
 NRESULTS = 12
-# rows of ``index``: atom rows i and j, list entry k
-PAIR_I, PAIR_J, PAIR_K = range(3)
+# pass 1's flag per list entry: bit 0 touching, bit 1 touching with a zero distance or mass sum
+TOUCHING = 1
+DIVIDES_BY_ZERO = 2
 
 
 class ContactWork:
-    """The pair kernel's contact arrays, kept from step to step (grown as needed)."""
+    """The pair kernel's work arrays, kept from step to step (grown as needed): the row of
+    each list entry (per list), the entries' flags, the contacts' entries and results, and
+    where each atom's contacts begin."""
 
     def __init__(self):
         self.results = np.zeros((NRESULTS, 0))
-        self.index = np.zeros((3, 0), np.int64)
+        self.index = np.zeros(0, np.int32)
+        self.flag = np.zeros(0, np.uint8)
+        self.cfirst = np.zeros(1, np.int32)
+        self.irow = np.zeros(0, np.int32)
+        self._rows_of = None   # the ``first`` array irow was made from
+        self.fall = np.zeros((0, 3))
+        self.tall = np.zeros((0, 3))
 
-    def arrays(self, npairs: int):
-        """(results, index) with room for ``npairs`` contacts."""
-        if self.index.shape[1] < npairs:
-            capacity = max(npairs, int(1.25 * self.index.shape[1]))
+    def ghosted_forces(self, f, torque, nghost: int):
+        """(fall, tall): force and torque rows of the owned atoms (copies of ``f`` and
+        ``torque``) then of ``nghost`` ghosts (zero), as newton on accumulates them."""
+        nall = f.shape[0] + nghost
+        if self.fall.shape[0] != nall:
+            self.fall = np.empty((nall, 3))
+            self.tall = np.empty((nall, 3))
+        _owned_then_zero(self.fall, f)
+        _owned_then_zero(self.tall, torque)
+        return self.fall, self.tall
+
+    def arrays(self, nlist):
+        """(irow, flag, cfirst, results, index) for the list ``nlist``."""
+        npairs = len(nlist.jlist)
+        if self._rows_of is not nlist.first:
+            self.irow = np.empty(npairs, np.int32)
+            entry_rows(nlist.first, nlist.nlocal, self.irow)
+            self._rows_of = nlist.first
+        if self.index.shape[0] < npairs:
+            capacity = max(npairs, int(1.25 * self.index.shape[0]))
             self.results = np.zeros((NRESULTS, capacity))
-            self.index = np.zeros((3, capacity), np.int64)
-        return self.results, self.index
+            self.index = np.zeros(capacity, np.int32)
+            self.flag = np.zeros(capacity, np.uint8)
+        if self.cfirst.shape[0] != nlist.nlocal + 1:
+            self.cfirst = np.zeros(nlist.nlocal + 1, np.int32)
+        return self.irow, self.flag, self.cfirst, self.results, self.index
 
 
 @kernel
-def _touching(history, xall, radius, rmass, nlocal, first, jlist, shear, touch, index):
-    """Pass 1: the list entries whose grains overlap, listed in ``index`` (returns how many);
-    entries apart lose their shear history. A zero distance raises as the 1/r of LAMMPS's
-    loop divides by zero, a zero mass sum as the effective mass's division would."""
-    n = 0
+def _owned_then_zero(rows, owned):
+    n = owned.shape[0]
+    for i in range(n):
+        for d in range(3):
+            rows[i, d] = owned[i, d]
+    for i in range(n, rows.shape[0]):
+        for d in range(3):
+            rows[i, d] = 0.0
+
+
+@kernel
+def entry_rows(first, nlocal, irow):
+    """The atom row i of each list entry."""
     for i in range(nlocal):
-        xtmp = xall[i, 0]
-        ytmp = xall[i, 1]
-        ztmp = xall[i, 2]
-        radi = radius[i]
         for k in range(first[i], first[i + 1]):
-            j = jlist[k]
-            delx = xtmp - xall[j, 0]
-            dely = ytmp - xall[j, 1]
-            delz = ztmp - xall[j, 2]
-            rsq = delx * delx + dely * dely + delz * delz
-            radsum = radi + radius[j]
-            # branch-free: about half the entries of a dense pack touch (a branch on it
-            # mispredicts)
-            touching = not rsq >= radsum * radsum   # a NaN distance counts as touching, as in C++
+            irow[k] = i
+
+
+@dense_kernel
+def _separations(xall, radius, rmass, irow, jlist, npairs, flag):
+    """Pass 1: each list entry's flag (TOUCHING, DIVIDES_BY_ZERO where the 1/r of LAMMPS's
+    loop or the effective mass's division would divide by zero). A NaN distance counts as
+    touching, as in C++."""
+    for k in prange(npairs):
+        i = irow[k]
+        j = jlist[k]
+        delx = xall[i, 0] - xall[j, 0]
+        dely = xall[i, 1] - xall[j, 1]
+        delz = xall[i, 2] - xall[j, 2]
+        rsq = delx * delx + dely * dely + delz * delz
+        radsum = radius[i] + radius[j]
+        touching = not rsq >= radsum * radsum
+        divides = touching & ((rsq == 0.0) | (rmass[i] + rmass[j] == 0.0))
+        flag[k] = np.uint8(touching) + np.uint8(divides) * np.uint8(DIVIDES_BY_ZERO)
+
+
+@dense_kernel
+def _forget_apart(flag, shear, npairs):
+    """History models: entries apart lose their shear history."""
+    for k in prange(npairs):
+        touching = flag[k] != 0
+        shear[k, 0] = shear[k, 0] if touching else 0.0
+        shear[k, 1] = shear[k, 1] if touching else 0.0
+        shear[k, 2] = shear[k, 2] if touching else 0.0
+
+
+@kernel
+def _compact(history, flag, first, nlocal, touch, cfirst, index):
+    """Pass 2: the touching entries in list order (returns how many); atom i's contacts are
+    index[cfirst[i]:cfirst[i + 1]]. History models record each entry's touch bit. Raises
+    where pass 1 found a division by zero."""
+    n = 0
+    flags = np.uint8(0)
+    for i in range(nlocal):
+        cfirst[i] = n
+        for k in range(first[i], first[i + 1]):
+            f = flag[k]
+            flags |= f
             if history:
-                touch[k] = touching
-                shear[k, 0] = shear[k, 0] if touching else 0.0
-                shear[k, 1] = shear[k, 1] if touching else 0.0
-                shear[k, 2] = shear[k, 2] if touching else 0.0
-            if touching & ((rsq == 0.0) | (rmass[i] + rmass[j] == 0.0)):
-                raise ZeroDivisionError("division by zero")
-            index[PAIR_I, n] = i
-            index[PAIR_J, n] = j
-            index[PAIR_K, n] = k
-            n += touching
+                touch[k] = f != 0
+            index[n] = k
+            n += f != 0
+    cfirst[nlocal] = n
+    if flags & DIVIDES_BY_ZERO:
+        raise ZeroDivisionError("division by zero")
     return n
 
 
@@ -182,15 +247,16 @@ def _flat_damping(model, vtr1, vtr2, vtr3, meff, ccel, r):
 
 
 @dense_kernel
-def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, index, n,
-                    dt, shearupdate, fx, fy, fz, tori1, tori2, tori3, torj1, torj2, torj3,
-                    shear0, shear1, shear2):
-    """Pass 2: the law on each listed contact: the force on i, the torques' radius-scaled
+def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, irow,
+                    jlist, index, n, dt, shearupdate, fx, fy, fz, tori1, tori2, tori3, torj1,
+                    torj2, torj3, shear0, shear1, shear2):
+    """Pass 3: the law on each listed contact: the force on i, the torques' radius-scaled
     parts on i and j, the new shear (history models; ``shear`` is only read here). Each
     result has an array of its own (rows of one array could overlap as far as LLVM knows)."""
     for m in prange(n):
-        i = index[PAIR_I, m]
-        j = index[PAIR_J, m]
+        k = index[m]
+        i = irow[k]
+        j = jlist[k]
         delx = xall[i, 0] - xall[j, 0]
         dely = xall[i, 1] - xall[j, 1]
         delz = xall[i, 2] - xall[j, 2]
@@ -209,7 +275,6 @@ def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit
         ccel, polyhertz = law.normal_force(model, r, rinv, rsqinv, radi, radj, radi + radj,
                                            vnnr, meff)
         if model.history:
-            k = index[PAIR_K, m]
             fs1, fs2, fs3, s0, s1, s2 = _flat_spring(
                 model, shear[k, 0], shear[k, 1], shear[k, 2], vtr1, vtr2, vtr3, meff, ccel, r,
                 rsqinv, delx, dely, delz, polyhertz, dt, shearupdate)
@@ -233,42 +298,70 @@ def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit
 
 
 @kernel
-def _scatter(history, xall, results, index, n, nlocal, newton, fall, tall, shear, touch, virial,
-             tally, vatom):
-    """Pass 3: each contact's force and torques added to its atoms in list order (ghost
-    rows only with newton on), the shear history stored, the virial tallied (per atom too
-    into ``vatom`` unless it is None)."""
+def _scatter(history, results, jlist, index, cfirst, nlocal, newton, fall, tall, shear):
+    """Pass 4: each contact's force and torques added to its atoms in list order (ghost
+    rows only with newton on), the shear history stored. Atom i's sums stay in registers
+    over its contacts: no contact of i's writes to row i (j is never i)."""
+    for i in range(nlocal):
+        m0 = cfirst[i]
+        m1 = cfirst[i + 1]
+        if m0 == m1:
+            continue
+        fi0 = fall[i, 0]
+        fi1 = fall[i, 1]
+        fi2 = fall[i, 2]
+        ti0 = tall[i, 0]
+        ti1 = tall[i, 1]
+        ti2 = tall[i, 2]
+        for m in range(m0, m1):
+            k = index[m]
+            j = jlist[k]
+            fx = results[FX, m]
+            fy = results[FY, m]
+            fz = results[FZ, m]
+            fi0 += fx
+            fi1 += fy
+            fi2 += fz
+            ti0 -= results[TORI1, m]
+            ti1 -= results[TORI2, m]
+            ti2 -= results[TORI3, m]
+            if newton or j < nlocal:
+                fall[j, 0] -= fx
+                fall[j, 1] -= fy
+                fall[j, 2] -= fz
+                tall[j, 0] -= results[TORJ1, m]
+                tall[j, 1] -= results[TORJ2, m]
+                tall[j, 2] -= results[TORJ3, m]
+            if history:
+                shear[k, 0] = results[NEW_SHEAR0, m]
+                shear[k, 1] = results[NEW_SHEAR1, m]
+                shear[k, 2] = results[NEW_SHEAR2, m]
+        fall[i, 0] = fi0
+        fall[i, 1] = fi1
+        fall[i, 2] = fi2
+        tall[i, 0] = ti0
+        tall[i, 1] = ti1
+        tall[i, 2] = ti2
+
+
+@kernel
+def _tally_pass(xall, results, irow, jlist, index, n, nlocal, newton, virial, tally, vatom):
+    """Pass 5: the contacts' virial in list order (Pair::ev_tally_xyz), into ``virial`` with
+    ``tally`` and per atom into ``vatom`` unless it is None."""
     for m in range(n):
-        i = index[PAIR_I, m]
-        j = index[PAIR_J, m]
+        k = index[m]
+        i = irow[k]
+        j = jlist[k]
+        delx = xall[i, 0] - xall[j, 0]
+        dely = xall[i, 1] - xall[j, 1]
+        delz = xall[i, 2] - xall[j, 2]
         fx = results[FX, m]
         fy = results[FY, m]
         fz = results[FZ, m]
-        fall[i, 0] += fx
-        fall[i, 1] += fy
-        fall[i, 2] += fz
-        tall[i, 0] -= results[TORI1, m]
-        tall[i, 1] -= results[TORI2, m]
-        tall[i, 2] -= results[TORI3, m]
-        if newton or j < nlocal:
-            fall[j, 0] -= fx
-            fall[j, 1] -= fy
-            fall[j, 2] -= fz
-            tall[j, 0] -= results[TORJ1, m]
-            tall[j, 1] -= results[TORJ2, m]
-            tall[j, 2] -= results[TORJ3, m]
-        if history:
-            k = index[PAIR_K, m]
-            touch[k] = True
-            shear[k, 0] = results[NEW_SHEAR0, m]
-            shear[k, 1] = results[NEW_SHEAR1, m]
-            shear[k, 2] = results[NEW_SHEAR2, m]
         if tally:
-            _tally(virial, newton, j < nlocal, fx, fy, fz, xall[i, 0] - xall[j, 0],
-                   xall[i, 1] - xall[j, 1], xall[i, 2] - xall[j, 2])
+            _tally(virial, newton, j < nlocal, fx, fy, fz, delx, dely, delz)
         if vatom is not None:
-            _tally_atom(vatom, newton, i, j, nlocal, fx, fy, fz, xall[i, 0] - xall[j, 0],
-                        xall[i, 1] - xall[j, 1], xall[i, 2] - xall[j, 2])
+            _tally_atom(vatom, newton, i, j, nlocal, fx, fy, fz, delx, dely, delz)
 
 
 @kernel
@@ -284,26 +377,31 @@ def _spring_divided_by_zero(results, n):
 @kernel
 def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first, jlist, shear,
                 touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally, vatom,
-                results, index):
+                irow, flag, cfirst, results, index):
     """PairGranHooke::compute (model without history), PairGranHookeHistory::compute and
     PairGranHertzHistory::compute: the normal force plus tangential damping capped by Coulomb
     (hooke) or a tangential spring on the shear history (shear[k], touch[k] of list entry k;
     (0, 3) and (0,) without history), rescaled to the Coulomb limit. shearupdate is off during
     setup, as LAMMPS's update->setupflag turns it off. With ``tally`` the pairs' virial is
     summed into ``virial`` (else LAMMPS uses f.r); ``vatom`` (rows as xall, or None: not
-    compiled in) receives each pair's per-atom virial. ``results`` and ``index`` are the
-    contact arrays (ContactWork) with room for every list entry."""
+    compiled in) receives each pair's per-atom virial. ``fall`` and ``tall`` need ghost rows
+    only with newton on. ``irow`` ... ``index`` are the work arrays (ContactWork.arrays)."""
     history = model.history
-    n = _touching(history, xall, radius, rmass, nlocal, first, jlist, shear, touch, index)
-    _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, index, n,
-                    dt, shearupdate, results[FX], results[FY], results[FZ], results[TORI1],
-                    results[TORI2], results[TORI3], results[TORJ1], results[TORJ2],
-                    results[TORJ3], results[NEW_SHEAR0], results[NEW_SHEAR1],
+    npairs = jlist.shape[0]
+    _separations(xall, radius, rmass, irow, jlist, npairs, flag)
+    if history:
+        _forget_apart(flag, shear, npairs)
+    n = _compact(history, flag, first, nlocal, touch, cfirst, index)
+    _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, irow,
+                    jlist, index, n, dt, shearupdate, results[FX], results[FY], results[FZ],
+                    results[TORI1], results[TORI2], results[TORI3], results[TORJ1],
+                    results[TORJ2], results[TORJ3], results[NEW_SHEAR0], results[NEW_SHEAR1],
                     results[NEW_SHEAR2])
     if history and model.kt == 0.0:
         _spring_divided_by_zero(results, n)
-    _scatter(history, xall, results, index, n, nlocal, newton, fall, tall, shear, touch,
-             virial, tally, vatom)
+    _scatter(history, results, jlist, index, cfirst, nlocal, newton, fall, tall, shear)
+    if tally or vatom is not None:
+        _tally_pass(xall, results, irow, jlist, index, n, nlocal, newton, virial, tally, vatom)
 
 
 @kernel

@@ -55,6 +55,8 @@ class GranularPair(Pair):
         self.shear = np.zeros((0, 3))
         self.touch = np.zeros(0, np.bool_)
         self.contact_work = contact.ContactWork()
+        self._model = None
+        self._model_key = None
         # partners read from a restart file (pylmp.restart), waiting for the first list
         self.restart_partners = None
 
@@ -198,38 +200,39 @@ class GranularPair(Pair):
     # -- forces -------------------------------------------------------------------------------
     def compute(self, nlist, setup: bool = False) -> None:
         """Forces and torques of all contacts in the list, added to the atoms' (ghost
-        contributions reach their owners with newton on, as reverse_comm)."""
+        contributions reach their owners with newton on, as reverse_comm). With newton off
+        no ghost row receives a force: the kernel adds into the atoms' own arrays."""
         atoms = self.system.atoms
         nlist.forward(atoms)
-        n = nlist.nlocal
-        nall = n + nlist.nghost
-        fall = np.zeros((nall, 3))
-        tall = np.zeros((nall, 3))
-        fall[:n] = atoms.f
-        tall[:n] = atoms.torque
+        if nlist.newton:
+            fall, tall = self.contact_work.ghosted_forces(atoms.f, atoms.torque, nlist.nghost)
+        else:
+            fall, tall = atoms.f, atoms.torque
         if self.history:
             self.sync_history(nlist)
         self.virial[:] = 0.0
         # Integrate::init: the virial is f.r with newton on, else summed pair by pair
         fdotr = self.virial_fdotr and nlist.newton
         system = self.system
-        self.vatom = (np.zeros((nall, 6)) if system.vflag_atom == system.ntimestep else None)
+        self.vatom = (np.zeros((nlist.nlocal + nlist.nghost, 6))
+                      if system.vflag_atom == system.ntimestep else None)
         self.kernel(nlist, fall, tall, not setup, not fdotr)
         if fdotr:
             contact.virial_fdotr(nlist.xall, fall, self.virial)
         if nlist.newton:
             nlist.reverse(fall, tall)
-        atoms.f[:] = fall[:n]
-        atoms.torque[:] = tall[:n]
+            n = nlist.nlocal
+            atoms.f[:] = fall[:n]
+            atoms.torque[:] = tall[:n]
 
     def kernel(self, nlist, fall, tall, shearupdate: bool, tally: bool) -> None:
         """The style's force kernel; ``tally``: sum the pair virial into self.virial, and
         the per-atom virial into self.vatom if there is one."""
-        contact.pair_forces(self.model, nlist.xall, nlist.vall, nlist.omegaall, nlist.radius,
-                            nlist.rmass, nlist.mask, nlist.nlocal, nlist.first, nlist.jlist,
-                            self.shear, self.touch, fall, tall, self.dt, self.freeze_bit,
-                            nlist.newton, shearupdate, self.virial, tally, self.vatom,
-                            *self.contact_work.arrays(nlist.npairs))
+        contact.pair_forces(self.contact_model, nlist.xall, nlist.vall, nlist.omegaall,
+                            nlist.radius, nlist.rmass, nlist.mask, nlist.nlocal, nlist.first,
+                            nlist.jlist, self.shear, self.touch, fall, tall, self.dt,
+                            self.freeze_bit, nlist.newton, shearupdate, self.virial, tally,
+                            self.vatom, *self.contact_work.arrays(nlist))
 
     def sync_history(self, nlist) -> None:
         """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
@@ -264,6 +267,16 @@ class GranularPair(Pair):
         """The style's classic model as the contact law takes it."""
         return law.ContactModel.classic(self.hertz, self.history, self.kn, self.kt,
                                         self.gamman, self.gammat, self.xmu, self.limit_damping)
+
+    @property
+    def contact_model(self) -> law.ContactModel:
+        """``model``, made once for the coefficients it was made from (the step's kernel
+        call need not build it)."""
+        key = (self.kn, self.kt, self.gamman, self.gammat, self.xmu, self.limit_damping)
+        if self._model_key != key:
+            self._model = self.model
+            self._model_key = key
+        return self._model
 
     # -- compute pair/local ---------------------------------------------------------------------
     def single(self, nlist, pi, pj, rsq):
