@@ -27,20 +27,6 @@ BIG = 1.0e20
 
 
 @kernel
-def _grow2(a, n):
-    b = np.empty((n, a.shape[1]), a.dtype)
-    b[: a.shape[0]] = a
-    return b
-
-
-@kernel
-def _grow1(a, n):
-    b = np.empty(n, a.dtype)
-    b[: a.shape[0]] = a
-    return b
-
-
-@kernel
 def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
     """Ghost atoms of the first nlocal rows of x.
 
@@ -49,11 +35,25 @@ def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
     (row nlocal + g) is row src[g] (owned or an earlier ghost) shifted by shift[g] along
     swapdim[g]."""
     cap = max(16, nlocal // 2)
-    xall = np.empty((nlocal + cap, 3))
+    while True:
+        xall = np.empty((nlocal + cap, 3))
+        src = np.empty(cap, np.int64)
+        swapdim = np.empty(cap, np.int8)
+        shift = np.empty(cap)
+        n = _borders_into(x, nlocal, lo, hi, prd, cutghost, maxneed, xall, src, swapdim, shift)
+        if n >= 0:
+            ng = n - nlocal
+            return xall[:n].copy(), src[:ng].copy(), swapdim[:ng].copy(), shift[:ng].copy()
+        cap *= 2
+
+
+@kernel
+def _borders_into(x, nlocal, lo, hi, prd, cutghost, maxneed, xall, src, swapdim, shift):
+    """The swaps of borders into fixed buffers: returns the row count, or -1 when the ghosts
+    do not fit (borders retries with larger buffers; growing them inside this loop would cost
+    the loop its speed: numba reloads a reassigned array at every access)."""
     xall[:nlocal] = x[:nlocal]
-    src = np.empty(cap, np.int64)
-    swapdim = np.empty(cap, np.int8)
-    shift = np.empty(cap)
+    cap = src.shape[0]
     n = nlocal
     for dim in range(3):
         nfirst = 0
@@ -74,20 +74,15 @@ def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
                 xi = xall[i, dim]
                 if xi >= slablo and xi <= slabhi:
                     g = n - nlocal
-                    if g == src.shape[0]:
-                        newcap = 2 * src.shape[0]
-                        xall = _grow2(xall, nlocal + newcap)
-                        src = _grow1(src, newcap)
-                        swapdim = _grow1(swapdim, newcap)
-                        shift = _grow1(shift, newcap)
+                    if g == cap:
+                        return -1
                     for d in range(3):
                         xall[n, d] = xall[i, d] + (dx if d == dim else 0.0)
                     src[g] = i
                     swapdim[g] = dim
                     shift[g] = dx
                     n += 1
-    ng = n - nlocal
-    return xall[:n].copy(), src[:ng].copy(), swapdim[:ng].copy(), shift[:ng].copy()
+    return n
 
 
 @kernel
@@ -159,13 +154,14 @@ BIN_SMALL = 1.0e-6   # round-off margin of the ghost bin range (nbin_standard.cp
 
 
 @kernel
-def _coord2bin(x, d, boxlo, boxhi, bininv, nbin):
-    """NBin::coord2bin along one dimension (global bin index, may lie outside [0, nbin))."""
-    if x >= boxhi[d]:
-        return int((x - boxhi[d]) * bininv[d]) + nbin[d]
-    if x >= boxlo[d]:
-        return min(int((x - boxlo[d]) * bininv[d]), nbin[d] - 1)
-    return int((x - boxlo[d]) * bininv[d]) - 1
+def _coord2bin(x, lo, hi, bininv, nbin):
+    """NBin::coord2bin along one dimension of bounds lo, hi (global bin index, may lie
+    outside [0, nbin)). Scalar arguments: a call taking arrays costs the binning loop ~25x."""
+    if x >= hi:
+        return int((x - hi) * bininv) + nbin
+    if x >= lo:
+        return min(int((x - lo) * bininv), nbin - 1)
+    return int((x - lo) * bininv) - 1
 
 
 @kernel
@@ -178,10 +174,12 @@ def _bin_distance(i, binsize):
 
 
 @kernel
-def _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1, ex2,
-               binhead, bins, atom2bin, stencil, first, jlist, touching):
+def _scan_rows(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1, ex2,
+               binstart, binatoms, position, atom2bin, rowoff, rowlen, first, jlist, touching):
     """The pair search of build_half_size into fixed buffers: returns the number of pairs
-    (more than the buffers hold means: scan again with buffers that large)."""
+    (more than the buffers hold means: scan again with buffers that large). Each stencil
+    row is one range of the bin-sorted atoms (with newton on the first row, i's own bin,
+    starts after i)."""
     cap = jlist.shape[0]
     n = 0
     for i in range(nlocal):
@@ -193,24 +191,22 @@ def _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type
         ti = types[i]
         mi = mask[i]
         ibin = atom2bin[i]
-        for s in range(stencil.shape[0]):
-            j = binhead[ibin + stencil[s]]
-            if newton and s == 0:
-                j = bins[i]
-            while j >= 0:
-                jnext = bins[j]
+        for r in range(rowoff.shape[0]):
+            c0 = ibin + rowoff[r]
+            lo = binstart[c0]
+            if newton and r == 0:
+                lo = position[i] + 1
+            for p in range(lo, binstart[c0 + rowlen[r]]):
+                j = binatoms[p]
                 if not newton:
                     if j <= i:
-                        j = jnext
                         continue
-                elif s == 0 and j >= nlocal:
+                elif r == 0 and j >= nlocal:
                     # a ghost in i's own bin: only those above and to the right of i
                     if xall[j, 2] < zi or (xall[j, 2] == zi and (
                             xall[j, 1] < yi or (xall[j, 1] == yi and xall[j, 0] < xi))):
-                        j = jnext
                         continue
                 if exclude and _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
-                    j = jnext
                     continue
                 delx = xi - xall[j, 0]
                 dely = yi - xall[j, 1]
@@ -223,7 +219,6 @@ def _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type
                         jlist[n] = j
                         touching[n] = rsq < radsum * radsum
                     n += 1
-                j = jnext
     first[nlocal] = n
     return n
 
@@ -275,18 +270,29 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
             mbinlo[d] = lo - 1
             mbin[d] = (hi + 1) - mbinlo[d] + 1
     mbins = mbin[0] * mbin[1] * mbin[2]
-    # NBinStandard::bin_atoms: reverse order, so each bin's list runs forward
-    binhead = np.full(mbins, -1, np.int64)
-    bins = np.empty(nall, np.int64)
+    # NBinStandard::bin_atoms lists each bin's atoms in index order (it bins in reverse):
+    # here as one array sorted by bin (a stable counting sort), so the bins of a stencil row,
+    # consecutive in x, are one range of it; ``position`` is each atom's place in it
     atom2bin = np.empty(nall, np.int64)
-    for i in range(nall - 1, -1, -1):
+    binstart = np.zeros(mbins + 1, np.int64)
+    for i in range(nall):
         c = 0
         for d in range(2, -1, -1):
-            k = _coord2bin(xall[i, d], d, boxlo, boxhi, bininv, nbin) if d < dimension else 0
+            k = (_coord2bin(xall[i, d], boxlo[d], boxhi[d], bininv[d], nbin[d])
+                 if d < dimension else 0)
             c = c * mbin[d] + (k - mbinlo[d])
         atom2bin[i] = c
-        bins[i] = binhead[c]
-        binhead[c] = i
+        binstart[c + 1] += 1
+    for c in range(mbins):
+        binstart[c + 1] += binstart[c]
+    fill = binstart[:mbins].copy()
+    binatoms = np.empty(nall, np.int64)
+    position = np.empty(nall, np.int64)
+    for i in range(nall):
+        c = atom2bin[i]
+        binatoms[fill[c]] = i
+        position[i] = fill[c]
+        fill[c] += 1
     # NStencilBin: full for newton off, self bin then the upper half for newton on
     sx = np.zeros(3, np.int64)
     for d in range(dimension):
@@ -294,15 +300,21 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
         if sx[d] * binsize[d] < cutneighmax:
             sx[d] += 1
     cutneighmaxsq = cutneighmax * cutneighmax
-    stencil = np.empty((2 * sx[0] + 1) * (2 * sx[1] + 1) * (2 * sx[2] + 1) + 1, np.int64)
-    nstencil = 0
+    # the stencil as rows: bins (k, j, i0..i1) consecutive in x, in the stencil's order
+    # (z, y, then x ascending); with newton on the self bin comes first, a row of its own
+    maxrows = (2 * sx[1] + 1) * (2 * sx[2] + 1) + 1
+    rowoff = np.empty(maxrows, np.int64)
+    rowlen = np.empty(maxrows, np.int64)
+    nrows = 0
     if newton:
-        stencil[0] = 0
-        nstencil = 1
+        rowoff[0] = 0
+        rowlen[0] = 1
+        nrows = 1
     zmin = 0 if (newton and dimension == 3) else -sx[2]
     ymin = 0 if (newton and dimension == 2) else -sx[1]
     for k in range(zmin, sx[2] + 1):
         for j in range(ymin, sx[1] + 1):
+            open_row = False
             for i in range(-sx[0], sx[0] + 1):
                 if newton:
                     if dimension == 3 and not (k > 0 or j > 0 or (j == 0 and i > 0)):
@@ -313,15 +325,21 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
                 dy = _bin_distance(j, binsize[1])
                 dz = _bin_distance(k, binsize[2])
                 if dx * dx + dy * dy + dz * dz < cutneighmaxsq:
-                    stencil[nstencil] = (k * mbin[1] + j) * mbin[0] + i
-                    nstencil += 1
+                    if open_row:
+                        rowlen[nrows - 1] += 1
+                    else:
+                        rowoff[nrows] = (k * mbin[1] + j) * mbin[0] + i
+                        rowlen[nrows] = 1
+                        nrows += 1
+                        open_row = True
 
     cap = size_hint if size_hint > 0 else max(64, 8 * nlocal)
     while True:
         jlist = np.empty(cap, np.int32)
         touching = np.empty(cap, np.bool_)
-        n = _scan_bins(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1,
-                       ex2, binhead, bins, atom2bin, stencil[:nstencil], first, jlist, touching)
+        n = _scan_rows(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1,
+                       ex2, binstart, binatoms, position, atom2bin, rowoff[:nrows],
+                       rowlen[:nrows], first, jlist, touching)
         if n <= cap:
             return first, jlist[:n].copy(), touching[:n].copy()
         cap = n
