@@ -63,26 +63,37 @@ def main() -> None:
     tall = np.zeros((nall, 3))
     shear = pair.shear.copy()
     touch = pair.touch.copy()
-    results, index = pair.contact_work.arrays(nlist.npairs)
+    work = pair.contact_work.arrays(nlist)
+    irow, flag, cfirst, results, index = work
     lists = (nlist.xall, nlist.vall, nlist.omegaall, nlist.radius, nlist.rmass, nlist.mask,
              nlist.nlocal, nlist.first, nlist.jlist, shear, touch)
-    ncontacts = contact._touching(model.history, nlist.xall, nlist.radius, nlist.rmass,
-                                  nlist.nlocal, nlist.first, nlist.jlist, shear, touch, index)
+    npairs = nlist.npairs
+    contact._separations(nlist.xall, nlist.radius, nlist.rmass, irow, nlist.jlist, npairs,
+                         flag)
+    ncontacts = contact._compact(model.history, flag, nlist.first, nlist.nlocal, touch, cfirst,
+                                 index)
     rows = [results[r] for r in range(contact.NRESULTS)]
+    force, torque = fall[: nlist.nlocal], tall[: nlist.nlocal]
     passes = {
-        "touching (test + list)": (lambda: contact._touching(
-            model.history, nlist.xall, nlist.radius, nlist.rmass, nlist.nlocal, nlist.first,
-            nlist.jlist, shear, touch, index), nlist.npairs),
+        "separations (dense)": (lambda: contact._separations(
+            nlist.xall, nlist.radius, nlist.rmass, irow, nlist.jlist, npairs, flag), npairs),
+        "forget apart (dense)": (lambda: contact._forget_apart(flag, shear, npairs), npairs),
+        "compact (per atom)": (lambda: contact._compact(
+            model.history, flag, nlist.first, nlist.nlocal, touch, cfirst, index), npairs),
         "contact forces (dense)": (lambda: contact._contact_forces(
             model, nlist.xall, nlist.vall, nlist.omegaall, nlist.radius, nlist.rmass, nlist.mask,
-            pair.freeze_bit, shear, index, ncontacts, pair.dt, True, *rows), ncontacts),
+            pair.freeze_bit, shear, irow, nlist.jlist, index, ncontacts, pair.dt, True, *rows),
+            ncontacts),
         "scatter (list order)": (lambda: contact._scatter(
-            model.history, nlist.xall, results, index, ncontacts, nlist.nlocal, nlist.newton,
-            fall, tall, shear, touch, pair.virial, True, None), ncontacts),
-        "pair_forces (all three)": (lambda: contact.pair_forces(
-            model, *lists, fall, tall, pair.dt, pair.freeze_bit, nlist.newton, True,
-            pair.virial, True, None, results, index), ncontacts),
-        "pair.compute (with copies)": (lambda: pair.compute(nlist), ncontacts),
+            model.history, results, nlist.jlist, index, cfirst, nlist.nlocal, nlist.newton,
+            force, torque, shear), ncontacts),
+        "virial tally (deferred)": (lambda: contact.tally_pass(
+            results, irow, nlist.jlist, index, ncontacts, nlist.nlocal, nlist.newton,
+            pair.virial, True, None), ncontacts),
+        "pair_forces (no tally)": (lambda: contact.pair_forces(
+            model, *lists, force, torque, pair.dt, pair.freeze_bit, nlist.newton, True,
+            pair.virial, False, None, *work), ncontacts),
+        "pair.compute (+ ghosts)": (lambda: pair.compute(nlist), ncontacts),
     }
     print(f"{nlist.npairs} list entries, {ncontacts} contacts, {jit.threads()} thread(s)")
     print(f"{'kernel':<28}{'us/call':>10}{'ns/item':>10}")

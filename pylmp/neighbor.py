@@ -21,6 +21,15 @@ CUT2BIN_RATIO = 100
 MAXSMALLINT = 0x7FFFFFFF
 
 
+def _distance(a, b) -> float:
+    """|a - b| of two 3-vectors, summed in index order as numpy sums three values (Python
+    floats: numpy's per-call cost is most of a step's neighbor check)."""
+    d0 = float(a[0]) - float(b[0])
+    d1 = float(a[1]) - float(b[1])
+    d2 = float(a[2]) - float(b[2])
+    return math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+
+
 class NeighList:
     """One build: owned + ghost atoms (ghosts as LAMMPS's borders makes them) and the half
     list of pairs (i owned, j owned or ghost) within radi + radj + skin."""
@@ -591,8 +600,8 @@ class Neighbor:
         s = self.settings
         if self.boxcheck:
             box = self.lmp.system.box
-            delta1 = float(np.sqrt(np.sum((box.lo - self.boxlo_hold) ** 2)))
-            delta2 = float(np.sqrt(np.sum((box.hi - self.boxhi_hold) ** 2)))
+            delta1 = _distance(box.lo, self.boxlo_hold)
+            delta2 = _distance(box.hi, self.boxhi_hold)
             delta = 0.5 * (self.skin - (delta1 + delta2))
             if delta < 0.0:
                 delta = 0.0

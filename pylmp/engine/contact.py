@@ -27,32 +27,6 @@ from .jit import dense_kernel, ieee_kernel, kernel, prange, sqrt
 
 
 @kernel
-def _tally(virial, newton, j_owned, fx, fy, fz, delx, dely, delz):
-    """Pair::ev_tally_xyz, global virial: all of it with newton on, else half per owned atom."""
-    v0 = delx * fx
-    v1 = dely * fy
-    v2 = delz * fz
-    v3 = delx * fy
-    v4 = delx * fz
-    v5 = dely * fz
-    if newton:
-        virial[0] += v0
-        virial[1] += v1
-        virial[2] += v2
-        virial[3] += v3
-        virial[4] += v4
-        virial[5] += v5
-    else:
-        for _ in range(2 if j_owned else 1):
-            virial[0] += 0.5 * v0
-            virial[1] += 0.5 * v1
-            virial[2] += 0.5 * v2
-            virial[3] += 0.5 * v3
-            virial[4] += 0.5 * v4
-            virial[5] += 0.5 * v5
-
-
-@kernel
 def _tally_atom(vatom, newton, i, j, nlocal, fx, fy, fz, delx, dely, delz):
     """Pair::ev_tally_xyz, per-atom virial: half of the pair's to each of i and j that is
     owned, or to both (ghost rows too) with newton on."""
@@ -99,12 +73,14 @@ def virial_fdotr(xall, fall, virial):
 # pylmp.engine.jit.dense_kernel); (4) _scatter adds the forces to the atoms in list order, the
 # order LAMMPS's loop adds them in, holding atom i's sums in registers over its contacts as
 # LAMMPS's fxtmp does (the same additions in the same order: the same bits); (5) only when the
-# virial is tallied, _tally_pass sums it in list order. Pass 3 recomputes the separation from
-# the positions with pass 1's expressions (the same bits).
+# virial is tallied, tally_pass sums it in list order, from the separations pass 3 keeps: so
+# the pair style can defer the sum until a compute reads the virial (most steps none does).
+# Pass 3 recomputes the separation from the positions with pass 1's expressions (the same
+# bits).
 # rows of ``results``: pass 3's
-FX, FY, FZ, TORI1, TORI2, TORI3, TORJ1, TORJ2, TORJ3, NEW_SHEAR0, NEW_SHEAR1, NEW_SHEAR2 = (
-    range(12))
-NRESULTS = 12
+(FX, FY, FZ, TORI1, TORI2, TORI3, TORJ1, TORJ2, TORJ3, NEW_SHEAR0, NEW_SHEAR1, NEW_SHEAR2,
+ DELX, DELY, DELZ) = range(15)
+NRESULTS = 15
 # pass 1's flag per list entry: bit 0 touching, bit 1 touching with a zero distance or mass sum
 TOUCHING = 1
 DIVIDES_BY_ZERO = 2
@@ -249,10 +225,11 @@ def _flat_damping(model, vtr1, vtr2, vtr3, meff, ccel, r):
 @dense_kernel
 def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, irow,
                     jlist, index, n, dt, shearupdate, fx, fy, fz, tori1, tori2, tori3, torj1,
-                    torj2, torj3, shear0, shear1, shear2):
+                    torj2, torj3, shear0, shear1, shear2, dx, dy, dz):
     """Pass 3: the law on each listed contact: the force on i, the torques' radius-scaled
-    parts on i and j, the new shear (history models; ``shear`` is only read here). Each
-    result has an array of its own (rows of one array could overlap as far as LLVM knows)."""
+    parts on i and j, the new shear (history models; ``shear`` is only read here), the
+    separation. Each result has an array of its own (rows of one array could overlap as far
+    as LLVM knows)."""
     for m in prange(n):
         k = index[m]
         i = irow[k]
@@ -295,6 +272,9 @@ def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit
         torj1[m] = radj * tor1
         torj2[m] = radj * tor2
         torj3[m] = radj * tor3
+        dx[m] = delx
+        dy[m] = dely
+        dz[m] = delz
 
 
 @kernel
@@ -345,23 +325,56 @@ def _scatter(history, results, jlist, index, cfirst, nlocal, newton, fall, tall,
 
 
 @kernel
-def _tally_pass(xall, results, irow, jlist, index, n, nlocal, newton, virial, tally, vatom):
-    """Pass 5: the contacts' virial in list order (Pair::ev_tally_xyz), into ``virial`` with
-    ``tally`` and per atom into ``vatom`` unless it is None."""
+def tally_pass(results, irow, jlist, index, n, nlocal, newton, virial, tally, vatom):
+    """Pass 5: the virial of pair_forces' n contacts (its ``results``) in list order
+    (Pair::ev_tally_xyz), into ``virial`` with ``tally`` (all of it with newton on, else half
+    per owned atom) and per atom into ``vatom`` unless it is None."""
+    v0 = virial[0]
+    v1 = virial[1]
+    v2 = virial[2]
+    v3 = virial[3]
+    v4 = virial[4]
+    v5 = virial[5]
     for m in range(n):
         k = index[m]
         i = irow[k]
         j = jlist[k]
-        delx = xall[i, 0] - xall[j, 0]
-        dely = xall[i, 1] - xall[j, 1]
-        delz = xall[i, 2] - xall[j, 2]
+        delx = results[DELX, m]
+        dely = results[DELY, m]
+        delz = results[DELZ, m]
         fx = results[FX, m]
         fy = results[FY, m]
         fz = results[FZ, m]
         if tally:
-            _tally(virial, newton, j < nlocal, fx, fy, fz, delx, dely, delz)
+            t0 = delx * fx
+            t1 = dely * fy
+            t2 = delz * fz
+            t3 = delx * fy
+            t4 = delx * fz
+            t5 = dely * fz
+            if newton:
+                v0 += t0
+                v1 += t1
+                v2 += t2
+                v3 += t3
+                v4 += t4
+                v5 += t5
+            else:
+                for _ in range(2 if j < nlocal else 1):
+                    v0 += 0.5 * t0
+                    v1 += 0.5 * t1
+                    v2 += 0.5 * t2
+                    v3 += 0.5 * t3
+                    v4 += 0.5 * t4
+                    v5 += 0.5 * t5
         if vatom is not None:
             _tally_atom(vatom, newton, i, j, nlocal, fx, fy, fz, delx, dely, delz)
+    virial[0] = v0
+    virial[1] = v1
+    virial[2] = v2
+    virial[3] = v3
+    virial[4] = v4
+    virial[5] = v5
 
 
 @kernel
@@ -385,7 +398,8 @@ def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first,
     setup, as LAMMPS's update->setupflag turns it off. With ``tally`` the pairs' virial is
     summed into ``virial`` (else LAMMPS uses f.r); ``vatom`` (rows as xall, or None: not
     compiled in) receives each pair's per-atom virial. ``fall`` and ``tall`` need ghost rows
-    only with newton on. ``irow`` ... ``index`` are the work arrays (ContactWork.arrays)."""
+    only with newton on. ``irow`` ... ``index`` are the work arrays (ContactWork.arrays).
+    Returns the number of contacts (their results stay in the work arrays for tally_pass)."""
     history = model.history
     npairs = jlist.shape[0]
     _separations(xall, radius, rmass, irow, jlist, npairs, flag)
@@ -396,12 +410,13 @@ def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first,
                     jlist, index, n, dt, shearupdate, results[FX], results[FY], results[FZ],
                     results[TORI1], results[TORI2], results[TORI3], results[TORJ1],
                     results[TORJ2], results[TORJ3], results[NEW_SHEAR0], results[NEW_SHEAR1],
-                    results[NEW_SHEAR2])
+                    results[NEW_SHEAR2], results[DELX], results[DELY], results[DELZ])
     if history and model.kt == 0.0:
         _spring_divided_by_zero(results, n)
     _scatter(history, results, jlist, index, cfirst, nlocal, newton, fall, tall, shear)
     if tally or vatom is not None:
-        _tally_pass(xall, results, irow, jlist, index, n, nlocal, newton, virial, tally, vatom)
+        tally_pass(results, irow, jlist, index, n, nlocal, newton, virial, tally, vatom)
+    return n
 
 
 @kernel

@@ -46,7 +46,9 @@ class GranularPair(Pair):
         self.freeze_bit = 0
         self.dt = self.system.dt
         self.settings(args)
-        self.virial = np.zeros(6)   # xx yy zz xy xz yz of the last compute
+        self._virial = np.zeros(6)   # xx yy zz xy xz yz of the last compute (``virial``)
+        # the arguments of the virial sum of the last compute, until something reads it
+        self._virial_due = None
         # per-atom virial of the last compute on a step that tallied it (Pair::vatom; rows
         # as the list's, ghosts included), else None
         self.vatom: np.ndarray | None = None
@@ -210,7 +212,8 @@ class GranularPair(Pair):
             fall, tall = atoms.f, atoms.torque
         if self.history:
             self.sync_history(nlist)
-        self.virial[:] = 0.0
+        self._virial_due = None
+        self._virial[:] = 0.0
         # Integrate::init: the virial is f.r with newton on, else summed pair by pair
         fdotr = self.virial_fdotr and nlist.newton
         system = self.system
@@ -218,7 +221,7 @@ class GranularPair(Pair):
                       if system.vflag_atom == system.ntimestep else None)
         self.kernel(nlist, fall, tall, not setup, not fdotr)
         if fdotr:
-            contact.virial_fdotr(nlist.xall, fall, self.virial)
+            contact.virial_fdotr(nlist.xall, fall, self._virial)
         if nlist.newton:
             nlist.reverse(fall, tall)
             n = nlist.nlocal
@@ -227,12 +230,29 @@ class GranularPair(Pair):
 
     def kernel(self, nlist, fall, tall, shearupdate: bool, tally: bool) -> None:
         """The style's force kernel; ``tally``: sum the pair virial into self.virial, and
-        the per-atom virial into self.vatom if there is one."""
-        contact.pair_forces(self.contact_model, nlist.xall, nlist.vall, nlist.omegaall,
-                            nlist.radius, nlist.rmass, nlist.mask, nlist.nlocal, nlist.first,
-                            nlist.jlist, self.shear, self.touch, fall, tall, self.dt,
-                            self.freeze_bit, nlist.newton, shearupdate, self.virial, tally,
-                            self.vatom, *self.contact_work.arrays(nlist))
+        the per-atom virial into self.vatom if there is one. Without a per-atom virial the
+        sum waits until ``virial`` is read (LAMMPS tallies it on the steps a compute needs
+        it; it is the same sum over the same contacts)."""
+        work = self.contact_work.arrays(nlist)
+        now = tally and self.vatom is not None
+        n = contact.pair_forces(self.contact_model, nlist.xall, nlist.vall, nlist.omegaall,
+                                nlist.radius, nlist.rmass, nlist.mask, nlist.nlocal,
+                                nlist.first, nlist.jlist, self.shear, self.touch, fall, tall,
+                                self.dt, self.freeze_bit, nlist.newton, shearupdate,
+                                self._virial, now, self.vatom, *work)
+        if tally and not now:
+            irow, _, _, results, index = work
+            self._virial_due = (results, irow, nlist.jlist, index, n, nlist.nlocal,
+                                nlist.newton)
+
+    @property
+    def virial(self) -> np.ndarray:
+        """Pair::virial of the last compute (xx yy zz xy xz yz), summed on first reading."""
+        due = self._virial_due
+        if due is not None:
+            self._virial_due = None
+            contact.tally_pass(*due, self._virial, True, None)
+        return self._virial
 
     def sync_history(self, nlist) -> None:
         """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
