@@ -58,13 +58,11 @@ def _drift_check(v, radius, mask, integrate_bits, dt, half_skin_sq):
 
 @reduction_kernel   # several accumulators; NaN/inf semantics kept
 def _any_nonfinite(x, v, f, omega, torque):
-    """Whether some value of the (n, 3) columns is inf or NaN: inf * 0 and NaN * 0 are NaN,
-    so one sum tells."""
+    """Whether some value of the equal-length flat arrays is inf or NaN: inf * 0 and NaN * 0
+    are NaN, so one sum tells. Flat (the (n, 3) columns raveled): one streaming loop."""
     total = 0.0
     for i in range(x.shape[0]):
-        for d in range(3):
-            total += (x[i, d] * 0.0 + v[i, d] * 0.0 + f[i, d] * 0.0 + omega[i, d] * 0.0
-                      + torque[i, d] * 0.0)
+        total += x[i] * 0.0 + v[i] * 0.0 + f[i] * 0.0 + omega[i] * 0.0 + torque[i] * 0.0
     return total != total
 
 
@@ -191,7 +189,8 @@ class RunGuard(RunExtra):
     def after_end_of_step(self) -> None:
         """The state the step's output will show."""
         atoms = self.lmp.system.atoms
-        if _any_nonfinite(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.torque):
+        if _any_nonfinite(atoms.x.reshape(-1), atoms.v.reshape(-1), atoms.f.reshape(-1),
+                          atoms.omega.reshape(-1), atoms.torque.reshape(-1)):
             self.fail(self.nonfinite_message())
         if self.list_may_go_stale:
             self.check_list()
