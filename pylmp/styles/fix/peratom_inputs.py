@@ -3,8 +3,11 @@ v_name), checked with LAMMPS's messages (FixAveAtom::init, FixAveChunk::init).""
 
 from __future__ import annotations
 
+import numpy as np
+
 from ...errors import LammpsError
 from ...output import values as variable_values
+from ..peratom_source import check_peratom_columns
 
 
 def check_peratom_inputs(fix, style: str) -> None:
@@ -19,18 +22,7 @@ def check_peratom_inputs(fix, style: str) -> None:
             if source is None:
                 raise LammpsError(f"{what.capitalize()} ID {v.id} for fix {style} does not "
                                   "exist")
-            if not source.peratom_flag:
-                raise LammpsError(f"Fix {style} {what} {v.id} does not calculate per-atom "
-                                  "values")
-            cols = source.size_peratom_cols
-            if v.index == 0 and cols != 0:
-                raise LammpsError(f"Fix {style} {what} {v.id} does not calculate a per-atom "
-                                  "vector")
-            if v.index and cols == 0:
-                raise LammpsError(f"Fix {style} {what} {v.id} does not calculate a per-atom "
-                                  "array")
-            if v.index and v.index > cols:
-                raise LammpsError(f"Fix {style} {what} {v.id} array is accessed out-of-range")
+            check_peratom_columns(source, f"Fix {style}", what, v.id, v.index)
             if v.kind == "f" and fix.nevery % getattr(source, "peratom_freq", 1):
                 raise LammpsError(f"Fix {v.id} for fix {style} not computed at compatible "
                                   "time")
@@ -39,3 +31,15 @@ def check_peratom_inputs(fix, style: str) -> None:
                 raise LammpsError(f"Variable name {v.id} for fix {style} does not exist")
             if not variable_values.variable_is_atom_style(fix.lmp, v.id):
                 raise LammpsError(f"Fix {style} variable {v.id} is not atom-style variable")
+
+
+def sample_peratom_input(fix, value) -> np.ndarray:
+    """This step's values of one c_/f_/v_ input of ``fix`` for its owned atoms."""
+    system = fix.system
+    if value.kind == "c":
+        data = np.asarray(system.computes[value.id].compute_peratom(), dtype=np.float64)
+    elif value.kind == "f":
+        data = np.asarray(system.find_fix(value.id).compute_peratom(), dtype=np.float64)
+    else:
+        return fix.lmp.variables.compute_atom(value.id, fix.groupbit)
+    return data[:, value.index - 1] if value.index else data

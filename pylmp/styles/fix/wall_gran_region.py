@@ -97,8 +97,8 @@ def region_restart_read(region, data: bytes, n: int) -> int:
 class FixWallGranRegion(FixWallGran):
     """fix wall/gran with the region wall style; see the module docstring."""
 
-    def __init__(self, lmp, fix_id, group, args):
-        super().__init__(lmp, fix_id, group, args)
+    def settings(self, args):
+        super().settings(args)
         if self.wallstyle != REGION:
             # LAMMPS finds no region ID and fails tearing the half-built fix down
             raise LammpsError("Trying to delete non-existent Atom::grow() callback")
@@ -107,7 +107,7 @@ class FixWallGranRegion(FixWallGran):
             raise LammpsError(f"Region {self.idregion} for fix wall/gran/region does not exist")
         self.region = region
         self.motion_reset = False
-        self.column_tag = self.system.atoms.extra_name(f"wall/gran/region {fix_id}")
+        self.column_tag = self.system.atoms.extra_name(f"wall/gran/region {self.id}")
         self._size_slots(region_tmax(region))
 
     def _allocate_history(self) -> None:
@@ -190,7 +190,8 @@ class FixWallGranRegion(FixWallGran):
             slots = np.zeros(len(found), np.int64)
         walls.recorded_wall_contacts(self.model, atoms, found.delta, found.r, found.radius,
                                      vwalls, slots, history, x, a.v, a.omega, a.f, a.torque,
-                                     a.radius, a.rmass, self.dt, history_update, peratom)
+                                     a.radius, self.contact_masses(), self.dt, history_update,
+                                     peratom)
 
     # restart files: the region's motion (global) and each atom's contact slots (per atom),
     # in LAMMPS's layout: [size, ncontact, (iwall, 3 history values) per slot]
