@@ -177,6 +177,9 @@ def read_data(lmp, args: list[str]) -> None:
             "Cannot use read_data without add keyword after simulation box is defined")
     if not system.box.defined and add is not None:
         raise LammpsError("Cannot use read_data add before simulation box is defined")
+    if add is not None and system.box.triclinic:
+        raise LammpsError("Read_data add to a triclinic box exists in LAMMPS but is not "
+                          "modelled by pylmp")
     if settings["toffset"] is not None and add is None:
         raise LammpsError("Cannot use read_data offset without add keyword")
     if shift is not None and add is None:
@@ -191,13 +194,16 @@ def read_data(lmp, args: list[str]) -> None:
     if add is None:
         system.ntimestep = 0
     lmp.out.message("Reading data file ...")
-    header = _header(reader)
+    header = _header(reader, _topology_allowed(system))
     lo, hi = header["lo"], header["hi"]
     if system.dimension == 2 and (lo[2] >= 0.0 or hi[2] <= 0.0):
         raise LammpsError("Read_data zlo/zhi for 2d simulation must straddle 0.0")
     if add is None:
-        define_box(lmp, lo, hi, header["ntypes"] + extra_types, "  ")
+        define_box(lmp, lo, hi, header["ntypes"] + extra_types, "  ", header.get("tilt"))
     else:
+        if header.get("tilt") is not None:
+            raise LammpsError("Read_data add of a triclinic data file exists in LAMMPS but is "
+                              "not modelled by pylmp")
         _grow_box(lmp, lo, hi, shift or [0.0, 0.0, 0.0])
     lmp.out.message(PROCESSOR_GRID)
 
@@ -219,7 +225,9 @@ def read_data(lmp, args: list[str]) -> None:
             # FixPropertyAtom::read_data_skip_lines: one line per atom of this file
             fix_sections[section].read_data_section(section, reader.take(natoms), id_offset)
         elif section == "Masses":
-            raise LammpsError("Cannot set mass for atom style sphere")
+            if not system.atom_hybrid or len(system.atom_hybrid) < 2:
+                raise LammpsError("Cannot set mass for atom style sphere")
+            _masses(lmp, reader.take(header["ntypes"]), toffset)
         elif section in ("Pair Coeffs", "PairIJ Coeffs"):
             # as many lines as the file's own atom types (ReadData::ntypes)
             nfile = header["ntypes"]
@@ -264,7 +272,12 @@ def _grow_box(lmp, lo, hi, shift) -> None:
     domain.set_initial_box(system)
 
 
-def _header(reader: _Reader) -> dict:
+def _topology_allowed(system) -> bool:
+    """A hybrid with a molecular sub-style takes bonds and the rest in LAMMPS."""
+    return any(s in ("bond", "angle", "molecular", "full") for s in system.atom_hybrid or ())
+
+
+def _header(reader: _Reader, topology_allowed: bool = False) -> dict:
     """ReadData::header: counts and box bounds up to the first section keyword."""
     if reader.next() is None:
         raise LammpsError("Unexpected end of data file")
@@ -293,8 +306,7 @@ def _header(reader: _Reader) -> dict:
             info["lo"][d] = numeric(words[0])
             info["hi"][d] = numeric(words[1])
         elif re.match(rf"^\s*{FLOAT}\s+{FLOAT}\s+{FLOAT}\s+xy\s+xz\s+yz\s", padded):
-            raise LammpsError(
-                "Triclinic box (xy xz yz) exists in LAMMPS but is not modelled by pylmp")
+            info["tilt"] = [numeric(w) for w in words[:3]]
         elif re.search(r"extra (bond|angle|dihedral|improper|special) per atom", text):
             pass   # reserves room for topology, which atom style sphere never stores
         else:
@@ -308,6 +320,9 @@ def _header(reader: _Reader) -> dict:
         raise LammpsError(f"Unknown identifier in data file: {section[0]}")
     for kind in TOPOLOGY:
         if counts.get(kind) or counts.get(kind[:-1] + " types"):
+            if topology_allowed:
+                raise LammpsError(f"Data files with {kind} exist in LAMMPS but are not "
+                                  "modelled by pylmp")
             raise LammpsError(f"No {kind} allowed with this atom style")
     info["natoms"] = counts.get("atoms", 0)
     info["ntypes"] = counts.get("atom types", 0)
@@ -344,11 +359,37 @@ def _table_values(lines: list[str], nwords: int, int_columns: tuple[int, ...]):
     return ints, floats
 
 
+def _masses(lmp, lines: list[str], toffset: int) -> None:
+    """ReadData::mass for a hybrid with per-type masses: ``type mass`` lines."""
+    from .atom_style import set_type_masses
+
+    system = lmp.system
+    lmp.out.message("  reading masses ...")
+    for line in lines:
+        words = line.split("#", 1)[0].split()
+        if len(words) != 2:
+            raise LammpsError(f"Invalid format in Masses section of data file: {line.strip()}")
+        itype = inumeric(words[0]) + toffset
+        mass_one = numeric(words[1])
+        if itype < 1 or itype > system.atoms.ntypes:
+            raise LammpsError(f"Invalid type {itype} in Masses section of data file: "
+                              f"{line.strip()}")
+        if mass_one <= 0.0:
+            raise LammpsError(f"Invalid mass value {fmt(mass_one)} in Masses section of data "
+                              f"file: {line.strip()}")
+        set_type_masses(system, itype, itype, mass_one)
+
+
 def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int = 0,
            shift=None) -> None:
     """Atom::data_atoms + AtomVecSphere::data_atom_post: id type diameter density x y z
     [ix iy iz]; coordinates moved by read_data's shift, then wrapped into periodic dimensions
-    with their image flags; IDs and types offset as read_data add and offset ask."""
+    with their image flags; IDs and types offset as read_data add and offset ask. A hybrid
+    style's lines (id type x y z, then its sub-styles' values) are read as sphere lines plus
+    the molecule IDs and charges they carry."""
+    if lmp.system.atom_hybrid:
+        _hybrid_atoms(lmp, lines, natoms, id_offset, toffset, shift)
+        return
     if natoms and _atoms_table(lmp, lines, natoms, id_offset, toffset, shift):
         return
     system = lmp.system
@@ -370,6 +411,7 @@ def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int 
             eps = float(box.hi[d] - box.lo[d]) * EPSILON
             sublo[d] -= eps
             subhi[d] += eps
+    eps_tri = [EPSILON if periodic[d] else 0.0 for d in range(3)]
     reset_image = [False, False, False]
     rows = []
     for number, line in enumerate(lines, start=1):
@@ -390,9 +432,17 @@ def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int 
         x = [numeric(w) for w in values[4:7]]
         if shift is not None:
             x = [x[d] + shift[d] for d in range(3)]
-        x, image = remap(box, x, image)
-        if not all(sublo[d] <= x[d] < subhi[d] for d in range(3)):
-            continue
+        if box.triclinic:
+            xrow, irow = np.array([x]), np.array([image], np.int32)
+            domain.remap_coords(xrow, irow, box)
+            x, image = list(xrow[0]), [int(v) for v in irow[0]]
+            lamda = domain.x2lamda_box(xrow, box)[0]
+            if not all(-eps_tri[d] <= lamda[d] < 1.0 + eps_tri[d] for d in range(3)):
+                continue
+        else:
+            x, image = remap(box, x, image)
+            if not all(sublo[d] <= x[d] < subhi[d] for d in range(3)):
+                continue
         atom_id = inumeric(values[0])
         if atom_id <= 0:
             raise LammpsError(f"Invalid atom ID {atom_id} in line {number} of {location}")
@@ -431,6 +481,56 @@ def _atoms(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int 
         raise LammpsError("Duplicate atom IDs exist")
 
 
+def _hybrid_atoms(lmp, lines, natoms, id_offset, toffset, shift) -> None:
+    from .atom_style import hybrid_columns
+
+    system = lmp.system
+    columns = hybrid_columns(system)
+    names = [name for name, _ in columns]
+    nvalues = 5 + len(columns)
+    sphere_lines = []
+    extras = []
+    for line in lines:
+        words = line.split("#", 1)[0].split()
+        if not words:
+            continue
+        if len(words) not in (nvalues, nvalues + 3):
+            raise LammpsError(f"Incorrect format in Atoms section of data file: {line.strip()}")
+        values = dict(zip(names, words[5:nvalues]))
+        sphere_lines.append(" ".join(words[:2] + [values["diameter"], values["density"]]
+                                     + words[2:5] + words[nvalues:]))
+        extras.append((inumeric(words[0]) + id_offset, values))
+    atoms = system.atoms
+    first = atoms.n
+    _atoms(_SphereView(lmp), sphere_lines, natoms, id_offset, toffset, shift)
+    row_of = {int(t): first + i for i, t in enumerate(atoms.id[first:])}
+    for atom_id, values in extras:
+        row = row_of.get(atom_id)
+        if row is None:
+            continue
+        if "molecule" in values:
+            atoms.molecule[row] = inumeric(values["molecule"])
+        if "q" in values:
+            atoms.optional("q")[row] = numeric(values["q"])
+
+
+class _SphereView:
+    """The interpreter as _atoms sees it for a hybrid's lines rewritten in sphere order."""
+
+    def __init__(self, lmp):
+        self._lmp = lmp
+        self.system = _SystemView(lmp.system)
+        self.out = lmp.out
+
+
+class _SystemView:
+    def __init__(self, system):
+        self._system = system
+
+    def __getattr__(self, name):
+        return None if name == "atom_hybrid" else getattr(self._system, name)
+
+
 def _atoms_table(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset: int = 0,
                  shift=None) -> bool:
     """_atoms for a plain table, vectorised; False (nothing done) when the table is not plain
@@ -459,12 +559,14 @@ def _atoms_table(lmp, lines: list[str], natoms: int, id_offset: int = 0, toffset
         x += np.asarray(shift)
     domain.remap_coords(x, image, box)
     keep = np.ones(len(lines), dtype=bool)
+    # a triclinic box tests lamda coordinates with EPSILON itself as the margin
+    coord = domain.x2lamda_box(x, box) if box.triclinic else x
     for d in range(3):
-        lo, hi = float(box.lo[d]), float(box.hi[d])
+        lo, hi = (0.0, 1.0) if box.triclinic else (float(box.lo[d]), float(box.hi[d]))
         if periodic[d]:
-            eps = (hi - lo) * EPSILON
+            eps = EPSILON if box.triclinic else (hi - lo) * EPSILON
             lo, hi = lo - eps, hi + eps
-        keep &= (x[:, d] >= lo) & (x[:, d] < hi)
+        keep &= (coord[:, d] >= lo) & (coord[:, d] < hi)
     ids, types = ints[keep, 0], ints[keep, 1] + toffset
     radius = 0.5 * floats[keep, 0]
     density = floats[keep, 1]
@@ -595,11 +697,12 @@ def prepare_for_output(lmp, what: str = "data") -> None:
 
     system = lmp.system
     init(lmp)
-    domain.pbc(system)
-    domain.reset_box(system)
-    warn_zero_comm_cutoff(lmp)
-    natoms = system.atoms.n
-    domain.exchange(system)
+    with domain.lamda_frame(system):
+        domain.pbc(system)
+        domain.reset_box(system)
+        warn_zero_comm_cutoff(lmp)
+        natoms = system.atoms.n
+        domain.exchange(system)
     if system.atoms.n != natoms:
         raise LammpsError(f"Atom count is inconsistent, cannot write {what} file")
 
@@ -615,18 +718,30 @@ def data_file_text(system, fixes: bool = True) -> str:
            "", f"{atoms.n} atoms", f"{atoms.ntypes} atom types", ""]
     for d, axis in enumerate("xyz"):
         out.append(f"{fmt(box.lo[d])} {fmt(box.hi[d])} {axis}lo {axis}hi")
+    if box.triclinic:
+        out.append(f"{fmt(box.tilt[0])} {fmt(box.tilt[1])} {fmt(box.tilt[2])} xy xz yz")
+    hybrid = system.atom_hybrid
+    if hybrid and len(hybrid) > 1:
+        # per-type masses, 0 where never set (LAMMPS writes them so, and cannot read them back)
+        masses = system.mass_by_type
+        out += ["", "Masses", ""] + [
+            f"{t} {fmt_general(masses[t], 16) if masses is not None and len(masses) > t else 0}"
+            for t in range(1, atoms.ntypes + 1)]
     if atoms.n:
         radius, rmass = atoms.radius, atoms.rmass
         with np.errstate(divide="ignore", invalid="ignore"):
             density = np.where(radius != 0.0,
                                rmass / (FOUR_THIRDS_PI * radius * radius * radius), rmass)
         # AtomVec::write_data: per-atom scalars as {:.16}, vectors as {}
-        out += ["", "Atoms # sphere", "",
-                _table("%d %d %.16g %.16g %r %r %r %d %d %d",
-                       [atoms.id, atoms.type, 2.0 * radius, density, atoms.x[:, 0],
-                        atoms.x[:, 1], atoms.x[:, 2], atoms.image[:, 0], atoms.image[:, 1],
-                        atoms.image[:, 2]]),
-                "", "Velocities", "",
+        if hybrid:
+            out += ["", "Atoms # hybrid", "", _hybrid_table(system, density)]
+        else:
+            out += ["", "Atoms # sphere", "",
+                    _table("%d %d %.16g %.16g %r %r %r %d %d %d",
+                           [atoms.id, atoms.type, 2.0 * radius, density, atoms.x[:, 0],
+                            atoms.x[:, 1], atoms.x[:, 2], atoms.image[:, 0],
+                            atoms.image[:, 1], atoms.image[:, 2]])]
+        out += ["", "Velocities", "",
                 _table("%d %r %r %r %r %r %r",
                        [atoms.id, atoms.v[:, 0], atoms.v[:, 1], atoms.v[:, 2],
                         atoms.omega[:, 0], atoms.omega[:, 1], atoms.omega[:, 2]])]
@@ -637,6 +752,23 @@ def data_file_text(system, fixes: bool = True) -> str:
                 if atoms.n:
                     out.append(fix.data_section_text())
     return "\n".join(out) + "\n"
+
+
+def _hybrid_table(system, density) -> str:
+    """AtomVecHybrid::write_data: id type x y z, then each sub-style's values in order."""
+    from .atom_style import hybrid_columns
+
+    atoms = system.atoms
+    specs = ["%d", "%d", "%r", "%r", "%r"]
+    columns = [atoms.id, atoms.type, atoms.x[:, 0], atoms.x[:, 1], atoms.x[:, 2]]
+    values = {"diameter": 2.0 * atoms.radius, "density": density,
+              "molecule": atoms.molecule, "q": atoms.optional("q")}
+    for name, kind in hybrid_columns(system):
+        specs.append("%d" if kind == "int" else "%.16g")
+        columns.append(values[name])
+    specs += ["%d", "%d", "%d"]
+    columns += [atoms.image[:, 0], atoms.image[:, 1], atoms.image[:, 2]]
+    return _table(" ".join(specs), columns)
 
 
 _INTEGRAL_REPR = re.compile(r"\.0(?=[ \n]|$)")

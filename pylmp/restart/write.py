@@ -50,6 +50,9 @@ def header(w: RestartWriter, system) -> None:
         minbound.append(float(box.minlo[d]) if box.boundary[d][0] == "m" else 0.0)
         minbound.append(float(box.minhi[d]) if box.boundary[d][1] == "m" else 0.0)
     w.flag_double_vec(Flag.BOUNDMIN, minbound)
+    if system.atom_hybrid:
+        raise LammpsError("Restart files of atom style hybrid exist in LAMMPS but are not "
+                          "modelled by pylmp")
     w.flag_string(Flag.ATOM_STYLE, system.atom_style)
     w.int(0)   # no atom_style arguments for sphere
     w.flag_bigint(Flag.NATOMS, system.atoms.n)
@@ -58,11 +61,12 @@ def header(w: RestartWriter, system) -> None:
         w.flag_bigint(18 + 3 * kind, 0)
         w.flag_int(19 + 3 * kind, 0)
         w.flag_int(20 + 3 * kind, 0)
-    w.flag_int(Flag.TRICLINIC, 0)
+    w.flag_int(Flag.TRICLINIC, int(box.triclinic))
     w.flag_double_vec(Flag.BOXLO, box.lo)
     w.flag_double_vec(Flag.BOXHI, box.hi)
-    for flag in (Flag.XY, Flag.XZ, Flag.YZ):
-        w.flag_double(flag, 0.0)
+    tilts = box.tilt if box.triclinic else (0.0, 0.0, 0.0)
+    for flag, tilt in zip((Flag.XY, Flag.XZ, Flag.YZ), tilts):
+        w.flag_double(flag, float(tilt))
     w.flag_int(Flag.TRICLINIC_GENERAL, 0)
     w.flag_double_vec(Flag.SPECIAL_LJ, [0.0, 0.0, 0.0])
     w.flag_double_vec(Flag.SPECIAL_COUL, [0.0, 0.0, 0.0])
@@ -251,3 +255,7 @@ def write(lmp, path: str) -> None:
         write_atomic(path.replace("%", "0", 1), perproc, "restart file")
     else:
         write_atomic(path, main, "restart file")
+    # fixes that keep their own restart file beside it (fix rigid infile: path.rigid)
+    for fix in system.fixes:
+        if getattr(fix, "restart_file", False):
+            fix.write_restart_file(path)

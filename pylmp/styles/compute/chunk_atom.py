@@ -1,8 +1,8 @@
 """compute ID group chunk/atom style args keyword value ... (src/compute_chunk_atom.cpp):
 a chunk ID from 1 to Nchunk for each atom, 0 for an atom in no chunk.
 
-Styles bin/1d, bin/2d, bin/3d, bin/sphere, bin/cylinder, type, molecule (which atom_style sphere
-cannot have), c_ID, c_ID[i], f_ID, f_ID[i], v_name; keywords region, nchunk, limit, ids,
+Styles bin/1d, bin/2d, bin/3d, bin/sphere, bin/cylinder, type, molecule (with fix property/atom
+mol or a hybrid style), c_ID, c_ID[i], f_ID, f_ID[i], v_name; keywords region, nchunk, limit, ids,
 compress, discard, bound, units, pbc. Bin bounds, bin indices and bin volumes follow LAMMPS's
 arithmetic (bin index = static_cast<int>((x - offset) * invdelta), one less below the offset),
 vectorised over the atoms. Fix ave/chunk drives it through setup_chunks() and compute_ichunk()
@@ -15,7 +15,7 @@ import re
 
 import numpy as np
 
-from ...domain import box_changes, lamda2x, x2lamda
+from ...domain import box_changes, box_rows, lamda_rows
 from ...errors import LammpsError
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
@@ -173,15 +173,19 @@ class ComputeChunkAtom(LammpsCompute):
                 self.nchunkflag = "once" if self.scaleflag == "reduced" else "every"
             if self.which == "type":
                 self.nchunkflag = "once"
+            if self.which == "molecule":
+                self.nchunkflag = "every" if self.region_id is not None else "once"
             if self.compress:
                 self.nchunkflag = "every"
         if not discard_set:
             self.discard = "mixed" if self.binflag else "yes"
 
-        if self.which == "molecule":
+        if self.which == "molecule" and self.system.atoms.molecule is None:
             raise LammpsError("Compute chunk/atom molecule for non-molecular system")
         if not self.binflag and self.discard == "mixed":
             raise LammpsError("Compute chunk/atom without bins cannot use discard mixed")
+        if self.binflag and system.box.triclinic and self.scaleflag != "reduced":
+            raise LammpsError("Compute chunk/atom for triclinic boxes requires units reduced")
         w = self.which
         bad = LammpsError(f"Illegal compute chunk/atom {w} command")
         if w in ("bin/1d", "bin/cylinder") and self.delta[0] <= 0.0:
@@ -464,6 +468,8 @@ class ComputeChunkAtom(LammpsCompute):
             return
         if self.which == "type":
             values = atoms.type[:n].astype(np.int64)
+        elif self.which == "molecule":
+            values = atoms.molecule.copy()
         elif self.which == "c":
             data = np.asarray(system.computes[self.cfvid].compute_peratom(), dtype=np.float64)
             values = _trunc_int(data if not self.argindex else data[:, self.argindex - 1])
@@ -634,14 +640,14 @@ class ComputeChunkAtom(LammpsCompute):
         the atoms themselves while it bins them."""
         if self.scaleflag == "reduced":
             box = self.system.box
-            self._lamda = x2lamda(self.system.atoms.x, box.lo, box.prd)
+            self._lamda = lamda_rows(self.system.atoms.x, box)
 
     def _from_lamda(self) -> None:
         """Back to box coordinates (Domain::lamda2x): LAMMPS's round trip can move an atom by
         a rounding, so pylmp's atoms take the same round trip."""
         if self.scaleflag == "reduced":
             box = self.system.box
-            self.system.atoms.x[:] = lamda2x(self._lamda, box.lo, box.prd)
+            self.system.atoms.x[:] = box_rows(self._lamda, box)
 
     def _layer(self, m: int, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Bin index along binning dimension m for the atoms of rows, and which of them the

@@ -37,7 +37,7 @@ class ComputePropertyAtom(LammpsCompute):
             if name in OTHER_STYLE_ATTRIBUTES:
                 raise LammpsError(f"Compute property/atom {name} is not available")
             raise LammpsError(f"Invalid keyword {name} for atom style "
-                              f"{self.system.atom_style} in compute property/atom command ")
+                              f"{self.system.atom_style_label()} in compute property/atom command ")
         self.names = list(args)
         self.size_peratom_cols = 0 if len(args) == 1 else len(args)
 

@@ -5,8 +5,9 @@ ID (src/RIGID/fix_rigid_small.cpp), integrated with LAMMPS's Richardson quaterni
 Tperiod seed``, ``infile file``, ``reinit yes/no``, ``mol template-ID`` (bodies fix pour or
 deposit will insert, see ``set_molecule``), ``gravity fix-ID`` (gravity on each centre of mass,
 for a ``fix gravity ... disable``). The thermostat/barostat keywords (temp, iso, aniso, x, y,
-z, couple, dilate, tparam, pchain) belong to the rigid/n?t/small styles: LAMMPS's errors for
-rigid/small. Bodystyle ``custom`` exists in LAMMPS but is not modelled.
+z, tparam, pchain) belong to the rigid/n?t/small styles: LAMMPS's errors for rigid/small;
+couple and dilate are read and have no effect, as in LAMMPS. ``custom i_name|v_name`` makes
+the bodies from an integer property/atom vector or an atom-style variable instead.
 
 Each step follows LAMMPS: initial_integrate (half kick, drift, Richardson rotation, then every
 body atom placed by set_xv), post_force (Langevin forces of the bodies), final_integrate (sum
@@ -19,12 +20,16 @@ extended particles: their own inertia and spin count and they take the body's om
 
 The body masses reach the granular pair styles and walls through ``body_mass_per_atom``
 (LAMMPS's extract("body") and extract("masstotal")); ``dof`` is what temperature computes
-remove; the constraint forces' virial goes to compute pressure (fix_modify virial).
+remove; the constraint forces' virial goes to compute pressure and, per atom, to compute
+stress/atom (fix_modify virial); with ``infile`` or ``mol`` write_restart also writes the
+bodies to ``file.rigid`` in the infile format. ``fix_modify bodyforces early|late`` as in
+LAMMPS. Not modelled (refused): triclinic boxes, run_style pylmp/accurate.
 """
 
 from __future__ import annotations
 
 import math
+import re
 import time
 
 import numpy as np
@@ -35,7 +40,7 @@ from ...engine import rigid_small as kernels
 from ...engine.random_mars import RanMars
 from ...engine.rigid_math import TOLERANCE
 from ...errors import LammpsError
-from ...formatting import fmt_general
+from ...formatting import c_format, fmt, fmt_general
 from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, PRE_NEIGHBOR
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
@@ -86,22 +91,19 @@ class Bodies:
     def remove(self, rows) -> np.ndarray:
         """Delete bodies as FixRigidSmall::copy_arrays does, the last body moving into each
         freed row; returns the old row -> new row map (-1: deleted)."""
-        where = np.arange(self.n)
-        alive = np.ones(self.n, bool)
+        original = np.arange(self.n)    # the old row each row now holds
         for row in sorted(rows):
-            slot = int(np.flatnonzero(where == row)[0]) if row in where else -1
-            if slot < 0:
-                continue
+            slot = int(np.flatnonzero(original[: self.n] == row)[0])
             last = self.n - 1
             for name in self.names():
                 arr = getattr(self, name)
                 arr[slot] = arr[last]
-            where[slot] = where[last]
+            original[slot] = original[last]
             self.n -= 1
         for name in self.names():
             setattr(self, name, getattr(self, name)[: self.n].copy())
-        remap = np.full(len(alive), -1, np.int64)
-        remap[where[: self.n]] = np.arange(self.n)
+        remap = np.full(len(original), -1, np.int64)
+        remap[original[: self.n]] = np.arange(self.n)
         return remap
 
 
@@ -113,7 +115,10 @@ class FixRigidSmall(Fix):
     extscalar = False
     rigid_flag = True
     virial_global_flag = True
+    virial_peratom_flag = True
+    virial_modelled = True     # fix_modify virial yes/no sets thermo_virial
     stores_per_atom = True
+    enforce2d_flag = True
 
     def __init__(self, lmp, fix_id, group, args):
         super().__init__(lmp, fix_id, group, args)
@@ -125,16 +130,7 @@ class FixRigidSmall(Fix):
             raise LammpsError(f"Illegal fix {name} command: missing argument(s)")
         self.lmp.out.message(f"Fix {name} setup ...")
         atoms = system.atoms
-        if args[0] == "molecule":
-            if atoms.extra.get("molecule") is None:
-                raise LammpsError(f"Fix {name} requires atom attribute molecule")
-        elif args[0] == "custom":
-            if len(args) < 2:
-                raise LammpsError("Illegal fix rigid/small command")
-            raise LammpsError(f"Fix {name} custom exists in LAMMPS but is not modelled by "
-                              "pylmp")
-        else:
-            raise LammpsError(f"Unknown fix {name} keyword {args[0]}")
+        self.body_ids = self._body_ids(args)
         if not getattr(system, "atom_map", True):
             raise LammpsError(f"Fix {name} requires an atom map, see atom_modify")
 
@@ -144,7 +140,8 @@ class FixRigidSmall(Fix):
         self.onemols = None
         self.id_gravity = None
         self.earlyflag = False
-        self._options(args[1:])
+        self.nh_settings: dict[str, list[str]] = {}
+        self._options(args[2 if args[0] == "custom" else 1:])
 
         if self.onemols is not None:
             for template in self.onemols:
@@ -193,6 +190,51 @@ class FixRigidSmall(Fix):
             self.hooks = (INITIAL_INTEGRATE, PRE_NEIGHBOR, FINAL_INTEGRATE)
 
     # -- arguments --------------------------------------------------------------------------
+    def _body_ids(self, args: list[str]) -> np.ndarray:
+        """Each atom's body ID: its molecule ID (bodystyle molecule), or for ``custom`` an
+        integer property/atom vector i_name or atom-style variable v_name, shifted so the
+        group's smallest value is 1 (atoms outside the group 0)."""
+        name = self.style_name
+        atoms = self.system.atoms
+        if args[0] == "molecule":
+            if atoms.molecule is None:
+                raise LammpsError(f"Fix {name} requires atom attribute molecule")
+            return atoms.molecule.copy()
+        if args[0] != "custom":
+            raise LammpsError(f"Unknown fix {name} keyword {args[0]}")
+        if len(args) < 2:
+            raise LammpsError("Illegal fix rigid/small command")
+        source = args[1]
+        if source.startswith("i_"):
+            spec = atoms.custom.get(source[2:])
+            if spec is None:
+                raise LammpsError(f"Fix {name} custom requires previously defined "
+                                  "property/atom")
+            if spec[0] or spec[1]:
+                raise LammpsError(f"Fix {name} custom requires integer-valued property/atom "
+                                  "vector")
+            values = atoms.custom_column(source[2:]).astype(np.int64)
+        elif source.startswith("v_"):
+            variables = self.lmp.variables
+            var = source[2:]
+            if not variables.exists(var):
+                raise LammpsError(f"Variable {var} for fix {name} custom does not exist")
+            if not variables.is_atom_style(var):
+                raise LammpsError(f"Fix {name} custom variable {var} is not atom-style "
+                                  "variable")
+            values = np.trunc(variables.compute_atom(var, 1)).astype(np.int64)
+        else:
+            raise LammpsError(f"Unsupported fix {name} custom property")
+        ingroup = (atoms.mask & self.groupbit) != 0
+        ids = np.zeros(atoms.n, np.int64)
+        if ingroup.any():
+            ids[ingroup] = values[ingroup] - values[ingroup].min() + 1
+        if source.startswith("v_") and not ingroup.all():
+            # LAMMPS 22 Jul 2025 zeroes the first atom's ID, not the outsider's, for an atom
+            # outside the group (bodyID[0] = 0)
+            ids[0] = 0
+        return ids
+
     def _options(self, words: list[str]) -> None:
         name = self.style_name
         i = 0
@@ -239,9 +281,15 @@ class FixRigidSmall(Fix):
             elif key in _NH_KEYWORDS:
                 count, pattern = _NH_KEYWORDS[key]
                 if i + 1 + count > len(words):
-                    raise LammpsError(f"Illegal fix {name} {key} command")
-                suffix = " command" if key != "temp" else ""
-                raise LammpsError(f"Illegal fix {name} {key}{suffix}")
+                    # LAMMPS's own spelling for a short aniso
+                    spelled = "ansio" if key == "aniso" else key
+                    raise LammpsError(f"Illegal fix {name} {spelled} command")
+                if not re.match(pattern, name):
+                    suffix = " command" if key != "temp" else ""
+                    raise LammpsError(f"Illegal fix {name} {key}{suffix}")
+                # a thermostatted/barostatted variant's settings, for its own use
+                self.nh_settings[key] = words[i + 1:i + 1 + count]
+                i += 1 + count
             elif key == "couple":
                 if i + 2 > len(words):
                     raise LammpsError(f"Illegal fix {name} couple command")
@@ -320,7 +368,7 @@ class FixRigidSmall(Fix):
         ingroup = np.flatnonzero(atoms.mask & self.groupbit)
         rsqfar = 0.0
         if len(ingroup):
-            molecule = atoms.extra["molecule"][: atoms.n][ingroup]
+            molecule = self.body_ids[ingroup]
             unwrap = atoms.x[ingroup] + atoms.image[ingroup] * system.box.prd
             ids = atoms.id[ingroup]
             keys, body = np.unique(molecule, return_inverse=True)
@@ -380,11 +428,22 @@ class FixRigidSmall(Fix):
                 raise LammpsError(f"Fix {name} gravity fix ID {self.id_gravity} is not a "
                                   "gravity fix style")
             self.gravity_fix = gravity
+        if getattr(system.box, "triclinic", False):
+            # the bodies unwrap and place their atoms with the orthogonal box's periods
+            raise LammpsError(f"Fix {name} in a triclinic box exists in LAMMPS but is not "
+                              "modelled by pylmp")
+        run_style = system.run_style.style_name
+        if run_style != "verlet":
+            # its contact re-integration moves grains one by one, past the bodies' constraint
+            raise LammpsError(f"Fix {name} with run_style {run_style} is not modelled by "
+                              "pylmp (run_style verlet is)")
         self.dtv = system.dt
         self.dtf = 0.5 * system.dt * FTM2V
         self.dtq = 0.5 * system.dt
-        self.evflag = any(getattr(c, "style_name", "") == "pressure"
-                          for c in system.computes.values())
+        styles = {getattr(c, "style_name", "") for c in system.computes.values()}
+        self.evflag = "pressure" in styles or "stress/atom" in styles
+        self.peratom_virial = "stress/atom" in styles
+        self.vatom = None
 
     def setup_pre_neighbor(self) -> None:
         """Bodies set up from their atoms at the first run, and at each later one unless
@@ -467,7 +526,7 @@ class FixRigidSmall(Fix):
         system = self.system
         cutghost = max(self.lmp.neighbor.cutneighmax, system.comm_cutoff or 0.0)
         if self.maxextent > cutghost:
-            raise LammpsError(f"Rigid body extent {fmt_general(self.maxextent, 6)} > ghost "
+            raise LammpsError(f"Rigid body extent {fmt(self.maxextent)} > ghost "
                               "atom cutoff - use comm_modify cutoff")
         atoms = system.atoms
         b = self.bodies
@@ -476,10 +535,28 @@ class FixRigidSmall(Fix):
                                    b.torque)
         if system.dimension == 2:
             self.enforce2d()
-        self.virial[:] = 0.0
+        self._add_body_forces(langevin=False)
+        self.v_init()
         kernels.angular_velocities(b.angmom, b.ex, b.ey, b.ez, b.inertia, b.omega)
         self.set_v()
         self.virial *= 2.0
+        if self.vatom is not None:
+            self.vatom *= 2.0
+
+    def v_init(self) -> None:
+        """Fix::v_init: the virial zeroed where it is tallied (each step, for the computes
+        that may ask), the per-atom one as long as the atoms."""
+        self.virial[:] = 0.0
+        if self.peratom_virial:
+            self.vatom = np.zeros((self.system.atoms.n, 6))
+
+    def _vatom(self) -> np.ndarray:
+        if self.vatom is None:
+            return np.zeros((0, 6))
+        n = self.system.atoms.n
+        if len(self.vatom) < n:    # atoms inserted since the step began
+            self.vatom = np.concatenate([self.vatom, np.zeros((n - len(self.vatom), 6))])
+        return self.vatom
 
     # -- steps ----------------------------------------------------------------------------------
     def initial_integrate(self) -> None:
@@ -487,11 +564,8 @@ class FixRigidSmall(Fix):
         kernels.initial_integrate(b.mass, b.xcm, b.vcm, b.fcm, b.angmom, b.torque, b.omega,
                                   b.inertia, b.quat, b.ex, b.ey, b.ez, self.dtv, self.dtf,
                                   self.dtq)
-        self.virial[:] = 0.0
-        atoms = self.system.atoms
-        kernels.set_xv(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
-                       self.system.box.prd, self.sphere, self.atom2body, self.displace, b.xcm,
-                       b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial)
+        self.v_init()
+        self.set_xv()
 
     def post_force(self) -> None:
         if self.langflag:
@@ -516,19 +590,37 @@ class FixRigidSmall(Fix):
                                    b.torque)
         if system.dimension == 2:
             self.enforce2d()
+        self._add_body_forces(self.langflag)
+
+    def _add_body_forces(self, langevin: bool) -> None:
+        """The thermostat's forces (from post_force) and the gravity keyword's mass * g on each
+        body (setup adds gravity alone, as LAMMPS's does)."""
+        b = self.bodies
         gravity = self.gravity_fix
         gvec = (np.array([gravity.xacc, gravity.yacc, gravity.zacc]) if gravity is not None
                 else np.zeros(3))
-        langextra = self.langextra if self.langflag else np.zeros((b.n, 6))
-        kernels.add_body_forces(b.mass, b.fcm, b.torque, langextra, gvec, self.langflag,
+        langextra = self.langextra if langevin else np.zeros((b.n, 6))
+        kernels.add_body_forces(b.mass, b.fcm, b.torque, langextra, gvec, langevin,
                                 gravity is not None)
 
-    def set_v(self) -> None:
+    def set_xv(self) -> None:
+        """Atoms placed and moved with their bodies (after the bodies' initial_integrate and
+        v_init), the constraint virial tallied."""
         atoms = self.system.atoms
         b = self.bodies
-        kernels.set_v(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
-                      self.system.box.prd, self.sphere, self.atom2body, self.displace, b.vcm,
-                      b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag, self.virial)
+        kernels.set_xv_tally(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass,
+                             self.xcmimage, self.system.box.prd, self.sphere, self.atom2body,
+                             self.displace, b.xcm, b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf,
+                             self.evflag, self.virial, self._vatom())
+
+    def set_v(self) -> None:
+        """Atom velocities from their bodies', the constraint virial tallied."""
+        atoms = self.system.atoms
+        b = self.bodies
+        kernels.set_v_tally(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
+                            self.system.box.prd, self.sphere, self.atom2body, self.displace,
+                            b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag,
+                            self.virial, self._vatom())
 
     def apply_langevin_thermostat(self) -> None:
         """Random and drag forces on each body's centre of mass and torques about its principal
@@ -612,6 +704,12 @@ class FixRigidSmall(Fix):
                               f"step {self.system.ntimestep}")
         self.atom2body[members] = bodyown[owner] - 1
 
+    def _refresh_atom2body(self) -> None:
+        """atom2body again if atoms were added or deleted since the last neighbor step (a
+        command between runs asking for degrees of freedom or masses)."""
+        if len(self.atom2body) != self.system.atoms.n:
+            self.reset_atom2body()
+
     def _drop_orphaned_bodies(self) -> None:
         """Bodies whose owning atom was deleted go, as copy_arrays deletes them."""
         b = self.bodies
@@ -623,20 +721,18 @@ class FixRigidSmall(Fix):
         remap = b.remove(np.flatnonzero(~present))
         rows = owned > 0
         owned[rows] = remap[owned[rows] - 1] + 1
-        if self.langflag and len(self.langextra):
-            self.langextra = self.langextra[np.argsort(remap)[-b.n:]] if b.n else \
-                np.zeros((0, 6))
+        # the thermostat's forces are drawn again at this step's post_force
+        self.langextra = np.zeros((b.n, 6))
 
     def image_shift(self) -> None:
-        members = self.atom2body >= 0
-        atoms = self.system.atoms
-        self.xcmimage[members] = (atoms.image[members]
-                                  - self.bodies.image[self.atom2body[members]])
+        kernels.image_shift(self.system.atoms.image, self.atom2body, self.bodies.image,
+                            self.xcmimage)
 
     # -- what others ask of the bodies ------------------------------------------------------------
     def body_mass_per_atom(self) -> np.ndarray:
         """Each atom's body mass, 0 for atoms in no body (the pair styles' and walls'
         mass_rigid from extract("body") and extract("masstotal"))."""
+        self._refresh_atom2body()
         out = np.zeros(self.system.atoms.n)
         members = self.atom2body >= 0
         out[members] = self.bodies.mass[self.atom2body[members]]
@@ -649,6 +745,7 @@ class FixRigidSmall(Fix):
             self.lmp.out.warning("Cannot count rigid body degrees-of-freedom before bodies "
                                  "are fully initialized")
             return 0
+        self._refresh_atom2body()
         atoms = self.system.atoms
         b = self.bodies
         members = np.flatnonzero(self.atom2body >= 0)
@@ -677,8 +774,11 @@ class FixRigidSmall(Fix):
         b = self.bodies
         t = kernels.body_temperature_sum(b.mass, b.vcm, b.angmom, b.inertia, b.quat)
         units = self.system.units
-        tfactor = units.mvv2e / ((6.0 * self.nbody - self.nlinear) * units.boltz)
-        return t * tfactor
+        with np.errstate(divide="ignore", invalid="ignore"):
+            # no bodies yet (a pour to come): C++'s 0 * inf, a NaN
+            tfactor = np.float64(units.mvv2e) / np.float64((6.0 * self.nbody - self.nlinear)
+                                                           * units.boltz)
+            return float(np.float64(t) * tfactor)
 
     # -- bodies inserted by fix pour / deposit ----------------------------------------------------
     def set_molecule(self, nlocalprev: int, tagprev: int, imol: int, xgeom, vcm,
@@ -722,6 +822,49 @@ class FixRigidSmall(Fix):
             b.conjqm[ib] = 0.0
             b.image[ib] = 0
 
+    # -- restart -------------------------------------------------------------------------------
+    @property
+    def restart_file(self) -> bool:
+        """LAMMPS writes a body file beside each restart file when the bodies came from an
+        infile or a template (Fix::restart_file)."""
+        return bool(self.infile or self.onemols)
+
+    def write_restart_file(self, path: str) -> None:
+        """FixRigidSmall::write_restart_file: ``path.rigid`` in the infile format, the space-
+        frame inertia tensor rebuilt from the principal moments and axes."""
+        if not self.setupflag:
+            return
+        b = self.bodies
+        atoms = self.system.atoms
+        molecule = atoms.molecule
+        mol_of_body = np.zeros(b.n, np.int64)
+        owners = np.flatnonzero(self.bodyown)
+        mol_of_body[self.bodyown[owners] - 1] = molecule[owners]
+        row = c_format("%d %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e "
+                       "%-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %d "
+                       "%d %d\n")
+        lines = [f"# fix rigid mass, COM, inertia tensor info for {self.nbody} bodies on "
+                 f"timestep {self.system.ntimestep}\n\n", f"{self.nbody}\n"]
+        for k in range(b.n):
+            p = np.column_stack([b.ex[k], b.ey[k], b.ez[k]])
+            pdiag = p * b.inertia[k]
+            ispace = np.empty((3, 3))
+            for i in range(3):
+                for j in range(3):
+                    ispace[i, j] = (pdiag[i, 0] * p[j, 0] + pdiag[i, 1] * p[j, 1]
+                                    + pdiag[i, 2] * p[j, 2])
+            lines.append(row(int(mol_of_body[k]), b.mass[k], *b.xcm[k], ispace[0, 0],
+                             ispace[1, 1], ispace[2, 2], ispace[0, 1], ispace[0, 2],
+                             ispace[1, 2], *b.vcm[k], *b.angmom[k], *(int(v) for v in
+                                                                       b.image[k])))
+        target = f"{path}.rigid"
+        try:
+            with open(target, "w") as handle:
+                handle.write("".join(lines))
+        except OSError as err:
+            raise LammpsError(f"Cannot open fix rigid restart file {target}: "
+                              f"{err.strerror}") from None
+
     # -- infile ---------------------------------------------------------------------------------
     def read_infile(self, inbody: np.ndarray) -> np.ndarray:
         """FixRigidSmall::readfile: lines ``mol-ID mass xcm ycm zcm ixx iyy izz ixy ixz iyz
@@ -745,6 +888,8 @@ class FixRigidSmall(Fix):
         if not lines:
             raise LammpsError(f"Unexpected end of fix {name} file")
         nlines = inumeric(lines[0].split()[0])
+        self.lmp.out.message(f"Reading rigid body data for {nlines} bodies from file "
+                             f"{self.infile}")
         body_lines = lines[1:]
         if len(body_lines) < nlines:
             raise LammpsError(f"Unexpected end of fix {name} file")
