@@ -27,6 +27,23 @@ BIG = 1.0e20
 
 
 @kernel
+def _grow2(a, n):
+    b = np.empty((n, a.shape[1]), a.dtype)
+    for i in range(a.shape[0]):
+        for k in range(a.shape[1]):
+            b[i, k] = a[i, k]
+    return b
+
+
+@kernel
+def _grow1(a, n):
+    b = np.empty(n, a.dtype)
+    for i in range(a.shape[0]):
+        b[i] = a[i]
+    return b
+
+
+@kernel
 def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
     """Ghost atoms of the first nlocal rows of x.
 
