@@ -805,24 +805,6 @@ def _combined(kind, flags, F, x0, x1, x2, cutoff, flip, buf, m):
 
 
 @ieee_kernel
-def _top_match(kind, interior, openflag, flags, F, x0, x1, x2):
-    if kind == PRIMITIVE:
-        return _match(flags, F, 0, x0, x1, x2)
-    if openflag:
-        return True
-    raw = kind == INTERSECT
-    for j in range(flags.shape[0]):
-        inside = _match(flags, F, j, x0, x1, x2)
-        if kind == UNION and inside:
-            raw = True
-            break
-        if kind == INTERSECT and not inside:
-            raw = False
-            break
-    return raw if interior else not raw
-
-
-@ieee_kernel
 def _top_surface(kind, interior, openflag, flags, F, x0, x1, x2, cutoff, buf):
     if kind == PRIMITIVE:
         if not _near(flags, F, 0, x0, x1, x2, cutoff):
@@ -835,21 +817,12 @@ def _top_surface(kind, interior, openflag, flags, F, x0, x1, x2, cutoff, buf):
 
 
 @ieee_kernel
-def match_points(kind, interior, openflag, flags, F, x):
-    """Region::match for every row of x (n, 3): (n,) bool."""
-    out = np.empty(x.shape[0], np.bool_)
-    for i in range(x.shape[0]):
-        out[i] = _top_match(kind, interior, openflag, flags, F, x[i, 0], x[i, 1], x[i, 2])
-    return out
-
-
-@ieee_kernel
 def _near_points(kind, interior, openflag, flags, F, x, cutoff, rows, check_match):
     """The first pass of surface_contacts: the rows the region matches (all rows without
-    check_match) and whether each can have a contact. The match (_top_match) and the near
-    test (_near) of each primitive are written out here, with scalar arguments only: a call
-    with array arguments costs more than the tests, and most points are far from every
-    surface."""
+    check_match) and whether each can have a contact. Region::match (_match, combined as
+    union/intersect do) and the near test (_near) of each primitive are written out here,
+    with scalar arguments only: a call with array arguments costs more than the tests, and
+    most points are far from every surface."""
     nrows = rows.shape[0]
     matched = np.empty(nrows, np.int64)
     near_rows = np.empty(nrows, np.int64)
