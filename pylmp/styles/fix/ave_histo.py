@@ -157,20 +157,7 @@ class FixAveHisto(Fix):
 
     # -- checks -------------------------------------------------------------------------------
     def _source(self, value: Value):
-        system = self.system
-        if value.kind == "c":
-            source = system.computes.get(value.id)
-            if source is None:
-                raise LammpsError(f"Compute ID {value.id} for fix ave/histo does not exist")
-            return source
-        if value.kind == "f":
-            source = system.find_fix(value.id)
-            if source is None:
-                raise LammpsError(f"Fix ID {value.id} for fix ave/histo does not exist")
-            return source
-        if not self.lmp.variables.exists(value.id):
-            raise LammpsError(f"Variable name {value.id} for fix ave/histo does not exist")
-        return None
+        return value.source(self)
 
     def _kinds_of(self, value: Value | None) -> tuple[bool, bool, bool]:
         """(global, per-atom, local): what the input offers."""

@@ -43,6 +43,25 @@ class Value:
         self.index = int(indices[0]) if indices else 0
         self.averaged = True
 
+    def source(self, fix):
+        """The compute or fix the input names (None for a variable), with LAMMPS's message
+        naming ``fix`` if it does not exist."""
+        system = fix.system
+        owner = f"fix {fix.style_name}"
+        if self.kind == "c":
+            compute = system.computes.get(self.id)
+            if compute is None:
+                raise LammpsError(f"Compute ID {self.id} for {owner} does not exist")
+            return compute
+        if self.kind == "f":
+            found = system.find_fix(self.id)
+            if found is None:
+                raise LammpsError(f"Fix ID {self.id} for {owner} does not exist")
+            return found
+        if not fix.lmp.variables.exists(self.id):
+            raise LammpsError(f"Variable name {self.id} for {owner} does not exist")
+        return None
+
 
 @style("fix", "ave/time")
 class FixAveTime(Fix):
@@ -152,20 +171,7 @@ class FixAveTime(Fix):
             raise LammpsError("Fix ave/time overwrite keyword requires ave running setting")
 
     def _source(self, value: Value):
-        system = self.system
-        if value.kind == "c":
-            compute = system.computes.get(value.id)
-            if compute is None:
-                raise LammpsError(f"Compute ID {value.id} for fix ave/time does not exist")
-            return compute
-        if value.kind == "f":
-            fix = system.find_fix(value.id)
-            if fix is None:
-                raise LammpsError(f"Fix ID {value.id} for fix ave/time does not exist")
-            return fix
-        if not self.lmp.variables.exists(value.id):
-            raise LammpsError(f"Variable name {value.id} for fix ave/time does not exist")
-        return None
+        return value.source(self)
 
     def _check(self, value: Value) -> None:
         source = self._source(value)
