@@ -36,6 +36,10 @@ EPSILON = 1.0e-7
 TOLERANCE = 1.0e-6
 # MathEigen::Jacobi::Diagonalize's default sweep limit
 MAX_JACOBI_SWEEPS = 50
+# MathEigen's sort orders of jacobi3's eigenvalues
+SORT_DECREASING_EVALS = -1
+DO_NOT_SORT = 0
+SORT_INCREASING_EVALS = 1
 
 
 @ieee_kernel
@@ -301,11 +305,12 @@ def _max_entry_row(M, i):
 
 
 @ieee_kernel
-def jacobi3(mat, evals, evecs):
+def jacobi3(mat, evals, evecs, sort):
     """Eigen-decomposition of the symmetric 3x3 ``mat`` as MathEigen::jacobi3 does it: cyclic
     Jacobi rotations on the largest off-diagonal entry (upper triangle only), eigenvalues
-    sorted in increasing order (as LAMMPS 22 Jul 2025 reports principal moments), eigenvectors
-    stored as the COLUMNS of ``evecs`` (jacobi3 transposes the row-stored result).
+    sorted as ``sort`` says (the rigid fixes ask for increasing order, as LAMMPS 22 Jul 2025
+    reports their principal moments; molecule templates for decreasing), eigenvectors stored
+    as the COLUMNS of ``evecs`` (jacobi3 transposes the row-stored result).
     Returns 1 if 50 sweeps did not converge, else 0."""
     M = np.empty((3, 3))
     for i in range(3):
@@ -396,11 +401,13 @@ def jacobi3(mat, evals, evecs):
     for k in range(3):
         evals[k] = M[k, k]
 
-    # SortRows, SORT_INCREASING_EVALS: selection sort with swaps
-    for k in range(2):
+    # SortRows: selection sort with swaps
+    for k in range(2 if sort != DO_NOT_SORT else 0):
         k_max = k
         for m in range(k + 1, 3):
-            if evals[m] < evals[k_max]:
+            if sort == SORT_INCREASING_EVALS and evals[m] < evals[k_max]:
+                k_max = m
+            elif sort == SORT_DECREASING_EVALS and evals[m] > evals[k_max]:
                 k_max = m
         tmp = evals[k]
         evals[k] = evals[k_max]
@@ -433,7 +440,7 @@ def principal_frame(itensor, inertia, ex, ey, ez, quat):
     tensor[0, 1] = itensor[5]
     tensor[1, 0] = itensor[5]
     evectors = np.empty((3, 3))
-    ierror = jacobi3(tensor, inertia, evectors)
+    ierror = jacobi3(tensor, inertia, evectors, SORT_INCREASING_EVALS)
     for k in range(3):
         ex[k] = evectors[k, 0]
         ey[k] = evectors[k, 1]

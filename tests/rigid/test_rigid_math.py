@@ -136,7 +136,7 @@ def test_jacobi3_eigen_pairs_in_increasing_order(k):
     a = RNG.normal(size=(3, 3))
     mat = a @ a.T + np.diag(RNG.uniform(0, 2, 3))
     evals, evecs = np.zeros(3), np.zeros((3, 3))
-    assert rm.jacobi3(mat, evals, evecs) == 0
+    assert rm.jacobi3(mat, evals, evecs, rm.SORT_INCREASING_EVALS) == 0
     assert np.all(np.diff(evals) >= 0.0)
     assert np.allclose(evals, np.linalg.eigvalsh(mat), rtol=1e-13, atol=1e-13)
     for j in range(3):
@@ -146,10 +146,10 @@ def test_jacobi3_eigen_pairs_in_increasing_order(k):
 
 def test_jacobi3_diagonal_and_degenerate():
     evals, evecs = np.zeros(3), np.zeros((3, 3))
-    assert rm.jacobi3(np.diag([3.0, 1.0, 2.0]), evals, evecs) == 0
+    assert rm.jacobi3(np.diag([3.0, 1.0, 2.0]), evals, evecs, rm.SORT_INCREASING_EVALS) == 0
     assert list(evals) == [1.0, 2.0, 3.0]
     assert np.array_equal(np.abs(evecs), np.eye(3)[:, [1, 2, 0]])
-    assert rm.jacobi3(np.eye(3) * 4.0, evals, evecs) == 0
+    assert rm.jacobi3(np.eye(3) * 4.0, evals, evecs, rm.SORT_INCREASING_EVALS) == 0
     assert list(evals) == [4.0, 4.0, 4.0]
 
 

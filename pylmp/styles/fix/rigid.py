@@ -32,7 +32,13 @@ from ... import domain
 from ...arguments import Words, missing
 from ...engine import rigid_atoms, rigid_bodies
 from ...engine.random_mars import RanMars
-from ...engine.rigid_math import EPSILON, TOLERANCE, exyz_to_q, jacobi3
+from ...engine.rigid_math import (
+    EPSILON,
+    SORT_INCREASING_EVALS,
+    TOLERANCE,
+    exyz_to_q,
+    jacobi3,
+)
 from ...errors import LammpsError
 from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, PRE_NEIGHBOR
 from ...numeric import inumeric, logical, numeric
@@ -496,7 +502,7 @@ class FixRigid(Fix):
         tensor[0, 1] = tensor[1, 0] = tensor6[5]
         inertia = self.inertia[b]
         evectors = np.empty((3, 3))
-        if jacobi3(tensor, inertia, evectors):
+        if jacobi3(tensor, inertia, evectors, SORT_INCREASING_EVALS):
             raise LammpsError("Insufficient Jacobi rotations for rigid body")
         ex, ey, ez = self.ex[b], self.ey[b], self.ez[b]
         ex[:] = evectors[:, 0]
