@@ -168,14 +168,15 @@ def project_force(f, selected, direction, onto_line):
 
 
 @ieee_kernel
-def mass_weighted_force(f, rmass, selected, force_per_mass, sign):
-    """f += sign * force_per_mass * m for the selected atoms (a force on a group's center of
-    mass shared out by mass, as fix spring shares its spring force)."""
+def mass_weighted_force(f, rmass, adding, add_per_mass, taking, take_per_mass):
+    """Forces on two groups' centers of mass shared out by mass, in one pass over the atoms
+    as fix spring does: f += add_per_mass * m for the ``adding`` atoms, then
+    f -= take_per_mass * m for the ``taking`` ones (an atom may be in both)."""
     for i in range(f.shape[0]):
-        if selected[i]:
-            m = rmass[i]
+        m = rmass[i]
+        if adding[i]:
             for k in range(3):
-                if sign > 0:
-                    f[i, k] += force_per_mass[k] * m
-                else:
-                    f[i, k] -= force_per_mass[k] * m
+                f[i, k] += add_per_mass[k] * m
+        if taking[i]:
+            for k in range(3):
+                f[i, k] -= take_per_mass[k] * m

@@ -97,25 +97,14 @@ class FixSpring(Fix):
         a = system.atoms
         n = a.n
         mask = a.mask[:n]
-        if self.group2 is None:
-            mass_weighted_force(a.f[:n], a.rmass[:n], (mask & self.groupbit) != 0,
-                                force / self.masstotal, -1)
-            return
-        # one pass over the atoms in LAMMPS: an atom in both groups gets both shares in turn
         in1 = (mask & self.groupbit) != 0
-        in2 = (mask & self.group2bit) != 0
         share1 = force / self.masstotal
-        share2 = force / self.masstotal2
-        both = in1 & in2
-        if both.any():
-            f = a.f[:n]
-            rows = np.flatnonzero(both)
-            f[rows] += share1 * a.rmass[:n][rows, None]
-            f[rows] -= share2 * a.rmass[:n][rows, None]
-            in1 &= ~both
-            in2 &= ~both
-        mass_weighted_force(a.f[:n], a.rmass[:n], in1, share1, 1)
-        mass_weighted_force(a.f[:n], a.rmass[:n], in2, share2, -1)
+        if self.group2 is None:   # tether: the group is pulled back
+            mass_weighted_force(a.f[:n], a.rmass[:n], np.zeros(n, np.bool_), share1, in1,
+                                share1)
+            return
+        mass_weighted_force(a.f[:n], a.rmass[:n], in1, share1, (mask & self.group2bit) != 0,
+                            force / self.masstotal2)
 
     def compute_scalar(self) -> float:
         return self.espring
