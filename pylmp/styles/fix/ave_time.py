@@ -216,16 +216,11 @@ class FixAveTime(Fix):
             getattr(self._source(v), "size_array_rows_variable" if v.index
                     else "size_vector_variable", False) for v in self.values if v.kind == "c")
 
-    def _resize(self) -> None:
-        """column_length(1): a per-chunk compute's current row count, taken by invoking it
-        (LAMMPS locks the chunk count); the averages restart when it changes."""
-        lengths = set()
-        for v in self.values:
-            source = self._source(v)
-            if v.kind == "c":
-                lengths.add(len(source.compute_array() if v.index else source.compute_vector()))
-            else:
-                lengths.add(source.size_array_rows if v.index else source.size_vector)
+    def _resize(self, columns: list) -> None:
+        """column_length(1): a per-chunk compute's current row count, the length of the
+        columns just read (LAMMPS locks the chunk count); the averages restart when it
+        changes."""
+        lengths = {len(column) for column in columns}
         if len(lengths) > 1:
             raise LammpsError("Fix ave/time columns have inconsistent lengths")
         nrows = lengths.pop()
@@ -325,12 +320,12 @@ class FixAveTime(Fix):
         if step != self.nvalid:
             return
         virial_steps.clearstep_compute(self.system)   # the values may invoke computes
+        columns = [self._read(value) for value in self.values]
         if self.irepeat == 0:
             if self._variable_length():
-                self._resize()
+                self._resize(columns)
             self.sample[...] = 0.0
-        for j, value in enumerate(self.values):
-            column = self._read(value)
+        for j, (value, column) in enumerate(zip(self.values, columns)):
             if self.mode == "scalar":
                 self.sample[j] = self.sample[j] + column if value.averaged else column
             else:
@@ -357,7 +352,7 @@ class FixAveTime(Fix):
             if value.kind == "c":
                 data = source.compute_array()[:, column] if value.index else \
                     source.compute_vector()
-                return np.asarray(data, dtype=np.float64)[: self.nrows]
+                return np.asarray(data, dtype=np.float64)
             if value.index:
                 return np.array([source.compute_array(i, column) for i in range(self.nrows)])
             return np.array([source.compute_vector(i) for i in range(self.nrows)])
