@@ -9,6 +9,7 @@ import numpy as np
 
 from ...arguments import missing
 from ...errors import LammpsError
+from ...group_motion import unmap
 from ...registry import style
 from .common import LammpsCompute
 from .reduce_chunk import chunk_compute
@@ -43,9 +44,7 @@ class ComputeCOMChunk(LammpsCompute):
 
     def quantity(self) -> np.ndarray:
         """What is mass-averaged per chunk: each atom's unwrapped position."""
-        system = self.system
-        a = system.atoms
-        return a.x[:a.n] + a.image[:a.n] * system.box.prd
+        return unmap(self.system, slice(0, self.system.atoms.n))
 
     def compute_array(self) -> np.ndarray:
         system = self.system
