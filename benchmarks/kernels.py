@@ -63,8 +63,8 @@ def main() -> None:
     tall = np.zeros((nall, 3))
     shear = pair.shear.copy()
     touch = pair.touch.copy()
-    work = pair.contact_work.arrays(nlist)
-    irow, flag, cfirst, results, index = work
+    work = pair.contact_work.arrays(nlist, jit.threaded())
+    irow, flag, cfirst, results, index = work[:5]
     lists = (nlist.xall, nlist.vall, nlist.omegaall, nlist.radius, nlist.rmass, nlist.mask,
              nlist.nlocal, nlist.first, nlist.jlist, shear, touch)
     npairs = nlist.npairs
@@ -87,7 +87,7 @@ def main() -> None:
             ncontacts),
         "scatter (list order)": (lambda: contact._scatter(
             model.history, results, nlist.jlist, index, cfirst, nlist.nlocal, nlist.newton,
-            force, torque, shear), ncontacts),
+            nlist.radius, force, torque, shear), ncontacts),
         "virial tally (deferred)": (lambda: contact.tally_pass(
             results, irow, nlist.jlist, index, ncontacts, nlist.nlocal, nlist.newton,
             pair.virial, True, None), ncontacts),

@@ -48,9 +48,21 @@ DECLARED_BY = {SETUP_PRE_EXCHANGE: PRE_EXCHANGE, SETUP_PRE_NEIGHBOR: PRE_NEIGHBO
 
 
 def fix_calls(fixes, hook: str) -> list[Callable[[], None]]:
-    """The bound ``hook`` methods of the fixes called at it, in input order."""
+    """The bound ``hook`` methods of the fixes called at it, in input order. At a step hook
+    a fix may offer one call for itself and the fix after it (``fused_with(hook,
+    following)``: a callable doing the two hooks' work in one pass, or None)."""
     declared = DECLARED_BY.get(hook, hook)
-    return [getattr(fix, hook) for fix in fixes if declared is None or declared in fix.hooks]
+    chosen = [fix for fix in fixes if declared is None or declared in fix.hooks]
+    calls = []
+    k = 0
+    while k < len(chosen):
+        fix = chosen[k]
+        fuse = getattr(type(fix), "fused_with", None) if hook in STEP_HOOKS else None
+        fused = (fuse(fix, hook, chosen[k + 1]) if fuse is not None and k + 1 < len(chosen)
+                 else None)
+        calls.append(getattr(fix, hook) if fused is None else fused)
+        k += 1 if fused is None else 2
+    return calls
 
 
 class RunExtra:

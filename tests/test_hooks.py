@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import inspect
 
+import numpy as np
 import pytest
 
 from pylmp import accurate, guards
@@ -197,3 +198,45 @@ def test_run_style_lookup_messages(name, message):
 def test_pair_compute_takes_the_call_the_loop_makes(name):
     for cls in (Pair, STYLES["pair"][name]):
         inspect.signature(cls.compute).bind(None, object(), setup=True)
+
+
+WALL_DECK = ("atom_style sphere\nboundary p p fm\nregion b block 0 10 0 10 0 10\n"
+             "create_box 1 b\ncreate_atoms 1 single 5 5 0.4\n"
+             "set atom 1 diameter 1 density 1\n")
+
+
+@pytest.mark.parametrize("fixes, fused", [
+    (["fix g all gravity 1.0 chute 26.0",
+      "fix w all wall/gran hooke 2000 NULL 50 NULL 0.5 0 zplane 0.0 NULL"], True),
+    (["fix w all wall/gran hooke 2000 NULL 50 NULL 0.5 0 zplane 0.0 NULL",
+      "fix g all gravity 1.0 chute 26.0"], False),   # the wall's forces first: no sweep
+    (["fix g all gravity 1.0 chute 26.0",
+      "fix w all wall/gran hooke 2000 NULL 50 NULL 0.5 0 zplane 0.0 NULL contacts"], False),
+    (["variable m equal 1.0", "fix g all gravity v_m chute 26.0",
+      "fix w all wall/gran hooke 2000 NULL 50 NULL 0.5 0 zplane 0.0 NULL"], False),
+])
+def test_gravity_joins_the_sweep_of_the_plane_wall_after_it(fixes, fused):
+    """fix gravity then fix wall/gran on a plane share one pass over the atoms (one call at
+    post_force); in the other order, with the contacts array or a variable gravity the plan
+    calls each fix (the bits of either are checked against LAMMPS in tests/fix and
+    tests/inputs)."""
+    instance = lammps(cmdargs=["-log", "none", "-screen", "none"])
+    instance.commands_string(WALL_DECK + "\n".join(fixes) + "\n")
+    system = instance.lmp.system
+    plan = Plan(system.fixes)
+    calls = plan.calls[POST_FORCE]
+    assert len(calls) == (1 if fused else 2)
+    gravity = next(fix for fix in system.fixes if fix.style_name == "gravity")
+    wall = next(fix for fix in system.fixes if fix.style_name == "wall/gran")
+    for fix in system.fixes:
+        fix.init()
+    system.atoms.v[:] = [[0.3, -0.2, -0.5]]   # damping and friction at work
+    start = system.atoms.f.copy()
+    gravity.post_force()
+    wall.post_force()
+    expected = system.atoms.f.copy()
+    system.atoms.f[:] = start
+    for call in calls:
+        call()
+    assert np.array_equal(system.atoms.f, expected) and np.any(expected != 0.0)
+    instance.close()

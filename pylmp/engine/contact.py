@@ -77,10 +77,10 @@ def virial_fdotr(xall, fall, virial):
 # the pair style can defer the sum until a compute reads the virial (most steps none does).
 # Pass 3 recomputes the separation from the positions with pass 1's expressions (the same
 # bits).
-# rows of ``results``: pass 3's
-(FX, FY, FZ, TORI1, TORI2, TORI3, TORJ1, TORJ2, TORJ3, NEW_SHEAR0, NEW_SHEAR1, NEW_SHEAR2,
- DELX, DELY, DELZ) = range(15)
-NRESULTS = 15
+# rows of ``results``: pass 3's (TOR: the torque's part both atoms' radii scale)
+(FX, FY, FZ, TOR1, TOR2, TOR3, NEW_SHEAR0, NEW_SHEAR1, NEW_SHEAR2, DELX, DELY,
+ DELZ) = range(12)
+NRESULTS = 12
 # pass 1's flag per list entry: bit 0 touching, bit 1 touching with a zero distance or mass sum
 TOUCHING = 1
 DIVIDES_BY_ZERO = 2
@@ -88,16 +88,21 @@ DIVIDES_BY_ZERO = 2
 
 class ContactWork:
     """The pair kernel's work arrays, kept from step to step (grown as needed): the row of
-    each list entry (per list), the entries' flags, the contacts' entries and results, and
-    where each atom's contacts begin."""
+    each list entry and, with threads, each row's entries as a j (per list), the entries'
+    flags, the contacts' entries and results, each entry's contact, and where each atom's
+    contacts begin."""
 
     def __init__(self):
         self.results = np.zeros((NRESULTS, 0))
         self.index = np.zeros(0, np.int32)
         self.flag = np.zeros(0, np.uint8)
+        self.contact_of = np.zeros(0, np.int32)
         self.cfirst = np.zeros(1, np.int32)
         self.irow = np.zeros(0, np.int32)
         self._rows_of = None   # the ``first`` array irow was made from
+        self.jfirst = np.zeros(1, np.int32)
+        self.jentries = np.zeros(0, np.int32)
+        self._jrows_of = None   # the ``jlist`` array jfirst, jentries were made from
         self.fall = np.zeros((0, 3))
         self.tall = np.zeros((0, 3))
 
@@ -112,21 +117,32 @@ class ContactWork:
         _owned_then_zero(self.tall, torque)
         return self.fall, self.tall
 
-    def arrays(self, nlist):
-        """(irow, flag, cfirst, results, index) for the list ``nlist``."""
+    def arrays(self, nlist, threaded=None):
+        """(irow, flag, cfirst, results, index, contact_of, jfirst, jentries) for the list
+        ``nlist``; the last two (the entries of each row as a j: threads gather by them) only
+        with ``threaded``, else empty."""
         npairs = len(nlist.jlist)
         if self._rows_of is not nlist.first:
             self.irow = np.empty(npairs, np.int32)
             entry_rows(nlist.first, nlist.nlocal, self.irow)
             self._rows_of = nlist.first
+        if threaded is not None and self._jrows_of is not nlist.jlist:
+            self.jfirst = np.zeros(nlist.nlocal + nlist.nghost + 1, np.int32)
+            self.jentries = np.empty(npairs, np.int32)
+            entries_by_j(nlist.jlist, self.jfirst, self.jentries)
+            self._jrows_of = nlist.jlist
         if self.index.shape[0] < npairs:
             capacity = max(npairs, int(1.25 * self.index.shape[0]))
             self.results = np.zeros((NRESULTS, capacity))
             self.index = np.zeros(capacity, np.int32)
             self.flag = np.zeros(capacity, np.uint8)
+            self.contact_of = np.zeros(capacity, np.int32)
         if self.cfirst.shape[0] != nlist.nlocal + 1:
             self.cfirst = np.zeros(nlist.nlocal + 1, np.int32)
-        return self.irow, self.flag, self.cfirst, self.results, self.index
+        jfirst, jentries = ((self.jfirst, self.jentries) if threaded is not None
+                            else (self.cfirst[:1], self.index[:0]))
+        return (self.irow, self.flag, self.cfirst, self.results, self.index, self.contact_of,
+                jfirst, jentries)
 
 
 @kernel
@@ -146,6 +162,21 @@ def entry_rows(first, nlocal, irow):
     for i in range(nlocal):
         for k in range(first[i], first[i + 1]):
             irow[k] = i
+
+
+@kernel
+def entries_by_j(jlist, jfirst, jentries):
+    """The list transposed: row a's entries as a j are jentries[jfirst[a]:jfirst[a + 1]], in
+    list order (a count sort; jfirst starts zeroed, one longer than the rows)."""
+    for k in range(jlist.shape[0]):
+        jfirst[jlist[k] + 1] += 1
+    for a in range(jfirst.shape[0] - 1):
+        jfirst[a + 1] += jfirst[a]
+    fill = jfirst[:-1].copy()
+    for k in range(jlist.shape[0]):
+        a = jlist[k]
+        jentries[fill[a]] = k
+        fill[a] += 1
 
 
 @dense_kernel
@@ -198,6 +229,53 @@ def _compact(history, flag, first, nlocal, touch, cfirst, index):
     return n
 
 
+@dense_kernel
+def _count_contacts(history, flag, first, nlocal, touch, cfirst):
+    """Pass 2 with threads, first half: each atom's contact count in cfirst[i + 1] (the
+    flags of its entries or'ed into cfirst's sign bit where one divides by zero)."""
+    for i in prange(nlocal):
+        count = 0
+        flags = 0
+        for k in range(first[i], first[i + 1]):
+            f = flag[k]
+            flags |= f
+            if history:
+                touch[k] = f != 0
+            count += f != 0
+        cfirst[i + 1] = -1 - count if flags & DIVIDES_BY_ZERO else count
+
+
+@dense_kernel
+def _list_contacts(flag, first, nlocal, cfirst, index, contact_of):
+    """Pass 2 with threads, second half: atom i's contacts from cfirst[i] on, and each
+    touching entry's contact."""
+    for i in prange(nlocal):
+        n = cfirst[i]
+        for k in range(first[i], first[i + 1]):
+            if flag[k] != 0:   # (writes past the atom's contacts would race its successor's)
+                index[n] = k
+                contact_of[k] = n
+                n += 1
+
+
+@kernel
+def _compact_threaded(history, flag, first, nlocal, touch, cfirst, index, contact_of):
+    """_compact in three passes, the two over the atoms in parallel."""
+    _count_contacts(history, flag, first, nlocal, touch, cfirst)
+    cfirst[0] = 0
+    divides = False
+    for i in range(nlocal):
+        count = cfirst[i + 1]
+        if count < 0:
+            divides = True
+            count = -1 - count
+        cfirst[i + 1] = cfirst[i] + count
+    if divides:
+        raise ZeroDivisionError("division by zero")
+    _list_contacts(flag, first, nlocal, cfirst, index, contact_of)
+    return cfirst[nlocal]
+
+
 # The law's helpers return nested tuples; the dense kernel calls them through these flat
 # adapters: a tuple-valued variable in a parfor body counts as a possible alias, and numba
 # then withholds the arrays' noalias attribute that lets LLVM vectorise the loop.
@@ -224,12 +302,12 @@ def _flat_damping(model, vtr1, vtr2, vtr3, meff, ccel, r):
 
 @dense_kernel
 def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, irow,
-                    jlist, index, n, dt, shearupdate, fx, fy, fz, tori1, tori2, tori3, torj1,
-                    torj2, torj3, shear0, shear1, shear2, dx, dy, dz):
-    """Pass 3: the law on each listed contact: the force on i, the torques' radius-scaled
-    parts on i and j, the new shear (history models; ``shear`` is only read here), the
-    separation. Each result has an array of its own (rows of one array could overlap as far
-    as LLVM knows)."""
+                    jlist, index, n, dt, shearupdate, fx, fy, fz, tor1, tor2, tor3, shear0,
+                    shear1, shear2, dx, dy, dz):
+    """Pass 3: the law on each listed contact: the force on i, the torque before the radii
+    of i and j scale it (pass 4 does: the same products), the new shear (history models;
+    ``shear`` is only read here), the separation. Each result has an array of its own (rows
+    of one array could overlap as far as LLVM knows)."""
     for m in prange(n):
         k = index[m]
         i = irow[k]
@@ -263,15 +341,9 @@ def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit
         fx[m] = delx * ccel + fs1
         fy[m] = dely * ccel + fs2
         fz[m] = delz * ccel + fs3
-        tor1 = rinv * (dely * fs3 - delz * fs2)
-        tor2 = rinv * (delz * fs1 - delx * fs3)
-        tor3 = rinv * (delx * fs2 - dely * fs1)
-        tori1[m] = radi * tor1
-        tori2[m] = radi * tor2
-        tori3[m] = radi * tor3
-        torj1[m] = radj * tor1
-        torj2[m] = radj * tor2
-        torj3[m] = radj * tor3
+        tor1[m] = rinv * (dely * fs3 - delz * fs2)
+        tor2[m] = rinv * (delz * fs1 - delx * fs3)
+        tor3[m] = rinv * (delx * fs2 - dely * fs1)
         dx[m] = delx
         dy[m] = dely
         dz[m] = delz
@@ -281,7 +353,8 @@ _contact_forces_serial = serial_variant(_contact_forces)
 
 
 @kernel
-def _scatter(history, results, jlist, index, cfirst, nlocal, newton, fall, tall, shear):
+def _scatter(history, results, jlist, index, cfirst, nlocal, newton, radius, fall, tall,
+             shear):
     """Pass 4: each contact's force and torques added to its atoms in list order (ghost
     rows only with newton on), the shear history stored. Atom i's sums stay in registers
     over its contacts: no contact of i's writes to row i (j is never i)."""
@@ -290,41 +363,95 @@ def _scatter(history, results, jlist, index, cfirst, nlocal, newton, fall, tall,
         m1 = cfirst[i + 1]
         if m0 == m1:
             continue
-        fi0 = fall[i, 0]
-        fi1 = fall[i, 1]
-        fi2 = fall[i, 2]
-        ti0 = tall[i, 0]
-        ti1 = tall[i, 1]
-        ti2 = tall[i, 2]
+        radi = radius[i]
+        fi0, fi1, fi2, ti0, ti1, ti2 = _row_sums(fall, tall, i)
         for m in range(m0, m1):
             k = index[m]
             j = jlist[k]
             fx = results[FX, m]
             fy = results[FY, m]
             fz = results[FZ, m]
+            tor1 = results[TOR1, m]
+            tor2 = results[TOR2, m]
+            tor3 = results[TOR3, m]
             fi0 += fx
             fi1 += fy
             fi2 += fz
-            ti0 -= results[TORI1, m]
-            ti1 -= results[TORI2, m]
-            ti2 -= results[TORI3, m]
+            ti0 -= radi * tor1
+            ti1 -= radi * tor2
+            ti2 -= radi * tor3
             if newton or j < nlocal:
+                radj = radius[j]
                 fall[j, 0] -= fx
                 fall[j, 1] -= fy
                 fall[j, 2] -= fz
-                tall[j, 0] -= results[TORJ1, m]
-                tall[j, 1] -= results[TORJ2, m]
-                tall[j, 2] -= results[TORJ3, m]
+                tall[j, 0] -= radj * tor1
+                tall[j, 1] -= radj * tor2
+                tall[j, 2] -= radj * tor3
             if history:
                 shear[k, 0] = results[NEW_SHEAR0, m]
                 shear[k, 1] = results[NEW_SHEAR1, m]
                 shear[k, 2] = results[NEW_SHEAR2, m]
-        fall[i, 0] = fi0
-        fall[i, 1] = fi1
-        fall[i, 2] = fi2
-        tall[i, 0] = ti0
-        tall[i, 1] = ti1
-        tall[i, 2] = ti2
+        _set_row_sums(fall, tall, i, fi0, fi1, fi2, ti0, ti1, ti2)
+
+
+@dense_kernel
+def _gather(history, results, irow, index, cfirst, flag, contact_of, jfirst, jentries, nrows,
+            nlocal, radius, fall, tall, shear):
+    """Pass 4 with threads: _scatter's sums, row by row in parallel. A row takes the same
+    additions in the same order as _scatter makes them (the same bits at any thread count):
+    as the j of an entry of a lower row, then as the i of its own contacts, then as the j of
+    a higher row's entries (list order throughout: the list is in row order). A force on j
+    is subtracted: adding the negated value is the same IEEE operation."""
+    for a in prange(nrows):
+        own = a < nlocal
+        m = cfirst[a] if own else 0
+        m1 = cfirst[a + 1] if own else 0
+        p = jfirst[a]
+        p1 = jfirst[a + 1]
+        ra = radius[a]
+        f0, f1, f2, t0, t1, t2 = _row_sums(fall, tall, a)
+        while p < p1 or m < m1:
+            if p < p1 and (m == m1 or irow[jentries[p]] < a):
+                k = jentries[p]
+                p += 1
+                if flag[k] == 0:
+                    continue
+                c = contact_of[k]
+                sign = -1.0
+            else:
+                c = m
+                m += 1
+                sign = 1.0
+                if history:
+                    k = index[c]
+                    shear[k, 0] = results[NEW_SHEAR0, c]
+                    shear[k, 1] = results[NEW_SHEAR1, c]
+                    shear[k, 2] = results[NEW_SHEAR2, c]
+            f0 += sign * results[FX, c]
+            f1 += sign * results[FY, c]
+            f2 += sign * results[FZ, c]
+            t0 -= ra * results[TOR1, c]
+            t1 -= ra * results[TOR2, c]
+            t2 -= ra * results[TOR3, c]
+        _set_row_sums(fall, tall, a, f0, f1, f2, t0, t1, t2)
+
+
+@kernel
+def _row_sums(fall, tall, i):
+    """Row i's force and torque, to add to."""
+    return fall[i, 0], fall[i, 1], fall[i, 2], tall[i, 0], tall[i, 1], tall[i, 2]
+
+
+@kernel
+def _set_row_sums(fall, tall, i, f0, f1, f2, t0, t1, t2):
+    """Row i's force and torque sums stored (no branches: LLVM inlines it)."""
+    fall[i, 0] = f0
+    fall[i, 1] = f1
+    fall[i, 2] = f2
+    tall[i, 0] = t0
+    tall[i, 1] = t1
+    tall[i, 2] = t2
 
 
 @kernel
@@ -393,7 +520,7 @@ def _spring_divided_by_zero(results, n):
 @kernel
 def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first, jlist, shear,
                 touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally, vatom,
-                irow, flag, cfirst, results, index, threaded):
+                irow, flag, cfirst, results, index, contact_of, jfirst, jentries, threaded):
     """PairGranHooke::compute (model without history), PairGranHookeHistory::compute and
     PairGranHertzHistory::compute: the normal force plus tangential damping capped by Coulomb
     (hooke) or a tangential spring on the shear history (shear[k], touch[k] of list entry k;
@@ -401,33 +528,38 @@ def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first,
     setup, as LAMMPS's update->setupflag turns it off. With ``tally`` the pairs' virial is
     summed into ``virial`` (else LAMMPS uses f.r); ``vatom`` (rows as xall, or None: not
     compiled in) receives each pair's per-atom virial. ``fall`` and ``tall`` need ghost rows
-    only with newton on. ``irow`` ... ``index`` are the work arrays (ContactWork.arrays).
+    only with newton on. ``irow`` ... ``jentries`` are the work arrays (ContactWork.arrays).
     Returns the number of contacts (their results stay in the work arrays for tally_pass).
-    ``threaded`` is pylmp.engine.jit.threaded(): None runs the contact pass serially (the
-    parallel variant is then not compiled in)."""
+    ``threaded`` is pylmp.engine.jit.threaded(): None runs every pass serially (the parallel
+    variants are then not compiled in); else the compaction and the sums run row by row in
+    parallel, the same bits."""
     history = model.history
     npairs = jlist.shape[0]
     _separations(xall, radius, rmass, irow, jlist, npairs, flag)
     if history:
         _forget_apart(flag, shear, npairs)
-    n = _compact(history, flag, first, nlocal, touch, cfirst, index)
     if threaded is None:
+        n = _compact(history, flag, first, nlocal, touch, cfirst, index)
         _contact_forces_serial(
             model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, irow, jlist,
-            index, n, dt, shearupdate, results[FX], results[FY], results[FZ], results[TORI1],
-            results[TORI2], results[TORI3], results[TORJ1], results[TORJ2], results[TORJ3],
-            results[NEW_SHEAR0], results[NEW_SHEAR1], results[NEW_SHEAR2], results[DELX],
-            results[DELY], results[DELZ])
+            index, n, dt, shearupdate, results[FX], results[FY], results[FZ], results[TOR1],
+            results[TOR2], results[TOR3], results[NEW_SHEAR0], results[NEW_SHEAR1],
+            results[NEW_SHEAR2], results[DELX], results[DELY], results[DELZ])
     else:
+        n = _compact_threaded(history, flag, first, nlocal, touch, cfirst, index, contact_of)
         _contact_forces(
             model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, irow, jlist,
-            index, n, dt, shearupdate, results[FX], results[FY], results[FZ], results[TORI1],
-            results[TORI2], results[TORI3], results[TORJ1], results[TORJ2], results[TORJ3],
-            results[NEW_SHEAR0], results[NEW_SHEAR1], results[NEW_SHEAR2], results[DELX],
-            results[DELY], results[DELZ])
+            index, n, dt, shearupdate, results[FX], results[FY], results[FZ], results[TOR1],
+            results[TOR2], results[TOR3], results[NEW_SHEAR0], results[NEW_SHEAR1],
+            results[NEW_SHEAR2], results[DELX], results[DELY], results[DELZ])
     if history and model.kt == 0.0:
         _spring_divided_by_zero(results, n)
-    _scatter(history, results, jlist, index, cfirst, nlocal, newton, fall, tall, shear)
+    if threaded is None:
+        _scatter(history, results, jlist, index, cfirst, nlocal, newton, radius, fall, tall,
+                 shear)
+    else:
+        _gather(history, results, irow, index, cfirst, flag, contact_of, jfirst, jentries,
+                fall.shape[0] if newton else nlocal, nlocal, radius, fall, tall, shear)
     if tally or vatom is not None:
         tally_pass(results, irow, jlist, index, n, nlocal, newton, virial, tally, vatom)
     return n

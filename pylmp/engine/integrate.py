@@ -6,7 +6,7 @@ expressions term by term so the two engines agree to the last bit.
 
 from __future__ import annotations
 
-from .jit import ieee_kernel, sqrt
+from .jit import dense_kernel, ieee_kernel, prange, serial_variant, sqrt
 
 
 @ieee_kernel
@@ -32,33 +32,40 @@ def nve_final(v, f, rmass, mask, groupbit, dtf):
 
 
 @ieee_kernel
+def _sphere_kick(i, v, f, omega, torque, radius, rmass, dtf, dtfrotate):
+    """Half kick of atom i: v += dtf/m f, omega += dtf/(inertia r^2 m) torque."""
+    dtfm = dtf / rmass[i]
+    for k in range(3):
+        v[i, k] += dtfm * f[i, k]
+    dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i])
+    for k in range(3):
+        omega[i, k] += dtirotate * torque[i, k]
+
+
+# fix nve/sphere's passes update each atom's own rows only: in parallel (prange) with threads,
+# the same bits at any count; the serial variants run on one thread (pylmp.engine.jit)
+@dense_kernel
 def nve_sphere_initial(x, v, f, omega, torque, radius, rmass, mask, groupbit, dtv, dtf,
                        inertia):
-    """nve plus the half spin kick omega += dtf/(inertia r^2 m) torque."""
+    """nve plus the half spin kick (the drift uses the kicked velocity)."""
     dtfrotate = dtf / inertia
-    for i in range(x.shape[0]):
+    for i in prange(x.shape[0]):
         if mask[i] & groupbit:
-            dtfm = dtf / rmass[i]
-            for k in range(3):
-                v[i, k] += dtfm * f[i, k]
+            _sphere_kick(i, v, f, omega, torque, radius, rmass, dtf, dtfrotate)
             for k in range(3):
                 x[i, k] += dtv * v[i, k]
-            dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i])
-            for k in range(3):
-                omega[i, k] += dtirotate * torque[i, k]
 
 
-@ieee_kernel
+@dense_kernel
 def nve_sphere_final(v, f, omega, torque, radius, rmass, mask, groupbit, dtf, inertia):
     dtfrotate = dtf / inertia
-    for i in range(v.shape[0]):
+    for i in prange(v.shape[0]):
         if mask[i] & groupbit:
-            dtfm = dtf / rmass[i]
-            for k in range(3):
-                v[i, k] += dtfm * f[i, k]
-            dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i])
-            for k in range(3):
-                omega[i, k] += dtirotate * torque[i, k]
+            _sphere_kick(i, v, f, omega, torque, radius, rmass, dtf, dtfrotate)
+
+
+nve_sphere_initial_serial = serial_variant(nve_sphere_initial)
+nve_sphere_final_serial = serial_variant(nve_sphere_final)
 
 
 @ieee_kernel

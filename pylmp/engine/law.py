@@ -177,20 +177,22 @@ def spring_tangential(model, shear, vtr, meff, ccel, r, rsqinv, delx, dely, delz
 
 # -- wall form (GranularModel) ------------------------------------------------------------------
 @ieee_kernel
-def wall_relative_velocity(v, omega, i, radi, radj, nx0, nx1, nx2, vw0, vw1, vw2):
-    """GranularModel::calculate_forces for a wall (it does not spin): (vnnr along the unit
-    normal, vtr the tangential relative velocity with the spin's part, its magnitude)."""
-    vr0 = v[i, 0] - vw0
-    vr1 = v[i, 1] - vw1
-    vr2 = v[i, 2] - vw2
+def wall_relative_velocity_of(v0, v1, v2, w0, w1, w2, radi, radj, nx0, nx1, nx2, vw0, vw1,
+                              vw2):
+    """GranularModel::calculate_forces for a wall (it does not spin) and an atom with
+    velocity v and angular velocity w: (vnnr along the unit normal, vtr the tangential
+    relative velocity with the spin's part, its magnitude)."""
+    vr0 = v0 - vw0
+    vr1 = v1 - vw1
+    vr2 = v2 - vw2
     vnnr = vr0 * nx0 + vr1 * nx1 + vr2 * nx2
     vt0 = vr0 - vnnr * nx0
     vt1 = vr1 - vnnr * nx1
     vt2 = vr2 - vnnr * nx2
     # radj * omegaj with the wall's omegaj = 0 (kept: it decides the sign of a zero)
-    wr0 = radi * omega[i, 0] + radj * 0.0
-    wr1 = radi * omega[i, 1] + radj * 0.0
-    wr2 = radi * omega[i, 2] + radj * 0.0
+    wr0 = radi * w0 + radj * 0.0
+    wr1 = radi * w1 + radj * 0.0
+    wr2 = radi * w2 + radj * 0.0
     vtr0 = vt0 - (wr1 * nx2 - wr2 * nx1)
     vtr1 = vt1 - (wr2 * nx0 - wr0 * nx2)
     vtr2 = vt2 - (wr0 * nx1 - wr1 * nx0)

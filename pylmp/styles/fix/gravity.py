@@ -20,6 +20,7 @@ from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
 from ..base import Fix
+from .wall_gran import FixWallGran
 
 MY_PI = 3.14159265358979323846
 _ARGS = {"chute": ("vert",), "spherical": ("phi", "theta"), "vector": ("xdir", "ydir", "zdir")}
@@ -90,6 +91,22 @@ class FixGravity(Fix):
         a = self.system.atoms
         self.egrav = add_gravity(a.x, a.f, a.rmass, a.mask, self.groupbit,
                                  self.xacc, self.yacc, self.zacc)
+
+    def fused_with(self, hook: str, following):
+        """The plan's call for this fix's post_force and that of the fix just after it, in
+        one sweep over the atoms where the two can share it (a fix wall/gran without the
+        contacts keyword on a plane: it adds m g, then the wall's force, to each atom, as the
+        two fixes in turn do); None otherwise. Constant gravity only."""
+        if (hook != POST_FORCE or self.varflag or self.disable
+                or type(following) is not FixWallGran or not following.sweeps):
+            return None
+        acceleration = np.array([self.xacc, self.yacc, self.zacc])
+        groupbit = self.groupbit
+
+        def gravity_then_wall() -> None:
+            self.egrav = following.sweep(True, groupbit, acceleration)
+
+        return gravity_then_wall
 
     def set_acceleration(self) -> None:
         two_d = self.system.dimension == 2

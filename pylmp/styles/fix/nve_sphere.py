@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...arguments import Words, options
-from ...engine.integrate import nve_sphere_final, nve_sphere_initial
+from ...engine import integrate, jit
 from ...errors import LammpsError
 from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE
 from ...registry import style
@@ -52,10 +52,14 @@ class FixNVESphere(Fix):
 
     def initial_integrate(self) -> None:
         a = self.system.atoms
-        nve_sphere_initial(a.x, a.v, a.f, a.omega, a.torque, a.radius, a.rmass, a.mask,
-                           self.groupbit, self.dtv, self.dtf, self.inertia)
+        kernel = (integrate.nve_sphere_initial_serial if jit.threaded() is None
+                  else integrate.nve_sphere_initial)
+        kernel(a.x, a.v, a.f, a.omega, a.torque, a.radius, a.rmass, a.mask, self.groupbit,
+               self.dtv, self.dtf, self.inertia)
 
     def final_integrate(self) -> None:
         a = self.system.atoms
-        nve_sphere_final(a.v, a.f, a.omega, a.torque, a.radius, a.rmass, a.mask,
-                         self.groupbit, self.dtf, self.inertia)
+        kernel = (integrate.nve_sphere_final_serial if jit.threaded() is None
+                  else integrate.nve_sphere_final)
+        kernel(a.v, a.f, a.omega, a.torque, a.radius, a.rmass, a.mask, self.groupbit,
+               self.dtf, self.inertia)

@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from ...arguments import Words, missing, options
-from ...engine import law, walls
+from ...engine import jit, law, walls
 from ...errors import LammpsError
 from ...hooks import POST_FORCE
 from ...numeric import numeric
@@ -243,7 +243,10 @@ class FixWallGran(Fix):
     def post_force(self) -> None:
         self._apply(history_update=True)
 
-    def _apply(self, history_update: bool) -> None:
+    def wall_motion(self):
+        """(lo, hi, wall velocity) at this step: a wiggling wall moves, a sheared one slides."""
+        if not (self.wiggle or self.wshear):
+            return self.lo, self.hi, self._still
         wlo, whi = self.lo, self.hi
         vwall = np.zeros(3)
         if self.wiggle:
@@ -252,29 +255,57 @@ class FixWallGran(Fix):
                 wlo = self.lo + self.amplitude - self.amplitude * math.cos(arg)
                 whi = self.hi + self.amplitude - self.amplitude * math.cos(arg)
             vwall[self.axis] = self.amplitude * self.omega_wiggle * math.sin(arg)
-        elif self.wshear:
+        else:
             vwall[self.axis] = self.vshear
-        cylinder_shear = (self.wshear and self.wallstyle == walls.ZCYLINDER
-                          and self.axis != 2)
+        return wlo, whi, vwall
+
+    _still = np.zeros(3)   # a wall that neither wiggles nor shears (read only)
+
+    def _apply(self, history_update: bool) -> None:
+        if self.sweeps:
+            self.sweep(history_update, 0, self._still)
+            return
+        wlo, whi, vwall = self.wall_motion()
+        cylinder_shear = self.wshear and self.wallstyle == walls.ZCYLINDER and self.axis != 2
         a = self.system.atoms
         history = (a.extra[self.history_name][: a.n] if self.use_history
                    else self.no_history)
-        contacts = walls.wall_geometry(a.x, a.radius, a.mask, self.groupbit, self.wallstyle,
-                                       wlo, whi, self.cylradius, vwall, cylinder_shear,
-                                       self.vshear)
-        atoms_hit = contacts[0]   # an atom's history row is its own
+        atoms, dels, rwalls, vwalls = walls.wall_geometry(
+            a.x, a.radius, a.mask, self.groupbit, self.wallstyle, wlo, whi, self.cylradius,
+            vwall, cylinder_shear, self.vshear)
         if not self.contacts:
-            walls.wall_contacts(self.model, *contacts, atoms_hit, history, a.v, a.omega, a.f,
-                                a.torque, a.radius, self.contact_masses(), self.dt,
-                                history_update)
+            walls.wall_contacts(self.model, atoms, dels, rwalls, vwalls, atoms, history, a.v,
+                                a.omega, a.f, a.torque, a.radius, self.contact_masses(),
+                                self.dt, history_update)
             return
         peratom = self.compute_peratom()
         peratom[:] = 0.0
-        atoms, dels, rwalls, vwalls = contacts
         walls.recorded_wall_contacts(self.model, atoms, dels, np.empty(0), rwalls, vwalls,
-                                     atoms_hit, history, a.x, a.v, a.omega, a.f, a.torque,
+                                     atoms, history, a.x, a.v, a.omega, a.f, a.torque,
                                      a.radius, self.contact_masses(), self.dt, history_update,
                                      peratom)
+
+    @property
+    def sweeps(self) -> bool:
+        """Whether the wall's forces take one pass over the atoms (``sweep``): a plane wall
+        pair without the contacts keyword."""
+        return self.wallstyle in (walls.XPLANE, walls.YPLANE, walls.ZPLANE) and not self.contacts
+
+    def sweep(self, history_update: bool, gravity_bit: int, gravity: np.ndarray) -> float:
+        """A plane wall's forces in one pass over the atoms (walls.plane_wall_forces, in
+        parallel with threads), a fix gravity's (group bit, acceleration) joining it;
+        returns gravity's energy."""
+        wlo, whi, vwall = self.wall_motion()
+        a = self.system.atoms
+        history = (a.extra[self.history_name][: a.n] if self.use_history
+                   else self.no_history)
+        rmass = a.rmass
+        mass = rmass if self.fix_rigid is None else self.contact_masses()
+        kernel = (walls.plane_wall_forces_serial if jit.threaded() is None
+                  else walls.plane_wall_forces)
+        return kernel(self.model, a.x, a.v, a.omega, a.f, a.torque, a.radius, mass, a.mask,
+                      self.groupbit, self.wallstyle, wlo, whi, vwall, history, self.dt,
+                      history_update, rmass, gravity_bit, gravity)
 
     def compute_peratom(self) -> np.ndarray:
         a = self.system.atoms
