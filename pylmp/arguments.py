@@ -98,6 +98,19 @@ class Words:
         return word
 
 
+class TerseWords(Words):
+    """Words of an older LAMMPS command or style that says one thing, ``message`` (e.g.
+    ``Illegal fix deposit command``), whatever argument is missing: ``what`` is not used."""
+
+    def __init__(self, words: list[str], message: str, pos: int = 0):
+        super().__init__(words, message, pos)
+        self.message = message
+
+    def need(self, n: int, what: str | None = None) -> None:
+        if self.pos + n > len(self.words):
+            raise LammpsError(self.message)
+
+
 Option = Callable[[Words], None]
 
 

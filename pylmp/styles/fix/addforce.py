@@ -7,54 +7,32 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import domain, virial_steps
-from ...arguments import Words, missing, options
+from ... import domain
+from ...arguments import Words, options
 from ...engine.body_forces import add_force
 from ...errors import LammpsError
-from ...hooks import POST_FORCE
-from ...numeric import numeric
 from ...registry import style
-from ..base import Fix
+from .component_force import ComponentForceFix
+from .potential import PotentialFix
 
 
 @style("fix", "addforce")
-class FixAddForce(Fix):
-    hooks = (POST_FORCE,)
-    scalar_flag = True
-    vector_flag = True
-    size_vector = 3
-    extscalar = True
-    extvector = True
-    energy_global_flag = True
+class FixAddForce(ComponentForceFix, PotentialFix):
     virial_global_flag = True
-    respa_level_support = True
 
     def settings(self, args):
-        if len(args) < 3:
-            raise missing("fix addforce")
-        self.values = np.zeros(3)
-        self.variables: dict[int, str] = {}   # component -> equal-style variable name
-        for k, word in enumerate(args[:3]):
-            if word.startswith("v_"):
-                self.variables[k] = word[2:]
-            else:
-                self.values[k] = numeric(word)
+        words = Words(args, "fix addforce")
+        self.read_components(words.take(3), null=False)
         self.nevery = 1
-        self.region_id = None
         self.energy_variable = None
-        options(Words(args, "fix addforce", pos=3),
-                {"every": self._read_every, "region": self._read_region,
-                 "energy": self._read_energy}, "Unknown fix addforce keyword: {word}")
+        options(words, {"every": self._read_every, "region": self._read_region,
+                        "energy": self._read_energy}, "Unknown fix addforce keyword: {word}")
         self.foriginal = np.zeros(4)
 
     def _read_every(self, words: Words) -> None:
         self.nevery = words.int("fix addforce every")
         if self.nevery <= 0:
             raise LammpsError(f"Invalid fix addforce every argument: {self.nevery}")
-
-    def _read_region(self, words: Words) -> None:
-        self.region_id = words.word("fix addforce region")
-        self.find_region(self.region_id)
 
     def _read_energy(self, words: Words) -> None:
         value = words.word("fix addforce energy")
@@ -63,42 +41,24 @@ class FixAddForce(Fix):
         self.energy_variable = value[2:]
 
     def init(self) -> None:
-        variables = self.lmp.variables
-        self.atom_components = {}
-        for k, name in self.variables.items():
-            if not variables.exists(name):
-                raise LammpsError(f"Variable {name} for fix addforce does not exist")
-            if variables.is_atom_style(name):
-                self.atom_components[k] = name
-            elif not variables.is_equal_style(name):
-                raise LammpsError(f"Variable {name} for fix addforce is invalid style")
+        self.check_variables(atom_style=True)
         name = self.energy_variable
         if name is not None:
+            variables = self.lmp.variables
             if not variables.exists(name):
                 raise LammpsError(f"Variable {name} for fix addforce does not exist")
             if not variables.is_atom_style(name):
                 raise LammpsError(f"Variable {name} for fix addforce is invalid style")
-
-        if self.region_id is not None:
-            self.find_region(self.region_id)
-
-    def setup(self) -> None:
-        self.post_force()
+        self.check_region()
 
     def post_force(self) -> None:
         system = self.system
         if system.ntimestep % self.nevery:
             return
         if self.variables:
-            virial_steps.clearstep_compute(system)   # the variables may invoke computes
-            for k, name in self.variables.items():
-                if k not in self.atom_components:
-                    self.values[k] = self.lmp.variables.evaluate(name)
-            virial_steps.addstep_compute(system, system.ntimestep + 1)
+            self.evaluate_variables()
         a = system.atoms
-        selected = (a.mask & self.groupbit) != 0
-        if self.region_id is not None:
-            selected &= self.find_region(self.region_id).inside(a.x)
+        selected = self.selected()
         if self.atom_components:
             self._add_per_atom(selected)
             return

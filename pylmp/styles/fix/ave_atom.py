@@ -12,18 +12,19 @@ import re
 
 import numpy as np
 
+from ...arguments import Words
 from ...errors import LammpsError
-from ...hooks import END_OF_STEP
-from ...numeric import inumeric
 from ...output.expand import expand_args
 from ...registry import style
-from ..base import Fix
-from .ave_schedule import next_valid
-from .peratom_inputs import check_peratom_inputs, sample_peratom_input
+from .ave_schedule import SamplingFix
+from .peratom_inputs import (
+    ATOM_ATTRIBUTES,
+    atom_attribute,
+    check_peratom_inputs,
+    sample_peratom_input,
+)
 
 _REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
-_ATTRIBUTES = {"x": ("x", 0), "y": ("x", 1), "z": ("x", 2), "vx": ("v", 0), "vy": ("v", 1),
-               "vz": ("v", 2), "fx": ("f", 0), "fy": ("f", 1), "fz": ("f", 2)}
 
 
 class _Value:
@@ -31,7 +32,7 @@ class _Value:
         self.word = word
         self.index = 0
         self.id = ""
-        if word in _ATTRIBUTES:
+        if word in ATOM_ATTRIBUTES:
             self.kind = word
             return
         m = _REFERENCE.match(word)
@@ -41,16 +42,14 @@ class _Value:
 
 
 @style("fix", "ave/atom")
-class FixAveAtom(Fix):
-    hooks = (END_OF_STEP,)
+class FixAveAtom(SamplingFix):
     peratom_flag = True
 
     def settings(self, args):
-        if len(args) < 4:
-            raise LammpsError("Illegal fix ave/atom command: missing argument(s)")
-        self.nevery, self.nrepeat, self.peratom_freq = (inumeric(w) for w in args[:3])
-        words = expand_args(self.lmp, args[3:], peratom=True)
-        self.values = [_Value(w) for w in words]
+        words = Words(args, "fix ave/atom")
+        words.need(4)
+        self.nevery, self.nrepeat, self.peratom_freq = words.int(), words.int(), words.int()
+        self.values = [_Value(w) for w in expand_args(self.lmp, words.rest(), peratom=True)]
         if self.nevery <= 0 or self.nrepeat <= 0 or self.peratom_freq <= 0:
             raise LammpsError("Illegal fix ave/atom nevery/nrepeat/nfreq value(s)")
         if self.peratom_freq % self.nevery or self.nrepeat * self.nevery > self.peratom_freq:
@@ -61,31 +60,24 @@ class FixAveAtom(Fix):
         self._sums()[:] = 0.0
         self.irepeat = 0
         self.nvalid_last = -1
-        self.nvalid = self._nextvalid()
+        self.nvalid = self.next_valid()
+
+    @property
+    def nfreq(self) -> int:
+        """Nfreq, which LAMMPS keeps as peratom_freq (when the per-atom values are current)."""
+        return self.peratom_freq
 
     def _sums(self) -> np.ndarray:
         width = len(self.values)
         return self.system.atoms.add_extra(self._column, np.float64, width)
 
-    def _nextvalid(self) -> int:
-        return next_valid(self.system.ntimestep, self.nevery, self.nrepeat, self.peratom_freq)
-
     def init(self) -> None:
         check_peratom_inputs(self, "ave/atom")
-        if self.nvalid < self.system.ntimestep:
-            self.irepeat = 0
-            self.nvalid = self._nextvalid()
-
-    def setup(self) -> None:
-        self.end_of_step()
+        self.reschedule()
 
     def _sample(self, value: _Value) -> np.ndarray:
-        system = self.system
-        atoms = system.atoms
-        n = atoms.n
-        if value.kind in _ATTRIBUTES:
-            column, d = _ATTRIBUTES[value.kind]
-            return getattr(atoms, column)[:n, d]
+        if value.kind in ATOM_ATTRIBUTES:
+            return atom_attribute(self.system.atoms, value.kind)
         return sample_peratom_input(self, value)
 
     def end_of_step(self) -> None:
@@ -103,13 +95,8 @@ class FixAveAtom(Fix):
         for m, value in enumerate(self.values):
             column = sums[:, m] if sums.ndim == 2 else sums
             column[chosen] += self._sample(value)[chosen]
-        self.irepeat += 1
-        if self.irepeat < self.nrepeat:
-            self.nvalid += self.nevery
-            return
-        self.irepeat = 0
-        self.nvalid = step + self.peratom_freq - (self.nrepeat - 1) * self.nevery
-        sums /= float(self.nrepeat)
+        if self.sampled(step):
+            sums /= float(self.nrepeat)
 
     def compute_peratom(self) -> np.ndarray:
         sums = self._sums()

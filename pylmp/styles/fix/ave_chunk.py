@@ -16,17 +16,14 @@ import numpy as np
 
 from ...errors import LammpsError
 from ...formatting import fmt, printf_one
-from ...hooks import END_OF_STEP
 from ...numeric import inumeric, numeric
 from ...output.expand import expand_args
 from ...registry import style
-from ..base import Fix
-from .ave_schedule import next_valid
-from .peratom_inputs import check_peratom_inputs, sample_peratom_input
+from .ave_schedule import SamplingFix
+from .peratom_inputs import atom_attribute, check_peratom_inputs, sample_peratom_input
 
 _REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(?:\[(\d+)\])?$")
-_ATTRIBUTES = {"vx": ("v", 0), "vy": ("v", 1), "vz": ("v", 2), "fx": ("f", 0),
-               "fy": ("f", 1), "fz": ("f", 2)}
+_ATTRIBUTES = ("vx", "vy", "vz", "fx", "fy", "fz")   # the atom attributes it averages
 _SIMPLE = ("density/number", "density/mass", "mass", "temp")
 _KEYWORDS = ("norm", "ave", "bias", "adof", "cdof", "file", "format", "title1", "title2",
              "title3")
@@ -50,8 +47,7 @@ class _Value:
 
 
 @style("fix", "ave/chunk")
-class FixAveChunk(Fix):
-    hooks = (END_OF_STEP,)
+class FixAveChunk(SamplingFix):
     array_flag = True
     extarray = False
     size_array_rows_variable = True   # the row count is the current number of chunks
@@ -163,7 +159,7 @@ class FixAveChunk(Fix):
         self.size_array_rows = 1
         self._zero_totals(1)
         self.nvalid_last = -1
-        self.nvalid = self._nextvalid()
+        self.nvalid = self.next_valid()
 
     # -- construction ------------------------------------------------------------------------
     def _chunk(self):
@@ -212,20 +208,12 @@ class FixAveChunk(Fix):
         fp.flush()
 
     # -- schedule ----------------------------------------------------------------------------
-    def _nextvalid(self) -> int:
-        return next_valid(self.system.ntimestep, self.nevery, self.nrepeat, self.nfreq)
-
     def init(self) -> None:
         self.cchunk = self._chunk()
         if self.bias_id is not None:
             self._bias()
         check_peratom_inputs(self, "ave/chunk")
-        if self.nvalid < self.system.ntimestep:
-            self.irepeat = 0
-            self.nvalid = self._nextvalid()
-
-    def setup(self) -> None:
-        self.end_of_step()
+        self.reschedule()
 
     # -- sampling ----------------------------------------------------------------------------
     def _zero_totals(self, nchunk: int) -> None:
@@ -247,8 +235,7 @@ class FixAveChunk(Fix):
         atoms = system.atoms
         n = atoms.n
         if value.kind in _ATTRIBUTES:
-            column, d = _ATTRIBUTES[value.kind]
-            return getattr(atoms, column)[:n, d]
+            return atom_attribute(atoms, value.kind)
         if value.kind == "density/number":
             return np.ones(n)
         if value.kind in ("density/mass", "mass"):
@@ -317,12 +304,8 @@ class FixAveChunk(Fix):
                 self.values_many[live, j] += one
             self.count_sum += self.count_many
 
-        self.irepeat += 1
-        if self.irepeat < self.nrepeat:
-            self.nvalid += self.nevery
+        if not self.sampled(step):
             return
-        self.irepeat = 0
-        self.nvalid = step + self.nfreq - (self.nrepeat - 1) * self.nevery
         if self.nrepeat > 1 and self.ave == "one":
             cchunk.unlock(self)
 

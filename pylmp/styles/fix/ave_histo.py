@@ -18,30 +18,30 @@ from ... import virial_steps
 from ...arguments import Words, options
 from ...errors import LammpsError
 from ...formatting import fmt, printf
-from ...hooks import END_OF_STEP
 from ...numeric import inumeric, numeric
 from ...output.expand import expand_args
 from ...registry import style
-from ..base import Fix
-from .ave_schedule import next_valid
+from ..peratom_source import check_columns
+from .ave_schedule import GlobalAveragingFix, next_valid
 from .ave_time import Value
+from .peratom_inputs import ATOM_ATTRIBUTES, atom_attribute
 
 BIG = 1.0e20
-ATOM_ATTRIBUTES = {"x": ("x", 0), "y": ("x", 1), "z": ("x", 2), "vx": ("v", 0),
-                   "vy": ("v", 1), "vz": ("v", 2), "fx": ("f", 0), "fy": ("f", 1),
-                   "fz": ("f", 2)}
 KINDS = ("global", "peratom", "local")
 
 
 @style("fix", "ave/histo")
-class FixAveHisto(Fix):
-    hooks = (END_OF_STEP,)
+class FixAveHisto(GlobalAveragingFix):
     vector_flag = True
     size_vector = 4
     array_flag = True
     size_array_cols = 3
     extvector = False
     extarray = False
+    unknown_ave = "Unknown fix ave/histo ave option: {word}"
+    unknown_mode = "Unknown fix ave/histo mode option: {word}"
+    overwrite_needs_running = "fix ave/histo overwrite keyword requires ave running setting"
+    title_keyword = "fix ave/histo  title{line}"   # LAMMPS's message has two spaces here
 
     def settings(self, args):
         if len(args) < 7:
@@ -63,18 +63,9 @@ class FixAveHisto(Fix):
         self.overwrite = False
         self.kind = None
         self.titles: list[str | None] = [None, None, None]
-        options(words, {
-            "file": self._file, "kind": self._kind, "ave": self._ave, "start": self._start,
-            "mode": self._mode, "beyond": self._beyond, "overwrite": self._overwrite,
-            "title1": self._title(0), "title2": self._title(1), "title3": self._title(2),
-        }, "Unknown fix ave/histo option: {word}")
-        for name in ("nevery", "nrepeat", "nfreq"):
-            if getattr(self, name) <= 0:
-                raise LammpsError(f"Illegal fix ave/histo {name} value: {getattr(self, name)}")
-        if self.nfreq % self.nevery or self.nrepeat * self.nevery > self.nfreq:
-            raise LammpsError("Inconsistent fix ave/histo nevery/nrepeat/nfreq values")
-        if self.ave != "running" and self.overwrite:
-            raise LammpsError("fix ave/histo overwrite keyword requires ave running setting")
+        options(words, {**self.keyword_table(), "kind": self._kind, "beyond": self._beyond},
+                "Unknown fix ave/histo option: {word}")
+        self.check_frequencies()
         expanded = expand_args(self.lmp, value_words, peratom=False,
                                array=self.mode == "vector")
         self.values = [Value(w, "fix ave/histo") if w not in ATOM_ATTRIBUTES else None
@@ -107,53 +98,16 @@ class FixAveHisto(Fix):
         virial_steps.addstep_compute_all(self.system, self.nvalid)
 
     # -- keywords -----------------------------------------------------------------------------
-    def _file(self, words: Words) -> None:
-        path = words.word("fix ave/histo file")
-        if self.file is not None:
-            self.file.close()
-        try:
-            self.file = open(path, "w")
-        except OSError as err:
-            raise LammpsError(
-                f"Cannot open fix ave/histo file {path}: {err.strerror}") from None
-
     def _kind(self, words: Words) -> None:
         kind = words.word("fix ave/histo kind")
         if kind not in KINDS:
             raise LammpsError(f"Unknown fix ave/histo kind option: {kind}")
         self.kind = kind
 
-    def _ave(self, words: Words) -> None:
-        self.ave = words.word("fix ave/histo ave")
-        if self.ave not in ("one", "running", "window"):
-            raise LammpsError(f"Unknown fix ave/histo ave option: {self.ave}")
-        if self.ave == "window":
-            self.nwindow = words.int("fix ave/histo ave window")
-            if self.nwindow <= 0:
-                raise LammpsError(f"Illegal fix ave/histo ave window argument "
-                                  f"{self.nwindow}; must be > 0")
-
-    def _start(self, words: Words) -> None:
-        self.startstep = words.int("fix ave/histo start")
-
-    def _mode(self, words: Words) -> None:
-        self.mode = words.word("fix ave/histo mode")
-        if self.mode not in ("scalar", "vector"):
-            raise LammpsError(f"Unknown fix ave/histo mode option: {self.mode}")
-
     def _beyond(self, words: Words) -> None:
         self.beyond = words.word("fix ave/histo beyond")
         if self.beyond not in ("ignore", "end", "extra"):
             raise LammpsError(f"Unknown fix ave/histo beyond option: {self.beyond}")
-
-    def _overwrite(self, words: Words) -> None:
-        self.overwrite = True
-
-    def _title(self, line: int):
-        def title(words: Words) -> None:
-            # LAMMPS's message has two spaces here
-            self.titles[line] = words.word(f"fix ave/histo  title{line + 1}")
-        return title
 
     # -- checks -------------------------------------------------------------------------------
     def _source(self, value: Value):
@@ -207,15 +161,10 @@ class FixAveHisto(Fix):
             if index and index > source.size_array_cols:
                 raise LammpsError(f"{prefix} array is accessed out-of-range")
         else:
-            cols = source.size_peratom_cols if self.kind == "peratom" else \
-                source.size_local_cols
-            label = "per-atom" if self.kind == "peratom" else "local"
-            if index == 0 and cols != 0:
-                raise LammpsError(f"{prefix} does not calculate a {label} vector")
-            if index and cols == 0:
-                raise LammpsError(f"{prefix} does not calculate a {label} array")
-            if index and index > cols:
-                raise LammpsError(f"{prefix} {label} array is accessed out-of-range")
+            if self.kind == "peratom":
+                check_columns(source.size_peratom_cols, index, prefix, "per-atom")
+            else:
+                check_columns(source.size_local_cols, index, prefix, "local")
         if value.kind == "f" and self.nevery % getattr(source, "global_freq", 1):
             raise LammpsError(f"Fix {value.id} for fix ave/histo not computed at compatible "
                               "time")
@@ -249,9 +198,6 @@ class FixAveHisto(Fix):
             self.file.truncate()
 
     # -- sampling -----------------------------------------------------------------------------
-    def setup(self) -> None:
-        self.end_of_step()
-
     def _bin_values(self, values: np.ndarray) -> None:
         """bin_one for each value: min/max over all, then the bin or the missing count."""
         if not len(values):
@@ -285,8 +231,7 @@ class FixAveHisto(Fix):
         system = self.system
         a = system.atoms
         if value is None:
-            column, d = ATOM_ATTRIBUTES[word]
-            return getattr(a, column)[: a.n, d][self._group_rows()]
+            return atom_attribute(a, word)[self._group_rows()]
         source = self._source(value)
         index = value.index
         if source is None:
@@ -325,14 +270,10 @@ class FixAveHisto(Fix):
         virial_steps.clearstep_compute(self.system)   # the values may invoke computes
         for word, value in zip(self.words, self.values):
             self._bin_values(self._sample(word, value))
-        self.irepeat += 1
-        if self.irepeat < self.nrepeat:
-            self.nvalid += self.nevery
-            virial_steps.addstep_compute(self.system, self.nvalid)
-            return
-        self.irepeat = 0
-        self.nvalid = step + self.nfreq - (self.nrepeat - 1) * self.nevery
+        epoch_done = self.sampled(step)
         virial_steps.addstep_compute(self.system, self.nvalid)
+        if not epoch_done:
+            return
         if step >= self.startstep:
             self._combine()
         self._write(step)

@@ -19,11 +19,9 @@ from ... import virial_steps
 from ...arguments import Words, options
 from ...errors import LammpsError
 from ...formatting import fmt, printf_one
-from ...hooks import END_OF_STEP
 from ...output.expand import expand_args
 from ...registry import style
-from ..base import Fix
-from .ave_schedule import next_valid
+from .ave_schedule import GlobalAveragingFix
 
 _VALUE = re.compile(r"^([cfv])_([^\[\]]+)((?:\[[^\]]*\])*)$")
 
@@ -64,8 +62,8 @@ class Value:
 
 
 @style("fix", "ave/time")
-class FixAveTime(Fix):
-    hooks = (END_OF_STEP,)
+class FixAveTime(GlobalAveragingFix):
+
     def settings(self, args):
         words = Words(args, "fix ave/time")
         words.need(4)
@@ -87,11 +85,8 @@ class FixAveTime(Fix):
         self.overwrite = False
         self.format = " %g"
         self.titles: list[str | None] = [None, None, None]
-        options(words, {
-            "file": self._file, "ave": self._ave, "start": self._start, "mode": self._mode,
-            "off": self._off, "overwrite": self._overwrite, "format": self._format,
-            "title1": self._title(0), "title2": self._title(1), "title3": self._title(2),
-        }, "Unknown fix ave/time keyword {word}")
+        options(words, {**self.keyword_table(), "off": self._off, "format": self._format},
+                "Unknown fix ave/time keyword {word}")
 
         expanded = (expand_args(self.lmp, value_words, peratom=False) if self.mode == "scalar"
                     else expand_args(self.lmp, value_words, peratom=False, array=True))
@@ -100,7 +95,7 @@ class FixAveTime(Fix):
             if column < 1 or column > len(self.values):
                 raise LammpsError(f"Invalid fix ave/time off column: {column}")
             self.values[column - 1].averaged = False
-        self._check_frequencies()
+        self.check_frequencies()
         for value in self.values:
             self._check(value)
         self.nrows = self._column_length() if self.mode == "vector" else len(self.values)
@@ -112,64 +107,23 @@ class FixAveTime(Fix):
         self.window_full = False
         self.norm = 0
         self.yaml_header = False
-        self.nvalid = self._next_valid()
+        self.nvalid = self.next_valid()
         # which computes the values invoke is known only once they are read
         virial_steps.addstep_compute_all(self.system, self.nvalid)
 
     # -- keywords -----------------------------------------------------------------------------
     def _file(self, words: Words) -> None:
-        path = words.word("fix ave/time file")
-        self.yaml = re.search(r"\.[yY][aA]?[mM][lL]$", path) is not None
-        if self.file is not None:
-            self.file.close()
-        try:
-            self.file = open(path, "w")
-        except OSError as err:
-            raise LammpsError(
-                f"Cannot open fix ave/time file {path}: {err.strerror}") from None
-
-    def _ave(self, words: Words) -> None:
-        self.ave = words.word("fix ave/time ave")
-        if self.ave not in ("one", "running", "window"):
-            raise LammpsError(f"Unknown fix ave/time ave keyword {self.ave}")
-        if self.ave == "window":
-            self.nwindow = words.int("fix ave/time ave window")
-            if self.nwindow <= 0:
-                raise LammpsError(
-                    f"Illegal fix ave/time ave window argument {self.nwindow}; must be > 0")
-
-    def _start(self, words: Words) -> None:
-        self.startstep = words.int("fix ave/time start")
-
-    def _mode(self, words: Words) -> None:
-        self.mode = words.word("fix ave/time mode")
-        if self.mode not in ("scalar", "vector"):
-            raise LammpsError(f"Unknown fix ave/time mode {self.mode}")
+        path = words.peek()
+        self.yaml = path is not None and re.search(r"\.[yY][aA]?[mM][lL]$", path) is not None
+        super()._file(words)
 
     def _off(self, words: Words) -> None:
         self.off.append(words.int("fix ave/time off"))
 
-    def _overwrite(self, words: Words) -> None:
-        self.overwrite = True
-
     def _format(self, words: Words) -> None:
         self.format = words.word("fix ave/time format")
 
-    def _title(self, line: int):
-        def title(words: Words) -> None:
-            self.titles[line] = words.word(f"fix ave/time title{line + 1}")
-        return title
-
     # -- checks -------------------------------------------------------------------------------
-    def _check_frequencies(self) -> None:
-        for name in ("nevery", "nrepeat", "nfreq"):
-            if getattr(self, name) <= 0:
-                raise LammpsError(f"Illegal fix ave/time {name} value: {getattr(self, name)}")
-        if self.nfreq % self.nevery or self.nrepeat * self.nevery > self.nfreq:
-            raise LammpsError("Inconsistent fix ave/time nevery/nrepeat/nfreq values")
-        if self.ave != "running" and self.overwrite:
-            raise LammpsError("Fix ave/time overwrite keyword requires ave running setting")
-
     def _source(self, value: Value):
         return value.source(self)
 
@@ -297,23 +251,11 @@ class FixAveTime(Fix):
         self.filepos = self.file.tell()
 
     # -- schedule -----------------------------------------------------------------------------
-    def _next_valid(self) -> int:
-        """The next step that samples: the first of the Nrepeat samples ending on the next
-        multiple of Nfreq at or after ``start`` (this step itself if it is a multiple and
-        Nrepeat is 1)."""
-        return next_valid(self.system.ntimestep, self.nevery, self.nrepeat, self.nfreq,
-                          self.startstep)
-
     def init(self) -> None:
         for value in self.values:
             self._source(value)
-        if self.nvalid < self.system.ntimestep:
-            self.irepeat = 0
-            self.nvalid = self._next_valid()
+        if self.reschedule():
             virial_steps.addstep_compute_all(self.system, self.nvalid)
-
-    def setup(self) -> None:
-        self.end_of_step()
 
     def end_of_step(self) -> None:
         step = self.system.ntimestep
@@ -330,14 +272,10 @@ class FixAveTime(Fix):
                 self.sample[j] = self.sample[j] + column if value.averaged else column
             else:
                 self.sample[:, j] = self.sample[:, j] + column if value.averaged else column
-        self.irepeat += 1
-        if self.irepeat < self.nrepeat:
-            self.nvalid += self.nevery
-            virial_steps.addstep_compute(self.system, self.nvalid)
-            return
-        self.irepeat = 0
-        self.nvalid = step + self.nfreq - (self.nrepeat - 1) * self.nevery
+        epoch_done = self.sampled(step)
         virial_steps.addstep_compute(self.system, self.nvalid)
+        if not epoch_done:
+            return
         averaged = np.array([v.averaged for v in self.values])
         self.sample[..., averaged] /= float(self.nrepeat)
         self._combine()

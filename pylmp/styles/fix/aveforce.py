@@ -8,29 +8,20 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import virial_steps
 from ...arguments import Words, options
 from ...engine.body_forces import set_mean_force, sum_selected_force
 from ...errors import LammpsError
-from ...hooks import POST_FORCE
 from ...registry import style
-from ..base import Fix
-from .setforce import force_components
+from .component_force import ComponentForceFix
 
 
 @style("fix", "aveforce")
-class FixAveForce(Fix):
-    hooks = (POST_FORCE,)
-    vector_flag = True
-    size_vector = 3
-    extvector = True
-    respa_level_support = True
+class FixAveForce(ComponentForceFix):
 
     def settings(self, args):
         if len(args) < 3:
             raise LammpsError("Illegal fix aveforce command")
-        self.values, self.set_component, self.variables = force_components(args[:3])
-        self.region_id = None
+        self.read_components(args[:3], null=True)
         options(Words(args, "fix aveforce", pos=3), {"region": self._read_region},
                 "Illegal fix aveforce command")
         self.foriginal = np.zeros(4)
@@ -38,36 +29,22 @@ class FixAveForce(Fix):
     def _read_region(self, words: Words) -> None:
         if not words:
             raise LammpsError("Illegal fix aveforce command")
-        self.region_id = words.word()
-        self.find_region(self.region_id)
+        super()._read_region(words)
 
     def init(self) -> None:
-        variables = self.lmp.variables
-        for name in self.variables.values():
-            if not variables.exists(name):
-                raise LammpsError("Variable name for fix aveforce does not exist")
-            if not variables.is_equal_style(name):
-                raise LammpsError("Variable for fix aveforce is invalid style")
-        if self.region_id is not None:
-            self.find_region(self.region_id)
-
-    def setup(self) -> None:
-        self.post_force()
+        self.check_variables(atom_style=False,
+                             unknown="Variable name for fix aveforce does not exist",
+                             invalid="Variable for fix aveforce is invalid style")
+        self.check_region()
 
     def post_force(self) -> None:
-        system = self.system
-        a = system.atoms
-        selected = (a.mask & self.groupbit) != 0
-        if self.region_id is not None:
-            selected &= self.find_region(self.region_id).inside(a.x)
+        a = self.system.atoms
+        selected = self.selected()
         self.foriginal = sum_selected_force(a.f, selected)
         if int(self.foriginal[3]) == 0:
             return
         if self.variables:
-            virial_steps.clearstep_compute(system)   # the variables may invoke computes
-            for k, name in self.variables.items():
-                self.values[k] = self.lmp.variables.evaluate(name)
-            virial_steps.addstep_compute(system, system.ntimestep + 1)
+            self.evaluate_variables()
         set_mean_force(a.f, selected, self.foriginal, self.values, self.set_component)
 
     def compute_vector(self, i: int) -> float:

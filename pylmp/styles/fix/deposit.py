@@ -13,29 +13,19 @@ import struct
 
 import numpy as np
 
+from ...arguments import TerseWords, Words, missing, options
 from ...engine.jit import kernel
-from ...engine.random_park import RanPark
 from ...errors import LammpsError
 from ...formatting import fmt
-from ...hooks import PRE_EXCHANGE
-from ...numeric import inumeric, numeric
 from ...registry import style
-from ..base import Fix
 from .insertion import (
-    MY_2PI,
     SPHERE_MASS,
     SPHERE_RADIUS,
-    WARMUP_DRAWS,
+    InsertionFix,
     add_template_atoms,
     c_div,
-    check_template,
-    find_template,
     minimum_image,
-    molecule_ids,
     owned,
-    place_template,
-    same_templates,
-    template_radius,
 )
 
 MOLFRAC_EPSILON = 1.0e6   # LAMMPS's tolerance of the molfrac sum (sic: any sum passes)
@@ -76,26 +66,19 @@ def _highest(x, cx, cy, dim, start, local, deltasq, dimension, prd, periodic):
 
 
 @style("fix", "deposit")
-class FixDeposit(Fix):
+class FixDeposit(InsertionFix):
     """fix ID group deposit N type M seed keyword values ..."""
 
-    hooks = (PRE_EXCHANGE,)
-    scalar_flag = True
-    extscalar = False
-    force_reneighbor = True
-    time_depend = True
+    radius_max = SPHERE_RADIUS   # of a single atom (AtomVecSphere::create_atom)
 
     def settings(self, args):
         system = self.system
-        if len(args) < 4:
-            raise LammpsError(ILLEGAL)
-        self.ninsert = inumeric(args[0])
-        self.ntype = inumeric(args[1])
-        self.nfreq = inumeric(args[2])
-        self.seed = inumeric(args[3])
+        words = TerseWords(args, ILLEGAL)
+        words.need(4)
+        self.ninsert, self.ntype, self.nfreq, self.seed = (words.int() for _ in range(4))
         if self.seed <= 0:
             raise LammpsError(ILLEGAL)
-        self._options(args[4:])
+        self._options(words)
 
         if self.mode == ATOM and (self.ntype <= 0 or self.ntype > system.atoms.ntypes):
             raise LammpsError("Invalid atom type in fix deposit command")
@@ -114,23 +97,15 @@ class FixDeposit(Fix):
                 or self.yhi > box.hi[1] or self.zlo < box.lo[2] or self.zhi > box.hi[2]):
             raise LammpsError("Deposition region extends outside simulation box")
 
-        if self.mode == MOLECULE:
-            self._check_templates()
-        if self.rigid_id is not None and self.mode == ATOM:
-            raise LammpsError("Cannot use fix deposit rigid and not molecule")
-        if self.shake_id is not None and self.mode == ATOM:
-            raise LammpsError("Cannot use fix deposit shake and not molecule")
-        if self.rigid_id is not None and self.shake_id is not None:
-            raise LammpsError("Cannot use fix deposit rigid and shake")
+        self.check_templates()
+        self.check_molecule_fixes()
         self._scale()
 
         self.maxtag_all = 0
         self.maxmol_all = 0
         if self.idnext:
-            self._find_maxid()
-        self.random = RanPark(self.seed)
-        for _ in range(WARMUP_DRAWS):
-            self.random.uniform()
+            self.find_maxid()
+        self.start_random()
         self.next_reneighbor = system.ntimestep + 1
         self.nfirst = self.next_reneighbor - self.nfreq
         self.ninserted = 0
@@ -138,8 +113,8 @@ class FixDeposit(Fix):
         self.fixrigid = None
 
     # -- the command line ---------------------------------------------------------------------
-    def _options(self, args: list[str]) -> None:
-        """FixDeposit::options: LAMMPS checks each keyword's word count itself."""
+    def _options(self, words: Words) -> None:
+        """FixDeposit::options: a missing value is ILLEGAL, except after var and set."""
         self.region_id = None
         self.region = None
         self.var_name = None
@@ -164,134 +139,96 @@ class FixDeposit(Fix):
         self.tx = self.ty = self.tz = 0.0
         self.orientflag = False
         self.rx = self.ry = self.rz = 0.0
-
-        narg = len(args)
-        iarg = 0
-
-        def need(n: int) -> None:
-            if iarg + n > narg:
-                raise LammpsError(ILLEGAL)
-
-        while iarg < narg:
-            key = args[iarg]
-            if key == "region":
-                need(2)
-                region = self.system.regions.get(args[iarg + 1])
-                if region is None:
-                    raise LammpsError(
-                        f"Region ID {args[iarg + 1]} for fix deposit does not exist")
-                self.region, self.region_id = region, args[iarg + 1]
-                iarg += 2
-            elif key == "var":
-                if iarg + 2 > narg:
-                    raise LammpsError("Illegal fix deposit var command: missing argument(s)")
-                self.var_name = args[iarg + 1]
-                iarg += 2
-            elif key == "set":
-                if iarg + 3 > narg:
-                    raise LammpsError("Illegal fix deposit set command: missing argument(s)")
-                if args[iarg + 1] not in self.set_names:
-                    # LAMMPS names the variable, not the dimension, in this message
-                    raise LammpsError(f"Unknown fix deposit set option {args[iarg + 2]}")
-                self.set_names[args[iarg + 1]] = args[iarg + 2]
-                iarg += 3
-            elif key == "mol":
-                need(2)
-                templates = find_template(self.system, args[iarg + 1])
-                if templates is None:
-                    raise LammpsError("Molecule template ID for fix deposit does not exist")
-                self.mode = MOLECULE
-                self.templates = templates
-                nmol = len(templates)
-                self.molfrac = [0.0] * nmol
-                self.molfrac[0] = 1.0 / nmol
-                for i in range(1, nmol - 1):
-                    self.molfrac[i] = self.molfrac[i - 1] + 1.0 / nmol
-                self.molfrac[nmol - 1] = 1.0
-                iarg += 2
-            elif key == "molfrac":
-                if self.mode != MOLECULE:
-                    raise LammpsError(ILLEGAL)
-                nmol = len(self.templates)
-                need(nmol + 1)
-                self.molfrac[0] = numeric(args[iarg + 1])
-                for i in range(1, nmol):
-                    self.molfrac[i] = self.molfrac[i - 1] + numeric(args[iarg + i + 1])
-                total = self.molfrac[nmol - 1]
-                if total < 1.0 - MOLFRAC_EPSILON or total > 1.0 + MOLFRAC_EPSILON:
-                    raise LammpsError(ILLEGAL)
-                self.molfrac[nmol - 1] = 1.0
-                iarg += nmol + 1
-            elif key in ("rigid", "shake"):
-                need(2)
-                setattr(self, f"{key}_id", args[iarg + 1])
-                iarg += 2
-            elif key == "id":
-                need(2)
-                if args[iarg + 1] not in ("max", "next"):
-                    raise LammpsError(ILLEGAL)
-                self.idnext = args[iarg + 1] == "next"
-                iarg += 2
-            elif key == "global":
-                need(3)
-                self.globalflag, self.localflag = True, False
-                self.lo, self.hi = numeric(args[iarg + 1]), numeric(args[iarg + 2])
-                iarg += 3
-            elif key == "local":
-                need(4)
-                self.localflag, self.globalflag = True, False
-                self.lo, self.hi = numeric(args[iarg + 1]), numeric(args[iarg + 2])
-                delta = numeric(args[iarg + 3])
-                self.deltasq = delta * delta
-                iarg += 4
-            elif key == "near":
-                need(2)
-                near = numeric(args[iarg + 1])
-                self.nearsq = near * near
-                iarg += 2
-            elif key == "attempt":
-                need(2)
-                self.maxattempt = inumeric(args[iarg + 1])
-                iarg += 2
-            elif key == "rate":
-                need(2)
-                self.rateflag = True
-                self.rate = numeric(args[iarg + 1])
-                iarg += 2
-            elif key in ("vx", "vy", "vz"):
-                need(3)
-                setattr(self, f"{key}lo", numeric(args[iarg + 1]))
-                setattr(self, f"{key}hi", numeric(args[iarg + 2]))
-                iarg += 3
-            elif key == "orient":
-                need(4)
-                self.orientflag = True
-                self.rx, self.ry, self.rz = (numeric(w) for w in args[iarg + 1:iarg + 4])
-                if self.system.dimension == 2 and (self.rx != 0.0 or self.ry != 0.0):
-                    raise LammpsError("Illegal fix deposit orient settings")
-                if self.rx == 0.0 and self.ry == 0.0 and self.rz == 0.0:
-                    raise LammpsError("Illegal fix deposit orient settings")
-                iarg += 4
-            elif key == "units":
-                need(2)
-                if args[iarg + 1] not in ("box", "lattice"):
-                    raise LammpsError(ILLEGAL)
-                self.scaleflag = args[iarg + 1] == "lattice"
-                iarg += 2
-            elif key == "gaussian":
-                need(5)
-                self.xmid, self.ymid, self.zmid, self.sigma = (
-                    numeric(w) for w in args[iarg + 1:iarg + 5])
-                self.gaussian = True
-                iarg += 5
-            elif key == "target":
-                need(4)
-                self.tx, self.ty, self.tz = (numeric(w) for w in args[iarg + 1:iarg + 4])
-                self.targetflag = True
-                iarg += 4
-            else:
-                raise LammpsError(ILLEGAL)
+        options(words,
+                {"region": self._read_region, "var": self._read_var, "set": self._read_set,
+                 "mol": self._read_mol, "molfrac": self._read_molfrac,
+                 "rigid": self._molecule_fix("rigid"), "shake": self._molecule_fix("shake"),
+                 "id": self._read_id, "global": self._read_global, "local": self._read_local,
+                 "near": self._read_near, "attempt": self._read_attempt,
+                 "rate": self._read_rate, "vx": self._velocity_range("vx"),
+                 "vy": self._velocity_range("vy"), "vz": self._velocity_range("vz"),
+                 "orient": self._read_orient, "units": self._read_units,
+                 "gaussian": self._read_gaussian, "target": self._read_target},
+                ILLEGAL)
         self._check_variables()
+
+    def _read_region(self, words: Words) -> None:
+        name = words.word()
+        region = self.system.regions.get(name)
+        if region is None:
+            raise LammpsError(f"Region ID {name} for fix deposit does not exist")
+        self.region, self.region_id = region, name
+
+    def _read_var(self, words: Words) -> None:
+        if not words:
+            raise missing("fix deposit var")
+        self.var_name = words.word()
+
+    def _read_set(self, words: Words) -> None:
+        if len(words) < 2:
+            raise missing("fix deposit set")
+        dim, name = words.take(2)
+        if dim not in self.set_names:
+            # LAMMPS names the variable, not the dimension, in this message
+            raise LammpsError(f"Unknown fix deposit set option {name}")
+        self.set_names[dim] = name
+
+    def _read_mol(self, words: Words) -> None:
+        super()._read_mol(words)
+        self.mode = MOLECULE
+
+    def _read_molfrac(self, words: Words) -> None:
+        self.read_molfrac(words, MOLFRAC_EPSILON, ILLEGAL, ILLEGAL)
+
+    def _read_id(self, words: Words) -> None:
+        self.idnext = words.choice(("max", "next"), ILLEGAL) == "next"
+
+    def _read_global(self, words: Words) -> None:
+        self.globalflag, self.localflag = True, False
+        self.lo, self.hi = words.floats(2)
+
+    def _read_local(self, words: Words) -> None:
+        self.localflag, self.globalflag = True, False
+        self.lo, self.hi, delta = words.floats(3)
+        self.deltasq = delta * delta
+
+    def _read_near(self, words: Words) -> None:
+        near = words.float()
+        self.nearsq = near * near
+
+    def _read_attempt(self, words: Words) -> None:
+        self.maxattempt = words.int()
+
+    def _read_rate(self, words: Words) -> None:
+        self.rateflag = True
+        self.rate = words.float()
+
+    def _velocity_range(self, key: str):
+        """vx, vy or vz lo hi: the range of that velocity component."""
+        def read(words: Words) -> None:
+            lo, hi = words.floats(2)
+            setattr(self, f"{key}lo", lo)
+            setattr(self, f"{key}hi", hi)
+        return read
+
+    def _read_orient(self, words: Words) -> None:
+        self.orientflag = True
+        self.rx, self.ry, self.rz = words.floats(3)
+        if self.system.dimension == 2 and (self.rx != 0.0 or self.ry != 0.0):
+            raise LammpsError("Illegal fix deposit orient settings")
+        if self.rx == 0.0 and self.ry == 0.0 and self.rz == 0.0:
+            raise LammpsError("Illegal fix deposit orient settings")
+
+    def _read_units(self, words: Words) -> None:
+        self.scaleflag = words.choice(("box", "lattice"), ILLEGAL) == "lattice"
+
+    def _read_gaussian(self, words: Words) -> None:
+        self.xmid, self.ymid, self.zmid, self.sigma = words.floats(4)
+        self.gaussian = True
+
+    def _read_target(self, words: Words) -> None:
+        self.tx, self.ty, self.tz = words.floats(3)
+        self.targetflag = True
 
     def _check_variables(self) -> None:
         named = [n for n in self.set_names.values() if n is not None]
@@ -316,19 +253,6 @@ class FixDeposit(Fix):
             name = self.set_names[dim]
             if name in table and table[name].style != "internal":
                 raise LammpsError(f"Variable {name} for fix deposit is invalid style")
-
-    def _check_templates(self) -> None:
-        system = self.system
-        for mol in self.templates:
-            if not mol.xflag:
-                raise LammpsError("Fix deposit molecule must have coordinates")
-            if not mol.typeflag:
-                raise LammpsError("Fix deposit molecule must have atom types")
-            if self.ntype + mol.ntypes <= 0 or self.ntype + mol.ntypes > system.atoms.ntypes:
-                raise LammpsError("Invalid atom type in fix deposit mol command")
-            check_template(self.system, self.lmp.out, mol)
-            # fix deposit places a molecule by its geometric center
-            mol.compute_center()
 
     def _scale(self) -> None:
         """Distances and velocities in lattice spacings unless ``units box``."""
@@ -365,23 +289,11 @@ class FixDeposit(Fix):
         if region is None:
             raise LammpsError(f"Region ID {self.region_id} for fix deposit does not exist")
         self.region = region
-        self.fixrigid = None
-        if self.rigid_id is not None:
-            self.fixrigid = system.find_fix(self.rigid_id)
-            if self.fixrigid is None:
-                raise LammpsError(f"Fix deposit rigid fix ID {self.rigid_id} does not exist")
-            if not same_templates(getattr(self.fixrigid, "onemols", None), self.templates):
-                raise LammpsError("Fix deposit and rigid fix are not using the same molecule "
-                                  "template ID")
-        if self.shake_id is not None:
-            fixshake = system.find_fix(self.shake_id)
-            if fixshake is None:
-                raise LammpsError(f"Fix deposit shake fix ID {self.shake_id} does not exist")
-            if not same_templates(getattr(fixshake, "onemols", None), self.templates):
-                raise LammpsError("Fix deposit and fix shake are not using the same molecule "
-                                  "template ID")
-            raise LammpsError("Fix deposit shake exists in LAMMPS but is not modelled by pylmp "
-                              "(pylmp has no fix shake)")
+        self.find_molecule_fixes(
+            rigid=(f"Fix deposit rigid fix ID {self.rigid_id} does not exist",
+                   "Fix deposit and rigid fix are not using the same molecule template ID"),
+            shake=(f"Fix deposit shake fix ID {self.shake_id} does not exist",
+                   "Fix deposit and fix shake are not using the same molecule template ID"))
         # inserted atoms closer than the sum of radii would overlap: LAMMPS warns
         maxradall = float(system.atoms.radius.max(initial=0.0))
         if self.mode == MOLECULE:
@@ -405,13 +317,6 @@ class FixDeposit(Fix):
     def compute_scalar(self) -> float:
         return float(self.ninserted)
 
-    def max_insert_radius(self, itype: int) -> float:
-        """FixDeposit::extract("radius"): the largest radius of type-itype atoms to come (0.5
-        where a template gives no diameters, as AtomVecSphere::create_atom)."""
-        if self.mode == ATOM:
-            return 0.5 if itype == self.ntype else 0.0
-        return template_radius(self.templates, self.ntype, itype)
-
     # -- restart (FixDeposit::write_restart / restart) ----------------------------------------
     def restart_global_state(self) -> bytes:
         return struct.pack(RESTART_LAYOUT, float(self.random.seed), float(self.ninserted),
@@ -429,13 +334,6 @@ class FixDeposit(Fix):
         self.random.reset(self.seed)
 
     # -- insertion ----------------------------------------------------------------------------
-    def _find_maxid(self) -> None:
-        atoms = self.system.atoms
-        self.maxtag_all = atoms.max_id()
-        ids = molecule_ids(atoms)
-        if self.mode == MOLECULE and ids is not None:
-            self.maxmol_all = int(ids.max()) if atoms.n else 0
-
     def _trial_point(self) -> tuple[float, float, float]:
         """A point in the region: uniform in its bounding box, or gaussian about the centre,
         drawn again until the region holds it."""
@@ -474,7 +372,7 @@ class FixDeposit(Fix):
         if self.rateflag:
             offset = float(system.ntimestep - self.nfirst) * system.dt * self.rate
         if not self.idnext:
-            self._find_maxid()
+            self.find_maxid()
         prd = box.hi - box.lo
         periodic = np.array(box.periodic, dtype=np.bool_)
         vertical = 1 if dimension == 2 else 2
@@ -498,7 +396,8 @@ class FixDeposit(Fix):
                 images = np.zeros((1, 3), dtype=np.int32)
                 quat = None
             else:
-                imol, coords, images, quat = self._place_molecule(coord)
+                imol, coords, images, quat = self.place_molecule(
+                    coord, [self.rx, self.ry, self.rz] if self.orientflag else None)
             if _too_near(coords, len(coords), atoms.x, self.nearsq, prd, periodic):
                 continue
 
@@ -526,35 +425,12 @@ class FixDeposit(Fix):
             self.lmp.out.warning("One or more particle depositions were unsuccessful")
             self.warnflag = False
         if success:
-            self.maxtag_all += len(coords)
-            if self.mode == MOLECULE and molecule_ids(atoms) is not None:
-                mol = self.templates[imol]
-                self.maxmol_all += mol.nmolecules if mol.moleculeflag else 1
+            self.take_ids(len(coords), self.templates[imol] if self.mode == MOLECULE else None)
             self.ninserted += 1
         if self.ninserted < self.ninsert:
             self.next_reneighbor += self.nfreq
         else:
             self.next_reneighbor = 0
-
-    def _place_molecule(self, coord):
-        """The template picked by molfrac, turned about a random (or the orient) axis by a
-        random angle around coord."""
-        draw = self.random.uniform
-        rng = draw()
-        imol = 0
-        while rng > self.molfrac[imol]:
-            imol += 1
-        if self.system.dimension == 3:
-            if self.orientflag:
-                axis = [self.rx, self.ry, self.rz]
-            else:
-                axis = [draw() - 0.5, draw() - 0.5, draw() - 0.5]
-        else:
-            axis = [0.0, 0.0, 1.0]
-        theta = draw() * MY_2PI
-        coords, images, quat = place_template(self.templates[imol], coord, axis, theta,
-                                              self.system.box)
-        return imol, coords, images, quat
 
     def _create(self, coords, images, vnew, imol) -> None:
         """The atoms this rank owns, as AtomVecSphere::create_atom makes them (radius 0.5,

@@ -16,22 +16,16 @@ import numpy as np
 from ... import virial_steps
 from ...engine.body_forces import add_gravity
 from ...errors import LammpsError
-from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
-from ..base import Fix
+from .potential import PotentialFix
 
 MY_PI = 3.14159265358979323846
 _ARGS = {"chute": ("vert",), "spherical": ("phi", "theta"), "vector": ("xdir", "ydir", "zdir")}
 
 
 @style("fix", "gravity")
-class FixGravity(Fix):
-    hooks = (POST_FORCE,)
-    scalar_flag = True
-    extscalar = True
-    energy_global_flag = True
-    respa_level_support = True
+class FixGravity(PotentialFix):
 
     def settings(self, args):
         if len(args) < 2:

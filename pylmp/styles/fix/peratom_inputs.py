@@ -1,5 +1,6 @@
 """The per-atom inputs fix ave/atom and fix ave/chunk average (c_ID, c_ID[i], f_ID, f_ID[i],
-v_name), checked with LAMMPS's messages (FixAveAtom::init, FixAveChunk::init)."""
+v_name), checked with LAMMPS's messages (FixAveAtom::init, FixAveChunk::init), and the atom
+attributes they and fix ave/histo read by name."""
 
 from __future__ import annotations
 
@@ -8,6 +9,17 @@ import numpy as np
 from ...errors import LammpsError
 from ...output import values as variable_values
 from ..peratom_source import check_peratom_columns
+
+# attribute name -> (per-atom array, column)
+ATOM_ATTRIBUTES = {"x": ("x", 0), "y": ("x", 1), "z": ("x", 2), "vx": ("v", 0),
+                   "vy": ("v", 1), "vz": ("v", 2), "fx": ("f", 0), "fy": ("f", 1),
+                   "fz": ("f", 2)}
+
+
+def atom_attribute(atoms, name: str) -> np.ndarray:
+    """The owned atoms' values of attribute ``name`` (x, y, z, vx, ..., fz)."""
+    array, column = ATOM_ATTRIBUTES[name]
+    return getattr(atoms, array)[: atoms.n, column]
 
 
 def check_peratom_inputs(fix, style: str) -> None:

@@ -18,30 +18,21 @@ import numpy as np
 
 from ...arguments import Words, options
 from ...engine.jit import kernel
-from ...engine.random_park import RanPark
 from ...errors import LammpsError
 from ...formatting import fmt as _fmt
-from ...hooks import PRE_EXCHANGE
 from ...numeric import inumeric
 from ...registry import style
-from ..base import Fix
 from .insertion import (
-    MY_2PI,
+    InsertionFix,
     add_template_atoms,
-    check_template,
-    find_template,
+    c_div,
     minimum_image,
-    molecule_ids,
     owned,
-    place_template,
-    same_templates,
-    template_radius,
 )
 
 EPSILON = 0.001         # tolerance of the gravity direction check and the molfrac sum
 POLY_SUM_SMALL = 1.0e-10  # tolerance of the diam poly fractions summing to 1
 MY_PI = math.pi
-WARMUP_DRAWS = 30         # LAMMPS discards this many draws of a new generator before using it
 INT_MIN = -(2 ** 31)
 
 DIAM_ONE, DIAM_RANGE, DIAM_POLY = "one", "range", "poly"
@@ -52,12 +43,6 @@ def _c_int(value: float) -> int:
     if not math.isfinite(value) or not (INT_MIN <= value < 2 ** 31):
         return INT_MIN
     return int(value)
-
-
-def _c_div(a: int, b: int) -> int:
-    """C integer division (truncates toward zero)."""
-    q = abs(a) // abs(b)
-    return q if (a >= 0) == (b >= 0) else -q
 
 
 @kernel
@@ -143,14 +128,8 @@ def _near_mask(x, radius, radius_max, dimension, cylinder, xlo, xhi, ylo, yhi, x
 
 
 @style("fix", "pour")
-class FixPour(Fix):
+class FixPour(InsertionFix):
     """fix ID group pour N type seed keyword values ..."""
-
-    hooks = (PRE_EXCHANGE,)
-    scalar_flag = True
-    extscalar = False
-    force_reneighbor = True
-    time_depend = True
 
     def settings(self, args):
         system = self.system
@@ -171,29 +150,13 @@ class FixPour(Fix):
         if not self.templates and (self.ntype <= 0 or self.ntype > system.atoms.ntypes):
             raise LammpsError("Invalid atom type in fix pour command")
         self._insertion_volume()
-        for mol in self.templates:
-            if not mol.xflag:
-                raise LammpsError("Fix pour molecule must have coordinates")
-            if not mol.typeflag:
-                raise LammpsError("Fix pour molecule must have atom types")
-            if self.ntype + mol.ntypes <= 0 or self.ntype + mol.ntypes > system.atoms.ntypes:
-                raise LammpsError("Invalid atom type in fix pour mol command")
-            check_template(self.system, self.lmp.out, mol)
-            # fix pour places a molecule by its geometric centre
-            mol.compute_center()
-        if self.rigid_id is not None and not self.templates:
-            raise LammpsError("Cannot use fix pour rigid and not molecule")
-        if self.shake_id is not None and not self.templates:
-            raise LammpsError("Cannot use fix pour shake and not molecule")
-        if self.rigid_id is not None and self.shake_id is not None:
-            raise LammpsError("Cannot use fix pour rigid and shake")
+        self.check_templates()
+        self.check_molecule_fixes()
         self.natom_max = max((mol.natoms for mol in self.templates), default=1)
         self.molradius_max = max((mol.molradius for mol in self.templates), default=0.0)
         self.fixrigid = None
 
-        self.random = RanPark(self.seed)
-        for _ in range(WARMUP_DRAWS):
-            self.random.uniform()
+        self.start_random()
         self.next_reneighbor = system.ntimestep + 1
         self.ninserted = 0
         self.first_init = True
@@ -233,37 +196,10 @@ class FixPour(Fix):
             raise LammpsError(f"Fix pour region {name} does not exist")
         self.region = region
 
-    def _read_mol(self, words: Words) -> None:
-        templates = find_template(self.system, words.word("pour mol"))
-        if templates is None:
-            raise LammpsError("Molecule template ID for fix pour does not exist")
-        self.templates = templates
-        nmol = len(templates)
-        # equal odds for each molecule of the template, the last cumulative value exactly 1
-        self.molfrac = [0.0] * nmol
-        self.molfrac[0] = 1.0 / nmol
-        for i in range(1, nmol - 1):
-            self.molfrac[i] = self.molfrac[i - 1] + 1.0 / nmol
-        self.molfrac[nmol - 1] = 1.0
-
     def _read_molfrac(self, words: Words) -> None:
-        if not self.templates:
-            raise LammpsError("Illegal fix pour command, must specify mol keyword before molfrac")
-        nmol = len(self.templates)
-        values = words.floats(nmol, "pour molfrac")
-        self.molfrac[0] = values[0]
-        for i in range(1, nmol):
-            self.molfrac[i] = self.molfrac[i - 1] + values[i]
-        total = self.molfrac[nmol - 1]
-        if total < 1.0 - EPSILON or total > 1.0 + EPSILON:
-            raise LammpsError(f"Illegal fix pour command molfrac: {_fmt(total)}")
-        self.molfrac[nmol - 1] = 1.0
-
-    def _molecule_fix(self, key: str):
-        """rigid or shake with its fix ID, looked up at init."""
-        def read(words: Words) -> None:
-            setattr(self, f"{key}_id", words.word(f"pour {key}"))
-        return read
+        self.read_molfrac(words, EPSILON,
+                          "Illegal fix pour command, must specify mol keyword before molfrac",
+                          "Illegal fix pour command molfrac: {total}")
 
     def _read_id(self, words: Words) -> None:
         self.idnext = words.choice(("max", "next"), "Illegal fix pour command id argument: {word}",
@@ -395,22 +331,11 @@ class FixPour(Fix):
             raise LammpsError("Gravity must point in -y to use with fix pour in 2d")
         if -gravity.magnitude != self.grav:
             raise LammpsError("Gravity changed since fix pour was created")
-        self.fixrigid = None
-        if self.rigid_id is not None:
-            self.fixrigid = system.find_fix(self.rigid_id)
-            if self.fixrigid is None:
-                raise LammpsError(f"Fix pour rigid fix {self.rigid_id} does not exist")
-            if not same_templates(getattr(self.fixrigid, "onemols", None), self.templates):
-                raise LammpsError("Fix pour and fix rigid/small not using same molecule "
-                                  "template ID")
-        if self.shake_id is not None:
-            fixshake = system.find_fix(self.shake_id)
-            if fixshake is None:
-                raise LammpsError(f"Fix pour shake fix {self.shake_id} does not exist")
-            if not same_templates(getattr(fixshake, "onemols", None), self.templates):
-                raise LammpsError("Fix pour and fix shake not using same molecule template ID")
-            raise LammpsError("Fix pour shake exists in LAMMPS but is not modelled by pylmp "
-                              "(pylmp has no fix shake)")
+        self.find_molecule_fixes(
+            rigid=(f"Fix pour rigid fix {self.rigid_id} does not exist",
+                   "Fix pour and fix rigid/small not using same molecule template ID"),
+            shake=(f"Fix pour shake fix {self.shake_id} does not exist",
+                   "Fix pour and fix shake not using same molecule template ID"))
 
     def _schedule(self) -> None:
         """First init: the insertion period (the fall time through the region), the number per
@@ -420,7 +345,7 @@ class FixPour(Fix):
         self.grav = -self._gravity().magnitude
         grav = self.grav
         if self.idnext:
-            self._find_maxid()
+            self.find_maxid()
         # the time to fall from the region top to its (moving) bottom
         if system.dimension == 3:
             v_relative = self.vz - self.rate
@@ -465,7 +390,7 @@ class FixPour(Fix):
         self.nper = _c_int(self.volfrac * volume / volume_one)
         if self.nper == 0:
             raise LammpsError("Fix pour insertion count per timestep is 0")
-        nfinal = system.ntimestep + 1 + _c_div(self.ninsert - 1, self.nper) * self.nfreq
+        nfinal = system.ntimestep + 1 + c_div(self.ninsert - 1, self.nper) * self.nfreq
         self.lmp.out.message(f"Particle insertion: {self.nper} every {self.nfreq} steps, "
                              f"{self.ninsert} by step {nfinal}")
 
@@ -480,13 +405,6 @@ class FixPour(Fix):
         # the schedule is in steps: once a run has fixed it, dt may not change
         if not self.system.first_run:
             raise LammpsError("Cannot change timestep with fix pour")
-
-    def max_insert_radius(self, itype: int) -> float:
-        """FixPour::extract("radius"): the largest radius of type-itype atoms to come (0.5
-        where a template gives no diameters)."""
-        if not self.templates:
-            return self.radius_max if itype == self.ntype else 0.0
-        return template_radius(self.templates, self.ntype, itype)
 
     def compute_scalar(self) -> float:
         return float(self.ninserted)
@@ -543,7 +461,7 @@ class FixPour(Fix):
         dt = system.dt
         uniform = self.random.uniform
         if not self.idnext:
-            self._find_maxid()
+            self.find_maxid()
 
         nnew = self.nper
         if self.ninserted + nnew > self.ninsert:
@@ -628,28 +546,11 @@ class FixPour(Fix):
         if created:
             self._create(created)
 
-    def _find_maxid(self) -> None:
-        atoms = self.system.atoms
-        self.maxtag_all = atoms.max_id()
-        ids = molecule_ids(atoms)
-        if self.templates and ids is not None:
-            self.maxmol_all = int(ids.max()) if atoms.n else 0
-
     def _place_molecule(self, center):
         """The template molfrac picks, turned by a random rotation around its centre put at
         center: (index, spheres (n, 4) of x, y, z, radius, images, quaternion)."""
-        draw = self.random.uniform
-        rng = draw()
-        imol = 0
-        while rng > self.molfrac[imol]:
-            imol += 1
+        imol, coords, images, quat = self.place_molecule(center)
         mol = self.templates[imol]
-        if self.system.dimension == 3:
-            axis = [draw() - 0.5, draw() - 0.5, draw() - 0.5]
-        else:
-            axis = [0.0, 0.0, 1.0]
-        theta = draw() * MY_2PI
-        coords, images, quat = place_template(mol, center, axis, theta, self.system.box)
         spheres = np.empty((mol.natoms, 4))
         spheres[:, :3] = coords
         spheres[:, 3] = np.asarray(mol.radius) if mol.radiusflag else 0.5
@@ -668,9 +569,7 @@ class FixPour(Fix):
                                self.ntype, self.groupbit, self.maxtag_all, self.maxmol_all)
         if self.fixrigid is not None:
             self.fixrigid.set_molecule(first, self.maxtag_all, imol, center, velocity, quat)
-        self.maxtag_all += mol.natoms
-        if molecule_ids(system.atoms) is not None:
-            self.maxmol_all += mol.nmolecules if mol.moleculeflag else 1
+        self.take_ids(mol.natoms, mol)
 
     def _create(self, created: list) -> None:
         """Append the new atoms: type, groups all + fix group, zero image, LAMMPS's mass."""

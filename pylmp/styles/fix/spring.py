@@ -15,24 +15,18 @@ from ...arguments import missing
 from ...engine.body_forces import mass_weighted_force
 from ...errors import LammpsError
 from ...group_motion import group_center_of_mass, group_mass
-from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
-from ..base import Fix
+from .potential import PotentialFix
 
 SMALL = 1.0e-10
 
 
 @style("fix", "spring")
-class FixSpring(Fix):
-    hooks = (POST_FORCE,)
-    scalar_flag = True
+class FixSpring(PotentialFix):
     vector_flag = True
     size_vector = 4
-    extscalar = True
     extvector = True
-    energy_global_flag = True
-    respa_level_support = True
 
     def settings(self, args):
         if len(args) < 6:

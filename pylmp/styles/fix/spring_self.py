@@ -13,22 +13,16 @@ from ... import domain, virial_steps
 from ...engine.body_forces import tether_force
 from ...errors import LammpsError
 from ...formatting import fmt
-from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
-from ..base import Fix
+from .potential import PotentialFix
 
 DIMS = {"xyz": (1, 1, 1), "xy": (1, 1, 0), "xz": (1, 0, 1), "yz": (0, 1, 1),
         "x": (1, 0, 0), "y": (0, 1, 0), "z": (0, 0, 1)}
 
 
 @style("fix", "spring/self")
-class FixSpringSelf(Fix):
-    hooks = (POST_FORCE,)
-    scalar_flag = True
-    extscalar = True
-    energy_global_flag = True
-    respa_level_support = True
+class FixSpringSelf(PotentialFix):
     stores_per_atom = True
 
     def settings(self, args):
