@@ -4,6 +4,7 @@ equal-style variables read (registered with pylmp.registry.keyword)."""
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 
@@ -59,7 +60,8 @@ class Field:
         self.source = source    # index into the compute/fix/variable list
 
 
-# keyword -> (header, kind, method name, computes it needs)
+# keyword -> (header, kind, method, computes it needs); the method is a Thermo method's name
+# (without its leading "_"), or (name, component) for one that reads a component of a vector
 KEYWORDS = {
     "step": ("Step", BIGINT, "step", ()),
     "elapsed": ("Elapsed", BIGINT, "elapsed", ()),
@@ -94,45 +96,45 @@ KEYWORDS = {
     "econserve": ("Econserve", FLOAT, "econserve", ("temp", "pe")),
     "vol": ("Volume", FLOAT, "vol", ()),
     "density": ("Density", FLOAT, "density", ()),
-    "lx": ("Lx", FLOAT, "lx", ()),
-    "ly": ("Ly", FLOAT, "ly", ()),
-    "lz": ("Lz", FLOAT, "lz", ()),
-    "xlo": ("Xlo", FLOAT, "xlo", ()),
-    "xhi": ("Xhi", FLOAT, "xhi", ()),
-    "ylo": ("Ylo", FLOAT, "ylo", ()),
-    "yhi": ("Yhi", FLOAT, "yhi", ()),
-    "zlo": ("Zlo", FLOAT, "zlo", ()),
-    "zhi": ("Zhi", FLOAT, "zhi", ()),
-    "xy": ("Xy", FLOAT, "xy", ()),
-    "xz": ("Xz", FLOAT, "xz", ()),
-    "yz": ("Yz", FLOAT, "yz", ()),
-    "avecx": ("Avecx", FLOAT, "lx", ()),
+    "lx": ("Lx", FLOAT, ("box_length", 0), ()),
+    "ly": ("Ly", FLOAT, ("box_length", 1), ()),
+    "lz": ("Lz", FLOAT, ("box_length", 2), ()),
+    "xlo": ("Xlo", FLOAT, ("box_lo", 0), ()),
+    "xhi": ("Xhi", FLOAT, ("box_hi", 0), ()),
+    "ylo": ("Ylo", FLOAT, ("box_lo", 1), ()),
+    "yhi": ("Yhi", FLOAT, ("box_hi", 1), ()),
+    "zlo": ("Zlo", FLOAT, ("box_lo", 2), ()),
+    "zhi": ("Zhi", FLOAT, ("box_hi", 2), ()),
+    "xy": ("Xy", FLOAT, ("tilt", 0), ()),
+    "xz": ("Xz", FLOAT, ("tilt", 1), ()),
+    "yz": ("Yz", FLOAT, ("tilt", 2), ()),
+    "avecx": ("Avecx", FLOAT, ("box_length", 0), ()),
     "avecy": ("Avecy", FLOAT, "zero", ()),
     "avecz": ("Avecz", FLOAT, "zero", ()),
-    "bvecx": ("Bvecx", FLOAT, "xy", ()),
-    "bvecy": ("Bvecy", FLOAT, "ly", ()),
+    "bvecx": ("Bvecx", FLOAT, ("tilt", 0), ()),
+    "bvecy": ("Bvecy", FLOAT, ("box_length", 1), ()),
     "bvecz": ("Bvecz", FLOAT, "zero", ()),
-    "cvecx": ("Cvecx", FLOAT, "xz", ()),
-    "cvecy": ("Cvecy", FLOAT, "yz", ()),
-    "cvecz": ("Cvecz", FLOAT, "lz", ()),
-    "xlat": ("Xlat", FLOAT, "xlat", ()),
-    "ylat": ("Ylat", FLOAT, "ylat", ()),
-    "zlat": ("Zlat", FLOAT, "zlat", ()),
+    "cvecx": ("Cvecx", FLOAT, ("tilt", 1), ()),
+    "cvecy": ("Cvecy", FLOAT, ("tilt", 2), ()),
+    "cvecz": ("Cvecz", FLOAT, ("box_length", 2), ()),
+    "xlat": ("Xlat", FLOAT, ("lattice", 0), ()),
+    "ylat": ("Ylat", FLOAT, ("lattice", 1), ()),
+    "zlat": ("Zlat", FLOAT, ("lattice", 2), ()),
     "bonds": ("Bonds", BIGINT, "zero_int", ()),
     "angles": ("Angles", BIGINT, "zero_int", ()),
     "dihedrals": ("Diheds", BIGINT, "zero_int", ()),
     "impropers": ("Impros", BIGINT, "zero_int", ()),
-    "pxx": ("Pxx", FLOAT, "pxx", ("pvector",)),
-    "pyy": ("Pyy", FLOAT, "pyy", ("pvector",)),
-    "pzz": ("Pzz", FLOAT, "pzz", ("pvector",)),
-    "pxy": ("Pxy", FLOAT, "pxy", ("pvector",)),
-    "pxz": ("Pxz", FLOAT, "pxz", ("pvector",)),
-    "pyz": ("Pyz", FLOAT, "pyz", ("pvector",)),
+    "pxx": ("Pxx", FLOAT, ("pcomponent", 0), ("pvector",)),
+    "pyy": ("Pyy", FLOAT, ("pcomponent", 1), ("pvector",)),
+    "pzz": ("Pzz", FLOAT, ("pcomponent", 2), ("pvector",)),
+    "pxy": ("Pxy", FLOAT, ("pcomponent", 3), ("pvector",)),
+    "pxz": ("Pxz", FLOAT, ("pcomponent", 4), ("pvector",)),
+    "pyz": ("Pyz", FLOAT, ("pcomponent", 5), ("pvector",)),
     "fmax": ("Fmax", FLOAT, "fmax", ()),
     "fnorm": ("Fnorm", FLOAT, "fnorm", ()),
     "nbuild": ("Nbuild", BIGINT, "nbuild", ()),
     "ndanger": ("Ndanger", BIGINT, "ndanger", ()),
-    "cella": ("Cella", FLOAT, "lx", ()),
+    "cella": ("Cella", FLOAT, ("box_length", 0), ()),
     "cellb": ("Cellb", FLOAT, "cellb", ()),
     "cellc": ("Cellc", FLOAT, "cellc", ()),
     "cellalpha": ("CellAlpha", FLOAT, "cellalpha", ()),
@@ -143,7 +145,6 @@ KEYWORDS = {
 # keywords a variable may not read between runs (Thermo::evaluate_keyword)
 MAXSMALLINT = 0x7FFFFFFF
 _RUN_ONLY = ("elapsed", "elaplong", "cpu", "tpcpu", "spcpu", "cpuuse", "cpuremain")
-_PRESSURE_VECTOR = {"pxx": 0, "pyy": 1, "pzz": 2, "pxy": 3, "pxz": 4, "pyz": 5}
 
 
 class Thermo:
@@ -196,8 +197,7 @@ class Thermo:
         self.normflag = False
         self.firststep = False
         self.results: dict[int, object] = {}
-        self.last_tpcpu = self.last_spcpu = self.last_time = 0.0
-        self.last_step = 0
+        self.last_per_cpu = {"tpcpu": (0.0, 0.0), "spcpu": (0, 0.0)}   # (progress, cpu)
 
     # -- parsing ----------------------------------------------------------------------------
     def _add_compute(self, compute_id: str, which: str) -> int:
@@ -221,7 +221,7 @@ class Thermo:
                     self.index_press_vector = self._add_compute(ID_PRESS, VECTOR)
                 elif need == "pe":
                     self.index_pe = self._add_compute(ID_PE, SCALAR)
-            self.fields.append(Field(header, kind, getattr(self, "_" + method)))
+            self.fields.append(Field(header, kind, self._keyword_method(word)))
             return
         m = _REFERENCE.match(word)
         indices = re.findall(r"\[([^\]]*)\]", m.group(3)) if m else []
@@ -235,23 +235,8 @@ class Thermo:
             compute = system.computes.get(name)
             if compute is None:
                 raise LammpsError(f"Could not find thermo custom compute ID: {name}")
-            if index1 == 0 and not compute.scalar_flag:
-                raise LammpsError(f"Thermo custom compute {name} does not compute a scalar")
-            if index1 > 0 and index2 == 0:
-                if not compute.vector_flag:
-                    raise LammpsError(f"Thermo custom compute {name} does not compute a vector")
-                if index1 > compute.size_vector and \
-                        not getattr(compute, "size_vector_variable", False):
-                    raise LammpsError(f"Thermo custom compute {name} vector is accessed "
-                                      "out-of-range" + more_info(20))
-            if index2 > 0:
-                if not compute.array_flag:
-                    raise LammpsError(f"Thermo custom compute {name} does not compute an array")
-                rows_fixed = not getattr(compute, "size_array_rows_variable", False)
-                if (rows_fixed and index1 > compute.size_array_rows) or \
-                        index2 > compute.size_array_cols:
-                    raise LammpsError(f"Thermo custom compute {name} array is accessed "
-                                      "out-of-range" + more_info(20))
+            self._check_reference("compute", name, compute, index1, index2,
+                                  getattr(compute, "size_vector_variable", False))
             which = SCALAR if index1 == 0 else VECTOR if index2 == 0 else ARRAY
             source = self._add_compute(name, which)
             self.fields.append(Field(word, FLOAT, self._compute_value, index1, source, index2))
@@ -259,22 +244,7 @@ class Thermo:
             fix = system.find_fix(name)
             if fix is None:
                 raise LammpsError(f"Could not find thermo custom fix ID: {name}")
-            if index1 == 0 and not fix.scalar_flag:
-                raise LammpsError(f"Thermo custom fix {name} does not compute a scalar")
-            if index1 > 0 and index2 == 0:
-                if not fix.vector_flag:
-                    raise LammpsError(f"Thermo custom fix {name} does not compute a vector")
-                if index1 > fix.size_vector:
-                    raise LammpsError(f"Thermo custom fix {name} vector is accessed "
-                                      "out-of-range" + more_info(20))
-            if index2 > 0:
-                if not fix.array_flag:
-                    raise LammpsError(f"Thermo custom fix {name} does not compute an array")
-                rows_fixed = not getattr(fix, "size_array_rows_variable", False)
-                if (rows_fixed and index1 > fix.size_array_rows) or \
-                        index2 > fix.size_array_cols:
-                    raise LammpsError(f"Thermo custom fix {name} array is accessed "
-                                      "out-of-range" + more_info(20))
+            self._check_reference("fix", name, fix, index1, index2, False)
             self.fix_ids.append(name)
             self.fields.append(Field(word, FLOAT, self._fix_value, index1,
                                      len(self.fix_ids) - 1, index2))
@@ -290,6 +260,29 @@ class Thermo:
             self.variable_names.append(name)
             self.fields.append(Field(word, FLOAT, self._variable_value, index1,
                                      len(self.variable_names) - 1))
+
+    @staticmethod
+    def _check_reference(what: str, name: str, source, index1: int, index2: int,
+                         vector_may_grow: bool) -> None:
+        """That a compute's or fix's c_ID/f_ID[i][j] field names a value it has: ``what`` is
+        "compute" or "fix" in the messages; ``vector_may_grow``, its vector has no fixed
+        length to check index1 against."""
+        if index1 == 0 and not source.scalar_flag:
+            raise LammpsError(f"Thermo custom {what} {name} does not compute a scalar")
+        if index1 > 0 and index2 == 0:
+            if not source.vector_flag:
+                raise LammpsError(f"Thermo custom {what} {name} does not compute a vector")
+            if index1 > source.size_vector and not vector_may_grow:
+                raise LammpsError(f"Thermo custom {what} {name} vector is accessed "
+                                  "out-of-range" + more_info(20))
+        if index2 > 0:
+            if not source.array_flag:
+                raise LammpsError(f"Thermo custom {what} {name} does not compute an array")
+            rows_fixed = not getattr(source, "size_array_rows_variable", False)
+            if (rows_fixed and index1 > source.size_array_rows) or \
+                    index2 > source.size_array_cols:
+                raise LammpsError(f"Thermo custom {what} {name} array is accessed "
+                                  "out-of-range" + more_info(20))
 
     # -- thermo_modify ----------------------------------------------------------------------
     def _column(self, word: str, what: str) -> int:
@@ -625,6 +618,14 @@ class Thermo:
         return float(vector[field.index1 - 1]) if field.index1 <= len(vector) else 0.0
 
     # -- values of keywords (field argument unused: one signature for every column) ----------
+    def _keyword_method(self, word: str):
+        """The method giving keyword ``word``'s value, bound to its component if it has one."""
+        method = KEYWORDS[word][2]
+        if isinstance(method, str):
+            return getattr(self, "_" + method)
+        name, component = method
+        return functools.partial(getattr(self, "_" + name), component)
+
     def _step(self, _=None):
         return self.lmp.system.ntimestep
 
@@ -652,30 +653,26 @@ class Thermo:
 
     def _tpcpu(self, _=None):
         system = self.lmp.system
-        new_time = system.ntimestep * system.dt
-        if not self.firststep:
-            new_cpu = 0.0
-            value = 0.0
-        else:
-            new_cpu = self.lmp.schedule.timer.elapsed()
-            cpu_diff = new_cpu - self.last_tpcpu
-            time_diff = new_time - self.last_time
-            value = time_diff / cpu_diff if time_diff > 0.0 and cpu_diff > 0.0 else 0.0
-        self.last_time = new_time
-        self.last_tpcpu = new_cpu
-        return value
+        return self._per_cpu_second("tpcpu", system.ntimestep * system.dt, forward_only=True)
 
     def _spcpu(self, _=None):
-        new_step = self.lmp.system.ntimestep
+        return self._per_cpu_second("spcpu", self.lmp.system.ntimestep, forward_only=False)
+
+    def _per_cpu_second(self, keyword: str, progress, forward_only: bool) -> float:
+        """Thermo::compute_tpcpu and compute_spcpu: how far ``progress`` (simulated time, or
+        the step) went per CPU second since this keyword's last value; 0 on a run's first
+        line, and (``forward_only``) when it did not go forward."""
+        last_progress, last_cpu = self.last_per_cpu[keyword]
         if not self.firststep:
-            new_cpu = 0.0
+            cpu = 0.0
             value = 0.0
         else:
-            new_cpu = self.lmp.schedule.timer.elapsed()
-            cpu_diff = new_cpu - self.last_spcpu
-            value = (new_step - self.last_step) / cpu_diff if cpu_diff > 0.0 else 0.0
-        self.last_step = new_step
-        self.last_spcpu = new_cpu
+            cpu = self.lmp.schedule.timer.elapsed()
+            cpu_diff = cpu - last_cpu
+            diff = progress - last_progress
+            value = diff / cpu_diff if cpu_diff > 0.0 and (diff > 0.0 or not forward_only) \
+                else 0.0
+        self.last_per_cpu[keyword] = (progress, cpu)
         return value
 
     def _cpuuse(self, _=None):
@@ -780,66 +777,21 @@ class Thermo:
         mass = sums.group_mass(atoms.rmass, atoms.mask, 1)
         return getattr(system.units, "mv2d", 1.0) * mass / self._vol()
 
-    def _lx(self, _=None):
-        return float(self.lmp.system.box.prd[0])
+    def _box_length(self, d: int, _=None):
+        return float(self.lmp.system.box.prd[d])
 
-    def _ly(self, _=None):
-        return float(self.lmp.system.box.prd[1])
+    def _box_lo(self, d: int, _=None):
+        return float(self.lmp.system.box.lo[d])
 
-    def _lz(self, _=None):
-        return float(self.lmp.system.box.prd[2])
+    def _box_hi(self, d: int, _=None):
+        return float(self.lmp.system.box.hi[d])
 
-    def _xlo(self, _=None):
-        return float(self.lmp.system.box.lo[0])
-
-    def _xhi(self, _=None):
-        return float(self.lmp.system.box.hi[0])
-
-    def _ylo(self, _=None):
-        return float(self.lmp.system.box.lo[1])
-
-    def _yhi(self, _=None):
-        return float(self.lmp.system.box.hi[1])
-
-    def _zlo(self, _=None):
-        return float(self.lmp.system.box.lo[2])
-
-    def _zhi(self, _=None):
-        return float(self.lmp.system.box.hi[2])
-
-    def _lattice(self, d: int) -> float:
+    def _lattice(self, d: int, _=None) -> float:
         lattice = self.lmp.system.lattice
         return float(getattr(lattice, "xyz"[d] + "lattice", 1.0)) if lattice is not None else 1.0
 
-    def _xlat(self, _=None):
-        return self._lattice(0)
-
-    def _ylat(self, _=None):
-        return self._lattice(1)
-
-    def _zlat(self, _=None):
-        return self._lattice(2)
-
-    def _pcomponent(self, i: int) -> float:
+    def _pcomponent(self, i: int, _=None) -> float:
         return float(self.pressure.vector[i])
-
-    def _pxx(self, _=None):
-        return self._pcomponent(0)
-
-    def _pyy(self, _=None):
-        return self._pcomponent(1)
-
-    def _pzz(self, _=None):
-        return self._pcomponent(2)
-
-    def _pxy(self, _=None):
-        return self._pcomponent(3)
-
-    def _pxz(self, _=None):
-        return self._pcomponent(4)
-
-    def _pyz(self, _=None):
-        return self._pcomponent(5)
 
     def _fmax(self, _=None):
         atoms = self.lmp.system.atoms
@@ -855,58 +807,43 @@ class Thermo:
     def _ndanger(self, _=None):
         return int(getattr(self.lmp.neighbor, "ndanger", 0))
 
-    def _tilt(self, k: int) -> float:
+    def _tilt(self, k: int, _=None) -> float:
         box = self.lmp.system.box
         return float(box.tilt[k]) if box.triclinic else 0.0
-
-    def _xy(self, _=None):
-        return self._tilt(0)
-
-    def _xz(self, _=None):
-        return self._tilt(1)
-
-    def _yz(self, _=None):
-        return self._tilt(2)
 
     # Thermo::compute_cellb ... compute_cellgamma: the cell edges and angles of h
     def _cellb(self, _=None):
         box = self.lmp.system.box
         if not box.triclinic:
-            return self._ly()
+            return self._box_length(1)
         h = box.h
         return math.sqrt(h[1] * h[1] + h[5] * h[5])
 
     def _cellc(self, _=None):
         box = self.lmp.system.box
         if not box.triclinic:
-            return self._lz()
+            return self._box_length(2)
         h = box.h
         return math.sqrt(h[2] * h[2] + h[3] * h[3] + h[4] * h[4])
 
     def _cellalpha(self, _=None):
-        box = self.lmp.system.box
-        if not box.triclinic:
-            return 90.0
-        h = box.h
-        cosalpha = (h[5] * h[4] + h[1] * h[3]) / math.sqrt(
-            (h[1] * h[1] + h[5] * h[5]) * (h[2] * h[2] + h[3] * h[3] + h[4] * h[4]))
-        return math.acos(cosalpha) * 180.0 / math.pi
+        return self._cell_angle(lambda h: (h[5] * h[4] + h[1] * h[3]) / math.sqrt(
+            (h[1] * h[1] + h[5] * h[5]) * (h[2] * h[2] + h[3] * h[3] + h[4] * h[4])))
 
     def _cellbeta(self, _=None):
-        box = self.lmp.system.box
-        if not box.triclinic:
-            return 90.0
-        h = box.h
-        cosbeta = h[4] / math.sqrt(h[2] * h[2] + h[3] * h[3] + h[4] * h[4])
-        return math.acos(cosbeta) * 180.0 / math.pi
+        return self._cell_angle(lambda h: h[4] / math.sqrt(h[2] * h[2] + h[3] * h[3]
+                                                           + h[4] * h[4]))
 
     def _cellgamma(self, _=None):
+        return self._cell_angle(lambda h: h[5] / math.sqrt(h[1] * h[1] + h[5] * h[5]))
+
+    def _cell_angle(self, cosine) -> float:
+        """An angle of the cell in degrees: 90 in an orthogonal box, else the arc cosine of
+        ``cosine(h)``."""
         box = self.lmp.system.box
         if not box.triclinic:
             return 90.0
-        h = box.h
-        cosgamma = h[5] / math.sqrt(h[1] * h[1] + h[5] * h[5])
-        return math.acos(cosgamma) * 180.0 / math.pi
+        return math.acos(cosine(box.h)) * 180.0 / math.pi
 
     # -- thermo keywords in variables (Thermo::evaluate_keyword) ------------------------------
     def evaluate_keyword(self, word: str) -> float:
@@ -924,7 +861,7 @@ class Thermo:
             self._make_current(word, self.pressure, "press", SCALAR)
         if "pvector" in needs:
             self._make_current(word, self.pressure, "press", VECTOR)
-        return float(getattr(self, "_" + KEYWORDS[word][2])())
+        return float(self._keyword_method(word)())
 
     def _make_current(self, word: str, compute, what: str, which: str) -> None:
         """During a run the compute is brought up to this step; between runs LAMMPS uses the
