@@ -7,30 +7,24 @@ from __future__ import annotations
 import numpy as np
 
 from ...errors import LammpsError
-from ...group_motion import group_center_of_mass, group_mass
+from ...group_motion import group_center_of_mass
 from ...registry import style
-from .common import LammpsCompute
+from .common import GroupMassAtInit, LammpsCompute
 
 
 @style("compute", "com")
-class ComputeCOM(LammpsCompute):
+class ComputeCOM(GroupMassAtInit, LammpsCompute):
     vector_flag = True
     size_vector = 3
 
     def settings(self, args):
         if args:
             raise LammpsError("Illegal compute com command")
-        self.masstotal = 0.0
         self.vector = np.zeros(3)
-
-    def init(self) -> None:
-        super().init()
-        self.masstotal = group_mass(self.system, self.groupbit)
 
     def compute_vector(self) -> np.ndarray:
         system = self.system
         self.invoked_vector = system.ntimestep
-        if self.group in system.groups.dynamic:
-            self.masstotal = group_mass(self.system, self.groupbit)
+        self.refresh_mass(self.group in system.groups.dynamic)
         self.vector = group_center_of_mass(system, self.groupbit, self.masstotal)
         return self.vector

@@ -1,10 +1,12 @@
 """What the compute styles share: LAMMPS's Compute defaults (extra/dof, dynamic/dof, the
-step each result was last computed on) and the per-atom mass they weigh velocities by."""
+step each result was last computed on), the per-atom mass they weigh velocities by and the
+group mass of the center-of-mass computes."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from ...group_motion import group_mass
 from ..base import Compute
 
 
@@ -32,6 +34,22 @@ class LammpsCompute(Compute):
     def modify_param(self, words: list[str]) -> int:
         """A style's own compute_modify keyword: the number of words used, 0 if not one."""
         return 0
+
+
+class GroupMassAtInit:
+    """Mixin of the computes that divide by the group's mass (com, gyration, temp/com): LAMMPS
+    takes it at each run's init, so atoms added during a run enter their sums but not the mass
+    until the next run; ``refresh_mass`` takes it afresh where a call finds the group dynamic."""
+
+    masstotal = 0.0
+
+    def init(self) -> None:
+        super().init()
+        self.masstotal = group_mass(self.system, self.groupbit)
+
+    def refresh_mass(self, dynamic: bool) -> None:
+        if dynamic:
+            self.masstotal = group_mass(self.system, self.groupbit)
 
 
 def per_atom_mass(system) -> np.ndarray:

@@ -12,13 +12,13 @@ import numpy as np
 from ... import domain
 from ...engine import sums
 from ...errors import LammpsError
-from ...group_motion import group_center_of_mass, group_mass
+from ...group_motion import group_center_of_mass
 from ...registry import style
-from .common import LammpsCompute
+from .common import GroupMassAtInit, LammpsCompute
 
 
 @style("compute", "gyration")
-class ComputeGyration(LammpsCompute):
+class ComputeGyration(GroupMassAtInit, LammpsCompute):
     scalar_flag = True
     vector_flag = True
     size_vector = 6
@@ -26,13 +26,8 @@ class ComputeGyration(LammpsCompute):
     def settings(self, args):
         if args:
             raise LammpsError("Illegal compute gyration command")
-        self.masstotal = 0.0
         self.scalar = 0.0
         self.vector = np.zeros(6)
-
-    def init(self) -> None:
-        super().init()
-        self.masstotal = group_mass(self.system, self.groupbit)
 
     def _sums(self) -> np.ndarray:
         system = self.system
@@ -45,8 +40,7 @@ class ComputeGyration(LammpsCompute):
     def compute_scalar(self) -> float:
         system = self.system
         self.invoked_scalar = system.ntimestep
-        if self.group in system.groups.dynamic:
-            self.masstotal = group_mass(self.system, self.groupbit)
+        self.refresh_mass(self.group in system.groups.dynamic)
         rg = self._sums()[0]
         self.scalar = math.sqrt(rg / self.masstotal) if self.masstotal > 0.0 else 0.0
         return self.scalar

@@ -1,4 +1,6 @@
-"""compute ID group temp: translational temperature of a group (src/compute_temp.cpp)."""
+"""compute ID group temp: translational temperature of a group (src/compute_temp.cpp), and
+what the temperature computes that are velocity biases share (temp/com, temp/deform,
+temp/partial, temp/region)."""
 
 from __future__ import annotations
 
@@ -73,3 +75,26 @@ class ComputeTemp(LammpsCompute):
         self.invoked_vector = system.ntimestep
         self.vector = self.kinetic_tensor() * system.units.mvv2e
         return self.vector
+
+
+class VelocityBiasTemp(ComputeTemp):
+    """A temperature that is also a velocity bias (Compute::tempbias): fix_modify temp and
+    velocity ... temp remove its bias from the group's atoms and restore it after. The default
+    bias takes no degrees of freedom (Compute::dof_remove) and is what ``velocity_bias`` gives
+    at each atom."""
+
+    tempbias = 1
+
+    def dof_remove(self, i: int) -> int:
+        return 0
+
+    def remove_bias_all(self) -> None:
+        """Subtract the bias from the group's atoms (kept for restore)."""
+        atoms = self.system.atoms
+        self.ingroup = (atoms.mask & self.groupbit) != 0
+        self.vbiasall = self.velocity_bias()
+        atoms.v[self.ingroup] -= self.vbiasall[self.ingroup]
+
+    def restore_bias_all(self) -> None:
+        """Add back what remove_bias_all took (v - b + b: rounding as LAMMPS's)."""
+        self.system.atoms.v[self.ingroup] += self.vbiasall[self.ingroup]

@@ -8,13 +8,11 @@ import numpy as np
 from ... import domain
 from ...errors import LammpsError
 from ...registry import style
-from .temp import ComputeTemp
+from .temp import VelocityBiasTemp
 
 
 @style("compute", "temp/deform")
-class ComputeTempDeform(ComputeTemp):
-    tempbias = 1
-
+class ComputeTempDeform(VelocityBiasTemp):
     def __init__(self, lmp, compute_id, group, args):
         if args:
             raise LammpsError("Illegal compute temp/deform command")
@@ -46,19 +44,3 @@ class ComputeTempDeform(ComputeTemp):
     def thermal_velocities(self) -> np.ndarray:
         """Each atom's velocity less the box's streaming velocity at its position."""
         return self.system.atoms.v - self.velocity_bias()
-
-    def dof_remove(self, i: int) -> int:
-        """Compute::dof_remove: the bias takes no degrees of freedom."""
-        return 0
-
-    def remove_bias_all(self) -> None:
-        """Subtract the streaming velocity from the group's atoms (kept for restore)."""
-        atoms = self.system.atoms
-        self.ingroup = (atoms.mask & self.groupbit) != 0
-        self.vbiasall = self.velocity_bias()
-        atoms.v[self.ingroup] -= self.vbiasall[self.ingroup]
-
-    def restore_bias_all(self) -> None:
-        """Add back what remove_bias_all took (v - b + b: rounding as LAMMPS's)."""
-        self.system.atoms.v[self.ingroup] += self.vbiasall[self.ingroup]
-

@@ -11,13 +11,11 @@ from ...errors import LammpsError
 from ...numeric import inumeric
 from ...registry import style
 from .common import degrees_of_freedom_of_fixes, per_atom_mass
-from .temp import ComputeTemp
+from .temp import VelocityBiasTemp
 
 
 @style("compute", "temp/partial")
-class ComputeTempPartial(ComputeTemp):
-    tempbias = 1
-
+class ComputeTempPartial(VelocityBiasTemp):
     def settings(self, args):
         if len(args) != 3:
             raise LammpsError("Illegal compute temp/partial command")

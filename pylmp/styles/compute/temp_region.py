@@ -12,13 +12,11 @@ from ...engine import sums
 from ...errors import LammpsError
 from ...registry import style
 from .common import per_atom_mass
-from .temp import ComputeTemp
+from .temp import VelocityBiasTemp
 
 
 @style("compute", "temp/region")
-class ComputeTempRegion(ComputeTemp):
-    tempbias = 1
-
+class ComputeTempRegion(VelocityBiasTemp):
     def settings(self, args):
         if len(args) != 1:
             raise LammpsError("Illegal compute temp/region command")
@@ -91,13 +89,3 @@ class ComputeTempRegion(ComputeTemp):
         bias = np.zeros_like(a.v)
         bias[outside] = a.v[outside]
         return bias
-
-    def remove_bias_all(self) -> None:
-        a = self.system.atoms
-        self.ingroup = (a.mask & self.groupbit) != 0
-        self.vbiasall = self.velocity_bias()
-        a.v[self.ingroup] -= self.vbiasall[self.ingroup]
-
-    def restore_bias_all(self) -> None:
-        a = self.system.atoms
-        a.v[self.ingroup] += self.vbiasall[self.ingroup]

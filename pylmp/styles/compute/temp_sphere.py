@@ -9,10 +9,12 @@ from __future__ import annotations
 import numpy as np
 
 from ...arguments import Words, options
+from ...engine import sums
 from ...engine.jit import kernel
 from ...errors import LammpsError
 from ...registry import style
-from .common import LammpsCompute, degrees_of_freedom_of_fixes
+from .common import degrees_of_freedom_of_fixes
+from .temp import ComputeTemp
 
 INERTIA = 0.4
 
@@ -44,41 +46,13 @@ def _scalar_sum(v, omega, radius, rmass, mask, groupbit, rotate_only):
     return t
 
 
-@kernel
-def _tensor_sum(v, omega, radius, rmass, mask, groupbit, rotate_only):
-    t = np.zeros(6)
-    for i in range(mask.shape[0]):
-        if mask[i] & groupbit:
-            if not rotate_only:
-                m = rmass[i]
-                t[0] += m * v[i, 0] * v[i, 0]
-                t[1] += m * v[i, 1] * v[i, 1]
-                t[2] += m * v[i, 2] * v[i, 2]
-                t[3] += m * v[i, 0] * v[i, 1]
-                t[4] += m * v[i, 0] * v[i, 2]
-                t[5] += m * v[i, 1] * v[i, 2]
-            inertia = INERTIA * rmass[i] * radius[i] * radius[i]
-            t[0] += inertia * omega[i, 0] * omega[i, 0]
-            t[1] += inertia * omega[i, 1] * omega[i, 1]
-            t[2] += inertia * omega[i, 2] * omega[i, 2]
-            t[3] += inertia * omega[i, 0] * omega[i, 1]
-            t[4] += inertia * omega[i, 0] * omega[i, 2]
-            t[5] += inertia * omega[i, 1] * omega[i, 2]
-    return t
-
-
 @style("compute", "temp/sphere")
-class ComputeTempSphere(LammpsCompute):
-    scalar_flag = True
-    vector_flag = True
-    size_vector = 6
-    extscalar = False
-    extvector = True
-    tempflag = True
+class ComputeTempSphere(ComputeTemp):
     tempbias = 0
 
     def settings(self, args):
         self.id_bias = None
+        self.tbias = None
         self.rotate_only = False
         options(Words(args, "compute temp/sphere"),
                 {"bias": self._read_bias, "dof": self._read_dof},
@@ -88,13 +62,7 @@ class ComputeTempSphere(LammpsCompute):
             self.extra_dof = 0.0
         if self.system.atom_style != "sphere":
             raise LammpsError("Compute temp/sphere requires atom style sphere")
-        self.tbias = None
-        self.dof = 0.0
-        self.tfactor = 0.0
-        self.natoms_temp = 0
-        self.dynamic = False
-        self.scalar = 0.0
-        self.vector = np.zeros(6)
+        super().settings([])
 
     def _read_bias(self, words: Words) -> None:
         self.tempbias = 1
@@ -126,10 +94,6 @@ class ComputeTempSphere(LammpsCompute):
         """remove_bias passes to the bias compute: its per-atom velocity bias."""
         return self.tbias.velocity_bias()
 
-    def setup(self) -> None:
-        self.dynamic = bool(self.dynamic_user or self.group in self.system.groups.dynamic)
-        self.dof_compute()
-
     def dof_compute(self) -> None:
         system = self.system
         a = system.atoms
@@ -143,39 +107,43 @@ class ComputeTempSphere(LammpsCompute):
         units = system.units
         self.tfactor = units.mvv2e / (self.dof * units.boltz) if self.dof > 0 else 0.0
 
-    def compute_scalar(self) -> float:
-        system = self.system
-        self.invoked_scalar = system.ntimestep
-        if self.tempbias:
-            if self.tbias.invoked_scalar != system.ntimestep:
-                self.tbias.compute_scalar()
-            self.tbias.remove_bias_all()
-        a = system.atoms
-        t = _scalar_sum(a.v, a.omega, a.radius, a.rmass, a.mask, self.groupbit,
-                        self.rotate_only)
-        if self.tempbias:
-            self.tbias.restore_bias_all()
-        if self.dynamic:
-            self.dof_compute()
-        if self.dof < 0.0 and self.natoms_temp > 0:
-            raise LammpsError("Temperature compute degrees of freedom < 0")
-        self.scalar = t * self.tfactor
-        return self.scalar
+    def kinetic_sum(self) -> float:
+        if self.tempbias and self.tbias.invoked_scalar != self.system.ntimestep:
+            self.tbias.compute_scalar()
+        a = self.system.atoms
+        return self._without_bias(_scalar_sum, a.v, a.omega, a.radius, a.rmass, a.mask,
+                                  self.groupbit, self.rotate_only)
 
-    def compute_vector(self) -> np.ndarray:
-        system = self.system
-        self.invoked_vector = system.ntimestep
-        if self.tempbias:
-            if self.tbias.invoked_vector != system.ntimestep:
-                self.tbias.compute_vector()
-            self.tbias.remove_bias_all()
-        a = system.atoms
-        t = _tensor_sum(a.v, a.omega, a.radius, a.rmass, a.mask, self.groupbit,
-                        self.rotate_only)
-        if self.tempbias:
-            self.tbias.restore_bias_all()
-        self.vector = t * system.units.mvv2e
-        return self.vector
+    def kinetic_tensor(self) -> np.ndarray:
+        """The six sums LAMMPS adds atom by atom, m v_a v_b then I w_a w_b: one pass of
+        compute temp's tensor sum over rows interleaving each atom's velocity (weight m, none
+        with dof rotate) and angular velocity (weight I), in that order."""
+        if self.tempbias and self.tbias.invoked_vector != self.system.ntimestep:
+            self.tbias.compute_vector()
+        return self._without_bias(self._interleaved_tensor)
+
+    def _interleaved_tensor(self) -> np.ndarray:
+        a = self.system.atoms
+        n = a.v.shape[0]
+        rows = np.empty((2 * n, 3))
+        rows[0::2] = a.v
+        rows[1::2] = a.omega
+        weights = np.empty(2 * n)
+        weights[0::2] = a.rmass
+        weights[1::2] = INERTIA * a.rmass * a.radius * a.radius
+        mask = np.repeat(a.mask, 2)
+        if self.rotate_only:
+            mask[0::2] = 0
+        return sums.mv2_tensor(rows, weights, mask, self.groupbit)
+
+    def _without_bias(self, total, *args):
+        """``total(*args)`` with the bias compute's velocity bias removed, if there is one."""
+        if not self.tempbias:
+            return total(*args)
+        self.tbias.remove_bias_all()
+        result = total(*args)
+        self.tbias.restore_bias_all()
+        return result
 
     # a temperature compute's bias interface, passed through to the bias compute
     def dof_remove(self, i: int) -> int:
