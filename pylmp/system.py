@@ -117,22 +117,22 @@ class Box:
     @property
     def bound_lo(self) -> np.ndarray:
         """Domain::boxlo_bound: the lower corner of the tilted box's bounding box."""
-        if not self.triclinic:
-            return self.lo.copy()
-        xy, xz, yz = (float(t) for t in self.tilt)
-        x = min(self.lo[0], self.lo[0] + xy)
-        x = min(x, x + xz)
-        return np.array([x, min(self.lo[1], self.lo[1] + yz), self.lo[2]])
+        return self._bounding_corner(self.lo, min)
 
     @property
     def bound_hi(self) -> np.ndarray:
         """Domain::boxhi_bound."""
+        return self._bounding_corner(self.hi, max)
+
+    def _bounding_corner(self, corner: np.ndarray, extreme) -> np.ndarray:
+        """The corner of the bounding box on the side of ``corner`` (lo with min, hi with
+        max): x and y moved out by the tilts that lean that way."""
         if not self.triclinic:
-            return self.hi.copy()
+            return corner.copy()
         xy, xz, yz = (float(t) for t in self.tilt)
-        x = max(self.hi[0], self.hi[0] + xy)
-        x = max(x, x + xz)
-        return np.array([x, max(self.hi[1], self.hi[1] + yz), self.hi[2]])
+        x = extreme(corner[0], corner[0] + xy)
+        x = extreme(x, x + xz)
+        return np.array([x, extreme(corner[1], corner[1] + yz), corner[2]])
 
     def set_bounds(self, lo, hi) -> None:
         self.lo = np.asarray(lo, dtype=np.float64).copy()

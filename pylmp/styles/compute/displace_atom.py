@@ -65,6 +65,15 @@ class OriginalPositions(Fix):
         original[new] = self.system.atoms.x[new]
         known[new] = True
 
+    def originate_group(self, values: np.ndarray, groupbit: int) -> None:
+        """The origins when the compute is defined: ``values`` for the group's atoms, zero
+        for the others."""
+        original, _ = self.arrays()
+        n = len(original)
+        inside = (self.system.atoms.mask[:n] & groupbit) != 0
+        original[:] = 0.0
+        original[inside] = values[:n][inside]
+
     def setup_pre_neighbor(self) -> None:
         self.originate_new_atoms()
 
@@ -98,8 +107,26 @@ class OriginalPositions(Fix):
             self.system.fixes.remove(self)
 
 
+class StoredOrigins:
+    """Mixin of the computes keeping per-atom origins in a fix STORE/ATOM they add
+    (``self.store``: displace/atom, msd, vacf): uncompute deletes the fix (as their
+    destructors do) and each run's init checks it is still there."""
+
+    # LAMMPS's message for a store gone at init (compute vacf words it differently)
+    missing_store = "Could not find compute {style} fix with ID {id}"
+
+    def release(self) -> None:
+        self.store.remove()
+
+    def init(self) -> None:
+        super().init()
+        if self.system.find_fix(self.store.id) is not self.store:
+            raise LammpsError(self.missing_store.format(style=self.style_name,
+                                                        id=self.store.id))
+
+
 @style("compute", "displace/atom")
-class ComputeDisplaceAtom(LammpsCompute):
+class ComputeDisplaceAtom(StoredOrigins, LammpsCompute):
     peratom_flag = True
     size_peratom_cols = 4
 
@@ -120,12 +147,9 @@ class ComputeDisplaceAtom(LammpsCompute):
             if not values.variable_is_atom_style(self.lmp, self.refresh_var):
                 raise LammpsError("Compute displace/atom variable is not atom-style variable")
         # Modify::add_fix, then the positions unless the restart file gave them
-        system = self.system
         self.store = OriginalPositions.add_for(self)
         if not self.store.restored:
-            original, _ = self.store.arrays()
-            inside = (system.atoms.mask & self.groupbit) != 0
-            original[inside] = self._unwrapped()[inside]
+            self.store.originate_group(self._unwrapped(), self.groupbit)
 
     def _unwrapped(self) -> np.ndarray:
         """Domain::unmap: x + image * prd (x + h * image in a triclinic box)."""
@@ -138,15 +162,8 @@ class ComputeDisplaceAtom(LammpsCompute):
     def _store(self):
         return self.store.arrays()
 
-    def release(self) -> None:
-        """uncompute: the compute deletes its fix (~ComputeDisplaceAtom)."""
-        self.store.remove()
-
     def init(self) -> None:
         super().init()
-        if self.system.find_fix(self.store.id) is not self.store:
-            raise LammpsError(
-                f"Could not find compute displace/atom fix with ID {self.store.id}")
         if self.refresh_var is not None and not values.variable_exists(self.lmp,
                                                                         self.refresh_var):
             raise LammpsError("Variable name for compute displace/atom does not exist")

@@ -17,11 +17,11 @@ from ...errors import LammpsError
 from ...group_motion import group_center_of_mass, group_mass
 from ...registry import style
 from .common import LammpsCompute
-from .displace_atom import OriginalPositions
+from .displace_atom import OriginalPositions, StoredOrigins
 
 
 @style("compute", "msd")
-class ComputeMSD(LammpsCompute):
+class ComputeMSD(StoredOrigins, LammpsCompute):
     vector_flag = True
     size_vector = 4
 
@@ -40,17 +40,12 @@ class ComputeMSD(LammpsCompute):
         self.masstotal = 0.0
         self.vector = np.zeros(4)
         if not self.store.restored:
-            a = system.atoms
-            n = a.n
-            original, _ = self.store.arrays()
-            inside = (a.mask[:n] & self.groupbit) != 0
-            original[:] = 0.0
             x, image, prd = domain.unwrap_operands(system)
-            original[inside] = (x + image * prd)[inside]
+            origins = x + image * prd
             if self.comflag:
                 self.masstotal = group_mass(system, self.groupbit)
-                original[inside] -= group_center_of_mass(system, self.groupbit,
-                                                         self.masstotal)
+                origins -= group_center_of_mass(system, self.groupbit, self.masstotal)
+            self.store.originate_group(origins, self.groupbit)
 
     def _read_com(self, words: Words) -> None:
         self.comflag = words.logical("compute msd com")
@@ -58,16 +53,9 @@ class ComputeMSD(LammpsCompute):
     def _read_average(self, words: Words) -> None:
         self.avflag = words.logical("compute msd average")
 
-    def release(self) -> None:
-        """uncompute: the compute deletes its fix (~ComputeMSD)."""
-        self.store.remove()
-
     def init(self) -> None:
         super().init()
-        system = self.system
-        if system.find_fix(self.store.id) is not self.store:
-            raise LammpsError(f"Could not find compute msd fix with ID {self.store.id}")
-        a = system.atoms
+        a = self.system.atoms
         self.nmsd = sums.count_group(a.mask[:a.n], self.groupbit)
         self.masstotal = group_mass(self.system, self.groupbit)
 

@@ -12,7 +12,7 @@ from ...engine import sums
 from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute
-from .displace_atom import OriginalPositions
+from .displace_atom import OriginalPositions, StoredOrigins
 
 
 class OriginalVelocities(OriginalPositions):
@@ -29,10 +29,11 @@ class OriginalVelocities(OriginalPositions):
 
 
 @style("compute", "vacf")
-class ComputeVACF(LammpsCompute):
+class ComputeVACF(StoredOrigins, LammpsCompute):
     vector_flag = True
     size_vector = 4
     extvector = False
+    missing_store = "Could not find compute vacf fix ID {id}"
 
     def settings(self, args):
         if args:
@@ -41,23 +42,11 @@ class ComputeVACF(LammpsCompute):
         self.nvacf = 0
         self.vector = np.zeros(4)
         if not self.store.restored:
-            a = self.system.atoms
-            n = a.n
-            original, _ = self.store.arrays()
-            inside = (a.mask[:n] & self.groupbit) != 0
-            original[:] = 0.0
-            original[inside] = a.v[:n][inside]
-
-    def release(self) -> None:
-        """uncompute: the compute deletes its fix (~ComputeVACF)."""
-        self.store.remove()
+            self.store.originate_group(self.system.atoms.v, self.groupbit)
 
     def init(self) -> None:
         super().init()
-        system = self.system
-        if system.find_fix(self.store.id) is not self.store:
-            raise LammpsError(f"Could not find compute vacf fix ID {self.store.id}")
-        a = system.atoms
+        a = self.system.atoms
         self.nvacf = sums.count_group(a.mask[:a.n], self.groupbit)
 
     def compute_vector(self) -> np.ndarray:
