@@ -118,6 +118,11 @@ class StoredOrigins:
     def release(self) -> None:
         self.store.remove()
 
+    def origins(self) -> np.ndarray:
+        """The stored origins, the atoms created since the last look given theirs first."""
+        self.store.originate_new_atoms()
+        return self.store.arrays()[0]
+
     def init(self) -> None:
         super().init()
         if self.system.find_fix(self.store.id) is not self.store:

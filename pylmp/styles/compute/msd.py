@@ -62,9 +62,7 @@ class ComputeMSD(StoredOrigins, LammpsCompute):
     def compute_vector(self) -> np.ndarray:
         system = self.system
         self.invoked_vector = system.ntimestep
-        original, known = self.store.arrays()
-        if not known.all():
-            self.store.originate_new_atoms()
+        original = self.origins()
         cm = (group_center_of_mass(system, self.groupbit, self.masstotal) if self.comflag
               else np.zeros(3))
         if self.avflag:

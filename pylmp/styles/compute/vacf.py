@@ -52,9 +52,7 @@ class ComputeVACF(StoredOrigins, LammpsCompute):
     def compute_vector(self) -> np.ndarray:
         system = self.system
         self.invoked_vector = system.ntimestep
-        original, known = self.store.arrays()
-        if not known.all():
-            self.store.originate_new_atoms()
+        original = self.origins()
         a = system.atoms
         n = a.n
         total = sums.vacf_sums(a.v[:n], original, a.mask[:n], self.groupbit)
