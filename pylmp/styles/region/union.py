@@ -14,11 +14,12 @@ from ...errors import LammpsError
 from ...numeric import inumeric
 from ...registry import style
 from .contacts import Contacts, merge
-from .geometry import BIG, GeometricRegion
+from .geometry import GeometricRegion
 
 
 class CombinedRegion(GeometricRegion):
-    """What union and intersect share: the sub-region list and the delegated updates."""
+    """What union and intersect share: the sub-region list and the delegated updates; a style
+    says how its sub-regions' matches combine and their bounding boxes' corners."""
 
     def __init__(self, lmp, region_id, args):
         name = self.style_name
@@ -90,6 +91,20 @@ class CombinedRegion(GeometricRegion):
         ints, floats = self._kernel_rows
         return self.kernel_kind, self.interior, self.openflag, ints, floats, 16 * len(rows)
 
+    def combined_extent(self):
+        extents = [region.extent() for region in self.regions]
+        return (self.lower.reduce([lo for lo, _ in extents]),
+                self.upper.reduce([hi for _, hi in extents]))
+
+    def contains(self, x):
+        return self.combine.reduce([region.match_points(x) for region in self.regions])
+
+    def surface_interior(self, x, cutoff) -> Contacts:
+        return self._filtered(x, cutoff, flip=False, **self.interior_rule)
+
+    def surface_exterior(self, x, cutoff) -> Contacts:
+        return self._filtered(x, cutoff, flip=True, keep_if_inside=True, open_blocks=False)
+
     def velocity_contact(self, x, contacts):
         # LAMMPS's union/intersect never move themselves: their walls have no velocity
         return np.zeros((len(contacts), 3))
@@ -122,46 +137,16 @@ class CombinedRegion(GeometricRegion):
 @style("region", "union")
 class UnionRegion(CombinedRegion):
     kernel_kind = rk.UNION
-
-    def combined_extent(self):
-        lo, hi = np.full(3, BIG), np.full(3, -BIG)
-        for region in self.regions:
-            rlo, rhi = region.extent()
-            lo, hi = np.minimum(lo, rlo), np.maximum(hi, rhi)
-        return lo, hi
-
-    def contains(self, x):
-        found = np.zeros(len(x), dtype=bool)
-        for region in self.regions:
-            found |= region.match_points(x)
-        return found
-
-    def surface_interior(self, x, cutoff) -> Contacts:
-        return self._filtered(x, cutoff, flip=False, keep_if_inside=False, open_blocks=True)
-
-    def surface_exterior(self, x, cutoff) -> Contacts:
-        return self._filtered(x, cutoff, flip=True, keep_if_inside=True, open_blocks=False)
+    # a point in any sub-region; the bounding box around all of theirs; an interior contact
+    # counts outside every other sub-region that is not open
+    combine, lower, upper = np.logical_or, np.minimum, np.maximum
+    interior_rule = {"keep_if_inside": False, "open_blocks": True}
 
 
 @style("region", "intersect")
 class IntersectRegion(CombinedRegion):
     kernel_kind = rk.INTERSECT
-
-    def combined_extent(self):
-        lo, hi = np.full(3, -BIG), np.full(3, BIG)
-        for region in self.regions:
-            rlo, rhi = region.extent()
-            lo, hi = np.maximum(lo, rlo), np.minimum(hi, rhi)
-        return lo, hi
-
-    def contains(self, x):
-        found = np.ones(len(x), dtype=bool)
-        for region in self.regions:
-            found &= region.match_points(x)
-        return found
-
-    def surface_interior(self, x, cutoff) -> Contacts:
-        return self._filtered(x, cutoff, flip=False, keep_if_inside=True, open_blocks=False)
-
-    def surface_exterior(self, x, cutoff) -> Contacts:
-        return self._filtered(x, cutoff, flip=True, keep_if_inside=True, open_blocks=False)
+    # a point in every sub-region; the bounding box of their overlap; an interior contact
+    # counts inside all the others
+    combine, lower, upper = np.logical_and, np.maximum, np.minimum
+    interior_rule = {"keep_if_inside": True, "open_blocks": False}
