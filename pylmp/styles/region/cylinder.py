@@ -12,7 +12,7 @@ from ...errors import LammpsError
 from ...formatting import fmt
 from ...registry import style
 from .contacts import BIG_DSQ, Contacts, Face, gather, on_rows, point_contact
-from .geometry import BAD_VALUE, GeometricRegion
+from .geometry import GeometricRegion, GrowingRadius
 
 # the axis's index and the two transverse coordinates c1, c2 refer to
 AXES = {"x": (0, 1, 2), "y": (1, 0, 2), "z": (2, 0, 1)}
@@ -30,7 +30,7 @@ def axial_frame(region, args):
 
 
 @style("region", "cylinder")
-class CylinderRegion(GeometricRegion):
+class CylinderRegion(GrowingRadius, GeometricRegion):
     nargs = 6
     cmax = 3
     max_open_face = 3
@@ -53,10 +53,6 @@ class CylinderRegion(GeometricRegion):
         self.set_extent(lo, hi)
         self.rprev = self.radius
         self.xcenter = np.zeros(3)
-
-    def check_shape(self):
-        if self.radius < 0.0:
-            raise LammpsError(BAD_VALUE)
 
     def kernel_shape(self, ints, floats):
         ints[rk.AXIS:rk.AXIS + 3] = self.dims
@@ -153,13 +149,9 @@ class CylinderRegion(GeometricRegion):
         found.varflag = curved[found.atom]
         return found.take(found.r < np.broadcast_to(cutoff, (len(x),))[found.atom])
 
-    def set_velocity_shape(self):
-        centre = self._vector(0.0, self.c1, self.c2)
-        self.xcenter = self.forward_transform(np.array([centre]))[0]
-        self.rprev = self.prev[4] if self.system.ntimestep > 0 else self.radius
-        self.prev[4] = self.radius
+    def centre(self):
+        return self._vector(0.0, self.c1, self.c2)
 
-    def velocity_contact_shape(self, contact_points):
-        growth = (contact_points - self.xcenter) * (1.0 - self.rprev / self.radius)
-        growth[:, self.dims[0]] = 0.0
-        return growth / self.system.dt
+    @property
+    def axis_dim(self):
+        return self.dims[0]

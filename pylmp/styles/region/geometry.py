@@ -396,6 +396,30 @@ class GeometricRegion(Region):
         return vwall
 
 
+class GrowingRadius:
+    """Mixin of sphere and cylinder, whose radius may be a variable: a contact on the curved
+    surface then moves with the radius's change over the last step, away from the centre
+    (Region set_velocity_shape / velocity_contact_shape); along a cylinder's axis it does
+    not move. A style gives ``centre()`` in its own frame and ``axis_dim`` (None: none)."""
+
+    axis_dim = None
+
+    def check_shape(self):
+        if self.radius < 0.0:
+            raise LammpsError(BAD_VALUE)
+
+    def set_velocity_shape(self):
+        self.xcenter = self.forward_transform(np.array([self.centre()]))[0]
+        self.rprev = self.prev[4] if self.system.ntimestep > 0 else self.radius
+        self.prev[4] = self.radius
+
+    def velocity_contact_shape(self, contact_points):
+        growth = (contact_points - self.xcenter) * (1.0 - self.rprev / self.radius)
+        if self.axis_dim is not None:
+            growth[:, self.axis_dim] = 0.0
+        return growth / self.system.dt
+
+
 def compiled_surface(program, x: np.ndarray, cutoff: np.ndarray, interior: bool) -> Contacts:
     """Region::surface of every row of x through region_kernels (cutoff scalar or (n,))."""
     kind, _, openflag, ints, floats, capacity = program

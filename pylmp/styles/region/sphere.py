@@ -10,11 +10,11 @@ from ...errors import LammpsError
 from ...formatting import fmt
 from ...registry import style
 from .contacts import Face, gather
-from .geometry import BAD_VALUE, GeometricRegion
+from .geometry import GeometricRegion, GrowingRadius
 
 
 @style("region", "sphere")
-class SphereRegion(GeometricRegion):
+class SphereRegion(GrowingRadius, GeometricRegion):
     nargs = 4
     kernel_style = rk.SPHERE
 
@@ -32,10 +32,6 @@ class SphereRegion(GeometricRegion):
                         (self.xc + r, self.yc + r, self.zc + r))
         self.rprev = self.radius
         self.xcenter = np.zeros(3)
-
-    def check_shape(self):
-        if self.radius < 0.0:
-            raise LammpsError(BAD_VALUE)
 
     def kernel_shape(self, ints, floats):
         floats[rk.PARAMS:rk.PARAMS + 4] = (self.xc, self.yc, self.zc, self.radius)
@@ -67,11 +63,5 @@ class SphereRegion(GeometricRegion):
         return gather(len(x), [Face(keep, delta, dx * scale, dy * scale, dz * scale,
                                     self.radius, 0, True)])
 
-    def set_velocity_shape(self):
-        self.xcenter = self.forward_transform(np.array([[self.xc, self.yc, self.zc]]))[0]
-        self.rprev = self.prev[4] if self.system.ntimestep > 0 else self.radius
-        self.prev[4] = self.radius
-
-    def velocity_contact_shape(self, contact_points):
-        return (contact_points - self.xcenter) * (1.0 - self.rprev / self.radius) \
-            / self.system.dt
+    def centre(self):
+        return (self.xc, self.yc, self.zc)
