@@ -54,6 +54,7 @@ from __future__ import annotations
 
 import os
 import types as pytypes
+from functools import lru_cache
 from pathlib import Path
 
 # an idle OpenMP thread sleeps rather than spins: spinning takes the core from the work on
@@ -112,6 +113,13 @@ def threaded() -> bool | None:
     return None if _threads == 1 else True
 
 
+@lru_cache(maxsize=None)
+def _engine_stamp() -> tuple:
+    """(name, mtime, size) of every source file of pylmp/engine, read once per process."""
+    return tuple((path.name, os.stat(path).st_mtime, os.stat(path).st_size)
+                 for path in sorted(_ENGINE.glob("*.py")))
+
+
 def _load_numba() -> None:
     """Import numba and make the decorators, the cache locator and the sqrt intrinsic."""
     global _numba
@@ -133,17 +141,31 @@ def _load_numba() -> None:
             return super().from_function(py_func, py_file)
 
         def get_source_stamp(self):
-            engine = tuple((path.name, os.stat(path).st_mtime, os.stat(path).st_size)
-                           for path in sorted(_ENGINE.glob("*.py")))
-            return super().get_source_stamp(), engine
+            return super().get_source_stamp(), _engine_stamp()
 
     from numba.core.runtime import rtsys
 
     class _LightLoadCache(caching.FunctionCache):
-        """numba's disk cache of a kernel, loaded without the full context refresh numba does
-        first: that imports and installs every implementation registry numba has (about a
-        fifth of a second), which only compiling needs (compile_extra refreshes for itself);
-        loading needs only numba's runtime initialised."""
+        """numba's disk cache of a kernel, made when the kernel is first compiled, and loaded
+        without the full context refresh numba does first.
+
+        Made lazily: making one (FunctionCache.__init__) finds its directory, checks that it
+        is writable by creating a temporary file, and stamps the sources, work that a kernel
+        the run never calls need not do (a third of a warm ``run 0``, for the ~150 kernels
+        pylmp has). The refresh imports and installs every implementation registry numba has
+        (about a fifth of a second), which only compiling needs (compile_extra refreshes for
+        itself); loading needs only numba's runtime initialised."""
+
+        _MADE_BY_INIT = ("_name", "_impl", "_cache_path", "_cache_file", "_enabled")
+
+        def __init__(self, py_func):
+            self._py_func = py_func
+
+        def __getattr__(self, name):
+            if name not in self._MADE_BY_INIT:
+                raise AttributeError(name)
+            super().__init__(self._py_func)
+            return getattr(self, name)
 
         def load_overload(self, sig, target_context):
             rtsys.initialize(target_context)
@@ -184,11 +206,12 @@ def _load_numba() -> None:
             super().__init__(typingctx, targetctx, library, args, return_type, flags, locals)
 
     # no C-function wrapper: no kernel is passed as a first-class function value
-    common = {"cache": True, "fastmath": False, "no_cfunc_wrapper": True}
+    # (cache=False: each kernel's disk cache is a _LightLoadCache, set below)
+    common = {"fastmath": False, "no_cfunc_wrapper": True}
 
     def decorator(**options):
         """numba.njit(**options), the kernel's disk cache a _LightLoadCache."""
-        jit = numba.njit(**options)
+        jit = numba.njit(cache=False, **options)
 
         def decorate(fn):
             dispatcher = jit(fn)
@@ -211,7 +234,7 @@ def _load_numba() -> None:
     globals().update(
         kernel=decorator(error_model="python", **common),
         ieee_kernel=decorator(error_model="numpy", **common),
-        reduction_kernel=decorator(cache=True, fastmath={"reassoc"}, no_cfunc_wrapper=True),
+        reduction_kernel=decorator(fastmath={"reassoc"}, no_cfunc_wrapper=True),
         dense_kernel=decorator(parallel=True, error_model="numpy", **common),
         serial_variant=serial_variant,
         prange=numba.prange,
