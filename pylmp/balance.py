@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from .arguments import Words, options
 from .errors import LammpsError
 from .formatting import fmt
-from .numeric import inumeric, logical, numeric
+from .numeric import inumeric, numeric
 
 
 class Weight:
@@ -150,16 +151,11 @@ WEIGHTS = {"time": TimeWeight, "neigh": NeighWeight, "group": GroupWeight, "var"
            "store": StoreWeight}
 
 
-class _Cursor:
-    def __init__(self, words: list[str], pos: int):
-        self.words = words
-        self.pos = pos
-
-
-def _next(cursor: _Cursor) -> str | None:
-    """The next word (None past the end, which numeric() reports as LAMMPS does)."""
-    word = cursor.words[cursor.pos] if cursor.pos < len(cursor.words) else None
-    cursor.pos += 1
+def _next(words: Words) -> str | None:
+    """The next word of a weight rule (None past the end, which numeric() reports as LAMMPS
+    does)."""
+    word = words.peek()
+    words.pos += 1
     return word
 
 
@@ -174,35 +170,29 @@ class Balance:
         self.out = None   # the ``out`` file, opened (emptied) when the keyword is read
 
     def options(self, words: list[str], pos: int, sortflag_allowed: bool) -> None:
-        while pos < len(words):
-            key = words[pos]
-            if key == "weight":
-                if pos + 2 > len(words):
-                    raise LammpsError("Illegal balance weight command: missing argument(s)")
-                method = words[pos + 1]
-                if method not in WEIGHTS:
-                    raise LammpsError(f"Unknown (fix) balance weight method: {method}")
-                cursor = _Cursor(words, pos + 2)
-                self.weights.append(WEIGHTS[method](self, cursor))
-                pos = cursor.pos
-            elif key == "sort":
-                if pos + 2 > len(words):
-                    raise LammpsError("Illegal (fix) balance sort command: missing argument(s)")
-                logical(words[pos + 1])
-                pos += 2
-            elif key == "out":
-                if pos + 2 > len(words):
-                    raise LammpsError("Illegal (fix) balance out command: missing argument(s)")
-                if self.out is not None:
-                    self.out.close()
-                try:
-                    self.out = open(words[pos + 1], "w")
-                except OSError as err:
-                    raise LammpsError(f"Cannot open (fix) balance output file {words[pos + 1]}: "
-                                      f"{err.strerror}") from None
-                pos += 2
-            else:
-                raise LammpsError(f"Unknown (fix) balance keyword {key}")
+        """Balance::options: the weight, sort and out keywords from ``words[pos]`` on."""
+        options(Words(words, "balance", pos),
+                {"weight": self._read_weight, "sort": self._read_sort, "out": self._read_out},
+                "Unknown (fix) balance keyword {word}")
+
+    def _read_weight(self, words: Words) -> None:
+        method = words.word("balance weight")
+        if method not in WEIGHTS:
+            raise LammpsError(f"Unknown (fix) balance weight method: {method}")
+        self.weights.append(WEIGHTS[method](self, words))
+
+    def _read_sort(self, words: Words) -> None:
+        words.logical("(fix) balance sort")
+
+    def _read_out(self, words: Words) -> None:
+        path = words.word("(fix) balance out")
+        if self.out is not None:
+            self.out.close()
+        try:
+            self.out = open(path, "w")
+        except OSError as err:
+            raise LammpsError(f"Cannot open (fix) balance output file {path}: "
+                              f"{err.strerror}") from None
 
     def init_imbalance(self) -> None:
         for weight in self.weights:

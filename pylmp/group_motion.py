@@ -1,5 +1,6 @@
 """The group quantities LAMMPS's Group computes and both ``velocity`` and ``fix momentum`` use
-(src/group.cpp: vcm, inertia, omega), with LAMMPS's order of summation, and Domain::unmap."""
+(src/group.cpp: vcm, inertia, omega), with LAMMPS's order of summation, Domain::unmap, and the
+removal of a group's rotation they share."""
 
 from __future__ import annotations
 
@@ -82,6 +83,29 @@ def group_omega(angmom: np.ndarray, inertia: np.ndarray) -> np.ndarray:
             axis = evectors[:, k]
             w += (angmom @ axis) / idiag[k] * axis
     return w
+
+
+def remove_rotation(system, rows, masstotal: float) -> None:
+    """Velocity::zero_rotation, FixMomentum's angular part: subtract from the atoms ``rows``
+    the rigid rotation with the group's angular momentum about its centre of mass (unwrapped
+    positions; Group::xcm, angmom, inertia, omega)."""
+    atoms = system.atoms
+    unwrap = unmap(system, rows)
+    mass = atoms.rmass[rows]
+    xcm = ordered_sum(unwrap * mass[:, None])
+    if masstotal > 0.0:
+        xcm = xcm / masstotal
+    d = unwrap - xcm
+    v = atoms.v[rows]
+    angmom = ordered_sum(np.stack([
+        mass * (d[:, 1] * v[:, 2] - d[:, 2] * v[:, 1]),
+        mass * (d[:, 2] * v[:, 0] - d[:, 0] * v[:, 2]),
+        mass * (d[:, 0] * v[:, 1] - d[:, 1] * v[:, 0])], axis=1))
+    w = group_omega(angmom, group_inertia(mass, d))
+    dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
+    atoms.v[rows, 0] -= w[1] * dz - w[2] * dy
+    atoms.v[rows, 1] -= w[2] * dx - w[0] * dz
+    atoms.v[rows, 2] -= w[0] * dy - w[1] * dx
 
 
 def group_center_of_mass(system, groupbit: int, masstotal: float) -> np.ndarray:

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import domain
-from ..arguments import Words, missing
+from ..arguments import Words
 from ..errors import LammpsError
 from ..lattice import current_lattice
 from ..registry import command
@@ -40,13 +40,13 @@ class Operation:
 def change_box(lmp, args: list[str]) -> None:
     system = lmp.system
     system.require_box("Change_box")
-    if len(args) < 2:
-        raise missing("change_box")
+    words = Words(args, "change_box")
+    words.need(2)
     lmp.out.message("Changing box ...")
-    if system.groups.find(args[0]) < 0:
-        raise LammpsError(f"Group ID {args[0]} requested by change_box does not exist")
-    groupbit = system.groups.bit(args[0])
-    words = Words(args, "change_box", pos=1)
+    group = words.word()
+    if system.groups.find(group) < 0:
+        raise LammpsError(f"Group ID {group} requested by change_box does not exist")
+    groupbit = system.groups.bit(group)
     ops = _operations(system, words)
     lattice_units = True
     while words:

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..arguments import Words, missing, options
+from ..arguments import Words, options
 from ..errors import LammpsError
 from ..registry import command
 from .region import find_region
@@ -18,28 +18,9 @@ UNMODELLED = ("overlap", "random", "variable", "partial", "porosity")
 def delete_atoms(lmp, args: list[str]) -> None:
     system = lmp.system
     system.require_box("Delete_atoms")
-    if not args:
-        raise missing("delete_atoms")
-    style = args[0]
+    words = Words(args, "delete_atoms")
+    doomed = _selection(lmp, words)
     atoms = system.atoms
-    if style in ("group", "region"):
-        if len(args) < 2:
-            raise missing(f"delete_atoms {style}")
-        if style == "group":
-            if system.groups.find(args[1]) < 0:
-                raise LammpsError(
-                    f"Group ID {args[1]} requested by delete_atoms does not exist")
-            bit = system.groups.bit(args[1])
-            doomed = lambda: (atoms.mask & bit) != 0   # noqa: E731
-        else:
-            region = find_region(lmp, args[1], f"Could not find delete_atoms region ID {args[1]}")
-            doomed = lambda: region.inside(atoms.x)    # noqa: E731
-        i = 2
-    elif style in UNMODELLED:
-        raise LammpsError(f"Delete_atoms style {style} exists in LAMMPS but is not modelled "
-                          "by pylmp")
-    else:
-        raise LammpsError(f"Unknown delete_atoms sub-command: {style}")
     settings = {"compress": True}
 
     def flag(key: str):
@@ -55,7 +36,7 @@ def delete_atoms(lmp, args: list[str]) -> None:
                 settings["mol"] = True
         return read
 
-    options(Words(args, "delete_atoms", pos=i),
+    options(words,
             {key: flag(key) for key in ("compress", "bond", "mol", "condense")},
             "Unknown delete_atoms option: {word}")
     compress = settings["compress"]
@@ -70,6 +51,26 @@ def delete_atoms(lmp, args: list[str]) -> None:
     if compress:
         atoms.id[:] = np.arange(1, atoms.n + 1)
     lmp.out.message(f"Deleted {natoms_before - atoms.n} atoms, new total = {atoms.n}")
+
+
+def _selection(lmp, words: Words):
+    """The style and its ID: a function flagging the atoms to delete when it is called."""
+    system = lmp.system
+    atoms = system.atoms
+    style = words.word()
+    if style in UNMODELLED:
+        raise LammpsError(f"Delete_atoms style {style} exists in LAMMPS but is not modelled "
+                          "by pylmp")
+    if style not in ("group", "region"):
+        raise LammpsError(f"Unknown delete_atoms sub-command: {style}")
+    name = words.word(f"delete_atoms {style}")
+    if style == "region":
+        region = find_region(lmp, name, f"Could not find delete_atoms region ID {name}")
+        return lambda: region.inside(atoms.x)
+    if system.groups.find(name) < 0:
+        raise LammpsError(f"Group ID {name} requested by delete_atoms does not exist")
+    bit = system.groups.bit(name)
+    return lambda: (atoms.mask & bit) != 0
 
 
 def remove_atoms(atoms, doomed: np.ndarray) -> None:

@@ -19,20 +19,19 @@ from ..registry import command
 def displace_atoms(lmp, args: list[str]) -> None:
     system = lmp.system
     system.require_box("Displace_atoms")
-    if len(args) < 2:
+    words = Words(args, "displace_atoms")
+    if len(words) < 2:
         raise LammpsError("Illegal displace_atoms command")
     lmp.out.message("Displacing atoms ...")
-    group = args[0]
+    group, style = words.take(2)
     if system.groups.find(group) < 0:
         raise LammpsError(f"Could not find display_atoms group {group}")
-    style = args[1]
     nargs = {"move": 3, "random": 4}
     if style in ("ramp", "rotate"):
         raise LammpsError(
             f"Displace_atoms style {style} exists in LAMMPS but is not modelled by pylmp")
     if style not in nargs:
         raise LammpsError(f"Unknown displace_atoms keyword {style}")
-    words = Words(args, "displace_atoms", pos=2)
     values = words.take(nargs[style])
     scale = True
 

@@ -75,17 +75,23 @@ def neigh_modify(lmp, args: list[str]) -> None:
             raise LammpsError(f"Invalid include keyword: group {group} not found")
         raise LammpsError("Invalid include keyword: atom_modify first command must be used")
 
-    def read_collection_type(words: Words) -> None:
+    def collection_count(words: Words, keyword: str) -> int:
+        """How many collections collection/type or collection/interval defines: the multi
+        setting they need, a count of at least 1, and that many words after it."""
         if s.style != "multi":
-            raise LammpsError("Cannot use collection/type command without multi setting")
-        words.need(1, "neigh_modify collection/type")
+            raise LammpsError(f"Cannot use {keyword} command without multi setting")
+        words.need(1, f"neigh_modify {keyword}")
         count = words.int()
         if count < 1:
-            raise LammpsError("Invalid collection/type keyword: illegal number of custom "
+            raise LammpsError(f"Invalid {keyword} keyword: illegal number of custom "
                               f"collections: {count}")
         if len(words) < count:
-            raise LammpsError(f"Invalid collection/type keyword: expected {count} separate "
-                              "lists of types")
+            raise LammpsError(f"Invalid {keyword} keyword: expected {count} separate lists "
+                              "of types")
+        return count
+
+    def read_collection_type(words: Words) -> None:
+        count = collection_count(words, "collection/type")
         ntypes = system.atoms.ntypes
         owner = [-1] * (ntypes + 1)
         collections = []
@@ -107,16 +113,7 @@ def neigh_modify(lmp, args: list[str]) -> None:
         system.comm_cutoff_multi = {}
 
     def read_collection_interval(words: Words) -> None:
-        if s.style != "multi":
-            raise LammpsError("Cannot use collection/interval command without multi setting")
-        words.need(1, "neigh_modify collection/interval")
-        count = words.int()
-        if count < 1:
-            raise LammpsError("Invalid collection/interval keyword: illegal number of custom "
-                              f"collections: {count}")
-        if len(words) < count:
-            raise LammpsError(f"Invalid collection/interval keyword: expected {count} "
-                              "separate lists of types")
+        count = collection_count(words, "collection/interval")
         cuts = []
         for _ in range(count):
             cuts.append(words.float())

@@ -12,7 +12,7 @@ from ..arguments import Words, missing, options
 from ..engine import random_streams, sums
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
-from ..group_motion import group_inertia, group_omega, group_vcm, ordered_sum, unmap
+from ..group_motion import group_vcm, remove_rotation
 from ..lattice import current_lattice
 from ..numeric import inumeric, numeric
 from ..registry import command, lookup_style
@@ -320,22 +320,6 @@ class Velocity:
         if len(rows) == 0:
             raise LammpsError("Cannot zero momentum of no atoms")
         masstotal = sums.group_mass(atoms.rmass, atoms.mask, self.groupbit)
-        unwrap = unmap(system, rows)
-        mass = atoms.rmass[rows]
-        xcm = ordered_sum(unwrap * mass[:, None])
-        if masstotal > 0.0:
-            xcm = xcm / masstotal
-        d = unwrap - xcm
-        v = atoms.v[rows]
-        angmom = ordered_sum(np.stack([
-            mass * (d[:, 1] * v[:, 2] - d[:, 2] * v[:, 1]),
-            mass * (d[:, 2] * v[:, 0] - d[:, 0] * v[:, 2]),
-            mass * (d[:, 0] * v[:, 1] - d[:, 1] * v[:, 0])], axis=1))
-        inertia = group_inertia(mass, d)
-        w = group_omega(angmom, inertia)
-        dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
-        atoms.v[rows, 0] -= w[1] * dz - w[2] * dy
-        atoms.v[rows, 1] -= w[2] * dx - w[0] * dz
-        atoms.v[rows, 2] -= w[0] * dy - w[1] * dx
+        remove_rotation(system, rows, masstotal)
 
 

@@ -41,6 +41,19 @@ class GroupStyle(Style):
         """Read the style's own arguments (those after the style name), as LAMMPS's fix and
         compute constructors do; called last in the constructor."""
 
+    def variable_style(self, name: str, unknown: str, invalid: str, atom: bool = True) -> str:
+        """The style of the variable a v_name argument names: "equal", or "atom" where
+        ``atom`` allows it; otherwise LAMMPS's message ``unknown`` (no such variable) or
+        ``invalid`` (another style)."""
+        variables = self.lmp.variables
+        if not variables.exists(name):
+            raise LammpsError(unknown)
+        if variables.is_equal_style(name):
+            return "equal"
+        if atom and variables.is_atom_style(name):
+            return "atom"
+        raise LammpsError(invalid)
+
     def find_region(self, region_id: str):
         """The region a keyword of this style names, with LAMMPS's message if it is gone."""
         region = self.system.regions.get(region_id)

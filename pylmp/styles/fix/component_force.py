@@ -10,7 +10,6 @@ import numpy as np
 
 from ... import virial_steps
 from ...arguments import Words
-from ...errors import LammpsError
 from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ..base import Fix
@@ -54,15 +53,11 @@ class ComponentForceFix(Fix):
         what = f"fix {self.style_name}"
         unknown = unknown or f"Variable {{name}} for {what} does not exist"
         invalid = invalid or f"Variable {{name}} for {what} is invalid style"
-        variables = self.lmp.variables
         self.atom_components = {}
         for k, name in self.variables.items():
-            if not variables.exists(name):
-                raise LammpsError(unknown.format(name=name))
-            if atom_style and variables.is_atom_style(name):
+            if self.variable_style(name, unknown.format(name=name), invalid.format(name=name),
+                                   atom_style) == "atom":
                 self.atom_components[k] = name
-            elif not variables.is_equal_style(name):
-                raise LammpsError(invalid.format(name=name))
 
     def check_region(self) -> None:
         if self.region_id is not None:

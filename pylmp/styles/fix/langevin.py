@@ -120,15 +120,9 @@ class FixLangevin(Fix):
         if self.ascale:
             raise LammpsError("Fix langevin angmom requires atom style ellipsoid")
         if self.tvar is not None:
-            variables = self.lmp.variables
-            if not variables.exists(self.tvar):
-                raise LammpsError(f"Variable name {self.tvar} for fix langevin does not exist")
-            if variables.is_equal_style(self.tvar):
-                self.tstyle = "equal"
-            elif variables.is_atom_style(self.tvar):
-                self.tstyle = "atom"
-            else:
-                raise LammpsError(f"Variable {self.tvar} for fix langevin is invalid style")
+            self.tstyle = self.variable_style(
+                self.tvar, f"Variable name {self.tvar} for fix langevin does not exist",
+                f"Variable {self.tvar} for fix langevin is invalid style")
         if self.oflag:
             a = system.atoms
             chosen = (a.mask[:a.n] & self.groupbit) != 0

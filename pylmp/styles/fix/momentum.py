@@ -9,21 +9,15 @@ import math
 
 import numpy as np
 
-from ...arguments import Words, options
+from ...arguments import TerseWords, Words, options
 from ...engine import sums
 from ...errors import LammpsError
-from ...group_motion import group_inertia, group_omega, group_vcm, unmap
+from ...group_motion import group_vcm, remove_rotation
 from ...hooks import END_OF_STEP
-from ...numeric import inumeric
 from ...registry import style
 from ..base import Fix
 
-
-def _ordered_sum(values: np.ndarray) -> np.ndarray:
-    """Column sums added atom by atom, as LAMMPS's Group loops add them."""
-    if len(values) == 0:
-        return np.zeros(values.shape[1:])
-    return np.cumsum(values, axis=0)[-1]
+ILLEGAL = "Illegal fix momentum command"
 
 
 @style("fix", "momentum")
@@ -31,26 +25,23 @@ class FixMomentum(Fix):
     hooks = (END_OF_STEP,)
 
     def settings(self, args):
-        if not args:
-            raise LammpsError("Illegal fix momentum command")
-        self.nevery = inumeric(args[0])
+        words = TerseWords(args, ILLEGAL)
+        self.nevery = words.int()
         if self.nevery <= 0:
-            raise LammpsError("Illegal fix momentum command")
+            raise LammpsError(ILLEGAL)
         self.linear = self.angular = self.rescale = False
         self.flags = [1, 1, 1]
-        options(Words(args, "fix momentum", pos=1),
-                {"linear": self._read_linear, "angular": self._read_angular,
-                 "rescale": self._read_rescale}, "Illegal fix momentum command")
+        options(words, {"linear": self._read_linear, "angular": self._read_angular,
+                        "rescale": self._read_rescale}, ILLEGAL)
         if not (self.linear or self.angular):
-            raise LammpsError("Illegal fix momentum command")
+            raise LammpsError(ILLEGAL)
         if self.linear and any(flag not in (0, 1) for flag in self.flags):
-            raise LammpsError("Illegal fix momentum command")
+            raise LammpsError(ILLEGAL)
         self.dynamic = False
         self.masstotal = 0.0
 
     def _read_linear(self, words: Words) -> None:
-        if len(words) < 3:
-            raise LammpsError("Illegal fix momentum command")
+        words.need(3)
         self.linear = True
         self.flags = [words.int() for _ in range(3)]
 
@@ -86,21 +77,7 @@ class FixMomentum(Fix):
                 if self.flags[k]:
                     a.v[rows, k] -= vcm[k]
         if self.angular:
-            unwrap = unmap(system, rows)
-            mass = a.rmass[rows]
-            xcm = _ordered_sum(unwrap * mass[:, None])
-            xcm = xcm / masstotal
-            d = unwrap - xcm
-            v = a.v[rows]
-            angmom = _ordered_sum(np.stack([
-                mass * (d[:, 1] * v[:, 2] - d[:, 2] * v[:, 1]),
-                mass * (d[:, 2] * v[:, 0] - d[:, 0] * v[:, 2]),
-                mass * (d[:, 0] * v[:, 1] - d[:, 1] * v[:, 0])], axis=1))
-            w = group_omega(angmom, group_inertia(mass, d))
-            dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
-            a.v[rows, 0] -= w[1] * dz - w[2] * dy
-            a.v[rows, 1] -= w[2] * dx - w[0] * dz
-            a.v[rows, 2] -= w[0] * dy - w[1] * dx
+            remove_rotation(system, rows, masstotal)
         if self.rescale:
             ekin_new = sums.mv2_sum(a.v, a.rmass, a.mask, self.groupbit)
             factor = math.sqrt(ekin_old / ekin_new) if ekin_new != 0.0 else 1.0

@@ -24,6 +24,9 @@ SMALL = 1.0e-10
 
 @style("fix", "spring")
 class FixSpring(PotentialFix):
+    """Its vector: the spring's force on the group (x, y, z), then that force's magnitude,
+    negative while the spring is compressed."""
+
     vector_flag = True
     size_vector = 4
     extvector = True

@@ -55,15 +55,9 @@ class FixSpringSelf(PotentialFix):
 
     def init(self) -> None:
         if self.kvar is not None:
-            variables = self.lmp.variables
-            if not variables.exists(self.kvar):
-                raise LammpsError(f"Variable {self.kvar} for fix spring/self does not exist")
-            if variables.is_equal_style(self.kvar):
-                self.kstyle = "equal"
-            elif variables.is_atom_style(self.kvar):
-                self.kstyle = "atom"
-            else:
-                raise LammpsError(f"Variable {self.kvar} for fix spring/self is invalid style")
+            self.kstyle = self.variable_style(
+                self.kvar, f"Variable {self.kvar} for fix spring/self does not exist",
+                f"Variable {self.kvar} for fix spring/self is invalid style")
 
     def setup(self) -> None:
         self.post_force()

@@ -23,8 +23,6 @@ class FixWallReflect(Fix):
     hooks = (POST_INTEGRATE,)
 
     def settings(self, args):
-        if not args:
-            raise missing("fix wall/reflect")
         system = self.system
         # (face index, "EDGE" | "CONSTANT" | "VARIABLE", coordinate or variable name)
         self.walls: list[tuple[int, str, float | str]] = []
@@ -52,7 +50,7 @@ class FixWallReflect(Fix):
                 scaleflag = unit == "lattice"
             else:
                 raise LammpsError(f"Unknown fix wall/reflect keyword: {key}")
-        if not self.walls:
+        if not self.walls:   # no arguments at all, or only units
             raise missing("fix wall/reflect")
         for face, _, _ in self.walls:
             if system.box.periodic[face // 2]:
