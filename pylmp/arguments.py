@@ -2,13 +2,14 @@
 
 ``Words`` is a cursor over the arguments of one command or style. Each read converts with
 LAMMPS's rules (pylmp.numeric) and, when words run out, raises LAMMPS's
-``Illegal <what> command: missing argument(s)`` (utils::missing_cmd_args). ``options`` reads the
-keyword/value tail most commands end with from a table of per-keyword functions, so a command
-declares its keywords instead of hand-writing the loop; ``value`` makes the function of a
-keyword with one plain value. ``options_or`` hands words no table names to another reader in
-place (fix_modify, compute_modify, dump_modify pass a style's own keywords on), and
-``option_count`` serves a style's ``modify_param(words) -> count`` from a table. The
-interpreter attaches the deck location to every error raised here.
+``Illegal <what> command: missing argument(s)`` (utils::missing_cmd_args); ``TerseWords`` raises
+one fixed message instead, for the older styles that say only ``Illegal <what> command``.
+``options`` reads the keyword/value tail most commands end with from a table of per-keyword
+functions, so a command declares its keywords instead of hand-writing the loop; ``value``
+makes the function of a keyword with one plain value. ``options_or`` hands words no table
+names to another reader in place (fix_modify, compute_modify, dump_modify pass a style's own
+keywords on), and ``option_count`` serves a style's ``modify_param(words) -> count`` from a
+table. The interpreter attaches the deck location to every error raised here.
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 import pytest
 
-from pylmp.arguments import Words, options
+from pylmp.arguments import TerseWords, Words, options
 from pylmp.errors import LammpsError
 
 
@@ -22,6 +22,14 @@ def test_missing_argument_names_the_command_or_keyword():
         words.floats(2)
     with pytest.raises(LammpsError, match=r"^Illegal fix demo vel command: missing"):
         Words([], "fix demo").word("fix demo vel")
+
+
+def test_terse_words_say_one_message_whatever_is_missing():
+    words = TerseWords(["1", "2"], "Illegal fix demo command")
+    assert words.floats(2) == [1.0, 2.0]
+    for read in (lambda: words.word("fix demo vel"), lambda: words.int(), words.logical):
+        with pytest.raises(LammpsError, match=r"^Illegal fix demo command$"):
+            read()
 
 
 def test_conversion_errors_are_lammps_texts():

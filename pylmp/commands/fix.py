@@ -57,12 +57,13 @@ def unfix(lmp, args: list[str]) -> None:
 
 @command("fix_modify")
 def fix_modify(lmp, args: list[str]) -> None:
-    if len(args) < 2:
-        raise missing("fix_modify")
-    target = lmp.system.find_fix(args[0])
+    words = Words(args, "fix_modify")
+    words.need(2)
+    fix_id = words.word()
+    target = lmp.system.find_fix(fix_id)
     if target is None:
-        raise LammpsError(f"Could not find fix_modify ID {args[0]}")
-    modify_params(target, args[1:])
+        raise LammpsError(f"Could not find fix_modify ID {fix_id}")
+    modify_params(target, words.rest())
 
 
 def modify_params(fix, words: list[str]) -> None:

@@ -41,6 +41,12 @@ class GroupStyle(Style):
         """Read the style's own arguments (those after the style name), as LAMMPS's fix and
         compute constructors do; called last in the constructor."""
 
+    def require_sphere(self, message: str) -> None:
+        """The atoms have radius, rmass, omega and torque (atom_style sphere, the one pylmp
+        models that does), else LAMMPS's ``message``."""
+        if self.system.atom_style != "sphere":
+            raise LammpsError(message)
+
     def variable_style(self, name: str, unknown: str, invalid: str, atom: bool = True) -> str:
         """The style of the variable a v_name argument names: "equal", or "atom" where
         ``atom`` allows it; otherwise LAMMPS's message ``unknown`` (no such variable) or

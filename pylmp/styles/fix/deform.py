@@ -326,15 +326,22 @@ class FixDeform(Fix):
             for fix in rigid:
                 fix.deform(1)
 
+    def _run_fraction(self) -> float:
+        """FixDeform's delta: how far through the run (its start to its end) this step is."""
+        system = self.system
+        run = system.run_state
+        delta = float(system.ntimestep - run.begin)
+        if delta != 0.0:
+            delta /= run.end - run.begin
+        return delta
+
     def _set_tilts(self) -> None:
         """FixDeform::end_of_step: each tilt's target for this step (and its rate for the
         styles evaluated now)."""
         system = self.system
         run = system.run_state
         box = system.box
-        delta = float(system.ntimestep - run.begin)
-        if delta != 0.0:
-            delta /= run.end - run.begin
+        delta = self._run_fraction()
         h = box.h
         for i in range(3, 6):
             s = self.set[i]
@@ -392,18 +399,8 @@ class FixDeform(Fix):
                 xz.tilt_flip -= xy.tilt_flip
                 flipyz = -1
         if periodic[0]:
-            if xz.tilt_flip * xprdinv < -0.5:
-                xz.tilt_flip += xprd
-                flipxz = 1
-            if xz.tilt_flip * xprdinv > 0.5:
-                xz.tilt_flip -= xprd
-                flipxz = -1
-            if xy.tilt_flip * xprdinv < -0.5:
-                xy.tilt_flip += xprd
-                flipxy = 1
-            if xy.tilt_flip * xprdinv > 0.5:
-                xy.tilt_flip -= xprd
-                flipxy = -1
+            flipxz = _flip_by_x(xz, xprd, xprdinv)
+            flipxy = _flip_by_x(xy, xprd, xprdinv)
         self.flip = bool(flipxy or flipxz or flipyz)
         self.flips = (flipxy, flipxz, flipyz)
         if self.flip:
@@ -437,9 +434,7 @@ class FixDeform(Fix):
         system = self.system
         run = system.run_state
         box = system.box
-        delta = float(system.ntimestep - run.begin)
-        if delta != 0.0:
-            delta /= run.end - run.begin
+        delta = self._run_fraction()
         for d, s in enumerate(self.set[:3]):
             if s.style == "":
                 s.lo_target, s.hi_target = float(box.lo[d]), float(box.hi[d])
@@ -502,3 +497,15 @@ class FixDeform(Fix):
         box.deform_vremap = False
         box.deform_groupbit = 0
 
+
+def _flip_by_x(tilt, xprd: float, xprdinv: float) -> int:
+    """The flip of the xz or xy tilt by one box length (1 up, -1 down, 0 none), its
+    tilt_flip moved with it; LAMMPS tests the upper bound after the lower one."""
+    flip = 0
+    if tilt.tilt_flip * xprdinv < -0.5:
+        tilt.tilt_flip += xprd
+        flip = 1
+    if tilt.tilt_flip * xprdinv > 0.5:
+        tilt.tilt_flip -= xprd
+        flip = -1
+    return flip

@@ -24,8 +24,7 @@ class FixFreeze(Fix):
     def settings(self, args):
         if args:
             raise LammpsError("Illegal fix freeze command")
-        if self.system.atom_style != "sphere":
-            raise LammpsError("Fix freeze requires atom attribute torque")
+        self.require_sphere("Fix freeze requires atom attribute torque")
         self.foriginal = np.zeros(3)
 
     def init(self) -> None:

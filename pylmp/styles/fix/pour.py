@@ -135,8 +135,7 @@ class FixPour(InsertionFix):
         system = self.system
         if len(args) < 3:
             raise LammpsError("Illegal fix pour command")
-        if system.atom_style != "sphere":
-            raise LammpsError("Fix pour requires atom attributes radius, rmass")
+        self.require_sphere("Fix pour requires atom attributes radius, rmass")
         if system.box.triclinic:
             raise LammpsError("Fix pour in a triclinic box exists in LAMMPS but is not "
                               "modelled by pylmp")

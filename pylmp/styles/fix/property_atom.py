@@ -15,12 +15,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...arguments import TerseWords, Words, options
 from ...errors import LammpsError
 from ...formatting import fmt
-from ...numeric import inumeric, logical
 from ...registry import style
 from ..base import Fix
 
+ILLEGAL = "Illegal fix property/atom command"
 # the per-atom attributes a keyword adds, and the flag LAMMPS's message names them by
 _ATTRIBUTES = {"mol": ("molecule", "molecule"), "q": ("q", "charge"),
                "temperature": ("temperature", "temperature"),
@@ -67,8 +68,8 @@ class FixPropertyAtom(Fix):
     stores_per_atom = True
 
     def settings(self, args):
-        if not args:
-            raise LammpsError("Illegal fix property/atom command")
+        words = TerseWords(args, ILLEGAL)
+        words.need(1)
         self.released = False
         old = self.system.find_fix(self.id)
         if isinstance(old, FixPropertyAtom):
@@ -76,9 +77,8 @@ class FixPropertyAtom(Fix):
             old.unfix()
         atoms = self.system.atoms
         self.values: list[Value] = []
-        i = 0
-        while i < len(args):
-            word = args[i]
+        while words:
+            word = words.peek()
             if word in _ATTRIBUTES:
                 column, label = _ATTRIBUTES[word]
                 # the first mention already gave the atoms the attribute
@@ -86,7 +86,7 @@ class FixPropertyAtom(Fix):
                     raise LammpsError(f"Fix property/atom {word} when atom_style already has "
                                       f"{label} attribute")
                 self.values.append(Value(word))
-                i += 1
+                words.word()
             elif word == "rmass":
                 # atom_style sphere always has a per-atom mass
                 raise LammpsError(
@@ -97,32 +97,24 @@ class FixPropertyAtom(Fix):
                     raise LammpsError("Fix property/atom vector name already exists")
                 self._check_id()
                 self.values.append(Value(word[0], name))
-                i += 1
+                words.word()
             elif word.startswith(("i2_", "d2_")):
-                if i + 2 > len(args):
-                    raise LammpsError("Illegal fix property/atom command")
+                words.need(2)
                 name = word[3:]
                 if name in atoms.custom or any(v.name == name for v in self.values):
                     raise LammpsError(f"Fix property/atom array name {name} already exists")
                 self._check_id()
-                cols = inumeric(args[i + 1])
+                words.word()
+                cols = words.int()
                 if cols < 1:
                     raise LammpsError(
                         f"Invalid array columns number {cols} in fix property/atom")
                 self.values.append(Value(word[0], name, cols))
-                i += 2
             else:
                 break
         self.border = False
         self.write_data = True
-        while i < len(args):
-            if args[i] not in ("ghost", "writedata") or i + 2 > len(args):
-                raise LammpsError("Illegal fix property/atom command")
-            if args[i] == "ghost":
-                self.border = logical(args[i + 1])
-            else:
-                self.write_data = logical(args[i + 1])
-            i += 2
+        options(words, {"ghost": self._read_ghost, "writedata": self._read_writedata}, ILLEGAL)
         if not self.border and any(v.kind in _ATTRIBUTES for v in self.values):
             self.lmp.out.warning("Fix property/atom mol, charge, rmass, temperature, or heatflow "
                             "w/out ghost communication")
@@ -132,6 +124,12 @@ class FixPropertyAtom(Fix):
                 atoms.add_optional(_ATTRIBUTES[v.kind][0])
             else:
                 atoms.add_custom(v.name, v.kind == "d", v.cols)
+
+    def _read_ghost(self, words: Words) -> None:
+        self.border = words.logical()
+
+    def _read_writedata(self, words: Words) -> None:
+        self.write_data = words.logical()
 
     def has_value(self, kind: str) -> bool:
         """Whether this fix holds the attribute ``kind`` ('mol', 'q', ...)."""
