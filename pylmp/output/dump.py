@@ -371,7 +371,11 @@ def merge_sort_order(key: np.ndarray) -> np.ndarray:
 
 class ColumnFormats:
     """dump_modify format int|float|N for dumps of typed columns (dump custom, dump local):
-    the user's formats by kind and by column, ahead of the defaults."""
+    the user's formats by kind and by column, ahead of the defaults. A style names its
+    columns' kinds: ``default_formats`` by kind, the first of them the integer kind, and
+    ``float_kind``; each format is followed by ``format_separator``."""
+
+    format_separator = ""
 
     def format_none(self) -> None:
         super().format_none()
@@ -392,6 +396,24 @@ class ColumnFormats:
                 raise self.bad_format_column(what, icol)
             self.format_column_user[icol] = fmt
         return True
+
+    def line_formats(self) -> list[str]:
+        tokens = self.format_line_user.split() if self.format_line_user else None
+        int_kind = next(iter(self.default_formats))
+        formats = []
+        for i, field in enumerate(self.fields):
+            if self.format_column_user[i]:
+                fmt = self.format_column_user[i]
+            elif field.kind == int_kind and self.format_int_user:
+                fmt = self.format_int_user
+            elif field.kind == self.float_kind and self.format_float_user:
+                fmt = self.format_float_user
+            elif tokens is not None:
+                fmt = tokens[i]
+            else:
+                fmt = self.default_formats[field.kind]
+            formats.append(fmt + self.format_separator)
+        return formats
 
     def bad_format_column(self, what: str, icol: int) -> LammpsError:
         return LammpsError(f"Unknown dump_modify format ID keyword: {what}")

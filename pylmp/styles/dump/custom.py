@@ -46,6 +46,8 @@ class Column:
 @style("dump", "custom")
 class DumpCustom(ColumnFormats, Dump):
     clearstep = True
+    default_formats = {INT: "%d", FLOAT: "%g", STRING: "%s"}
+    float_kind = FLOAT
 
     def __init__(self, lmp, dump_id, group, every, filename, args):
         super().__init__(lmp, dump_id, group, every, filename, args)
@@ -238,19 +240,3 @@ class DumpCustom(ColumnFormats, Dump):
         columns = [self._values(field)[chosen] for field in self.fields]
         self._derived = {}
         return columns
-
-    def line_formats(self) -> list[str]:
-        tokens = self.format_line_user.split() if self.format_line_user else None
-        formats = []
-        for i, field in enumerate(self.fields):
-            if self.format_column_user[i]:
-                formats.append(self.format_column_user[i])
-            elif field.kind == INT and self.format_int_user:
-                formats.append(self.format_int_user)
-            elif field.kind == FLOAT and self.format_float_user:
-                formats.append(self.format_float_user)
-            elif tokens is not None:
-                formats.append(tokens[i])
-            else:
-                formats.append({INT: "%d", FLOAT: "%g", STRING: "%s"}[field.kind])
-        return formats

@@ -237,10 +237,7 @@ class DumpImage(DumpCustom):
             self.image.zoom = zoom
 
     def _kw_box(self, words: Words) -> None:
-        self.boxflag = words.logical()
-        self.boxdiam = words.float()
-        if self.boxdiam < 0.0:
-            raise LammpsError(_ILLEGAL)
+        self.boxflag, self.boxdiam = self._drawn_with_diameter(words)
 
     def _kw_axes(self, words: Words) -> None:
         self.axesflag = words.logical()
@@ -249,10 +246,17 @@ class DumpImage(DumpCustom):
             raise LammpsError(_ILLEGAL)
 
     def _kw_subbox(self, words: Words) -> None:
-        self.subboxflag = words.logical()
-        self.subboxdiam = words.float()
-        if self.subboxdiam < 0.0:
+        self.subboxflag, self.subboxdiam = self._drawn_with_diameter(words)
+
+    @staticmethod
+    def _drawn_with_diameter(words: Words) -> tuple[bool, float]:
+        """box and subbox: yes/no and the lines' diameter (a fraction of the box), not
+        negative."""
+        drawn = words.logical()
+        diameter = words.float()
+        if diameter < 0.0:
             raise LammpsError(_ILLEGAL)
+        return drawn, diameter
 
     def _kw_shiny(self, words: Words) -> None:
         shiny = words.float()

@@ -32,6 +32,9 @@ class LocalColumn:
 @style("dump", "local")
 class DumpLocal(ColumnFormats, Dump):
     clearstep = True
+    default_formats = {INT: "%d", DOUBLE: "%g"}
+    float_kind = DOUBLE
+    format_separator = " "
 
     def __init__(self, lmp, dump_id, group, every, filename, args):
         super().__init__(lmp, dump_id, group, every, filename, args)
@@ -148,23 +151,6 @@ class DumpLocal(ColumnFormats, Dump):
             columns.append(values[:, field.index - 1] if field.index else values)
         self._data = {}
         return columns
-
-    def line_formats(self) -> list[str]:
-        tokens = self.format_line_user.split() if self.format_line_user else None
-        formats = []
-        for i, field in enumerate(self.fields):
-            if self.format_column_user[i]:
-                fmt = self.format_column_user[i]
-            elif field.kind == INT and self.format_int_user:
-                fmt = self.format_int_user
-            elif field.kind == DOUBLE and self.format_float_user:
-                fmt = self.format_float_user
-            elif tokens is not None:
-                fmt = tokens[i]
-            else:
-                fmt = "%d" if field.kind == INT else "%g"
-            formats.append(fmt + " ")
-        return formats
 
     def format_lines(self, columns: list[np.ndarray]) -> str:
         """One fprintf per value, each format followed by a space; int columns are the
