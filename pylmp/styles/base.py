@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import LammpsError
+from ..numeric import bounds
 
 
 class Style:
@@ -179,9 +180,18 @@ class Pair(Style):
     def __init__(self, lmp, args: list[str]):
         super().__init__(lmp)
         self.args = args
+        self.setflag: np.ndarray | None = None   # type pairs I <= J with coefficients
 
     def coeff(self, args: list[str]) -> None:
         raise NotImplementedError
+
+    def coeff_types(self, args: list[str]) -> tuple[tuple[int, int], tuple[int, int]]:
+        """pair_coeff's I and J as type ranges (utils::bounds), setflag allocated on the
+        first call as Pair::allocate does."""
+        ntypes = self.system.atoms.ntypes
+        if self.setflag is None:
+            self.setflag = np.zeros((ntypes + 1, ntypes + 1), np.bool_)
+        return bounds(args[0], 1, ntypes), bounds(args[1], 1, ntypes)
 
     def cutoff(self) -> float:
         """The largest interaction distance (for granular styles: from the radii)."""

@@ -10,7 +10,7 @@ import numpy as np
 from ...engine import contact, jit, law
 from ...engine import neighbor_kernels as neigh_engine
 from ...errors import LammpsError
-from ...numeric import bounds, inumeric, numeric
+from ...numeric import inumeric, numeric
 from .. import rigid_masses
 from ..base import Pair
 
@@ -42,7 +42,6 @@ class GranularPair(Pair):
         self.instance = GranularPair.instances
         GranularPair.instances += 1
         self.name_given = self.style_name   # as typed, e.g. with a /omp suffix
-        self.setflag: np.ndarray | None = None
         self.cutsq = np.zeros((1, 1))
         self.freeze_bit = 0
         self.fix_rigid = None
@@ -128,11 +127,7 @@ class GranularPair(Pair):
         """No coefficients: pair_coeff I J only marks the type pairs as set."""
         if len(args) > 2:
             raise LammpsError("Incorrect args for pair coefficients")
-        ntypes = self.system.atoms.ntypes
-        if self.setflag is None:
-            self.setflag = np.zeros((ntypes + 1, ntypes + 1), np.bool_)
-        ilo, ihi = bounds(args[0], 1, ntypes)
-        jlo, jhi = bounds(args[1], 1, ntypes)
+        (ilo, ihi), (jlo, jhi) = self.coeff_types(args)
         count = 0
         for i in range(ilo, ihi + 1):
             for j in range(max(jlo, i), jhi + 1):

@@ -19,7 +19,6 @@ from ...arguments import missing
 from ...engine import contact
 from ...errors import LammpsError
 from ...formatting import fmt
-from ...numeric import bounds
 from ...registry import lookup_style, style
 from ..base import Pair
 
@@ -129,11 +128,7 @@ class PairHybrid(Pair):
         the type pairs to that sub-style alone; hybrid/overlay adds it to their list."""
         if len(args) < 3:
             raise missing("pair_coeff")
-        ntypes = self.system.atoms.ntypes
-        if self.setflag is None:
-            self.setflag = np.zeros((ntypes + 1, ntypes + 1), np.bool_)
-        ilo, ihi = bounds(args[0], 1, ntypes)
-        jlo, jhi = bounds(args[1], 1, ntypes)
+        (ilo, ihi), (jlo, jhi) = self.coeff_types(args)
         name = args[2]
         rest = args[3:]
         m = None
