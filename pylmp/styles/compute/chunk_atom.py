@@ -37,6 +37,11 @@ def _trunc_int(values: np.ndarray) -> np.ndarray:
     return np.trunc(values).astype(np.int64)
 
 
+def _bad_radial_bins(rmin: float, rmax: float, nbins: int) -> bool:
+    """bin/sphere's and bin/cylinder's radii and bin count, as LAMMPS rejects them."""
+    return rmin < 0.0 or rmin >= rmax or nbins < 1
+
+
 @style("compute", "chunk/atom")
 class ComputeChunkAtom(LammpsCompute):
     peratom_flag = True
@@ -198,14 +203,12 @@ class ComputeChunkAtom(LammpsCompute):
         if w == "bin/sphere":
             if system.dimension == 2 and self.sorigin_user[2] != 0.0:
                 raise LammpsError("Compute chunk/atom sphere z origin must be 0.0 for 2d")
-            if self.sradmin_user < 0.0 or self.sradmin_user >= self.sradmax_user or \
-                    self.nsbin < 1:
+            if _bad_radial_bins(self.sradmin_user, self.sradmax_user, self.nsbin):
                 raise bad
         if w == "bin/cylinder":
             if system.dimension == 2 and self.dim[0] != 2:
                 raise LammpsError("Compute chunk/atom cylinder axis must be z for 2d")
-            if self.cradmin_user < 0.0 or self.cradmin_user >= self.cradmax_user or \
-                    self.ncbin < 1:
+            if _bad_radial_bins(self.cradmin_user, self.cradmax_user, self.ncbin):
                 raise bad
         self._check_source()
         self._scale()
@@ -717,15 +720,20 @@ class ComputeChunkAtom(LammpsCompute):
                             break
                         dx[d][far] += np.where(dx[d][far] < 0.0, box.prd[d], -box.prd[d])
         r = np.sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2])
-        ibin = _trunc_int((r - self.sradmin) * self.sinvrad)
-        ibin[r < self.sradmin] -= 1
-        if self.discard in ("mixed", "no"):
-            ibin = np.clip(ibin, 0, self.nchunk - 1)
-            keep = np.ones(len(rows), dtype=bool)
-        else:
-            keep = (ibin >= 0) & (ibin < self.nchunk)
-            self.exclude[rows[~keep]] = True
+        ibin, keep = self._radial_bins(r, self.sradmin, self.sinvrad, self.nchunk, rows)
         self.ichunk[rows[keep]] = ibin[keep] + 1
+
+    def _radial_bins(self, r, rmin, invrad, nbins, rows):
+        """The radial bin of each distance r of atoms ``rows`` (one below 0 under rmin) and
+        which keep one: discard mixed or no puts those outside into the first or last bin,
+        yes excludes them."""
+        ibin = _trunc_int((r - rmin) * invrad)
+        ibin[r < rmin] -= 1
+        if self.discard in ("mixed", "no"):
+            return np.clip(ibin, 0, nbins - 1), np.ones(len(rows), dtype=bool)
+        keep = (ibin >= 0) & (ibin < nbins)
+        self.exclude[rows[~keep]] = True
+        return ibin, keep
 
     def _atom2bincylinder(self) -> None:
         self._atom2binxyz()
@@ -748,12 +756,5 @@ class ComputeChunkAtom(LammpsCompute):
                     far = np.fabs(remap[k]) > half[d]
                     remap[k][far] += np.where(remap[k][far] < 0.0, box.prd[d], -box.prd[d])
         r = np.sqrt(remap[0] * remap[0] + remap[1] * remap[1])
-        rbin = _trunc_int((r - self.cradmin) * self.cinvrad)
-        rbin[r < self.cradmin] -= 1
-        if self.discard in ("mixed", "no"):
-            rbin = np.clip(rbin, 0, self.ncbin - 1)
-            keep = np.ones(len(rows), dtype=bool)
-        else:
-            keep = (rbin >= 0) & (rbin < self.ncbin)
-            self.exclude[rows[~keep]] = True
+        rbin, keep = self._radial_bins(r, self.cradmin, self.cinvrad, self.ncbin, rows)
         self.ichunk[rows[keep]] = rbin[keep] * self.ncplane + kbin[keep] + 1
