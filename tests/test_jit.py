@@ -41,3 +41,41 @@ def test_one_thread_runs_the_serial_variant_of_the_dense_kernel():
             assert jit.use_threads(2) == 2 and jit.threaded() is True
     finally:
         jit.use_threads(before)
+
+
+CALLEE_FIRST = '''
+import numpy as np
+from pylmp.engine.jit import kernel, has_wrapper
+
+@kernel
+def twice(x):
+    return 2.0 * x
+
+@kernel
+def twice_all(a):
+    out = np.empty_like(a)
+    for i in range(a.size):
+        out[i] = twice(a[i])
+    return out
+
+assert list(twice_all(np.arange(3.0))) == [0.0, 2.0, 4.0]
+# compiled as twice_all's callee: no CPython wrapper, so not callable as it stands
+assert not any(has_wrapper(cres) for cres in twice.overloads.values())
+assert twice(1.5) == 3.0          # called from Python: compiled again, with the wrapper
+assert all(has_wrapper(cres) for cres in twice.overloads.values())
+'''
+
+
+def test_a_callee_compiled_without_its_wrapper_is_callable_from_python(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    module = tmp_path / "callee_first.py"
+    module.write_text(CALLEE_FIRST)
+    for _ in range(2):   # an empty disk cache, then the cache the first run filled
+        env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"),
+                   PYTHONPATH=str(PACKAGE.parent))
+        proc = subprocess.run([sys.executable, str(module)], env=env, capture_output=True,
+                              text=True)
+        assert proc.returncode == 0, proc.stderr

@@ -66,7 +66,7 @@ _ENGINE = Path(__file__).resolve().parent
 
 # the names that need numba, made on first access (module __getattr__)
 _NUMBA_NAMES = ("kernel", "ieee_kernel", "reduction_kernel", "dense_kernel", "serial_variant",
-                "prange", "sqrt", "_EngineStampedLocator")
+                "prange", "sqrt", "has_wrapper", "_EngineStampedLocator")
 _numba = None
 _threads = 1
 
@@ -167,10 +167,25 @@ def _load_numba() -> None:
             super().__init__(self._py_func)
             return getattr(self, name)
 
+        # the next load or save is of a kernel compiled as a callee (see _Kernel): its entry
+        # has a key of its own, and a callee may also load the kernel's full entry
+        as_callee = False
+
+        def _index_key(self, sig, codegen):
+            key = super()._index_key(sig, codegen)
+            return key + ("callee",) if self.as_callee else key
+
         def load_overload(self, sig, target_context):
             rtsys.initialize(target_context)
             with self._guard_against_spurious_io_errors():
-                return self._load_overload(sig, target_context)
+                data = self._load_overload(sig, target_context)
+                if data is None and self.as_callee:
+                    self.as_callee = False
+                    try:
+                        data = self._load_overload(sig, target_context)
+                    finally:
+                        self.as_callee = True
+                return data
 
     locators = caching.CacheImpl._locator_classes
     if not any(c.__name__ == "_EngineStampedLocator" for c in locators):
@@ -206,17 +221,60 @@ def _load_numba() -> None:
             super().__init__(typingctx, targetctx, library, args, return_type, flags, locals)
 
     # no C-function wrapper: no kernel is passed as a first-class function value
-    # (cache=False: each kernel's disk cache is a _LightLoadCache, set below)
     common = {"fastmath": False, "no_cfunc_wrapper": True}
 
-    def decorator(**options):
-        """numba.njit(**options), the kernel's disk cache a _LightLoadCache."""
-        jit = numba.njit(cache=False, **options)
+    from numba.core import sigutils
+    from numba.core.registry import CPUDispatcher
+
+    def has_wrapper(cres) -> bool:
+        """Whether a compiled kernel can be called from Python (has numba's CPython wrapper)."""
+        return cres.library.get_pointer_to_function(cres.fndesc.llvm_cpython_wrapper_name) != 0
+
+    class _Kernel(CPUDispatcher):
+        """numba's dispatcher, compiling a kernel that is first needed as another kernel's
+        callee (while that one is typed) without the CPython wrapper: only the caller, which
+        inlines it, needs its code, and the wrapper (unboxing every argument, boxing the
+        result) is about 40% of a small kernel's compile. A callee later called from Python
+        is compiled again, with the wrapper. Each kernel's disk cache is a _LightLoadCache."""
+
+        compiling = 0   # kernels being compiled now (class-wide)
+
+        def __init__(self, py_func, locals, targetoptions, **kwargs):
+            super().__init__(py_func, locals=locals, targetoptions=targetoptions, **kwargs)
+            self._as_callee = False
+            self._compiler._customize_flags = self._customize_flags
+            self._cache = _LightLoadCache(py_func)
+
+        def _customize_flags(self, flags):
+            flags.no_cpython_wrapper = self._as_callee
+            return flags
+
+        def compile(self, sig):
+            args = tuple(sigutils.normalize_signature(sig)[0])
+            callee = _Kernel.compiling > 0
+            existing = self.overloads.get(args)
+            if existing is not None and not callee and not has_wrapper(existing):
+                del self.overloads[args]
+            self._as_callee = self._cache.as_callee = callee
+            _Kernel.compiling += 1
+            try:
+                return super().compile(sig)
+            finally:
+                _Kernel.compiling -= 1
+
+        def add_overload(self, cres):
+            if has_wrapper(cres):
+                super().add_overload(cres)
+            else:   # known to numba's typing, not callable from Python
+                self.overloads[tuple(cres.signature.args)] = cres
+
+    def decorator(pipeline_class=None, **options):
+        """numba.njit(**options), made a _Kernel."""
+        targetoptions = dict(options, nopython=True, boundscheck=None)
+        extra = {} if pipeline_class is None else {"pipeline_class": pipeline_class}
 
         def decorate(fn):
-            dispatcher = jit(fn)
-            dispatcher._cache = _LightLoadCache(dispatcher.py_func)
-            return dispatcher
+            return _Kernel(fn, locals={}, targetoptions=targetoptions, **extra)
 
         return decorate
 
@@ -239,6 +297,7 @@ def _load_numba() -> None:
         serial_variant=serial_variant,
         prange=numba.prange,
         sqrt=sqrt,
+        has_wrapper=has_wrapper,
         _EngineStampedLocator=_EngineStampedLocator)
     _numba = numba
     numba.set_num_threads(min(_threads, numba.config.NUMBA_NUM_THREADS))
