@@ -3,7 +3,10 @@ Verlet::run, src/modify.cpp), and the plan that calls them.
 
 A fix declares the step hooks it joins, as LAMMPS's ``Fix::setmask`` does, with a class
 attribute: ``hooks = (INITIAL_INTEGRATE, FINAL_INTEGRATE)``; the plan keeps, per hook, only the
-fixes that declare it, in input order. The setup hooks follow Modify: ``setup_pre_exchange``,
+fixes that declare it, in input order. Two fixes next to each other at a step hook may share
+one pass over the atoms: the plan asks the first (its class's ``fused_with(hook, following)``)
+for a call that does both fixes' work, each atom's sums in their order (fix gravity and a plane
+fix wall/gran at post_force). The setup hooks follow Modify: ``setup_pre_exchange``,
 ``setup_pre_neighbor`` and ``setup_pre_force`` go to the fixes that declare ``pre_exchange``,
 ``pre_neighbor`` and ``pre_force``; ``setup`` and ``post_run`` to every fix.
 

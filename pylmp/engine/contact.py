@@ -27,29 +27,19 @@ from .jit import dense_kernel, ieee_kernel, kernel, prange, serial_variant, sqrt
 
 
 @kernel
-def _tally_atom(vatom, newton, i, j, nlocal, fx, fy, fz, delx, dely, delz):
+def _virial_terms(fx, fy, fz, delx, dely, delz):
+    """One pair's virial xx yy zz xy xz yz (Pair::ev_tally_xyz)."""
+    return delx * fx, dely * fy, delz * fz, delx * fy, delx * fz, dely * fz
+
+
+@kernel
+def _tally_atom(vatom, newton, i, j, nlocal, terms):
     """Pair::ev_tally_xyz, per-atom virial: half of the pair's to each of i and j that is
     owned, or to both (ghost rows too) with newton on."""
-    v0 = delx * fx
-    v1 = dely * fy
-    v2 = delz * fz
-    v3 = delx * fy
-    v4 = delx * fz
-    v5 = dely * fz
-    if newton or i < nlocal:
-        vatom[i, 0] += 0.5 * v0
-        vatom[i, 1] += 0.5 * v1
-        vatom[i, 2] += 0.5 * v2
-        vatom[i, 3] += 0.5 * v3
-        vatom[i, 4] += 0.5 * v4
-        vatom[i, 5] += 0.5 * v5
-    if newton or j < nlocal:
-        vatom[j, 0] += 0.5 * v0
-        vatom[j, 1] += 0.5 * v1
-        vatom[j, 2] += 0.5 * v2
-        vatom[j, 3] += 0.5 * v3
-        vatom[j, 4] += 0.5 * v4
-        vatom[j, 5] += 0.5 * v5
+    for row in (i, j):
+        if newton or row < nlocal:
+            for q in range(6):
+                vatom[row, q] += 0.5 * terms[q]
 
 
 @kernel
@@ -179,6 +169,15 @@ def entries_by_j(jlist, jfirst, jentries):
         fill[a] += 1
 
 
+@ieee_kernel
+def separation(xall, i, j):
+    """(del = x_i - x_j, |del|^2), as LAMMPS's pair loops compute them."""
+    delx = xall[i, 0] - xall[j, 0]
+    dely = xall[i, 1] - xall[j, 1]
+    delz = xall[i, 2] - xall[j, 2]
+    return delx, dely, delz, delx * delx + dely * dely + delz * delz
+
+
 @dense_kernel
 def _separations(xall, radius, rmass, irow, jlist, npairs, flag):
     """Pass 1: each list entry's flag (TOUCHING, DIVIDES_BY_ZERO where the 1/r of LAMMPS's
@@ -187,10 +186,7 @@ def _separations(xall, radius, rmass, irow, jlist, npairs, flag):
     for k in prange(npairs):
         i = irow[k]
         j = jlist[k]
-        delx = xall[i, 0] - xall[j, 0]
-        dely = xall[i, 1] - xall[j, 1]
-        delz = xall[i, 2] - xall[j, 2]
-        rsq = delx * delx + dely * dely + delz * delz
+        delx, dely, delz, rsq = separation(xall, i, j)
         radsum = radius[i] + radius[j]
         touching = not rsq >= radsum * radsum
         divides = touching & ((rsq == 0.0) | (rmass[i] + rmass[j] == 0.0))
@@ -312,10 +308,7 @@ def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit
         k = index[m]
         i = irow[k]
         j = jlist[k]
-        delx = xall[i, 0] - xall[j, 0]
-        dely = xall[i, 1] - xall[j, 1]
-        delz = xall[i, 2] - xall[j, 2]
-        rsq = delx * delx + dely * dely + delz * delz
+        delx, dely, delz, rsq = separation(xall, i, j)
         radi = radius[i]
         radj = radius[j]
         meff = law.effective_mass(rmass, mask, i, j, freeze_bit)
@@ -458,53 +451,22 @@ def _set_row_sums(fall, tall, i, f0, f1, f2, t0, t1, t2):
 def tally_pass(results, irow, jlist, index, n, nlocal, newton, virial, tally, vatom):
     """Pass 5: the virial of pair_forces' n contacts (its ``results``) in list order
     (Pair::ev_tally_xyz), into ``virial`` with ``tally`` (all of it with newton on, else half
-    per owned atom) and per atom into ``vatom`` unless it is None."""
-    v0 = virial[0]
-    v1 = virial[1]
-    v2 = virial[2]
-    v3 = virial[3]
-    v4 = virial[4]
-    v5 = virial[5]
+    per owned atom: 1.0 * x is x) and per atom into ``vatom`` unless it is None."""
+    total = virial.copy()
+    scale = 1.0 if newton else 0.5
     for m in range(n):
         k = index[m]
-        i = irow[k]
         j = jlist[k]
-        delx = results[DELX, m]
-        dely = results[DELY, m]
-        delz = results[DELZ, m]
-        fx = results[FX, m]
-        fy = results[FY, m]
-        fz = results[FZ, m]
+        terms = _virial_terms(results[FX, m], results[FY, m], results[FZ, m],
+                              results[DELX, m], results[DELY, m], results[DELZ, m])
         if tally:
-            t0 = delx * fx
-            t1 = dely * fy
-            t2 = delz * fz
-            t3 = delx * fy
-            t4 = delx * fz
-            t5 = dely * fz
-            if newton:
-                v0 += t0
-                v1 += t1
-                v2 += t2
-                v3 += t3
-                v4 += t4
-                v5 += t5
-            else:
-                for _ in range(2 if j < nlocal else 1):
-                    v0 += 0.5 * t0
-                    v1 += 0.5 * t1
-                    v2 += 0.5 * t2
-                    v3 += 0.5 * t3
-                    v4 += 0.5 * t4
-                    v5 += 0.5 * t5
+            for _ in range(1 if newton or j >= nlocal else 2):
+                for q in range(6):
+                    total[q] += scale * terms[q]
         if vatom is not None:
-            _tally_atom(vatom, newton, i, j, nlocal, fx, fy, fz, delx, dely, delz)
-    virial[0] = v0
-    virial[1] = v1
-    virial[2] = v2
-    virial[3] = v3
-    virial[4] = v4
-    virial[5] = v5
+            _tally_atom(vatom, newton, irow[k], j, nlocal, terms)
+    for q in range(6):
+        virial[q] = total[q]
 
 
 @kernel
@@ -586,9 +548,7 @@ def pair_single(model, xall, vall, omegaall, radius, rmass, mask, pi, pj, rsqs, 
         r = math.sqrt(rsq)
         rinv = 1.0 / r
         rsqinv = 1.0 / rsq
-        delx = xall[i, 0] - xall[j, 0]
-        dely = xall[i, 1] - xall[j, 1]
-        delz = xall[i, 2] - xall[j, 2]
+        delx, dely, delz, _ = separation(xall, i, j)
         vnnr, vn, vt, vtr = law.relative_velocity(vall, omegaall, i, j, radi, radj, delx, dely,
                                                   delz, rinv, rsqinv)
         meff = law.effective_mass(rmass, mask, i, j, freeze_bit)

@@ -4,7 +4,9 @@ as src/GRANULAR/fix_wall_gran.cpp keeps it apart from GranularModel.
 ``wall_geometry`` turns the atoms into wall contacts (FixWallGran::post_force's per-style
 distances); ``wall_contacts`` applies the classic law (pylmp.engine.law, wall form) to any
 list of contacts, so a region wall (fix wall/gran/region: one contact per region surface
-within reach, its own history slot each) reuses it unchanged.
+within reach, its own history slot each) reuses it unchanged. A plane wall pair takes one
+sweep over the atoms instead (``plane_wall_forces``: geometry and law per atom, no contact
+list, in parallel with threads), which a fix gravity just before it joins.
 """
 
 from __future__ import annotations
@@ -104,7 +106,7 @@ def _apply_contacts(model, atoms, dels, rs, rwalls, vwalls, slots, history, x, v
             omega[i, 2], dx, dy, dz, rs[c] if given_r else math.sqrt(rsq), rwalls[c],
             vwalls[c, 0], vwalls[c, 1], vwalls[c, 2], h0, h1, h2, dt, history_update)
         _set_history(model, history, slot, h0, h1, h2)
-        _add_to_atom(f, torque, i, fx, fy, fz, t0, t1, t2)
+        _add_to_atom(f, torque, i, (fx, fy, fz), (t0, t1, t2))
         if store:
             peratom[i, 0] = 1.0
             peratom[i, 1] = fx
@@ -142,13 +144,10 @@ def _clear_history(model, history, slot):
 
 
 @ieee_kernel
-def _add_to_atom(f, torque, i, fx, fy, fz, t0, t1, t2):
-    f[i, 0] += fx
-    f[i, 1] += fy
-    f[i, 2] += fz
-    torque[i, 0] += t0
-    torque[i, 1] += t1
-    torque[i, 2] += t2
+def _add_to_atom(f, torque, i, force, moment):
+    for d in range(3):
+        f[i, d] += force[d]
+        torque[i, d] += moment[d]
 
 
 @ieee_kernel
@@ -259,7 +258,7 @@ def plane_wall_forces(model, x, v, omega, f, torque, radius, mass, mask, groupbi
                     d if wallstyle == YPLANE else 0.0, d if wallstyle == ZPLANE else 0.0,
                     math.sqrt(rsq), 0.0, vw0, vw1, vw2, h0, h1, h2, dt, history_update)
                 _set_history(model, history, i, h0, h1, h2)
-                _add_to_atom(f, torque, i, fx, fy, fz, t0, t1, t2)
+                _add_to_atom(f, torque, i, (fx, fy, fz), (t0, t1, t2))
     egrav = 0.0
     if gravity_bit:
         for i in range(x.shape[0]):
