@@ -44,17 +44,26 @@ def set_initial_box(system: System, expand: bool = True) -> None:
                     box.minhi[d] = box.hi[d]
 
 
+def _through_lamda(system: System, step) -> bool:
+    """A triclinic box outside the Verlet loop: the atoms to lamda coordinates, ``step``, and
+    back, as LAMMPS's callers convert around pbc() and exchange(); whether it did so."""
+    box = system.box
+    if not box.triclinic or box.in_lamda:
+        return False
+    to_lamda(system)
+    step(system)
+    from_lamda(system)
+    box.lamda_owned = None
+    return True
+
+
 def pbc(system: System) -> None:
     """Wrap periodic coordinates into [lo, hi) and count the crossings in image flags. A
     triclinic box wraps in lamda coordinates (Domain::pbc with boxlo/hi_lamda 0 and 1): inside
     the Verlet loop the atoms are in lamda coordinates already (``box.in_lamda``); anywhere
     else they go there and back, as LAMMPS's callers convert around pbc()."""
     box = system.box
-    if box.triclinic and not box.in_lamda:
-        to_lamda(system)
-        pbc(system)
-        from_lamda(system)
-        box.lamda_owned = None
+    if _through_lamda(system, pbc):
         return
     atoms = system.atoms
     if atoms.n == 0:
@@ -123,20 +132,23 @@ def reset_box(system: System) -> None:
     x = atoms.x
     small = getattr(box, "small", SMALL * (box.hi - box.lo))
     for d in range(3):
-        lo_kind, hi_kind = box.boundary[d]
-        if lo_kind == "p":
-            continue
-        xmin, xmax = float(x[:, d].min()), float(x[:, d].max())
-        if lo_kind == "s":
-            box.lo[d] = xmin - small[d]
-        elif lo_kind == "m":
-            box.lo[d] = min(xmin - small[d], box.minlo[d])
-        if hi_kind == "s":
-            box.hi[d] = xmax + small[d]
-        elif hi_kind == "m":
-            box.hi[d] = max(xmax + small[d], box.minhi[d])
-        if box.lo[d] > box.hi[d]:
-            raise LammpsError("Illegal simulation box")
+        if box.boundary[d][0] != "p":
+            _shrink_wrap(box, d, float(x[:, d].min()), float(x[:, d].max()), small[d])
+
+
+def _shrink_wrap(box, d: int, lo: float, hi: float, small: float) -> None:
+    """The 's' and 'm' sides of dimension d around the atoms' extent lo..hi along it."""
+    lo_kind, hi_kind = box.boundary[d]
+    if lo_kind == "s":
+        box.lo[d] = lo - small
+    elif lo_kind == "m":
+        box.lo[d] = min(lo - small, box.minlo[d])
+    if hi_kind == "s":
+        box.hi[d] = hi + small
+    elif hi_kind == "m":
+        box.hi[d] = max(hi + small, box.minhi[d])
+    if box.lo[d] > box.hi[d]:
+        raise LammpsError("Illegal simulation box")
 
 
 def _reset_box_triclinic(system: System) -> None:
@@ -155,23 +167,13 @@ def _reset_box_triclinic(system: System) -> None:
     extent_hi = lamda.max(axis=0)
     from_lamda(system)
     for d in range(3):
-        lo_kind, hi_kind = box.boundary[d]
-        if lo_kind == "p":
+        if box.boundary[d][0] == "p":
             continue
         point = np.zeros((2, 3))
         point[0, d] = extent_lo[d]
         point[1, d] = extent_hi[d]
         lo, hi = lamda2x_box(point, box)[:, d]
-        if lo_kind == "s":
-            box.lo[d] = lo - small[d]
-        elif lo_kind == "m":
-            box.lo[d] = min(lo - small[d], box.minlo[d])
-        if hi_kind == "s":
-            box.hi[d] = hi + small[d]
-        elif hi_kind == "m":
-            box.hi[d] = max(hi + small[d], box.minhi[d])
-        if box.lo[d] > box.hi[d]:
-            raise LammpsError("Illegal simulation box")
+        _shrink_wrap(box, d, lo, hi, small[d])
     to_lamda(system)
     pbc(system)
     if not inside:
@@ -185,11 +187,7 @@ def exchange(system: System) -> None:
     removed atom's slot is filled by the last atom, dimension by dimension."""
     atoms = system.atoms
     box = system.box
-    if box.triclinic and not box.in_lamda:
-        to_lamda(system)
-        exchange(system)
-        from_lamda(system)
-        box.lamda_owned = None
+    if _through_lamda(system, exchange):
         return
     lo, hi = (np.zeros(3), np.ones(3)) if box.triclinic else (box.lo, box.hi)
     for d in range(3):

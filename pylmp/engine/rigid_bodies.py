@@ -1,13 +1,15 @@
-"""Per-body kernels of fix rigid (src/RIGID/fix_rigid.cpp: velocity-Verlet on the center of
-mass, Richardson iteration for the orientation) and of fix rigid/nve and rigid/nve/small
+"""Per-body kernels of fix rigid and rigid/small (src/RIGID/fix_rigid.cpp, fix_rigid_small.cpp:
+principal frames, velocity-Verlet on the center of mass, Richardson iteration for the
+orientation) and of fix rigid/nve and rigid/nve/small
 (src/RIGID/fix_rigid_nh.cpp, fix_rigid_nh_small.cpp without thermostat or barostat: the
 symplectic NO_SQUISH integrator of Miller et al., J Chem Phys 116, 8649 (2002), on the
 conjugate quaternion momentum, as Kamberaj et al., J Chem Phys 122, 224114 (2005) use it).
 
 Bodies are rows of (nbody, k) float64 arrays: masstotal, xcm, vcm, fcm, angmom, omega, torque,
 quat (w, i, j, k), ex/ey/ez (space-frame principal axes), inertia (principal moments), fflag
-and tflag (1.0 or 0.0 per component), conjqm (the nve variants' quaternion momentum). The
-quaternion algebra is pylmp.engine.rigid_math's.
+and tflag (1.0 or 0.0 per component; rigid/small, which has no such flags, passes ones: a
+factor 1.0 leaves every product's bits alone), conjqm (the nve variants' quaternion momentum).
+The quaternion algebra is pylmp.engine.rigid_math's.
 """
 
 from __future__ import annotations
@@ -18,8 +20,11 @@ import numpy as np
 
 from .jit import ieee_kernel
 from .rigid_math import (
+    EPSILON,
     angmom_to_omega,
     body_from_space,
+    orient_frame,
+    principal_axes,
     q_to_exyz,
     quat_to_mat,
     quatvec,
@@ -28,18 +33,67 @@ from .rigid_math import (
 
 
 @ieee_kernel
+def principal_frames(itensor, inertia, ex, ey, ez, quat, z_axis_last):
+    """The principal frame of every body (setup_bodies_static); with ``z_axis_last`` (fix
+    rigid in 2d) an axis not along z swaps places with ez, so the quaternion stays a rotation
+    about z. Returns the number of bodies whose Jacobi rotations did not converge."""
+    failures = 0
+    for b in range(itensor.shape[0]):
+        failures += principal_axes(itensor[b], inertia[b], ex[b], ey[b], ez[b])
+        if z_axis_last and (abs(ez[b, 0]) > EPSILON or abs(ez[b, 1]) > EPSILON):
+            inertia[b, 1], inertia[b, 2] = inertia[b, 2], inertia[b, 1]
+            for k in range(3):
+                ey[b, k], ez[b, k] = ez[b, k], ey[b, k]
+        orient_frame(inertia[b], ex[b], ey[b], ez[b], quat[b])
+    return failures
+
+
+@ieee_kernel
+def add_body_forces(masstotal, fcm, torque, langextra, gvec, langevin, gravity):
+    """The thermostat's extra force and torque, then gravity on each centre of mass
+    (FixRigidSmall::compute_forces_and_torques)."""
+    for b in range(masstotal.shape[0]):
+        if langevin:
+            for k in range(3):
+                fcm[b, k] += langextra[b, k]
+            for k in range(3):
+                torque[b, k] += langextra[b, 3 + k]
+        if gravity:
+            massone = masstotal[b]
+            for k in range(3):
+                fcm[b, k] += gvec[k] * massone
+
+
+@ieee_kernel
+def _kick(b, masstotal, vcm, fcm, fflag, dtf):
+    """vcm of body b a half step: vcm += dtf / M fcm fflag."""
+    dtfm = dtf / masstotal[b]
+    for k in range(3):
+        vcm[b, k] += dtfm * fcm[b, k] * fflag[b, k]
+
+
+@ieee_kernel
+def _kick_and_drift(b, masstotal, xcm, vcm, fcm, fflag, dtv, dtf):
+    """vcm of body b a half step, then xcm a full step with it."""
+    _kick(b, masstotal, vcm, fcm, fflag, dtf)
+    for k in range(3):
+        xcm[b, k] += dtv * vcm[b, k]
+
+
+@ieee_kernel
+def _kick_angmom(b, angmom, torque, tflag, dtf):
+    for k in range(3):
+        angmom[b, k] += dtf * torque[b, k] * tflag[b, k]
+
+
+@ieee_kernel
 def verlet_initial(masstotal, xcm, vcm, fcm, angmom, omega, torque, quat, ex, ey, ez, inertia,
                    fflag, tflag, dtv, dtf, dtq):
     """FixRigid::initial_integrate's body part: vcm and angmom a half step, xcm a full step,
     omega at the half step, the quaternion a full step by Richardson iteration, new axes."""
     for b in range(masstotal.shape[0]):
-        dtfm = dtf / masstotal[b]
-        for k in range(3):
-            vcm[b, k] += dtfm * fcm[b, k] * fflag[b, k]
-        for k in range(3):
-            xcm[b, k] += dtv * vcm[b, k]
-        for k in range(3):
-            angmom[b, k] += dtf * torque[b, k] * tflag[b, k]
+        _kick_and_drift(b, masstotal, xcm, vcm, fcm, fflag, dtv, dtf)
+        _kick_angmom(b, angmom, torque, tflag, dtf)
         angmom_to_omega(angmom[b], ex[b], ey[b], ez[b], inertia[b], omega[b])
         richardson(quat[b], angmom[b], omega[b], inertia[b], dtq)
         q_to_exyz(quat[b], ex[b], ey[b], ez[b])
@@ -50,11 +104,8 @@ def verlet_final(masstotal, vcm, fcm, angmom, omega, torque, ex, ey, ez, inertia
                  dtf):
     """FixRigid::final_integrate's body part: vcm and angmom the second half step, omega."""
     for b in range(masstotal.shape[0]):
-        dtfm = dtf / masstotal[b]
-        for k in range(3):
-            vcm[b, k] += dtfm * fcm[b, k] * fflag[b, k]
-        for k in range(3):
-            angmom[b, k] += dtf * torque[b, k] * tflag[b, k]
+        _kick(b, masstotal, vcm, fcm, fflag, dtf)
+        _kick_angmom(b, angmom, torque, tflag, dtf)
         angmom_to_omega(angmom[b], ex[b], ey[b], ez[b], inertia[b], omega[b])
 
 
@@ -74,38 +125,24 @@ def invquatvec(a, b, c):
 
 
 @ieee_kernel
+def _permute(k, a, out):
+    """out = P_k a, the signed permutation of no_squish_rotate's axis k (1, 2, 3)."""
+    if k == 1:
+        out[0], out[1], out[2], out[3] = -a[1], a[0], a[3], -a[2]
+    elif k == 2:
+        out[0], out[1], out[2], out[3] = -a[2], -a[3], a[0], a[1]
+    else:
+        out[0], out[1], out[2], out[3] = -a[3], a[2], -a[1], a[0]
+
+
+@ieee_kernel
 def no_squish_rotate(k, p, q, inertia, dt):
     """Free rotation about principal axis k (1, 2, 3) for time dt of the quaternion q and its
     conjugate momentum p (MathExtra::no_squish_rotate; a zero moment does not rotate)."""
     kp = np.empty(4)
     kq = np.empty(4)
-    if k == 1:
-        kq[0] = -q[1]
-        kp[0] = -p[1]
-        kq[1] = q[0]
-        kp[1] = p[0]
-        kq[2] = q[3]
-        kp[2] = p[3]
-        kq[3] = -q[2]
-        kp[3] = -p[2]
-    elif k == 2:
-        kq[0] = -q[2]
-        kp[0] = -p[2]
-        kq[1] = -q[3]
-        kp[1] = -p[3]
-        kq[2] = q[0]
-        kp[2] = p[0]
-        kq[3] = q[1]
-        kp[3] = p[1]
-    else:
-        kq[0] = -q[3]
-        kp[0] = -p[3]
-        kq[1] = q[2]
-        kp[1] = p[2]
-        kq[2] = -q[1]
-        kp[2] = -p[1]
-        kq[3] = q[0]
-        kp[3] = p[0]
+    _permute(k, q, kq)
+    _permute(k, p, kp)
     phi = p[0] * kq[0] + p[1] * kq[1] + p[2] * kq[2] + p[3] * kq[3]
     if inertia[k - 1] == 0.0:
         phi = 0.0
@@ -163,11 +200,7 @@ def nve_initial(masstotal, xcm, vcm, fcm, angmom, omega, torque, quat, conjqm, e
     rotations (half, half, full, half, half steps), new axes, angmom and omega."""
     dtf2 = dtf * 2.0
     for b in range(masstotal.shape[0]):
-        dtfm = dtf / masstotal[b]
-        for k in range(3):
-            vcm[b, k] += dtfm * fcm[b, k] * fflag[b, k]
-        for k in range(3):
-            xcm[b, k] += dtv * vcm[b, k]
+        _kick_and_drift(b, masstotal, xcm, vcm, fcm, fflag, dtv, dtf)
         _kick_conjqm(b, quat, torque, tflag, ex, ey, ez, conjqm, dtf2)
         no_squish_rotate(3, conjqm[b], quat[b], inertia[b], dtq)
         no_squish_rotate(2, conjqm[b], quat[b], inertia[b], dtq)
@@ -185,11 +218,24 @@ def nve_final(masstotal, vcm, fcm, angmom, omega, torque, quat, conjqm, ex, ey, 
     half step, angmom and omega from conjqm."""
     dtf2 = dtf * 2.0
     for b in range(masstotal.shape[0]):
-        dtfm = dtf / masstotal[b]
-        for k in range(3):
-            vcm[b, k] += dtfm * fcm[b, k] * fflag[b, k]
+        _kick(b, masstotal, vcm, fcm, fflag, dtf)
         _kick_conjqm(b, quat, torque, tflag, ex, ey, ez, conjqm, dtf2)
         _angmom_from_conjqm(b, quat, conjqm, ex, ey, ez, inertia, angmom, omega)
+
+
+@ieee_kernel
+def _body_spin(b, angmom, quat, inertia, rot):
+    """Body b's spin in its body frame, from angmom through quat's rotation matrix (``rot``,
+    3x3 scratch), 0 about an axis of zero moment (as compute_scalar and
+    extract_erotational compute it)."""
+    quat_to_mat(quat[b], rot)
+    w0 = rot[0, 0] * angmom[b, 0] + rot[1, 0] * angmom[b, 1] + rot[2, 0] * angmom[b, 2]
+    w1 = rot[0, 1] * angmom[b, 0] + rot[1, 1] * angmom[b, 1] + rot[2, 1] * angmom[b, 2]
+    w2 = rot[0, 2] * angmom[b, 0] + rot[1, 2] * angmom[b, 1] + rot[2, 2] * angmom[b, 2]
+    w0 = 0.0 if inertia[b, 0] == 0.0 else w0 / inertia[b, 0]
+    w1 = 0.0 if inertia[b, 1] == 0.0 else w1 / inertia[b, 1]
+    w2 = 0.0 if inertia[b, 2] == 0.0 else w2 / inertia[b, 2]
+    return w0, w1, w2
 
 
 @ieee_kernel
@@ -202,13 +248,7 @@ def body_temperature_sum(masstotal, vcm, angmom, quat, inertia, fflag, tflag):
         t += masstotal[b] * (fflag[b, 0] * vcm[b, 0] * vcm[b, 0]
                              + fflag[b, 1] * vcm[b, 1] * vcm[b, 1]
                              + fflag[b, 2] * vcm[b, 2] * vcm[b, 2])
-        quat_to_mat(quat[b], rot)
-        w0 = rot[0, 0] * angmom[b, 0] + rot[1, 0] * angmom[b, 1] + rot[2, 0] * angmom[b, 2]
-        w1 = rot[0, 1] * angmom[b, 0] + rot[1, 1] * angmom[b, 1] + rot[2, 1] * angmom[b, 2]
-        w2 = rot[0, 2] * angmom[b, 0] + rot[1, 2] * angmom[b, 1] + rot[2, 2] * angmom[b, 2]
-        w0 = 0.0 if inertia[b, 0] == 0.0 else w0 / inertia[b, 0]
-        w1 = 0.0 if inertia[b, 1] == 0.0 else w1 / inertia[b, 1]
-        w2 = 0.0 if inertia[b, 2] == 0.0 else w2 / inertia[b, 2]
+        w0, w1, w2 = _body_spin(b, angmom, quat, inertia, rot)
         t += (tflag[b, 0] * inertia[b, 0] * w0 * w0 + tflag[b, 1] * inertia[b, 1] * w1 * w1
               + tflag[b, 2] * inertia[b, 2] * w2 * w2)
     return t
@@ -231,13 +271,7 @@ def rotational_energy(angmom, quat, inertia):
     erotate = 0.0
     rot = np.empty((3, 3))
     for b in range(angmom.shape[0]):
-        quat_to_mat(quat[b], rot)
-        w0 = rot[0, 0] * angmom[b, 0] + rot[1, 0] * angmom[b, 1] + rot[2, 0] * angmom[b, 2]
-        w1 = rot[0, 1] * angmom[b, 0] + rot[1, 1] * angmom[b, 1] + rot[2, 1] * angmom[b, 2]
-        w2 = rot[0, 2] * angmom[b, 0] + rot[1, 2] * angmom[b, 1] + rot[2, 2] * angmom[b, 2]
-        w0 = 0.0 if inertia[b, 0] == 0.0 else w0 / inertia[b, 0]
-        w1 = 0.0 if inertia[b, 1] == 0.0 else w1 / inertia[b, 1]
-        w2 = 0.0 if inertia[b, 2] == 0.0 else w2 / inertia[b, 2]
+        w0, w1, w2 = _body_spin(b, angmom, quat, inertia, rot)
         erotate += (inertia[b, 0] * w0 * w0 + inertia[b, 1] * w1 * w1
                     + inertia[b, 2] * w2 * w2)
     return 0.5 * erotate

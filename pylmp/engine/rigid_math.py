@@ -18,8 +18,8 @@ API (stable; fix rigid reuses it):
 * angular momentum: ``angmom_to_omega``, ``omega_to_angmom``, ``mq_to_omega``
 * time step: ``richardson``
 * principal axes: ``jacobi3`` (MathEigen::jacobi3), ``principal_frame`` (the diagonalisation
-  block of FixRigidSmall::setup_bodies_static: jacobi3, zeroing of tiny moments, right-handed
-  axes, initial quaternion)
+  block of FixRigidSmall::setup_bodies_static), in two steps ``principal_axes`` (jacobi3) and
+  ``orient_frame`` (zeroing of tiny moments, right-handed axes, initial quaternion)
 """
 
 from __future__ import annotations
@@ -61,12 +61,18 @@ def qconjugate(q, qc):
 
 
 @ieee_kernel
+def _wq(w, q0, q1, q2, q3):
+    """(0, w) * q, q given as four scalars."""
+    return (-w[0] * q1 - w[1] * q2 - w[2] * q3,
+            q0 * w[0] + w[1] * q3 - w[2] * q2,
+            q0 * w[1] + w[2] * q1 - w[0] * q3,
+            q0 * w[2] + w[0] * q2 - w[1] * q1)
+
+
+@ieee_kernel
 def vecquat(a, b, c):
     """c = (0, a) * b for a 3-vector a and quaternion b."""
-    c[0] = -a[0] * b[1] - a[1] * b[2] - a[2] * b[3]
-    c[1] = b[0] * a[0] + a[1] * b[3] - a[2] * b[2]
-    c[2] = b[0] * a[1] + a[2] * b[1] - a[0] * b[3]
-    c[3] = b[0] * a[2] + a[0] * b[2] - a[1] * b[1]
+    c[0], c[1], c[2], c[3] = _wq(a, b[0], b[1], b[2], b[3])
 
 
 @ieee_kernel
@@ -261,15 +267,6 @@ def _normalized(a, b, c, d):
 
 
 @ieee_kernel
-def _wq(w, q0, q1, q2, q3):
-    """vecquat(w, q) as four scalars."""
-    return (-w[0] * q1 - w[1] * q2 - w[2] * q3,
-            q0 * w[0] + w[1] * q3 - w[2] * q2,
-            q0 * w[1] + w[2] * q1 - w[0] * q3,
-            q0 * w[2] + w[0] * q2 - w[1] * q1)
-
-
-@ieee_kernel
 def richardson(q, m, w, moments, dtq):
     """Advance the quaternion q a full step dt = 2 dtq from dq/dt = w q / 2 by Richardson
     extrapolation of one full and two half steps; w is returned as the omega of the midpoint
@@ -284,11 +281,8 @@ def richardson(q, m, w, moments, dtq):
     wq0, wq1, wq2, wq3 = _wq(w, h0, h1, h2, h3)
     h0, h1, h2, h3 = _normalized(h0 + half * wq0, h1 + half * wq1, h2 + half * wq2,
                                  h3 + half * wq3)
-    q0, q1, q2, q3 = _normalized(2.0 * h0 - f0, 2.0 * h1 - f1, 2.0 * h2 - f2, 2.0 * h3 - f3)
-    q[0] = q0
-    q[1] = q1
-    q[2] = q2
-    q[3] = q3
+    q[0], q[1], q[2], q[3] = _normalized(2.0 * h0 - f0, 2.0 * h1 - f1, 2.0 * h2 - f2,
+                                         2.0 * h3 - f3)
 
 
 # --- MathEigen::Jacobi for n = 3 -----------------------------------------------------------
@@ -424,11 +418,9 @@ def jacobi3(mat, evals, evecs, sort):
 
 
 @ieee_kernel
-def principal_frame(itensor, inertia, ex, ey, ez, quat):
-    """Principal moments and axes of a body from its space-frame inertia tensor in Voigt order
-    (xx, yy, zz, yz, xz, xy), as FixRigidSmall::setup_bodies_static: jacobi3, moments below
-    EPSILON times the largest set to 0, ez flipped to make the axes right-handed, the
-    quaternion from the axes. Returns jacobi3's error flag."""
+def principal_axes(itensor, inertia, ex, ey, ez):
+    """Principal moments (increasing) and axes of a body from its space-frame inertia tensor
+    in Voigt order (xx, yy, zz, yz, xz, xy), by jacobi3. Returns jacobi3's error flag."""
     tensor = np.empty((3, 3))
     tensor[0, 0] = itensor[0]
     tensor[1, 1] = itensor[1]
@@ -445,7 +437,13 @@ def principal_frame(itensor, inertia, ex, ey, ez, quat):
         ex[k] = evectors[k, 0]
         ey[k] = evectors[k, 1]
         ez[k] = evectors[k, 2]
+    return ierror
 
+
+@ieee_kernel
+def orient_frame(inertia, ex, ey, ez, quat):
+    """The principal frame finished: moments below EPSILON times the largest set to 0, ez
+    flipped to make the axes right-handed, the quaternion from the axes."""
     biggest = max(inertia[0], inertia[1])
     biggest = max(biggest, inertia[2])
     for k in range(3):
@@ -461,4 +459,13 @@ def principal_frame(itensor, inertia, ex, ey, ez, quat):
         ez[2] = -ez[2]
 
     exyz_to_q(ex, ey, ez, quat)
+
+
+@ieee_kernel
+def principal_frame(itensor, inertia, ex, ey, ez, quat):
+    """Principal moments, axes and quaternion of a body from its space-frame inertia tensor
+    in Voigt order, as FixRigidSmall::setup_bodies_static: principal_axes, then orient_frame.
+    Returns jacobi3's error flag."""
+    ierror = principal_axes(itensor, inertia, ex, ey, ez)
+    orient_frame(inertia, ex, ey, ez, quat)
     return ierror

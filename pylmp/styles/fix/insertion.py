@@ -1,5 +1,5 @@
-"""What the inserting fixes (pour, deposit) share: LAMMPS's MathExtra rotations in its order of
-operations (src/math_extra.h), Domain::minimum_image, the default sphere, and the
+"""What the inserting fixes (pour, deposit) share: a template's random rotation with LAMMPS's
+MathExtra (pylmp.math_eigen), Domain::minimum_image, the default sphere, and the
 lookup of a molecule template."""
 
 from __future__ import annotations
@@ -11,6 +11,7 @@ import numpy as np
 from ...domain import remap_coords
 from ...engine.jit import kernel
 from ...errors import LammpsError
+from ...math_eigen import axisangle_to_quat, matvec, norm3, quat_to_mat
 
 MY_2PI = 2.0 * math.pi
 MY_PI = math.pi
@@ -37,40 +38,6 @@ def c_div(a: int, b: int) -> int:
     """C integer division (truncates toward zero)."""
     q = abs(a) // abs(b)
     return q if (a >= 0) == (b >= 0) else -q
-
-
-def norm3(v) -> list[float]:
-    scale = 1.0 / math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
-    return [v[0] * scale, v[1] * scale, v[2] * scale]
-
-
-def axisangle_to_quat(v, angle: float) -> list[float]:
-    """The quaternion (w, i, j, k) of a rotation by angle about the unit vector v."""
-    halfa = 0.5 * angle
-    sina = math.sin(halfa)
-    return [math.cos(halfa), v[0] * sina, v[1] * sina, v[2] * sina]
-
-
-def quat_to_mat(quat) -> list[list[float]]:
-    w2 = quat[0] * quat[0]
-    i2 = quat[1] * quat[1]
-    j2 = quat[2] * quat[2]
-    k2 = quat[3] * quat[3]
-    twoij = 2.0 * quat[1] * quat[2]
-    twoik = 2.0 * quat[1] * quat[3]
-    twojk = 2.0 * quat[2] * quat[3]
-    twoiw = 2.0 * quat[1] * quat[0]
-    twojw = 2.0 * quat[2] * quat[0]
-    twokw = 2.0 * quat[3] * quat[0]
-    return [[w2 + i2 - j2 - k2, twoij - twokw, twojw + twoik],
-            [twoij + twokw, w2 - i2 + j2 - k2, twojk - twoiw],
-            [twoik - twojw, twojk + twoiw, w2 - i2 - j2 + k2]]
-
-
-def matvec(m, v) -> list[float]:
-    return [m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
-            m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-            m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]]
 
 
 def find_template(system, name: str):

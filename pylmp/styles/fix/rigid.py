@@ -24,27 +24,22 @@ granular pair styles and walls use for the effective mass of contacts (as LAMMPS
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from ... import domain
 from ...arguments import Words, missing
 from ...engine import rigid_atoms, rigid_bodies
 from ...engine.random_mars import RanMars
-from ...engine.rigid_math import (
-    EPSILON,
-    SORT_INCREASING_EVALS,
-    TOLERANCE,
-    exyz_to_q,
-    jacobi3,
-)
 from ...errors import LammpsError
-from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, PRE_NEIGHBOR
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
-from ..base import Fix
-from .nve import FTM2V
+from .rigid_common import (
+    AtomColumn,
+    RigidFix,
+    check_principal_moments,
+    write_body_file,
+    zero_out_of_plane,
+)
 
 ATTRIBUTE_PERBODY = 20   # words per body line of an infile
 LANGEVIN_STYLES = ("rigid", "rigid/nve")
@@ -71,25 +66,17 @@ def rigid_group_overlap(system, groupbit: int) -> bool:
 
 
 @style("fix", "rigid")
-class FixRigid(Fix):
-    hooks = (INITIAL_INTEGRATE, PRE_NEIGHBOR, POST_FORCE, FINAL_INTEGRATE)
-    time_integrate = True
-    rigid_flag = True
-    scalar_flag = True
-    extscalar = False
+class FixRigid(RigidFix):
     array_flag = True
     size_array_cols = 15
     extarray = False
-    virial_global_flag = True
-    virial_peratom_flag = True
-    virial_modelled = True
-    stores_per_atom = True
     restart_file = False   # infile: write_restart writes the bodies to FILE.rigid too
+    message_name = "rigid"
+    body1 = AtomColumn("body")
 
     def settings(self, args):
         self.thermo_virial = True
         system = self.system
-        atoms = system.atoms
         self.dimension = system.dimension
         words = Words(args, f"fix {self.style_name}")
         if not words:
@@ -125,61 +112,36 @@ class FixRigid(Fix):
             self.tflag[:, 0] = self.tflag[:, 1] = 0.0
         self.size_array_rows = nbody
         self.virial = np.zeros(6)
+        self.evflag = True     # the constraint virial is tallied at every step
+        self.two_d = self.dimension == 2
         self.nlinear = 0
         self.extended = False
 
-        self.langflag = False
-        self.reinitflag = True
-        self.inpfile: str | None = None
-        self.id_gravity: str | None = None
-        self.gravity_fix = None
-        self.random = None
-        self.earlyflag = False
-        self.setupflag = False
-        self.t_target = 0.0
+        self._keyword_defaults()
         self.tfactor = 0.0
         self._read_keywords(words)
 
         self.nrigid = np.bincount(body[body >= 0], minlength=nbody)
         if np.any(self.nrigid <= 1):
             raise LammpsError("One or zero atoms in rigid body")
-        # per-atom state, kept with the atoms (sorted, grown and deleted with them)
-        self._columns = {name: atoms.extra_name(f"{self.id}:{name}")
-                         for name in ("body", "xcmimage", "displace", "sphere")}
-        atoms.add_extra(self._columns["body"], np.int32)
-        atoms.add_extra(self._columns["xcmimage"], np.int32, 3)
-        atoms.add_extra(self._columns["displace"], np.float64, 3)
-        atoms.add_extra(self._columns["sphere"], np.bool_)
+        # per-atom state: each atom's body index plus one (0: in no body, so atoms added later
+        # start outside every body), the image relative to its body's, the body-frame offset,
+        # whether it is a finite-size atom of its body (LAMMPS's eflags SPHERE)
+        self._add_columns({"body": (np.int32, 0), "xcmimage": (np.int32, 3),
+                           "displace": (np.float64, 3), "sphere": (np.bool_, 0)})
         self.body1[:] = body + 1
         self.lmp.out.message(f"  {nbody} rigid bodies with {int(self.nrigid.sum())} atoms")
 
-    # -- per-atom columns (fresh views: the atoms may have grown or moved) ---------------------
-    def _column(self, name: str) -> np.ndarray:
-        atoms = self.system.atoms
-        return atoms.extra[self._columns[name]][: atoms.n]
-
     @property
-    def body1(self) -> np.ndarray:
-        return self._column("body")
-
-    @property
-    def xcmimage(self) -> np.ndarray:
-        return self._column("xcmimage")
-
-    @property
-    def displace(self) -> np.ndarray:
-        return self._column("displace")
-
-    @property
-    def sphere(self) -> np.ndarray:
-        """Finite-size atoms of the bodies (LAMMPS's eflags SPHERE), set at body setup."""
-        return self._column("sphere")
+    def atom2body(self) -> np.ndarray:
+        """Each atom's body index, -1 for atoms in no body (the kernels' form of body1)."""
+        return np.subtract(self.body1, 1, dtype=np.int64)
 
     def extract(self, name: str):
         """FixRigid::extract: each atom's body index (-1: none) and the bodies' masses, once
         the bodies are set up (None before, as LAMMPS's null pointer)."""
         if name == "body":
-            return self.body1.astype(np.int64) - 1 if self.setupflag else None
+            return self.atom2body if self.setupflag else None
         if name == "masstotal":
             return self.masstotal if self.setupflag else None
         if name == "t_target":
@@ -189,13 +151,8 @@ class FixRigid(Fix):
     def body_mass_per_atom(self) -> np.ndarray:
         """Each atom's body mass, 0 for atoms in no body: the mass_rigid the granular pair
         styles and walls take from extract("body") and extract("masstotal")."""
-        body = self.body1.astype(np.int64) - 1
+        body = self.atom2body
         return np.where(body >= 0, self.masstotal[np.maximum(body, 0)], 0.0)
-
-    def unfix(self) -> None:
-        extra = self.system.atoms.extra
-        for name in self._columns.values():
-            extra.pop(name, None)
 
     # -- arguments ------------------------------------------------------------------------------
     def _read_bodystyle(self, words: Words) -> np.ndarray:
@@ -347,7 +304,7 @@ class FixRigid(Fix):
                 raise LammpsError(f"Illegal fix {name} command option {key}")
             elif key == "infile":
                 words.need(1, f"fix {name} infile")
-                self.inpfile = words.word()
+                self.infile = words.word()
                 self.restart_file = True
                 self.reinitflag = False
             elif key == "reinit":
@@ -359,70 +316,19 @@ class FixRigid(Fix):
             else:
                 raise illegal
 
-    def modify_param(self, words: list[str]) -> int:
-        if words[0] != "bodyforces":
-            return 0
-        if len(words) < 2 or words[1] not in ("early", "late"):
-            raise LammpsError("Illegal fix_modify command")
-        self.earlyflag = words[1] == "early"
-        return 2
-
     # -- run setup ------------------------------------------------------------------------------
     def init(self) -> None:
         system = self.system
-        out = self.lmp.out
-        fixes = system.fixes
-        name = self.style_name
-        if getattr(system.box, "triclinic", False):
-            # the bodies unwrap and place their atoms with the orthogonal box's periods
-            raise LammpsError(f"Fix {name} in a triclinic box exists in LAMMPS but is not "
-                              "modelled by pylmp")
-        run_style = system.run_style.style_name
-        if run_style != "verlet":
-            # pylmp/accurate's contact re-integration moves grains one by one: a body would
-            # come apart
-            raise LammpsError(f"Fix {name} with run_style {run_style} is not modelled by "
-                              "pylmp (run_style verlet is)")
-        if sum(1 for fix in fixes if getattr(fix, "rigid_flag", False)) > 1:
-            out.warning("More than one fix rigid")
-        if self.earlyflag:
-            after = False
-            for fix in fixes:
-                if getattr(fix, "rigid_flag", False):
-                    after = True
-                elif after and POST_FORCE in fix.hooks:
-                    out.warning(f"Fix {fix.style_name} with ID {fix.id} alters forces after "
-                                "fix rigid")
-        if self.inpfile and not self.id_gravity:
-            if any(fix.style_name.startswith("gravity") for fix in fixes):
-                out.warning("Gravity may not be correctly applied to rigid bodies if they "
-                            "consist of overlapped particles")
-        boxflag = False
-        for fix in fixes:
-            if boxflag and fix.style_name.startswith("rigid"):
-                raise LammpsError("Rigid fixes must come before any box changing fix")
-            if fix.box_change:
-                boxflag = True
-        if self.id_gravity:
-            gravity = system.find_fix(self.id_gravity)
-            if gravity is None:
-                raise LammpsError(f"Fix rigid cannot find fix gravity ID {self.id_gravity}")
-            if not gravity.style_name.startswith("gravity"):
-                raise LammpsError(f"Fix rigid gravity fix ID {self.id_gravity} is not a "
-                                  "gravity fix style")
-            self.gravity_fix = gravity
+        self._refuse_unmodelled()
+        self._check_fixes(overlap_warning=bool(self.infile))
         # the per-atom constraint virial, kept with the atoms, when compute stress/atom asks
         if any(getattr(c, "style_name", "") == "stress/atom" for c in system.computes.values()):
             if "vatom" not in self._columns:
                 self._columns["vatom"] = system.atoms.extra_name(f"{self.id}:vatom")
                 system.atoms.add_extra(self._columns["vatom"], np.float64, 6)
-        dt = system.dt
-        self.dtv = dt
-        self.dtf = 0.5 * dt * FTM2V
-        self.dtq = 0.5 * dt
         if self.reinitflag or not self.setupflag:
             self.setup_bodies_static()
-            if not self.inpfile:
+            if not self.infile:
                 self.setup_bodies_dynamic()
             self.setupflag = True
         ndof = 0.0
@@ -449,19 +355,17 @@ class FixRigid(Fix):
         xcmimage = self.xcmimage
         xcmimage[:] = np.where(inbody[:, None], atoms.image, 0)
         prd, periodic = self._geometry()
-        sums, bad = rigid_atoms.mass_centers(atoms.x, atoms.rmass, body1, xcmimage, prd,
-                                             periodic, nbody)
-        if bad >= 0:
+        if np.any((xcmimage != 0) & ~periodic):
             raise LammpsError("Fix rigid atom has non-zero image flag in a non-periodic "
                               "dimension")
-        self.masstotal[:] = sums[:, 3]
-        for k in range(3):
-            self.xcm[:, k] = sums[:, k] / self.masstotal
+        atom2body = self.atom2body
+        rigid_atoms.mass_and_com(atoms.x, xcmimage, prd, atoms.rmass, atom2body,
+                                 self.masstotal, self.xcm)
         self.vcm[:] = 0.0
         self.angmom[:] = 0.0
         self.imagebody[:] = 0
         from_file = np.zeros(nbody, dtype=np.bool_)
-        if self.inpfile:
+        if self.infile:
             self.setup_bodies_dynamic()
             records = self._read_infile(from_file)
             for b, record in records.items():
@@ -471,83 +375,32 @@ class FixRigid(Fix):
                 self.angmom[b] = record[13:16]
                 self.imagebody[b] = [int(w) for w in record[16:19]]
         self.pre_neighbor()
-        tensors = rigid_atoms.inertia_tensors(atoms.x, atoms.rmass, atoms.radius, body1,
-                                              self.sphere, xcmimage, self.xcm, prd,
-                                              self.extended, nbody)
-        if self.inpfile:
+        tensors = np.empty((nbody, 6))
+        rigid_atoms.space_inertia(atoms.x, xcmimage, prd, atoms.rmass, atoms.radius,
+                                  self.sphere, atom2body, self.extended, self.xcm, tensors)
+        if self.infile:
             for b, record in records.items():
                 # file order ixx iyy izz ixy ixz iyz; the tensor's xx yy zz yz xz xy
                 tensors[b, 0:3] = record[4:7]
                 tensors[b, 5] = record[7]
                 tensors[b, 4] = record[8]
                 tensors[b, 3] = record[9]
-        for b in range(nbody):
-            self._principal_axes(b, tensors[b])
-        rigid_atoms.displacements(atoms.x, body1, xcmimage, self.xcm, self.ex, self.ey,
-                                  self.ez, prd, self.displace)
-        check = rigid_atoms.principal_check_sums(atoms.rmass, atoms.radius, body1,
-                                                 self.sphere, self.displace, self.extended,
-                                                 nbody)
-        for b in range(nbody):
-            if not from_file[b]:
-                self._check_principal(b, check[b])
-
-    def _principal_axes(self, b: int, tensor6: np.ndarray) -> None:
-        tensor = np.empty((3, 3))
-        tensor[0, 0] = tensor6[0]
-        tensor[1, 1] = tensor6[1]
-        tensor[2, 2] = tensor6[2]
-        tensor[1, 2] = tensor[2, 1] = tensor6[3]
-        tensor[0, 2] = tensor[2, 0] = tensor6[4]
-        tensor[0, 1] = tensor[1, 0] = tensor6[5]
-        inertia = self.inertia[b]
-        evectors = np.empty((3, 3))
-        if jacobi3(tensor, inertia, evectors, SORT_INCREASING_EVALS):
+        if rigid_bodies.principal_frames(tensors, self.inertia, self.ex, self.ey, self.ez,
+                                         self.quat, self.dimension == 2):
             raise LammpsError("Insufficient Jacobi rotations for rigid body")
-        ex, ey, ez = self.ex[b], self.ey[b], self.ez[b]
-        ex[:] = evectors[:, 0]
-        ey[:] = evectors[:, 1]
-        ez[:] = evectors[:, 2]
-        # 2d: the axis along z goes last, so the quaternion stays a rotation about z
-        if self.dimension == 2 and (abs(ez[0]) > EPSILON or abs(ez[1]) > EPSILON):
-            inertia[1], inertia[2] = inertia[2], inertia[1]
-            swap = ey.copy()
-            ey[:] = ez
-            ez[:] = swap
-        biggest = max(max(inertia[0], inertia[1]), inertia[2])
-        for k in range(3):
-            if inertia[k] < EPSILON * biggest:
-                inertia[k] = 0.0
-        cross = (ex[1] * ey[2] - ex[2] * ey[1], ex[2] * ey[0] - ex[0] * ey[2],
-                 ex[0] * ey[1] - ex[1] * ey[0])
-        if cross[0] * ez[0] + cross[1] * ez[1] + cross[2] * ez[2] < 0.0:
-            ez[:] = -ez
-        exyz_to_q(ex, ey, ez, self.quat[b])
-
-    def _check_principal(self, b: int, recomputed: np.ndarray) -> None:
-        inertia = self.inertia[b]
-        for k in range(3):
-            if inertia[k] == 0.0:
-                bad = abs(recomputed[k]) > TOLERANCE
-            else:
-                bad = abs((recomputed[k] - inertia[k]) / inertia[k]) > TOLERANCE
-            if bad:
-                raise LammpsError("Fix rigid: Bad principal moments")
-        norm = (inertia[0] + inertia[1] + inertia[2]) / 3.0
-        if (abs(recomputed[3] / norm) > TOLERANCE or abs(recomputed[4] / norm) > TOLERANCE
-                or abs(recomputed[5] / norm) > TOLERANCE):
-            raise LammpsError("Fix rigid: Bad principal moments")
+        rigid_atoms.body_displacements(atoms.x, xcmimage, prd, atom2body, self.xcm, self.ex,
+                                       self.ey, self.ez, self.displace)
+        rigid_atoms.body_frame_inertia(self.displace, atoms.rmass, atoms.radius, self.sphere,
+                                       atom2body, self.extended, tensors)
+        check_principal_moments(tensors, self.inertia, from_file)
 
     def setup_bodies_dynamic(self) -> None:
         """vcm and angmom of each body from its atoms (FixRigid::setup_bodies_dynamic)."""
         atoms = self.system.atoms
         prd, _ = self._geometry()
-        sums = rigid_atoms.momenta(atoms.x, atoms.v, atoms.rmass, atoms.radius, atoms.omega,
-                                   self.body1, self.sphere, self.xcmimage, self.xcm, prd,
-                                   self.extended, self.nbody)
-        for k in range(3):
-            self.vcm[:, k] = sums[:, k] / self.masstotal
-        self.angmom[:] = sums[:, 3:6]
+        rigid_atoms.momenta(atoms.x, atoms.v, atoms.omega, self.xcmimage, prd, atoms.rmass,
+                            atoms.radius, self.sphere, self.atom2body, self.extended,
+                            self.masstotal, self.xcm, self.vcm, self.angmom)
 
     def _read_infile(self, from_file: np.ndarray) -> dict[int, list[float]]:
         """The body lines of the infile (FixRigid::readfile): a count line, then per body
@@ -555,10 +408,10 @@ class FixRigid(Fix):
         values after the ID by body index (the ID is the molecule ID for bodystyle molecule,
         else the body's number from 1)."""
         try:
-            with open(self.inpfile) as stream:
+            with open(self.infile) as stream:
                 lines = stream.read().splitlines()
         except OSError as exc:
-            raise LammpsError(f"Cannot open fix rigid infile {self.inpfile}: "
+            raise LammpsError(f"Cannot open fix rigid infile {self.infile}: "
                               f"{exc.strerror}") from None
         pos = 0
         while True:
@@ -570,7 +423,7 @@ class FixRigid(Fix):
                 break
         nlines = inumeric(text)
         self.lmp.out.message(f"Reading rigid body data for {nlines} bodies from file "
-                             f"{self.inpfile}")
+                             f"{self.infile}")
         if nlines < 0:
             raise LammpsError("Fix rigid infile has incorrect format")
         records: dict[int, list[float]] = {}
@@ -601,32 +454,12 @@ class FixRigid(Fix):
         return records
 
     def write_restart_file(self, path: str) -> None:
-        """path.rigid: the bodies in the infile format (FixRigid::write_restart_file), the
-        space-frame inertia tensor P diag(I) P^T from the principal moments and axes, so a
-        later run can read it back with infile."""
-        lines = [f"# fix rigid mass, COM, inertia tensor info for {self.nbody} bodies on "
-                 f"timestep {self.system.ntimestep}", "", str(self.nbody)]
-        for b in range(self.nbody):
-            ident = int(self.body2mol[b]) if self.rstyle == "molecule" else b + 1
-            p = np.stack([self.ex[b], self.ey[b], self.ez[b]], axis=1)
-            pdiag = p * self.inertia[b]
-            ispace = np.empty((3, 3))
-            for i in range(3):
-                for j in range(3):
-                    ispace[i, j] = (pdiag[i, 0] * p[j, 0] + pdiag[i, 1] * p[j, 1]
-                                    + pdiag[i, 2] * p[j, 2])
-            values = [self.masstotal[b], *self.xcm[b], ispace[0, 0], ispace[1, 1],
-                      ispace[2, 2], ispace[0, 1], ispace[0, 2], ispace[1, 2], *self.vcm[b],
-                      *self.angmom[b]]
-            image = " ".join(str(int(k)) for k in self.imagebody[b])
-            lines.append(f"{ident} " + " ".join("%-1.16e" % v for v in values) + f" {image}")
-        target = f"{path}.rigid"
-        try:
-            with open(target, "w") as stream:
-                stream.write("\n".join(lines) + "\n")
-        except OSError as exc:
-            raise LammpsError(f"Cannot open fix rigid restart file {target}: "
-                              f"{exc.strerror}") from None
+        """path.rigid: the bodies in the infile format (FixRigid::write_restart_file), each
+        named by its molecule ID for bodystyle molecule, else by its number from 1."""
+        ids = self.body2mol if self.rstyle == "molecule" else np.arange(1, self.nbody + 1)
+        write_body_file(path, self.system.ntimestep, self.nbody, ids, self.masstotal, self.xcm,
+                        self.ex, self.ey, self.ez, self.inertia, self.vcm, self.angmom,
+                        self.imagebody)
 
     def setup_pre_neighbor(self) -> None:
         self.pre_neighbor()
@@ -635,10 +468,8 @@ class FixRigid(Fix):
         """Initial fcm and torque (no Langevin term), omega from angmom, the
         atoms' velocities set from their bodies; the virial twice set_v's share
         (FixRigid::setup)."""
-        sums = self._atom_sums()
-        self.fcm[:] = sums[:, 0:3]
-        self.torque[:] = sums[:, 3:6]
-        self._add_gravity()
+        self._sum_forces_and_torques()
+        self._add_body_forces(self.masstotal, self.fcm, self.torque, None)
         if self.dimension == 2:
             self.enforce2d()
         self.langextra[:] = 0.0
@@ -649,64 +480,48 @@ class FixRigid(Fix):
         if self.vatom is not None:
             self.vatom[:] *= 2.0
 
-    def _atom_sums(self) -> np.ndarray:
+    def _sum_forces_and_torques(self) -> None:
         atoms = self.system.atoms
         prd, _ = self._geometry()
-        return rigid_atoms.forces_torques(atoms.x, atoms.f, atoms.torque, self.body1,
-                                          self.sphere, self.xcmimage, self.xcm, prd,
-                                          self.extended, self.nbody)
+        rigid_atoms.forces_and_torques(atoms.x, atoms.f, atoms.torque, self.xcmimage, prd,
+                                       self.sphere, self.atom2body, self.extended, self.xcm,
+                                       self.fcm, self.torque)
 
     # -- steps ----------------------------------------------------------------------------------
-    def initial_integrate(self) -> None:
+    def integrate_bodies_initial(self) -> None:
         rigid_bodies.verlet_initial(self.masstotal, self.xcm, self.vcm, self.fcm, self.angmom,
                                     self.omega, self.torque, self.quat, self.ex, self.ey,
                                     self.ez, self.inertia, self.fflag, self.tflag, self.dtv,
                                     self.dtf, self.dtq)
-        self.v_init()
-        self.set_xv()
 
-    def post_force(self) -> None:
-        if self.langflag:
-            self.apply_langevin_thermostat()
-        if self.earlyflag:
-            self.compute_forces_and_torques()
-
-    def final_integrate(self) -> None:
-        if not self.earlyflag:
-            self.compute_forces_and_torques()
+    def integrate_bodies_final(self) -> None:
         if self.dimension == 2:
             self.enforce2d()
         rigid_bodies.verlet_final(self.masstotal, self.vcm, self.fcm, self.angmom, self.omega,
                                   self.torque, self.ex, self.ey, self.ez, self.inertia,
                                   self.fflag, self.tflag, self.dtf)
-        self.set_v()
 
     def pre_neighbor(self) -> None:
         """xcm back into the periodic box, the bodies' image flags counting the wraps, the
         atoms' xcmimage relative to them (FixRigid::pre_neighbor, image_shift)."""
         domain.remap_coords(self.xcm, self.imagebody, self.system.box)
         atoms = self.system.atoms
-        rigid_atoms.image_shift(atoms.image, self.imagebody, self.body1, self.xcmimage)
+        rigid_atoms.image_shift(atoms.image, self.atom2body, self.imagebody, self.xcmimage)
 
     def compute_forces_and_torques(self) -> None:
-        sums = self._atom_sums()
-        self.fcm[:] = sums[:, 0:3] + self.fflag * self.langextra[:, 0:3]
-        self.torque[:] = sums[:, 3:6] + self.tflag * self.langextra[:, 3:6]
-        self._add_gravity()
-
-    def _add_gravity(self) -> None:
-        """The gravity keyword: the gravity fix's acceleration times each body's mass on its
-        center (in setup too, as LAMMPS 22 Jul 2025 does)."""
-        if self.gravity_fix is not None:
-            gravity = self.gravity_fix
-            gvec = (gravity.xacc, gravity.yacc, gravity.zacc)
-            for k in range(3):
-                self.fcm[:, k] += gvec[k] * self.masstotal
+        """The atoms' forces and torques summed on the bodies, the thermostat's (of the
+        components the force and torque flags leave on) and gravity's added."""
+        self._sum_forces_and_torques()
+        flags = np.concatenate((self.fflag, self.tflag), axis=1)
+        self._add_body_forces(self.masstotal, self.fcm, self.torque, flags * self.langextra)
 
     @property
     def vatom(self) -> np.ndarray | None:
         """Each atom's share of the constraint virial (None unless compute stress/atom)."""
-        return self._column("vatom") if "vatom" in self._columns else None
+        if "vatom" not in self._columns:
+            return None
+        atoms = self.system.atoms
+        return atoms.extra[self._columns["vatom"]][: atoms.n]
 
     def _vatom_rows(self) -> np.ndarray:
         vatom = self.vatom
@@ -729,62 +544,17 @@ class FixRigid(Fix):
 
     def enforce2d(self) -> None:
         """Zero the out-of-plane body values (FixRigid::enforce2d)."""
-        self.xcm[:, 2] = 0.0
-        self.vcm[:, 2] = 0.0
-        self.fcm[:, 2] = 0.0
-        self.torque[:, 0:2] = 0.0
-        self.angmom[:, 0:2] = 0.0
-        self.omega[:, 0:2] = 0.0
+        zero_out_of_plane(self.xcm, self.vcm, self.fcm, self.torque, self.angmom, self.omega)
 
     def apply_langevin_thermostat(self) -> None:
         """Langevin force and torque on each body's 6 degrees of freedom, kept in langextra
-        and added to fcm and torque when they are next summed; the torque's drag and noise
-        act in the body frame (FixRigid::apply_langevin_thermostat)."""
-        system = self.system
-        run = system.run_state
-        delta = float(system.ntimestep - run.begin)
-        if delta != 0.0:
-            delta /= run.end - run.begin
-        self.t_target = self.t_start + delta * (self.t_stop - self.t_start)
-        tsqrt = math.sqrt(self.t_target)
-        units = system.units
-        dt = system.dt
-        noise = math.sqrt(24.0 * units.boltz / self.t_period / dt / units.mvv2e)
-        uniform = self.random.uniform
-        for b in range(self.nbody):
-            gamma1 = -self.masstotal[b] / self.t_period / FTM2V
-            gamma2 = math.sqrt(self.masstotal[b]) * tsqrt * noise / FTM2V
-            for k in range(3):
-                self.langextra[b, k] = gamma1 * self.vcm[b, k] + gamma2 * (uniform() - 0.5)
-            gamma1 = -1.0 / self.t_period / FTM2V
-            gamma2 = tsqrt * noise / FTM2V
-            ex, ey, ez = self.ex[b], self.ey[b], self.ez[b]
-            w = self.omega[b]
-            wbody = (ex[0] * w[0] + ex[1] * w[1] + ex[2] * w[2],
-                     ey[0] * w[0] + ey[1] * w[1] + ey[2] * w[2],
-                     ez[0] * w[0] + ez[1] * w[1] + ez[2] * w[2])
-            inertia = self.inertia[b]
-            tbody = [inertia[k] * gamma1 * wbody[k]
-                     + math.sqrt(inertia[k]) * gamma2 * (uniform() - 0.5) for k in range(3)]
-            for k in range(3):
-                self.langextra[b, 3 + k] = ex[k] * tbody[0] + ey[k] * tbody[1] + ez[k] * tbody[2]
+        and added to fcm and torque when they are next summed (FixRigid::
+        apply_langevin_thermostat)."""
+        self.langextra[:] = self._langevin_forces(self.masstotal, self.vcm, self.omega,
+                                                  self.ex, self.ey, self.ez, self.inertia)
 
-    def set_xv(self) -> None:
-        atoms = self.system.atoms
-        prd, _ = self._geometry()
-        rigid_atoms.set_xv(atoms.x, atoms.v, atoms.f, atoms.rmass, atoms.omega, self.body1,
-                           self.sphere, self.xcmimage, self.displace, self.xcm, self.vcm,
-                           self.omega, self.ex, self.ey, self.ez, prd, self.dtf,
-                           self.dimension == 2, self.extended, self.virial,
-                           self._vatom_rows())
-
-    def set_v(self) -> None:
-        atoms = self.system.atoms
-        prd, _ = self._geometry()
-        rigid_atoms.set_v(atoms.x, atoms.v, atoms.f, atoms.rmass, atoms.omega, self.body1,
-                          self.sphere, self.xcmimage, self.displace, self.vcm, self.omega,
-                          self.ex, self.ey, self.ez, prd, self.dtf, self.dimension == 2,
-                          self.extended, self.virial, self._vatom_rows())
+    def _motion_arrays(self):
+        return self.xcm, self.vcm, self.omega, self.ex, self.ey, self.ez
 
     def zero_momentum(self) -> None:
         """velocity ... zero linear rigid ID: every body's vcm zeroed, the atoms' velocities

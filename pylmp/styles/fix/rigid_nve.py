@@ -28,18 +28,13 @@ class FixRigidNVE(FixRigid):
         rigid_bodies.conjugate_momenta(self.angmom, self.quat, self.ex, self.ey, self.ez,
                                        self.conjqm)
 
-    def initial_integrate(self) -> None:
+    def integrate_bodies_initial(self) -> None:
         rigid_bodies.nve_initial(self.masstotal, self.xcm, self.vcm, self.fcm, self.angmom,
                                  self.omega, self.torque, self.quat, self.conjqm, self.ex,
                                  self.ey, self.ez, self.inertia, self.fflag, self.tflag,
                                  self.dtv, self.dtf, self.dtq)
-        self.v_init()
-        self.set_xv()
 
-    def final_integrate(self) -> None:
-        if not self.earlyflag:
-            self.compute_forces_and_torques()
+    def integrate_bodies_final(self) -> None:
         rigid_bodies.nve_final(self.masstotal, self.vcm, self.fcm, self.angmom, self.omega,
                                self.torque, self.quat, self.conjqm, self.ex, self.ey, self.ez,
                                self.inertia, self.fflag, self.tflag, self.dtf)
-        self.set_v()

@@ -27,20 +27,15 @@ class FixRigidNVESmall(FixRigidSmall):
         b = self.bodies
         rigid_bodies.conjugate_momenta(b.angmom, b.quat, b.ex, b.ey, b.ez, b.conjqm)
 
-    def initial_integrate(self) -> None:
+    def integrate_bodies_initial(self) -> None:
         b = self.bodies
         ones = np.ones((b.n, 3))
         rigid_bodies.nve_initial(b.mass, b.xcm, b.vcm, b.fcm, b.angmom, b.omega, b.torque,
                                  b.quat, b.conjqm, b.ex, b.ey, b.ez, b.inertia, ones, ones,
                                  self.dtv, self.dtf, self.dtq)
-        self.v_init()
-        self.set_xv()
 
-    def final_integrate(self) -> None:
-        if not self.earlyflag:
-            self.compute_forces_and_torques()
+    def integrate_bodies_final(self) -> None:
         b = self.bodies
         ones = np.ones((b.n, 3))
         rigid_bodies.nve_final(b.mass, b.vcm, b.fcm, b.angmom, b.omega, b.torque, b.quat,
                                b.conjqm, b.ex, b.ey, b.ez, b.inertia, ones, ones, self.dtf)
-        self.set_v()

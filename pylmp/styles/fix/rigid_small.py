@@ -35,17 +35,20 @@ import time
 import numpy as np
 
 from ...domain import remap_coords
-from ...engine import rigid_math
-from ...engine import rigid_small as kernels
+from ...engine import rigid_atoms, rigid_bodies, rigid_math
 from ...engine.random_mars import RanMars
-from ...engine.rigid_math import TOLERANCE
 from ...errors import LammpsError
-from ...formatting import c_format, fmt, fmt_general
+from ...formatting import fmt, fmt_general
 from ...hooks import FINAL_INTEGRATE, INITIAL_INTEGRATE, POST_FORCE, PRE_NEIGHBOR
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
-from ..base import Fix
-from .nve import FTM2V
+from .rigid_common import (
+    AtomColumn,
+    RigidFix,
+    check_principal_moments,
+    write_body_file,
+    zero_out_of_plane,
+)
 
 BIG = 1.0e20
 
@@ -108,17 +111,11 @@ class Bodies:
 
 
 @style("fix", "rigid/small")
-class FixRigidSmall(Fix):
-    hooks = (INITIAL_INTEGRATE, PRE_NEIGHBOR, POST_FORCE, FINAL_INTEGRATE)
-    time_integrate = True
-    scalar_flag = True
-    extscalar = False
-    rigid_flag = True
-    virial_global_flag = True
-    virial_peratom_flag = True
-    virial_modelled = True     # fix_modify virial yes/no sets thermo_virial
-    stores_per_atom = True
+class FixRigidSmall(RigidFix):
     enforce2d_flag = True
+    two_d = False   # the atoms follow their bodies in 3d (2d: enforce2d zeroes the bodies')
+    bodytag = AtomColumn()
+    bodyown = AtomColumn()
 
     def settings(self, args):
         name = self.style_name
@@ -133,12 +130,8 @@ class FixRigidSmall(Fix):
         if not getattr(system, "atom_map", True):
             raise LammpsError(f"Fix {name} requires an atom map, see atom_modify")
 
-        self.langflag = False
-        self.infile = None
-        self.reinitflag = True
+        self._keyword_defaults()
         self.onemols = None
-        self.id_gravity = None
-        self.earlyflag = False
         self.nh_settings: dict[str, list[str]] = {}
         self._options(args[2 if args[0] == "custom" else 1:])
 
@@ -155,16 +148,9 @@ class FixRigidSmall(Fix):
         # per-atom state, kept with the atoms: the owning atom's ID (0: in no body), the
         # body row + 1 of an owning atom, the image relative to the body, the body-frame
         # offset, whether the atom is an extended (finite-size) particle of its body
-        self.col_bodytag = atoms.extra_name(f"{self.id}:bodytag")
-        self.col_bodyown = atoms.extra_name(f"{self.id}:bodyown")
-        self.col_xcmimage = atoms.extra_name(f"{self.id}:xcmimage")
-        self.col_displace = atoms.extra_name(f"{self.id}:displace")
-        self.col_sphere = atoms.extra_name(f"{self.id}:sphere")
-        atoms.add_extra(self.col_bodytag, np.int64)
-        atoms.add_extra(self.col_bodyown, np.int64)
-        atoms.add_extra(self.col_xcmimage, np.int32, 3)
-        atoms.add_extra(self.col_displace, np.float64, 3)
-        atoms.add_extra(self.col_sphere, np.bool_)
+        self._add_columns({"bodytag": (np.int64, 0), "bodyown": (np.int64, 0),
+                           "xcmimage": (np.int32, 3), "displace": (np.float64, 3),
+                           "sphere": (np.bool_, 0)})
 
         start = time.perf_counter()
         self.maxextent = self.create_bodies()
@@ -178,7 +164,6 @@ class FixRigidSmall(Fix):
         self.atom2body = np.full(atoms.n, -1, np.int64)
         self.extended = False
         self.nlinear = 0
-        self.setupflag = False
         self.langextra = np.zeros((0, 6))
         self.random = RanMars(self.seed) if self.langflag else None
         natoms = int(np.count_nonzero(bodytag > 0))
@@ -311,49 +296,14 @@ class FixRigidSmall(Fix):
                 raise LammpsError(f"Unknown fix {name} keyword {key}")
 
     def modify_param(self, words: list[str]) -> int:
-        if words[0] != "bodyforces":
-            return 0
-        if len(words) < 2:
-            raise LammpsError("Illegal fix_modify command")
-        if words[1] not in ("early", "late"):
-            raise LammpsError("Illegal fix_modify command")
-        self.earlyflag = words[1] == "early"
-        hooks = [INITIAL_INTEGRATE, PRE_NEIGHBOR]
-        if self.earlyflag or self.langflag:
-            hooks.append(POST_FORCE)
-        self.hooks = (*hooks, FINAL_INTEGRATE)
-        return 2
-
-    # -- per-atom columns ---------------------------------------------------------------------
-    def _column(self, name):
-        atoms = self.system.atoms
-        return atoms.extra[name][: atoms.n]
-
-    @property
-    def bodytag(self):
-        return self._column(self.col_bodytag)
-
-    @property
-    def bodyown(self):
-        return self._column(self.col_bodyown)
-
-    @property
-    def xcmimage(self):
-        return self._column(self.col_xcmimage)
-
-    @property
-    def displace(self):
-        return self._column(self.col_displace)
-
-    @property
-    def sphere(self):
-        return self._column(self.col_sphere)
-
-    def unfix(self) -> None:
-        extra = self.system.atoms.extra
-        for col in (self.col_bodytag, self.col_bodyown, self.col_xcmimage, self.col_displace,
-                    self.col_sphere):
-            extra.pop(col, None)
+        """fix_modify bodyforces: the post_force hook only where it has work."""
+        used = super().modify_param(words)
+        if used:
+            hooks = [INITIAL_INTEGRATE, PRE_NEIGHBOR]
+            if self.earlyflag or self.langflag:
+                hooks.append(POST_FORCE)
+            self.hooks = (*hooks, FINAL_INTEGRATE)
+        return used
 
     # -- bodies from molecule IDs -------------------------------------------------------------
     def create_bodies(self) -> float:
@@ -397,48 +347,8 @@ class FixRigidSmall(Fix):
     # -- run setup ----------------------------------------------------------------------------
     def init(self) -> None:
         system = self.system
-        name = self.style_name
-        if sum(1 for fix in system.fixes if getattr(fix, "rigid_flag", False)) > 1:
-            self.lmp.out.warning("More than one fix rigid")
-        if self.earlyflag:
-            rigid_seen = False
-            for fix in system.fixes:
-                if getattr(fix, "rigid_flag", False):
-                    rigid_seen = True
-                elif rigid_seen and POST_FORCE in type(fix).hooks:
-                    self.lmp.out.warning(f"Fix {fix.style_name} with ID {fix.id} alters "
-                                         f"forces after fix {name}")
-        if (self.infile or self.onemols) and not self.id_gravity:
-            if any(fix.style_name.startswith("gravity") for fix in system.fixes):
-                self.lmp.out.warning("Gravity may not be correctly applied to rigid bodies "
-                                     "if they consist of overlapped particles")
-        box_fix = False
-        for fix in system.fixes:
-            if box_fix and fix.style_name.startswith("rigid"):
-                raise LammpsError("Rigid fixes must come before any box changing fix")
-            if fix.box_change:
-                box_fix = True
-        self.gravity_fix = None
-        if self.id_gravity:
-            gravity = system.find_fix(self.id_gravity)
-            if gravity is None:
-                raise LammpsError(f"Fix {name} cannot find fix gravity ID {self.id_gravity}")
-            if not gravity.style_name.startswith("gravity"):
-                raise LammpsError(f"Fix {name} gravity fix ID {self.id_gravity} is not a "
-                                  "gravity fix style")
-            self.gravity_fix = gravity
-        if getattr(system.box, "triclinic", False):
-            # the bodies unwrap and place their atoms with the orthogonal box's periods
-            raise LammpsError(f"Fix {name} in a triclinic box exists in LAMMPS but is not "
-                              "modelled by pylmp")
-        run_style = system.run_style.style_name
-        if run_style != "verlet":
-            # its contact re-integration moves grains one by one, past the bodies' constraint
-            raise LammpsError(f"Fix {name} with run_style {run_style} is not modelled by "
-                              "pylmp (run_style verlet is)")
-        self.dtv = system.dt
-        self.dtf = 0.5 * system.dt * FTM2V
-        self.dtq = 0.5 * system.dt
+        self._check_fixes(overlap_warning=bool(self.infile or self.onemols))
+        self._refuse_unmodelled()
         styles = {getattr(c, "style_name", "") for c in system.computes.values()}
         self.evflag = "pressure" in styles or "stress/atom" in styles
         self.peratom_virial = "stress/atom" in styles
@@ -473,8 +383,8 @@ class FixRigidSmall(Fix):
         sphere[:] = extended & (bodytag != 0) & (atoms.radius > 0.0)
         self.xcmimage[:] = atoms.image
         self.reset_atom2body()
-        kernels.mass_and_com(atoms.x, self.xcmimage, prd, atoms.rmass, self.atom2body,
-                             b.mass, b.xcm)
+        rigid_atoms.mass_and_com(atoms.x, self.xcmimage, prd, atoms.rmass, self.atom2body,
+                                 b.mass, b.xcm)
         b.vcm[:] = 0.0
         b.angmom[:] = 0.0
         b.image[:] = 0
@@ -485,41 +395,24 @@ class FixRigidSmall(Fix):
             file_tensor = self.read_infile(inbody)
         self.pre_neighbor()
         itensor = np.zeros((b.n, 6))
-        kernels.space_inertia(atoms.x, self.xcmimage, prd, atoms.rmass, atoms.radius, sphere,
-                              self.atom2body, b.xcm, itensor)
+        rigid_atoms.space_inertia(atoms.x, self.xcmimage, prd, atoms.rmass, atoms.radius,
+                                  sphere, self.atom2body, extended, b.xcm, itensor)
         if file_tensor is not None:
             itensor[inbody] = file_tensor[inbody]
-        failures = kernels.principal_frames(itensor, b.inertia, b.ex, b.ey, b.ez, b.quat,
-                                            np.zeros(b.n, np.bool_))
-        if failures:
+        if rigid_bodies.principal_frames(itensor, b.inertia, b.ex, b.ey, b.ez, b.quat, False):
             raise LammpsError("Insufficient jacobi rotations for rigid body")
-        kernels.body_displacements(atoms.x, self.xcmimage, prd, self.atom2body, b.xcm, b.ex,
-                                   b.ey, b.ez, self.displace)
-        kernels.body_frame_inertia(self.displace, atoms.rmass, atoms.radius, sphere,
-                                   self.atom2body, itensor)
-        self._check_moments(itensor, inbody)
-
-    def _check_moments(self, itensor, inbody) -> None:
-        """The body-frame tensor must give the principal moments and no products of inertia
-        (relative TOLERANCE), bodies read from an infile excepted."""
-        inertia = self.bodies.inertia
-        check = ~inbody
-        with np.errstate(divide="ignore", invalid="ignore"):
-            zero = inertia == 0.0
-            bad_zero = zero & (np.abs(itensor[:, :3]) > TOLERANCE)
-            bad_diag = ~zero & (np.abs((itensor[:, :3] - inertia) / inertia) > TOLERANCE)
-            norm = (inertia[:, 0] + inertia[:, 1] + inertia[:, 2]) / 3.0
-            bad_off = np.abs(itensor[:, 3:] / norm[:, None]) > TOLERANCE
-        bad = bad_zero.any(axis=1) | bad_diag.any(axis=1) | bad_off.any(axis=1)
-        if np.any(bad & check):
-            raise LammpsError("Fix rigid: Bad principal moments")
+        rigid_atoms.body_displacements(atoms.x, self.xcmimage, prd, self.atom2body, b.xcm,
+                                       b.ex, b.ey, b.ez, self.displace)
+        rigid_atoms.body_frame_inertia(self.displace, atoms.rmass, atoms.radius, sphere,
+                                       self.atom2body, extended, itensor)
+        check_principal_moments(itensor, b.inertia, inbody)
 
     def setup_bodies_dynamic(self) -> None:
         atoms = self.system.atoms
         b = self.bodies
-        kernels.momenta(atoms.x, atoms.v, atoms.omega, self.xcmimage, self.system.box.prd,
-                        atoms.rmass, atoms.radius, self.sphere, self.atom2body, b.mass, b.xcm,
-                        b.vcm, b.angmom, np.zeros(b.n, np.bool_))
+        rigid_atoms.momenta(atoms.x, atoms.v, atoms.omega, self.xcmimage, self.system.box.prd,
+                            atoms.rmass, atoms.radius, self.sphere, self.atom2body,
+                            self.extended, b.mass, b.xcm, b.vcm, b.angmom)
 
     def setup(self) -> None:
         system = self.system
@@ -527,16 +420,11 @@ class FixRigidSmall(Fix):
         if self.maxextent > cutghost:
             raise LammpsError(f"Rigid body extent {fmt(self.maxextent)} > ghost "
                               "atom cutoff - use comm_modify cutoff")
-        atoms = system.atoms
         b = self.bodies
-        kernels.forces_and_torques(atoms.x, atoms.f, atoms.torque, self.xcmimage,
-                                   system.box.prd, self.sphere, self.atom2body, b.xcm, b.fcm,
-                                   b.torque)
-        if system.dimension == 2:
-            self.enforce2d()
-        self._add_body_forces(langevin=False)
+        self._sum_forces_and_torques()
+        self._add_body_forces(b.mass, b.fcm, b.torque, None)
         self.v_init()
-        kernels.angular_velocities(b.angmom, b.ex, b.ey, b.ez, b.inertia, b.omega)
+        rigid_bodies.omegas(b.angmom, b.ex, b.ey, b.ez, b.inertia, b.omega)
         self.set_v()
         self.virial *= 2.0
         if self.vatom is not None:
@@ -549,7 +437,7 @@ class FixRigidSmall(Fix):
         if self.peratom_virial:
             self.vatom = np.zeros((self.system.atoms.n, 6))
 
-    def _vatom(self) -> np.ndarray:
+    def _vatom_rows(self) -> np.ndarray:
         if self.vatom is None:
             return np.zeros((0, 6))
         n = self.system.atoms.n
@@ -558,121 +446,57 @@ class FixRigidSmall(Fix):
         return self.vatom
 
     # -- steps ----------------------------------------------------------------------------------
-    def initial_integrate(self) -> None:
+    def integrate_bodies_initial(self) -> None:
         b = self.bodies
-        kernels.initial_integrate(b.mass, b.xcm, b.vcm, b.fcm, b.angmom, b.torque, b.omega,
-                                  b.inertia, b.quat, b.ex, b.ey, b.ez, self.dtv, self.dtf,
-                                  self.dtq)
-        self.v_init()
-        self.set_xv()
+        ones = np.ones((b.n, 3))
+        rigid_bodies.verlet_initial(b.mass, b.xcm, b.vcm, b.fcm, b.angmom, b.omega, b.torque,
+                                    b.quat, b.ex, b.ey, b.ez, b.inertia, ones, ones, self.dtv,
+                                    self.dtf, self.dtq)
 
-    def post_force(self) -> None:
-        if self.langflag:
-            self.apply_langevin_thermostat()
-        if self.earlyflag:
-            self.compute_forces_and_torques()
-
-    def final_integrate(self) -> None:
-        if not self.earlyflag:
-            self.compute_forces_and_torques()
+    def integrate_bodies_final(self) -> None:
         b = self.bodies
-        kernels.final_integrate(b.mass, b.vcm, b.fcm, b.angmom, b.torque, b.omega, b.inertia,
-                                b.ex, b.ey, b.ez, self.dtf)
-        self.set_v()
+        ones = np.ones((b.n, 3))
+        rigid_bodies.verlet_final(b.mass, b.vcm, b.fcm, b.angmom, b.omega, b.torque, b.ex,
+                                  b.ey, b.ez, b.inertia, ones, ones, self.dtf)
 
-    def compute_forces_and_torques(self) -> None:
+    def _sum_forces_and_torques(self) -> None:
+        """The atoms' forces and torques summed on the bodies; in 2d the out-of-plane parts
+        zeroed before the thermostat's and gravity's forces are added."""
         system = self.system
         atoms = system.atoms
         b = self.bodies
-        kernels.forces_and_torques(atoms.x, atoms.f, atoms.torque, self.xcmimage,
-                                   system.box.prd, self.sphere, self.atom2body, b.xcm, b.fcm,
-                                   b.torque)
+        rigid_atoms.forces_and_torques(atoms.x, atoms.f, atoms.torque, self.xcmimage,
+                                       system.box.prd, self.sphere, self.atom2body,
+                                       self.extended, b.xcm, b.fcm, b.torque)
         if system.dimension == 2:
             self.enforce2d()
-        self._add_body_forces(self.langflag)
 
-    def _add_body_forces(self, langevin: bool) -> None:
-        """The thermostat's forces (from post_force) and the gravity keyword's mass * g on each
-        body (setup adds gravity alone, as LAMMPS's does)."""
+    def compute_forces_and_torques(self) -> None:
         b = self.bodies
-        gravity = self.gravity_fix
-        gvec = (np.array([gravity.xacc, gravity.yacc, gravity.zacc]) if gravity is not None
-                else np.zeros(3))
-        langextra = self.langextra if langevin else np.zeros((b.n, 6))
-        kernels.add_body_forces(b.mass, b.fcm, b.torque, langextra, gvec, langevin,
-                                gravity is not None)
+        self._sum_forces_and_torques()
+        self._add_body_forces(b.mass, b.fcm, b.torque,
+                              self.langextra if self.langflag else None)
 
-    def set_xv(self) -> None:
-        """Atoms placed and moved with their bodies (after the bodies' initial_integrate and
-        v_init), the constraint virial tallied."""
-        atoms = self.system.atoms
+    def _motion_arrays(self):
         b = self.bodies
-        kernels.set_xv_tally(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass,
-                             self.xcmimage, self.system.box.prd, self.sphere, self.atom2body,
-                             self.displace, b.xcm, b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf,
-                             self.evflag, self.virial, self._vatom())
-
-    def set_v(self) -> None:
-        """Atom velocities from their bodies', the constraint virial tallied."""
-        atoms = self.system.atoms
-        b = self.bodies
-        kernels.set_v_tally(atoms.x, atoms.v, atoms.f, atoms.omega, atoms.rmass, self.xcmimage,
-                            self.system.box.prd, self.sphere, self.atom2body, self.displace,
-                            b.vcm, b.omega, b.ex, b.ey, b.ez, self.dtf, self.evflag,
-                            self.virial, self._vatom())
+        return b.xcm, b.vcm, b.omega, b.ex, b.ey, b.ez
 
     def apply_langevin_thermostat(self) -> None:
         """Random and drag forces on each body's centre of mass and torques about its principal
-        axes (in the body frame), 6 uniform numbers per body in body order."""
-        system = self.system
-        run = system.run_state
-        delta = (system.ntimestep - run.begin) / (run.end - run.begin)
-        t_target = self.t_start + delta * (self.t_stop - self.t_start)
-        tsqrt = math.sqrt(t_target)
-        units = system.units
-        boltz, mvv2e, dt = units.boltz, units.mvv2e, system.dt
+        axes (in the body frame); in 2d none out of the plane."""
         b = self.bodies
-        extra = np.zeros((b.n, 6))
-        uniforms = np.asarray(self.random.uniform_many(6 * b.n)).reshape(b.n, 6)
-        root = math.sqrt(24.0 * boltz / self.t_period / dt / mvv2e)
-        for ib in range(b.n):
-            mass = b.mass[ib]
-            gamma1 = -mass / self.t_period / FTM2V
-            gamma2 = math.sqrt(mass) * tsqrt * root / FTM2V
-            for k in range(3):
-                extra[ib, k] = gamma1 * b.vcm[ib, k] + gamma2 * (uniforms[ib, k] - 0.5)
-            gamma1 = -1.0 / self.t_period / FTM2V
-            gamma2 = tsqrt * root / FTM2V
-            ex, ey, ez, w, inertia = b.ex[ib], b.ey[ib], b.ez[ib], b.omega[ib], b.inertia[ib]
-            wbody = (ex[0] * w[0] + ex[1] * w[1] + ex[2] * w[2],
-                     ey[0] * w[0] + ey[1] * w[1] + ey[2] * w[2],
-                     ez[0] * w[0] + ez[1] * w[1] + ez[2] * w[2])
-            tbody = [inertia[k] * gamma1 * wbody[k]
-                     + math.sqrt(inertia[k]) * gamma2 * (uniforms[ib, 3 + k] - 0.5)
-                     for k in range(3)]
-            for k in range(3):
-                extra[ib, 3 + k] = ex[k] * tbody[0] + ey[k] * tbody[1] + ez[k] * tbody[2]
-            if system.dimension == 2:
-                extra[ib, 2] = extra[ib, 3] = extra[ib, 4] = 0.0
+        extra = self._langevin_forces(b.mass, b.vcm, b.omega, b.ex, b.ey, b.ez, b.inertia)
+        if self.system.dimension == 2:
+            extra[:, 2:5] = 0.0
         self.langextra = extra
 
     def enforce2d(self) -> None:
         """Called by fix enforce2d (and for 2d forces here): zero the body values a 2d model
         has no room for."""
         b = self.bodies
-        b.xcm[:, 2] = 0.0
-        b.vcm[:, 2] = 0.0
-        b.fcm[:, 2] = 0.0
-        b.torque[:, 0] = 0.0
-        b.torque[:, 1] = 0.0
-        b.angmom[:, 0] = 0.0
-        b.angmom[:, 1] = 0.0
-        b.omega[:, 0] = 0.0
-        b.omega[:, 1] = 0.0
+        zero_out_of_plane(b.xcm, b.vcm, b.fcm, b.torque, b.angmom, b.omega)
         if self.langflag and len(self.langextra):
-            self.langextra[:, 2] = 0.0
-            self.langextra[:, 3] = 0.0
-            self.langextra[:, 4] = 0.0
+            self.langextra[:, 2:5] = 0.0
 
     # -- neighbor steps -------------------------------------------------------------------------
     def pre_neighbor(self) -> None:
@@ -724,8 +548,8 @@ class FixRigidSmall(Fix):
         self.langextra = np.zeros((b.n, 6))
 
     def image_shift(self) -> None:
-        kernels.image_shift(self.system.atoms.image, self.atom2body, self.bodies.image,
-                            self.xcmimage)
+        rigid_atoms.image_shift(self.system.atoms.image, self.atom2body, self.bodies.image,
+                                self.xcmimage)
 
     # -- what others ask of the bodies ------------------------------------------------------------
     def body_mass_per_atom(self) -> np.ndarray:
@@ -771,7 +595,9 @@ class FixRigidSmall(Fix):
     def compute_scalar(self) -> float:
         """The bodies' temperature from their translational and rotational energy."""
         b = self.bodies
-        t = kernels.body_temperature_sum(b.mass, b.vcm, b.angmom, b.inertia, b.quat)
+        ones = np.ones((b.n, 3))
+        t = rigid_bodies.body_temperature_sum(b.mass, b.vcm, b.angmom, b.quat, b.inertia, ones,
+                                              ones)
         units = self.system.units
         with np.errstate(divide="ignore", invalid="ignore"):
             # no bodies yet (a pour to come): C++'s 0 * inf, a NaN
@@ -839,30 +665,8 @@ class FixRigidSmall(Fix):
         mol_of_body = np.zeros(b.n, np.int64)
         owners = np.flatnonzero(self.bodyown)
         mol_of_body[self.bodyown[owners] - 1] = molecule[owners]
-        row = c_format("%d %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e "
-                       "%-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %-1.16e %d "
-                       "%d %d\n")
-        lines = [f"# fix rigid mass, COM, inertia tensor info for {self.nbody} bodies on "
-                 f"timestep {self.system.ntimestep}\n\n", f"{self.nbody}\n"]
-        for k in range(b.n):
-            p = np.column_stack([b.ex[k], b.ey[k], b.ez[k]])
-            pdiag = p * b.inertia[k]
-            ispace = np.empty((3, 3))
-            for i in range(3):
-                for j in range(3):
-                    ispace[i, j] = (pdiag[i, 0] * p[j, 0] + pdiag[i, 1] * p[j, 1]
-                                    + pdiag[i, 2] * p[j, 2])
-            lines.append(row(int(mol_of_body[k]), b.mass[k], *b.xcm[k], ispace[0, 0],
-                             ispace[1, 1], ispace[2, 2], ispace[0, 1], ispace[0, 2],
-                             ispace[1, 2], *b.vcm[k], *b.angmom[k], *(int(v) for v in
-                                                                       b.image[k])))
-        target = f"{path}.rigid"
-        try:
-            with open(target, "w") as handle:
-                handle.write("".join(lines))
-        except OSError as err:
-            raise LammpsError(f"Cannot open fix rigid restart file {target}: "
-                              f"{err.strerror}") from None
+        write_body_file(path, self.system.ntimestep, self.nbody, mol_of_body, b.mass, b.xcm,
+                        b.ex, b.ey, b.ez, b.inertia, b.vcm, b.angmom, b.image)
 
     # -- infile ---------------------------------------------------------------------------------
     def read_infile(self, inbody: np.ndarray) -> np.ndarray:
