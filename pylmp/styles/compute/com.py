@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...errors import LammpsError
 from ...group_motion import group_center_of_mass
 from ...registry import style
 from .common import GroupMassAtInit, LammpsCompute
@@ -18,8 +17,7 @@ class ComputeCOM(GroupMassAtInit, LammpsCompute):
     size_vector = 3
 
     def settings(self, args):
-        if args:
-            raise LammpsError("Illegal compute com command")
+        super().settings(args)
         self.vector = np.zeros(3)
 
     def compute_vector(self) -> np.ndarray:

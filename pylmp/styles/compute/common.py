@@ -6,12 +6,20 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...errors import LammpsError
 from ...group_motion import group_mass
 from ..base import Compute
 
 
 class LammpsCompute(Compute):
-    """Compute with the state LAMMPS's Compute constructor gives every compute."""
+    """Compute with the state LAMMPS's Compute constructor gives every compute. A style's
+    ``settings`` reads the arguments after its name; the default is LAMMPS's for a style that
+    takes none: any is an error (``illegal_command``, "Illegal compute <style> command"
+    unless the style words it otherwise), then ``requires_sphere``'s atom style check."""
+
+    illegal_command = ""
+    requires_sphere = False
+    scalar = 0.0
 
     def __init__(self, lmp, compute_id, group, args):
         # before the base constructor, which ends by reading the style's settings
@@ -22,6 +30,12 @@ class LammpsCompute(Compute):
         self.invoked_peratom = -1
         self.invoked_array = -1
         super().__init__(lmp, compute_id, group, args)
+
+    def settings(self, args):
+        if args:
+            raise LammpsError(self.illegal_command or f"Illegal compute {self.style_name} command")
+        if self.requires_sphere and self.system.atom_style != "sphere":
+            raise LammpsError(f"Compute {self.style_name} requires atom style sphere")
 
     def init(self) -> None:
         """Modify::init: a new run computes everything afresh."""

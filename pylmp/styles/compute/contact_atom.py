@@ -13,7 +13,7 @@ from ...engine import local_lists
 from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute
-from .occasional import HalfList, current_list, fold_ghost_rows
+from .occasional import HalfList, fold_ghost_rows
 
 
 @style("compute", "contact/atom")
@@ -44,8 +44,7 @@ class ComputeContactAtom(LammpsCompute):
     def compute_peratom(self) -> np.ndarray:
         system = self.system
         self.invoked_peratom = system.ntimestep
-        nlist = current_list(self.lmp, "contact/atom")
-        first, jlist = self._half.get(self.lmp, nlist)
+        nlist, first, jlist = self._half.current(self.lmp, "contact/atom")
         contact = local_lists.count_contacts(first, jlist, nlist.xall, nlist.radius,
                                              nlist.mask, nlist.nlocal, self.groupbit,
                                              self.jgroupbit)

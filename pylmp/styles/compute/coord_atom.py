@@ -15,7 +15,7 @@ from ...errors import LammpsError
 from ...numeric import bounds, numeric
 from ...registry import style
 from .common import LammpsCompute
-from .occasional import FullList, current_list, pair_cutforce
+from .occasional import FullList, pair_cutforce
 
 
 @style("compute", "coord/atom")
@@ -73,8 +73,7 @@ class ComputeCoordAtom(LammpsCompute):
     def compute_peratom(self) -> np.ndarray:
         system = self.system
         self.invoked_peratom = system.ntimestep
-        nlist = current_list(self.lmp, "coord/atom")
-        first, jlist = self._full.get(self.lmp, nlist)
+        nlist, first, jlist = self._full.current(self.lmp, "coord/atom")
         count = local_lists.count_coordination(
             first, jlist, nlist.xall, nlist.type, nlist.mask, nlist.nlocal, self.groupbit,
             self.jgroupbit, self.cutsq, self.typelo, self.typehi)

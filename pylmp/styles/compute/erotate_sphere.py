@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 from ...engine import sums
-from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute
 
@@ -15,13 +14,7 @@ INERTIA = 0.4   # moment of inertia prefactor of a solid sphere
 class ComputeERotateSphere(LammpsCompute):
     scalar_flag = True
     extscalar = True
-
-    def settings(self, args):
-        if args:
-            raise LammpsError("Illegal compute erotate/sphere command")
-        if self.system.atom_style != "sphere":
-            raise LammpsError("Compute erotate/sphere requires atom style sphere")
-        self.scalar = 0.0
+    requires_sphere = True
 
     def compute_scalar(self) -> float:
         system = self.system

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute
 from .erotate_sphere import INERTIA
@@ -14,13 +13,9 @@ from .erotate_sphere import INERTIA
 @style("compute", "erotate/sphere/atom")
 class ComputeERotateSphereAtom(LammpsCompute):
     peratom_flag = True
-
-    def settings(self, args):
-        if args:
-            # LAMMPS 22 Jul 2025 spells its own style name with a doubled slash here
-            raise LammpsError("Illegal compute erotate/sphere//atom command")
-        if self.system.atom_style != "sphere":
-            raise LammpsError("Compute erotate/sphere/atom requires atom style sphere")
+    # LAMMPS 22 Jul 2025 spells its own style name with a doubled slash here
+    illegal_command = "Illegal compute erotate/sphere//atom command"
+    requires_sphere = True
 
     def compute_peratom(self) -> np.ndarray:
         system = self.system

@@ -11,7 +11,6 @@ import numpy as np
 
 from ... import domain
 from ...engine import sums
-from ...errors import LammpsError
 from ...group_motion import group_center_of_mass
 from ...registry import style
 from .common import GroupMassAtInit, LammpsCompute
@@ -24,8 +23,7 @@ class ComputeGyration(GroupMassAtInit, LammpsCompute):
     size_vector = 6
 
     def settings(self, args):
-        if args:
-            raise LammpsError("Illegal compute gyration command")
+        super().settings(args)
         self.scalar = 0.0
         self.vector = np.zeros(6)
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from ...engine import sums
-from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute, per_atom_mass
 
@@ -12,11 +11,6 @@ from .common import LammpsCompute, per_atom_mass
 class ComputeKE(LammpsCompute):
     scalar_flag = True
     extscalar = True
-
-    def settings(self, args):
-        if args:
-            raise LammpsError("Illegal compute ke command")
-        self.scalar = 0.0
 
     def compute_scalar(self) -> float:
         system = self.system

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute, per_atom_mass
 
@@ -13,10 +12,6 @@ from .common import LammpsCompute, per_atom_mass
 @style("compute", "ke/atom")
 class ComputeKEAtom(LammpsCompute):
     peratom_flag = True
-
-    def settings(self, args):
-        if args:
-            raise LammpsError("Illegal compute ke/atom command")
 
     def compute_peratom(self) -> np.ndarray:
         system = self.system

@@ -29,7 +29,21 @@ def current_list(lmp, what: str):
     return nlist
 
 
-class HalfList:
+class OccasionalList:
+    """What the half and full lists share: the list of the last rebuild, kept until the next."""
+
+    def __init__(self):
+        self._built_on = None
+        self._list = None
+
+    def current(self, lmp, what: str):
+        """The run's neighbor list (current_list) and this list's first, jlist from it."""
+        nlist = current_list(lmp, what)
+        first, jlist = self.get(lmp, nlist)
+        return nlist, first, jlist
+
+
+class HalfList(OccasionalList):
     """A compute's occasional half/size list. LAMMPS builds it over the bins of the last
     rebuild (atoms binned where they were then) with current distances, so the order of each
     atom's neighbors follows the old bins: the candidates are every atom of the stencil's bins
@@ -37,10 +51,6 @@ class HalfList:
     within radi + radj + skin now. (With newton on, ghosts in an atom's own bin are chosen by
     their rebuild positions rather than current ones: they differ only if such a ghost and the
     atom swapped sides in z, y or x since the rebuild.)"""
-
-    def __init__(self):
-        self._built_on = None
-        self._list = None
 
     def get(self, lmp, nlist):
         pair = lmp.system.pair
@@ -63,12 +73,8 @@ class HalfList:
                                                nlist.nlocal, nlist.skin)
 
 
-class FullList:
+class FullList(OccasionalList):
     """A compute's occasional full list by type-pair cutoffs (Neighbor's cutneighsq)."""
-
-    def __init__(self):
-        self._built_on = None
-        self._list = None
 
     def get(self, lmp, nlist):
         if self._built_on is not nlist:

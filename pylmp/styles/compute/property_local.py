@@ -17,7 +17,7 @@ from ...engine import neighbor_kernels as neigh_engine
 from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute
-from .occasional import HalfList, current_list
+from .occasional import HalfList
 
 # attribute -> (kind, which atom (0/1), "atom" or "type")
 _PAIR_ATTRIBUTES = {
@@ -86,8 +86,7 @@ class ComputePropertyLocal(LammpsCompute):
     def compute_local(self) -> np.ndarray:
         system = self.system
         self.invoked_local = system.ntimestep
-        nlist = current_list(self.lmp, "property/local")
-        first, jlist = self._half.get(self.lmp, nlist)
+        nlist, first, jlist = self._half.current(self.lmp, "property/local")
         pair = system.pair
         if self.kind == "pair":
             cutsq, by_radius = pair.cutsq, self.by_radius

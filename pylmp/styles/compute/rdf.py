@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...arguments import Words, missing
+from ...arguments import Words
 from ...engine import local_lists
 from ...errors import LammpsError
 from ...formatting import fmt
-from ...numeric import bounds, inumeric
+from ...numeric import bounds
 from ...registry import style
 from .common import LammpsCompute
 from .occasional import current_list, pair_cutforce
@@ -26,9 +26,7 @@ class ComputeRDF(LammpsCompute):
     array_flag = True
 
     def settings(self, args):
-        if not args:
-            raise missing("compute rdf")
-        self.nbin = inumeric(args[0])
+        self.nbin = Words(args, "compute rdf").int()
         if self.nbin < 1:
             raise LammpsError("Number of bins for compute rdf must be > 0")
         rest = args[1:]

@@ -29,8 +29,10 @@ class ComputeStressAtom(StepList, LammpsCompute):
     pressatomflag = True
 
     def __init__(self, lmp, compute_id, group, args):
-        LammpsCompute.__init__(self, lmp, compute_id, group, args)
         StepList.__init__(self)
+        LammpsCompute.__init__(self, lmp, compute_id, group, args)
+
+    def settings(self, args):
         if not args:
             raise LammpsError("Illegal compute stress/atom command")
         self.id_temp = None if args[0] == "NULL" else args[0]

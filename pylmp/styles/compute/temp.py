@@ -22,8 +22,7 @@ class ComputeTemp(LammpsCompute):
     tempflag = True
 
     def settings(self, args):
-        if args:
-            raise LammpsError("Illegal compute temp command")
+        super().settings(args)
         self.dof = 0.0
         self.tfactor = 0.0
         self.natoms_temp = 0

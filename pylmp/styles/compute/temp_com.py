@@ -14,6 +14,8 @@ from .temp import VelocityBiasTemp
 
 @style("compute", "temp/com")
 class ComputeTempCOM(GroupMassAtInit, VelocityBiasTemp):
+    illegal_command = "Illegal compute temp command"
+
     def settings(self, args):
         super().settings(args)
         self.vbias = np.zeros(3)

@@ -6,18 +6,12 @@ from __future__ import annotations
 import numpy as np
 
 from ... import domain
-from ...errors import LammpsError
 from ...registry import style
 from .temp import VelocityBiasTemp
 
 
 @style("compute", "temp/deform")
 class ComputeTempDeform(VelocityBiasTemp):
-    def __init__(self, lmp, compute_id, group, args):
-        if args:
-            raise LammpsError("Illegal compute temp/deform command")
-        super().__init__(lmp, compute_id, group, args)
-
     def init(self) -> None:
         super().init()
         deform = next((f for f in self.system.fixes if f.style_name == "deform"), None)

@@ -49,6 +49,7 @@ def _scalar_sum(v, omega, radius, rmass, mask, groupbit, rotate_only):
 @style("compute", "temp/sphere")
 class ComputeTempSphere(ComputeTemp):
     tempbias = 0
+    requires_sphere = True
 
     def settings(self, args):
         self.id_bias = None
@@ -60,8 +61,6 @@ class ComputeTempSphere(ComputeTemp):
         # the rotational temperature alone keeps its translational degrees of freedom
         if self.rotate_only:
             self.extra_dof = 0.0
-        if self.system.atom_style != "sphere":
-            raise LammpsError("Compute temp/sphere requires atom style sphere")
         super().settings([])
 
     def _read_bias(self, words: Words) -> None:

@@ -9,7 +9,6 @@ from __future__ import annotations
 import numpy as np
 
 from ...engine import sums
-from ...errors import LammpsError
 from ...registry import style
 from .common import LammpsCompute
 from .displace_atom import OriginalPositions, StoredOrigins
@@ -33,11 +32,11 @@ class ComputeVACF(StoredOrigins, LammpsCompute):
     vector_flag = True
     size_vector = 4
     extvector = False
+    illegal_command = "Compute vacf does not accept any arguments"
     missing_store = "Could not find compute vacf fix ID {id}"
 
     def settings(self, args):
-        if args:
-            raise LammpsError("Compute vacf does not accept any arguments")
+        super().settings(args)
         self.store = OriginalVelocities.add_for(self)
         self.nvacf = 0
         self.vector = np.zeros(4)
