@@ -10,6 +10,7 @@ position takes exactly the rounding LAMMPS's round trips give it."""
 
 from __future__ import annotations
 
+import functools
 import math
 from contextlib import contextmanager
 
@@ -44,18 +45,22 @@ def set_initial_box(system: System, expand: bool = True) -> None:
                     box.minhi[d] = box.hi[d]
 
 
+def _in_lamda_frame(operation):
+    """For pbc and exchange, which work on a triclinic box's lamda coordinates: inside the
+    Verlet loop the atoms are there already (``box.in_lamda``); anywhere else they go there and
+    back around the call (lamda_frame), as LAMMPS's callers convert around it."""
+    @functools.wraps(operation)
+    def in_frame(system: System) -> None:
+        with lamda_frame(system):
+            operation(system)
+    return in_frame
+
+
+@_in_lamda_frame
 def pbc(system: System) -> None:
-    """Wrap periodic coordinates into [lo, hi) and count the crossings in image flags. A
-    triclinic box wraps in lamda coordinates (Domain::pbc with boxlo/hi_lamda 0 and 1): inside
-    the Verlet loop the atoms are in lamda coordinates already (``box.in_lamda``); anywhere
-    else they go there and back, as LAMMPS's callers convert around pbc()."""
+    """Wrap periodic coordinates into [lo, hi) and count the crossings in image flags; a
+    triclinic box wraps in lamda coordinates (Domain::pbc with boxlo/hi_lamda 0 and 1)."""
     box = system.box
-    if box.triclinic and not box.in_lamda:
-        to_lamda(system)
-        pbc(system)
-        from_lamda(system)
-        box.lamda_owned = None
-        return
     atoms = system.atoms
     if atoms.n == 0:
         return
@@ -123,20 +128,25 @@ def reset_box(system: System) -> None:
     x = atoms.x
     small = getattr(box, "small", SMALL * (box.hi - box.lo))
     for d in range(3):
-        lo_kind, hi_kind = box.boundary[d]
-        if lo_kind == "p":
+        if box.boundary[d][0] == "p":
             continue
-        xmin, xmax = float(x[:, d].min()), float(x[:, d].max())
-        if lo_kind == "s":
-            box.lo[d] = xmin - small[d]
-        elif lo_kind == "m":
-            box.lo[d] = min(xmin - small[d], box.minlo[d])
-        if hi_kind == "s":
-            box.hi[d] = xmax + small[d]
-        elif hi_kind == "m":
-            box.hi[d] = max(xmax + small[d], box.minhi[d])
-        if box.lo[d] > box.hi[d]:
-            raise LammpsError("Illegal simulation box")
+        _shrink_wrap(box, d, float(x[:, d].min()), float(x[:, d].max()), small[d])
+
+
+def _shrink_wrap(box, d: int, lo: float, hi: float, small: float) -> None:
+    """Domain::reset_box for dimension d whose atoms span lo..hi: an s side sits ``small``
+    beyond them, an m side as well but no nearer than the box's initial extent."""
+    lo_kind, hi_kind = box.boundary[d]
+    if lo_kind == "s":
+        box.lo[d] = lo - small
+    elif lo_kind == "m":
+        box.lo[d] = min(lo - small, box.minlo[d])
+    if hi_kind == "s":
+        box.hi[d] = hi + small
+    elif hi_kind == "m":
+        box.hi[d] = max(hi + small, box.minhi[d])
+    if box.lo[d] > box.hi[d]:
+        raise LammpsError("Illegal simulation box")
 
 
 def _reset_box_triclinic(system: System) -> None:
@@ -155,23 +165,13 @@ def _reset_box_triclinic(system: System) -> None:
     extent_hi = lamda.max(axis=0)
     from_lamda(system)
     for d in range(3):
-        lo_kind, hi_kind = box.boundary[d]
-        if lo_kind == "p":
+        if box.boundary[d][0] == "p":
             continue
         point = np.zeros((2, 3))
         point[0, d] = extent_lo[d]
         point[1, d] = extent_hi[d]
         lo, hi = lamda2x_box(point, box)[:, d]
-        if lo_kind == "s":
-            box.lo[d] = lo - small[d]
-        elif lo_kind == "m":
-            box.lo[d] = min(lo - small[d], box.minlo[d])
-        if hi_kind == "s":
-            box.hi[d] = hi + small[d]
-        elif hi_kind == "m":
-            box.hi[d] = max(hi + small[d], box.minhi[d])
-        if box.lo[d] > box.hi[d]:
-            raise LammpsError("Illegal simulation box")
+        _shrink_wrap(box, d, lo, hi, small[d])
     to_lamda(system)
     pbc(system)
     if not inside:
@@ -179,18 +179,13 @@ def _reset_box_triclinic(system: System) -> None:
         box.lamda_owned = None
 
 
+@_in_lamda_frame
 def exchange(system: System) -> None:
     """Delete atoms outside the box, as LAMMPS does on one rank: past a non-periodic side, or
     still outside a periodic dimension after one wrap (moved more than a box length). Each
     removed atom's slot is filled by the last atom, dimension by dimension."""
     atoms = system.atoms
     box = system.box
-    if box.triclinic and not box.in_lamda:
-        to_lamda(system)
-        exchange(system)
-        from_lamda(system)
-        box.lamda_owned = None
-        return
     lo, hi = (np.zeros(3), np.ones(3)) if box.triclinic else (box.lo, box.hi)
     for d in range(3):
         if atoms.n == 0:
