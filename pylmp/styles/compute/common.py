@@ -34,8 +34,8 @@ class LammpsCompute(Compute):
     def settings(self, args):
         if args:
             raise LammpsError(self.illegal_command or f"Illegal compute {self.style_name} command")
-        if self.requires_sphere and self.system.atom_style != "sphere":
-            raise LammpsError(f"Compute {self.style_name} requires atom style sphere")
+        if self.requires_sphere:
+            self.require_sphere(f"Compute {self.style_name} requires atom style sphere")
 
     def init(self) -> None:
         """Modify::init: a new run computes everything afresh."""
