@@ -1,8 +1,8 @@
 """The 3x3 rigid-body linear algebra of LAMMPS, with its floating-point operations in its order
 so principal axes and quaternions agree bit for bit, on lists for the setup code (molecule
-templates, create_atoms): MathEigen::jacobi3 and MathExtra::exyz_to_q through the kernels of
-pylmp.engine.rigid_math, and MathExtra's small vector helpers in plain Python floats (IEEE
-doubles, no fused multiply-add).
+templates, create_atoms): MathEigen::jacobi3, MathExtra::exyz_to_q and quat_to_mat through the
+kernels of pylmp.engine.rigid_math, and MathExtra's small vector helpers in plain Python floats
+(IEEE doubles, no fused multiply-add).
 """
 
 from __future__ import annotations
@@ -57,19 +57,9 @@ def axisangle_to_quat(v, angle: float) -> list:
 
 def quat_to_mat(q) -> list:
     """MathExtra::quat_to_mat: the rotation matrix (rows) of unit quaternion q."""
-    w2 = q[0] * q[0]
-    i2 = q[1] * q[1]
-    j2 = q[2] * q[2]
-    k2 = q[3] * q[3]
-    twoij = 2.0 * q[1] * q[2]
-    twoik = 2.0 * q[1] * q[3]
-    twojk = 2.0 * q[2] * q[3]
-    twoiw = 2.0 * q[1] * q[0]
-    twojw = 2.0 * q[2] * q[0]
-    twokw = 2.0 * q[3] * q[0]
-    return [[w2 + i2 - j2 - k2, twoij - twokw, twojw + twoik],
-            [twoij + twokw, w2 - i2 + j2 - k2, twojk - twoiw],
-            [twoik - twojw, twojk + twoiw, w2 - i2 - j2 + k2]]
+    mat = np.empty((3, 3))
+    rigid_math.quat_to_mat(np.asarray(q, dtype=np.float64), mat)
+    return mat.tolist()
 
 
 def matvec(m, v) -> list:
