@@ -1,8 +1,8 @@
 """The 3x3 rigid-body linear algebra of LAMMPS, with its floating-point operations in its order
 so principal axes and quaternions agree bit for bit, on lists for the setup code (molecule
-templates, create_atoms): MathEigen::jacobi3 and MathExtra::exyz_to_q through the kernels of
-pylmp.engine.rigid_math, and MathExtra's small vector helpers in plain Python floats (IEEE
-doubles, no fused multiply-add).
+templates, create_atoms): MathEigen::jacobi3, MathExtra::exyz_to_q and quat_to_mat through the
+kernels of pylmp.engine.rigid_math, and MathExtra's small vector helpers in plain Python floats
+(IEEE doubles, no fused multiply-add).
 """
 
 from __future__ import annotations
