@@ -28,15 +28,20 @@ STYLES: dict[str, dict[str, type]] = {}
 SUFFIXES = ("/omp", "/opt", "/intel", "/gpu", "/kk")
 
 
-def command(*names: str):
-    """Register a handler ``handler(lmp, args: list[str])`` under one or more command names."""
+def _under(table: dict, names: tuple[str, ...]):
+    """A decorator entering what it decorates in ``table`` under each of ``names``."""
 
-    def register(handler):
+    def register(entry):
         for name in names:
-            COMMANDS[name] = handler
-        return handler
+            table[name] = entry
+        return entry
 
     return register
+
+
+def command(*names: str):
+    """Register a handler ``handler(lmp, args: list[str])`` under one or more command names."""
+    return _under(COMMANDS, names)
 
 
 def style(kind: str, *names: str):
@@ -209,9 +214,5 @@ KEYWORDS: dict[str, Callable] = {}
 
 
 def keyword(*names: str):
-    def register(fn):
-        for name in names:
-            KEYWORDS[name] = fn
-        return fn
-
-    return register
+    """Register a thermo keyword ``fn(lmp) -> float`` under one or more names."""
+    return _under(KEYWORDS, names)
