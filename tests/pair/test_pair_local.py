@@ -27,28 +27,36 @@ def read_local(path: Path) -> np.ndarray:
     return np.loadtxt(text.splitlines(), ndmin=2)
 
 
+def local_rows_match_lammps(scene, commands, values, cutoff, nsteps, tmp_path):
+    """compute pair/local ``values`` after ``nsteps``: pylmp's rows against LAMMPS's dump
+    local (pair IDs from compute property/local) to 1e-12 of each column's scale; returns
+    pylmp's rows."""
+    compute = f"compute pl all pair/local {values} cutoff {cutoff}"
+    ref, _ = lammps_frames(scene, commands + [
+        compute, f"compute ids all property/local patom1 patom2 cutoff {cutoff}",
+        f"dump l all local {nsteps} pairs.dump c_ids[1] c_ids[2] c_pl[*]",
+        "dump_modify l format float %.17g"], nsteps, tmp_path, every=nsteps)
+    lmp = in_process(scene, ref[0], nsteps)
+    for line in commands + [compute]:
+        lmp.command(line)
+    lmp.run(nsteps)
+    ours = lmp.system.computes["pl"]
+    rows = ours.compute_local()
+    theirs = read_local(tmp_path / "pairs.dump")
+    assert len(rows) > 50 and theirs.shape == (len(rows), 2 + len(values.split()))
+    assert np.array_equal(theirs[:, :2].astype(np.int64), ours.pairs)
+    scale = np.maximum(np.abs(theirs[:, 2:]).max(axis=0), 1e-300)
+    assert np.max(np.abs(rows - theirs[:, 2:]) / scale) <= 1e-12
+    return rows
+
+
 @pytest.mark.parametrize("style", sorted(STYLE_ARGS))
 @pytest.mark.parametrize("cutoff,newton", [("type", False), ("radius", True)])
 def test_pair_local_matches_lammps(style, cutoff, newton, tmp_path):
     x, rad, lo, hi = overlapping_pack(100, 3, seed=5)
     scene = Scene(x, rad, lo, hi, newton=newton, dt=4e-4, frozen=[3, 4])
     commands = ["neighbor 0.01 bin"] + pair_commands(style, 1, frozen=True)
-    compute = f"compute pl all pair/local {VALUES} cutoff {cutoff}"
-    ref, _ = lammps_frames(scene, commands + [
-        compute, f"compute ids all property/local patom1 patom2 cutoff {cutoff}",
-        "dump l all local 60 pairs.dump c_ids[1] c_ids[2] c_pl[*]",
-        "dump_modify l format float %.17g"], 60, tmp_path, every=60)
-    lmp = in_process(scene, ref[0], 60)
-    for line in commands + [compute]:
-        lmp.command(line)
-    lmp.run(60)
-    ours = lmp.system.computes["pl"]
-    rows = ours.compute_local()
-    theirs = read_local(tmp_path / "pairs.dump")
-    assert len(rows) > 50 and theirs.shape == (len(rows), 2 + len(VALUES.split()))
-    assert np.array_equal(theirs[:, :2].astype(np.int64), ours.pairs)
-    scale = np.maximum(np.abs(theirs[:, 2:]).max(axis=0), 1e-300)
-    assert np.max(np.abs(rows - theirs[:, 2:]) / scale) <= 1e-12
+    rows = local_rows_match_lammps(scene, commands, VALUES, cutoff, 60, tmp_path)
     p4 = rows[:, VALUES.split().index("p4")]
     assert np.count_nonzero(p4) > 20     # touching pairs carry a tangential force
 

@@ -36,6 +36,7 @@ class GranularPair(Pair):
     virial_fdotr = False     # with newton on the virial is sum f.r (no_virial_fdotr_compute=0)
     single_extra = 10        # values single() offers compute pair/local (p1..p10)
     instances = 0            # PairGranHookeHistory::instance_total: names NEIGH_HISTORY_HH<n>
+    history_width = 3        # values kept per contact
 
     def __init__(self, lmp, args: list[str]):
         super().__init__(lmp, args)
@@ -56,7 +57,7 @@ class GranularPair(Pair):
         self.vatom: np.ndarray | None = None
         # shear history: values per entry of the list it was computed on
         self.history_list = None
-        self.shear = np.zeros((0, 3))
+        self.shear = np.zeros((0, self.history_width))
         self.touch = np.zeros(0, np.bool_)
         self.contact_work = contact.ContactWork()
         self._model = None
@@ -270,7 +271,7 @@ class GranularPair(Pair):
         post_neighbor): kept for pairs touching before and at the build, keyed by atom IDs."""
         if self.history_list is nlist:
             return
-        shear = np.zeros((nlist.npairs, 3))
+        shear = np.zeros((nlist.npairs, self.history_width))
         touch = np.zeros(nlist.npairs, np.bool_)
         old = self.history_list
         pending = self.restart_partners

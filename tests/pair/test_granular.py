@@ -1,0 +1,142 @@
+"""pair_style granular against LAMMPS on overlapping polydisperse packs: per-atom x, v, omega,
+forces and torques over 100 steps with list rebuilds (history carried between lists), for
+each normal, damping, tangential, rolling and twisting model, limit_damping, two types with
+mixed coefficients, a frozen group, newton on/off and 2d; compute pair/local's single() values;
+a closed-form restitution check for damping coeff_restitution."""
+
+import numpy as np
+import pytest
+from pair_harness import Scene, overlapping_pack, scaled_errors
+from shared_harness import run_deck
+from test_gran_parity import run_both
+from test_pair_local import local_rows_match_lammps
+
+SCENES = {
+    "3d periodic, newton off": (3, "p p p", False),
+    "3d fixed, newton on": (3, "f f f", True),
+    "2d periodic, newton on": (2, "p p p", True),
+    "2d periodic x, fixed y, newton off": (2, "p f p", False),
+}
+
+MODELS = {
+    "hooke linear_nohistory velocity":
+        "hooke 2000 20 tangential linear_nohistory 1.0 0.5 damping velocity",
+    "hooke linear_history mass_velocity limit_damping":
+        "hooke 2000 60 tangential linear_history 1000 1.0 0.5 damping mass_velocity "
+        "limit_damping",
+    "hertz linear_history viscoelastic": "hertz 8000 20 tangential linear_history 3000 1.0 0.4",
+    "hertz/material mindlin NULL tsuji":
+        "hertz/material 1e4 0.6 0.3 tangential mindlin NULL 1.0 0.4 damping tsuji",
+    "hertz/material mindlin_rescale coeff_restitution":
+        "hertz/material 1e4 0.6 0.3 tangential mindlin_rescale NULL 1.0 0.4 "
+        "damping coeff_restitution",
+    "mindlin/force rolling sds twisting sds":
+        "hertz/material 1e4 0.4 0.3 tangential mindlin/force 3000 1.0 0.4 "
+        "rolling sds 500 20 0.3 twisting sds 200 5 0.2",
+    "mindlin_rescale/force twisting marshall":
+        "hertz/material 1e4 0.4 0.3 tangential mindlin_rescale/force NULL 0.8 0.4 "
+        "twisting marshall",
+    "dmt mindlin rolling twisting marshall":
+        "dmt 1e4 0.4 0.3 1.0 tangential mindlin NULL 1.0 0.4 rolling sds 500 20 0.3 "
+        "twisting marshall",
+    "hooke coeff_restitution linear_history rolling":
+        "hooke 2000 0.5 tangential linear_history 1000 1.0 0.5 damping coeff_restitution "
+        "rolling sds 300 10 0.2",
+}
+CASES = [(name, sorted(SCENES)[k % len(SCENES)], k % 3 == 1)
+         for k, name in enumerate(sorted(MODELS))]
+
+
+def pack_scene(name, n=100, seed=4, **kw):
+    dimension, boundary, newton = SCENES[name]
+    periodic = [b == "p" for b in boundary.split()]
+    x, rad, lo, hi = overlapping_pack(n, dimension, radius=(0.2, 0.6), seed=seed,
+                                      periodic=periodic)
+    return Scene(x, rad, lo, hi, dimension=dimension, boundary=boundary, newton=newton,
+                 dt=kw.pop("dt", 4.0e-4), **kw)
+
+
+def commands(coeffs: list[str], scene, frozen=False):
+    lines = ["neighbor 0.004 bin", "pair_style granular",
+             *[f"pair_coeff {c}" for c in coeffs], "fix 1 all nve/sphere"]
+    if frozen:
+        lines.append("fix 2 frozen freeze")
+    if scene.dimension == 2:
+        lines.append("fix 3 all enforce2d")
+    return lines
+
+
+@pytest.mark.lammps
+@pytest.mark.parametrize("model,scene_name,frozen", CASES)
+def test_model_matches_lammps(model, scene_name, frozen, tmp_path):
+    scene = pack_scene(scene_name, frozen=[2, 9, 17] if frozen else [])
+    lines = commands([f"* * {MODELS[model]}"], scene, frozen)
+    ref, result, lmp = run_both(scene, lines, tmp_path)
+    errors = scaled_errors(ref, lmp.schedule.frames)
+    assert max(errors.values()) == 0.0, errors
+    assert lmp.neighbor.ncalls > 5
+
+
+@pytest.mark.lammps
+def test_two_types_mix_as_lammps(tmp_path):
+    """1 2 mixes 1 1 and 2 2: effective Young's modulus, geometric means of the rest, the
+    larger cutoff; 2 3 is given explicitly."""
+    scene = pack_scene("3d periodic, newton off", ntypes=3)
+    lines = commands([
+        "1 1 hertz/material 1e4 0.5 0.3 tangential mindlin NULL 1.0 0.5 rolling sds 400 10 0.3",
+        "2 2 hertz/material 4e4 0.3 0.2 tangential mindlin NULL 0.8 0.3 rolling sds 200 20 0.2",
+        "3 3 hertz/material 2e4 0.4 0.25 tangential mindlin 2000 0.5 0.2 rolling sds 100 5 0.1",
+        "2 3 hooke 3000 20 tangential linear_history 1000 1.0 0.4 damping mass_velocity"],
+        scene)
+    ref, result, lmp = run_both(scene, lines, tmp_path)
+    errors = scaled_errors(ref, lmp.schedule.frames)
+    assert max(errors.values()) == 0.0, errors
+    assert "Generated 0 of 3 mixed pair_coeff terms" in result.stdout    # as LAMMPS says
+    assert "Generated 0 of 3 mixed pair_coeff terms" in lmp.out.screen.getvalue()
+
+
+@pytest.mark.lammps
+def test_jkr_matches_lammps_between_rebuilds(tmp_path):
+    """JKR (cohesive, contacts held to the pull-off distance) with a skin large enough for no
+    rebuild: LAMMPS keeps JKR lists by type cutoff, not by radii, which pylmp's neighbor
+    engine does not build."""
+    scene = pack_scene("3d periodic, newton off")
+    lines = ["neighbor 0.2 bin", "neigh_modify delay 0 every 1 check yes",
+             "pair_style granular",
+             "pair_coeff * * jkr 1e4 0.4 0.3 2.0 tangential mindlin NULL 1.0 0.4 "
+             "twisting marshall", "fix 1 all nve/sphere"]
+    ref, result, lmp = run_both(scene, lines, tmp_path, script=("run 20",), every=10)
+    assert "Neighbor list builds = 1" in result.stdout
+    errors = scaled_errors(ref, lmp.schedule.frames)
+    assert max(errors.values()) == 0.0, errors
+
+
+@pytest.mark.lammps
+def test_pair_local_single_matches_lammps(tmp_path):
+    """compute pair/local force fx fy fz p1..p12 (tangential and rolling forces, twisting
+    torque, separation) row by row against LAMMPS's dump local."""
+    values = "dist force fx fy fz " + " ".join(f"p{k}" for k in range(1, 13))
+    scene = pack_scene("3d fixed, newton on")
+    lines = commands(["* * hertz/material 1e4 0.4 0.3 tangential mindlin NULL 1.0 0.4 "
+                      "rolling sds 500 20 0.3 twisting marshall"], scene)
+    rows = local_rows_match_lammps(scene, lines, values, "radius", 40, tmp_path)
+    assert np.count_nonzero(rows[:, values.split().index("p8")]) > 20   # rolling forces
+
+
+@pytest.mark.parametrize("normal", ["hooke 1e5 {e}", "hertz 1e6 {e}"])
+def test_coeff_restitution_gives_the_restitution_coefficient(normal):
+    """Two equal grains head on, no friction: the speed ratio after/before is e (exact for
+    Hookean contacts; Hertzian damping is tuned to give it too)."""
+    e = 0.6
+    coeffs = normal.format(e=e) + " tangential linear_nohistory 0.0 0.0 damping coeff_restitution"
+    deck = ["units lj", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
+            "region box block -3 3 -3 3 -3 3", "create_box 1 box",
+            "create_atoms 1 single -0.6 0 0", "create_atoms 1 single 0.6 0 0",
+            "set type 1 diameter 1.0", "set type 1 density 1.0",
+            "velocity all set 1.0 0 0", "group right id 2", "velocity right set -1.0 0 0",
+            "pair_style granular", f"pair_coeff * * {coeffs}", "fix 1 all nve/sphere",
+            "timestep 4e-6", "run 50000"]
+    run = run_deck(deck)
+    v = run.atoms.v[np.argsort(run.atoms.id[: run.atoms.n])]
+    assert v[0, 0] < 0.0 < v[1, 0]
+    assert abs((v[1, 0] - v[0, 0]) / 2.0 - e) < 1e-3
