@@ -96,19 +96,18 @@ def test_two_types_mix_as_lammps(tmp_path):
 
 
 @pytest.mark.lammps
-def test_jkr_matches_lammps_between_rebuilds(tmp_path):
-    """JKR (cohesive, contacts held to the pull-off distance) with a skin large enough for no
-    rebuild: LAMMPS keeps JKR lists by type cutoff, not by radii, which pylmp's neighbor
-    engine does not build."""
+def test_jkr_keeps_contacts_past_the_radius_sum_across_rebuilds(tmp_path):
+    """JKR (cohesive, contacts held to the pull-off distance, here shorter than the skin):
+    a rebuild keeps the history and contact flag of pairs that separated beyond the radius
+    sum but not the pull-off distance."""
     scene = pack_scene("3d periodic, newton off")
-    lines = ["neighbor 0.2 bin", "neigh_modify delay 0 every 1 check yes",
-             "pair_style granular",
+    lines = ["neighbor 0.02 bin", "pair_style granular",
              "pair_coeff * * jkr 1e4 0.4 0.3 2.0 tangential mindlin NULL 1.0 0.4 "
              "twisting marshall", "fix 1 all nve/sphere"]
-    ref, result, lmp = run_both(scene, lines, tmp_path, script=("run 20",), every=10)
-    assert "Neighbor list builds = 1" in result.stdout
+    ref, result, lmp = run_both(scene, lines, tmp_path)
     errors = scaled_errors(ref, lmp.schedule.frames)
     assert max(errors.values()) == 0.0, errors
+    assert lmp.neighbor.ncalls > 3
 
 
 @pytest.mark.lammps

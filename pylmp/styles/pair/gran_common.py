@@ -266,6 +266,11 @@ class GranularPair(Pair):
             return nlist.rmass
         return rigid_masses.list_masses(self.fix_rigid, nlist, neigh_engine.owners)
 
+    def carries(self, nlist) -> np.ndarray:
+        """Per list entry: whether a rebuild carries the pair's history over (the pairs
+        touching at the build, the list's history mask)."""
+        return nlist.touching
+
     def sync_history(self, nlist) -> None:
         """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
         post_neighbor): kept for pairs touching before and at the build, keyed by atom IDs."""
@@ -277,7 +282,7 @@ class GranularPair(Pair):
         pending = self.restart_partners
         if old is None and pending is not None and nlist.nlocal:
             partners = pending.for_tags(nlist.tag[: nlist.nlocal])
-            neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
+            neigh_engine.history_import(nlist.first, nlist.jlist, self.carries(nlist), nlist.tag,
                                         nlist.nlocal, partners.pfirst, partners.ptag,
                                         partners.pvalue, shear, touch)
             self.restart_partners = None
@@ -288,7 +293,7 @@ class GranularPair(Pair):
             partners = neigh_engine.history_partners(old.first, old.jlist, self.touch,
                                                      self.shear, old.tag, old.nlocal,
                                                      old.newton, row_of_tag, nlist.nlocal)
-            neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
+            neigh_engine.history_import(nlist.first, nlist.jlist, self.carries(nlist), nlist.tag,
                                         nlist.nlocal, *partners, shear, touch)
         self.history_list = nlist
         self.shear = shear

@@ -410,6 +410,7 @@ class PairGranular(GranularPair):
             self.history_index[kind] = nxt
             nxt += size_max[kind]
         self.uses_history = uses
+        self.beyond_contact = any(m.beyond_contact for m in models)
         self.history_width = max(nxt, 1) if uses else 1
         self.rescale = any(m.name("tangential").startswith("mindlin_rescale") for m in models)
 
@@ -488,6 +489,13 @@ class PairGranular(GranularPair):
         super().sync_history(nlist)
         if fresh and self.rescale:
             np.abs(self.shear[:, 3], out=self.shear[:, 3])
+
+    def carries(self, nlist) -> np.ndarray:
+        """Beyond-contact models (JKR) keep contacts past the radius sum: LAMMPS then keeps
+        the history of every listed pair that was in contact."""
+        if self.beyond_contact:
+            return np.ones(len(nlist.jlist), np.bool_)
+        return nlist.touching
 
     # -- forces -------------------------------------------------------------------------------
     def kernel(self, nlist, fall, tall, shearupdate: bool, tally: bool) -> None:
