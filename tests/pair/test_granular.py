@@ -66,14 +66,21 @@ def commands(coeffs: list[str], scene, frozen=False):
     return lines
 
 
+def bit_identical_runs(scene, lines, workdir):
+    """LAMMPS's and pylmp's runs (60 + 40 steps) of the scene, every 20 steps' x, v, omega,
+    forces and torques bit-identical; returns LAMMPS's run and pylmp."""
+    ref, result, lmp = run_both(scene, lines, workdir)
+    errors = scaled_errors(ref, lmp.schedule.frames)
+    assert max(errors.values()) == 0.0, errors
+    return result, lmp
+
+
 @pytest.mark.lammps
 @pytest.mark.parametrize("model,scene_name,frozen", CASES)
 def test_model_matches_lammps(model, scene_name, frozen, tmp_path):
     scene = pack_scene(scene_name, frozen=[2, 9, 17] if frozen else [])
     lines = commands([f"* * {MODELS[model]}"], scene, frozen)
-    ref, result, lmp = run_both(scene, lines, tmp_path)
-    errors = scaled_errors(ref, lmp.schedule.frames)
-    assert max(errors.values()) == 0.0, errors
+    result, lmp = bit_identical_runs(scene, lines, tmp_path)
     assert lmp.neighbor.ncalls > 5
 
 
@@ -88,9 +95,7 @@ def test_two_types_mix_as_lammps(tmp_path):
         "3 3 hertz/material 2e4 0.4 0.25 tangential mindlin 2000 0.5 0.2 rolling sds 100 5 0.1",
         "2 3 hooke 3000 20 tangential linear_history 1000 1.0 0.4 damping mass_velocity"],
         scene)
-    ref, result, lmp = run_both(scene, lines, tmp_path)
-    errors = scaled_errors(ref, lmp.schedule.frames)
-    assert max(errors.values()) == 0.0, errors
+    result, lmp = bit_identical_runs(scene, lines, tmp_path)
     assert "Generated 0 of 3 mixed pair_coeff terms" in result.stdout    # as LAMMPS says
     assert "Generated 0 of 3 mixed pair_coeff terms" in lmp.out.screen.getvalue()
 
@@ -104,9 +109,7 @@ def test_jkr_keeps_contacts_past_the_radius_sum_across_rebuilds(tmp_path):
     lines = ["neighbor 0.02 bin", "pair_style granular",
              "pair_coeff * * jkr 1e4 0.4 0.3 2.0 tangential mindlin NULL 1.0 0.4 "
              "twisting marshall", "fix 1 all nve/sphere"]
-    ref, result, lmp = run_both(scene, lines, tmp_path)
-    errors = scaled_errors(ref, lmp.schedule.frames)
-    assert max(errors.values()) == 0.0, errors
+    result, lmp = bit_identical_runs(scene, lines, tmp_path)
     assert lmp.neighbor.ncalls > 3
 
 
