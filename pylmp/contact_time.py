@@ -155,7 +155,8 @@ def estimate(lmp) -> ContactTime | None:
             add(source, pair.kn, pair.gamman, m1, r1 / 2.0, pair.hertz)
     for fix in system.fixes:
         # a region wall counted as flat (R_eff = r; a concave face's is a little larger)
-        if fix.style_name in ("wall/gran", "wall/gran/region"):
+        if (fix.style_name in ("wall/gran", "wall/gran/region")
+                and getattr(fix, "granular", None) is None):
             add(f"fix {fix.id} {fix.style_name}", fix.kn, fix.damp, m1, r1,
                 fix.normal_model == walls.NORMAL_HERTZ)
     return min(found, key=lambda c: c.t_c) if found else None

@@ -316,13 +316,14 @@ def _add_torque(ti0, ti1, ti2, tj0, tj1, tj2, q0, q1, q2):
 
 
 @ieee_kernel
-def contact(codes, params, m, dx0, dx1, dx2, rsq, radi, radj, reff, vi0, vi1, vi2, vj0, vj1,
-            vj2, oi0, oi1, oi2, oj0, oj1, oj2, meff, h, k, dt, update):
+def contact(codes, params, m, dx0, dx1, dx2, r, radsum, radi, radj, reff, vi0, vi1, vi2, vj0,
+            vj1, vj2, oi0, oi1, oi2, oj0, oj1, oj2, meff, h, k, dt, update, wall):
     """Returns (forces on i, torques on i, torques on j, Fntot, 1/r, fs, fr, magtortwist)
-    as tuples and scalars; the contact's history is h[k]."""
-    r = math.sqrt(rsq)
+    as tuples and scalars; the contact's history is h[k]. A ``wall`` contact (j the wall:
+    radsum = radi, radj the wall's curvature radius) scales i's torque by radi, not by the
+    distance to the contact point, and has no torque on j."""
     rinv = 1.0 / r
-    delta = (radi + radj) - r
+    delta = radsum - r
     dR = delta * reff
     nx0, nx1, nx2 = _scale3(rinv, dx0, dx1, dx2)
     vr0 = vi0 - vj0
@@ -361,10 +362,12 @@ def contact(codes, params, m, dx0, dx1, dx2, rsq, radi, radj, reff, vi0, vi1, vi
     c0 = -(nx1 * fs2 - nx2 * fs1)
     c1 = -(nx2 * fs0 - nx0 * fs2)
     c2 = -(nx0 * fs1 - nx1 * fs0)
-    di = radi - 0.5 * delta
-    dj = radj - 0.5 * delta
-    ti0, ti1, ti2 = _scale3(di, c0, c1, c2)
-    tj0, tj1, tj2 = _scale3(dj, c0, c1, c2)
+    if wall:
+        ti0, ti1, ti2 = _scale3(radi, c0, c1, c2)
+        tj0, tj1, tj2 = 0.0, 0.0, 0.0
+    else:
+        ti0, ti1, ti2 = _scale3(radi - 0.5 * delta, c0, c1, c2)
+        tj0, tj1, tj2 = _scale3(radj - 0.5 * delta, c0, c1, c2)
     fr0 = 0.0
     fr1 = 0.0
     fr2 = 0.0
@@ -438,10 +441,10 @@ def pair_forces(codes, params, type_model, xall, vall, omegaall, radius, mass, m
                 raise ZeroDivisionError("division by zero")
             meff = effective_mass(mass, mask, i, j, freeze_bit)
             f, tqi, tqj, _, _, _, _, _ = contact(
-                codes, params, m, dx0, dx1, dx2, rsq, radi, radj, reff, vall[i, 0], vall[i, 1],
-                vall[i, 2], vall[j, 0], vall[j, 1], vall[j, 2], omegaall[i, 0], omegaall[i, 1],
-                omegaall[i, 2], omegaall[j, 0], omegaall[j, 1], omegaall[j, 2], meff, history,
-                k, dt, update)
+                codes, params, m, dx0, dx1, dx2, math.sqrt(rsq), radsum, radi, radj, reff,
+                vall[i, 0], vall[i, 1], vall[i, 2], vall[j, 0], vall[j, 1], vall[j, 2],
+                omegaall[i, 0], omegaall[i, 1], omegaall[i, 2], omegaall[j, 0], omegaall[j, 1],
+                omegaall[j, 2], meff, history, k, dt, update, False)
             for d in range(3):
                 fall[i, d] += f[d]
                 tall[i, d] += tqi[d]
@@ -508,10 +511,10 @@ def pair_single(codes, params, type_model, xall, vall, omegaall, radius, mass, m
             continue
         meff = effective_mass(mass, mask, i, j, freeze_bit)
         _, _, _, fntot, rinv, fs, fr, magtortwist = contact(
-            codes, params, m, dx0, dx1, dx2, rsq, radi, radj, reff, vall[i, 0], vall[i, 1],
-            vall[i, 2], vall[j, 0], vall[j, 1], vall[j, 2], omegaall[i, 0], omegaall[i, 1],
-            omegaall[i, 2], omegaall[j, 0], omegaall[j, 1], omegaall[j, 2], meff, rows, k, dt,
-            False)
+            codes, params, m, dx0, dx1, dx2, math.sqrt(rsq), radsum, radi, radj, reff,
+            vall[i, 0], vall[i, 1], vall[i, 2], vall[j, 0], vall[j, 1], vall[j, 2],
+            omegaall[i, 0], omegaall[i, 1], omegaall[i, 2], omegaall[j, 0], omegaall[j, 1],
+            omegaall[j, 2], meff, rows, k, dt, False, False)
         fforce[p] = fntot * rinv
         svector[p, 0] = fs[0]
         svector[p, 1] = fs[1]
@@ -525,3 +528,56 @@ def pair_single(codes, params, type_model, xall, vall, omegaall, radius, mass, m
         svector[p, 9] = dx0
         svector[p, 10] = dx1
         svector[p, 11] = dx2
+
+
+# -- walls (FixWallGran::post_force, FixWallGranRegion::post_force) -----------------------------
+@kernel
+def wall_forces(codes, params, atoms, dels, rs, rwalls, vwalls, slots, history, touch_index,
+                x, v, omega, f, torque, radius, mass, dt, update, peratom):
+    """The granular model (row 0 of codes and params) on each wall contact c of atom
+    i = atoms[c]: dels[c] from the wall's contact point to the atom's centre, rs[c] the
+    region's distance (or rs empty: |dels[c]|, fix wall/gran), rwalls[c] the wall's radius
+    of curvature (0 flat), vwalls[c] the wall's velocity there, slots[c] the contact's row of
+    ``history``. A beyond-contact model keeps its touch flag in history column
+    ``touch_index`` (else -1). With ``peratom`` (n, 8) the touching contacts are recorded
+    (the ``contacts`` keyword)."""
+    given_r = rs.shape[0] > 0
+    store = peratom.shape[0] > 0
+    width = history.shape[1]
+    for c in range(atoms.shape[0]):
+        i = atoms[c]
+        dx0 = dels[c, 0]
+        dx1 = dels[c, 1]
+        dx2 = dels[c, 2]
+        radi = radius[i]
+        radj = rwalls[c]
+        if given_r:
+            rsq = rs[c] * rs[c]
+        else:
+            rsq = dx0 * dx0 + dx1 * dx1 + dx2 * dx2
+        reff = radi if radj == 0 else radi * radj / (radi + radj)
+        slot = slots[c]
+        prev = touch_index >= 0 and history[slot, touch_index] != 0.0
+        if not touches(codes, params, 0, rsq, radi, reff, prev):
+            for q in range(width):
+                history[slot, q] = 0.0
+            continue
+        if touch_index >= 0:
+            history[slot, touch_index] = 1.0
+        r = rs[c] if given_r else math.sqrt(rsq)
+        fc, tqi, _, _, _, _, _, _ = contact(
+            codes, params, 0, dx0, dx1, dx2, r, radi, radi, radj, reff, v[i, 0], v[i, 1],
+            v[i, 2], vwalls[c, 0], vwalls[c, 1], vwalls[c, 2], omega[i, 0], omega[i, 1],
+            omega[i, 2], 0.0, 0.0, 0.0, mass[i], history, slot, dt, update, True)
+        for d in range(3):
+            f[i, d] += fc[d]
+            torque[i, d] += tqi[d]
+        if store:
+            peratom[i, 0] = 1.0
+            peratom[i, 1] = fc[0]
+            peratom[i, 2] = fc[1]
+            peratom[i, 3] = fc[2]
+            peratom[i, 4] = x[i, 0] - dx0
+            peratom[i, 5] = x[i, 1] - dx1
+            peratom[i, 6] = x[i, 2] - dx2
+            peratom[i, 7] = radi

@@ -125,7 +125,8 @@ def test_fix_before_box(tmp_path):
 
 
 @pytest.mark.parametrize("commands", [
-    ["fix 1 all wall/gran granular hooke 1 1 tangential linear_nohistory 1 0.5 zplane 0 1"],
+    ["fix 1 all wall/gran granular hooke 1 1 tangential linear_nohistory 1 0.5 heat radius 1 "
+     "zplane 0 1 temperature 1"],
 ])
 def test_lammps_features_pylmp_does_not_model(commands):
     assert "exists in LAMMPS but is not modelled by pylmp" in pylmp_error(scene(), commands)

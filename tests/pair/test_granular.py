@@ -113,6 +113,35 @@ def test_jkr_keeps_contacts_past_the_radius_sum_across_rebuilds(tmp_path):
     assert lmp.neighbor.ncalls > 3
 
 
+WALL_MODELS = {
+    "hertz/material mindlin rolling twisting marshall":
+        "hertz/material 1e4 0.5 0.3 tangential mindlin NULL 1.0 0.5 rolling sds 300 10 0.3 "
+        "twisting marshall",
+    "hooke coeff_restitution linear_history twisting sds":
+        "hooke 2000 0.5 damping coeff_restitution tangential linear_history 1000 1.0 0.5 "
+        "twisting sds 100 5 0.2",
+    "dmt mindlin_rescale/force": "dmt 1e4 0.5 0.3 1.0 tangential mindlin_rescale/force NULL "
+                                 "1.0 0.5",
+    "jkr linear_nohistory velocity": "jkr 1e4 0.5 0.3 1.0 damping velocity "
+                                     "tangential linear_nohistory 1.0 0.5",
+}
+
+
+@pytest.mark.lammps
+@pytest.mark.parametrize("model", sorted(WALL_MODELS))
+def test_wall_gran_granular_matches_lammps(model, tmp_path):
+    """fix wall/gran granular: planes at both ends of z (one with the contacts array) and x,
+    the wall's moduli mixed with a rigid wall's; grains start against them."""
+    scene = pack_scene("3d fixed, newton on")
+    lo, hi = scene.lo, scene.hi
+    lines = commands(["* * hooke 2000 20 tangential linear_history 1000 1.0 0.5"], scene) + [
+        f"fix w1 all wall/gran granular {WALL_MODELS[model]} zplane {float(lo[2]) + 0.9!r} "
+        f"{float(hi[2]) - 0.9!r} contacts",
+        f"fix w2 all wall/gran granular {WALL_MODELS[model]} xplane {float(lo[0]) + 0.9!r} NULL"]
+    result, lmp = bit_identical_runs(scene, lines, tmp_path)
+    assert np.count_nonzero(lmp.system.fixes[-2].compute_peratom()[:, 0]) > 3
+
+
 @pytest.mark.lammps
 def test_pair_local_single_matches_lammps(tmp_path):
     """compute pair/local force fx fy fz p1..p12 (tangential and rolling forces, twisting

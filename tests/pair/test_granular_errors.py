@@ -49,6 +49,14 @@ CASES = {
         "pair_coeff 2 2 hooke 1 2 tangential linear_history 1 1 1", "run 0"],
     "ghost velocities off": ["comm_modify vel no", STYLE,
                              f"pair_coeff * * hooke 1 2 {TANGENTIAL}", "run 0"],
+    "wall: unknown keyword": [f"fix w all wall/gran granular hooke 1 2 {TANGENTIAL} foo "
+                              "zplane 0 1"],
+    "wall: no tangential model": ["fix w all wall/gran granular hooke 1 2 zplane 0 1"],
+    "wall: mindlin NULL without material": [
+        "fix w all wall/gran granular hertz 1 2 tangential mindlin NULL 1 1 zplane 0 1"],
+    "wall: unknown model": ["fix w all wall/gran granular hookean 1 2 zplane 0 1"],
+    "wall: no wall style": [f"fix w all wall/gran granular hooke 1 2 {TANGENTIAL}"],
+    "wall: periodic": [f"fix w all wall/gran granular hooke 1 2 {TANGENTIAL} xplane 0 1"],
 }
 
 

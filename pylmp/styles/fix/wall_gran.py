@@ -19,13 +19,14 @@ import math
 import numpy as np
 
 from ...arguments import Words, missing, options
-from ...engine import law, walls
+from ...engine import granular_law, law, walls
 from ...errors import LammpsError
 from ...hooks import POST_FORCE
 from ...numeric import numeric
 from ...registry import style
 from .. import rigid_masses
 from ..base import Fix
+from ..pair import granular
 from ..pair.gran_common import classic_coefficients
 
 MY_PI = 3.14159265358979323846
@@ -47,7 +48,7 @@ def _illegal() -> LammpsError:
     return LammpsError("Illegal fix wall/gran command")
 
 
-def _not_modelled(what: str, style_name: str = "wall/gran") -> LammpsError:
+def not_modelled(what: str, style_name: str = "wall/gran") -> LammpsError:
     return LammpsError(f"Fix {style_name} {what} exists in LAMMPS but is not modelled by pylmp")
 
 
@@ -60,18 +61,27 @@ class FixWallGran(Fix):
             raise missing("fix wall/gran")
         if self.system.atom_style != "sphere":
             raise LammpsError("Fix wall/gran requires atom attribute omega")
+        self.granular = None
         if args[0] == "granular":
-            raise _not_modelled("model style granular", self.style_name)
-        i = self._classic_model(args)
-        self.limit_damping = i < len(args) and args[i] == "limit_damping"
-        if self.limit_damping:
-            i += 1
+            self.granular, i = granular.read_wall_model(args)
+            self.tangential_model = None
+        else:
+            i = self._classic_model(args)
+            self.limit_damping = i < len(args) and args[i] == "limit_damping"
+            if self.limit_damping:
+                i += 1
         i = self._wall(args, i)
         self._options(args, i)
         self._check_geometry()
         self.omega_wiggle = 2.0 * MY_PI / self.period if self.wiggle else 0.0
         self.time_origin = self.system.ntimestep
         self.use_history = self.tangential_model == walls.TANGENTIAL_CLASSIC
+        self.history_width = 3
+        self.touch_index = -1
+        if self.granular is not None:
+            self.history_index, self.history_width, self.touch_index = \
+                self.granular.wall_layout()
+            self.use_history = self.history_width > 0
         self._allocate_history()
         if self.contacts:
             # per atom: touching, the contact's force, the contact point, the radius
@@ -87,7 +97,7 @@ class FixWallGran(Fix):
         """One shear history per atom (FixWallGran's history_one)."""
         if self.use_history:
             self.history_name = self.system.atoms.extra_name(f"{self.style_name} {self.id} history")
-            self.system.atoms.add_extra(self.history_name, np.float64, 3)
+            self.system.atoms.add_extra(self.history_name, np.float64, self.history_width)
         else:
             self.no_history = np.zeros((0, 3))
 
@@ -98,7 +108,7 @@ class FixWallGran(Fix):
         return self.system.atoms.extra[self.history_name][: self.system.atoms.n]
 
     def restart_peratom_restore(self, values) -> None:
-        if self.use_history and values.shape[1] == 3:
+        if self.use_history and values.shape[1] == self.history_width:
             self.system.atoms.extra[self.history_name][: self.system.atoms.n] = values
 
     def _classic_model(self, args) -> int:
@@ -222,13 +232,17 @@ class FixWallGran(Fix):
 
     def init(self) -> None:
         self.dt = self.system.dt
+        self.fix_rigid = rigid_masses.find_rigid_fix(self.system)
+        if self.granular is not None:
+            codes, params = self.granular.tables(self.history_index)
+            self.granular_tables = (codes[None, :], params[None, :])
+            return
         # the classic model as the contact law takes it: gamma_t as read (the law forms
         # GranularModel's ratio xt = gamma_t / gamma_n itself)
         gammat = classic_coefficients(self.args[1:7])[3]
         self.model = law.ContactModel.classic(
             self.normal_model == walls.NORMAL_HERTZ, self.use_history, self.kn, self.kt,
             self.damp, gammat, self.mu, self.limit_damping)
-        self.fix_rigid = rigid_masses.find_rigid_fix(self.system)
 
     def contact_masses(self):
         """Each atom's mass for the wall contact: its rigid body's if it is in one."""
@@ -263,6 +277,12 @@ class FixWallGran(Fix):
                                        wlo, whi, self.cylradius, vwall, cylinder_shear,
                                        self.vshear)
         atoms_hit = contacts[0]   # an atom's history row is its own
+        if self.granular is not None:
+            peratom = self.compute_peratom() if self.contacts else np.zeros((0, CONTACT_COLS))
+            peratom[:] = 0.0
+            self.granular_contacts(*contacts, np.empty(0), atoms_hit, history, history_update,
+                                   peratom)
+            return
         if not self.contacts:
             walls.wall_contacts(self.model, *contacts, atoms_hit, history, a.v, a.omega, a.f,
                                 a.torque, a.radius, self.contact_masses(), self.dt,
@@ -275,6 +295,20 @@ class FixWallGran(Fix):
                                      atoms_hit, history, a.x, a.v, a.omega, a.f, a.torque,
                                      a.radius, self.contact_masses(), self.dt, history_update,
                                      peratom)
+
+    def granular_contacts(self, atoms, dels, rwalls, vwalls, rs, slots, history,
+                          history_update, peratom) -> None:
+        """The granular model on the contacts (pylmp.engine.granular_law.wall_forces);
+        without history each contact gets a scratch row."""
+        a = self.system.atoms
+        if not self.use_history:
+            history = np.zeros((len(atoms), 1))
+            slots = np.arange(len(atoms))
+        codes, params = self.granular_tables
+        granular_law.wall_forces(codes, params, atoms, dels, rs, rwalls, vwalls, slots,
+                                 history, self.touch_index, a.x, a.v, a.omega, a.f, a.torque,
+                                 a.radius, self.contact_masses(), self.dt, history_update,
+                                 peratom)
 
     def compute_peratom(self) -> np.ndarray:
         a = self.system.atoms

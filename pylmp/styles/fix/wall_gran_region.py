@@ -27,7 +27,7 @@ from ...errors import LammpsError
 from ...registry import style
 from ...restart.format import as_ubuf, from_ubuf
 from ..region.contacts import Contacts
-from .wall_gran import CONTACT_COLS, REGION, FixWallGran
+from .wall_gran import CONTACT_COLS, REGION, FixWallGran, not_modelled
 
 PREV_SIZE = 5      # Region::size_restart: the motion values a restart keeps
 
@@ -99,6 +99,8 @@ class FixWallGranRegion(FixWallGran):
     """fix wall/gran with the region wall style; see the module docstring."""
 
     def settings(self, args):
+        if args and args[0] == "granular":
+            raise not_modelled("model style granular", self.style_name)
         super().settings(args)
         if self.wallstyle != REGION:
             # LAMMPS finds no region ID and fails tearing the half-built fix down

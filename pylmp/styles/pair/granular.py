@@ -80,6 +80,16 @@ def powint(x: float, n: int) -> float:
     return result if n > 0 else 1.0 / result
 
 
+def mix_stiffness_e_wall(e: float, p: float) -> float:
+    """GranSubMod::mix_stiffnessE_wall: the effective Young's modulus against a wall."""
+    return e / (2 * (1 - p * p))
+
+
+def mix_stiffness_g_wall(e: float, p: float) -> float:
+    """GranSubMod::mix_stiffnessG_wall: the effective shear modulus against a wall."""
+    return e / (4.0 * (2 - p) * (1 + p))
+
+
 def mix_geom(a: float, b: float) -> float:
     return math.sqrt(a * b)
 
@@ -110,12 +120,14 @@ class SubModel:
 
 
 class Model:
-    """GranularModel: one type pair's sub-models, checked and reduced to the numbers the
-    law uses (coeffs_to_local, init)."""
+    """GranularModel: one type pair's sub-models (or a wall's: ``wall``, the material
+    models' moduli then mixed with a rigid wall), checked and reduced to the numbers the law
+    uses (coeffs_to_local, init)."""
 
-    def __init__(self):
+    def __init__(self, wall: bool = False):
         self.sub = {kind: None for kind in KINDS}
         self.limit_damping = False
+        self.wall = wall
 
     # -- pair_coeff -------------------------------------------------------------------------
     def add_sub_model(self, args: list[str], iarg: int, kind: str) -> int:
@@ -156,7 +168,8 @@ class Model:
             if name in ("hooke", "hertz"):
                 sub.k = c[0]
             elif not sub.mixed:
-                sub.emix = mix_stiffness_e(c[0], c[0], c[2], c[2])
+                sub.emix = (mix_stiffness_e_wall(c[0], c[2]) if self.wall
+                            else mix_stiffness_e(c[0], c[0], c[2], c[2]))
                 sub.k = FOURTHIRDS * sub.emix
             else:
                 sub.emix = c[0]
@@ -182,7 +195,8 @@ class Model:
                             "Must either specify tangential stiffness or material properties "
                             "for normal model for the Mindlin tangential style")
                     emod, poiss = normal.coeffs[0], normal.coeffs[2]
-                    sub.k = 8.0 * mix_stiffness_g(emod, emod, poiss, poiss)
+                    sub.k = 8.0 * (mix_stiffness_g_wall(emod, poiss) if self.wall
+                                   else mix_stiffness_g(emod, emod, poiss, poiss))
                 if sub.k < 0.0 or sub.xt < 0.0 or sub.mu < 0.0:
                     raise LammpsError("Illegal Mindlin tangential model")
         elif kind == "rolling" and name == "sds":
@@ -268,6 +282,16 @@ class Model:
         reff = radi * radj / (radi + radj) if radi + radj != 0.0 else math.nan
         return float(law.jkr_pulloff_distance(reff, normal.coeffs[3], normal.emix))
 
+    def wall_layout(self) -> tuple[dict, int, int]:
+        """FixWallGran::init's history layout: (each kind's index, the width, the touch
+        flag's column or -1): a beyond-contact model keeps its touch flag first."""
+        nxt = 1 if self.beyond_contact else 0
+        index = {}
+        for kind in KINDS:
+            index[kind] = nxt
+            nxt += self.history_size(kind)
+        return index, nxt, 0 if self.beyond_contact else -1
+
     def tables(self, history_index: dict) -> tuple[np.ndarray, np.ndarray]:
         """This model's rows of the law's codes and params tables."""
         codes = np.zeros(law.NCODES, np.int64)
@@ -308,6 +332,32 @@ class Model:
             params[law.P_KTWIST], params[law.P_DAMPTWIST], params[law.P_MUTWIST] = \
                 self.sub["twisting"].coeffs
         return codes, params
+
+
+WALL_STYLES = ("xplane", "yplane", "zplane", "zcylinder", "region")
+SUB_MODEL_KEYWORDS = ("tangential", "damping", "rolling", "twisting", "heat")
+
+
+def read_wall_model(args: list[str]) -> tuple[Model, int]:
+    """FixWallGran's ``granular`` model: args[0] is "granular", then the normal model and
+    keywords up to the wall style. Returns the model and the index of the wall style."""
+    model = Model(wall=True)
+    iarg = model.add_sub_model(args, 1, "normal")
+    while iarg < len(args):
+        word = args[iarg]
+        if word in SUB_MODEL_KEYWORDS:
+            iarg = model.add_sub_model(args, iarg + 1, word)
+        elif word in WALL_STYLES:
+            break
+        elif word == "limit_damping":
+            model.limit_damping = True
+            iarg += 1
+        else:
+            raise LammpsError(f"Unknown fix wall/gran keyword {word}")
+    if model.sub["damping"] is None:
+        model.construct("viscoelastic", "damping")
+    model.init()
+    return model, iarg
 
 
 @style("pair", "granular")
@@ -352,7 +402,7 @@ class PairGranular(GranularPair):
         iarg = model.add_sub_model(args, 2, "normal")
         while iarg < len(args):
             word = args[iarg]
-            if word in ("tangential", "damping", "rolling", "twisting", "heat"):
+            if word in SUB_MODEL_KEYWORDS:
                 iarg = model.add_sub_model(args, iarg + 1, word)
             elif word == "cutoff":
                 if iarg + 1 >= len(args):
