@@ -411,6 +411,16 @@ def _pair_geometry(xall, radius, i, j):
             radius[i] * radj / radsum)
 
 
+@ieee_kernel
+def _pair_contact(codes, params, m, dx0, dx1, dx2, rsq, radsum, radi, radj, reff, vall,
+                  omegaall, i, j, meff, h, k, dt, update):
+    """``contact`` for the pair (i, j) of a neighbor list's rows."""
+    return contact(codes, params, m, dx0, dx1, dx2, math.sqrt(rsq), radsum, radi, radj, reff,
+                   vall[i, 0], vall[i, 1], vall[i, 2], vall[j, 0], vall[j, 1], vall[j, 2],
+                   omegaall[i, 0], omegaall[i, 1], omegaall[i, 2], omegaall[j, 0],
+                   omegaall[j, 1], omegaall[j, 2], meff, h, k, dt, update, False)
+
+
 @kernel
 def pair_forces(codes, params, type_model, xall, vall, omegaall, radius, mass, mask, types,
                 nlocal, first, jlist, history, touch, use_history, fall, tall, dt, freeze_bit,
@@ -440,11 +450,9 @@ def pair_forces(codes, params, type_model, xall, vall, omegaall, radius, mass, m
             if rsq == 0.0 or mass[i] + mass[j] == 0.0:
                 raise ZeroDivisionError("division by zero")
             meff = effective_mass(mass, mask, i, j, freeze_bit)
-            f, tqi, tqj, _, _, _, _, _ = contact(
-                codes, params, m, dx0, dx1, dx2, math.sqrt(rsq), radsum, radi, radj, reff,
-                vall[i, 0], vall[i, 1], vall[i, 2], vall[j, 0], vall[j, 1], vall[j, 2],
-                omegaall[i, 0], omegaall[i, 1], omegaall[i, 2], omegaall[j, 0], omegaall[j, 1],
-                omegaall[j, 2], meff, history, k, dt, update, False)
+            f, tqi, tqj, _, _, _, _, _ = _pair_contact(
+                codes, params, m, dx0, dx1, dx2, rsq, radsum, radi, radj, reff, vall, omegaall,
+                i, j, meff, history, k, dt, update)
             for d in range(3):
                 fall[i, d] += f[d]
                 tall[i, d] += tqi[d]
@@ -510,11 +518,9 @@ def pair_single(codes, params, type_model, xall, vall, omegaall, radius, mass, m
         if not touches(codes, params, m, rsq, radsum, reff, prev):
             continue
         meff = effective_mass(mass, mask, i, j, freeze_bit)
-        _, _, _, fntot, rinv, fs, fr, magtortwist = contact(
-            codes, params, m, dx0, dx1, dx2, math.sqrt(rsq), radsum, radi, radj, reff,
-            vall[i, 0], vall[i, 1], vall[i, 2], vall[j, 0], vall[j, 1], vall[j, 2],
-            omegaall[i, 0], omegaall[i, 1], omegaall[i, 2], omegaall[j, 0], omegaall[j, 1],
-            omegaall[j, 2], meff, rows, k, dt, False, False)
+        _, _, _, fntot, rinv, fs, fr, magtortwist = _pair_contact(
+            codes, params, m, dx0, dx1, dx2, rsq, radsum, radi, radj, reff, vall, omegaall, i,
+            j, meff, rows, k, dt, False)
         fforce[p] = fntot * rinv
         svector[p, 0] = fs[0]
         svector[p, 1] = fs[1]
@@ -546,15 +552,9 @@ def wall_forces(codes, params, atoms, dels, rs, rwalls, vwalls, slots, history, 
     width = history.shape[1]
     for c in range(atoms.shape[0]):
         i = atoms[c]
-        dx0 = dels[c, 0]
-        dx1 = dels[c, 1]
-        dx2 = dels[c, 2]
-        radi = radius[i]
-        radj = rwalls[c]
-        if given_r:
-            rsq = rs[c] * rs[c]
-        else:
-            rsq = dx0 * dx0 + dx1 * dx1 + dx2 * dx2
+        dx0, dx1, dx2 = dels[c, 0], dels[c, 1], dels[c, 2]
+        radi, radj = radius[i], rwalls[c]
+        rsq = rs[c] * rs[c] if given_r else dx0 * dx0 + dx1 * dx1 + dx2 * dx2
         reff = radi if radj == 0 else radi * radj / (radi + radj)
         slot = slots[c]
         prev = touch_index >= 0 and history[slot, touch_index] != 0.0

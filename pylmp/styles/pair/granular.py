@@ -342,22 +342,36 @@ def read_wall_model(args: list[str]) -> tuple[Model, int]:
     """FixWallGran's ``granular`` model: args[0] is "granular", then the normal model and
     keywords up to the wall style. Returns the model and the index of the wall style."""
     model = Model(wall=True)
-    iarg = model.add_sub_model(args, 1, "normal")
+
+    def wall_style(word: str, iarg: int) -> None:
+        if word not in WALL_STYLES:
+            raise LammpsError(f"Unknown fix wall/gran keyword {word}")
+
+    return model, read_sub_models(model, args, model.add_sub_model(args, 1, "normal"),
+                                  wall_style)
+
+
+def read_sub_models(model: Model, args: list[str], iarg: int, other) -> int:
+    """The keywords after the normal model (sub-models, limit_damping), then the default
+    damping model and the model's checks; ``other(word, iarg)`` takes a keyword of the
+    command's own and returns the index after it, or None where the keywords end. Returns
+    the index where they end."""
     while iarg < len(args):
         word = args[iarg]
         if word in SUB_MODEL_KEYWORDS:
             iarg = model.add_sub_model(args, iarg + 1, word)
-        elif word in WALL_STYLES:
-            break
         elif word == "limit_damping":
             model.limit_damping = True
             iarg += 1
         else:
-            raise LammpsError(f"Unknown fix wall/gran keyword {word}")
+            after = other(word, iarg)
+            if after is None:
+                break
+            iarg = after
     if model.sub["damping"] is None:
         model.construct("viscoelastic", "damping")
     model.init()
-    return model, iarg
+    return iarg
 
 
 @style("pair", "granular")
@@ -399,25 +413,18 @@ class PairGranular(GranularPair):
         jlo, jhi = bounds(args[1], 1, ntypes)
         model = Model()
         cutoff_one = -1.0
-        iarg = model.add_sub_model(args, 2, "normal")
-        while iarg < len(args):
-            word = args[iarg]
-            if word in SUB_MODEL_KEYWORDS:
-                iarg = model.add_sub_model(args, iarg + 1, word)
-            elif word == "cutoff":
-                if iarg + 1 >= len(args):
-                    raise LammpsError("Illegal pair_coeff command, not enough parameters for "
-                                      "cutoff keyword")
-                cutoff_one = numeric(args[iarg + 1])
-                iarg += 2
-            elif word == "limit_damping":
-                model.limit_damping = True
-                iarg += 1
-            else:
+
+        def cutoff(word: str, iarg: int) -> int:
+            nonlocal cutoff_one
+            if word != "cutoff":
                 raise LammpsError(f"Illegal pair_coeff command {word}")
-        if model.sub["damping"] is None:
-            model.construct("viscoelastic", "damping")
-        model.init()
+            if iarg + 1 >= len(args):
+                raise LammpsError("Illegal pair_coeff command, not enough parameters for "
+                                  "cutoff keyword")
+            cutoff_one = numeric(args[iarg + 1])
+            return iarg + 2
+
+        read_sub_models(model, args, model.add_sub_model(args, 2, "normal"), cutoff)
         self.models.append(model)
         count = 0
         for i in range(ilo, ihi + 1):
