@@ -195,10 +195,10 @@ def region_wall_slots(rows, counts, iwalls, ncontact, walls, history, c2r, tmax)
     rows[k] an atom the wall treats (in the group, matched by the region) with counts[k]
     contacts, whose faces are iwalls[...] in the region's order. Each atom keeps ncontact[i]
     slots, walls[i, s] the face slot s belongs to, history rows i*tmax + s. A slot whose face
-    has no contact now is dropped (the last slot copied over it), a new face gets a zeroed
-    slot at the end. c2r is LAMMPS's one array for all atoms: c2r[slot] = contact, and the
-    contact ic reads slot c2r[ic] (LAMMPS's indexing, kept as is). Returns each contact's
-    history row."""
+    has no contact now is dropped (the last slot copied over it, all its history values), a
+    new face gets a zeroed slot at the end. c2r is LAMMPS's one array for all atoms:
+    c2r[slot] = contact, and the contact ic reads slot c2r[ic] (LAMMPS's indexing, kept as
+    is). Returns each contact's history row."""
     slots = np.zeros(iwalls.shape[0], np.int64)
     start = 0
     for k in range(rows.shape[0]):
@@ -214,9 +214,8 @@ def region_wall_slots(rows, counts, iwalls, ncontact, walls, history, c2r, tmax)
             if ncontact[i] == 0:
                 ncontact[i] = 1
                 walls[i, 0] = iwall
-                history[base, 0] = 0.0
-                history[base, 1] = 0.0
-                history[base, 2] = 0.0
+                for j in range(history.shape[1]):
+                    history[base, j] = 0.0
             elif ncontact[i] > 1 or iwall != walls[i, 0]:
                 _update_slots(i, start, nc, iwalls, ncontact, walls, history, c2r, base)
         else:
@@ -239,7 +238,7 @@ def _update_slots(i, start, nc, iwalls, ncontact, walls, history, c2r, base):
                 break
         if not found:
             ilast = ncontact[i] - 1
-            for j in range(3):
+            for j in range(history.shape[1]):
                 history[base + iold, j] = history[base + ilast, j]
             walls[i, iold] = walls[i, ilast]
             ncontact[i] -= 1
@@ -256,7 +255,7 @@ def _update_slots(i, start, nc, iwalls, ncontact, walls, history, c2r, base):
         else:
             iadd = ncontact[i]
             c2r[iadd] = inew
-            for j in range(3):
+            for j in range(history.shape[1]):
                 history[base + iadd, j] = 0.0
             walls[i, iadd] = iwall
             ncontact[i] += 1

@@ -42,7 +42,10 @@ CASES = {
                 "\nrun 0 post no",
 }
 # the decks LAMMPS's library does not survive: lmp prints their ERROR line
-LMP_CASES = {"missing_region": f"{W} {HOOKE} region Q", "plane_wall": f"{W} {HOOKE} xplane 0 1"}
+LMP_CASES = {"missing_region": f"{W} {HOOKE} region Q", "plane_wall": f"{W} {HOOKE} xplane 0 1",
+             "granular_without_tangential": f"{W} granular hooke 1000 50 region R",
+             "granular_unknown_keyword": f"{W} granular hooke 1000 50 tangential "
+                                         "linear_nohistory 1 0.5 foo region R"}
 
 
 @pytest.fixture(scope="module")
@@ -64,12 +67,6 @@ def test_same_error_as_lmp(name, tmp_path):
     assert expected is not None
     got = pylmp_run(BOX + LMP_CASES[name] + "\nrun 0\n", tmp_path / "pylmp")
     assert got.error == expected
-
-
-def test_granular_model_is_not_modelled(tmp_path):
-    got = pylmp_run(BOX + f"{W} granular hooke 1000 50 region R\n", tmp_path)
-    assert got.error == ("Fix wall/gran/region model style granular exists in LAMMPS but is "
-                         "not modelled by pylmp")
 
 
 def test_redefined_region_warns_and_restarts_its_motion(tmp_path):

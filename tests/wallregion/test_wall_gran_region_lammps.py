@@ -65,12 +65,18 @@ GRAVITY = {"corner": "40.0 vector -1 -1 -1"}
 
 def body(model: str, region: str) -> str:
     pair, coeffs = MODELS[model]
+    return region_deck(region, f"pair_style {pair} {coeffs}\npair_coeff * *\n",
+                       f"{model} {coeffs}")
+
+
+def region_deck(region: str, pair_lines: str, wall_model: str) -> str:
+    """The deck body: region W, the pair lines, gravity, fix w wall/gran/region with
+    ``wall_model`` and its contacts, dumps every 20 steps, STEPS steps."""
     gravity = GRAVITY.get(region, "5.0 vector 0 0 -1")
-    return (f"{REGIONS[region][0]}"
-            f"pair_style {pair} {coeffs}\npair_coeff * *\n"
+    return (f"{REGIONS[region][0]}{pair_lines}"
             "neighbor 0.3 bin\nneigh_modify delay 0\ncomm_modify vel yes\n"
             f"fix 1 all nve/sphere\nfix 2 all gravity {gravity}\n"
-            f"fix w all wall/gran/region {model} {coeffs} region W contacts\n"
+            f"fix w all wall/gran/region {wall_model} region W contacts\n"
             f"dump d all custom 20 {{dir}}/grains.dump {DUMP_COLUMNS}\n"
             "dump_modify d format float %.17g sort id\n"
             f"dump c all custom 20 {{dir}}/contacts.dump id f_w[1] f_w[2] f_w[3] f_w[4] "

@@ -27,7 +27,7 @@ from ...errors import LammpsError
 from ...registry import style
 from ...restart.format import as_ubuf, from_ubuf
 from ..region.contacts import Contacts
-from .wall_gran import CONTACT_COLS, REGION, FixWallGran, not_modelled
+from .wall_gran import CONTACT_COLS, REGION, FixWallGran
 
 PREV_SIZE = 5      # Region::size_restart: the motion values a restart keeps
 
@@ -99,8 +99,6 @@ class FixWallGranRegion(FixWallGran):
     """fix wall/gran with the region wall style; see the module docstring."""
 
     def settings(self, args):
-        if args and args[0] == "granular":
-            raise not_modelled("model style granular", self.style_name)
         super().settings(args)
         if self.wallstyle != REGION:
             # LAMMPS finds no region ID and fails tearing the half-built fix down
@@ -132,11 +130,12 @@ class FixWallGranRegion(FixWallGran):
         old_walls = atoms.extra.pop(self.walls_name, None)
         old_history = atoms.extra.pop(self.history_name, None)
         atoms.add_extra(self.walls_name, np.int64, tmax)
-        atoms.add_extra(self.history_name, np.float64, 3 * tmax)
+        width = self.history_width
+        atoms.add_extra(self.history_name, np.float64, width * tmax)
         if old_walls is not None:
             keep = min(tmax, old_walls.shape[1])
             atoms.extra[self.walls_name][:, :keep] = old_walls[:, :keep]
-            atoms.extra[self.history_name][:, :3 * keep] = old_history[:, :3 * keep]
+            atoms.extra[self.history_name][:, :width * keep] = old_history[:, :width * keep]
             ncontact = atoms.extra[self.ncontact_name]
             np.minimum(ncontact, tmax, out=ncontact)
 
@@ -192,22 +191,27 @@ class FixWallGranRegion(FixWallGran):
             vwalls = region.velocity_contact(x[rows], found)
         else:
             vwalls = np.zeros((len(found), 3))
+        width = self.history_width
         if self.use_history:
-            history = a.extra[self.history_name][:n].reshape(n * self.tmax, 3)
+            history = a.extra[self.history_name][:n].reshape(n * self.tmax, width)
             slots = walls.region_wall_slots(rows, counts, found.iwall,
                                             a.extra[self.ncontact_name][:n],
                                             a.extra[self.walls_name][:n], history, self.c2r,
                                             self.tmax)
         else:
-            history = np.zeros((0, 3))
+            history = np.zeros((0, width))
             slots = np.zeros(len(found), np.int64)
+        if self.granular is not None:
+            self.granular_contacts(atoms, found.delta, found.radius, vwalls, found.r, slots,
+                                   history, history_update, peratom)
+            return
         walls.recorded_wall_contacts(self.model, atoms, found.delta, found.r, found.radius,
                                      vwalls, slots, history, x, a.v, a.omega, a.f, a.torque,
                                      a.radius, self.contact_masses(), self.dt, history_update,
                                      peratom)
 
     # restart files: the region's motion (global) and each atom's contact slots (per atom),
-    # in LAMMPS's layout: [size, ncontact, (iwall, 3 history values) per slot]
+    # in LAMMPS's layout: [size, ncontact, (iwall, the history values) per slot]
     def restart_global_state(self) -> bytes:
         return region_restart_bytes(self.region)
 
@@ -221,21 +225,22 @@ class FixWallGranRegion(FixWallGran):
             return None
         a = self.system.atoms
         n = a.n
+        width = self.history_width
         count = a.extra[self.ncontact_name][:n]
-        lengths = 2 + 4 * count
+        lengths = 2 + (1 + width) * count
         starts = np.concatenate([[0], np.cumsum(lengths)])[:-1]
         out = np.empty(int(lengths.sum()))
         out[starts] = lengths
         out[starts + 1] = as_ubuf(count)
         slot = np.arange(self.tmax)
         used = slot[None, :] < count[:, None]
-        where = starts[:, None] + 2 + 4 * slot[None, :]
+        where = starts[:, None] + 2 + (1 + width) * slot[None, :]
         wall_ids = a.extra[self.walls_name][:n]
-        history = a.extra[self.history_name][:n].reshape(n, self.tmax, 3)
+        history = a.extra[self.history_name][:n].reshape(n, self.tmax, width)
         out[where[used]] = as_ubuf(wall_ids[used])
-        for q in range(3):
+        for q in range(width):
             out[where[used] + 1 + q] = history[:, :, q][used]
-        return lengths, out, 2 + self.tmax * 4
+        return lengths, out, 2 + self.tmax * (1 + width)
 
     def restart_peratom_unpack(self, extra: np.ndarray, offsets: np.ndarray) -> None:
         """FixWallGranRegion::unpack_restart, every atom's block starting at offsets."""
@@ -248,13 +253,14 @@ class FixWallGranRegion(FixWallGran):
         count = np.minimum(count, self.tmax)
         ncontact = a.extra[self.ncontact_name][:n]
         walls_ids = a.extra[self.walls_name][:n]
-        history = a.extra[self.history_name][:n].reshape(n, self.tmax, 3)
+        width = self.history_width
+        history = a.extra[self.history_name][:n].reshape(n, self.tmax, width)
         ncontact[:] = count
         for s in range(self.tmax):
             has = count > s
-            at = offsets[has] + 2 + 4 * s
+            at = offsets[has] + 2 + (1 + width) * s
             walls_ids[has, s] = from_ubuf(extra[rows[has], at]).astype(np.int64)
-            for q in range(3):
+            for q in range(width):
                 history[has, s, q] = extra[rows[has], at + 1 + q]
 
     def restart_peratom_values(self):
