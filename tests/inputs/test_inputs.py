@@ -22,6 +22,7 @@ SHORT = {
     "in.granregion.funnel": {"nfill": 400, "nsettle": 100, "nflow": 100, "logfreq": 100},
     "in.granregion.mixer": {"npour": 400, "nmix": 200, "logfreq": 100},
     "in.rigid.block": {"steps": 1200, "every": 100},
+    "in.pour.flatwall": {"steps": 1300, "every": 100},
 }
 
 
