@@ -4,12 +4,18 @@ each normal, damping, tangential, rolling and twisting model, limit_damping, two
 mixed coefficients, a frozen group, newton on/off and 2d; compute pair/local's single() values;
 a closed-form restitution check for damping coeff_restitution."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from pair_harness import Scene, overlapping_pack, scaled_errors
 from shared_harness import run_deck
 from test_gran_parity import run_both
 from test_pair_local import local_rows_match_lammps
+
+from pylmp.compare.engines import run_lammps, run_pylmp, thermo_tables
+
+INPUTS = Path(__file__).resolve().parents[2] / "inputs"
 
 SCENES = {
     "3d periodic, newton off": (3, "p p p", False),
@@ -171,3 +177,29 @@ def test_coeff_restitution_gives_the_restitution_coefficient(normal):
     v = run.atoms.v[np.argsort(run.atoms.id[: run.atoms.n])]
     assert v[0, 0] < 0.0 < v[1, 0]
     assert abs((v[1, 0] - v[0, 0]) / 2.0 - e) < 1e-3
+
+
+@pytest.mark.lammps
+def test_rigid_clumps_contact_with_their_body_masses(tmp_path):
+    """LAMMPS's in.pour.2d.molecule (V-shaped clumps, fix rigid/small) with pair_style
+    granular and a granular wall: contacts take the bodies' masses; every printed thermo
+    value agrees over 3000 steps, spins included (collisions happen)."""
+    deck = (INPUTS / "in.pour.2d.molecule").read_text()
+    for classic, modern in [
+            ("pair_style      gran/hertz/history 4000.0 NULL 100.0 NULL 0.5 0\npair_coeff	* *",
+             "pair_style granular\npair_coeff * * hertz 4000.0 100.0 tangential mindlin "
+             "1142.857 0.0 0.5 rolling sds 500 10 0.3 twisting marshall"),
+            ("xwalls all wall/gran hertz/history 4000.0 NULL 100.0 NULL 0 1",
+             "xwalls all wall/gran granular hertz 4000.0 100.0 tangential mindlin 1142.857 "
+             "0.5 0.3 rolling sds 500 10 0.3")]:
+        assert classic in deck
+        deck = deck.replace(classic, modern)
+    (tmp_path / "in.deck").write_text(deck)
+    files = [INPUTS / "molecule.vshape"]
+    steps = {"steps": 3000, "every": 200}
+    ref = run_lammps(tmp_path / "in.deck", tmp_path / "lammps", steps, files)
+    ours = run_pylmp(tmp_path / "in.deck", tmp_path / "pylmp", steps, files)
+    assert ref.returncode == 0 and ours.returncode == 0, ours.stdout[-2000:]
+    ref_rows, our_rows = thermo_tables(ref.log), thermo_tables(ours.log)
+    assert our_rows == ref_rows and len(ref_rows) == 16
+    assert float(ref_rows[-1]["c_1"]) > 1e-4
