@@ -36,6 +36,7 @@ class GranularPair(Pair):
     virial_fdotr = False     # with newton on the virial is sum f.r (no_virial_fdotr_compute=0)
     single_extra = 10        # values single() offers compute pair/local (p1..p10)
     instances = 0            # PairGranHookeHistory::instance_total: names NEIGH_HISTORY_HH<n>
+    history_width = 3        # values kept per contact
 
     def __init__(self, lmp, args: list[str]):
         super().__init__(lmp, args)
@@ -55,7 +56,7 @@ class GranularPair(Pair):
         self.vatom: np.ndarray | None = None
         # shear history: values per entry of the list it was computed on
         self.history_list = None
-        self.shear = np.zeros((0, 3))
+        self.shear = np.zeros((0, self.history_width))
         self.touch = np.zeros(0, np.bool_)
         self.contact_work = contact.ContactWork()
         self._model = None
@@ -261,18 +262,23 @@ class GranularPair(Pair):
             return nlist.rmass
         return rigid_masses.list_masses(self.fix_rigid, nlist, neigh_engine.owners)
 
+    def carries(self, nlist) -> np.ndarray:
+        """Per list entry: whether a rebuild carries the pair's history over (the pairs
+        touching at the build, the list's history mask)."""
+        return nlist.touching
+
     def sync_history(self, nlist) -> None:
         """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
         post_neighbor): kept for pairs touching before and at the build, keyed by atom IDs."""
         if self.history_list is nlist:
             return
-        shear = np.zeros((nlist.npairs, 3))
+        shear = np.zeros((nlist.npairs, self.history_width))
         touch = np.zeros(nlist.npairs, np.bool_)
         old = self.history_list
         pending = self.restart_partners
         if old is None and pending is not None and nlist.nlocal:
             partners = pending.for_tags(nlist.tag[: nlist.nlocal])
-            neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
+            neigh_engine.history_import(nlist.first, nlist.jlist, self.carries(nlist), nlist.tag,
                                         nlist.nlocal, partners.pfirst, partners.ptag,
                                         partners.pvalue, shear, touch)
             self.restart_partners = None
@@ -283,7 +289,7 @@ class GranularPair(Pair):
             partners = neigh_engine.history_partners(old.first, old.jlist, self.touch,
                                                      self.shear, old.tag, old.nlocal,
                                                      old.newton, row_of_tag, nlist.nlocal)
-            neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
+            neigh_engine.history_import(nlist.first, nlist.jlist, self.carries(nlist), nlist.tag,
                                         nlist.nlocal, *partners, shear, touch)
         self.history_list = nlist
         self.shear = shear
