@@ -41,7 +41,13 @@ def group_inertia(mass: np.ndarray, d: np.ndarray) -> np.ndarray:
     diag = ordered_sum(np.stack([mass * (dy * dy + dz * dz), mass * (dx * dx + dz * dz),
                                   mass * (dx * dx + dy * dy)], axis=1))
     off = ordered_sum(np.stack([mass * dx * dy, mass * dy * dz, mass * dx * dz], axis=1))
-    # LAMMPS subtracts each product from zero in turn, the negative of the ordered sum
+    return inertia_tensor(diag, off)
+
+
+def inertia_tensor(diag: np.ndarray, off: np.ndarray) -> np.ndarray:
+    """The symmetric tensor of Group::inertia from its diagonal sums and the ordered sums of
+    the xy, yz, xz products (LAMMPS subtracts each product from zero in turn: the negative
+    of the ordered sum)."""
     off = -off
     i = np.empty((3, 3))
     i[0, 0], i[1, 1], i[2, 2] = diag

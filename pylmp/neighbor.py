@@ -52,7 +52,8 @@ class NeighList:
     list of pairs (i owned, j owned or ghost) within radi + radj + skin."""
 
     def __init__(self, lmp, cutghost: float, skin: float, cutneighmax: float, newton: bool,
-                 exclusions, with_pairs: bool, size_hint: int = 0):
+                 exclusions, with_pairs: bool, size_hint: int = 0,
+                 keep_build_positions: bool = True):
         system = lmp.system
         atoms = system.atoms
         box = system.box
@@ -114,9 +115,19 @@ class NeighList:
             self.xall, self.src, self.swapdim, self.shift = engine.borders(
                 atoms.x, n, box.lo, box.hi, prd, np.full(3, cutghost), maxneed)
         self.nghost = len(self.src)
+        # owned and ghost rows share the atoms' columns, as in LAMMPS's per-atom arrays: the
+        # owned rows are the atoms' own (no copy to keep in step), ghosts follow them
+        nall = n + self.nghost
+        atoms.ghost_room(nall)
+        xstore = atoms.with_ghosts("x", nall)
+        xstore[n:] = self.xall[n:]
+        if self.triclinic:
+            xstore[:n] = self.xall[:n]
+        self.xall = xstore
         # the positions the bins were laid with: occasional lists built later search these
-        # bins (LAMMPS bins atoms only at a rebuild) while measuring current distances
-        self.xbuild = self.xall.copy()
+        # bins (LAMMPS bins atoms only at a rebuild) while measuring current distances; kept
+        # only when a compute asks for such a list
+        self._xbuild = self.xall.copy() if keep_build_positions else None
         # a box that deforms during the run shifts its images by its current lengths
         # (forward_comm's pbc * prd), so each ghost keeps the direction of its shift
         self.box = box
@@ -128,22 +139,22 @@ class NeighList:
             self.fresh = True   # the next forward keeps borders' ghost positions
         self.vremap = self.deforming and box.deform_vremap
         owner = engine.owners(self.src, n)
-        rows = np.concatenate([np.arange(n), owner])
         if self.multi:
-            self.collection = own_collection[rows]
+            self.collection = np.concatenate([own_collection, own_collection[owner]])
             self.cutcollsq = collections.cutsq
-        self.radius = atoms.radius[rows].copy()
-        self.rmass = atoms.rmass[rows].copy()
-        self.type = atoms.type[rows].copy()
-        self.mask = atoms.mask[rows].copy()
+        self.radius, self.rmass, self.type, self.mask = (
+            self._ghosted(atoms, name, owner) for name in ("radius", "rmass", "type", "mask"))
         if self.exclude_molecule is not None:
-            self.molecule = molecule_rows(system, rows, n)
+            self.molecule = molecule_rows(system, np.concatenate([np.arange(n), owner]), n)
         # IDs as int32, LAMMPS's tagint, where they fit
-        self.tag = atoms.id[rows].astype(np.int32 if n == 0 or atoms.max_id() <= MAXSMALLINT
-                                         else np.int64)
-        nall = n + self.nghost
-        self.vall = np.zeros((nall, 3))
-        self.omegaall = np.zeros((nall, 3))
+        ids = atoms.id
+        self.tag = np.concatenate([ids, ids[owner]]).astype(
+            np.int32 if n == 0 or atoms.max_id() <= MAXSMALLINT else np.int64, copy=False)
+        self.vall = atoms.with_ghosts("v", nall)
+        self.omegaall = atoms.with_ghosts("omega", nall)
+        self.vall[n:] = 0.0
+        self.omegaall[n:] = 0.0
+        self._xstorage = atoms.storage("x")
         self.dimension = system.dimension
         if with_pairs:
             self.first, self.jlist, self.touching = self.pairs(self.xall)
@@ -151,6 +162,27 @@ class NeighList:
             self.first = np.zeros(n + 1, np.int32)
             self.jlist = np.empty(0, np.int32)
             self.touching = np.empty(0, np.bool_)
+
+    def _ghosted(self, atoms, name: str, owner: np.ndarray) -> np.ndarray:
+        """Column ``name`` with each ghost row set from its owner's."""
+        rows = atoms.with_ghosts(name, self.nlocal + len(owner))
+        rows[self.nlocal:] = rows[owner]
+        return rows
+
+    def _follow_storage(self, atoms) -> None:
+        """The atoms' columns grew since the build (new buffers, owned rows copied): put the
+        ghost rows into the new buffers and view those."""
+        n, nall = self.nlocal, self.nlocal + self.nghost
+        old = (self.xall, self.vall, self.omegaall, self.radius, self.rmass, self.type,
+               self.mask)
+        atoms.ghost_room(nall)
+        new = tuple(atoms.with_ghosts(name, nall) for name in
+                    ("x", "v", "omega", "radius", "rmass", "type", "mask"))
+        for a, b in zip(old, new):
+            b[n:] = a[n:]
+        (self.xall, self.vall, self.omegaall, self.radius, self.rmass, self.type,
+         self.mask) = new
+        self._xstorage = atoms.storage("x")
 
     def pairs(self, xall):
         """The half list for coordinates xall (rows as this list's atoms)."""
@@ -220,18 +252,26 @@ class NeighList:
         return shift
 
     @property
+    def xbuild(self) -> np.ndarray:
+        """The positions at the build; a list built before any compute asked for them
+        (a compute defined after the run's setup) has only the current ones."""
+        return self.xall if self._xbuild is None else self._xbuild
+
+    @property
     def npairs(self) -> int:
         return len(self.jlist)
 
     def release_rows(self) -> None:
-        """Drop the per-row copies (coordinates, velocities, radii, masses, types, masks) of a
-        list being replaced, before its successor is built: only its pairs and tags are
-        needed after that (to carry the shear history over), so the two lists' copies never
+        """Drop the rows (coordinates, velocities, radii, masses, types, masks) of a list
+        being replaced, before its successor is built: only its pairs and tags are needed
+        after that (to carry the shear history over), so the two lists' rows never
         coexist."""
         empty = np.empty((0, 3))
         self.xall = self.vall = self.omegaall = empty
+        self._xbuild = None
         self.radius = self.rmass = np.empty(0)
         self.type = self.mask = np.empty(0, np.int32)
+        self._xstorage = None
 
     def forward(self, atoms) -> None:
         """Ghost positions and velocities from their owners, as forward_comm each step."""
@@ -239,6 +279,8 @@ class NeighList:
             raise LammpsError(
                 f"Internal error: {atoms.n} atoms but the neighbor list was built for "
                 f"{self.nlocal}; atoms may only be added or removed before a rebuild")
+        if atoms.storage("x") is not self._xstorage:
+            self._follow_storage(atoms)
         if self.triclinic:
             if self.fresh:
                 # LAMMPS forwards nothing on a step that rebuilt: the ghosts are borders'
@@ -288,11 +330,11 @@ class NeighList:
         return dv, moving
 
     def refresh_owned(self, atoms) -> None:
-        """Owned rows only; ghost rows keep what the last forward communicated (as a LAMMPS
-        compute between steps sees ghost atoms)."""
-        self.xall[: self.nlocal] = atoms.x
-        self.vall[: self.nlocal] = atoms.v
-        self.omegaall[: self.nlocal] = atoms.omega
+        """The owned rows are the atoms' own; ghost rows keep what the last forward
+        communicated (as a LAMMPS compute between steps sees ghost atoms). Only columns that
+        grew since the build need following."""
+        if atoms.n == self.nlocal and atoms.storage("x") is not self._xstorage:
+            self._follow_storage(atoms)
 
     def reverse(self, fall, tall) -> None:
         engine.reverse(fall, tall, self.nlocal, self.src)
@@ -778,7 +820,9 @@ class Neighbor:
             self.list.release_rows()
         self.list = NeighList(self.lmp, self.cutghost, self.skin, self.cutneighmax,
                               system.newton_pair, self.exclusions, with_pairs=pair is not None,
-                              size_hint=hint)
+                              size_hint=hint, keep_build_positions=any(
+                                  getattr(c, "neighbor_request", False)
+                                  for c in system.computes.values()))
 
     def reset_timestep(self, step: int) -> None:
         """Neighbor::reset_timestep: forget when the last build was."""

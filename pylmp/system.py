@@ -191,6 +191,9 @@ class Atoms:
         self.ntypes = 0
         self._cap = 0
         self._data: dict[str, np.ndarray] = {}
+        # rows at and past this one are as the buffers were allocated (zero): never owned
+        # atoms or ghosts since
+        self._clean_from = 0
         self.extra: dict[str, np.ndarray] = {}  # fix-owned per-atom columns (grown in step)
         self.extra_count = 0   # columns named so far (extra_name)
         self.custom: dict[str, tuple[bool, int]] = {}
@@ -203,10 +206,13 @@ class Atoms:
         # atom_modify first: the group kept at the front (Atom::firstgroupname), or None
         self.first_group: str | None = None
 
-    def reserve(self, capacity: int) -> None:
+    def reserve(self, capacity: int, exact: bool = False) -> None:
+        """Room for ``capacity`` rows: doubling (atoms arrive in batches), or with ``exact``
+        the rows asked for and a little more (ghost rows: doubling a million-atom store
+        for a few per cent of ghosts would double its memory)."""
         if capacity <= self._cap:
             return
-        cap = max(capacity, 2 * self._cap)
+        cap = capacity + capacity // 64 if exact else max(capacity, 2 * self._cap)
         for name, (dtype, width) in ATOM_COLUMNS.items():
             shape = (cap, width) if width else (cap,)
             new = np.zeros(shape, dtype=dtype)
@@ -218,14 +224,18 @@ class Atoms:
             new[: self.n] = arr[: self.n]
             self.extra[name] = new
         self._cap = cap
+        self._clean_from = self.n
 
     def add(self, count: int) -> slice:
         """Append ``count`` zeroed atoms; return the slice of their rows."""
         self.reserve(self.n + count)
         start = self.n
         self.n += count
-        for arr in list(self._data.values()) + list(self.extra.values()):
-            arr[start: self.n] = 0
+        used = min(self.n, self._clean_from)
+        if used > start:
+            for arr in list(self._data.values()) + list(self.extra.values()):
+                arr[start: used] = 0
+        self._clean_from = max(self._clean_from, self.n)
         return slice(start, self.n)
 
     def keep(self, keep: np.ndarray) -> None:
@@ -242,6 +252,7 @@ class Atoms:
         for arr in list(self._data.values()) + list(self.extra.values()):
             arr[: len(rows)] = arr[rows]
         self.n = len(rows)
+        self._clean_from = max(self._clean_from, self.n)
 
     def permute(self, order: np.ndarray) -> None:
         for arr in list(self._data.values()) + list(self.extra.values()):
@@ -261,6 +272,21 @@ class Atoms:
 
     def column(self, name: str) -> np.ndarray:
         return self._data[name][: self.n]
+
+    def with_ghosts(self, name: str, nall: int) -> np.ndarray:
+        """Column ``name``'s owned rows then ``nall - n`` ghost rows, in one array as
+        LAMMPS's per-atom arrays hold them (rows past ``n`` are the neighbor list's ghosts;
+        ``ghost_room`` first). Views of ``storage(name)``: invalid once it grows."""
+        self._clean_from = max(self._clean_from, nall)
+        return self._data[name][:nall]
+
+    def ghost_room(self, nall: int) -> None:
+        """Make every column hold ``nall`` rows (owned and ghost)."""
+        self.reserve(nall, exact=True)
+
+    def storage(self, name: str) -> np.ndarray:
+        """Column ``name``'s whole buffer (its identity changes when the columns grow)."""
+        return self._data[name]
 
     def has(self, name: str) -> bool:
         """Whether optional column ``name`` (OPTIONAL_COLUMNS) exists."""

@@ -9,10 +9,11 @@ import math
 import numpy as np
 
 from ..arguments import Words, missing, options
-from ..engine import random_streams, sums
+from ..domain import unwrap_operands
+from ..engine import random_streams, sums, velocity_kernels
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
-from ..group_motion import group_inertia, group_omega, group_vcm, ordered_sum, unmap
+from ..group_motion import group_omega, inertia_tensor
 from ..lattice import current_lattice
 from ..numeric import inumeric, numeric
 from ..registry import command, lookup_style
@@ -151,27 +152,21 @@ class Velocity:
         opts = self.opts
         vhold = atoms.v.copy() if opts.sum else None
         temperature = self._temperature_compute()
-        members = self._members()
-        draws = self._draws(seed, members)
-        rows = np.flatnonzero(members)
-        factor = 1.0 / np.sqrt(atoms.rmass[rows])
-        atoms.v[rows, 0] = draws[:, 0] * factor
-        atoms.v[rows, 1] = draws[:, 1] * factor
-        atoms.v[rows, 2] = draws[:, 2] * factor if system.dimension == 3 else 0.0
+        self._assign_draws(seed)
         if opts.mom:
             self.zero_momentum()
         if opts.rot:
             self.zero_rotation()
         self.rescale(temperature.compute_scalar(), t_desired)
         if vhold is not None:
-            atoms.v[rows] += vhold[rows]
+            velocity_kernels.add_held(atoms.v, vhold, atoms.mask, self.groupbit)
 
-    def _draws(self, seed: int, members: np.ndarray) -> np.ndarray:
-        """The three random numbers of each group atom, in group-atom storage order
-        (compiled: pylmp.engine.random_streams)."""
+    def _assign_draws(self, seed: int) -> None:
+        """Each group atom's velocity from its three random numbers (compiled:
+        pylmp.engine.random_streams draws them, in group-atom storage order)."""
         atoms = self.system.atoms
         gaussian = self.opts.dist == "gaussian"
-        rows = np.flatnonzero(members)
+        dimension = self.system.dimension
         if self.opts.loop == "all":
             natoms = atoms.n
             if natoms > MAXSMALLINT:
@@ -180,13 +175,20 @@ class Velocity:
                 raise LammpsError("Atom IDs must be consecutive for velocity create loop all")
             # one stream over atom IDs 1..N; each atom takes the triple drawn at its ID
             draws = random_streams.stream_triples(_state(seed), natoms, gaussian, 0)
-            return draws[atoms.id[rows] - 1]
+            velocity_kernels.assign_draws_by_id(atoms.v, atoms.rmass, atoms.mask,
+                                                self.groupbit, draws, atoms.id, dimension)
+            return
         if self.opts.loop == "local":
             # seed + the rank, which is 0
-            return random_streams.stream_triples(_state(seed), len(rows), gaussian, WARMUP)
-        # a generator per atom, seeded by its coordinates
-        bits = np.ascontiguousarray(atoms.x[rows]).view(np.uint64)
-        return random_streams.geom_triples(seed, bits, gaussian)
+            count = sums.count_group(atoms.mask, self.groupbit)
+            draws = random_streams.stream_triples(_state(seed), count, gaussian, WARMUP)
+        else:
+            # a generator per atom, seeded by its coordinates
+            rows = np.flatnonzero(self._members())
+            bits = np.ascontiguousarray(atoms.x[rows]).view(np.uint64)
+            draws = random_streams.geom_triples(seed, bits, gaussian)
+        velocity_kernels.assign_draws(atoms.v, atoms.rmass, atoms.mask, self.groupbit, draws,
+                                      dimension)
 
     def _temperature_compute(self):
         """The temperature compute velocity scales by: the temp keyword's, else a new
@@ -299,43 +301,35 @@ class Velocity:
     def rescale(self, t_old: float, t_new: float) -> None:
         if t_old == 0.0:
             raise LammpsError("Attempting to rescale a 0.0 temperature")
-        factor = math.sqrt(t_new / t_old)
-        rows = np.flatnonzero(self._members())
-        self.system.atoms.v[rows] *= factor
+        atoms = self.system.atoms
+        velocity_kernels.scale_group(atoms.v, atoms.mask, self.groupbit,
+                                     math.sqrt(t_new / t_old))
 
     # -- momentum -----------------------------------------------------------------------------
-    def zero_momentum(self) -> None:
+    def _group_mass(self) -> float:
         atoms = self.system.atoms
-        rows = np.flatnonzero(self._members())
-        if len(rows) == 0:
+        if sums.count_group(atoms.mask, self.groupbit) == 0:
             raise LammpsError("Cannot zero momentum of no atoms")
-        masstotal = sums.group_mass(atoms.rmass, atoms.mask, self.groupbit)
-        vcm = group_vcm(atoms, rows, masstotal)
-        atoms.v[rows] -= vcm
+        return sums.group_mass(atoms.rmass, atoms.mask, self.groupbit)
+
+    def zero_momentum(self) -> None:
+        """Velocity::zero_momentum: the group's centre-of-mass velocity (Group::vcm) off."""
+        atoms = self.system.atoms
+        masstotal = self._group_mass()
+        p = velocity_kernels.group_momentum(atoms.v, atoms.rmass, atoms.mask, self.groupbit)
+        vcm = p / masstotal if masstotal > 0.0 else p
+        velocity_kernels.subtract_group(atoms.v, atoms.mask, self.groupbit, vcm)
 
     def zero_rotation(self) -> None:
+        """Velocity::zero_rotation: the group's rigid rotation about its centre of mass
+        (Group::xcm, angmom, inertia, omega) off."""
         system = self.system
         atoms = system.atoms
-        rows = np.flatnonzero(self._members())
-        if len(rows) == 0:
-            raise LammpsError("Cannot zero momentum of no atoms")
-        masstotal = sums.group_mass(atoms.rmass, atoms.mask, self.groupbit)
-        unwrap = unmap(system, rows)
-        mass = atoms.rmass[rows]
-        xcm = ordered_sum(unwrap * mass[:, None])
-        if masstotal > 0.0:
-            xcm = xcm / masstotal
-        d = unwrap - xcm
-        v = atoms.v[rows]
-        angmom = ordered_sum(np.stack([
-            mass * (d[:, 1] * v[:, 2] - d[:, 2] * v[:, 1]),
-            mass * (d[:, 2] * v[:, 0] - d[:, 0] * v[:, 2]),
-            mass * (d[:, 0] * v[:, 1] - d[:, 1] * v[:, 0])], axis=1))
-        inertia = group_inertia(mass, d)
-        w = group_omega(angmom, inertia)
-        dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
-        atoms.v[rows, 0] -= w[1] * dz - w[2] * dy
-        atoms.v[rows, 1] -= w[2] * dx - w[0] * dz
-        atoms.v[rows, 2] -= w[0] * dy - w[1] * dx
-
-
+        masstotal = self._group_mass()
+        x, image, prd = unwrap_operands(system)
+        xcm = sums.group_xcm(x, image, prd, atoms.rmass, atoms.mask, self.groupbit, masstotal)
+        angmom, diag, off = velocity_kernels.group_angmom_inertia(
+            x, image, prd, atoms.v, atoms.rmass, atoms.mask, self.groupbit, xcm)
+        w = group_omega(angmom, inertia_tensor(diag, off))
+        velocity_kernels.subtract_rotation(x, image, prd, atoms.v, atoms.mask, self.groupbit,
+                                           xcm, w)
