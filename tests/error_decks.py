@@ -11,6 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from shared_harness import run_deck
 
 BATCH = Path(__file__).parent / "setup" / "lammps_batch.py"
@@ -44,3 +45,13 @@ def pylmp_error(deck: str, workdir: Path) -> str | None:
     run = run_deck(deck, workdir)
     run.lmp.release()
     return None if run.error is None else run.error.splitlines()[0]
+
+
+def messages_fixture(head: str, tails: list[str], end: str = "\n"):
+    """A module-scoped pytest fixture: each tail -> the message LAMMPS gives for the deck
+    ``head + tail + end`` (all decks in one batch)."""
+    @pytest.fixture(scope="module")
+    def messages(tmp_path_factory):
+        decks = [head + tail + end for tail in tails]
+        return dict(zip(tails, lammps_errors(decks, tmp_path_factory.mktemp("lammps"))))
+    return messages

@@ -15,6 +15,19 @@ def fold_time(system) -> None:
     system.atimestep = system.ntimestep
 
 
+def change_dt(lmp, dt: float) -> None:
+    """A new step size mid-run, as fix dt/reset sets it: bank the elapsed time at the old one,
+    then let the pair style and every fix re-read dt (Pair::reset_dt, Fix::reset_dt)."""
+    system = lmp.system
+    fold_time(system)
+    system.dt = dt
+    system.dt_set = True
+    for part in [system.pair, *system.fixes]:
+        reset_dt = getattr(part, "reset_dt", None)
+        if reset_dt is not None:
+            reset_dt()
+
+
 @command("timestep")
 def timestep(lmp, args: list[str]) -> None:
     if len(args) != 1:
@@ -46,7 +59,8 @@ def reset_timestep(lmp, args: list[str]) -> None:
             "Unknown reset_timestep option {word}")
     if newstep < 0:
         raise LammpsError("Timestep must be >= 0")
-    if system.dumps:
+    # Output::reset_timestep: only a single-file dump that has written a snapshot refuses
+    if any(dump.last_dump >= 0 and not dump.multifile for dump in system.dumps):
         raise LammpsError("Cannot reset timestep with active dump - must undump first")
     for fix in system.fixes:
         if getattr(fix, "time_depend", False):

@@ -22,6 +22,10 @@ class FixNVE(Fix):
             raise LammpsError("Unsupported additional arguments for fix nve")
 
     def init(self) -> None:
+        self.reset_dt()
+
+    def reset_dt(self) -> None:
+        """FixNVE::reset_dt (also each run's init)."""
         self.dtv = self.system.dt
         self.dtf = 0.5 * self.system.dt * FTM2V
 

@@ -28,11 +28,14 @@ class FixNVELimit(Fix):
         self.ncount = 0
 
     def init(self) -> None:
+        self.reset_dt()
+        self.ncount = 0
+
+    def reset_dt(self) -> None:
         dt = self.system.dt
         self.dtv = dt
         self.dtf = 0.5 * dt * FTM2V
         self.vlimitsq = (self.xlimit / self.dtv) * (self.xlimit / self.dtv)
-        self.ncount = 0
 
     def _selected(self):
         a = self.system.atoms

@@ -47,6 +47,10 @@ class FixNVESphere(Fix):
         a = self.system.atoms
         if np.any((a.mask & self.groupbit).astype(bool) & (a.radius == 0.0)):
             raise LammpsError("Fix nve/sphere requires extended particles")
+        self.reset_dt()
+
+    def reset_dt(self) -> None:
+        """FixNVE::reset_dt (also each run's init)."""
         self.dtv = self.system.dt
         self.dtf = 0.5 * self.system.dt * FTM2V
 

@@ -220,6 +220,9 @@ class FixWallGran(Fix):
         if (self.wiggle or self.wshear) and self.wallstyle == REGION:
             raise LammpsError("Cannot wiggle or shear with fix wall/gran/region")
 
+    def reset_dt(self) -> None:
+        self.dt = self.system.dt
+
     def init(self) -> None:
         self.dt = self.system.dt
         # the classic model as the contact law takes it: gamma_t as read (the law forms

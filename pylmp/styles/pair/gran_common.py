@@ -158,6 +158,9 @@ class GranularPair(Pair):
         self.lmp.out.message(f"Generated 0 of {ntypes * (ntypes - 1) // 2} mixed pair_coeff "
                              "terms from geometric mixing rule")
 
+    def reset_dt(self) -> None:
+        self.dt = self.system.dt
+
     def init_style(self) -> None:
         """init_style + init_one (also a hybrid sub-style's part of its init)."""
         system = self.system

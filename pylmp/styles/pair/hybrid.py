@@ -176,6 +176,10 @@ class PairHybrid(Pair):
             raise LammpsError("Incorrect args for pair coefficients")
 
     # -- run init -----------------------------------------------------------------------------
+    def reset_dt(self) -> None:
+        for sub in self.styles:
+            sub.reset_dt()
+
     def init(self) -> None:
         """PairHybrid::init_style + init_one: every sub-style used, each sub-style's own
         init, mixing of an unset I,J only when I,I and J,J map to the same single sub-style,
