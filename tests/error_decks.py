@@ -55,3 +55,13 @@ def messages_fixture(head: str, tails: list[str], end: str = "\n"):
         decks = [head + tail + end for tail in tails]
         return dict(zip(tails, lammps_errors(decks, tmp_path_factory.mktemp("lammps"))))
     return messages
+
+
+def errors_as_lammps(head: str, tails: list[str], end: str = "\n"):
+    """(fixture, test) for a module to bind as ``lammps_messages`` and ``test_..._errors``:
+    the test checks that pylmp gives LAMMPS's message for each deck ``head + tail + end``."""
+    @pytest.mark.parametrize("tail", tails)
+    def test(tail, lammps_messages, tmp_path):
+        assert lammps_messages[tail] is not None
+        assert pylmp_error(head + tail + end, tmp_path) == lammps_messages[tail]
+    return messages_fixture(head, tails, end), test

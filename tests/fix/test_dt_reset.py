@@ -6,30 +6,12 @@ bounds."""
 
 import numpy as np
 import pytest
-from error_decks import messages_fixture, pylmp_error
+from error_decks import errors_as_lammps
+from granular_pack import falling_pack
 
 from pylmp.compare.testing import assert_agrees
 
-SCENE = """atom_style sphere
-boundary p p f
-comm_modify vel yes
-region box block 0 6 0 6 0 8 units box
-create_box 2 box
-lattice sc 1.5
-region inner block 0 6 0 6 0.7 8 units box
-create_atoms 1 region inner
-set group all type/fraction 2 0.5 77
-set group all diameter 1.0
-set type 2 diameter 0.8
-set group all density 1.0
-group small type 2
-velocity all create 0.3 4928 loop geom
-pair_style gran/hertz/history 2000 NULL 50 NULL 0.5 1
-pair_coeff * *
-fix 1 all nve/sphere
-fix 2 all gravity 1.0 vector 0 0 -1
-fix 3 all wall/gran hertz/history 2000 NULL 50 NULL 0.5 1 zplane 0 8
-"""
+SCENE = falling_pack("hertz/history", size=6.0, spacing=1.5, small=0.8)
 THERMO = """thermo_style custom step time dt ke f_4
 thermo_modify format float %.17g norm no
 thermo 10
@@ -64,13 +46,7 @@ ERRORS = [
 ]
 
 
-lammps_messages = messages_fixture(SCENE, ERRORS, "\nrun 0\n")
-
-
-@pytest.mark.parametrize("tail", ERRORS)
-def test_dt_reset_errors_as_lammps(tail, lammps_messages, tmp_path):
-    assert lammps_messages[tail] is not None
-    assert pylmp_error(SCENE + tail + "\nrun 0\n", tmp_path) == lammps_messages[tail]
+lammps_messages, test_dt_reset_errors_as_lammps = errors_as_lammps(SCENE, ERRORS, "\nrun 0\n")
 
 
 FREE = """atom_style sphere
