@@ -230,6 +230,9 @@ class FixWallGran(Fix):
         if (self.wiggle or self.wshear) and self.wallstyle == REGION:
             raise LammpsError("Cannot wiggle or shear with fix wall/gran/region")
 
+    def reset_dt(self) -> None:
+        self.dt = self.system.dt
+
     def init(self) -> None:
         self.dt = self.system.dt
         self.fix_rigid = rigid_masses.find_rigid_fix(self.system)
