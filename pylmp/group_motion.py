@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import domain
-from .engine import sums
+from .engine import sums, velocity_kernels
 
 # below this determinant an inertia tensor is inverted through its principal axes (group.cpp)
 EPSILON = 1.0e-6
@@ -36,13 +36,10 @@ def group_vcm(atoms, rows, masstotal: float) -> np.ndarray:
     return p / masstotal if masstotal > 0.0 else p
 
 
-def group_inertia(mass: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """Group::inertia: the inertia tensor about the centre of mass."""
-    dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
-    diag = ordered_sum(np.stack([mass * (dy * dy + dz * dz), mass * (dx * dx + dz * dz),
-                                  mass * (dx * dx + dy * dy)], axis=1))
-    off = ordered_sum(np.stack([mass * dx * dy, mass * dy * dz, mass * dx * dz], axis=1))
-    # LAMMPS subtracts each product from zero in turn, the negative of the ordered sum
+def inertia_tensor(diag: np.ndarray, off: np.ndarray) -> np.ndarray:
+    """The symmetric tensor of Group::inertia from its diagonal sums and the ordered sums of
+    the xy, yz, xz products (LAMMPS subtracts each product from zero in turn: the negative
+    of the ordered sum)."""
     off = -off
     i = np.empty((3, 3))
     i[0, 0], i[1, 1], i[2, 2] = diag
@@ -85,27 +82,17 @@ def group_omega(angmom: np.ndarray, inertia: np.ndarray) -> np.ndarray:
     return w
 
 
-def remove_rotation(system, rows, masstotal: float) -> None:
-    """Velocity::zero_rotation, FixMomentum's angular part: subtract from the atoms ``rows``
+def remove_rotation(system, groupbit: int, masstotal: float) -> None:
+    """Velocity::zero_rotation, FixMomentum's angular part: subtract from the group's atoms
     the rigid rotation with the group's angular momentum about its centre of mass (unwrapped
-    positions; Group::xcm, angmom, inertia, omega)."""
+    positions; Group::xcm, angmom, inertia, omega), in compiled passes in atom order."""
     atoms = system.atoms
-    unwrap = unmap(system, rows)
-    mass = atoms.rmass[rows]
-    xcm = ordered_sum(unwrap * mass[:, None])
-    if masstotal > 0.0:
-        xcm = xcm / masstotal
-    d = unwrap - xcm
-    v = atoms.v[rows]
-    angmom = ordered_sum(np.stack([
-        mass * (d[:, 1] * v[:, 2] - d[:, 2] * v[:, 1]),
-        mass * (d[:, 2] * v[:, 0] - d[:, 0] * v[:, 2]),
-        mass * (d[:, 0] * v[:, 1] - d[:, 1] * v[:, 0])], axis=1))
-    w = group_omega(angmom, group_inertia(mass, d))
-    dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
-    atoms.v[rows, 0] -= w[1] * dz - w[2] * dy
-    atoms.v[rows, 1] -= w[2] * dx - w[0] * dz
-    atoms.v[rows, 2] -= w[0] * dy - w[1] * dx
+    x, image, prd = domain.unwrap_operands(system)
+    xcm = sums.group_xcm(x, image, prd, atoms.rmass, atoms.mask, groupbit, masstotal)
+    angmom, diag, off = velocity_kernels.group_angmom_inertia(
+        x, image, prd, atoms.v, atoms.rmass, atoms.mask, groupbit, xcm)
+    w = group_omega(angmom, inertia_tensor(diag, off))
+    velocity_kernels.subtract_rotation(x, image, prd, atoms.v, atoms.mask, groupbit, xcm, w)
 
 
 def group_center_of_mass(system, groupbit: int, masstotal: float) -> np.ndarray:

@@ -77,7 +77,7 @@ class FixMomentum(Fix):
                 if self.flags[k]:
                     a.v[rows, k] -= vcm[k]
         if self.angular:
-            remove_rotation(system, rows, masstotal)
+            remove_rotation(system, self.groupbit, masstotal)
         if self.rescale:
             ekin_new = sums.mv2_sum(a.v, a.rmass, a.mask, self.groupbit)
             factor = math.sqrt(ekin_old / ekin_new) if ekin_new != 0.0 else 1.0
