@@ -9,6 +9,7 @@ pylmp's own options with double dashes.
 
 from __future__ import annotations
 
+import gc
 import signal
 import sys
 import textwrap
@@ -250,6 +251,9 @@ def run(lmp, path: str | None) -> int:
         lmp.release()
         out.close()
         sys.stdout.flush()
+        # every output is closed: spare the exit its garbage collection over numba's
+        # hundreds of thousands of objects (a fifth of a warm ``run 0``)
+        gc.freeze()
 
 
 def help_text() -> str:

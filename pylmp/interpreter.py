@@ -60,6 +60,7 @@ class Interpreter:
         self.interrupted = False
         self.warned_non_ascii = False
         self.system = System()
+        self._output_schedule = None
         self.clear()
 
     # -- the lammps-module-like entry points ------------------------------------------------
@@ -161,10 +162,13 @@ class Interpreter:
         self._output_schedule = None
 
     def release(self) -> None:
-        """Every fix lets go of what it holds (its files get their last lines), as LAMMPS's
-        destructors do at clear and at exit."""
+        """Every fix lets go of what it holds (its files get their last lines) and every dump
+        closes its file, as LAMMPS's destructors do at clear and at exit."""
         for fix in self.system.fixes:
             fix.unfix()
+        if self._output_schedule is not None:
+            for dump in self._output_schedule.dumps:
+                dump.close()
 
     @property
     def neighbor(self):

@@ -21,7 +21,6 @@ from ..arguments import missing
 from ..errors import LammpsError, more_info
 from ..formatting import equal_text, variable_format_text
 from ..numeric import inumeric, numeric
-from . import atom_formula
 from .expression import FormulaError, compile_formula
 
 _NAME = re.compile(r"[A-Za-z0-9_]+")
@@ -548,6 +547,8 @@ class Variables:
         if name in self._in_progress:
             raise _tagged("has a circular dependency", name)
         self._in_progress.add(name)
+        from . import atom_formula  # per-atom formulas: imported by the decks that have them
+
         try:
             result[rows] = atom_formula.evaluate(self, var.formula, rows)
         except LammpsError as err:
