@@ -52,6 +52,7 @@ s); kernels copy with loops and count-sort instead.
 
 from __future__ import annotations
 
+import gc
 import os
 import types as pytypes
 from functools import lru_cache
@@ -256,11 +257,20 @@ def _load_numba() -> None:
             if existing is not None and not callee and not has_wrapper(existing):
                 del self.overloads[args]
             self._as_callee = self._cache.as_callee = callee
+            # no garbage collection while a kernel compiles: numba's compiler makes objects
+            # fast enough to set off a dozen full collections over the whole heap per first
+            # in.pour run (a tenth of its compile time); its garbage goes with the next
+            # young collection after
+            paused = not callee and gc.isenabled()
+            if paused:
+                gc.disable()
             _Kernel.compiling += 1
             try:
                 return super().compile(sig)
             finally:
                 _Kernel.compiling -= 1
+                if paused:
+                    gc.enable()
 
         def add_overload(self, cres):
             if has_wrapper(cres):
