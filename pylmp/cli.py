@@ -251,9 +251,6 @@ def run(lmp, path: str | None) -> int:
         lmp.release()
         out.close()
         sys.stdout.flush()
-        # every output is closed: spare the exit its garbage collection over numba's
-        # hundreds of thousands of objects (a fifth of a warm ``run 0``)
-        gc.freeze()
 
 
 def help_text() -> str:
@@ -304,7 +301,17 @@ def split_engine(argv: list[str]) -> tuple[str, int, list[str]]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
+    """The ``pylmp`` program; its exit status. Called as the program (``argv`` None: the
+    process ends next), it spares the exit a garbage collection over numba's hundreds of
+    thousands of objects (a fifth of a warm ``run 0``): every output is closed by then."""
+    if argv is not None:
+        return _main(argv)
+    status = _main(sys.argv[1:])
+    gc.freeze()
+    return status
+
+
+def _main(argv: list[str]) -> int:
     if argv[:1] == ["compare"]:
         from .compare.command import main as compare_main
 
