@@ -9,6 +9,7 @@ pylmp's own options with double dashes.
 
 from __future__ import annotations
 
+import gc
 import signal
 import sys
 import textwrap
@@ -300,7 +301,17 @@ def split_engine(argv: list[str]) -> tuple[str, int, list[str]]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
+    """The ``pylmp`` program; its exit status. Called as the program (``argv`` None: the
+    process ends next), it spares the exit a garbage collection over numba's hundreds of
+    thousands of objects (a fifth of a warm ``run 0``): every output is closed by then."""
+    if argv is not None:
+        return _main(argv)
+    status = _main(sys.argv[1:])
+    gc.freeze()
+    return status
+
+
+def _main(argv: list[str]) -> int:
     if argv[:1] == ["compare"]:
         from .compare.command import main as compare_main
 
