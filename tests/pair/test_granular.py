@@ -107,6 +107,27 @@ def test_two_types_mix_as_lammps(tmp_path):
 
 
 @pytest.mark.lammps
+def test_cutoffs_and_hybrid_overlay(tmp_path):
+    """A global cutoff and a per-pair cutoff keyword set the neighbor cutoffs (the info block
+    is LAMMPS's); granular as a sub-style of hybrid/overlay with a classic style, on all type
+    pairs (bit-identical) and on 1 1 and 2 2 only (a skip list next to the classic style's
+    shorter-cut list: the same to round-off, 1e-14 scaled, not to the bit)."""
+    scene = pack_scene("3d periodic, newton off", ntypes=2)
+    lines = ["neighbor 0.004 bin", "pair_style hybrid/overlay granular 1.3 gran/hooke 500 NULL "
+             "5 NULL 0.2 1",
+             "pair_coeff 1 1 granular hertz 8000 20 tangential mindlin 3000 1.0 0.4",
+             "pair_coeff 2 2 granular hertz 6000 10 tangential mindlin 2000 0.5 0.2 cutoff 1.6",
+             "pair_coeff * * gran/hooke", "fix 1 all nve/sphere"]
+    ref, result, lmp = run_both(scene, lines, tmp_path / "skip")
+    errors = scaled_errors(ref, lmp.schedule.frames)
+    assert max(errors.values()) <= 1e-10, errors
+    block = lmp.neighbor.info_block()
+    assert block in result.stdout and "master list distance cutoff = 1.604" in block
+    lines.insert(4, "pair_coeff 1 2 granular hertz 7000 15 tangential mindlin 2500 0.7 0.3")
+    bit_identical_runs(scene, lines, tmp_path / "all")
+
+
+@pytest.mark.lammps
 def test_jkr_keeps_contacts_past_the_radius_sum_across_rebuilds(tmp_path):
     """JKR (cohesive, contacts held to the pull-off distance, here shorter than the skin):
     a rebuild keeps the history and contact flag of pairs that separated beyond the radius
