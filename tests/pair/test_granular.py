@@ -110,8 +110,9 @@ def test_two_types_mix_as_lammps(tmp_path):
 def test_cutoffs_and_hybrid_overlay(tmp_path):
     """A global cutoff and a per-pair cutoff keyword set the neighbor cutoffs (the info block
     is LAMMPS's); granular as a sub-style of hybrid/overlay with a classic style, on all type
-    pairs (bit-identical) and on 1 1 and 2 2 only (a skip list next to the classic style's
-    shorter-cut list: the same to round-off, 1e-14 scaled, not to the bit)."""
+    pairs (bit-identical) and on 1 1 and 2 2 only (a skip list; the granular forces are
+    bit-identical, but the classic style's list, built with a shorter cut than the master
+    list, sums its contacts in another order than LAMMPS's: 1e-14 scaled)."""
     scene = pack_scene("3d periodic, newton off", ntypes=2)
     lines = ["neighbor 0.004 bin", "pair_style hybrid/overlay granular 1.3 gran/hooke 500 NULL "
              "5 NULL 0.2 1",
