@@ -45,6 +45,7 @@ import numpy as np
 from .engine import law, walls
 from .engine import neighbor_kernels as neigh_engine
 from .engine.jit import kernel
+from .errors import LammpsError
 from .hooks import (
     FINAL_INTEGRATE,
     INITIAL_INTEGRATE,
@@ -373,6 +374,11 @@ class AccurateStepper(RunExtra):
                 self.integrate_bits |= fix.groupbit
             if fix.style_name == "freeze":
                 self.freeze_bit |= fix.groupbit
+        if (getattr(system.pair, "style_name", "") == "granular"
+                or any(getattr(fix, "granular", None) is not None for fix in system.fixes)):
+            raise LammpsError("run_style pylmp/accurate with the granular contact models "
+                              "(pair_style granular, fix wall/gran granular) is not modelled "
+                              "by pylmp")
         self.walls = [fix for fix in system.fixes
                       if fix.style_name == "wall/gran" and fix.wallstyle != walls.ZCYLINDER
                       and not fix.wiggle]

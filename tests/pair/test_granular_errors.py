@@ -76,3 +76,10 @@ def test_error_matches_lammps(case, tmp_path):
 def test_heat_models_are_not_modelled(words):
     message = pylmp_error(scene(), [STYLE, f"pair_coeff * * hooke 1 2 {TANGENTIAL} {words}"])
     assert message.endswith("exists in LAMMPS but is not modelled by pylmp")
+
+
+def test_accurate_run_style_refuses_granular_models():
+    message = pylmp_error(scene(), [STYLE, f"pair_coeff * * hooke 1 2 {TANGENTIAL}",
+                                    "fix 1 all nve/sphere", "run_style pylmp/accurate",
+                                    "run 1"])
+    assert message.endswith("is not modelled by pylmp") and "granular" in message
