@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import LammpsError
+from ..numeric import bounds
 
 
 class Style:
@@ -40,6 +41,25 @@ class GroupStyle(Style):
     def settings(self, args: list[str]) -> None:
         """Read the style's own arguments (those after the style name), as LAMMPS's fix and
         compute constructors do; called last in the constructor."""
+
+    def require_sphere(self, message: str) -> None:
+        """The atoms have radius, rmass, omega and torque (atom_style sphere, the one pylmp
+        models that does), else LAMMPS's ``message``."""
+        if self.system.atom_style != "sphere":
+            raise LammpsError(message)
+
+    def variable_style(self, name: str, unknown: str, invalid: str, atom: bool = True) -> str:
+        """The style of the variable a v_name argument names: "equal", or "atom" where
+        ``atom`` allows it; otherwise LAMMPS's message ``unknown`` (no such variable) or
+        ``invalid`` (another style)."""
+        variables = self.lmp.variables
+        if not variables.exists(name):
+            raise LammpsError(unknown)
+        if variables.is_equal_style(name):
+            return "equal"
+        if atom and variables.is_atom_style(name):
+            return "atom"
+        raise LammpsError(invalid)
 
     def find_region(self, region_id: str):
         """The region a keyword of this style names, with LAMMPS's message if it is gone."""
@@ -179,9 +199,18 @@ class Pair(Style):
     def __init__(self, lmp, args: list[str]):
         super().__init__(lmp)
         self.args = args
+        self.setflag: np.ndarray | None = None   # type pairs I <= J with coefficients
 
     def coeff(self, args: list[str]) -> None:
         raise NotImplementedError
+
+    def coeff_types(self, args: list[str]) -> tuple[tuple[int, int], tuple[int, int]]:
+        """pair_coeff's I and J as type ranges (utils::bounds), setflag allocated on the
+        first call as Pair::allocate does."""
+        ntypes = self.system.atoms.ntypes
+        if self.setflag is None:
+            self.setflag = np.zeros((ntypes + 1, ntypes + 1), np.bool_)
+        return bounds(args[0], 1, ntypes), bounds(args[1], 1, ntypes)
 
     def cutoff(self) -> float:
         """The largest interaction distance (for granular styles: from the radii)."""

@@ -10,7 +10,7 @@ import numpy as np
 from ...engine import contact, jit, law
 from ...engine import neighbor_kernels as neigh_engine
 from ...errors import LammpsError
-from ...numeric import bounds, inumeric, numeric
+from ...numeric import inumeric, numeric
 from .. import rigid_masses
 from ..base import Pair
 
@@ -43,7 +43,6 @@ class GranularPair(Pair):
         self.instance = GranularPair.instances
         GranularPair.instances += 1
         self.name_given = self.style_name   # as typed, e.g. with a /omp suffix
-        self.setflag: np.ndarray | None = None
         self.cutsq = np.zeros((1, 1))
         self.freeze_bit = 0
         self.fix_rigid = None
@@ -129,11 +128,7 @@ class GranularPair(Pair):
         """No coefficients: pair_coeff I J only marks the type pairs as set."""
         if len(args) > 2:
             raise LammpsError("Incorrect args for pair coefficients")
-        ntypes = self.system.atoms.ntypes
-        if self.setflag is None:
-            self.setflag = np.zeros((ntypes + 1, ntypes + 1), np.bool_)
-        ilo, ihi = bounds(args[0], 1, ntypes)
-        jlo, jhi = bounds(args[1], 1, ntypes)
+        (ilo, ihi), (jlo, jhi) = self.coeff_types(args)
         count = 0
         for i in range(ilo, ihi + 1):
             for j in range(max(jlo, i), jhi + 1):
@@ -163,6 +158,9 @@ class GranularPair(Pair):
         # Pair::init's report; granular styles have no coefficients to mix
         self.lmp.out.message(f"Generated 0 of {ntypes * (ntypes - 1) // 2} mixed pair_coeff "
                              "terms from geometric mixing rule")
+
+    def reset_dt(self) -> None:
+        self.dt = self.system.dt
 
     def init_style(self) -> None:
         """init_style + init_one (also a hybrid sub-style's part of its init)."""
@@ -237,16 +235,17 @@ class GranularPair(Pair):
         the per-atom virial into self.vatom if there is one. Without a per-atom virial the
         sum waits until ``virial`` is read (LAMMPS tallies it on the steps a compute needs
         it; it is the same sum over the same contacts)."""
-        work = self.contact_work.arrays(nlist)
+        threaded = jit.threaded()
+        work = self.contact_work.arrays(nlist, threaded)
         now = tally and self.vatom is not None
         n = contact.pair_forces(self.contact_model, nlist.xall, nlist.vall, nlist.omegaall,
                                 nlist.radius, self.contact_masses(nlist), nlist.mask,
                                 nlist.nlocal, nlist.first, nlist.jlist, self.shear, self.touch,
                                 fall, tall,
                                 self.dt, self.freeze_bit, nlist.newton, shearupdate,
-                                self._virial, now, self.vatom, *work, jit.threaded())
+                                self._virial, now, self.vatom, *work, threaded)
         if tally and not now:
-            irow, _, _, results, index = work
+            irow, _, _, results, index = work[:5]
             self._virial_due = (results, irow, nlist.jlist, index, n, nlist.nlocal,
                                 nlist.newton)
 
