@@ -14,6 +14,12 @@ the models of I I and J J (GranularModel::mix_coeffs: geometric means, Young's m
 effective moduli). The contact law is pylmp.engine.granular_law; the list, the history kept per
 contact across rebuilds, frozen and rigid-body masses are the gran/* styles'
 (pylmp.styles.pair.gran_common).
+
+Not modelled (each stops with a "not modelled" error): the heat models, the mdr normal and
+damping models, the classic sub-model names (linear_history_classic, mindlin_classic), restart
+files of this style. LAMMPS lists JKR (beyond-contact) pairs by type cutoff, pylmp by the radii
+plus the skin: a pair pulled apart beyond that (pull-off distance larger than the skin) is lost
+at a rebuild, and the neighbor info block says "size" where LAMMPS does not.
 """
 
 from __future__ import annotations
