@@ -549,11 +549,13 @@ class Neighbor:
         requests = []
         if pair is not None and hasattr(pair, "list_requests"):
             for sub, name, history, skip, cut in pair.list_requests():
-                requests.append(ListRequest(sub, "pair", name, False, history, True,
-                                        skip=skip, cut=cut))
+                requests.append(ListRequest(sub, "pair", name, False, history,
+                                            getattr(sub, "size_list", True), skip=skip,
+                                            cut=cut))
         elif pair is not None:
+            # a size list, unless the style asks LAMMPS for one by type cutoff (size_list)
             requests.append(ListRequest(pair, "pair", pair.name_given, False, pair.history,
-                                        True))
+                                        getattr(pair, "size_list", True)))
         for compute in system.computes.values():
             if getattr(compute, "neighbor_request", False):
                 full = getattr(compute, "neighbor_full", False)

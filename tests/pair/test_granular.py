@@ -139,6 +139,9 @@ def test_jkr_keeps_contacts_past_the_radius_sum_across_rebuilds(tmp_path):
              "twisting marshall", "fix 1 all nve/sphere"]
     result, lmp = bit_identical_runs(scene, lines, tmp_path)
     assert lmp.neighbor.ncalls > 3
+    # LAMMPS lists beyond-contact pairs by type cutoff: no "size" in its info block
+    block = lmp.neighbor.info_block()
+    assert block in result.stdout and "attributes: half, newton off, history\n" in block
 
 
 WALL_MODELS = {

@@ -19,7 +19,7 @@ Not modelled (each stops with a "not modelled" error): the heat models, the mdr 
 damping models, the classic sub-model names (linear_history_classic, mindlin_classic), restart
 files of this style. LAMMPS lists JKR (beyond-contact) pairs by type cutoff, pylmp by the radii
 plus the skin: a pair pulled apart beyond that (pull-off distance larger than the skin) is lost
-at a rebuild, and the neighbor info block says "size" where LAMMPS does not.
+at a rebuild.
 """
 
 from __future__ import annotations
@@ -399,6 +399,13 @@ class PairGranular(GranularPair):
             self.history_width = 1
             self.uses_history = False
             self.rescale = False
+            self.beyond_contact = False
+
+    @property
+    def size_list(self) -> bool:
+        """LAMMPS asks a beyond-contact model (JKR) for a list by type cutoff, not by radii
+        (pylmp builds its lists by radii either way: see the module docstring)."""
+        return not self.beyond_contact
 
     @property
     def history(self) -> bool:
