@@ -14,10 +14,11 @@ import numpy as np
 from .. import domain
 from ..arguments import Words, missing, options
 from ..comm import warn_zero_comm_cutoff
-from ..engine import float_text, tables
+from ..engine import tables
 from ..errors import LammpsError
 from ..formatting import fmt, fmt_general
 from ..numeric import inumeric, numeric
+from ..output.number_text import number_table
 from ..registry import command
 from ..restart.format import write_atomic
 from .box import (
@@ -769,56 +770,6 @@ def _hybrid_table(system, density) -> str:
     specs += ["%d", "%d", "%d"]
     columns += [atoms.image[:, 0], atoms.image[:, 1], atoms.image[:, 2]]
     return _table(" ".join(specs), columns)
-
-
-TABLE_ROWS = 65536   # rows per compiled pass (bounds the pass's text buffer)
-
-
-def number_table(specs: list[str], columns: list[np.ndarray]) -> str:
-    """The lines of finite columns at compiled speed (pylmp.engine.float_text): ``%d``
-    integers, ``%r`` the shortest round-trip digits less a trailing ``.0``, and other
-    %-formats applied in Python to each distinct value of their column (per-type values
-    such as diameters have few)."""
-    kinds = np.array([0 if s == "%d" else 1 if s == "%r" else 2 for s in specs], np.int64)
-    slots = np.zeros(len(specs), np.int64)
-    ints, floats, texts, pieces = [], [], [], []
-    for c, (spec, column) in enumerate(zip(specs, columns)):
-        if kinds[c] == 0:
-            slots[c] = len(ints)
-            ints.append(column)
-        elif kinds[c] == 1:
-            slots[c] = len(floats)
-            floats.append(column)
-        else:
-            slots[c] = len(texts)
-            # distinct bit patterns: -0.0 is not 0.0
-            keys = column.view(np.uint64) if column.dtype == np.float64 else column
-            keys, inverse = np.unique(keys, return_inverse=True)
-            values = keys.view(np.float64) if column.dtype == np.float64 else keys
-            texts.append(inverse.reshape(-1) + sum(len(p) for p in pieces))
-            pieces.append([(spec % v).encode() for v in values.tolist()])
-    n = len(columns[0])
-
-    def matrix(cols, dtype):
-        out = np.empty((n, max(len(cols), 1)), dtype)
-        for k, col in enumerate(cols):
-            out[:, k] = col
-        return out if cols else out[:0]
-
-    int_rows = matrix(ints, np.int64)
-    float_rows = matrix(floats, np.float64).view(np.uint64)
-    text_rows = matrix(texts, np.int64)
-    flat = [b for piece in pieces for b in piece]
-    text_first = np.zeros(len(flat) + 1, np.int64)
-    text_first[1:] = np.cumsum([len(b) for b in flat])
-    text_bytes = np.frombuffer(b"".join(flat), np.uint8) if flat else np.zeros(0, np.uint8)
-    chunks = []
-    for start in range(0, n, TABLE_ROWS):
-        stop = min(start + TABLE_ROWS, n)
-        chunks.append(float_text.table(int_rows[start:stop], float_rows[start:stop],
-                                       text_rows[start:stop], text_bytes, text_first, kinds,
-                                       slots).tobytes())
-    return b"".join(chunks)[:-1].decode("ascii")
 
 
 def _table(spec: str, columns: list[np.ndarray]) -> str:

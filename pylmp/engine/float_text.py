@@ -1,6 +1,16 @@
-"""Text tables of numbers at compiled speed, numba only: integers in decimal and doubles in
+"""Text tables of numbers at compiled speed, numba only: integers in decimal, doubles in
 their shortest round-trip digits (Python's repr, which {fmt}'s ``{}`` in LAMMPS's
-write_data prints alike, less repr's trailing ``.0``).
+write_data prints alike, less repr's trailing ``.0``) and doubles as C's ``%g`` prints them
+(the dumps' default).
+
+``%g`` rounds the exact double to six significant digits. The shortest digits rounded to six
+give the same, except where they are seven digits ending in 5 (a tie between the two
+six-digit neighbours that only the exact value breaks): ``general_ties`` finds those, and
+the caller formats them itself. (Any decimal between the double and its shortest digits would
+itself read back as the double, so with eight or more shortest digits no rounding boundary
+lies between them, and with seven the shortest is the nearest such decimal; with six or
+fewer, the double is far nearer to them than to any rounding boundary: not so for the
+subnormals, which the caller formats too.)
 
 The shortest digits come from the Ryu algorithm (Ulf Adams, "Ryu: fast float-to-string
 conversion", PLDI 2018): the interval of decimals that read back as the double is scaled by
@@ -39,6 +49,7 @@ POW5_INV_SPLIT, POW5_SPLIT = _tables()
 U32 = np.uint64(0xFFFFFFFF)
 # the longest text of one value: "-2.2250738585072014e-308", "-9223372036854775808"
 MAX_WIDTH = 24
+GENERAL_DIGITS = 6   # %g's precision
 
 
 @kernel
@@ -216,19 +227,10 @@ def write_int(out, pos, value, scratch):
 
 
 @kernel
-def write_shortest(out, pos, bits, scratch):
-    """A finite double (its bits) as Python's repr writes it, less a trailing ``.0``
-    (integral values in positional form); returns the position after it."""
-    if bits >> np.uint64(63):
-        out[pos] = 45
-        pos += 1
-    if bits & np.uint64(0x7FFFFFFFFFFFFFFF) == np.uint64(0):
-        out[pos] = 48
-        return pos + 1
-    digits, exponent = shortest(bits)
-    n = _digits(digits, scratch)
-    point = n + exponent   # value = 0.d1d2...dn * 10**point
-    if point <= -4 or point > 16:
+def _write_digits(out, pos, scratch, n, point, limit):
+    """The n digits in scratch with value 0.d1d2...dn * 10**point: positional while
+    -4 < point <= limit (no trailing point), else d1.d2...e+XX; returns the end."""
+    if point <= -4 or point > limit:
         out[pos] = scratch[0]
         pos += 1
         if n > 1:
@@ -270,16 +272,85 @@ def write_shortest(out, pos, bits, scratch):
 
 
 @kernel
+def _signed_zero(out, pos, bits):
+    """The sign of a double; (position after it, whether the double is zero: written)."""
+    if bits >> np.uint64(63):
+        out[pos] = 45
+        pos += 1
+    if bits & np.uint64(0x7FFFFFFFFFFFFFFF) == np.uint64(0):
+        out[pos] = 48
+        return pos + 1, True
+    return pos, False
+
+
+@kernel
+def write_shortest(out, pos, bits, scratch):
+    """A finite double (its bits) as Python's repr writes it, less a trailing ``.0``
+    (integral values in positional form); returns the position after it."""
+    pos, zero = _signed_zero(out, pos, bits)
+    if zero:
+        return pos
+    digits, exponent = shortest(bits)
+    n = _digits(digits, scratch)
+    return _write_digits(out, pos, scratch, n, n + exponent, 16)
+
+
+@kernel
+def write_general(out, pos, bits, scratch):
+    """A finite double (its bits) as C's %g (six significant digits, trailing zeros
+    dropped), unless general_ties flags it; returns the position after it."""
+    pos, zero = _signed_zero(out, pos, bits)
+    if zero:
+        return pos
+    digits, exponent = shortest(bits)
+    n = _digits(digits, scratch)
+    point = n + exponent
+    if n > GENERAL_DIGITS:
+        up = scratch[GENERAL_DIGITS] >= 53   # '5' (with more digits after it: above half)
+        n = GENERAL_DIGITS
+        if up:
+            a = n - 1
+            while a >= 0 and scratch[a] == 57:
+                scratch[a] = 48
+                a -= 1
+            if a < 0:   # 999999.5 -> 1000000: one more digit before the point
+                scratch[0] = 49
+                point += 1
+            else:
+                scratch[a] += 1
+    while n > 1 and scratch[n - 1] == 48:
+        n -= 1
+    return _write_digits(out, pos, scratch, n, point, GENERAL_DIGITS)
+
+
+@kernel
+def general_ties(bits):
+    """The entries whose shortest digits are seven ending in 5 (see the module's note), and
+    the subnormals (too few bits for the shortest digits to be %g's)."""
+    out = np.zeros(bits.shape[0], np.bool_)
+    for k in range(bits.shape[0]):
+        b = bits[k]
+        if b & np.uint64(0x7FF0000000000000) == np.uint64(0):
+            out[k] = b & np.uint64(0x7FFFFFFFFFFFFFFF) != np.uint64(0)
+            continue
+        digits, _ = shortest(b)
+        out[k] = (digits >= np.uint64(1000000) and digits < np.uint64(10000000)
+                  and digits % np.uint64(10) == np.uint64(5))
+    return out
+
+
+@kernel
 def table(ints, floats, texts, text_bytes, text_first, kinds, slots):
     """One line per row: column c is ints[row, slots[c]] (kind 0), the shortest form of the
-    double whose bits are floats[row, slots[c]] (kind 1, uint64), or the pre-formatted text
-    number texts[row, slots[c]] (kind 2: text_bytes[text_first[t]:text_first[t + 1]]),
-    separated by spaces. Returns the text as bytes (uint8)."""
+    double whose bits are floats[row, slots[c]] (kind 1, uint64), the pre-formatted text
+    number texts[row, slots[c]] (kind 2: text_bytes[text_first[t]:text_first[t + 1]]), or
+    %g of floats[row, slots[c] & 0xFFFF] unless texts[row, slots[c] >> 16] names a text
+    (kind 3), separated by spaces. Returns the text as bytes (uint8)."""
     nrows = max(ints.shape[0], floats.shape[0], texts.shape[0])
     width = 0
     for c in range(kinds.shape[0]):
-        if kinds[c] == 2:
-            longest = 0
+        if kinds[c] >= 2:
+            longest = MAX_WIDTH if kinds[c] == 3 else 0
             for t in range(text_first.shape[0] - 1):
                 longest = max(longest, text_first[t + 1] - text_first[t])
             width += longest + 1
@@ -298,8 +369,10 @@ def table(ints, floats, texts, text_bytes, text_first, kinds, slots):
                 pos = write_int(out, pos, ints[row, slots[c]], scratch)
             elif kind == 1:
                 pos = write_shortest(out, pos, floats[row, slots[c]], scratch)
+            elif kind == 3 and texts[row, slots[c] >> 16] < 0:
+                pos = write_general(out, pos, floats[row, slots[c] & 0xFFFF], scratch)
             else:
-                t = texts[row, slots[c]]
+                t = texts[row, slots[c] >> 16 if kind == 3 else slots[c]]
                 for b in range(text_first[t], text_first[t + 1]):
                     out[pos] = text_bytes[b]
                     pos += 1

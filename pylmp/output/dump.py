@@ -15,6 +15,7 @@ from ..errors import LammpsError
 from ..formatting import fmt_general, line_format, printf
 from ..numeric import inumeric
 from . import values
+from .number_text import number_table
 
 # dump_modify keywords of LAMMPS's Dump that pylmp does not model
 _NOT_MODELLED = ("every/time", "triclinic/general")
@@ -348,8 +349,15 @@ class Dump:
             self.close()
 
     def format_lines(self, columns: list[np.ndarray]) -> str:
-        """Each atom's line: one C format per column, joined by spaces."""
-        return line_format(self.line_formats()).rows(columns)
+        """Each atom's line: one C format per column, joined by spaces; compiled where every
+        format is a plain %d (of integers) or %g (of finite values)."""
+        formats = self.line_formats()
+        if len(columns) == len(formats) and all(
+                (f == "%d" and c.dtype.kind in "iu")
+                or (f == "%g" and c.dtype.kind == "f" and np.isfinite(c).all())
+                for f, c in zip(formats, columns)):
+            return number_table(formats, columns) + "\n"
+        return line_format(formats).rows(columns)
 
 
 def merge_sort_order(key: np.ndarray) -> np.ndarray:
