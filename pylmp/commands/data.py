@@ -18,7 +18,7 @@ from ..engine import tables
 from ..errors import LammpsError
 from ..formatting import fmt, fmt_general
 from ..numeric import inumeric, numeric
-from ..output.number_text import number_table
+from ..output.number_text import number_table_bytes
 from ..registry import command
 from ..restart.format import write_atomic
 from .box import (
@@ -688,7 +688,7 @@ def write_data(lmp, args: list[str]) -> None:
     if not noinit:
         lmp.out.message("System init for write_data ...")
         prepare_for_output(lmp)
-    write_atomic(path, data_file_text(system, fixes).encode(), "data file")
+    write_atomic(path, data_file_bytes(system, fixes), "data file")
 
 
 def prepare_for_output(lmp, what: str = "data") -> None:
@@ -708,10 +708,10 @@ def prepare_for_output(lmp, what: str = "data") -> None:
         raise LammpsError(f"Atom count is inconsistent, cannot write {what} file")
 
 
-def data_file_text(system, fixes: bool = True) -> str:
-    """The data file write_data writes; ``fixes``: with the sections of fixes that write one
-    (fix property/atom, unless its writedata is no), after Velocities as LAMMPS orders
-    them."""
+def data_file_bytes(system, fixes: bool = True) -> bytes:
+    """The data file write_data writes (ASCII); ``fixes``: with the sections of fixes that
+    write one (fix property/atom, unless its writedata is no), after Velocities as LAMMPS
+    orders them. The atom tables come as bytes, the other lines as text."""
     atoms = system.atoms
     box = system.box
     out = [f"LAMMPS data file via write_data, version {LAMMPS_VERSION}, "
@@ -752,10 +752,11 @@ def data_file_text(system, fixes: bool = True) -> str:
                 out += ["", fix.data_section_keyword(), ""]
                 if atoms.n:
                     out.append(fix.data_section_text())
-    return "\n".join(out) + "\n"
+    return b"\n".join(part if isinstance(part, bytes) else part.encode()
+                      for part in out) + b"\n"
 
 
-def _hybrid_table(system, density) -> str:
+def _hybrid_table(system, density) -> str | bytes:
     """AtomVecHybrid::write_data: id type x y z, then each sub-style's values in order."""
     from .atom_style import hybrid_columns
 
@@ -772,12 +773,12 @@ def _hybrid_table(system, density) -> str:
     return _table(" ".join(specs), columns)
 
 
-def _table(spec: str, columns: list[np.ndarray]) -> str:
+def _table(spec: str, columns: list[np.ndarray]) -> str | bytes:
     """One line per atom: %r is repr, the shortest round-trip digits, and {fmt}'s {} drops
     repr's trailing ``.0`` (%.16g never leaves one, integers have no point). Non-finite
     values take the per-value formatters (their sign of NaN)."""
     if all(np.isfinite(c).all() for c in columns if c.dtype.kind == "f"):
-        return number_table(spec.split(), columns)
+        return number_table_bytes(spec.split(), columns)
     convert = [fmt if word == "%r" else (lambda v: fmt_general(v, 16)) if word == "%.16g"
                else str for word in spec.split()]
     return "\n".join(" ".join(f(v) for f, v in zip(convert, row))

@@ -19,6 +19,11 @@ COMPILED = {"%d": INT, "%r": SHORTEST, "%g": GENERAL}
 
 def number_table(specs: list[str], columns: list[np.ndarray]) -> str:
     """The lines (no final newline) of the finite ``columns`` under ``specs``."""
+    return number_table_bytes(specs, columns).decode("ascii")
+
+
+def number_table_bytes(specs: list[str], columns: list[np.ndarray]) -> bytes:
+    """number_table as ASCII bytes (what a file takes, without a decode and encode)."""
     kinds = np.array([COMPILED.get(s, TEXT) for s in specs], np.int64)
     slots = np.zeros(len(specs), np.int64)
     ints, floats, texts, pieces = [], [], [], []
@@ -75,4 +80,4 @@ def number_table(specs: list[str], columns: list[np.ndarray]) -> str:
         chunks.append(float_text.table(int_rows[start:stop], float_rows[start:stop],
                                        text_rows[start:stop], text_bytes, text_first, kinds,
                                        slots).tobytes())
-    return b"".join(chunks)[:-1].decode("ascii")
+    return b"".join(chunks)[:-1]
