@@ -1,12 +1,13 @@
 """The group quantities LAMMPS's Group computes and both ``velocity`` and ``fix momentum`` use
-(src/group.cpp: vcm, inertia, omega), with LAMMPS's order of summation, and Domain::unmap."""
+(src/group.cpp: vcm, inertia, omega), with LAMMPS's order of summation, Domain::unmap, and the
+removal of a group's rotation they share."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from . import domain
-from .engine import sums
+from .engine import sums, velocity_kernels
 
 # below this determinant an inertia tensor is inverted through its principal axes (group.cpp)
 EPSILON = 1.0e-6
@@ -33,15 +34,6 @@ def group_vcm(atoms, rows, masstotal: float) -> np.ndarray:
     """Group::vcm: the mass-weighted mean velocity."""
     p = ordered_sum(atoms.v[rows] * atoms.rmass[rows][:, None])
     return p / masstotal if masstotal > 0.0 else p
-
-
-def group_inertia(mass: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """Group::inertia: the inertia tensor about the centre of mass."""
-    dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
-    diag = ordered_sum(np.stack([mass * (dy * dy + dz * dz), mass * (dx * dx + dz * dz),
-                                  mass * (dx * dx + dy * dy)], axis=1))
-    off = ordered_sum(np.stack([mass * dx * dy, mass * dy * dz, mass * dx * dz], axis=1))
-    return inertia_tensor(diag, off)
 
 
 def inertia_tensor(diag: np.ndarray, off: np.ndarray) -> np.ndarray:
@@ -88,6 +80,19 @@ def group_omega(angmom: np.ndarray, inertia: np.ndarray) -> np.ndarray:
             axis = evectors[:, k]
             w += (angmom @ axis) / idiag[k] * axis
     return w
+
+
+def remove_rotation(system, groupbit: int, masstotal: float) -> None:
+    """Velocity::zero_rotation, FixMomentum's angular part: subtract from the group's atoms
+    the rigid rotation with the group's angular momentum about its centre of mass (unwrapped
+    positions; Group::xcm, angmom, inertia, omega), in compiled passes in atom order."""
+    atoms = system.atoms
+    x, image, prd = domain.unwrap_operands(system)
+    xcm = sums.group_xcm(x, image, prd, atoms.rmass, atoms.mask, groupbit, masstotal)
+    angmom, diag, off = velocity_kernels.group_angmom_inertia(
+        x, image, prd, atoms.v, atoms.rmass, atoms.mask, groupbit, xcm)
+    w = group_omega(angmom, inertia_tensor(diag, off))
+    velocity_kernels.subtract_rotation(x, image, prd, atoms.v, atoms.mask, groupbit, xcm, w)
 
 
 def group_center_of_mass(system, groupbit: int, masstotal: float) -> np.ndarray:

@@ -11,6 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from shared_harness import run_deck
 
 BATCH = Path(__file__).parent / "setup" / "lammps_batch.py"
@@ -44,3 +45,23 @@ def pylmp_error(deck: str, workdir: Path) -> str | None:
     run = run_deck(deck, workdir)
     run.lmp.release()
     return None if run.error is None else run.error.splitlines()[0]
+
+
+def messages_fixture(head: str, tails: list[str], end: str = "\n"):
+    """A module-scoped pytest fixture: each tail -> the message LAMMPS gives for the deck
+    ``head + tail + end`` (all decks in one batch)."""
+    @pytest.fixture(scope="module")
+    def messages(tmp_path_factory):
+        decks = [head + tail + end for tail in tails]
+        return dict(zip(tails, lammps_errors(decks, tmp_path_factory.mktemp("lammps"))))
+    return messages
+
+
+def errors_as_lammps(head: str, tails: list[str], end: str = "\n"):
+    """(fixture, test) for a module to bind as ``lammps_messages`` and ``test_..._errors``:
+    the test checks that pylmp gives LAMMPS's message for each deck ``head + tail + end``."""
+    @pytest.mark.parametrize("tail", tails)
+    def test(tail, lammps_messages, tmp_path):
+        assert lammps_messages[tail] is not None
+        assert pylmp_error(head + tail + end, tmp_path) == lammps_messages[tail]
+    return messages_fixture(head, tails, end), test

@@ -9,11 +9,10 @@ import math
 import numpy as np
 
 from ..arguments import Words, missing, options
-from ..domain import unwrap_operands
 from ..engine import random_streams, sums, velocity_kernels
 from ..engine.random_park import RanPark
 from ..errors import LammpsError
-from ..group_motion import group_omega, inertia_tensor
+from ..group_motion import remove_rotation
 from ..lattice import current_lattice
 from ..numeric import inumeric, numeric
 from ..registry import command, lookup_style
@@ -323,13 +322,4 @@ class Velocity:
     def zero_rotation(self) -> None:
         """Velocity::zero_rotation: the group's rigid rotation about its centre of mass
         (Group::xcm, angmom, inertia, omega) off."""
-        system = self.system
-        atoms = system.atoms
-        masstotal = self._group_mass()
-        x, image, prd = unwrap_operands(system)
-        xcm = sums.group_xcm(x, image, prd, atoms.rmass, atoms.mask, self.groupbit, masstotal)
-        angmom, diag, off = velocity_kernels.group_angmom_inertia(
-            x, image, prd, atoms.v, atoms.rmass, atoms.mask, self.groupbit, xcm)
-        w = group_omega(angmom, inertia_tensor(diag, off))
-        velocity_kernels.subtract_rotation(x, image, prd, atoms.v, atoms.mask, self.groupbit,
-                                           xcm, w)
+        remove_rotation(self.system, self.groupbit, self._group_mass())

@@ -10,7 +10,7 @@ import numpy as np
 from ...engine import contact, jit, law
 from ...engine import neighbor_kernels as neigh_engine
 from ...errors import LammpsError
-from ...numeric import bounds, inumeric, numeric
+from ...numeric import inumeric, numeric
 from .. import rigid_masses
 from ..base import Pair
 
@@ -36,13 +36,13 @@ class GranularPair(Pair):
     virial_fdotr = False     # with newton on the virial is sum f.r (no_virial_fdotr_compute=0)
     single_extra = 10        # values single() offers compute pair/local (p1..p10)
     instances = 0            # PairGranHookeHistory::instance_total: names NEIGH_HISTORY_HH<n>
+    history_width = 3        # values kept per contact
 
     def __init__(self, lmp, args: list[str]):
         super().__init__(lmp, args)
         self.instance = GranularPair.instances
         GranularPair.instances += 1
         self.name_given = self.style_name   # as typed, e.g. with a /omp suffix
-        self.setflag: np.ndarray | None = None
         self.cutsq = np.zeros((1, 1))
         self.freeze_bit = 0
         self.fix_rigid = None
@@ -56,7 +56,7 @@ class GranularPair(Pair):
         self.vatom: np.ndarray | None = None
         # shear history: values per entry of the list it was computed on
         self.history_list = None
-        self.shear = np.zeros((0, 3))
+        self.shear = np.zeros((0, self.history_width))
         self.touch = np.zeros(0, np.bool_)
         self.contact_work = contact.ContactWork()
         self._model = None
@@ -128,11 +128,7 @@ class GranularPair(Pair):
         """No coefficients: pair_coeff I J only marks the type pairs as set."""
         if len(args) > 2:
             raise LammpsError("Incorrect args for pair coefficients")
-        ntypes = self.system.atoms.ntypes
-        if self.setflag is None:
-            self.setflag = np.zeros((ntypes + 1, ntypes + 1), np.bool_)
-        ilo, ihi = bounds(args[0], 1, ntypes)
-        jlo, jhi = bounds(args[1], 1, ntypes)
+        (ilo, ihi), (jlo, jhi) = self.coeff_types(args)
         count = 0
         for i in range(ilo, ihi + 1):
             for j in range(max(jlo, i), jhi + 1):
@@ -162,6 +158,9 @@ class GranularPair(Pair):
         # Pair::init's report; granular styles have no coefficients to mix
         self.lmp.out.message(f"Generated 0 of {ntypes * (ntypes - 1) // 2} mixed pair_coeff "
                              "terms from geometric mixing rule")
+
+    def reset_dt(self) -> None:
+        self.dt = self.system.dt
 
     def init_style(self) -> None:
         """init_style + init_one (also a hybrid sub-style's part of its init)."""
@@ -236,16 +235,17 @@ class GranularPair(Pair):
         the per-atom virial into self.vatom if there is one. Without a per-atom virial the
         sum waits until ``virial`` is read (LAMMPS tallies it on the steps a compute needs
         it; it is the same sum over the same contacts)."""
-        work = self.contact_work.arrays(nlist)
+        threaded = jit.threaded()
+        work = self.contact_work.arrays(nlist, threaded)
         now = tally and self.vatom is not None
         n = contact.pair_forces(self.contact_model, nlist.xall, nlist.vall, nlist.omegaall,
                                 nlist.radius, self.contact_masses(nlist), nlist.mask,
                                 nlist.nlocal, nlist.first, nlist.jlist, self.shear, self.touch,
                                 fall, tall,
                                 self.dt, self.freeze_bit, nlist.newton, shearupdate,
-                                self._virial, now, self.vatom, *work, jit.threaded())
+                                self._virial, now, self.vatom, *work, threaded)
         if tally and not now:
-            irow, _, _, results, index = work
+            irow, _, _, results, index = work[:5]
             self._virial_due = (results, irow, nlist.jlist, index, n, nlist.nlocal,
                                 nlist.newton)
 
@@ -265,18 +265,23 @@ class GranularPair(Pair):
             return nlist.rmass
         return rigid_masses.list_masses(self.fix_rigid, nlist, neigh_engine.owners)
 
+    def carries(self, nlist) -> np.ndarray:
+        """Per list entry: whether a rebuild carries the pair's history over (the pairs
+        touching at the build, the list's history mask)."""
+        return nlist.touching
+
     def sync_history(self, nlist) -> None:
         """Move the shear history onto a newly built list (FixNeighHistory pre_exchange +
         post_neighbor): kept for pairs touching before and at the build, keyed by atom IDs."""
         if self.history_list is nlist:
             return
-        shear = np.zeros((nlist.npairs, 3))
+        shear = np.zeros((nlist.npairs, self.history_width))
         touch = np.zeros(nlist.npairs, np.bool_)
         old = self.history_list
         pending = self.restart_partners
         if old is None and pending is not None and nlist.nlocal:
             partners = pending.for_tags(nlist.tag[: nlist.nlocal])
-            neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
+            neigh_engine.history_import(nlist.first, nlist.jlist, self.carries(nlist), nlist.tag,
                                         nlist.nlocal, partners.pfirst, partners.ptag,
                                         partners.pvalue, shear, touch)
             self.restart_partners = None
@@ -287,7 +292,7 @@ class GranularPair(Pair):
             partners = neigh_engine.history_partners(old.first, old.jlist, self.touch,
                                                      self.shear, old.tag, old.nlocal,
                                                      old.newton, row_of_tag, nlist.nlocal)
-            neigh_engine.history_import(nlist.first, nlist.jlist, nlist.touching, nlist.tag,
+            neigh_engine.history_import(nlist.first, nlist.jlist, self.carries(nlist), nlist.tag,
                                         nlist.nlocal, *partners, shear, touch)
         self.history_list = nlist
         self.shear = shear
