@@ -9,18 +9,17 @@ property leaves their old values, an atom-style variable gives them 0 (Variable:
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 
-from ...arguments import Words, missing
+from ...arguments import Words, options
 from ...errors import LammpsError
 from ...group_motion import group_center_of_mass, group_mass
 from ...hooks import END_OF_STEP
-from ...numeric import inumeric, logical
+from ...numeric import inumeric
 from ...output import values as variable_values
 from ...output.peratom import ATTRIBUTES, lookup
 from ...registry import style
+from ..arg_info import reference
 from ..base import Fix
 
 UNWRAPPED = {"xu": 0, "yu": 1, "zu": 2}
@@ -29,9 +28,6 @@ OTHER_STYLES = frozenset(("mux", "muy", "muz", "mu", "angmomx", "angmomy", "angm
 SPHERE = frozenset(("radius", "diameter", "omegax", "omegay", "omegaz", "tqx", "tqy", "tqz"))
 OPTIONAL = {"mol": "molecule", "q": "q"}
 KEYWORDS = frozenset(ATTRIBUTES) - {"proc", "procp1"} | OTHER_STYLES | set(OPTIONAL)
-# ArgInfo's forms: c_ID, f_ID, v_name, d_name, i_name (d2_, i2_ too), with one [index]
-_REFERENCE = re.compile(r"^(c|f|v|d2?|i2?)_([^\[\]]+)(.*)$")
-_INDEX = re.compile(r"^\[(\d+)\]")
 
 
 class _Input:
@@ -50,22 +46,6 @@ def _scaled_unwrapped_x(system) -> np.ndarray:
     inv = 1.0 / (box.hi[0] - box.lo[0])
     image = system.atoms.image[:, 0].astype(np.float64)
     return (system.atoms.x[:, 0] - box.lo[0]) * inv + image
-
-
-def _reference(word: str):
-    """(kind, name, index) of an ArgInfo reference; None if it is none (the values end);
-    LAMMPS's error if its brackets are malformed or it has two indices."""
-    m = _REFERENCE.match(word)
-    if m is None:
-        return None
-    kind, name, tail = m.groups()
-    index = 0
-    if tail:
-        bracket = _INDEX.match(tail)
-        if bracket is None or bracket.end() != len(tail):
-            raise LammpsError(f"Illegal fix store/state argument: {word}")
-        index = int(bracket.group(1))
-    return kind[0], name, index
 
 
 @style("fix", "store/state")
@@ -90,13 +70,8 @@ class FixStoreState(Fix):
             self.inputs.append(item)
             i += 1
         self.comflag = False
-        while i < len(args):
-            if args[i] != "com":
-                raise LammpsError(f"Unknown fix store/state keyword: {args[i]}")
-            if i + 2 > len(args):
-                raise missing("fix store/state com")
-            self.comflag = logical(args[i + 1])
-            i += 2
+        options(Words(args, "fix store/state", pos=i), {"com": self._read_com},
+                "Unknown fix store/state keyword: {word}")
         for item in self.inputs:
             if item.reader is None:
                 self._check(item)
@@ -105,6 +80,9 @@ class FixStoreState(Fix):
         self._values()[:] = 0.0
         self.firstflag = True
         self._store(keywords=True, references=False)
+
+    def _read_com(self, words: Words) -> None:
+        self.comflag = words.logical("fix store/state com")
 
     def _input(self, word: str) -> _Input | None:
         system = self.system
@@ -117,7 +95,7 @@ class FixStoreState(Fix):
                                   f"{system.atom_style_label()}")
             reader = _scaled_unwrapped_x if word == "xsu" else lookup(system, word)[1]
             return _Input(word, reader)
-        ref = _reference(word)
+        ref = reference(word, "Illegal fix store/state argument: {word}", custom=True)
         return None if ref is None else _Input(word, None, *ref)
 
     def _check(self, item: _Input) -> None:

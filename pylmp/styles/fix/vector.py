@@ -6,42 +6,24 @@ the last M records, oldest first."""
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 
 from ... import virial_steps
-from ...arguments import Words, missing
+from ...arguments import Words, options
 from ...errors import LammpsError
 from ...hooks import END_OF_STEP
 from ...numeric import inumeric
 from ...registry import style
+from ..arg_info import reference
 from ..base import Fix
 
 MAXSMALLINT = 2147483647
-# ArgInfo's global references: c_ID, f_ID, v_name with at most one [index]
-_REFERENCE = re.compile(r"^([cfv])_([^\[\]]+)(.*)$")
-_INDEX = re.compile(r"^\[(\d+)\]$")
+INVALID = "Invalid fix vector argument: {word}"
 
 
 class _Value:
     def __init__(self, kind: str, ref: str, index: int):
         self.kind, self.id, self.index = kind, ref, index
-
-
-def _value(word: str) -> _Value | None:
-    """The reference ``word`` names; None where the values end (no c_/f_/v_ prefix)."""
-    m = _REFERENCE.match(word)
-    if m is None:
-        return None
-    kind, name, tail = m.groups()
-    index = 0
-    if tail:
-        bracket = _INDEX.match(tail)
-        if bracket is None:
-            raise LammpsError(f"Invalid fix vector argument: {word}")
-        index = int(bracket.group(1))
-    return _Value(kind, name, index)
 
 
 @style("fix", "vector")
@@ -57,18 +39,11 @@ class FixVector(Fix):
         self.nmaxval = MAXSMALLINT
         self.values: list[_Value] = []
         i = 1
-        while i < len(args) and (value := _value(args[i])) is not None:
-            self.values.append(value)
+        while i < len(args) and (ref := reference(args[i], INVALID)) is not None:
+            self.values.append(_Value(*ref))
             i += 1
-        while i < len(args):
-            if args[i] != "nmax":
-                raise LammpsError(f"Unknown fix vector keyword: {args[i]}")
-            if i + 2 > len(args):
-                raise missing("fix vector nmax")
-            self.nmaxval = inumeric(args[i + 1])
-            if self.nmaxval < 1:
-                raise LammpsError("Invalid nmax value")
-            i += 2
+        options(Words(args, "fix vector", pos=i), {"nmax": self._read_nmax},
+                "Unknown fix vector keyword: {word}")
         extensive = [self._check(value) for value in self.values]
         if len(set(extensive)) > 1:
             raise LammpsError("Fix vector cannot set output array intensive/extensive from "
@@ -88,6 +63,11 @@ class FixVector(Fix):
             self.nextstep += self.nevery
         virial_steps.addstep_compute_all(self.system, self.nextstep)
         self.initialstep = self.nextstep
+
+    def _read_nmax(self, words: Words) -> None:
+        self.nmaxval = words.int("fix vector nmax")
+        if self.nmaxval < 1:
+            raise LammpsError("Invalid nmax value")
 
     def _check(self, value: _Value) -> bool:
         """The constructor's checks of one value; its extensive flag."""
