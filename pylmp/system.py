@@ -380,6 +380,7 @@ class System:
         self.atom_style: str | None = None
         # atom_style hybrid: its sub-styles in order (pylmp.commands.atom_style), else None
         self.atom_hybrid: list[str] | None = None
+        self.radvary = False    # atom_style sphere 1: radii may change during a run
         self.newton_pair = True
         self.newton_bond = True
         self.comm_vel = False

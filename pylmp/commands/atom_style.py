@@ -33,8 +33,8 @@ def atom_style(lmp, args: list[str]) -> None:
         raise LammpsError("Illegal atom_style sphere command")
     # the optional radvary flag only asks LAMMPS to communicate radii every step, which a
     # single-process engine always has at hand
-    if len(args) == 2:
-        logical(args[1])
+    # ... but fix adapt's diameter needs it set, as AtomVecSphere::init checks
+    system.radvary = len(args) == 2 and logical(args[1])
     system.atom_style = "sphere"
     system.atom_hybrid = None
 
@@ -71,8 +71,7 @@ def _hybrid(lmp, words: list[str]) -> None:
                 i += 1
             if len(own) > 1:
                 raise LammpsError("Illegal atom_style sphere command")
-            if own:
-                logical(own[0])
+            system.radvary = bool(own) and logical(own[0])
     if "sphere" not in styles or any(s != "sphere" and s not in HYBRID_SUBSTYLES
                                      for s in styles):
         raise LammpsError(f"Atom style hybrid {' '.join(styles)} exists in LAMMPS but is not "
