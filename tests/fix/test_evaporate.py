@@ -36,14 +36,10 @@ def test_evaporate_matches_lammps(deck, tmp_path):
     assert_agrees(deck, tmp_path, rtol=0.0)
 
 
-ERRORS = [
-    "fix 4 all evaporate", "fix 4 all evaporate 1 1 top", "fix 4 all evaporate 0 1 top 5",
-    "fix 4 all evaporate 1 0 top 5", "fix 4 all evaporate 1 1 nope 5",
-    "fix 4 all evaporate 1 1 top 0", "fix 4 all evaporate 1 1 top 5 molecule",
-    "fix 4 all evaporate 1 1 top 5 molecule maybe", "fix 4 all evaporate 1 1 top 5 bogus 1",
-    "fix 4 all evaporate 1 1 top 5 molecule yes", "fix 4 all evaporate 1.5 1 top 5",
-    "fix 4 all evaporate 1 1 top 5\nregion top delete",
-]
+ERRORS = [f"fix 4 all evaporate {tail}" for tail in (
+    "", "1 1 top", "0 1 top 5", "1 0 top 5", "1 1 nope 5", "1 1 top 0", "1 1 top 5 molecule",
+    "1 1 top 5 molecule maybe", "1 1 top 5 bogus 1", "1 1 top 5 molecule yes", "1.5 1 top 5",
+    "1 1 top 5\nregion top delete")]
 lammps_messages, test_evaporate_errors_as_lammps = errors_as_lammps(SCENE, ERRORS, "\nrun 0\n")
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...arguments import TerseWords, options
+from ...domain import _exchange_order as exchange_order
 from ...engine.random_park import RanPark
 from ...errors import LammpsError
 from ...hooks import PRE_EXCHANGE
@@ -25,9 +26,7 @@ WARMUP = 30
 @style("fix", "evaporate")
 class FixEvaporate(Fix):
     hooks = (PRE_EXCHANGE,)
-    scalar_flag = True
-    global_freq = 1
-    force_reneighbor = True
+    scalar_flag = force_reneighbor = True   # global_freq 1, the default
 
     def settings(self, args):
         if len(args) < 4:
@@ -68,9 +67,11 @@ class FixEvaporate(Fix):
             raise LammpsError("Fix evaporate molecule requires atom attribute molecule")
 
     def pre_exchange(self) -> None:
+        if self.system.ntimestep == self.next_reneighbor:
+            self._evaporate()
+
+    def _evaporate(self) -> None:
         system = self.system
-        if system.ntimestep != self.next_reneighbor:
-            return
         atoms = system.atoms
         n = atoms.n
         region = self.find_region(self.region_id)
@@ -108,13 +109,9 @@ class FixEvaporate(Fix):
             chosen = (molecule == imolecule) if imolecule else np.zeros(len(mark), np.bool_)
             chosen[iatom] = True
             mark |= chosen
-            i = 0
-            while i < ncount:
-                if mark[candidates[i]]:
-                    candidates[i] = candidates[ncount - 1]
-                    ncount -= 1
-                else:
-                    i += 1
+            # the marked candidates leave as Comm::exchange compacts: the last fills each hole
+            order, ncount = exchange_order(mark[candidates[:ncount]])
+            candidates = [candidates[k] for k in order[:ncount]]
             ndel += int(chosen.sum())
         return ndel
 
@@ -127,8 +124,8 @@ class FixEvaporate(Fix):
         order = np.arange(atoms.n)
         nlocal = atoms.n
         for i in marked[::-1]:
-            order[i] = order[nlocal - 1]
             nlocal -= 1
+            order[i] = order[nlocal]
         atoms.permute(np.concatenate([order[:nlocal], marked]))
         atoms.n = nlocal
 
