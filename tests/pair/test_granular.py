@@ -188,20 +188,25 @@ def test_pair_local_single_matches_lammps(tmp_path):
 @pytest.mark.parametrize("normal", ["hooke 1e5 {e}", "hertz 1e6 {e}"])
 def test_coeff_restitution_gives_the_restitution_coefficient(normal):
     """Two equal grains head on, no friction: the speed ratio after/before is e (exact for
-    Hookean contacts; Hertzian damping is tuned to give it too)."""
+    Hookean contacts; Hertzian damping is tuned to give it too), to the accuracy of the time
+    step (about 400 steps per contact)."""
     e = 0.6
     coeffs = normal.format(e=e) + " tangential linear_nohistory 0.0 0.0 damping coeff_restitution"
-    deck = ["units lj", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
-            "region box block -3 3 -3 3 -3 3", "create_box 1 box",
-            "create_atoms 1 single -0.6 0 0", "create_atoms 1 single 0.6 0 0",
-            "set type 1 diameter 1.0", "set type 1 density 1.0",
-            "velocity all set 1.0 0 0", "group right id 2", "velocity right set -1.0 0 0",
-            "pair_style granular", f"pair_coeff * * {coeffs}", "fix 1 all nve/sphere",
-            "timestep 4e-6", "run 50000"]
-    run = run_deck(deck)
-    v = run.atoms.v[np.argsort(run.atoms.id[: run.atoms.n])]
-    assert v[0, 0] < 0.0 < v[1, 0]
-    assert abs((v[1, 0] - v[0, 0]) / 2.0 - e) < 1e-3
+
+    def restitution(dt):
+        deck = ["units lj", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
+                "region box block -3 3 -3 3 -3 3", "create_box 1 box",
+                "create_atoms 1 single -0.6 0 0", "create_atoms 1 single 0.6 0 0",
+                "set type 1 diameter 1.0", "set type 1 density 1.0",
+                "velocity all set 1.0 0 0", "group right id 2", "velocity right set -1.0 0 0",
+                "pair_style granular", f"pair_coeff * * {coeffs}", "fix 1 all nve/sphere",
+                f"timestep {dt}", f"run {round(0.2 / dt)}"]
+        run = run_deck(deck)
+        v = run.atoms.v[np.argsort(run.atoms.id[: run.atoms.n])]
+        assert v[0, 0] < 0.0 < v[1, 0]
+        return (v[1, 0] - v[0, 0]) / 2.0
+
+    assert abs(restitution(1e-5) - e) < 1e-3
 
 
 @pytest.mark.lammps
