@@ -1,8 +1,8 @@
 """compute ID group count/type mode: how many atoms of the group have each type (mode atom, a
 global vector of ntypes counts) (src/compute_count_type.cpp). The 22 Jul 2025 build does not
-normalize the counts in thermo (thermo_modify norm yes), so they are intensive here. The bond, angle,
-dihedral and improper modes count topology the atom styles pylmp models do not have, so
-LAMMPS's 'no ... defined' errors are what they give."""
+normalize the counts in thermo (thermo_modify norm yes), so they are intensive here. The
+bond, angle, dihedral and improper modes count topology the atom styles pylmp models do not
+have, so LAMMPS's 'no ... defined' errors are what they give."""
 
 from __future__ import annotations
 
