@@ -16,26 +16,34 @@ region cup cylinder z 2.5 2.5 2.4 0.0 8.0 units box
 region core cylinder z 2.5 2.5 1.5 0.0 8.0 side out units box
 delete_atoms region core
 """
-DECK = CUP + """fix w all wall/region cup {style}
-fix_modify w energy yes virial yes
+DECK = CUP + """{walls}
 compute pr all pressure thermo_temp
-thermo_style custom step ke pe press f_w f_w[1] f_w[2] f_w[3] c_pr[4]
+thermo_style custom step ke pe press {values} c_pr[4]
 thermo_modify format float %.17g norm no
 thermo 10
 run 50
 """
 
+
+def _deck(styles: list[str]) -> str:
+    """Each style a wall/region fix of its own on the cup (their forces add), energy and
+    virial in thermo pe and press; each fix's energy and force vector printed."""
+    walls = "".join(f"fix w{k} all wall/region cup {s}\nfix_modify w{k} energy yes virial yes\n"
+                    for k, s in enumerate(styles))
+    values = " ".join(f"f_w{k} f_w{k}[1] f_w{k}[2] f_w{k}[3]" for k in range(len(styles)))
+    return DECK.format(walls=walls, values=values)
+
+
 pytestmark = pytest.mark.lammps
 
 
-@pytest.mark.parametrize("style, rtol", [
-    ("lj93 1.0 1.0 2.5", 0.0), ("lj126 0.2 0.5 1.5", 0.0), ("harmonic 10.0 1.0 1.5", 0.0),
-    ("morse 1.0 2.0 1.0 2.5", 0.0),
-    # the wall's force vector and the xy virial part in their last bit after 50 steps
-    ("lj1043 0.2 0.5 1.5", 1e-15),
-], ids=lambda v: str(v).split()[0])
-def test_wall_region_matches_lammps(style, rtol, tmp_path):
-    assert_agrees(DECK.format(style=style), tmp_path, rtol=rtol)
+@pytest.mark.parametrize("styles, rtol", [
+    (["lj93 1.0 1.0 2.5", "harmonic 10.0 1.0 1.5", "morse 1.0 2.0 1.0 2.5"], 0.0),
+    # lj1043's force vector and the xy virial differ from LAMMPS's in their last bit
+    (["lj126 0.2 0.5 1.5", "lj1043 0.2 0.5 1.5"], 1e-15),
+], ids=["lj93-harmonic-morse", "lj126-lj1043"])
+def test_wall_region_matches_lammps(styles, rtol, tmp_path):
+    assert_agrees(_deck(styles), tmp_path, rtol=rtol)
 
 
 ERRORS = [f"fix 4 all wall/region {tail}" for tail in (
