@@ -7,25 +7,7 @@ from ..arguments import Words, missing, options
 from ..errors import LammpsError
 from ..numeric import inumeric, numeric
 from ..registry import command
-
-
-def fold_time(system) -> None:
-    """Update::update_time: bank the time elapsed since atimestep."""
-    system.atime = system.time
-    system.atimestep = system.ntimestep
-
-
-def change_dt(lmp, dt: float) -> None:
-    """A new step size mid-run, as fix dt/reset sets it: bank the elapsed time at the old one,
-    then let the pair style and every fix re-read dt (Pair::reset_dt, Fix::reset_dt)."""
-    system = lmp.system
-    fold_time(system)
-    system.dt = dt
-    system.dt_set = True
-    for part in [system.pair, *system.fixes]:
-        reset_dt = getattr(part, "reset_dt", None)
-        if reset_dt is not None:
-            reset_dt()
+from ..timekeeping import fold_time
 
 
 @command("timestep")

@@ -5,18 +5,18 @@ kinetic energy by no more than Emax, bounded by Tmin and Tmax (src/fix_dt_reset.
 Each atom's estimate is LAMMPS's: the smaller of Xmax/|v| and sqrt(2 Xmax m/|f|) (and of
 Emax/(|f||v|)), shrunk by Xmax/|dx| where the Verlet displacement dx of that step is still
 longer. A changed dt banks the elapsed time first (thermo ``time`` stays continuous), then the
-pair style and the fixes re-read it (pylmp.commands.timestep.change_dt). The scalar is the last
+pair style and the fixes re-read it (pylmp.timekeeping.change_dt). The scalar is the last
 step dt changed on."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from ...commands.timestep import change_dt
 from ...errors import LammpsError
 from ...hooks import END_OF_STEP
 from ...numeric import inumeric, numeric
 from ...registry import style
+from ...timekeeping import change_dt
 from ..base import Fix
 from .nve import FTM2V
 
@@ -95,7 +95,7 @@ class FixDtReset(Fix):
         if dt == system.dt:
             return
         self.laststep = system.ntimestep
-        change_dt(self.lmp, dt)
+        change_dt(system, dt)
 
     def estimate(self) -> float:
         """The smallest per-atom step over the group (BIG if it is empty), in LAMMPS's order

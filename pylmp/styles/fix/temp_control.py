@@ -10,10 +10,10 @@ import struct
 
 from ... import virial_steps
 from ...arguments import missing
-from ...commands.compute import create_compute
 from ...errors import LammpsError
 from ...hooks import END_OF_STEP
 from ...numeric import numeric
+from ...registry import lookup_style
 from ..base import Fix
 
 
@@ -32,7 +32,11 @@ class TempControlFix(Fix):
 
     def make_temperature(self) -> None:
         self.id_temp = f"{self.id}_temp"
-        create_compute(self.lmp, [self.id_temp, self.group, "temp"])
+        computes = self.system.computes
+        if self.id_temp in computes:   # Modify::add_compute
+            raise LammpsError(f"Reuse of compute ID '{self.id_temp}'")
+        computes[self.id_temp] = lookup_style("compute", "temp")(self.lmp, self.id_temp,
+                                                                 self.group, [])
         self.tflag = True
         self.energy = 0.0
 
