@@ -343,6 +343,8 @@ def _contact_forces(model, xall, vall, omegaall, radius, rmass, mask, freeze_bit
 
 
 _contact_forces_serial = serial_variant(_contact_forces)
+_separations_serial = serial_variant(_separations)
+_forget_apart_serial = serial_variant(_forget_apart)
 
 
 @kernel
@@ -497,9 +499,14 @@ def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first,
     parallel, the same bits."""
     history = model.history
     npairs = jlist.shape[0]
-    _separations(xall, radius, rmass, irow, jlist, npairs, flag)
-    if history:
-        _forget_apart(flag, shear, npairs)
+    if threaded is None:
+        _separations_serial(xall, radius, rmass, irow, jlist, npairs, flag)
+        if history:
+            _forget_apart_serial(flag, shear, npairs)
+    else:
+        _separations(xall, radius, rmass, irow, jlist, npairs, flag)
+        if history:
+            _forget_apart(flag, shear, npairs)
     if threaded is None:
         n = _compact(history, flag, first, nlocal, touch, cfirst, index)
         _contact_forces_serial(
