@@ -1,7 +1,8 @@
 """Granular-region benchmark: LAMMPS's granregion funnel example (2000 grains poured into a
 cone-and-cylinder hopper walled by fix wall/gran/region, settled, then let out through the
-bottom) in pylmp and LAMMPS (serial), alternating runs; whole-process wall time, the ratio,
-and each engine's loop time per LAMMPS timing section (summed over the deck's runs).
+bottom) in pylmp and LAMMPS (serial), alternating runs; whole-process wall and CPU time, the
+ratios, and each engine's loop time per LAMMPS timing section (summed over the deck's runs).
+On a shared machine the CPU times are the steadier measure.
 
     python benchmarks/funnel.py [--repeats 3] [--nfill 20000] [--nsettle 5000] [--nflow 5000]
     python benchmarks/funnel.py --deck mixer      # in.granregion.mixer (npour, nmix = nfill, nflow)
@@ -13,7 +14,9 @@ The run lengths are the deck's index variables; the defaults are the short run
 from __future__ import annotations
 
 import argparse
+import os
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -31,11 +34,19 @@ SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
 SECTION_ROW = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|\s*(\S+)?\s*\|\s*(\S+)")
 
 
-def timed(argv, cwd) -> tuple[float, dict[str, float]]:
-    """Whole-process wall time and the screen's timing sections, summed over the runs."""
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def timed(argv, cwd) -> tuple[float, float, dict[str, float]]:
+    """Whole-process wall and CPU time and the screen's timing sections, summed over the
+    runs."""
     t0 = time.perf_counter()
+    cpu0 = _children_cpu()
     proc = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, env=pylmp_env())
     elapsed = time.perf_counter() - t0
+    cpu = _children_cpu() - cpu0
     if proc.returncode != 0:
         sys.exit(f"{argv[0]} failed:\n{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
     sections = dict.fromkeys(SECTIONS, 0.0)
@@ -44,7 +55,7 @@ def timed(argv, cwd) -> tuple[float, dict[str, float]]:
         if match:
             # the avg column (Other has only that one)
             sections[match.group(1)] += float(match.group(3))
-    return elapsed, sections
+    return elapsed, cpu, sections
 
 
 def main() -> None:
@@ -68,23 +79,29 @@ def main() -> None:
     lmp_cmd = [lmp, *common]
     py_cmd = [sys.executable, "-m", "pylmp", *common]
     print(f"{' '.join(py_cmd[1:])}", flush=True)
-    first, _ = timed(py_cmd, work)        # compile (if the cache is cold) + run
+    first, first_cpu, _ = timed(py_cmd, work)   # compile (if the cache is cold) + run
     times = {"lammps": [], "pylmp": []}
+    cpus = {"lammps": [], "pylmp": []}
     sections = {"lammps": [], "pylmp": []}
     for _ in range(args.repeats):
         for engine, cmd in (("lammps", lmp_cmd), ("pylmp", py_cmd)):
-            elapsed, parts = timed(cmd, work)
+            elapsed, cpu, parts = timed(cmd, work)
             times[engine].append(elapsed)
+            cpus[engine].append(cpu)
             sections[engine].append(parts)
-    print(f"{'engine':<8}{'median s':>10}{'min s':>9}   loop seconds per section (median)")
-    print(f"{'':<27}" + "".join(f"{name:>8}" for name in SECTIONS))
+    print(f"load average: {' '.join(f'{v:.2f}' for v in os.getloadavg())}")
+    print(f"{'engine':<8}{'wall s':>8}{'min':>7}{'cpu s':>8}{'min':>7}"
+          "   loop seconds per section (median)")
+    print(f"{'':<38}" + "".join(f"{name:>8}" for name in SECTIONS))
     for engine, ts in times.items():
-        med = statistics.median(ts)
         parts = [statistics.median(p[name] for p in sections[engine]) for name in SECTIONS]
-        print(f"{engine:<8}{med:>10.2f}{min(ts):>9.2f}" + "".join(f"{v:>8.2f}" for v in parts))
+        print(f"{engine:<8}{statistics.median(ts):>8.2f}{min(ts):>7.2f}"
+              f"{statistics.median(cpus[engine]):>8.2f}{min(cpus[engine]):>7.2f}"
+              + "".join(f"{v:>8.2f}" for v in parts))
     ratio = statistics.median(times["pylmp"]) / statistics.median(times["lammps"])
-    print(f"first pylmp run (incl. any compile): {first:.2f} s")
-    print(f"wall-time ratio pylmp/LAMMPS: {ratio:.2f}")
+    cpu_ratio = statistics.median(cpus["pylmp"]) / statistics.median(cpus["lammps"])
+    print(f"first pylmp run (incl. any compile): {first:.2f} s wall, {first_cpu:.2f} s cpu")
+    print(f"wall-time ratio pylmp/LAMMPS: {ratio:.2f}; cpu-time ratio: {cpu_ratio:.2f}")
     shutil.rmtree(work, ignore_errors=True)
 
 

@@ -31,6 +31,7 @@ import numpy as np
 
 from . import contact_time
 from .engine.jit import kernel, reduction_kernel
+from .engine.neighbor_kernels import max_displacement_exceeded
 from .errors import LammpsError
 from .hooks import END_OF_STEP, POST_INTEGRATE, SETUP, RunExtra
 
@@ -64,18 +65,6 @@ def _any_nonfinite(x, v, f, omega, torque):
     for i in range(x.shape[0]):
         total += x[i] * 0.0 + v[i] * 0.0 + f[i] * 0.0 + omega[i] * 0.0 + torque[i] * 0.0
     return total != total
-
-
-@kernel
-def _moved_beyond(x, xhold, n, limit_sq):
-    """Whether some atom moved more than sqrt(limit_sq) since xhold."""
-    for i in range(n):
-        dx = x[i, 0] - xhold[i, 0]
-        dy = x[i, 1] - xhold[i, 1]
-        dz = x[i, 2] - xhold[i, 2]
-        if dx * dx + dy * dy + dz * dz > limit_sq:
-            return True
-    return False
 
 
 @kernel
@@ -211,7 +200,7 @@ class RunGuard(RunExtra):
             self.xhold = atoms.x.copy()
             self.built_step = system.ntimestep
             return
-        if _moved_beyond(atoms.x, self.xhold, atoms.n, self.half_skin_sq):
+        if max_displacement_exceeded(atoms.x, self.xhold, atoms.n, self.half_skin_sq):
             missing = self.missing_contact(nlist)
             if missing is not None:
                 self.fail(self.stale_message(*missing))

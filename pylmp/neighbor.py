@@ -99,20 +99,22 @@ class NeighList:
         if self.multi:
             own_collection = collections.of(atoms.type, atoms.radius)
         if self.multi and system.comm_mode == "multi":
-            self.xall, self.src, self.swapdim, self.shift = neighbor_multi.borders_multi(
-                atoms.x, n, box.lo, box.hi, prd, collections.cutghost[own_collection],
-                maxneed)
+            self.xall, self.src, self.swapdim, self.shift = engine.borders(
+                atoms.x, n, box.lo, box.hi, prd, np.full(3, cutghost),
+                collections.cutghost[own_collection], maxneed)
         elif self.triclinic:
             lamda = domain.lamda_of_owned(system)
             xlamda, self.src, self.swapdim, shift = engine.borders(
-                lamda, n, np.zeros(3), np.ones(3), np.ones(3), cutlamda, maxneed)
+                lamda, n, np.zeros(3), np.ones(3), np.ones(3), cutlamda, engine.NO_ROW_CUTS,
+                maxneed)
             # CommBrick::borders, then Domain::lamda2x of owned and ghost atoms
             self.xall = domain.lamda2x_box(xlamda, box)
             atoms.x[:] = self.xall[:n]
             self.shift = np.sign(shift)
         else:
             self.xall, self.src, self.swapdim, self.shift = engine.borders(
-                atoms.x, n, box.lo, box.hi, prd, np.full(3, cutghost), maxneed)
+                atoms.x, n, box.lo, box.hi, prd, np.full(3, cutghost), engine.NO_ROW_CUTS,
+                maxneed)
         self.nghost = len(self.src)
         # the positions the bins were laid with: occasional lists built later search these
         # bins (LAMMPS bins atoms only at a rebuild) while measuring current distances
@@ -159,13 +161,14 @@ class NeighList:
             first, jlist, touching = neighbor_multi.build_half_size_multi(
                 xall, self.radius, self.type, self.mask, self.collection, self.nlocal,
                 self.skin, self.newton, self.dimension, ex_type, ex1, ex2, self.boxlo,
-                self.boxhi, self.cutghost, self.cutcollsq, self.binsize, self.size_hint)
+                self.boxhi, self.bsublo, self.bsubhi, self.cutcollsq, self.binsize,
+                self.size_hint)
         elif self.multi_old:
             first, jlist, touching = neighbor_multi.build_half_size_multi_old(
                 xall, self.radius, self.type, self.mask, self.nlocal, self.skin, self.newton,
-                self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.cutneighmax,
-                self.cutneighmin, self.cutneighsq, self.cutghost, self.binsize,
-                self.size_hint)
+                self.dimension, ex_type, ex1, ex2, self.boxlo, self.boxhi, self.bsublo,
+                self.bsubhi, self.cutneighmax, self.cutneighmin, self.cutneighsq,
+                self.binsize, self.size_hint)
         elif self.nsq:
             first, jlist, touching = engine.build_half_size_nsq(
                 xall, self.radius, self.type, self.tag, self.mask, self.nlocal, self.skin,
@@ -239,6 +242,11 @@ class NeighList:
             raise LammpsError(
                 f"Internal error: {atoms.n} atoms but the neighbor list was built for "
                 f"{self.nlocal}; atoms may only be added or removed before a rebuild")
+        if not self.nghost and not self.triclinic:
+            # no ghosts: the list's rows are the atoms' own (as LAMMPS's arrays hold the owned
+            # atoms first), nothing to copy
+            self.xall, self.vall, self.omegaall = atoms.x, atoms.v, atoms.omega
+            return
         if self.triclinic:
             if self.fresh:
                 # LAMMPS forwards nothing on a step that rebuilt: the ghosts are borders'

@@ -43,23 +43,30 @@ def _grow1(a, n):
     return b
 
 
+NO_ROW_CUTS = np.zeros(0)   # borders' cutrow when one ghost cutoff serves every atom
+
+
 @kernel
-def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
+def borders(x, nlocal, lo, hi, prd, cutghost, cutrow, maxneed):
     """Ghost atoms of the first nlocal rows of x.
 
     maxneed[d] = swaps per direction in dimension d (0 for non-periodic dims and z in 2d);
     cutghost[d] the ghost cutoff in dimension d (all equal for an orthogonal box; a triclinic
     box makes its ghosts in lamda coordinates, lo 0, hi 1, prd 1, with cutoffs per dimension).
+    cutrow: empty, or (comm mode multi) each owned row's own ghost cutoff, its collection's,
+    in place of cutghost (a ghost has its source's).
     Returns (xall, src, swapdim, shift): xall holds owned then ghost coordinates; ghost g
     (row nlocal + g) is row src[g] (owned or an earlier ghost) shifted by shift[g] along
     swapdim[g]."""
     cap = max(16, nlocal // 2)
     while True:
         xall = np.empty((nlocal + cap, 3))
+        cutall = np.empty(nlocal + cap if cutrow.shape[0] > 0 else 0)
         src = np.empty(cap, np.int64)
         swapdim = np.empty(cap, np.int8)
         shift = np.empty(cap)
-        n = _borders_into(x, nlocal, lo, hi, prd, cutghost, maxneed, xall, src, swapdim, shift)
+        n = _borders_into(x, nlocal, lo, hi, prd, cutghost, cutrow, maxneed, xall, cutall, src,
+                          swapdim, shift)
         if n >= 0:
             ng = n - nlocal
             return xall[:n].copy(), src[:ng].copy(), swapdim[:ng].copy(), shift[:ng].copy()
@@ -67,20 +74,25 @@ def borders(x, nlocal, lo, hi, prd, cutghost, maxneed):
 
 
 @kernel
-def _borders_into(x, nlocal, lo, hi, prd, cutghost, maxneed, xall, src, swapdim, shift):
+def _borders_into(x, nlocal, lo, hi, prd, cutghost, cutrow, maxneed, xall, cutall, src,
+                  swapdim, shift):
     """The swaps of borders into fixed buffers: returns the row count, or -1 when the ghosts
     do not fit (borders retries with larger buffers; growing them inside this loop would cost
     the loop its speed: numba reloads a reassigned array at every access)."""
+    per_row = cutall.shape[0] > 0
     for i in range(nlocal):
         for d in range(3):
             xall[i, d] = x[i, d]
+        if per_row:
+            cutall[i] = cutrow[i]
     cap = src.shape[0]
     n = nlocal
     for dim in range(3):
         nfirst = 0
         nlast = 0
         for ineed in range(2 * maxneed[dim]):
-            if ineed % 2 == 0:
+            lower = ineed % 2 == 0
+            if lower:
                 nfirst = nlast
                 nlast = n
                 slablo = -BIG if ineed < 2 else 0.5 * (lo[dim] + hi[dim])
@@ -92,6 +104,11 @@ def _borders_into(x, nlocal, lo, hi, prd, cutghost, maxneed, xall, src, swapdim,
                 sign = -1
             dx = sign * prd[dim]
             for i in range(nfirst, nlast):
+                if per_row:
+                    if lower:
+                        slabhi = lo[dim] + cutall[i]
+                    else:
+                        slablo = hi[dim] - cutall[i]
                 xi = xall[i, dim]
                 if xi >= slablo and xi <= slabhi:
                     g = n - nlocal
@@ -99,6 +116,8 @@ def _borders_into(x, nlocal, lo, hi, prd, cutghost, maxneed, xall, src, swapdim,
                         return -1
                     for d in range(3):
                         xall[n, d] = xall[i, d] + (dx if d == dim else 0.0)
+                    if per_row:
+                        cutall[n] = cutall[i]
                     src[g] = i
                     swapdim[g] = dim
                     shift[g] = dx
@@ -276,13 +295,155 @@ def _bin_distance(i, binsize):
 
 
 @kernel
+def _ghost_below(xj, yj, zj, xi, yi, zi):
+    """A ghost in i's own bin that a newton-on half list leaves out: below i, or level with it
+    and behind or left of it (npair_bin.cpp's own-bin test)."""
+    return zj < zi or (zj == zi and (yj < yi or (yj == yi and xj < xi)))
+
+
+@kernel
+def _size_contact(delx, dely, delz, radsum, skin):
+    """npair half/size's test of a pair at separation del with radii summing to radsum: 0
+    beyond radsum + skin, 1 within it, 2 touching (rsq < radsum^2, the history bit)."""
+    rsq = delx * delx + dely * dely + delz * delz
+    cut = radsum + skin
+    if rsq <= cut * cut:
+        return 2 if rsq < radsum * radsum else 1
+    return 0
+
+
+@kernel
+def grid_setup(c, optimal, dimension, boxlo, boxhi, bsublo, bsubhi, nbin, binsize, bininv,
+               mbinlo, mbin):
+    """NBinStandard::setup_bins for grid c (NBinMulti::setup_bins: one per collection): bins
+    of about ``optimal`` (the box length if 0) over the box boxlo..boxhi, and the bins that
+    cover bsublo..bsubhi (the box and its ghosts). Fills row c of the arrays (nbin and mbin
+    start at 1, mbinlo at 0, for the dimensions a 2d box lacks); returns its bin count."""
+    if optimal == 0.0:
+        optimal = boxhi[0] - boxlo[0]
+    inv = 1.0 / optimal
+    for d in range(3):
+        extent = boxhi[d] - boxlo[d]
+        if d < dimension:
+            nbin[c, d] = max(int(extent * inv), 1)
+        binsize[c, d] = extent / nbin[c, d]
+        bininv[c, d] = 1.0 / binsize[c, d]
+        if d < dimension:
+            coord = bsublo[d] - BIN_SMALL * extent
+            lo = int((coord - boxlo[d]) * bininv[c, d])
+            if coord < boxlo[d]:
+                lo -= 1
+            coord = bsubhi[d] + BIN_SMALL * extent
+            hi = int((coord - boxlo[d]) * bininv[c, d])
+            mbinlo[c, d] = lo - 1
+            mbin[c, d] = (hi + 1) - mbinlo[c, d] + 1
+    return mbin[c, 0] * mbin[c, 1] * mbin[c, 2]
+
+
+@kernel
+def bin_sort(xall, grid, dimension, boxlo, boxhi, bininv, nbin, mbinlo, mbin, binbase):
+    """NBin::bin_atoms, every row of xall into the bins of its grid (grid[k]; grid c's bins
+    are binbase[c] onwards). LAMMPS lists each bin's atoms in index order (it bins in
+    reverse), ghosts last: here one array sorted by bin (a stable counting sort), so the bins
+    of a stencil row, consecutive in x, are one range of it. Returns (binstart, binatoms,
+    position, atom2bin): bin b holds binatoms[binstart[b]:binstart[b+1]]; position[k] is row
+    k's place in binatoms, atom2bin[k] its bin in its own grid. The bins far outnumber the
+    atoms of a sparse scene: two passes over the bins (32-bit counts), no more."""
+    nall = xall.shape[0]
+    nbins = binbase[binbase.shape[0] - 1]
+    atom2bin = np.empty(nall, np.int64)
+    # ends[b + 1]: the count of bin b, then (summed) its end, then (placing the atoms last
+    # first) its start
+    ends = np.zeros(nbins + 2, np.int32)
+    # grid by grid, its values as scalars: the loop keeps them in registers
+    for g in range(binbase.shape[0] - 1):
+        lo0, lo1, lo2 = boxlo[0], boxlo[1], boxlo[2]
+        hi0, hi1, hi2 = boxhi[0], boxhi[1], boxhi[2]
+        inv0, inv1, inv2 = bininv[g, 0], bininv[g, 1], bininv[g, 2]
+        nb0, nb1, nb2 = nbin[g, 0], nbin[g, 1], nbin[g, 2]
+        m0, m1 = mbin[g, 0], mbin[g, 1]
+        l0, l1, l2 = mbinlo[g, 0], mbinlo[g, 1], mbinlo[g, 2]
+        base = binbase[g] + 1
+        for i in range(nall):
+            if grid[i] != g:
+                continue
+            k2 = _coord2bin(xall[i, 2], lo2, hi2, inv2, nb2) if dimension == 3 else 0
+            k1 = _coord2bin(xall[i, 1], lo1, hi1, inv1, nb1)
+            k0 = _coord2bin(xall[i, 0], lo0, hi0, inv0, nb0)
+            b = ((k2 - l2) * m1 + (k1 - l1)) * m0 + (k0 - l0)
+            atom2bin[i] = b
+            ends[base + b] += 1
+    for b in range(1, nbins + 1):
+        ends[b] += ends[b - 1]
+    ends[nbins + 1] = ends[nbins]
+    binatoms = np.empty(nall, np.int64)
+    position = np.empty(nall, np.int64)
+    for i in range(nall - 1, -1, -1):
+        b = binbase[grid[i]] + atom2bin[i] + 1
+        ends[b] -= 1
+        binatoms[ends[b]] = i
+        position[i] = ends[b]
+    return ends[1:], binatoms, position, atom2bin
+
+
+@kernel
+def stencil_extent(reach, c, dimension, binsize, bininv, sx):
+    """NStencil::create_setup: the stencil's half-width in bins of grid c, per dimension, for
+    a cutoff ``reach``; returns the most rows it can have (one per z, y, and the own bin)."""
+    for d in range(3):
+        sx[d] = 0
+        if d < dimension:
+            sx[d] = int(reach * bininv[c, d])
+            if sx[d] * binsize[c, d] < reach:
+                sx[d] += 1
+    return (2 * sx[1] + 1) * (2 * sx[2] + 1) + 1
+
+
+@kernel
+def stencil_rows(sx, c, cutsq, half, dimension, binsize, mbin, rowoff, rowlen, rowown,
+                 nrows):
+    """NStencilBin (NStencilMulti for a pair of collections) in grid c as rows, appended from
+    row nrows on: the bins nearer than sqrt(cutsq), full, or (half) the own bin as a row of its
+    own first (rowown), then the upper half; a row is bins (k, j, i0..i1) consecutive in x, in
+    the stencil's order (z, y, then x ascending). Returns the new row count."""
+    if half:
+        rowoff[nrows] = 0
+        rowlen[nrows] = 1
+        rowown[nrows] = True
+        nrows += 1
+    zmin = 0 if (half and dimension == 3) else -sx[2]
+    ymin = 0 if (half and dimension == 2) else -sx[1]
+    for k in range(zmin, sx[2] + 1):
+        for j in range(ymin, sx[1] + 1):
+            open_row = False
+            for i in range(-sx[0], sx[0] + 1):
+                if half:
+                    if dimension == 3 and not (k > 0 or j > 0 or (j == 0 and i > 0)):
+                        continue
+                    if dimension == 2 and not (j > 0 or (j == 0 and i > 0)):
+                        continue
+                dx = _bin_distance(i, binsize[c, 0])
+                dy = _bin_distance(j, binsize[c, 1])
+                dz = _bin_distance(k, binsize[c, 2])
+                if dx * dx + dy * dy + dz * dz < cutsq:
+                    if open_row:
+                        rowlen[nrows - 1] += 1
+                    else:
+                        rowoff[nrows] = (k * mbin[c, 1] + j) * mbin[c, 0] + i
+                        rowlen[nrows] = 1
+                        rowown[nrows] = False
+                        nrows += 1
+                        open_row = True
+    return nrows
+
+
+@kernel
 def _scan_rows(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type, ex1, ex2,
                binstart, binatoms, position, atom2bin, rowoff, rowlen, first, jlist, touching,
                tri, tags, delta):
-    """The pair search of build_half_size into fixed buffers: returns the number of pairs
-    (more than the buffers hold means: scan again with buffers that large). Each stencil
-    row is one range of the bin-sorted atoms (with newton on the first row, i's own bin,
-    starts after i)."""
+    """The pair search of build_half_size (one grid) into fixed buffers: as _scan_bins, whose
+    bookkeeping of collections, even when there is one, costs this search ~8%. With newton on
+    (not triclinic) the first row is i's own bin, from after i."""
     cap = jlist.shape[0]
     n = 0
     for i in range(nlocal):
@@ -305,27 +466,81 @@ def _scan_rows(xall, radius, types, mask, nlocal, skin, newton, exclude, ex_type
                     if j <= i:
                         continue
                 elif tri:
-                    # NPairBin newton/tri: a full stencil; j after i, and a ghost j by the
-                    # tag parity rule (an image of i itself: above, then right, beyond delta)
                     if j <= i or (j >= nlocal and _tri_skip(xall, i, j, tags, delta)):
                         continue
-                elif r == 0 and j >= nlocal:
-                    # a ghost in i's own bin: only those above and to the right of i
-                    if xall[j, 2] < zi or (xall[j, 2] == zi and (
-                            xall[j, 1] < yi or (xall[j, 1] == yi and xall[j, 0] < xi))):
+                elif r == 0 and j >= nlocal and _ghost_below(xall[j, 0], xall[j, 1],
+                                                             xall[j, 2], xi, yi, zi):
+                    continue
+                if exclude and _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
+                    continue
+                found = _size_contact(xi - xall[j, 0], yi - xall[j, 1], zi - xall[j, 2],
+                                      ri + radius[j], skin)
+                if found:
+                    if n < cap:
+                        jlist[n] = j
+                        touching[n] = found == 2
+                    n += 1
+    first[nlocal] = n
+    return n
+
+
+@kernel
+def _scan_bins(xall, radius, types, mask, collection, nlocal, skin, newton, dimension,
+               exclude, ex_type, ex1, ex2, boxlo, boxhi, bininv, nbin, mbinlo, mbin, binbase,
+               binstart, binatoms, position, atom2bin, rfirst, rowoff, rowlen, rowown, rowgrid,
+               first, jlist, touching):
+    """The pair search of build_half_size_multi into fixed buffers: returns the number of
+    pairs (more than the buffers hold means: scan again with buffers that large). Atom i
+    searches collection by collection: the stencil rows of its collection ic with collection
+    jc, rfirst[ic * nc + jc] onwards, each in the bins of grid rowgrid[r] around i; a row is
+    one range of the bin-sorted atoms. A half stencil's own-bin row (rowown) starts after i
+    in i's own collection and keeps j > i in another; with newton on it keeps a ghost only
+    above and right of i."""
+    cap = jlist.shape[0]
+    nc = binbase.shape[0] - 1
+    jbin = np.empty(nc, np.int64)
+    n = 0
+    for i in range(nlocal):
+        first[i] = n
+        xi = xall[i, 0]
+        yi = xall[i, 1]
+        zi = xall[i, 2]
+        ri = radius[i]
+        ti = types[i]
+        mi = mask[i]
+        ic = collection[i]
+        # i's bin in every grid (its own: where it was binned)
+        for jc in range(nc):
+            b = atom2bin[i]
+            if jc != ic:
+                b = 0
+                for d in range(2, -1, -1):
+                    k = (_coord2bin(xall[i, d], boxlo[d], boxhi[d], bininv[jc, d],
+                                    nbin[jc, d]) if d < dimension else 0)
+                    b = b * mbin[jc, d] + (k - mbinlo[jc, d])
+            jbin[jc] = binbase[jc] + b
+        for r in range(rfirst[ic * nc], rfirst[ic * nc + nc]):
+            ownrow = rowown[r]
+            jc = rowgrid[r]
+            c0 = jbin[jc] + rowoff[r]
+            lo = position[i] + 1 if ownrow and jc == ic else binstart[c0]
+            for p in range(lo, binstart[c0 + rowlen[r]]):
+                j = binatoms[p]
+                if not newton:
+                    if j <= i:
+                        continue
+                elif ownrow:
+                    if j < i or (j >= nlocal and _ghost_below(xall[j, 0], xall[j, 1],
+                                                               xall[j, 2], xi, yi, zi)):
                         continue
                 if exclude and _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
                     continue
-                delx = xi - xall[j, 0]
-                dely = yi - xall[j, 1]
-                delz = zi - xall[j, 2]
-                rsq = delx * delx + dely * dely + delz * delz
-                radsum = ri + radius[j]
-                cut = radsum + skin
-                if rsq <= cut * cut:
+                found = _size_contact(xi - xall[j, 0], yi - xall[j, 1], zi - xall[j, 2],
+                                      ri + radius[j], skin)
+                if found:
                     if n < cap:
                         jlist[n] = j
-                        touching[n] = rsq < radsum * radsum
+                        touching[n] = found == 2
                     n += 1
     first[nlocal] = n
     return n
@@ -362,107 +577,29 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
     size_hint: the expected number of pairs (the buffers are sized for it).
     Returns (first, jlist, touching): the neighbors of i are jlist[first[i]:first[i+1]];
     touching[k] is rsq < radsum^2 at build time."""
-    nall = xall.shape[0]
-    first = np.zeros(nlocal + 1, np.int32)
-    exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
     if nlocal == 0:
-        return first, np.empty(0, np.int32), np.empty(0, np.bool_)
-    # NBinStandard::setup_bins
-    bbox = np.empty(3)
-    for d in range(3):
-        bbox[d] = boxhi[d] - boxlo[d]
-    if binsize_user > 0.0:
-        binsize_optimal = binsize_user
-    else:
-        binsize_optimal = 0.5 * cutneighmax
-    if binsize_optimal == 0.0:
-        binsize_optimal = bbox[0]
-    binsizeinv = 1.0 / binsize_optimal
-    nbin = np.ones(3, np.int64)
-    binsize = np.empty(3)
-    bininv = np.empty(3)
-    mbinlo = np.zeros(3, np.int64)
-    mbin = np.ones(3, np.int64)
-    for d in range(3):
-        if d < dimension:
-            nbin[d] = max(int(bbox[d] * binsizeinv), 1)
-        binsize[d] = bbox[d] / nbin[d]
-        bininv[d] = 1.0 / binsize[d]
-        if d < dimension:
-            coord = bsublo[d] - BIN_SMALL * bbox[d]
-            lo = int((coord - boxlo[d]) * bininv[d])
-            if coord < boxlo[d]:
-                lo -= 1
-            coord = bsubhi[d] + BIN_SMALL * bbox[d]
-            hi = int((coord - boxlo[d]) * bininv[d])
-            mbinlo[d] = lo - 1
-            mbin[d] = (hi + 1) - mbinlo[d] + 1
-    mbins = mbin[0] * mbin[1] * mbin[2]
-    # NBinStandard::bin_atoms lists each bin's atoms in index order (it bins in reverse):
-    # here as one array sorted by bin (a stable counting sort), so the bins of a stencil row,
-    # consecutive in x, are one range of it; ``position`` is each atom's place in it
-    atom2bin = np.empty(nall, np.int64)
-    binstart = np.zeros(mbins + 1, np.int64)
-    for i in range(nall):
-        c = 0
-        for d in range(2, -1, -1):
-            k = (_coord2bin(xall[i, d], boxlo[d], boxhi[d], bininv[d], nbin[d])
-                 if d < dimension else 0)
-            c = c * mbin[d] + (k - mbinlo[d])
-        atom2bin[i] = c
-        binstart[c + 1] += 1
-    for c in range(mbins):
-        binstart[c + 1] += binstart[c]
-    fill = binstart[:mbins].copy()
-    binatoms = np.empty(nall, np.int64)
-    position = np.empty(nall, np.int64)
-    for i in range(nall):
-        c = atom2bin[i]
-        binatoms[fill[c]] = i
-        position[i] = fill[c]
-        fill[c] += 1
-    # NStencilBin: full for newton off, self bin then the upper half for newton on
+        return np.zeros(1, np.int32), np.empty(0, np.int32), np.empty(0, np.bool_)
+    nbin = np.ones((1, 3), np.int64)
+    binsize = np.empty((1, 3))
+    bininv = np.empty((1, 3))
+    mbinlo = np.zeros((1, 3), np.int64)
+    mbin = np.ones((1, 3), np.int64)
+    binbase = np.zeros(2, np.int64)
+    optimal = binsize_user if binsize_user > 0.0 else 0.5 * cutneighmax
+    binbase[1] = grid_setup(0, optimal, dimension, boxlo, boxhi, bsublo, bsubhi, nbin, binsize,
+                            bininv, mbinlo, mbin)
     sx = np.zeros(3, np.int64)
-    for d in range(dimension):
-        sx[d] = int(cutneighmax * bininv[d])
-        if sx[d] * binsize[d] < cutneighmax:
-            sx[d] += 1
-    cutneighmaxsq = cutneighmax * cutneighmax
-    # the stencil as rows: bins (k, j, i0..i1) consecutive in x, in the stencil's order
-    # (z, y, then x ascending); with newton on (not triclinic) the self bin comes first, a row
-    # of its own
-    maxrows = (2 * sx[1] + 1) * (2 * sx[2] + 1) + 1
+    maxrows = stencil_extent(cutneighmax, 0, dimension, binsize, bininv, sx)
     rowoff = np.empty(maxrows, np.int64)
     rowlen = np.empty(maxrows, np.int64)
-    nrows = 0
-    half = newton and not tri
-    if half:
-        rowoff[0] = 0
-        rowlen[0] = 1
-        nrows = 1
-    zmin = 0 if (half and dimension == 3) else -sx[2]
-    ymin = 0 if (half and dimension == 2) else -sx[1]
-    for k in range(zmin, sx[2] + 1):
-        for j in range(ymin, sx[1] + 1):
-            open_row = False
-            for i in range(-sx[0], sx[0] + 1):
-                if half:
-                    if dimension == 3 and not (k > 0 or j > 0 or (j == 0 and i > 0)):
-                        continue
-                    if dimension == 2 and not (j > 0 or (j == 0 and i > 0)):
-                        continue
-                dx = _bin_distance(i, binsize[0])
-                dy = _bin_distance(j, binsize[1])
-                dz = _bin_distance(k, binsize[2])
-                if dx * dx + dy * dy + dz * dz < cutneighmaxsq:
-                    if open_row:
-                        rowlen[nrows - 1] += 1
-                    else:
-                        rowoff[nrows] = (k * mbin[1] + j) * mbin[0] + i
-                        rowlen[nrows] = 1
-                        nrows += 1
-                        open_row = True
-
+    rowown = np.empty(maxrows, np.bool_)
+    nrows = stencil_rows(sx, 0, cutneighmax * cutneighmax, newton and not tri, dimension,
+                         binsize, mbin, rowoff, rowlen, rowown, 0)
+    first = np.zeros(nlocal + 1, np.int32)
+    exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
+    binstart, binatoms, position, atom2bin = bin_sort(
+        xall, np.zeros(xall.shape[0], np.int64), dimension, boxlo, boxhi, bininv, nbin, mbinlo,
+        mbin, binbase)
     cap = size_hint if size_hint > 0 else max(64, 8 * nlocal)
     while True:
         jlist = np.empty(cap, np.int32)
@@ -519,21 +656,16 @@ def _scan_all(xall, radius, types, tags, mask, nlocal, skin, newton, exclude, ex
                 elif itag < jtag:
                     if (itag + jtag) % 2 == 1:
                         continue
-                elif xall[j, 2] < zi or (xall[j, 2] == zi and (
-                        xall[j, 1] < yi or (xall[j, 1] == yi and xall[j, 0] < xi))):
+                elif _ghost_below(xall[j, 0], xall[j, 1], xall[j, 2], xi, yi, zi):
                     continue
             if exclude and _excluded(ti, types[j], mi, mask[j], ex_type, ex1, ex2):
                 continue
-            delx = xi - xall[j, 0]
-            dely = yi - xall[j, 1]
-            delz = zi - xall[j, 2]
-            rsq = delx * delx + dely * dely + delz * delz
-            radsum = ri + radius[j]
-            cut = radsum + skin
-            if rsq <= cut * cut:
+            found = _size_contact(xi - xall[j, 0], yi - xall[j, 1], zi - xall[j, 2],
+                                  ri + radius[j], skin)
+            if found:
                 if n < cap:
                     jlist[n] = j
-                    touching[n] = rsq < radsum * radsum
+                    touching[n] = found == 2
                 n += 1
     first[nlocal] = n
     return n

@@ -30,6 +30,7 @@ from ..region.contacts import Contacts
 from .wall_gran import CONTACT_COLS, REGION, FixWallGran
 
 PREV_SIZE = 5      # Region::size_restart: the motion values a restart keeps
+NO_PERATOM = np.zeros((0, CONTACT_COLS))   # the contacts array of a fix without ``contacts``
 
 
 def region_tmax(region) -> int:
@@ -108,6 +109,7 @@ class FixWallGranRegion(FixWallGran):
             raise LammpsError(f"Region {self.idregion} for fix wall/gran/region does not exist")
         self.region = region
         self.motion_reset = False
+        self._all_rows = np.zeros(0, np.intp)
         self.column_tag = self.system.atoms.extra_name(f"wall/gran/region {self.id}")
         self._size_slots(region_tmax(region))
 
@@ -156,6 +158,15 @@ class FixWallGranRegion(FixWallGran):
                                  "inconsistent with restart file, resetting its motion")
             reset_motion(region)
 
+    def _candidates(self, a, n: int) -> np.ndarray:
+        """The rows of the group's atoms; group all is every row (cached per atom count: the
+        step need not scan the masks)."""
+        if self.groupbit != 1:
+            return np.flatnonzero(a.mask[:n] & self.groupbit)
+        if len(self._all_rows) != n:
+            self._all_rows = np.arange(n, dtype=np.intp)
+        return self._all_rows
+
     def _apply(self, history_update: bool) -> None:
         region = self.region
         a = self.system.atoms
@@ -164,9 +175,12 @@ class FixWallGranRegion(FixWallGran):
         if dynamic:
             region.prematch()
             region.set_velocity()
-        peratom = self.compute_peratom() if self.contacts else np.zeros((0, CONTACT_COLS))
-        peratom[:] = 0.0
-        candidates = np.flatnonzero(a.mask[:n] & self.groupbit)
+        if self.contacts:
+            peratom = self.compute_peratom()
+            peratom[:] = 0.0
+        else:
+            peratom = NO_PERATOM
+        candidates = self._candidates(a, n)
         x = a.x
         program = region.kernel_program()
         if program is not None:
@@ -183,7 +197,7 @@ class FixWallGranRegion(FixWallGran):
             counts = found.count(len(rows))
         if not len(rows):
             return
-        if counts.max(initial=0) > self.tmax:
+        if self.tmax < len(found) and counts.max() > self.tmax:
             raise LammpsError("Too many wallgran/region contacts for one particle")
         atoms = rows[found.atom]
         if dynamic:
