@@ -30,8 +30,8 @@ import math
 import numpy as np
 
 from . import contact_time
-from .engine import neighbor_kernels
 from .engine.jit import kernel, reduction_kernel
+from .engine.neighbor_kernels import max_displacement_exceeded
 from .errors import LammpsError
 from .hooks import END_OF_STEP, POST_INTEGRATE, SETUP, RunExtra
 
@@ -200,8 +200,7 @@ class RunGuard(RunExtra):
             self.xhold = atoms.x.copy()
             self.built_step = system.ntimestep
             return
-        if neighbor_kernels.max_displacement_exceeded(atoms.x, self.xhold, atoms.n,
-                                                      self.half_skin_sq):
+        if max_displacement_exceeded(atoms.x, self.xhold, atoms.n, self.half_skin_sq):
             missing = self.missing_contact(nlist)
             if missing is not None:
                 self.fail(self.stale_message(*missing))
