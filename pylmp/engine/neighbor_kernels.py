@@ -819,3 +819,77 @@ def select_pairs(first, jlist, xall, radius, types, mask, tag, nlocal, groupbit,
             dels[m, 2] = delz
             m += 1
     return pi[:m].copy(), pj[:m].copy(), rsqs[:m].copy(), dels[:m].copy()
+
+
+@kernel
+def history_partners_stale(first, jlist, touch, shear, nlocal_neigh, newton, tag, src, nlocal):
+    """FixNeighHistory::pre_exchange as write_restart calls it (src/fix_neigh_history.cpp):
+    the list's row numbers as they were at its build, read against the atoms' rows now, whose
+    ghosts ``src`` come from the borders write_restart just did. Entries go under rows i and
+    j in list order, ``tag`` giving the IDs each row holds now (rows past the new ghosts keep
+    the IDs of the old ones); with newton on, each ghost's entries are then appended to its
+    source's, last ghost first (reverse_comm_variable), and entries of rows past the new
+    ghosts are lost. Returns (pfirst, ptag, pvalue) for the nlocal owned rows and maxpartner,
+    the largest count over the list's nlocal_neigh owned rows."""
+    nghost = src.shape[0]
+    size = max(tag.shape[0], nlocal + nghost)
+    width = shear.shape[1]
+    total = 0
+    for i in range(nlocal_neigh):
+        for k in range(first[i], first[i + 1]):
+            if touch[k]:
+                total += 2
+    etag = np.empty(total, np.int64)
+    evalue = np.empty((total, width))
+    enext = np.full(total, -1, np.int64)
+    head = np.full(size, -1, np.int64)
+    tail = np.full(size, -1, np.int64)
+    count = np.zeros(size, np.int64)
+    m = 0
+    for i in range(nlocal_neigh):
+        for k in range(first[i], first[i + 1]):
+            if not touch[k]:
+                continue
+            j = jlist[k]
+            for side in range(2):
+                row, other, sign = (i, j, 1.0) if side == 0 else (j, i, -1.0)
+                if side == 1 and not (newton or j < nlocal_neigh):
+                    continue
+                etag[m] = tag[other]
+                for q in range(width):
+                    evalue[m, q] = sign * shear[k, q]
+                if head[row] < 0:
+                    head[row] = m
+                else:
+                    enext[tail[row]] = m
+                tail[row] = m
+                count[row] += 1
+                m += 1
+    if newton:
+        for g in range(nghost - 1, -1, -1):
+            row = nlocal + g
+            if head[row] < 0:
+                continue
+            s = src[g]
+            if head[s] < 0:
+                head[s] = head[row]
+            else:
+                enext[tail[s]] = head[row]
+            tail[s] = tail[row]
+            count[s] += count[row]
+    maxpartner = 0
+    for i in range(nlocal_neigh):
+        maxpartner = max(maxpartner, count[i])
+    pfirst = np.zeros(nlocal + 1, np.int64)
+    for a in range(nlocal):
+        pfirst[a + 1] = pfirst[a] + count[a]
+    ptag = np.empty(pfirst[nlocal], np.int64)
+    pvalue = np.empty((pfirst[nlocal], width))
+    for a in range(nlocal):
+        e = head[a]
+        for p in range(pfirst[a], pfirst[a + 1]):
+            ptag[p] = etag[e]
+            for q in range(width):
+                pvalue[p, q] = evalue[e, q]
+            e = enext[e]
+    return pfirst, ptag, pvalue, maxpartner

@@ -51,23 +51,56 @@ class Partners:
         return Partners(tags, pfirst, self.ptag[gather], self.pvalue[gather])
 
 
-def current_partners(pair, atoms) -> Partners | None:
-    """FixNeighHistory::pre_exchange now (as post_run does between runs): the touching pairs of
-    the pair's last list with their current shear, filed under the atoms as they are now."""
+def current_partners(lmp, pair, borders: bool) -> tuple[Partners, int]:
+    """FixNeighHistory::pre_exchange as its write_restart calls it before the file takes the
+    per-atom data (src/fix_neigh_history.cpp), and the maxpartner it leaves for
+    maxsize_restart: the touching pairs of the pair's last list with their current shear,
+    the list's rows read as the atoms' rows are now, ghosts as write_restart's borders made
+    them when ``borders`` (so a pair with a ghost that borders renumbered is filed under
+    whichever atom holds that row now, as in LAMMPS). With no list built since the pair was
+    defined (read_restart, then write_restart before any run) the loops find no pair and
+    every atom's count is zeroed: the partners read from a restart file are dropped, from
+    the file written and from the next run alike."""
     from ..engine import neighbor_kernels as neigh_engine
 
+    atoms = lmp.system.atoms
     nlist = pair.history_list
     if nlist is None:
-        pending = getattr(pair, "restart_partners", None)
-        return None if pending is None else pending.for_tags(atoms.id)
-    tags = atoms.id
-    top = int(max(tags.max(initial=0), nlist.tag.max(initial=0))) + 1
-    row_of_tag = np.full(top, -1, np.int64)
-    row_of_tag[tags] = np.arange(atoms.n)
-    pfirst, ptag, pvalue = neigh_engine.history_partners(
-        nlist.first, nlist.jlist, pair.touch, pair.shear, nlist.tag, nlist.nlocal,
-        nlist.newton, row_of_tag, atoms.n)
-    return Partners(tags.copy(), pfirst, ptag, pvalue)
+        pair.restart_partners = None
+        return Partners(atoms.id.copy(), np.zeros(atoms.n + 1, np.int64),
+                        np.zeros(0, np.int64), np.zeros((0, pair.history_width))), 0
+    src = _write_restart_ghosts(lmp, nlist) if borders else nlist.src
+    n = atoms.n
+    now = np.concatenate([atoms.id, atoms.id[neigh_engine.owners(src, n)]])
+    tag = nlist.tag.astype(np.int64)
+    if len(tag) < len(now):
+        tag = now
+    else:
+        tag[: len(now)] = now
+    pfirst, ptag, pvalue, maxpartner = neigh_engine.history_partners_stale(
+        nlist.first, nlist.jlist, pair.touch, pair.shear, nlist.nlocal, nlist.newton, tag,
+        src, n)
+    return Partners(atoms.id.copy(), pfirst, ptag, pvalue), int(maxpartner)
+
+
+def _write_restart_ghosts(lmp, nlist) -> np.ndarray:
+    """The ghosts' source rows after write_restart's comm->borders (CommBrick::borders over
+    the atoms as they are now, with the list's ghost cutoff). A triclinic box or comm mode
+    multi keeps the ghosts of the list's build (their borders are not redone here)."""
+    from ..engine import neighbor_kernels as neigh_engine
+
+    system = lmp.system
+    box = system.box
+    if box.triclinic or (nlist.multi and system.comm_mode == "multi"):
+        return nlist.src
+    maxneed = np.zeros(3, np.int64)
+    for d in range(system.dimension):
+        if box.boundary[d][0] == "p":
+            maxneed[d] = int(nlist.cutghost / box.prd[d]) + 1
+    atoms = system.atoms
+    return neigh_engine.borders(atoms.x, atoms.n, box.lo, box.hi, box.prd,
+                                np.full(3, nlist.cutghost), neigh_engine.NO_ROW_CUTS,
+                                maxneed)[1]
 
 
 # -- per-atom blocks ----------------------------------------------------------------------------
