@@ -1,4 +1,5 @@
-"""A restart file read and written again (newton on, the default), against LAMMPS.
+"""A restart file read and written again, against LAMMPS (gran/hooke/history, newton on and
+off).
 
 LAMMPS pours a pile onto a wall/gran floor and writes ``end.restart``; each engine then reads
 that file and writes it again at once (FixNeighHistory is re-created at the first init and
@@ -23,14 +24,14 @@ pytestmark = pytest.mark.lammps
 
 POUR = """atom_style	sphere
 boundary	p p fm
+newton		{newton}
 comm_modify	vel yes
 region		reg block -3 3 -3 3 -0.5 12 units box
 create_box	1 reg
 neighbor	0.2 bin
 neigh_modify	delay 0
 timestep	0.001
-pair_style      gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0
-pair_coeff	* *
+{pair}
 fix		2 all gravity 1.0 spherical 0.0 -180.0
 fix		1 all nve/sphere
 fix		zlower all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 2000.0
@@ -41,6 +42,7 @@ write_restart	end.restart
 """
 
 REREAD = """read_restart	{source}
+newton		{newton}
 neighbor	0.2 bin
 neigh_modify	delay 0
 fix		2 all gravity 1.0 chute 26.0
@@ -55,11 +57,16 @@ write_restart	after.restart
 """
 
 
-@pytest.fixture(scope="module")
-def reread(tmp_path_factory):
+HOOKE = "pair_style	gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0\npair_coeff	* *"
+CASES = {"hooke-newton-on": (HOOKE, "on"), "hooke-newton-off": (HOOKE, "off")}
+
+
+@pytest.fixture(scope="module", params=sorted(CASES))
+def reread(tmp_path_factory, request):
+    pair, newton = CASES[request.param]
     root = tmp_path_factory.mktemp("restart_reread")
-    runs = [run_lammps(POUR, root / "source")]
-    deck = REREAD.format(source=root / "source" / "end.restart")
+    runs = [run_lammps(POUR.format(pair=pair, newton=newton), root / "source")]
+    deck = REREAD.format(source=root / "source" / "end.restart", newton=newton)
     runs += [run_lammps(deck, root / "lammps"), run_pylmp(deck, root / "pylmp")]
     for run in runs:
         assert run.returncode == 0, run.stdout[-2000:]
