@@ -53,7 +53,7 @@ def write_restart(lmp, args: list[str]) -> None:
     if not noinit:
         lmp.out.message("System init for write_restart ...")
         prepare_for_output(lmp, "restart")
-    write.write(lmp, path, borders=not noinit)
+    write.write(lmp, path, borders=not noinit, keep=True)
 
 
 @command("read_restart")

@@ -51,7 +51,7 @@ class Partners:
         return Partners(tags, pfirst, self.ptag[gather], self.pvalue[gather])
 
 
-def current_partners(lmp, pair, borders: bool) -> tuple[Partners, int]:
+def current_partners(lmp, pair, borders: bool, keep: bool) -> tuple[Partners, int]:
     """FixNeighHistory::pre_exchange as its write_restart calls it before the file takes the
     per-atom data (src/fix_neigh_history.cpp), and the maxpartner it leaves for
     maxsize_restart: the touching pairs of the pair's last list with their current shear,
@@ -60,7 +60,9 @@ def current_partners(lmp, pair, borders: bool) -> tuple[Partners, int]:
     whichever atom holds that row now, as in LAMMPS). With no list built since the pair was
     defined (read_restart, then write_restart before any run) the loops find no pair and
     every atom's count is zeroed: the partners read from a restart file are dropped, from
-    the file written and from the next run alike."""
+    the file written and from the next run alike. ``keep`` (the write_restart command): the
+    lists found are the atoms' own afterwards, and the next run's setup (which does not call
+    pre_exchange) takes them, as the pair takes a restart file's."""
     from ..engine import neighbor_kernels as neigh_engine
 
     atoms = lmp.system.atoms
@@ -80,7 +82,10 @@ def current_partners(lmp, pair, borders: bool) -> tuple[Partners, int]:
     pfirst, ptag, pvalue, maxpartner = neigh_engine.history_partners_stale(
         nlist.first, nlist.jlist, pair.touch, pair.shear, nlist.nlocal, nlist.newton, tag,
         src, n)
-    return Partners(atoms.id.copy(), pfirst, ptag, pvalue), int(maxpartner)
+    partners = Partners(atoms.id.copy(), pfirst, ptag, pvalue)
+    if keep:
+        pair.restart_partners = partners
+    return partners, int(maxpartner)
 
 
 def _write_restart_ghosts(lmp, nlist) -> np.ndarray:

@@ -127,7 +127,7 @@ class FixRecord:
         self.lengths, self.blocks, self.maxsize = lengths, blocks, maxsize
 
 
-def fix_records(lmp, borders: bool = False) -> list[FixRecord]:
+def fix_records(lmp, borders: bool = False, keep: bool = False) -> list[FixRecord]:
     """The fixes with restart data, in LAMMPS's fix order: the pair's NEIGH_HISTORY fix stands
     where pair_style put its placeholder, before the deck's fixes in the usual deck order;
     then the deck's fixes."""
@@ -135,7 +135,7 @@ def fix_records(lmp, borders: bool = False) -> list[FixRecord]:
     records = []
     pair = system.pair
     if pair is not None and getattr(pair, "history", False):
-        partners, maxpartner = state.current_partners(lmp, pair, borders)
+        partners, maxpartner = state.current_partners(lmp, pair, borders, keep)
         lengths, blocks = state.history_block(partners)
         records.append(FixRecord(state.history_fix_id(pair), state.HISTORY_STYLE, b"",
                                  lengths, blocks, (partners.width + 1) * maxpartner + 2))
@@ -209,7 +209,8 @@ def atom_values(system, records: list[FixRecord]) -> np.ndarray:
     return out
 
 
-def restart_bytes(lmp, multiproc: int = 0, borders: bool = False) -> tuple[bytes, bytes]:
+def restart_bytes(lmp, multiproc: int = 0, borders: bool = False,
+                  keep: bool = False) -> tuple[bytes, bytes]:
     """The file's bytes: (single file or base file, per-proc file or b'')."""
     system = lmp.system
     w = RestartWriter()
@@ -220,7 +221,7 @@ def restart_bytes(lmp, multiproc: int = 0, borders: bool = False) -> tuple[bytes
     groups(w, system)
     w.int(-1)   # type arrays: atom_style sphere has per-atom masses only
     force_fields(w, system)
-    records = fix_records(lmp, borders)
+    records = fix_records(lmp, borders, keep)
     modify_section(w, records)
     w.flag_int(Flag.MULTIPROC, multiproc)
     w.int(-1)
@@ -237,16 +238,17 @@ def restart_bytes(lmp, multiproc: int = 0, borders: bool = False) -> tuple[bytes
     return w.bytes() + chunk.bytes(), b""
 
 
-def write(lmp, path: str, borders: bool = False) -> None:
+def write(lmp, path: str, borders: bool = False, keep: bool = False) -> None:
     """WriteRestart::write to ``path`` (with '%': the base file and one per-proc file);
     ``borders``: the write_restart command remade the ghosts first (not with noinit, nor for
-    the restart files a run writes)."""
+    the restart files a run writes); ``keep``: the write_restart command, whose partner lists
+    are the ones the next run starts from."""
     system = lmp.system
     thermo = lmp.schedule.thermo
     if system.natoms_lost and getattr(thermo, "lostflag", "error") == "error":
         raise LammpsError("Atom count is inconsistent, cannot write restart file")
     multiproc = 1 if "%" in path else 0
-    main, perproc = restart_bytes(lmp, multiproc, borders)
+    main, perproc = restart_bytes(lmp, multiproc, borders, keep)
     if multiproc:
         write_atomic(path.replace("%", "base", 1), main, "restart file")
         write_atomic(path.replace("%", "0", 1), perproc, "restart file")

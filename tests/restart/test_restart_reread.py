@@ -13,7 +13,9 @@ with no list built since read_restart every atom's partner count is zeroed, so t
 carries no shear history (maximum size 2) and the run after it starts without any; after the
 run, write_restart's borders has renumbered some ghosts and the list's pairs with them are
 filed under the atoms that now hold those rows (partner IDs and the maximum size change).
-pylmp used to write back the partners it had read, and to file pairs by atom ID.
+After delete_atoms the list's rows are stale too; the partners write_restart files are the
+ones the next run starts from (its setup does not call pre_exchange). pylmp used to write
+back the partners it had read, and to file pairs by atom ID.
 """
 
 import pytest
@@ -54,6 +56,11 @@ thermo_modify	format float %20.15g
 thermo		100
 run		200
 write_restart	after.restart
+region		hole block -1 1 -1 1 INF INF units box
+delete_atoms	region hole
+write_restart	deleted.restart
+run		100
+write_restart	last.restart
 """
 
 
@@ -73,7 +80,8 @@ def reread(tmp_path_factory, request):
     return root, runs[1], runs[2]
 
 
-@pytest.mark.parametrize("name", ["again.restart", "after.restart"])
+@pytest.mark.parametrize("name", ["again.restart", "after.restart", "deleted.restart",
+                                  "last.restart"])
 def test_rewritten_file_byte_identical(reread, name):
     root, _, _ = reread
     ours = (root / "pylmp" / name).read_bytes()
@@ -88,4 +96,4 @@ def test_history_dropped_and_run_agrees(reread):
     record = data.index(b"NEIGH_HISTORY\x00", data.index(b"NEIGH_HISTORY\x00") + 1)
     assert int.from_bytes(data[record + 14:record + 18], "little") == 2
     assert ours.thermo() == theirs.thermo()
-    assert len(ours.thermo()) == 3
+    assert len(ours.thermo()) == 5

@@ -279,7 +279,9 @@ class GranularPair(Pair):
         touch = np.zeros(nlist.npairs, np.bool_)
         old = self.history_list
         pending = self.restart_partners
-        if old is None and pending is not None and nlist.nlocal:
+        # partners a restart file or the write_restart command left take precedence over
+        # the old list (the run's setup does not call pre_exchange)
+        if pending is not None and nlist.nlocal:
             partners = pending.for_tags(nlist.tag[: nlist.nlocal])
             neigh_engine.history_import(nlist.first, nlist.jlist, self.carries(nlist), nlist.tag,
                                         nlist.nlocal, partners.pfirst, partners.ptag,
