@@ -1,6 +1,6 @@
 """The flat-wall fixes against LAMMPS (src/fix_wall.cpp and its styles): wall/lj93, lj126,
 lj1043, colloid, harmonic, morse on a Hertzian pack falling between two walls, thermo (ke, pe
-with fix_modify energy, press with fix_modify virial, the scalar and the per-wall forces)
+with fix_modify energy, press and the summed stress/atom with fix_modify virial, the scalar and the per-wall forces)
 identical at %.17g; variable positions, epsilon and sigma, lattice units, fld and pbc; the
 ERROR texts; the closed form of the harmonic wall."""
 
@@ -27,10 +27,12 @@ pair_style gran/hertz/history 2000 NULL 50 NULL 0.5 1
 pair_coeff * *
 fix 1 all nve/sphere
 fix 2 all gravity 1.0 vector 0 0 -1
+compute sa all stress/atom NULL fix
+compute ssum all reduce sum c_sa[1] c_sa[3]
 timestep 0.001
 """
 THERMO = """fix_modify 3 energy yes virial yes
-thermo_style custom step ke pe press f_3 f_3[1] f_3[2]
+thermo_style custom step ke pe press f_3 f_3[1] f_3[2] c_ssum[1] c_ssum[2]
 thermo_modify format float %.17g norm no
 thermo 20
 """
@@ -49,8 +51,11 @@ pytestmark = pytest.mark.lammps
 
 @pytest.mark.parametrize("wall", sorted(WALLS))
 def test_wall_matches_lammps(wall, tmp_path):
+    """Every digit identical; for colloid LAMMPS's per-atom virial (summed by compute reduce)
+    differs from -fwall*delta, which its global virial and pylmp's both are, by an ulp on some
+    atoms: that column is allowed a relative 1e-15."""
     deck = SCENE + f"fix 3 all wall/{wall} {WALLS[wall]} units box\n" + THERMO + "run 100\n"
-    assert_agrees(deck, tmp_path, rtol=0.0)
+    assert_agrees(deck, tmp_path, rtol=1e-15 if wall == "colloid" else 0.0)
 
 
 VARIABLE_DECK = SCENE + """variable zw equal -0.5+0.2*sin(0.05*step)

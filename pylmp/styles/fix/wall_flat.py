@@ -128,6 +128,7 @@ class FlatWallFix(PotentialFix):
         self.hooks = (PRE_FORCE,) if self.fldflag else (POST_FORCE,)
         self.ewall = np.zeros(self.nwall + 1)
         self.virial = np.zeros(6)
+        self.vatom = None   # none until the walls first act (with fld, not at setup)
         self.coeffs = [np.zeros(0)] * self.nwall
 
     @staticmethod
@@ -168,6 +169,8 @@ class FlatWallFix(PotentialFix):
         a = system.atoms
         n = a.n
         tally = bool(getattr(self, "thermo_virial", False))
+        if tally:
+            self.vatom = np.zeros((n, 6))
         for m, face in enumerate(self.faces):
             dim, upper = divmod(face, 2)
             if self.xstyle[m] == VARIABLE:
@@ -183,7 +186,8 @@ class FlatWallFix(PotentialFix):
                 self.coeffs[m] = np.array(self.precompute(m), dtype=np.float64)
             on = flat_wall(self.law, a.x[:n], a.f[:n], a.radius[:n], a.mask[:n], self.groupbit, dim,
                            1 if upper else -1, coord, self.cutoff[m], self.coeffs[m],
-                           self.ewall, m, self.virial, tally)
+                           self.ewall, m, self.virial,
+                           self.vatom if tally else self.virial.reshape(1, 6), tally)
             if on:
                 raise LammpsError("Particle on or inside fix wall surface")
         if self.varflag:

@@ -97,7 +97,7 @@ def _morse(delta, c):
 
 @ieee_kernel
 def flat_wall(law, x, f, radius, mask, groupbit, dim, side, coord, cutoff, c, ewall, m,
-              virial, tally):
+              virial, vatom, tally):
     """One wall (index m) on the group: returns whether an atom was on or behind it (touching
     it for colloid). lj1043 skips such atoms without complaint and includes the cutoff
     distance itself, as LAMMPS's loop does."""
@@ -133,5 +133,7 @@ def flat_wall(law, x, f, radius, mask, groupbit, dim, side, coord, cutoff, c, ew
                 ewall[0] -= eoffset
             ewall[m + 1] += fwall
             if tally:
-                virial[dim] += -fwall * delta if side < 0 else fwall * delta
+                vn = -fwall * delta if side < 0 else fwall * delta
+                virial[dim] += vn
+                vatom[i, dim] += vn
     return onflag
