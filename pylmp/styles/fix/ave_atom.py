@@ -81,12 +81,9 @@ class FixAveAtom(SamplingFix):
         return sample_peratom_input(self, value)
 
     def end_of_step(self) -> None:
-        step = self.system.ntimestep
-        if step < self.nvalid_last or step > self.nvalid:
-            raise LammpsError("Invalid timestep reset for fix ave/atom")
-        if step != self.nvalid:
+        if not self.due_checked():
             return
-        self.nvalid_last = self.nvalid
+        step = self.system.ntimestep
         sums = self._sums()
         if self.irepeat == 0:
             sums[:] = 0.0

@@ -4,6 +4,8 @@ of Nfreq at or after ``start``; and the keywords fix ave/time and fix ave/histo 
 
 from __future__ import annotations
 
+import re
+
 from ...arguments import Words
 from ...errors import LammpsError
 from ...hooks import END_OF_STEP
@@ -60,6 +62,28 @@ class SamplingFix(Fix):
 
     def setup(self) -> None:
         self.end_of_step()
+
+    def due_checked(self) -> bool:
+        """This step is the next sample's (the fixes keeping nvalid_last, after LAMMPS's
+        check that the timestep was not reset past or before the schedule)."""
+        step = self.system.ntimestep
+        if step < self.nvalid_last or step > self.nvalid:
+            raise LammpsError(f"Invalid timestep reset for fix {self.style_name}")
+        if step != self.nvalid:
+            return False
+        self.nvalid_last = self.nvalid
+        return True
+
+    def read_schedule(self, words: Words) -> list[str]:
+        """Nevery Nrepeat Nfreq and the value words after them (c_, f_, v_), as the global
+        fix ave/* styles read them."""
+        words.need(4)
+        self.nevery, self.nrepeat, self.nfreq = words.int(), words.int(), words.int()
+        self.global_freq = self.nfreq
+        value_words = []
+        while words and re.match(r"^[cfv]_", words.peek()):
+            value_words.append(words.word())
+        return value_words
 
 
 class GlobalAveragingFix(SamplingFix):

@@ -66,12 +66,7 @@ class FixAveTime(GlobalAveragingFix):
 
     def settings(self, args):
         words = Words(args, "fix ave/time")
-        words.need(4)
-        self.nevery, self.nrepeat, self.nfreq = words.int(), words.int(), words.int()
-        self.global_freq = self.nfreq
-        value_words = []
-        while words and re.match(r"^[cfv]_", words.peek()):
-            value_words.append(words.word())
+        value_words = self.read_schedule(words)
         if not value_words:
             raise LammpsError(
                 "No values from computes, fixes, or variables used in fix ave/time command")
