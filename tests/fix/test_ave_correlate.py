@@ -17,29 +17,35 @@ variable s equal 0.5*step
 pytestmark = pytest.mark.lammps
 
 
-@pytest.mark.parametrize("fix", [
-    "fix 5 all ave/correlate 2 4 10 v_k c_t file c.txt",
-    "fix 5 all ave/correlate 1 5 10 v_k c_t c_thermo_press[3] type upper ave running "
-    "file c.txt overwrite prefactor 0.5",
-    "fix 5 small ave/correlate 2 3 10 v_k v_s c_t type lower start 14 file c.txt "
-    "title1 T1",
-    "fix 5 all ave/correlate 2 5 10 v_k c_t type auto/upper ave running file c.txt",
-    "fix 5 all ave/correlate 2 5 10 v_k v_s c_t type auto/lower file c.txt title2 two",
-    "fix 5 all ave/correlate 2 3 10 v_k c_t type full ave running file c.txt title3 T3",
-], ids=["auto", "upper-running-overwrite", "lower-start-titles", "autoupper", "autolower",
-        "full"])
-def test_ave_correlate_matches_lammps(fix, tmp_path):
-    deck = (SCENE + fix + """
-thermo_style custom step ke f_5[1][1] f_5[2][2] f_5[2][3] f_5[3][3]
+# one fix per type, all in one deck (IDs 5-10, files c5.txt-c10.txt)
+FIXES = [
+    "ave/correlate 2 4 10 v_k c_t",
+    "ave/correlate 1 5 10 v_k c_t c_thermo_press[3] type upper ave running overwrite "
+    "prefactor 0.5",
+    "ave/correlate 2 3 10 v_k v_s c_t type lower start 14 title1 T1",
+    "ave/correlate 2 5 10 v_k c_t type auto/upper ave running",
+    "ave/correlate 2 5 10 v_k v_s c_t type auto/lower title2 two",
+    "ave/correlate 2 3 10 v_k c_t type full ave running title3 T3",
+]
+
+
+def test_ave_correlate_matches_lammps(tmp_path):
+    """auto; upper, running, overwrite, prefactor; lower on a group with start and title1;
+    auto/upper; auto/lower with title2; full with title3."""
+    fixes = "".join(f"fix {5 + k} {'small' if k == 2 else 'all'} {f} file c{5 + k}.txt\n"
+                    for k, f in enumerate(FIXES))
+    columns = " ".join(f"f_{5 + k}[2][2] f_{5 + k}[3][3]" for k in range(len(FIXES)))
+    deck = (SCENE + fixes + f"""thermo_style custom step ke f_5[1][1] f_6[2][3] {columns}
 thermo_modify format float %.17g norm no
 thermo 10
 run 60
 run 30
 """)
     assert_agrees(deck, tmp_path, rtol=0.0)
-    ours = (tmp_path / "pylmp" / "c.txt").read_text()
-    assert ours == (tmp_path / "lammps" / "c.txt").read_text()
-    assert ours.count("\n") > 6
+    for k in range(len(FIXES)):
+        ours = (tmp_path / "pylmp" / f"c{5 + k}.txt").read_text()
+        assert ours == (tmp_path / "lammps" / f"c{5 + k}.txt").read_text(), k
+        assert ours.count("\n") > 6
 
 
 ERRORS = """fix 5 all ave/correlate 1 5 10
