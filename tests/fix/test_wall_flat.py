@@ -1,8 +1,9 @@
 """The flat-wall fixes against LAMMPS (src/fix_wall.cpp and its styles): wall/lj93, lj126,
-lj1043, colloid, harmonic, morse on a Hertzian pack falling between two walls, thermo (ke, pe
-with fix_modify energy, press and the summed stress/atom with fix_modify virial, the scalar and the per-wall forces)
-identical at %.17g; variable positions, epsilon and sigma, lattice units, fld and pbc; the
-ERROR texts; the closed form of the harmonic wall."""
+lj1043, colloid, harmonic, morse on a Hertzian pack falling between two walls; thermo (ke, pe
+with fix_modify energy, press and the summed stress/atom with fix_modify virial, the scalar
+and the per-wall forces) identical at %.17g and per-atom z, fz dumps byte-identical; variable
+positions, epsilon and sigma, lattice units, fld and pbc; the ERROR texts; the closed form of
+the harmonic wall."""
 
 import pytest
 from error_decks import errors_as_lammps
@@ -28,6 +29,8 @@ pair_coeff * *
 fix 1 all nve/sphere
 fix 2 all gravity 1.0 vector 0 0 -1
 compute sa all stress/atom NULL fix
+dump d all custom 20 dump.*.txt id z fz
+dump_modify d format float %.17g sort id
 compute ssum all reduce sum c_sa[1] c_sa[3]
 timestep 0.001
 """

@@ -41,10 +41,23 @@ def _lj126(delta, c):
 
 
 @ieee_kernel
+def _inverse_power(x, n):
+    """MathSpecial::powint(x, -n) for n > 0: 1 / x^n, x^n by repeated squaring."""
+    result = 1.0
+    power = x
+    while n:
+        if n & 1:
+            result *= power
+        n >>= 1
+        power *= power
+    return 1.0 / result
+
+
+@ieee_kernel
 def _lj1043(delta, c):
     rinv, _, r4inv, r10inv = inverse_powers(delta)
-    return (c[4] * r10inv * rinv - c[5] * r4inv * rinv - c[6] * math.pow(delta + c[3], -4.0),
-            c[0] * r10inv - c[1] * r4inv - c[2] * math.pow(delta + c[3], -3.0) - c[7], 0.0)
+    return (c[4] * r10inv * rinv - c[5] * r4inv * rinv - c[6] * _inverse_power(delta + c[3], 4),
+            c[0] * r10inv - c[1] * r4inv - c[2] * _inverse_power(delta + c[3], 3) - c[7], 0.0)
 
 
 @ieee_kernel

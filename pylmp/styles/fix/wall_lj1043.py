@@ -28,6 +28,6 @@ class FixWallLJ1043(FlatWallFix):
         coeff4 = 0.61 / math.pow(2.0, 1 / 2.0) * sigma
         _, r2inv, r4inv, _ = inverse_powers(cutoff)
         offset = (coeff1 * r4inv * r4inv * r2inv - coeff2 * r4inv
-                  - coeff3 * math.pow(cutoff + coeff4, -3.0))
+                  - coeff3 * powint(cutoff + coeff4, -3))
         return [coeff1, coeff2, coeff3, coeff4, coeff1 * 10.0, coeff2 * 4.0, coeff3 * 3.0,
                 offset]
