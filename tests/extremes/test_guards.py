@@ -152,7 +152,7 @@ def test_ctrl_c_ends_the_step_and_keeps_the_outputs(tmp_path):
     proc = subprocess.Popen([sys.executable, "-m", "pylmp", "-in", "in.deck"], cwd=tmp_path,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     dump = tmp_path / "out.dump"
-    deadline = time.time() + 60
+    deadline = time.time() + 600   # a cold kernel cache on a loaded machine compiles for minutes
     while time.time() < deadline and proc.poll() is None and (
             not dump.exists() or dump.read_text().count("ITEM: TIMESTEP") < 3):
         time.sleep(0.05)
