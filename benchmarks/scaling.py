@@ -12,9 +12,10 @@ and pylmp print ("Loop time of"), start-up (wall - loop: reading, setup, kernel 
 output), Matom-step/s of the loop, the peak resident memory of the largest process (GNU
 time's %M; for MPI, one rank) and the 1-minute load average at the start and end of the run
 (the machine may be shared). pylmp's compile time is measured once, as a cold-cache run
-(empty NUMBA_CACHE_DIR) of the first scene less a warm one. A ratio table per scene sets
-pylmp on 1 thread against LAMMPS serial and pylmp on 2 threads against LAMMPS's 2-rank MPI
-run, beside the targets of issue 10. Writes OUT.md (markdown, to paste as is) and OUT.png
+(empty NUMBA_CACHE_DIR) of the first scene less a warm one; then each pylmp engine runs each
+scene once, untimed and reduced, to fill the cache. A ratio table per scene sets pylmp on 1
+thread against LAMMPS serial and pylmp on 2 threads against LAMMPS's 2-rank MPI run, beside
+the targets of issue 10. Writes OUT.md (markdown, to paste as is) and OUT.png
 (the plot). Runs on demand, never in the tests; --reduced shortens everything (the chute to
 1000 steps, the bed to 40^3 = 64000 grains and 50 steps) for a quick check."""
 
@@ -141,7 +142,7 @@ def prepare(work: Path, scenes: list[str], reduced: bool) -> list[Case]:
         print("settling the 3000-grain pack in LAMMPS ...", flush=True)
         measure([shutil.which("lmp"), "-in", "in.settle", "-log", "none", "-screen", "none"],
                 work / "chute", pylmp_env())
-        cases.append(Case("chute", "in.chute", {"steps": "1000" if reduced else "10000"}, 3000))
+        cases.append(Case("chute", "in.chute", chute_variables(reduced), 3000))
     if "chute.scaled" in scenes:
         shutil.copy(CHUTE_SCALED / "in.chute.scaled", work / "chute.scaled")
         with gzip.open(CHUTE_SCALED / "data.chute.gz", "rb") as src, \
@@ -150,10 +151,28 @@ def prepare(work: Path, scenes: list[str], reduced: bool) -> list[Case]:
         cases.append(Case("chute.scaled", "in.chute.scaled", {"x": "1", "y": "1"}, 32000))
     if "bed" in scenes:
         shutil.copy(HERE / "in.bed", work / "bed")
-        n = 40 if reduced else 100
-        cases.append(Case("bed", "in.bed", {"n": str(n), "steps": "50" if reduced else "100"},
-                          n ** 3))
+        variables = bed_variables(reduced)
+        cases.append(Case("bed", "in.bed", variables, int(variables["n"]) ** 3))
     return cases
+
+
+def chute_variables(reduced: bool) -> dict[str, str]:
+    return {"steps": "1000" if reduced else "10000"}
+
+
+def bed_variables(reduced: bool) -> dict[str, str]:
+    return {"n": "40" if reduced else "100", "steps": "50" if reduced else "100"}
+
+
+def warm_up(cases: list[Case], work: Path) -> None:
+    """Fill numba's cache for every pylmp engine, untimed, at the reduced sizes, so that no
+    timed run pays for compiling (compile_time measures that on its own)."""
+    reduced = {"chute": chute_variables(True), "bed": bed_variables(True)}
+    for case in cases:
+        small = Case(case.name, case.deck, reduced.get(case.name, case.variables), 0)
+        for engine in ("pylmp x1", "pylmp x2"):
+            argv, env = deck_argv(small, engine)
+            measure(argv, work / case.name, env)
 
 
 def compile_time(case: Case, work: Path) -> float:
@@ -263,6 +282,8 @@ def main() -> None:
         cases = prepare(work, args.scenes, args.reduced)
         print(f"pylmp compile time (cold cache, {cases[0].name}) ...", flush=True)
         compile_s = compile_time(cases[0], work / cases[0].name)
+        print("warming numba's cache for pylmp (untimed) ...", flush=True)
+        warm_up(cases, work)
         results = []
         for case in cases:
             for engine in engines():
