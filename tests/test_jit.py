@@ -4,7 +4,11 @@ disk cache is stamped with the engine's sources (the law it calls lives in anoth
 import re
 from pathlib import Path
 
+import numpy as np
+import pytest
+
 import pylmp
+from pylmp.api import lammps
 from pylmp.engine import contact, jit, walls
 
 PACKAGE = Path(pylmp.__file__).resolve().parent
@@ -79,3 +83,50 @@ def test_a_callee_compiled_without_its_wrapper_is_callable_from_python(tmp_path)
         proc = subprocess.run([sys.executable, str(module)], env=env, capture_output=True,
                               text=True)
         assert proc.returncode == 0, proc.stderr
+
+
+POUR = """atom_style sphere
+boundary p p fm
+newton off
+comm_modify vel yes
+region reg block -3 3 -3 3 -0.5 6 units box
+create_box 1 reg
+neighbor 0.2 bin
+neigh_modify delay 0
+pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0
+pair_coeff * *
+timestep 0.001
+fix 1 all nve/sphere
+fix 2 all gravity 1.0 spherical 0.0 -180.0
+fix zlower all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 2000.0
+region slab block -2.5 2.5 -2.5 2.5 0.5 5.5 units box
+fix ins all pour 150 1 4767548 vol 0.4 10 region slab
+run 3000
+"""
+
+
+def _final_state(nthreads, monkeypatch):
+    monkeypatch.setattr(jit, "MIN_THREADED_ATOMS", 0)   # every pass threaded
+    before = jit.threads()
+    jit.use_threads(nthreads)
+    try:
+        instance = lammps(cmdargs=["-log", "none", "-screen", "none"])
+        instance.commands_string(POUR)
+        atoms = instance.lmp.system.atoms
+        state = [getattr(atoms, name).copy() for name in ("x", "v", "omega", "f", "torque")]
+        instance.close()
+    finally:
+        jit.use_threads(before)
+    return state
+
+
+def test_atom_passes_and_pair_sums_are_the_same_bits_on_two_threads(monkeypatch):
+    """nve/sphere, the fused gravity and wall sweep, the pair compaction and the row sums in
+    parallel give the serial passes' bits (grains poured onto the wall, touching)."""
+    if jit.pool_size() < 2:
+        pytest.skip("one core")
+    serial = _final_state(1, monkeypatch)
+    threaded = _final_state(2, monkeypatch)
+    assert len(serial[0]) > 20 and np.any(serial[3] != 0.0)
+    for a, b in zip(serial, threaded):
+        assert np.array_equal(a, b)

@@ -113,6 +113,17 @@ def threaded() -> bool | None:
     return None if _threads == 1 else True
 
 
+# The fewest atoms a pass over the atoms (integration, a wall sweep) splits among threads:
+# below it the serial pass is shorter than waking the other threads (3000 grains: a 10 us
+# nve/sphere pass took 60 us on 2 threads of a loaded 2-core machine).
+MIN_THREADED_ATOMS = 20000
+
+
+def threaded_for(natoms: int) -> bool | None:
+    """threaded() for a pass over ``natoms`` atoms: None (serial) below MIN_THREADED_ATOMS."""
+    return None if _threads == 1 or natoms < MIN_THREADED_ATOMS else True
+
+
 @lru_cache(maxsize=None)
 def _engine_stamp() -> tuple:
     """(name, mtime, size) of every source file of pylmp/engine, read once per process."""

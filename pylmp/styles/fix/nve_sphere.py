@@ -56,14 +56,14 @@ class FixNVESphere(Fix):
 
     def initial_integrate(self) -> None:
         a = self.system.atoms
-        kernel = (integrate.nve_sphere_initial_serial if jit.threaded() is None
+        kernel = (integrate.nve_sphere_initial_serial if jit.threaded_for(a.n) is None
                   else integrate.nve_sphere_initial)
         kernel(a.x, a.v, a.f, a.omega, a.torque, a.radius, a.rmass, a.mask, self.groupbit,
                self.dtv, self.dtf, self.inertia)
 
     def final_integrate(self) -> None:
         a = self.system.atoms
-        kernel = (integrate.nve_sphere_final_serial if jit.threaded() is None
+        kernel = (integrate.nve_sphere_final_serial if jit.threaded_for(a.n) is None
                   else integrate.nve_sphere_final)
         kernel(a.v, a.f, a.omega, a.torque, a.radius, a.rmass, a.mask, self.groupbit,
                self.dtf, self.inertia)

@@ -326,7 +326,7 @@ class FixWallGran(Fix):
                    else self.no_history)
         rmass = a.rmass
         mass = rmass if self.fix_rigid is None else self.contact_masses()
-        kernel = (walls.plane_wall_forces_serial if jit.threaded() is None
+        kernel = (walls.plane_wall_forces_serial if jit.threaded_for(a.n) is None
                   else walls.plane_wall_forces)
         return kernel(self.model, a.x, a.v, a.omega, a.f, a.torque, a.radius, mass, a.mask,
                       self.groupbit, self.wallstyle, wlo, whi, vwall, history, self.dt,
