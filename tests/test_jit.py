@@ -85,24 +85,15 @@ def test_a_callee_compiled_without_its_wrapper_is_callable_from_python(tmp_path)
         assert proc.returncode == 0, proc.stderr
 
 
-POUR = """atom_style sphere
-boundary p p fm
-newton off
-comm_modify vel yes
-region reg block -3 3 -3 3 -0.5 6 units box
-create_box 1 reg
-neighbor 0.2 bin
-neigh_modify delay 0
-pair_style gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0
-pair_coeff * *
-timestep 0.001
-fix 1 all nve/sphere
-fix 2 all gravity 1.0 spherical 0.0 -180.0
-fix zlower all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 2000.0
-region slab block -2.5 2.5 -2.5 2.5 0.5 5.5 units box
-fix ins all pour 150 1 4767548 vol 0.4 10 region slab
-run 3000
-"""
+def _small_pour() -> str:
+    """inputs/in.pour in a small box: 150 grains poured onto the wall, then the chute."""
+    text = (PACKAGE.parent / "inputs" / "in.pour").read_text()
+    for big, small in (("-10 10 -10 10 -0.5 16", "-3 3 -3 3 -0.5 6"),
+                       ("-9.0 9.0 -9.0 9.0 10.0 15.0", "-2.5 2.5 -2.5 2.5 0.5 5.5"),
+                       ("pour 3000 1 300719 vol 0.13 50", "pour 150 1 300719 vol 0.4 10")):
+        assert big in text
+        text = text.replace(big, small)
+    return text
 
 
 def _final_state(nthreads, monkeypatch):
@@ -110,8 +101,8 @@ def _final_state(nthreads, monkeypatch):
     before = jit.threads()
     jit.use_threads(nthreads)
     try:
-        instance = lammps(cmdargs=["-log", "none", "-screen", "none"])
-        instance.commands_string(POUR)
+        instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-var", "steps", "1500"])
+        instance.commands_string(_small_pour())
         atoms = instance.lmp.system.atoms
         state = [getattr(atoms, name).copy() for name in ("x", "v", "omega", "f", "torque")]
         instance.close()
