@@ -63,7 +63,7 @@ def main() -> None:
     tall = np.zeros((nall, 3))
     shear = pair.shear.copy()
     touch = pair.touch.copy()
-    work = pair.contact_work.arrays(nlist, jit.threaded())
+    work = pair.contact_work.arrays(nlist, jit.threaded_for(nlist.nlocal))
     irow, flag, cfirst, results, index = work[:5]
     lists = (nlist.xall, nlist.vall, nlist.omegaall, nlist.radius, nlist.rmass, nlist.mask,
              nlist.nlocal, nlist.first, nlist.jlist, shear, touch)
@@ -93,7 +93,8 @@ def main() -> None:
             pair.virial, True, None), ncontacts),
         "pair_forces (no tally)": (lambda: contact.pair_forces(
             model, *lists, force, torque, pair.dt, pair.freeze_bit, nlist.newton, True,
-            pair.virial, False, None, *work, jit.threaded()), ncontacts),
+            pair.virial, False, None, *work, jit.threaded(),
+            jit.threaded_for(nlist.nlocal)), ncontacts),
         "pair.compute (+ ghosts)": (lambda: pair.compute(nlist), ncontacts),
     }
     print(f"{nlist.npairs} list entries, {ncontacts} contacts, {jit.threads()} thread(s)")

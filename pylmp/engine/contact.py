@@ -484,7 +484,8 @@ def _spring_divided_by_zero(results, n):
 @kernel
 def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first, jlist, shear,
                 touch, fall, tall, dt, freeze_bit, newton, shearupdate, virial, tally, vatom,
-                irow, flag, cfirst, results, index, contact_of, jfirst, jentries, threaded):
+                irow, flag, cfirst, results, index, contact_of, jfirst, jentries, threaded,
+                threaded_sums):
     """PairGranHooke::compute (model without history), PairGranHookeHistory::compute and
     PairGranHertzHistory::compute: the normal force plus tangential damping capped by Coulomb
     (hooke) or a tangential spring on the shear history (shear[k], touch[k] of list entry k;
@@ -494,9 +495,10 @@ def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first,
     compiled in) receives each pair's per-atom virial. ``fall`` and ``tall`` need ghost rows
     only with newton on. ``irow`` ... ``jentries`` are the work arrays (ContactWork.arrays).
     Returns the number of contacts (their results stay in the work arrays for tally_pass).
-    ``threaded`` is pylmp.engine.jit.threaded(): None runs every pass serially (the parallel
-    variants are then not compiled in); else the compaction and the sums run row by row in
-    parallel, the same bits."""
+    ``threaded`` is pylmp.engine.jit.threaded(): None runs the dense passes serially (the
+    parallel variants are then not compiled in); ``threaded_sums`` (jit.threaded_for the
+    atoms: None for few) the compaction and the sums row by row in parallel, the same bits
+    (its ``jfirst``, ``jentries`` made for it)."""
     history = model.history
     npairs = jlist.shape[0]
     if threaded is None:
@@ -507,15 +509,17 @@ def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first,
         _separations(xall, radius, rmass, irow, jlist, npairs, flag)
         if history:
             _forget_apart(flag, shear, npairs)
-    if threaded is None:
+    if threaded_sums is None:
         n = _compact(history, flag, first, nlocal, touch, cfirst, index)
+    else:
+        n = _compact_threaded(history, flag, first, nlocal, touch, cfirst, index, contact_of)
+    if threaded is None:
         _contact_forces_serial(
             model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, irow, jlist,
             index, n, dt, shearupdate, results[FX], results[FY], results[FZ], results[TOR1],
             results[TOR2], results[TOR3], results[NEW_SHEAR0], results[NEW_SHEAR1],
             results[NEW_SHEAR2], results[DELX], results[DELY], results[DELZ])
     else:
-        n = _compact_threaded(history, flag, first, nlocal, touch, cfirst, index, contact_of)
         _contact_forces(
             model, xall, vall, omegaall, radius, rmass, mask, freeze_bit, shear, irow, jlist,
             index, n, dt, shearupdate, results[FX], results[FY], results[FZ], results[TOR1],
@@ -523,7 +527,7 @@ def pair_forces(model, xall, vall, omegaall, radius, rmass, mask, nlocal, first,
             results[NEW_SHEAR2], results[DELX], results[DELY], results[DELZ])
     if history and model.kt == 0.0:
         _spring_divided_by_zero(results, n)
-    if threaded is None:
+    if threaded_sums is None:
         _scatter(history, results, jlist, index, cfirst, nlocal, newton, radius, fall, tall,
                  shear)
     else:

@@ -113,9 +113,10 @@ def threaded() -> bool | None:
     return None if _threads == 1 else True
 
 
-# The fewest atoms a pass over the atoms (integration, a wall sweep) splits among threads:
-# below it the serial pass is shorter than waking the other threads (3000 grains: a 10 us
-# nve/sphere pass took 60 us on 2 threads of a loaded 2-core machine).
+# The fewest atoms a pass over the atoms (integration, a wall sweep, the pair compaction and
+# sums) splits among threads: below it the serial pass is shorter than waking the other
+# threads (3000 grains on 2 threads of a loaded 2-core machine: a 10 us nve/sphere pass took
+# 60 us, the chute's pair step 1.8 times its time with the sums serial).
 MIN_THREADED_ATOMS = 20000
 
 
