@@ -114,6 +114,18 @@ def threaded() -> bool | None:
     return None if _threads == 1 else True
 
 
+# The fewest atoms a pass over the atoms (integration, a wall sweep, the pair compaction and
+# sums) splits among threads: below it the serial pass is shorter than waking the other
+# threads (3000 grains on 2 threads of a loaded 2-core machine: a 10 us nve/sphere pass took
+# 60 us, the chute's pair step 1.8 times its time with the sums serial).
+MIN_THREADED_ATOMS = 20000
+
+
+def threaded_for(natoms: int) -> bool | None:
+    """threaded() for a pass over ``natoms`` atoms: None (serial) below MIN_THREADED_ATOMS."""
+    return None if _threads == 1 or natoms < MIN_THREADED_ATOMS else True
+
+
 @lru_cache(maxsize=None)
 def _engine_stamp() -> tuple:
     """(name, mtime, size) of every source file of pylmp/engine, read once per process."""
