@@ -332,6 +332,11 @@ for _name in ATOM_COLUMNS:
     setattr(Atoms, _name, property(lambda self, _n=_name: self._data[_n][: self.n]))
 
 
+def mask_bit(bit: int) -> np.int32:
+    """A group bit as the int32 the mask holds (bit 31 is the sign bit)."""
+    return np.int32(bit - (1 << 32) if bit >= 1 << 31 else bit)
+
+
 class Groups:
     """Up to 32 named groups as bits of the per-atom mask; 'all' is bit 0."""
 

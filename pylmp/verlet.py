@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from . import contact_time, domain, guards, virial_steps
+from .errors import LammpsError
 from .hooks import (
     END_OF_STEP,
     FINAL_INTEGRATE,
@@ -55,6 +56,8 @@ def init(lmp) -> None:
     domain.check_first_group(system)   # Atom::init
     fixstate.init_done(lmp)   # Modify::init: restart file fix info not taken is reported
     for fix in system.fixes:
+        if not fix.dynamic_group_allow and fix.group in system.groups.dynamic:
+            raise LammpsError(f"Fix {fix.style_name} does not allow use with a dynamic group")
         fix.init()
     for compute in system.computes.values():
         compute.init()

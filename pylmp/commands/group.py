@@ -9,11 +9,16 @@ import numpy as np
 from ..arguments import missing
 from ..errors import LammpsError
 from ..numeric import inumeric
-from ..registry import command
+from ..registry import command, lookup_style
+from ..styles.fix.group_dynamic import PREFIX
+from ..system import mask_bit
 from .region import find_region
 
 MAX_GROUP = 32
 COMPARISONS = ("<", "<=", ">", ">=", "==", "!=", "<>")
+_REFUSE_DYNAMIC = {"subtract": "Cannot subtract dynamic groups",
+                   "union": "Cannot union groups from a dynamic group",
+                   "intersect": "Cannot intersect groups using a dynamic group"}
 
 
 @command("group")
@@ -43,6 +48,7 @@ def group(lmp, args: list[str]) -> None:
                     f"Cannot delete group {name} currently used by compute ID {compute.id}")
         if atoms.first_group == name:
             raise LammpsError(f"Cannot delete group {name} currently used by atom_modify first")
+        _make_static(system, name)
         groups.delete(name, atoms)
         return
     if style == "clear":
@@ -54,6 +60,9 @@ def group(lmp, args: list[str]) -> None:
         atoms.mask[:] &= ~mask_bit(1 << index)
         return
 
+    if style == "dynamic":
+        _dynamic(lmp, args)
+        return
     created = groups.find(name) < 0
     if created and sum(n is not None for n in groups.names) == MAX_GROUP:
         raise LammpsError(f"Too many groups (max {MAX_GROUP})")
@@ -66,13 +75,43 @@ def group(lmp, args: list[str]) -> None:
         raise
     if members is not None:
         atoms.mask[members] |= mask_bit(bit)
+    if name in groups.dynamic:
+        lmp.out.message(f"dynamic group {name} defined")
+        return
     count = int(np.count_nonzero(atoms.mask & mask_bit(bit)))
     lmp.out.message(f"{count} atoms in group {name}")
 
 
-def mask_bit(bit: int) -> np.int32:
-    """A group bit as the int32 the mask holds (bit 31 is the sign bit)."""
-    return np.int32(bit - (1 << 32) if bit >= 1 << 31 else bit)
+def _dynamic(lmp, args: list[str]) -> None:
+    """group ID dynamic parent keyword value ...: the group's membership is set by an
+    internal fix GROUP_ID on the parent group (src/group.cpp, pylmp.styles.fix.group_dynamic);
+    defining it again replaces that fix, which then runs after the fixes defined before."""
+    system = lmp.system
+    groups = system.groups
+    name = args[0]
+    if len(args) < 4:
+        raise LammpsError("Illegal group command")
+    if args[2] == name:
+        raise LammpsError("Group dynamic cannot reference itself")
+    if groups.find(args[2]) < 0:
+        raise LammpsError(f"Group dynamic parent group {args[2]} does not exist")
+    if name == "all":
+        raise LammpsError("Group all cannot be made dynamic")
+    if groups.find(name) < 0 and sum(n is not None for n in groups.names) == MAX_GROUP:
+        raise LammpsError(f"Too many groups (max {MAX_GROUP})")
+    groups.create(name)
+    _make_static(system, name)
+    internal = lookup_style("fix", "GROUP")(lmp, PREFIX + name, args[2], args[3:])
+    system.fixes.append(internal)
+    groups.dynamic[name] = internal
+    lmp.out.message(f"dynamic group {name} defined")
+
+
+def _make_static(system, name: str) -> None:
+    """A dynamic group's internal fix is deleted: its mask bits stay as last set."""
+    internal = system.groups.dynamic.pop(name, None)
+    if internal is not None:
+        system.fixes.remove(internal)
 
 
 def _members(lmp, args: list[str]):
@@ -130,6 +169,8 @@ def _members(lmp, args: list[str]):
         for other in args[2:]:
             if groups.find(other) < 0:
                 raise LammpsError(f"Group ID {other} does not exist")
+            if other in groups.dynamic:
+                raise LammpsError(_REFUSE_DYNAMIC[style])
             bits.append(mask_bit(groups.bit(other)))
         mask = atoms.mask
         if style == "union":
@@ -143,11 +184,10 @@ def _members(lmp, args: list[str]):
         for b in bits[1:]:
             mask[(mask & b) != 0] &= ~bit
         return None
-    if style == "dynamic":
-        raise LammpsError("Group style dynamic exists in LAMMPS but is not modelled by pylmp")
     if style == "static":
         if len(args) != 2:
             raise LammpsError("Illegal group static command")
+        _make_static(system, args[0])
         return None
     raise LammpsError(f"Unknown group command keyword: {style}")
 

@@ -150,6 +150,9 @@ def _exclude(lmp, words: Words) -> None:
         for name in names:
             if system.groups.find(name) < 0:
                 raise LammpsError(f"Invalid exclude group keyword: group {name} not found")
+            if name in system.groups.dynamic:
+                raise LammpsError(
+                    "Neigh_modify exclude group is not compatible with dynamic groups")
         s.exclude_groups.append(tuple(system.groups.bit(name) for name in names))
     elif kind in ("molecule/inter", "molecule/intra"):
         words.need(1, "neigh_modify exclude molecule")

@@ -95,6 +95,9 @@ class Fix(GroupStyle):
     size_array_cols = 0
     extarray = False
     time_integrate = False
+    # the fix may act on a dynamic group (LAMMPS's dynamic_group_allow; Modify::init refuses
+    # the others)
+    dynamic_group_allow = False
     # A fix that inserts atoms (pour) forces a neighbor rebuild on the steps it inserts.
     force_reneighbor = False
     next_reneighbor = -1

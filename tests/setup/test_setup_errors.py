@@ -410,7 +410,6 @@ UNMODELLED = {
     "atom_modify id no": "atom_modify id no",
     "comm_modify group": A2 + "group g type 1\ncomm_modify group g",
     "region ellipsoid": "region r ellipsoid 0 0 0 1 2 3",
-    "group dynamic": A2 + "group g dynamic all region b",
     "set type/ratio": A2 + "set group all type/ratio 2 0.5 1234",
     "set type/subset": A2 + "set group all type/subset 2 1 1234",
     "delete_atoms overlap": A2 + "delete_atoms overlap 0.5 all all",

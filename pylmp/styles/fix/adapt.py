@@ -43,6 +43,7 @@ def _variable(word: str) -> str:
 
 @style("fix", "adapt")
 class FixAdapt(Fix):
+    dynamic_group_allow = True
     hooks = (PRE_FORCE,)
 
     def settings(self, args):

@@ -18,6 +18,7 @@ from .potential import PotentialFix
 
 @style("fix", "addforce")
 class FixAddForce(ComponentForceFix, PotentialFix):
+    dynamic_group_allow = True
     virial_global_flag = True
 
     def settings(self, args):

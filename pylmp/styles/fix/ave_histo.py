@@ -32,6 +32,7 @@ KINDS = ("global", "peratom", "local")
 
 @style("fix", "ave/histo")
 class FixAveHisto(GlobalAveragingFix):
+    dynamic_group_allow = True
     vector_flag = True
     size_vector = 4
     array_flag = True

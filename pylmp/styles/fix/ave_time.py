@@ -63,6 +63,7 @@ class Value:
 
 @style("fix", "ave/time")
 class FixAveTime(GlobalAveragingFix):
+    dynamic_group_allow = True
 
     def settings(self, args):
         words = Words(args, "fix ave/time")

@@ -17,6 +17,7 @@ from .component_force import ComponentForceFix
 
 @style("fix", "aveforce")
 class FixAveForce(ComponentForceFix):
+    dynamic_group_allow = True
 
     def settings(self, args):
         if len(args) < 3:

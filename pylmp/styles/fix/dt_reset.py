@@ -26,6 +26,7 @@ ILLEGAL = "Illegal fix dt/reset command"
 
 @style("fix", "dt/reset")
 class FixDtReset(Fix):
+    dynamic_group_allow = True
     hooks = (END_OF_STEP,)
     scalar_flag = True
     time_depend = True

@@ -28,6 +28,7 @@ _ARGS = {"chute": ("vert",), "spherical": ("phi", "theta"), "vector": ("xdir", "
 
 @style("fix", "gravity")
 class FixGravity(PotentialFix):
+    dynamic_group_allow = True
 
     def settings(self, args):
         if len(args) < 2:

@@ -34,6 +34,7 @@ from .nve_sphere import SPHERE_INERTIA
 
 @style("fix", "langevin")
 class FixLangevin(Fix):
+    dynamic_group_allow = True
     hooks = (POST_FORCE, END_OF_STEP)
     scalar_flag = True
     extscalar = True

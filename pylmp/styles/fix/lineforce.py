@@ -17,6 +17,7 @@ from ..base import Fix
 
 @style("fix", "lineforce")
 class FixLineForce(Fix):
+    dynamic_group_allow = True
     hooks = (POST_FORCE,)
     onto_line = True   # keep the force along the direction (planeforce: remove it)
 

@@ -22,6 +22,7 @@ ILLEGAL = "Illegal fix momentum command"
 
 @style("fix", "momentum")
 class FixMomentum(Fix):
+    dynamic_group_allow = True
     hooks = (END_OF_STEP,)
 
     def settings(self, args):

@@ -14,6 +14,7 @@ FTM2V = 1.0
 
 @style("fix", "nve")
 class FixNVE(Fix):
+    dynamic_group_allow = True
     hooks = (INITIAL_INTEGRATE, FINAL_INTEGRATE)
     time_integrate = True
 

@@ -16,6 +16,7 @@ from .nve import FTM2V
 
 @style("fix", "nve/limit")
 class FixNVELimit(Fix):
+    dynamic_group_allow = True
     hooks = (INITIAL_INTEGRATE, FINAL_INTEGRATE)
     time_integrate = True
     scalar_flag = True

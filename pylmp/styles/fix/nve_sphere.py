@@ -19,6 +19,7 @@ DISC_INERTIA = 0.5     # I = 1/2 m r^2
 
 @style("fix", "nve/sphere")
 class FixNVESphere(Fix):
+    dynamic_group_allow = True
     hooks = (INITIAL_INTEGRATE, FINAL_INTEGRATE)
     time_integrate = True
 

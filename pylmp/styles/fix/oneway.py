@@ -19,6 +19,7 @@ DIRECTIONS = {f"{sign}{name}": (dim, -1 if sign else 1)
 
 @style("fix", "oneway")
 class FixOneWay(Fix):
+    dynamic_group_allow = True
     hooks = (END_OF_STEP,)
 
     def settings(self, args):

@@ -9,4 +9,5 @@ from .lineforce import FixLineForce
 
 @style("fix", "planeforce")
 class FixPlaneForce(FixLineForce):
+    dynamic_group_allow = True
     onto_line = False

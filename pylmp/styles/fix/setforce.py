@@ -14,6 +14,7 @@ from .component_force import ComponentForceFix
 
 @style("fix", "setforce")
 class FixSetForce(ComponentForceFix):
+    dynamic_group_allow = True
 
     def settings(self, args):
         words = Words(args, "fix setforce")

@@ -24,6 +24,7 @@ SMALL = 1.0e-10
 
 @style("fix", "spring")
 class FixSpring(PotentialFix):
+    dynamic_group_allow = True
     """Its vector: the spring's force on the group (x, y, z), then that force's magnitude,
     negative while the spring is compressed."""
 

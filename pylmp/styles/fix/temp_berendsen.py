@@ -15,6 +15,7 @@ from .temp_control import TempControlFix
 
 @style("fix", "temp/berendsen")
 class FixTempBerendsen(TempControlFix):
+    dynamic_group_allow = True
     missing_temp = "fix_modify"
     def settings(self, args):
         if len(args) != 3:

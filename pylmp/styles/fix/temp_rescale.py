@@ -16,6 +16,7 @@ from .temp_control import TempControlFix
 
 @style("fix", "temp/rescale")
 class FixTempRescale(TempControlFix):
+    dynamic_group_allow = True
     def settings(self, args):
         if len(args) < 5:
             raise missing("fix temp/rescale")

@@ -15,6 +15,7 @@ from ..base import Fix
 
 @style("fix", "viscous")
 class FixViscous(Fix):
+    dynamic_group_allow = True
     hooks = (POST_FORCE,)
     respa_level_support = True
 

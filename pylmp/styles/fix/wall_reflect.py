@@ -20,6 +20,7 @@ FACES = ("xlo", "xhi", "ylo", "yhi", "zlo", "zhi")
 
 @style("fix", "wall/reflect")
 class FixWallReflect(Fix):
+    dynamic_group_allow = True
     hooks = (POST_INTEGRATE,)
 
     def settings(self, args):
