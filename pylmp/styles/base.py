@@ -98,6 +98,9 @@ class Fix(GroupStyle):
     # the fix may act on a dynamic group (LAMMPS's dynamic_group_allow; Modify::init refuses
     # the others)
     dynamic_group_allow = False
+    # the fix moves atoms between processors in pre_exchange (fix balance, fix deform):
+    # pair styles with history must come first (FixNeighHistory::init)
+    pre_exchange_migrate = False
     # A fix that inserts atoms (pour) forces a neighbor rebuild on the steps it inserts.
     force_reneighbor = False
     next_reneighbor = -1

@@ -24,6 +24,7 @@ from ..base import Fix
 
 @style("fix", "balance")
 class FixBalance(Fix):
+    pre_exchange_migrate = True
     hooks = (PRE_EXCHANGE, PRE_NEIGHBOR)
     scalar_flag = True
     vector_flag = True

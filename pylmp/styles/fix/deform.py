@@ -67,6 +67,7 @@ class Setting:
 
 @style("fix", "deform")
 class FixDeform(Fix):
+    pre_exchange_migrate = True
     hooks = (PRE_EXCHANGE, END_OF_STEP)
     box_change = True
 

@@ -42,6 +42,9 @@ class GranularPair(Pair):
         super().__init__(lmp, args)
         self.instance = GranularPair.instances
         GranularPair.instances += 1
+        # the fixes ahead of this style's history fix (LAMMPS places a dummy fix when the
+        # pair style is defined and the history fix takes its place)
+        self.fixes_before = list(self.system.fixes)
         self.name_given = self.style_name   # as typed, e.g. with a /omp suffix
         self.cutsq = np.zeros((1, 1))
         self.freeze_bit = 0
@@ -158,6 +161,20 @@ class GranularPair(Pair):
         # Pair::init's report; granular styles have no coefficients to mix
         self.lmp.out.message(f"Generated 0 of {ntypes * (ntypes - 1) // 2} mixed pair_coeff "
                              "terms from geometric mixing rule")
+        self.check_history_order()
+
+    def check_history_order(self) -> None:
+        """FixNeighHistory::init: no fix that migrates atoms in pre_exchange (fix balance,
+        fix deform) may come ahead of the history fix, whose pre_exchange packs the history
+        the migration carries (checked here, after the pair's own init)."""
+        if not self.history:
+            return
+        before = {id(f) for f in self.fixes_before}
+        for fix in self.system.fixes:
+            if id(fix) in before and fix.pre_exchange_migrate:
+                raise LammpsError("Pair styles using neighbor history must be defined before "
+                                  f"fix {fix.id} {fix.style_name} which migrates atoms in "
+                                  "pre_exchange")
 
     def reset_dt(self) -> None:
         self.dt = self.system.dt

@@ -215,6 +215,7 @@ class PairHybrid(Pair):
         self.mapping = mapping
         for sub in self.styles:
             sub.init_style()
+            sub.check_history_order()
         self.cutsq = np.zeros((ntypes + 1, ntypes + 1))
         self.cutmax_style = np.zeros(len(self.styles))
         self.ijskip = []
