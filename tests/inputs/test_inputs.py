@@ -23,6 +23,7 @@ SHORT = {
     "in.granregion.mixer": {"npour": 400, "nmix": 200, "logfreq": 100},
     "in.rigid.block": {"steps": 1200, "every": 100},
     "in.pour.flatwall": {"steps": 1300, "every": 100},
+    "in.pour.drum": {"nfill": 1500, "nrot": 500, "every": 100},
 }
 
 
