@@ -8,6 +8,7 @@ and dangerous builds, and prints LAMMPS's "Neighbor list info ..." block at run 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -306,24 +307,22 @@ class NeighList:
         engine.reverse(fall, tall, self.nlocal, self.src)
 
 
+@dataclass(eq=False)
 class ListRequest:
     """A neighbor list some style asks for (NeighRequest): what the info block reports.
     ``skip``: a skip list (a hybrid sub-style's), built from request ``skip_from``;
     ``cut``: a custom cutoff as the info block shows it."""
 
-    def __init__(self, requestor, kind: str, name: str, occasional: bool, history: bool,
-                 size: bool, full: bool = False, skip: bool = False,
-                 cut: str | None = None):
-        self.requestor = requestor
-        self.kind = kind
-        self.name = name
-        self.occasional = occasional
-        self.history = history
-        self.size = size
-        self.full = full
-        self.skip = skip
-        self.cut = cut
-        self.skip_from: int | None = None
+    requestor: object
+    kind: str
+    name: str
+    occasional: bool
+    history: bool
+    size: bool
+    full: bool = False
+    skip: bool = False
+    cut: str | None = None
+    skip_from: int | None = field(default=None, init=False)
 
     def same_as(self, other: "ListRequest") -> bool:
         return (self.requestor is other.requestor and self.occasional == other.occasional

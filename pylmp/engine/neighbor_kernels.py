@@ -313,6 +313,16 @@ def _size_contact(delx, dely, delz, radsum, skin):
 
 
 @kernel
+def grid_arrays(ngrids):
+    """The per-grid values grid_setup fills, for ngrids grids: (nbin, binsize, bininv, mbinlo,
+    mbin, binbase), nbin and mbin at 1 and mbinlo at 0 for the dimensions a 2d box lacks;
+    binbase[c] is grid c's first bin, binbase[ngrids] the bin count."""
+    return (np.ones((ngrids, 3), np.int64), np.empty((ngrids, 3)), np.empty((ngrids, 3)),
+            np.zeros((ngrids, 3), np.int64), np.ones((ngrids, 3), np.int64),
+            np.zeros(ngrids + 1, np.int64))
+
+
+@kernel
 def grid_setup(c, optimal, dimension, boxlo, boxhi, bsublo, bsubhi, nbin, binsize, bininv,
                mbinlo, mbin):
     """NBinStandard::setup_bins for grid c (NBinMulti::setup_bins: one per collection): bins
@@ -579,12 +589,7 @@ def build_half_size(xall, radius, types, mask, nlocal, skin, newton, dimension, 
     touching[k] is rsq < radsum^2 at build time."""
     if nlocal == 0:
         return np.zeros(1, np.int32), np.empty(0, np.int32), np.empty(0, np.bool_)
-    nbin = np.ones((1, 3), np.int64)
-    binsize = np.empty((1, 3))
-    bininv = np.empty((1, 3))
-    mbinlo = np.zeros((1, 3), np.int64)
-    mbin = np.ones((1, 3), np.int64)
-    binbase = np.zeros(2, np.int64)
+    nbin, binsize, bininv, mbinlo, mbin, binbase = grid_arrays(1)
     optimal = binsize_user if binsize_user > 0.0 else 0.5 * cutneighmax
     binbase[1] = grid_setup(0, optimal, dimension, boxlo, boxhi, bsublo, bsubhi, nbin, binsize,
                             bininv, mbinlo, mbin)

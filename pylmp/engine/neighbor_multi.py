@@ -27,6 +27,7 @@ from .neighbor_kernels import (
     _scan_bins,
     _size_contact,
     bin_sort,
+    grid_arrays,
     grid_setup,
     stencil_extent,
     stencil_rows,
@@ -51,12 +52,7 @@ def build_half_size_multi(xall, radius, types, mask, collection, nlocal, skin, n
     for c in range(nc):
         if cutcollsq[c, c] < cutcollsq[cmin, cmin]:
             cmin = c
-    nbin = np.ones((nc, 3), np.int64)
-    binsize = np.empty((nc, 3))
-    bininv = np.empty((nc, 3))
-    mbinlo = np.zeros((nc, 3), np.int64)
-    mbin = np.ones((nc, 3), np.int64)
-    binbase = np.zeros(nc + 1, np.int64)
+    nbin, binsize, bininv, mbinlo, mbin, binbase = grid_arrays(nc)
     for c in range(nc):
         if c == cmin and binsize_user > 0.0:
             optimal = binsize_user
@@ -134,12 +130,7 @@ def build_half_size_multi_old(xall, radius, types, mask, nlocal, skin, newton, d
     exclude = ex_type.shape[0] > 0 or ex1.shape[0] > 0
     if nlocal == 0:
         return first, np.empty(0, np.int32), np.empty(0, np.bool_)
-    nbin = np.ones((1, 3), np.int64)
-    binsize = np.empty((1, 3))
-    bininv = np.empty((1, 3))
-    mbinlo = np.zeros((1, 3), np.int64)
-    mbin = np.ones((1, 3), np.int64)
-    binbase = np.zeros(2, np.int64)
+    nbin, binsize, bininv, mbinlo, mbin, binbase = grid_arrays(1)
     optimal = binsize_user if binsize_user > 0.0 else 0.5 * cutneighmin
     binbase[1] = grid_setup(0, optimal, dimension, boxlo, boxhi, bsublo, bsubhi, nbin, binsize,
                             bininv, mbinlo, mbin)
