@@ -20,11 +20,9 @@ import numpy as np
 
 from .jit import ieee_kernel
 from .rigid_math import (
-    EPSILON,
     angmom_to_omega,
     body_from_space,
-    orient_frame,
-    principal_axes,
+    principal_frame,
     q_to_exyz,
     quat_to_mat,
     quatvec,
@@ -33,35 +31,13 @@ from .rigid_math import (
 
 
 @ieee_kernel
-def principal_frames(itensor, inertia, ex, ey, ez, quat, z_axis_last):
-    """The principal frame of every body (setup_bodies_static); with ``z_axis_last`` (fix
-    rigid in 2d) an axis not along z swaps places with ez, so the quaternion stays a rotation
-    about z. Returns the number of bodies whose Jacobi rotations did not converge."""
+def principal_frames(itensor, inertia, ex, ey, ez, quat):
+    """principal_frame of every body (setup_bodies_static); returns the number of bodies
+    whose Jacobi rotations did not converge."""
     failures = 0
     for b in range(itensor.shape[0]):
-        failures += principal_axes(itensor[b], inertia[b], ex[b], ey[b], ez[b])
-        if z_axis_last and (abs(ez[b, 0]) > EPSILON or abs(ez[b, 1]) > EPSILON):
-            inertia[b, 1], inertia[b, 2] = inertia[b, 2], inertia[b, 1]
-            for k in range(3):
-                ey[b, k], ez[b, k] = ez[b, k], ey[b, k]
-        orient_frame(inertia[b], ex[b], ey[b], ez[b], quat[b])
+        failures += principal_frame(itensor[b], inertia[b], ex[b], ey[b], ez[b], quat[b])
     return failures
-
-
-@ieee_kernel
-def add_body_forces(masstotal, fcm, torque, langextra, gvec, langevin, gravity):
-    """The thermostat's extra force and torque, then gravity on each centre of mass
-    (FixRigidSmall::compute_forces_and_torques)."""
-    for b in range(masstotal.shape[0]):
-        if langevin:
-            for k in range(3):
-                fcm[b, k] += langextra[b, k]
-            for k in range(3):
-                torque[b, k] += langextra[b, 3 + k]
-        if gravity:
-            massone = masstotal[b]
-            for k in range(3):
-                fcm[b, k] += gvec[k] * massone
 
 
 @ieee_kernel
@@ -73,27 +49,16 @@ def _kick(b, masstotal, vcm, fcm, fflag, dtf):
 
 
 @ieee_kernel
-def _kick_and_drift(b, masstotal, xcm, vcm, fcm, fflag, dtv, dtf):
-    """vcm of body b a half step, then xcm a full step with it."""
-    _kick(b, masstotal, vcm, fcm, fflag, dtf)
-    for k in range(3):
-        xcm[b, k] += dtv * vcm[b, k]
-
-
-@ieee_kernel
-def _kick_angmom(b, angmom, torque, tflag, dtf):
-    for k in range(3):
-        angmom[b, k] += dtf * torque[b, k] * tflag[b, k]
-
-
-@ieee_kernel
 def verlet_initial(masstotal, xcm, vcm, fcm, angmom, omega, torque, quat, ex, ey, ez, inertia,
                    fflag, tflag, dtv, dtf, dtq):
     """FixRigid::initial_integrate's body part: vcm and angmom a half step, xcm a full step,
     omega at the half step, the quaternion a full step by Richardson iteration, new axes."""
     for b in range(masstotal.shape[0]):
-        _kick_and_drift(b, masstotal, xcm, vcm, fcm, fflag, dtv, dtf)
-        _kick_angmom(b, angmom, torque, tflag, dtf)
+        _kick(b, masstotal, vcm, fcm, fflag, dtf)
+        for k in range(3):
+            xcm[b, k] += dtv * vcm[b, k]
+        for k in range(3):
+            angmom[b, k] += dtf * torque[b, k] * tflag[b, k]
         angmom_to_omega(angmom[b], ex[b], ey[b], ez[b], inertia[b], omega[b])
         richardson(quat[b], angmom[b], omega[b], inertia[b], dtq)
         q_to_exyz(quat[b], ex[b], ey[b], ez[b])
@@ -105,7 +70,8 @@ def verlet_final(masstotal, vcm, fcm, angmom, omega, torque, ex, ey, ez, inertia
     """FixRigid::final_integrate's body part: vcm and angmom the second half step, omega."""
     for b in range(masstotal.shape[0]):
         _kick(b, masstotal, vcm, fcm, fflag, dtf)
-        _kick_angmom(b, angmom, torque, tflag, dtf)
+        for k in range(3):
+            angmom[b, k] += dtf * torque[b, k] * tflag[b, k]
         angmom_to_omega(angmom[b], ex[b], ey[b], ez[b], inertia[b], omega[b])
 
 
@@ -200,7 +166,9 @@ def nve_initial(masstotal, xcm, vcm, fcm, angmom, omega, torque, quat, conjqm, e
     rotations (half, half, full, half, half steps), new axes, angmom and omega."""
     dtf2 = dtf * 2.0
     for b in range(masstotal.shape[0]):
-        _kick_and_drift(b, masstotal, xcm, vcm, fcm, fflag, dtv, dtf)
+        _kick(b, masstotal, vcm, fcm, fflag, dtf)
+        for k in range(3):
+            xcm[b, k] += dtv * vcm[b, k]
         _kick_conjqm(b, quat, torque, tflag, ex, ey, ez, conjqm, dtf2)
         no_squish_rotate(3, conjqm[b], quat[b], inertia[b], dtq)
         no_squish_rotate(2, conjqm[b], quat[b], inertia[b], dtq)

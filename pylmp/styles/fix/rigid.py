@@ -30,6 +30,7 @@ from ... import domain
 from ...arguments import Words, missing
 from ...engine import rigid_atoms, rigid_bodies
 from ...engine.random_mars import RanMars
+from ...engine.rigid_math import EPSILON, orient_frame, principal_axes
 from ...errors import LammpsError
 from ...numeric import inumeric, logical, numeric
 from ...registry import style
@@ -385,14 +386,26 @@ class FixRigid(RigidFix):
                 tensors[b, 5] = record[7]
                 tensors[b, 4] = record[8]
                 tensors[b, 3] = record[9]
-        if rigid_bodies.principal_frames(tensors, self.inertia, self.ex, self.ey, self.ez,
-                                         self.quat, self.dimension == 2):
-            raise LammpsError("Insufficient Jacobi rotations for rigid body")
+        for b in range(nbody):
+            self._principal_frame(b, tensors[b])
         rigid_atoms.body_displacements(atoms.x, xcmimage, prd, atom2body, self.xcm, self.ex,
                                        self.ey, self.ez, self.displace)
         rigid_atoms.body_frame_inertia(self.displace, atoms.rmass, atoms.radius, self.sphere,
                                        atom2body, self.extended, tensors)
         check_principal_moments(tensors, self.inertia, from_file)
+
+    def _principal_frame(self, b: int, tensor: np.ndarray) -> None:
+        """rigid_math.principal_frame's two steps, body by body; in 2d an axis not along z
+        first swaps places with ez, so the quaternion stays a rotation about z."""
+        inertia, ex, ey, ez = self.inertia[b], self.ex[b], self.ey[b], self.ez[b]
+        if principal_axes(tensor, inertia, ex, ey, ez):
+            raise LammpsError("Insufficient Jacobi rotations for rigid body")
+        if self.dimension == 2 and (abs(ez[0]) > EPSILON or abs(ez[1]) > EPSILON):
+            inertia[1], inertia[2] = inertia[2], inertia[1]
+            swap = ey.copy()
+            ey[:] = ez
+            ez[:] = swap
+        orient_frame(inertia, ex, ey, ez, self.quat[b])
 
     def setup_bodies_dynamic(self) -> None:
         """vcm and angmom of each body from its atoms (FixRigid::setup_bodies_dynamic)."""

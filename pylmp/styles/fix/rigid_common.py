@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from ...engine import rigid_atoms, rigid_bodies
+from ...engine import rigid_atoms
 from ...engine.rigid_math import TOLERANCE
 from ...errors import LammpsError
 from ...formatting import c_format
@@ -167,13 +167,12 @@ class RigidFix(Fix):
     def _add_body_forces(self, mass, fcm, torque, langextra) -> None:
         """The thermostat's forces and torques (``langextra``, None: none) and the gravity
         keyword's mass * g (in setup too, as LAMMPS 22 Jul 2025 does) on each body."""
+        if langextra is not None:
+            fcm += langextra[:, 0:3]
+            torque += langextra[:, 3:6]
         gravity = self.gravity_fix
-        gvec = (np.array([gravity.xacc, gravity.yacc, gravity.zacc]) if gravity is not None
-                else np.zeros(3))
-        rigid_bodies.add_body_forces(mass, fcm, torque,
-                                     np.zeros((len(mass), 6)) if langextra is None
-                                     else langextra, gvec, langextra is not None,
-                                     gravity is not None)
+        if gravity is not None:
+            fcm += np.array([gravity.xacc, gravity.yacc, gravity.zacc]) * mass[:, None]
 
     # -- steps ----------------------------------------------------------------------------------
     def initial_integrate(self) -> None:

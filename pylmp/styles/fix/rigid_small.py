@@ -399,7 +399,7 @@ class FixRigidSmall(RigidFix):
                                   sphere, self.atom2body, extended, b.xcm, itensor)
         if file_tensor is not None:
             itensor[inbody] = file_tensor[inbody]
-        if rigid_bodies.principal_frames(itensor, b.inertia, b.ex, b.ey, b.ez, b.quat, False):
+        if rigid_bodies.principal_frames(itensor, b.inertia, b.ex, b.ey, b.ez, b.quat):
             raise LammpsError("Insufficient jacobi rotations for rigid body")
         rigid_atoms.body_displacements(atoms.x, self.xcmimage, prd, self.atom2body, b.xcm,
                                        b.ex, b.ey, b.ez, self.displace)
