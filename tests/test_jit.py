@@ -12,6 +12,7 @@ from pylmp.api import lammps
 from pylmp.engine import contact, jit, walls
 
 PACKAGE = Path(pylmp.__file__).resolve().parent
+REPO = Path(__file__).resolve().parents[1]
 
 
 def test_no_kernel_has_a_decorator_of_its_own():
@@ -87,7 +88,7 @@ def test_a_callee_compiled_without_its_wrapper_is_callable_from_python(tmp_path)
 
 def _small_pour() -> str:
     """inputs/in.pour in a small box: 150 grains poured onto the wall, then the chute."""
-    text = (PACKAGE.parent / "inputs" / "in.pour").read_text()
+    text = (REPO / "inputs" / "in.pour").read_text()
     for big, small in (("-10 10 -10 10 -0.5 16", "-3 3 -3 3 -0.5 6"),
                        ("-9.0 9.0 -9.0 9.0 10.0 15.0", "-2.5 2.5 -2.5 2.5 0.5 5.5"),
                        ("pour 3000 1 300719 vol 0.13 50", "pour 150 1 300719 vol 0.4 10")):
