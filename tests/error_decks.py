@@ -60,6 +60,7 @@ def messages_fixture(head: str, tails: list[str], end: str = "\n"):
 def errors_as_lammps(head: str, tails: list[str], end: str = "\n"):
     """(fixture, test) for a module to bind as ``lammps_messages`` and ``test_..._errors``:
     the test checks that pylmp gives LAMMPS's message for each deck ``head + tail + end``."""
+    @pytest.mark.lammps
     @pytest.mark.parametrize("tail", tails)
     def test(tail, lammps_messages, tmp_path):
         assert lammps_messages[tail] is not None
