@@ -21,10 +21,10 @@ IEEE-exact, no reassociation), with C++'s inf/NaN. Since no iteration reads anot
 the bits are the same at any thread count. ``serial_variant(k)`` is the same loop compiled
 without parfors but with the arrays declared non-aliasing (numba's noalias flag, which
 parfors set for their own loop bodies): as fast on one thread, the same bits, and compiled in
-a seventh of the time. A kernel calling a dense kernel takes ``threaded()`` (None on one
-thread) and calls the serial variant ``if threaded is None``: numba prunes the other branch
-at compile time, so a one-thread run never compiles the parfor. The thread count is
-``use_threads`` (default 1, or OMP_NUM_THREADS when set, as LAMMPS's default). The threading
+a seventh of the time. A kernel calling a dense kernel takes ``threaded()`` or
+``threaded_for(natoms)`` (None on one thread, or below MIN_THREADED_ATOMS) and calls the
+serial variant ``if threaded is None``: numba prunes the other branch at compile time, so
+a one-thread run never compiles the parfor. The thread count is ``use_threads`` (default 1, or OMP_NUM_THREADS when set, as LAMMPS's default). The threading
 layer is OpenMP where numba finds it (on one thread the calling thread runs the loop: ~2 us a
 call), else numba's own workqueue (no runtime needed, but every call hands the
 loop to a worker thread: ~200 us a call on a loaded machine). Either gives the same bits.
@@ -114,11 +114,12 @@ def threaded() -> bool | None:
     return None if _threads == 1 else True
 
 
-# The fewest atoms a pass over the atoms (integration, a wall sweep, the pair compaction and
-# sums) splits among threads: below it the serial pass is shorter than waking the other
-# threads (3000 grains on 2 threads of a loaded 2-core machine: a 10 us nve/sphere pass took
-# 60 us, the chute's pair step 1.8 times its time with the sums serial).
-MIN_THREADED_ATOMS = 20000
+# The fewest atoms a pass (integration, a wall sweep, the pair's passes) splits among
+# threads: below it the serial pass is shorter than waking the other threads. Measured on the
+# idle 2-core machine (benchmarks/scaling.py, every pair pass threaded from any size): 2
+# threads took 1.8x one thread's loop time at 3000 grains and 1.4x at 32000, and 0.87x at
+# 1,000,000.
+MIN_THREADED_ATOMS = 100000
 
 
 def threaded_for(natoms: int) -> bool | None:

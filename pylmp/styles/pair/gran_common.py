@@ -252,16 +252,15 @@ class GranularPair(Pair):
         the per-atom virial into self.vatom if there is one. Without a per-atom virial the
         sum waits until ``virial`` is read (LAMMPS tallies it on the steps a compute needs
         it; it is the same sum over the same contacts)."""
-        threaded = jit.threaded()
-        threaded_sums = jit.threaded_for(nlist.nlocal)
-        work = self.contact_work.arrays(nlist, threaded_sums)
+        threaded = jit.threaded_for(nlist.nlocal)
+        work = self.contact_work.arrays(nlist, threaded)
         now = tally and self.vatom is not None
         n = contact.pair_forces(self.contact_model, nlist.xall, nlist.vall, nlist.omegaall,
                                 nlist.radius, self.contact_masses(nlist), nlist.mask,
                                 nlist.nlocal, nlist.first, nlist.jlist, self.shear, self.touch,
                                 fall, tall,
                                 self.dt, self.freeze_bit, nlist.newton, shearupdate,
-                                self._virial, now, self.vatom, *work, threaded, threaded_sums)
+                                self._virial, now, self.vatom, *work, threaded, threaded)
         if tally and not now:
             irow, _, _, results, index = work[:5]
             self._virial_due = (results, irow, nlist.jlist, index, n, nlist.nlocal,
