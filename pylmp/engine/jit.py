@@ -24,10 +24,11 @@ parfors set for their own loop bodies): as fast on one thread, the same bits, an
 a seventh of the time. A kernel calling a dense kernel takes ``threaded()`` or
 ``threaded_for(natoms)`` (None on one thread, or below MIN_THREADED_ATOMS) and calls the
 serial variant ``if threaded is None``: numba prunes the other branch at compile time, so
-a one-thread run never compiles the parfor. The thread count is ``use_threads`` (default 1, or OMP_NUM_THREADS when set, as LAMMPS's default). The threading
-layer is OpenMP where numba finds it (on one thread the calling thread runs the loop: ~2 us a
-call), else numba's own workqueue (no runtime needed, but every call hands the
-loop to a worker thread: ~200 us a call on a loaded machine). Either gives the same bits.
+a one-thread run never compiles the parfor. The thread count is ``use_threads`` (default
+1, or OMP_NUM_THREADS when set, as LAMMPS's default). The threading layer is OpenMP where
+numba finds it (on one thread the calling thread runs the loop: ~2 us a call), else numba's
+own workqueue (no runtime needed, but every call hands the loop to a worker thread: ~200 us
+a call on a loaded machine). Either gives the same bits.
 
 numba keys a cached kernel by its own source file only, not by the files of the kernels it
 calls (pylmp.engine.law from contact.py, walls.py, accurate.py): pylmp's kernels are stamped
