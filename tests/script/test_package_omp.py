@@ -67,7 +67,9 @@ def test_thread_count_is_printed_as_lammps_prints_it(deck_prefix, flags, tmp_pat
 @pytest.mark.skipif(jit.pool_size() < 2, reason="needs 2 cores")
 def test_threads_option_sets_the_count_and_package_omp_overrides_it(tmp_path):
     two = run_pylmp(DECK, tmp_path / "two", extra=("--threads", "2"))
-    assert "100.0% CPU" not in two.stdout and "x 2 OpenMP threads" in two.stdout
+    # (a deck this small runs its passes serially: below jit.MIN_THREADED_ATOMS threads cost
+    # more than they save, so its CPU use is not above 100%)
+    assert "x 2 OpenMP threads" in two.stdout
     assert "on 2 procs for 2 steps" in two.stdout
     one = run_pylmp("package omp 1\n" + DECK, tmp_path / "one", extra=("--threads", "2"))
     assert "set 1 OpenMP thread(s) per MPI task" in one.stdout
